@@ -1,0 +1,3 @@
+# The command line tool: argument parsing only; the work is in the libraries.
+add_executable(mpml3d cli/main.cpp)
+target_link_libraries(mpml3d PRIVATE mpml3d::runtime mpml3d::warnings)

@@ -1,0 +1,118 @@
+// mpml3d: check, inspect and (in later versions) run MPML3D presentations headless.
+#include "mpml/diagnostic.h"
+#include "mpml/reference.h"
+#include "mpml/resources.h"
+#include "mpml/schema.h"
+#include "mpml/validator.h"
+
+#include <QCoreApplication>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QStringList>
+
+#include <cstdio>
+
+using namespace mpml3d;
+
+namespace {
+
+const char *const kUsage =
+    "usage: mpml3d <command> [options]\n"
+    "\n"
+    "commands:\n"
+    "  check FILE... [--format text|json]   check scripts; exit status 1 on any error\n"
+    "  schema                               print the XML Schema of the dialect\n"
+    "  reference                            print the language reference (Markdown)\n"
+    "  help                                 this text\n";
+
+void write(FILE *f, const QByteArray &bytes)
+{
+    std::fwrite(bytes.constData(), 1, size_t(bytes.size()), f);
+    std::fflush(f);
+}
+
+int usageError(const QString &message)
+{
+    write(stderr, ("mpml3d: " + message + "\n\n").toUtf8() + kUsage);
+    return 2;
+}
+
+int check(const QStringList &args)
+{
+    QString format = QStringLiteral("text");
+    QStringList files;
+    for (qsizetype i = 0; i < args.size(); ++i) {
+        const QString &a = args[i];
+        if (a == u"--format" && i + 1 < args.size())
+            format = args[++i];
+        else if (a.startsWith(QStringLiteral("--format=")))
+            format = a.mid(9);
+        else if (a.startsWith(u'-'))
+            return usageError(QStringLiteral("unknown option %1").arg(a));
+        else
+            files << a;
+    }
+    if (format != u"text" && format != u"json")
+        return usageError(QStringLiteral("--format takes text or json"));
+    if (files.isEmpty())
+        return usageError(QStringLiteral("check needs at least one file"));
+    const ResourceLocator resources;
+    bool errors = false;
+    int errorCount = 0, warningCount = 0;
+    QJsonArray all;
+    for (const QString &file : files) {
+        const CheckResult r = checkFile(file, &resources);
+        errors = errors || hasErrors(r.diagnostics);
+        for (const Diagnostic &d : r.diagnostics) {
+            errorCount += d.severity == Severity::Error;
+            warningCount += d.severity == Severity::Warning;
+        }
+        if (format == u"json") {
+            const QJsonArray part =
+                QJsonDocument::fromJson(formatDiagnosticsJson(file, r.diagnostics)).array();
+            for (const QJsonValue &v : part)
+                all.append(v);
+        } else {
+            write(stdout, formatDiagnosticsText(file, r.diagnostics).toUtf8());
+        }
+    }
+    if (format == u"json")
+        write(stdout, QJsonDocument(all).toJson(QJsonDocument::Indented));
+    else
+        write(stderr, QStringLiteral("%1 file%2 checked: %3 error%4, %5 warning%6\n")
+                          .arg(files.size())
+                          .arg(files.size() == 1 ? "" : "s")
+                          .arg(errorCount)
+                          .arg(errorCount == 1 ? "" : "s")
+                          .arg(warningCount)
+                          .arg(warningCount == 1 ? "" : "s")
+                          .toUtf8());
+    return errors ? 1 : 0;
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    QCoreApplication app(argc, argv);
+    QCoreApplication::setApplicationName(QStringLiteral("mpml3d"));
+    QStringList args = app.arguments().mid(1);
+    if (args.isEmpty())
+        return usageError(QStringLiteral("no command given"));
+    const QString command = args.takeFirst();
+    if (command == u"check")
+        return check(args);
+    if (command == u"schema") {
+        write(stdout, generateXsd());
+        return 0;
+    }
+    if (command == u"reference") {
+        write(stdout, generateReference());
+        return 0;
+    }
+    if (command == u"help" || command == u"--help" || command == u"-h") {
+        write(stdout, kUsage);
+        return 0;
+    }
+    return usageError(QStringLiteral("unknown command '%1'").arg(command));
+}

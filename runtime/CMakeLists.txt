@@ -1,0 +1,28 @@
+# The runtime: GUI-free. It links Qt Core only (QXmlStreamReader lives there in Qt 6);
+# Widgets and OpenGL are never available to it.
+add_library(mpml3d_runtime STATIC
+  mpml/diagnostic.cpp mpml/diagnostic.h
+  mpml/document.cpp mpml/document.h
+  mpml/parser.cpp mpml/parser.h
+  mpml/registry.cpp mpml/registry.h mpml/registrydata.cpp
+  mpml/reference.cpp mpml/reference.h
+  mpml/resources.cpp mpml/resources.h
+  mpml/schema.cpp mpml/schema.h
+  mpml/script.cpp mpml/script.h
+  mpml/sourcemap.cpp mpml/sourcemap.h
+  mpml/suggest.cpp mpml/suggest.h
+  mpml/validator.cpp mpml/validator.h
+)
+add_library(mpml3d::runtime ALIAS mpml3d_runtime)
+target_include_directories(mpml3d_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mpml3d_runtime PUBLIC Qt6::Core PRIVATE mpml3d::warnings)
+set_source_files_properties(mpml/resources.cpp PROPERTIES COMPILE_DEFINITIONS
+  "MPML3D_SOURCE_RESOURCES=\"${PROJECT_SOURCE_DIR}/resources\"")
+
+# Guard: the runtime must never see Widgets or OpenGL.
+get_target_property(_runtime_libs mpml3d_runtime LINK_LIBRARIES)
+foreach(_lib IN LISTS _runtime_libs)
+  if(_lib MATCHES "Widgets|OpenGL|Gui")
+    message(FATAL_ERROR "mpml3d::runtime must not link ${_lib}")
+  endif()
+endforeach()

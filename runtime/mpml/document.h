@@ -1,0 +1,98 @@
+#pragma once
+
+#include "diagnostic.h"
+#include "registry.h"
+#include "script.h"
+#include "sourcemap.h"
+
+#include <QString>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace mpml3d {
+
+/// A span of the document's text: UTF-16 indices [begin, end) into Document::text().
+using script::Span;
+
+/// One attribute as written: its name, its decoded value and where both stand.
+struct Attribute
+{
+    QString name;
+    QString value;  ///< after entity and white-space normalization
+    Span nameSpan;
+    Span valueSpan; ///< the raw value, inside the quotes
+    const lang::AttributeSpec *spec = nullptr; ///< null for an unknown attribute
+
+    // Parsed forms, by the attribute's registry type (spans are document spans).
+    std::optional<QList<script::EventRef>> eventRefs;                ///< EventRefList
+    std::optional<QList<std::pair<QString, Span>>> names;            ///< TaskRefList
+    script::ExprPtr condition;                                       ///< Condition
+};
+
+/// A run of character data inside an element: plain text or a CDATA section.
+struct TextSegment
+{
+    qsizetype decodedBegin = 0; ///< where the run starts in Element::text
+    Span raw;                   ///< the run in the source (for CDATA: its content only)
+    bool verbatim = true;       ///< decoded text equals the raw text (no entity, no CR)
+};
+
+/// An element of the document, with its place in the tree and the source.
+struct Element
+{
+    QString name;
+    const lang::ElementSpec *spec = nullptr; ///< null for an unknown element
+    int parent = -1;
+    int depth = 0;
+    std::vector<int> children;
+    std::vector<Attribute> attributes;
+
+    Span span;      ///< from '<' of the start tag to after '>' of the end tag
+    Span startTag;  ///< the start tag
+    Span nameSpan;  ///< the name in the start tag
+    Span endTag;    ///< the end tag; equals the start tag for <empty/>
+
+    QString text;   ///< the element's own character data (not its children's), concatenated
+    std::vector<TextSegment> textSegments;
+
+    std::optional<script::Command> command; ///< Action: the parsed command (document spans)
+    std::optional<script::Trigger> trigger; ///< Perception: the parsed trigger
+
+    const Attribute *attribute(QStringView name) const;
+    QString attributeValue(QStringView name, const QString &fallback = {}) const;
+    bool hasNonBlankText() const;
+};
+
+/// A parsed MPML3D document: the XML tree with exact source ranges, the parsed command
+/// language inside it and the diagnostics of parsing. Immutable once parsed.
+class Document
+{
+public:
+    Document() = default;
+    Document(const Document &) = delete; // sourceMap views `text`
+    Document &operator=(const Document &) = delete;
+
+    QString fileName;
+    QString text; ///< the decoded source; all spans index into it
+    SourceMap sourceMap;
+    std::vector<Element> elements; ///< in document order; elements[0] is the root when parsed
+    Diagnostics diagnostics;       ///< parse diagnostics (well-formedness, syntax, limits)
+    bool wellFormed = false;
+
+    int root() const { return elements.empty() ? -1 : 0; }
+    const Element &element(int i) const { return elements[size_t(i)]; }
+
+    SourceRange range(Span span) const { return sourceMap.range(span.begin, span.end); }
+
+    /// Maps an index into Element::text (or Attribute::value) to a document index.
+    qsizetype textToSource(const Element &e, qsizetype decodedIndex) const;
+    qsizetype valueToSource(const Attribute &a, qsizetype decodedIndex) const;
+    Span textSpan(const Element &e, Span decoded) const;
+    Span valueSpan(const Attribute &a, Span decoded) const;
+
+    /// Elements of one kind, in document order.
+    std::vector<int> elementsNamed(QStringView name) const;
+};
+
+} // namespace mpml3d

@@ -1,0 +1,568 @@
+#include "parser.h"
+
+#include <QFile>
+#include <QFileInfo>
+#include <QStringDecoder>
+#include <QXmlStreamReader>
+
+#include <functional>
+
+namespace mpml3d {
+
+namespace {
+
+using script::Problem;
+
+Diagnostic makeError(const Document &doc, Span span, QString code, QString message)
+{
+    Diagnostic d;
+    d.range = doc.range(span);
+    d.severity = Severity::Error;
+    d.code = std::move(code);
+    d.message = std::move(message);
+    return d;
+}
+
+std::shared_ptr<const Document> failedDocument(const QString &fileName, const QString &code,
+                                              const QString &message)
+{
+    auto doc = std::make_shared<Document>();
+    doc->fileName = fileName;
+    Diagnostic d;
+    d.code = code;
+    d.message = message;
+    d.range = {{1, 1, 0}, {1, 1, 0}};
+    doc->diagnostics.append(d);
+    return doc;
+}
+
+bool isXmlSpace(QChar c) { return c == u' ' || c == u'\t' || c == u'\n' || c == u'\r'; }
+
+class Builder
+{
+public:
+    Builder(Document &doc, const lang::Registry &registry, const ParseLimits &limits)
+        : m_doc(doc), m_registry(registry), m_limits(limits)
+    {
+    }
+
+    void run()
+    {
+        readXml();
+        for (size_t i = 0; i < m_doc.elements.size(); ++i)
+            parseScripts(m_doc.elements[i]);
+    }
+
+private:
+    void error(Span span, const QString &code, const QString &message)
+    {
+        m_doc.diagnostics.append(makeError(m_doc, span, code, message));
+    }
+
+    void readXml()
+    {
+        const QString &text = m_doc.text;
+        QXmlStreamReader r(text);
+        r.setNamespaceProcessing(true);
+        r.setEntityExpansionLimit(m_limits.maxEntityExpansion);
+        std::vector<int> stack;
+        qsizetype prevEnd = 0;
+        bool aborted = false;
+        struct ExternalEntity
+        {
+            QString name, systemId;
+            qsizetype after;
+        };
+        QList<ExternalEntity> externalEntities;
+        QString encoding;
+        Span encodingSpan;
+        while (!r.atEnd()) {
+            const QXmlStreamReader::TokenType type = r.readNext();
+            const qsizetype end = qsizetype(r.characterOffset());
+            switch (type) {
+            case QXmlStreamReader::StartElement: {
+                const qsizetype lt = std::max<qsizetype>(0, text.lastIndexOf(u'<', end - 1));
+                Element e;
+                e.name = r.qualifiedName().toString();
+                e.spec = m_registry.element(e.name);
+                e.parent = stack.empty() ? -1 : stack.back();
+                e.depth = int(stack.size());
+                e.startTag = {lt, end};
+                e.span = {lt, end};
+                e.nameSpan = {lt + 1, lt + 1 + e.name.size()};
+                readAttributes(e, r.attributes());
+                const int index = int(m_doc.elements.size());
+                if (e.parent >= 0)
+                    m_doc.elements[size_t(e.parent)].children.push_back(index);
+                m_doc.elements.push_back(std::move(e));
+                stack.push_back(index);
+                if (int(stack.size()) > m_limits.maxDepth) {
+                    error(m_doc.elements.back().startTag, QStringLiteral("too-deep"),
+                          QStringLiteral("elements are nested more than %1 levels deep; MPML3D "
+                                         "scripts never need that many, so the rest of the file "
+                                         "is not read")
+                              .arg(m_limits.maxDepth));
+                    aborted = true;
+                }
+                break;
+            }
+            case QXmlStreamReader::EndElement: {
+                if (stack.empty())
+                    break;
+                Element &e = m_doc.elements[size_t(stack.back())];
+                stack.pop_back();
+                if (end == e.startTag.end && text.at(end - 2) == u'/') {
+                    e.endTag = e.startTag; // <empty/>
+                } else {
+                    const qsizetype lt = std::max<qsizetype>(0, text.lastIndexOf(u'<', end - 1));
+                    e.endTag = {lt, end};
+                }
+                e.span.end = end;
+                break;
+            }
+            case QXmlStreamReader::Characters: {
+                if (stack.empty() || (r.isWhitespace() && !r.isCDATA()))
+                    break;
+                Element &e = m_doc.elements[size_t(stack.back())];
+                TextSegment seg;
+                seg.decodedBegin = e.text.size();
+                seg.raw = r.isCDATA() ? Span{prevEnd + 9, end - 3} : Span{prevEnd, end};
+                const QStringView t = r.text();
+                seg.verbatim = seg.raw.end - seg.raw.begin == t.size() &&
+                               (r.isCDATA() || !QStringView(text).sliced(seg.raw.begin, t.size()).contains(u'&'));
+                e.text += t;
+                e.textSegments.push_back(seg);
+                break;
+            }
+            case QXmlStreamReader::StartDocument:
+                encoding = r.documentEncoding().toString();
+                encodingSpan = {0, end};
+                break;
+            case QXmlStreamReader::DTD: {
+                qsizetype begin = prevEnd;
+                while (begin < end && isXmlSpace(text[begin]))
+                    ++begin;
+                error({begin, end}, QStringLiteral("xml-dtd"),
+                      QStringLiteral("DOCTYPE declarations are not supported in MPML3D scripts: "
+                                     "their entities would be expanded or lost without notice, "
+                                     "and external ones are never fetched. Remove the "
+                                     "<!DOCTYPE ...> and write the text out"));
+                for (const QXmlStreamEntityDeclaration &decl : r.entityDeclarations())
+                    if (!decl.systemId().isEmpty() || !decl.publicId().isEmpty())
+                        externalEntities.append({decl.name().toString(), decl.systemId().toString(), end});
+                break;
+            }
+            case QXmlStreamReader::EntityReference:
+                error({prevEnd, end}, QStringLiteral("xml-entity"),
+                      QStringLiteral("the entity &%1; is not defined; only &lt; &gt; &amp; "
+                                     "&quot; &apos; and character references such as &#233; "
+                                     "are allowed")
+                          .arg(r.name()));
+                break;
+            default:
+                break;
+            }
+            prevEnd = end;
+            if (aborted)
+                break;
+        }
+        if (r.hasError() && !aborted)
+            reportXmlError(r, stack);
+        if (!encoding.isEmpty() && encoding.compare(u"UTF-8", Qt::CaseInsensitive) != 0 &&
+            encoding.compare(u"UTF8", Qt::CaseInsensitive) != 0 &&
+            encoding.compare(u"US-ASCII", Qt::CaseInsensitive) != 0)
+            error(encodingSpan, QStringLiteral("encoding"),
+                  QStringLiteral("the XML declaration says encoding=\"%1\", but MPML3D scripts are "
+                                 "UTF-8: convert the file to UTF-8 and declare encoding=\"UTF-8\"")
+                      .arg(encoding));
+        // External entities are never fetched; say where their text would have gone.
+        for (const ExternalEntity &x : externalEntities) {
+            const QString ref = QLatin1Char('&') + x.name + QLatin1Char(';');
+            for (qsizetype at = text.indexOf(ref, x.after); at >= 0; at = text.indexOf(ref, at + 1))
+                error({at, at + ref.size()}, QStringLiteral("xml-entity"),
+                      QStringLiteral("%1 names the external entity '%2', which is never fetched: "
+                                     "its text is missing here. Write the text out instead")
+                          .arg(ref, x.systemId));
+        }
+        m_doc.wellFormed = !r.hasError() && !aborted;
+        if (!r.hasError() && m_doc.elements.empty())
+            error({0, 0}, QStringLiteral("xml-empty"),
+                  QStringLiteral("the file holds no XML element; an MPML3D script starts with "
+                                 "<MPML3D version=\"1.0\">"));
+    }
+
+    void readAttributes(Element &e, const QXmlStreamAttributes &attrs)
+    {
+        const QString &text = m_doc.text;
+        qsizetype i = e.nameSpan.end;
+        const qsizetype tagEnd = e.startTag.end;
+        qsizetype k = 0;
+        for (;;) {
+            while (i < tagEnd && isXmlSpace(text[i]))
+                ++i;
+            if (i >= tagEnd || text[i] == u'/' || text[i] == u'>')
+                break;
+            Attribute a;
+            const qsizetype nameBegin = i;
+            while (i < tagEnd && !isXmlSpace(text[i]) && text[i] != u'=')
+                ++i;
+            a.nameSpan = {nameBegin, i};
+            a.name = text.sliced(nameBegin, i - nameBegin);
+            // Namespace declarations are the reader's business, not the script's.
+            const bool declaration = a.name == u"xmlns" || a.name.startsWith(u"xmlns:");
+            while (i < tagEnd && text[i] != u'"' && text[i] != u'\'')
+                ++i;
+            if (i >= tagEnd)
+                break;
+            const QChar quote = text[i];
+            const qsizetype valueBegin = i + 1;
+            const qsizetype valueEnd = text.indexOf(quote, valueBegin);
+            if (valueEnd < 0 || valueEnd >= tagEnd)
+                break;
+            a.valueSpan = {valueBegin, valueEnd};
+            i = valueEnd + 1;
+            if (declaration)
+                continue;
+            if (k < attrs.size() && attrs[k].qualifiedName() == a.name) {
+                a.value = attrs[k].value().toString();
+            } else {
+                a.value = decodeXmlText(QStringView(text).sliced(valueBegin, valueEnd - valueBegin), true);
+            }
+            ++k;
+            a.spec = e.spec ? e.spec->attribute(a.name) : nullptr;
+            e.attributes.push_back(std::move(a));
+        }
+    }
+
+    void reportXmlError(const QXmlStreamReader &r, const std::vector<int> &stack)
+    {
+        const QString &text = m_doc.text;
+        const qsizetype at = std::min<qsizetype>(qsizetype(r.characterOffset()), text.size());
+        // Typographic quotes used as attribute delimiters: name=“value”.
+        const qsizetype tagStart = std::max<qsizetype>(0, text.lastIndexOf(u'<', std::max<qsizetype>(0, at - 1)));
+        bool typographic = false;
+        for (qsizetype i = tagStart; i < std::min(text.size(), at + 1); ++i) {
+            if (text[i] != u'=')
+                continue;
+            qsizetype j = i + 1;
+            while (j < text.size() && isXmlSpace(text[j]))
+                ++j;
+            if (j < text.size() && script::isTypographicQuote(text[j])) {
+                qsizetype k = j + 1;
+                while (k < text.size() && !script::isTypographicQuote(text[k]) && text[k] != u'>' &&
+                       text[k] != u'"' && text[k] != u'\n')
+                    ++k;
+                Diagnostic d = makeError(m_doc, {j, j + 1}, QStringLiteral("typographic-quote"),
+                                         QStringLiteral("typographic quote %1 cannot delimit an "
+                                                        "attribute value; use a plain \" quote")
+                                             .arg(text[j]));
+                Fix fix{QStringLiteral("Replace typographic quotes by plain quotes"), {}};
+                fix.edits.append({m_doc.range({j, j + 1}), QStringLiteral("\"")});
+                if (k < text.size() && script::isTypographicQuote(text[k]))
+                    fix.edits.append({m_doc.range({k, k + 1}), QStringLiteral("\"")});
+                d.fix = fix;
+                m_doc.diagnostics.append(d);
+                typographic = true;
+                break;
+            }
+        }
+        if (typographic)
+            return;
+        if (m_doc.elements.empty() && r.error() == QXmlStreamReader::PrematureEndOfDocumentError) {
+            error({0, 0}, QStringLiteral("xml-empty"),
+                  QStringLiteral("the file holds no XML element; an MPML3D script starts with "
+                                 "<MPML3D version=\"1.0\">"));
+            return;
+        }
+        QString message = r.errorString();
+        if (message.endsWith(u'.'))
+            message.chop(1);
+        Diagnostic d = makeError(m_doc, {at, std::min(text.size(), at + 1)}, QStringLiteral("xml"),
+                                 QStringLiteral("not well-formed XML: %1").arg(message));
+        if (!stack.empty()) {
+            const Element &open = m_doc.elements[size_t(stack.back())];
+            if (message.contains(QStringLiteral("mismatch"))) {
+                const qsizetype lt = text.lastIndexOf(u"</", std::max<qsizetype>(0, at - 1));
+                if (lt >= 0) {
+                    qsizetype gt = text.indexOf(u'>', lt);
+                    d.range = m_doc.range({lt, gt < 0 ? at : gt + 1});
+                }
+                d.message = QStringLiteral("not well-formed XML: this end tag does not match "
+                                           "<%1>; close it with </%1> first")
+                                .arg(open.name);
+                d.related.append({m_doc.range(open.startTag),
+                                  QStringLiteral("<%1> opened here").arg(open.name)});
+            } else if (message.contains(QStringLiteral("Premature end"))) {
+                d.message = QStringLiteral("not well-formed XML: the file ends before <%1> is "
+                                           "closed; add </%1>")
+                                .arg(open.name);
+                d.related.append({m_doc.range(open.startTag),
+                                  QStringLiteral("<%1> opened here").arg(open.name)});
+            }
+        }
+        m_doc.diagnostics.append(d);
+    }
+
+    // ---- the command language ----------------------------------------------------------
+
+    void report(const QList<Problem> &problems, const std::function<Span(Span)> &map)
+    {
+        for (const Problem &p : problems) {
+            const Span s = map(p.span);
+            Diagnostic d = makeError(m_doc, s, p.code, p.message);
+            if (p.replacement)
+                d.fix = Fix{p.fixTitle, {TextEdit{m_doc.range(s), *p.replacement}}};
+            m_doc.diagnostics.append(d);
+        }
+    }
+
+    static script::Value mapValue(script::Value v, const std::function<Span(Span)> &map)
+    {
+        v.span = map(v.span);
+        return v;
+    }
+
+    static script::ExprPtr mapExpr(const script::ExprPtr &e, const std::function<Span(Span)> &map)
+    {
+        auto m = std::make_shared<script::Expr>(*e);
+        m->span = map(e->span);
+        m->entitySpan = map(e->entitySpan);
+        m->stateSpan = map(e->stateSpan);
+        m->literal.span = map(e->literal.span);
+        for (auto &op : m->operands)
+            op = mapExpr(op, map);
+        return m;
+    }
+
+    void parseScripts(Element &e)
+    {
+        for (Attribute &a : e.attributes) {
+            if (!a.spec)
+                continue;
+            auto map = [&](Span s) { return m_doc.valueSpan(a, s); };
+            switch (a.spec->type) {
+            case lang::ValueType::EventRefList: {
+                auto parsed = script::parseEventRefs(a.value);
+                report(parsed.problems, map);
+                if (parsed.value) {
+                    for (script::EventRef &ref : *parsed.value) {
+                        ref.span = map(ref.span);
+                        ref.nameSpan = map(ref.nameSpan);
+                        ref.indexSpan = map(ref.indexSpan);
+                        ref.pointSpan = map(ref.pointSpan);
+                    }
+                    a.eventRefs = std::move(parsed.value);
+                }
+                break;
+            }
+            case lang::ValueType::TaskRefList: {
+                auto parsed = script::parseNameList(a.value);
+                report(parsed.problems, map);
+                if (parsed.value) {
+                    for (auto &[name, span] : *parsed.value)
+                        span = map(span);
+                    a.names = std::move(parsed.value);
+                }
+                break;
+            }
+            case lang::ValueType::Condition: {
+                auto parsed = script::parseCondition(a.value);
+                report(parsed.problems, map);
+                if (parsed.value)
+                    a.condition = mapExpr(*parsed.value, map);
+                break;
+            }
+            default:
+                break;
+            }
+        }
+        if (!e.spec)
+            return;
+        auto map = [&](Span s) { return m_doc.textSpan(e, s); };
+        if (e.spec->content == lang::Content::Command) {
+            auto parsed = script::parseCommand(e.text);
+            if (e.textSegments.empty()) {
+                // An empty <Action/>: point at the element itself.
+                for (Problem &p : parsed.problems)
+                    p.span = {-2, -2};
+                report(parsed.problems, [&](Span) { return e.startTag; });
+            } else {
+                report(parsed.problems, map);
+            }
+            if (parsed.value) {
+                script::Command c = *parsed.value;
+                c.entitySpan = map(c.entitySpan);
+                c.nameSpan = map(c.nameSpan);
+                c.argsSpan = map(c.argsSpan);
+                c.span = map(c.span);
+                for (script::Argument &arg : c.args) {
+                    arg.nameSpan = map(arg.nameSpan);
+                    arg.span = map(arg.span);
+                    arg.value = mapValue(arg.value, map);
+                }
+                e.command = c;
+            }
+        } else if (e.spec->content == lang::Content::Trigger) {
+            auto parsed = script::parseTrigger(e.text);
+            report(parsed.problems, map);
+            if (parsed.value) {
+                script::Trigger t = *parsed.value;
+                t.functionSpan = map(t.functionSpan);
+                t.span = map(t.span);
+                t.entity = mapValue(t.entity, map);
+                t.state = mapValue(t.state, map);
+                t.value = mapValue(t.value, map);
+                e.trigger = t;
+            }
+        }
+    }
+
+    Document &m_doc;
+    const lang::Registry &m_registry;
+    const ParseLimits &m_limits;
+};
+
+} // namespace
+
+QString decodeXmlText(QStringView raw, bool attribute, std::vector<qsizetype> *map)
+{
+    QString out;
+    out.reserve(raw.size());
+    if (map) {
+        map->clear();
+        map->reserve(size_t(raw.size() + 1));
+    }
+    auto put = [&](QStringView s, qsizetype from) {
+        for (QChar c : s) {
+            out += c;
+            if (map)
+                map->push_back(from);
+        }
+    };
+    qsizetype i = 0;
+    while (i < raw.size()) {
+        const QChar c = raw[i];
+        if (c == u'&') {
+            const qsizetype semi = raw.indexOf(u';', i);
+            if (semi > i && semi - i <= 12) {
+                const QStringView name = raw.sliced(i + 1, semi - i - 1);
+                QString repl;
+                if (name == u"lt")
+                    repl = QStringLiteral("<");
+                else if (name == u"gt")
+                    repl = QStringLiteral(">");
+                else if (name == u"amp")
+                    repl = QStringLiteral("&");
+                else if (name == u"quot")
+                    repl = QStringLiteral("\"");
+                else if (name == u"apos")
+                    repl = QStringLiteral("'");
+                else if (name.startsWith(u'#')) {
+                    bool ok = false;
+                    const uint cp = name.startsWith(u"#x") ? name.sliced(2).toUInt(&ok, 16)
+                                                           : name.sliced(1).toUInt(&ok, 10);
+                    if (ok && cp > 0 && cp <= 0x10FFFF)
+                        repl = QString::fromUcs4(reinterpret_cast<const char32_t *>(&cp), 1);
+                }
+                if (!repl.isEmpty()) {
+                    put(repl, i);
+                    i = semi + 1;
+                    continue;
+                }
+            }
+        }
+        if (c == u'\r') {
+            put(attribute ? u" " : u"\n", i);
+            i += (i + 1 < raw.size() && raw[i + 1] == u'\n') ? 2 : 1;
+            continue;
+        }
+        if (attribute && (c == u'\n' || c == u'\t')) {
+            put(u" ", i);
+            ++i;
+            continue;
+        }
+        out += c;
+        if (map)
+            map->push_back(i);
+        ++i;
+    }
+    if (map)
+        map->push_back(raw.size());
+    return out;
+}
+
+Parser::Parser(const lang::Registry &registry, ParseLimits limits)
+    : m_registry(registry), m_limits(limits)
+{
+}
+
+std::shared_ptr<const Document> Parser::parseText(const QString &text, const QString &fileName) const
+{
+    auto doc = std::make_shared<Document>();
+    doc->fileName = fileName;
+    doc->text = text;
+    doc->sourceMap = SourceMap(doc->text);
+    if (text.size() > m_limits.maxBytes) {
+        doc->diagnostics.append(makeError(*doc, {0, 0}, QStringLiteral("too-large"),
+                                          QStringLiteral("the script has %1 characters, more "
+                                                         "than the %2 MiB this player reads")
+                                              .arg(text.size())
+                                              .arg(m_limits.maxBytes / (1024 * 1024))));
+        return doc;
+    }
+    Builder(*doc, m_registry, m_limits).run();
+    return doc;
+}
+
+std::shared_ptr<const Document> Parser::parse(const QByteArray &utf8, const QString &fileName) const
+{
+    auto fail = [&](const QString &code, const QString &message) {
+        return failedDocument(fileName, code, message);
+    };
+    if (utf8.size() > m_limits.maxBytes)
+        return fail(QStringLiteral("too-large"),
+                    QStringLiteral("the file has %1 bytes, more than the %2 MiB this player reads")
+                        .arg(utf8.size())
+                        .arg(m_limits.maxBytes / (1024 * 1024)));
+    QByteArrayView bytes(utf8);
+    if (bytes.startsWith("\xEF\xBB\xBF"))
+        bytes = bytes.sliced(3);
+    if (bytes.startsWith("\xFF\xFE") || bytes.startsWith("\xFE\xFF"))
+        return fail(QStringLiteral("encoding"),
+                    QStringLiteral("the file is UTF-16; MPML3D scripts are UTF-8: save it as "
+                                   "UTF-8"));
+    QStringDecoder decoder(QStringDecoder::Utf8, QStringDecoder::Flag::Stateless);
+    QString text = decoder(bytes);
+    if (decoder.hasError()) {
+        // Find the first invalid sequence to point at it.
+        const qsizetype at = text.indexOf(QChar::ReplacementCharacter);
+        auto doc = std::make_shared<Document>();
+        doc->fileName = fileName;
+        doc->text = text;
+        doc->sourceMap = SourceMap(doc->text);
+        const Span s{std::max<qsizetype>(0, at), std::max<qsizetype>(0, at) + 1};
+        doc->diagnostics.append(makeError(*doc, s, QStringLiteral("encoding"),
+                                          QStringLiteral("invalid UTF-8 byte sequence; MPML3D "
+                                                         "scripts are UTF-8: save the file as "
+                                                         "UTF-8")));
+        return doc;
+    }
+    return parseText(text, fileName);
+}
+
+std::shared_ptr<const Document> Parser::parseFile(const QString &path) const
+{
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        return failedDocument(path, QStringLiteral("io"),
+                              QStringLiteral("cannot read the file: %1").arg(file.errorString()));
+    if (file.size() > m_limits.maxBytes)
+        return failedDocument(path, QStringLiteral("too-large"),
+                              QStringLiteral("the file has %1 bytes, more than the %2 MiB this "
+                                             "player reads")
+                                  .arg(file.size())
+                                  .arg(m_limits.maxBytes / (1024 * 1024)));
+    return parse(file.readAll(), path);
+}
+
+} // namespace mpml3d

@@ -1,0 +1,46 @@
+#pragma once
+
+#include "document.h"
+
+#include <QByteArray>
+
+namespace mpml3d {
+
+/// Limits that keep hostile or broken input from hanging or exhausting the machine.
+struct ParseLimits
+{
+    qsizetype maxBytes = 64 * 1024 * 1024; ///< larger files are refused
+    int maxDepth = 256;                    ///< element nesting
+    int maxEntityExpansion = 4096;         ///< characters one entity may expand to
+};
+
+/// Parses MPML3D source text into a Document: XML well-formedness (QXmlStreamReader),
+/// exact ranges of elements, attributes and text, and the command language inside
+/// actions, perceptions and reference attributes. Never throws; problems become
+/// Document::diagnostics. The registry decides which attributes and contents are parsed
+/// as commands, triggers, conditions and sync references.
+class Parser
+{
+public:
+    explicit Parser(const lang::Registry &registry = lang::Registry::builtin(),
+                    ParseLimits limits = {});
+
+    /// Parses UTF-8 bytes (a leading byte order mark is skipped).
+    std::shared_ptr<const Document> parse(const QByteArray &utf8, const QString &fileName) const;
+    /// Parses already decoded text.
+    std::shared_ptr<const Document> parseText(const QString &text, const QString &fileName) const;
+    /// Reads and parses a file; an unreadable file gives a document with one error.
+    std::shared_ptr<const Document> parseFile(const QString &path) const;
+
+private:
+    const lang::Registry &m_registry;
+    ParseLimits m_limits;
+};
+
+/// Decodes XML character data or an attribute value as a parser does (predefined and
+/// character entities, line ends, and for attributes white space to spaces). `map`, when
+/// given, receives for each decoded index the raw index it came from, plus one entry for
+/// the end. Unknown entities are copied verbatim.
+QString decodeXmlText(QStringView raw, bool attribute, std::vector<qsizetype> *map = nullptr);
+
+} // namespace mpml3d

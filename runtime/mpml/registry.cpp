@@ -1,0 +1,109 @@
+#include "registry.h"
+
+namespace mpml3d::lang {
+
+QString valueTypeName(ValueType t)
+{
+    switch (t) {
+    case ValueType::String: return QStringLiteral("string");
+    case ValueType::Name: return QStringLiteral("name");
+    case ValueType::Integer: return QStringLiteral("integer");
+    case ValueType::Number: return QStringLiteral("number");
+    case ValueType::Weight: return QStringLiteral("weight");
+    case ValueType::Bool: return QStringLiteral("boolean");
+    case ValueType::Vector3: return QStringLiteral("vector");
+    case ValueType::Enum: return QStringLiteral("enum");
+    case ValueType::EntityRef: return QStringLiteral("entity");
+    case ValueType::ManagerRef: return QStringLiteral("manager");
+    case ValueType::TaskRefList: return QStringLiteral("task list");
+    case ValueType::EventRefList: return QStringLiteral("event list");
+    case ValueType::Condition: return QStringLiteral("condition");
+    case ValueType::StateValue: return QStringLiteral("value");
+    }
+    return {};
+}
+
+QString stateTypeName(StateType t)
+{
+    switch (t) {
+    case StateType::Float: return QStringLiteral("float");
+    case StateType::Int: return QStringLiteral("int");
+    case StateType::Bool: return QStringLiteral("bool");
+    case StateType::String: return QStringLiteral("string");
+    }
+    return {};
+}
+
+QString argTypeName(ArgType t)
+{
+    switch (t) {
+    case ArgType::String: return QStringLiteral("string");
+    case ArgType::Number: return QStringLiteral("number");
+    case ArgType::Bool: return QStringLiteral("boolean");
+    case ArgType::Any: return QStringLiteral("value");
+    case ArgType::EntityRef: return QStringLiteral("entity");
+    case ArgType::TaskRef: return QStringLiteral("task");
+    case ArgType::StateRef: return QStringLiteral("state");
+    case ArgType::GestureRef: return QStringLiteral("gesture");
+    }
+    return {};
+}
+
+template<typename T>
+static const T *findByName(const QList<T> &list, QStringView name)
+{
+    for (const T &item : list)
+        if (item.name == name)
+            return &item;
+    return nullptr;
+}
+
+const AttributeSpec *ElementSpec::attribute(QStringView n) const { return findByName(attributes, n); }
+const ArgSpec *CommandSpec::option(QStringView n) const { return findByName(options, n); }
+const CommandSpec *EntityTypeSpec::command(QStringView n) const { return findByName(commands, n); }
+const StateSpec *EntityTypeSpec::state(QStringView n) const { return findByName(states, n); }
+const PropertySpec *EntityTypeSpec::property(QStringView n) const { return findByName(properties, n); }
+const ElementSpec *Registry::element(QStringView n) const { return findByName(m_elements, n); }
+const EntityTypeSpec *Registry::entityType(QStringView n) const { return findByName(m_entityTypes, n); }
+
+QString CommandSpec::signature() const
+{
+    QStringList parts;
+    for (const ArgSpec &a : args)
+        parts << (a.optional ? QStringLiteral("[%1]").arg(a.name) : a.name);
+    for (const ArgSpec &o : options)
+        parts << QStringLiteral("%1=%2").arg(o.name, argTypeName(o.type));
+    if (adverbArgs)
+        parts << QStringLiteral("adverb=value...");
+    return QStringLiteral("%1(%2)").arg(name, parts.join(QStringLiteral(", ")));
+}
+
+QStringList Registry::elementNames() const
+{
+    QStringList names;
+    for (const ElementSpec &e : m_elements)
+        names << e.name;
+    return names;
+}
+
+QList<std::pair<qsizetype, qsizetype>> utteranceWords(QStringView text)
+{
+    QList<std::pair<qsizetype, qsizetype>> words;
+    qsizetype i = 0;
+    const qsizetype n = text.size();
+    while (i < n) {
+        while (i < n && text[i].isSpace())
+            ++i;
+        const qsizetype begin = i;
+        bool hasLetter = false;
+        while (i < n && !text[i].isSpace()) {
+            hasLetter = hasLetter || text[i].isLetterOrNumber();
+            ++i;
+        }
+        if (hasLetter)
+            words.append({begin, i});
+    }
+    return words;
+}
+
+} // namespace mpml3d::lang

@@ -1,0 +1,179 @@
+#pragma once
+
+#include <QList>
+#include <QString>
+#include <QStringList>
+#include <QStringView>
+
+/// The one registry of the MPML3D dialect: element types with their attributes, entity
+/// types with their commands, properties and built-in states. The parser, the
+/// validator, the XSD generator and the language reference are driven by it; the
+/// editor's completion, hover docs and the graph legend read it too.
+namespace mpml3d::lang {
+
+/// How an attribute value, a property value or a state is read.
+enum class ValueType {
+    String,        ///< any text
+    Name,          ///< an identifier: a letter or '_' followed by letters, digits, '_' or '-'
+    Integer,       ///< a decimal integer, optionally signed
+    Number,        ///< a decimal floating point number
+    Weight,        ///< a number >= 0
+    Bool,          ///< true or false
+    Vector3,       ///< three numbers separated by white space, e.g. "-0.6 0 1.2"
+    Enum,          ///< one of AttributeSpec::enumValues
+    EntityRef,     ///< the name of a declared entity
+    ManagerRef,    ///< an entity name or "scene"
+    TaskRefList,   ///< task names separated by commas
+    EventRefList,  ///< sync references or perception names separated by commas
+    Condition,     ///< a condition expression over entity states
+    StateValue,    ///< typed by a sibling "type" attribute (StateParameter value)
+};
+
+/// The type of an entity state (and of a StateParameter).
+enum class StateType { Float, Int, Bool, String };
+
+QString valueTypeName(ValueType t);
+QString stateTypeName(StateType t);
+
+struct AttributeSpec
+{
+    QString name;
+    ValueType type = ValueType::String;
+    bool required = false;
+    QString defaultValue;
+    QStringList enumValues;
+    QString doc;
+};
+
+/// What an element holds besides child elements.
+enum class Content {
+    None,       ///< only child elements (white space between them is ignored)
+    Text,       ///< plain text (a title, a property value)
+    Command,    ///< one command: entity.command(arguments)
+    Trigger,    ///< an optional onEvent(...) / onChange(...) trigger
+};
+
+struct ElementSpec
+{
+    QString name;
+    QString doc;
+    Content content = Content::None;
+    QList<AttributeSpec> attributes;
+    QStringList children; ///< element names allowed as children, in any order and number
+    bool activity = false; ///< a node of the plot that can be named and referenced
+    QString example;
+
+    const AttributeSpec *attribute(QStringView name) const;
+};
+
+/// The type of a command argument.
+enum class ArgType {
+    String,    ///< a string literal
+    Number,    ///< a number literal
+    Bool,      ///< true or false
+    Any,       ///< a string, number or boolean literal
+    EntityRef, ///< an entity name, as identifier or string; "camera" means the viewer
+    TaskRef,   ///< a task name, as identifier or string
+    StateRef,  ///< a state of the commanded entity, as string
+    GestureRef ///< a gesture of the entity's catalog, as string
+};
+
+QString argTypeName(ArgType t);
+
+struct ArgSpec
+{
+    QString name;
+    ArgType type = ArgType::Any;
+    bool optional = false; ///< positional but may be left out, or a named option
+    QString defaultValue;
+    QString doc;
+    QStringList enumValues; ///< for a String argument: the values it may take, if limited
+};
+
+struct CommandSpec
+{
+    QString name;
+    QList<ArgSpec> args;    ///< positional arguments, in order
+    QList<ArgSpec> options; ///< named arguments: name=value
+    /// Whether further named numeric arguments are accepted (a gesture's adverbs).
+    bool adverbArgs = false;
+    /// True when the action can end in the same instant it begins (no time passes);
+    /// used to find start-link cycles that would loop without time passing.
+    bool instant = false;
+    QString doc;
+    QString example;
+
+    const ArgSpec *option(QStringView name) const;
+    QString signature() const; ///< e.g. "speak(text)" or "gesture(name, adverb=value...)"
+};
+
+struct StateSpec
+{
+    QString name;
+    StateType type = StateType::String;
+    QString doc;
+};
+
+struct PropertySpec
+{
+    QString name;
+    ValueType type = ValueType::String;
+    QString doc;
+    QString example;
+};
+
+struct EntityTypeSpec
+{
+    QString name;
+    QString doc;
+    QList<CommandSpec> commands;
+    QList<StateSpec> states;
+    QList<PropertySpec> properties;
+    bool declarable = true;   ///< false for "scene": it always exists and cannot be declared
+    bool usesResource = false; ///< resourcePath names a character folder
+
+    const CommandSpec *command(QStringView name) const;
+    const StateSpec *state(QStringView name) const;
+    const PropertySpec *property(QStringView name) const;
+};
+
+/// A section of prose for the language reference (sync references, conditions, ...).
+struct Topic
+{
+    QString title;
+    QString text; ///< Markdown
+};
+
+class Registry
+{
+public:
+    /// The MPML3D dialect of this player.
+    static const Registry &builtin();
+
+    const ElementSpec *element(QStringView name) const;
+    const EntityTypeSpec *entityType(QStringView name) const;
+
+    const QList<ElementSpec> &elements() const { return m_elements; }
+    const QList<EntityTypeSpec> &entityTypes() const { return m_entityTypes; }
+    const QList<Topic> &topics() const { return m_topics; }
+
+    /// Names of all elements, commands of all entity types, ...: for suggestions.
+    QStringList elementNames() const;
+
+    // Building (used by the built-in definition and by tests).
+    void addElement(ElementSpec spec) { m_elements.append(std::move(spec)); }
+    void addEntityType(EntityTypeSpec spec) { m_entityTypes.append(std::move(spec)); }
+    void addTopic(Topic topic) { m_topics.append(std::move(topic)); }
+
+private:
+    QList<ElementSpec> m_elements;
+    QList<EntityTypeSpec> m_entityTypes;
+    QList<Topic> m_topics;
+};
+
+/// The words of an utterance, as the subactions of a speech action are counted:
+/// maximal runs of non-space characters holding at least one letter or digit.
+/// Returns [begin, end) index pairs into `text`.
+QList<std::pair<qsizetype, qsizetype>> utteranceWords(QStringView text);
+
+} // namespace mpml3d::lang

@@ -1,0 +1,416 @@
+// The MPML3D dialect of this player: every element, attribute, entity type, command,
+// property and built-in state, with the documentation the language reference prints.
+#include "registry.h"
+
+namespace mpml3d::lang {
+
+namespace {
+
+AttributeSpec attr(QString name, ValueType type, QString doc, bool required = false,
+                   QString def = {}, QStringList values = {})
+{
+    return {std::move(name), type, required, std::move(def), std::move(values), std::move(doc)};
+}
+
+QList<AttributeSpec> activityAttributes()
+{
+    return {
+        attr("name", ValueType::Name,
+             "Names the activity so that sync references (`name.begin`, `name[2].end`) can "
+             "refer to it. Activity names are unique in a document."),
+        attr("startOn", ValueType::EventRefList,
+             "Waits for an event instead of starting with its container: a sync reference "
+             "(`q.end`, `q[4].begin`, `g[stroke].begin`) or a perception name. Several "
+             "references separated by commas: whichever happens first."),
+        attr("stopOn", ValueType::EventRefList,
+             "Stops the activity when the event happens (same forms as `startOn`)."),
+        attr("condition", ValueType::Condition,
+             "Inside `Selected`: the child may be chosen only while the condition holds; the "
+             "first child whose condition holds is chosen."),
+        attr("weight", ValueType::Weight,
+             "Inside `Selected`: the relative chance of being chosen among the children "
+             "without a condition (seeded random generator). Default 1."),
+    };
+}
+
+const QStringList kActions = {"Action", "Parallel", "Sequential", "Selected"};
+
+ArgSpec arg(QString name, ArgType type, QString doc, bool optional = false, QString def = {})
+{
+    return {std::move(name), type, optional, std::move(def), std::move(doc), {}};
+}
+
+CommandSpec setStateParameterCommand()
+{
+    return {"setStateParameter",
+            {arg("name", ArgType::StateRef, "The state parameter to change."),
+             arg("value", ArgType::Any, "The new value; its type must match the parameter's."),
+             arg("seconds", ArgType::Number,
+                 "Ramp linearly from the current value to the new one over this many seconds "
+                 "(numeric parameters only). Default 0: change at once.",
+                 true, "0")},
+            {},
+            false,
+            true,
+            "Changes one of the entity's state parameters, at once or as a linear ramp. "
+            "Perceptions that read the parameter react to every change.",
+            "yuki.setStateParameter(\"arousal\", 0.9, 2.0)"};
+}
+
+CommandSpec waitCommand()
+{
+    return {"wait",
+            {arg("seconds", ArgType::Number, "How long to wait.")},
+            {},
+            false,
+            false,
+            "Does nothing for a while: a pause in a sequence.",
+            "yuki.wait(1.5)"};
+}
+
+QList<PropertySpec> placementProperties()
+{
+    return {
+        {"position", ValueType::Vector3, "Where the entity stands, in metres (x y z; y is up).",
+         "-0.6 0 0"},
+        {"rotation", ValueType::Number,
+         "The entity's heading in degrees about the vertical axis; 0 faces the camera.", "30"},
+        {"scale", ValueType::Number, "A uniform scale factor. Default 1.", "1"},
+    };
+}
+
+} // namespace
+
+static Registry makeBuiltin()
+{
+    Registry r;
+
+    // ---- elements -------------------------------------------------------------------
+    r.addElement({"MPML3D",
+                  "The document element of an MPML3D presentation.",
+                  Content::None,
+                  {attr("version", ValueType::String, "The dialect version; this player reads 1.0.",
+                        false, "1.0")},
+                  {"Head", "Body"},
+                  false,
+                  "<MPML3D version=\"1.0\">\n  <Head>...</Head>\n  <Body>...</Body>\n</MPML3D>"});
+    r.addElement({"Head",
+                  "The static description of the scene: its title and its entities.",
+                  Content::None,
+                  {},
+                  {"Title", "Entities"},
+                  false,
+                  "<Head>\n  <Title>Yuki and Ken</Title>\n  <Entities>...</Entities>\n</Head>"});
+    r.addElement({"Title", "The presentation's title, shown by the player.", Content::Text, {}, {},
+                  false, "<Title>Yuki and Ken</Title>"});
+    r.addElement({"Entities", "The entities of the scene: agents, the user and objects.",
+                  Content::None, {}, {"Entity"}, false,
+                  "<Entities>\n  <Entity type=\"human\" name=\"yuki\" resourcePath=\"mannequin\"/>\n"
+                  "  <Entity type=\"user\" name=\"user\"/>\n</Entities>"});
+    r.addElement(
+        {"Entity",
+         "An entity of the scene. Its type decides which commands it accepts and which "
+         "built-in states it has; its name is how commands and perceptions refer to it.",
+         Content::None,
+         {attr("type", ValueType::Enum, "The entity type.", true, {}, {"human", "user", "object"}),
+          attr("name", ValueType::Name, "The entity's name, unique in the document.", true),
+          attr("resourcePath", ValueType::String,
+               "For humans: the character folder (model, meshes, animations, gesture catalog), "
+               "looked up beside the script and then in the player's resources/characters. "
+               "When it cannot be found the default character stands in.")},
+         {"Property", "StateParameter", "AdverbBinding"},
+         false,
+         "<Entity type=\"human\" name=\"yuki\" resourcePath=\"mannequin\">\n"
+         "  <Property name=\"voice\">en+f3</Property>\n"
+         "  <Property name=\"position\">-0.6 0 0</Property>\n</Entity>"});
+    r.addElement({"Property",
+                  "A player-specific setting of an entity. The known properties of each entity "
+                  "type are checked; other names are accepted and noted.",
+                  Content::Text,
+                  {attr("name", ValueType::Name, "The property name.", true)},
+                  {},
+                  false,
+                  "<Property name=\"voice\">en+f3</Property>"});
+    r.addElement({"StateParameter",
+                  "Declares an author-defined state of the entity (thesis 4.4): a personality "
+                  "trait, a mood, a counter. Perceptions and conditions read it; "
+                  "`setStateParameter` changes it.",
+                  Content::None,
+                  {attr("name", ValueType::Name, "The parameter name, unique per entity.", true),
+                   attr("type", ValueType::Enum, "The value type.", true, {},
+                        {"float", "int", "bool", "string"}),
+                   attr("value", ValueType::StateValue, "The initial value.", true)},
+                  {},
+                  false,
+                  "<StateParameter name=\"extraversion\" type=\"float\" value=\"0.8\"/>"});
+    r.addElement({"AdverbBinding",
+                  "Wires a numeric state parameter to an adverb of a gesture (thesis 4.4): while "
+                  "the gesture plays, the adverb follows the parameter.",
+                  Content::None,
+                  {attr("parameter", ValueType::Name,
+                        "A float or int StateParameter of this entity.", true),
+                   attr("gesture", ValueType::Name, "A gesture of the entity's catalog.", true),
+                   attr("adverb", ValueType::Name, "An adverb dimension of that gesture.", true)},
+                  {},
+                  false,
+                  "<AdverbBinding parameter=\"arousal\" gesture=\"beat\" adverb=\"speed\"/>"});
+    r.addElement({"Body",
+                  "The plot: tasks and the perceptions that start them.",
+                  Content::None,
+                  {attr("startImmediately", ValueType::TaskRefList,
+                        "Tasks started when the presentation begins, separated by commas.")},
+                  {"Task", "Perception"},
+                  false,
+                  "<Body startImmediately=\"intro\">\n  <Task name=\"intro\">...</Task>\n</Body>"});
+    r.addElement(
+        {"Task",
+         "A part of the plot, performed \"in one piece\": a sequential container with a "
+         "priority that its task manager schedules (thesis 4.3). A higher priority preempts "
+         "the running task of the same manager; the preempted task waits until every "
+         "higher-priority task has finished and then resumes.",
+         Content::None,
+         {attr("name", ValueType::Name, "The task name, unique among activities.", true),
+          attr("priority", ValueType::Integer,
+               "Higher numbers preempt lower ones; equal priorities queue in start order.", false,
+               "0"),
+          attr("manager", ValueType::ManagerRef,
+               "The task manager: an entity name, or `scene` for the scene's manager.", false,
+               "scene"),
+          attr("startOn", ValueType::EventRefList,
+               "Starts the task on a perception (`yukiSaysTomorrow`) or on another activity's "
+               "event (`intro.end`). Several references separated by commas."),
+          attr("stopOn", ValueType::EventRefList, "Stops the task when the event happens."),
+          attr("resume", ValueType::Enum,
+               "After a preemption: `continue` starts the interrupted child again, `restart` "
+               "starts the task over.",
+               false, "continue", {"continue", "restart"})},
+         kActions,
+         true,
+         "<Task name=\"reply\" priority=\"2\" manager=\"yuki\" startOn=\"yukiSaysTomorrow\">\n"
+         "  <Action>yuki.speak(\"Tomorrow is fine.\")</Action>\n</Task>"});
+    r.addElement({"Perception",
+                  "Listens to entity states and fires when its trigger happens and its "
+                  "condition holds (thesis 4.3); tasks start on it. The trigger is "
+                  "`onEvent(entity, \"state\", value)` (the state takes the value) or "
+                  "`onChange(entity, \"state\")` (any change). Without a trigger the perception "
+                  "fires whenever its condition becomes true.",
+                  Content::Trigger,
+                  {attr("name", ValueType::Name, "The perception name, unique among activities.",
+                        true),
+                   attr("condition", ValueType::Condition,
+                        "Must hold when the trigger happens, e.g. "
+                        "`yuki.extraversion > 0.5 and user.attention < 0.3`.")},
+                  {},
+                  true,
+                  "<Perception name=\"yukiSaysTomorrow\"> onEvent(yuki, \"saysWord\", \"tomorrow\") "
+                  "</Perception>"});
+    r.addElement({"Action",
+                  "A concrete action: one command to an entity, `entity.command(arguments)`.",
+                  Content::Command,
+                  activityAttributes(),
+                  {},
+                  true,
+                  "<Action name=\"hello\"> yuki.speak(\"Hello, my name is Yuki.\") </Action>"});
+    r.addElement({"Parallel",
+                  "Starts all its children at once and ends when every child has ended.",
+                  Content::None, activityAttributes(), kActions, true,
+                  "<Parallel>\n  <Action> yuki.speak(\"Let's talk about this tomorrow.\") </Action>\n"
+                  "  <Action> yuki.gesture(\"Invite\") </Action>\n</Parallel>"});
+    r.addElement({"Sequential", "Performs its children one after the other.", Content::None,
+                  activityAttributes(), kActions, true,
+                  "<Sequential>\n  <Action> yuki.speak(\"First.\") </Action>\n"
+                  "  <Action> yuki.speak(\"Second.\") </Action>\n</Sequential>"});
+    r.addElement({"Selected",
+                  "Performs one of its children: the first whose `condition` holds, else one "
+                  "of those without a condition, drawn by `weight` with the seeded random "
+                  "generator.",
+                  Content::None, activityAttributes(), kActions, true,
+                  "<Selected>\n  <Action condition=\"yuki.mood == 'happy'\"> yuki.gesture(\"beat\") "
+                  "</Action>\n  <Action weight=\"2\"> yuki.speak(\"Hm.\") </Action>\n"
+                  "  <Action weight=\"1\"> yuki.speak(\"Well.\") </Action>\n</Selected>"});
+
+    // ---- entity types -----------------------------------------------------------------
+    EntityTypeSpec scene{"scene",
+                         "The scene itself: always present under the name `scene`, never "
+                         "declared. It owns the scene task manager.",
+                         {{"startTask",
+                           {arg("task", ArgType::TaskRef, "The task to start.")},
+                           {},
+                           false,
+                           true,
+                           "Starts a task (it enters its manager's queue).",
+                           "scene.startTask(\"reply\")"},
+                          {"stopTask",
+                           {arg("task", ArgType::TaskRef, "The task to stop.")},
+                           {},
+                           false,
+                           true,
+                           "Stops a task, running or waiting.",
+                           "scene.stopTask(\"intro\")"},
+                          waitCommand()},
+                         {},
+                         {},
+                         false,
+                         false};
+    r.addEntityType(scene);
+
+    EntityTypeSpec human{
+        "human",
+        "A virtual agent: speech, gesture, gaze and text bubbles, each on its own channel. "
+        "Actions on one channel queue; different channels run in parallel.",
+        {{"speak",
+          {arg("text", ArgType::String, "The utterance.")},
+          {},
+          false,
+          false,
+          "Says the text with the entity's voice. Each word is a subaction: `q[4].begin` is "
+          "the moment the fourth word starts. While speaking, `saysWord` holds the current "
+          "word.",
+          "yuki.speak(\"Now what do you think, ken?\")"},
+         {"write",
+          {arg("text", ArgType::String, "The text."),
+           arg("seconds", ArgType::Number, "How long the bubble stays. Default: by length.",
+               true)},
+          {},
+          false,
+          false,
+          "Shows the text in a bubble beside the agent.",
+          "yuki.write(\"Welcome!\")"},
+         {"gesture",
+          {arg("name", ArgType::GestureRef, "A gesture of the entity's catalog.")},
+          {arg("repeat", ArgType::Bool, "Repeat the performing phase until stopped.", true,
+               "false"),
+           arg("interrupt", ArgType::Bool,
+               "Interrupt the running gesture at once instead of queueing after it.", true,
+               "false"),
+           {"variant", ArgType::String, true, "C1ALS",
+            "The transition variant into this gesture: C0, C1, C1A, C1AL or C1ALS.",
+            {"C0", "C1", "C1A", "C1AL", "C1ALS"}}},
+          true,
+          false,
+          "Performs a gesture. Other named arguments set its adverbs, e.g. "
+          "`speed=0.8, amplitude=0.3`. Its phases are subactions: `g[stroke].begin`.",
+          "yuki.gesture(\"beat\", speed=0.8, amplitude=0.5)"},
+         {"posture",
+          {arg("name", ArgType::GestureRef, "A posture of the entity's catalog.")},
+          {},
+          true,
+          false,
+          "Takes a posture and holds it until the next gesture.",
+          "yuki.posture(\"armsFolded\")"},
+         {"stopGesture", {}, {}, false, true,
+          "Interrupts the running gesture: the agent moves gracefully to the next queued "
+          "gesture or to rest.",
+          "yuki.stopGesture()"},
+         {"gaze",
+          {arg("target", ArgType::EntityRef,
+               "An entity name, or `camera` to look at the viewer.")},
+          {},
+          false,
+          false,
+          "Turns eyes, head and neck toward the target and keeps looking at it.",
+          "yuki.gaze(ken)"},
+         {"stopGaze", {}, {}, false, true, "Stops looking at the gaze target.",
+          "yuki.stopGaze()"},
+         setStateParameterCommand(),
+         waitCommand()},
+        {{"saysWord", StateType::String, "The word being uttered, empty between words."},
+         {"speaking", StateType::Bool, "True while a speech action runs."},
+         {"gesture", StateType::String, "The name of the gesture being performed, or empty."},
+         {"gazeTarget", StateType::String, "The name of the gaze target, or empty."}},
+        [] {
+            QList<PropertySpec> p{{"voice", ValueType::String,
+                                   "The espeak-ng voice, e.g. `en+f3` or `en-us+m1`.", "en+f3"}};
+            p += placementProperties();
+            return p;
+        }(),
+        true,
+        true};
+    r.addEntityType(human);
+
+    EntityTypeSpec user{
+        "user",
+        "The person in front of the screen. Its states hold user input (thesis 4.5), real or "
+        "simulated by an input file; author-defined StateParameters add more.",
+        {setStateParameterCommand(), waitCommand()},
+        {{"saysWord", StateType::String, "The word the user just said."},
+         {"attention", StateType::Float, "How attentive the user is, 0 to 1."},
+         {"emotion", StateType::String, "The user's recognised emotion, e.g. `happy`."},
+         {"gazeAt", StateType::String, "The entity the user looks at."}},
+        {},
+        true,
+        false};
+    r.addEntityType(user);
+
+    EntityTypeSpec object{"object",
+                          "A thing in the scene that agents can look at.",
+                          {setStateParameterCommand(), waitCommand()},
+                          {},
+                          [] {
+                              QList<PropertySpec> p{{"model", ValueType::String,
+                                                     "A model file drawn for the object.",
+                                                     "props/table.model.xml"}};
+                              p += placementProperties();
+                              return p;
+                          }(),
+                          true,
+                          false};
+    r.addEntityType(object);
+
+    // ---- topics -----------------------------------------------------------------------
+    r.addTopic({"Commands",
+                "An `Action` holds exactly one command, `entity.command(arguments)`. Arguments "
+                "are string literals in double or single quotes (backslash escapes `\\\"`, "
+                "`\\\\`, `\\n`), numbers (`0.9`, `-2`), `true` / `false`, identifiers (entity "
+                "and task names) and named arguments `name=value` after the positional ones. "
+                "A trailing `;` is allowed.\n\n"
+                "Typographic quotes (“ ” „ ″ ‘ ’) pasted from a web page or a word processor "
+                "are not string delimiters: the checker marks each one and offers to replace "
+                "it by a plain quote."});
+    r.addTopic({"Sync references",
+                "`startOn` and `stopOn` name events of other activities:\n\n"
+                "| form | event |\n|---|---|\n"
+                "| `q.begin`, `q.end` | activity `q` (an action, a container or a task) begins "
+                "or ends |\n"
+                "| `q[4].begin`, `q[4].end` | the fourth subaction of `q`: the fourth word of a "
+                "speech action, the fourth phase of a gesture action (1-based) |\n"
+                "| `g[stroke].begin` | the phase named `stroke` of gesture action `g` |\n"
+                "| `p` | perception `p` fires |\n\n"
+                "Several references separated by commas mean whichever happens first. Words "
+                "are counted as runs of non-space characters that hold a letter or digit, so "
+                "in \"Now what do you think, ken?\" word 4 is \"you\".\n\n"
+                "Start links that form a cycle in which no time passes (`a` starts on "
+                "`b.begin` and `b` on `a.begin`, or an instantaneous task that starts on its "
+                "own end) would loop forever and are errors."});
+    r.addTopic({"Conditions",
+                "A condition (`Perception condition=`, `condition=` of a child of `Selected`) "
+                "is an expression over literals and entity states written `entity.state`:\n\n"
+                "- numbers, strings in single or double quotes, `true`, `false`;\n"
+                "- arithmetic `+ - * / %`, comparison `== != < <= > >=`;\n"
+                "- logic `&&`, `||`, `!`, or the words `and`, `or`, `not`, which need no "
+                "escaping inside XML attributes (`&&` must be written `&amp;&amp;` there, and "
+                "`<` as `&lt;`).\n\n"
+                "Example: `condition=\"yuki.extraversion > 0.5 and user.attention &lt; 0.3\"`. "
+                "A condition is evaluated when one of the states it reads changes."});
+    r.addTopic({"Limits",
+                "Scripts are UTF-8 text of at most 64 MiB, nested at most 256 elements deep. "
+                "DOCTYPE declarations are rejected: their entities would be expanded or "
+                "dropped behind the author's back, and external entities are never fetched. "
+                "Only the predefined entities (`&lt; &gt; &amp; &quot; &apos;`) and character "
+                "references are allowed."});
+    r.addTopic({"Diagnostics",
+                "`mpml3d check FILE...` prints one line per problem, "
+                "`FILE:LINE:COL: error|warning|note: message [code]` (columns count "
+                "characters from 1), or a JSON array with `--format json` that also carries "
+                "byte offsets, related locations and fixes. The exit status is 1 when any "
+                "error was found."});
+    return r;
+}
+
+const Registry &Registry::builtin()
+{
+    static const Registry r = makeBuiltin();
+    return r;
+}
+
+} // namespace mpml3d::lang

@@ -1,0 +1,136 @@
+#pragma once
+
+#include <QList>
+#include <QString>
+#include <QStringView>
+#include <memory>
+#include <optional>
+
+/// The small languages inside MPML3D's XML: commands (`yuki.speak("Hi")`), perception
+/// triggers (`onEvent(yuki, "saysWord", "tomorrow")`), conditions
+/// (`yuki.arousal > 0.5 and user.attention < 0.3`) and sync references (`q[4].begin`).
+/// The parse functions are pure: spans are UTF-16 indices into the string they were
+/// given; the Document maps them to source positions.
+namespace mpml3d::script {
+
+struct Span
+{
+    qsizetype begin = -1;
+    qsizetype end = -1;
+    bool isValid() const { return begin >= 0; }
+};
+
+struct Value
+{
+    enum class Kind { None, String, Number, Bool, Identifier };
+    Kind kind = Kind::None;
+    QString text;       ///< the string's content, the identifier, or the number as written
+    double number = 0;  ///< Kind::Number
+    bool boolean = false;
+    Span span;
+
+    QString display() const; ///< as an author would write it: "tomorrow" in quotes, 0.5, true
+};
+
+struct Argument
+{
+    QString name; ///< empty for a positional argument
+    Span nameSpan;
+    Value value;
+    Span span;
+};
+
+struct Command
+{
+    QString entity;
+    Span entitySpan;
+    QString name;
+    Span nameSpan;
+    QList<Argument> args;
+    Span argsSpan; ///< from '(' to ')' inclusive
+    Span span;
+};
+
+struct Trigger
+{
+    enum class Kind { OnEvent, OnChange };
+    Kind kind = Kind::OnEvent;
+    Span functionSpan;
+    Value entity;
+    Value state;
+    Value value; ///< OnEvent only
+    Span span;
+};
+
+struct Expr
+{
+    enum class Op { Literal, State, Not, Neg, And, Or, Eq, Ne, Lt, Le, Gt, Ge, Add, Sub, Mul, Div, Mod };
+    Op op = Op::Literal;
+    Value literal;     ///< Op::Literal
+    QString entity;    ///< Op::State
+    Span entitySpan;
+    QString state;
+    Span stateSpan;
+    QList<std::shared_ptr<const Expr>> operands;
+    Span span;
+};
+using ExprPtr = std::shared_ptr<const Expr>;
+
+QString opSymbol(Expr::Op op);
+
+struct EventRef
+{
+    enum class Point { None, Begin, End };
+    QString name;
+    Span nameSpan;
+    QString index; ///< "4" or "stroke"; empty without brackets
+    Span indexSpan;
+    Point point = Point::None;
+    Span pointSpan;
+    Span span;
+
+    bool hasIndex() const { return indexSpan.isValid(); }
+    bool isNumericIndex() const;
+    int numericIndex() const; ///< 0 unless isNumericIndex()
+};
+
+/// A syntax problem, positioned in the parsed string.
+struct Problem
+{
+    Span span;
+    QString code;
+    QString message;
+    /// When set, replacing the text of `span` by this fixes the problem.
+    std::optional<QString> replacement;
+    QString fixTitle;
+};
+
+template<typename T>
+struct Parsed
+{
+    std::optional<T> value; ///< set when the text parsed (it may still carry lexical problems)
+    QList<Problem> problems;
+};
+
+/// One command: `entity.command(arg, ..., name=value, ...)`, optionally followed by ';'.
+Parsed<Command> parseCommand(QStringView text);
+
+/// `onEvent(entity, "state", value)` or `onChange(entity, "state")`. Text that is only
+/// white space yields no value and no problem (a perception with only a condition).
+Parsed<Trigger> parseTrigger(QStringView text);
+
+/// A condition expression (see the language reference).
+Parsed<ExprPtr> parseCondition(QStringView text);
+
+/// Sync references / perception names separated by commas.
+Parsed<QList<EventRef>> parseEventRefs(QStringView text);
+
+/// Names separated by commas (startImmediately).
+Parsed<QList<std::pair<QString, Span>>> parseNameList(QStringView text);
+
+bool isName(QStringView text);
+
+/// The typographic quotes that web pages and word processors put in place of ASCII ones.
+bool isTypographicQuote(QChar c);
+
+} // namespace mpml3d::script

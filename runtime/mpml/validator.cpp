@@ -1,0 +1,1179 @@
+#include "validator.h"
+
+#include "parser.h"
+#include "suggest.h"
+
+#include <QHash>
+#include <QRegularExpression>
+
+#include <cmath>
+#include <functional>
+
+namespace mpml3d {
+
+using lang::ArgType;
+using lang::StateType;
+using lang::ValueType;
+using script::EventRef;
+using script::Expr;
+using script::Value;
+
+namespace {
+
+struct StateInfo
+{
+    StateType type = StateType::String;
+    int element = -1; ///< the StateParameter, or -1 for a built-in state
+};
+
+struct EntityInfo
+{
+    QString name;
+    const lang::EntityTypeSpec *type = nullptr;
+    int element = -1; ///< -1 for the implicit scene
+    QHash<QString, StateInfo> states;
+};
+
+bool parseNumber(const QString &s, double *out = nullptr)
+{
+    bool ok = false;
+    const double v = s.trimmed().toDouble(&ok);
+    if (ok && out)
+        *out = v;
+    return ok && std::isfinite(v);
+}
+
+bool parseInteger(const QString &s)
+{
+    static const QRegularExpression re(QStringLiteral("^\\s*[+-]?\\d+\\s*$"));
+    return re.match(s).hasMatch();
+}
+
+bool parseBool(const QString &s)
+{
+    const QString t = s.trimmed();
+    return t == u"true" || t == u"false" || t == u"1" || t == u"0";
+}
+
+bool parseVector3(const QString &s)
+{
+    const QStringList parts = s.simplified().split(u' ', Qt::SkipEmptyParts);
+    if (parts.size() != 3)
+        return false;
+    for (const QString &p : parts)
+        if (!parseNumber(p))
+            return false;
+    return true;
+}
+
+enum class Type { Unknown, Number, String, Bool };
+
+QString typeWord(Type t)
+{
+    switch (t) {
+    case Type::Number: return QStringLiteral("a number");
+    case Type::String: return QStringLiteral("text");
+    case Type::Bool: return QStringLiteral("true/false");
+    default: return QStringLiteral("a value");
+    }
+}
+
+Type stateValueType(StateType t)
+{
+    switch (t) {
+    case StateType::Float:
+    case StateType::Int: return Type::Number;
+    case StateType::Bool: return Type::Bool;
+    case StateType::String: return Type::String;
+    }
+    return Type::Unknown;
+}
+
+Type literalType(const Value &v)
+{
+    switch (v.kind) {
+    case Value::Kind::Number: return Type::Number;
+    case Value::Kind::String: return Type::String;
+    case Value::Kind::Bool: return Type::Bool;
+    default: return Type::Unknown;
+    }
+}
+
+class Checker
+{
+public:
+    Checker(const Document &doc, const lang::Registry &registry, const ValidatorOptions &options)
+        : m_doc(doc), m_registry(registry), m_options(options)
+    {
+    }
+
+    Diagnostics run()
+    {
+        m_diags = m_doc.diagnostics;
+        if (m_doc.elements.empty())
+            return m_diags;
+        checkStructure(m_doc.root());
+        collectEntities();
+        collectActivities();
+        checkReferences();
+        checkCycles();
+        sortDiagnostics(m_diags);
+        return m_diags;
+    }
+
+private:
+    // ---- reporting ------------------------------------------------------------------
+
+    Diagnostic &add(Severity severity, Span span, const QString &code, const QString &message)
+    {
+        Diagnostic d;
+        d.range = m_doc.range(span);
+        d.severity = severity;
+        d.code = code;
+        d.message = message;
+        m_diags.append(d);
+        return m_diags.last();
+    }
+    Diagnostic &error(Span span, const QString &code, const QString &message)
+    {
+        return add(Severity::Error, span, code, message);
+    }
+    void related(Diagnostic &d, Span span, const QString &message)
+    {
+        d.related.append({m_doc.range(span), message});
+    }
+    void renameFix(Diagnostic &d, const QString &title, const QList<Span> &spans, const QString &to)
+    {
+        Fix fix{title, {}};
+        for (const Span &s : spans)
+            fix.edits.append({m_doc.range(s), to});
+        d.fix = fix;
+    }
+
+    const Element &el(int i) const { return m_doc.element(i); }
+
+    /// The span of an element's text without surrounding white space.
+    Span trimmedText(const Element &e) const
+    {
+        qsizetype b = 0, n = e.text.size();
+        while (b < n && e.text[b].isSpace())
+            ++b;
+        while (n > b && e.text[n - 1].isSpace())
+            --n;
+        return m_doc.textSpan(e, {b, n});
+    }
+
+    // ---- structure ------------------------------------------------------------------
+
+    QStringList allowedParents(const QString &child) const
+    {
+        QStringList parents;
+        for (const lang::ElementSpec &s : m_registry.elements())
+            if (s.children.contains(child))
+                parents << QStringLiteral("<%1>").arg(s.name);
+        return parents;
+    }
+
+    void checkStructure(int index)
+    {
+        const Element &e = el(index);
+        const Element *parent = e.parent >= 0 ? &el(e.parent) : nullptr;
+        if (!e.spec) {
+            const QStringList candidates =
+                parent && parent->spec ? parent->spec->children : m_registry.elementNames();
+            QString suggestion = closestMatch(e.name, candidates);
+            if (suggestion.isEmpty())
+                suggestion = closestMatch(e.name, m_registry.elementNames());
+            Diagnostic &d = error(e.nameSpan, QStringLiteral("unknown-element"),
+                                  QStringLiteral("unknown element <%1>%2")
+                                      .arg(e.name,
+                                           suggestion.isEmpty()
+                                               ? QString()
+                                               : QStringLiteral(" (did you mean <%1>?)").arg(suggestion)));
+            if (!suggestion.isEmpty()) {
+                QList<Span> spans{e.nameSpan};
+                if (e.endTag.begin != e.startTag.begin)
+                    spans.append({e.endTag.begin + 2, e.endTag.begin + 2 + e.name.size()});
+                renameFix(d, QStringLiteral("Rename to <%1>").arg(suggestion), spans, suggestion);
+            }
+            return; // its content means nothing to this player
+        }
+        if (!parent) {
+            if (e.name != u"MPML3D")
+                error(e.nameSpan, QStringLiteral("misplaced-element"),
+                      QStringLiteral("the document element must be <MPML3D>, not <%1>").arg(e.name));
+        } else if (parent->spec && !parent->spec->children.contains(e.name)) {
+            const QStringList parents = allowedParents(e.name);
+            error(e.nameSpan, QStringLiteral("misplaced-element"),
+                  QStringLiteral("<%1> is not allowed inside <%2>%3")
+                      .arg(e.name, parent->name,
+                           parents.isEmpty() ? QString()
+                                             : QStringLiteral("; it belongs inside %1")
+                                                   .arg(parents.join(QStringLiteral(" or ")))));
+        }
+        checkAttributes(e);
+        if (e.spec->content == lang::Content::None && e.hasNonBlankText()) {
+            const bool activityContainer = e.spec->children.contains(QStringLiteral("Action"));
+            error(trimmedText(e), QStringLiteral("unexpected-text"),
+                  activityContainer
+                      ? QStringLiteral("text directly inside <%1> is not performed; put each "
+                                       "command in an <Action> element")
+                            .arg(e.name)
+                      : QStringLiteral("<%1> holds no text, only elements").arg(e.name));
+        }
+        for (int child : e.children)
+            checkStructure(child);
+    }
+
+    void checkAttributes(const Element &e)
+    {
+        QStringList names;
+        for (const lang::AttributeSpec &s : e.spec->attributes)
+            names << s.name;
+        for (const Attribute &a : e.attributes) {
+            // xml:lang, xsi:noNamespaceSchemaLocation and the like belong to XML itself.
+            if (!a.spec && (a.name.startsWith(u"xml:") || a.name.startsWith(u"xsi:")))
+                continue;
+            if (!a.spec) {
+                const QString suggestion = closestMatch(a.name, names);
+                Diagnostic &d = error(a.nameSpan, QStringLiteral("unknown-attribute"),
+                                      QStringLiteral("<%1> has no attribute '%2'%3")
+                                          .arg(e.name, a.name,
+                                               suggestion.isEmpty()
+                                                   ? (names.isEmpty()
+                                                          ? QString()
+                                                          : QStringLiteral("; it takes %1")
+                                                                .arg(names.join(QStringLiteral(", "))))
+                                                   : QStringLiteral(" (did you mean '%1'?)")
+                                                         .arg(suggestion)));
+                if (!suggestion.isEmpty())
+                    renameFix(d, QStringLiteral("Rename to '%1'").arg(suggestion), {a.nameSpan},
+                              suggestion);
+                continue;
+            }
+            checkValue(e, a);
+        }
+        for (const lang::AttributeSpec &s : e.spec->attributes)
+            if (s.required && !e.attribute(s.name))
+                error(e.nameSpan, QStringLiteral("missing-attribute"),
+                      QStringLiteral("<%1> needs the '%2' attribute: %3").arg(e.name, s.name, s.doc));
+    }
+
+    void invalidValue(const Attribute &a, const QString &message)
+    {
+        error(a.valueSpan, QStringLiteral("invalid-value"), message);
+    }
+
+    void checkValue(const Element &e, const Attribute &a)
+    {
+        const QString &v = a.value;
+        switch (a.spec->type) {
+        case ValueType::Name:
+        case ValueType::EntityRef:
+        case ValueType::ManagerRef:
+            if (!script::isName(v))
+                invalidValue(a, QStringLiteral("'%1' is not a valid name: use letters, digits and "
+                                               "'_', starting with a letter or '_'")
+                                    .arg(v));
+            break;
+        case ValueType::Integer:
+            if (!parseInteger(v))
+                invalidValue(a, QStringLiteral("%1 must be a whole number, not '%2'").arg(a.name, v));
+            break;
+        case ValueType::Number:
+            if (!parseNumber(v))
+                invalidValue(a, QStringLiteral("%1 must be a number, not '%2'").arg(a.name, v));
+            break;
+        case ValueType::Weight: {
+            double w = 0;
+            if (!parseNumber(v, &w) || w < 0)
+                invalidValue(a, QStringLiteral("%1 must be a number of 0 or more, not '%2'").arg(a.name, v));
+            break;
+        }
+        case ValueType::Bool:
+            if (!parseBool(v))
+                invalidValue(a, QStringLiteral("%1 must be true or false, not '%2'").arg(a.name, v));
+            break;
+        case ValueType::Vector3:
+            if (!parseVector3(v))
+                invalidValue(a, QStringLiteral("%1 must be three numbers such as \"0 1.5 -2\", not "
+                                               "'%2'")
+                                    .arg(a.name, v));
+            break;
+        case ValueType::Enum:
+            if (!a.spec->enumValues.contains(v)) {
+                const QString suggestion = closestMatch(v, a.spec->enumValues);
+                Diagnostic &d =
+                    error(a.valueSpan, QStringLiteral("invalid-value"),
+                          QStringLiteral("%1 must be one of %2, not '%3'%4")
+                              .arg(a.name, a.spec->enumValues.join(QStringLiteral(", ")), v,
+                                   suggestion.isEmpty()
+                                       ? QString()
+                                       : QStringLiteral(" (did you mean '%1'?)").arg(suggestion)));
+                if (!suggestion.isEmpty())
+                    renameFix(d, QStringLiteral("Change to '%1'").arg(suggestion), {a.valueSpan},
+                              suggestion);
+            }
+            break;
+        case ValueType::StateValue: {
+            const QString type = e.attributeValue(QStringLiteral("type"));
+            checkTypedValue(a.valueSpan, type, v, QStringLiteral("value"));
+            break;
+        }
+        default:
+            break;
+        }
+    }
+
+    /// A StateParameter value against its declared type.
+    void checkTypedValue(Span span, const QString &type, const QString &v, const QString &what)
+    {
+        QString problem;
+        if (type == u"float" && !parseNumber(v))
+            problem = QStringLiteral("a number");
+        else if (type == u"int" && !parseInteger(v))
+            problem = QStringLiteral("a whole number");
+        else if (type == u"bool" && !parseBool(v))
+            problem = QStringLiteral("true or false");
+        if (!problem.isEmpty())
+            error(span, QStringLiteral("invalid-value"),
+                  QStringLiteral("the %1 of %2 %3 parameter must be %4, not '%5'")
+                      .arg(what, type == u"int" ? QStringLiteral("an") : QStringLiteral("a"), type,
+                           problem, v));
+    }
+
+    // ---- entities ---------------------------------------------------------------------
+
+    void collectEntities()
+    {
+        EntityInfo scene;
+        scene.name = QStringLiteral("scene");
+        scene.type = m_registry.entityType(QStringLiteral("scene"));
+        m_entities.insert(scene.name, scene);
+        QHash<QString, int> firstByName;
+        for (int i : m_doc.elementsNamed(QStringLiteral("Entity"))) {
+            const Element &e = el(i);
+            const Attribute *nameAttr = e.attribute(QStringLiteral("name"));
+            const Attribute *typeAttr = e.attribute(QStringLiteral("type"));
+            if (!nameAttr || !script::isName(nameAttr->value))
+                continue;
+            const QString name = nameAttr->value;
+            if (name == u"scene" || name == u"camera") {
+                error(nameAttr->valueSpan, QStringLiteral("reserved-name"),
+                      QStringLiteral("'%1' is a reserved name (%2); choose another entity name")
+                          .arg(name, name == u"scene" ? QStringLiteral("the scene itself")
+                                                      : QStringLiteral("the viewer's camera")));
+                continue;
+            }
+            if (firstByName.contains(name)) {
+                const Element &first = el(firstByName[name]);
+                Diagnostic &d = error(nameAttr->valueSpan, QStringLiteral("duplicate-name"),
+                                      QStringLiteral("there is already an entity named '%1'").arg(name));
+                related(d, first.attribute(QStringLiteral("name"))->valueSpan,
+                        QStringLiteral("'%1' first declared here").arg(name));
+                continue;
+            }
+            firstByName.insert(name, i);
+            EntityInfo info;
+            info.name = name;
+            info.element = i;
+            info.type = typeAttr ? m_registry.entityType(typeAttr->value) : nullptr;
+            if (info.type && !info.type->declarable)
+                info.type = nullptr;
+            if (info.type)
+                for (const lang::StateSpec &s : info.type->states)
+                    info.states.insert(s.name, {s.type, -1});
+            checkEntityChildren(e, info);
+            m_entities.insert(name, info);
+        }
+    }
+
+    void checkEntityChildren(const Element &e, EntityInfo &info)
+    {
+        const QString typeName = info.type ? info.type->name : QString();
+        if (info.type && info.type->usesResource && m_options.resources) {
+            if (const Attribute *rp = e.attribute(QStringLiteral("resourcePath"))) {
+                if (m_options.resources->findCharacter(rp->value, m_doc.fileName).isEmpty()) {
+                    QStringList looked{QStringLiteral("beside the script")};
+                    looked += m_options.resources->characterDirs();
+                    add(Severity::Warning, rp->valueSpan, QStringLiteral("missing-resource"),
+                        QStringLiteral("no character folder '%1' found (looked %2); the default "
+                                       "character stands in")
+                            .arg(rp->value, looked.join(QStringLiteral(", "))));
+                }
+            }
+        }
+        for (int c : e.children) {
+            const Element &child = el(c);
+            if (child.name == u"Property" && info.type) {
+                const QString name = child.attributeValue(QStringLiteral("name"));
+                const Attribute *nameAttr = child.attribute(QStringLiteral("name"));
+                if (!nameAttr)
+                    continue;
+                const lang::PropertySpec *p = info.type->property(name);
+                if (!p) {
+                    QStringList known;
+                    for (const lang::PropertySpec &ps : info.type->properties)
+                        known << ps.name;
+                    const QString suggestion = closestMatch(name, known);
+                    add(Severity::Note, nameAttr->valueSpan, QStringLiteral("unknown-property"),
+                        QStringLiteral("%1 entities have no property '%2'%3; this player ignores it")
+                            .arg(typeName, name,
+                                 suggestion.isEmpty()
+                                     ? QString()
+                                     : QStringLiteral(" (did you mean '%1'?)").arg(suggestion)));
+                    continue;
+                }
+                const QString value = child.text.trimmed();
+                bool ok = true;
+                if (p->type == ValueType::Vector3)
+                    ok = parseVector3(value);
+                else if (p->type == ValueType::Number)
+                    ok = parseNumber(value);
+                if (!ok)
+                    error(trimmedText(child), QStringLiteral("invalid-value"),
+                          QStringLiteral("property '%1' must be %2, e.g. \"%3\", not '%4'")
+                              .arg(name,
+                                   p->type == ValueType::Vector3 ? QStringLiteral("three numbers")
+                                                                 : QStringLiteral("a number"),
+                                   p->example, value));
+            } else if (child.name == u"StateParameter") {
+                const Attribute *nameAttr = child.attribute(QStringLiteral("name"));
+                const Attribute *typeAttr = child.attribute(QStringLiteral("type"));
+                if (!nameAttr || !typeAttr || !script::isName(nameAttr->value))
+                    continue;
+                const QString name = nameAttr->value;
+                if (info.states.contains(name)) {
+                    const StateInfo &existing = info.states[name];
+                    Diagnostic &d = error(nameAttr->valueSpan, QStringLiteral("duplicate-name"),
+                                          existing.element < 0
+                                              ? QStringLiteral("'%1' is a built-in state of %2 "
+                                                               "entities; choose another name")
+                                                    .arg(name, typeName)
+                                              : QStringLiteral("%1 already has a state parameter "
+                                                               "named '%2'")
+                                                    .arg(info.name, name));
+                    if (existing.element >= 0)
+                        related(d, el(existing.element).attribute(QStringLiteral("name"))->valueSpan,
+                                QStringLiteral("first declared here"));
+                    continue;
+                }
+                StateType type = StateType::String;
+                const QString t = typeAttr->value;
+                if (t == u"float")
+                    type = StateType::Float;
+                else if (t == u"int")
+                    type = StateType::Int;
+                else if (t == u"bool")
+                    type = StateType::Bool;
+                info.states.insert(name, {type, c});
+            }
+        }
+        // Adverb bindings read parameters declared anywhere in the entity.
+        for (int c : e.children) {
+            const Element &child = el(c);
+            if (child.name != u"AdverbBinding")
+                continue;
+            const Attribute *p = child.attribute(QStringLiteral("parameter"));
+            if (!p)
+                continue;
+            auto it = info.states.constFind(p->value);
+            if (it == info.states.constEnd() || it->element < 0) {
+                QStringList params;
+                for (auto s = info.states.cbegin(); s != info.states.cend(); ++s)
+                    if (s->element >= 0)
+                        params << s.key();
+                error(p->valueSpan, QStringLiteral("unresolved-reference"),
+                      QStringLiteral("%1 has no state parameter '%2'%3; declare it with "
+                                     "<StateParameter name=\"%2\" type=\"float\" value=\"0\"/>")
+                          .arg(info.name, p->value, didYouMean(p->value, params)));
+            } else if (it->type != StateType::Float && it->type != StateType::Int) {
+                error(p->valueSpan, QStringLiteral("type-mismatch"),
+                      QStringLiteral("adverbs are numbers, but '%1' is a %2 parameter")
+                          .arg(p->value, lang::stateTypeName(it->type)));
+            }
+        }
+    }
+
+    // ---- activities -------------------------------------------------------------------
+
+    void collectActivities()
+    {
+        for (size_t i = 0; i < m_doc.elements.size(); ++i) {
+            const Element &e = m_doc.elements[i];
+            if (!e.spec || !e.spec->activity || !isInBody(int(i)))
+                continue;
+            const Attribute *nameAttr = e.attribute(QStringLiteral("name"));
+            if (!nameAttr || !script::isName(nameAttr->value))
+                continue;
+            const QString name = nameAttr->value;
+            if (m_activities.contains(name)) {
+                const Element &first = el(m_activities[name]);
+                Diagnostic &d = error(nameAttr->valueSpan, QStringLiteral("duplicate-name"),
+                                      QStringLiteral("the name '%1' is already used by the <%2> "
+                                                     "at line %3; activity names must be unique")
+                                          .arg(name, first.name)
+                                          .arg(m_doc.range(first.startTag).start.line));
+                related(d, first.attribute(QStringLiteral("name"))->valueSpan,
+                        QStringLiteral("'%1' first defined here").arg(name));
+                continue;
+            }
+            m_activities.insert(name, int(i));
+        }
+    }
+
+    bool isInBody(int i) const
+    {
+        for (int p = el(i).parent; p >= 0; p = el(p).parent)
+            if (el(p).name == u"Body")
+                return true;
+        return false;
+    }
+
+    QStringList activityNames(const std::function<bool(const Element &)> &filter = {}) const
+    {
+        QStringList names;
+        for (auto it = m_activities.cbegin(); it != m_activities.cend(); ++it)
+            if (!filter || filter(el(it.value())))
+                names << it.key();
+        names.sort();
+        return names;
+    }
+
+    QStringList entityNames() const
+    {
+        QStringList names = m_entities.keys();
+        names.sort();
+        return names;
+    }
+
+    const EntityInfo *entity(const QString &name) const
+    {
+        auto it = m_entities.constFind(name);
+        return it == m_entities.constEnd() ? nullptr : &*it;
+    }
+
+    // ---- references, commands, perceptions ---------------------------------------------
+
+    void checkReferences()
+    {
+        for (size_t i = 0; i < m_doc.elements.size(); ++i) {
+            const Element &e = m_doc.elements[i];
+            if (!e.spec)
+                continue;
+            for (const Attribute &a : e.attributes) {
+                if (!a.spec)
+                    continue;
+                if (a.eventRefs)
+                    for (const EventRef &r : *a.eventRefs)
+                        checkEventRef(r);
+                if (a.names)
+                    checkTaskNames(*a.names);
+                if (a.spec->type == ValueType::ManagerRef && script::isName(a.value) &&
+                    !entity(a.value))
+                    error(a.valueSpan, QStringLiteral("unresolved-reference"),
+                          QStringLiteral("there is no entity '%1' to manage the task%2; use an "
+                                         "entity name or 'scene'")
+                              .arg(a.value, didYouMean(a.value, entityNames())));
+                if (a.condition) {
+                    const Type t = checkExpr(*a.condition);
+                    if (t != Type::Bool && t != Type::Unknown)
+                        error(a.condition->span, QStringLiteral("type-mismatch"),
+                              QStringLiteral("the condition is %1, not true/false; compare it, "
+                                             "e.g. ... > 0.5")
+                                  .arg(typeWord(t)));
+                }
+                if ((a.name == u"condition" || a.name == u"weight") && e.spec->content != lang::Content::Trigger) {
+                    const Element *parent = e.parent >= 0 ? &el(e.parent) : nullptr;
+                    if (!parent || parent->name != u"Selected")
+                        add(Severity::Warning, a.nameSpan, QStringLiteral("ineffective-attribute"),
+                            QStringLiteral("'%1' only has an effect on children of <Selected>")
+                                .arg(a.name));
+                }
+            }
+            if (e.command && isInBody(int(i)))
+                checkCommand(e, *e.command);
+            if (e.name == u"Perception") {
+                if (e.trigger)
+                    checkTrigger(*e.trigger);
+                else if (!e.hasNonBlankText() && !e.attribute(QStringLiteral("condition")))
+                    error(e.nameSpan, QStringLiteral("empty-perception"),
+                          QStringLiteral("the perception has neither a trigger nor a condition; "
+                                         "write e.g. onEvent(user, \"saysWord\", \"yes\")"));
+            }
+        }
+    }
+
+    void checkTaskNames(const QList<std::pair<QString, Span>> &names)
+    {
+        for (const auto &[name, span] : names) {
+            auto it = m_activities.constFind(name);
+            if (it == m_activities.constEnd()) {
+                error(span, QStringLiteral("unresolved-reference"),
+                      QStringLiteral("there is no task '%1'%2")
+                          .arg(name, didYouMean(name, activityNames([](const Element &x) {
+                                                    return x.name == u"Task";
+                                                }))));
+            } else if (el(*it).name != u"Task") {
+                error(span, QStringLiteral("wrong-reference"),
+                      QStringLiteral("'%1' is a <%2>; only tasks can be started here")
+                          .arg(name, el(*it).name));
+            }
+        }
+    }
+
+    void checkEventRef(const EventRef &r)
+    {
+        auto it = m_activities.constFind(r.name);
+        if (it == m_activities.constEnd()) {
+            error(r.nameSpan, QStringLiteral("unresolved-reference"),
+                  QStringLiteral("there is no activity or perception named '%1'%2")
+                      .arg(r.name, didYouMean(r.name, activityNames())));
+            return;
+        }
+        const Element &target = el(*it);
+        if (target.name == u"Perception") {
+            if (r.hasIndex() || r.point != EventRef::Point::None)
+                error(r.span, QStringLiteral("wrong-reference"),
+                      QStringLiteral("'%1' is a perception: it fires, it has no begin, end or "
+                                     "subactions; write just '%1'")
+                          .arg(r.name));
+            return;
+        }
+        if (r.point == EventRef::Point::None) {
+            error(r.span, QStringLiteral("wrong-reference"),
+                  QStringLiteral("'%1' is a <%2>; say which event: %1.begin or %1.end")
+                      .arg(r.name, target.name));
+            return;
+        }
+        if (!r.hasIndex())
+            return;
+        const QString command = target.command ? target.command->name : QString();
+        if (command == u"speak") {
+            if (!r.isNumericIndex()) {
+                error(r.indexSpan, QStringLiteral("invalid-subaction"),
+                      QStringLiteral("the subactions of a speech action are its words, numbered "
+                                     "from 1; '%1' is not a number")
+                          .arg(r.index));
+                return;
+            }
+            const int index = r.numericIndex();
+            const script::Command &c = *target.command;
+            const QString text = c.args.isEmpty() ? QString() : c.args.first().value.text;
+            const qsizetype words = lang::utteranceWords(text).size();
+            if (index < 1 || index > words) {
+                Diagnostic &d = error(r.indexSpan, QStringLiteral("invalid-subaction"),
+                                      index < 1 ? QStringLiteral("words are numbered from 1")
+                                                : QStringLiteral("'%1' says %2 word%3, so there is "
+                                                                 "no word %4")
+                                                      .arg(r.name)
+                                                      .arg(words)
+                                                      .arg(words == 1 ? "" : "s")
+                                                      .arg(index));
+                if (!c.args.isEmpty())
+                    related(d, c.args.first().value.span, QStringLiteral("the utterance"));
+            }
+        } else if (command == u"gesture" || command == u"posture") {
+            if (r.isNumericIndex() && r.numericIndex() < 1)
+                error(r.indexSpan, QStringLiteral("invalid-subaction"),
+                      QStringLiteral("gesture phases are numbered from 1"));
+            // Phase names are checked against the gesture catalog once characters load.
+        } else {
+            error(r.span, QStringLiteral("invalid-subaction"),
+                  QStringLiteral("only speech and gesture actions have subactions; '%1' is %2")
+                      .arg(r.name, command.isEmpty() ? QStringLiteral("a <%1>").arg(target.name)
+                                                     : QStringLiteral("a %1 action").arg(command)));
+        }
+    }
+
+    void quoteFix(Diagnostic &d, const Value &v)
+    {
+        renameFix(d, QStringLiteral("Put quotes around %1").arg(v.text), {v.span},
+                  QStringLiteral("\"%1\"").arg(v.text));
+    }
+
+    void checkCommand(const Element &e, const script::Command &c)
+    {
+        Q_UNUSED(e);
+        const EntityInfo *target = entity(c.entity);
+        if (!target) {
+            error(c.entitySpan, QStringLiteral("unknown-entity"),
+                  QStringLiteral("there is no entity '%1'%2; declare it in <Entities>")
+                      .arg(c.entity, didYouMean(c.entity, entityNames())));
+            return;
+        }
+        if (!target->type)
+            return; // its type is wrong; reported on the entity
+        const lang::CommandSpec *spec = target->type->command(c.name);
+        if (!spec) {
+            QStringList names;
+            for (const lang::CommandSpec &cs : target->type->commands)
+                names << cs.name;
+            const QString suggestion = closestMatch(c.name, names);
+            Diagnostic &d = error(c.nameSpan, QStringLiteral("unknown-command"),
+                                  QStringLiteral("%1 entities have no command '%2'%3")
+                                      .arg(target->type->name, c.name,
+                                           suggestion.isEmpty()
+                                               ? QStringLiteral("; they have %1").arg(names.join(QStringLiteral(", ")))
+                                               : QStringLiteral(" (did you mean '%1'?)").arg(suggestion)));
+            if (!suggestion.isEmpty())
+                renameFix(d, QStringLiteral("Change to '%1'").arg(suggestion), {c.nameSpan}, suggestion);
+            return;
+        }
+        QList<const script::Argument *> positional;
+        QSet<QString> seen;
+        for (const script::Argument &a : c.args) {
+            if (a.name.isEmpty()) {
+                positional.append(&a);
+                continue;
+            }
+            if (seen.contains(a.name)) {
+                error(a.nameSpan, QStringLiteral("wrong-arguments"),
+                      QStringLiteral("'%1' is given twice").arg(a.name));
+                continue;
+            }
+            seen.insert(a.name);
+            if (const lang::ArgSpec *opt = spec->option(a.name)) {
+                checkArgument(*target, *spec, *opt, a.value);
+            } else if (spec->adverbArgs) {
+                if (a.value.kind != Value::Kind::Number)
+                    error(a.value.span, QStringLiteral("wrong-arguments"),
+                          QStringLiteral("the adverb '%1' takes a number").arg(a.name));
+            } else {
+                QStringList names;
+                for (const lang::ArgSpec &o : spec->options)
+                    names << o.name;
+                error(a.nameSpan, QStringLiteral("wrong-arguments"),
+                      QStringLiteral("%1 has no named argument '%2'%3: %4")
+                          .arg(c.name, a.name, didYouMean(a.name, names), spec->signature()));
+            }
+        }
+        qsizetype required = 0;
+        for (const lang::ArgSpec &s : spec->args)
+            required += s.optional ? 0 : 1;
+        if (positional.size() > spec->args.size()) {
+            const script::Argument *extra = positional[spec->args.size()];
+            error({extra->span.begin, positional.last()->span.end}, QStringLiteral("wrong-arguments"),
+                  QStringLiteral("%1 takes %2 argument%3: %4")
+                      .arg(c.name)
+                      .arg(spec->args.size())
+                      .arg(spec->args.size() == 1 ? "" : "s")
+                      .arg(spec->signature()));
+        } else if (positional.size() < required) {
+            const lang::ArgSpec &missing = spec->args[positional.size()];
+            error(c.argsSpan, QStringLiteral("wrong-arguments"),
+                  QStringLiteral("%1 needs its '%2' argument: %3")
+                      .arg(c.name, missing.name, spec->signature()));
+        }
+        for (qsizetype i = 0; i < std::min(positional.size(), spec->args.size()); ++i)
+            checkArgument(*target, *spec, spec->args[i], positional[i]->value);
+
+        if (c.name == u"setStateParameter" && positional.size() >= 2)
+            checkSetState(*target, c, *positional[0], *positional[1],
+                          positional.size() >= 3 ? positional[2] : nullptr);
+    }
+
+    void checkArgument(const EntityInfo &target, const lang::CommandSpec &cmd,
+                       const lang::ArgSpec &spec, const Value &v)
+    {
+        const bool identifier = v.kind == Value::Kind::Identifier;
+        auto wrong = [&](const QString &what) -> Diagnostic & {
+            return error(v.span, QStringLiteral("wrong-arguments"),
+                         QStringLiteral("the '%1' argument of %2 must be %3").arg(spec.name, cmd.name, what));
+        };
+        switch (spec.type) {
+        case ArgType::String:
+        case ArgType::GestureRef:
+            if (v.kind != Value::Kind::String) {
+                Diagnostic &d = wrong(QStringLiteral("a string in quotes"));
+                if (identifier)
+                    quoteFix(d, v);
+            } else if (!spec.enumValues.isEmpty() && !spec.enumValues.contains(v.text)) {
+                wrong(QStringLiteral("one of %1%2")
+                          .arg(spec.enumValues.join(QStringLiteral(", ")),
+                               didYouMean(v.text, spec.enumValues)));
+            }
+            break;
+        case ArgType::Number:
+            if (v.kind != Value::Kind::Number)
+                wrong(QStringLiteral("a number"));
+            else if (spec.name == u"seconds" && v.number < 0)
+                wrong(QStringLiteral("0 or more seconds"));
+            break;
+        case ArgType::Bool:
+            if (v.kind != Value::Kind::Bool)
+                wrong(QStringLiteral("true or false"));
+            break;
+        case ArgType::Any:
+            if (identifier) {
+                Diagnostic &d = wrong(QStringLiteral("a string, a number, true or false"));
+                quoteFix(d, v);
+            }
+            break;
+        case ArgType::EntityRef:
+            if (v.kind != Value::Kind::String && !identifier) {
+                wrong(QStringLiteral("an entity name"));
+            } else if (!entity(v.text) && v.text != u"camera") {
+                error(v.span, QStringLiteral("unknown-entity"),
+                      QStringLiteral("there is no entity '%1'%2; name an entity or 'camera'")
+                          .arg(v.text, didYouMean(v.text, entityNames() << QStringLiteral("camera"))));
+            }
+            break;
+        case ArgType::TaskRef:
+            if (v.kind != Value::Kind::String && !identifier)
+                wrong(QStringLiteral("a task name"));
+            else
+                checkTaskNames({{v.text, v.span}});
+            break;
+        case ArgType::StateRef:
+            if (v.kind != Value::Kind::String) {
+                Diagnostic &d = wrong(QStringLiteral("a state name in quotes"));
+                if (identifier)
+                    quoteFix(d, v);
+            } else if (!target.states.contains(v.text)) {
+                error(v.span, QStringLiteral("unknown-state"),
+                      QStringLiteral("%1 has no state '%2'%3")
+                          .arg(target.name, v.text, didYouMean(v.text, target.states.keys())));
+            }
+            break;
+        }
+    }
+
+    void checkSetState(const EntityInfo &target, const script::Command &c,
+                       const script::Argument &name, const script::Argument &value,
+                       const script::Argument *seconds)
+    {
+        Q_UNUSED(c);
+        auto it = target.states.constFind(name.value.text);
+        if (it == target.states.constEnd() || name.value.kind != Value::Kind::String)
+            return;
+        if (it->element < 0 && target.type->name != u"user") {
+            error(name.value.span, QStringLiteral("read-only-state"),
+                  QStringLiteral("'%1' is a built-in state of %2 entities that the player "
+                                 "keeps; declare a StateParameter to set your own")
+                      .arg(name.value.text, target.type->name));
+            return;
+        }
+        const Type expected = stateValueType(it->type);
+        const Type given = literalType(value.value);
+        if (given != Type::Unknown && given != expected)
+            error(value.value.span, QStringLiteral("type-mismatch"),
+                  QStringLiteral("'%1' is a %2 parameter; the value must be %3")
+                      .arg(name.value.text, lang::stateTypeName(it->type), typeWord(expected)));
+        else if (it->type == StateType::Int && given == Type::Number &&
+                 value.value.number != std::floor(value.value.number))
+            error(value.value.span, QStringLiteral("type-mismatch"),
+                  QStringLiteral("'%1' is an int parameter; the value must be a whole number")
+                      .arg(name.value.text));
+        if (seconds && seconds->value.kind == Value::Kind::Number && seconds->value.number > 0 &&
+            expected != Type::Number)
+            error(seconds->value.span, QStringLiteral("type-mismatch"),
+                  QStringLiteral("only numeric parameters can ramp over time; '%1' is %2")
+                      .arg(name.value.text, typeWord(expected)));
+    }
+
+    const StateInfo *resolveState(const QString &entityName, Span entitySpan, const QString &state,
+                                  Span stateSpan)
+    {
+        const EntityInfo *ent = entity(entityName);
+        if (!ent) {
+            error(entitySpan, QStringLiteral("unknown-entity"),
+                  QStringLiteral("there is no entity '%1'%2")
+                      .arg(entityName, didYouMean(entityName, entityNames())));
+            return nullptr;
+        }
+        if (!ent->type)
+            return nullptr;
+        auto it = ent->states.constFind(state);
+        if (it == ent->states.constEnd()) {
+            QStringList names = ent->states.keys();
+            names.sort();
+            error(stateSpan, QStringLiteral("unknown-state"),
+                  QStringLiteral("%1 has no state '%2'%3%4")
+                      .arg(entityName, state, didYouMean(state, names),
+                           names.isEmpty() ? QString()
+                                           : QStringLiteral("; its states are %1")
+                                                 .arg(names.join(QStringLiteral(", ")))));
+            return nullptr;
+        }
+        return &*it;
+    }
+
+    void checkTrigger(const script::Trigger &t)
+    {
+        if (t.entity.kind != Value::Kind::Identifier && t.entity.kind != Value::Kind::String) {
+            error(t.entity.span, QStringLiteral("wrong-arguments"),
+                  QStringLiteral("the first argument names the entity to watch"));
+            return;
+        }
+        if (t.state.kind != Value::Kind::String && t.state.kind != Value::Kind::Identifier) {
+            error(t.state.span, QStringLiteral("wrong-arguments"),
+                  QStringLiteral("the second argument names the state to watch, in quotes"));
+            return;
+        }
+        const StateInfo *s = resolveState(t.entity.text, t.entity.span, t.state.text, t.state.span);
+        if (!s || t.kind != script::Trigger::Kind::OnEvent)
+            return;
+        const Type expected = stateValueType(s->type);
+        const Type given = literalType(t.value);
+        if (t.value.kind == Value::Kind::Identifier && expected == Type::String) {
+            Diagnostic &d = error(t.value.span, QStringLiteral("type-mismatch"),
+                                  QStringLiteral("'%1' holds text; write the value in quotes")
+                                      .arg(t.state.text));
+            quoteFix(d, t.value);
+        } else if (given != expected) {
+            error(t.value.span, QStringLiteral("type-mismatch"),
+                  QStringLiteral("'%1' holds %2, so it never equals %3")
+                      .arg(t.state.text, typeWord(expected), t.value.display()));
+        }
+    }
+
+    Type checkExpr(const Expr &e)
+    {
+        switch (e.op) {
+        case Expr::Op::Literal:
+            return literalType(e.literal);
+        case Expr::Op::State: {
+            const StateInfo *s = resolveState(e.entity, e.entitySpan, e.state, e.stateSpan);
+            return s ? stateValueType(s->type) : Type::Unknown;
+        }
+        case Expr::Op::Not:
+        case Expr::Op::And:
+        case Expr::Op::Or: {
+            for (const auto &operand : e.operands) {
+                const Type t = checkExpr(*operand);
+                if (t != Type::Bool && t != Type::Unknown)
+                    error(operand->span, QStringLiteral("type-mismatch"),
+                          QStringLiteral("'%1' needs true/false, but this is %2")
+                              .arg(e.op == Expr::Op::Not ? QStringLiteral("not") : opSymbol(e.op),
+                                   typeWord(t)));
+            }
+            return Type::Bool;
+        }
+        case Expr::Op::Neg:
+        case Expr::Op::Add:
+        case Expr::Op::Sub:
+        case Expr::Op::Mul:
+        case Expr::Op::Div:
+        case Expr::Op::Mod:
+        case Expr::Op::Lt:
+        case Expr::Op::Le:
+        case Expr::Op::Gt:
+        case Expr::Op::Ge: {
+            for (const auto &operand : e.operands) {
+                const Type t = checkExpr(*operand);
+                if (t != Type::Number && t != Type::Unknown)
+                    error(operand->span, QStringLiteral("type-mismatch"),
+                          QStringLiteral("'%1' needs numbers, but this is %2")
+                              .arg(script::opSymbol(e.op), typeWord(t)));
+            }
+            const bool comparison = e.op == Expr::Op::Lt || e.op == Expr::Op::Le ||
+                                    e.op == Expr::Op::Gt || e.op == Expr::Op::Ge;
+            return comparison ? Type::Bool : Type::Number;
+        }
+        case Expr::Op::Eq:
+        case Expr::Op::Ne: {
+            const Type a = checkExpr(*e.operands[0]);
+            const Type b = checkExpr(*e.operands[1]);
+            if (a != Type::Unknown && b != Type::Unknown && a != b)
+                error(e.span, QStringLiteral("type-mismatch"),
+                      QStringLiteral("this compares %1 with %2, which are never equal")
+                          .arg(typeWord(a), typeWord(b)));
+            return Type::Bool;
+        }
+        }
+        return Type::Unknown;
+    }
+
+    // ---- start-link cycles --------------------------------------------------------------
+
+    bool isInstantLeaf(const Element &e) const
+    {
+        if (!e.command)
+            return false;
+        const EntityInfo *ent = entity(e.command->entity);
+        const lang::CommandSpec *spec = ent && ent->type ? ent->type->command(e.command->name) : nullptr;
+        if (!spec || !spec->instant)
+            return false;
+        // A positional "seconds" argument above zero makes the action take time (a ramp).
+        for (qsizetype k = 0; k < std::min(spec->args.size(), e.command->args.size()); ++k) {
+            const script::Argument &a = e.command->args[k];
+            if (a.name.isEmpty() && spec->args[k].name == u"seconds" &&
+                a.value.kind == Value::Kind::Number && a.value.number > 0)
+                return false;
+        }
+        return true;
+    }
+
+    bool hasStartOn(const Element &e) const { return e.attribute(QStringLiteral("startOn")) != nullptr; }
+
+    void checkCycles()
+    {
+        const int n = int(m_doc.elements.size());
+        // Node 2i: element i begins (a perception: fires); node 2i+1: element i ends.
+        std::vector<std::vector<std::pair<int, const EventRef *>>> edges(size_t(2 * n));
+        std::vector<char> instant(size_t(n), 0);
+        std::function<bool(int)> computeInstant = [&](int i) -> bool {
+            const Element &e = el(i);
+            bool result;
+            if (e.name == u"Action") {
+                result = isInstantLeaf(e);
+            } else {
+                result = true;
+                for (int c : e.children) {
+                    const bool ci = computeInstant(c);
+                    const Element &child = el(c);
+                    if (!child.spec || !child.spec->activity)
+                        continue;
+                    if (!ci || hasStartOn(child))
+                        result = false;
+                }
+                if (e.name == u"Selected" && e.children.empty())
+                    result = true;
+            }
+            instant[size_t(i)] = result;
+            return result;
+        };
+        for (int t : m_doc.elementsNamed(QStringLiteral("Task")))
+            computeInstant(t);
+        for (int i = 0; i < n; ++i) {
+            const Element &e = el(i);
+            if (!e.spec || !e.spec->activity || !isInBody(i))
+                continue;
+            if (instant[size_t(i)] && e.name != u"Perception")
+                edges[size_t(2 * i)].push_back({2 * i + 1, nullptr});
+            // Container structure.
+            std::vector<int> kids;
+            for (int c : e.children)
+                if (el(c).spec && el(c).spec->activity)
+                    kids.push_back(c);
+            if (e.name == u"Parallel") {
+                for (int c : kids)
+                    if (!hasStartOn(el(c)))
+                        edges[size_t(2 * i)].push_back({2 * c, nullptr});
+            } else if (e.name == u"Sequential" || e.name == u"Task") {
+                if (!kids.empty() && !hasStartOn(el(kids.front())))
+                    edges[size_t(2 * i)].push_back({2 * kids.front(), nullptr});
+                for (size_t k = 0; k + 1 < kids.size(); ++k)
+                    if (!hasStartOn(el(kids[k + 1])))
+                        edges[size_t(2 * kids[k] + 1)].push_back({2 * kids[k + 1], nullptr});
+                if (!kids.empty())
+                    edges[size_t(2 * kids.back() + 1)].push_back({2 * i + 1, nullptr});
+            }
+            // Start links.
+            if (const Attribute *a = e.attribute(QStringLiteral("startOn")); a && a->eventRefs) {
+                for (const EventRef &r : *a->eventRefs) {
+                    auto it = m_activities.constFind(r.name);
+                    if (it == m_activities.constEnd() || r.hasIndex())
+                        continue;
+                    const int src = *it;
+                    const int node = el(src).name == u"Perception" ? 2 * src
+                                     : r.point == EventRef::Point::End ? 2 * src + 1
+                                                                       : 2 * src;
+                    if (el(src).name != u"Perception" && r.point == EventRef::Point::None)
+                        continue;
+                    edges[size_t(node)].push_back({2 * i, &r});
+                }
+            }
+        }
+        // Tarjan's strongly connected components, iteratively.
+        const int nodes = 2 * n;
+        std::vector<int> index(size_t(nodes), -1), low(size_t(nodes), 0), comp(size_t(nodes), -1);
+        std::vector<char> onStack(size_t(nodes), 0);
+        std::vector<int> stack;
+        int counter = 0, comps = 0;
+        for (int start = 0; start < nodes; ++start) {
+            if (index[size_t(start)] >= 0 || edges[size_t(start)].empty())
+                continue;
+            std::vector<std::pair<int, size_t>> work{{start, 0}};
+            while (!work.empty()) {
+                auto &[v, next] = work.back();
+                if (next == 0 && index[size_t(v)] < 0) {
+                    index[size_t(v)] = low[size_t(v)] = counter++;
+                    stack.push_back(v);
+                    onStack[size_t(v)] = 1;
+                }
+                if (next < edges[size_t(v)].size()) {
+                    const int w = edges[size_t(v)][next++].first;
+                    if (index[size_t(w)] < 0) {
+                        work.push_back({w, 0});
+                    } else if (onStack[size_t(w)]) {
+                        low[size_t(v)] = std::min(low[size_t(v)], index[size_t(w)]);
+                    }
+                    continue;
+                }
+                if (low[size_t(v)] == index[size_t(v)]) {
+                    int w;
+                    do {
+                        w = stack.back();
+                        stack.pop_back();
+                        onStack[size_t(w)] = 0;
+                        comp[size_t(w)] = comps;
+                    } while (w != v);
+                    ++comps;
+                }
+                const int finished = v;
+                work.pop_back();
+                if (!work.empty())
+                    low[size_t(work.back().first)] =
+                        std::min(low[size_t(work.back().first)], low[size_t(finished)]);
+            }
+        }
+        // A component with a link edge inside it loops; report each component once.
+        QSet<int> reported;
+        for (int v = 0; v < nodes; ++v) {
+            for (const auto &[w, ref] : edges[size_t(v)]) {
+                if (!ref || comp[size_t(v)] != comp[size_t(w)] || reported.contains(comp[size_t(v)]))
+                    continue;
+                reported.insert(comp[size_t(v)]);
+                Diagnostic &d = error(ref->span, QStringLiteral("start-cycle"),
+                                      QStringLiteral("this start link closes a cycle in which no "
+                                                     "time passes ('%1' starts again in the same "
+                                                     "instant, forever); let something that takes "
+                                                     "time happen in between or remove the link")
+                                          .arg(el(w / 2).attributeValue(QStringLiteral("name"),
+                                                                        el(w / 2).name)));
+                // The other links of the same cycle.
+                for (int x = 0; x < nodes; ++x)
+                    for (const auto &[y, other] : edges[size_t(x)])
+                        if (other && other != ref && comp[size_t(x)] == comp[size_t(v)] &&
+                            comp[size_t(y)] == comp[size_t(v)])
+                            related(d, other->span, QStringLiteral("part of the same cycle"));
+            }
+        }
+    }
+
+    const Document &m_doc;
+    const lang::Registry &m_registry;
+    const ValidatorOptions &m_options;
+    Diagnostics m_diags;
+    QHash<QString, EntityInfo> m_entities;
+    QHash<QString, int> m_activities;
+};
+
+} // namespace
+
+Validator::Validator(const lang::Registry &registry) : m_registry(registry) {}
+
+Diagnostics Validator::validate(const Document &document, const ValidatorOptions &options) const
+{
+    return Checker(document, m_registry, options).run();
+}
+
+CheckResult checkFile(const QString &path, const ResourceLocator *resources)
+{
+    CheckResult r;
+    r.document = Parser().parseFile(path);
+    r.diagnostics = Validator().validate(*r.document, {resources});
+    return r;
+}
+
+CheckResult checkText(const QString &text, const QString &fileName, const ResourceLocator *resources)
+{
+    CheckResult r;
+    r.document = Parser().parseText(text, fileName);
+    r.diagnostics = Validator().validate(*r.document, {resources});
+    return r;
+}
+
+} // namespace mpml3d

@@ -1,0 +1,41 @@
+#pragma once
+
+#include "document.h"
+#include "resources.h"
+
+namespace mpml3d {
+
+struct ValidatorOptions
+{
+    /// Where character folders are looked up; null: no resource checks.
+    const ResourceLocator *resources = nullptr;
+};
+
+/// Checks a parsed document against the registry and the rules of the dialect: names,
+/// references, commands and their arguments, perceptions, conditions, sync references
+/// and start-link cycles. Returns diagnostics as values, sorted by position; the
+/// document's own parse diagnostics are included. Nothing after validation fails on a
+/// document without errors.
+class Validator
+{
+public:
+    explicit Validator(const lang::Registry &registry = lang::Registry::builtin());
+
+    Diagnostics validate(const Document &document, const ValidatorOptions &options = {}) const;
+
+private:
+    const lang::Registry &m_registry;
+};
+
+/// Parse and validate in one call: what `mpml3d check` and the editor run.
+struct CheckResult
+{
+    std::shared_ptr<const Document> document;
+    Diagnostics diagnostics;
+};
+
+CheckResult checkFile(const QString &path, const ResourceLocator *resources = nullptr);
+CheckResult checkText(const QString &text, const QString &fileName,
+                      const ResourceLocator *resources = nullptr);
+
+} // namespace mpml3d

@@ -1,0 +1,12 @@
+mpml3d_add_qtest(tst_language tst_language.cpp)
+mpml3d_add_qtest(tst_script tst_script.cpp)
+mpml3d_add_qtest(tst_conformance tst_conformance.cpp)
+mpml3d_add_qtest(tst_cli tst_cli.cpp)
+target_compile_definitions(tst_cli PRIVATE MPML3D_CLI="$<TARGET_FILE:mpml3d>")
+add_dependencies(tst_cli mpml3d)
+
+# An independent check of the examples against the generated schema.
+file(GLOB _examples CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.mpml3d)
+find_program(XMLLINT xmllint REQUIRED)
+add_test(NAME xmllint_examples
+         COMMAND ${XMLLINT} --noout --schema ${PROJECT_SOURCE_DIR}/resources/schema/mpml3d.xsd ${_examples})

@@ -1,0 +1,497 @@
+// The language layer as an author meets it: golden diagnostics for broken scripts, the
+// thesis fragments and the original player's structure accepted, exact source ranges,
+// one-click fixes, the schema and the reference in step with the registry, and limits.
+#include "mpml/parser.h"
+#include "mpml/reference.h"
+#include "mpml/schema.h"
+#include "mpml/validator.h"
+
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QtTest>
+
+using namespace mpml3d;
+
+namespace {
+
+QString sourcePath(const QString &rel) { return QStringLiteral(MPML3D_SOURCE_DIR "/") + rel; }
+
+QByteArray readAll(const QString &path)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        return {};
+    return f.readAll();
+}
+
+QString errorsOf(const Diagnostics &ds)
+{
+    QString out;
+    for (const Diagnostic &d : ds)
+        if (d.severity == Severity::Error)
+            out += QStringLiteral("%1:%2: %3 [%4]\n")
+                       .arg(d.range.start.line)
+                       .arg(d.range.start.column)
+                       .arg(d.message, d.code);
+    return out;
+}
+
+/// Wraps body content in a minimal document with yuki, ken and the user.
+QString inDocument(const QString &entitiesExtra, const QString &body, const QString &yukiExtra = {})
+{
+    return QStringLiteral(
+               "<MPML3D version=\"1.0\">\n<Head>\n<Entities>\n"
+               "<Entity type=\"human\" name=\"yuki\">%3</Entity>\n"
+               "<Entity type=\"human\" name=\"ken\"/>\n"
+               "<Entity type=\"user\" name=\"user\"/>\n%1"
+               "</Entities>\n</Head>\n<Body>\n%2\n</Body>\n</MPML3D>\n")
+        .arg(entitiesExtra, body, yukiExtra);
+}
+
+const Diagnostic *findCode(const Diagnostics &ds, const QString &code)
+{
+    for (const Diagnostic &d : ds)
+        if (d.code == code)
+            return &d;
+    return nullptr;
+}
+
+QString applyFix(const QString &text, const Fix &fix)
+{
+    // Edits address UTF-8 byte offsets; apply from the back so earlier offsets hold.
+    QByteArray bytes = text.toUtf8();
+    QList<TextEdit> edits = fix.edits;
+    std::sort(edits.begin(), edits.end(), [](const TextEdit &a, const TextEdit &b) {
+        return a.range.start.offset > b.range.start.offset;
+    });
+    for (const TextEdit &e : edits)
+        bytes.replace(e.range.start.offset, e.range.end.offset - e.range.start.offset, e.newText.toUtf8());
+    return QString::fromUtf8(bytes);
+}
+
+} // namespace
+
+class TestLanguage : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void goldenCases_data();
+    void goldenCases();
+    void thesisFragments_data();
+    void thesisFragments();
+    void originalPlayerStructure();
+    void sourceRanges();
+    void sourceRangesNonAscii();
+    void entityInText();
+    void typographicQuoteFix();
+    void typographicAttributeQuoteFix();
+    void didYouMeanFixes();
+    void schemaMatchesRegistry();
+    void referenceMatchesRegistry();
+    void referenceDocumentsEverything();
+    void examplesCheckClean_data();
+    void examplesCheckClean();
+    void nestingLimit();
+    void billionLaughs();
+    void doctypeAndExternalEntities();
+    void sizeLimit();
+    void invalidUtf8();
+};
+
+void TestLanguage::goldenCases_data()
+{
+    QTest::addColumn<QString>("dir");
+    const QDir cases(sourcePath(QStringLiteral("tests/mpml/cases")));
+    const QStringList names = cases.entryList(QDir::Dirs | QDir::NoDotAndDotDot, QDir::Name);
+    QVERIFY2(names.size() >= 20, "the golden cases folder is missing or nearly empty");
+    for (const QString &n : names)
+        QTest::newRow(qPrintable(n)) << cases.absoluteFilePath(n);
+}
+
+void TestLanguage::goldenCases()
+{
+    QFETCH(QString, dir);
+    const ResourceLocator noCharacters(QStringList{});
+    const CheckResult r = checkFile(dir + QStringLiteral("/script.mpml3d"), &noCharacters);
+    const QString actual = formatDiagnosticsText(QStringLiteral("script.mpml3d"), r.diagnostics);
+    const QString expectedPath = dir + QStringLiteral("/expected.txt");
+    if (qEnvironmentVariableIsSet("MPML3D_UPDATE_GOLDEN")) {
+        QFile f(expectedPath);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(actual.toUtf8());
+    }
+    const QString expected = QString::fromUtf8(readAll(expectedPath));
+    QCOMPARE(actual, expected);
+}
+
+void TestLanguage::thesisFragments_data()
+{
+    QTest::addColumn<QString>("document");
+    // Thesis 4.2: a concrete action.
+    QTest::newRow("4.2 action") << inDocument(
+        {}, QStringLiteral("<Task name=\"t\">\n"
+                           "<Action> yuki.speak(\"Hello, my name is Yuki.\") </Action>\n</Task>"));
+    // Thesis 4.2: Parallel container.
+    QTest::newRow("4.2 parallel") << inDocument(
+        {}, QStringLiteral("<Task name=\"t\">\n<Parallel>\n"
+                           "<Action> yuki.speak(\"Let's talk about this tomorrow.\") </Action>\n"
+                           "<Action> yuki.gesture(\"Invite\") </Action>\n</Parallel>\n</Task>"));
+    // Thesis 4.2: subaction synchronization.
+    QTest::newRow("4.2 sync") << inDocument(
+        {}, QStringLiteral(
+                "<Task name=\"t\">\n<Parallel>\n"
+                "<Action name=\"yukisQuestion\"> yuki.speak(\"Now what do you think, ken?\") </Action>\n"
+                "<Action name=\"yukiLookAtKen\" startOn=\"yukisQuestion[4].begin\"> yuki.gaze(ken) "
+                "</Action>\n</Parallel>\n</Task>"));
+    // Thesis 4.3: a perception, and a task started by it.
+    QTest::newRow("4.3 perception") << inDocument(
+        {}, QStringLiteral("<Perception name=\"yukiSaysTomorrow\"> onEvent(yuki, \"saysWord\", "
+                           "\"tomorrow\") </Perception>\n"
+                           "<Task name=\"answer\" startOn=\"yukiSaysTomorrow\">\n"
+                           "<Action> ken.speak(\"Tomorrow is fine.\") </Action>\n</Task>"));
+    // Thesis 4.4: a state parameter, an adverb binding and setStateParameter (the thesis
+    // closes the action with <Action>, a typo; it is closed properly here).
+    QTest::newRow("4.4 state parameters") << inDocument(
+        {}, QStringLiteral("<Task name=\"t\">\n"
+                           "<Action>yuki.setStateParameter(\"arousal\", 0.9, 2.0)</Action>\n</Task>"),
+        QStringLiteral("<StateParameter name=\"extraversion\" type=\"float\" value=\"0.8\"/>\n"
+                       "<StateParameter name=\"arousal\" type=\"float\" value=\"0.2\"/>\n"
+                       "<AdverbBinding parameter=\"arousal\" gesture=\"beat\" adverb=\"speed\"/>\n"));
+}
+
+void TestLanguage::thesisFragments()
+{
+    QFETCH(QString, document);
+    const CheckResult r = checkText(document, QStringLiteral("fragment.mpml3d"));
+    QVERIFY2(!hasErrors(r.diagnostics), qPrintable(errorsOf(r.diagnostics)));
+    // Every action's command parsed into entity and command.
+    for (const Element &e : r.document->elements)
+        if (e.name == u"Action")
+            QVERIFY(e.command && !e.command->entity.isEmpty() && !e.command->name.isEmpty());
+}
+
+void TestLanguage::originalPlayerStructure()
+{
+    const QString doc = QStringLiteral(
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+        "<MPML3D>\n  <Head>\n    <Entities>\n"
+        "      <Entity type=\"human\" name=\"yuki\" resourcePath=\"yuki\">\n"
+        "        <Property name=\"voice\">en+f3</Property>\n"
+        "        <Property name=\"rendererHint\">toon</Property>\n"
+        "      </Entity>\n"
+        "      <Entity type=\"user\" name=\"user\"/>\n"
+        "    </Entities>\n  </Head>\n"
+        "  <Body startImmediately=\"task1\">\n"
+        "    <Task name=\"task1\">\n"
+        "      <Action>yuki.speak(\"Hello.\")</Action>\n"
+        "    </Task>\n  </Body>\n</MPML3D>\n");
+    const ResourceLocator noCharacters(QStringList{});
+    const CheckResult r = checkText(doc, QStringLiteral("original.mpml3d"), &noCharacters);
+    QVERIFY2(!hasErrors(r.diagnostics), qPrintable(errorsOf(r.diagnostics)));
+    // The unknown property is accepted and noted; the missing character is a warning.
+    const Diagnostic *note = findCode(r.diagnostics, QStringLiteral("unknown-property"));
+    QVERIFY(note);
+    QCOMPARE(note->severity, Severity::Note);
+    const Diagnostic *missing = findCode(r.diagnostics, QStringLiteral("missing-resource"));
+    QVERIFY(missing);
+    QCOMPARE(missing->severity, Severity::Warning);
+    QCOMPARE(missing->range.start.line, 5);
+}
+
+void TestLanguage::sourceRanges()
+{
+    const QString text = QStringLiteral(
+        "<MPML3D>\n"                                                          // line 1
+        "<Head><Entities><Entity type=\"human\" name=\"yuki\"/></Entities></Head>\n" // line 2
+        "<Body startImmediately='t'>\n"                                       // line 3
+        "  <Task name=\"t\">\n"                                               // line 4
+        "    <Action name=\"q\">  yuki.speak(\"Hi there\", 0.5) </Action>\n"  // line 5
+        "  </Task>\n"
+        "</Body>\n</MPML3D>\n");
+    const auto doc = Parser().parseText(text, QStringLiteral("r.mpml3d"));
+    QVERIFY(doc->wellFormed);
+    auto at = [&](Span s) {
+        const SourceRange r = doc->range(s);
+        return QStringLiteral("%1:%2-%3:%4@%5-%6")
+            .arg(r.start.line).arg(r.start.column).arg(r.end.line).arg(r.end.column)
+            .arg(r.start.offset).arg(r.end.offset);
+    };
+    auto slice = [&](Span s) { return text.mid(s.begin, s.end - s.begin); };
+
+    const Element *action = nullptr;
+    const Element *entity = nullptr;
+    const Element *body = nullptr;
+    for (const Element &e : doc->elements) {
+        if (e.name == u"Action")
+            action = &e;
+        if (e.name == u"Entity")
+            entity = &e;
+        if (e.name == u"Body")
+            body = &e;
+    }
+    QVERIFY(action && entity && body);
+    // Element, start tag, end tag and name.
+    QCOMPARE(slice(action->span), QStringLiteral("<Action name=\"q\">  yuki.speak(\"Hi there\", 0.5) </Action>"));
+    QCOMPARE(at(action->startTag), QStringLiteral("5:5-5:22@128-145"));
+    QCOMPARE(slice(action->endTag), QStringLiteral("</Action>"));
+    QCOMPARE(slice(action->nameSpan), QStringLiteral("Action"));
+    // An empty element's end tag is its start tag.
+    QCOMPARE(slice(entity->span), QStringLiteral("<Entity type=\"human\" name=\"yuki\"/>"));
+    QCOMPARE(entity->endTag.begin, entity->startTag.begin);
+    // Attributes: name and value, for both quote styles.
+    const Attribute *name = entity->attribute(QStringLiteral("name"));
+    QVERIFY(name);
+    QCOMPARE(slice(name->nameSpan), QStringLiteral("name"));
+    QCOMPARE(slice(name->valueSpan), QStringLiteral("yuki"));
+    QCOMPARE(at(name->valueSpan), QStringLiteral("2:44-2:48@52-56"));
+    const Attribute *start = body->attribute(QStringLiteral("startImmediately"));
+    QCOMPARE(slice(start->valueSpan), QStringLiteral("t"));
+    QCOMPARE(slice(start->names->first().second), QStringLiteral("t"));
+    // Text, the command and each argument.
+    QCOMPARE(action->text, QStringLiteral("  yuki.speak(\"Hi there\", 0.5) "));
+    QVERIFY(action->command);
+    const script::Command &c = *action->command;
+    QCOMPARE(slice(c.span), QStringLiteral("yuki.speak(\"Hi there\", 0.5)"));
+    QCOMPARE(slice(c.entitySpan), QStringLiteral("yuki"));
+    QCOMPARE(slice(c.nameSpan), QStringLiteral("speak"));
+    QCOMPARE(slice(c.argsSpan), QStringLiteral("(\"Hi there\", 0.5)"));
+    QCOMPARE(c.args.size(), 2);
+    QCOMPARE(slice(c.args[0].value.span), QStringLiteral("\"Hi there\""));
+    QCOMPARE(c.args[0].value.text, QStringLiteral("Hi there"));
+    QCOMPARE(at(c.args[1].value.span), QStringLiteral("5:47-5:50@170-173"));
+    QCOMPARE(c.args[1].value.number, 0.5);
+}
+
+void TestLanguage::sourceRangesNonAscii()
+{
+    // Columns count characters; offsets count UTF-8 bytes (é is 2 bytes, 😀 is 4).
+    const QString text = QStringLiteral(
+        "<MPML3D><Head><Entities><Entity type=\"human\" name=\"yuki\"/></Entities></Head>\n"
+        "<Body><Task name=\"t\">\n"
+        "<!-- café 😀 --><Action>yuki.speak(\"Olé 😀!\") yuki.oops()</Action>\n"
+        "</Task></Body></MPML3D>\n");
+    const CheckResult r = checkText(text, QStringLiteral("u.mpml3d"));
+    const Diagnostic *extra = findCode(r.diagnostics, QStringLiteral("syntax"));
+    QVERIFY2(extra, qPrintable(errorsOf(r.diagnostics)));
+    QCOMPARE(extra->range.start.line, 3);
+    // "<!-- café 😀 --><Action>yuki.speak(\"Olé 😀!\") " is 44 characters before "yuki.oops".
+    QCOMPARE(extra->range.start.column, 45);
+    const QByteArray bytes = text.toUtf8();
+    const qsizetype expectedOffset = bytes.indexOf("yuki.oops");
+    QCOMPARE(extra->range.start.offset, expectedOffset);
+}
+
+void TestLanguage::entityInText()
+{
+    // Entities in command text shift positions; ranges still land on the source.
+    const QString text = inDocument(
+        {}, QStringLiteral("<Task name=\"t\"><Action>yuki.speak(\"a &amp; b\", &quot;x&quot;)</Action></Task>"));
+    const CheckResult r = checkText(text, QStringLiteral("e.mpml3d"));
+    const Diagnostic *d = findCode(r.diagnostics, QStringLiteral("wrong-arguments"));
+    QVERIFY2(d, qPrintable(errorsOf(r.diagnostics)));
+    const QByteArray bytes = text.toUtf8();
+    QCOMPARE(d->range.start.offset, bytes.indexOf("&quot;x&quot;"));
+    QCOMPARE(d->range.end.offset, bytes.indexOf("&quot;x&quot;") + 13);
+}
+
+void TestLanguage::typographicQuoteFix()
+{
+    const QString text = inDocument(
+        {}, QStringLiteral("<Task name=\"t\"><Action>yuki.speak(“Hello”)</Action></Task>"));
+    const CheckResult r = checkText(text, QStringLiteral("q.mpml3d"));
+    int count = 0;
+    QString fixed = text;
+    // Apply the fixes from the last to the first so offsets stay valid.
+    Diagnostics quotes;
+    for (const Diagnostic &d : r.diagnostics)
+        if (d.code == u"typographic-quote")
+            quotes.append(d);
+    QCOMPARE(quotes.size(), 2);
+    const QByteArray bytes = text.toUtf8();
+    QCOMPARE(quotes[0].range.start.offset, bytes.indexOf("“"));
+    QCOMPARE(quotes[0].range.end.offset, bytes.indexOf("“") + 3);
+    QCOMPARE(quotes[1].range.start.offset, bytes.indexOf("”"));
+    for (qsizetype i = quotes.size() - 1; i >= 0; --i) {
+        QVERIFY(quotes[i].fix);
+        fixed = applyFix(fixed, *quotes[i].fix);
+        ++count;
+    }
+    QVERIFY(fixed.contains(QStringLiteral("yuki.speak(\"Hello\")")));
+    const CheckResult after = checkText(fixed, QStringLiteral("q.mpml3d"));
+    QVERIFY2(!hasErrors(after.diagnostics), qPrintable(errorsOf(after.diagnostics)));
+}
+
+void TestLanguage::typographicAttributeQuoteFix()
+{
+    const QString text = inDocument({}, QStringLiteral("<Task name=″t″><Action>yuki.wait(1)</Action></Task>"));
+    const CheckResult r = checkText(text, QStringLiteral("q.mpml3d"));
+    const Diagnostic *d = findCode(r.diagnostics, QStringLiteral("typographic-quote"));
+    QVERIFY2(d && d->fix, qPrintable(errorsOf(r.diagnostics)));
+    QCOMPARE(d->fix->edits.size(), 2);
+    const QString fixed = applyFix(text, *d->fix);
+    QVERIFY(fixed.contains(QStringLiteral("<Task name=\"t\">")));
+    QVERIFY(!hasErrors(checkText(fixed, QStringLiteral("q.mpml3d")).diagnostics));
+}
+
+void TestLanguage::didYouMeanFixes()
+{
+    const QString text = inDocument(
+        {}, QStringLiteral("<Task name=\"t\" priorty=\"2\"><Actoin>yuki.speek(\"Hi\")</Actoin></Task>"));
+    QString fixed = text;
+    for (int round = 0; round < 3; ++round) {
+        const CheckResult r = checkText(fixed, QStringLiteral("f.mpml3d"));
+        const auto it = std::find_if(r.diagnostics.begin(), r.diagnostics.end(),
+                                     [](const Diagnostic &d) { return d.fix.has_value(); });
+        if (it == r.diagnostics.end())
+            break;
+        fixed = applyFix(fixed, *it->fix);
+    }
+    QVERIFY(fixed.contains(QStringLiteral("priority=\"2\"")));
+    QVERIFY(fixed.contains(QStringLiteral("<Action>yuki.speak(\"Hi\")</Action>")));
+    const CheckResult after = checkText(fixed, QStringLiteral("f.mpml3d"));
+    QVERIFY2(!hasErrors(after.diagnostics), qPrintable(errorsOf(after.diagnostics)));
+}
+
+void TestLanguage::schemaMatchesRegistry()
+{
+    const QByteArray onDisk = readAll(sourcePath(QStringLiteral("resources/schema/mpml3d.xsd")));
+    QVERIFY2(onDisk == generateXsd(),
+             "resources/schema/mpml3d.xsd differs from `mpml3d schema`: regenerate it with "
+             "mpml3d schema > resources/schema/mpml3d.xsd and review the diff");
+}
+
+void TestLanguage::referenceMatchesRegistry()
+{
+    const QByteArray onDisk = readAll(sourcePath(QStringLiteral("resources/doc/language-reference.md")));
+    QVERIFY2(onDisk == generateReference(),
+             "resources/doc/language-reference.md differs from `mpml3d reference`: regenerate "
+             "it and review the diff");
+}
+
+void TestLanguage::referenceDocumentsEverything()
+{
+    const QString md = QString::fromUtf8(generateReference());
+    const lang::Registry &r = lang::Registry::builtin();
+    for (const lang::ElementSpec &e : r.elements()) {
+        QVERIFY2(md.contains(QStringLiteral("### %1\n").arg(e.name)), qPrintable(e.name));
+        for (const lang::AttributeSpec &a : e.attributes) {
+            QVERIFY2(!a.doc.isEmpty(), qPrintable(e.name + u'.' + a.name));
+            QVERIFY2(md.contains(QStringLiteral("| `%1` |").arg(a.name)), qPrintable(a.name));
+        }
+    }
+    for (const lang::EntityTypeSpec &t : r.entityTypes()) {
+        for (const lang::CommandSpec &c : t.commands) {
+            QVERIFY2(md.contains(QStringLiteral("#### `%1.%2`").arg(t.name, c.signature())),
+                     qPrintable(c.name));
+            // Each command's example is itself a valid command.
+            QVERIFY2(script::parseCommand(c.example).value, qPrintable(c.example));
+        }
+        for (const lang::StateSpec &s : t.states)
+            QVERIFY2(md.contains(QStringLiteral("| `%1` |").arg(s.name)), qPrintable(s.name));
+    }
+}
+
+void TestLanguage::examplesCheckClean_data()
+{
+    QTest::addColumn<QString>("path");
+    const QDir dir(sourcePath(QStringLiteral("examples")));
+    const QStringList files = dir.entryList({QStringLiteral("*.mpml3d")}, QDir::Files, QDir::Name);
+    QVERIFY(files.size() >= 3);
+    for (const QString &f : files)
+        QTest::newRow(qPrintable(f)) << dir.absoluteFilePath(f);
+}
+
+void TestLanguage::examplesCheckClean()
+{
+    QFETCH(QString, path);
+    const ResourceLocator resources;
+    const CheckResult r = checkFile(path, &resources);
+    QVERIFY2(!hasErrors(r.diagnostics), qPrintable(errorsOf(r.diagnostics)));
+    // Only resource warnings (characters arrive with the engine) are tolerated.
+    for (const Diagnostic &d : r.diagnostics)
+        QVERIFY2(d.code == u"missing-resource", qPrintable(d.message));
+}
+
+void TestLanguage::nestingLimit()
+{
+    QString deep = QStringLiteral("<MPML3D><Body><Task name=\"t\">");
+    for (int i = 0; i < 300; ++i)
+        deep += QStringLiteral("<Sequential>");
+    for (int i = 0; i < 300; ++i)
+        deep += QStringLiteral("</Sequential>");
+    deep += QStringLiteral("</Task></Body></MPML3D>");
+    const CheckResult r = checkText(deep, QStringLiteral("deep.mpml3d"));
+    const Diagnostic *d = findCode(r.diagnostics, QStringLiteral("too-deep"));
+    QVERIFY(d);
+    QVERIFY(d->message.contains(QStringLiteral("256")));
+    QVERIFY(r.document->elements.size() <= 258);
+}
+
+void TestLanguage::billionLaughs()
+{
+    QString doc = QStringLiteral("<?xml version=\"1.0\"?>\n<!DOCTYPE MPML3D [\n<!ENTITY lol \"lol\">\n");
+    for (int i = 1; i <= 9; ++i) {
+        QString refs;
+        for (int k = 0; k < 10; ++k)
+            refs += QStringLiteral("&lol%1;").arg(i == 1 ? QString() : QString::number(i - 1));
+        doc += QStringLiteral("<!ENTITY lol%1 \"%2\">\n").arg(i).arg(refs);
+    }
+    doc += QStringLiteral("]>\n<MPML3D><Head><Title>&lol9;</Title></Head></MPML3D>\n");
+    QElapsedTimer timer;
+    timer.start();
+    const CheckResult r = checkText(doc, QStringLiteral("lol.mpml3d"));
+    QVERIFY(hasErrors(r.diagnostics));
+    QVERIFY(findCode(r.diagnostics, QStringLiteral("xml-dtd")));
+    // Nothing was expanded to a billion characters.
+    for (const Element &e : r.document->elements)
+        QVERIFY(e.text.size() < 100000);
+}
+
+void TestLanguage::doctypeAndExternalEntities()
+{
+    const QString doc = QStringLiteral(
+        "<?xml version=\"1.0\"?>\n"
+        "<!DOCTYPE MPML3D [ <!ENTITY secret SYSTEM \"file:///etc/passwd\"> ]>\n"
+        "<MPML3D><Head><Title>&secret;</Title></Head></MPML3D>\n");
+    const CheckResult r = checkText(doc, QStringLiteral("xxe.mpml3d"));
+    const Diagnostic *dtd = findCode(r.diagnostics, QStringLiteral("xml-dtd"));
+    QVERIFY(dtd);
+    QCOMPARE(dtd->range.start.line, 2);
+    const Diagnostic *ent = findCode(r.diagnostics, QStringLiteral("xml-entity"));
+    QVERIFY(ent);
+    QVERIFY2(ent->message.contains(QStringLiteral("&secret;")), qPrintable(ent->message));
+    QCOMPARE(ent->range.start.line, 3);
+    for (const Element &e : r.document->elements)
+        QVERIFY(!e.text.contains(QStringLiteral("root:")));
+    // An undeclared entity without any DTD.
+    const CheckResult plain = checkText(
+        inDocument({}, QStringLiteral("<Task name=\"t\"><Action>yuki.speak(\"&nbsp;\")</Action></Task>")),
+        QStringLiteral("n.mpml3d"));
+    QVERIFY(hasErrors(plain.diagnostics));
+}
+
+void TestLanguage::sizeLimit()
+{
+    ParseLimits limits;
+    limits.maxBytes = 1000;
+    const Parser parser(lang::Registry::builtin(), limits);
+    const auto doc = parser.parse(QByteArray(2000, ' '), QStringLiteral("big.mpml3d"));
+    QCOMPARE(doc->diagnostics.size(), 1);
+    QCOMPARE(doc->diagnostics.first().code, QStringLiteral("too-large"));
+}
+
+void TestLanguage::invalidUtf8()
+{
+    QByteArray bytes = "<MPML3D>\n<Head><Title>caf\xe9</Title></Head></MPML3D>\n";
+    const auto doc = Parser().parse(bytes, QStringLiteral("latin1.mpml3d"));
+    QCOMPARE(doc->diagnostics.size(), 1);
+    const Diagnostic &d = doc->diagnostics.first();
+    QCOMPARE(d.code, QStringLiteral("encoding"));
+    QCOMPARE(d.range.start.line, 2);
+    QCOMPARE(d.range.start.column, 17);
+}
+
+QTEST_GUILESS_MAIN(TestLanguage)
+#include "tst_language.moc"
