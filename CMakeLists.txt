@@ -10,14 +10,16 @@ option(MPML3D_WERROR "Treat warnings as errors" OFF)
 option(MPML3D_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MPML3D_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 option(MPML3D_BENCH "Build the Google Benchmark targets" ON)
-set(MPML3D_FUZZER_BINARY "" CACHE FILEPATH
-    "A fuzz_script binary built by the asan preset; CTest runs it for a short time")
 
 add_library(mpml3d_warnings INTERFACE)
 target_compile_options(mpml3d_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                        $<$<BOOL:${MPML3D_WERROR}>:-Werror>)
 add_library(mpml3d::warnings ALIAS mpml3d_warnings)
 
+if(MPML3D_FUZZ)
+  # Coverage feedback for libFuzzer in every library the fuzzers link.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 if(MPML3D_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

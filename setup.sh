@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # MPML3D Studio set-up on Debian 12: installs what is missing, configures and builds.
-#   ./setup.sh            install, build, then run the main job (check + open the IDE
-#                         on the default example when a display exists)
-#   ./setup.sh test       install, build, run every test through CTest
+#   ./setup.sh            install, build (preset default), then run the main job:
+#                         `mpml3d check` on the examples (and the IDE once it exists)
+#   ./setup.sh test       install, build the ci and asan presets, run every test (CTest)
 #   ./setup.sh deps       only install the Debian packages (and the npm test data)
-# Environment: PRESET (default "default"; CI uses "ci"), JOBS (default: nproc).
+#   ./setup.sh build      install and build one preset (PRESET, default "default")
+# Environment: JOBS (default: nproc).
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -40,32 +41,39 @@ install_deps() {
   fi
 }
 
-PRESET=${PRESET:-default}
 JOBS=${JOBS:-$(nproc)}
 
-build() {
-  cmake --preset "$PRESET" >/dev/null
-  cmake --build --preset "$PRESET" -j"$JOBS"
+build() { # PRESET
+  cmake --preset "$1" >/dev/null
+  cmake --build --preset "$1" -j"$JOBS"
 }
 
-bindir() { echo "build/$PRESET"; }
+run_tests() { # PRESET
+  echo "setup: running the $1 tests"
+  (cd "build/$1" && ctest --output-on-failure -j"$JOBS" --timeout 900)
+}
 
 case "${1:-run}" in
   deps) install_deps ;;
-  build) install_deps; build ;;
+  build) install_deps; build "${PRESET:-default}" ;;
   test)
-    install_deps; build
-    cd "$(bindir)"
-    ctest --output-on-failure -j"$JOBS" --timeout 900
+    # The whole suite twice: warnings as errors (ci), then under ASan + UBSan with the
+    # script fuzzer (asan).
+    install_deps
+    build ci
+    run_tests ci
+    build asan
+    run_tests asan
     ;;
   run)
-    install_deps; build
-    "$(bindir)/app/mpml3d" check examples/*.mpml3d
-    if [ -x "$(bindir)/app/mpml3d-studio" ]; then
+    install_deps
+    build default
+    build/default/app/mpml3d check examples/*.mpml3d
+    if [ -x build/default/app/mpml3d-studio ]; then
       if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
-        exec "$(bindir)/app/mpml3d-studio" examples/yuki-and-ken.mpml3d
+        exec build/default/app/mpml3d-studio examples/yuki-and-ken.mpml3d
       else
-        echo "setup: no display; run $(bindir)/app/mpml3d-studio under a desktop session"
+        echo "setup: no display; run build/default/app/mpml3d-studio in a desktop session"
       fi
     fi
     ;;

@@ -5,6 +5,7 @@
 #include <QStringDecoder>
 #include <QXmlStreamReader>
 
+#include <algorithm>
 #include <functional>
 
 namespace mpml3d {
@@ -28,6 +29,7 @@ std::shared_ptr<const Document> failedDocument(const QString &fileName, const QS
 {
     auto doc = std::make_shared<Document>();
     doc->fileName = fileName;
+    doc->sourceMap = SourceMap(doc->text); // one empty line: positions stay valid
     Diagnostic d;
     d.code = code;
     d.message = message;
@@ -83,8 +85,9 @@ private:
             case QXmlStreamReader::StartElement: {
                 const qsizetype lt = std::max<qsizetype>(0, text.lastIndexOf(u'<', end - 1));
                 Element e;
-                e.name = r.qualifiedName().toString();
-                e.spec = m_registry.element(e.name);
+                const QStringView qname = r.qualifiedName();
+                e.spec = m_registry.element(qname);
+                e.name = e.spec ? e.spec->name : qname.toString(); // shared, no allocation
                 e.parent = stack.empty() ? -1 : stack.back();
                 e.depth = int(stack.size());
                 e.startTag = {lt, end};
@@ -207,7 +210,9 @@ private:
             while (i < tagEnd && !isXmlSpace(text[i]) && text[i] != u'=')
                 ++i;
             a.nameSpan = {nameBegin, i};
-            a.name = text.sliced(nameBegin, i - nameBegin);
+            const QStringView attrName = QStringView(text).sliced(nameBegin, i - nameBegin);
+            a.spec = e.spec ? e.spec->attribute(attrName) : nullptr;
+            a.name = a.spec ? a.spec->name : attrName.toString();
             // Namespace declarations are the reader's business, not the script's.
             const bool declaration = a.name == u"xmlns" || a.name.startsWith(u"xmlns:");
             while (i < tagEnd && text[i] != u'"' && text[i] != u'\'')
@@ -229,7 +234,6 @@ private:
                 a.value = decodeXmlText(QStringView(text).sliced(valueBegin, valueEnd - valueBegin), true);
             }
             ++k;
-            a.spec = e.spec ? e.spec->attribute(a.name) : nullptr;
             e.attributes.push_back(std::move(a));
         }
     }
@@ -334,12 +338,43 @@ private:
         return m;
     }
 
+    /// Maps spans of a decoded string back to the source, building the offset table once.
+    class SpanMap
+    {
+    public:
+        SpanMap(qsizetype rawBegin, QStringView raw, qsizetype decodedSize, bool attribute)
+            : m_begin(rawBegin)
+        {
+            if (raw.size() != decodedSize || raw.contains(u'&'))
+                decodeXmlText(raw, attribute, &m_map);
+        }
+        qsizetype operator()(qsizetype i) const
+        {
+            if (m_map.empty())
+                return m_begin + i;
+            return m_begin + m_map[size_t(std::clamp<qsizetype>(i, 0, qsizetype(m_map.size()) - 1))];
+        }
+
+    private:
+        qsizetype m_begin;
+        std::vector<qsizetype> m_map;
+    };
+
     void parseScripts(Element &e)
     {
         for (Attribute &a : e.attributes) {
             if (!a.spec)
                 continue;
-            auto map = [&](Span s) { return m_doc.valueSpan(a, s); };
+            const lang::ValueType type = a.spec->type;
+            if (type != lang::ValueType::EventRefList && type != lang::ValueType::TaskRefList &&
+                type != lang::ValueType::Condition)
+                continue;
+            const SpanMap offsets(a.valueSpan.begin,
+                                  QStringView(m_doc.text).sliced(a.valueSpan.begin, a.valueSpan.end - a.valueSpan.begin),
+                                  a.value.size(), true);
+            auto map = [&](Span s) {
+                return s.isValid() ? Span{offsets(s.begin), offsets(s.end)} : Span{};
+            };
             switch (a.spec->type) {
             case lang::ValueType::EventRefList: {
                 auto parsed = script::parseEventRefs(a.value);
@@ -378,7 +413,34 @@ private:
         }
         if (!e.spec)
             return;
-        auto map = [&](Span s) { return m_doc.textSpan(e, s); };
+        // Element text: one table for the whole text when any run holds entities.
+        std::vector<qsizetype> table;
+        const bool verbatim = std::all_of(e.textSegments.begin(), e.textSegments.end(),
+                                          [](const TextSegment &t) { return t.verbatim; });
+        if (!verbatim) {
+            table.reserve(size_t(e.text.size() + 1));
+            std::vector<qsizetype> segMap;
+            for (const TextSegment &t : e.textSegments) {
+                const QStringView raw = QStringView(m_doc.text).sliced(t.raw.begin, t.raw.end - t.raw.begin);
+                if (t.verbatim) {
+                    for (qsizetype k = 0; k < raw.size(); ++k)
+                        table.push_back(t.raw.begin + k);
+                } else {
+                    decodeXmlText(raw, false, &segMap);
+                    for (size_t k = 0; k + 1 < segMap.size(); ++k)
+                        table.push_back(t.raw.begin + segMap[k]);
+                }
+            }
+            table.push_back(e.textSegments.empty() ? e.startTag.end : e.textSegments.back().raw.end);
+        }
+        auto toSource = [&](qsizetype i) {
+            if (verbatim)
+                return m_doc.textToSource(e, i);
+            return table[size_t(std::clamp<qsizetype>(i, 0, qsizetype(table.size()) - 1))];
+        };
+        auto map = [&](Span s) {
+            return s.isValid() ? Span{toSource(s.begin), toSource(s.end)} : Span{};
+        };
         if (e.spec->content == lang::Content::Command) {
             auto parsed = script::parseCommand(e.text);
             if (e.textSegments.empty()) {
@@ -426,18 +488,17 @@ private:
 
 QString decodeXmlText(QStringView raw, bool attribute, std::vector<qsizetype> *map)
 {
-    QString out;
-    out.reserve(raw.size());
+    QString out(raw.size(), Qt::Uninitialized);
+    QChar *o = out.data();
+    qsizetype n = 0;
     if (map) {
         map->clear();
         map->reserve(size_t(raw.size() + 1));
     }
-    auto put = [&](QStringView s, qsizetype from) {
-        for (QChar c : s) {
-            out += c;
-            if (map)
-                map->push_back(from);
-        }
+    auto put = [&](QChar c, qsizetype from) {
+        o[n++] = c;
+        if (map)
+            map->push_back(from);
     };
     qsizetype i = 0;
     while (i < raw.size()) {
@@ -446,48 +507,47 @@ QString decodeXmlText(QStringView raw, bool attribute, std::vector<qsizetype> *m
             const qsizetype semi = raw.indexOf(u';', i);
             if (semi > i && semi - i <= 12) {
                 const QStringView name = raw.sliced(i + 1, semi - i - 1);
-                QString repl;
+                char32_t cp = 0;
                 if (name == u"lt")
-                    repl = QStringLiteral("<");
+                    cp = '<';
                 else if (name == u"gt")
-                    repl = QStringLiteral(">");
+                    cp = '>';
                 else if (name == u"amp")
-                    repl = QStringLiteral("&");
+                    cp = '&';
                 else if (name == u"quot")
-                    repl = QStringLiteral("\"");
+                    cp = '"';
                 else if (name == u"apos")
-                    repl = QStringLiteral("'");
+                    cp = '\'';
                 else if (name.startsWith(u'#')) {
                     bool ok = false;
-                    const uint cp = name.startsWith(u"#x") ? name.sliced(2).toUInt(&ok, 16)
-                                                           : name.sliced(1).toUInt(&ok, 10);
-                    if (ok && cp > 0 && cp <= 0x10FFFF)
-                        repl = QString::fromUcs4(reinterpret_cast<const char32_t *>(&cp), 1);
+                    const uint v = name.startsWith(u"#x") ? name.sliced(2).toUInt(&ok, 16)
+                                                         : name.sliced(1).toUInt(&ok, 10);
+                    if (ok && v > 0 && v <= 0x10FFFF)
+                        cp = v;
                 }
-                if (!repl.isEmpty()) {
-                    put(repl, i);
+                if (cp) {
+                    if (QChar::requiresSurrogates(cp)) {
+                        put(QChar(QChar::highSurrogate(cp)), i);
+                        put(QChar(QChar::lowSurrogate(cp)), i);
+                    } else {
+                        put(QChar(cp), i);
+                    }
                     i = semi + 1;
                     continue;
                 }
             }
         }
         if (c == u'\r') {
-            put(attribute ? u" " : u"\n", i);
+            put(attribute ? u' ' : u'\n', i);
             i += (i + 1 < raw.size() && raw[i + 1] == u'\n') ? 2 : 1;
             continue;
         }
-        if (attribute && (c == u'\n' || c == u'\t')) {
-            put(u" ", i);
-            ++i;
-            continue;
-        }
-        out += c;
-        if (map)
-            map->push_back(i);
+        put((attribute && (c == u'\n' || c == u'\t')) ? QChar(u' ') : c, i);
         ++i;
     }
     if (map)
         map->push_back(raw.size());
+    out.truncate(n);
     return out;
 }
 

@@ -1,8 +1,23 @@
 #include "script.h"
 
+#include <charconv>
+#include <type_traits>
+
 namespace mpml3d::script {
 
 namespace {
+
+/// Parses an ASCII decimal number (as the lexer accepts it) without QString's slow path.
+double toNumber(QStringView digits)
+{
+    char buffer[64];
+    const qsizetype n = std::min<qsizetype>(digits.size(), sizeof(buffer) - 1);
+    for (qsizetype i = 0; i < n; ++i)
+        buffer[i] = char(digits[i].unicode());
+    double v = 0;
+    std::from_chars(buffer, buffer + n, v);
+    return v;
+}
 
 bool isNameStart(QChar c) { return c.isLetter() || c == u'_'; }
 bool isNameChar(QChar c) { return c.isLetterOrNumber() || c == u'_'; }
@@ -17,7 +32,8 @@ struct Token
     enum class Kind { End, Name, Number, String, Punct, Error };
     Kind kind = Kind::End;
     Span span;
-    QString text; // name, number as written, string content, punctuation
+    QStringView text; ///< name, number as written, string content, punctuation
+    QString owned;    ///< backs `text` for a string with escapes
     double number = 0;
 };
 
@@ -41,7 +57,7 @@ public:
             while (m_i < m_s.size() && isNameChar(m_s[m_i]))
                 ++m_i;
             t.kind = Token::Kind::Name;
-            t.text = m_s.sliced(start, m_i - start).toString();
+            t.text = m_s.sliced(start, m_i - start);
         } else if (c.isDigit() || (c == u'.' && m_i + 1 < m_s.size() && m_s[m_i + 1].isDigit())) {
             lexNumber(t);
         } else if (c == u'"' || c == u'\'') {
@@ -55,21 +71,21 @@ public:
             for (const char *op : twoChar) {
                 if (m_i + 1 < m_s.size() && m_s[m_i] == QLatin1Char(op[0]) &&
                     m_s[m_i + 1] == QLatin1Char(op[1])) {
+                    t.text = m_s.sliced(m_i, 2);
                     m_i += 2;
-                    t.text = QString::fromLatin1(op);
                     t.span.end = m_i;
                     return t;
                 }
             }
             if (QStringView(u".,()[]=<>!+-*/%;").contains(c)) {
+                t.text = m_s.sliced(m_i, 1);
                 ++m_i;
-                t.text = c;
             } else {
                 ++m_i;
                 if (c.isHighSurrogate() && m_i < m_s.size())
                     ++m_i;
                 t.kind = Token::Kind::Error;
-                t.text = m_s.sliced(start, m_i - start).toString();
+                t.text = m_s.sliced(start, m_i - start);
                 m_problems.append({{start, m_i},
                                    QStringLiteral("syntax"),
                                    QStringLiteral("unexpected character '%1'").arg(t.text),
@@ -126,8 +142,8 @@ private:
             }
         }
         t.kind = Token::Kind::Number;
-        t.text = m_s.sliced(start, m_i - start).toString();
-        t.number = t.text.toDouble();
+        t.text = m_s.sliced(start, m_i - start);
+        t.number = toNumber(m_s.sliced(start, m_i - start));
         if (m_i < m_s.size() && isNameStart(m_s[m_i])) {
             qsizetype j = m_i;
             while (j < m_s.size() && isNameChar(m_s[j]))
@@ -147,6 +163,18 @@ private:
     {
         const qsizetype start = m_i;
         ++m_i;
+        // Fast path: a plain string without escapes is a slice of the text.
+        if (!typographicOpen) {
+            qsizetype j = m_i;
+            while (j < m_s.size() && m_s[j] != open && m_s[j] != u'\\')
+                ++j;
+            if (j < m_s.size() && m_s[j] == open) {
+                t.kind = Token::Kind::String;
+                t.text = m_s.sliced(m_i, j - m_i);
+                m_i = j + 1;
+                return;
+            }
+        }
         QString content;
         for (;;) {
             if (m_i >= m_s.size()) {
@@ -185,7 +213,8 @@ private:
             ++m_i;
         }
         t.kind = Token::Kind::String;
-        t.text = content;
+        t.owned = content;
+        t.text = t.owned;
     }
 
     QStringView m_s;
@@ -242,12 +271,19 @@ public:
         }
     }
 
-    bool expect(const char *p, const QString &what)
+    /// `what` describes the expected token; a callable is only called on failure.
+    template<typename What>
+    bool expect(const char *p, What &&what)
     {
         if (accept(p))
             return true;
+        QString w;
+        if constexpr (std::is_invocable_v<What>)
+            w = what();
+        else
+            w = QString::fromUtf8(what);
         if (m_tok.kind != Token::Kind::Error) // lexical errors are reported already
-            error(m_tok.span, QStringLiteral("expected %1 but found %2").arg(what, describe(m_tok)));
+            error(m_tok.span, QStringLiteral("expected %1 but found %2").arg(w, describe(m_tok)));
         else
             failed = true;
         return false;
@@ -261,11 +297,11 @@ public:
         switch (t.kind) {
         case Token::Kind::String:
             v.kind = Value::Kind::String;
-            v.text = t.text;
+            v.text = t.text.toString();
             break;
         case Token::Kind::Number:
             v.kind = Value::Kind::Number;
-            v.text = t.text;
+            v.text = t.text.toString();
             v.number = t.number;
             break;
         case Token::Kind::Name:
@@ -275,7 +311,7 @@ public:
             } else {
                 v.kind = Value::Kind::Identifier;
             }
-            v.text = t.text;
+            v.text = t.text.toString();
             break;
         case Token::Kind::Punct:
             if (t.text == u"-") {
@@ -286,7 +322,7 @@ public:
                     return std::nullopt;
                 }
                 v.kind = Value::Kind::Number;
-                v.text = QLatin1Char('-') + m_tok.text;
+                v.text = QLatin1Char('-') + m_tok.text.toString();
                 v.number = -m_tok.number;
                 v.span = {minus.begin, m_tok.span.end};
                 break;
@@ -414,7 +450,7 @@ public:
             ExprPtr inner = orExpr();
             if (!inner)
                 return nullptr;
-            if (!expect(")", QStringLiteral("')'")))
+            if (!expect(")", "')'"))
                 return nullptr;
             return inner;
         }
@@ -438,9 +474,9 @@ public:
                 return nullptr;
             }
             e->op = Expr::Op::State;
-            e->entity = t.text;
+            e->entity = t.text.toString();
             e->entitySpan = t.span;
-            e->state = m_tok.text;
+            e->state = m_tok.text.toString();
             e->stateSpan = m_tok.span;
             e->span = {t.span.begin, m_tok.span.end};
             advance();
@@ -599,11 +635,13 @@ Parsed<Command> parseCommand(QStringView text)
         return out;
     }
     p.take();
-    c.entity = entity.text;
+    c.entity = entity.text.toString();
     c.entitySpan = entity.span;
     c.span.begin = entity.span.begin;
-    if (!p.expect(".", QStringLiteral("'.' between the entity and the command (%1.command(...))")
-                           .arg(entity.text))) {
+    if (!p.expect(".", [&] {
+            return QStringLiteral("'.' between the entity and the command (%1.command(...))")
+                .arg(entity.text);
+        })) {
         out.problems = p.m_problems;
         return out;
     }
@@ -614,10 +652,10 @@ Parsed<Command> parseCommand(QStringView text)
         return out;
     }
     p.take();
-    c.name = name.text;
+    c.name = name.text.toString();
     c.nameSpan = name.span;
     const qsizetype open = p.peek().span.begin;
-    if (!p.expect("(", QStringLiteral("'(' after %1.%2").arg(c.entity, c.name))) {
+    if (!p.expect("(", [&] { return QStringLiteral("'(' after %1.%2").arg(c.entity, c.name); })) {
         out.problems = p.m_problems;
         return out;
     }
@@ -633,7 +671,7 @@ Parsed<Command> parseCommand(QStringView text)
                 p.take();
                 if (p.isPunct("=")) {
                     p.take();
-                    a.name = n.text;
+                    a.name = n.text.toString();
                     a.nameSpan = n.span;
                     sawNamed = true;
                 } else {
@@ -659,7 +697,7 @@ Parsed<Command> parseCommand(QStringView text)
     }
     if (!p.failed) {
         const qsizetype close = p.peek().span.end;
-        if (p.expect(")", QStringLiteral("',' or ')' in the argument list"))) {
+        if (p.expect(")", "',' or ')' in the argument list")) {
             c.argsSpan = {open, close};
             c.span.end = close;
             p.accept(";");
@@ -697,7 +735,7 @@ Parsed<Trigger> parseTrigger(QStringView text)
     const QString usage = t.kind == Trigger::Kind::OnEvent
                               ? QStringLiteral("onEvent(entity, \"state\", value)")
                               : QStringLiteral("onChange(entity, \"state\")");
-    if (p.expect("(", QStringLiteral("'(' after %1").arg(fn.text))) {
+    if (p.expect("(", [&] { return QStringLiteral("'(' after %1").arg(fn.text); })) {
         QList<Value> args;
         while (!p.failed) {
             std::optional<Value> v = p.value();
@@ -709,7 +747,7 @@ Parsed<Trigger> parseTrigger(QStringView text)
         }
         if (!p.failed) {
             const qsizetype close = p.peek().span.end;
-            if (p.expect(")", QStringLiteral("',' or ')'"))) {
+            if (p.expect(")", "',' or ')'")) {
                 t.span.end = close;
                 if (args.size() != arity) {
                     p.error({fn.span.begin, close},
@@ -780,7 +818,7 @@ Parsed<QList<EventRef>> parseEventRefs(QStringView text)
             break;
         }
         p.take();
-        r.name = n.text;
+        r.name = n.text.toString();
         r.nameSpan = n.span;
         r.span = n.span;
         if (p.accept("[")) {
@@ -791,10 +829,10 @@ Parsed<QList<EventRef>> parseEventRefs(QStringView text)
                 break;
             }
             p.take();
-            r.index = idx.text;
+            r.index = idx.text.toString();
             r.indexSpan = idx.span;
             const qsizetype close = p.peek().span.end;
-            if (!p.expect("]", QStringLiteral("']'")))
+            if (!p.expect("]", "']'"))
                 break;
             r.span.end = close;
         }
@@ -826,7 +864,7 @@ Parsed<QList<EventRef>> parseEventRefs(QStringView text)
         refs.append(r);
         if (p.atEnd())
             break;
-        if (!p.expect(",", QStringLiteral("',' between references")))
+        if (!p.expect(",", "',' between references"))
             break;
         if (p.atEnd())
             p.error(p.peek().span, QStringLiteral("expected a reference after ','"));
@@ -852,10 +890,10 @@ Parsed<QList<std::pair<QString, Span>>> parseNameList(QStringView text)
             break;
         }
         p.take();
-        names.append({n.text, n.span});
+        names.append({n.text.toString(), n.span});
         if (p.atEnd())
             break;
-        if (!p.expect(",", QStringLiteral("',' between names")))
+        if (!p.expect(",", "',' between names"))
             break;
     }
     out.problems = p.m_problems;

@@ -4,8 +4,9 @@
 #include "suggest.h"
 
 #include <QHash>
-#include <QRegularExpression>
+#include <QSet>
 
+#include <charconv>
 #include <cmath>
 #include <functional>
 
@@ -36,17 +37,38 @@ struct EntityInfo
 
 bool parseNumber(const QString &s, double *out = nullptr)
 {
-    bool ok = false;
-    const double v = s.trimmed().toDouble(&ok);
-    if (ok && out)
+    // The syntax of the schema's Number: optional sign, digits with an optional
+    // fraction, an optional exponent; white space around it.
+    const QString t = s.trimmed();
+    QByteArray ascii;
+    ascii.reserve(t.size());
+    for (QChar c : t) {
+        if (c.unicode() > 127)
+            return false;
+        ascii.append(char(c.unicode()));
+    }
+    const char *b = ascii.constData(), *e = b + ascii.size();
+    if (b != e && *b == '+')
+        ++b;
+    double v = 0;
+    const auto [end, ec] = std::from_chars(b, e, v);
+    if (ec != std::errc() || end != e || b == e || !std::isfinite(v))
+        return false;
+    if (out)
         *out = v;
-    return ok && std::isfinite(v);
+    return true;
 }
 
 bool parseInteger(const QString &s)
 {
-    static const QRegularExpression re(QStringLiteral("^\\s*[+-]?\\d+\\s*$"));
-    return re.match(s).hasMatch();
+    const QString t = s.trimmed();
+    qsizetype i = (!t.isEmpty() && (t[0] == u'+' || t[0] == u'-')) ? 1 : 0;
+    if (i >= t.size())
+        return false;
+    for (; i < t.size(); ++i)
+        if (t[i] < u'0' || t[i] > u'9')
+            return false;
+    return true;
 }
 
 bool parseBool(const QString &s)
@@ -112,6 +134,11 @@ public:
         m_diags = m_doc.diagnostics;
         if (m_doc.elements.empty())
             return m_diags;
+        m_inBody.assign(m_doc.elements.size(), 0);
+        for (size_t i = 0; i < m_doc.elements.size(); ++i) {
+            const int p = m_doc.elements[i].parent;
+            m_inBody[i] = p >= 0 && (m_inBody[size_t(p)] || el(p).name == u"Body");
+        }
         checkStructure(m_doc.root());
         collectEntities();
         collectActivities();
@@ -227,14 +254,18 @@ private:
 
     void checkAttributes(const Element &e)
     {
-        QStringList names;
-        for (const lang::AttributeSpec &s : e.spec->attributes)
-            names << s.name;
+        auto attributeNames = [&] {
+            QStringList names;
+            for (const lang::AttributeSpec &s : e.spec->attributes)
+                names << s.name;
+            return names;
+        };
         for (const Attribute &a : e.attributes) {
             // xml:lang, xsi:noNamespaceSchemaLocation and the like belong to XML itself.
             if (!a.spec && (a.name.startsWith(u"xml:") || a.name.startsWith(u"xsi:")))
                 continue;
             if (!a.spec) {
+                const QStringList names = attributeNames();
                 const QString suggestion = closestMatch(a.name, names);
                 Diagnostic &d = error(a.nameSpan, QStringLiteral("unknown-attribute"),
                                       QStringLiteral("<%1> has no attribute '%2'%3")
@@ -522,13 +553,7 @@ private:
         }
     }
 
-    bool isInBody(int i) const
-    {
-        for (int p = el(i).parent; p >= 0; p = el(p).parent)
-            if (el(p).name == u"Body")
-                return true;
-        return false;
-    }
+    bool isInBody(int i) const { return m_inBody[size_t(i)]; }
 
     QStringList activityNames(const std::function<bool(const Element &)> &filter = {}) const
     {
@@ -1010,136 +1035,147 @@ private:
     void checkCycles()
     {
         const int n = int(m_doc.elements.size());
-        // Node 2i: element i begins (a perception: fires); node 2i+1: element i ends.
-        std::vector<std::vector<std::pair<int, const EventRef *>>> edges(size_t(2 * n));
+        // Whether an activity can end in the instant it begins. Elements are in document
+        // order, so children follow their parent: walk backwards.
         std::vector<char> instant(size_t(n), 0);
-        std::function<bool(int)> computeInstant = [&](int i) -> bool {
+        for (int i = n - 1; i >= 0; --i) {
             const Element &e = el(i);
-            bool result;
+            if (!e.spec || !e.spec->activity)
+                continue;
             if (e.name == u"Action") {
-                result = isInstantLeaf(e);
-            } else {
-                result = true;
-                for (int c : e.children) {
-                    const bool ci = computeInstant(c);
-                    const Element &child = el(c);
-                    if (!child.spec || !child.spec->activity)
-                        continue;
-                    if (!ci || hasStartOn(child))
-                        result = false;
-                }
-                if (e.name == u"Selected" && e.children.empty())
-                    result = true;
+                instant[size_t(i)] = isInstantLeaf(e);
+                continue;
             }
-            instant[size_t(i)] = result;
-            return result;
+            bool all = true;
+            for (int c : e.children) {
+                const Element &child = el(c);
+                if (child.spec && child.spec->activity && (!instant[size_t(c)] || hasStartOn(child)))
+                    all = false;
+            }
+            instant[size_t(i)] = all && e.name != u"Perception";
+        }
+        // Zero-time edges. Node 2i: element i begins (a perception: fires); 2i+1: it ends.
+        struct Edge
+        {
+            int from, to;
+            const EventRef *link; ///< the start link, or null for the plot's own structure
         };
-        for (int t : m_doc.elementsNamed(QStringLiteral("Task")))
-            computeInstant(t);
+        std::vector<Edge> edges;
+        edges.reserve(size_t(3 * n));
+        std::vector<int> kids;
         for (int i = 0; i < n; ++i) {
             const Element &e = el(i);
-            if (!e.spec || !e.spec->activity || !isInBody(i))
+            if (!e.spec || !e.spec->activity || !m_inBody[size_t(i)])
                 continue;
-            if (instant[size_t(i)] && e.name != u"Perception")
-                edges[size_t(2 * i)].push_back({2 * i + 1, nullptr});
-            // Container structure.
-            std::vector<int> kids;
+            if (instant[size_t(i)])
+                edges.push_back({2 * i, 2 * i + 1, nullptr});
+            kids.clear();
             for (int c : e.children)
                 if (el(c).spec && el(c).spec->activity)
                     kids.push_back(c);
             if (e.name == u"Parallel") {
                 for (int c : kids)
                     if (!hasStartOn(el(c)))
-                        edges[size_t(2 * i)].push_back({2 * c, nullptr});
-            } else if (e.name == u"Sequential" || e.name == u"Task") {
-                if (!kids.empty() && !hasStartOn(el(kids.front())))
-                    edges[size_t(2 * i)].push_back({2 * kids.front(), nullptr});
+                        edges.push_back({2 * i, 2 * c, nullptr});
+            } else if ((e.name == u"Sequential" || e.name == u"Task") && !kids.empty()) {
+                if (!hasStartOn(el(kids.front())))
+                    edges.push_back({2 * i, 2 * kids.front(), nullptr});
                 for (size_t k = 0; k + 1 < kids.size(); ++k)
                     if (!hasStartOn(el(kids[k + 1])))
-                        edges[size_t(2 * kids[k] + 1)].push_back({2 * kids[k + 1], nullptr});
-                if (!kids.empty())
-                    edges[size_t(2 * kids.back() + 1)].push_back({2 * i + 1, nullptr});
+                        edges.push_back({2 * kids[k] + 1, 2 * kids[k + 1], nullptr});
+                edges.push_back({2 * kids.back() + 1, 2 * i + 1, nullptr});
             }
-            // Start links.
-            if (const Attribute *a = e.attribute(QStringLiteral("startOn")); a && a->eventRefs) {
-                for (const EventRef &r : *a->eventRefs) {
-                    auto it = m_activities.constFind(r.name);
-                    if (it == m_activities.constEnd() || r.hasIndex())
-                        continue;
-                    const int src = *it;
-                    const int node = el(src).name == u"Perception" ? 2 * src
-                                     : r.point == EventRef::Point::End ? 2 * src + 1
-                                                                       : 2 * src;
-                    if (el(src).name != u"Perception" && r.point == EventRef::Point::None)
-                        continue;
-                    edges[size_t(node)].push_back({2 * i, &r});
-                }
+            const Attribute *a = e.attribute(QStringLiteral("startOn"));
+            if (!a || !a->eventRefs)
+                continue;
+            for (const EventRef &r : *a->eventRefs) {
+                auto it = m_activities.constFind(r.name);
+                if (it == m_activities.constEnd() || r.hasIndex())
+                    continue;
+                const int src = *it;
+                const bool perception = el(src).name == u"Perception";
+                if (!perception && r.point == EventRef::Point::None)
+                    continue;
+                const int node = !perception && r.point == EventRef::Point::End ? 2 * src + 1 : 2 * src;
+                edges.push_back({node, 2 * i, &r});
             }
         }
-        // Tarjan's strongly connected components, iteratively.
+        if (std::none_of(edges.begin(), edges.end(), [](const Edge &x) { return x.link; }))
+            return; // no start link, no loop
+        // Compressed adjacency.
         const int nodes = 2 * n;
+        std::vector<int> first(size_t(nodes + 1), 0), target(edges.size());
+        for (const Edge &x : edges)
+            ++first[size_t(x.from + 1)];
+        for (int v = 0; v < nodes; ++v)
+            first[size_t(v + 1)] += first[size_t(v)];
+        {
+            std::vector<int> fill(first.begin(), first.end() - 1);
+            for (const Edge &x : edges)
+                target[size_t(fill[size_t(x.from)]++)] = x.to;
+        }
+        // Tarjan's strongly connected components, iteratively.
         std::vector<int> index(size_t(nodes), -1), low(size_t(nodes), 0), comp(size_t(nodes), -1);
         std::vector<char> onStack(size_t(nodes), 0);
         std::vector<int> stack;
+        std::vector<std::pair<int, int>> work;
         int counter = 0, comps = 0;
         for (int start = 0; start < nodes; ++start) {
-            if (index[size_t(start)] >= 0 || edges[size_t(start)].empty())
+            if (index[size_t(start)] >= 0 || first[size_t(start)] == first[size_t(start + 1)])
                 continue;
-            std::vector<std::pair<int, size_t>> work{{start, 0}};
+            work.assign(1, {start, first[size_t(start)]});
+            index[size_t(start)] = low[size_t(start)] = counter++;
+            stack.push_back(start);
+            onStack[size_t(start)] = 1;
             while (!work.empty()) {
                 auto &[v, next] = work.back();
-                if (next == 0 && index[size_t(v)] < 0) {
-                    index[size_t(v)] = low[size_t(v)] = counter++;
-                    stack.push_back(v);
-                    onStack[size_t(v)] = 1;
-                }
-                if (next < edges[size_t(v)].size()) {
-                    const int w = edges[size_t(v)][next++].first;
+                if (next < first[size_t(v + 1)]) {
+                    const int w = target[size_t(next++)];
                     if (index[size_t(w)] < 0) {
-                        work.push_back({w, 0});
+                        index[size_t(w)] = low[size_t(w)] = counter++;
+                        stack.push_back(w);
+                        onStack[size_t(w)] = 1;
+                        work.push_back({w, first[size_t(w)]});
                     } else if (onStack[size_t(w)]) {
                         low[size_t(v)] = std::min(low[size_t(v)], index[size_t(w)]);
                     }
                     continue;
                 }
-                if (low[size_t(v)] == index[size_t(v)]) {
+                const int finished = v;
+                if (low[size_t(finished)] == index[size_t(finished)]) {
                     int w;
                     do {
                         w = stack.back();
                         stack.pop_back();
                         onStack[size_t(w)] = 0;
                         comp[size_t(w)] = comps;
-                    } while (w != v);
+                    } while (w != finished);
                     ++comps;
                 }
-                const int finished = v;
                 work.pop_back();
                 if (!work.empty())
                     low[size_t(work.back().first)] =
                         std::min(low[size_t(work.back().first)], low[size_t(finished)]);
             }
         }
-        // A component with a link edge inside it loops; report each component once.
+        // A component that holds a start link loops; report each component once, at its
+        // first link, with the others as related places.
         QSet<int> reported;
-        for (int v = 0; v < nodes; ++v) {
-            for (const auto &[w, ref] : edges[size_t(v)]) {
-                if (!ref || comp[size_t(v)] != comp[size_t(w)] || reported.contains(comp[size_t(v)]))
-                    continue;
-                reported.insert(comp[size_t(v)]);
-                Diagnostic &d = error(ref->span, QStringLiteral("start-cycle"),
-                                      QStringLiteral("this start link closes a cycle in which no "
-                                                     "time passes ('%1' starts again in the same "
-                                                     "instant, forever); let something that takes "
-                                                     "time happen in between or remove the link")
-                                          .arg(el(w / 2).attributeValue(QStringLiteral("name"),
-                                                                        el(w / 2).name)));
-                // The other links of the same cycle.
-                for (int x = 0; x < nodes; ++x)
-                    for (const auto &[y, other] : edges[size_t(x)])
-                        if (other && other != ref && comp[size_t(x)] == comp[size_t(v)] &&
-                            comp[size_t(y)] == comp[size_t(v)])
-                            related(d, other->span, QStringLiteral("part of the same cycle"));
-            }
+        for (const Edge &x : edges) {
+            const int c = comp[size_t(x.from)];
+            if (!x.link || c != comp[size_t(x.to)] || reported.contains(c))
+                continue;
+            reported.insert(c);
+            const Element &looped = el(x.to / 2);
+            Diagnostic &d = error(x.link->span, QStringLiteral("start-cycle"),
+                                  QStringLiteral("this start link closes a cycle in which no "
+                                                 "time passes ('%1' starts again in the same "
+                                                 "instant, forever); let something that takes "
+                                                 "time happen in between or remove the link")
+                                      .arg(looped.attributeValue(QStringLiteral("name"), looped.name)));
+            for (const Edge &y : edges)
+                if (y.link && y.link != x.link && comp[size_t(y.from)] == c && comp[size_t(y.to)] == c)
+                    related(d, y.link->span, QStringLiteral("part of the same cycle"));
         }
     }
 
@@ -1149,6 +1185,7 @@ private:
     Diagnostics m_diags;
     QHash<QString, EntityInfo> m_entities;
     QHash<QString, int> m_activities;
+    std::vector<char> m_inBody;
 };
 
 } // namespace

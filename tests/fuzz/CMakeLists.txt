@@ -1,1 +1,19 @@
+# The script fuzzer, built by the asan preset (clang, libFuzzer, ASan + UBSan). CTest
+# runs it for a bounded time, seeded from the golden cases and the examples; a crash,
+# a leak, a hang (-timeout) or a sanitizer report fails the test.
+if(NOT MPML3D_FUZZ)
+  return()
+endif()
+add_executable(fuzz_script fuzz_script.cpp)
+target_link_libraries(fuzz_script PRIVATE mpml3d::runtime mpml3d::warnings)
+target_link_options(fuzz_script PRIVATE -fsanitize=fuzzer)
 
+set(MPML3D_FUZZ_SECONDS 45 CACHE STRING "How long CTest runs the script fuzzer")
+add_test(NAME fuzz_script
+         COMMAND ${CMAKE_COMMAND}
+           -DFUZZER=$<TARGET_FILE:fuzz_script>
+           -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/fuzz-work
+           -DSECONDS=${MPML3D_FUZZ_SECONDS}
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
+set_tests_properties(fuzz_script PROPERTIES TIMEOUT 120 LABELS fuzz)

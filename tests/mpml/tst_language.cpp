@@ -491,6 +491,14 @@ void TestLanguage::invalidUtf8()
     QCOMPARE(d.code, QStringLiteral("encoding"));
     QCOMPARE(d.range.start.line, 2);
     QCOMPARE(d.range.start.column, 17);
+
+    // A UTF-16 file is refused with a position inside the (empty) decoded text.
+    const auto utf16 = Parser().parse(QByteArray("\xff\xfe<\0M\0>\0", 8), QStringLiteral("u16.mpml3d"));
+    QCOMPARE(utf16->diagnostics.size(), 1);
+    QCOMPARE(utf16->diagnostics.first().code, QStringLiteral("encoding"));
+    QCOMPARE(utf16->diagnostics.first().range.start.line, 1);
+    QVERIFY(utf16->sourceMap.lineCount() >= 1);
+    QCOMPARE(utf16->sourceMap.pos(0).line, 1);
 }
 
 QTEST_GUILESS_MAIN(TestLanguage)

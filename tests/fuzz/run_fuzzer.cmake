@@ -1,0 +1,18 @@
+# Seeds a fresh corpus from the golden cases and the examples, then fuzzes for SECONDS.
+file(REMOVE_RECURSE ${WORK_DIR})
+file(MAKE_DIRECTORY ${WORK_DIR}/corpus ${WORK_DIR}/seeds ${WORK_DIR}/artifacts)
+file(GLOB _cases ${SOURCE_DIR}/tests/mpml/cases/*/script.mpml3d)
+file(GLOB _examples ${SOURCE_DIR}/examples/*.mpml3d)
+set(_i 0)
+foreach(_f IN LISTS _cases _examples)
+  math(EXPR _i "${_i} + 1")
+  file(COPY_FILE ${_f} ${WORK_DIR}/seeds/seed${_i}.mpml3d)
+endforeach()
+execute_process(
+  COMMAND ${FUZZER} -max_total_time=${SECONDS} -timeout=10 -rss_limit_mb=2048 -max_len=16384
+          -dict=${SOURCE_DIR}/tests/fuzz/mpml3d.dict -artifact_prefix=${WORK_DIR}/artifacts/
+          -print_final_stats=1 ${WORK_DIR}/corpus ${WORK_DIR}/seeds
+  RESULT_VARIABLE _rc)
+if(NOT _rc EQUAL 0)
+  message(FATAL_ERROR "the fuzzer found a problem (exit ${_rc}); the input is in ${WORK_DIR}/artifacts")
+endif()
