@@ -66,6 +66,7 @@ private:
         const QString &text = m_doc.text;
         QXmlStreamReader r(text);
         r.setNamespaceProcessing(true);
+        m_doc.elements.reserve(size_t(text.size() / 48 + 16));
         r.setEntityExpansionLimit(m_limits.maxEntityExpansion);
         std::vector<int> stack;
         qsizetype prevEnd = 0;
@@ -129,7 +130,14 @@ private:
                 Element &e = m_doc.elements[size_t(stack.back())];
                 TextSegment seg;
                 seg.decodedBegin = e.text.size();
-                seg.raw = r.isCDATA() ? Span{prevEnd + 9, end - 3} : Span{prevEnd, end};
+                // The reader has already consumed the '<' that ends a run of text.
+                if (r.isCDATA()) {
+                    const qsizetype open = text.indexOf(QStringLiteral("<![CDATA["), prevEnd);
+                    const qsizetype close = text.lastIndexOf(QStringLiteral("]]>"), end);
+                    seg.raw = {open + 9, std::max(open + 9, close)};
+                } else {
+                    seg.raw = {prevEnd, end > prevEnd && text[end - 1] == u'<' ? end - 1 : end};
+                }
                 const QStringView t = r.text();
                 seg.verbatim = seg.raw.end - seg.raw.begin == t.size() &&
                                (r.isCDATA() || !QStringView(text).sliced(seg.raw.begin, t.size()).contains(u'&'));
@@ -309,7 +317,8 @@ private:
 
     // ---- the command language ----------------------------------------------------------
 
-    void report(const QList<Problem> &problems, const std::function<Span(Span)> &map)
+    template<typename Map>
+    void report(const QList<Problem> &problems, const Map &map)
     {
         for (const Problem &p : problems) {
             const Span s = map(p.span);
@@ -320,22 +329,24 @@ private:
         }
     }
 
-    static script::Value mapValue(script::Value v, const std::function<Span(Span)> &map)
+    template<typename Map>
+    static script::Value mapValue(script::Value v, const Map &map)
     {
         v.span = map(v.span);
         return v;
     }
 
-    static script::ExprPtr mapExpr(const script::ExprPtr &e, const std::function<Span(Span)> &map)
+    /// Rewrites the spans of a freshly parsed (so uniquely owned) tree in place.
+    template<typename Map>
+    static void mapExpr(const script::ExprPtr &e, const Map &map)
     {
-        auto m = std::make_shared<script::Expr>(*e);
-        m->span = map(e->span);
-        m->entitySpan = map(e->entitySpan);
-        m->stateSpan = map(e->stateSpan);
-        m->literal.span = map(e->literal.span);
-        for (auto &op : m->operands)
-            op = mapExpr(op, map);
-        return m;
+        script::Expr &m = *std::const_pointer_cast<script::Expr>(e);
+        m.span = map(m.span);
+        m.entitySpan = map(m.entitySpan);
+        m.stateSpan = map(m.stateSpan);
+        m.literal.span = map(m.literal.span);
+        for (const auto &op : m.operands)
+            mapExpr(op, map);
     }
 
     /// Maps spans of a decoded string back to the source, building the offset table once.
@@ -403,8 +414,10 @@ private:
             case lang::ValueType::Condition: {
                 auto parsed = script::parseCondition(a.value);
                 report(parsed.problems, map);
-                if (parsed.value)
-                    a.condition = mapExpr(*parsed.value, map);
+                if (parsed.value) {
+                    mapExpr(*parsed.value, map);
+                    a.condition = *parsed.value;
+                }
                 break;
             }
             default:
@@ -448,6 +461,7 @@ private:
                 for (Problem &p : parsed.problems)
                     p.span = {-2, -2};
                 report(parsed.problems, [&](Span) { return e.startTag; });
+                (void)map;
             } else {
                 report(parsed.problems, map);
             }

@@ -86,6 +86,22 @@ QStringList Registry::elementNames() const
     return names;
 }
 
+qsizetype utteranceWordCount(QStringView text)
+{
+    qsizetype count = 0;
+    bool inWord = false, hasLetter = false;
+    for (QChar c : text) {
+        if (c.isSpace()) {
+            count += inWord && hasLetter;
+            inWord = hasLetter = false;
+        } else {
+            inWord = true;
+            hasLetter = hasLetter || c.isLetterOrNumber();
+        }
+    }
+    return count + (inWord && hasLetter);
+}
+
 QList<std::pair<qsizetype, qsizetype>> utteranceWords(QStringView text)
 {
     QList<std::pair<qsizetype, qsizetype>> words;

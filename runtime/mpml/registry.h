@@ -175,5 +175,6 @@ private:
 /// maximal runs of non-space characters holding at least one letter or digit.
 /// Returns [begin, end) index pairs into `text`.
 QList<std::pair<qsizetype, qsizetype>> utteranceWords(QStringView text);
+qsizetype utteranceWordCount(QStringView text); ///< utteranceWords(text).size(), without a list
 
 } // namespace mpml3d::lang

@@ -5,6 +5,7 @@
 
 #include <QHash>
 #include <QSet>
+#include <QVarLengthArray>
 
 #include <charconv>
 #include <cmath>
@@ -685,7 +686,7 @@ private:
             const int index = r.numericIndex();
             const script::Command &c = *target.command;
             const QString text = c.args.isEmpty() ? QString() : c.args.first().value.text;
-            const qsizetype words = lang::utteranceWords(text).size();
+            const qsizetype words = lang::utteranceWordCount(text);
             if (index < 1 || index > words) {
                 Diagnostic &d = error(r.indexSpan, QStringLiteral("invalid-subaction"),
                                       index < 1 ? QStringLiteral("words are numbered from 1")
@@ -746,18 +747,18 @@ private:
             return;
         }
         QList<const script::Argument *> positional;
-        QSet<QString> seen;
+        QVarLengthArray<QStringView, 8> seen;
         for (const script::Argument &a : c.args) {
             if (a.name.isEmpty()) {
                 positional.append(&a);
                 continue;
             }
-            if (seen.contains(a.name)) {
+            if (std::find(seen.begin(), seen.end(), QStringView(a.name)) != seen.end()) {
                 error(a.nameSpan, QStringLiteral("wrong-arguments"),
                       QStringLiteral("'%1' is given twice").arg(a.name));
                 continue;
             }
-            seen.insert(a.name);
+            seen.append(a.name);
             if (const lang::ArgSpec *opt = spec->option(a.name)) {
                 checkArgument(*target, *spec, *opt, a.value);
             } else if (spec->adverbArgs) {
