@@ -16,7 +16,7 @@ const Attribute *Element::attribute(QStringView n) const
 QString Element::attributeValue(QStringView n, const QString &fallback) const
 {
     const Attribute *a = attribute(n);
-    return a ? a->value : fallback;
+    return a ? a->value.toString() : fallback;
 }
 
 bool Element::hasNonBlankText() const

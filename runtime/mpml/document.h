@@ -6,7 +6,9 @@
 #include "sourcemap.h"
 
 #include <QString>
+#include <deque>
 #include <memory>
+#include <span>
 #include <optional>
 #include <vector>
 
@@ -15,18 +17,19 @@ namespace mpml3d {
 /// A span of the document's text: UTF-16 indices [begin, end) into Document::text().
 using script::Span;
 
-/// One attribute as written: its name, its decoded value and where both stand.
+/// One attribute as written: its name, its decoded value and where both stand. Names
+/// and values are views into the document (its text, or its pool of decoded strings).
 struct Attribute
 {
-    QString name;
-    QString value;  ///< after entity and white-space normalization
+    QStringView name;
+    QStringView value; ///< after entity and white-space normalization
     Span nameSpan;
-    Span valueSpan; ///< the raw value, inside the quotes
+    Span valueSpan;    ///< the raw value, inside the quotes
     const lang::AttributeSpec *spec = nullptr; ///< null for an unknown attribute
 
     // Parsed forms, by the attribute's registry type (spans are document spans).
     std::optional<QList<script::EventRef>> eventRefs;                ///< EventRefList
-    std::optional<QList<std::pair<QString, Span>>> names;            ///< TaskRefList
+    std::optional<QList<std::pair<QStringView, Span>>> names;        ///< TaskRefList
     script::ExprPtr condition;                                       ///< Condition
 };
 
@@ -38,30 +41,34 @@ struct TextSegment
     bool verbatim = true;       ///< decoded text equals the raw text (no entity, no CR)
 };
 
-/// An element of the document, with its place in the tree and the source.
+/// An element of the document, with its place in the tree and the source. The spans of
+/// children, attributes and text runs point into storage the Document owns.
 struct Element
 {
     QString name;
     const lang::ElementSpec *spec = nullptr; ///< null for an unknown element
     int parent = -1;
     int depth = 0;
-    std::vector<int> children;
-    std::vector<Attribute> attributes;
+    std::span<const int> children;
+    std::span<const Attribute> attributes;
 
     Span span;      ///< from '<' of the start tag to after '>' of the end tag
     Span startTag;  ///< the start tag
     Span nameSpan;  ///< the name in the start tag
     Span endTag;    ///< the end tag; equals the start tag for <empty/>
 
-    QString text;   ///< the element's own character data (not its children's), concatenated
-    std::vector<TextSegment> textSegments;
+    QStringView text; ///< the element's own character data (not its children's), concatenated
+    std::span<const TextSegment> textSegments;
 
-    std::optional<script::Command> command; ///< Action: the parsed command (document spans)
-    std::optional<script::Trigger> trigger; ///< Perception: the parsed trigger
+    const script::Command *command = nullptr; ///< Action: the parsed command (document spans)
+    const script::Trigger *trigger = nullptr; ///< Perception: the parsed trigger
 
     const Attribute *attribute(QStringView name) const;
     QString attributeValue(QStringView name, const QString &fallback = {}) const;
     bool hasNonBlankText() const;
+
+    // Where the spans above start in the Document's storage (used while parsing).
+    qsizetype childBegin = 0, attributeBegin = 0, segmentBegin = 0;
 };
 
 /// A parsed MPML3D document: the XML tree with exact source ranges, the parsed command
@@ -79,6 +86,14 @@ public:
     std::vector<Element> elements; ///< in document order; elements[0] is the root when parsed
     Diagnostics diagnostics;       ///< parse diagnostics (well-formedness, syntax, limits)
     bool wellFormed = false;
+
+    // Storage behind the elements' spans and views.
+    std::vector<Attribute> attributeStore;
+    std::vector<int> childStore;
+    std::vector<TextSegment> segmentStore;
+    std::deque<QString> stringPool; ///< decoded values and texts (stable addresses)
+    std::deque<script::Command> commandStore;
+    std::deque<script::Trigger> triggerStore;
 
     int root() const { return elements.empty() ? -1 : 0; }
     const Element &element(int i) const { return elements[size_t(i)]; }

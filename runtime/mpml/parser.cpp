@@ -51,8 +51,17 @@ public:
     void run()
     {
         readXml();
-        for (size_t i = 0; i < m_doc.elements.size(); ++i)
-            parseScripts(m_doc.elements[i]);
+        // The stores no longer grow: point the elements' spans into them.
+        for (Element &e : m_doc.elements) {
+            e.attributes = std::span<const Attribute>(m_doc.attributeStore).subspan(
+                size_t(e.attributeBegin), e.attributes.size());
+            e.children = std::span<const int>(m_doc.childStore).subspan(size_t(e.childBegin),
+                                                                        e.children.size());
+            e.textSegments = std::span<const TextSegment>(m_doc.segmentStore)
+                                 .subspan(size_t(e.segmentBegin), e.textSegments.size());
+        }
+        for (Element &e : m_doc.elements)
+            parseScripts(e);
     }
 
 private:
@@ -61,14 +70,57 @@ private:
         m_doc.diagnostics.append(makeError(m_doc, span, code, message));
     }
 
+    /// An element whose end tag has not been read yet.
+    struct Open
+    {
+        int index;
+        size_t childBase;   ///< its children's indices start here in m_childScratch
+        size_t segmentBase; ///< its text runs start here in m_segmentScratch
+        QString pending;    ///< its text, when it is not one verbatim run
+        bool usePending = false;
+    };
+
+    // Sizes are stored in the spans' extents until run() points them at the stores.
+    static void setCount(std::span<const int> &s, size_t n) { s = {static_cast<const int *>(nullptr), n}; }
+    static void setCount(std::span<const TextSegment> &s, size_t n)
+    {
+        s = {static_cast<const TextSegment *>(nullptr), n};
+    }
+
+    void close(Open &o)
+    {
+        Element &e = m_doc.elements[size_t(o.index)];
+        e.childBegin = qsizetype(m_doc.childStore.size());
+        m_doc.childStore.insert(m_doc.childStore.end(), m_childScratch.begin() + qsizetype(o.childBase),
+                                m_childScratch.end());
+        setCount(e.children, m_childScratch.size() - o.childBase);
+        m_childScratch.resize(o.childBase);
+        e.segmentBegin = qsizetype(m_doc.segmentStore.size());
+        const size_t segments = m_segmentScratch.size() - o.segmentBase;
+        m_doc.segmentStore.insert(m_doc.segmentStore.end(),
+                                  m_segmentScratch.begin() + qsizetype(o.segmentBase),
+                                  m_segmentScratch.end());
+        setCount(e.textSegments, segments);
+        if (o.usePending) {
+            m_doc.stringPool.push_back(std::move(o.pending));
+            e.text = m_doc.stringPool.back();
+        } else if (segments == 1) {
+            const TextSegment &seg = m_segmentScratch[o.segmentBase];
+            e.text = QStringView(m_doc.text).sliced(seg.raw.begin, seg.raw.end - seg.raw.begin);
+        }
+        m_segmentScratch.resize(o.segmentBase);
+    }
+
     void readXml()
     {
         const QString &text = m_doc.text;
         QXmlStreamReader r(text);
         r.setNamespaceProcessing(true);
-        m_doc.elements.reserve(size_t(text.size() / 48 + 16));
         r.setEntityExpansionLimit(m_limits.maxEntityExpansion);
-        std::vector<int> stack;
+        m_doc.elements.reserve(size_t(text.size() / 48 + 16));
+        m_doc.attributeStore.reserve(size_t(text.size() / 48 + 16));
+        m_doc.childStore.reserve(size_t(text.size() / 48 + 16));
+        std::vector<Open> stack;
         qsizetype prevEnd = 0;
         bool aborted = false;
         struct ExternalEntity
@@ -83,23 +135,27 @@ private:
             const QXmlStreamReader::TokenType type = r.readNext();
             const qsizetype end = qsizetype(r.characterOffset());
             switch (type) {
+            case QXmlStreamReader::StartDocument:
+                encoding = r.documentEncoding().toString();
+                encodingSpan = {0, end};
+                break;
             case QXmlStreamReader::StartElement: {
                 const qsizetype lt = std::max<qsizetype>(0, text.lastIndexOf(u'<', end - 1));
                 Element e;
                 const QStringView qname = r.qualifiedName();
                 e.spec = m_registry.element(qname);
                 e.name = e.spec ? e.spec->name : qname.toString(); // shared, no allocation
-                e.parent = stack.empty() ? -1 : stack.back();
+                e.parent = stack.empty() ? -1 : stack.back().index;
                 e.depth = int(stack.size());
                 e.startTag = {lt, end};
                 e.span = {lt, end};
-                e.nameSpan = {lt + 1, lt + 1 + e.name.size()};
-                readAttributes(e, r.attributes());
+                e.nameSpan = {lt + 1, lt + 1 + qname.size()};
+                readAttributes(e);
                 const int index = int(m_doc.elements.size());
-                if (e.parent >= 0)
-                    m_doc.elements[size_t(e.parent)].children.push_back(index);
+                if (!stack.empty())
+                    m_childScratch.push_back(index);
                 m_doc.elements.push_back(std::move(e));
-                stack.push_back(index);
+                stack.push_back({index, m_childScratch.size(), m_segmentScratch.size(), {}, false});
                 if (int(stack.size()) > m_limits.maxDepth) {
                     error(m_doc.elements.back().startTag, QStringLiteral("too-deep"),
                           QStringLiteral("elements are nested more than %1 levels deep; MPML3D "
@@ -113,8 +169,7 @@ private:
             case QXmlStreamReader::EndElement: {
                 if (stack.empty())
                     break;
-                Element &e = m_doc.elements[size_t(stack.back())];
-                stack.pop_back();
+                Element &e = m_doc.elements[size_t(stack.back().index)];
                 if (end == e.startTag.end && text.at(end - 2) == u'/') {
                     e.endTag = e.startTag; // <empty/>
                 } else {
@@ -122,33 +177,43 @@ private:
                     e.endTag = {lt, end};
                 }
                 e.span.end = end;
+                close(stack.back());
+                stack.pop_back();
                 break;
             }
             case QXmlStreamReader::Characters: {
                 if (stack.empty() || (r.isWhitespace() && !r.isCDATA()))
                     break;
-                Element &e = m_doc.elements[size_t(stack.back())];
+                Open &o = stack.back();
                 TextSegment seg;
-                seg.decodedBegin = e.text.size();
                 // The reader has already consumed the '<' that ends a run of text.
                 if (r.isCDATA()) {
                     const qsizetype open = text.indexOf(QStringLiteral("<![CDATA["), prevEnd);
-                    const qsizetype close = text.lastIndexOf(QStringLiteral("]]>"), end);
-                    seg.raw = {open + 9, std::max(open + 9, close)};
+                    const qsizetype closing = text.lastIndexOf(QStringLiteral("]]>"), end);
+                    seg.raw = {open + 9, std::max(open + 9, closing)};
                 } else {
                     seg.raw = {prevEnd, end > prevEnd && text[end - 1] == u'<' ? end - 1 : end};
                 }
                 const QStringView t = r.text();
-                seg.verbatim = seg.raw.end - seg.raw.begin == t.size() &&
-                               (r.isCDATA() || !QStringView(text).sliced(seg.raw.begin, t.size()).contains(u'&'));
-                e.text += t;
-                e.textSegments.push_back(seg);
+                const QStringView raw = QStringView(text).sliced(seg.raw.begin, seg.raw.end - seg.raw.begin);
+                seg.verbatim = raw.size() == t.size() && (r.isCDATA() || !raw.contains(u'&'));
+                const size_t runs = m_segmentScratch.size() - o.segmentBase;
+                if (!o.usePending && (runs > 0 || !seg.verbatim)) {
+                    // From now on the text is built rather than viewed; an earlier run
+                    // was a single verbatim one.
+                    o.usePending = true;
+                    for (size_t k = o.segmentBase; k < m_segmentScratch.size(); ++k) {
+                        const TextSegment &prev = m_segmentScratch[k];
+                        o.pending += QStringView(text).sliced(prev.raw.begin, prev.raw.end - prev.raw.begin);
+                    }
+                }
+                if (o.usePending) {
+                    seg.decodedBegin = o.pending.size();
+                    o.pending += t;
+                }
+                m_segmentScratch.push_back(seg);
                 break;
             }
-            case QXmlStreamReader::StartDocument:
-                encoding = r.documentEncoding().toString();
-                encodingSpan = {0, end};
-                break;
             case QXmlStreamReader::DTD: {
                 qsizetype begin = prevEnd;
                 while (begin < end && isXmlSpace(text[begin]))
@@ -179,6 +244,14 @@ private:
         }
         if (r.hasError() && !aborted)
             reportXmlError(r, stack);
+        // Elements left open by an error keep what was read of them.
+        while (!stack.empty()) {
+            Element &e = m_doc.elements[size_t(stack.back().index)];
+            e.span.end = std::max(e.span.end, std::min(prevEnd, text.size()));
+            e.endTag = {e.span.end, e.span.end};
+            close(stack.back());
+            stack.pop_back();
+        }
         if (!encoding.isEmpty() && encoding.compare(u"UTF-8", Qt::CaseInsensitive) != 0 &&
             encoding.compare(u"UTF8", Qt::CaseInsensitive) != 0 &&
             encoding.compare(u"US-ASCII", Qt::CaseInsensitive) != 0)
@@ -202,12 +275,16 @@ private:
                                  "<MPML3D version=\"1.0\">"));
     }
 
-    void readAttributes(Element &e, const QXmlStreamAttributes &attrs)
+    /// Reads the attributes from the start tag's text (the reader has checked its syntax),
+    /// so that each has exact ranges; values are views, decoded into the pool only when
+    /// they hold entities or line ends.
+    void readAttributes(Element &e)
     {
         const QString &text = m_doc.text;
         qsizetype i = e.nameSpan.end;
         const qsizetype tagEnd = e.startTag.end;
-        qsizetype k = 0;
+        e.attributeBegin = qsizetype(m_doc.attributeStore.size());
+        size_t count = 0;
         for (;;) {
             while (i < tagEnd && isXmlSpace(text[i]))
                 ++i;
@@ -218,9 +295,7 @@ private:
             while (i < tagEnd && !isXmlSpace(text[i]) && text[i] != u'=')
                 ++i;
             a.nameSpan = {nameBegin, i};
-            const QStringView attrName = QStringView(text).sliced(nameBegin, i - nameBegin);
-            a.spec = e.spec ? e.spec->attribute(attrName) : nullptr;
-            a.name = a.spec ? a.spec->name : attrName.toString();
+            a.name = QStringView(text).sliced(nameBegin, i - nameBegin);
             // Namespace declarations are the reader's business, not the script's.
             const bool declaration = a.name == u"xmlns" || a.name.startsWith(u"xmlns:");
             while (i < tagEnd && text[i] != u'"' && text[i] != u'\'')
@@ -236,17 +311,25 @@ private:
             i = valueEnd + 1;
             if (declaration)
                 continue;
-            if (k < attrs.size() && attrs[k].qualifiedName() == a.name) {
-                a.value = attrs[k].value().toString();
+            const QStringView raw = QStringView(text).sliced(valueBegin, valueEnd - valueBegin);
+            bool plain = true;
+            for (QChar c : raw)
+                if (c == u'&' || c == u'\n' || c == u'\r' || c == u'\t')
+                    plain = false;
+            if (plain) {
+                a.value = raw;
             } else {
-                a.value = decodeXmlText(QStringView(text).sliced(valueBegin, valueEnd - valueBegin), true);
+                m_doc.stringPool.push_back(decodeXmlText(raw, true));
+                a.value = m_doc.stringPool.back();
             }
-            ++k;
-            e.attributes.push_back(std::move(a));
+            a.spec = e.spec ? e.spec->attribute(a.name) : nullptr;
+            m_doc.attributeStore.push_back(std::move(a));
+            ++count;
         }
+        e.attributes = {static_cast<const Attribute *>(nullptr), count};
     }
 
-    void reportXmlError(const QXmlStreamReader &r, const std::vector<int> &stack)
+    void reportXmlError(const QXmlStreamReader &r, const std::vector<Open> &stack)
     {
         const QString &text = m_doc.text;
         const qsizetype at = std::min<qsizetype>(qsizetype(r.characterOffset()), text.size());
@@ -292,7 +375,7 @@ private:
         Diagnostic d = makeError(m_doc, {at, std::min(text.size(), at + 1)}, QStringLiteral("xml"),
                                  QStringLiteral("not well-formed XML: %1").arg(message));
         if (!stack.empty()) {
-            const Element &open = m_doc.elements[size_t(stack.back())];
+            const Element &open = m_doc.elements[size_t(stack.back().index)];
             if (message.contains(QStringLiteral("mismatch"))) {
                 const qsizetype lt = text.lastIndexOf(u"</", std::max<qsizetype>(0, at - 1));
                 if (lt >= 0) {
@@ -373,7 +456,8 @@ private:
 
     void parseScripts(Element &e)
     {
-        for (Attribute &a : e.attributes) {
+        for (size_t k = 0; k < e.attributes.size(); ++k) {
+            Attribute &a = m_doc.attributeStore[size_t(e.attributeBegin) + k];
             if (!a.spec)
                 continue;
             const lang::ValueType type = a.spec->type;
@@ -476,7 +560,8 @@ private:
                     arg.span = map(arg.span);
                     arg.value = mapValue(arg.value, map);
                 }
-                e.command = c;
+                m_doc.commandStore.push_back(std::move(c));
+                e.command = &m_doc.commandStore.back();
             }
         } else if (e.spec->content == lang::Content::Trigger) {
             auto parsed = script::parseTrigger(e.text);
@@ -488,7 +573,8 @@ private:
                 t.entity = mapValue(t.entity, map);
                 t.state = mapValue(t.state, map);
                 t.value = mapValue(t.value, map);
-                e.trigger = t;
+                m_doc.triggerStore.push_back(std::move(t));
+                e.trigger = &m_doc.triggerStore.back();
             }
         }
     }
@@ -496,6 +582,8 @@ private:
     Document &m_doc;
     const lang::Registry &m_registry;
     const ParseLimits &m_limits;
+    std::vector<int> m_childScratch;
+    std::vector<TextSegment> m_segmentScratch;
 };
 
 } // namespace

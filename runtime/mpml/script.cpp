@@ -19,8 +19,27 @@ double toNumber(QStringView digits)
     return v;
 }
 
-bool isNameStart(QChar c) { return c.isLetter() || c == u'_'; }
-bool isNameChar(QChar c) { return c.isLetterOrNumber() || c == u'_'; }
+bool isNameStart(QChar c)
+{
+    const char16_t u = c.unicode();
+    if (u < 128)
+        return (u >= 'a' && u <= 'z') || (u >= 'A' && u <= 'Z') || u == '_';
+    return c.isLetter();
+}
+bool isNameChar(QChar c)
+{
+    const char16_t u = c.unicode();
+    if (u < 128)
+        return (u >= 'a' && u <= 'z') || (u >= 'A' && u <= 'Z') || (u >= '0' && u <= '9') || u == '_';
+    return c.isLetterOrNumber();
+}
+bool isSpaceChar(QChar c)
+{
+    const char16_t u = c.unicode();
+    if (u < 128)
+        return u == ' ' || (u >= '\t' && u <= '\r');
+    return c.isSpace();
+}
 
 bool isOpenTypographicQuote(QChar c)
 {
@@ -103,7 +122,7 @@ public:
 private:
     void skipSpace()
     {
-        while (m_i < m_s.size() && m_s[m_i].isSpace())
+        while (m_i < m_s.size() && isSpaceChar(m_s[m_i]))
             ++m_i;
     }
 
@@ -297,11 +316,12 @@ public:
         switch (t.kind) {
         case Token::Kind::String:
             v.kind = Value::Kind::String;
-            v.text = t.text.toString();
+            v.owned = t.owned;
+            v.text = t.text;
             break;
         case Token::Kind::Number:
             v.kind = Value::Kind::Number;
-            v.text = t.text.toString();
+            v.text = t.text;
             v.number = t.number;
             break;
         case Token::Kind::Name:
@@ -311,7 +331,7 @@ public:
             } else {
                 v.kind = Value::Kind::Identifier;
             }
-            v.text = t.text.toString();
+            v.text = t.text;
             break;
         case Token::Kind::Punct:
             if (t.text == u"-") {
@@ -322,9 +342,9 @@ public:
                     return std::nullopt;
                 }
                 v.kind = Value::Kind::Number;
-                v.text = QLatin1Char('-') + m_tok.text.toString();
                 v.number = -m_tok.number;
                 v.span = {minus.begin, m_tok.span.end};
+                v.text = m_text.sliced(minus.begin, m_tok.span.end - minus.begin);
                 break;
             }
             [[fallthrough]];
@@ -474,9 +494,9 @@ public:
                 return nullptr;
             }
             e->op = Expr::Op::State;
-            e->entity = t.text.toString();
+            e->entity = t.text;
             e->entitySpan = t.span;
-            e->state = m_tok.text.toString();
+            e->state = m_tok.text;
             e->stateSpan = m_tok.span;
             e->span = {t.span.begin, m_tok.span.end};
             advance();
@@ -570,7 +590,7 @@ QString Value::display() const
     case Kind::Bool:
         return boolean ? QStringLiteral("true") : QStringLiteral("false");
     default:
-        return text;
+        return text.toString();
     }
 }
 
@@ -635,7 +655,7 @@ Parsed<Command> parseCommand(QStringView text)
         return out;
     }
     p.take();
-    c.entity = entity.text.toString();
+    c.entity = entity.text;
     c.entitySpan = entity.span;
     c.span.begin = entity.span.begin;
     if (!p.expect(".", [&] {
@@ -652,7 +672,7 @@ Parsed<Command> parseCommand(QStringView text)
         return out;
     }
     p.take();
-    c.name = name.text.toString();
+    c.name = name.text;
     c.nameSpan = name.span;
     const qsizetype open = p.peek().span.begin;
     if (!p.expect("(", [&] { return QStringLiteral("'(' after %1.%2").arg(c.entity, c.name); })) {
@@ -671,7 +691,7 @@ Parsed<Command> parseCommand(QStringView text)
                 p.take();
                 if (p.isPunct("=")) {
                     p.take();
-                    a.name = n.text.toString();
+                    a.name = n.text;
                     a.nameSpan = n.span;
                     sawNamed = true;
                 } else {
@@ -818,7 +838,7 @@ Parsed<QList<EventRef>> parseEventRefs(QStringView text)
             break;
         }
         p.take();
-        r.name = n.text.toString();
+        r.name = n.text;
         r.nameSpan = n.span;
         r.span = n.span;
         if (p.accept("[")) {
@@ -829,7 +849,7 @@ Parsed<QList<EventRef>> parseEventRefs(QStringView text)
                 break;
             }
             p.take();
-            r.index = idx.text.toString();
+            r.index = idx.text;
             r.indexSpan = idx.span;
             const qsizetype close = p.peek().span.end;
             if (!p.expect("]", "']'"))
@@ -875,11 +895,11 @@ Parsed<QList<EventRef>> parseEventRefs(QStringView text)
     return out;
 }
 
-Parsed<QList<std::pair<QString, Span>>> parseNameList(QStringView text)
+Parsed<QList<std::pair<QStringView, Span>>> parseNameList(QStringView text)
 {
-    Parsed<QList<std::pair<QString, Span>>> out;
+    Parsed<QList<std::pair<QStringView, Span>>> out;
     Parser p(text);
-    QList<std::pair<QString, Span>> names;
+    QList<std::pair<QStringView, Span>> names;
     while (!p.failed && !p.atEnd()) {
         const Token n = p.peek();
         if (n.kind != Token::Kind::Name) {
@@ -890,7 +910,7 @@ Parsed<QList<std::pair<QString, Span>>> parseNameList(QStringView text)
             break;
         }
         p.take();
-        names.append({n.text.toString(), n.span});
+        names.append({n.text, n.span});
         if (p.atEnd())
             break;
         if (!p.expect(",", "',' between names"))

@@ -10,7 +10,9 @@
 /// triggers (`onEvent(yuki, "saysWord", "tomorrow")`), conditions
 /// (`yuki.arousal > 0.5 and user.attention < 0.3`) and sync references (`q[4].begin`).
 /// The parse functions are pure: spans are UTF-16 indices into the string they were
-/// given; the Document maps them to source positions.
+/// given; the Document maps them to source positions. Names and texts in the results are
+/// views into that string (or into the value's own storage for a string with escapes):
+/// keep the parsed string alive as long as the results.
 namespace mpml3d::script {
 
 struct Span
@@ -24,7 +26,8 @@ struct Value
 {
     enum class Kind { None, String, Number, Bool, Identifier };
     Kind kind = Kind::None;
-    QString text;       ///< the string's content, the identifier, or the number as written
+    QStringView text;   ///< the string's content, the identifier, or the number as written
+    QString owned;      ///< backs `text` when the string held escapes
     double number = 0;  ///< Kind::Number
     bool boolean = false;
     Span span;
@@ -34,7 +37,7 @@ struct Value
 
 struct Argument
 {
-    QString name; ///< empty for a positional argument
+    QStringView name; ///< empty for a positional argument
     Span nameSpan;
     Value value;
     Span span;
@@ -42,9 +45,9 @@ struct Argument
 
 struct Command
 {
-    QString entity;
+    QStringView entity;
     Span entitySpan;
-    QString name;
+    QStringView name;
     Span nameSpan;
     QList<Argument> args;
     Span argsSpan; ///< from '(' to ')' inclusive
@@ -67,9 +70,9 @@ struct Expr
     enum class Op { Literal, State, Not, Neg, And, Or, Eq, Ne, Lt, Le, Gt, Ge, Add, Sub, Mul, Div, Mod };
     Op op = Op::Literal;
     Value literal;     ///< Op::Literal
-    QString entity;    ///< Op::State
+    QStringView entity; ///< Op::State
     Span entitySpan;
-    QString state;
+    QStringView state;
     Span stateSpan;
     QList<std::shared_ptr<const Expr>> operands;
     Span span;
@@ -81,9 +84,9 @@ QString opSymbol(Expr::Op op);
 struct EventRef
 {
     enum class Point { None, Begin, End };
-    QString name;
+    QStringView name;
     Span nameSpan;
-    QString index; ///< "4" or "stroke"; empty without brackets
+    QStringView index; ///< "4" or "stroke"; empty without brackets
     Span indexSpan;
     Point point = Point::None;
     Span pointSpan;
@@ -126,7 +129,7 @@ Parsed<ExprPtr> parseCondition(QStringView text);
 Parsed<QList<EventRef>> parseEventRefs(QStringView text);
 
 /// Names separated by commas (startImmediately).
-Parsed<QList<std::pair<QString, Span>>> parseNameList(QStringView text);
+Parsed<QList<std::pair<QStringView, Span>>> parseNameList(QStringView text);
 
 bool isName(QStringView text);
 

@@ -30,17 +30,17 @@ struct StateInfo
 
 struct EntityInfo
 {
-    QString name;
+    QStringView name;
     const lang::EntityTypeSpec *type = nullptr;
     int element = -1; ///< -1 for the implicit scene
-    QHash<QString, StateInfo> states;
+    QHash<QStringView, StateInfo> states;
 };
 
-bool parseNumber(const QString &s, double *out = nullptr)
+bool parseNumber(QStringView s, double *out = nullptr)
 {
     // The syntax of the schema's Number: optional sign, digits with an optional
     // fraction, an optional exponent; white space around it.
-    const QString t = s.trimmed();
+    const QStringView t = s.trimmed();
     QByteArray ascii;
     ascii.reserve(t.size());
     for (QChar c : t) {
@@ -60,9 +60,9 @@ bool parseNumber(const QString &s, double *out = nullptr)
     return true;
 }
 
-bool parseInteger(const QString &s)
+bool parseInteger(QStringView s)
 {
-    const QString t = s.trimmed();
+    const QStringView t = s.trimmed();
     qsizetype i = (!t.isEmpty() && (t[0] == u'+' || t[0] == u'-')) ? 1 : 0;
     if (i >= t.size())
         return false;
@@ -72,21 +72,30 @@ bool parseInteger(const QString &s)
     return true;
 }
 
-bool parseBool(const QString &s)
+bool parseBool(QStringView s)
 {
-    const QString t = s.trimmed();
+    const QStringView t = s.trimmed();
     return t == u"true" || t == u"false" || t == u"1" || t == u"0";
 }
 
-bool parseVector3(const QString &s)
+bool parseVector3(QStringView s)
 {
-    const QStringList parts = s.simplified().split(u' ', Qt::SkipEmptyParts);
+    const QStringList parts = s.toString().simplified().split(u' ', Qt::SkipEmptyParts);
     if (parts.size() != 3)
         return false;
     for (const QString &p : parts)
         if (!parseNumber(p))
             return false;
     return true;
+}
+
+QStringList toStringList(const QList<QStringView> &views)
+{
+    QStringList out;
+    out.reserve(views.size());
+    for (QStringView v : views)
+        out << v.toString();
+    return out;
 }
 
 enum class Type { Unknown, Number, String, Bool };
@@ -298,7 +307,7 @@ private:
 
     void checkValue(const Element &e, const Attribute &a)
     {
-        const QString &v = a.value;
+        const QStringView v = a.value;
         switch (a.spec->type) {
         case ValueType::Name:
         case ValueType::EntityRef:
@@ -358,7 +367,7 @@ private:
     }
 
     /// A StateParameter value against its declared type.
-    void checkTypedValue(Span span, const QString &type, const QString &v, const QString &what)
+    void checkTypedValue(Span span, QStringView type, QStringView v, const QString &what)
     {
         QString problem;
         if (type == u"float" && !parseNumber(v))
@@ -379,17 +388,17 @@ private:
     void collectEntities()
     {
         EntityInfo scene;
-        scene.name = QStringLiteral("scene");
+        scene.name = u"scene";
         scene.type = m_registry.entityType(QStringLiteral("scene"));
         m_entities.insert(scene.name, scene);
-        QHash<QString, int> firstByName;
+        QHash<QStringView, int> firstByName;
         for (int i : m_doc.elementsNamed(QStringLiteral("Entity"))) {
             const Element &e = el(i);
             const Attribute *nameAttr = e.attribute(QStringLiteral("name"));
             const Attribute *typeAttr = e.attribute(QStringLiteral("type"));
             if (!nameAttr || !script::isName(nameAttr->value))
                 continue;
-            const QString name = nameAttr->value;
+            const QStringView name = nameAttr->value;
             if (name == u"scene" || name == u"camera") {
                 error(nameAttr->valueSpan, QStringLiteral("reserved-name"),
                       QStringLiteral("'%1' is a reserved name (%2); choose another entity name")
@@ -425,7 +434,7 @@ private:
         const QString typeName = info.type ? info.type->name : QString();
         if (info.type && info.type->usesResource && m_options.resources) {
             if (const Attribute *rp = e.attribute(QStringLiteral("resourcePath"))) {
-                if (m_options.resources->findCharacter(rp->value, m_doc.fileName).isEmpty()) {
+                if (m_options.resources->findCharacter(rp->value.toString(), m_doc.fileName).isEmpty()) {
                     QStringList looked{QStringLiteral("beside the script")};
                     looked += m_options.resources->characterDirs();
                     add(Severity::Warning, rp->valueSpan, QStringLiteral("missing-resource"),
@@ -456,7 +465,7 @@ private:
                                      : QStringLiteral(" (did you mean '%1'?)").arg(suggestion)));
                     continue;
                 }
-                const QString value = child.text.trimmed();
+                const QStringView value = child.text.trimmed();
                 bool ok = true;
                 if (p->type == ValueType::Vector3)
                     ok = parseVector3(value);
@@ -474,7 +483,7 @@ private:
                 const Attribute *typeAttr = child.attribute(QStringLiteral("type"));
                 if (!nameAttr || !typeAttr || !script::isName(nameAttr->value))
                     continue;
-                const QString name = nameAttr->value;
+                const QStringView name = nameAttr->value;
                 if (info.states.contains(name)) {
                     const StateInfo &existing = info.states[name];
                     Diagnostic &d = error(nameAttr->valueSpan, QStringLiteral("duplicate-name"),
@@ -491,7 +500,7 @@ private:
                     continue;
                 }
                 StateType type = StateType::String;
-                const QString t = typeAttr->value;
+                const QStringView t = typeAttr->value;
                 if (t == u"float")
                     type = StateType::Float;
                 else if (t == u"int")
@@ -514,7 +523,7 @@ private:
                 QStringList params;
                 for (auto s = info.states.cbegin(); s != info.states.cend(); ++s)
                     if (s->element >= 0)
-                        params << s.key();
+                        params << s.key().toString();
                 error(p->valueSpan, QStringLiteral("unresolved-reference"),
                       QStringLiteral("%1 has no state parameter '%2'%3; declare it with "
                                      "<StateParameter name=\"%2\" type=\"float\" value=\"0\"/>")
@@ -538,7 +547,7 @@ private:
             const Attribute *nameAttr = e.attribute(QStringLiteral("name"));
             if (!nameAttr || !script::isName(nameAttr->value))
                 continue;
-            const QString name = nameAttr->value;
+            const QStringView name = nameAttr->value;
             if (m_activities.contains(name)) {
                 const Element &first = el(m_activities[name]);
                 Diagnostic &d = error(nameAttr->valueSpan, QStringLiteral("duplicate-name"),
@@ -561,19 +570,19 @@ private:
         QStringList names;
         for (auto it = m_activities.cbegin(); it != m_activities.cend(); ++it)
             if (!filter || filter(el(it.value())))
-                names << it.key();
+                names << it.key().toString();
         names.sort();
         return names;
     }
 
     QStringList entityNames() const
     {
-        QStringList names = m_entities.keys();
+        QStringList names = toStringList(m_entities.keys());
         names.sort();
         return names;
     }
 
-    const EntityInfo *entity(const QString &name) const
+    const EntityInfo *entity(QStringView name) const
     {
         auto it = m_entities.constFind(name);
         return it == m_entities.constEnd() ? nullptr : &*it;
@@ -630,7 +639,7 @@ private:
         }
     }
 
-    void checkTaskNames(const QList<std::pair<QString, Span>> &names)
+    void checkTaskNames(const QList<std::pair<QStringView, Span>> &names)
     {
         for (const auto &[name, span] : names) {
             auto it = m_activities.constFind(name);
@@ -674,7 +683,7 @@ private:
         }
         if (!r.hasIndex())
             return;
-        const QString command = target.command ? target.command->name : QString();
+        const QStringView command = target.command ? target.command->name : QStringView();
         if (command == u"speak") {
             if (!r.isNumericIndex()) {
                 error(r.indexSpan, QStringLiteral("invalid-subaction"),
@@ -685,7 +694,7 @@ private:
             }
             const int index = r.numericIndex();
             const script::Command &c = *target.command;
-            const QString text = c.args.isEmpty() ? QString() : c.args.first().value.text;
+            const QStringView text = c.args.isEmpty() ? QStringView() : c.args.first().value.text;
             const qsizetype words = lang::utteranceWordCount(text);
             if (index < 1 || index > words) {
                 Diagnostic &d = error(r.indexSpan, QStringLiteral("invalid-subaction"),
@@ -859,7 +868,7 @@ private:
             } else if (!target.states.contains(v.text)) {
                 error(v.span, QStringLiteral("unknown-state"),
                       QStringLiteral("%1 has no state '%2'%3")
-                          .arg(target.name, v.text, didYouMean(v.text, target.states.keys())));
+                          .arg(target.name, v.text, didYouMean(v.text, toStringList(target.states.keys()))));
             }
             break;
         }
@@ -898,7 +907,7 @@ private:
                       .arg(name.value.text, typeWord(expected)));
     }
 
-    const StateInfo *resolveState(const QString &entityName, Span entitySpan, const QString &state,
+    const StateInfo *resolveState(QStringView entityName, Span entitySpan, QStringView state,
                                   Span stateSpan)
     {
         const EntityInfo *ent = entity(entityName);
@@ -912,7 +921,7 @@ private:
             return nullptr;
         auto it = ent->states.constFind(state);
         if (it == ent->states.constEnd()) {
-            QStringList names = ent->states.keys();
+            QStringList names = toStringList(ent->states.keys());
             names.sort();
             error(stateSpan, QStringLiteral("unknown-state"),
                   QStringLiteral("%1 has no state '%2'%3%4")
@@ -1184,8 +1193,8 @@ private:
     const lang::Registry &m_registry;
     const ValidatorOptions &m_options;
     Diagnostics m_diags;
-    QHash<QString, EntityInfo> m_entities;
-    QHash<QString, int> m_activities;
+    QHash<QStringView, EntityInfo> m_entities;
+    QHash<QStringView, int> m_activities;
     std::vector<char> m_inBody;
 };
 

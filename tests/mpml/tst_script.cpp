@@ -16,7 +16,7 @@ QString render(const Expr &e)
 {
     switch (e.op) {
     case Expr::Op::Literal: return e.literal.display();
-    case Expr::Op::State: return e.entity + u'.' + e.state;
+    case Expr::Op::State: return QStringLiteral("%1.%2").arg(e.entity, e.state);
     case Expr::Op::Not: return QStringLiteral("!") + render(*e.operands[0]);
     case Expr::Op::Neg: return QStringLiteral("-") + render(*e.operands[0]);
     default:
