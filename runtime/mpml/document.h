@@ -27,10 +27,11 @@ struct Attribute
     Span valueSpan;    ///< the raw value, inside the quotes
     const lang::AttributeSpec *spec = nullptr; ///< null for an unknown attribute
 
-    // Parsed forms, by the attribute's registry type (spans are document spans).
-    std::optional<QList<script::EventRef>> eventRefs;                ///< EventRefList
-    std::optional<QList<std::pair<QStringView, Span>>> names;        ///< TaskRefList
-    script::ExprPtr condition;                                       ///< Condition
+    // Parsed forms, by the attribute's registry type (spans are document spans); null
+    // when the attribute is of another type or did not parse.
+    const QList<script::EventRef> *eventRefs = nullptr;         ///< EventRefList
+    const QList<std::pair<QStringView, Span>> *names = nullptr; ///< TaskRefList
+    const script::Expr *condition = nullptr;                    ///< Condition
 };
 
 /// A run of character data inside an element: plain text or a CDATA section.
@@ -94,6 +95,9 @@ public:
     std::deque<QString> stringPool; ///< decoded values and texts (stable addresses)
     std::deque<script::Command> commandStore;
     std::deque<script::Trigger> triggerStore;
+    std::deque<QList<script::EventRef>> eventRefStore;
+    std::deque<QList<std::pair<QStringView, Span>>> nameListStore;
+    std::vector<script::ExprPtr> conditionStore;
 
     int root() const { return elements.empty() ? -1 : 0; }
     const Element &element(int i) const { return elements[size_t(i)]; }

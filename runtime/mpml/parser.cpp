@@ -481,7 +481,8 @@ private:
                         ref.indexSpan = map(ref.indexSpan);
                         ref.pointSpan = map(ref.pointSpan);
                     }
-                    a.eventRefs = std::move(parsed.value);
+                    m_doc.eventRefStore.push_back(std::move(*parsed.value));
+                    a.eventRefs = &m_doc.eventRefStore.back();
                 }
                 break;
             }
@@ -491,7 +492,8 @@ private:
                 if (parsed.value) {
                     for (auto &[name, span] : *parsed.value)
                         span = map(span);
-                    a.names = std::move(parsed.value);
+                    m_doc.nameListStore.push_back(std::move(*parsed.value));
+                    a.names = &m_doc.nameListStore.back();
                 }
                 break;
             }
@@ -500,7 +502,8 @@ private:
                 report(parsed.problems, map);
                 if (parsed.value) {
                     mapExpr(*parsed.value, map);
-                    a.condition = *parsed.value;
+                    m_doc.conditionStore.push_back(*parsed.value);
+                    a.condition = m_doc.conditionStore.back().get();
                 }
                 break;
             }

@@ -8,6 +8,7 @@
 #include <QVarLengthArray>
 
 #include <charconv>
+#include <unordered_map>
 #include <cmath>
 #include <functional>
 
@@ -22,6 +23,56 @@ using script::Value;
 
 namespace {
 
+/// A handful of named values (an entity's states, the entities): a linear search over a
+/// few entries beats hashing.
+template<typename V>
+class SmallMap
+{
+public:
+    V *find(QStringView key)
+    {
+        for (auto &[k, v] : m_items)
+            if (k.size() == key.size() && k == key)
+                return &v;
+        return nullptr;
+    }
+    const V *find(QStringView key) const { return const_cast<SmallMap *>(this)->find(key); }
+    bool contains(QStringView key) const { return find(key) != nullptr; }
+    void insert(QStringView key, V value)
+    {
+        if (V *v = find(key))
+            *v = std::move(value);
+        else
+            m_items.emplace_back(key, std::move(value));
+    }
+    QStringList keys() const
+    {
+        QStringList out;
+        for (const auto &item : m_items)
+            out << item.first.toString();
+        return out;
+    }
+    const std::vector<std::pair<QStringView, V>> &items() const { return m_items; }
+
+private:
+    std::vector<std::pair<QStringView, V>> m_items;
+};
+
+/// FNV-1a over UTF-16 code units: names are short, and this is much cheaper than
+/// QHash's seeded hash.
+struct NameHash
+{
+    size_t operator()(QStringView s) const noexcept
+    {
+        uint64_t h = 1469598103934665603ull;
+        for (QChar c : s) {
+            h ^= c.unicode();
+            h *= 1099511628211ull;
+        }
+        return size_t(h);
+    }
+};
+
 struct StateInfo
 {
     StateType type = StateType::String;
@@ -33,7 +84,7 @@ struct EntityInfo
     QStringView name;
     const lang::EntityTypeSpec *type = nullptr;
     int element = -1; ///< -1 for the implicit scene
-    QHash<QStringView, StateInfo> states;
+    SmallMap<StateInfo> states;
 };
 
 bool parseNumber(QStringView s, double *out = nullptr)
@@ -87,15 +138,6 @@ bool parseVector3(QStringView s)
         if (!parseNumber(p))
             return false;
     return true;
-}
-
-QStringList toStringList(const QList<QStringView> &views)
-{
-    QStringList out;
-    out.reserve(views.size());
-    for (QStringView v : views)
-        out << v.toString();
-    return out;
 }
 
 enum class Type { Unknown, Number, String, Bool };
@@ -484,8 +526,8 @@ private:
                 if (!nameAttr || !typeAttr || !script::isName(nameAttr->value))
                     continue;
                 const QStringView name = nameAttr->value;
-                if (info.states.contains(name)) {
-                    const StateInfo &existing = info.states[name];
+                if (const StateInfo *found = info.states.find(name)) {
+                    const StateInfo &existing = *found;
                     Diagnostic &d = error(nameAttr->valueSpan, QStringLiteral("duplicate-name"),
                                           existing.element < 0
                                               ? QStringLiteral("'%1' is a built-in state of %2 "
@@ -518,12 +560,12 @@ private:
             const Attribute *p = child.attribute(QStringLiteral("parameter"));
             if (!p)
                 continue;
-            auto it = info.states.constFind(p->value);
-            if (it == info.states.constEnd() || it->element < 0) {
+            const StateInfo *it = info.states.find(p->value);
+            if (!it || it->element < 0) {
                 QStringList params;
-                for (auto s = info.states.cbegin(); s != info.states.cend(); ++s)
-                    if (s->element >= 0)
-                        params << s.key().toString();
+                for (const auto &[key, state] : info.states.items())
+                    if (state.element >= 0)
+                        params << key.toString();
                 error(p->valueSpan, QStringLiteral("unresolved-reference"),
                       QStringLiteral("%1 has no state parameter '%2'%3; declare it with "
                                      "<StateParameter name=\"%2\" type=\"float\" value=\"0\"/>")
@@ -540,16 +582,21 @@ private:
 
     void collectActivities()
     {
+        m_activities.reserve(m_doc.elements.size() / 2 + 1);
+        m_startOn.assign(m_doc.elements.size(), nullptr);
+        m_commandSpecs.assign(m_doc.elements.size(), nullptr);
         for (size_t i = 0; i < m_doc.elements.size(); ++i) {
             const Element &e = m_doc.elements[i];
+            if (e.spec && e.spec->activity)
+                m_startOn[i] = e.attribute(QStringLiteral("startOn"));
             if (!e.spec || !e.spec->activity || !isInBody(int(i)))
                 continue;
             const Attribute *nameAttr = e.attribute(QStringLiteral("name"));
             if (!nameAttr || !script::isName(nameAttr->value))
                 continue;
             const QStringView name = nameAttr->value;
-            if (m_activities.contains(name)) {
-                const Element &first = el(m_activities[name]);
+            if (auto found = m_activities.find(name); found != m_activities.end()) {
+                const Element &first = el(found->second);
                 Diagnostic &d = error(nameAttr->valueSpan, QStringLiteral("duplicate-name"),
                                       QStringLiteral("the name '%1' is already used by the <%2> "
                                                      "at line %3; activity names must be unique")
@@ -559,7 +606,7 @@ private:
                         QStringLiteral("'%1' first defined here").arg(name));
                 continue;
             }
-            m_activities.insert(name, int(i));
+            m_activities.emplace(name, int(i));
         }
     }
 
@@ -569,23 +616,22 @@ private:
     {
         QStringList names;
         for (auto it = m_activities.cbegin(); it != m_activities.cend(); ++it)
-            if (!filter || filter(el(it.value())))
-                names << it.key().toString();
+            if (!filter || filter(el(it->second)))
+                names << it->first.toString();
         names.sort();
         return names;
     }
 
     QStringList entityNames() const
     {
-        QStringList names = toStringList(m_entities.keys());
+        QStringList names = m_entities.keys();
         names.sort();
         return names;
     }
 
     const EntityInfo *entity(QStringView name) const
     {
-        auto it = m_entities.constFind(name);
-        return it == m_entities.constEnd() ? nullptr : &*it;
+        return m_entities.find(name);
     }
 
     // ---- references, commands, perceptions ---------------------------------------------
@@ -618,7 +664,8 @@ private:
                                              "e.g. ... > 0.5")
                                   .arg(typeWord(t)));
                 }
-                if ((a.name == u"condition" || a.name == u"weight") && e.spec->content != lang::Content::Trigger) {
+                if ((a.spec->type == ValueType::Condition || a.spec->type == ValueType::Weight) &&
+                    e.spec->content != lang::Content::Trigger) {
                     const Element *parent = e.parent >= 0 ? &el(e.parent) : nullptr;
                     if (!parent || parent->name != u"Selected")
                         add(Severity::Warning, a.nameSpan, QStringLiteral("ineffective-attribute"),
@@ -627,7 +674,7 @@ private:
                 }
             }
             if (e.command && isInBody(int(i)))
-                checkCommand(e, *e.command);
+                m_commandSpecs[i] = checkCommand(e, *e.command);
             if (e.name == u"Perception") {
                 if (e.trigger)
                     checkTrigger(*e.trigger);
@@ -642,31 +689,31 @@ private:
     void checkTaskNames(const QList<std::pair<QStringView, Span>> &names)
     {
         for (const auto &[name, span] : names) {
-            auto it = m_activities.constFind(name);
-            if (it == m_activities.constEnd()) {
+            auto it = m_activities.find(name);
+            if (it == m_activities.end()) {
                 error(span, QStringLiteral("unresolved-reference"),
                       QStringLiteral("there is no task '%1'%2")
                           .arg(name, didYouMean(name, activityNames([](const Element &x) {
                                                     return x.name == u"Task";
                                                 }))));
-            } else if (el(*it).name != u"Task") {
+            } else if (el(it->second).name != u"Task") {
                 error(span, QStringLiteral("wrong-reference"),
                       QStringLiteral("'%1' is a <%2>; only tasks can be started here")
-                          .arg(name, el(*it).name));
+                          .arg(name, el(it->second).name));
             }
         }
     }
 
     void checkEventRef(const EventRef &r)
     {
-        auto it = m_activities.constFind(r.name);
-        if (it == m_activities.constEnd()) {
+        auto it = m_activities.find(r.name);
+        if (it == m_activities.end()) {
             error(r.nameSpan, QStringLiteral("unresolved-reference"),
                   QStringLiteral("there is no activity or perception named '%1'%2")
                       .arg(r.name, didYouMean(r.name, activityNames())));
             return;
         }
-        const Element &target = el(*it);
+        const Element &target = el(it->second);
         if (target.name == u"Perception") {
             if (r.hasIndex() || r.point != EventRef::Point::None)
                 error(r.span, QStringLiteral("wrong-reference"),
@@ -727,7 +774,8 @@ private:
                   QStringLiteral("\"%1\"").arg(v.text));
     }
 
-    void checkCommand(const Element &e, const script::Command &c)
+    /// Returns the command's spec when entity and command are known.
+    const lang::CommandSpec *checkCommand(const Element &e, const script::Command &c)
     {
         Q_UNUSED(e);
         const EntityInfo *target = entity(c.entity);
@@ -735,10 +783,10 @@ private:
             error(c.entitySpan, QStringLiteral("unknown-entity"),
                   QStringLiteral("there is no entity '%1'%2; declare it in <Entities>")
                       .arg(c.entity, didYouMean(c.entity, entityNames())));
-            return;
+            return nullptr;
         }
         if (!target->type)
-            return; // its type is wrong; reported on the entity
+            return nullptr; // its type is wrong; reported on the entity
         const lang::CommandSpec *spec = target->type->command(c.name);
         if (!spec) {
             QStringList names;
@@ -753,7 +801,7 @@ private:
                                                : QStringLiteral(" (did you mean '%1'?)").arg(suggestion)));
             if (!suggestion.isEmpty())
                 renameFix(d, QStringLiteral("Change to '%1'").arg(suggestion), {c.nameSpan}, suggestion);
-            return;
+            return nullptr;
         }
         QList<const script::Argument *> positional;
         QVarLengthArray<QStringView, 8> seen;
@@ -806,6 +854,7 @@ private:
         if (c.name == u"setStateParameter" && positional.size() >= 2)
             checkSetState(*target, c, *positional[0], *positional[1],
                           positional.size() >= 3 ? positional[2] : nullptr);
+        return spec;
     }
 
     void checkArgument(const EntityInfo &target, const lang::CommandSpec &cmd,
@@ -868,7 +917,7 @@ private:
             } else if (!target.states.contains(v.text)) {
                 error(v.span, QStringLiteral("unknown-state"),
                       QStringLiteral("%1 has no state '%2'%3")
-                          .arg(target.name, v.text, didYouMean(v.text, toStringList(target.states.keys()))));
+                          .arg(target.name, v.text, didYouMean(v.text, target.states.keys())));
             }
             break;
         }
@@ -879,8 +928,8 @@ private:
                        const script::Argument *seconds)
     {
         Q_UNUSED(c);
-        auto it = target.states.constFind(name.value.text);
-        if (it == target.states.constEnd() || name.value.kind != Value::Kind::String)
+        const StateInfo *it = target.states.find(name.value.text);
+        if (!it || name.value.kind != Value::Kind::String)
             return;
         if (it->element < 0 && target.type->name != u"user") {
             error(name.value.span, QStringLiteral("read-only-state"),
@@ -919,9 +968,9 @@ private:
         }
         if (!ent->type)
             return nullptr;
-        auto it = ent->states.constFind(state);
-        if (it == ent->states.constEnd()) {
-            QStringList names = toStringList(ent->states.keys());
+        const StateInfo *it = ent->states.find(state);
+        if (!it) {
+            QStringList names = ent->states.keys();
             names.sort();
             error(stateSpan, QStringLiteral("unknown-state"),
                   QStringLiteral("%1 has no state '%2'%3%4")
@@ -931,7 +980,7 @@ private:
                                                  .arg(names.join(QStringLiteral(", ")))));
             return nullptr;
         }
-        return &*it;
+        return it;
     }
 
     void checkTrigger(const script::Trigger &t)
@@ -1026,8 +1075,7 @@ private:
     {
         if (!e.command)
             return false;
-        const EntityInfo *ent = entity(e.command->entity);
-        const lang::CommandSpec *spec = ent && ent->type ? ent->type->command(e.command->name) : nullptr;
+        const lang::CommandSpec *spec = m_commandSpecs[size_t(&e - m_doc.elements.data())];
         if (!spec || !spec->instant)
             return false;
         // A positional "seconds" argument above zero makes the action take time (a ramp).
@@ -1040,7 +1088,7 @@ private:
         return true;
     }
 
-    bool hasStartOn(const Element &e) const { return e.attribute(QStringLiteral("startOn")) != nullptr; }
+    bool hasStartOn(const Element &e) const { return m_startOn[size_t(&e - m_doc.elements.data())]; }
 
     void checkCycles()
     {
@@ -1099,10 +1147,10 @@ private:
             if (!a || !a->eventRefs)
                 continue;
             for (const EventRef &r : *a->eventRefs) {
-                auto it = m_activities.constFind(r.name);
-                if (it == m_activities.constEnd() || r.hasIndex())
+                auto it = m_activities.find(r.name);
+                if (it == m_activities.end() || r.hasIndex())
                     continue;
-                const int src = *it;
+                const int src = it->second;
                 const bool perception = el(src).name == u"Perception";
                 if (!perception && r.point == EventRef::Point::None)
                     continue;
@@ -1193,9 +1241,11 @@ private:
     const lang::Registry &m_registry;
     const ValidatorOptions &m_options;
     Diagnostics m_diags;
-    QHash<QStringView, EntityInfo> m_entities;
-    QHash<QStringView, int> m_activities;
+    SmallMap<EntityInfo> m_entities;
+    std::unordered_map<QStringView, int, NameHash> m_activities;
     std::vector<char> m_inBody;
+    std::vector<const Attribute *> m_startOn;             ///< per element
+    std::vector<const lang::CommandSpec *> m_commandSpecs; ///< per Action, once checked
 };
 
 } // namespace
