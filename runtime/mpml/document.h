@@ -8,6 +8,7 @@
 #include <QString>
 #include <deque>
 #include <memory>
+#include <mutex>
 #include <span>
 #include <optional>
 #include <vector>
@@ -83,7 +84,13 @@ public:
 
     QString fileName;
     QString text; ///< the decoded source; all spans index into it
-    SourceMap sourceMap;
+    /// Line and byte positions of `text`, built on first use (thread-safe): a document
+    /// without problems never needs it.
+    const SourceMap &sourceMap() const
+    {
+        std::call_once(m_sourceMapOnce, [this] { m_sourceMap = SourceMap(text); });
+        return m_sourceMap;
+    }
     std::vector<Element> elements; ///< in document order; elements[0] is the root when parsed
     Diagnostics diagnostics;       ///< parse diagnostics (well-formedness, syntax, limits)
     bool wellFormed = false;
@@ -99,10 +106,11 @@ public:
     std::deque<QList<std::pair<QStringView, Span>>> nameListStore;
     std::vector<script::ExprPtr> conditionStore;
 
+
     int root() const { return elements.empty() ? -1 : 0; }
     const Element &element(int i) const { return elements[size_t(i)]; }
 
-    SourceRange range(Span span) const { return sourceMap.range(span.begin, span.end); }
+    SourceRange range(Span span) const { return sourceMap().range(span.begin, span.end); }
 
     /// Maps an index into Element::text (or Attribute::value) to a document index.
     qsizetype textToSource(const Element &e, qsizetype decodedIndex) const;
@@ -112,6 +120,10 @@ public:
 
     /// Elements of one kind, in document order.
     std::vector<int> elementsNamed(QStringView name) const;
+
+private:
+    mutable std::once_flag m_sourceMapOnce;
+    mutable SourceMap m_sourceMap;
 };
 
 } // namespace mpml3d

@@ -29,7 +29,6 @@ std::shared_ptr<const Document> failedDocument(const QString &fileName, const QS
 {
     auto doc = std::make_shared<Document>();
     doc->fileName = fileName;
-    doc->sourceMap = SourceMap(doc->text); // one empty line: positions stay valid
     Diagnostic d;
     d.code = code;
     d.message = message;
@@ -533,7 +532,11 @@ private:
             }
             table.push_back(e.textSegments.empty() ? e.startTag.end : e.textSegments.back().raw.end);
         }
+        const bool single = verbatim && e.textSegments.size() == 1;
+        const qsizetype base = single ? e.textSegments.front().raw.begin : 0;
         auto toSource = [&](qsizetype i) {
+            if (single)
+                return base + i;
             if (verbatim)
                 return m_doc.textToSource(e, i);
             return table[size_t(std::clamp<qsizetype>(i, 0, qsizetype(table.size()) - 1))];
@@ -666,7 +669,6 @@ std::shared_ptr<const Document> Parser::parseText(const QString &text, const QSt
     auto doc = std::make_shared<Document>();
     doc->fileName = fileName;
     doc->text = text;
-    doc->sourceMap = SourceMap(doc->text);
     if (text.size() > m_limits.maxBytes) {
         doc->diagnostics.append(makeError(*doc, {0, 0}, QStringLiteral("too-large"),
                                           QStringLiteral("the script has %1 characters, more "
@@ -704,8 +706,7 @@ std::shared_ptr<const Document> Parser::parse(const QByteArray &utf8, const QStr
         auto doc = std::make_shared<Document>();
         doc->fileName = fileName;
         doc->text = text;
-        doc->sourceMap = SourceMap(doc->text);
-        const Span s{std::max<qsizetype>(0, at), std::max<qsizetype>(0, at) + 1};
+            const Span s{std::max<qsizetype>(0, at), std::max<qsizetype>(0, at) + 1};
         doc->diagnostics.append(makeError(*doc, s, QStringLiteral("encoding"),
                                           QStringLiteral("invalid UTF-8 byte sequence; MPML3D "
                                                          "scripts are UTF-8: save the file as "

@@ -680,6 +680,7 @@ Parsed<Command> parseCommand(QStringView text)
         return out;
     }
     bool sawNamed = false;
+    c.args.reserve(4);
     if (!p.isPunct(")")) {
         for (;;) {
             Argument a;

@@ -16,7 +16,7 @@ static void checkRange(const Document &doc, const SourceRange &r, qsizetype byte
         return;
     if (r.start.offset < 0 || r.end.offset < r.start.offset || r.end.offset > bytes)
         std::abort();
-    if (r.start.line < 1 || r.start.column < 1 || r.start.line > doc.sourceMap.lineCount())
+    if (r.start.line < 1 || r.start.column < 1 || r.start.line > doc.sourceMap().lineCount())
         std::abort();
 }
 

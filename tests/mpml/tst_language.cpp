@@ -497,8 +497,8 @@ void TestLanguage::invalidUtf8()
     QCOMPARE(utf16->diagnostics.size(), 1);
     QCOMPARE(utf16->diagnostics.first().code, QStringLiteral("encoding"));
     QCOMPARE(utf16->diagnostics.first().range.start.line, 1);
-    QVERIFY(utf16->sourceMap.lineCount() >= 1);
-    QCOMPARE(utf16->sourceMap.pos(0).line, 1);
+    QVERIFY(utf16->sourceMap().lineCount() >= 1);
+    QCOMPARE(utf16->sourceMap().pos(0).line, 1);
 }
 
 QTEST_GUILESS_MAIN(TestLanguage)
