@@ -32,7 +32,7 @@ struct Attribute
     // when the attribute is of another type or did not parse.
     const QList<script::EventRef> *eventRefs = nullptr;         ///< EventRefList
     const QList<std::pair<QStringView, Span>> *names = nullptr; ///< TaskRefList
-    const script::Expr *condition = nullptr;                    ///< Condition
+    const script::ExprTree *condition = nullptr;                ///< Condition
 };
 
 /// A run of character data inside an element: plain text or a CDATA section.
@@ -47,7 +47,7 @@ struct TextSegment
 /// children, attributes and text runs point into storage the Document owns.
 struct Element
 {
-    QString name;
+    QStringView name; ///< the registry's name, or a view into the text for an unknown element
     const lang::ElementSpec *spec = nullptr; ///< null for an unknown element
     int parent = -1;
     int depth = 0;
@@ -104,7 +104,7 @@ public:
     std::deque<script::Trigger> triggerStore;
     std::deque<QList<script::EventRef>> eventRefStore;
     std::deque<QList<std::pair<QStringView, Span>>> nameListStore;
-    std::vector<script::ExprPtr> conditionStore;
+    std::deque<script::ExprTree> conditionStore;
 
 
     int root() const { return elements.empty() ? -1 : 0; }

@@ -143,7 +143,8 @@ private:
                 Element e;
                 const QStringView qname = r.qualifiedName();
                 e.spec = m_registry.element(qname);
-                e.name = e.spec ? e.spec->name : qname.toString(); // shared, no allocation
+                e.name = e.spec ? QStringView(e.spec->name)
+                                : QStringView(text).sliced(lt + 1, qname.size());
                 e.parent = stack.empty() ? -1 : stack.back().index;
                 e.depth = int(stack.size());
                 e.startTag = {lt, end};
@@ -418,17 +419,16 @@ private:
         return v;
     }
 
-    /// Rewrites the spans of a freshly parsed (so uniquely owned) tree in place.
+    /// Rewrites the spans of a parsed condition.
     template<typename Map>
-    static void mapExpr(const script::ExprPtr &e, const Map &map)
+    static void mapExpr(script::ExprTree &tree, const Map &map)
     {
-        script::Expr &m = *std::const_pointer_cast<script::Expr>(e);
-        m.span = map(m.span);
-        m.entitySpan = map(m.entitySpan);
-        m.stateSpan = map(m.stateSpan);
-        m.literal.span = map(m.literal.span);
-        for (const auto &op : m.operands)
-            mapExpr(op, map);
+        for (script::Expr &m : tree.nodes) {
+            m.span = map(m.span);
+            m.entitySpan = map(m.entitySpan);
+            m.stateSpan = map(m.stateSpan);
+            m.literal.span = map(m.literal.span);
+        }
     }
 
     /// Maps spans of a decoded string back to the source, building the offset table once.
@@ -501,8 +501,8 @@ private:
                 report(parsed.problems, map);
                 if (parsed.value) {
                     mapExpr(*parsed.value, map);
-                    m_doc.conditionStore.push_back(*parsed.value);
-                    a.condition = m_doc.conditionStore.back().get();
+                    m_doc.conditionStore.push_back(std::move(*parsed.value));
+                    a.condition = &m_doc.conditionStore.back();
                 }
                 break;
             }

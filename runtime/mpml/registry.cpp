@@ -53,7 +53,7 @@ template<typename T>
 static const T *findByName(const QList<T> &list, QStringView name)
 {
     for (const T &item : list)
-        if (item.name == name)
+        if (item.name.size() == name.size() && item.name == name)
             return &item;
     return nullptr;
 }

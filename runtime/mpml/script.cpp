@@ -1,6 +1,7 @@
 #include "script.h"
 
 #include <charconv>
+#include <cstdint>
 #include <type_traits>
 
 namespace mpml3d::script {
@@ -54,7 +55,13 @@ struct Token
     QStringView text; ///< name, number as written, string content, punctuation
     QString owned;    ///< backs `text` for a string with escapes
     double number = 0;
+    uint32_t code = 0; ///< Punct: its one or two characters packed, see punctCode()
 };
+
+constexpr uint32_t punctCode(const char *p)
+{
+    return uint32_t(uint8_t(p[0])) | (p[0] && p[1] ? uint32_t(uint8_t(p[1])) << 8 : 0u);
+}
 
 class Lexer
 {
@@ -91,6 +98,7 @@ public:
                 if (m_i + 1 < m_s.size() && m_s[m_i] == QLatin1Char(op[0]) &&
                     m_s[m_i + 1] == QLatin1Char(op[1])) {
                     t.text = m_s.sliced(m_i, 2);
+                    t.code = punctCode(op);
                     m_i += 2;
                     t.span.end = m_i;
                     return t;
@@ -98,6 +106,7 @@ public:
             }
             if (QStringView(u".,()[]=<>!+-*/%;").contains(c)) {
                 t.text = m_s.sliced(m_i, 1);
+                t.code = uint32_t(c.unicode());
                 ++m_i;
             } else {
                 ++m_i;
@@ -258,7 +267,7 @@ public:
     }
     bool isPunct(const char *p) const
     {
-        return m_tok.kind == Token::Kind::Punct && m_tok.text == QLatin1String(p);
+        return m_tok.kind == Token::Kind::Punct && m_tok.code == punctCode(p);
     }
     bool accept(const char *p)
     {
@@ -370,49 +379,75 @@ public:
                   QStringLiteral("unexpected %1 after %2").arg(describe(m_tok), after));
     }
 
-    // Conditions: precedence climbing.
-    ExprPtr orExpr()
+    // Conditions: precedence climbing into m_nodes; a node is its index, -1 on failure.
+    std::vector<Expr> m_nodes;
+
+    int add(Expr e)
     {
-        ExprPtr lhs = andExpr();
-        while (lhs && (isPunct("||") || isWord("or"))) {
+        m_nodes.push_back(std::move(e));
+        return int(m_nodes.size()) - 1;
+    }
+    const Span &spanOf(int i) const { return m_nodes[size_t(i)].span; }
+
+    int unaryNode(Expr::Op op, qsizetype begin, int operand)
+    {
+        Expr e;
+        e.op = op;
+        e.span = {begin, spanOf(operand).end};
+        e.lhs = operand;
+        return add(std::move(e));
+    }
+
+    int binary(Expr::Op op, int lhs, int rhs)
+    {
+        if (lhs < 0 || rhs < 0)
+            return -1;
+        Expr e;
+        e.op = op;
+        e.span = {spanOf(lhs).begin, spanOf(rhs).end};
+        e.lhs = lhs;
+        e.rhs = rhs;
+        return add(std::move(e));
+    }
+
+    int orExpr()
+    {
+        int lhs = andExpr();
+        while (lhs >= 0 && (isPunct("||") || isWord("or"))) {
             advance();
             lhs = binary(Expr::Op::Or, lhs, andExpr());
         }
         return lhs;
     }
-    ExprPtr andExpr()
+    int andExpr()
     {
-        ExprPtr lhs = notExpr();
-        while (lhs && (isPunct("&&") || isWord("and"))) {
+        int lhs = notExpr();
+        while (lhs >= 0 && (isPunct("&&") || isWord("and"))) {
             advance();
             lhs = binary(Expr::Op::And, lhs, notExpr());
         }
         return lhs;
     }
-    ExprPtr notExpr()
+    int notExpr()
     {
         if (isPunct("!") || isWord("not")) {
-            const Span s = m_tok.span;
+            const qsizetype begin = m_tok.span.begin;
             advance();
-            ExprPtr operand = notExpr();
-            if (!operand)
-                return nullptr;
-            auto e = std::make_shared<Expr>();
-            e->op = Expr::Op::Not;
-            e->span = {s.begin, operand->span.end};
-            e->operands = {operand};
-            return e;
+            const int operand = notExpr();
+            return operand < 0 ? -1 : unaryNode(Expr::Op::Not, begin, operand);
         }
         return comparison();
     }
-    ExprPtr comparison()
+    int comparison()
     {
-        ExprPtr lhs = sum();
+        const int lhs = sum();
         static const std::pair<const char *, Expr::Op> ops[] = {
             {"==", Expr::Op::Eq}, {"!=", Expr::Op::Ne}, {"<=", Expr::Op::Le},
             {">=", Expr::Op::Ge}, {"<", Expr::Op::Lt},  {">", Expr::Op::Gt}};
-        if (!lhs)
-            return nullptr;
+        if (lhs < 0)
+            return -1;
+        if (m_tok.kind != Token::Kind::Punct)
+            return lhs;
         for (const auto &[sym, op] : ops) {
             if (isPunct(sym)) {
                 advance();
@@ -421,24 +456,24 @@ public:
         }
         if (isPunct("=")) {
             error(m_tok.span, QStringLiteral("'=' is not a comparison; write '==' to compare"));
-            return nullptr;
+            return -1;
         }
         return lhs;
     }
-    ExprPtr sum()
+    int sum()
     {
-        ExprPtr lhs = product();
-        while (lhs && (isPunct("+") || isPunct("-"))) {
+        int lhs = product();
+        while (lhs >= 0 && (isPunct("+") || isPunct("-"))) {
             const Expr::Op op = isPunct("+") ? Expr::Op::Add : Expr::Op::Sub;
             advance();
             lhs = binary(op, lhs, product());
         }
         return lhs;
     }
-    ExprPtr product()
+    int product()
     {
-        ExprPtr lhs = unary();
-        while (lhs && (isPunct("*") || isPunct("/") || isPunct("%"))) {
+        int lhs = unary();
+        while (lhs >= 0 && (isPunct("*") || isPunct("/") || isPunct("%"))) {
             const Expr::Op op =
                 isPunct("*") ? Expr::Op::Mul : isPunct("/") ? Expr::Op::Div : Expr::Op::Mod;
             advance();
@@ -446,39 +481,33 @@ public:
         }
         return lhs;
     }
-    ExprPtr unary()
+    int unary()
     {
         if (isPunct("-")) {
-            const Span s = m_tok.span;
+            const qsizetype begin = m_tok.span.begin;
             advance();
-            ExprPtr operand = unary();
-            if (!operand)
-                return nullptr;
-            auto e = std::make_shared<Expr>();
-            e->op = Expr::Op::Neg;
-            e->span = {s.begin, operand->span.end};
-            e->operands = {operand};
-            return e;
+            const int operand = unary();
+            return operand < 0 ? -1 : unaryNode(Expr::Op::Neg, begin, operand);
         }
         return primary();
     }
-    ExprPtr primary()
+    int primary()
     {
-        auto e = std::make_shared<Expr>();
         const Token t = m_tok;
         if (accept("(")) {
-            ExprPtr inner = orExpr();
-            if (!inner)
-                return nullptr;
+            const int inner = orExpr();
+            if (inner < 0)
+                return -1;
             if (!expect(")", "')'"))
-                return nullptr;
+                return -1;
             return inner;
         }
         if (t.kind == Token::Kind::Name &&
             (t.text == u"and" || t.text == u"or" || t.text == u"not") && !isNextPunct(".")) {
             error(t.span, QStringLiteral("expected a value but found '%1'").arg(t.text));
-            return nullptr;
+            return -1;
         }
+        Expr e;
         if (t.kind == Token::Kind::Name && t.text != u"true" && t.text != u"false") {
             advance();
             if (!isPunct(".")) {
@@ -486,29 +515,29 @@ public:
                       QStringLiteral("'%1' alone is not a value: write entity.state (e.g. "
                                      "user.attention), or put text in quotes")
                           .arg(t.text));
-                return nullptr;
+                return -1;
             }
             advance();
             if (m_tok.kind != Token::Kind::Name) {
                 error(m_tok.span, QStringLiteral("expected a state name after '%1.'").arg(t.text));
-                return nullptr;
+                return -1;
             }
-            e->op = Expr::Op::State;
-            e->entity = t.text;
-            e->entitySpan = t.span;
-            e->state = m_tok.text;
-            e->stateSpan = m_tok.span;
-            e->span = {t.span.begin, m_tok.span.end};
+            e.op = Expr::Op::State;
+            e.entity = t.text;
+            e.entitySpan = t.span;
+            e.state = m_tok.text;
+            e.stateSpan = m_tok.span;
+            e.span = {t.span.begin, m_tok.span.end};
             advance();
-            return e;
+            return add(std::move(e));
         }
         std::optional<Value> v = value();
         if (!v)
-            return nullptr;
-        e->op = Expr::Op::Literal;
-        e->literal = *v;
-        e->span = v->span;
-        return e;
+            return -1;
+        e.op = Expr::Op::Literal;
+        e.span = v->span;
+        e.literal = std::move(*v);
+        return add(std::move(e));
     }
 
     bool isNextPunct(const char *p)
@@ -518,23 +547,12 @@ public:
         const Token next = m_lex.next();
         m_lex.reset(save);
         m_problems.resize(problems); // the token is lexed again later
-        return next.kind == Token::Kind::Punct && next.text == QLatin1String(p);
+        return next.kind == Token::Kind::Punct && next.code == punctCode(p);
     }
 
     bool isWord(const char *w) const
     {
         return m_tok.kind == Token::Kind::Name && m_tok.text == QLatin1String(w);
-    }
-
-    ExprPtr binary(Expr::Op op, const ExprPtr &lhs, const ExprPtr &rhs)
-    {
-        if (!lhs || !rhs)
-            return nullptr;
-        auto e = std::make_shared<Expr>();
-        e->op = op;
-        e->span = {lhs->span.begin, rhs->span.end};
-        e->operands = {lhs, rhs};
-        return e;
     }
 
     void advance() { m_tok = m_lex.next(); }
@@ -795,9 +813,9 @@ Parsed<Trigger> parseTrigger(QStringView text)
     return out;
 }
 
-Parsed<ExprPtr> parseCondition(QStringView text)
+Parsed<ExprTree> parseCondition(QStringView text)
 {
-    Parsed<ExprPtr> out;
+    Parsed<ExprTree> out;
     if (isBlank(text)) {
         out.problems.append({{0, text.size()},
                              QStringLiteral("syntax"),
@@ -808,12 +826,13 @@ Parsed<ExprPtr> parseCondition(QStringView text)
         return out;
     }
     Parser p(text);
-    ExprPtr e = p.orExpr();
-    if (e)
+    p.m_nodes.reserve(16);
+    const int root = p.orExpr();
+    if (root >= 0)
         p.expectEnd(QStringLiteral("the condition"));
     out.problems = p.m_problems;
-    if (e && !p.failed)
-        out.value = e;
+    if (root >= 0 && !p.failed)
+        out.value = ExprTree{std::move(p.m_nodes), root};
     return out;
 }
 

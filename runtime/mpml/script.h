@@ -5,6 +5,7 @@
 #include <QStringView>
 #include <memory>
 #include <optional>
+#include <vector>
 
 /// The small languages inside MPML3D's XML: commands (`yuki.speak("Hi")`), perception
 /// triggers (`onEvent(yuki, "saysWord", "tomorrow")`), conditions
@@ -65,19 +66,30 @@ struct Trigger
     Span span;
 };
 
+/// A node of a condition. Operands are indices into the tree's nodes.
 struct Expr
 {
     enum class Op { Literal, State, Not, Neg, And, Or, Eq, Ne, Lt, Le, Gt, Ge, Add, Sub, Mul, Div, Mod };
     Op op = Op::Literal;
-    Value literal;     ///< Op::Literal
+    Value literal;      ///< Op::Literal
     QStringView entity; ///< Op::State
     Span entitySpan;
     QStringView state;
     Span stateSpan;
-    QList<std::shared_ptr<const Expr>> operands;
+    int lhs = -1; ///< the operand of Not and Neg, the left one of binary operators
+    int rhs = -1; ///< the right operand of binary operators
     Span span;
 };
-using ExprPtr = std::shared_ptr<const Expr>;
+
+/// A parsed condition: its nodes in one block, and the root.
+struct ExprTree
+{
+    std::vector<Expr> nodes;
+    int root = -1;
+
+    const Expr &node(int i) const { return nodes[size_t(i)]; }
+    const Expr &rootNode() const { return nodes[size_t(root)]; }
+};
 
 QString opSymbol(Expr::Op op);
 
@@ -123,7 +135,7 @@ Parsed<Command> parseCommand(QStringView text);
 Parsed<Trigger> parseTrigger(QStringView text);
 
 /// A condition expression (see the language reference).
-Parsed<ExprPtr> parseCondition(QStringView text);
+Parsed<ExprTree> parseCondition(QStringView text);
 
 /// Sync references / perception names separated by commas.
 Parsed<QList<EventRef>> parseEventRefs(QStringView text);

@@ -244,7 +244,7 @@ private:
 
     // ---- structure ------------------------------------------------------------------
 
-    QStringList allowedParents(const QString &child) const
+    QStringList allowedParents(QStringView child) const
     {
         QStringList parents;
         for (const lang::ElementSpec &s : m_registry.elements())
@@ -657,9 +657,9 @@ private:
                                          "entity name or 'scene'")
                               .arg(a.value, didYouMean(a.value, entityNames())));
                 if (a.condition) {
-                    const Type t = checkExpr(*a.condition);
+                    const Type t = checkExpr(*a.condition, a.condition->root);
                     if (t != Type::Bool && t != Type::Unknown)
-                        error(a.condition->span, QStringLiteral("type-mismatch"),
+                        error(a.condition->rootNode().span, QStringLiteral("type-mismatch"),
                               QStringLiteral("the condition is %1, not true/false; compare it, "
                                              "e.g. ... > 0.5")
                                   .arg(typeWord(t)));
@@ -1012,8 +1012,17 @@ private:
         }
     }
 
-    Type checkExpr(const Expr &e)
+    Type checkExpr(const script::ExprTree &tree, int index)
     {
+        const Expr &e = tree.node(index);
+        auto operands = [&] {
+            QVarLengthArray<int, 2> ops;
+            if (e.lhs >= 0)
+                ops.append(e.lhs);
+            if (e.rhs >= 0)
+                ops.append(e.rhs);
+            return ops;
+        };
         switch (e.op) {
         case Expr::Op::Literal:
             return literalType(e.literal);
@@ -1024,10 +1033,10 @@ private:
         case Expr::Op::Not:
         case Expr::Op::And:
         case Expr::Op::Or: {
-            for (const auto &operand : e.operands) {
-                const Type t = checkExpr(*operand);
+            for (int operand : operands()) {
+                const Type t = checkExpr(tree, operand);
                 if (t != Type::Bool && t != Type::Unknown)
-                    error(operand->span, QStringLiteral("type-mismatch"),
+                    error(tree.node(operand).span, QStringLiteral("type-mismatch"),
                           QStringLiteral("'%1' needs true/false, but this is %2")
                               .arg(e.op == Expr::Op::Not ? QStringLiteral("not") : opSymbol(e.op),
                                    typeWord(t)));
@@ -1044,10 +1053,10 @@ private:
         case Expr::Op::Le:
         case Expr::Op::Gt:
         case Expr::Op::Ge: {
-            for (const auto &operand : e.operands) {
-                const Type t = checkExpr(*operand);
+            for (int operand : operands()) {
+                const Type t = checkExpr(tree, operand);
                 if (t != Type::Number && t != Type::Unknown)
-                    error(operand->span, QStringLiteral("type-mismatch"),
+                    error(tree.node(operand).span, QStringLiteral("type-mismatch"),
                           QStringLiteral("'%1' needs numbers, but this is %2")
                               .arg(script::opSymbol(e.op), typeWord(t)));
             }
@@ -1057,8 +1066,8 @@ private:
         }
         case Expr::Op::Eq:
         case Expr::Op::Ne: {
-            const Type a = checkExpr(*e.operands[0]);
-            const Type b = checkExpr(*e.operands[1]);
+            const Type a = checkExpr(tree, e.lhs);
+            const Type b = checkExpr(tree, e.rhs);
             if (a != Type::Unknown && b != Type::Unknown && a != b)
                 error(e.span, QStringLiteral("type-mismatch"),
                       QStringLiteral("this compares %1 with %2, which are never equal")
@@ -1230,7 +1239,7 @@ private:
                                                  "time passes ('%1' starts again in the same "
                                                  "instant, forever); let something that takes "
                                                  "time happen in between or remove the link")
-                                      .arg(looped.attributeValue(QStringLiteral("name"), looped.name)));
+                                      .arg(looped.attributeValue(QStringLiteral("name"), looped.name.toString())));
             for (const Edge &y : edges)
                 if (y.link && y.link != x.link && comp[size_t(y.from)] == c && comp[size_t(y.to)] == c)
                     related(d, y.link->span, QStringLiteral("part of the same cycle"));

@@ -12,15 +12,16 @@ namespace {
 QString slice(QStringView text, Span s) { return text.sliced(s.begin, s.end - s.begin).toString(); }
 
 /// Renders an expression tree fully parenthesized, to check precedence.
-QString render(const Expr &e)
+QString render(const ExprTree &t, int i)
 {
+    const Expr &e = t.node(i);
     switch (e.op) {
     case Expr::Op::Literal: return e.literal.display();
     case Expr::Op::State: return QStringLiteral("%1.%2").arg(e.entity, e.state);
-    case Expr::Op::Not: return QStringLiteral("!") + render(*e.operands[0]);
-    case Expr::Op::Neg: return QStringLiteral("-") + render(*e.operands[0]);
+    case Expr::Op::Not: return QStringLiteral("!") + render(t, e.lhs);
+    case Expr::Op::Neg: return QStringLiteral("-") + render(t, e.lhs);
     default:
-        return QStringLiteral("(%1 %2 %3)").arg(render(*e.operands[0]), opSymbol(e.op), render(*e.operands[1]));
+        return QStringLiteral("(%1 %2 %3)").arg(render(t, e.lhs), opSymbol(e.op), render(t, e.rhs));
     }
 }
 
@@ -155,7 +156,7 @@ void TestScript::conditionPrecedence()
     QFETCH(QString, tree);
     const auto p = parseCondition(text);
     QVERIFY2(p.value, p.problems.isEmpty() ? "" : qPrintable(p.problems.first().message));
-    QCOMPARE(render(**p.value), tree);
+    QCOMPARE(render(*p.value, p.value->root), tree);
 }
 
 void TestScript::conditionErrorPosition()
