@@ -12,6 +12,7 @@ add_library(mpml3d_runtime STATIC
   mpml/sourcemap.cpp mpml/sourcemap.h
   mpml/suggest.cpp mpml/suggest.h
   mpml/validator.cpp mpml/validator.h
+  mpml/checker.h mpml/checkreferences.cpp mpml/startcycles.cpp
 )
 add_library(mpml3d::runtime ALIAS mpml3d_runtime)
 target_include_directories(mpml3d_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

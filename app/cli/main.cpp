@@ -54,8 +54,7 @@ int check(const QStringList &args)
     }
     if (format != u"text" && format != u"json")
         return usageError(QStringLiteral("--format takes text or json"));
-    if (files.isEmpty())
-        return usageError(QStringLiteral("check needs at least one file"));
+    if (files.isEmpty()) return usageError(QStringLiteral("check needs at least one file"));
     const ResourceLocator resources;
     bool errors = false;
     int errorCount = 0, warningCount = 0;
@@ -97,11 +96,9 @@ int main(int argc, char **argv)
     QCoreApplication app(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("mpml3d"));
     QStringList args = app.arguments().mid(1);
-    if (args.isEmpty())
-        return usageError(QStringLiteral("no command given"));
+    if (args.isEmpty()) return usageError(QStringLiteral("no command given"));
     const QString command = args.takeFirst();
-    if (command == u"check")
-        return check(args);
+    if (command == u"check") return check(args);
     if (command == u"schema") {
         write(stdout, generateXsd());
         return 0;

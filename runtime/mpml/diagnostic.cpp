@@ -32,8 +32,7 @@ void sortDiagnostics(Diagnostics &diagnostics)
                      [](const Diagnostic &a, const Diagnostic &b) {
                          if (a.range.start.offset != b.range.start.offset)
                              return a.range.start.offset < b.range.start.offset;
-                         if (a.severity != b.severity)
-                             return a.severity < b.severity;
+                         if (a.severity != b.severity) return a.severity < b.severity;
                          return a.code < b.code;
                      });
 }
@@ -51,7 +50,8 @@ QString formatDiagnosticsText(const QString &fileName, const Diagnostics &diagno
                    .arg(location(fileName, d.range.start), severityName(d.severity), d.message,
                         d.code);
         for (const RelatedInfo &r : d.related)
-            out += QStringLiteral("%1: note: %2\n").arg(location(fileName, r.range.start), r.message);
+            out +=
+                QStringLiteral("%1: note: %2\n").arg(location(fileName, r.range.start), r.message);
         if (d.fix)
             out += QStringLiteral("%1: note: fix: %2\n")
                        .arg(location(fileName, d.range.start), d.fix->title);

@@ -8,8 +8,7 @@ namespace mpml3d {
 const Attribute *Element::attribute(QStringView n) const
 {
     for (const Attribute &a : attributes)
-        if (a.name == n)
-            return &a;
+        if (a.name == n) return &a;
     return nullptr;
 }
 
@@ -26,22 +25,23 @@ bool Element::hasNonBlankText() const
 
 qsizetype Document::textToSource(const Element &e, qsizetype i) const
 {
-    if (e.textSegments.empty())
-        return e.startTag.end;
-    auto it = std::upper_bound(e.textSegments.begin(), e.textSegments.end(), i,
-                               [](qsizetype v, const TextSegment &s) { return v < s.decodedBegin; });
+    if (e.textSegments.empty()) return e.startTag.end;
+    auto it =
+        std::upper_bound(e.textSegments.begin(), e.textSegments.end(), i,
+                         [](qsizetype v, const TextSegment &s) { return v < s.decodedBegin; });
     const TextSegment &seg = it == e.textSegments.begin() ? e.textSegments.front() : *(it - 1);
     const qsizetype offset = std::max<qsizetype>(0, i - seg.decodedBegin);
-    if (seg.verbatim)
-        return std::min(seg.raw.begin + offset, seg.raw.end);
+    if (seg.verbatim) return std::min(seg.raw.begin + offset, seg.raw.end);
     std::vector<qsizetype> map;
-    decodeXmlText(QStringView(text).sliced(seg.raw.begin, seg.raw.end - seg.raw.begin), false, &map);
+    decodeXmlText(QStringView(text).sliced(seg.raw.begin, seg.raw.end - seg.raw.begin), false,
+                  &map);
     return seg.raw.begin + map[size_t(std::min<qsizetype>(offset, qsizetype(map.size()) - 1))];
 }
 
 qsizetype Document::valueToSource(const Attribute &a, qsizetype i) const
 {
-    const QStringView raw = QStringView(text).sliced(a.valueSpan.begin, a.valueSpan.end - a.valueSpan.begin);
+    const QStringView raw =
+        QStringView(text).sliced(a.valueSpan.begin, a.valueSpan.end - a.valueSpan.begin);
     if (raw.size() == a.value.size() && !raw.contains(u'&'))
         return a.valueSpan.begin + std::clamp<qsizetype>(i, 0, raw.size());
     std::vector<qsizetype> map;
@@ -51,15 +51,13 @@ qsizetype Document::valueToSource(const Attribute &a, qsizetype i) const
 
 Span Document::textSpan(const Element &e, Span d) const
 {
-    if (!d.isValid())
-        return {};
+    if (!d.isValid()) return {};
     return {textToSource(e, d.begin), textToSource(e, d.end)};
 }
 
 Span Document::valueSpan(const Attribute &a, Span d) const
 {
-    if (!d.isValid())
-        return {};
+    if (!d.isValid()) return {};
     return {valueToSource(a, d.begin), valueToSource(a, d.end)};
 }
 
@@ -67,8 +65,7 @@ std::vector<int> Document::elementsNamed(QStringView n) const
 {
     std::vector<int> out;
     for (size_t i = 0; i < elements.size(); ++i)
-        if (elements[i].name == n)
-            out.push_back(int(i));
+        if (elements[i].name == n) out.push_back(int(i));
     return out;
 }
 

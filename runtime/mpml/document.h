@@ -9,8 +9,8 @@
 #include <deque>
 #include <memory>
 #include <mutex>
-#include <span>
 #include <optional>
+#include <span>
 #include <vector>
 
 namespace mpml3d {
@@ -25,7 +25,7 @@ struct Attribute
     QStringView name;
     QStringView value; ///< after entity and white-space normalization
     Span nameSpan;
-    Span valueSpan;    ///< the raw value, inside the quotes
+    Span valueSpan;                            ///< the raw value, inside the quotes
     const lang::AttributeSpec *spec = nullptr; ///< null for an unknown attribute
 
     // Parsed forms, by the attribute's registry type (spans are document spans); null
@@ -54,10 +54,10 @@ struct Element
     std::span<const int> children;
     std::span<const Attribute> attributes;
 
-    Span span;      ///< from '<' of the start tag to after '>' of the end tag
-    Span startTag;  ///< the start tag
-    Span nameSpan;  ///< the name in the start tag
-    Span endTag;    ///< the end tag; equals the start tag for <empty/>
+    Span span;     ///< from '<' of the start tag to after '>' of the end tag
+    Span startTag; ///< the start tag
+    Span nameSpan; ///< the name in the start tag
+    Span endTag;   ///< the end tag; equals the start tag for <empty/>
 
     QStringView text; ///< the element's own character data (not its children's), concatenated
     std::span<const TextSegment> textSegments;
@@ -105,7 +105,6 @@ public:
     std::deque<QList<script::EventRef>> eventRefStore;
     std::deque<QList<std::pair<QStringView, Span>>> nameListStore;
     std::deque<script::ExprTree> conditionStore;
-
 
     int root() const { return elements.empty() ? -1 : 0; }
     const Element &element(int i) const { return elements[size_t(i)]; }

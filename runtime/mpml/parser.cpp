@@ -25,7 +25,7 @@ Diagnostic makeError(const Document &doc, Span span, QString code, QString messa
 }
 
 std::shared_ptr<const Document> failedDocument(const QString &fileName, const QString &code,
-                                              const QString &message)
+                                               const QString &message)
 {
     auto doc = std::make_shared<Document>();
     doc->fileName = fileName;
@@ -37,7 +37,10 @@ std::shared_ptr<const Document> failedDocument(const QString &fileName, const QS
     return doc;
 }
 
-bool isXmlSpace(QChar c) { return c == u' ' || c == u'\t' || c == u'\n' || c == u'\r'; }
+bool isXmlSpace(QChar c)
+{
+    return c == u' ' || c == u'\t' || c == u'\n' || c == u'\r';
+}
 
 class Builder
 {
@@ -52,10 +55,10 @@ public:
         readXml();
         // The stores no longer grow: point the elements' spans into them.
         for (Element &e : m_doc.elements) {
-            e.attributes = std::span<const Attribute>(m_doc.attributeStore).subspan(
-                size_t(e.attributeBegin), e.attributes.size());
-            e.children = std::span<const int>(m_doc.childStore).subspan(size_t(e.childBegin),
-                                                                        e.children.size());
+            e.attributes = std::span<const Attribute>(m_doc.attributeStore)
+                               .subspan(size_t(e.attributeBegin), e.attributes.size());
+            e.children = std::span<const int>(m_doc.childStore)
+                             .subspan(size_t(e.childBegin), e.children.size());
             e.textSegments = std::span<const TextSegment>(m_doc.segmentStore)
                                  .subspan(size_t(e.segmentBegin), e.textSegments.size());
         }
@@ -80,7 +83,10 @@ private:
     };
 
     // Sizes are stored in the spans' extents until run() points them at the stores.
-    static void setCount(std::span<const int> &s, size_t n) { s = {static_cast<const int *>(nullptr), n}; }
+    static void setCount(std::span<const int> &s, size_t n)
+    {
+        s = {static_cast<const int *>(nullptr), n};
+    }
     static void setCount(std::span<const TextSegment> &s, size_t n)
     {
         s = {static_cast<const TextSegment *>(nullptr), n};
@@ -90,7 +96,8 @@ private:
     {
         Element &e = m_doc.elements[size_t(o.index)];
         e.childBegin = qsizetype(m_doc.childStore.size());
-        m_doc.childStore.insert(m_doc.childStore.end(), m_childScratch.begin() + qsizetype(o.childBase),
+        m_doc.childStore.insert(m_doc.childStore.end(),
+                                m_childScratch.begin() + qsizetype(o.childBase),
                                 m_childScratch.end());
         setCount(e.children, m_childScratch.size() - o.childBase);
         m_childScratch.resize(o.childBase);
@@ -152,8 +159,7 @@ private:
                 e.nameSpan = {lt + 1, lt + 1 + qname.size()};
                 readAttributes(e);
                 const int index = int(m_doc.elements.size());
-                if (!stack.empty())
-                    m_childScratch.push_back(index);
+                if (!stack.empty()) m_childScratch.push_back(index);
                 m_doc.elements.push_back(std::move(e));
                 stack.push_back({index, m_childScratch.size(), m_segmentScratch.size(), {}, false});
                 if (int(stack.size()) > m_limits.maxDepth) {
@@ -167,8 +173,7 @@ private:
                 break;
             }
             case QXmlStreamReader::EndElement: {
-                if (stack.empty())
-                    break;
+                if (stack.empty()) break;
                 Element &e = m_doc.elements[size_t(stack.back().index)];
                 if (end == e.startTag.end && text.at(end - 2) == u'/') {
                     e.endTag = e.startTag; // <empty/>
@@ -182,8 +187,7 @@ private:
                 break;
             }
             case QXmlStreamReader::Characters: {
-                if (stack.empty() || (r.isWhitespace() && !r.isCDATA()))
-                    break;
+                if (stack.empty() || (r.isWhitespace() && !r.isCDATA())) break;
                 Open &o = stack.back();
                 TextSegment seg;
                 // The reader has already consumed the '<' that ends a run of text.
@@ -195,7 +199,8 @@ private:
                     seg.raw = {prevEnd, end > prevEnd && text[end - 1] == u'<' ? end - 1 : end};
                 }
                 const QStringView t = r.text();
-                const QStringView raw = QStringView(text).sliced(seg.raw.begin, seg.raw.end - seg.raw.begin);
+                const QStringView raw =
+                    QStringView(text).sliced(seg.raw.begin, seg.raw.end - seg.raw.begin);
                 seg.verbatim = raw.size() == t.size() && (r.isCDATA() || !raw.contains(u'&'));
                 const size_t runs = m_segmentScratch.size() - o.segmentBase;
                 if (!o.usePending && (runs > 0 || !seg.verbatim)) {
@@ -204,7 +209,8 @@ private:
                     o.usePending = true;
                     for (size_t k = o.segmentBase; k < m_segmentScratch.size(); ++k) {
                         const TextSegment &prev = m_segmentScratch[k];
-                        o.pending += QStringView(text).sliced(prev.raw.begin, prev.raw.end - prev.raw.begin);
+                        o.pending +=
+                            QStringView(text).sliced(prev.raw.begin, prev.raw.end - prev.raw.begin);
                     }
                 }
                 if (o.usePending) {
@@ -225,7 +231,8 @@ private:
                                      "<!DOCTYPE ...> and write the text out"));
                 for (const QXmlStreamEntityDeclaration &decl : r.entityDeclarations())
                     if (!decl.systemId().isEmpty() || !decl.publicId().isEmpty())
-                        externalEntities.append({decl.name().toString(), decl.systemId().toString(), end});
+                        externalEntities.append(
+                            {decl.name().toString(), decl.systemId().toString(), end});
                 break;
             }
             case QXmlStreamReader::EntityReference:
@@ -239,11 +246,9 @@ private:
                 break;
             }
             prevEnd = end;
-            if (aborted)
-                break;
+            if (aborted) break;
         }
-        if (r.hasError() && !aborted)
-            reportXmlError(r, stack);
+        if (r.hasError() && !aborted) reportXmlError(r, stack);
         // Elements left open by an error keep what was read of them.
         while (!stack.empty()) {
             Element &e = m_doc.elements[size_t(stack.back().index)];
@@ -288,8 +293,7 @@ private:
         for (;;) {
             while (i < tagEnd && isXmlSpace(text[i]))
                 ++i;
-            if (i >= tagEnd || text[i] == u'/' || text[i] == u'>')
-                break;
+            if (i >= tagEnd || text[i] == u'/' || text[i] == u'>') break;
             Attribute a;
             const qsizetype nameBegin = i;
             while (i < tagEnd && !isXmlSpace(text[i]) && text[i] != u'=')
@@ -300,22 +304,18 @@ private:
             const bool declaration = a.name == u"xmlns" || a.name.startsWith(u"xmlns:");
             while (i < tagEnd && text[i] != u'"' && text[i] != u'\'')
                 ++i;
-            if (i >= tagEnd)
-                break;
+            if (i >= tagEnd) break;
             const QChar quote = text[i];
             const qsizetype valueBegin = i + 1;
             const qsizetype valueEnd = text.indexOf(quote, valueBegin);
-            if (valueEnd < 0 || valueEnd >= tagEnd)
-                break;
+            if (valueEnd < 0 || valueEnd >= tagEnd) break;
             a.valueSpan = {valueBegin, valueEnd};
             i = valueEnd + 1;
-            if (declaration)
-                continue;
+            if (declaration) continue;
             const QStringView raw = QStringView(text).sliced(valueBegin, valueEnd - valueBegin);
             bool plain = true;
             for (QChar c : raw)
-                if (c == u'&' || c == u'\n' || c == u'\r' || c == u'\t')
-                    plain = false;
+                if (c == u'&' || c == u'\n' || c == u'\r' || c == u'\t') plain = false;
             if (plain) {
                 a.value = raw;
             } else {
@@ -334,11 +334,11 @@ private:
         const QString &text = m_doc.text;
         const qsizetype at = std::min<qsizetype>(qsizetype(r.characterOffset()), text.size());
         // Typographic quotes used as attribute delimiters: name=“value”.
-        const qsizetype tagStart = std::max<qsizetype>(0, text.lastIndexOf(u'<', std::max<qsizetype>(0, at - 1)));
+        const qsizetype tagStart =
+            std::max<qsizetype>(0, text.lastIndexOf(u'<', std::max<qsizetype>(0, at - 1)));
         bool typographic = false;
         for (qsizetype i = tagStart; i < std::min(text.size(), at + 1); ++i) {
-            if (text[i] != u'=')
-                continue;
+            if (text[i] != u'=') continue;
             qsizetype j = i + 1;
             while (j < text.size() && isXmlSpace(text[j]))
                 ++j;
@@ -361,8 +361,7 @@ private:
                 break;
             }
         }
-        if (typographic)
-            return;
+        if (typographic) return;
         if (m_doc.elements.empty() && r.error() == QXmlStreamReader::PrematureEndOfDocumentError) {
             error({0, 0}, QStringLiteral("xml-empty"),
                   QStringLiteral("the file holds no XML element; an MPML3D script starts with "
@@ -370,8 +369,7 @@ private:
             return;
         }
         QString message = r.errorString();
-        if (message.endsWith(u'.'))
-            message.chop(1);
+        if (message.endsWith(u'.')) message.chop(1);
         Diagnostic d = makeError(m_doc, {at, std::min(text.size(), at + 1)}, QStringLiteral("xml"),
                                  QStringLiteral("not well-formed XML: %1").arg(message));
         if (!stack.empty()) {
@@ -400,28 +398,24 @@ private:
 
     // ---- the command language ----------------------------------------------------------
 
-    template<typename Map>
-    void report(const QList<Problem> &problems, const Map &map)
+    template<typename Map> void report(const QList<Problem> &problems, const Map &map)
     {
         for (const Problem &p : problems) {
             const Span s = map(p.span);
             Diagnostic d = makeError(m_doc, s, p.code, p.message);
-            if (p.replacement)
-                d.fix = Fix{p.fixTitle, {TextEdit{m_doc.range(s), *p.replacement}}};
+            if (p.replacement) d.fix = Fix{p.fixTitle, {TextEdit{m_doc.range(s), *p.replacement}}};
             m_doc.diagnostics.append(d);
         }
     }
 
-    template<typename Map>
-    static script::Value mapValue(script::Value v, const Map &map)
+    template<typename Map> static script::Value mapValue(script::Value v, const Map &map)
     {
         v.span = map(v.span);
         return v;
     }
 
     /// Rewrites the spans of a parsed condition.
-    template<typename Map>
-    static void mapExpr(script::ExprTree &tree, const Map &map)
+    template<typename Map> static void mapExpr(script::ExprTree &tree, const Map &map)
     {
         for (script::Expr &m : tree.nodes) {
             m.span = map(m.span);
@@ -443,9 +437,9 @@ private:
         }
         qsizetype operator()(qsizetype i) const
         {
-            if (m_map.empty())
-                return m_begin + i;
-            return m_begin + m_map[size_t(std::clamp<qsizetype>(i, 0, qsizetype(m_map.size()) - 1))];
+            if (m_map.empty()) return m_begin + i;
+            return m_begin +
+                   m_map[size_t(std::clamp<qsizetype>(i, 0, qsizetype(m_map.size()) - 1))];
         }
 
     private:
@@ -457,15 +451,16 @@ private:
     {
         for (size_t k = 0; k < e.attributes.size(); ++k) {
             Attribute &a = m_doc.attributeStore[size_t(e.attributeBegin) + k];
-            if (!a.spec)
-                continue;
+            if (!a.spec) continue;
             const lang::ValueType type = a.spec->type;
             if (type != lang::ValueType::EventRefList && type != lang::ValueType::TaskRefList &&
                 type != lang::ValueType::Condition)
                 continue;
-            const SpanMap offsets(a.valueSpan.begin,
-                                  QStringView(m_doc.text).sliced(a.valueSpan.begin, a.valueSpan.end - a.valueSpan.begin),
-                                  a.value.size(), true);
+            const SpanMap offsets(
+                a.valueSpan.begin,
+                QStringView(m_doc.text)
+                    .sliced(a.valueSpan.begin, a.valueSpan.end - a.valueSpan.begin),
+                a.value.size(), true);
             auto map = [&](Span s) {
                 return s.isValid() ? Span{offsets(s.begin), offsets(s.end)} : Span{};
             };
@@ -510,8 +505,7 @@ private:
                 break;
             }
         }
-        if (!e.spec)
-            return;
+        if (!e.spec) return;
         // Element text: one table for the whole text when any run holds entities.
         std::vector<qsizetype> table;
         const bool verbatim = std::all_of(e.textSegments.begin(), e.textSegments.end(),
@@ -520,7 +514,8 @@ private:
             table.reserve(size_t(e.text.size() + 1));
             std::vector<qsizetype> segMap;
             for (const TextSegment &t : e.textSegments) {
-                const QStringView raw = QStringView(m_doc.text).sliced(t.raw.begin, t.raw.end - t.raw.begin);
+                const QStringView raw =
+                    QStringView(m_doc.text).sliced(t.raw.begin, t.raw.end - t.raw.begin);
                 if (t.verbatim) {
                     for (qsizetype k = 0; k < raw.size(); ++k)
                         table.push_back(t.raw.begin + k);
@@ -530,15 +525,14 @@ private:
                         table.push_back(t.raw.begin + segMap[k]);
                 }
             }
-            table.push_back(e.textSegments.empty() ? e.startTag.end : e.textSegments.back().raw.end);
+            table.push_back(e.textSegments.empty() ? e.startTag.end
+                                                   : e.textSegments.back().raw.end);
         }
         const bool single = verbatim && e.textSegments.size() == 1;
         const qsizetype base = single ? e.textSegments.front().raw.begin : 0;
         auto toSource = [&](qsizetype i) {
-            if (single)
-                return base + i;
-            if (verbatim)
-                return m_doc.textToSource(e, i);
+            if (single) return base + i;
+            if (verbatim) return m_doc.textToSource(e, i);
             return table[size_t(std::clamp<qsizetype>(i, 0, qsizetype(table.size()) - 1))];
         };
         auto map = [&](Span s) {
@@ -605,8 +599,7 @@ QString decodeXmlText(QStringView raw, bool attribute, std::vector<qsizetype> *m
     }
     auto put = [&](QChar c, qsizetype from) {
         o[n++] = c;
-        if (map)
-            map->push_back(from);
+        if (map) map->push_back(from);
     };
     qsizetype i = 0;
     while (i < raw.size()) {
@@ -629,9 +622,8 @@ QString decodeXmlText(QStringView raw, bool attribute, std::vector<qsizetype> *m
                 else if (name.startsWith(u'#')) {
                     bool ok = false;
                     const uint v = name.startsWith(u"#x") ? name.sliced(2).toUInt(&ok, 16)
-                                                         : name.sliced(1).toUInt(&ok, 10);
-                    if (ok && v > 0 && v <= 0x10FFFF)
-                        cp = v;
+                                                          : name.sliced(1).toUInt(&ok, 10);
+                    if (ok && v > 0 && v <= 0x10FFFF) cp = v;
                 }
                 if (cp) {
                     if (QChar::requiresSurrogates(cp)) {
@@ -653,8 +645,7 @@ QString decodeXmlText(QStringView raw, bool attribute, std::vector<qsizetype> *m
         put((attribute && (c == u'\n' || c == u'\t')) ? QChar(u' ') : c, i);
         ++i;
     }
-    if (map)
-        map->push_back(raw.size());
+    if (map) map->push_back(raw.size());
     out.truncate(n);
     return out;
 }
@@ -664,7 +655,8 @@ Parser::Parser(const lang::Registry &registry, ParseLimits limits)
 {
 }
 
-std::shared_ptr<const Document> Parser::parseText(const QString &text, const QString &fileName) const
+std::shared_ptr<const Document> Parser::parseText(const QString &text,
+                                                  const QString &fileName) const
 {
     auto doc = std::make_shared<Document>();
     doc->fileName = fileName;
@@ -692,8 +684,7 @@ std::shared_ptr<const Document> Parser::parse(const QByteArray &utf8, const QStr
                         .arg(utf8.size())
                         .arg(m_limits.maxBytes / (1024 * 1024)));
     QByteArrayView bytes(utf8);
-    if (bytes.startsWith("\xEF\xBB\xBF"))
-        bytes = bytes.sliced(3);
+    if (bytes.startsWith("\xEF\xBB\xBF")) bytes = bytes.sliced(3);
     if (bytes.startsWith("\xFF\xFE") || bytes.startsWith("\xFE\xFF"))
         return fail(QStringLiteral("encoding"),
                     QStringLiteral("the file is UTF-16; MPML3D scripts are UTF-8: save it as "
@@ -706,7 +697,7 @@ std::shared_ptr<const Document> Parser::parse(const QByteArray &utf8, const QStr
         auto doc = std::make_shared<Document>();
         doc->fileName = fileName;
         doc->text = text;
-            const Span s{std::max<qsizetype>(0, at), std::max<qsizetype>(0, at) + 1};
+        const Span s{std::max<qsizetype>(0, at), std::max<qsizetype>(0, at) + 1};
         doc->diagnostics.append(makeError(*doc, s, QStringLiteral("encoding"),
                                           QStringLiteral("invalid UTF-8 byte sequence; MPML3D "
                                                          "scripts are UTF-8: save the file as "

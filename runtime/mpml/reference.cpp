@@ -18,7 +18,10 @@ QString typeText(const lang::AttributeSpec &a)
     return lang::valueTypeName(a.type);
 }
 
-QString anchor(const QString &s) { return s.toLower().replace(u' ', u'-'); }
+QString anchor(const QString &s)
+{
+    return s.toLower().replace(u' ', u'-');
+}
 
 } // namespace
 
@@ -94,21 +97,22 @@ QByteArray generateReference(const lang::Registry &r)
             QStringList links;
             for (const QString &c : e.children)
                 links << QStringLiteral("[`%1`](#%2)").arg(c, anchor(c));
-            md += QStringLiteral("Children, in any order: %1.\n\n").arg(links.join(QStringLiteral(", ")));
+            md += QStringLiteral("Children, in any order: %1.\n\n")
+                      .arg(links.join(QStringLiteral(", ")));
         }
         if (!e.attributes.isEmpty()) {
             md += QStringLiteral("| attribute | type | required | default | meaning |\n"
                                  "|---|---|---|---|---|\n");
             for (const lang::AttributeSpec &a : e.attributes)
-                md += QStringLiteral("| `%1` | %2 | %3 | %4 | %5 |\n")
-                          .arg(a.name, typeText(a), a.required ? QStringLiteral("yes") : QString(),
-                               a.defaultValue.isEmpty() ? QString()
-                                                        : QStringLiteral("`%1`").arg(a.defaultValue),
-                               cell(a.doc));
+                md +=
+                    QStringLiteral("| `%1` | %2 | %3 | %4 | %5 |\n")
+                        .arg(a.name, typeText(a), a.required ? QStringLiteral("yes") : QString(),
+                             a.defaultValue.isEmpty() ? QString()
+                                                      : QStringLiteral("`%1`").arg(a.defaultValue),
+                             cell(a.doc));
             md += u'\n';
         }
-        if (!e.example.isEmpty())
-            md += QStringLiteral("```xml\n%1\n```\n\n").arg(e.example);
+        if (!e.example.isEmpty()) md += QStringLiteral("```xml\n%1\n```\n\n").arg(e.example);
     }
 
     md += QStringLiteral("## Entity types\n\n");

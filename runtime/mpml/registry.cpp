@@ -5,20 +5,34 @@ namespace mpml3d::lang {
 QString valueTypeName(ValueType t)
 {
     switch (t) {
-    case ValueType::String: return QStringLiteral("string");
-    case ValueType::Name: return QStringLiteral("name");
-    case ValueType::Integer: return QStringLiteral("integer");
-    case ValueType::Number: return QStringLiteral("number");
-    case ValueType::Weight: return QStringLiteral("weight");
-    case ValueType::Bool: return QStringLiteral("boolean");
-    case ValueType::Vector3: return QStringLiteral("vector");
-    case ValueType::Enum: return QStringLiteral("enum");
-    case ValueType::EntityRef: return QStringLiteral("entity");
-    case ValueType::ManagerRef: return QStringLiteral("manager");
-    case ValueType::TaskRefList: return QStringLiteral("task list");
-    case ValueType::EventRefList: return QStringLiteral("event list");
-    case ValueType::Condition: return QStringLiteral("condition");
-    case ValueType::StateValue: return QStringLiteral("value");
+    case ValueType::String:
+        return QStringLiteral("string");
+    case ValueType::Name:
+        return QStringLiteral("name");
+    case ValueType::Integer:
+        return QStringLiteral("integer");
+    case ValueType::Number:
+        return QStringLiteral("number");
+    case ValueType::Weight:
+        return QStringLiteral("weight");
+    case ValueType::Bool:
+        return QStringLiteral("boolean");
+    case ValueType::Vector3:
+        return QStringLiteral("vector");
+    case ValueType::Enum:
+        return QStringLiteral("enum");
+    case ValueType::EntityRef:
+        return QStringLiteral("entity");
+    case ValueType::ManagerRef:
+        return QStringLiteral("manager");
+    case ValueType::TaskRefList:
+        return QStringLiteral("task list");
+    case ValueType::EventRefList:
+        return QStringLiteral("event list");
+    case ValueType::Condition:
+        return QStringLiteral("condition");
+    case ValueType::StateValue:
+        return QStringLiteral("value");
     }
     return {};
 }
@@ -26,10 +40,14 @@ QString valueTypeName(ValueType t)
 QString stateTypeName(StateType t)
 {
     switch (t) {
-    case StateType::Float: return QStringLiteral("float");
-    case StateType::Int: return QStringLiteral("int");
-    case StateType::Bool: return QStringLiteral("bool");
-    case StateType::String: return QStringLiteral("string");
+    case StateType::Float:
+        return QStringLiteral("float");
+    case StateType::Int:
+        return QStringLiteral("int");
+    case StateType::Bool:
+        return QStringLiteral("bool");
+    case StateType::String:
+        return QStringLiteral("string");
     }
     return {};
 }
@@ -37,34 +55,61 @@ QString stateTypeName(StateType t)
 QString argTypeName(ArgType t)
 {
     switch (t) {
-    case ArgType::String: return QStringLiteral("string");
-    case ArgType::Number: return QStringLiteral("number");
-    case ArgType::Bool: return QStringLiteral("boolean");
-    case ArgType::Any: return QStringLiteral("value");
-    case ArgType::EntityRef: return QStringLiteral("entity");
-    case ArgType::TaskRef: return QStringLiteral("task");
-    case ArgType::StateRef: return QStringLiteral("state");
-    case ArgType::GestureRef: return QStringLiteral("gesture");
+    case ArgType::String:
+        return QStringLiteral("string");
+    case ArgType::Number:
+        return QStringLiteral("number");
+    case ArgType::Bool:
+        return QStringLiteral("boolean");
+    case ArgType::Any:
+        return QStringLiteral("value");
+    case ArgType::EntityRef:
+        return QStringLiteral("entity");
+    case ArgType::TaskRef:
+        return QStringLiteral("task");
+    case ArgType::StateRef:
+        return QStringLiteral("state");
+    case ArgType::GestureRef:
+        return QStringLiteral("gesture");
     }
     return {};
 }
 
-template<typename T>
-static const T *findByName(const QList<T> &list, QStringView name)
+template<typename T> static const T *findByName(const QList<T> &list, QStringView name)
 {
     for (const T &item : list)
-        if (item.name.size() == name.size() && item.name == name)
-            return &item;
+        if (item.name.size() == name.size() && item.name == name) return &item;
     return nullptr;
 }
 
-const AttributeSpec *ElementSpec::attribute(QStringView n) const { return findByName(attributes, n); }
-const ArgSpec *CommandSpec::option(QStringView n) const { return findByName(options, n); }
-const CommandSpec *EntityTypeSpec::command(QStringView n) const { return findByName(commands, n); }
-const StateSpec *EntityTypeSpec::state(QStringView n) const { return findByName(states, n); }
-const PropertySpec *EntityTypeSpec::property(QStringView n) const { return findByName(properties, n); }
-const ElementSpec *Registry::element(QStringView n) const { return findByName(m_elements, n); }
-const EntityTypeSpec *Registry::entityType(QStringView n) const { return findByName(m_entityTypes, n); }
+const AttributeSpec *ElementSpec::attribute(QStringView n) const
+{
+    return findByName(attributes, n);
+}
+const ArgSpec *CommandSpec::option(QStringView n) const
+{
+    return findByName(options, n);
+}
+const CommandSpec *EntityTypeSpec::command(QStringView n) const
+{
+    return findByName(commands, n);
+}
+const StateSpec *EntityTypeSpec::state(QStringView n) const
+{
+    return findByName(states, n);
+}
+const PropertySpec *EntityTypeSpec::property(QStringView n) const
+{
+    return findByName(properties, n);
+}
+const ElementSpec *Registry::element(QStringView n) const
+{
+    return findByName(m_elements, n);
+}
+const EntityTypeSpec *Registry::entityType(QStringView n) const
+{
+    return findByName(m_entityTypes, n);
+}
 
 QString CommandSpec::signature() const
 {
@@ -73,8 +118,7 @@ QString CommandSpec::signature() const
         parts << (a.optional ? QStringLiteral("[%1]").arg(a.name) : a.name);
     for (const ArgSpec &o : options)
         parts << QStringLiteral("%1=%2").arg(o.name, argTypeName(o.type));
-    if (adverbArgs)
-        parts << QStringLiteral("adverb=value...");
+    if (adverbArgs) parts << QStringLiteral("adverb=value...");
     return QStringLiteral("%1(%2)").arg(name, parts.join(QStringLiteral(", ")));
 }
 
@@ -116,8 +160,7 @@ QList<std::pair<qsizetype, qsizetype>> utteranceWords(QStringView text)
             hasLetter = hasLetter || text[i].isLetterOrNumber();
             ++i;
         }
-        if (hasLetter)
-            words.append({begin, i});
+        if (hasLetter) words.append({begin, i});
     }
     return words;
 }

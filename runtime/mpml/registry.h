@@ -13,20 +13,20 @@ namespace mpml3d::lang {
 
 /// How an attribute value, a property value or a state is read.
 enum class ValueType {
-    String,        ///< any text
-    Name,          ///< an identifier: a letter or '_' followed by letters, digits, '_' or '-'
-    Integer,       ///< a decimal integer, optionally signed
-    Number,        ///< a decimal floating point number
-    Weight,        ///< a number >= 0
-    Bool,          ///< true or false
-    Vector3,       ///< three numbers separated by white space, e.g. "-0.6 0 1.2"
-    Enum,          ///< one of AttributeSpec::enumValues
-    EntityRef,     ///< the name of a declared entity
-    ManagerRef,    ///< an entity name or "scene"
-    TaskRefList,   ///< task names separated by commas
-    EventRefList,  ///< sync references or perception names separated by commas
-    Condition,     ///< a condition expression over entity states
-    StateValue,    ///< typed by a sibling "type" attribute (StateParameter value)
+    String,       ///< any text
+    Name,         ///< an identifier: a letter or '_' followed by letters, digits, '_' or '-'
+    Integer,      ///< a decimal integer, optionally signed
+    Number,       ///< a decimal floating point number
+    Weight,       ///< a number >= 0
+    Bool,         ///< true or false
+    Vector3,      ///< three numbers separated by white space, e.g. "-0.6 0 1.2"
+    Enum,         ///< one of AttributeSpec::enumValues
+    EntityRef,    ///< the name of a declared entity
+    ManagerRef,   ///< an entity name or "scene"
+    TaskRefList,  ///< task names separated by commas
+    EventRefList, ///< sync references or perception names separated by commas
+    Condition,    ///< a condition expression over entity states
+    StateValue,   ///< typed by a sibling "type" attribute (StateParameter value)
 };
 
 /// The type of an entity state (and of a StateParameter).
@@ -47,10 +47,10 @@ struct AttributeSpec
 
 /// What an element holds besides child elements.
 enum class Content {
-    None,       ///< only child elements (white space between them is ignored)
-    Text,       ///< plain text (a title, a property value)
-    Command,    ///< one command: entity.command(arguments)
-    Trigger,    ///< an optional onEvent(...) / onChange(...) trigger
+    None,    ///< only child elements (white space between them is ignored)
+    Text,    ///< plain text (a title, a property value)
+    Command, ///< one command: entity.command(arguments)
+    Trigger, ///< an optional onEvent(...) / onChange(...) trigger
 };
 
 struct ElementSpec
@@ -59,7 +59,7 @@ struct ElementSpec
     QString doc;
     Content content = Content::None;
     QList<AttributeSpec> attributes;
-    QStringList children; ///< element names allowed as children, in any order and number
+    QStringList children;  ///< element names allowed as children, in any order and number
     bool activity = false; ///< a node of the plot that can be named and referenced
     QString example;
 
@@ -129,7 +129,7 @@ struct EntityTypeSpec
     QList<CommandSpec> commands;
     QList<StateSpec> states;
     QList<PropertySpec> properties;
-    bool declarable = true;   ///< false for "scene": it always exists and cannot be declared
+    bool declarable = true;    ///< false for "scene": it always exists and cannot be declared
     bool usesResource = false; ///< resourcePath names a character folder
 
     const CommandSpec *command(QStringView name) const;

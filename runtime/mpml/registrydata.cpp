@@ -101,12 +101,22 @@ static Registry makeBuiltin()
                   {"Title", "Entities"},
                   false,
                   "<Head>\n  <Title>Yuki and Ken</Title>\n  <Entities>...</Entities>\n</Head>"});
-    r.addElement({"Title", "The presentation's title, shown by the player.", Content::Text, {}, {},
-                  false, "<Title>Yuki and Ken</Title>"});
-    r.addElement({"Entities", "The entities of the scene: agents, the user and objects.",
-                  Content::None, {}, {"Entity"}, false,
-                  "<Entities>\n  <Entity type=\"human\" name=\"yuki\" resourcePath=\"mannequin\"/>\n"
-                  "  <Entity type=\"user\" name=\"user\"/>\n</Entities>"});
+    r.addElement({"Title",
+                  "The presentation's title, shown by the player.",
+                  Content::Text,
+                  {},
+                  {},
+                  false,
+                  "<Title>Yuki and Ken</Title>"});
+    r.addElement(
+        {"Entities",
+         "The entities of the scene: agents, the user and objects.",
+         Content::None,
+         {},
+         {"Entity"},
+         false,
+         "<Entities>\n  <Entity type=\"human\" name=\"yuki\" resourcePath=\"mannequin\"/>\n"
+         "  <Entity type=\"user\" name=\"user\"/>\n</Entities>"});
     r.addElement(
         {"Entity",
          "An entity of the scene. Its type decides which commands it accepts and which "
@@ -143,17 +153,17 @@ static Registry makeBuiltin()
                   {},
                   false,
                   "<StateParameter name=\"extraversion\" type=\"float\" value=\"0.8\"/>"});
-    r.addElement({"AdverbBinding",
-                  "Wires a numeric state parameter to an adverb of a gesture (thesis 4.4): while "
-                  "the gesture plays, the adverb follows the parameter.",
-                  Content::None,
-                  {attr("parameter", ValueType::Name,
-                        "A float or int StateParameter of this entity.", true),
-                   attr("gesture", ValueType::Name, "A gesture of the entity's catalog.", true),
-                   attr("adverb", ValueType::Name, "An adverb dimension of that gesture.", true)},
-                  {},
-                  false,
-                  "<AdverbBinding parameter=\"arousal\" gesture=\"beat\" adverb=\"speed\"/>"});
+    r.addElement(
+        {"AdverbBinding",
+         "Wires a numeric state parameter to an adverb of a gesture (thesis 4.4): while "
+         "the gesture plays, the adverb follows the parameter.",
+         Content::None,
+         {attr("parameter", ValueType::Name, "A float or int StateParameter of this entity.", true),
+          attr("gesture", ValueType::Name, "A gesture of the entity's catalog.", true),
+          attr("adverb", ValueType::Name, "An adverb dimension of that gesture.", true)},
+         {},
+         false,
+         "<AdverbBinding parameter=\"arousal\" gesture=\"beat\" adverb=\"speed\"/>"});
     r.addElement({"Body",
                   "The plot: tasks and the perceptions that start them.",
                   Content::None,
@@ -188,22 +198,22 @@ static Registry makeBuiltin()
          true,
          "<Task name=\"reply\" priority=\"2\" manager=\"yuki\" startOn=\"yukiSaysTomorrow\">\n"
          "  <Action>yuki.speak(\"Tomorrow is fine.\")</Action>\n</Task>"});
-    r.addElement({"Perception",
-                  "Listens to entity states and fires when its trigger happens and its "
-                  "condition holds (thesis 4.3); tasks start on it. The trigger is "
-                  "`onEvent(entity, \"state\", value)` (the state takes the value) or "
-                  "`onChange(entity, \"state\")` (any change). Without a trigger the perception "
-                  "fires whenever its condition becomes true.",
-                  Content::Trigger,
-                  {attr("name", ValueType::Name, "The perception name, unique among activities.",
-                        true),
-                   attr("condition", ValueType::Condition,
-                        "Must hold when the trigger happens, e.g. "
-                        "`yuki.extraversion > 0.5 and user.attention < 0.3`.")},
-                  {},
-                  true,
-                  "<Perception name=\"yukiSaysTomorrow\"> onEvent(yuki, \"saysWord\", \"tomorrow\") "
-                  "</Perception>"});
+    r.addElement(
+        {"Perception",
+         "Listens to entity states and fires when its trigger happens and its "
+         "condition holds (thesis 4.3); tasks start on it. The trigger is "
+         "`onEvent(entity, \"state\", value)` (the state takes the value) or "
+         "`onChange(entity, \"state\")` (any change). Without a trigger the perception "
+         "fires whenever its condition becomes true.",
+         Content::Trigger,
+         {attr("name", ValueType::Name, "The perception name, unique among activities.", true),
+          attr("condition", ValueType::Condition,
+               "Must hold when the trigger happens, e.g. "
+               "`yuki.extraversion > 0.5 and user.attention < 0.3`.")},
+         {},
+         true,
+         "<Perception name=\"yukiSaysTomorrow\"> onEvent(yuki, \"saysWord\", \"tomorrow\") "
+         "</Perception>"});
     r.addElement({"Action",
                   "A concrete action: one command to an entity, `entity.command(arguments)`.",
                   Content::Command,
@@ -211,23 +221,24 @@ static Registry makeBuiltin()
                   {},
                   true,
                   "<Action name=\"hello\"> yuki.speak(\"Hello, my name is Yuki.\") </Action>"});
-    r.addElement({"Parallel",
-                  "Starts all its children at once and ends when every child has ended.",
-                  Content::None, activityAttributes(), kActions, true,
-                  "<Parallel>\n  <Action> yuki.speak(\"Let's talk about this tomorrow.\") </Action>\n"
-                  "  <Action> yuki.gesture(\"Invite\") </Action>\n</Parallel>"});
+    r.addElement(
+        {"Parallel", "Starts all its children at once and ends when every child has ended.",
+         Content::None, activityAttributes(), kActions, true,
+         "<Parallel>\n  <Action> yuki.speak(\"Let's talk about this tomorrow.\") </Action>\n"
+         "  <Action> yuki.gesture(\"Invite\") </Action>\n</Parallel>"});
     r.addElement({"Sequential", "Performs its children one after the other.", Content::None,
                   activityAttributes(), kActions, true,
                   "<Sequential>\n  <Action> yuki.speak(\"First.\") </Action>\n"
                   "  <Action> yuki.speak(\"Second.\") </Action>\n</Sequential>"});
-    r.addElement({"Selected",
-                  "Performs one of its children: the first whose `condition` holds, else one "
-                  "of those without a condition, drawn by `weight` with the seeded random "
-                  "generator.",
-                  Content::None, activityAttributes(), kActions, true,
-                  "<Selected>\n  <Action condition=\"yuki.mood == 'happy'\"> yuki.gesture(\"beat\") "
-                  "</Action>\n  <Action weight=\"2\"> yuki.speak(\"Hm.\") </Action>\n"
-                  "  <Action weight=\"1\"> yuki.speak(\"Well.\") </Action>\n</Selected>"});
+    r.addElement(
+        {"Selected",
+         "Performs one of its children: the first whose `condition` holds, else one "
+         "of those without a condition, drawn by `weight` with the seeded random "
+         "generator.",
+         Content::None, activityAttributes(), kActions, true,
+         "<Selected>\n  <Action condition=\"yuki.mood == 'happy'\"> yuki.gesture(\"beat\") "
+         "</Action>\n  <Action weight=\"2\"> yuki.speak(\"Hm.\") </Action>\n"
+         "  <Action weight=\"1\"> yuki.speak(\"Well.\") </Action>\n</Selected>"});
 
     // ---- entity types -----------------------------------------------------------------
     EntityTypeSpec scene{"scene",
@@ -269,8 +280,7 @@ static Registry makeBuiltin()
           "yuki.speak(\"Now what do you think, ken?\")"},
          {"write",
           {arg("text", ArgType::String, "The text."),
-           arg("seconds", ArgType::Number, "How long the bubble stays. Default: by length.",
-               true)},
+           arg("seconds", ArgType::Number, "How long the bubble stays. Default: by length.", true)},
           {},
           false,
           false,
@@ -283,7 +293,10 @@ static Registry makeBuiltin()
            arg("interrupt", ArgType::Bool,
                "Interrupt the running gesture at once instead of queueing after it.", true,
                "false"),
-           {"variant", ArgType::String, true, "C1ALS",
+           {"variant",
+            ArgType::String,
+            true,
+            "C1ALS",
             "The transition variant into this gesture: C0, C1, C1A, C1AL or C1ALS.",
             {"C0", "C1", "C1A", "C1AL", "C1ALS"}}},
           true,
@@ -298,20 +311,22 @@ static Registry makeBuiltin()
           false,
           "Takes a posture and holds it until the next gesture.",
           "yuki.posture(\"armsFolded\")"},
-         {"stopGesture", {}, {}, false, true,
+         {"stopGesture",
+          {},
+          {},
+          false,
+          true,
           "Interrupts the running gesture: the agent moves gracefully to the next queued "
           "gesture or to rest.",
           "yuki.stopGesture()"},
          {"gaze",
-          {arg("target", ArgType::EntityRef,
-               "An entity name, or `camera` to look at the viewer.")},
+          {arg("target", ArgType::EntityRef, "An entity name, or `camera` to look at the viewer.")},
           {},
           false,
           false,
           "Turns eyes, head and neck toward the target and keeps looking at it.",
           "yuki.gaze(ken)"},
-         {"stopGaze", {}, {}, false, true, "Stops looking at the gaze target.",
-          "yuki.stopGaze()"},
+         {"stopGaze", {}, {}, false, true, "Stops looking at the gaze target.", "yuki.stopGaze()"},
          setStateParameterCommand(),
          waitCommand()},
         {{"saysWord", StateType::String, "The word being uttered, empty between words."},

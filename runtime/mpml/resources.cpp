@@ -12,14 +12,16 @@ namespace mpml3d {
 
 ResourceLocator::ResourceLocator() : m_characterDirs(defaultCharacterDirs()) {}
 
-ResourceLocator::ResourceLocator(QStringList characterDirs) : m_characterDirs(std::move(characterDirs)) {}
+ResourceLocator::ResourceLocator(QStringList characterDirs)
+    : m_characterDirs(std::move(characterDirs))
+{
+}
 
 QStringList ResourceLocator::defaultCharacterDirs()
 {
     QStringList candidates;
     const QByteArray env = qgetenv("MPML3D_RESOURCES");
-    if (!env.isEmpty())
-        candidates << QString::fromLocal8Bit(env) + QStringLiteral("/characters");
+    if (!env.isEmpty()) candidates << QString::fromLocal8Bit(env) + QStringLiteral("/characters");
     if (QCoreApplication::instance())
         candidates << QCoreApplication::applicationDirPath() +
                           QStringLiteral("/../share/mpml3d/resources/characters");
@@ -27,8 +29,7 @@ QStringList ResourceLocator::defaultCharacterDirs()
     QStringList dirs;
     for (const QString &c : candidates) {
         const QFileInfo info(c);
-        if (!c.startsWith(u'/') && !QFileInfo(c).isAbsolute())
-            continue;
+        if (!c.startsWith(u'/') && !QFileInfo(c).isAbsolute()) continue;
         if (info.isDir() && !dirs.contains(info.canonicalFilePath()))
             dirs << info.canonicalFilePath();
     }
@@ -43,16 +44,13 @@ static bool isCharacterFolder(const QString &path)
 
 QString ResourceLocator::findCharacter(const QString &resourcePath, const QString &scriptFile) const
 {
-    if (resourcePath.isEmpty())
-        return {};
+    if (resourcePath.isEmpty()) return {};
     QStringList bases;
-    if (!scriptFile.isEmpty())
-        bases << QFileInfo(scriptFile).absolutePath();
+    if (!scriptFile.isEmpty()) bases << QFileInfo(scriptFile).absolutePath();
     bases += m_characterDirs;
     for (const QString &base : bases) {
         const QString candidate = QDir(base).absoluteFilePath(resourcePath);
-        if (isCharacterFolder(candidate))
-            return QDir::cleanPath(candidate);
+        if (isCharacterFolder(candidate)) return QDir::cleanPath(candidate);
     }
     return {};
 }

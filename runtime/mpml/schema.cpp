@@ -49,8 +49,7 @@ void attributes(QXmlStreamWriter &w, const lang::ElementSpec &e)
         w.writeAttribute(QStringLiteral("name"), a.name);
         if (a.type != ValueType::Enum)
             w.writeAttribute(QStringLiteral("type"), simpleTypeName(a.type));
-        if (a.required)
-            w.writeAttribute(QStringLiteral("use"), QStringLiteral("required"));
+        if (a.required) w.writeAttribute(QStringLiteral("use"), QStringLiteral("required"));
         documentation(w, a.doc);
         if (a.type == ValueType::Enum) {
             w.writeStartElement(QStringLiteral("xs:simpleType"));
@@ -100,7 +99,8 @@ QByteArray generateXsd(const lang::Registry &registry)
     w.writeAttribute(QStringLiteral("type"), QStringLiteral("MPML3D"));
     w.writeEndElement();
 
-    pattern(w, QStringLiteral("Name"), QStringLiteral("xs:string"), QString::fromLatin1(kNamePattern),
+    pattern(w, QStringLiteral("Name"), QStringLiteral("xs:string"),
+            QString::fromLatin1(kNamePattern),
             QStringLiteral("A name: a letter or '_' followed by letters, digits or '_'."));
     pattern(w, QStringLiteral("NameList"), QStringLiteral("xs:string"),
             QStringLiteral("\\s*(%1\\s*(,\\s*%1\\s*)*)?").arg(QString::fromLatin1(kNamePattern)),

@@ -23,22 +23,21 @@ double toNumber(QStringView digits)
 bool isNameStart(QChar c)
 {
     const char16_t u = c.unicode();
-    if (u < 128)
-        return (u >= 'a' && u <= 'z') || (u >= 'A' && u <= 'Z') || u == '_';
+    if (u < 128) return (u >= 'a' && u <= 'z') || (u >= 'A' && u <= 'Z') || u == '_';
     return c.isLetter();
 }
 bool isNameChar(QChar c)
 {
     const char16_t u = c.unicode();
     if (u < 128)
-        return (u >= 'a' && u <= 'z') || (u >= 'A' && u <= 'Z') || (u >= '0' && u <= '9') || u == '_';
+        return (u >= 'a' && u <= 'z') || (u >= 'A' && u <= 'Z') || (u >= '0' && u <= '9') ||
+               u == '_';
     return c.isLetterOrNumber();
 }
 bool isSpaceChar(QChar c)
 {
     const char16_t u = c.unicode();
-    if (u < 128)
-        return u == ' ' || (u >= '\t' && u <= '\r');
+    if (u < 128) return u == ' ' || (u >= '\t' && u <= '\r');
     return c.isSpace();
 }
 
@@ -110,8 +109,7 @@ public:
                 ++m_i;
             } else {
                 ++m_i;
-                if (c.isHighSurrogate() && m_i < m_s.size())
-                    ++m_i;
+                if (c.isHighSurrogate() && m_i < m_s.size()) ++m_i;
                 t.kind = Token::Kind::Error;
                 t.text = m_s.sliced(start, m_i - start);
                 m_problems.append({{start, m_i},
@@ -143,8 +141,9 @@ private:
                            QStringLiteral("typographic quote %1 (U+%2) cannot delimit a string; "
                                           "use a plain \" quote")
                                .arg(q)
-                               .arg(QString::number(q.unicode(), 16).toUpper().rightJustified(
-                                   4, QLatin1Char('0'))),
+                               .arg(QString::number(q.unicode(), 16)
+                                        .toUpper()
+                                        .rightJustified(4, QLatin1Char('0'))),
                            QStringLiteral("\""),
                            QStringLiteral("Replace by a plain quote")});
     }
@@ -161,8 +160,7 @@ private:
         }
         if (m_i < m_s.size() && (m_s[m_i] == u'e' || m_s[m_i] == u'E')) {
             qsizetype j = m_i + 1;
-            if (j < m_s.size() && (m_s[j] == u'+' || m_s[j] == u'-'))
-                ++j;
+            if (j < m_s.size() && (m_s[j] == u'+' || m_s[j] == u'-')) ++j;
             if (j < m_s.size() && m_s[j].isDigit()) {
                 m_i = j;
                 while (m_i < m_s.size() && m_s[m_i].isDigit())
@@ -176,12 +174,12 @@ private:
             qsizetype j = m_i;
             while (j < m_s.size() && isNameChar(m_s[j]))
                 ++j;
-            m_problems.append({{start, j},
-                               QStringLiteral("syntax"),
-                               QStringLiteral("'%1' is not a number")
-                                   .arg(m_s.sliced(start, j - start)),
-                               std::nullopt,
-                               {}});
+            m_problems.append(
+                {{start, j},
+                 QStringLiteral("syntax"),
+                 QStringLiteral("'%1' is not a number").arg(m_s.sliced(start, j - start)),
+                 std::nullopt,
+                 {}});
             m_i = j;
             t.kind = Token::Kind::Error;
         }
@@ -221,8 +219,7 @@ private:
                 break;
             }
             if (typographicOpen && (isTypographicQuote(c) || c == u'"')) {
-                if (c != u'"')
-                    typographic(m_i);
+                if (c != u'"') typographic(m_i);
                 ++m_i;
                 break;
             }
@@ -271,16 +268,14 @@ public:
     }
     bool accept(const char *p)
     {
-        if (!isPunct(p))
-            return false;
+        if (!isPunct(p)) return false;
         advance();
         return true;
     }
 
     void error(Span span, const QString &message, const QString &code = QStringLiteral("syntax"))
     {
-        if (failed)
-            return;
+        if (failed) return;
         failed = true;
         m_problems.append({span, code, message, std::nullopt, {}});
     }
@@ -300,11 +295,9 @@ public:
     }
 
     /// `what` describes the expected token; a callable is only called on failure.
-    template<typename What>
-    bool expect(const char *p, What &&what)
+    template<typename What> bool expect(const char *p, What &&what)
     {
-        if (accept(p))
-            return true;
+        if (accept(p)) return true;
         QString w;
         if constexpr (std::is_invocable_v<What>)
             w = what();
@@ -400,8 +393,7 @@ public:
 
     int binary(Expr::Op op, int lhs, int rhs)
     {
-        if (lhs < 0 || rhs < 0)
-            return -1;
+        if (lhs < 0 || rhs < 0) return -1;
         Expr e;
         e.op = op;
         e.span = {spanOf(lhs).begin, spanOf(rhs).end};
@@ -444,10 +436,8 @@ public:
         static const std::pair<const char *, Expr::Op> ops[] = {
             {"==", Expr::Op::Eq}, {"!=", Expr::Op::Ne}, {"<=", Expr::Op::Le},
             {">=", Expr::Op::Ge}, {"<", Expr::Op::Lt},  {">", Expr::Op::Gt}};
-        if (lhs < 0)
-            return -1;
-        if (m_tok.kind != Token::Kind::Punct)
-            return lhs;
+        if (lhs < 0) return -1;
+        if (m_tok.kind != Token::Kind::Punct) return lhs;
         for (const auto &[sym, op] : ops) {
             if (isPunct(sym)) {
                 advance();
@@ -474,8 +464,9 @@ public:
     {
         int lhs = unary();
         while (lhs >= 0 && (isPunct("*") || isPunct("/") || isPunct("%"))) {
-            const Expr::Op op =
-                isPunct("*") ? Expr::Op::Mul : isPunct("/") ? Expr::Op::Div : Expr::Op::Mod;
+            const Expr::Op op = isPunct("*")   ? Expr::Op::Mul
+                                : isPunct("/") ? Expr::Op::Div
+                                               : Expr::Op::Mod;
             advance();
             lhs = binary(op, lhs, unary());
         }
@@ -496,10 +487,8 @@ public:
         const Token t = m_tok;
         if (accept("(")) {
             const int inner = orExpr();
-            if (inner < 0)
-                return -1;
-            if (!expect(")", "')'"))
-                return -1;
+            if (inner < 0) return -1;
+            if (!expect(")", "')'")) return -1;
             return inner;
         }
         if (t.kind == Token::Kind::Name &&
@@ -511,10 +500,9 @@ public:
         if (t.kind == Token::Kind::Name && t.text != u"true" && t.text != u"false") {
             advance();
             if (!isPunct(".")) {
-                error(t.span,
-                      QStringLiteral("'%1' alone is not a value: write entity.state (e.g. "
-                                     "user.attention), or put text in quotes")
-                          .arg(t.text));
+                error(t.span, QStringLiteral("'%1' alone is not a value: write entity.state (e.g. "
+                                             "user.attention), or put text in quotes")
+                                  .arg(t.text));
                 return -1;
             }
             advance();
@@ -532,8 +520,7 @@ public:
             return add(std::move(e));
         }
         std::optional<Value> v = value();
-        if (!v)
-            return -1;
+        if (!v) return -1;
         e.op = Expr::Op::Literal;
         e.span = v->span;
         e.literal = std::move(*v);
@@ -565,8 +552,7 @@ public:
 bool isBlank(QStringView text)
 {
     for (QChar c : text)
-        if (!c.isSpace())
-            return false;
+        if (!c.isSpace()) return false;
     return true;
 }
 
@@ -592,11 +578,9 @@ bool isTypographicQuote(QChar c)
 
 bool isName(QStringView text)
 {
-    if (text.isEmpty() || !isNameStart(text[0]))
-        return false;
+    if (text.isEmpty() || !isNameStart(text[0])) return false;
     for (QChar c : text)
-        if (!isNameChar(c))
-            return false;
+        if (!isNameChar(c)) return false;
     return true;
 }
 
@@ -615,32 +599,46 @@ QString Value::display() const
 QString opSymbol(Expr::Op op)
 {
     switch (op) {
-    case Expr::Op::Not: return QStringLiteral("!");
-    case Expr::Op::Neg: return QStringLiteral("-");
-    case Expr::Op::And: return QStringLiteral("&&");
-    case Expr::Op::Or: return QStringLiteral("||");
-    case Expr::Op::Eq: return QStringLiteral("==");
-    case Expr::Op::Ne: return QStringLiteral("!=");
-    case Expr::Op::Lt: return QStringLiteral("<");
-    case Expr::Op::Le: return QStringLiteral("<=");
-    case Expr::Op::Gt: return QStringLiteral(">");
-    case Expr::Op::Ge: return QStringLiteral(">=");
-    case Expr::Op::Add: return QStringLiteral("+");
-    case Expr::Op::Sub: return QStringLiteral("-");
-    case Expr::Op::Mul: return QStringLiteral("*");
-    case Expr::Op::Div: return QStringLiteral("/");
-    case Expr::Op::Mod: return QStringLiteral("%");
-    default: return {};
+    case Expr::Op::Not:
+        return QStringLiteral("!");
+    case Expr::Op::Neg:
+        return QStringLiteral("-");
+    case Expr::Op::And:
+        return QStringLiteral("&&");
+    case Expr::Op::Or:
+        return QStringLiteral("||");
+    case Expr::Op::Eq:
+        return QStringLiteral("==");
+    case Expr::Op::Ne:
+        return QStringLiteral("!=");
+    case Expr::Op::Lt:
+        return QStringLiteral("<");
+    case Expr::Op::Le:
+        return QStringLiteral("<=");
+    case Expr::Op::Gt:
+        return QStringLiteral(">");
+    case Expr::Op::Ge:
+        return QStringLiteral(">=");
+    case Expr::Op::Add:
+        return QStringLiteral("+");
+    case Expr::Op::Sub:
+        return QStringLiteral("-");
+    case Expr::Op::Mul:
+        return QStringLiteral("*");
+    case Expr::Op::Div:
+        return QStringLiteral("/");
+    case Expr::Op::Mod:
+        return QStringLiteral("%");
+    default:
+        return {};
     }
 }
 
 bool EventRef::isNumericIndex() const
 {
-    if (index.isEmpty())
-        return false;
+    if (index.isEmpty()) return false;
     for (QChar c : index)
-        if (!c.isDigit())
-            return false;
+        if (!c.isDigit()) return false;
     return true;
 }
 
@@ -724,13 +722,11 @@ Parsed<Command> parseCommand(QStringView text)
                 break;
             }
             std::optional<Value> v = p.value();
-            if (!v)
-                break;
+            if (!v) break;
             a.value = *v;
             a.span = {argStart, v->span.end};
             c.args.append(a);
-            if (p.accept(","))
-                continue;
+            if (p.accept(",")) continue;
             break;
         }
     }
@@ -744,24 +740,23 @@ Parsed<Command> parseCommand(QStringView text)
         }
     }
     out.problems = p.m_problems;
-    if (!p.failed)
-        out.value = c;
+    if (!p.failed) out.value = c;
     return out;
 }
 
 Parsed<Trigger> parseTrigger(QStringView text)
 {
     Parsed<Trigger> out;
-    if (isBlank(text))
-        return out;
+    if (isBlank(text)) return out;
     Parser p(text);
     Trigger t;
     const Token fn = p.peek();
     if (fn.kind != Token::Kind::Name || (fn.text != u"onEvent" && fn.text != u"onChange")) {
         if (fn.kind != Token::Kind::Error)
-            p.error(fn.span, QStringLiteral("expected onEvent(entity, \"state\", value) or "
-                                            "onChange(entity, \"state\") but found %1")
-                                 .arg(p.describe(fn)),
+            p.error(fn.span,
+                    QStringLiteral("expected onEvent(entity, \"state\", value) or "
+                                   "onChange(entity, \"state\") but found %1")
+                        .arg(p.describe(fn)),
                     QStringLiteral("unknown-trigger"));
         out.problems = p.m_problems;
         return out;
@@ -778,11 +773,9 @@ Parsed<Trigger> parseTrigger(QStringView text)
         QList<Value> args;
         while (!p.failed) {
             std::optional<Value> v = p.value();
-            if (!v)
-                break;
+            if (!v) break;
             args.append(*v);
-            if (!p.accept(","))
-                break;
+            if (!p.accept(",")) break;
         }
         if (!p.failed) {
             const qsizetype close = p.peek().span.end;
@@ -799,8 +792,7 @@ Parsed<Trigger> parseTrigger(QStringView text)
                 } else {
                     t.entity = args[0];
                     t.state = args[1];
-                    if (arity == 3)
-                        t.value = args[2];
+                    if (arity == 3) t.value = args[2];
                 }
                 p.accept(";");
                 p.expectEnd(QStringLiteral("the trigger"));
@@ -808,8 +800,7 @@ Parsed<Trigger> parseTrigger(QStringView text)
         }
     }
     out.problems = p.m_problems;
-    if (!p.failed)
-        out.value = t;
+    if (!p.failed) out.value = t;
     return out;
 }
 
@@ -828,11 +819,9 @@ Parsed<ExprTree> parseCondition(QStringView text)
     Parser p(text);
     p.m_nodes.reserve(16);
     const int root = p.orExpr();
-    if (root >= 0)
-        p.expectEnd(QStringLiteral("the condition"));
+    if (root >= 0) p.expectEnd(QStringLiteral("the condition"));
     out.problems = p.m_problems;
-    if (root >= 0 && !p.failed)
-        out.value = ExprTree{std::move(p.m_nodes), root};
+    if (root >= 0 && !p.failed) out.value = ExprTree{std::move(p.m_nodes), root};
     return out;
 }
 
@@ -872,8 +861,7 @@ Parsed<QList<EventRef>> parseEventRefs(QStringView text)
             r.index = idx.text;
             r.indexSpan = idx.span;
             const qsizetype close = p.peek().span.end;
-            if (!p.expect("]", "']'"))
-                break;
+            if (!p.expect("]", "']'")) break;
             r.span.end = close;
         }
         if (p.accept(".")) {
@@ -890,9 +878,9 @@ Parsed<QList<EventRef>> parseEventRefs(QStringView text)
                                         pt.text == u"finished" || pt.text == u"ended")
                                          ? QStringLiteral(" (did you mean 'end'?)")
                                          : QString();
-                p.error(pt.span, QStringLiteral("expected 'begin' or 'end' after '%1.'%2")
-                                     .arg(text.sliced(r.span.begin, r.span.end - r.span.begin),
-                                          hint));
+                p.error(pt.span,
+                        QStringLiteral("expected 'begin' or 'end' after '%1.'%2")
+                            .arg(text.sliced(r.span.begin, r.span.end - r.span.begin), hint));
                 break;
             }
         } else if (r.hasIndex()) {
@@ -902,16 +890,12 @@ Parsed<QList<EventRef>> parseEventRefs(QStringView text)
             break;
         }
         refs.append(r);
-        if (p.atEnd())
-            break;
-        if (!p.expect(",", "',' between references"))
-            break;
-        if (p.atEnd())
-            p.error(p.peek().span, QStringLiteral("expected a reference after ','"));
+        if (p.atEnd()) break;
+        if (!p.expect(",", "',' between references")) break;
+        if (p.atEnd()) p.error(p.peek().span, QStringLiteral("expected a reference after ','"));
     }
     out.problems = p.m_problems;
-    if (!p.failed)
-        out.value = refs;
+    if (!p.failed) out.value = refs;
     return out;
 }
 
@@ -924,21 +908,19 @@ Parsed<QList<std::pair<QStringView, Span>>> parseNameList(QStringView text)
         const Token n = p.peek();
         if (n.kind != Token::Kind::Name) {
             if (n.kind != Token::Kind::Error)
-                p.error(n.span, QStringLiteral("expected a task name but found %1").arg(p.describe(n)));
+                p.error(n.span,
+                        QStringLiteral("expected a task name but found %1").arg(p.describe(n)));
             else
                 p.failed = true;
             break;
         }
         p.take();
         names.append({n.text, n.span});
-        if (p.atEnd())
-            break;
-        if (!p.expect(",", "',' between names"))
-            break;
+        if (p.atEnd()) break;
+        if (!p.expect(",", "',' between names")) break;
     }
     out.problems = p.m_problems;
-    if (!p.failed)
-        out.value = names;
+    if (!p.failed) out.value = names;
     return out;
 }
 

@@ -27,9 +27,9 @@ struct Value
 {
     enum class Kind { None, String, Number, Bool, Identifier };
     Kind kind = Kind::None;
-    QStringView text;   ///< the string's content, the identifier, or the number as written
-    QString owned;      ///< backs `text` when the string held escapes
-    double number = 0;  ///< Kind::Number
+    QStringView text;  ///< the string's content, the identifier, or the number as written
+    QString owned;     ///< backs `text` when the string held escapes
+    double number = 0; ///< Kind::Number
     bool boolean = false;
     Span span;
 
@@ -69,7 +69,25 @@ struct Trigger
 /// A node of a condition. Operands are indices into the tree's nodes.
 struct Expr
 {
-    enum class Op { Literal, State, Not, Neg, And, Or, Eq, Ne, Lt, Le, Gt, Ge, Add, Sub, Mul, Div, Mod };
+    enum class Op {
+        Literal,
+        State,
+        Not,
+        Neg,
+        And,
+        Or,
+        Eq,
+        Ne,
+        Lt,
+        Le,
+        Gt,
+        Ge,
+        Add,
+        Sub,
+        Mul,
+        Div,
+        Mod
+    };
     Op op = Op::Literal;
     Value literal;      ///< Op::Literal
     QStringView entity; ///< Op::State
@@ -120,8 +138,7 @@ struct Problem
     QString fixTitle;
 };
 
-template<typename T>
-struct Parsed
+template<typename T> struct Parsed
 {
     std::optional<T> value; ///< set when the text parsed (it may still carry lexical problems)
     QList<Problem> problems;

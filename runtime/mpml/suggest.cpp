@@ -17,7 +17,8 @@ int editDistance(QStringView a, QStringView b)
         for (qsizetype j = 1; j <= m; ++j) {
             const QChar x = a[i - 1], y = b[j - 1];
             const int sub = x == y ? 0 : (x.toLower() == y.toLower() ? 1 : 2);
-            int v = std::min({prev[size_t(j)] + 2, cur[size_t(j - 1)] + 2, prev[size_t(j - 1)] + sub});
+            int v =
+                std::min({prev[size_t(j)] + 2, cur[size_t(j - 1)] + 2, prev[size_t(j - 1)] + sub});
             if (i > 1 && j > 1 && x == b[j - 2] && a[i - 2] == y)
                 v = std::min(v, prev2[size_t(j - 2)] + 2);
             cur[size_t(j)] = v;
@@ -39,8 +40,7 @@ QString closestMatch(QStringView word, const QStringList &candidates)
             best = c;
         }
     }
-    if (best.isEmpty() || bestDistance == 0)
-        return {};
+    if (best.isEmpty() || bestDistance == 0) return {};
     // bestDistance is doubled; allow up to a third of the length, at least one edit.
     const int allowed = std::max<int>(2, int(2 * std::max(word.size(), best.size()) / 3));
     return bestDistance <= allowed ? best : QString();

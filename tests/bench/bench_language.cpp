@@ -20,39 +20,43 @@ QString generateScript(qsizetype bytes)
     s += QStringLiteral("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<MPML3D version=\"1.0\">\n"
                         "  <Head>\n    <Title>Generated</Title>\n    <Entities>\n");
     for (int e = 0; e < 8; ++e)
-        s += QStringLiteral("      <Entity type=\"human\" name=\"agent%1\">\n"
-                            "        <Property name=\"voice\">en+f3</Property>\n"
-                            "        <Property name=\"position\">%1 0 0</Property>\n"
-                            "        <StateParameter name=\"arousal\" type=\"float\" value=\"0.3\"/>\n"
-                            "        <AdverbBinding parameter=\"arousal\" gesture=\"beat\" adverb=\"speed\"/>\n"
-                            "      </Entity>\n")
-                 .arg(e);
+        s +=
+            QStringLiteral(
+                "      <Entity type=\"human\" name=\"agent%1\">\n"
+                "        <Property name=\"voice\">en+f3</Property>\n"
+                "        <Property name=\"position\">%1 0 0</Property>\n"
+                "        <StateParameter name=\"arousal\" type=\"float\" value=\"0.3\"/>\n"
+                "        <AdverbBinding parameter=\"arousal\" gesture=\"beat\" adverb=\"speed\"/>\n"
+                "      </Entity>\n")
+                .arg(e);
     s += QStringLiteral("      <Entity type=\"user\" name=\"user\"/>\n    </Entities>\n  </Head>\n"
                         "  <Body startImmediately=\"task0\">\n");
     for (int t = 0; s.size() < bytes; ++t) {
         const int a = t % 8, b = (t + 1) % 8;
-        s += QStringLiteral(
-                 "    <Perception name=\"heard%1\" condition=\"agent%2.arousal &gt; 0.5 and "
-                 "user.attention &lt; 0.3\"> onEvent(user, \"saysWord\", \"word%1\") </Perception>\n"
-                 "    <Task name=\"task%1\" priority=\"%4\" manager=\"agent%2\" startOn=\"heard%1\">\n"
-                 "      <Parallel>\n"
-                 "        <Action name=\"q%1\"> agent%2.speak(\"Now what do you think about "
-                 "topic number %1, my friend?\") </Action>\n"
-                 "        <Action startOn=\"q%1[4].begin\"> agent%2.gaze(agent%3) </Action>\n"
-                 "        <Action startOn=\"q%1[6].end\"> agent%2.gesture(\"beat\", speed=0.8, "
-                 "amplitude=0.4) </Action>\n"
-                 "      </Parallel>\n"
-                 "      <Selected>\n"
-                 "        <Action condition=\"agent%3.arousal &gt;= 0.7\"> agent%3.speak(\"Yes!\") "
-                 "</Action>\n"
-                 "        <Action weight=\"2\"> agent%3.speak(\"Maybe &amp; perhaps.\") </Action>\n"
-                 "      </Selected>\n"
-                 "      <Action> agent%2.setStateParameter(\"arousal\", 0.9, 2.0) </Action>\n"
-                 "    </Task>\n")
-                 .arg(t)
-                 .arg(a)
-                 .arg(b)
-                 .arg(t % 5);
+        s +=
+            QStringLiteral(
+                "    <Perception name=\"heard%1\" condition=\"agent%2.arousal &gt; 0.5 and "
+                "user.attention &lt; 0.3\"> onEvent(user, \"saysWord\", \"word%1\") </Perception>\n"
+                "    <Task name=\"task%1\" priority=\"%4\" manager=\"agent%2\" "
+                "startOn=\"heard%1\">\n"
+                "      <Parallel>\n"
+                "        <Action name=\"q%1\"> agent%2.speak(\"Now what do you think about "
+                "topic number %1, my friend?\") </Action>\n"
+                "        <Action startOn=\"q%1[4].begin\"> agent%2.gaze(agent%3) </Action>\n"
+                "        <Action startOn=\"q%1[6].end\"> agent%2.gesture(\"beat\", speed=0.8, "
+                "amplitude=0.4) </Action>\n"
+                "      </Parallel>\n"
+                "      <Selected>\n"
+                "        <Action condition=\"agent%3.arousal &gt;= 0.7\"> agent%3.speak(\"Yes!\") "
+                "</Action>\n"
+                "        <Action weight=\"2\"> agent%3.speak(\"Maybe &amp; perhaps.\") </Action>\n"
+                "      </Selected>\n"
+                "      <Action> agent%2.setStateParameter(\"arousal\", 0.9, 2.0) </Action>\n"
+                "    </Task>\n")
+                .arg(t)
+                .arg(a)
+                .arg(b)
+                .arg(t % 5);
     }
     s += QStringLiteral("  </Body>\n</MPML3D>\n");
     return s;
@@ -62,8 +66,7 @@ const QByteArray &script(qsizetype bytes)
 {
     static std::map<qsizetype, QByteArray> cache;
     auto it = cache.find(bytes);
-    if (it == cache.end())
-        it = cache.emplace(bytes, generateScript(bytes).toUtf8()).first;
+    if (it == cache.end()) it = cache.emplace(bytes, generateScript(bytes).toUtf8()).first;
     return it->second;
 }
 
@@ -74,7 +77,8 @@ void BM_ParseValidate(benchmark::State &state)
         const auto doc = Parser().parse(bytes, QStringLiteral("bench.mpml3d"));
         const Diagnostics d = Validator().validate(*doc);
         if (hasErrors(d)) {
-            state.SkipWithError(qPrintable(formatDiagnosticsText(QStringLiteral("bench"), d).left(500)));
+            state.SkipWithError(
+                qPrintable(formatDiagnosticsText(QStringLiteral("bench"), d).left(500)));
             return;
         }
     }
@@ -103,8 +107,7 @@ void BM_QXmlStreamReaderAlone(benchmark::State &state)
         QXmlStreamReader r(bytes);
         qint64 n = 0;
         while (!r.atEnd()) {
-            if (r.readNext() == QXmlStreamReader::StartElement)
-                n += r.attributes().size();
+            if (r.readNext() == QXmlStreamReader::StartElement) n += r.attributes().size();
         }
         benchmark::DoNotOptimize(n);
     }
@@ -119,8 +122,7 @@ void BM_QXmlStreamReaderOnString(benchmark::State &state)
         r.setNamespaceProcessing(true);
         qint64 n = 0;
         while (!r.atEnd()) {
-            if (r.readNext() == QXmlStreamReader::StartElement)
-                n += r.attributes().size();
+            if (r.readNext() == QXmlStreamReader::StartElement) n += r.attributes().size();
         }
         benchmark::DoNotOptimize(n);
     }
@@ -129,7 +131,11 @@ void BM_QXmlStreamReaderOnString(benchmark::State &state)
 
 void sizes(benchmark::internal::Benchmark *b)
 {
-    b->ArgName("bytes")->Arg(100 * 1000)->Arg(1000 * 1000)->Arg(10 * 1000 * 1000)->Unit(benchmark::kMillisecond);
+    b->ArgName("bytes")
+        ->Arg(100 * 1000)
+        ->Arg(1000 * 1000)
+        ->Arg(10 * 1000 * 1000)
+        ->Unit(benchmark::kMillisecond);
 }
 
 } // namespace

@@ -12,10 +12,8 @@ using namespace mpml3d;
 
 static void checkRange(const Document &doc, const SourceRange &r, qsizetype bytes)
 {
-    if (!r.start.isValid())
-        return;
-    if (r.start.offset < 0 || r.end.offset < r.start.offset || r.end.offset > bytes)
-        std::abort();
+    if (!r.start.isValid()) return;
+    if (r.start.offset < 0 || r.end.offset < r.start.offset || r.end.offset > bytes) std::abort();
     if (r.start.line < 1 || r.start.column < 1 || r.start.line > doc.sourceMap().lineCount())
         std::abort();
 }
@@ -27,8 +25,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     const Diagnostics diagnostics = Validator().validate(*doc);
     const qsizetype textBytes = doc->text.toUtf8().size();
     for (const Diagnostic &d : diagnostics) {
-        if (d.message.isEmpty() || d.code.isEmpty())
-            std::abort();
+        if (d.message.isEmpty() || d.code.isEmpty()) std::abort();
         checkRange(*doc, d.range, textBytes);
         for (const RelatedInfo &r : d.related)
             checkRange(*doc, r.range, textBytes);

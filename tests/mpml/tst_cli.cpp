@@ -21,8 +21,8 @@ private:
         QProcess p;
         p.start(QStringLiteral(MPML3D_CLI), args);
         p.waitForFinished(60000);
-        return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
-                p.readAllStandardError()};
+        return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
+                p.readAllStandardOutput(), p.readAllStandardError()};
     }
 
 private slots:
@@ -35,7 +35,8 @@ private slots:
 
 void TestCli::checkCleanExitsZero()
 {
-    const Run r = run({QStringLiteral("check"), QStringLiteral(MPML3D_SOURCE_DIR "/examples/yuki-and-ken.mpml3d")});
+    const Run r = run({QStringLiteral("check"),
+                       QStringLiteral(MPML3D_SOURCE_DIR "/examples/yuki-and-ken.mpml3d")});
     QCOMPARE(r.exitCode, 0);
     QVERIFY(r.err.contains("0 errors"));
 }
@@ -46,11 +47,13 @@ void TestCli::checkErrorsExitOneInCompilerFormat()
     const QString path = dir.filePath(QStringLiteral("bad.mpml3d"));
     QFile f(path);
     QVERIFY(f.open(QIODevice::WriteOnly));
-    f.write("<MPML3D>\n<Body>\n  <Task name=\"t\">\n    <Action>nobody.speak(\"x\")</Action>\n  </Task>\n</Body>\n</MPML3D>\n");
+    f.write("<MPML3D>\n<Body>\n  <Task name=\"t\">\n    <Action>nobody.speak(\"x\")</Action>\n  "
+            "</Task>\n</Body>\n</MPML3D>\n");
     f.close();
     const Run r = run({QStringLiteral("check"), path});
     QCOMPARE(r.exitCode, 1);
-    const QString expected = path + QStringLiteral(":4:13: error: there is no entity 'nobody'; declare it in <Entities> [unknown-entity]\n");
+    const QString expected = path + QStringLiteral(":4:13: error: there is no entity 'nobody'; "
+                                                   "declare it in <Entities> [unknown-entity]\n");
     QCOMPARE(QString::fromUtf8(r.out), expected);
 }
 
@@ -63,7 +66,8 @@ void TestCli::checkJson()
     f.write("<MPML3D><Head><Entities><Entity type=\"human\" name=\"a\"/></Entities></Head>"
             "<Body><Task name=\"t\"><Action>a.speek(\"x\")</Action></Task></Body></MPML3D>");
     f.close();
-    const Run r = run({QStringLiteral("check"), QStringLiteral("--format"), QStringLiteral("json"), path});
+    const Run r =
+        run({QStringLiteral("check"), QStringLiteral("--format"), QStringLiteral("json"), path});
     QCOMPARE(r.exitCode, 1);
     const QJsonArray a = QJsonDocument::fromJson(r.out).array();
     QCOMPARE(a.size(), 1);

@@ -15,13 +15,15 @@ using namespace mpml3d;
 
 namespace {
 
-QString sourcePath(const QString &rel) { return QStringLiteral(MPML3D_SOURCE_DIR "/") + rel; }
+QString sourcePath(const QString &rel)
+{
+    return QStringLiteral(MPML3D_SOURCE_DIR "/") + rel;
+}
 
 QByteArray readAll(const QString &path)
 {
     QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return {};
+    if (!f.open(QIODevice::ReadOnly)) return {};
     return f.readAll();
 }
 
@@ -40,20 +42,18 @@ QString errorsOf(const Diagnostics &ds)
 /// Wraps body content in a minimal document with yuki, ken and the user.
 QString inDocument(const QString &entitiesExtra, const QString &body, const QString &yukiExtra = {})
 {
-    return QStringLiteral(
-               "<MPML3D version=\"1.0\">\n<Head>\n<Entities>\n"
-               "<Entity type=\"human\" name=\"yuki\">%3</Entity>\n"
-               "<Entity type=\"human\" name=\"ken\"/>\n"
-               "<Entity type=\"user\" name=\"user\"/>\n%1"
-               "</Entities>\n</Head>\n<Body>\n%2\n</Body>\n</MPML3D>\n")
+    return QStringLiteral("<MPML3D version=\"1.0\">\n<Head>\n<Entities>\n"
+                          "<Entity type=\"human\" name=\"yuki\">%3</Entity>\n"
+                          "<Entity type=\"human\" name=\"ken\"/>\n"
+                          "<Entity type=\"user\" name=\"user\"/>\n%1"
+                          "</Entities>\n</Head>\n<Body>\n%2\n</Body>\n</MPML3D>\n")
         .arg(entitiesExtra, body, yukiExtra);
 }
 
 const Diagnostic *findCode(const Diagnostics &ds, const QString &code)
 {
     for (const Diagnostic &d : ds)
-        if (d.code == code)
-            return &d;
+        if (d.code == code) return &d;
     return nullptr;
 }
 
@@ -66,7 +66,8 @@ QString applyFix(const QString &text, const Fix &fix)
         return a.range.start.offset > b.range.start.offset;
     });
     for (const TextEdit &e : edits)
-        bytes.replace(e.range.start.offset, e.range.end.offset - e.range.start.offset, e.newText.toUtf8());
+        bytes.replace(e.range.start.offset, e.range.end.offset - e.range.start.offset,
+                      e.newText.toUtf8());
     return QString::fromUtf8(bytes);
 }
 
@@ -142,7 +143,8 @@ void TestLanguage::thesisFragments_data()
     QTest::newRow("4.2 sync") << inDocument(
         {}, QStringLiteral(
                 "<Task name=\"t\">\n<Parallel>\n"
-                "<Action name=\"yukisQuestion\"> yuki.speak(\"Now what do you think, ken?\") </Action>\n"
+                "<Action name=\"yukisQuestion\"> yuki.speak(\"Now what do you think, ken?\") "
+                "</Action>\n"
                 "<Action name=\"yukiLookAtKen\" startOn=\"yukisQuestion[4].begin\"> yuki.gaze(ken) "
                 "</Action>\n</Parallel>\n</Task>"));
     // Thesis 4.3: a perception, and a task started by it.
@@ -154,11 +156,13 @@ void TestLanguage::thesisFragments_data()
     // Thesis 4.4: a state parameter, an adverb binding and setStateParameter (the thesis
     // closes the action with <Action>, a typo; it is closed properly here).
     QTest::newRow("4.4 state parameters") << inDocument(
-        {}, QStringLiteral("<Task name=\"t\">\n"
-                           "<Action>yuki.setStateParameter(\"arousal\", 0.9, 2.0)</Action>\n</Task>"),
-        QStringLiteral("<StateParameter name=\"extraversion\" type=\"float\" value=\"0.8\"/>\n"
-                       "<StateParameter name=\"arousal\" type=\"float\" value=\"0.2\"/>\n"
-                       "<AdverbBinding parameter=\"arousal\" gesture=\"beat\" adverb=\"speed\"/>\n"));
+        {},
+        QStringLiteral("<Task name=\"t\">\n"
+                       "<Action>yuki.setStateParameter(\"arousal\", 0.9, 2.0)</Action>\n</Task>"),
+        QStringLiteral(
+            "<StateParameter name=\"extraversion\" type=\"float\" value=\"0.8\"/>\n"
+            "<StateParameter name=\"arousal\" type=\"float\" value=\"0.2\"/>\n"
+            "<AdverbBinding parameter=\"arousal\" gesture=\"beat\" adverb=\"speed\"/>\n"));
 }
 
 void TestLanguage::thesisFragments()
@@ -174,19 +178,19 @@ void TestLanguage::thesisFragments()
 
 void TestLanguage::originalPlayerStructure()
 {
-    const QString doc = QStringLiteral(
-        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-        "<MPML3D>\n  <Head>\n    <Entities>\n"
-        "      <Entity type=\"human\" name=\"yuki\" resourcePath=\"yuki\">\n"
-        "        <Property name=\"voice\">en+f3</Property>\n"
-        "        <Property name=\"rendererHint\">toon</Property>\n"
-        "      </Entity>\n"
-        "      <Entity type=\"user\" name=\"user\"/>\n"
-        "    </Entities>\n  </Head>\n"
-        "  <Body startImmediately=\"task1\">\n"
-        "    <Task name=\"task1\">\n"
-        "      <Action>yuki.speak(\"Hello.\")</Action>\n"
-        "    </Task>\n  </Body>\n</MPML3D>\n");
+    const QString doc =
+        QStringLiteral("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+                       "<MPML3D>\n  <Head>\n    <Entities>\n"
+                       "      <Entity type=\"human\" name=\"yuki\" resourcePath=\"yuki\">\n"
+                       "        <Property name=\"voice\">en+f3</Property>\n"
+                       "        <Property name=\"rendererHint\">toon</Property>\n"
+                       "      </Entity>\n"
+                       "      <Entity type=\"user\" name=\"user\"/>\n"
+                       "    </Entities>\n  </Head>\n"
+                       "  <Body startImmediately=\"task1\">\n"
+                       "    <Task name=\"task1\">\n"
+                       "      <Action>yuki.speak(\"Hello.\")</Action>\n"
+                       "    </Task>\n  </Body>\n</MPML3D>\n");
     const ResourceLocator noCharacters(QStringList{});
     const CheckResult r = checkText(doc, QStringLiteral("original.mpml3d"), &noCharacters);
     QVERIFY2(!hasErrors(r.diagnostics), qPrintable(errorsOf(r.diagnostics)));
@@ -203,11 +207,11 @@ void TestLanguage::originalPlayerStructure()
 void TestLanguage::sourceRanges()
 {
     const QString text = QStringLiteral(
-        "<MPML3D>\n"                                                          // line 1
+        "<MPML3D>\n"                                                                 // line 1
         "<Head><Entities><Entity type=\"human\" name=\"yuki\"/></Entities></Head>\n" // line 2
-        "<Body startImmediately='t'>\n"                                       // line 3
-        "  <Task name=\"t\">\n"                                               // line 4
-        "    <Action name=\"q\">  yuki.speak(\"Hi there\", 0.5) </Action>\n"  // line 5
+        "<Body startImmediately='t'>\n"                                              // line 3
+        "  <Task name=\"t\">\n"                                                      // line 4
+        "    <Action name=\"q\">  yuki.speak(\"Hi there\", 0.5) </Action>\n"         // line 5
         "  </Task>\n"
         "</Body>\n</MPML3D>\n");
     const auto doc = Parser().parseText(text, QStringLiteral("r.mpml3d"));
@@ -215,8 +219,12 @@ void TestLanguage::sourceRanges()
     auto at = [&](Span s) {
         const SourceRange r = doc->range(s);
         return QStringLiteral("%1:%2-%3:%4@%5-%6")
-            .arg(r.start.line).arg(r.start.column).arg(r.end.line).arg(r.end.column)
-            .arg(r.start.offset).arg(r.end.offset);
+            .arg(r.start.line)
+            .arg(r.start.column)
+            .arg(r.end.line)
+            .arg(r.end.column)
+            .arg(r.start.offset)
+            .arg(r.end.offset);
     };
     auto slice = [&](Span s) { return text.mid(s.begin, s.end - s.begin); };
 
@@ -224,16 +232,14 @@ void TestLanguage::sourceRanges()
     const Element *entity = nullptr;
     const Element *body = nullptr;
     for (const Element &e : doc->elements) {
-        if (e.name == u"Action")
-            action = &e;
-        if (e.name == u"Entity")
-            entity = &e;
-        if (e.name == u"Body")
-            body = &e;
+        if (e.name == u"Action") action = &e;
+        if (e.name == u"Entity") entity = &e;
+        if (e.name == u"Body") body = &e;
     }
     QVERIFY(action && entity && body);
     // Element, start tag, end tag and name.
-    QCOMPARE(slice(action->span), QStringLiteral("<Action name=\"q\">  yuki.speak(\"Hi there\", 0.5) </Action>"));
+    QCOMPARE(slice(action->span),
+             QStringLiteral("<Action name=\"q\">  yuki.speak(\"Hi there\", 0.5) </Action>"));
     QCOMPARE(at(action->startTag), QStringLiteral("5:5-5:22@128-145"));
     QCOMPARE(slice(action->endTag), QStringLiteral("</Action>"));
     QCOMPARE(slice(action->nameSpan), QStringLiteral("Action"));
@@ -287,7 +293,9 @@ void TestLanguage::entityInText()
 {
     // Entities in command text shift positions; ranges still land on the source.
     const QString text = inDocument(
-        {}, QStringLiteral("<Task name=\"t\"><Action>yuki.speak(\"a &amp; b\", &quot;x&quot;)</Action></Task>"));
+        {},
+        QStringLiteral(
+            "<Task name=\"t\"><Action>yuki.speak(\"a &amp; b\", &quot;x&quot;)</Action></Task>"));
     const CheckResult r = checkText(text, QStringLiteral("e.mpml3d"));
     const Diagnostic *d = findCode(r.diagnostics, QStringLiteral("wrong-arguments"));
     QVERIFY2(d, qPrintable(errorsOf(r.diagnostics)));
@@ -306,8 +314,7 @@ void TestLanguage::typographicQuoteFix()
     // Apply the fixes from the last to the first so offsets stay valid.
     Diagnostics quotes;
     for (const Diagnostic &d : r.diagnostics)
-        if (d.code == u"typographic-quote")
-            quotes.append(d);
+        if (d.code == u"typographic-quote") quotes.append(d);
     QCOMPARE(quotes.size(), 2);
     const QByteArray bytes = text.toUtf8();
     QCOMPARE(quotes[0].range.start.offset, bytes.indexOf("“"));
@@ -325,7 +332,8 @@ void TestLanguage::typographicQuoteFix()
 
 void TestLanguage::typographicAttributeQuoteFix()
 {
-    const QString text = inDocument({}, QStringLiteral("<Task name=″t″><Action>yuki.wait(1)</Action></Task>"));
+    const QString text =
+        inDocument({}, QStringLiteral("<Task name=″t″><Action>yuki.wait(1)</Action></Task>"));
     const CheckResult r = checkText(text, QStringLiteral("q.mpml3d"));
     const Diagnostic *d = findCode(r.diagnostics, QStringLiteral("typographic-quote"));
     QVERIFY2(d && d->fix, qPrintable(errorsOf(r.diagnostics)));
@@ -338,14 +346,14 @@ void TestLanguage::typographicAttributeQuoteFix()
 void TestLanguage::didYouMeanFixes()
 {
     const QString text = inDocument(
-        {}, QStringLiteral("<Task name=\"t\" priorty=\"2\"><Actoin>yuki.speek(\"Hi\")</Actoin></Task>"));
+        {}, QStringLiteral(
+                "<Task name=\"t\" priorty=\"2\"><Actoin>yuki.speek(\"Hi\")</Actoin></Task>"));
     QString fixed = text;
     for (int round = 0; round < 3; ++round) {
         const CheckResult r = checkText(fixed, QStringLiteral("f.mpml3d"));
         const auto it = std::find_if(r.diagnostics.begin(), r.diagnostics.end(),
                                      [](const Diagnostic &d) { return d.fix.has_value(); });
-        if (it == r.diagnostics.end())
-            break;
+        if (it == r.diagnostics.end()) break;
         fixed = applyFix(fixed, *it->fix);
     }
     QVERIFY(fixed.contains(QStringLiteral("priority=\"2\"")));
@@ -364,7 +372,8 @@ void TestLanguage::schemaMatchesRegistry()
 
 void TestLanguage::referenceMatchesRegistry()
 {
-    const QByteArray onDisk = readAll(sourcePath(QStringLiteral("resources/doc/language-reference.md")));
+    const QByteArray onDisk =
+        readAll(sourcePath(QStringLiteral("resources/doc/language-reference.md")));
     QVERIFY2(onDisk == generateReference(),
              "resources/doc/language-reference.md differs from `mpml3d reference`: regenerate "
              "it and review the diff");
@@ -431,7 +440,8 @@ void TestLanguage::nestingLimit()
 
 void TestLanguage::billionLaughs()
 {
-    QString doc = QStringLiteral("<?xml version=\"1.0\"?>\n<!DOCTYPE MPML3D [\n<!ENTITY lol \"lol\">\n");
+    QString doc =
+        QStringLiteral("<?xml version=\"1.0\"?>\n<!DOCTYPE MPML3D [\n<!ENTITY lol \"lol\">\n");
     for (int i = 1; i <= 9; ++i) {
         QString refs;
         for (int k = 0; k < 10; ++k)
@@ -451,10 +461,10 @@ void TestLanguage::billionLaughs()
 
 void TestLanguage::doctypeAndExternalEntities()
 {
-    const QString doc = QStringLiteral(
-        "<?xml version=\"1.0\"?>\n"
-        "<!DOCTYPE MPML3D [ <!ENTITY secret SYSTEM \"file:///etc/passwd\"> ]>\n"
-        "<MPML3D><Head><Title>&secret;</Title></Head></MPML3D>\n");
+    const QString doc =
+        QStringLiteral("<?xml version=\"1.0\"?>\n"
+                       "<!DOCTYPE MPML3D [ <!ENTITY secret SYSTEM \"file:///etc/passwd\"> ]>\n"
+                       "<MPML3D><Head><Title>&secret;</Title></Head></MPML3D>\n");
     const CheckResult r = checkText(doc, QStringLiteral("xxe.mpml3d"));
     const Diagnostic *dtd = findCode(r.diagnostics, QStringLiteral("xml-dtd"));
     QVERIFY(dtd);
@@ -467,7 +477,8 @@ void TestLanguage::doctypeAndExternalEntities()
         QVERIFY(!e.text.contains(QStringLiteral("root:")));
     // An undeclared entity without any DTD.
     const CheckResult plain = checkText(
-        inDocument({}, QStringLiteral("<Task name=\"t\"><Action>yuki.speak(\"&nbsp;\")</Action></Task>")),
+        inDocument(
+            {}, QStringLiteral("<Task name=\"t\"><Action>yuki.speak(\"&nbsp;\")</Action></Task>")),
         QStringLiteral("n.mpml3d"));
     QVERIFY(hasErrors(plain.diagnostics));
 }
@@ -493,7 +504,8 @@ void TestLanguage::invalidUtf8()
     QCOMPARE(d.range.start.column, 17);
 
     // A UTF-16 file is refused with a position inside the (empty) decoded text.
-    const auto utf16 = Parser().parse(QByteArray("\xff\xfe<\0M\0>\0", 8), QStringLiteral("u16.mpml3d"));
+    const auto utf16 =
+        Parser().parse(QByteArray("\xff\xfe<\0M\0>\0", 8), QStringLiteral("u16.mpml3d"));
     QCOMPARE(utf16->diagnostics.size(), 1);
     QCOMPARE(utf16->diagnostics.first().code, QStringLiteral("encoding"));
     QCOMPARE(utf16->diagnostics.first().range.start.line, 1);

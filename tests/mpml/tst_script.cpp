@@ -9,17 +9,24 @@ using namespace mpml3d::script;
 
 namespace {
 
-QString slice(QStringView text, Span s) { return text.sliced(s.begin, s.end - s.begin).toString(); }
+QString slice(QStringView text, Span s)
+{
+    return text.sliced(s.begin, s.end - s.begin).toString();
+}
 
 /// Renders an expression tree fully parenthesized, to check precedence.
 QString render(const ExprTree &t, int i)
 {
     const Expr &e = t.node(i);
     switch (e.op) {
-    case Expr::Op::Literal: return e.literal.display();
-    case Expr::Op::State: return QStringLiteral("%1.%2").arg(e.entity, e.state);
-    case Expr::Op::Not: return QStringLiteral("!") + render(t, e.lhs);
-    case Expr::Op::Neg: return QStringLiteral("-") + render(t, e.lhs);
+    case Expr::Op::Literal:
+        return e.literal.display();
+    case Expr::Op::State:
+        return QStringLiteral("%1.%2").arg(e.entity, e.state);
+    case Expr::Op::Not:
+        return QStringLiteral("!") + render(t, e.lhs);
+    case Expr::Op::Neg:
+        return QStringLiteral("-") + render(t, e.lhs);
     default:
         return QStringLiteral("(%1 %2 %3)").arg(render(t, e.lhs), opSymbol(e.op), render(t, e.rhs));
     }
@@ -90,13 +97,20 @@ void TestScript::commandErrors_data()
     QTest::addColumn<int>("at"); // index of the first problem
     QTest::newRow("empty") << QStringLiteral("   ") << QStringLiteral("empty-action") << 0;
     QTest::newRow("no dot") << QStringLiteral("yuki speak(\"x\")") << QStringLiteral("syntax") << 5;
-    QTest::newRow("no paren") << QStringLiteral("yuki.speak \"x\"") << QStringLiteral("syntax") << 11;
-    QTest::newRow("unterminated") << QStringLiteral("yuki.speak(\"hello)") << QStringLiteral("unterminated-string") << 11;
-    QTest::newRow("missing close") << QStringLiteral("yuki.speak(\"x\"") << QStringLiteral("syntax") << 14;
-    QTest::newRow("two commands") << QStringLiteral("yuki.speak(\"a\") ken.speak(\"b\")") << QStringLiteral("syntax") << 16;
-    QTest::newRow("positional after named") << QStringLiteral("yuki.gesture(speed=1, \"beat\")") << QStringLiteral("syntax") << 22;
-    QTest::newRow("typographic") << QStringLiteral("yuki.speak(“x”)") << QStringLiteral("typographic-quote") << 11;
-    QTest::newRow("bad number") << QStringLiteral("yuki.wait(2s)") << QStringLiteral("syntax") << 10;
+    QTest::newRow("no paren") << QStringLiteral("yuki.speak \"x\"") << QStringLiteral("syntax")
+                              << 11;
+    QTest::newRow("unterminated") << QStringLiteral("yuki.speak(\"hello)")
+                                  << QStringLiteral("unterminated-string") << 11;
+    QTest::newRow("missing close")
+        << QStringLiteral("yuki.speak(\"x\"") << QStringLiteral("syntax") << 14;
+    QTest::newRow("two commands") << QStringLiteral("yuki.speak(\"a\") ken.speak(\"b\")")
+                                  << QStringLiteral("syntax") << 16;
+    QTest::newRow("positional after named")
+        << QStringLiteral("yuki.gesture(speed=1, \"beat\")") << QStringLiteral("syntax") << 22;
+    QTest::newRow("typographic") << QStringLiteral("yuki.speak(“x”)")
+                                 << QStringLiteral("typographic-quote") << 11;
+    QTest::newRow("bad number") << QStringLiteral("yuki.wait(2s)") << QStringLiteral("syntax")
+                                << 10;
     QTest::newRow("stray char") << QStringLiteral("yuki.wait(#)") << QStringLiteral("syntax") << 10;
 }
 

@@ -1,0 +1,286 @@
+#pragma once
+
+// Internal to the validator: the Checker and its helpers. Its work is split over
+// validator.cpp (structure, values, entities, activities), checkreferences.cpp
+// (references, commands, perceptions, conditions) and startcycles.cpp (start-link cycles).
+
+#include "parser.h"
+#include "suggest.h"
+#include "validator.h"
+
+#include <QHash>
+#include <QSet>
+#include <QVarLengthArray>
+
+#include <charconv>
+#include <cmath>
+#include <functional>
+#include <unordered_map>
+
+namespace mpml3d::detail {
+
+using lang::ArgType;
+using lang::StateType;
+using lang::ValueType;
+using script::EventRef;
+using script::Expr;
+using script::Value;
+
+/// A handful of named values (an entity's states, the entities): a linear search over a
+/// few entries beats hashing.
+template<typename V> class SmallMap
+{
+public:
+    V *find(QStringView key)
+    {
+        for (auto &[k, v] : m_items)
+            if (k.size() == key.size() && k == key) return &v;
+        return nullptr;
+    }
+    const V *find(QStringView key) const { return const_cast<SmallMap *>(this)->find(key); }
+    bool contains(QStringView key) const { return find(key) != nullptr; }
+    void insert(QStringView key, V value)
+    {
+        if (V *v = find(key))
+            *v = std::move(value);
+        else
+            m_items.emplace_back(key, std::move(value));
+    }
+    QStringList keys() const
+    {
+        QStringList out;
+        for (const auto &item : m_items)
+            out << item.first.toString();
+        return out;
+    }
+    const std::vector<std::pair<QStringView, V>> &items() const { return m_items; }
+
+private:
+    std::vector<std::pair<QStringView, V>> m_items;
+};
+
+/// FNV-1a over UTF-16 code units: names are short, and this is much cheaper than
+/// QHash's seeded hash.
+struct NameHash
+{
+    size_t operator()(QStringView s) const noexcept
+    {
+        uint64_t h = 1469598103934665603ull;
+        for (QChar c : s) {
+            h ^= c.unicode();
+            h *= 1099511628211ull;
+        }
+        return size_t(h);
+    }
+};
+
+struct StateInfo
+{
+    StateType type = StateType::String;
+    int element = -1; ///< the StateParameter, or -1 for a built-in state
+};
+
+struct EntityInfo
+{
+    QStringView name;
+    const lang::EntityTypeSpec *type = nullptr;
+    int element = -1; ///< -1 for the implicit scene
+    SmallMap<StateInfo> states;
+};
+
+inline bool parseNumber(QStringView s, double *out = nullptr)
+{
+    // The syntax of the schema's Number: optional sign, digits with an optional
+    // fraction, an optional exponent; white space around it.
+    const QStringView t = s.trimmed();
+    QByteArray ascii;
+    ascii.reserve(t.size());
+    for (QChar c : t) {
+        if (c.unicode() > 127) return false;
+        ascii.append(char(c.unicode()));
+    }
+    const char *b = ascii.constData(), *e = b + ascii.size();
+    if (b != e && *b == '+') ++b;
+    double v = 0;
+    const auto [end, ec] = std::from_chars(b, e, v);
+    if (ec != std::errc() || end != e || b == e || !std::isfinite(v)) return false;
+    if (out) *out = v;
+    return true;
+}
+
+inline bool parseInteger(QStringView s)
+{
+    const QStringView t = s.trimmed();
+    qsizetype i = (!t.isEmpty() && (t[0] == u'+' || t[0] == u'-')) ? 1 : 0;
+    if (i >= t.size()) return false;
+    for (; i < t.size(); ++i)
+        if (t[i] < u'0' || t[i] > u'9') return false;
+    return true;
+}
+
+inline bool parseBool(QStringView s)
+{
+    const QStringView t = s.trimmed();
+    return t == u"true" || t == u"false" || t == u"1" || t == u"0";
+}
+
+inline bool parseVector3(QStringView s)
+{
+    const QStringList parts = s.toString().simplified().split(u' ', Qt::SkipEmptyParts);
+    if (parts.size() != 3) return false;
+    for (const QString &p : parts)
+        if (!parseNumber(p)) return false;
+    return true;
+}
+
+enum class Type { Unknown, Number, String, Bool };
+
+inline QString typeWord(Type t)
+{
+    switch (t) {
+    case Type::Number:
+        return QStringLiteral("a number");
+    case Type::String:
+        return QStringLiteral("text");
+    case Type::Bool:
+        return QStringLiteral("true/false");
+    default:
+        return QStringLiteral("a value");
+    }
+}
+
+inline Type stateValueType(StateType t)
+{
+    switch (t) {
+    case StateType::Float:
+    case StateType::Int:
+        return Type::Number;
+    case StateType::Bool:
+        return Type::Bool;
+    case StateType::String:
+        return Type::String;
+    }
+    return Type::Unknown;
+}
+
+inline Type literalType(const Value &v)
+{
+    switch (v.kind) {
+    case Value::Kind::Number:
+        return Type::Number;
+    case Value::Kind::String:
+        return Type::String;
+    case Value::Kind::Bool:
+        return Type::Bool;
+    default:
+        return Type::Unknown;
+    }
+}
+
+class Checker
+{
+public:
+    Checker(const Document &doc, const lang::Registry &registry, const ValidatorOptions &options)
+        : m_doc(doc), m_registry(registry), m_options(options)
+    {
+    }
+
+    Diagnostics run();
+
+private:
+    // ---- reporting ------------------------------------------------------------------
+
+    Diagnostic &add(Severity severity, Span span, const QString &code, const QString &message);
+    Diagnostic &error(Span span, const QString &code, const QString &message);
+    void related(Diagnostic &d, Span span, const QString &message);
+    void renameFix(Diagnostic &d, const QString &title, const QList<Span> &spans,
+                   const QString &to);
+
+    const Element &el(int i) const { return m_doc.element(i); }
+
+    /// The span of an element's text without surrounding white space.
+    Span trimmedText(const Element &e) const;
+
+    // ---- structure ------------------------------------------------------------------
+
+    QStringList allowedParents(QStringView child) const;
+
+    void checkStructure(int index);
+
+    void checkAttributes(const Element &e);
+
+    void invalidValue(const Attribute &a, const QString &message);
+
+    void checkValue(const Element &e, const Attribute &a);
+
+    /// A StateParameter value against its declared type.
+    void checkTypedValue(Span span, QStringView type, QStringView v, const QString &what);
+
+    // ---- entities ---------------------------------------------------------------------
+
+    void collectEntities();
+
+    void checkEntityChildren(const Element &e, EntityInfo &info);
+
+    // ---- activities -------------------------------------------------------------------
+
+    void collectActivities();
+
+    bool isInBody(int i) const { return m_inBody[size_t(i)]; }
+
+    QStringList activityNames(const std::function<bool(const Element &)> &filter = {}) const;
+
+    QStringList entityNames() const;
+
+    const EntityInfo *entity(QStringView name) const;
+
+    // ---- references, commands, perceptions ---------------------------------------------
+
+    void checkReferences();
+
+    void checkTaskNames(const QList<std::pair<QStringView, Span>> &names);
+
+    void checkEventRef(const EventRef &r);
+
+    void quoteFix(Diagnostic &d, const Value &v);
+
+    /// Returns the command's spec when entity and command are known.
+    const lang::CommandSpec *checkCommand(const Element &e, const script::Command &c);
+
+    void checkArgument(const EntityInfo &target, const lang::CommandSpec &cmd,
+                       const lang::ArgSpec &spec, const Value &v);
+
+    void checkSetState(const EntityInfo &target, const script::Command &c,
+                       const script::Argument &name, const script::Argument &value,
+                       const script::Argument *seconds);
+
+    const StateInfo *resolveState(QStringView entityName, Span entitySpan, QStringView state,
+                                  Span stateSpan);
+
+    void checkTrigger(const script::Trigger &t);
+
+    Type checkExpr(const script::ExprTree &tree, int index);
+
+    // ---- start-link cycles --------------------------------------------------------------
+
+    bool isInstantLeaf(const Element &e) const;
+
+    bool hasStartOn(const Element &e) const
+    {
+        return m_startOn[size_t(&e - m_doc.elements.data())];
+    }
+
+    void checkCycles();
+
+    const Document &m_doc;
+    const lang::Registry &m_registry;
+    const ValidatorOptions &m_options;
+    Diagnostics m_diags;
+    SmallMap<EntityInfo> m_entities;
+    std::unordered_map<QStringView, int, NameHash> m_activities;
+    std::vector<char> m_inBody;
+    std::vector<const Attribute *> m_startOn;              ///< per element
+    std::vector<const lang::CommandSpec *> m_commandSpecs; ///< per Action, once checked
+};
+
+} // namespace mpml3d::detail

@@ -1,0 +1,436 @@
+// The validator's checks of references, commands, perceptions and conditions.
+#include "checker.h"
+
+namespace mpml3d::detail {
+
+void Checker::checkReferences()
+{
+    for (size_t i = 0; i < m_doc.elements.size(); ++i) {
+        const Element &e = m_doc.elements[i];
+        if (!e.spec) continue;
+        for (const Attribute &a : e.attributes) {
+            if (!a.spec) continue;
+            if (a.eventRefs)
+                for (const EventRef &r : *a.eventRefs)
+                    checkEventRef(r);
+            if (a.names) checkTaskNames(*a.names);
+            if (a.spec->type == ValueType::ManagerRef && script::isName(a.value) &&
+                !entity(a.value))
+                error(a.valueSpan, QStringLiteral("unresolved-reference"),
+                      QStringLiteral("there is no entity '%1' to manage the task%2; use an "
+                                     "entity name or 'scene'")
+                          .arg(a.value, didYouMean(a.value, entityNames())));
+            if (a.condition) {
+                const Type t = checkExpr(*a.condition, a.condition->root);
+                if (t != Type::Bool && t != Type::Unknown)
+                    error(a.condition->rootNode().span, QStringLiteral("type-mismatch"),
+                          QStringLiteral("the condition is %1, not true/false; compare it, "
+                                         "e.g. ... > 0.5")
+                              .arg(typeWord(t)));
+            }
+            if ((a.spec->type == ValueType::Condition || a.spec->type == ValueType::Weight) &&
+                e.spec->content != lang::Content::Trigger) {
+                const Element *parent = e.parent >= 0 ? &el(e.parent) : nullptr;
+                if (!parent || parent->name != u"Selected")
+                    add(Severity::Warning, a.nameSpan, QStringLiteral("ineffective-attribute"),
+                        QStringLiteral("'%1' only has an effect on children of <Selected>")
+                            .arg(a.name));
+            }
+        }
+        if (e.command && isInBody(int(i))) m_commandSpecs[i] = checkCommand(e, *e.command);
+        if (e.name == u"Perception") {
+            if (e.trigger)
+                checkTrigger(*e.trigger);
+            else if (!e.hasNonBlankText() && !e.attribute(QStringLiteral("condition")))
+                error(e.nameSpan, QStringLiteral("empty-perception"),
+                      QStringLiteral("the perception has neither a trigger nor a condition; "
+                                     "write e.g. onEvent(user, \"saysWord\", \"yes\")"));
+        }
+    }
+}
+
+void Checker::checkTaskNames(const QList<std::pair<QStringView, Span>> &names)
+{
+    for (const auto &[name, span] : names) {
+        auto it = m_activities.find(name);
+        if (it == m_activities.end()) {
+            error(span, QStringLiteral("unresolved-reference"),
+                  QStringLiteral("there is no task '%1'%2")
+                      .arg(name, didYouMean(name, activityNames([](const Element &x) {
+                                                return x.name == u"Task";
+                                            }))));
+        } else if (el(it->second).name != u"Task") {
+            error(span, QStringLiteral("wrong-reference"),
+                  QStringLiteral("'%1' is a <%2>; only tasks can be started here")
+                      .arg(name, el(it->second).name));
+        }
+    }
+}
+
+void Checker::checkEventRef(const EventRef &r)
+{
+    auto it = m_activities.find(r.name);
+    if (it == m_activities.end()) {
+        error(r.nameSpan, QStringLiteral("unresolved-reference"),
+              QStringLiteral("there is no activity or perception named '%1'%2")
+                  .arg(r.name, didYouMean(r.name, activityNames())));
+        return;
+    }
+    const Element &target = el(it->second);
+    if (target.name == u"Perception") {
+        if (r.hasIndex() || r.point != EventRef::Point::None)
+            error(r.span, QStringLiteral("wrong-reference"),
+                  QStringLiteral("'%1' is a perception: it fires, it has no begin, end or "
+                                 "subactions; write just '%1'")
+                      .arg(r.name));
+        return;
+    }
+    if (r.point == EventRef::Point::None) {
+        error(r.span, QStringLiteral("wrong-reference"),
+              QStringLiteral("'%1' is a <%2>; say which event: %1.begin or %1.end")
+                  .arg(r.name, target.name));
+        return;
+    }
+    if (!r.hasIndex()) return;
+    const QStringView command = target.command ? target.command->name : QStringView();
+    if (command == u"speak") {
+        if (!r.isNumericIndex()) {
+            error(r.indexSpan, QStringLiteral("invalid-subaction"),
+                  QStringLiteral("the subactions of a speech action are its words, numbered "
+                                 "from 1; '%1' is not a number")
+                      .arg(r.index));
+            return;
+        }
+        const int index = r.numericIndex();
+        const script::Command &c = *target.command;
+        const QStringView text = c.args.isEmpty() ? QStringView() : c.args.first().value.text;
+        const qsizetype words = lang::utteranceWordCount(text);
+        if (index < 1 || index > words) {
+            Diagnostic &d = error(r.indexSpan, QStringLiteral("invalid-subaction"),
+                                  index < 1 ? QStringLiteral("words are numbered from 1")
+                                            : QStringLiteral("'%1' says %2 word%3, so there is "
+                                                             "no word %4")
+                                                  .arg(r.name)
+                                                  .arg(words)
+                                                  .arg(words == 1 ? "" : "s")
+                                                  .arg(index));
+            if (!c.args.isEmpty())
+                related(d, c.args.first().value.span, QStringLiteral("the utterance"));
+        }
+    } else if (command == u"gesture" || command == u"posture") {
+        if (r.isNumericIndex() && r.numericIndex() < 1)
+            error(r.indexSpan, QStringLiteral("invalid-subaction"),
+                  QStringLiteral("gesture phases are numbered from 1"));
+        // Phase names are checked against the gesture catalog once characters load.
+    } else {
+        error(r.span, QStringLiteral("invalid-subaction"),
+              QStringLiteral("only speech and gesture actions have subactions; '%1' is %2")
+                  .arg(r.name, command.isEmpty() ? QStringLiteral("a <%1>").arg(target.name)
+                                                 : QStringLiteral("a %1 action").arg(command)));
+    }
+}
+
+void Checker::quoteFix(Diagnostic &d, const Value &v)
+{
+    renameFix(d, QStringLiteral("Put quotes around %1").arg(v.text), {v.span},
+              QStringLiteral("\"%1\"").arg(v.text));
+}
+
+const lang::CommandSpec *Checker::checkCommand(const Element &e, const script::Command &c)
+{
+    Q_UNUSED(e);
+    const EntityInfo *target = entity(c.entity);
+    if (!target) {
+        error(c.entitySpan, QStringLiteral("unknown-entity"),
+              QStringLiteral("there is no entity '%1'%2; declare it in <Entities>")
+                  .arg(c.entity, didYouMean(c.entity, entityNames())));
+        return nullptr;
+    }
+    if (!target->type) return nullptr; // its type is wrong; reported on the entity
+    const lang::CommandSpec *spec = target->type->command(c.name);
+    if (!spec) {
+        QStringList names;
+        for (const lang::CommandSpec &cs : target->type->commands)
+            names << cs.name;
+        const QString suggestion = closestMatch(c.name, names);
+        Diagnostic &d = error(
+            c.nameSpan, QStringLiteral("unknown-command"),
+            QStringLiteral("%1 entities have no command '%2'%3")
+                .arg(target->type->name, c.name,
+                     suggestion.isEmpty()
+                         ? QStringLiteral("; they have %1").arg(names.join(QStringLiteral(", ")))
+                         : QStringLiteral(" (did you mean '%1'?)").arg(suggestion)));
+        if (!suggestion.isEmpty())
+            renameFix(d, QStringLiteral("Change to '%1'").arg(suggestion), {c.nameSpan},
+                      suggestion);
+        return nullptr;
+    }
+    QList<const script::Argument *> positional;
+    QVarLengthArray<QStringView, 8> seen;
+    for (const script::Argument &a : c.args) {
+        if (a.name.isEmpty()) {
+            positional.append(&a);
+            continue;
+        }
+        if (std::find(seen.begin(), seen.end(), QStringView(a.name)) != seen.end()) {
+            error(a.nameSpan, QStringLiteral("wrong-arguments"),
+                  QStringLiteral("'%1' is given twice").arg(a.name));
+            continue;
+        }
+        seen.append(a.name);
+        if (const lang::ArgSpec *opt = spec->option(a.name)) {
+            checkArgument(*target, *spec, *opt, a.value);
+        } else if (spec->adverbArgs) {
+            if (a.value.kind != Value::Kind::Number)
+                error(a.value.span, QStringLiteral("wrong-arguments"),
+                      QStringLiteral("the adverb '%1' takes a number").arg(a.name));
+        } else {
+            QStringList names;
+            for (const lang::ArgSpec &o : spec->options)
+                names << o.name;
+            error(a.nameSpan, QStringLiteral("wrong-arguments"),
+                  QStringLiteral("%1 has no named argument '%2'%3: %4")
+                      .arg(c.name, a.name, didYouMean(a.name, names), spec->signature()));
+        }
+    }
+    qsizetype required = 0;
+    for (const lang::ArgSpec &s : spec->args)
+        required += s.optional ? 0 : 1;
+    if (positional.size() > spec->args.size()) {
+        const script::Argument *extra = positional[spec->args.size()];
+        error({extra->span.begin, positional.last()->span.end}, QStringLiteral("wrong-arguments"),
+              QStringLiteral("%1 takes %2 argument%3: %4")
+                  .arg(c.name)
+                  .arg(spec->args.size())
+                  .arg(spec->args.size() == 1 ? "" : "s")
+                  .arg(spec->signature()));
+    } else if (positional.size() < required) {
+        const lang::ArgSpec &missing = spec->args[positional.size()];
+        error(c.argsSpan, QStringLiteral("wrong-arguments"),
+              QStringLiteral("%1 needs its '%2' argument: %3")
+                  .arg(c.name, missing.name, spec->signature()));
+    }
+    for (qsizetype i = 0; i < std::min(positional.size(), spec->args.size()); ++i)
+        checkArgument(*target, *spec, spec->args[i], positional[i]->value);
+
+    if (c.name == u"setStateParameter" && positional.size() >= 2)
+        checkSetState(*target, c, *positional[0], *positional[1],
+                      positional.size() >= 3 ? positional[2] : nullptr);
+    return spec;
+}
+
+void Checker::checkArgument(const EntityInfo &target, const lang::CommandSpec &cmd,
+                            const lang::ArgSpec &spec, const Value &v)
+{
+    const bool identifier = v.kind == Value::Kind::Identifier;
+    auto wrong = [&](const QString &what) -> Diagnostic & {
+        return error(
+            v.span, QStringLiteral("wrong-arguments"),
+            QStringLiteral("the '%1' argument of %2 must be %3").arg(spec.name, cmd.name, what));
+    };
+    switch (spec.type) {
+    case ArgType::String:
+    case ArgType::GestureRef:
+        if (v.kind != Value::Kind::String) {
+            Diagnostic &d = wrong(QStringLiteral("a string in quotes"));
+            if (identifier) quoteFix(d, v);
+        } else if (!spec.enumValues.isEmpty() && !spec.enumValues.contains(v.text)) {
+            wrong(QStringLiteral("one of %1%2")
+                      .arg(spec.enumValues.join(QStringLiteral(", ")),
+                           didYouMean(v.text, spec.enumValues)));
+        }
+        break;
+    case ArgType::Number:
+        if (v.kind != Value::Kind::Number)
+            wrong(QStringLiteral("a number"));
+        else if (spec.name == u"seconds" && v.number < 0)
+            wrong(QStringLiteral("0 or more seconds"));
+        break;
+    case ArgType::Bool:
+        if (v.kind != Value::Kind::Bool) wrong(QStringLiteral("true or false"));
+        break;
+    case ArgType::Any:
+        if (identifier) {
+            Diagnostic &d = wrong(QStringLiteral("a string, a number, true or false"));
+            quoteFix(d, v);
+        }
+        break;
+    case ArgType::EntityRef:
+        if (v.kind != Value::Kind::String && !identifier) {
+            wrong(QStringLiteral("an entity name"));
+        } else if (!entity(v.text) && v.text != u"camera") {
+            error(v.span, QStringLiteral("unknown-entity"),
+                  QStringLiteral("there is no entity '%1'%2; name an entity or 'camera'")
+                      .arg(v.text, didYouMean(v.text, entityNames() << QStringLiteral("camera"))));
+        }
+        break;
+    case ArgType::TaskRef:
+        if (v.kind != Value::Kind::String && !identifier)
+            wrong(QStringLiteral("a task name"));
+        else
+            checkTaskNames({{v.text, v.span}});
+        break;
+    case ArgType::StateRef:
+        if (v.kind != Value::Kind::String) {
+            Diagnostic &d = wrong(QStringLiteral("a state name in quotes"));
+            if (identifier) quoteFix(d, v);
+        } else if (!target.states.contains(v.text)) {
+            error(v.span, QStringLiteral("unknown-state"),
+                  QStringLiteral("%1 has no state '%2'%3")
+                      .arg(target.name, v.text, didYouMean(v.text, target.states.keys())));
+        }
+        break;
+    }
+}
+
+void Checker::checkSetState(const EntityInfo &target, const script::Command &c,
+                            const script::Argument &name, const script::Argument &value,
+                            const script::Argument *seconds)
+{
+    Q_UNUSED(c);
+    const StateInfo *it = target.states.find(name.value.text);
+    if (!it || name.value.kind != Value::Kind::String) return;
+    if (it->element < 0 && target.type->name != u"user") {
+        error(name.value.span, QStringLiteral("read-only-state"),
+              QStringLiteral("'%1' is a built-in state of %2 entities that the player "
+                             "keeps; declare a StateParameter to set your own")
+                  .arg(name.value.text, target.type->name));
+        return;
+    }
+    const Type expected = stateValueType(it->type);
+    const Type given = literalType(value.value);
+    if (given != Type::Unknown && given != expected)
+        error(value.value.span, QStringLiteral("type-mismatch"),
+              QStringLiteral("'%1' is a %2 parameter; the value must be %3")
+                  .arg(name.value.text, lang::stateTypeName(it->type), typeWord(expected)));
+    else if (it->type == StateType::Int && given == Type::Number &&
+             value.value.number != std::floor(value.value.number))
+        error(value.value.span, QStringLiteral("type-mismatch"),
+              QStringLiteral("'%1' is an int parameter; the value must be a whole number")
+                  .arg(name.value.text));
+    if (seconds && seconds->value.kind == Value::Kind::Number && seconds->value.number > 0 &&
+        expected != Type::Number)
+        error(seconds->value.span, QStringLiteral("type-mismatch"),
+              QStringLiteral("only numeric parameters can ramp over time; '%1' is %2")
+                  .arg(name.value.text, typeWord(expected)));
+}
+
+const StateInfo *Checker::resolveState(QStringView entityName, Span entitySpan, QStringView state,
+                                       Span stateSpan)
+{
+    const EntityInfo *ent = entity(entityName);
+    if (!ent) {
+        error(entitySpan, QStringLiteral("unknown-entity"),
+              QStringLiteral("there is no entity '%1'%2")
+                  .arg(entityName, didYouMean(entityName, entityNames())));
+        return nullptr;
+    }
+    if (!ent->type) return nullptr;
+    const StateInfo *it = ent->states.find(state);
+    if (!it) {
+        QStringList names = ent->states.keys();
+        names.sort();
+        error(stateSpan, QStringLiteral("unknown-state"),
+              QStringLiteral("%1 has no state '%2'%3%4")
+                  .arg(entityName, state, didYouMean(state, names),
+                       names.isEmpty() ? QString()
+                                       : QStringLiteral("; its states are %1")
+                                             .arg(names.join(QStringLiteral(", ")))));
+        return nullptr;
+    }
+    return it;
+}
+
+void Checker::checkTrigger(const script::Trigger &t)
+{
+    if (t.entity.kind != Value::Kind::Identifier && t.entity.kind != Value::Kind::String) {
+        error(t.entity.span, QStringLiteral("wrong-arguments"),
+              QStringLiteral("the first argument names the entity to watch"));
+        return;
+    }
+    if (t.state.kind != Value::Kind::String && t.state.kind != Value::Kind::Identifier) {
+        error(t.state.span, QStringLiteral("wrong-arguments"),
+              QStringLiteral("the second argument names the state to watch, in quotes"));
+        return;
+    }
+    const StateInfo *s = resolveState(t.entity.text, t.entity.span, t.state.text, t.state.span);
+    if (!s || t.kind != script::Trigger::Kind::OnEvent) return;
+    const Type expected = stateValueType(s->type);
+    const Type given = literalType(t.value);
+    if (t.value.kind == Value::Kind::Identifier && expected == Type::String) {
+        Diagnostic &d =
+            error(t.value.span, QStringLiteral("type-mismatch"),
+                  QStringLiteral("'%1' holds text; write the value in quotes").arg(t.state.text));
+        quoteFix(d, t.value);
+    } else if (given != expected) {
+        error(t.value.span, QStringLiteral("type-mismatch"),
+              QStringLiteral("'%1' holds %2, so it never equals %3")
+                  .arg(t.state.text, typeWord(expected), t.value.display()));
+    }
+}
+
+Type Checker::checkExpr(const script::ExprTree &tree, int index)
+{
+    const Expr &e = tree.node(index);
+    auto operands = [&] {
+        QVarLengthArray<int, 2> ops;
+        if (e.lhs >= 0) ops.append(e.lhs);
+        if (e.rhs >= 0) ops.append(e.rhs);
+        return ops;
+    };
+    switch (e.op) {
+    case Expr::Op::Literal:
+        return literalType(e.literal);
+    case Expr::Op::State: {
+        const StateInfo *s = resolveState(e.entity, e.entitySpan, e.state, e.stateSpan);
+        return s ? stateValueType(s->type) : Type::Unknown;
+    }
+    case Expr::Op::Not:
+    case Expr::Op::And:
+    case Expr::Op::Or: {
+        for (int operand : operands()) {
+            const Type t = checkExpr(tree, operand);
+            if (t != Type::Bool && t != Type::Unknown)
+                error(tree.node(operand).span, QStringLiteral("type-mismatch"),
+                      QStringLiteral("'%1' needs true/false, but this is %2")
+                          .arg(e.op == Expr::Op::Not ? QStringLiteral("not") : opSymbol(e.op),
+                               typeWord(t)));
+        }
+        return Type::Bool;
+    }
+    case Expr::Op::Neg:
+    case Expr::Op::Add:
+    case Expr::Op::Sub:
+    case Expr::Op::Mul:
+    case Expr::Op::Div:
+    case Expr::Op::Mod:
+    case Expr::Op::Lt:
+    case Expr::Op::Le:
+    case Expr::Op::Gt:
+    case Expr::Op::Ge: {
+        for (int operand : operands()) {
+            const Type t = checkExpr(tree, operand);
+            if (t != Type::Number && t != Type::Unknown)
+                error(tree.node(operand).span, QStringLiteral("type-mismatch"),
+                      QStringLiteral("'%1' needs numbers, but this is %2")
+                          .arg(script::opSymbol(e.op), typeWord(t)));
+        }
+        const bool comparison = e.op == Expr::Op::Lt || e.op == Expr::Op::Le ||
+                                e.op == Expr::Op::Gt || e.op == Expr::Op::Ge;
+        return comparison ? Type::Bool : Type::Number;
+    }
+    case Expr::Op::Eq:
+    case Expr::Op::Ne: {
+        const Type a = checkExpr(tree, e.lhs);
+        const Type b = checkExpr(tree, e.rhs);
+        if (a != Type::Unknown && b != Type::Unknown && a != b)
+            error(e.span, QStringLiteral("type-mismatch"),
+                  QStringLiteral("this compares %1 with %2, which are never equal")
+                      .arg(typeWord(a), typeWord(b)));
+        return Type::Bool;
+    }
+    }
+    return Type::Unknown;
+}
+
+} // namespace mpml3d::detail
