@@ -9,6 +9,8 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QRegularExpression>
+#include <QSet>
 #include <QtTest>
 
 using namespace mpml3d;
@@ -92,6 +94,7 @@ private slots:
     void schemaMatchesRegistry();
     void referenceMatchesRegistry();
     void referenceDocumentsEverything();
+    void referenceListsEveryDiagnosticCode();
     void examplesCheckClean_data();
     void examplesCheckClean();
     void nestingLimit();
@@ -400,6 +403,24 @@ void TestLanguage::referenceDocumentsEverything()
         for (const lang::StateSpec &s : t.states)
             QVERIFY2(md.contains(QStringLiteral("| `%1` |").arg(s.name)), qPrintable(s.name));
     }
+}
+
+void TestLanguage::referenceListsEveryDiagnosticCode()
+{
+    // Every code the golden cases produce is explained in the reference.
+    const QString md = QString::fromUtf8(generateReference());
+    const QDir cases(sourcePath(QStringLiteral("tests/mpml/cases")));
+    QSet<QString> codes;
+    static const QRegularExpression code(QStringLiteral("\\[([a-z-]+)\\]$"));
+    for (const QString &dir : cases.entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
+        const QString text = QString::fromUtf8(readAll(cases.filePath(dir + QStringLiteral("/expected.txt"))));
+        for (const QString &line : text.split(u'\n'))
+            if (const auto m = code.match(line); m.hasMatch())
+                codes.insert(m.captured(1));
+    }
+    QVERIFY(codes.size() >= 25);
+    for (const QString &c : codes)
+        QVERIFY2(md.contains(QStringLiteral("`%1`").arg(c)), qPrintable(c));
 }
 
 void TestLanguage::examplesCheckClean_data()
