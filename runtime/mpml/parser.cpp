@@ -10,6 +10,8 @@
 
 namespace mpml3d {
 
+static qsizetype entityAt(QStringView raw, qsizetype i, char32_t *cp);
+
 namespace {
 
 using script::Problem;
@@ -429,22 +431,46 @@ private:
     class SpanMap
     {
     public:
-        SpanMap(qsizetype rawBegin, QStringView raw, qsizetype decodedSize, bool attribute)
-            : m_begin(rawBegin)
+        /// Records only the places where decoded and raw text shift against each other
+        /// (entities, CR LF; tabs and line feeds in attributes keep their length), so
+        /// mapping costs nothing for plain values.
+        SpanMap(qsizetype rawBegin, QStringView raw, bool attribute) : m_begin(rawBegin)
         {
-            if (raw.size() != decodedSize || raw.contains(u'&'))
-                decodeXmlText(raw, attribute, &m_map);
+            Q_UNUSED(attribute);
+            qsizetype decoded = 0;
+            for (qsizetype i = 0; i < raw.size();) {
+                char32_t cp = 0;
+                const qsizetype length = raw[i] == u'&' ? entityAt(raw, i, &cp) : 0;
+                if (length) {
+                    m_points.push_back({decoded, i});
+                    decoded += QChar::requiresSurrogates(cp) ? 2 : 1;
+                    i += length;
+                    m_points.push_back({decoded, i});
+                } else if (raw[i] == u'\r' && i + 1 < raw.size() && raw[i + 1] == u'\n') {
+                    m_points.push_back({decoded, i});
+                    decoded += 1;
+                    i += 2;
+                    m_points.push_back({decoded, i});
+                } else {
+                    ++decoded;
+                    ++i;
+                }
+            }
         }
         qsizetype operator()(qsizetype i) const
         {
-            if (m_map.empty()) return m_begin + i;
-            return m_begin +
-                   m_map[size_t(std::clamp<qsizetype>(i, 0, qsizetype(m_map.size()) - 1))];
+            qsizetype decoded = 0, raw = 0;
+            for (const auto &[d, r] : m_points) {
+                if (d > i) break;
+                decoded = d;
+                raw = r;
+            }
+            return m_begin + raw + (i - decoded);
         }
 
     private:
         qsizetype m_begin;
-        std::vector<qsizetype> m_map;
+        std::vector<std::pair<qsizetype, qsizetype>> m_points; ///< (decoded, raw) from here on
     };
 
     void parseScripts(Element &e)
@@ -460,7 +486,7 @@ private:
                 a.valueSpan.begin,
                 QStringView(m_doc.text)
                     .sliced(a.valueSpan.begin, a.valueSpan.end - a.valueSpan.begin),
-                a.value.size(), true);
+                true);
             auto map = [&](Span s) {
                 return s.isValid() ? Span{offsets(s.begin), offsets(s.end)} : Span{};
             };
@@ -588,6 +614,35 @@ private:
 
 } // namespace
 
+/// The entity or character reference starting at raw[i] ('&'): its length in the raw
+/// text and the code point it stands for, or 0 when it is none this parser decodes.
+static qsizetype entityAt(QStringView raw, qsizetype i, char32_t *cp)
+{
+    const qsizetype semi = raw.indexOf(u';', i);
+    if (semi <= i || semi - i > 12) return 0;
+    const QStringView name = raw.sliced(i + 1, semi - i - 1);
+    char32_t v = 0;
+    if (name == u"lt")
+        v = '<';
+    else if (name == u"gt")
+        v = '>';
+    else if (name == u"amp")
+        v = '&';
+    else if (name == u"quot")
+        v = '"';
+    else if (name == u"apos")
+        v = '\'';
+    else if (name.startsWith(u'#')) {
+        bool ok = false;
+        const uint n = name.startsWith(u"#x") ? name.sliced(2).toUInt(&ok, 16)
+                                              : name.sliced(1).toUInt(&ok, 10);
+        if (ok && n > 0 && n <= 0x10FFFF) v = n;
+    }
+    if (!v) return 0;
+    *cp = v;
+    return semi - i + 1;
+}
+
 QString decodeXmlText(QStringView raw, bool attribute, std::vector<qsizetype> *map)
 {
     QString out(raw.size(), Qt::Uninitialized);
@@ -605,36 +660,16 @@ QString decodeXmlText(QStringView raw, bool attribute, std::vector<qsizetype> *m
     while (i < raw.size()) {
         const QChar c = raw[i];
         if (c == u'&') {
-            const qsizetype semi = raw.indexOf(u';', i);
-            if (semi > i && semi - i <= 12) {
-                const QStringView name = raw.sliced(i + 1, semi - i - 1);
-                char32_t cp = 0;
-                if (name == u"lt")
-                    cp = '<';
-                else if (name == u"gt")
-                    cp = '>';
-                else if (name == u"amp")
-                    cp = '&';
-                else if (name == u"quot")
-                    cp = '"';
-                else if (name == u"apos")
-                    cp = '\'';
-                else if (name.startsWith(u'#')) {
-                    bool ok = false;
-                    const uint v = name.startsWith(u"#x") ? name.sliced(2).toUInt(&ok, 16)
-                                                          : name.sliced(1).toUInt(&ok, 10);
-                    if (ok && v > 0 && v <= 0x10FFFF) cp = v;
+            char32_t cp = 0;
+            if (const qsizetype length = entityAt(raw, i, &cp)) {
+                if (QChar::requiresSurrogates(cp)) {
+                    put(QChar(QChar::highSurrogate(cp)), i);
+                    put(QChar(QChar::lowSurrogate(cp)), i);
+                } else {
+                    put(QChar(cp), i);
                 }
-                if (cp) {
-                    if (QChar::requiresSurrogates(cp)) {
-                        put(QChar(QChar::highSurrogate(cp)), i);
-                        put(QChar(QChar::lowSurrogate(cp)), i);
-                    } else {
-                        put(QChar(cp), i);
-                    }
-                    i = semi + 1;
-                    continue;
-                }
+                i += length;
+                continue;
             }
         }
         if (c == u'\r') {

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cstdint>
+#include <deque>
 #include <type_traits>
 
 namespace mpml3d::script {
@@ -51,8 +52,8 @@ struct Token
     enum class Kind { End, Name, Number, String, Punct, Error };
     Kind kind = Kind::End;
     Span span;
-    QStringView text; ///< name, number as written, string content, punctuation
-    QString owned;    ///< backs `text` for a string with escapes
+    QStringView text;     ///< name, number as written, string content, punctuation
+    bool escaped = false; ///< String: `text` views the lexer's copy with escapes resolved
     double number = 0;
     uint32_t code = 0; ///< Punct: its one or two characters packed, see punctCode()
 };
@@ -238,13 +239,15 @@ private:
             ++m_i;
         }
         t.kind = Token::Kind::String;
-        t.owned = content;
-        t.text = t.owned;
+        m_escaped.push_back(std::move(content));
+        t.escaped = true;
+        t.text = m_escaped.back();
     }
 
     QStringView m_s;
     qsizetype m_i = 0;
     QList<Problem> &m_problems;
+    std::deque<QString> m_escaped; ///< strings with escapes resolved (stable addresses)
 };
 
 class Parser
@@ -318,8 +321,12 @@ public:
         switch (t.kind) {
         case Token::Kind::String:
             v.kind = Value::Kind::String;
-            v.owned = t.owned;
-            v.text = t.text;
+            if (t.escaped) {
+                v.owned = t.text.toString();
+                v.text = v.owned;
+            } else {
+                v.text = t.text;
+            }
             break;
         case Token::Kind::Number:
             v.kind = Value::Kind::Number;
@@ -696,7 +703,6 @@ Parsed<Command> parseCommand(QStringView text)
         return out;
     }
     bool sawNamed = false;
-    c.args.reserve(4);
     if (!p.isPunct(")")) {
         for (;;) {
             Argument a;

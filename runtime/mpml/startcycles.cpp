@@ -23,6 +23,19 @@ bool Checker::isInstantLeaf(const Element &e) const
 void Checker::checkCycles()
 {
     const int n = int(m_doc.elements.size());
+    // Only a link from an activity's begin or end can close a cycle: nothing starts a
+    // perception in zero time, and subaction events (words, phases) take time to come.
+    bool anyActivityLink = false;
+    for (int i = 0; i < n && !anyActivityLink; ++i) {
+        const Attribute *a = m_startOn[size_t(i)];
+        if (!a || !a->eventRefs || !m_inBody[size_t(i)]) continue;
+        for (const EventRef &r : *a->eventRefs) {
+            auto it = m_activities.find(r.name);
+            if (it != m_activities.end() && !r.hasIndex() && el(it->second).name != u"Perception")
+                anyActivityLink = true;
+        }
+    }
+    if (!anyActivityLink) return;
     // Whether an activity can end in the instant it begins. Elements are in document
     // order, so children follow their parent: walk backwards.
     std::vector<char> instant(size_t(n), 0);

@@ -38,7 +38,7 @@ QString generateScript(qsizetype bytes)
                 "    <Perception name=\"heard%1\" condition=\"agent%2.arousal &gt; 0.5 and "
                 "user.attention &lt; 0.3\"> onEvent(user, \"saysWord\", \"word%1\") </Perception>\n"
                 "    <Task name=\"task%1\" priority=\"%4\" manager=\"agent%2\" "
-                "startOn=\"heard%1\">\n"
+                "startOn=\"heard%1%5\">\n"
                 "      <Parallel>\n"
                 "        <Action name=\"q%1\"> agent%2.speak(\"Now what do you think about "
                 "topic number %1, my friend?\") </Action>\n"
@@ -56,7 +56,8 @@ QString generateScript(qsizetype bytes)
                 .arg(t)
                 .arg(a)
                 .arg(b)
-                .arg(t % 5);
+                .arg(t % 5)
+                .arg(t > 0 && t % 4 == 0 ? QStringLiteral(", task%1.end").arg(t - 1) : QString());
     }
     s += QStringLiteral("  </Body>\n</MPML3D>\n");
     return s;
