@@ -70,8 +70,80 @@ struct NameHash
             h ^= c.unicode();
             h *= 1099511628211ull;
         }
+        // FNV's low bits see only the characters' low bits; fold the high ones in, as
+        // open addressing masks the low bits.
+        h ^= h >> 29;
+        h *= 0xbf58476d1ce4e5b9ull;
+        h ^= h >> 32;
         return size_t(h);
     }
+};
+
+/// The activities by name: open addressing over one flat array, the hash kept beside each
+/// key so that a probe rarely touches the text. Keys are views into the document.
+class NameIndex
+{
+public:
+    struct Slot
+    {
+        uint64_t hash = 0;
+        QStringView first; ///< the name (null: the slot is free)
+        int second = -1;   ///< the element
+    };
+
+    void reserve(size_t n)
+    {
+        size_t capacity = 16;
+        while (capacity < 2 * n)
+            capacity *= 2;
+        m_slots.assign(capacity, Slot{});
+        m_size = 0;
+    }
+    const Slot *find(QStringView key) const
+    {
+        if (m_slots.empty())
+            return nullptr;
+        const uint64_t h = NameHash{}(key);
+        for (size_t i = h & (m_slots.size() - 1);; i = (i + 1) & (m_slots.size() - 1)) {
+            const Slot &slot = m_slots[i];
+            if (slot.first.isNull())
+                return nullptr;
+            if (slot.hash == h && slot.first == key)
+                return &slot;
+        }
+    }
+    const Slot *end() const { return nullptr; }
+    void emplace(QStringView key, int value)
+    {
+        if (2 * (m_size + 1) > m_slots.size())
+            grow();
+        const uint64_t h = NameHash{}(key);
+        size_t i = h & (m_slots.size() - 1);
+        while (!m_slots[i].first.isNull())
+            i = (i + 1) & (m_slots.size() - 1);
+        m_slots[i] = {h, key, value};
+        ++m_size;
+    }
+    template<typename F>
+    void forEach(F &&f) const
+    {
+        for (const Slot &slot : m_slots)
+            if (!slot.first.isNull())
+                f(slot.first, slot.second);
+    }
+
+private:
+    void grow()
+    {
+        std::vector<Slot> old = std::move(m_slots);
+        reserve(std::max<size_t>(8, old.size()));
+        for (const Slot &slot : old)
+            if (!slot.first.isNull())
+                emplace(slot.first, slot.second);
+    }
+
+    std::vector<Slot> m_slots;
+    size_t m_size = 0;
 };
 
 struct StateInfo
@@ -277,7 +349,7 @@ private:
     const ValidatorOptions &m_options;
     Diagnostics m_diags;
     SmallMap<EntityInfo> m_entities;
-    std::unordered_map<QStringView, int, NameHash> m_activities;
+    NameIndex m_activities;
     std::vector<char> m_inBody;
     std::vector<const Attribute *> m_startOn;              ///< per element
     std::vector<const lang::CommandSpec *> m_commandSpecs; ///< per Action, once checked

@@ -417,8 +417,10 @@ void Checker::collectActivities()
 QStringList Checker::activityNames(const std::function<bool(const Element &)> &filter) const
 {
     QStringList names;
-    for (auto it = m_activities.cbegin(); it != m_activities.cend(); ++it)
-        if (!filter || filter(el(it->second))) names << it->first.toString();
+    m_activities.forEach([&](QStringView name, int index) {
+        if (!filter || filter(el(index)))
+            names << name.toString();
+    });
     names.sort();
     return names;
 }
