@@ -92,19 +92,29 @@ public:
             typographic(m_i);
             lexString(t, c, true);
         } else {
-            static const char *const twoChar[] = {"==", "!=", "<=", ">=", "&&", "||"};
             t.kind = Token::Kind::Punct;
-            for (const char *op : twoChar) {
-                if (m_i + 1 < m_s.size() && m_s[m_i] == QLatin1Char(op[0]) &&
-                    m_s[m_i + 1] == QLatin1Char(op[1])) {
-                    t.text = m_s.sliced(m_i, 2);
-                    t.code = punctCode(op);
-                    m_i += 2;
-                    t.span.end = m_i;
-                    return t;
-                }
+            const char16_t u = c.unicode();
+            const char16_t next = m_i + 1 < m_s.size() ? m_s[m_i + 1].unicode() : 0;
+            // Two-character operators: == != <= >= && ||
+            if ((next == u'=' && (u == u'=' || u == u'!' || u == u'<' || u == u'>')) ||
+                (u == u'&' && next == u'&') || (u == u'|' && next == u'|')) {
+                t.text = m_s.sliced(m_i, 2);
+                t.code = uint32_t(u) | (uint32_t(next) << 8);
+                m_i += 2;
+                t.span.end = m_i;
+                return t;
             }
-            if (QStringView(u".,()[]=<>!+-*/%;").contains(c)) {
+            bool single = false;
+            switch (u) {
+            case u'.': case u',': case u'(': case u')': case u'[': case u']': case u'=':
+            case u'<': case u'>': case u'!': case u'+': case u'-': case u'*': case u'/':
+            case u'%': case u';':
+                single = true;
+                break;
+            default:
+                break;
+            }
+            if (single) {
                 t.text = m_s.sliced(m_i, 1);
                 t.code = uint32_t(c.unicode());
                 ++m_i;
@@ -704,6 +714,7 @@ Parsed<Command> parseCommand(QStringView text)
     }
     bool sawNamed = false;
     if (!p.isPunct(")")) {
+        c.args.reserve(text.count(u',') + 1); // one allocation for the usual cases
         for (;;) {
             Argument a;
             const qsizetype argStart = p.peek().span.begin;
@@ -729,9 +740,9 @@ Parsed<Command> parseCommand(QStringView text)
             }
             std::optional<Value> v = p.value();
             if (!v) break;
-            a.value = *v;
-            a.span = {argStart, v->span.end};
-            c.args.append(a);
+            a.value = std::move(*v);
+            a.span = {argStart, a.value.span.end};
+            c.args.append(std::move(a));
             if (p.accept(",")) continue;
             break;
         }

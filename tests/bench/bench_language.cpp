@@ -2,6 +2,7 @@
 // QXmlStreamReader alone on the same text (the floor any QXmlStreamReader-based parser
 // stands on). Target: >= 40 MB/s and linear in size.
 #include "mpml/parser.h"
+#include "mpml/script.h"
 #include "mpml/validator.h"
 
 #include <QXmlStreamReader>
@@ -129,6 +130,26 @@ void BM_QXmlStreamReaderOnString(benchmark::State &state)
     }
     state.SetBytesProcessed(int64_t(state.iterations()) * text.size());
 }
+
+void BM_ParseCommand(benchmark::State &state)
+{
+    const QString text = QStringLiteral(" agent3.gesture(\"beat\", speed=0.8, amplitude=0.4) ");
+    for (auto _ : state) {
+        auto c = script::parseCommand(text);
+        benchmark::DoNotOptimize(c);
+    }
+}
+BENCHMARK(BM_ParseCommand);
+
+void BM_ParseCondition(benchmark::State &state)
+{
+    const QString text = QStringLiteral("agent2.arousal > 0.5 and user.attention < 0.3");
+    for (auto _ : state) {
+        auto c = script::parseCondition(text);
+        benchmark::DoNotOptimize(c);
+    }
+}
+BENCHMARK(BM_ParseCondition);
 
 void sizes(benchmark::internal::Benchmark *b)
 {
