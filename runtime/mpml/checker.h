@@ -101,22 +101,18 @@ public:
     }
     const Slot *find(QStringView key) const
     {
-        if (m_slots.empty())
-            return nullptr;
+        if (m_slots.empty()) return nullptr;
         const uint64_t h = NameHash{}(key);
         for (size_t i = h & (m_slots.size() - 1);; i = (i + 1) & (m_slots.size() - 1)) {
             const Slot &slot = m_slots[i];
-            if (slot.first.isNull())
-                return nullptr;
-            if (slot.hash == h && slot.first == key)
-                return &slot;
+            if (slot.first.isNull()) return nullptr;
+            if (slot.hash == h && slot.first == key) return &slot;
         }
     }
     const Slot *end() const { return nullptr; }
     void emplace(QStringView key, int value)
     {
-        if (2 * (m_size + 1) > m_slots.size())
-            grow();
+        if (2 * (m_size + 1) > m_slots.size()) grow();
         const uint64_t h = NameHash{}(key);
         size_t i = h & (m_slots.size() - 1);
         while (!m_slots[i].first.isNull())
@@ -124,12 +120,10 @@ public:
         m_slots[i] = {h, key, value};
         ++m_size;
     }
-    template<typename F>
-    void forEach(F &&f) const
+    template<typename F> void forEach(F &&f) const
     {
         for (const Slot &slot : m_slots)
-            if (!slot.first.isNull())
-                f(slot.first, slot.second);
+            if (!slot.first.isNull()) f(slot.first, slot.second);
     }
 
 private:
@@ -138,8 +132,7 @@ private:
         std::vector<Slot> old = std::move(m_slots);
         reserve(std::max<size_t>(8, old.size()));
         for (const Slot &slot : old)
-            if (!slot.first.isNull())
-                emplace(slot.first, slot.second);
+            if (!slot.first.isNull()) emplace(slot.first, slot.second);
     }
 
     std::vector<Slot> m_slots;

@@ -31,14 +31,14 @@ void Checker::checkReferences()
             if ((a.spec->type == ValueType::Condition || a.spec->type == ValueType::Weight) &&
                 e.spec->content != lang::Content::Trigger) {
                 const Element *parent = e.parent >= 0 ? &el(e.parent) : nullptr;
-                if (!parent || parent->name != u"Selected")
+                if (!parent || !parent->is(lang::ElementKind::Selected))
                     add(Severity::Warning, a.nameSpan, QStringLiteral("ineffective-attribute"),
                         QStringLiteral("'%1' only has an effect on children of <Selected>")
                             .arg(a.name));
             }
         }
         if (e.command && isInBody(int(i))) m_commandSpecs[i] = checkCommand(e, *e.command);
-        if (e.name == u"Perception") {
+        if (e.is(lang::ElementKind::Perception)) {
             if (e.trigger)
                 checkTrigger(*e.trigger);
             else if (!e.hasNonBlankText() && !e.attribute(QStringLiteral("condition")))
@@ -57,9 +57,9 @@ void Checker::checkTaskNames(const QList<std::pair<QStringView, Span>> &names)
             error(span, QStringLiteral("unresolved-reference"),
                   QStringLiteral("there is no task '%1'%2")
                       .arg(name, didYouMean(name, activityNames([](const Element &x) {
-                                                return x.name == u"Task";
+                                                return x.is(lang::ElementKind::Task);
                                             }))));
-        } else if (el(it->second).name != u"Task") {
+        } else if (!el(it->second).is(lang::ElementKind::Task)) {
             error(span, QStringLiteral("wrong-reference"),
                   QStringLiteral("'%1' is a <%2>; only tasks can be started here")
                       .arg(name, el(it->second).name));
@@ -77,7 +77,7 @@ void Checker::checkEventRef(const EventRef &r)
         return;
     }
     const Element &target = el(it->second);
-    if (target.name == u"Perception") {
+    if (target.is(lang::ElementKind::Perception)) {
         if (r.hasIndex() || r.point != EventRef::Point::None)
             error(r.span, QStringLiteral("wrong-reference"),
                   QStringLiteral("'%1' is a perception: it fires, it has no begin, end or "

@@ -65,6 +65,7 @@ struct Element
     const script::Command *command = nullptr; ///< Action: the parsed command (document spans)
     const script::Trigger *trigger = nullptr; ///< Perception: the parsed trigger
 
+    bool is(lang::ElementKind kind) const { return spec && spec->kind == kind; }
     const Attribute *attribute(QStringView name) const;
     QString attributeValue(QStringView name, const QString &fallback = {}) const;
     bool hasNonBlankText() const;

@@ -122,6 +122,30 @@ QString CommandSpec::signature() const
     return QStringLiteral("%1(%2)").arg(name, parts.join(QStringLiteral(", ")));
 }
 
+void Registry::addElement(ElementSpec spec)
+{
+    static const std::pair<const char16_t *, ElementKind> kinds[] = {
+        {u"MPML3D", ElementKind::MPML3D},
+        {u"Head", ElementKind::Head},
+        {u"Title", ElementKind::Title},
+        {u"Entities", ElementKind::Entities},
+        {u"Entity", ElementKind::Entity},
+        {u"Property", ElementKind::Property},
+        {u"StateParameter", ElementKind::StateParameter},
+        {u"AdverbBinding", ElementKind::AdverbBinding},
+        {u"Body", ElementKind::Body},
+        {u"Task", ElementKind::Task},
+        {u"Perception", ElementKind::Perception},
+        {u"Action", ElementKind::Action},
+        {u"Parallel", ElementKind::Parallel},
+        {u"Sequential", ElementKind::Sequential},
+        {u"Selected", ElementKind::Selected},
+    };
+    for (const auto &[name, kind] : kinds)
+        if (spec.name == QStringView(name)) spec.kind = kind;
+    m_elements.append(std::move(spec));
+}
+
 QStringList Registry::elementNames() const
 {
     QStringList names;
@@ -135,12 +159,16 @@ qsizetype utteranceWordCount(QStringView text)
     qsizetype count = 0;
     bool inWord = false, hasLetter = false;
     for (QChar c : text) {
-        if (c.isSpace()) {
+        const char16_t u = c.unicode();
+        const bool space = u < 128 ? (u == ' ' || (u >= '\t' && u <= '\r')) : c.isSpace();
+        if (space) {
             count += inWord && hasLetter;
             inWord = hasLetter = false;
         } else {
             inWord = true;
-            hasLetter = hasLetter || c.isLetterOrNumber();
+            hasLetter = hasLetter || (u < 128 ? ((u | 0x20) >= 'a' && (u | 0x20) <= 'z') ||
+                                                    (u >= '0' && u <= '9')
+                                              : c.isLetterOrNumber());
         }
     }
     return count + (inWord && hasLetter);

@@ -53,6 +53,26 @@ enum class Content {
     Trigger, ///< an optional onEvent(...) / onChange(...) trigger
 };
 
+/// The elements of the dialect, for code that tells them apart (cheaper than names).
+enum class ElementKind {
+    Unknown,
+    MPML3D,
+    Head,
+    Title,
+    Entities,
+    Entity,
+    Property,
+    StateParameter,
+    AdverbBinding,
+    Body,
+    Task,
+    Perception,
+    Action,
+    Parallel,
+    Sequential,
+    Selected
+};
+
 struct ElementSpec
 {
     QString name;
@@ -62,6 +82,7 @@ struct ElementSpec
     QStringList children;  ///< element names allowed as children, in any order and number
     bool activity = false; ///< a node of the plot that can be named and referenced
     QString example;
+    ElementKind kind = ElementKind::Unknown; ///< set from the name by Registry::addElement
 
     const AttributeSpec *attribute(QStringView name) const;
 };
@@ -161,7 +182,7 @@ public:
     QStringList elementNames() const;
 
     // Building (used by the built-in definition and by tests).
-    void addElement(ElementSpec spec) { m_elements.append(std::move(spec)); }
+    void addElement(ElementSpec spec);
     void addEntityType(EntityTypeSpec spec) { m_entityTypes.append(std::move(spec)); }
     void addTopic(Topic topic) { m_topics.append(std::move(topic)); }
 

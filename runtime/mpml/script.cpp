@@ -106,9 +106,22 @@ public:
             }
             bool single = false;
             switch (u) {
-            case u'.': case u',': case u'(': case u')': case u'[': case u']': case u'=':
-            case u'<': case u'>': case u'!': case u'+': case u'-': case u'*': case u'/':
-            case u'%': case u';':
+            case u'.':
+            case u',':
+            case u'(':
+            case u')':
+            case u'[':
+            case u']':
+            case u'=':
+            case u'<':
+            case u'>':
+            case u'!':
+            case u'+':
+            case u'-':
+            case u'*':
+            case u'/':
+            case u'%':
+            case u';':
                 single = true;
                 break;
             default:

@@ -31,7 +31,8 @@ void Checker::checkCycles()
         if (!a || !a->eventRefs || !m_inBody[size_t(i)]) continue;
         for (const EventRef &r : *a->eventRefs) {
             auto it = m_activities.find(r.name);
-            if (it != m_activities.end() && !r.hasIndex() && el(it->second).name != u"Perception")
+            if (it != m_activities.end() && !r.hasIndex() &&
+                !el(it->second).is(lang::ElementKind::Perception))
                 anyActivityLink = true;
         }
     }
@@ -42,7 +43,7 @@ void Checker::checkCycles()
     for (int i = n - 1; i >= 0; --i) {
         const Element &e = el(i);
         if (!e.spec || !e.spec->activity) continue;
-        if (e.name == u"Action") {
+        if (e.is(lang::ElementKind::Action)) {
             instant[size_t(i)] = isInstantLeaf(e);
             continue;
         }
@@ -52,7 +53,7 @@ void Checker::checkCycles()
             if (child.spec && child.spec->activity && (!instant[size_t(c)] || hasStartOn(child)))
                 all = false;
         }
-        instant[size_t(i)] = all && e.name != u"Perception";
+        instant[size_t(i)] = all && !e.is(lang::ElementKind::Perception);
     }
     // Zero-time edges. Node 2i: element i begins (a perception: fires); 2i+1: it ends.
     struct Edge
@@ -70,23 +71,24 @@ void Checker::checkCycles()
         kids.clear();
         for (int c : e.children)
             if (el(c).spec && el(c).spec->activity) kids.push_back(c);
-        if (e.name == u"Parallel") {
+        if (e.is(lang::ElementKind::Parallel)) {
             for (int c : kids)
                 if (!hasStartOn(el(c))) edges.push_back({2 * i, 2 * c, nullptr});
-        } else if ((e.name == u"Sequential" || e.name == u"Task") && !kids.empty()) {
+        } else if ((e.is(lang::ElementKind::Sequential) || e.is(lang::ElementKind::Task)) &&
+                   !kids.empty()) {
             if (!hasStartOn(el(kids.front()))) edges.push_back({2 * i, 2 * kids.front(), nullptr});
             for (size_t k = 0; k + 1 < kids.size(); ++k)
                 if (!hasStartOn(el(kids[k + 1])))
                     edges.push_back({2 * kids[k] + 1, 2 * kids[k + 1], nullptr});
             edges.push_back({2 * kids.back() + 1, 2 * i + 1, nullptr});
         }
-        const Attribute *a = e.attribute(QStringLiteral("startOn"));
+        const Attribute *a = m_startOn[size_t(i)];
         if (!a || !a->eventRefs) continue;
         for (const EventRef &r : *a->eventRefs) {
             auto it = m_activities.find(r.name);
             if (it == m_activities.end() || r.hasIndex()) continue;
             const int src = it->second;
-            const bool perception = el(src).name == u"Perception";
+            const bool perception = el(src).is(lang::ElementKind::Perception);
             if (!perception && r.point == EventRef::Point::None) continue;
             const int node = !perception && r.point == EventRef::Point::End ? 2 * src + 1 : 2 * src;
             edges.push_back({node, 2 * i, &r});

@@ -13,7 +13,7 @@ Diagnostics Checker::run()
     m_inBody.assign(m_doc.elements.size(), 0);
     for (size_t i = 0; i < m_doc.elements.size(); ++i) {
         const int p = m_doc.elements[i].parent;
-        m_inBody[i] = p >= 0 && (m_inBody[size_t(p)] || el(p).name == u"Body");
+        m_inBody[i] = p >= 0 && (m_inBody[size_t(p)] || el(p).is(lang::ElementKind::Body));
     }
     checkStructure(m_doc.root());
     collectEntities();
@@ -96,7 +96,7 @@ void Checker::checkStructure(int index)
         return; // its content means nothing to this player
     }
     if (!parent) {
-        if (e.name != u"MPML3D")
+        if (!e.is(lang::ElementKind::MPML3D))
             error(e.nameSpan, QStringLiteral("misplaced-element"),
                   QStringLiteral("the document element must be <MPML3D>, not <%1>").arg(e.name));
     } else if (parent->spec && !parent->spec->children.contains(e.name)) {
@@ -302,7 +302,7 @@ void Checker::checkEntityChildren(const Element &e, EntityInfo &info)
     }
     for (int c : e.children) {
         const Element &child = el(c);
-        if (child.name == u"Property" && info.type) {
+        if (child.is(lang::ElementKind::Property) && info.type) {
             const QString name = child.attributeValue(QStringLiteral("name"));
             const Attribute *nameAttr = child.attribute(QStringLiteral("name"));
             if (!nameAttr) continue;
@@ -333,7 +333,7 @@ void Checker::checkEntityChildren(const Element &e, EntityInfo &info)
                                p->type == ValueType::Vector3 ? QStringLiteral("three numbers")
                                                              : QStringLiteral("a number"),
                                p->example, value));
-        } else if (child.name == u"StateParameter") {
+        } else if (child.is(lang::ElementKind::StateParameter)) {
             const Attribute *nameAttr = child.attribute(QStringLiteral("name"));
             const Attribute *typeAttr = child.attribute(QStringLiteral("type"));
             if (!nameAttr || !typeAttr || !script::isName(nameAttr->value)) continue;
@@ -367,7 +367,7 @@ void Checker::checkEntityChildren(const Element &e, EntityInfo &info)
     // Adverb bindings read parameters declared anywhere in the entity.
     for (int c : e.children) {
         const Element &child = el(c);
-        if (child.name != u"AdverbBinding") continue;
+        if (!child.is(lang::ElementKind::AdverbBinding)) continue;
         const Attribute *p = child.attribute(QStringLiteral("parameter"));
         if (!p) continue;
         const StateInfo *it = info.states.find(p->value);
@@ -418,8 +418,7 @@ QStringList Checker::activityNames(const std::function<bool(const Element &)> &f
 {
     QStringList names;
     m_activities.forEach([&](QStringView name, int index) {
-        if (!filter || filter(el(index)))
-            names << name.toString();
+        if (!filter || filter(el(index))) names << name.toString();
     });
     names.sort();
     return names;

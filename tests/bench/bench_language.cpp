@@ -92,6 +92,17 @@ void BM_ParseValidate(benchmark::State &state)
     state.SetBytesProcessed(int64_t(state.iterations()) * bytes.size());
 }
 
+void BM_ValidateOnly(benchmark::State &state)
+{
+    const QByteArray &bytes = script(state.range(0));
+    const auto doc = Parser().parse(bytes, QStringLiteral("bench.mpml3d"));
+    for (auto _ : state) {
+        Diagnostics d = Validator().validate(*doc);
+        benchmark::DoNotOptimize(d);
+    }
+    state.SetBytesProcessed(int64_t(state.iterations()) * bytes.size());
+}
+
 void BM_ParseOnly(benchmark::State &state)
 {
     const QByteArray &bytes = script(state.range(0));
@@ -164,6 +175,7 @@ void sizes(benchmark::internal::Benchmark *b)
 
 BENCHMARK(BM_ParseValidate)->Apply(sizes)->Name("ParseValidate");
 BENCHMARK(BM_ParseOnly)->Apply(sizes)->Name("ParseOnly");
+BENCHMARK(BM_ValidateOnly)->Apply(sizes)->Name("ValidateOnly");
 BENCHMARK(BM_QXmlStreamReaderAlone)->Apply(sizes)->Name("QXmlStreamReaderAlone");
 
 BENCHMARK(BM_QXmlStreamReaderOnString)->Apply(sizes)->Name("QXmlStreamReaderOnString");
