@@ -132,7 +132,7 @@ void BM_QXmlStreamReaderOnString(benchmark::State &state)
     const QString text = QString::fromUtf8(script(state.range(0)));
     for (auto _ : state) {
         QXmlStreamReader r(text);
-        r.setNamespaceProcessing(true);
+        r.setNamespaceProcessing(state.range(1) != 0);
         qint64 n = 0;
         while (!r.atEnd()) {
             if (r.readNext() == QXmlStreamReader::StartElement) n += r.attributes().size();
@@ -178,6 +178,10 @@ BENCHMARK(BM_ParseOnly)->Apply(sizes)->Name("ParseOnly");
 BENCHMARK(BM_ValidateOnly)->Apply(sizes)->Name("ValidateOnly");
 BENCHMARK(BM_QXmlStreamReaderAlone)->Apply(sizes)->Name("QXmlStreamReaderAlone");
 
-BENCHMARK(BM_QXmlStreamReaderOnString)->Apply(sizes)->Name("QXmlStreamReaderOnString");
+BENCHMARK(BM_QXmlStreamReaderOnString)
+    ->ArgNames({"bytes", "namespaces"})
+    ->ArgsProduct({{100 * 1000, 1000 * 1000, 10 * 1000 * 1000}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->Name("QXmlStreamReaderOnString");
 
 BENCHMARK_MAIN();
