@@ -154,42 +154,52 @@ QStringList Registry::elementNames() const
     return names;
 }
 
+namespace {
+
+// The word rules of utteranceWords(), with ASCII fast paths.
+bool isWordSpace(QChar c)
+{
+    const char16_t u = c.unicode();
+    return u < 128 ? (u == ' ' || (u >= '\t' && u <= '\r')) : c.isSpace();
+}
+
+bool isWordLetter(QChar c)
+{
+    const char16_t u = c.unicode();
+    return u < 128 ? (((u | 0x20) >= 'a' && (u | 0x20) <= 'z') || (u >= '0' && u <= '9'))
+                   : c.isLetterOrNumber();
+}
+
+template<typename F> void forEachWord(QStringView text, F &&f)
+{
+    qsizetype i = 0;
+    const qsizetype n = text.size();
+    while (i < n) {
+        while (i < n && isWordSpace(text[i]))
+            ++i;
+        const qsizetype begin = i;
+        bool hasLetter = false;
+        while (i < n && !isWordSpace(text[i])) {
+            hasLetter = hasLetter || isWordLetter(text[i]);
+            ++i;
+        }
+        if (hasLetter) f(begin, i);
+    }
+}
+
+} // namespace
+
 qsizetype utteranceWordCount(QStringView text)
 {
     qsizetype count = 0;
-    bool inWord = false, hasLetter = false;
-    for (QChar c : text) {
-        const char16_t u = c.unicode();
-        const bool space = u < 128 ? (u == ' ' || (u >= '\t' && u <= '\r')) : c.isSpace();
-        if (space) {
-            count += inWord && hasLetter;
-            inWord = hasLetter = false;
-        } else {
-            inWord = true;
-            hasLetter = hasLetter || (u < 128 ? ((u | 0x20) >= 'a' && (u | 0x20) <= 'z') ||
-                                                    (u >= '0' && u <= '9')
-                                              : c.isLetterOrNumber());
-        }
-    }
-    return count + (inWord && hasLetter);
+    forEachWord(text, [&](qsizetype, qsizetype) { ++count; });
+    return count;
 }
 
 QList<std::pair<qsizetype, qsizetype>> utteranceWords(QStringView text)
 {
     QList<std::pair<qsizetype, qsizetype>> words;
-    qsizetype i = 0;
-    const qsizetype n = text.size();
-    while (i < n) {
-        while (i < n && text[i].isSpace())
-            ++i;
-        const qsizetype begin = i;
-        bool hasLetter = false;
-        while (i < n && !text[i].isSpace()) {
-            hasLetter = hasLetter || text[i].isLetterOrNumber();
-            ++i;
-        }
-        if (hasLetter) words.append({begin, i});
-    }
+    forEachWord(text, [&](qsizetype begin, qsizetype end) { words.append({begin, end}); });
     return words;
 }
 

@@ -131,8 +131,9 @@ void Checker::checkAttributes(const Element &e)
         return names;
     };
     for (const Attribute &a : e.attributes) {
-        // xml:lang, xsi:noNamespaceSchemaLocation and the like belong to XML itself.
-        if (!a.spec && (a.name.startsWith(u"xml:") || a.name.startsWith(u"xsi:"))) continue;
+        // xsi:noNamespaceSchemaLocation and the like are for schema-aware editors; XSD
+        // validators accept them everywhere, and so does this one.
+        if (!a.spec && a.name.startsWith(u"xsi:")) continue;
         if (!a.spec) {
             const QStringList names = attributeNames();
             const QString suggestion = closestMatch(a.name, names);
