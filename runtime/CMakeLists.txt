@@ -13,10 +13,13 @@ add_library(mpml3d_runtime STATIC
   mpml/suggest.cpp mpml/suggest.h
   mpml/validator.cpp mpml/validator.h
   mpml/checker.h mpml/checkreferences.cpp mpml/startcycles.cpp
+  speech/synthesizer.cpp speech/synthesizer.h
 )
 add_library(mpml3d::runtime ALIAS mpml3d_runtime)
 target_include_directories(mpml3d_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mpml3d_runtime PUBLIC Qt6::Core PRIVATE mpml3d::warnings)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ESPEAK_NG REQUIRED IMPORTED_TARGET espeak-ng)
+target_link_libraries(mpml3d_runtime PUBLIC Qt6::Core PRIVATE mpml3d::warnings PkgConfig::ESPEAK_NG)
 set_source_files_properties(mpml/resources.cpp PROPERTIES COMPILE_DEFINITIONS
   "MPML3D_SOURCE_RESOURCES=\"${PROJECT_SOURCE_DIR}/resources\"")
 

@@ -1,0 +1,54 @@
+#pragma once
+
+#include <QList>
+#include <QString>
+
+#include <cstdint>
+#include <vector>
+
+/// Text to speech with the timing of every word and phoneme, by espeak-ng in
+/// synchronous mode (no audio device needed). Speech actions take their subaction
+/// timeline from here: word i of an utterance begins and ends where the synthesizer
+/// says it does. The same text and voice always give the same timeline.
+namespace mpml3d::speech {
+
+/// One word of the utterance, as lang::utteranceWords() counts them.
+struct WordTiming
+{
+    qsizetype textBegin = 0; ///< UTF-16 indices into Utterance::text
+    qsizetype textEnd = 0;
+    double begin = 0; ///< seconds from the start of the utterance
+    double end = 0;
+};
+
+/// One phoneme (IPA name) with its start and end, for lip synchronization.
+struct PhonemeTiming
+{
+    QString name;
+    double begin = 0;
+    double end = 0;
+};
+
+struct Utterance
+{
+    QString text;
+    QString voice;
+    int sampleRate = 0;
+    std::vector<int16_t> samples; ///< mono, 16 bit
+    QList<WordTiming> words;      ///< one per word of the text, in order, begin <= end
+    QList<PhonemeTiming> phonemes;
+    double duration = 0; ///< seconds of audio, trailing pause included
+    QString error;       ///< empty on success (then words has one entry per word)
+
+    bool ok() const { return error.isEmpty(); }
+};
+
+/// Synthesizes `text` with the espeak-ng `voice` (e.g. "en+f3"; empty: "en").
+/// Thread-safe (espeak-ng has global state; calls are serialized). Results are cached per
+/// process: espeak-ng 1.51 lets one utterance influence the next by a few samples, so a
+/// text is synthesized once and reused. A voice espeak-ng
+/// does not know, or a missing espeak-ng installation, gives an Utterance whose error
+/// says so; its words then carry an estimate of 0.3 s per word so that a plot still runs.
+Utterance synthesize(const QString &text, const QString &voice = {});
+
+} // namespace mpml3d::speech

@@ -1,0 +1,137 @@
+// Speech timing from espeak-ng: the subaction timeline of speak actions.
+#include "mpml/registry.h"
+#include "speech/synthesizer.h"
+
+#include <QProcess>
+#include <QtTest>
+
+#include <cstdio>
+
+using namespace mpml3d;
+
+class TestSpeech : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void wordsFollowTheSynthesizer();
+    void sameTextSameTimeline();
+    void voicesDiffer();
+    void unknownVoiceIsReported();
+    void punctuationAndNumbers();
+    void emptyText();
+};
+
+void TestSpeech::wordsFollowTheSynthesizer()
+{
+    const QString text = QStringLiteral("Now what do you think, ken?");
+    const speech::Utterance u = speech::synthesize(text, QStringLiteral("en+f3"));
+    QVERIFY2(u.ok(), qPrintable(u.error));
+    QCOMPARE(u.sampleRate, 22050);
+    QVERIFY(u.duration > 0.8 && u.duration < 5.0);
+    QCOMPARE(qsizetype(u.samples.size()), qsizetype(std::llround(u.duration * u.sampleRate)));
+    QCOMPARE(u.words.size(), 6);
+    QCOMPARE(text.mid(u.words[3].textBegin, u.words[3].textEnd - u.words[3].textBegin),
+             QStringLiteral("you"));
+    for (qsizetype i = 0; i < u.words.size(); ++i) {
+        const speech::WordTiming &w = u.words[i];
+        QVERIFY2(w.end > w.begin, qPrintable(QString::number(i)));
+        QVERIFY(w.end <= u.duration + 1e-9);
+        if (i > 0) QVERIFY2(w.begin > u.words[i - 1].begin, qPrintable(QString::number(i)));
+    }
+    // The audio is not silent while a word is spoken.
+    const speech::WordTiming &you = u.words[3];
+    double energy = 0;
+    const size_t from = size_t(you.begin * u.sampleRate), to = size_t(you.end * u.sampleRate);
+    for (size_t s = from; s < to; ++s)
+        energy += std::abs(double(u.samples[s]));
+    QVERIFY(energy / double(to - from) > 100);
+    QVERIFY(!u.phonemes.isEmpty());
+}
+
+/// Prints the timeline of a fixed sequence of utterances (run in a child process).
+static void dumpTimeline()
+{
+    const QStringList texts = {QStringLiteral("Now what do you think, ken?"),
+                               QStringLiteral("Let's talk about this tomorrow.")};
+    for (const QString &t : texts) {
+        const speech::Utterance u = speech::synthesize(t, QStringLiteral("en+m3"));
+        QString line = QStringLiteral("%1 %2").arg(u.samples.size()).arg(u.duration, 0, 'f', 6);
+        for (const speech::WordTiming &w : u.words)
+            line += QStringLiteral(" %1-%2").arg(w.begin, 0, 'f', 6).arg(w.end, 0, 'f', 6);
+        std::printf("%s\n", qPrintable(line));
+    }
+}
+
+void TestSpeech::sameTextSameTimeline()
+{
+    // Two fresh processes speaking the same texts in the same order get the same
+    // timeline and the same audio length, sample for sample.
+    auto run = [] {
+        QProcess p;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert(QStringLiteral("MPML3D_SPEECH_DUMP"), QStringLiteral("1"));
+        p.setProcessEnvironment(env);
+        p.start(QCoreApplication::applicationFilePath(), {});
+        p.waitForFinished(60000);
+        return p.readAllStandardOutput();
+    };
+    const QByteArray a = run(), b = run();
+    QVERIFY(a.count('\n') == 2);
+    QCOMPARE(a, b);
+    // Within a process a text is synthesized once: repeated calls agree exactly.
+    const QString text = QStringLiteral("Let's talk about this tomorrow.");
+    const speech::Utterance x = speech::synthesize(text, QStringLiteral("en+m3"));
+    const speech::Utterance y = speech::synthesize(text, QStringLiteral("en+m3"));
+    QVERIFY(x.samples == y.samples);
+    QCOMPARE(x.words.size(), y.words.size());
+}
+
+void TestSpeech::voicesDiffer()
+{
+    const QString text = QStringLiteral("Hello, my name is Yuki.");
+    const speech::Utterance slow = speech::synthesize(text, QStringLiteral("en+f3"));
+    const speech::Utterance other = speech::synthesize(text, QStringLiteral("en-us+m1"));
+    QVERIFY(slow.ok() && other.ok());
+    QVERIFY(slow.samples != other.samples);
+}
+
+void TestSpeech::unknownVoiceIsReported()
+{
+    const speech::Utterance u =
+        speech::synthesize(QStringLiteral("one two three"), QStringLiteral("nosuchvoice"));
+    QVERIFY(!u.ok());
+    QVERIFY(u.error.contains(QStringLiteral("nosuchvoice")));
+    QCOMPARE(u.words.size(), 3); // estimated, so that a plot still runs
+    QVERIFY(u.words[2].begin > u.words[1].begin);
+}
+
+void TestSpeech::punctuationAndNumbers()
+{
+    const QString text = QStringLiteral("It is about 1600 years old - really!");
+    const speech::Utterance u = speech::synthesize(text, QStringLiteral("en"));
+    QVERIFY(u.ok());
+    QCOMPARE(u.words.size(), lang::utteranceWordCount(text)); // "-" is not a word
+    QCOMPARE(u.words.size(), 7);
+    for (qsizetype i = 1; i < u.words.size(); ++i)
+        QVERIFY(u.words[i].begin >= u.words[i - 1].end - 1e-9);
+}
+
+void TestSpeech::emptyText()
+{
+    const speech::Utterance u = speech::synthesize(QString(), QStringLiteral("en"));
+    QVERIFY(u.ok());
+    QCOMPARE(u.words.size(), 0);
+}
+
+int main(int argc, char **argv)
+{
+    QCoreApplication app(argc, argv);
+    if (qEnvironmentVariableIsSet("MPML3D_SPEECH_DUMP")) {
+        dumpTimeline();
+        return 0;
+    }
+    TestSpeech test;
+    return QTest::qExec(&test, argc, argv);
+}
+#include "tst_speech.moc"
