@@ -14,6 +14,7 @@ add_library(mpml3d_runtime STATIC
   mpml/validator.cpp mpml/validator.h
   mpml/checker.h mpml/checkreferences.cpp mpml/startcycles.cpp
   speech/synthesizer.cpp speech/synthesizer.h
+  player/inputscript.cpp player/inputscript.h
 )
 add_library(mpml3d::runtime ALIAS mpml3d_runtime)
 target_include_directories(mpml3d_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -774,6 +774,88 @@ Parsed<Command> parseCommand(QStringView text)
     return out;
 }
 
+Parsed<InputLine> parseInputLine(QStringView line)
+{
+    Parsed<InputLine> out;
+    // Cut a trailing comment: a '#' outside quotes.
+    QChar quote;
+    qsizetype end = line.size();
+    for (qsizetype i = 0; i < line.size(); ++i) {
+        const QChar c = line[i];
+        if (!quote.isNull()) {
+            if (c == u'\\')
+                ++i;
+            else if (c == quote)
+                quote = QChar();
+        } else if (c == u'"' || c == u'\'') {
+            quote = c;
+        } else if (c == u'#') {
+            end = i;
+            break;
+        }
+    }
+    const QStringView text = line.first(end);
+    if (isBlank(text)) return out;
+    Parser p(text);
+    InputLine l;
+    std::optional<Value> time = p.value();
+    if (!time || time->kind != Value::Kind::Number) {
+        if (time)
+            p.error(time->span, QStringLiteral("a line starts with the time in seconds, e.g. "
+                                               "2.5 user.saysWord \"yes\""));
+        out.problems = p.m_problems;
+        return out;
+    }
+    if (time->number < 0) {
+        p.error(time->span, QStringLiteral("times are 0 or more seconds"));
+        out.problems = p.m_problems;
+        return out;
+    }
+    l.time = *time;
+    const Token entity = p.peek();
+    if (entity.kind != Token::Kind::Name) {
+        p.error(entity.span, QStringLiteral("expected entity.state after the time, e.g. "
+                                            "user.attention"));
+        out.problems = p.m_problems;
+        return out;
+    }
+    p.take();
+    if (!p.expect(".", "'.' between the entity and its state")) {
+        out.problems = p.m_problems;
+        return out;
+    }
+    const Token state = p.peek();
+    if (state.kind != Token::Kind::Name) {
+        p.error(state.span, QStringLiteral("expected a state name after '%1.'").arg(entity.text));
+        out.problems = p.m_problems;
+        return out;
+    }
+    p.take();
+    l.entity = entity.text;
+    l.entitySpan = entity.span;
+    l.state = state.text;
+    l.stateSpan = state.span;
+    if (p.atEnd()) {
+        p.error({text.size(), text.size()},
+                QStringLiteral("expected the new value of %1.%2").arg(entity.text, state.text));
+        out.problems = p.m_problems;
+        return out;
+    }
+    std::optional<Value> value = p.value();
+    if (!value) {
+        out.problems = p.m_problems;
+        return out;
+    }
+    if (value->kind == Value::Kind::Identifier)
+        value->kind = Value::Kind::String; // a bare word is text
+    l.value = std::move(*value);
+    l.span = {l.time.span.begin, l.value.span.end};
+    p.expectEnd(QStringLiteral("the value (one change per line)"));
+    out.problems = p.m_problems;
+    if (!p.failed) out.value = std::move(l);
+    return out;
+}
+
 Parsed<Trigger> parseTrigger(QStringView text)
 {
     Parsed<Trigger> out;

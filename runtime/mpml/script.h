@@ -151,6 +151,23 @@ Parsed<Command> parseCommand(QStringView text);
 /// white space yields no value and no problem (a perception with only a condition).
 Parsed<Trigger> parseTrigger(QStringView text);
 
+/// One line of a simulated user input file: `2.5 user.saysWord "tomorrow"`. A value may
+/// be a string in quotes, a number, true or false, or a bare word (taken as a string).
+/// Text after a '#' outside a string is a comment; a line that is only white space or a
+/// comment yields no value and no problem.
+struct InputLine
+{
+    Value time;
+    QStringView entity;
+    Span entitySpan;
+    QStringView state;
+    Span stateSpan;
+    Value value;
+    Span span;
+};
+
+Parsed<InputLine> parseInputLine(QStringView line);
+
 /// A condition expression (see the language reference).
 Parsed<ExprTree> parseCondition(QStringView text);
 
