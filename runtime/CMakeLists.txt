@@ -15,6 +15,8 @@ add_library(mpml3d_runtime STATIC
   mpml/checker.h mpml/checkreferences.cpp mpml/startcycles.cpp
   speech/synthesizer.cpp speech/synthesizer.h
   player/inputscript.cpp player/inputscript.h
+  entities/statevalue.cpp entities/statevalue.h entities/statestore.cpp entities/statestore.h
+  plot/perceptions.cpp plot/perceptions.h
 )
 add_library(mpml3d::runtime ALIAS mpml3d_runtime)
 target_include_directories(mpml3d_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

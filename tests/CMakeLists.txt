@@ -10,6 +10,7 @@ function(mpml3d_add_qtest name)
 endfunction()
 
 add_subdirectory(mpml)
+add_subdirectory(runtime)
 add_subdirectory(fuzz)
 if(MPML3D_BENCH)
   add_subdirectory(bench)

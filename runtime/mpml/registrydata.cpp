@@ -349,7 +349,7 @@ static Registry makeBuiltin()
         "simulated by an input file; author-defined StateParameters add more.",
         {setStateParameterCommand(), waitCommand()},
         {{"saysWord", StateType::String, "The word the user just said."},
-         {"attention", StateType::Float, "How attentive the user is, 0 to 1."},
+         {"attention", StateType::Float, "How attentive the user is, 0 to 1; starts at 1."},
          {"emotion", StateType::String, "The user's recognised emotion, e.g. `happy`."},
          {"gazeAt", StateType::String, "The entity the user looks at."}},
         {},
