@@ -4,8 +4,10 @@
 #include "mpml/resources.h"
 #include "mpml/schema.h"
 #include "mpml/validator.h"
+#include "player/player.h"
 
 #include <QCoreApplication>
+#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QStringList>
@@ -21,6 +23,9 @@ const char *const kUsage =
     "\n"
     "commands:\n"
     "  check FILE... [--format text|json]   check scripts; exit status 1 on any error\n"
+    "  run FILE [--input IN] [--until S] [--seed N] [--step S] [--trace OUT]\n"
+    "                                       play a presentation headless; the trace\n"
+    "                                       (JSON Lines) goes to OUT or stdout\n"
     "  schema                               print the XML Schema of the dialect\n"
     "  reference                            print the language reference (Markdown)\n"
     "  help                                 this text\n";
@@ -89,6 +94,74 @@ int check(const QStringList &args)
     return errors ? 1 : 0;
 }
 
+int run(const QStringList &args)
+{
+    QString file, input, traceFile;
+    double until = 600, step = 1.0 / 60.0;
+    quint32 seed = 0;
+    for (qsizetype i = 0; i < args.size(); ++i) {
+        const QString &a = args[i];
+        auto value = [&]() -> QString {
+            if (i + 1 >= args.size()) return {};
+            return args[++i];
+        };
+        bool ok = true;
+        if (a == u"--input")
+            input = value();
+        else if (a == u"--trace")
+            traceFile = value();
+        else if (a == u"--until")
+            until = value().toDouble(&ok);
+        else if (a == u"--step")
+            step = value().toDouble(&ok);
+        else if (a == u"--seed")
+            seed = value().toUInt(&ok);
+        else if (a.startsWith(u'-'))
+            return usageError(QStringLiteral("unknown option %1").arg(a));
+        else
+            file = a;
+        if (!ok || (a == u"--step" && step <= 0))
+            return usageError(QStringLiteral("%1 takes a positive number").arg(a));
+    }
+    if (file.isEmpty()) return usageError(QStringLiteral("run needs a script"));
+    const ResourceLocator resources;
+    const CheckResult r = checkFile(file, &resources);
+    if (hasErrors(r.diagnostics)) {
+        write(stderr, formatDiagnosticsText(file, r.diagnostics).toUtf8());
+        return 1;
+    }
+    player::Player p(r.document, {step, seed, 10000});
+    if (!input.isEmpty()) {
+        const player::InputScript in = player::InputScript::parseFile(input);
+        Diagnostics d = in.diagnostics;
+        d += in.check(*r.document);
+        if (hasErrors(d)) {
+            write(stderr, formatDiagnosticsText(input, d).toUtf8());
+            return 1;
+        }
+        p.setInput(in);
+    }
+    player::TraceRecorder recorder;
+    p.addObserver(&recorder);
+    p.start();
+    while (!p.finished() && p.time() < until - 1e-9)
+        p.step();
+    const QByteArray out = recorder.lines().toUtf8();
+    if (traceFile.isEmpty()) {
+        write(stdout, out);
+    } else {
+        QFile f(traceFile);
+        if (!f.open(QIODevice::WriteOnly)) {
+            write(stderr, QStringLiteral("mpml3d: cannot write %1: %2\n")
+                              .arg(traceFile, f.errorString())
+                              .toUtf8());
+            return 1;
+        }
+        f.write(out);
+    }
+    return 0;
+}
+
 } // namespace
 
 int main(int argc, char **argv)
@@ -99,6 +172,7 @@ int main(int argc, char **argv)
     if (args.isEmpty()) return usageError(QStringLiteral("no command given"));
     const QString command = args.takeFirst();
     if (command == u"check") return check(args);
+    if (command == u"run") return run(args);
     if (command == u"schema") {
         write(stdout, generateXsd());
         return 0;

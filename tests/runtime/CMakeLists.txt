@@ -1,1 +1,2 @@
 mpml3d_add_qtest(tst_perceptions tst_perceptions.cpp)
+mpml3d_add_qtest(tst_player tst_player.cpp)

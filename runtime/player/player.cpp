@@ -1,0 +1,876 @@
+#include "player.h"
+
+#include "speech/synthesizer.h"
+
+#include <cmath>
+
+namespace mpml3d::player {
+
+using lang::ElementKind;
+
+namespace {
+
+/// The fixed phases of a gesture until the animation engine provides them.
+struct PhaseSpan
+{
+    const char16_t *name;
+    double begin, end;
+};
+const PhaseSpan kGesturePhases[] = {
+    {u"preparation", 0.0, 0.3}, {u"stroke", 0.3, 0.6}, {u"retraction", 0.6, 1.2}};
+constexpr double kGestureDuration = 1.2;
+constexpr double kPostureDuration = 0.8;
+constexpr double kGazeDuration = 0.4;
+
+enum class ChannelKind { None, Speech, Gesture, Gaze, Text };
+
+ChannelKind channelOf(QStringView command)
+{
+    if (command == u"speak") return ChannelKind::Speech;
+    if (command == u"gesture" || command == u"posture" || command == u"stopGesture")
+        return ChannelKind::Gesture;
+    if (command == u"gaze" || command == u"stopGaze") return ChannelKind::Gaze;
+    if (command == u"write") return ChannelKind::Text;
+    return ChannelKind::None;
+}
+
+StateValue valueOf(const script::Value &v)
+{
+    switch (v.kind) {
+    case script::Value::Kind::Number:
+        return StateValue::fromNumber(v.number);
+    case script::Value::Kind::Bool:
+        return StateValue::fromBool(v.boolean);
+    default:
+        return StateValue::fromText(v.text.toString());
+    }
+}
+
+} // namespace
+
+struct Player::Activity
+{
+    int element = -1;
+    ElementKind kind = ElementKind::Unknown;
+    QString name;
+    int parent = -1;
+    std::vector<int> children;
+    Phase phase = Phase::Idle;
+    bool hasStartOn = false;
+
+    // Task
+    int priority = 0;
+    int manager = -1;
+    bool restart = false;
+    int cursor = 0;         ///< the sequential child that runs (Task, Sequential)
+    bool preempted = false; ///< waiting to resume
+    bool started = false;   ///< has run before (for resume)
+
+    // Selected child choice
+    std::optional<plot::Condition> condition;
+    double weight = 1;
+
+    // Action
+    const script::Command *command = nullptr;
+    int channel = -1;
+    double beganAt = 0;
+    quint64 generation = 0; ///< invalidates timers of an earlier run
+    speech::Utterance utterance;
+};
+
+struct Player::Channel
+{
+    std::vector<int> queue; ///< actions waiting; the running one is `current`
+    int current = -1;
+};
+
+struct Player::Manager
+{
+    QString name;
+    int running = -1;
+    std::vector<int> waiting; ///< by priority, then start order
+};
+
+Player::Player(std::shared_ptr<const Document> document, Options options)
+    : m_doc(std::move(document)), m_options(options), m_random(options.seed)
+{
+    m_states = std::make_unique<StateStore>(*m_doc);
+    m_perceptions = std::make_unique<plot::Perceptions>(*m_doc, *m_states);
+    m_states->setChangeCallback(
+        [this](int slot, const StateValue &old) { stateChanged(slot, old); });
+    build();
+}
+
+Player::~Player() = default;
+
+void Player::setInput(const InputScript &input)
+{
+    m_input = input.events;
+    m_nextInput = 0;
+}
+
+void Player::build()
+{
+    // Managers: the scene's first, then one per entity in declaration order.
+    m_managers.push_back({QStringLiteral("scene"), -1, {}});
+    m_managerOf.insert(QStringLiteral("scene"), 0);
+    for (int i : m_doc->elementsNamed(QStringLiteral("Entity"))) {
+        const QString name = m_doc->element(i).attributeValue(QStringLiteral("name"));
+        m_managerOf.insert(name, int(m_managers.size()));
+        m_managers.push_back({name, -1, {}});
+    }
+    // Activities: every activity element inside Body, in document order.
+    std::function<int(int, int)> add = [&](int element, int parent) -> int {
+        const Element &e = m_doc->element(element);
+        Activity a;
+        a.element = element;
+        a.kind = e.spec ? e.spec->kind : ElementKind::Unknown;
+        a.name = e.attributeValue(QStringLiteral("name"));
+        a.parent = parent;
+        a.hasStartOn = e.attribute(QStringLiteral("startOn")) != nullptr;
+        if (a.kind == ElementKind::Task) {
+            a.priority =
+                e.attributeValue(QStringLiteral("priority"), QStringLiteral("0")).trimmed().toInt();
+            a.manager = m_managerOf.value(
+                e.attributeValue(QStringLiteral("manager"), QStringLiteral("scene")), 0);
+            a.restart = e.attributeValue(QStringLiteral("resume")) == u"restart";
+        }
+        if (const Attribute *c = e.attribute(QStringLiteral("condition"));
+            c && c->condition && a.kind != ElementKind::Perception)
+            a.condition = plot::Condition::compile(*c->condition, *m_states);
+        if (const Attribute *w = e.attribute(QStringLiteral("weight")))
+            a.weight = w->value.trimmed().toDouble();
+        a.command = e.command;
+        const int index = int(m_activities.size());
+        m_activities.push_back(std::move(a));
+        m_ofElement.insert(element, index);
+        if (!m_activities[size_t(index)].name.isEmpty())
+            m_byName.insert(m_activities[size_t(index)].name, index);
+        for (int c : e.children) {
+            const Element &child = m_doc->element(c);
+            if (child.spec && child.spec->activity && !child.is(ElementKind::Perception)) {
+                const int ci = add(c, index);
+                m_activities[size_t(index)].children.push_back(ci);
+            }
+        }
+        return index;
+    };
+    for (int t : m_doc->elementsNamed(QStringLiteral("Task")))
+        add(t, -1);
+    // Channels: four per human entity.
+    QHash<QString, int> channelBase;
+    for (int i : m_doc->elementsNamed(QStringLiteral("Entity"))) {
+        channelBase.insert(m_doc->element(i).attributeValue(QStringLiteral("name")),
+                           int(m_channels.size()));
+        m_channels.resize(m_channels.size() + 4);
+    }
+    for (Activity &a : m_activities) {
+        if (!a.command) continue;
+        const ChannelKind k = channelOf(a.command->name);
+        if (k != ChannelKind::None && channelBase.contains(a.command->entity.toString()))
+            a.channel = channelBase.value(a.command->entity.toString()) + int(k) - 1;
+    }
+    // Links, keyed by the source element.
+    for (size_t i = 0; i < m_activities.size(); ++i) {
+        const Element &e = m_doc->element(m_activities[i].element);
+        for (const char16_t *attr : {u"startOn", u"stopOn"}) {
+            const Attribute *a = e.attribute(QStringView(attr));
+            if (!a || !a->eventRefs) continue;
+            for (const script::EventRef &r : *a->eventRefs) {
+                int source = -1;
+                bool perception = false;
+                for (int p : m_doc->elementsNamed(QStringLiteral("Perception")))
+                    if (m_doc->element(p).attributeValue(QStringLiteral("name")) == r.name) {
+                        source = p;
+                        perception = true;
+                    }
+                if (!perception) {
+                    const int act = m_byName.value(r.name.toString(), -1);
+                    if (act < 0) continue;
+                    source = m_activities[size_t(act)].element;
+                }
+                Link link{int(i), attr[2] == u'o' && attr[3] == u'p',
+                          perception ? 2 : (r.point == script::EventRef::Point::End ? 1 : 0), -1};
+                if (r.hasIndex()) {
+                    if (r.isNumericIndex()) {
+                        link.index = r.numericIndex() - 1;
+                    } else {
+                        for (int k = 0; k < 3; ++k)
+                            if (r.index == QStringView(kGesturePhases[k].name)) link.index = k;
+                    }
+                }
+                m_links.insert({source, link});
+            }
+        }
+    }
+}
+
+TraceEvent Player::event(const char *kind) const
+{
+    TraceEvent e;
+    e.time = m_time;
+    e.kind = QString::fromLatin1(kind);
+    return e;
+}
+
+void Player::describe(TraceEvent &e, int activity) const
+{
+    const Activity &a = m_activities[size_t(activity)];
+    if (!a.name.isEmpty()) e.text(QStringLiteral("name"), a.name);
+    if (a.command) {
+        e.text(QStringLiteral("entity"), a.command->entity.toString());
+        e.text(QStringLiteral("command"), a.command->name.toString());
+    }
+    e.number(QStringLiteral("line"), m_doc->range(m_doc->element(a.element).startTag).start.line);
+}
+
+void Player::publish(TraceEvent e)
+{
+    for (PlayerObserver *o : m_observers)
+        o->event(e);
+}
+
+bool Player::cascadeAllowed(int element)
+{
+    if (m_cascadeTime != m_time) {
+        m_cascadeTime = m_time;
+        m_cascade = 0;
+        m_runawayReported = false;
+    }
+    if (++m_cascade <= m_options.eventsPerInstant) return true;
+    if (!m_runawayReported) {
+        m_runawayReported = true;
+        TraceEvent d = event("diag");
+        d.text(QStringLiteral("message"),
+               QStringLiteral("runaway loop: more than %1 events at t=%2 without time passing; "
+                              "the rest of this instant is dropped")
+                   .arg(m_options.eventsPerInstant)
+                   .arg(m_time, 0, 'f', 3));
+        d.number(QStringLiteral("line"), m_doc->range(m_doc->element(element).startTag).start.line);
+        publish(d);
+    }
+    return false;
+}
+
+void Player::start()
+{
+    m_time = 0;
+    const std::vector<int> bodies = m_doc->elementsNamed(QStringLiteral("Body"));
+    if (bodies.empty()) return;
+    if (const Attribute *s =
+            m_doc->element(bodies.front()).attribute(QStringLiteral("startImmediately"));
+        s && s->names)
+        for (const auto &[name, span] : *s->names) {
+            Q_UNUSED(span);
+            const int task = m_byName.value(name.toString(), -1);
+            if (task >= 0) enqueueTask(task);
+        }
+    // Input at time 0 happens before the first step.
+    while (m_nextInput < m_input.size() && m_input[m_nextInput].time <= 0) {
+        const InputEvent &e = m_input[m_nextInput++];
+        const int slot = m_states->slot(e.entity, e.state);
+        if (slot >= 0)
+            setState(
+                slot,
+                e.value.type == InputValue::Type::Number ? StateValue::fromNumber(e.value.number)
+                : e.value.type == InputValue::Type::Bool ? StateValue::fromBool(e.value.boolean)
+                                                         : StateValue::fromText(e.value.text),
+                e.state == u"saysWord");
+    }
+}
+
+void Player::schedule(double time, std::function<void()> fn)
+{
+    m_timers.insert({{time, m_sequence++}, std::move(fn)});
+}
+
+void Player::step()
+{
+    const double until = m_time + m_options.step;
+    // Timers and input in time order; input first at equal times.
+    for (;;) {
+        const double timer = m_timers.empty() ? INFINITY : m_timers.begin()->first.first;
+        const double input = m_nextInput < m_input.size() ? m_input[m_nextInput].time : INFINITY;
+        const double next = std::min(timer, input);
+        if (next > until + 1e-12) break;
+        m_time = std::max(m_time, next);
+        if (input <= timer) {
+            const InputEvent &e = m_input[m_nextInput++];
+            const int slot = m_states->slot(e.entity, e.state);
+            if (slot >= 0)
+                setState(slot,
+                         e.value.type == InputValue::Type::Number
+                             ? StateValue::fromNumber(e.value.number)
+                         : e.value.type == InputValue::Type::Bool
+                             ? StateValue::fromBool(e.value.boolean)
+                             : StateValue::fromText(e.value.text),
+                         e.state == u"saysWord");
+        } else {
+            auto fn = std::move(m_timers.begin()->second);
+            m_timers.erase(m_timers.begin());
+            fn();
+        }
+    }
+    m_time = until;
+    // Ramps sample at the step's time.
+    for (size_t i = 0; i < m_ramps.size();) {
+        Ramp r = m_ramps[i];
+        const double u = std::clamp((m_time - r.begin) / (r.end - r.begin), 0.0, 1.0);
+        if (u >= 1.0) {
+            m_ramps.erase(m_ramps.begin() + qsizetype(i));
+            continue; // the ramp's end timer sets the final value
+        }
+        setState(r.slot, StateValue::fromNumber(r.from + (r.to - r.from) * u));
+        ++i;
+    }
+}
+
+bool Player::finished() const
+{
+    if (!m_timers.empty() || !m_ramps.empty() || m_nextInput < m_input.size()) return false;
+    for (const Manager &m : m_managers)
+        if (m.running >= 0 || !m.waiting.empty()) return false;
+    return true;
+}
+
+void Player::setState(int slot, StateValue v, bool event)
+{
+    m_states->set(slot, std::move(v), event);
+}
+
+void Player::stateChanged(int slot, const StateValue &old)
+{
+    Q_UNUSED(old);
+    const StateStore::Slot &s = m_states->at(slot);
+    TraceEvent e = event("state.change");
+    e.text(QStringLiteral("entity"), s.entity)
+        .text(QStringLiteral("state"), s.state)
+        .field(QStringLiteral("value"), s.value.toJson());
+    publish(e);
+    std::vector<int> fired;
+    m_perceptions->stateChanged(slot, old, *m_states, fired);
+    for (int p : fired)
+        firePerception(p);
+}
+
+void Player::firePerception(int p)
+{
+    const int element = m_perceptions->element(p);
+    if (!cascadeAllowed(element)) return;
+    TraceEvent e = event("perception.fire");
+    e.text(QStringLiteral("name"), m_perceptions->name(p));
+    publish(e);
+    fireEvent(element, 2, -1, false);
+}
+
+void Player::fireEvent(int sourceElement, int point, int index, bool /*unused*/)
+{
+    auto [first, last] = m_links.equal_range(sourceElement);
+    std::vector<Link> links;
+    for (auto it = first; it != last; ++it)
+        if (it->second.point == point && it->second.index == index) links.push_back(it->second);
+    for (const Link &l : links) {
+        Activity &target = m_activities[size_t(l.target)];
+        if (l.stop) {
+            if (target.phase == Phase::Running || target.phase == Phase::Queued ||
+                target.phase == Phase::Waiting)
+                stopActivity(l.target);
+            continue;
+        }
+        if (target.kind == ElementKind::Task) {
+            enqueueTask(l.target);
+        } else if (target.phase == Phase::Waiting) {
+            if (cascadeAllowed(target.element)) startActivity(l.target);
+        }
+    }
+}
+
+// ---- tasks and managers -------------------------------------------------------------------
+
+void Player::enqueueTask(int task)
+{
+    Activity &t = m_activities[size_t(task)];
+    if (!cascadeAllowed(t.element)) return;
+    if (t.phase == Phase::Running || t.phase == Phase::Queued) return; // already started
+    Manager &m = m_managers[size_t(t.manager)];
+    t.cursor = 0;
+    t.started = false;
+    t.preempted = false;
+    if (m.running < 0) {
+        runTask(task, false);
+        return;
+    }
+    Activity &running = m_activities[size_t(m.running)];
+    if (t.priority > running.priority) {
+        const int preempted = m.running;
+        TraceEvent e = event("task.preempt");
+        e.text(QStringLiteral("name"), running.name)
+            .text(QStringLiteral("manager"), m.name)
+            .text(QStringLiteral("by"), t.name);
+        publish(e);
+        // Interrupt what runs; the task waits to resume at the interrupted child (its
+        // phase changes first, so that the stopped child does not advance it).
+        running.phase = Phase::Queued;
+        running.preempted = true;
+        for (int c : running.children)
+            if (m_activities[size_t(c)].phase == Phase::Running ||
+                m_activities[size_t(c)].phase == Phase::Waiting ||
+                m_activities[size_t(c)].phase == Phase::Queued)
+                stopActivity(c);
+        m.running = -1;
+        auto pos = std::find_if(m.waiting.begin(), m.waiting.end(), [&](int w) {
+            return m_activities[size_t(w)].priority < running.priority;
+        });
+        m.waiting.insert(pos, preempted);
+        runTask(task, false);
+        return;
+    }
+    t.phase = Phase::Queued;
+    auto pos = std::find_if(m.waiting.begin(), m.waiting.end(),
+                            [&](int w) { return m_activities[size_t(w)].priority < t.priority; });
+    m.waiting.insert(pos, task);
+}
+
+void Player::runTask(int task, bool resumed)
+{
+    Activity &t = m_activities[size_t(task)];
+    Manager &m = m_managers[size_t(t.manager)];
+    m.running = task;
+    t.phase = Phase::Running;
+    TraceEvent e = event(resumed ? (t.restart ? "task.restart" : "task.resume") : "task.start");
+    e.text(QStringLiteral("name"), t.name)
+        .text(QStringLiteral("manager"), m.name)
+        .number(QStringLiteral("priority"), t.priority);
+    publish(e);
+    if (!resumed || t.restart) t.cursor = 0;
+    t.preempted = false;
+    if (!resumed) fireEvent(t.element, 0, -1, false);
+    startChildren(task);
+}
+
+// ---- containers ---------------------------------------------------------------------------
+
+void Player::startActivity(int a)
+{
+    Activity &act = m_activities[size_t(a)];
+    act.phase = Phase::Running;
+    act.cursor = 0;
+    if (act.kind == ElementKind::Action) {
+        startAction(a);
+        return;
+    }
+    fireEvent(act.element, 0, -1, false);
+    startChildren(a);
+}
+
+void Player::startChildren(int a)
+{
+    Activity &act = m_activities[size_t(a)];
+    if (act.phase != Phase::Running) return;
+    switch (act.kind) {
+    case ElementKind::Task:
+    case ElementKind::Sequential: {
+        if (act.cursor >= int(act.children.size())) {
+            endActivity(a, false);
+            return;
+        }
+        const int child = act.children[size_t(act.cursor)];
+        Activity &c = m_activities[size_t(child)];
+        if (c.hasStartOn)
+            c.phase = Phase::Waiting;
+        else
+            startActivity(child);
+        return;
+    }
+    case ElementKind::Parallel: {
+        for (int child : act.children) {
+            Activity &c = m_activities[size_t(child)];
+            c.phase = c.hasStartOn ? Phase::Waiting : Phase::Idle;
+        }
+        for (int child : act.children)
+            if (m_activities[size_t(child)].phase == Phase::Idle && act.phase == Phase::Running)
+                startActivity(child);
+        if (act.phase == Phase::Running) childEnded(a, -1); // ends at once when nothing runs
+        return;
+    }
+    case ElementKind::Selected: {
+        int chosen = -1;
+        for (int child : act.children)
+            if (m_activities[size_t(child)].condition &&
+                m_activities[size_t(child)].condition->holds(*m_states)) {
+                chosen = child;
+                break;
+            }
+        if (chosen < 0) {
+            double total = 0;
+            for (int child : act.children)
+                if (!m_activities[size_t(child)].condition)
+                    total += std::max(0.0, m_activities[size_t(child)].weight);
+            // A uniform draw in [0, total) that does not depend on the standard library.
+            const double draw = double(m_random() >> 8) / double(1u << 24) * total;
+            double sum = 0;
+            for (int child : act.children) {
+                const Activity &c = m_activities[size_t(child)];
+                if (c.condition || c.weight <= 0) continue;
+                sum += c.weight;
+                if (draw < sum) {
+                    chosen = child;
+                    break;
+                }
+            }
+        }
+        if (chosen < 0) {
+            endActivity(a, false);
+            return;
+        }
+        act.cursor =
+            int(std::find(act.children.begin(), act.children.end(), chosen) - act.children.begin());
+        startActivity(chosen);
+        return;
+    }
+    default:
+        endActivity(a, false);
+    }
+}
+
+void Player::childEnded(int parent, int child)
+{
+    Activity &p = m_activities[size_t(parent)];
+    if (p.phase != Phase::Running) return;
+    switch (p.kind) {
+    case ElementKind::Task:
+    case ElementKind::Sequential:
+        if (child >= 0 && p.cursor < int(p.children.size()) &&
+            p.children[size_t(p.cursor)] == child) {
+            ++p.cursor;
+            startChildren(parent);
+        }
+        return;
+    case ElementKind::Parallel: {
+        bool running = false;
+        for (int c : p.children)
+            running = running || m_activities[size_t(c)].phase == Phase::Running ||
+                      m_activities[size_t(c)].phase == Phase::Queued;
+        if (running) return;
+        // Children still waiting for an event are cancelled with the parallel.
+        for (int c : p.children)
+            if (m_activities[size_t(c)].phase == Phase::Waiting)
+                m_activities[size_t(c)].phase = Phase::Idle;
+        endActivity(parent, false);
+        return;
+    }
+    case ElementKind::Selected:
+        endActivity(parent, false);
+        return;
+    default:
+        return;
+    }
+}
+
+void Player::endActivity(int a, bool stopped)
+{
+    Activity &act = m_activities[size_t(a)];
+    if (act.phase == Phase::Done || act.phase == Phase::Idle) return;
+    act.phase = Phase::Done;
+    if (act.kind == ElementKind::Task) {
+        Manager &m = m_managers[size_t(act.manager)];
+        TraceEvent e = event(stopped ? "task.stop" : "task.end");
+        e.text(QStringLiteral("name"), act.name).text(QStringLiteral("manager"), m.name);
+        publish(e);
+        if (m.running == a) m.running = -1;
+        m.waiting.erase(std::remove(m.waiting.begin(), m.waiting.end(), a), m.waiting.end());
+        if (!stopped) fireEvent(act.element, 1, -1, false);
+        if (m.running < 0 && !m.waiting.empty()) {
+            const int next = m.waiting.front();
+            m.waiting.erase(m.waiting.begin());
+            runTask(next, m_activities[size_t(next)].preempted);
+        }
+        return;
+    }
+    if (!stopped) fireEvent(act.element, 1, -1, false);
+    if (act.parent >= 0) childEnded(act.parent, a);
+}
+
+void Player::stopActivity(int a)
+{
+    Activity &act = m_activities[size_t(a)];
+    if (act.phase == Phase::Waiting || act.phase == Phase::Idle) {
+        act.phase = Phase::Idle;
+        return;
+    }
+    if (act.kind == ElementKind::Action) {
+        finishAction(a, true);
+        return;
+    }
+    if (act.kind == ElementKind::Task && act.phase == Phase::Queued) {
+        Manager &m = m_managers[size_t(act.manager)];
+        m.waiting.erase(std::remove(m.waiting.begin(), m.waiting.end(), a), m.waiting.end());
+        act.phase = Phase::Running; // so that endActivity reports the stop
+    }
+    const Phase before = act.phase;
+    act.phase = Phase::Idle; // children must not advance the container while it stops
+    for (int c : act.children)
+        stopActivity(c);
+    act.phase = before;
+    endActivity(a, true);
+}
+
+// ---- actions ------------------------------------------------------------------------------
+
+void Player::startAction(int a)
+{
+    Activity &act = m_activities[size_t(a)];
+    if (act.channel >= 0) {
+        Channel &ch = m_channels[size_t(act.channel)];
+        if (ch.current >= 0) {
+            act.phase = Phase::Queued;
+            ch.queue.push_back(a);
+            return;
+        }
+        ch.current = a;
+    }
+    beginAction(a);
+}
+
+void Player::beginAction(int a)
+{
+    Activity &act = m_activities[size_t(a)];
+    act.phase = Phase::Running;
+    act.beganAt = m_time;
+    const quint64 generation = ++act.generation;
+    TraceEvent b = event("action.begin");
+    describe(b, a);
+    publish(b);
+    fireEvent(act.element, 0, -1, false);
+    if (act.phase != Phase::Running) return; // stopped by a link on its own begin
+    const script::Command &c = *act.command;
+    const QString entity = c.entity.toString();
+    const QString command = c.name.toString();
+    auto positional = [&](int i) -> const script::Value * {
+        int k = 0;
+        for (const script::Argument &arg : c.args)
+            if (arg.name.isEmpty() && k++ == i) return &arg.value;
+        return nullptr;
+    };
+    auto named = [&](QStringView n) -> const script::Value * {
+        for (const script::Argument &arg : c.args)
+            if (arg.name == n) return &arg.value;
+        return nullptr;
+    };
+    auto endAt = [&](double t) {
+        schedule(t, [this, a, generation] {
+            if (m_activities[size_t(a)].generation == generation &&
+                m_activities[size_t(a)].phase == Phase::Running)
+                finishAction(a, false);
+        });
+    };
+    auto slot = [&](const QString &state) { return m_states->slot(entity, state); };
+
+    if (command == u"speak") {
+        const QString text = positional(0) ? positional(0)->text.toString() : QString();
+        QString voice;
+        for (int i : m_doc->elementsNamed(QStringLiteral("Entity"))) {
+            const Element &e = m_doc->element(i);
+            if (e.attributeValue(QStringLiteral("name")) != entity) continue;
+            for (int p : e.children)
+                if (m_doc->element(p).attributeValue(QStringLiteral("name")) == u"voice")
+                    voice = m_doc->element(p).text.trimmed().toString();
+        }
+        act.utterance = speech::synthesize(text, voice);
+        if (!act.utterance.ok()) {
+            TraceEvent d = event("diag");
+            d.text(QStringLiteral("message"), act.utterance.error);
+            d.number(QStringLiteral("line"),
+                     m_doc->range(m_doc->element(act.element).startTag).start.line);
+            publish(d);
+        }
+        setState(slot(QStringLiteral("speaking")), StateValue::fromBool(true));
+        const double t0 = m_time;
+        for (qsizetype i = 0; i < act.utterance.words.size(); ++i) {
+            const speech::WordTiming w = act.utterance.words[i];
+            // saysWord holds the word without the punctuation around it ("ken?" -> "ken").
+            qsizetype wb = w.textBegin, we = w.textEnd;
+            while (wb < we && !text[wb].isLetterOrNumber())
+                ++wb;
+            while (we > wb && !text[we - 1].isLetterOrNumber())
+                --we;
+            const QString word = text.mid(wb, we - wb);
+            schedule(t0 + w.begin, [this, a, generation, i, word, entity] {
+                Activity &x = m_activities[size_t(a)];
+                if (x.generation != generation || x.phase != Phase::Running) return;
+                TraceEvent s = event("speech.word");
+                s.text(QStringLiteral("entity"), entity)
+                    .number(QStringLiteral("index"), double(i + 1))
+                    .text(QStringLiteral("word"), word);
+                publish(s);
+                TraceEvent sb = event("subaction.begin");
+                describe(sb, a);
+                sb.number(QStringLiteral("index"), double(i + 1))
+                    .text(QStringLiteral("word"), word);
+                publish(sb);
+                setState(m_states->slot(entity, QStringLiteral("saysWord")),
+                         StateValue::fromText(word), true);
+                fireEvent(x.element, 0, int(i), false);
+            });
+            schedule(t0 + w.end, [this, a, generation, i, word, entity] {
+                Activity &x = m_activities[size_t(a)];
+                if (x.generation != generation || x.phase != Phase::Running) return;
+                TraceEvent se = event("subaction.end");
+                describe(se, a);
+                se.number(QStringLiteral("index"), double(i + 1))
+                    .text(QStringLiteral("word"), word);
+                publish(se);
+                setState(m_states->slot(entity, QStringLiteral("saysWord")),
+                         StateValue::fromText(QString()));
+                fireEvent(x.element, 1, int(i), false);
+            });
+        }
+        endAt(t0 + act.utterance.duration);
+    } else if (command == u"gesture" || command == u"posture") {
+        const QString name = positional(0) ? positional(0)->text.toString() : QString();
+        const bool repeat = named(u"repeat") && named(u"repeat")->boolean;
+        TraceEvent g = event("gesture.begin");
+        g.text(QStringLiteral("entity"), entity).text(QStringLiteral("gesture"), name);
+        for (const script::Argument &arg : c.args)
+            if (!arg.name.isEmpty() && arg.value.kind == script::Value::Kind::Number)
+                g.number(arg.name.toString(), arg.value.number);
+        publish(g);
+        setState(slot(QStringLiteral("gesture")), StateValue::fromText(name));
+        if (command == u"posture") {
+            endAt(m_time + kPostureDuration);
+        } else {
+            const double t0 = m_time;
+            for (int k = 0; k < 3; ++k) {
+                const PhaseSpan p = kGesturePhases[k];
+                for (int edge = 0; edge < 2; ++edge)
+                    schedule(t0 + (edge ? p.end : p.begin), [this, a, generation, k, edge] {
+                        Activity &x = m_activities[size_t(a)];
+                        if (x.generation != generation || x.phase != Phase::Running) return;
+                        TraceEvent s = event(edge ? "subaction.end" : "subaction.begin");
+                        describe(s, a);
+                        s.number(QStringLiteral("index"), k + 1)
+                            .text(QStringLiteral("phase"),
+                                  QString::fromUtf16(kGesturePhases[k].name));
+                        publish(s);
+                        fireEvent(x.element, edge, k, false);
+                    });
+            }
+            if (!repeat) endAt(t0 + kGestureDuration);
+        }
+    } else if (command == u"gaze") {
+        const QString target = positional(0) ? positional(0)->text.toString() : QString();
+        setState(slot(QStringLiteral("gazeTarget")), StateValue::fromText(target));
+        endAt(m_time + kGazeDuration);
+    } else if (command == u"stopGaze") {
+        setState(slot(QStringLiteral("gazeTarget")), StateValue::fromText(QString()));
+        finishAction(a, false);
+    } else if (command == u"stopGesture") {
+        // Interrupt the gesture channel's running gesture (this action queued behind it
+        // would wait forever, so it acts on the channel directly).
+        finishAction(a, false);
+    } else if (command == u"write") {
+        const QString text = positional(0) ? positional(0)->text.toString() : QString();
+        const double seconds =
+            positional(1) ? positional(1)->number : 1.5 + 0.05 * double(text.size());
+        endAt(m_time + seconds);
+    } else if (command == u"wait") {
+        endAt(m_time + (positional(0) ? std::max(0.0, positional(0)->number) : 0.0));
+    } else if (command == u"setStateParameter") {
+        const int s = positional(0) ? slot(positional(0)->text.toString()) : -1;
+        const double seconds = positional(2) ? positional(2)->number : 0;
+        if (s < 0 || !positional(1)) {
+            finishAction(a, false);
+        } else if (seconds > 0 && m_states->value(s).isNumber()) {
+            const double from = m_states->value(s).number, to = positional(1)->number;
+            m_ramps.push_back({s, from, to, m_time, m_time + seconds, a});
+            schedule(m_time + seconds, [this, a, generation, s, to] {
+                m_ramps.erase(std::remove_if(m_ramps.begin(), m_ramps.end(),
+                                             [&](const Ramp &r) { return r.action == a; }),
+                              m_ramps.end());
+                setState(s, StateValue::fromNumber(to));
+                if (m_activities[size_t(a)].generation == generation &&
+                    m_activities[size_t(a)].phase == Phase::Running)
+                    finishAction(a, false);
+            });
+        } else {
+            setState(s, valueOf(*positional(1)));
+            finishAction(a, false);
+        }
+    } else if (command == u"startTask" || command == u"stopTask") {
+        const int task = positional(0) ? m_byName.value(positional(0)->text.toString(), -1) : -1;
+        finishAction(a, false);
+        if (task >= 0) {
+            if (command == u"startTask")
+                enqueueTask(task);
+            else
+                stopActivity(task);
+        }
+    } else {
+        finishAction(a, false);
+    }
+}
+
+void Player::finishAction(int a, bool stopped)
+{
+    Activity &act = m_activities[size_t(a)];
+    if (act.phase == Phase::Queued && act.channel >= 0) {
+        Channel &ch = m_channels[size_t(act.channel)];
+        ch.queue.erase(std::remove(ch.queue.begin(), ch.queue.end(), a), ch.queue.end());
+        act.phase = Phase::Idle;
+        return;
+    }
+    if (act.phase != Phase::Running) return;
+    ++act.generation; // its timers are void now
+    const script::Command &c = *act.command;
+    const QString entity = c.entity.toString();
+    if (c.name == u"speak") {
+        setState(m_states->slot(entity, QStringLiteral("saysWord")),
+                 StateValue::fromText(QString()));
+        setState(m_states->slot(entity, QStringLiteral("speaking")), StateValue::fromBool(false));
+    } else if (c.name == u"gesture" || c.name == u"posture") {
+        TraceEvent g = event("gesture.end");
+        g.text(QStringLiteral("entity"), entity)
+            .text(QStringLiteral("gesture"),
+                  c.args.isEmpty() ? QString() : c.args.front().value.text.toString());
+        if (stopped) g.field(QStringLiteral("interrupted"), QStringLiteral("true"));
+        publish(g);
+        if (c.name == u"gesture")
+            setState(m_states->slot(entity, QStringLiteral("gesture")),
+                     StateValue::fromText(QString()));
+    } else if (c.name == u"setStateParameter") {
+        m_ramps.erase(std::remove_if(m_ramps.begin(), m_ramps.end(),
+                                     [&](const Ramp &r) { return r.action == a; }),
+                      m_ramps.end());
+    }
+    TraceEvent e = event("action.end");
+    describe(e, a);
+    if (stopped) e.field(QStringLiteral("stopped"), QStringLiteral("true"));
+    publish(e);
+    // The channel moves on.
+    if (act.channel >= 0) {
+        Channel &ch = m_channels[size_t(act.channel)];
+        if (ch.current == a) {
+            ch.current = -1;
+            if (!ch.queue.empty()) {
+                const int next = ch.queue.front();
+                ch.queue.erase(ch.queue.begin());
+                ch.current = next;
+                beginAction(next);
+            }
+        }
+    }
+    // stopGesture interrupts the gesture that runs on its channel.
+    if (c.name == u"stopGesture") {
+        for (size_t i = 0; i < m_activities.size(); ++i) {
+            const Activity &g = m_activities[i];
+            if (g.command && g.command->entity == c.entity &&
+                (g.command->name == u"gesture" || g.command->name == u"posture") &&
+                g.phase == Phase::Running)
+                finishAction(int(i), true);
+        }
+    }
+    act.phase = Phase::Running; // endActivity expects a running activity
+    endActivity(a, stopped);
+}
+
+} // namespace mpml3d::player

@@ -1,0 +1,119 @@
+#pragma once
+
+#include "entities/statestore.h"
+#include "mpml/document.h"
+#include "player/inputscript.h"
+#include "player/trace.h"
+#include "plot/perceptions.h"
+
+#include <map>
+#include <memory>
+#include <random>
+#include <vector>
+
+namespace mpml3d::player {
+
+/// The reactive plot of thesis 4.2-4.5 and 6.1, run in fixed steps: tasks scheduled by
+/// their task managers (priorities, preemption, resume), containers, concrete actions on
+/// the entities' channels, start and stop links (also on words and gesture phases),
+/// perceptions and state parameters, fed by simulated user input. Every event goes to the
+/// observers. The same document, input and seed give the same events.
+///
+/// Timings not yet given by the animation engine are fixed and documented: a gesture
+/// lasts 1.2 s (phases preparation 0-0.3, stroke 0.3-0.6, retraction 0.6-1.2), a posture
+/// 0.8 s, a gaze turn 0.4 s, a text bubble 1.5 s plus 0.05 s per character.
+class Player
+{
+public:
+    struct Options
+    {
+        double step = 1.0 / 60.0;     ///< seconds per step
+        quint32 seed = 0;             ///< for Selected's weighted choices
+        int eventsPerInstant = 10000; ///< a cascade longer than this is a runaway loop
+    };
+
+    /// `document` must have passed validation without errors.
+    Player(std::shared_ptr<const Document> document, Options options);
+    ~Player();
+
+    void addObserver(PlayerObserver *observer) { m_observers.push_back(observer); }
+    void setInput(const InputScript &input);
+
+    /// Starts the presentation (Body startImmediately) at time 0.
+    void start();
+    /// Advances one step.
+    void step();
+    double time() const { return m_time; }
+    /// Nothing runs, waits for time, or is left in the input.
+    bool finished() const;
+
+    const StateStore &states() const { return *m_states; }
+
+private:
+    struct Activity;
+    struct Channel;
+    struct Manager;
+    enum class Phase { Idle, Waiting, Queued, Running, Done };
+
+    void build();
+    void publish(TraceEvent e);
+    TraceEvent event(const char *kind) const;
+    void describe(TraceEvent &e, int activity) const;
+
+    // The plot.
+    void enqueueTask(int task);
+    void runTask(int task, bool resumed);
+    void startActivity(int a);
+    void startChildren(int a);
+    void childEnded(int parent, int child);
+    void endActivity(int a, bool stopped);
+    void stopActivity(int a);
+    void startAction(int a);
+    void beginAction(int a);
+    void finishAction(int a, bool stopped);
+    void fireEvent(int source, int point, int index, bool end); ///< point: 0 whole, 1 subaction
+    void firePerception(int perception);
+    void schedule(double time, std::function<void()> fn);
+    void setState(int slot, StateValue v, bool event = false);
+    void stateChanged(int slot, const StateValue &old);
+    bool cascadeAllowed(int element);
+
+    std::shared_ptr<const Document> m_doc;
+    Options m_options;
+    std::unique_ptr<StateStore> m_states;
+    std::unique_ptr<plot::Perceptions> m_perceptions;
+    std::vector<PlayerObserver *> m_observers;
+    std::vector<Activity> m_activities;
+    std::vector<Manager> m_managers;
+    std::vector<Channel> m_channels;
+    QHash<QString, int> m_byName;    ///< activity names -> activity
+    QHash<int, int> m_ofElement;     ///< element -> activity
+    QHash<QString, int> m_managerOf; ///< entity name -> manager
+    /// Listeners of events: (source activity or perception element) -> links.
+    struct Link
+    {
+        int target;     ///< activity
+        bool stop;      ///< stopOn rather than startOn
+        int point;      ///< 0 begin, 1 end, 2 fires (perception)
+        int index = -1; ///< subaction (word or phase, 0-based), -1: the whole activity
+    };
+    std::multimap<int, Link> m_links; ///< keyed by source element
+    struct Ramp
+    {
+        int slot;
+        double from, to, begin, end;
+        int action;
+    };
+    std::vector<Ramp> m_ramps;
+    std::multimap<std::pair<double, quint64>, std::function<void()>> m_timers;
+    quint64 m_sequence = 0;
+    double m_time = 0;
+    int m_cascade = 0;
+    double m_cascadeTime = -1;
+    bool m_runawayReported = false;
+    std::mt19937 m_random;
+    std::vector<InputEvent> m_input;
+    size_t m_nextInput = 0;
+};
+
+} // namespace mpml3d::player

@@ -1,0 +1,48 @@
+#pragma once
+
+#include <QList>
+#include <QPair>
+#include <QString>
+
+#include <functional>
+
+namespace mpml3d::player {
+
+/// One event of a running presentation: what the trace file, the IDE's event log and the
+/// graph view's highlights are made of. Field values are JSON already.
+struct TraceEvent
+{
+    double time = 0;
+    QString kind; ///< task.start, task.preempt, action.begin, state.change, ...
+    QList<QPair<QString, QString>> fields;
+
+    TraceEvent &field(const QString &key, const QString &jsonValue);
+    TraceEvent &text(const QString &key, const QString &value); ///< a JSON string
+    TraceEvent &number(const QString &key, double value);
+
+    /// One line of JSON: {"t":1.250,"ev":"task.preempt","name":"intro",...}
+    QString toJsonLine() const;
+};
+
+/// Watches a player without the player knowing what it is (a trace file, the IDE).
+class PlayerObserver
+{
+public:
+    virtual ~PlayerObserver() = default;
+    virtual void event(const TraceEvent &e) = 0;
+};
+
+/// Collects the JSON Lines of every event: `mpml3d run --trace` and the golden tests.
+class TraceRecorder : public PlayerObserver
+{
+public:
+    void event(const TraceEvent &e) override { m_lines += e.toJsonLine() + u'\n'; }
+    const QString &lines() const { return m_lines; }
+
+private:
+    QString m_lines;
+};
+
+QString jsonString(const QString &s);
+
+} // namespace mpml3d::player

@@ -1,0 +1,204 @@
+// The player: task managers, preemption and resumption, links, Selected, runaway loops,
+// determinism. Traces are filtered to the events a case is about.
+#include "mpml/validator.h"
+#include "player/player.h"
+
+#include <QRegularExpression>
+#include <QtTest>
+
+using namespace mpml3d;
+
+namespace {
+
+QString document(const QString &entities, const QString &body, const QString &start)
+{
+    return QStringLiteral("<MPML3D><Head><Entities>"
+                          "<Entity type=\"human\" name=\"yuki\">"
+                          "<StateParameter name=\"x\" type=\"int\" value=\"0\"/>"
+                          "<StateParameter name=\"y\" type=\"int\" value=\"0\"/></Entity>"
+                          "<Entity type=\"human\" name=\"ken\"/>"
+                          "<Entity type=\"user\" name=\"user\"/>%1"
+                          "</Entities></Head><Body startImmediately=\"%3\">%2</Body></MPML3D>")
+        .arg(entities, body, start);
+}
+
+/// Runs a script and returns its trace lines whose event kind matches `kinds`, shortened
+/// to "t kind name".
+QStringList run(const QString &text, const QString &input = {}, quint32 seed = 0,
+                const QString &kinds = QStringLiteral("task\\."), double until = 60)
+{
+    const CheckResult r = checkText(text, QStringLiteral("t.mpml3d"));
+    if (hasErrors(r.diagnostics))
+        qWarning("%s",
+                 qPrintable(formatDiagnosticsText(QStringLiteral("t.mpml3d"), r.diagnostics)));
+    player::Player p(r.document, {1.0 / 60.0, seed, 10000});
+    if (!input.isEmpty()) p.setInput(player::InputScript::parse(input, QStringLiteral("in.txt")));
+    player::TraceRecorder rec;
+    p.addObserver(&rec);
+    p.start();
+    while (!p.finished() && p.time() < until)
+        p.step();
+    QStringList out;
+    static const QRegularExpression line(
+        QStringLiteral("^\\{\"t\":([0-9.]+),\"ev\":\"([a-z.]+)\"(?:,\"name\":\"([^\"]*)\")?"));
+    const QRegularExpression filter(QStringLiteral("^(%1)").arg(kinds));
+    for (const QString &l : rec.lines().split(u'\n', Qt::SkipEmptyParts)) {
+        const auto m = line.match(l);
+        if (m.hasMatch() && filter.match(m.captured(2)).hasMatch())
+            out << QStringLiteral("%1 %2 %3")
+                       .arg(m.captured(1), m.captured(2), m.captured(3))
+                       .trimmed();
+    }
+    return out;
+}
+
+const QString kPreemption = QStringLiteral(
+    "<Perception name=\"drift\" condition=\"user.attention &lt; 0.3\"/>"
+    "<Task name=\"talk\" priority=\"1\" %1>"
+    "<Action>yuki.wait(1)</Action><Action>yuki.wait(1)</Action><Action>yuki.wait(1)</Action></Task>"
+    "<Task name=\"urgent\" priority=\"5\" "
+    "startOn=\"drift\"><Action>yuki.wait(0.5)</Action></Task>");
+
+} // namespace
+
+class TestPlayer : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void preemptionContinues();
+    void preemptionRestarts();
+    void equalPriorityQueues();
+    void managersRunConcurrently();
+    void stopOnStopsATask();
+    void wordSyncStartsAtTheWord();
+    void selectedIsSeeded();
+    void runawayLoopIsBounded();
+    void tracesAreIdentical();
+};
+
+void TestPlayer::preemptionContinues()
+{
+    const QStringList t = run(document({}, kPreemption.arg(QString()), QStringLiteral("talk")),
+                              QStringLiteral("1.5 user.attention 0.2\n"));
+    QCOMPARE(t, (QStringList{"0.000 task.start talk", "1.500 task.preempt talk",
+                             "1.500 task.start urgent", "2.000 task.end urgent",
+                             "2.000 task.resume talk", "4.000 task.end talk"}));
+}
+
+void TestPlayer::preemptionRestarts()
+{
+    const QStringList t = run(
+        document({}, kPreemption.arg(QStringLiteral("resume=\"restart\"")), QStringLiteral("talk")),
+        QStringLiteral("1.5 user.attention 0.2\n"));
+    QCOMPARE(t, (QStringList{"0.000 task.start talk", "1.500 task.preempt talk",
+                             "1.500 task.start urgent", "2.000 task.end urgent",
+                             "2.000 task.restart talk", "5.000 task.end talk"}));
+}
+
+void TestPlayer::equalPriorityQueues()
+{
+    const QStringList t =
+        run(document({},
+                     QStringLiteral("<Task name=\"a\"><Action>yuki.wait(1)</Action></Task>"
+                                    "<Task name=\"b\"><Action>yuki.wait(1)</Action></Task>"),
+                     QStringLiteral("a, b")));
+    QCOMPARE(t, (QStringList{"0.000 task.start a", "1.000 task.end a", "1.000 task.start b",
+                             "2.000 task.end b"}));
+}
+
+void TestPlayer::managersRunConcurrently()
+{
+    const QStringList t = run(document(
+        {},
+        QStringLiteral("<Task name=\"y\" manager=\"yuki\"><Action>yuki.wait(1)</Action></Task>"
+                       "<Task name=\"k\" manager=\"ken\"><Action>ken.wait(2)</Action></Task>"
+                       "<Task name=\"s\"><Action>scene.wait(0.5)</Action></Task>"),
+        QStringLiteral("y, k, s")));
+    QCOMPARE(t, (QStringList{"0.000 task.start y", "0.000 task.start k", "0.000 task.start s",
+                             "0.500 task.end s", "1.000 task.end y", "2.000 task.end k"}));
+}
+
+void TestPlayer::stopOnStopsATask()
+{
+    const QStringList t =
+        run(document(
+                {},
+                QStringLiteral(
+                    "<Perception name=\"stop\"> onEvent(user, \"saysWord\", \"stop\") </Perception>"
+                    "<Task name=\"a\" stopOn=\"stop\"><Action>yuki.wait(5)</Action></Task>"),
+                QStringLiteral("a")),
+            QStringLiteral("1.25 user.saysWord stop\n"));
+    QCOMPARE(t, (QStringList{"0.000 task.start a", "1.250 task.stop a"}));
+}
+
+void TestPlayer::wordSyncStartsAtTheWord()
+{
+    const QString text = document(
+        {},
+        QStringLiteral("<Task name=\"t\"><Parallel>"
+                       "<Action name=\"q\">yuki.speak(\"Now what do you think, ken?\")</Action>"
+                       "<Action name=\"look\" startOn=\"q[4].begin\">yuki.gaze(ken)</Action>"
+                       "</Parallel></Task>"),
+        QStringLiteral("t"));
+    const QStringList words = run(text, {}, 0, QStringLiteral("speech\\.word|action\\.begin"));
+    // The gaze begins in the same instant as the fourth word.
+    const qsizetype look =
+        words.indexOf(QRegularExpression(QStringLiteral(".* action.begin look")));
+    QVERIFY(look > 0);
+    QCOMPARE(words[look].section(u' ', 0, 0), words[look - 1].section(u' ', 0, 0));
+    QVERIFY(words[look - 1].contains(QStringLiteral("speech.word")));
+    QCOMPARE(words.filter(QRegularExpression(QStringLiteral("speech.word"))).size(), 6);
+}
+
+void TestPlayer::selectedIsSeeded()
+{
+    const QString text =
+        document({},
+                 QStringLiteral("<Task name=\"t\"><Selected>"
+                                "<Action name=\"a\" weight=\"1\">yuki.wait(1)</Action>"
+                                "<Action name=\"b\" weight=\"3\">yuki.wait(1)</Action>"
+                                "</Selected></Task>"),
+                 QStringLiteral("t"));
+    QSet<QString> chosen;
+    for (quint32 seed = 0; seed < 20; ++seed) {
+        const QStringList a = run(text, {}, seed, QStringLiteral("action\\.begin"));
+        QCOMPARE(a, run(text, {}, seed, QStringLiteral("action\\.begin"))); // reproducible
+        QCOMPARE(a.size(), 1);
+        chosen.insert(a.first());
+    }
+    QCOMPARE(chosen.size(), 2); // both children are drawn for some seed
+}
+
+void TestPlayer::runawayLoopIsBounded()
+{
+    // Each task's state change starts the other in the same instant, forever.
+    const QString text = document(
+        {},
+        QStringLiteral(
+            "<Perception name=\"px\"> onChange(yuki, \"x\") </Perception>"
+            "<Perception name=\"py\"> onChange(yuki, \"y\") </Perception>"
+            "<Task name=\"ta\" startOn=\"px\"><Action>yuki.setStateParameter(\"y\", 1)</Action>"
+            "<Action>yuki.setStateParameter(\"y\", 0)</Action></Task>"
+            "<Task name=\"tb\" startOn=\"py\"><Action>yuki.setStateParameter(\"x\", 1)</Action>"
+            "<Action>yuki.setStateParameter(\"x\", 0)</Action></Task>"),
+        QStringLiteral("tb"));
+    const QStringList d = run(text, {}, 0, QStringLiteral("diag"), 1.0);
+    QCOMPARE(d.size(), 1);
+    QVERIFY(d.first().startsWith(QStringLiteral("0.000 diag")));
+}
+
+void TestPlayer::tracesAreIdentical()
+{
+    const QString text = QString::fromUtf8([] {
+        QFile f(QStringLiteral(MPML3D_SOURCE_DIR "/examples/yuki-and-ken.mpml3d"));
+        f.open(QIODevice::ReadOnly);
+        return f.readAll();
+    }());
+    const QStringList a = run(text, {}, 7, QStringLiteral(".*"));
+    QVERIFY(a.size() > 100);
+    QCOMPARE(a, run(text, {}, 7, QStringLiteral(".*")));
+}
+
+QTEST_GUILESS_MAIN(TestPlayer)
+#include "tst_player.moc"
