@@ -370,19 +370,32 @@ void Player::fireEvent(int sourceElement, int point, int index, bool /*unused*/)
     for (auto it = first; it != last; ++it)
         if (it->second.point == point && it->second.index == index) links.push_back(it->second);
     for (const Link &l : links) {
-        Activity &target = m_activities[size_t(l.target)];
-        if (l.stop) {
-            if (target.phase == Phase::Running || target.phase == Phase::Queued ||
-                target.phase == Phase::Waiting)
-                stopActivity(l.target);
-            continue;
-        }
-        if (target.kind == ElementKind::Task) {
-            enqueueTask(l.target);
-        } else if (target.phase == Phase::Waiting) {
-            if (cascadeAllowed(target.element)) startActivity(l.target);
-        }
+        react([this, l] {
+            Activity &target = m_activities[size_t(l.target)];
+            if (l.stop) {
+                if (target.phase == Phase::Running || target.phase == Phase::Queued ||
+                    target.phase == Phase::Waiting)
+                    stopActivity(l.target);
+            } else if (target.kind == ElementKind::Task) {
+                enqueueTask(l.target);
+            } else if (target.phase == Phase::Waiting && cascadeAllowed(target.element)) {
+                startActivity(l.target);
+            }
+        });
     }
+}
+
+void Player::react(std::function<void()> fn)
+{
+    m_reactions.push_back(std::move(fn));
+    if (m_draining) return;
+    m_draining = true;
+    while (!m_reactions.empty()) {
+        auto next = std::move(m_reactions.front());
+        m_reactions.pop_front();
+        next();
+    }
+    m_draining = false;
 }
 
 // ---- tasks and managers -------------------------------------------------------------------
@@ -580,11 +593,15 @@ void Player::endActivity(int a, bool stopped)
         if (m.running == a) m.running = -1;
         m.waiting.erase(std::remove(m.waiting.begin(), m.waiting.end(), a), m.waiting.end());
         if (!stopped) fireEvent(act.element, 1, -1, false);
-        if (m.running < 0 && !m.waiting.empty()) {
-            const int next = m.waiting.front();
-            m.waiting.erase(m.waiting.begin());
+        // The next task runs from the reaction queue, so that tasks handing over to each
+        // other in one instant do not nest.
+        react([this, manager = act.manager] {
+            Manager &mm = m_managers[size_t(manager)];
+            if (mm.running >= 0 || mm.waiting.empty()) return;
+            const int next = mm.waiting.front();
+            mm.waiting.erase(mm.waiting.begin());
             runTask(next, m_activities[size_t(next)].preempted);
-        }
+        });
         return;
     }
     if (!stopped) fireEvent(act.element, 1, -1, false);
@@ -734,6 +751,22 @@ void Player::beginAction(int a)
         for (const script::Argument &arg : c.args)
             if (!arg.name.isEmpty() && arg.value.kind == script::Value::Kind::Number)
                 g.number(arg.name.toString(), arg.value.number);
+        // Adverbs bound to state parameters take the parameter's value now, unless the
+        // command gives them.
+        for (int i : m_doc->elementsNamed(QStringLiteral("AdverbBinding"))) {
+            const Element &binding = m_doc->element(i);
+            const Element &owner = m_doc->element(binding.parent);
+            if (owner.attributeValue(QStringLiteral("name")) != entity ||
+                binding.attributeValue(QStringLiteral("gesture")) != name)
+                continue;
+            const QString adverb = binding.attributeValue(QStringLiteral("adverb"));
+            if (named(adverb)) continue;
+            const QString parameter = binding.attributeValue(QStringLiteral("parameter"));
+            const int p = slot(parameter);
+            if (p >= 0)
+                g.number(adverb, m_states->value(p).number)
+                    .text(adverb + QStringLiteral("BoundTo"), parameter);
+        }
         publish(g);
         setState(slot(QStringLiteral("gesture")), StateValue::fromText(name));
         if (command == u"posture") {

@@ -6,6 +6,7 @@
 #include "player/trace.h"
 #include "plot/perceptions.h"
 
+#include <deque>
 #include <map>
 #include <memory>
 #include <random>
@@ -77,6 +78,8 @@ private:
     void setState(int slot, StateValue v, bool event = false);
     void stateChanged(int slot, const StateValue &old);
     bool cascadeAllowed(int element);
+    /// Link reactions run from a queue, not nested: a long cascade needs no deep stack.
+    void react(std::function<void()> fn);
 
     std::shared_ptr<const Document> m_doc;
     Options m_options;
@@ -111,6 +114,8 @@ private:
     int m_cascade = 0;
     double m_cascadeTime = -1;
     bool m_runawayReported = false;
+    std::deque<std::function<void()>> m_reactions;
+    bool m_draining = false;
     std::mt19937 m_random;
     std::vector<InputEvent> m_input;
     size_t m_nextInput = 0;
