@@ -286,7 +286,8 @@ void Player::schedule(double time, std::function<void()> fn)
 
 void Player::step()
 {
-    const double until = m_time + m_options.step;
+    // Step times are multiples of the step, not sums that drift.
+    const double until = double(++m_steps) * m_options.step;
     // Timers and input in time order; input first at equal times.
     for (;;) {
         const double timer = m_timers.empty() ? INFINITY : m_timers.begin()->first.first;
@@ -431,8 +432,9 @@ void Player::enqueueTask(int task)
                 m_activities[size_t(c)].phase == Phase::Queued)
                 stopActivity(c);
         m.running = -1;
+        // It goes back ahead of the waiting tasks of its own priority: it was first.
         auto pos = std::find_if(m.waiting.begin(), m.waiting.end(), [&](int w) {
-            return m_activities[size_t(w)].priority < running.priority;
+            return m_activities[size_t(w)].priority <= running.priority;
         });
         m.waiting.insert(pos, preempted);
         runTask(task, false);

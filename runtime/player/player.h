@@ -111,6 +111,7 @@ private:
     std::multimap<std::pair<double, quint64>, std::function<void()>> m_timers;
     quint64 m_sequence = 0;
     double m_time = 0;
+    quint64 m_steps = 0;
     int m_cascade = 0;
     double m_cascadeTime = -1;
     bool m_runawayReported = false;
