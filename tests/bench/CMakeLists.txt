@@ -5,3 +5,8 @@ target_link_libraries(bench_language PRIVATE mpml3d::runtime benchmark::benchmar
 add_test(NAME bench_language_smoke
          COMMAND bench_language --benchmark_filter=bytes:100000$ --benchmark_min_time=0.01)
 set_tests_properties(bench_language_smoke PROPERTIES LABELS bench)
+
+add_executable(bench_player bench_player.cpp)
+target_link_libraries(bench_player PRIVATE mpml3d::runtime benchmark::benchmark mpml3d::warnings)
+add_test(NAME bench_player_smoke COMMAND bench_player --benchmark_min_time=0.01)
+set_tests_properties(bench_player_smoke PROPERTIES LABELS bench)
