@@ -27,9 +27,8 @@ enum class ChannelKind { None, Speech, Gesture, Gaze, Text };
 ChannelKind channelOf(QStringView command)
 {
     if (command == u"speak") return ChannelKind::Speech;
-    if (command == u"gesture" || command == u"posture" || command == u"stopGesture")
-        return ChannelKind::Gesture;
-    if (command == u"gaze" || command == u"stopGaze") return ChannelKind::Gaze;
+    if (command == u"gesture" || command == u"posture") return ChannelKind::Gesture;
+    if (command == u"gaze") return ChannelKind::Gaze;
     if (command == u"write") return ChannelKind::Text;
     return ChannelKind::None;
 }
@@ -642,8 +641,17 @@ void Player::startAction(int a)
     if (act.channel >= 0) {
         Channel &ch = m_channels[size_t(act.channel)];
         if (ch.current >= 0) {
+            bool interrupt = false;
+            for (const script::Argument &arg : act.command->args)
+                interrupt = interrupt || (arg.name == u"interrupt" && arg.value.boolean);
             act.phase = Phase::Queued;
-            ch.queue.push_back(a);
+            if (interrupt) {
+                // Next in line, and the running gesture ends now.
+                ch.queue.insert(ch.queue.begin(), a);
+                finishAction(ch.current, true);
+            } else {
+                ch.queue.push_back(a);
+            }
             return;
         }
         ch.current = a;
@@ -800,8 +808,14 @@ void Player::beginAction(int a)
         setState(slot(QStringLiteral("gazeTarget")), StateValue::fromText(QString()));
         finishAction(a, false);
     } else if (command == u"stopGesture") {
-        // Interrupt the gesture channel's running gesture (this action queued behind it
-        // would wait forever, so it acts on the channel directly).
+        // Interrupts the gesture that runs; queued gestures follow as usual.
+        for (size_t i = 0; i < m_activities.size(); ++i) {
+            const Activity &g = m_activities[i];
+            if (g.command && g.command->entity == c.entity && g.channel >= 0 &&
+                m_channels[size_t(g.channel)].current == int(i) && g.phase == Phase::Running &&
+                (g.command->name == u"gesture" || g.command->name == u"posture"))
+                finishAction(int(i), true);
+        }
         finishAction(a, false);
     } else if (command == u"write") {
         const QString text = positional(0) ? positional(0)->text.toString() : QString();
@@ -815,21 +829,29 @@ void Player::beginAction(int a)
         const double seconds = positional(2) ? positional(2)->number : 0;
         if (s < 0 || !positional(1)) {
             finishAction(a, false);
-        } else if (seconds > 0 && m_states->value(s).isNumber()) {
-            const double from = m_states->value(s).number, to = positional(1)->number;
-            m_ramps.push_back({s, from, to, m_time, m_time + seconds, a});
-            schedule(m_time + seconds, [this, a, generation, s, to] {
-                m_ramps.erase(std::remove_if(m_ramps.begin(), m_ramps.end(),
-                                             [&](const Ramp &r) { return r.action == a; }),
-                              m_ramps.end());
-                setState(s, StateValue::fromNumber(to));
-                if (m_activities[size_t(a)].generation == generation &&
-                    m_activities[size_t(a)].phase == Phase::Running)
-                    finishAction(a, false);
-            });
         } else {
-            setState(s, valueOf(*positional(1)));
-            finishAction(a, false);
+            // A later change of the state overrides a ramp still running on it.
+            std::vector<int> overridden;
+            for (const Ramp &r : m_ramps)
+                if (r.slot == s && r.action != a) overridden.push_back(r.action);
+            for (int o : overridden)
+                finishAction(o, true);
+            if (seconds > 0 && m_states->value(s).isNumber()) {
+                const double from = m_states->value(s).number, to = positional(1)->number;
+                m_ramps.push_back({s, from, to, m_time, m_time + seconds, a});
+                schedule(m_time + seconds, [this, a, generation, s, to] {
+                    if (m_activities[size_t(a)].generation != generation)
+                        return; // overridden or stopped
+                    m_ramps.erase(std::remove_if(m_ramps.begin(), m_ramps.end(),
+                                                 [&](const Ramp &r) { return r.action == a; }),
+                                  m_ramps.end());
+                    setState(s, StateValue::fromNumber(to));
+                    if (m_activities[size_t(a)].phase == Phase::Running) finishAction(a, false);
+                });
+            } else {
+                setState(s, valueOf(*positional(1)));
+                finishAction(a, false);
+            }
         }
     } else if (command == u"startTask" || command == u"stopTask") {
         const int task = positional(0) ? m_byName.value(positional(0)->text.toString(), -1) : -1;
@@ -892,16 +914,6 @@ void Player::finishAction(int a, bool stopped)
                 ch.current = next;
                 beginAction(next);
             }
-        }
-    }
-    // stopGesture interrupts the gesture that runs on its channel.
-    if (c.name == u"stopGesture") {
-        for (size_t i = 0; i < m_activities.size(); ++i) {
-            const Activity &g = m_activities[i];
-            if (g.command && g.command->entity == c.entity &&
-                (g.command->name == u"gesture" || g.command->name == u"posture") &&
-                g.phase == Phase::Running)
-                finishAction(int(i), true);
         }
     }
     act.phase = Phase::Running; // endActivity expects a running activity
