@@ -1,6 +1,7 @@
 #pragma once
 
 #include "mpml/registry.h"
+#include "mpml/script.h"
 
 #include <QString>
 
@@ -34,6 +35,18 @@ struct StateValue
         s.type = lang::StateType::String;
         s.text = std::move(v);
         return s;
+    }
+    /// A literal of the script language: a number, true/false, or text.
+    static StateValue fromLiteral(const script::Value &v)
+    {
+        switch (v.kind) {
+        case script::Value::Kind::Number:
+            return fromNumber(v.number);
+        case script::Value::Kind::Bool:
+            return fromBool(v.boolean);
+        default:
+            return fromText(v.text.toString());
+        }
     }
     /// Parses a StateParameter's initial value by its type ("0.3", "2", "true", "calm").
     static StateValue parse(lang::StateType t, QStringView text);

@@ -35,14 +35,7 @@ ChannelKind channelOf(QStringView command)
 
 StateValue valueOf(const script::Value &v)
 {
-    switch (v.kind) {
-    case script::Value::Kind::Number:
-        return StateValue::fromNumber(v.number);
-    case script::Value::Kind::Bool:
-        return StateValue::fromBool(v.boolean);
-    default:
-        return StateValue::fromText(v.text.toString());
-    }
+    return StateValue::fromLiteral(v);
 }
 
 } // namespace
@@ -265,17 +258,19 @@ void Player::start()
             if (task >= 0) enqueueTask(task);
         }
     // Input at time 0 happens before the first step.
-    while (m_nextInput < m_input.size() && m_input[m_nextInput].time <= 0) {
-        const InputEvent &e = m_input[m_nextInput++];
-        const int slot = m_states->slot(e.entity, e.state);
-        if (slot >= 0)
-            setState(
-                slot,
-                e.value.type == InputValue::Type::Number ? StateValue::fromNumber(e.value.number)
-                : e.value.type == InputValue::Type::Bool ? StateValue::fromBool(e.value.boolean)
-                                                         : StateValue::fromText(e.value.text),
-                e.state == u"saysWord");
-    }
+    while (m_nextInput < m_input.size() && m_input[m_nextInput].time <= 0)
+        applyInput(m_input[m_nextInput++]);
+}
+
+void Player::applyInput(const InputEvent &e)
+{
+    const int slot = m_states->slot(e.entity, e.state);
+    if (slot < 0) return;
+    const StateValue v =
+        e.value.type == InputValue::Type::Number ? StateValue::fromNumber(e.value.number)
+        : e.value.type == InputValue::Type::Bool ? StateValue::fromBool(e.value.boolean)
+                                                 : StateValue::fromText(e.value.text);
+    setState(slot, v, e.state == u"saysWord"); // a word said twice is two events
 }
 
 void Player::schedule(double time, std::function<void()> fn)
@@ -295,16 +290,7 @@ void Player::step()
         if (next > until + 1e-12) break;
         m_time = std::max(m_time, next);
         if (input <= timer) {
-            const InputEvent &e = m_input[m_nextInput++];
-            const int slot = m_states->slot(e.entity, e.state);
-            if (slot >= 0)
-                setState(slot,
-                         e.value.type == InputValue::Type::Number
-                             ? StateValue::fromNumber(e.value.number)
-                         : e.value.type == InputValue::Type::Bool
-                             ? StateValue::fromBool(e.value.boolean)
-                             : StateValue::fromText(e.value.text),
-                         e.state == u"saysWord");
+            applyInput(m_input[m_nextInput++]);
         } else {
             auto fn = std::move(m_timers.begin()->second);
             m_timers.erase(m_timers.begin());

@@ -76,6 +76,7 @@ private:
     void firePerception(int perception);
     void schedule(double time, std::function<void()> fn);
     void setState(int slot, StateValue v, bool event = false);
+    void applyInput(const InputEvent &e);
     void stateChanged(int slot, const StateValue &old);
     bool cascadeAllowed(int element);
     /// Link reactions run from a queue, not nested: a long cascade needs no deep stack.

@@ -9,14 +9,7 @@ using script::Expr;
 
 static StateValue literalValue(const script::Value &v)
 {
-    switch (v.kind) {
-    case script::Value::Kind::Number:
-        return StateValue::fromNumber(v.number);
-    case script::Value::Kind::Bool:
-        return StateValue::fromBool(v.boolean);
-    default:
-        return StateValue::fromText(v.text.toString());
-    }
+    return StateValue::fromLiteral(v);
 }
 
 Condition Condition::compile(const script::ExprTree &tree, const StateStore &states)
