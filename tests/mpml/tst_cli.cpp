@@ -31,6 +31,7 @@ private slots:
     void checkJson();
     void usageErrors();
     void schemaAndReference();
+    void runWritesTheTrace();
 };
 
 void TestCli::checkCleanExitsZero()
@@ -97,6 +98,53 @@ void TestCli::schemaAndReference()
     const Run r = run({QStringLiteral("reference")});
     QCOMPARE(r.exitCode, 0);
     QVERIFY(r.out.startsWith("# MPML3D language reference"));
+}
+
+void TestCli::runWritesTheTrace()
+{
+    QTemporaryDir dir;
+    const QString input = dir.filePath(QStringLiteral("in.txt"));
+    QFile in(input);
+    QVERIFY(in.open(QIODevice::WriteOnly));
+    in.write("# the user looks away\n0.5 user.attention 0.1\n");
+    in.close();
+    const QString script = QStringLiteral(MPML3D_SOURCE_DIR "/examples/regain-attention.mpml3d");
+    const QString trace = dir.filePath(QStringLiteral("trace.jsonl"));
+    const Run r =
+        run({QStringLiteral("run"), script, QStringLiteral("--input"), input,
+             QStringLiteral("--until"), QStringLiteral("3"), QStringLiteral("--trace"), trace});
+    QCOMPARE(r.exitCode, 0);
+    QFile f(trace);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QList<QByteArray> lines = f.readAll().split('\n');
+    QVERIFY(lines.size() > 10);
+    QVERIFY(lines.first().startsWith("{\"t\":0.000,\"ev\":\"task.start\""));
+    bool preempted = false;
+    for (const QByteArray &l : lines) {
+        preempted =
+            preempted || (l.contains("\"task.preempt\"") && l.contains("\"by\":\"regain\""));
+        if (!l.isEmpty()) QVERIFY2(QJsonDocument::fromJson(l).isObject(), l.constData());
+    }
+    QVERIFY(preempted);
+    // Stdout by default, and the same trace twice.
+    const Run a =
+        run({QStringLiteral("run"), script, QStringLiteral("--until"), QStringLiteral("2")});
+    const Run b =
+        run({QStringLiteral("run"), script, QStringLiteral("--until"), QStringLiteral("2")});
+    QCOMPARE(a.exitCode, 0);
+    QVERIFY(!a.out.isEmpty());
+    QCOMPARE(a.out, b.out);
+    // An invalid script or input is refused with its diagnostics.
+    const QString bad = dir.filePath(QStringLiteral("bad.txt"));
+    QFile bf(bad);
+    QVERIFY(bf.open(QIODevice::WriteOnly));
+    bf.write("1 user.atention 0.1\n");
+    bf.close();
+    const Run c = run({QStringLiteral("run"), script, QStringLiteral("--input"), bad});
+    QCOMPARE(c.exitCode, 1);
+    QVERIFY2(c.err.contains(
+                 "bad.txt:1:1: error: user has no state 'atention' (did you mean 'attention'?)"),
+             c.err.constData());
 }
 
 QTEST_GUILESS_MAIN(TestCli)
