@@ -1,0 +1,89 @@
+#pragma once
+
+// Internal to the player: its activity, channel and manager records and the fixed
+// timings, shared by player.cpp (scheduling) and playeractions.cpp (actions).
+
+#include "player.h"
+
+#include "speech/synthesizer.h"
+
+#include <optional>
+
+namespace mpml3d::player::detail {
+
+/// The fixed phases of a gesture until the animation engine provides them.
+struct PhaseSpan
+{
+    const char16_t *name;
+    double begin, end;
+};
+inline constexpr PhaseSpan kGesturePhases[] = {
+    {u"preparation", 0.0, 0.3}, {u"stroke", 0.3, 0.6}, {u"retraction", 0.6, 1.2}};
+inline constexpr double kGestureDuration = 1.2;
+inline constexpr double kPostureDuration = 0.8;
+inline constexpr double kGazeDuration = 0.4;
+
+enum class ChannelKind { None, Speech, Gesture, Gaze, Text };
+
+inline ChannelKind channelOf(QStringView command)
+{
+    if (command == u"speak") return ChannelKind::Speech;
+    if (command == u"gesture" || command == u"posture") return ChannelKind::Gesture;
+    if (command == u"gaze") return ChannelKind::Gaze;
+    if (command == u"write") return ChannelKind::Text;
+    return ChannelKind::None;
+}
+
+inline StateValue valueOf(const script::Value &v)
+{
+    return StateValue::fromLiteral(v);
+}
+
+} // namespace mpml3d::player::detail
+
+namespace mpml3d::player {
+
+struct Player::Activity
+{
+    int element = -1;
+    lang::ElementKind kind = lang::ElementKind::Unknown;
+    QString name;
+    int parent = -1;
+    std::vector<int> children;
+    Phase phase = Phase::Idle;
+    bool hasStartOn = false;
+
+    // Task
+    int priority = 0;
+    int manager = -1;
+    bool restart = false;
+    int cursor = 0;         ///< the sequential child that runs (Task, Sequential)
+    bool preempted = false; ///< waiting to resume
+    bool started = false;   ///< has run before (for resume)
+
+    // Selected child choice
+    std::optional<plot::Condition> condition;
+    double weight = 1;
+
+    // Action
+    const script::Command *command = nullptr;
+    int channel = -1;
+    double beganAt = 0;
+    quint64 generation = 0; ///< invalidates timers of an earlier run
+    speech::Utterance utterance;
+};
+
+struct Player::Channel
+{
+    std::vector<int> queue; ///< actions waiting; the running one is `current`
+    int current = -1;
+};
+
+struct Player::Manager
+{
+    QString name;
+    int running = -1;
+    std::vector<int> waiting; ///< by priority, then start order
+};
+
+} // namespace mpml3d::player

@@ -1,0 +1,296 @@
+// The concrete actions of the player: what each command does on its entity's channel.
+#include "player_p.h"
+
+#include <cmath>
+
+namespace mpml3d::player {
+
+using namespace detail;
+using lang::ElementKind;
+
+void Player::startAction(int a)
+{
+    Activity &act = m_activities[size_t(a)];
+    if (act.channel >= 0) {
+        Channel &ch = m_channels[size_t(act.channel)];
+        if (ch.current >= 0) {
+            bool interrupt = false;
+            for (const script::Argument &arg : act.command->args)
+                interrupt = interrupt || (arg.name == u"interrupt" && arg.value.boolean);
+            act.phase = Phase::Queued;
+            if (interrupt) {
+                // Next in line, and the running gesture ends now.
+                ch.queue.insert(ch.queue.begin(), a);
+                finishAction(ch.current, true);
+            } else {
+                ch.queue.push_back(a);
+            }
+            return;
+        }
+        ch.current = a;
+    }
+    beginAction(a);
+}
+
+void Player::beginAction(int a)
+{
+    Activity &act = m_activities[size_t(a)];
+    act.phase = Phase::Running;
+    act.beganAt = m_time;
+    const quint64 generation = ++act.generation;
+    TraceEvent b = event("action.begin");
+    describe(b, a);
+    publish(b);
+    fireEvent(act.element, 0, -1, false);
+    if (act.phase != Phase::Running) return; // stopped by a link on its own begin
+    const script::Command &c = *act.command;
+    const QString entity = c.entity.toString();
+    const QString command = c.name.toString();
+    auto positional = [&](int i) -> const script::Value * {
+        int k = 0;
+        for (const script::Argument &arg : c.args)
+            if (arg.name.isEmpty() && k++ == i) return &arg.value;
+        return nullptr;
+    };
+    auto named = [&](QStringView n) -> const script::Value * {
+        for (const script::Argument &arg : c.args)
+            if (arg.name == n) return &arg.value;
+        return nullptr;
+    };
+    auto endAt = [&](double t) {
+        schedule(t, [this, a, generation] {
+            if (m_activities[size_t(a)].generation == generation &&
+                m_activities[size_t(a)].phase == Phase::Running)
+                finishAction(a, false);
+        });
+    };
+    auto slot = [&](const QString &state) { return m_states->slot(entity, state); };
+
+    if (command == u"speak") {
+        const QString text = positional(0) ? positional(0)->text.toString() : QString();
+        QString voice;
+        for (int i : m_doc->elementsNamed(QStringLiteral("Entity"))) {
+            const Element &e = m_doc->element(i);
+            if (e.attributeValue(QStringLiteral("name")) != entity) continue;
+            for (int p : e.children)
+                if (m_doc->element(p).attributeValue(QStringLiteral("name")) == u"voice")
+                    voice = m_doc->element(p).text.trimmed().toString();
+        }
+        act.utterance = speech::synthesize(text, voice);
+        if (!act.utterance.ok()) {
+            TraceEvent d = event("diag");
+            d.text(QStringLiteral("message"), act.utterance.error);
+            d.number(QStringLiteral("line"),
+                     m_doc->range(m_doc->element(act.element).startTag).start.line);
+            publish(d);
+        }
+        setState(slot(QStringLiteral("speaking")), StateValue::fromBool(true));
+        const double t0 = m_time;
+        for (qsizetype i = 0; i < act.utterance.words.size(); ++i) {
+            const speech::WordTiming w = act.utterance.words[i];
+            // saysWord holds the word without the punctuation around it ("ken?" -> "ken").
+            qsizetype wb = w.textBegin, we = w.textEnd;
+            while (wb < we && !text[wb].isLetterOrNumber())
+                ++wb;
+            while (we > wb && !text[we - 1].isLetterOrNumber())
+                --we;
+            const QString word = text.mid(wb, we - wb);
+            schedule(t0 + w.begin, [this, a, generation, i, word, entity] {
+                Activity &x = m_activities[size_t(a)];
+                if (x.generation != generation || x.phase != Phase::Running) return;
+                TraceEvent s = event("speech.word");
+                s.text(QStringLiteral("entity"), entity)
+                    .number(QStringLiteral("index"), double(i + 1))
+                    .text(QStringLiteral("word"), word);
+                publish(s);
+                TraceEvent sb = event("subaction.begin");
+                describe(sb, a);
+                sb.number(QStringLiteral("index"), double(i + 1))
+                    .text(QStringLiteral("word"), word);
+                publish(sb);
+                setState(m_states->slot(entity, QStringLiteral("saysWord")),
+                         StateValue::fromText(word), true);
+                fireEvent(x.element, 0, int(i), false);
+            });
+            schedule(t0 + w.end, [this, a, generation, i, word, entity] {
+                Activity &x = m_activities[size_t(a)];
+                if (x.generation != generation || x.phase != Phase::Running) return;
+                TraceEvent se = event("subaction.end");
+                describe(se, a);
+                se.number(QStringLiteral("index"), double(i + 1))
+                    .text(QStringLiteral("word"), word);
+                publish(se);
+                setState(m_states->slot(entity, QStringLiteral("saysWord")),
+                         StateValue::fromText(QString()));
+                fireEvent(x.element, 1, int(i), false);
+            });
+        }
+        endAt(t0 + act.utterance.duration);
+    } else if (command == u"gesture" || command == u"posture") {
+        const QString name = positional(0) ? positional(0)->text.toString() : QString();
+        const bool repeat = named(u"repeat") && named(u"repeat")->boolean;
+        TraceEvent g = event("gesture.begin");
+        g.text(QStringLiteral("entity"), entity).text(QStringLiteral("gesture"), name);
+        for (const script::Argument &arg : c.args)
+            if (!arg.name.isEmpty() && arg.value.kind == script::Value::Kind::Number)
+                g.number(arg.name.toString(), arg.value.number);
+        // Adverbs bound to state parameters take the parameter's value now, unless the
+        // command gives them.
+        for (int i : m_doc->elementsNamed(QStringLiteral("AdverbBinding"))) {
+            const Element &binding = m_doc->element(i);
+            const Element &owner = m_doc->element(binding.parent);
+            if (owner.attributeValue(QStringLiteral("name")) != entity ||
+                binding.attributeValue(QStringLiteral("gesture")) != name)
+                continue;
+            const QString adverb = binding.attributeValue(QStringLiteral("adverb"));
+            if (named(adverb)) continue;
+            const QString parameter = binding.attributeValue(QStringLiteral("parameter"));
+            const int p = slot(parameter);
+            if (p >= 0)
+                g.number(adverb, m_states->value(p).number)
+                    .text(adverb + QStringLiteral("BoundTo"), parameter);
+        }
+        publish(g);
+        setState(slot(QStringLiteral("gesture")), StateValue::fromText(name));
+        if (command == u"posture") {
+            endAt(m_time + kPostureDuration);
+        } else {
+            const double t0 = m_time;
+            for (int k = 0; k < 3; ++k) {
+                const PhaseSpan p = kGesturePhases[k];
+                for (int edge = 0; edge < 2; ++edge)
+                    schedule(t0 + (edge ? p.end : p.begin), [this, a, generation, k, edge] {
+                        Activity &x = m_activities[size_t(a)];
+                        if (x.generation != generation || x.phase != Phase::Running) return;
+                        TraceEvent s = event(edge ? "subaction.end" : "subaction.begin");
+                        describe(s, a);
+                        s.number(QStringLiteral("index"), k + 1)
+                            .text(QStringLiteral("phase"),
+                                  QString::fromUtf16(kGesturePhases[k].name));
+                        publish(s);
+                        fireEvent(x.element, edge, k, false);
+                    });
+            }
+            if (!repeat) endAt(t0 + kGestureDuration);
+        }
+    } else if (command == u"gaze") {
+        const QString target = positional(0) ? positional(0)->text.toString() : QString();
+        setState(slot(QStringLiteral("gazeTarget")), StateValue::fromText(target));
+        endAt(m_time + kGazeDuration);
+    } else if (command == u"stopGaze") {
+        setState(slot(QStringLiteral("gazeTarget")), StateValue::fromText(QString()));
+        finishAction(a, false);
+    } else if (command == u"stopGesture") {
+        // Interrupts the gesture that runs; queued gestures follow as usual.
+        for (size_t i = 0; i < m_activities.size(); ++i) {
+            const Activity &g = m_activities[i];
+            if (g.command && g.command->entity == c.entity && g.channel >= 0 &&
+                m_channels[size_t(g.channel)].current == int(i) && g.phase == Phase::Running &&
+                (g.command->name == u"gesture" || g.command->name == u"posture"))
+                finishAction(int(i), true);
+        }
+        finishAction(a, false);
+    } else if (command == u"write") {
+        const QString text = positional(0) ? positional(0)->text.toString() : QString();
+        const double seconds =
+            positional(1) ? positional(1)->number : 1.5 + 0.05 * double(text.size());
+        endAt(m_time + seconds);
+    } else if (command == u"wait") {
+        endAt(m_time + (positional(0) ? std::max(0.0, positional(0)->number) : 0.0));
+    } else if (command == u"setStateParameter") {
+        const int s = positional(0) ? slot(positional(0)->text.toString()) : -1;
+        const double seconds = positional(2) ? positional(2)->number : 0;
+        if (s < 0 || !positional(1)) {
+            finishAction(a, false);
+        } else {
+            // A later change of the state overrides a ramp still running on it.
+            std::vector<int> overridden;
+            for (const Ramp &r : m_ramps)
+                if (r.slot == s && r.action != a) overridden.push_back(r.action);
+            for (int o : overridden)
+                finishAction(o, true);
+            if (seconds > 0 && m_states->value(s).isNumber()) {
+                const double from = m_states->value(s).number, to = positional(1)->number;
+                m_ramps.push_back({s, from, to, m_time, m_time + seconds, a});
+                schedule(m_time + seconds, [this, a, generation, s, to] {
+                    if (m_activities[size_t(a)].generation != generation)
+                        return; // overridden or stopped
+                    m_ramps.erase(std::remove_if(m_ramps.begin(), m_ramps.end(),
+                                                 [&](const Ramp &r) { return r.action == a; }),
+                                  m_ramps.end());
+                    setState(s, StateValue::fromNumber(to));
+                    if (m_activities[size_t(a)].phase == Phase::Running) finishAction(a, false);
+                });
+            } else {
+                setState(s, valueOf(*positional(1)));
+                finishAction(a, false);
+            }
+        }
+    } else if (command == u"startTask" || command == u"stopTask") {
+        const int task = positional(0) ? m_byName.value(positional(0)->text.toString(), -1) : -1;
+        finishAction(a, false);
+        if (task >= 0) {
+            if (command == u"startTask")
+                enqueueTask(task);
+            else
+                stopActivity(task);
+        }
+    } else {
+        finishAction(a, false);
+    }
+}
+
+void Player::finishAction(int a, bool stopped)
+{
+    Activity &act = m_activities[size_t(a)];
+    if (act.phase == Phase::Queued && act.channel >= 0) {
+        Channel &ch = m_channels[size_t(act.channel)];
+        ch.queue.erase(std::remove(ch.queue.begin(), ch.queue.end(), a), ch.queue.end());
+        act.phase = Phase::Idle;
+        return;
+    }
+    if (act.phase != Phase::Running) return;
+    ++act.generation; // its timers are void now
+    const script::Command &c = *act.command;
+    const QString entity = c.entity.toString();
+    if (c.name == u"speak") {
+        setState(m_states->slot(entity, QStringLiteral("saysWord")),
+                 StateValue::fromText(QString()));
+        setState(m_states->slot(entity, QStringLiteral("speaking")), StateValue::fromBool(false));
+    } else if (c.name == u"gesture" || c.name == u"posture") {
+        TraceEvent g = event("gesture.end");
+        g.text(QStringLiteral("entity"), entity)
+            .text(QStringLiteral("gesture"),
+                  c.args.isEmpty() ? QString() : c.args.front().value.text.toString());
+        if (stopped) g.field(QStringLiteral("interrupted"), QStringLiteral("true"));
+        publish(g);
+        if (c.name == u"gesture")
+            setState(m_states->slot(entity, QStringLiteral("gesture")),
+                     StateValue::fromText(QString()));
+    } else if (c.name == u"setStateParameter") {
+        m_ramps.erase(std::remove_if(m_ramps.begin(), m_ramps.end(),
+                                     [&](const Ramp &r) { return r.action == a; }),
+                      m_ramps.end());
+    }
+    TraceEvent e = event("action.end");
+    describe(e, a);
+    if (stopped) e.field(QStringLiteral("stopped"), QStringLiteral("true"));
+    publish(e);
+    // The channel moves on.
+    if (act.channel >= 0) {
+        Channel &ch = m_channels[size_t(act.channel)];
+        if (ch.current == a) {
+            ch.current = -1;
+            if (!ch.queue.empty()) {
+                const int next = ch.queue.front();
+                ch.queue.erase(ch.queue.begin());
+                ch.current = next;
+                beginAction(next);
+            }
+        }
+    }
+    act.phase = Phase::Running; // endActivity expects a running activity
+    endActivity(a, stopped);
+}
+
+} // namespace mpml3d::player
