@@ -8,7 +8,7 @@ add_library(mpml3d_runtime STATIC
   mpml/reference.cpp mpml/reference.h
   mpml/resources.cpp mpml/resources.h
   mpml/schema.cpp mpml/schema.h
-  mpml/script.cpp mpml/script.h
+  mpml/script.cpp mpml/script.h mpml/scriptparser_p.h
   mpml/sourcemap.cpp mpml/sourcemap.h
   mpml/suggest.cpp mpml/suggest.h
   mpml/validator.cpp mpml/validator.h

@@ -1,0 +1,592 @@
+#pragma once
+
+// Internal to the script languages: the lexer and the recursive-descent parser behind
+// the parse functions of script.cpp.
+
+#include "script.h"
+
+#include <charconv>
+#include <cstdint>
+#include <deque>
+#include <type_traits>
+
+namespace mpml3d::script::detail {
+
+/// Parses an ASCII decimal number (as the lexer accepts it) without QString's slow path.
+inline double toNumber(QStringView digits)
+{
+    char buffer[64];
+    const qsizetype n = std::min<qsizetype>(digits.size(), sizeof(buffer) - 1);
+    for (qsizetype i = 0; i < n; ++i)
+        buffer[i] = char(digits[i].unicode());
+    double v = 0;
+    std::from_chars(buffer, buffer + n, v);
+    return v;
+}
+
+inline bool isNameStart(QChar c)
+{
+    const char16_t u = c.unicode();
+    if (u < 128) return (u >= 'a' && u <= 'z') || (u >= 'A' && u <= 'Z') || u == '_';
+    return c.isLetter();
+}
+inline bool isNameChar(QChar c)
+{
+    const char16_t u = c.unicode();
+    if (u < 128)
+        return (u >= 'a' && u <= 'z') || (u >= 'A' && u <= 'Z') || (u >= '0' && u <= '9') ||
+               u == '_';
+    return c.isLetterOrNumber();
+}
+inline bool isSpaceChar(QChar c)
+{
+    const char16_t u = c.unicode();
+    if (u < 128) return u == ' ' || (u >= '\t' && u <= '\r');
+    return c.isSpace();
+}
+
+inline bool isOpenTypographicQuote(QChar c)
+{
+    return isTypographicQuote(c);
+}
+
+struct Token
+{
+    enum class Kind { End, Name, Number, String, Punct, Error };
+    Kind kind = Kind::End;
+    Span span;
+    QStringView text;     ///< name, number as written, string content, punctuation
+    bool escaped = false; ///< String: `text` views the lexer's copy with escapes resolved
+    double number = 0;
+    uint32_t code = 0; ///< Punct: its one or two characters packed, see punctCode()
+};
+
+constexpr uint32_t punctCode(const char *p)
+{
+    return uint32_t(uint8_t(p[0])) | (p[0] && p[1] ? uint32_t(uint8_t(p[1])) << 8 : 0u);
+}
+
+class Lexer
+{
+public:
+    Lexer(QStringView text, QList<Problem> &problems) : m_s(text), m_problems(problems) {}
+
+    Token next()
+    {
+        skipSpace();
+        Token t;
+        const qsizetype start = m_i;
+        t.span = {start, start};
+        if (m_i >= m_s.size()) {
+            t.kind = Token::Kind::End;
+            return t;
+        }
+        const QChar c = m_s[m_i];
+        if (isNameStart(c)) {
+            while (m_i < m_s.size() && isNameChar(m_s[m_i]))
+                ++m_i;
+            t.kind = Token::Kind::Name;
+            t.text = m_s.sliced(start, m_i - start);
+        } else if (c.isDigit() || (c == u'.' && m_i + 1 < m_s.size() && m_s[m_i + 1].isDigit())) {
+            lexNumber(t);
+        } else if (c == u'"' || c == u'\'') {
+            lexString(t, c, false);
+        } else if (isOpenTypographicQuote(c)) {
+            typographic(m_i);
+            lexString(t, c, true);
+        } else {
+            t.kind = Token::Kind::Punct;
+            const char16_t u = c.unicode();
+            const char16_t next = m_i + 1 < m_s.size() ? m_s[m_i + 1].unicode() : 0;
+            // Two-character operators: == != <= >= && ||
+            if ((next == u'=' && (u == u'=' || u == u'!' || u == u'<' || u == u'>')) ||
+                (u == u'&' && next == u'&') || (u == u'|' && next == u'|')) {
+                t.text = m_s.sliced(m_i, 2);
+                t.code = uint32_t(u) | (uint32_t(next) << 8);
+                m_i += 2;
+                t.span.end = m_i;
+                return t;
+            }
+            bool single = false;
+            switch (u) {
+            case u'.':
+            case u',':
+            case u'(':
+            case u')':
+            case u'[':
+            case u']':
+            case u'=':
+            case u'<':
+            case u'>':
+            case u'!':
+            case u'+':
+            case u'-':
+            case u'*':
+            case u'/':
+            case u'%':
+            case u';':
+                single = true;
+                break;
+            default:
+                break;
+            }
+            if (single) {
+                t.text = m_s.sliced(m_i, 1);
+                t.code = uint32_t(c.unicode());
+                ++m_i;
+            } else {
+                ++m_i;
+                if (c.isHighSurrogate() && m_i < m_s.size()) ++m_i;
+                t.kind = Token::Kind::Error;
+                t.text = m_s.sliced(start, m_i - start);
+                m_problems.append({{start, m_i},
+                                   QStringLiteral("syntax"),
+                                   QStringLiteral("unexpected character '%1'").arg(t.text),
+                                   std::nullopt,
+                                   {}});
+            }
+        }
+        t.span.end = m_i;
+        return t;
+    }
+
+    qsizetype pos() const { return m_i; }
+    void reset(qsizetype i) { m_i = i; }
+
+private:
+    void skipSpace()
+    {
+        while (m_i < m_s.size() && isSpaceChar(m_s[m_i]))
+            ++m_i;
+    }
+
+    void typographic(qsizetype at)
+    {
+        const QChar q = m_s[at];
+        m_problems.append({{at, at + 1},
+                           QStringLiteral("typographic-quote"),
+                           QStringLiteral("typographic quote %1 (U+%2) cannot delimit a string; "
+                                          "use a plain \" quote")
+                               .arg(q)
+                               .arg(QString::number(q.unicode(), 16)
+                                        .toUpper()
+                                        .rightJustified(4, QLatin1Char('0'))),
+                           QStringLiteral("\""),
+                           QStringLiteral("Replace by a plain quote")});
+    }
+
+    void lexNumber(Token &t)
+    {
+        const qsizetype start = m_i;
+        while (m_i < m_s.size() && m_s[m_i].isDigit())
+            ++m_i;
+        if (m_i < m_s.size() && m_s[m_i] == u'.') {
+            ++m_i;
+            while (m_i < m_s.size() && m_s[m_i].isDigit())
+                ++m_i;
+        }
+        if (m_i < m_s.size() && (m_s[m_i] == u'e' || m_s[m_i] == u'E')) {
+            qsizetype j = m_i + 1;
+            if (j < m_s.size() && (m_s[j] == u'+' || m_s[j] == u'-')) ++j;
+            if (j < m_s.size() && m_s[j].isDigit()) {
+                m_i = j;
+                while (m_i < m_s.size() && m_s[m_i].isDigit())
+                    ++m_i;
+            }
+        }
+        t.kind = Token::Kind::Number;
+        t.text = m_s.sliced(start, m_i - start);
+        t.number = toNumber(m_s.sliced(start, m_i - start));
+        if (m_i < m_s.size() && isNameStart(m_s[m_i])) {
+            qsizetype j = m_i;
+            while (j < m_s.size() && isNameChar(m_s[j]))
+                ++j;
+            m_problems.append(
+                {{start, j},
+                 QStringLiteral("syntax"),
+                 QStringLiteral("'%1' is not a number").arg(m_s.sliced(start, j - start)),
+                 std::nullopt,
+                 {}});
+            m_i = j;
+            t.kind = Token::Kind::Error;
+        }
+    }
+
+    void lexString(Token &t, QChar open, bool typographicOpen)
+    {
+        const qsizetype start = m_i;
+        ++m_i;
+        // Fast path: a plain string without escapes is a slice of the text.
+        if (!typographicOpen) {
+            qsizetype j = m_i;
+            while (j < m_s.size() && m_s[j] != open && m_s[j] != u'\\')
+                ++j;
+            if (j < m_s.size() && m_s[j] == open) {
+                t.kind = Token::Kind::String;
+                t.text = m_s.sliced(m_i, j - m_i);
+                m_i = j + 1;
+                return;
+            }
+        }
+        QString content;
+        for (;;) {
+            if (m_i >= m_s.size()) {
+                m_problems.append({{start, m_s.size()},
+                                   QStringLiteral("unterminated-string"),
+                                   QStringLiteral("the string has no closing %1 quote")
+                                       .arg(typographicOpen ? QChar(u'"') : open),
+                                   std::nullopt,
+                                   {}});
+                t.kind = Token::Kind::Error;
+                return;
+            }
+            const QChar c = m_s[m_i];
+            if (!typographicOpen && c == open) {
+                ++m_i;
+                break;
+            }
+            if (typographicOpen && (isTypographicQuote(c) || c == u'"')) {
+                if (c != u'"') typographic(m_i);
+                ++m_i;
+                break;
+            }
+            if (c == u'\\' && m_i + 1 < m_s.size()) {
+                const QChar e = m_s[m_i + 1];
+                m_i += 2;
+                if (e == u'n')
+                    content += u'\n';
+                else if (e == u't')
+                    content += u'\t';
+                else
+                    content += e;
+                continue;
+            }
+            content += c;
+            ++m_i;
+        }
+        t.kind = Token::Kind::String;
+        m_escaped.push_back(std::move(content));
+        t.escaped = true;
+        t.text = m_escaped.back();
+    }
+
+    QStringView m_s;
+    qsizetype m_i = 0;
+    QList<Problem> &m_problems;
+    std::deque<QString> m_escaped; ///< strings with escapes resolved (stable addresses)
+};
+
+class Parser
+{
+public:
+    explicit Parser(QStringView text) : m_text(text), m_lex(text, m_problems) { advance(); }
+
+    QList<Problem> m_problems;
+    bool failed = false;
+
+    const Token &peek() const { return m_tok; }
+    Token take()
+    {
+        Token t = m_tok;
+        advance();
+        return t;
+    }
+    bool isPunct(const char *p) const
+    {
+        return m_tok.kind == Token::Kind::Punct && m_tok.code == punctCode(p);
+    }
+    bool accept(const char *p)
+    {
+        if (!isPunct(p)) return false;
+        advance();
+        return true;
+    }
+
+    void error(Span span, const QString &message, const QString &code = QStringLiteral("syntax"))
+    {
+        if (failed) return;
+        failed = true;
+        m_problems.append({span, code, message, std::nullopt, {}});
+    }
+
+    QString describe(const Token &t) const
+    {
+        switch (t.kind) {
+        case Token::Kind::End:
+            return QStringLiteral("the end of the text");
+        case Token::Kind::String:
+            return QStringLiteral("a string");
+        case Token::Kind::Number:
+            return QStringLiteral("'%1'").arg(t.text);
+        default:
+            return QStringLiteral("'%1'").arg(t.text);
+        }
+    }
+
+    /// `what` describes the expected token; a callable is only called on failure.
+    template<typename What> bool expect(const char *p, What &&what)
+    {
+        if (accept(p)) return true;
+        QString w;
+        if constexpr (std::is_invocable_v<What>)
+            w = what();
+        else
+            w = QString::fromUtf8(what);
+        if (m_tok.kind != Token::Kind::Error) // lexical errors are reported already
+            error(m_tok.span, QStringLiteral("expected %1 but found %2").arg(w, describe(m_tok)));
+        else
+            failed = true;
+        return false;
+    }
+
+    std::optional<Value> value()
+    {
+        Value v;
+        const Token &t = m_tok;
+        v.span = t.span;
+        switch (t.kind) {
+        case Token::Kind::String:
+            v.kind = Value::Kind::String;
+            if (t.escaped) {
+                v.owned = t.text.toString();
+                v.text = v.owned;
+            } else {
+                v.text = t.text;
+            }
+            break;
+        case Token::Kind::Number:
+            v.kind = Value::Kind::Number;
+            v.text = t.text;
+            v.number = t.number;
+            break;
+        case Token::Kind::Name:
+            if (t.text == u"true" || t.text == u"false") {
+                v.kind = Value::Kind::Bool;
+                v.boolean = t.text == u"true";
+            } else {
+                v.kind = Value::Kind::Identifier;
+            }
+            v.text = t.text;
+            break;
+        case Token::Kind::Punct:
+            if (t.text == u"-") {
+                const Span minus = t.span;
+                advance();
+                if (m_tok.kind != Token::Kind::Number) {
+                    error(m_tok.span, QStringLiteral("expected a number after '-'"));
+                    return std::nullopt;
+                }
+                v.kind = Value::Kind::Number;
+                v.number = -m_tok.number;
+                v.span = {minus.begin, m_tok.span.end};
+                v.text = m_text.sliced(minus.begin, m_tok.span.end - minus.begin);
+                break;
+            }
+            [[fallthrough]];
+        default:
+            if (t.kind == Token::Kind::Error)
+                failed = true;
+            else
+                error(t.span, QStringLiteral("expected a value (a string, a number, true, false "
+                                             "or a name) but found %1")
+                                  .arg(describe(t)));
+            return std::nullopt;
+        }
+        advance();
+        return v;
+    }
+
+    bool atEnd() const { return m_tok.kind == Token::Kind::End; }
+
+    void expectEnd(const QString &after)
+    {
+        if (!atEnd() && !failed)
+            error({m_tok.span.begin, m_text.size()},
+                  QStringLiteral("unexpected %1 after %2").arg(describe(m_tok), after));
+    }
+
+    // Conditions: precedence climbing into m_nodes; a node is its index, -1 on failure.
+    std::vector<Expr> m_nodes;
+
+    int add(Expr e)
+    {
+        m_nodes.push_back(std::move(e));
+        return int(m_nodes.size()) - 1;
+    }
+    const Span &spanOf(int i) const { return m_nodes[size_t(i)].span; }
+
+    int unaryNode(Expr::Op op, qsizetype begin, int operand)
+    {
+        Expr e;
+        e.op = op;
+        e.span = {begin, spanOf(operand).end};
+        e.lhs = operand;
+        return add(std::move(e));
+    }
+
+    int binary(Expr::Op op, int lhs, int rhs)
+    {
+        if (lhs < 0 || rhs < 0) return -1;
+        Expr e;
+        e.op = op;
+        e.span = {spanOf(lhs).begin, spanOf(rhs).end};
+        e.lhs = lhs;
+        e.rhs = rhs;
+        return add(std::move(e));
+    }
+
+    int orExpr()
+    {
+        int lhs = andExpr();
+        while (lhs >= 0 && (isPunct("||") || isWord("or"))) {
+            advance();
+            lhs = binary(Expr::Op::Or, lhs, andExpr());
+        }
+        return lhs;
+    }
+    int andExpr()
+    {
+        int lhs = notExpr();
+        while (lhs >= 0 && (isPunct("&&") || isWord("and"))) {
+            advance();
+            lhs = binary(Expr::Op::And, lhs, notExpr());
+        }
+        return lhs;
+    }
+    int notExpr()
+    {
+        if (isPunct("!") || isWord("not")) {
+            const qsizetype begin = m_tok.span.begin;
+            advance();
+            const int operand = notExpr();
+            return operand < 0 ? -1 : unaryNode(Expr::Op::Not, begin, operand);
+        }
+        return comparison();
+    }
+    int comparison()
+    {
+        const int lhs = sum();
+        static const std::pair<const char *, Expr::Op> ops[] = {
+            {"==", Expr::Op::Eq}, {"!=", Expr::Op::Ne}, {"<=", Expr::Op::Le},
+            {">=", Expr::Op::Ge}, {"<", Expr::Op::Lt},  {">", Expr::Op::Gt}};
+        if (lhs < 0) return -1;
+        if (m_tok.kind != Token::Kind::Punct) return lhs;
+        for (const auto &[sym, op] : ops) {
+            if (isPunct(sym)) {
+                advance();
+                return binary(op, lhs, sum());
+            }
+        }
+        if (isPunct("=")) {
+            error(m_tok.span, QStringLiteral("'=' is not a comparison; write '==' to compare"));
+            return -1;
+        }
+        return lhs;
+    }
+    int sum()
+    {
+        int lhs = product();
+        while (lhs >= 0 && (isPunct("+") || isPunct("-"))) {
+            const Expr::Op op = isPunct("+") ? Expr::Op::Add : Expr::Op::Sub;
+            advance();
+            lhs = binary(op, lhs, product());
+        }
+        return lhs;
+    }
+    int product()
+    {
+        int lhs = unary();
+        while (lhs >= 0 && (isPunct("*") || isPunct("/") || isPunct("%"))) {
+            const Expr::Op op = isPunct("*")   ? Expr::Op::Mul
+                                : isPunct("/") ? Expr::Op::Div
+                                               : Expr::Op::Mod;
+            advance();
+            lhs = binary(op, lhs, unary());
+        }
+        return lhs;
+    }
+    int unary()
+    {
+        if (isPunct("-")) {
+            const qsizetype begin = m_tok.span.begin;
+            advance();
+            const int operand = unary();
+            return operand < 0 ? -1 : unaryNode(Expr::Op::Neg, begin, operand);
+        }
+        return primary();
+    }
+    int primary()
+    {
+        const Token t = m_tok;
+        if (accept("(")) {
+            const int inner = orExpr();
+            if (inner < 0) return -1;
+            if (!expect(")", "')'")) return -1;
+            return inner;
+        }
+        if (t.kind == Token::Kind::Name &&
+            (t.text == u"and" || t.text == u"or" || t.text == u"not") && !isNextPunct(".")) {
+            error(t.span, QStringLiteral("expected a value but found '%1'").arg(t.text));
+            return -1;
+        }
+        Expr e;
+        if (t.kind == Token::Kind::Name && t.text != u"true" && t.text != u"false") {
+            advance();
+            if (!isPunct(".")) {
+                error(t.span, QStringLiteral("'%1' alone is not a value: write entity.state (e.g. "
+                                             "user.attention), or put text in quotes")
+                                  .arg(t.text));
+                return -1;
+            }
+            advance();
+            if (m_tok.kind != Token::Kind::Name) {
+                error(m_tok.span, QStringLiteral("expected a state name after '%1.'").arg(t.text));
+                return -1;
+            }
+            e.op = Expr::Op::State;
+            e.entity = t.text;
+            e.entitySpan = t.span;
+            e.state = m_tok.text;
+            e.stateSpan = m_tok.span;
+            e.span = {t.span.begin, m_tok.span.end};
+            advance();
+            return add(std::move(e));
+        }
+        std::optional<Value> v = value();
+        if (!v) return -1;
+        e.op = Expr::Op::Literal;
+        e.span = v->span;
+        e.literal = std::move(*v);
+        return add(std::move(e));
+    }
+
+    bool isNextPunct(const char *p)
+    {
+        const qsizetype save = m_lex.pos();
+        const qsizetype problems = m_problems.size();
+        const Token next = m_lex.next();
+        m_lex.reset(save);
+        m_problems.resize(problems); // the token is lexed again later
+        return next.kind == Token::Kind::Punct && next.code == punctCode(p);
+    }
+
+    bool isWord(const char *w) const
+    {
+        return m_tok.kind == Token::Kind::Name && m_tok.text == QLatin1String(w);
+    }
+
+    void advance() { m_tok = m_lex.next(); }
+
+    QStringView m_text;
+    Lexer m_lex;
+    Token m_tok;
+};
+
+inline bool isBlank(QStringView text)
+{
+    for (QChar c : text)
+        if (!c.isSpace()) return false;
+    return true;
+}
+
+} // namespace mpml3d::script::detail
