@@ -194,7 +194,11 @@ private:
                 TextSegment seg;
                 // The reader has already consumed the '<' that ends a run of text.
                 if (r.isCDATA()) {
-                    const qsizetype open = text.indexOf(QStringLiteral("<![CDATA["), prevEnd);
+                    // The section starts at prevEnd, or one before when the previous run
+                    // of text has consumed its '<'.
+                    const qsizetype open =
+                        std::max<qsizetype>(0, text.indexOf(QStringLiteral("<![CDATA["),
+                                                            std::max<qsizetype>(0, prevEnd - 1)));
                     const qsizetype closing = text.lastIndexOf(QStringLiteral("]]>"), end);
                     seg.raw = {open + 9, std::max(open + 9, closing)};
                 } else {

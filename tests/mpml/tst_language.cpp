@@ -88,6 +88,7 @@ private slots:
     void sourceRanges();
     void sourceRangesNonAscii();
     void entityInText();
+    void textThenCdata();
     void typographicQuoteFix();
     void typographicAttributeQuoteFix();
     void didYouMeanFixes();
@@ -307,6 +308,21 @@ void TestLanguage::entityInText()
     QCOMPARE(d->range.end.offset, bytes.indexOf("&quot;x&quot;") + 13);
 }
 
+void TestLanguage::textThenCdata()
+{
+    // Found by the fuzzer: a run of text right before a CDATA section in one element.
+    const QString text = inDocument(
+        {}, QStringLiteral(
+                "<Task name=\"t\"><Action> yuki.<![CDATA[speek(\"<b>\")]]></Action></Task>"));
+    const CheckResult r = checkText(text, QStringLiteral("c.mpml3d"));
+    const Diagnostic *d = findCode(r.diagnostics, QStringLiteral("unknown-command"));
+    QVERIFY2(d, qPrintable(errorsOf(r.diagnostics)));
+    const QByteArray bytes = text.toUtf8();
+    QCOMPARE(d->range.start.offset, bytes.indexOf("speek"));
+    QCOMPARE(d->range.end.offset, bytes.indexOf("speek") + 5);
+    QVERIFY(d->range.start.line <= d->range.end.line);
+}
+
 void TestLanguage::typographicQuoteFix()
 {
     const QString text = inDocument(
@@ -413,10 +429,10 @@ void TestLanguage::referenceListsEveryDiagnosticCode()
     QSet<QString> codes;
     static const QRegularExpression code(QStringLiteral("\\[([a-z-]+)\\]$"));
     for (const QString &dir : cases.entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
-        const QString text = QString::fromUtf8(readAll(cases.filePath(dir + QStringLiteral("/expected.txt"))));
+        const QString text =
+            QString::fromUtf8(readAll(cases.filePath(dir + QStringLiteral("/expected.txt"))));
         for (const QString &line : text.split(u'\n'))
-            if (const auto m = code.match(line); m.hasMatch())
-                codes.insert(m.captured(1));
+            if (const auto m = code.match(line); m.hasMatch()) codes.insert(m.captured(1));
     }
     QVERIFY(codes.size() >= 25);
     for (const QString &c : codes)
