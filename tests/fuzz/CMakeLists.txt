@@ -8,12 +8,14 @@ add_executable(fuzz_script fuzz_script.cpp)
 target_link_libraries(fuzz_script PRIVATE mpml3d::runtime mpml3d::warnings)
 target_link_options(fuzz_script PRIVATE -fsanitize=fuzzer)
 
-set(MPML3D_FUZZ_SECONDS 45 CACHE STRING "How long CTest runs the script fuzzer")
+set(MPML3D_FUZZ_SECONDS 55 CACHE STRING "At most this long CTest runs the script fuzzer")
+set(MPML3D_FUZZ_RUNS 120000 CACHE STRING "How many inputs CTest's fuzzer run tries")
 add_test(NAME fuzz_script
          COMMAND ${CMAKE_COMMAND}
            -DFUZZER=$<TARGET_FILE:fuzz_script>
            -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/fuzz-work
            -DSECONDS=${MPML3D_FUZZ_SECONDS}
+           -DRUNS=${MPML3D_FUZZ_RUNS}
            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
 set_tests_properties(fuzz_script PROPERTIES TIMEOUT 120 LABELS fuzz)

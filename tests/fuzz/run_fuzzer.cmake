@@ -11,7 +11,10 @@ foreach(_f IN LISTS _cases _examples _regressions)
   file(COPY_FILE ${_f} ${WORK_DIR}/seeds/seed${_i}.mpml3d)
 endforeach()
 execute_process(
-  COMMAND ${FUZZER} -max_total_time=${SECONDS} -timeout=10 -rss_limit_mb=2048 -max_len=16384
+  # A fixed seed and a run count make the run repeatable: CI explores the same inputs
+  # as a developer's machine; the time limit only caps a slow machine.
+  COMMAND ${FUZZER} -seed=1 -runs=${RUNS} -max_total_time=${SECONDS} -timeout=10
+          -rss_limit_mb=2048 -max_len=16384
           -dict=${SOURCE_DIR}/tests/fuzz/mpml3d.dict -artifact_prefix=${WORK_DIR}/artifacts/
           -print_final_stats=1 ${WORK_DIR}/corpus ${WORK_DIR}/seeds
   RESULT_VARIABLE _rc)
