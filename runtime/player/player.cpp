@@ -86,6 +86,18 @@ void Player::build()
         if (k != ChannelKind::None && channelBase.contains(a.command->entity.toString()))
             a.channel = channelBase.value(a.command->entity.toString()) + int(k) - 1;
     }
+    // Perceptions by name, and each entity's voice, looked up once.
+    QHash<QString, int> perceptionByName;
+    for (int p : m_doc->elementsNamed(QStringLiteral("Perception")))
+        perceptionByName.insert(m_doc->element(p).attributeValue(QStringLiteral("name")), p);
+    for (int i : m_doc->elementsNamed(QStringLiteral("Entity"))) {
+        const Element &e = m_doc->element(i);
+        for (int p : e.children)
+            if (m_doc->element(p).is(ElementKind::Property) &&
+                m_doc->element(p).attributeValue(QStringLiteral("name")) == u"voice")
+                m_voices.insert(e.attributeValue(QStringLiteral("name")),
+                                m_doc->element(p).text.trimmed().toString());
+    }
     // Links, keyed by the source element.
     for (size_t i = 0; i < m_activities.size(); ++i) {
         const Element &e = m_doc->element(m_activities[i].element);
@@ -93,13 +105,8 @@ void Player::build()
             const Attribute *a = e.attribute(QStringView(attr));
             if (!a || !a->eventRefs) continue;
             for (const script::EventRef &r : *a->eventRefs) {
-                int source = -1;
-                bool perception = false;
-                for (int p : m_doc->elementsNamed(QStringLiteral("Perception")))
-                    if (m_doc->element(p).attributeValue(QStringLiteral("name")) == r.name) {
-                        source = p;
-                        perception = true;
-                    }
+                int source = perceptionByName.value(r.name.toString(), -1);
+                const bool perception = source >= 0;
                 if (!perception) {
                     const int act = m_byName.value(r.name.toString(), -1);
                     if (act < 0) continue;

@@ -90,9 +90,10 @@ private:
     std::vector<Activity> m_activities;
     std::vector<Manager> m_managers;
     std::vector<Channel> m_channels;
-    QHash<QString, int> m_byName;    ///< activity names -> activity
-    QHash<int, int> m_ofElement;     ///< element -> activity
-    QHash<QString, int> m_managerOf; ///< entity name -> manager
+    QHash<QString, int> m_byName;     ///< activity names -> activity
+    QHash<int, int> m_ofElement;      ///< element -> activity
+    QHash<QString, int> m_managerOf;  ///< entity name -> manager
+    QHash<QString, QString> m_voices; ///< entity name -> espeak-ng voice
     /// Listeners of events: (source activity or perception element) -> links.
     struct Link
     {

@@ -68,15 +68,7 @@ void Player::beginAction(int a)
 
     if (command == u"speak") {
         const QString text = positional(0) ? positional(0)->text.toString() : QString();
-        QString voice;
-        for (int i : m_doc->elementsNamed(QStringLiteral("Entity"))) {
-            const Element &e = m_doc->element(i);
-            if (e.attributeValue(QStringLiteral("name")) != entity) continue;
-            for (int p : e.children)
-                if (m_doc->element(p).attributeValue(QStringLiteral("name")) == u"voice")
-                    voice = m_doc->element(p).text.trimmed().toString();
-        }
-        act.utterance = speech::synthesize(text, voice);
+        act.utterance = speech::synthesize(text, m_voices.value(entity));
         if (!act.utterance.ok()) {
             TraceEvent d = event("diag");
             d.text(QStringLiteral("message"), act.utterance.error);
