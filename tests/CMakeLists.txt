@@ -11,6 +11,7 @@ endfunction()
 
 add_subdirectory(mpml)
 add_subdirectory(runtime)
+add_subdirectory(anim)
 add_subdirectory(fuzz)
 if(MPML3D_BENCH)
   add_subdirectory(bench)

@@ -1,0 +1,17 @@
+# The gesture animation engine: GLM and the standard library only, so it can be measured
+# and reused on its own.
+find_package(glm REQUIRED)
+add_library(mpml3d_anim STATIC
+  quat.h
+  skeleton.cpp skeleton.h
+  clip.cpp clip.h
+  model.cpp model.h
+  catalog.cpp catalog.h
+  verb.cpp verb.h
+  transition.cpp transition.h
+  character.cpp character.h
+  channel.cpp channel.h
+)
+add_library(mpml3d::anim ALIAS mpml3d_anim)
+target_include_directories(mpml3d_anim PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
+target_link_libraries(mpml3d_anim PUBLIC glm::glm PRIVATE mpml3d::warnings)
