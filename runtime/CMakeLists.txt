@@ -1,4 +1,5 @@
 add_subdirectory(anim)
+add_subdirectory(formats)
 
 # The runtime: GUI-free. It links Qt Core only (QXmlStreamReader lives there in Qt 6);
 # Widgets and OpenGL are never available to it.
@@ -26,7 +27,7 @@ add_library(mpml3d::runtime ALIAS mpml3d_runtime)
 target_include_directories(mpml3d_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ESPEAK_NG REQUIRED IMPORTED_TARGET espeak-ng)
-target_link_libraries(mpml3d_runtime PUBLIC Qt6::Core mpml3d::anim PRIVATE mpml3d::warnings PkgConfig::ESPEAK_NG)
+target_link_libraries(mpml3d_runtime PUBLIC Qt6::Core mpml3d::anim mpml3d::formats PRIVATE mpml3d::warnings PkgConfig::ESPEAK_NG)
 set_source_files_properties(mpml/resources.cpp PROPERTIES COMPILE_DEFINITIONS
   "MPML3D_SOURCE_RESOURCES=\"${PROJECT_SOURCE_DIR}/resources\"")
 

@@ -1,4 +1,6 @@
 // mpml3d: check, inspect and (in later versions) run MPML3D presentations headless.
+#include "anim.h"
+#include "formats/importer.h"
 #include "mpml/diagnostic.h"
 #include "mpml/reference.h"
 #include "mpml/resources.h"
@@ -26,6 +28,12 @@ const char *const kUsage =
     "  run FILE [--input IN] [--until S] [--seed N] [--step S] [--trace OUT]\n"
     "                                       play a presentation headless; the trace\n"
     "                                       (JSON Lines) goes to OUT or stdout\n"
+    "  import IN --out DIR [--scale S]      import a character or animation (BVH, glTF,\n"
+    "                                       FBX, Collada...) into native model, mesh and\n"
+    "                                       animation files in DIR\n"
+    "  anim weights|sample|transition|trigger CATALOG ...\n"
+    "                                       inspect gesture catalogs and the animation\n"
+    "                                       engine (mpml3d anim help)\n"
     "  schema                               print the XML Schema of the dialect\n"
     "  reference                            print the language reference (Markdown)\n"
     "  help                                 this text\n";
@@ -162,6 +170,49 @@ int run(const QStringList &args)
     return 0;
 }
 
+int import(const QStringList &args)
+{
+    QString in, outDir;
+    formats::ImportOptions options;
+    for (qsizetype i = 0; i < args.size(); ++i) {
+        const QString &a = args[i];
+        if (a == u"--out" && i + 1 < args.size()) {
+            outDir = args[++i];
+        } else if (a == u"--scale" && i + 1 < args.size()) {
+            bool ok = false;
+            options.scale = args[++i].toFloat(&ok);
+            if (!ok || !(options.scale > 0))
+                return usageError(QStringLiteral("--scale takes a positive number"));
+        } else if (a.startsWith(u'-')) {
+            return usageError(QStringLiteral("unknown option %1").arg(a));
+        } else {
+            in = a;
+        }
+    }
+    if (in.isEmpty() || outDir.isEmpty())
+        return usageError(QStringLiteral("import needs a file and --out DIR"));
+    formats::ImportResult result;
+    formats::FormatErrors errors;
+    QStringList written;
+    if (!formats::importScene(in, result, errors, options) ||
+        !formats::writeImport(result, outDir, errors, &written)) {
+        for (const formats::FormatError &e : errors)
+            write(stderr, (e.toString() + u'\n').toUtf8());
+        return 1;
+    }
+    for (const QString &w : result.warnings)
+        write(stderr, QStringLiteral("%1: warning: %2\n").arg(in, w).toUtf8());
+    write(stdout, QStringLiteral("%1: %2 joints, %3 meshes, %4 clips\n")
+                      .arg(in)
+                      .arg(result.model.skeleton.size())
+                      .arg(result.model.meshes.size())
+                      .arg(result.clips.size())
+                      .toUtf8());
+    for (const QString &f : written)
+        write(stdout, QStringLiteral("wrote %1\n").arg(f).toUtf8());
+    return 0;
+}
+
 } // namespace
 
 int main(int argc, char **argv)
@@ -173,6 +224,8 @@ int main(int argc, char **argv)
     const QString command = args.takeFirst();
     if (command == u"check") return check(args);
     if (command == u"run") return run(args);
+    if (command == u"import") return import(args);
+    if (command == u"anim") return cli::anim(args);
     if (command == u"schema") {
         write(stdout, generateXsd());
         return 0;

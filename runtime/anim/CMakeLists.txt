@@ -11,6 +11,7 @@ add_library(mpml3d_anim STATIC
   transition.cpp transition.h
   character.cpp character.h
   channel.cpp channel.h
+  inspect.cpp inspect.h
 )
 add_library(mpml3d::anim ALIAS mpml3d_anim)
 target_include_directories(mpml3d_anim PUBLIC ${PROJECT_SOURCE_DIR}/runtime)

@@ -100,7 +100,7 @@ std::vector<std::uint64_t> GestureChannel::queued() const
     return ids;
 }
 
-void GestureChannel::emit(ChannelEvent::Type type, std::uint64_t id, int phase)
+void GestureChannel::report(ChannelEvent::Type type, std::uint64_t id, int phase)
 {
     if (!m_events) return;
     ChannelEvent e{type};
@@ -117,13 +117,13 @@ void GestureChannel::crossKey(Entry &e, int key)
     for (int p = 0; p < n; ++p)
         if (v.phaseEndKey(p) == key && e.open[size_t(p)]) {
             e.open[size_t(p)] = 0;
-            emit(ChannelEvent::PhaseEnded, e.id, p);
+            report(ChannelEvent::PhaseEnded, e.id, p);
         }
     for (int p = 0; p < n; ++p)
         if (v.phaseBeginKey(p) == key && !e.open[size_t(p)]) {
-            emit(ChannelEvent::PhaseBegan, e.id, p);
+            report(ChannelEvent::PhaseBegan, e.id, p);
             if (v.phaseEndKey(p) == key) {
-                emit(ChannelEvent::PhaseEnded, e.id, p);
+                report(ChannelEvent::PhaseEnded, e.id, p);
             } else {
                 e.open[size_t(p)] = 1;
             }
@@ -135,7 +135,7 @@ void GestureChannel::endPhases(Entry &e)
     for (size_t p = 0; p < e.open.size(); ++p)
         if (e.open[p]) {
             e.open[p] = 0;
-            emit(ChannelEvent::PhaseEnded, e.id, int(p));
+            report(ChannelEvent::PhaseEnded, e.id, int(p));
         }
 }
 
@@ -238,19 +238,19 @@ void GestureChannel::transitTo(std::optional<Entry> next, bool interrupted, int 
         e.interrupted = interrupted;
         m_events->push_back(e);
     }
-    if (repeat) emit(ChannelEvent::Repeated, next->id);
+    if (repeat) report(ChannelEvent::Repeated, next->id);
     m_current = std::move(next);
     m_state = State::Transition;
     m_interrupt = false;
     m_deferredReported = false;
     if (!m_current) return;
-    if (!repeat) emit(ChannelEvent::GestureBegan, m_current->id);
+    if (!repeat) report(ChannelEvent::GestureBegan, m_current->id);
     // The phases before the target keytime are covered by the transition.
     const Verb &v = m_current->state.verb();
     const int key = targetKey >= 0 ? targetKey : v.performBeginKey();
     for (int p = 0; p < int(v.phases().size()); ++p)
         if (v.phaseEndKey(p) <= key && v.phaseBeginKey(p) < key) {
-            emit(ChannelEvent::PhaseBegan, m_current->id, p);
+            report(ChannelEvent::PhaseBegan, m_current->id, p);
             m_current->open[size_t(p)] = 1;
         }
     if (m_transition.targetPlays()) {
@@ -276,7 +276,7 @@ void GestureChannel::startFromRest()
     }
     m_current = std::move(e);
     m_state = State::Gesture;
-    emit(ChannelEvent::GestureBegan, m_current->id);
+    report(ChannelEvent::GestureBegan, m_current->id);
     crossKey(*m_current, 0);
 }
 
@@ -317,7 +317,7 @@ float GestureChannel::stepGesture(float dt)
         }
         if (!m_deferredReported) {
             m_deferredReported = true;
-            emit(ChannelEvent::InterruptDeferred, e.id, p);
+            report(ChannelEvent::InterruptDeferred, e.id, p);
         }
         stopKey = v.phaseEndKey(p);
     } else if (!m_queue.empty() || e.request.repeat || e.request.hold) {

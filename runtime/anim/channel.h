@@ -120,7 +120,7 @@ private:
         std::vector<char> open; ///< phases begun and not yet ended
     };
 
-    void emit(ChannelEvent::Type type, std::uint64_t id, int phase = -1);
+    void report(ChannelEvent::Type type, std::uint64_t id, int phase = -1);
     void crossKey(Entry &e, int key);
     void endPhases(Entry &e);
     void startFromRest();

@@ -129,12 +129,15 @@ inline auto sampleTrack(const Track &track, float t, int &cursor, Lerp lerp)
 void sampleClip(const Clip &clip, float t, ClipCursor &cursor, Pose &pose)
 {
     t = std::clamp(t, 0.0f, clip.duration);
-    cursor.rotation.resize(clip.rotations.size(), 0);
-    cursor.translation.resize(clip.translations.size(), 0);
+    if (cursor.rotation.size() != clip.rotations.size()) cursor.rotation.resize(clip.rotations.size(), 0);
+    if (cursor.translation.size() != clip.translations.size())
+        cursor.translation.resize(clip.translations.size(), 0);
     for (size_t i = 0; i < clip.rotations.size(); ++i) {
         const RotationTrack &r = clip.rotations[i];
         if (r.jointIndex < 0) continue;
-        pose.rotations[size_t(r.jointIndex)] = sampleTrack(r, t, cursor.rotation[i], slerpFast);
+        pose.rotations[size_t(r.jointIndex)] =
+            sampleTrack(r, t, cursor.rotation[i],
+                        [](const glm::quat &a, const glm::quat &b, float u) { return slerpFast(a, b, u); });
     }
     for (size_t i = 0; i < clip.translations.size(); ++i) {
         const TranslationTrack &r = clip.translations[i];

@@ -38,31 +38,37 @@ inline glm::quat slerpExact(const glm::quat &a, glm::quat b, float t)
     return a * (std::sin((1 - t) * angle) * s) + b * (std::sin(t * angle) * s);
 }
 
-/// Slerp without trigonometry: the series of sin(tA)/sin(A) in y = 1 - cos(A) (D. Eberly,
-/// "A Fast and Accurate Algorithm for Computing SLERP", JGT 15(3), 2011) cut after eight
-/// terms, the last one scaled by 1.86 (our own fit: it balances the error at A = 90 deg).
-/// Largest coefficient error 2e-5 at a 90 degree half-angle, below 1e-6 under 30 degrees;
-/// the result is renormalized. Shortest arc.
-inline glm::quat slerpFast(const glm::quat &a, glm::quat b, float t)
+/// The engine's slerp: a normalized lerp whose parameter is corrected by a polynomial in
+/// t and cos(A) so that it follows the arc (A. Kapoulkine, "Approximating slerp", 2015,
+/// the "onlerp" fit). Shortest arc. No trigonometry, one square root. Rotation error
+/// against slerpExact (checked in tst_anim): at most 8e-4 rad for any pair of
+/// orientations, 4e-5 rad for rotations up to 60 degrees apart, which is what keyframes
+/// and transition control points are.
+inline glm::quat slerpFast(const glm::quat &a, const glm::quat &b, float t)
 {
-    float c = dot4(a, b);
-    if (c < 0) {
-        b = -b;
-        c = -c;
+    const float c = dot4(a, b);
+    const float d = std::abs(c);
+    const float ka = 1.0904f + d * (-3.2452f + d * (3.55645f - d * 1.43519f));
+    const float kb = 0.848013f + d * (-1.06021f + d * 0.215638f);
+    const float h = t - 0.5f;
+    const float u = t + t * h * (t - 1) * (ka * h * h + kb);
+    const float wa = 1 - u, wb = c < 0 ? -u : u;
+    const glm::quat r(a.w * wa + b.w * wb, a.x * wa + b.x * wb, a.y * wa + b.y * wb, a.z * wa + b.z * wb);
+    return r * (1.0f / std::sqrt(dot4(r, r)));
+}
+
+/// sin and cos of x for |x| <= pi/2 by Taylor polynomials (error below 6e-8), otherwise
+/// by the standard library.
+inline void sinCos(float x, float &s, float &c)
+{
+    if (std::abs(x) > 1.5707964f) {
+        s = std::sin(x);
+        c = std::cos(x);
+        return;
     }
-    const float y = 1 - c;
-    const float d = 1 - t;
-    const float tt = t * t, dd = d * d;
-    // Horner form of sum_{i=0..8} c_i(t) y^i with c_i = c_{i-1} (i^2 - t^2) / (i (2i + 1)).
-    constexpr float kLast = 1.86f;
-    float ft = 1, fd = 1;
-    for (int i = 8; i >= 1; --i) {
-        const float k = 1.0f / float(i * (2 * i + 1)) * (i == 8 ? kLast : 1.0f);
-        ft = 1 + ft * (float(i * i) - tt) * k * y;
-        fd = 1 + fd * (float(i * i) - dd) * k * y;
-    }
-    glm::quat r = a * (d * fd) + b * (t * ft);
-    return r / std::sqrt(dot4(r, r));
+    const float x2 = x * x;
+    s = x * (1 + x2 * (-1.0f / 6 + x2 * (1.0f / 120 + x2 * (-1.0f / 5040 + x2 * (1.0f / 362880 + x2 * (-1.0f / 39916800))))));
+    c = 1 + x2 * (-0.5f + x2 * (1.0f / 24 + x2 * (-1.0f / 720 + x2 * (1.0f / 40320 + x2 * (-1.0f / 3628800 + x2 * (1.0f / 479001600))))));
 }
 
 /// Rotation angle (radians, [0, pi]) between two orientations.
@@ -79,8 +85,10 @@ inline glm::quat rotationVector(const glm::vec3 &v)
 {
     const float angle = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
     if (angle < 1e-8f) return glm::normalize(glm::quat(1, v.x * 0.5f, v.y * 0.5f, v.z * 0.5f));
-    const float s = std::sin(angle * 0.5f) / angle;
-    return glm::quat(std::cos(angle * 0.5f), v.x * s, v.y * s, v.z * s);
+    float sn, cs;
+    sinCos(angle * 0.5f, sn, cs);
+    const float s = sn / angle;
+    return glm::quat(cs, v.x * s, v.y * s, v.z * s);
 }
 
 /// The inverse of rotationVector along the shortest arc: axis times angle in [0, pi].

@@ -65,14 +65,29 @@ PoseVelocity PoseVelocity::zero(int joints)
     return v;
 }
 
+namespace {
+
+inline glm::mat4 rigid(const glm::quat &q, const glm::vec3 &t)
+{
+    const float xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
+    const float xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
+    const float wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
+    return glm::mat4(1 - 2 * (yy + zz), 2 * (xy + wz), 2 * (xz - wy), 0, //
+                     2 * (xy - wz), 1 - 2 * (xx + zz), 2 * (yz + wx), 0, //
+                     2 * (xz + wy), 2 * (yz - wx), 1 - 2 * (xx + yy), 0, //
+                     t.x, t.y, t.z, 1);
+}
+
+} // namespace
+
 void localToModel(const Skeleton &skeleton, const Pose &pose, std::vector<glm::mat4> &out)
 {
     const int n = skeleton.size();
     out.resize(size_t(n));
+    const std::vector<Joint> &joints = skeleton.joints();
     for (int i = 0; i < n; ++i) {
-        glm::mat4 local = glm::mat4_cast(pose.rotations[size_t(i)]);
-        local[3] = glm::vec4(pose.translations[size_t(i)], 1.0f);
-        const int parent = skeleton[i].parent;
+        const glm::mat4 local = rigid(pose.rotations[size_t(i)], pose.translations[size_t(i)]);
+        const int parent = joints[size_t(i)].parent;
         out[size_t(i)] = parent < 0 ? local : out[size_t(parent)] * local;
     }
 }

@@ -45,10 +45,16 @@ float rotationChannelDuration(const glm::quat &from, const glm::vec3 &fromVeloci
 {
     // Control points for a unit duration: b1 = b0 turned by a third of the velocity, b2 = b3
     // turned back by a third of its velocity (5.6, 5.7 with d_max = 1).
+    // The first and last legs of the control polygon are the turns by a third of each
+    // velocity: their angles are the velocities' lengths over 3 (as arcs, at most pi).
+    auto arc = [](float angle) {
+        angle = std::fmod(angle, 2 * float(M_PI));
+        return std::min(angle, 2 * float(M_PI) - angle);
+    };
     const glm::quat b0 = from, b3 = alignTo(from, to);
     const glm::quat b1 = b0 * rotationVector(fromVelocity / 3.0f);
     const glm::quat b2 = b3 * rotationVector(-toVelocity / 3.0f);
-    const float polygon = angleBetween(b0, b1) + angleBetween(b1, b2) + angleBetween(b2, b3);
+    const float polygon = arc(glm::length(fromVelocity) / 3) + angleBetween(b1, b2) + arc(glm::length(toVelocity) / 3);
     const float chord = angleBetween(b0, b3);
     return (polygon + chord) / 2 * rate;
 }
@@ -102,11 +108,15 @@ Transition Transition::generate(const Skeleton &skeleton, const Configuration &s
     const bool weighLength =
         settings.variant == TransitionVariant::C1AL || settings.variant == TransitionVariant::C1ALS;
     const int n = skeleton.size();
+    tr.m_rotations.reserve(size_t(n));
+    auto moving = [](const glm::vec3 &v) { return glm::dot(v, v) > kStill * kStill; };
     for (int j = 0; j < n; ++j) {
         const size_t i = size_t(j);
         const glm::quat &qs = start.pose.rotations[i], &qe = end.pose.rotations[i];
         const glm::vec3 &ws = start.velocity.angular[i], &we = end.velocity.angular[i];
-        if (angleBetween(qs, qe) > kStill || glm::length(ws) > kStill || glm::length(we) > kStill) {
+        // sin(angle / 2) of the relative rotation, cheaper than the angle itself.
+        const glm::quat rel = glm::conjugate(qs) * qe;
+        if (rel.x * rel.x + rel.y * rel.y + rel.z * rel.z > 0.25f * kStill * kStill || moving(ws) || moving(we)) {
             RotationCurve c;
             c.joint = j;
             c.d = rotationChannelDuration(qs, ws, qe, we, settings.rotationRate);
@@ -115,7 +125,7 @@ Transition Transition::generate(const Skeleton &skeleton, const Configuration &s
         }
         const glm::vec3 &ps = start.pose.translations[i], &pe = end.pose.translations[i];
         const glm::vec3 &vs = start.velocity.linear[i], &ve = end.velocity.linear[i];
-        if (glm::length(pe - ps) > kStill || glm::length(vs) > kStill || glm::length(ve) > kStill) {
+        if (moving(pe - ps) || moving(vs) || moving(ve)) {
             TranslationCurve c;
             c.joint = j;
             c.d = translationChannelDuration(ps, vs, pe, ve, settings.translationRate);

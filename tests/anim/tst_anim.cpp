@@ -88,11 +88,11 @@ private slots:
             const float t = float(i % 101) / 100;
             const float e = angleBetween(slerpExact(a, b, t), slerpFast(a, b, t));
             worst = std::max(worst, e);
-            if (angleBetween(a, b) < 0.5f) worstSmall = std::max(worstSmall, e);
+            if (angleBetween(a, b) < float(M_PI) / 3) worstSmall = std::max(worstSmall, e);
         }
-        // Stated in quat.h: 2e-5 coefficient error at the worst; well below for near rotations.
-        QVERIFY2(worst < 1e-4f, qPrintable(QString::number(worst)));
-        QVERIFY2(worstSmall < 1e-5f, qPrintable(QString::number(worstSmall)));
+        // As quat.h states: 8e-4 rad at the worst, 4e-5 rad for rotations up to 60 degrees.
+        QVERIFY2(worst < 8e-4f, qPrintable(QString::number(worst)));
+        QVERIFY2(worstSmall < 4e-5f, qPrintable(QString::number(worstSmall)));
     }
 
     void rotationVectorRoundTrips()

@@ -1,0 +1,339 @@
+// `mpml3d anim ...`: inspection of gesture catalogs and the engine from the command line.
+#include "anim.h"
+
+#include "anim/inspect.h"
+#include "anim/quat.h"
+#include "formats/characterloader.h"
+
+#include <QFile>
+#include <QSaveFile>
+
+#include <cmath>
+#include <cstdio>
+
+namespace mpml3d::cli {
+
+namespace {
+
+const char *const kAnimUsage =
+    "usage:\n"
+    "  mpml3d anim weights CATALOG GESTURE [V1 V2 ...]\n"
+    "      weight of each sample at the adverb values (defaults where left out)\n"
+    "  mpml3d anim sample CATALOG GESTURE [--adverbs A=V,...] --at T\n"
+    "      the pose (local rotation and translation per joint) at time T of the gesture\n"
+    "  mpml3d anim transition CATALOG --from G1@T --to G2 [--variant V] [--scale S]\n"
+    "      [--from-adverbs A=V,...] [--to-adverbs A=V,...] [--rate HZ] [--csv OUT]\n"
+    "      the transition from G1 at time T into G2's performing phase: junction and\n"
+    "      control points, d_i and d_max; OUT gets values and derivatives per channel\n"
+    "  mpml3d anim trigger CATALOG \"beat@0; invite@0.5!; stop@1.2\" [--variant V]\n"
+    "      [--scale S] [--rate HZ] [--duration S] [--no-secondary] [--csv OUT]\n"
+    "      a headless Gesture Trigger session: NAME[(A=V,...)][*]@TIME[!] queues a\n"
+    "      gesture (! interrupts, * repeats), stop@TIME stops; prints the events, OUT\n"
+    "      gets the pose of every frame\n"
+    "CATALOG is a character folder or its gestures.xml. Variants: C0 C1 C1A C1AL C1ALS\n"
+    "fade inertialization (default C1AL).\n";
+
+void out(FILE *f, const std::string &s)
+{
+    std::fwrite(s.data(), 1, s.size(), f);
+}
+
+int fail(const QString &message)
+{
+    out(stderr, ("mpml3d anim: " + message + "\n").toStdString());
+    return 1;
+}
+
+int usage(const QString &message)
+{
+    out(stderr, ("mpml3d anim: " + message + "\n\n").toStdString() + kAnimUsage);
+    return 2;
+}
+
+bool load(const QString &path, formats::LoadedCharacter &c)
+{
+    formats::FormatErrors errors;
+    if (formats::loadCharacter(path, c, errors)) return true;
+    for (const formats::FormatError &e : errors) out(stderr, (e.toString() + "\n").toStdString());
+    return false;
+}
+
+/// "a=0.5,b=0.2" or "0.5,0.2" into values per adverb dimension (defaults elsewhere).
+bool parseAdverbs(const anim::Verb &verb, const QString &text, std::vector<float> &values, QString &error)
+{
+    const auto &dims = verb.definition().adverbs;
+    values.clear();
+    for (const anim::AdverbDimension &a : dims) values.push_back(a.defaultValue);
+    if (text.trimmed().isEmpty()) return true;
+    const QStringList parts = text.split(u',', Qt::SkipEmptyParts);
+    for (qsizetype i = 0; i < parts.size(); ++i) {
+        const QString part = parts[i].trimmed();
+        const qsizetype eq = part.indexOf(u'=');
+        int dim = int(i);
+        QString number = part;
+        if (eq >= 0) {
+            const std::string name = part.left(eq).trimmed().toStdString();
+            dim = -1;
+            for (size_t d = 0; d < dims.size(); ++d)
+                if (dims[d].name == name) dim = int(d);
+            if (dim < 0) {
+                QStringList names;
+                for (const anim::AdverbDimension &a : dims) names << QString::fromStdString(a.name);
+                error = QStringLiteral("gesture '%1' has no adverb '%2' (%3)")
+                            .arg(QString::fromStdString(verb.name()), QString::fromStdString(name),
+                                 names.isEmpty() ? QStringLiteral("it has none") : "it has " + names.join(", "));
+                return false;
+            }
+            number = part.mid(eq + 1).trimmed();
+        }
+        bool ok = false;
+        const float v = number.toFloat(&ok);
+        if (!ok || dim >= int(dims.size())) {
+            error = QStringLiteral("'%1' is not an adverb value (write A=V or a number per adverb)").arg(part);
+            return false;
+        }
+        values[size_t(dim)] = v;
+    }
+    return true;
+}
+
+int gestureIndex(const anim::Character &c, const QString &name, QString &error)
+{
+    const int g = c.findGesture(name.toStdString());
+    if (g >= 0) return g;
+    QStringList names;
+    for (int i = 0; i < c.gestureCount(); ++i) names << QString::fromStdString(c.verb(i)->name());
+    error = QStringLiteral("unknown gesture '%1' (the catalog has %2)").arg(name, names.join(", "));
+    return -1;
+}
+
+bool writeFile(const QString &path, const std::string &text)
+{
+    QSaveFile f(path);
+    if (!f.open(QIODevice::WriteOnly) || f.write(text.data(), qint64(text.size())) != qint64(text.size()) ||
+        !f.commit()) {
+        fail(QStringLiteral("cannot write %1: %2").arg(path, f.errorString()));
+        return false;
+    }
+    return true;
+}
+
+std::optional<anim::TransitionVariant> variantArg(const QString &v)
+{
+    return anim::parseVariant(v.toStdString());
+}
+
+std::string fmt(double v)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", std::abs(v) < 5e-10 ? 0.0 : v);
+    return buf;
+}
+
+int weights(const QStringList &args)
+{
+    if (args.size() < 2) return usage(QStringLiteral("weights needs CATALOG and GESTURE"));
+    formats::LoadedCharacter c;
+    if (!load(args[0], c)) return 1;
+    QString error;
+    const int g = gestureIndex(*c.character, args[1], error);
+    if (g < 0) return fail(error);
+    const anim::Verb &verb = *c.character->verb(g);
+    std::vector<float> values;
+    if (!parseAdverbs(verb, args.mid(2).join(u','), values, error)) return fail(error);
+    anim::GestureState state(c.character->verb(g), c.character->restPose());
+    state.setAdverbs(values);
+    std::string s = "gesture " + verb.name() + " at";
+    for (size_t d = 0; d < values.size(); ++d)
+        s += " " + verb.definition().adverbs[d].name + "=" + fmt(state.adverbs()[d]);
+    s += "\n";
+    for (int i = 0; i < verb.sampleCount(); ++i) {
+        const anim::GestureSample &sample = verb.definition().samples[size_t(i)];
+        s += fmt(state.weights()[size_t(i)]) + "\t" + sample.animation + "\t(";
+        for (size_t d = 0; d < sample.position.size(); ++d) s += (d ? " " : "") + fmt(sample.position[d]);
+        s += ")\n";
+    }
+    s += "keytimes";
+    for (int k = 0; k < verb.keytimeCount(); ++k) s += " " + fmt(state.keytime(k));
+    s += "\n";
+    out(stdout, s);
+    return 0;
+}
+
+int sample(const QStringList &args)
+{
+    QStringList pos;
+    QString adverbs, csv;
+    double at = -1;
+    for (qsizetype i = 0; i < args.size(); ++i) {
+        if (args[i] == u"--adverbs" && i + 1 < args.size()) adverbs = args[++i];
+        else if (args[i] == u"--at" && i + 1 < args.size()) at = args[++i].toDouble();
+        else if (args[i] == u"--csv" && i + 1 < args.size()) csv = args[++i];
+        else if (args[i].startsWith(u"--")) return usage("unknown option " + args[i]);
+        else pos << args[i];
+    }
+    if (pos.size() != 2 || at < 0) return usage(QStringLiteral("sample needs CATALOG GESTURE --at T"));
+    formats::LoadedCharacter c;
+    if (!load(pos[0], c)) return 1;
+    QString error;
+    const int g = gestureIndex(*c.character, pos[1], error);
+    if (g < 0) return fail(error);
+    std::vector<float> values;
+    if (!parseAdverbs(*c.character->verb(g), adverbs, values, error)) return fail(error);
+    anim::GestureState state(c.character->verb(g), c.character->restPose());
+    state.setAdverbs(values);
+    state.seek(float(at));
+    anim::Pose pose = c.character->restPose();
+    state.evaluate(pose);
+    const anim::Skeleton &sk = c.character->skeleton();
+    std::string s = "gesture " + state.verb().name() + " at t=" + fmt(state.time()) + " s of " +
+                    fmt(state.duration()) + " s";
+    const int phase = state.phase();
+    if (phase >= 0) s += ", phase " + state.verb().phases()[size_t(phase)].name;
+    s += "\njoint\tqw qx qy qz\tangle from rest (deg)\ttranslation\n";
+    for (int j = 0; j < sk.size(); ++j) {
+        const glm::quat &q = pose.rotations[size_t(j)];
+        const glm::vec3 &t = pose.translations[size_t(j)];
+        s += sk[j].name + "\t" + fmt(q.w) + " " + fmt(q.x) + " " + fmt(q.y) + " " + fmt(q.z) + "\t" +
+             fmt(glm::degrees(anim::angleBetween(q, sk[j].rotation))) + "\t" + fmt(t.x) + " " + fmt(t.y) + " " +
+             fmt(t.z) + "\n";
+    }
+    out(stdout, s);
+    if (!csv.isEmpty() && !writeFile(csv, anim::poseCsvHeader() + "\n" + anim::poseCsvRows(sk, pose, at)))
+        return 1;
+    return 0;
+}
+
+int transition(const QStringList &args)
+{
+    QStringList pos;
+    QString from, to, fromAdverbs, toAdverbs, csv;
+    anim::TransitionSettings settings;
+    double rate = 60;
+    for (qsizetype i = 0; i < args.size(); ++i) {
+        const QString &a = args[i];
+        const bool more = i + 1 < args.size();
+        if (a == u"--from" && more) from = args[++i];
+        else if (a == u"--to" && more) to = args[++i];
+        else if (a == u"--from-adverbs" && more) fromAdverbs = args[++i];
+        else if (a == u"--to-adverbs" && more) toAdverbs = args[++i];
+        else if (a == u"--csv" && more) csv = args[++i];
+        else if (a == u"--rate" && more) rate = args[++i].toDouble();
+        else if (a == u"--scale" && more) settings.durationScale = args[++i].toFloat();
+        else if (a == u"--variant" && more) {
+            const auto v = variantArg(args[++i]);
+            if (!v) return usage("unknown variant " + args[i]);
+            settings.variant = *v;
+        } else if (a.startsWith(u"--")) return usage("unknown option " + a);
+        else pos << a;
+    }
+    if (pos.size() != 1 || from.isEmpty() || to.isEmpty())
+        return usage(QStringLiteral("transition needs CATALOG --from G1@T --to G2"));
+    if (!(rate > 0) || !(settings.durationScale > 0)) return usage(QStringLiteral("rate and scale must be positive"));
+    const qsizetype at = from.lastIndexOf(u'@');
+    bool ok = at > 0;
+    const float t = ok ? from.mid(at + 1).toFloat(&ok) : 0;
+    if (!ok) return usage(QStringLiteral("--from takes GESTURE@TIME, e.g. beat@0.4"));
+    formats::LoadedCharacter c;
+    if (!load(pos[0], c)) return 1;
+    QString error;
+    const int g1 = gestureIndex(*c.character, from.left(at), error);
+    if (g1 < 0) return fail(error);
+    const int g2 = gestureIndex(*c.character, to, error);
+    if (g2 < 0) return fail(error);
+    std::vector<float> a1, a2;
+    if (!parseAdverbs(*c.character->verb(g1), fromAdverbs, a1, error) ||
+        !parseAdverbs(*c.character->verb(g2), toAdverbs, a2, error))
+        return fail(error);
+    anim::GestureState s1(c.character->verb(g1), c.character->restPose()),
+        s2(c.character->verb(g2), c.character->restPose());
+    s1.setAdverbs(a1);
+    s2.setAdverbs(a2);
+    s1.seek(t);
+    s2.seekKey(s2.verb().performBeginKey());
+    const anim::Transition tr =
+        anim::Transition::generate(c.character->skeleton(), s1.configuration(true), s2.configuration(false), settings);
+    out(stdout, "from " + s1.verb().name() + " at " + fmt(s1.time()) + " s into " + s2.verb().name() + " at " +
+                    fmt(s2.time()) + " s (its performing phase)\n" +
+                    anim::describeTransition(c.character->skeleton(), tr));
+    if (!csv.isEmpty() && !writeFile(csv, anim::transitionCsv(c.character->skeleton(), tr, rate))) return 1;
+    return 0;
+}
+
+int trigger(const QStringList &args)
+{
+    QStringList pos;
+    QString csv;
+    anim::TransitionSettings settings;
+    double rate = 60, duration = -1;
+    bool secondary = true;
+    for (qsizetype i = 0; i < args.size(); ++i) {
+        const QString &a = args[i];
+        const bool more = i + 1 < args.size();
+        if (a == u"--csv" && more) csv = args[++i];
+        else if (a == u"--rate" && more) rate = args[++i].toDouble();
+        else if (a == u"--duration" && more) duration = args[++i].toDouble();
+        else if (a == u"--scale" && more) settings.durationScale = args[++i].toFloat();
+        else if (a == u"--no-secondary") secondary = false;
+        else if (a == u"--variant" && more) {
+            const auto v = variantArg(args[++i]);
+            if (!v) return usage("unknown variant " + args[i]);
+            settings.variant = *v;
+        } else if (a.startsWith(u"--")) return usage("unknown option " + a);
+        else pos << a;
+    }
+    if (pos.size() != 2) return usage(QStringLiteral("trigger needs CATALOG and a script"));
+    if (!(rate > 0) || !(settings.durationScale > 0)) return usage(QStringLiteral("rate and scale must be positive"));
+    formats::LoadedCharacter c;
+    if (!load(pos[0], c)) return 1;
+    std::vector<anim::TriggerCommand> commands;
+    std::string error;
+    if (!anim::parseTrigger(pos[1].toStdString(), commands, &error) ||
+        !(error = anim::checkTrigger(*c.character, commands)).empty())
+        return fail(QStringLiteral("script: ") + QString::fromStdString(error));
+    // Ids are given in order of play(): the commands that are gestures.
+    std::vector<const anim::Verb *> verbs{nullptr};
+    std::vector<std::string> names{""};
+    for (const anim::TriggerCommand &cmd : commands)
+        if (!cmd.stop) {
+            names.push_back(cmd.gesture);
+            verbs.push_back(c.character->verb(c.character->findGesture(cmd.gesture)).get());
+        }
+    std::string log, rows;
+    if (!csv.isEmpty()) rows = anim::poseCsvHeader() + ",state,gesture\n";
+    const anim::Skeleton &sk = c.character->skeleton();
+    anim::runTrigger(c.character, commands, settings, secondary, rate, duration,
+                     [&](const anim::GestureChannel &ch, const std::vector<anim::ChannelEvent> &events) {
+                         for (const anim::ChannelEvent &e : events) log += anim::describeEvent(e, verbs) + "\n";
+                         if (csv.isEmpty()) return;
+                         const char *state = ch.state() == anim::GestureChannel::State::Rest ? "rest"
+                                             : ch.state() == anim::GestureChannel::State::Gesture ? "gesture"
+                                                                                                   : "transition";
+                         const std::uint64_t id = ch.current();
+                         const std::string extra =
+                             std::string(state) + "," + (id && id < names.size() ? names[id] : std::string());
+                         rows += anim::poseCsvRows(sk, ch.pose(), ch.time(), extra);
+                     });
+    out(stdout, log);
+    if (!csv.isEmpty() && !writeFile(csv, rows)) return 1;
+    return 0;
+}
+
+} // namespace
+
+int anim(const QStringList &args)
+{
+    if (args.isEmpty() || args[0] == u"help" || args[0] == u"--help") {
+        out(args.isEmpty() ? stderr : stdout, kAnimUsage);
+        return args.isEmpty() ? 2 : 0;
+    }
+    const QString sub = args[0];
+    const QStringList rest = args.mid(1);
+    if (sub == u"weights") return weights(rest);
+    if (sub == u"sample") return sample(rest);
+    if (sub == u"transition") return transition(rest);
+    if (sub == u"trigger") return trigger(rest);
+    return usage("unknown anim command " + sub);
+}
+
+} // namespace mpml3d::cli

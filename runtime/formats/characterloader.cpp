@@ -1,0 +1,59 @@
+#include "characterloader.h"
+
+#include <QDir>
+#include <QFileInfo>
+
+namespace mpml3d::formats {
+
+bool loadCharacter(const QString &path, LoadedCharacter &out, FormatErrors &errors)
+{
+    const QFileInfo info(path);
+    QString catalogFile, modelFile;
+    auto fail = [&errors](const QString &file, const QString &message) {
+        errors.append({file, 0, 0, message});
+        return false;
+    };
+    if (info.isDir()) {
+        const QDir dir(info.absoluteFilePath());
+        const QStringList models =
+            dir.entryList({QStringLiteral("*.model.xml")}, QDir::Files, QDir::Name);
+        if (models.isEmpty())
+            return fail(path, QStringLiteral(
+                                  "the folder has no model file (*.model.xml); a character folder "
+                                  "holds NAME.model.xml and gestures.xml"));
+        modelFile = dir.filePath(models.front());
+        catalogFile = dir.filePath(QStringLiteral("gestures.xml"));
+        if (!QFileInfo::exists(catalogFile))
+            return fail(path, QStringLiteral("the folder has no gestures.xml"));
+    } else if (info.isFile()) {
+        catalogFile = info.absoluteFilePath();
+    } else {
+        return fail(path, QStringLiteral("no such file or folder"));
+    }
+    auto catalog = std::make_shared<anim::GestureCatalog>();
+    // The catalog names its model; read it first without binding, then bind to the model.
+    {
+        QFile f(catalogFile);
+        if (!f.open(QIODevice::ReadOnly)) return fail(catalogFile, f.errorString());
+        if (!parseCatalog(f.readAll(), catalogFile, *catalog, errors)) return false;
+    }
+    if (modelFile.isEmpty()) {
+        if (catalog->model.empty())
+            return fail(catalogFile,
+                        QStringLiteral("the gestures file names no model (attribute 'model' of "
+                                       "the root element)"));
+        modelFile = QFileInfo(catalogFile).dir().filePath(QString::fromStdString(catalog->model));
+    }
+    auto model = std::make_shared<anim::Model>();
+    if (!readModel(modelFile, *model, errors)) return false;
+    if (!readCatalog(catalogFile, *catalog, errors, &model->skeleton)) return false;
+    std::string error;
+    auto character = anim::Character::build(model->skeleton, catalog, &error);
+    if (!character) return fail(catalogFile, QString::fromStdString(error));
+    out.character = std::move(character);
+    out.model = std::move(model);
+    out.folder = QFileInfo(catalogFile).absolutePath();
+    return true;
+}
+
+} // namespace mpml3d::formats

@@ -1,0 +1,25 @@
+#pragma once
+
+#include "formats/nativeformats.h"
+
+#include "anim/character.h"
+
+#include <memory>
+
+namespace mpml3d::formats {
+
+/// A character ready for the engine, with the model it was built from.
+struct LoadedCharacter
+{
+    std::shared_ptr<const anim::Character> character;
+    std::shared_ptr<const anim::Model> model;
+    QString folder; ///< the character folder
+};
+
+/// Loads a character from its folder (the `*.model.xml` and `gestures.xml` in it) or from
+/// a gestures file (whose `model` attribute names the model file). Reads the model and its
+/// meshes, the catalog and every animation, binds them and builds the engine's Character.
+/// Errors carry file, line and column; nothing is returned on error.
+bool loadCharacter(const QString &path, LoadedCharacter &out, FormatErrors &errors);
+
+} // namespace mpml3d::formats

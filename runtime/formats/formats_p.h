@@ -1,0 +1,79 @@
+#pragma once
+
+// Private to the formats library: what the parsers know about places in a file beyond the
+// public API, and the helpers the writers share.
+
+#include "formats/nativeformats.h"
+
+#include <QXmlStreamWriter>
+
+#include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace mpml3d::formats::detail {
+
+struct Place
+{
+    int line = 0, column = 0;
+};
+
+/// A <Mesh> entry of a model file: which attributes it sets (they override the mesh file's).
+struct MeshRef
+{
+    QString file;
+    bool hasName = false, hasMaterial = false, hasColor = false;
+    Place place, filePlace;
+};
+
+struct AnimationPlaces
+{
+    Place root;
+    std::vector<Place> rotations, translations; ///< the <Channel> elements, by track
+};
+
+struct CatalogPlaces
+{
+    Place root, secondary;
+    std::vector<Place> gestures;
+    std::vector<std::vector<Place>> samples; ///< the animation attribute of each sample
+};
+
+bool parseModelImpl(const QByteArray &xml, const QString &fileName, anim::Model &out,
+                    std::vector<MeshRef> &meshes, FormatErrors &errors);
+/// `jointCount` < 0: skin joints are only checked against the 16-bit range.
+bool parseMeshImpl(const QByteArray &xml, const QString &fileName, anim::Mesh &out, int jointCount,
+                   FormatErrors &errors);
+bool parseAnimationImpl(const QByteArray &xml, const QString &fileName, anim::Clip &out,
+                        AnimationPlaces *places, FormatErrors &errors);
+bool parseCatalogImpl(const QByteArray &xml, const QString &fileName, anim::GestureCatalog &out,
+                      CatalogPlaces *places, FormatErrors &errors);
+
+/// Reads a whole file (at most kMaxFileSize bytes).
+bool readFileBytes(const QString &path, QByteArray &out, FormatErrors &errors);
+/// Writes a whole file atomically.
+bool saveFileBytes(const QString &path, const QByteArray &bytes, FormatErrors &errors);
+
+/// Text that reads back (toFloat) as exactly `v`: 9 significant digits; "-0" keeps its sign,
+/// which QString::number drops.
+inline QString num(float v)
+{
+    if (v == 0 && std::signbit(v)) return QStringLiteral("-0");
+    return QString::number(double(v), 'g', 9);
+}
+QString nums(const float *v, int n);
+inline QString str(const std::string &s)
+{
+    return QString::fromStdString(s);
+}
+
+/// Writes the bulk text of the element just started at nesting `depth` (the root is 0): one
+/// row per line, indented one level deeper than the element, and the indentation of its end
+/// tag. Writes nothing when there are no rows (the element is then written as <X/>).
+void writeRows(QXmlStreamWriter &w, int depth, size_t rows,
+               const std::function<QString(size_t)> &row);
+/// Starts a document with the writer's formatting (4 spaces).
+void startDocument(QXmlStreamWriter &w);
+
+} // namespace mpml3d::formats::detail
