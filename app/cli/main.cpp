@@ -138,7 +138,11 @@ int run(const QStringList &args)
         write(stderr, formatDiagnosticsText(file, r.diagnostics).toUtf8());
         return 1;
     }
-    player::Player p(r.document, {step, seed, 10000});
+    player::Player::Options options;
+    options.step = step;
+    options.seed = seed;
+    options.resources = &resources;
+    player::Player p(r.document, options);
     if (!input.isEmpty()) {
         const player::InputScript in = player::InputScript::parseFile(input);
         Diagnostics d = in.diagnostics;

@@ -110,7 +110,7 @@ void GestureChannel::report(ChannelEvent::Type type, std::uint64_t id, int phase
     m_events->push_back(e);
 }
 
-void GestureChannel::crossKey(Entry &e, int key)
+void GestureChannel::crossKey(Entry &e, int key, bool begin)
 {
     const Verb &v = e.state.verb();
     const int n = int(v.phases().size());
@@ -119,6 +119,8 @@ void GestureChannel::crossKey(Entry &e, int key)
             e.open[size_t(p)] = 0;
             report(ChannelEvent::PhaseEnded, e.id, p);
         }
+    e.deferredBegin = begin ? -1 : key;
+    if (!begin) return;
     for (int p = 0; p < n; ++p)
         if (v.phaseBeginKey(p) == key && !e.open[size_t(p)]) {
             report(ChannelEvent::PhaseBegan, e.id, p);
@@ -306,7 +308,7 @@ float GestureChannel::stepGesture(float dt)
     int stopKey;
     if (m_interrupt) {
         const int p = phaseAhead(e);
-        if (p < 0 || !v.phases()[size_t(p)].vital) {
+        if (p < 0 || !(v.phases()[size_t(p)].vital || v.phases()[size_t(p)].vitalHold)) {
             transitTo(takeNext(), true);
             return dt;
         }
@@ -342,11 +344,20 @@ float GestureChannel::stepGesture(float dt)
     } else {
         stopKey = lastKey;
     }
+    // Moving on from a keytime where the gesture held or was about to hand over: the
+    // phases that begin there begin now.
+    if (e.deferredBegin >= 0 && dt > 0) crossKey(e, e.deferredBegin);
     // Advance to the next keytime at most, so that every phase boundary is reported.
     const int target = std::min(stopKey, int(std::floor(pos)) + 1);
     const float left = s.advance(dt, target);
     m_time += dt - left;
-    if (float(s.segment()) + s.fraction() >= float(target)) crossKey(e, target);
+    if (float(s.segment()) + s.fraction() >= float(target)) {
+        // At the end of the performing phase, a gesture that hands over or holds does not
+        // begin what follows.
+        const bool handsOver = !m_interrupt && target == v.performEndKey() &&
+                               (!m_queue.empty() || e.request.repeat || e.request.hold);
+        crossKey(e, target, !handsOver);
+    }
     return left;
 }
 

@@ -118,10 +118,13 @@ private:
         GestureState state;
         bool retarget = false;  ///< adverbs changed while a transition goes to it
         std::vector<char> open; ///< phases begun and not yet ended
+        int deferredBegin = -1; ///< keytime whose phases begin once the gesture moves on
     };
 
     void report(ChannelEvent::Type type, std::uint64_t id, int phase = -1);
-    void crossKey(Entry &e, int key);
+    /// Ends the phases that end at `key` and, unless `begin` is false (the gesture hands
+    /// over or holds there), begins those that begin there.
+    void crossKey(Entry &e, int key, bool begin = true);
     void endPhases(Entry &e);
     void startFromRest();
     /// A transition from what runs now to `next` (at keytime `targetKey`, by default its

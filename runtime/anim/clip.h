@@ -16,7 +16,7 @@ struct Phase
     float begin = 0, end = 0;  ///< seconds, begin <= end
     bool performing = false;   ///< part of the performing phase (what a transition joins)
     bool vital = false;        ///< a transition waits until the next non-vital phase
-    bool vitalHold = false;    ///< a vital hold, skipped once the gesture is interrupted
+    bool vitalHold = false;    ///< a vital hold (vital too), skipped once the gesture is interrupted
 };
 
 /// Keyframes of one joint's rotation. Values between keys are interpolated by slerp

@@ -2,6 +2,8 @@
 
 #include <QDir>
 #include <QFileInfo>
+#include <QHash>
+#include <QMutex>
 
 namespace mpml3d::formats {
 
@@ -54,6 +56,19 @@ bool loadCharacter(const QString &path, LoadedCharacter &out, FormatErrors &erro
     out.model = std::move(model);
     out.folder = QFileInfo(catalogFile).absolutePath();
     return true;
+}
+
+std::shared_ptr<const LoadedCharacter> sharedCharacter(const QString &path, FormatErrors &errors)
+{
+    static QMutex mutex;
+    static QHash<QString, std::shared_ptr<const LoadedCharacter>> cache;
+    const QString key = QFileInfo(path).absoluteFilePath();
+    QMutexLocker lock(&mutex);
+    if (auto it = cache.constFind(key); it != cache.constEnd()) return *it;
+    auto loaded = std::make_shared<LoadedCharacter>();
+    if (!loadCharacter(path, *loaded, errors)) return nullptr;
+    cache.insert(key, loaded);
+    return loaded;
 }
 
 } // namespace mpml3d::formats

@@ -22,4 +22,8 @@ struct LoadedCharacter
 /// Errors carry file, line and column; nothing is returned on error.
 bool loadCharacter(const QString &path, LoadedCharacter &out, FormatErrors &errors);
 
+/// The same, loaded once per process and shared (thread-safe): players that show the
+/// same character share its data. A failed load is not remembered.
+std::shared_ptr<const LoadedCharacter> sharedCharacter(const QString &path, FormatErrors &errors);
+
 } // namespace mpml3d::formats

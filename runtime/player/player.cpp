@@ -98,6 +98,7 @@ void Player::build()
                 m_voices.insert(e.attributeValue(QStringLiteral("name")),
                                 m_doc->element(p).text.trimmed().toString());
     }
+    loadBodies();
     // Links, keyed by the source element.
     for (size_t i = 0; i < m_activities.size(); ++i) {
         const Element &e = m_doc->element(m_activities[i].element);
@@ -117,9 +118,8 @@ void Player::build()
                 if (r.hasIndex()) {
                     if (r.isNumericIndex()) {
                         link.index = r.numericIndex() - 1;
-                    } else {
-                        for (int k = 0; k < 3; ++k)
-                            if (r.index == QStringView(kGesturePhases[k].name)) link.index = k;
+                    } else if (!perception) {
+                        link.index = phaseIndex(m_byName.value(r.name.toString(), -1), r.index);
                     }
                 }
                 m_links.insert({source, link});
@@ -229,6 +229,8 @@ void Player::step()
         }
     }
     m_time = until;
+    // The bodies move on; what their gestures did is reported at the step's time.
+    updateBodies(m_options.step);
     // Ramps sample at the step's time.
     for (size_t i = 0; i < m_ramps.size();) {
         Ramp r = m_ramps[i];
@@ -264,6 +266,7 @@ void Player::stateChanged(int slot, const StateValue &old)
         .text(QStringLiteral("state"), s.state)
         .field(QStringLiteral("value"), s.value.toJson());
     publish(e);
+    bindingsChanged(slot);
     std::vector<int> fired;
     m_perceptions->stateChanged(slot, old, *m_states, fired);
     for (int p : fired)

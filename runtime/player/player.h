@@ -1,5 +1,6 @@
 #pragma once
 
+#include "anim/channel.h"
 #include "entities/statestore.h"
 #include "mpml/document.h"
 #include "player/inputscript.h"
@@ -12,6 +13,13 @@
 #include <random>
 #include <vector>
 
+namespace mpml3d {
+class ResourceLocator;
+namespace formats {
+struct LoadedCharacter;
+}
+} // namespace mpml3d
+
 namespace mpml3d::player {
 
 /// The reactive plot of thesis 4.2-4.5 and 6.1, run in fixed steps: tasks scheduled by
@@ -20,9 +28,14 @@ namespace mpml3d::player {
 /// perceptions and state parameters, fed by simulated user input. Every event goes to the
 /// observers. The same document, input and seed give the same events.
 ///
-/// Timings not yet given by the animation engine are fixed and documented: a gesture
-/// lasts 1.2 s (phases preparation 0-0.3, stroke 0.3-0.6, retraction 0.6-1.2), a posture
-/// 0.8 s, a gaze turn 0.4 s, a text bubble 1.5 s plus 0.05 s per character.
+/// Every human entity's gestures run on the animation engine (anim::GestureChannel) with
+/// the character its resourcePath names (the default character when it cannot be found):
+/// gesture actions queue on it, their phases are subactions (`g[stroke].begin`), adverbs
+/// bound to state parameters follow them live. Engine events are reported at the end of
+/// the step in which they happen. Without any character (no gesture catalog could be
+/// loaded) gestures fall back to fixed timings: 1.2 s (phases preparation 0-0.3, stroke
+/// 0.3-0.6, retraction 0.6-1.2), a posture 0.8 s. A gaze turn takes 0.4 s, a text bubble
+/// 1.5 s plus 0.05 s per character.
 class Player
 {
 public:
@@ -31,6 +44,8 @@ public:
         double step = 1.0 / 60.0;     ///< seconds per step
         quint32 seed = 0;             ///< for Selected's weighted choices
         int eventsPerInstant = 10000; ///< a cascade longer than this is a runaway loop
+        const ResourceLocator *resources = nullptr; ///< where characters are found; default dirs if null
+        anim::TransitionSettings transitions;       ///< the engine's transition settings
     };
 
     /// `document` must have passed validation without errors.
@@ -50,10 +65,20 @@ public:
 
     const StateStore &states() const { return *m_states; }
 
+    /// The human entities that have a body (a character on the animation engine).
+    QStringList bodies() const;
+    /// The gesture channel of a human entity, nullptr if it has none. Its pose is the
+    /// entity's pose now.
+    const anim::GestureChannel *body(const QString &entity) const;
+    anim::GestureChannel *body(const QString &entity);
+    /// The character (model and engine data) of a human entity, nullptr if it has none.
+    std::shared_ptr<const formats::LoadedCharacter> character(const QString &entity) const;
+
 private:
     struct Activity;
     struct Channel;
     struct Manager;
+    struct Body;
     enum class Phase { Idle, Waiting, Queued, Running, Done };
 
     void build();
@@ -82,6 +107,18 @@ private:
     /// Link reactions run from a queue, not nested: a long cascade needs no deep stack.
     void react(std::function<void()> fn);
 
+    // Gestures on the animation engine (playergestures.cpp).
+    void loadBodies();
+    int phaseIndex(int sourceActivity, QStringView phase) const;
+    int bodyOfActivity(int a) const;
+    void startGesture(int a, int body);
+    void cancelGesture(int a);
+    void stopGestures(int body);
+    void updateBodies(double dt);
+    void settle(int body);
+    void bodyEvent(int body, const anim::ChannelEvent &e);
+    void bindingsChanged(int slot);
+
     std::shared_ptr<const Document> m_doc;
     Options m_options;
     std::unique_ptr<StateStore> m_states;
@@ -90,6 +127,8 @@ private:
     std::vector<Activity> m_activities;
     std::vector<Manager> m_managers;
     std::vector<Channel> m_channels;
+    std::vector<Body> m_bodies;
+    QHash<QString, int> m_bodyOf; ///< entity name -> body
     QHash<QString, int> m_byName;     ///< activity names -> activity
     QHash<int, int> m_ofElement;      ///< element -> activity
     QHash<QString, int> m_managerOf;  ///< entity name -> manager

@@ -5,6 +5,7 @@
 
 #include "player.h"
 
+#include "formats/characterloader.h"
 #include "speech/synthesizer.h"
 
 #include <optional>
@@ -71,6 +72,29 @@ struct Player::Activity
     double beganAt = 0;
     quint64 generation = 0; ///< invalidates timers of an earlier run
     speech::Utterance utterance;
+    std::uint64_t gesture = 0; ///< its id on the entity's gesture channel (0: none)
+};
+
+/// A human entity's body: its character and gesture channel.
+struct Player::Body
+{
+    QString entity;
+    std::shared_ptr<const formats::LoadedCharacter> loaded;
+    std::unique_ptr<anim::GestureChannel> channel;
+    struct Gesture
+    {
+        int activity = -1;
+        QString name;
+        bool posture = false;
+    };
+    QHash<quint64, Gesture> gestures; ///< engine id -> what it performs (kept after it ends)
+    struct Binding
+    {
+        int slot;
+        std::uint64_t id;
+        int dimension;
+    };
+    std::vector<Binding> bindings;
 };
 
 struct Player::Channel

@@ -11,6 +11,10 @@ using lang::ElementKind;
 void Player::startAction(int a)
 {
     Activity &act = m_activities[size_t(a)];
+    if (const int b = bodyOfActivity(a); b >= 0) {
+        startGesture(a, b); // the engine queues it
+        return;
+    }
     if (act.channel >= 0) {
         Channel &ch = m_channels[size_t(act.channel)];
         if (ch.current >= 0) {
@@ -172,6 +176,11 @@ void Player::beginAction(int a)
     } else if (command == u"stopGaze") {
         setState(slot(QStringLiteral("gazeTarget")), StateValue::fromText(QString()));
         finishAction(a, false);
+    } else if (command == u"stopGesture" && m_bodyOf.contains(entity)) {
+        // The body moves gracefully to its next queued gesture or to rest; the gesture's
+        // action ends when the engine says the gesture has ended.
+        stopGestures(m_bodyOf.value(entity));
+        finishAction(a, false);
     } else if (command == u"stopGesture") {
         // Interrupts the gesture that runs; queued gestures follow as usual.
         for (size_t i = 0; i < m_activities.size(); ++i) {
@@ -235,6 +244,12 @@ void Player::beginAction(int a)
 void Player::finishAction(int a, bool stopped)
 {
     Activity &act = m_activities[size_t(a)];
+    const bool engine = bodyOfActivity(a) >= 0;
+    if (engine && act.phase == Phase::Queued) {
+        cancelGesture(a); // still waiting on the body
+        act.phase = Phase::Idle;
+        return;
+    }
     if (act.phase == Phase::Queued && act.channel >= 0) {
         Channel &ch = m_channels[size_t(act.channel)];
         ch.queue.erase(std::remove(ch.queue.begin(), ch.queue.end(), a), ch.queue.end());
@@ -249,6 +264,10 @@ void Player::finishAction(int a, bool stopped)
         setState(m_states->slot(entity, QStringLiteral("saysWord")),
                  StateValue::fromText(QString()));
         setState(m_states->slot(entity, QStringLiteral("speaking")), StateValue::fromBool(false));
+    } else if (engine) {
+        // Stopped by the plot while the body performs it: the body moves on; its
+        // gesture.end follows from the engine.
+        if (act.gesture != 0) cancelGesture(a);
     } else if (c.name == u"gesture" || c.name == u"posture") {
         TraceEvent g = event("gesture.end");
         g.text(QStringLiteral("entity"), entity)

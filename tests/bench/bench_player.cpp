@@ -51,7 +51,7 @@ const std::shared_ptr<const Document> &cached(int perceptions)
 
 void BM_StepWithoutChanges(benchmark::State &state)
 {
-    player::Player p(cached(int(state.range(0))), {1.0 / 60.0, 0, 10000});
+    player::Player p(cached(int(state.range(0))), player::Player::Options{});
     p.start();
     for (auto _ : state)
         p.step();

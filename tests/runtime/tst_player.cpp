@@ -31,7 +31,9 @@ QStringList run(const QString &text, const QString &input = {}, quint32 seed = 0
     if (hasErrors(r.diagnostics))
         qWarning("%s",
                  qPrintable(formatDiagnosticsText(QStringLiteral("t.mpml3d"), r.diagnostics)));
-    player::Player p(r.document, {1.0 / 60.0, seed, 10000});
+    player::Player::Options options;
+    options.seed = seed;
+    player::Player p(r.document, options);
     if (!input.isEmpty()) p.setInput(player::InputScript::parse(input, QStringLiteral("in.txt")));
     player::TraceRecorder rec;
     p.addObserver(&rec);

@@ -41,7 +41,9 @@ void TestTraces::golden()
              qPrintable(formatDiagnosticsText(QStringLiteral("script"), r.diagnostics)));
     const quint32 seed =
         QString::fromUtf8(readAll(dir + QStringLiteral("/seed"))).trimmed().toUInt();
-    player::Player p(r.document, {1.0 / 60.0, seed, 10000});
+    player::Player::Options options;
+    options.seed = seed;
+    player::Player p(r.document, options);
     if (QFile::exists(dir + QStringLiteral("/input.txt"))) {
         const player::InputScript in =
             player::InputScript::parseFile(dir + QStringLiteral("/input.txt"));

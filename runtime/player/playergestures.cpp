@@ -1,0 +1,318 @@
+// Gestures on the animation engine: each human entity's body is a gesture channel of the
+// engine; gesture and posture actions queue on it and follow its events.
+#include "player_p.h"
+
+#include "mpml/resources.h"
+
+#include <cmath>
+
+namespace mpml3d::player {
+
+using namespace detail;
+using lang::ElementKind;
+
+void Player::loadBodies()
+{
+    const ResourceLocator fallback;
+    const ResourceLocator &resources = m_options.resources ? *m_options.resources : fallback;
+    for (int i : m_doc->elementsNamed(QStringLiteral("Entity"))) {
+        const Element &e = m_doc->element(i);
+        if (e.attributeValue(QStringLiteral("type")) != u"human") continue;
+        QString resourcePath = e.attributeValue(QStringLiteral("resourcePath"));
+        for (int c : e.children)
+            if (m_doc->element(c).is(ElementKind::Property) &&
+                m_doc->element(c).attributeValue(QStringLiteral("name")) == u"resourcePath")
+                resourcePath = m_doc->element(c).text.trimmed().toString();
+        QString folder = resources.findCharacter(resourcePath, m_doc->fileName);
+        if (folder.isEmpty())
+            folder = resources.findCharacter(ResourceLocator::defaultCharacterName(), m_doc->fileName);
+        if (folder.isEmpty()) continue;
+        formats::FormatErrors errors;
+        auto loaded = formats::sharedCharacter(folder, errors);
+        if (!loaded) {
+            for (const formats::FormatError &fe : errors) {
+                TraceEvent d = event("diag");
+                d.text(QStringLiteral("message"), fe.toString());
+                publish(d);
+            }
+            continue;
+        }
+        Body b;
+        b.entity = e.attributeValue(QStringLiteral("name"));
+        b.loaded = loaded;
+        b.channel = std::make_unique<anim::GestureChannel>(loaded->character);
+        b.channel->setSettings(m_options.transitions);
+        m_bodyOf.insert(b.entity, int(m_bodies.size()));
+        m_bodies.push_back(std::move(b));
+    }
+}
+
+QStringList Player::bodies() const
+{
+    QStringList names;
+    for (const Body &b : m_bodies) names << b.entity;
+    return names;
+}
+
+const anim::GestureChannel *Player::body(const QString &entity) const
+{
+    const int b = m_bodyOf.value(entity, -1);
+    return b < 0 ? nullptr : m_bodies[size_t(b)].channel.get();
+}
+
+anim::GestureChannel *Player::body(const QString &entity)
+{
+    const int b = m_bodyOf.value(entity, -1);
+    return b < 0 ? nullptr : m_bodies[size_t(b)].channel.get();
+}
+
+std::shared_ptr<const formats::LoadedCharacter> Player::character(const QString &entity) const
+{
+    const int b = m_bodyOf.value(entity, -1);
+    return b < 0 ? nullptr : m_bodies[size_t(b)].loaded;
+}
+
+int Player::bodyOfActivity(int a) const
+{
+    const Activity &act = m_activities[size_t(a)];
+    if (!act.command || (act.command->name != u"gesture" && act.command->name != u"posture")) return -1;
+    return m_bodyOf.value(act.command->entity.toString(), -1);
+}
+
+int Player::phaseIndex(int sourceActivity, QStringView phase) const
+{
+    const int b = bodyOfActivity(sourceActivity);
+    if (b < 0) {
+        for (int k = 0; k < 3; ++k)
+            if (phase == QStringView(kGesturePhases[k].name)) return k;
+        return -2;
+    }
+    const script::Command &c = *m_activities[size_t(sourceActivity)].command;
+    const QString name = c.args.isEmpty() ? QString() : c.args.front().value.text.toString();
+    const anim::Character &ch = *m_bodies[size_t(b)].loaded->character;
+    const int g = ch.findGesture(name.toStdString());
+    if (g < 0) return -2;
+    const auto &phases = ch.verb(g)->phases();
+    for (size_t k = 0; k < phases.size(); ++k)
+        if (phase == QString::fromStdString(phases[k].name)) return int(k);
+    return -2; // no such phase: never fires (the validator reports it)
+}
+
+void Player::startGesture(int a, int b)
+{
+    Activity &act = m_activities[size_t(a)];
+    Body &body = m_bodies[size_t(b)];
+    const script::Command &c = *act.command;
+    const QString name = c.args.isEmpty() ? QString() : c.args.front().value.text.toString();
+    const anim::Character &ch = *body.loaded->character;
+    anim::GestureRequest r;
+    r.gesture = ch.findGesture(name.toStdString());
+    if (r.gesture < 0) {
+        TraceEvent d = event("diag");
+        d.text(QStringLiteral("message"),
+               QStringLiteral("%1 has no gesture '%2'").arg(body.entity, name));
+        d.number(QStringLiteral("line"), m_doc->range(m_doc->element(act.element).startTag).start.line);
+        publish(d);
+        act.phase = Phase::Running;
+        act.beganAt = m_time;
+        ++act.generation;
+        TraceEvent bgn = event("action.begin");
+        describe(bgn, a);
+        publish(bgn);
+        finishAction(a, false);
+        return;
+    }
+    const anim::GestureDefinition &def = ch.verb(r.gesture)->definition();
+    for (const anim::AdverbDimension &d : def.adverbs) r.adverbs.push_back(d.defaultValue);
+    auto dimension = [&def](QStringView adverb) {
+        for (size_t d = 0; d < def.adverbs.size(); ++d)
+            if (adverb == QString::fromStdString(def.adverbs[d].name)) return int(d);
+        return -1;
+    };
+    // Adverbs bound to state parameters take the parameter's value; the command's own
+    // named arguments win.
+    std::vector<Body::Binding> bindings;
+    for (int i : m_doc->elementsNamed(QStringLiteral("AdverbBinding"))) {
+        const Element &binding = m_doc->element(i);
+        const Element &owner = m_doc->element(binding.parent);
+        if (owner.attributeValue(QStringLiteral("name")) != body.entity ||
+            binding.attributeValue(QStringLiteral("gesture")) != name)
+            continue;
+        const int d = dimension(binding.attributeValue(QStringLiteral("adverb")));
+        const int slot = m_states->slot(body.entity, binding.attributeValue(QStringLiteral("parameter")));
+        if (d < 0 || slot < 0) continue;
+        if (m_states->value(slot).isNumber()) r.adverbs[size_t(d)] = float(m_states->value(slot).number);
+        bindings.push_back({slot, 0, d});
+    }
+    for (const script::Argument &arg : c.args) {
+        if (arg.name.isEmpty()) continue;
+        if (arg.name == u"interrupt") {
+            r.interrupt = arg.value.boolean;
+        } else if (arg.name == u"repeat") {
+            r.repeat = arg.value.boolean;
+        } else if (arg.name == u"variant") {
+            r.variant = anim::parseVariant(arg.value.text.toString().toStdString());
+        } else if (const int d = dimension(arg.name); d >= 0 && arg.value.kind == script::Value::Kind::Number) {
+            r.adverbs[size_t(d)] = float(arg.value.number);
+            bindings.erase(std::remove_if(bindings.begin(), bindings.end(),
+                                          [d](const Body::Binding &x) { return x.dimension == d; }),
+                           bindings.end());
+        }
+    }
+    r.hold = c.name == u"posture";
+    const std::uint64_t id = body.channel->play(r);
+    act.gesture = id;
+    act.phase = Phase::Queued;
+    body.gestures.insert(id, {a, name, r.hold});
+    for (Body::Binding &x : bindings) {
+        x.id = id;
+        body.bindings.push_back(x);
+    }
+    settle(b);
+}
+
+void Player::cancelGesture(int a)
+{
+    Activity &act = m_activities[size_t(a)];
+    const int b = bodyOfActivity(a);
+    if (b < 0 || act.gesture == 0) return;
+    m_bodies[size_t(b)].channel->cancel(act.gesture);
+    act.gesture = 0;
+}
+
+void Player::stopGestures(int b)
+{
+    m_bodies[size_t(b)].channel->stop();
+}
+
+void Player::settle(int b)
+{
+    // Lets the channel act on a request at once (start from rest, cut in), then reports.
+    std::vector<anim::ChannelEvent> events;
+    m_bodies[size_t(b)].channel->update(0, &events);
+    for (const anim::ChannelEvent &e : events) bodyEvent(b, e);
+}
+
+void Player::updateBodies(double dt)
+{
+    for (size_t b = 0; b < m_bodies.size(); ++b) {
+        std::vector<anim::ChannelEvent> events;
+        m_bodies[b].channel->update(float(dt), &events);
+        for (const anim::ChannelEvent &e : events) bodyEvent(int(b), e);
+    }
+}
+
+void Player::bindingsChanged(int slot)
+{
+    for (Body &body : m_bodies)
+        for (const Body::Binding &x : body.bindings)
+            if (x.slot == slot && m_states->value(slot).isNumber())
+                body.channel->setAdverb(x.id, x.dimension, float(m_states->value(slot).number));
+}
+
+void Player::bodyEvent(int b, const anim::ChannelEvent &e)
+{
+    Body &body = m_bodies[size_t(b)];
+    const auto it = body.gestures.constFind(e.id);
+    const Body::Gesture g = it != body.gestures.constEnd() ? *it : Body::Gesture{};
+    // The activity, if it still waits for or performs this gesture.
+    const int a = g.activity >= 0 && m_activities[size_t(g.activity)].gesture == e.id ? g.activity : -1;
+    const anim::Character &ch = *body.loaded->character;
+    auto phaseName = [&](int phase) {
+        const int gi = ch.findGesture(g.name.toStdString());
+        if (gi < 0 || phase < 0 || phase >= int(ch.verb(gi)->phases().size())) return QString();
+        return QString::fromStdString(ch.verb(gi)->phases()[size_t(phase)].name);
+    };
+    switch (e.type) {
+    case anim::ChannelEvent::GestureBegan: {
+        TraceEvent t = event("gesture.begin");
+        t.text(QStringLiteral("entity"), body.entity).text(QStringLiteral("gesture"), g.name);
+        if (const anim::GestureState *s = body.channel->gestureState(e.id)) {
+            const auto &dims = s->verb().definition().adverbs;
+            for (size_t d = 0; d < dims.size(); ++d) {
+                const QString adverb = QString::fromStdString(dims[d].name);
+                t.number(adverb, std::round(double(s->adverbs()[d]) * 1e6) / 1e6);
+                for (const Body::Binding &x : body.bindings)
+                    if (x.id == e.id && x.dimension == int(d))
+                        t.text(adverb + QStringLiteral("BoundTo"), m_states->at(x.slot).state);
+            }
+        }
+        if (a >= 0) {
+            Activity &act = m_activities[size_t(a)];
+            act.phase = Phase::Running;
+            act.beganAt = m_time;
+            ++act.generation;
+            TraceEvent bgn = event("action.begin");
+            describe(bgn, a);
+            publish(bgn);
+        }
+        publish(t);
+        setState(m_states->slot(body.entity, QStringLiteral("gesture")), StateValue::fromText(g.name));
+        if (a >= 0) fireEvent(m_activities[size_t(a)].element, 0, -1, false);
+        break;
+    }
+    case anim::ChannelEvent::PhaseBegan:
+    case anim::ChannelEvent::PhaseEnded: {
+        if (a < 0 || m_activities[size_t(a)].phase != Phase::Running) break;
+        const bool end = e.type == anim::ChannelEvent::PhaseEnded;
+        TraceEvent s = event(end ? "subaction.end" : "subaction.begin");
+        describe(s, a);
+        s.number(QStringLiteral("index"), e.phase + 1).text(QStringLiteral("phase"), phaseName(e.phase));
+        publish(s);
+        fireEvent(m_activities[size_t(a)].element, end ? 1 : 0, e.phase, false);
+        // A posture is taken once its performing phase begins; the body holds it on.
+        if (!end && g.posture && a >= 0 && m_activities[size_t(a)].phase == Phase::Running) {
+            const int gi = ch.findGesture(g.name.toStdString());
+            const auto &phases = ch.verb(gi)->phases();
+            int firstPerforming = -1;
+            for (size_t k = 0; k < phases.size() && firstPerforming < 0; ++k)
+                if (phases[k].performing) firstPerforming = int(k);
+            if (e.phase == firstPerforming) {
+                m_activities[size_t(a)].gesture = 0; // the body keeps it, the action is done
+                finishAction(a, false);
+            }
+        }
+        break;
+    }
+    case anim::ChannelEvent::GestureEnded: {
+        TraceEvent t = event("gesture.end");
+        t.text(QStringLiteral("entity"), body.entity).text(QStringLiteral("gesture"), g.name);
+        if (e.interrupted) t.field(QStringLiteral("interrupted"), QStringLiteral("true"));
+        publish(t);
+        const int slot = m_states->slot(body.entity, QStringLiteral("gesture"));
+        if (slot >= 0 && m_states->value(slot).text == g.name) setState(slot, StateValue::fromText(QString()));
+        // The record stays: the transition away from it still names it.
+        body.bindings.erase(std::remove_if(body.bindings.begin(), body.bindings.end(),
+                                           [&e](const Body::Binding &x) { return x.id == e.id; }),
+                            body.bindings.end());
+        if (a >= 0) {
+            m_activities[size_t(a)].gesture = 0;
+            if (m_activities[size_t(a)].phase == Phase::Running) finishAction(a, e.interrupted);
+        }
+        break;
+    }
+    case anim::ChannelEvent::TransitionBegan: {
+        TraceEvent t = event("gesture.transition");
+        const auto from = body.gestures.constFind(e.id), to = body.gestures.constFind(e.target);
+        t.text(QStringLiteral("entity"), body.entity)
+            .text(QStringLiteral("from"), from != body.gestures.constEnd() ? from->name : QString())
+            .text(QStringLiteral("to"), to != body.gestures.constEnd() ? to->name : QStringLiteral("rest"))
+            .text(QStringLiteral("variant"), QString::fromUtf8(anim::variantName(e.variant).data(), qsizetype(anim::variantName(e.variant).size())))
+            .number(QStringLiteral("duration"), std::round(double(e.duration) * 1e4) / 1e4);
+        publish(t);
+        break;
+    }
+    case anim::ChannelEvent::InterruptDeferred: {
+        TraceEvent t = event("gesture.deferred");
+        t.text(QStringLiteral("entity"), body.entity)
+            .text(QStringLiteral("gesture"), g.name)
+            .text(QStringLiteral("phase"), phaseName(e.phase));
+        publish(t);
+        break;
+    }
+    case anim::ChannelEvent::TransitionEnded:
+    case anim::ChannelEvent::Repeated: break;
+    }
+}
+
+} // namespace mpml3d::player
