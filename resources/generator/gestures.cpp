@@ -136,7 +136,7 @@ void addWave(Builder &b)
             PoseParams center = b.rest;
             ArmParams &r = center.arm(Side::Right);
             r.wrist = {-0.30f, 1.47f, 0.09f};
-            r.pole = dir(-0.45f, -1, -0.15f);
+            r.pole = dir(-0.7f, -0.35f, -0.6f); // out and back: away from the arm's sweep, so the elbow never flips
             r.fingers = dir(-0.08f, 1, 0.05f);
             r.palm = dir(0, 0, 1);
             r.hand = open();
@@ -156,10 +156,19 @@ void addWave(Builder &b)
                 p.body.head.z += 1.0f * c;
                 return p;
             };
+            // On the way up and down the hand passes a forward-pointing key: fingers that
+            // turned from down to up in one interpolation would pass through no direction at
+            // all and flip the hand.
+            Timeline straight;
+            straight.keys = {{0, b.rest}, {1, cyclePose(0)}};
+            PoseParams mid = straight.at(0.5f);
+            mid.arm(Side::Right).fingers = dir(-0.05f, 0, 1);
+            mid.arm(Side::Right).palm = b.rest.arm(Side::Right).palm;
             Timeline in, out;
             in.handLag = out.handLag = 0.05f;
-            in.keys = {{0, b.rest}, {prep, cyclePose(0)}};
-            out.keys = {{prep + cycle, cyclePose(cycle)}, {prep + cycle + retr, b.rest}};
+            in.keys = {{0, b.rest}, {0.5f * prep, mid, true}, {prep, cyclePose(0)}};
+            out.keys = {{prep + cycle, cyclePose(cycle)}, {prep + cycle + 0.5f * retr, mid, true},
+                        {prep + cycle + retr, b.rest}};
             auto pose = [=](float t) {
                 if (t <= prep) return in.at(t);
                 if (t <= prep + cycle) return cyclePose(t - prep);

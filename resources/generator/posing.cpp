@@ -129,7 +129,7 @@ PoseParams Rig::restParams() const
     return p;
 }
 
-anim::Pose Rig::solve(const PoseParams &params) const
+anim::Pose Rig::solve(const PoseParams &params, float *twistMemory) const
 {
     anim::Pose pose = anim::Pose::rest(m_skeleton);
     auto setRot = [&](const std::string &name, quat q) { pose.rotations[size_t(joint(name))] = q; };
@@ -190,6 +190,11 @@ anim::Pose Rig::solve(const PoseParams &params) const
         float twist = 2 * std::atan2(glm::dot(vec3(handLocal.x, handLocal.y, handLocal.z), arm.f0), handLocal.w);
         if (twist > kPi) twist -= 2 * kPi;
         if (twist < -kPi) twist += 2 * kPi;
+        if (twistMemory) {
+            float &last = twistMemory[side == Side::Left ? 0 : 1];
+            if (std::isfinite(last)) twist += 2 * kPi * std::round((last - twist) / (2 * kPi));
+            last = twist;
+        }
         lowerW = glm::normalize(lowerW * glm::angleAxis(0.65f * twist, arm.f0));
 
         pose.rotations[size_t(arm.upper)] = glm::normalize(glm::inverse(rotationOf(clavicle)) * upperW);
@@ -396,7 +401,8 @@ anim::Clip bakeClip(const Rig &rig, const std::string &name, const std::function
     forced.push_back(true);
 
     std::vector<anim::Pose> poses;
-    for (float t : times) poses.push_back(rig.solve(poseAt(t)));
+    float twist[2] = {NAN, NAN};
+    for (float t : times) poses.push_back(rig.solve(poseAt(t), twist));
 
     const anim::Skeleton &sk = rig.skeleton();
     for (int j = 0; j < sk.size(); ++j) {

@@ -64,7 +64,10 @@ public:
     /// The parameters that reproduce the rest pose exactly.
     PoseParams restParams() const;
     /// Local joint rotations and translations for the parameters.
-    anim::Pose solve(const PoseParams &params) const;
+    /// `twist`, when given, carries each forearm's twist (left, right; NaN at first) from one
+    /// solve to the next along a motion: the twist then takes the branch nearest the last
+    /// one instead of wrapping at 180 degrees, so a baked motion never flips the forearm.
+    anim::Pose solve(const PoseParams &params, float *twist = nullptr) const;
 
 private:
     anim::Skeleton m_skeleton;

@@ -57,6 +57,20 @@ inline glm::quat slerpFast(const glm::quat &a, const glm::quat &b, float t)
     return r * (1.0f / std::sqrt(dot4(r, r)));
 }
 
+/// Slerp along the arc from `a` to `b` as given, the long one too when their dot product
+/// is negative (slerpFast takes the short one). For blends whose inputs were aligned to a
+/// common reference.
+inline glm::quat slerpDirected(const glm::quat &a, const glm::quat &b, float t)
+{
+    const float c = dot4(a, b);
+    if (c >= 0) return slerpFast(a, b, t);
+    const float angle = std::acos(std::max(c, -1.0f));
+    const float s = std::sin(angle);
+    if (s < 1e-6f) return a; // opposite: no arc is preferred
+    glm::quat r = a * (std::sin((1 - t) * angle) / s) + b * (std::sin(t * angle) / s);
+    return r * (1.0f / std::sqrt(dot4(r, r)));
+}
+
 /// sin and cos of x for |x| <= pi/2 by Taylor polynomials (error below 6e-8), otherwise
 /// by the standard library.
 inline void sinCos(float x, float &s, float &c)

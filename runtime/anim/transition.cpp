@@ -30,8 +30,9 @@ std::optional<TransitionVariant> parseVariant(std::string_view name)
 
 glm::quat bezier(const glm::quat b[4], float u)
 {
-    const glm::quat p01 = slerpFast(b[0], b[1], u), p12 = slerpFast(b[1], b[2], u), p23 = slerpFast(b[2], b[3], u);
-    return slerpFast(slerpFast(p01, p12, u), slerpFast(p12, p23, u), u);
+    const glm::quat p01 = slerpDirected(b[0], b[1], u), p12 = slerpDirected(b[1], b[2], u),
+                    p23 = slerpDirected(b[2], b[3], u);
+    return slerpDirected(slerpDirected(p01, p12, u), slerpDirected(p12, p23, u), u);
 }
 
 glm::vec3 bezier(const glm::vec3 b[4], float u)
@@ -76,6 +77,25 @@ bool constantVariant(TransitionVariant v)
 }
 
 constexpr float kStill = 1e-5f; // below this a channel neither moves nor has velocity
+
+/// Each control point in the hemisphere of the one before it: the de Casteljau slerps then
+/// follow the short arcs between neighbours without ever flipping sign.
+void alignChain(glm::quat b[4])
+{
+    for (int k = 1; k < 4; ++k) b[k] = alignTo(b[k - 1], b[k]);
+}
+
+/// A control point's turn away from its junction, `v` (axis times angle), at most 0.9 pi:
+/// beyond half a turn the slerps between control points would take the short way round
+/// and reverse the junction's velocity. Only very fast joints in long transitions reach
+/// the bound; the curve then leaves in the junction's direction but slower than C1 asks.
+glm::quat turn(const glm::quat &q, glm::vec3 v)
+{
+    constexpr float kMax = 0.9f * float(M_PI);
+    const float n = glm::length(v);
+    if (n > kMax) v *= kMax / n;
+    return q * rotationVector(v);
+}
 
 /// Bollo's quintic offset decay, x(0) = x0, x'(0) = v0, x(t1) = x'(t1) = x''(t1) = 0.
 float inertialOffset(float x0, float v0, float t1, float t)
@@ -174,24 +194,18 @@ void Transition::fit()
             c.b[1] = qs;
             c.b[2] = qe;
         } else {
-            c.b[1] = qs * rotationVector(ws * (D / 3));
-            c.b[2] = qe * rotationVector(-we * (D / 3));
+            c.b[1] = turn(qs, ws * (D / 3));
+            c.b[2] = turn(qe, -we * (D / 3));
         }
         if (m_variant == TransitionVariant::C1ALS) {
-            // L(u) = slerp(qs, qe, u) = qs * exp(u * omega / 2): constant body-frame velocity
-            // omega per unit of normalized time.
-            const glm::vec3 omega = rotationVectorOf(glm::inverse(qs) * qe);
-            const float f = c.f, di = f * D;
-            const glm::quat lf = qs * rotationVector(omega * f), l1f = qs * rotationVector(omega * (1 - f));
-            c.tr0[0] = qs;
-            c.tr0[1] = qs * rotationVector(ws * (di / 3));
-            c.tr0[2] = lf * rotationVector(-omega * (f / 3));
-            c.tr0[3] = lf;
-            c.tr1[0] = l1f;
-            c.tr1[1] = l1f * rotationVector(omega * (f / 3));
-            c.tr1[2] = qe * rotationVector(-we * (di / 3));
-            c.tr1[3] = qe;
+            // L(u) = slerp(qs, qe, u) = qs exp(u omega / 2): constant body-frame velocity
+            // omega per unit of normalized time. The offsets' inner control points make
+            // T'(0) = ws D and T'(1) = we D (5.9, 5.10 with F over the fraction f).
+            c.omega = rotationVectorOf(glm::inverse(qs) * qe);
+            c.lead = (ws * D - c.omega) * (c.f / 3);
+            c.trail = -(we * D - c.omega) * (c.f / 3);
         }
+        alignChain(c.b);
         if (m_variant == TransitionVariant::Inertialization) {
             // Offset of the source from the target, in the target's frame, and its rate of
             // change from both junction velocities (one-sided difference over h).
@@ -251,14 +265,21 @@ void Transition::fit()
 
 namespace {
 
-/// C1ALS: T(u) = blend of tr_0 and tr_1 (5.9-5.12) for one channel.
+/// C1ALS: T(u) = L(u) exp((1 - u) delta_0(u) + u delta_1(u)) for one rotation channel.
 glm::quat compound(const RotationCurve &c, float u)
 {
-    const glm::quat &qs = c.b[0], &qe = c.b[3];
-    if (c.f < 1e-4f) return slerpFast(qs, qe, u);
-    const glm::quat a = u < c.f ? bezier(c.tr0, u / c.f) : slerpFast(qs, qe, u);
-    const glm::quat b = u < 1 - c.f ? slerpFast(qs, qe, u) : bezier(c.tr1, (u - 1 + c.f) / c.f);
-    return slerpFast(a, b, u);
+    const glm::quat l = c.b[0] * rotationVector(c.omega * u);
+    if (c.f < 1e-4f) return l;
+    glm::vec3 offset(0.0f);
+    if (u < c.f) { // delta_0: Bezier (0, lead, 0, 0) over [0, f]
+        const float s = u / c.f;
+        offset += (1 - u) * (3 * (1 - s) * (1 - s) * s) * c.lead;
+    }
+    if (u > 1 - c.f) { // delta_1: Bezier (0, 0, trail, 0) over [1 - f, 1]
+        const float s = (u - 1 + c.f) / c.f;
+        offset += u * (3 * (1 - s) * s * s) * c.trail;
+    }
+    return l * rotationVector(offset);
 }
 
 glm::vec3 compound(const TranslationCurve &c, float u)

@@ -47,7 +47,11 @@ struct ChannelCurve
     T b[4];          ///< control points b0..b3 (5.6, 5.7, with d_max)
     float d = 0;     ///< this channel's own duration d_i (5.4 or 5.5, scaled), seconds
     float f = 1;     ///< d_i / d_max (C1ALS)
-    T tr0[4], tr1[4]; ///< C1ALS: the Bezier parts of tr_0 and tr_1 (5.9, 5.10)
+    T tr0[4], tr1[4]; ///< C1ALS translations: the Bezier parts of tr_0 and tr_1 (5.9, 5.10)
+    // C1ALS rotations: tr_0 and tr_1 as offsets from L(t) in its tangent space (see
+    // Transition): L's body-frame velocity per unit of normalized time, and the inner
+    // control points of the two offset curves.
+    glm::vec3 omega{0.0f}, lead{0.0f}, trail{0.0f};
     // Inertialization: offset axis (or direction), initial offset, velocity and blend time.
     glm::vec3 axis{0.0f};
     float x0 = 0, v0 = 0, t1 = 0;
@@ -60,6 +64,13 @@ using TranslationCurve = ChannelCurve<glm::vec3>;
 /// quaternion Bezier curves evaluated by slerp de Casteljau (5.8), translations ordinary
 /// cubic Bezier curves. Joints that neither move nor have velocity at either junction get
 /// no curve and hold their value.
+///
+/// C1ALS rotations: the thesis states 5.9-5.12 per degree of freedom. For a rotation the
+/// same construction is made in the tangent space of L(t) = slerp(C_S, C_E, t): tr_0 and
+/// tr_1 are offsets delta_0, delta_1 from L (cubic Bezier curves in R^3 that leave the
+/// junction with its velocity and join L with value and slope over the fraction f_i), and
+/// T(t) = L(t) exp((1 - t) delta_0(t) + t delta_1(t)). This is C1 at both junctions and,
+/// unlike a blend of two quaternion curves, never flips however far they stray from L.
 class Transition
 {
 public:
@@ -118,7 +129,9 @@ float rotationChannelDuration(const glm::quat &from, const glm::vec3 &fromVeloci
 float translationChannelDuration(const glm::vec3 &from, const glm::vec3 &fromVelocity, const glm::vec3 &to,
                                  const glm::vec3 &toVelocity, float rate);
 
-/// Quaternion cubic Bezier by slerp de Casteljau (eq. 5.8), u in [0, 1].
+/// Quaternion cubic Bezier by slerp de Casteljau (eq. 5.8), u in [0, 1]. The control
+/// points are taken with their signs as given (the transition aligns each to the one
+/// before it), so the result is a continuous path of quaternions, not only of rotations.
 glm::quat bezier(const glm::quat b[4], float u);
 glm::vec3 bezier(const glm::vec3 b[4], float u);
 

@@ -6,6 +6,7 @@
 #include "anim/channel.h"
 #include "anim/quat.h"
 #include "anim/transition.h"
+#include "formats/characterloader.h"
 
 #include <QTest>
 
@@ -585,6 +586,90 @@ private slots:
                     // The footage moves at up to ~8 rad/s: 0.14 rad per frame; allow 0.25.
                     QVERIFY2(worst < 0.25f, qPrintable(QString("%1 -> %2 at %3: %4").arg(a).arg(b).arg(cut).arg(worst)));
                 }
+    }
+
+    void catalogInterruptionsNeverJump_data()
+    {
+        QTest::addColumn<TransitionVariant>("variant");
+        QTest::addColumn<int>("times");
+        // 200 random times per pair for the default variant, 20 for the others.
+        for (TransitionVariant v : kAllVariants)
+            QTest::newRow(std::string(variantName(v)).c_str()) << v << (v == TransitionVariant::C1AL ? 200 : 20);
+    }
+
+    void catalogInterruptionsNeverJump()
+    {
+        // The default character's catalog: every gesture interrupted by every gesture at
+        // random times (also during its own transitions and vital phases). Never NaN,
+        // never an unnormalized quaternion, never a jump: no joint turns farther in one
+        // frame than 1.5 times (plus 0.02 rad) the fastest any gesture turns it when it
+        // plays undisturbed.
+        QFETCH(TransitionVariant, variant);
+        QFETCH(int, times);
+        mpml3d::formats::LoadedCharacter loaded;
+        mpml3d::formats::FormatErrors errors;
+        QVERIFY2(mpml3d::formats::loadCharacter(QStringLiteral(MPML3D_SOURCE_DIR "/resources/characters/mannequin"), loaded,
+                                        errors),
+                 errors.isEmpty() ? "" : qPrintable(errors.first().toString()));
+        auto ch = loaded.character;
+        const float dt = 1.0f / 60;
+        TransitionSettings st;
+        st.variant = variant;
+        // The footage's own fastest frame-to-frame turn.
+        float footage = 0;
+        for (int g = 0; g < ch->gestureCount(); ++g) {
+            GestureChannel c(ch);
+            c.setSecondaryEnabled(false);
+            c.play(request(g, {1, 1}));
+            Pose last = c.pose();
+            for (int f = 0; f < 600 && (f == 0 || c.state() != GestureChannel::State::Rest); ++f) {
+                c.update(dt);
+                for (int j = 0; j < last.size(); ++j)
+                    footage = std::max(footage, angleBetween(last.rotations[size_t(j)], c.pose().rotations[size_t(j)]));
+                last = c.pose();
+            }
+        }
+        const float bound = 1.5f * footage + 0.02f;
+        std::mt19937 rng(2026);
+        std::uniform_int_distribution<int> frame(0, 150);
+        std::uniform_real_distribution<float> adverb(0, 1);
+        for (int a = 0; a < ch->gestureCount(); ++a) {
+            // Snapshots of the channel playing gesture a, one per frame, to cut in from.
+            std::vector<GestureChannel> snapshots;
+            GestureChannel c(ch);
+            c.setSettings(st);
+            c.play(request(a, {adverb(rng), adverb(rng)}));
+            for (int f = 0; f <= 150; ++f) {
+                c.update(f == 0 ? 0.0f : dt);
+                snapshots.push_back(c);
+            }
+            for (int b = 0; b < ch->gestureCount(); ++b)
+                for (int trial = 0; trial < times; ++trial) {
+                    const int cut = frame(rng);
+                    GestureChannel run = snapshots[size_t(cut)];
+                    Pose last = run.pose();
+                    run.play(request(b, {adverb(rng), adverb(rng)}, true));
+                    float worst = 0;
+                    for (int f = 0; f < 45; ++f) {
+                        run.update(dt);
+                        const Pose &p = run.pose();
+                        for (int j = 0; j < p.size(); ++j) {
+                            const glm::quat &q = p.rotations[size_t(j)];
+                            if (!std::isfinite(q.w) || !unit(q))
+                                QFAIL(qPrintable(QString("%1 -> %2 at frame %3: bad rotation").arg(a).arg(b).arg(cut)));
+                            worst = std::max(worst, angleBetween(last.rotations[size_t(j)], q));
+                        }
+                        last = p;
+                    }
+                    if (worst > bound)
+                        QFAIL(qPrintable(QString("%1 -> %2 cut at frame %3: %4 rad in a frame (bound %5)")
+                                             .arg(QString::fromStdString(ch->verb(a)->name()),
+                                                  QString::fromStdString(ch->verb(b)->name()))
+                                             .arg(cut)
+                                             .arg(worst)
+                                             .arg(bound)));
+                }
+        }
     }
 };
 

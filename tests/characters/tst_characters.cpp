@@ -273,17 +273,31 @@ private slots:
                 QCOMPARE(x.phases[p].vital, y.phases[p].vital);
                 QCOMPARE(x.phases[p].vitalHold, y.phases[p].vitalHold);
             }
-            QCOMPARE(x.rotations.size(), y.rotations.size());
-            for (size_t r = 0; r < x.rotations.size(); ++r) {
-                QCOMPARE(x.rotations[r].joint, y.rotations[r].joint);
-                QVERIFY2(nearAll(x.rotations[r].times, y.rotations[r].times) &&
-                             nearAll(x.rotations[r].values, y.rotations[r].values),
-                         (x.name + " " + x.rotations[r].joint).c_str());
+            // The keys themselves may differ: which keys the generator's reduction keeps
+            // depends on the last bits of floating point (another compiler decides some
+            // differently). What must not differ is the motion: sampled at 120 Hz, every
+            // joint within 0.7 degrees (twice the reduction's tolerance) and 1 mm.
+            int joints = 0;
+            for (const anim::RotationTrack &r : x.rotations) joints = std::max(joints, r.jointIndex + 1);
+            for (const anim::RotationTrack &r : y.rotations) joints = std::max(joints, r.jointIndex + 1);
+            for (const anim::TranslationTrack &r : x.translations) joints = std::max(joints, r.jointIndex + 1);
+            for (const anim::TranslationTrack &r : y.translations) joints = std::max(joints, r.jointIndex + 1);
+            QVERIFY2(joints > 0, "the clips must be bound to the skeleton");
+            anim::Pose px, py;
+            px.rotations.assign(size_t(joints), glm::quat(1, 0, 0, 0));
+            px.translations.assign(size_t(joints), glm::vec3(0));
+            for (int k = 0; k <= int(x.duration * 120); ++k) {
+                py = px;
+                anim::Pose qx = px;
+                anim::sampleClip(x, float(k) / 120, qx);
+                anim::sampleClip(y, float(k) / 120, py);
+                for (int jj = 0; jj < joints; ++jj) {
+                    const float cosHalf = std::min(1.0f, std::abs(glm::dot(qx.rotations[size_t(jj)], py.rotations[size_t(jj)])));
+                    QVERIFY2(glm::degrees(2 * std::acos(cosHalf)) < 0.7f, (x.name + " joint " + std::to_string(jj)).c_str());
+                    QVERIFY2(glm::length(qx.translations[size_t(jj)] - py.translations[size_t(jj)]) < 1e-3f,
+                             x.name.c_str());
+                }
             }
-            QCOMPARE(x.translations.size(), y.translations.size());
-            for (size_t r = 0; r < x.translations.size(); ++r)
-                QVERIFY(nearAll(x.translations[r].times, y.translations[r].times) &&
-                        nearAll(x.translations[r].values, y.translations[r].values));
         }
     }
 
