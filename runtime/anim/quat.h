@@ -44,7 +44,7 @@ inline glm::quat slerpExact(const glm::quat &a, glm::quat b, float t)
 /// against slerpExact (checked in tst_anim): at most 8e-4 rad for any pair of
 /// orientations, 4e-5 rad for rotations up to 60 degrees apart, which is what keyframes
 /// and transition control points are.
-inline glm::quat slerpFast(const glm::quat &a, const glm::quat &b, float t)
+[[gnu::always_inline]] inline glm::quat slerpFast(const glm::quat &a, const glm::quat &b, float t)
 {
     const float c = dot4(a, b);
     const float d = std::abs(c);
@@ -60,15 +60,24 @@ inline glm::quat slerpFast(const glm::quat &a, const glm::quat &b, float t)
 /// Slerp along the arc from `a` to `b` as given, the long one too when their dot product
 /// is negative (slerpFast takes the short one). For blends whose inputs were aligned to a
 /// common reference.
-inline glm::quat slerpDirected(const glm::quat &a, const glm::quat &b, float t)
+namespace detail {
+/// The long-arc part of slerpDirected, out of line so that the common case inlines.
+[[gnu::noinline]] inline glm::quat slerpLongArc(const glm::quat &a, const glm::quat &b, float c, float t)
 {
-    const float c = dot4(a, b);
-    if (c >= 0) return slerpFast(a, b, t);
     const float angle = std::acos(std::max(c, -1.0f));
     const float s = std::sin(angle);
     if (s < 1e-6f) return a; // opposite: no arc is preferred
     glm::quat r = a * (std::sin((1 - t) * angle) / s) + b * (std::sin(t * angle) / s);
     return r * (1.0f / std::sqrt(dot4(r, r)));
+}
+} // namespace detail
+
+[[gnu::always_inline]] inline glm::quat slerpDirected(const glm::quat &a, const glm::quat &b, float t)
+{
+    const float c = dot4(a, b);
+    if (c >= 0) [[likely]]
+        return slerpFast(a, b, t);
+    return detail::slerpLongArc(a, b, c, t);
 }
 
 /// sin and cos of x for |x| <= pi/2 by Taylor polynomials (error below 6e-8), otherwise

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "anim/character.h"
+
 // Internal to the validator: the Checker and its helpers. Its work is split over
 // validator.cpp (structure, values, entities, activities), checkreferences.cpp
 // (references, commands, perceptions, conditions) and startcycles.cpp (start-link cycles).
@@ -151,6 +153,9 @@ struct EntityInfo
     const lang::EntityTypeSpec *type = nullptr;
     int element = -1; ///< -1 for the implicit scene
     SmallMap<StateInfo> states;
+    /// A human's character (its gesture catalog), when one could be loaded.
+    std::shared_ptr<const anim::Character> character;
+    QString characterName;
 };
 
 inline bool parseNumber(QStringView s, double *out = nullptr)
@@ -306,6 +311,10 @@ private:
     void checkTaskNames(const QList<std::pair<QStringView, Span>> &names);
 
     void checkEventRef(const EventRef &r);
+    /// The gesture of a gesture or posture command in its entity's catalog, or null (no
+    /// catalog, or no such gesture: reported by checkArgument).
+    const anim::Verb *gestureOf(const script::Command &c) const;
+    void checkGestureArguments(const EntityInfo &target, const script::Command &c);
 
     void quoteFix(Diagnostic &d, const Value &v);
 

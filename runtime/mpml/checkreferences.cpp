@@ -118,10 +118,22 @@ void Checker::checkEventRef(const EventRef &r)
                 related(d, c.args.first().value.span, QStringLiteral("the utterance"));
         }
     } else if (command == u"gesture" || command == u"posture") {
-        if (r.isNumericIndex() && r.numericIndex() < 1)
+        if (r.isNumericIndex() && r.numericIndex() < 1) {
             error(r.indexSpan, QStringLiteral("invalid-subaction"),
                   QStringLiteral("gesture phases are numbered from 1"));
-        // Phase names are checked against the gesture catalog once characters load.
+            return;
+        }
+        const anim::Verb *verb = gestureOf(*target.command);
+        if (!verb) return;
+        QStringList phases;
+        for (const anim::Phase &p : verb->phases())
+            phases << QString::fromStdString(p.name);
+        const QString gesture = QString::fromStdString(verb->name());
+        if (r.isNumericIndex() ? r.numericIndex() > phases.size() : !phases.contains(r.index.toString()))
+            error(r.indexSpan, QStringLiteral("invalid-subaction"),
+                  QStringLiteral("'%1' performs %2, whose phases are %3; there is no phase '%4'%5")
+                      .arg(r.name, gesture, phases.join(", "), r.index,
+                           r.isNumericIndex() ? QString() : didYouMean(r.index, phases)));
     } else {
         error(r.span, QStringLiteral("invalid-subaction"),
               QStringLiteral("only speech and gesture actions have subactions; '%1' is %2")
@@ -213,6 +225,7 @@ const lang::CommandSpec *Checker::checkCommand(const Element &e, const script::C
     for (qsizetype i = 0; i < std::min(positional.size(), spec->args.size()); ++i)
         checkArgument(*target, *spec, spec->args[i], positional[i]->value);
 
+    if (c.name == u"gesture" || c.name == u"posture") checkGestureArguments(*target, c);
     if (c.name == u"setStateParameter" && positional.size() >= 2)
         checkSetState(*target, c, *positional[0], *positional[1],
                       positional.size() >= 3 ? positional[2] : nullptr);
@@ -234,6 +247,17 @@ void Checker::checkArgument(const EntityInfo &target, const lang::CommandSpec &c
         if (v.kind != Value::Kind::String) {
             Diagnostic &d = wrong(QStringLiteral("a string in quotes"));
             if (identifier) quoteFix(d, v);
+        } else if (spec.type == ArgType::GestureRef && target.character &&
+                   target.character->findGesture(v.text.toString().toStdString()) < 0) {
+            QStringList gestures;
+            for (int k = 0; k < target.character->gestureCount(); ++k)
+                gestures << QString::fromStdString(target.character->verb(k)->name());
+            Diagnostic &d = error(v.span, QStringLiteral("unknown-gesture"),
+                                  QStringLiteral("%1's character '%2' has no gesture '%3'%4; it has %5")
+                                      .arg(target.name, target.characterName, v.text,
+                                           didYouMean(v.text, gestures), gestures.join(", ")));
+            if (const QString best = closestMatch(v.text, gestures); !best.isEmpty())
+                renameFix(d, QStringLiteral("Change to '%1'").arg(best), {v.span}, QStringLiteral("\"%1\"").arg(best));
         } else if (!spec.enumValues.isEmpty() && !spec.enumValues.contains(v.text)) {
             wrong(QStringLiteral("one of %1%2")
                       .arg(spec.enumValues.join(QStringLiteral(", ")),
@@ -431,6 +455,42 @@ Type Checker::checkExpr(const script::ExprTree &tree, int index)
     }
     }
     return Type::Unknown;
+}
+
+const anim::Verb *Checker::gestureOf(const script::Command &c) const
+{
+    const EntityInfo *target = entity(c.entity);
+    if (!target || !target->character || c.args.isEmpty() || !c.args.first().name.isEmpty()) return nullptr;
+    const int g = target->character->findGesture(c.args.first().value.text.toString().toStdString());
+    return g < 0 ? nullptr : target->character->verb(g).get();
+}
+
+void Checker::checkGestureArguments(const EntityInfo &target, const script::Command &c)
+{
+    const anim::Verb *verb = gestureOf(c);
+    if (!verb) return;
+    const auto &dims = verb->definition().adverbs;
+    QStringList adverbs;
+    for (const anim::AdverbDimension &d : dims) adverbs << QString::fromStdString(d.name);
+    for (const script::Argument &a : c.args) {
+        if (a.name.isEmpty() || a.name == u"interrupt" || a.name == u"repeat" || a.name == u"variant") continue;
+        const qsizetype d = adverbs.indexOf(a.name.toString());
+        if (d < 0) {
+            error(a.nameSpan, QStringLiteral("unknown-adverb"),
+                  QStringLiteral("gesture '%1' of %2 has no adverb '%3'%4; %5")
+                      .arg(QString::fromStdString(verb->name()), target.name, a.name, didYouMean(a.name, adverbs),
+                           adverbs.isEmpty() ? QStringLiteral("it has none")
+                                             : QStringLiteral("it has ") + adverbs.join(", ")));
+        } else if (a.value.kind == Value::Kind::Number &&
+                   (a.value.number < dims[size_t(d)].min || a.value.number > dims[size_t(d)].max)) {
+            add(Severity::Warning, a.value.span, QStringLiteral("adverb-range"),
+                QStringLiteral("adverb '%1' of '%2' ranges over [%3, %4]; %5 is clamped to the nearer end")
+                    .arg(a.name, QString::fromStdString(verb->name()))
+                    .arg(double(dims[size_t(d)].min))
+                    .arg(double(dims[size_t(d)].max))
+                    .arg(a.value.number));
+        }
+    }
 }
 
 } // namespace mpml3d::detail

@@ -1,5 +1,9 @@
 #include "validator.h"
 
+#include "formats/characterloader.h"
+
+#include <QFileInfo>
+
 #include "checker.h"
 
 namespace mpml3d {
@@ -289,7 +293,24 @@ void Checker::checkEntityChildren(const Element &e, EntityInfo &info)
 {
     const QString typeName = info.type ? info.type->name : QString();
     if (info.type && info.type->usesResource && m_options.resources) {
-        if (const Attribute *rp = e.attribute(QStringLiteral("resourcePath"))) {
+        // The character whose gestures the checks below know: the one found, or the
+        // default character that stands in (as the player does).
+        const Attribute *rp = e.attribute(QStringLiteral("resourcePath"));
+        QString folder = rp ? m_options.resources->findCharacter(rp->value.toString(), m_doc.fileName) : QString();
+        if (folder.isEmpty())
+            folder = m_options.resources->findCharacter(ResourceLocator::defaultCharacterName(), m_doc.fileName);
+        if (!folder.isEmpty() && typeName == u"human") {
+            formats::FormatErrors errors;
+            if (auto loaded = formats::sharedCharacter(folder, errors)) {
+                info.character = loaded->character;
+                info.characterName = QFileInfo(folder).fileName();
+            } else if (!errors.isEmpty()) {
+                add(Severity::Warning, rp ? rp->valueSpan : e.nameSpan, QStringLiteral("character-load"),
+                    QStringLiteral("the character in %1 cannot be loaded, so its gestures are not checked: %2")
+                        .arg(folder, errors.first().toString()));
+            }
+        }
+        if (rp) {
             if (m_options.resources->findCharacter(rp->value.toString(), m_doc.fileName)
                     .isEmpty()) {
                 QStringList looked{QStringLiteral("beside the script")};
@@ -385,6 +406,30 @@ void Checker::checkEntityChildren(const Element &e, EntityInfo &info)
                   QStringLiteral("adverbs are numbers, but '%1' is a %2 parameter")
                       .arg(p->value, lang::stateTypeName(it->type)));
         }
+        // The gesture and adverb, against the character's catalog.
+        const Attribute *g = child.attribute(QStringLiteral("gesture"));
+        const Attribute *a = child.attribute(QStringLiteral("adverb"));
+        if (!info.character || !g) continue;
+        QStringList gestures;
+        for (int k = 0; k < info.character->gestureCount(); ++k)
+            gestures << QString::fromStdString(info.character->verb(k)->name());
+        const int gi = info.character->findGesture(g->value.toString().toStdString());
+        if (gi < 0) {
+            error(g->valueSpan, QStringLiteral("unknown-gesture"),
+                  QStringLiteral("the character '%1' has no gesture '%2'%3; it has %4")
+                      .arg(info.characterName, g->value, didYouMean(g->value, gestures), gestures.join(", ")));
+            continue;
+        }
+        if (!a) continue;
+        QStringList adverbs;
+        for (const anim::AdverbDimension &d : info.character->verb(gi)->definition().adverbs)
+            adverbs << QString::fromStdString(d.name);
+        if (!adverbs.contains(a->value.toString()))
+            error(a->valueSpan, QStringLiteral("unknown-adverb"),
+                  QStringLiteral("gesture '%1' has no adverb '%2'%3; %4")
+                      .arg(g->value, a->value, didYouMean(a->value, adverbs),
+                           adverbs.isEmpty() ? QStringLiteral("it has none")
+                                             : QStringLiteral("it has ") + adverbs.join(", ")));
     }
 }
 
