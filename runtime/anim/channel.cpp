@@ -19,6 +19,7 @@ GestureChannel::GestureChannel(std::shared_ptr<const Character> character) : m_c
         std::sort(m_secondaryJoints.begin(), m_secondaryJoints.end());
         m_secondaryJoints.erase(std::unique(m_secondaryJoints.begin(), m_secondaryJoints.end()),
                                 m_secondaryJoints.end());
+        for (int j : m_secondaryJoints) m_secondaryRestInverse.push_back(glm::conjugate(rest.rotations[size_t(j)]));
     }
 }
 
@@ -477,9 +478,9 @@ void GestureChannel::compose()
     if (!m_secondaryOn || !secondary) return;
     const float t = float(std::fmod(m_time, double(secondary->duration)));
     sampleClip(*secondary, t, m_secondaryCursor, m_secondaryPose);
-    for (int j : m_secondaryJoints) {
-        const size_t i = size_t(j);
-        m_pose.rotations[i] = m_primary.rotations[i] * (glm::inverse(rest.rotations[i]) * m_secondaryPose.rotations[i]);
+    for (size_t k = 0; k < m_secondaryJoints.size(); ++k) {
+        const size_t i = size_t(m_secondaryJoints[k]);
+        m_pose.rotations[i] = m_primary.rotations[i] * (m_secondaryRestInverse[k] * m_secondaryPose.rotations[i]);
         m_pose.translations[i] += m_secondaryPose.translations[i] - rest.translations[i];
     }
 }

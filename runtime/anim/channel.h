@@ -156,6 +156,7 @@ private:
     bool m_targetIsStart = false; ///< the running transition goes to keytime 0, not the performing phase
     ClipCursor m_secondaryCursor;
     std::vector<int> m_secondaryJoints;
+    std::vector<glm::quat> m_secondaryRestInverse; ///< per secondary joint
 };
 
 } // namespace mpml3d::anim

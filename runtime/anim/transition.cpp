@@ -49,14 +49,15 @@ float rotationChannelDuration(const glm::quat &from, const glm::vec3 &fromVeloci
     // The first and last legs of the control polygon are the turns by a third of each
     // velocity: their angles are the velocities' lengths over 3 (as arcs, at most pi).
     auto arc = [](float angle) {
-        angle = std::fmod(angle, 2 * float(M_PI));
+        if (angle > 2 * float(M_PI)) angle = std::fmod(angle, 2 * float(M_PI));
         return std::min(angle, 2 * float(M_PI) - angle);
     };
     const glm::quat b0 = from, b3 = alignTo(from, to);
     const glm::quat b1 = b0 * rotationVector(fromVelocity / 3.0f);
     const glm::quat b2 = b3 * rotationVector(-toVelocity / 3.0f);
-    const float polygon = arc(glm::length(fromVelocity) / 3) + angleBetween(b1, b2) + arc(glm::length(toVelocity) / 3);
-    const float chord = angleBetween(b0, b3);
+    const float polygon =
+        arc(glm::length(fromVelocity) / 3) + angleBetweenFast(b1, b2) + arc(glm::length(toVelocity) / 3);
+    const float chord = angleBetweenFast(b0, b3);
     return (polygon + chord) / 2 * rate;
 }
 
@@ -157,7 +158,7 @@ Transition Transition::generate(const Skeleton &skeleton, const Configuration &s
     } else {
         for (const RotationCurve &c : tr.m_rotations) tr.m_longest = std::max(tr.m_longest, c.d);
         for (const TranslationCurve &c : tr.m_translations) tr.m_longest = std::max(tr.m_longest, c.d);
-        tr.m_duration = std::max(tr.m_longest, settings.minDuration);
+        tr.m_duration = std::clamp(tr.m_longest, settings.minDuration, std::max(settings.minDuration, settings.maxDuration));
     }
     const float scale = std::max(settings.durationScale, 1e-3f);
     tr.m_duration = std::max(tr.m_duration * scale, 1e-3f);
@@ -201,11 +202,12 @@ void Transition::fit()
             // L(u) = slerp(qs, qe, u) = qs exp(u omega / 2): constant body-frame velocity
             // omega per unit of normalized time. The offsets' inner control points make
             // T'(0) = ws D and T'(1) = we D (5.9, 5.10 with F over the fraction f).
-            c.omega = rotationVectorOf(glm::inverse(qs) * qe);
+            c.omega = rotationVectorOfFast(glm::conjugate(qs) * qe);
             c.lead = (ws * D - c.omega) * (c.f / 3);
             c.trail = -(we * D - c.omega) * (c.f / 3);
         }
         alignChain(c.b);
+        for (int k = 0; k < 3; ++k) c.legs[k] = SlerpCoefficients::of(c.b[k], c.b[k + 1]);
         if (m_variant == TransitionVariant::Inertialization) {
             // Offset of the source from the target, in the target's frame, and its rate of
             // change from both junction velocities (one-sided difference over h).
@@ -303,7 +305,12 @@ void Transition::evaluate(float t, Pose &out) const
         for (const TranslationCurve &c : m_translations) out.translations[size_t(c.joint)] = compound(c, u);
         return;
     }
-    for (const RotationCurve &c : m_rotations) out.rotations[size_t(c.joint)] = bezier(c.b, u);
+    for (const RotationCurve &c : m_rotations) {
+        // De Casteljau (5.8) with the first level's coefficients computed at fit time.
+        const glm::quat p01 = slerpFast(c.b[0], c.b[1], c.legs[0], u), p12 = slerpFast(c.b[1], c.b[2], c.legs[1], u),
+                        p23 = slerpFast(c.b[2], c.b[3], c.legs[2], u);
+        out.rotations[size_t(c.joint)] = slerpDirected(slerpDirected(p01, p12, u), slerpDirected(p12, p23, u), u);
+    }
     for (const TranslationCurve &c : m_translations) out.translations[size_t(c.joint)] = bezier(c.b, u);
 }
 

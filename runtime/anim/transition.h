@@ -1,5 +1,6 @@
 #pragma once
 
+#include "quat.h"
 #include "skeleton.h"
 
 #include <optional>
@@ -37,6 +38,8 @@ struct TransitionSettings
     float translationRate = 1.5f;  ///< s_d of eq. 5.4 for translations, seconds per metre
     float lengthRate = 1.6f;       ///< s_d^- of eq. 5.5, seconds^(1/2) per metre^(1/2)
     float minDuration = 0.08f;     ///< lower bound of d_max (seconds), before the scale
+    float maxDuration = 2.0f;      ///< upper bound of d_max (seconds), before the scale: a
+                                   ///< far jump (a root moved metres) does not crawl
 };
 
 /// The cubic curve of one joint's rotation or translation between the junctions.
@@ -52,6 +55,8 @@ struct ChannelCurve
     // Transition): L's body-frame velocity per unit of normalized time, and the inner
     // control points of the two offset curves.
     glm::vec3 omega{0.0f}, lead{0.0f}, trail{0.0f};
+    /// Rotations: slerp coefficients of the control point pairs (b0 b1, b1 b2, b2 b3).
+    SlerpCoefficients legs[3];
     // Inertialization: offset axis (or direction), initial offset, velocity and blend time.
     glm::vec3 axis{0.0f};
     float x0 = 0, v0 = 0, t1 = 0;

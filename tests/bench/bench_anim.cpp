@@ -250,9 +250,10 @@ void BM_Frame(benchmark::State &state)
         c->setSettings(s);
         GestureRequest first;
         first.gesture = ch.findGesture("blend3");
-        first.repeat = !inTransition;
         c->play(first);
-        for (int f = 0; f < 30; ++f) c->update(1.0f / 60);
+        // Into the gesture (a clip that does not start at rest is joined by a transition).
+        for (int f = 0; f < 600 && (f < 30 || c->state() != GestureChannel::State::Gesture); ++f)
+            c->update(1.0f / 60);
         if (inTransition) {
             GestureRequest next = first;
             next.interrupt = true;
@@ -263,12 +264,16 @@ void BM_Frame(benchmark::State &state)
     };
     auto channel = fresh();
     std::vector<glm::mat4> model, skin;
+    // Playing: steps of 1/6000 s, so that the gesture lasts 100 times as many frames
+    // between restarts (the work per frame does not depend on the step).
+    const float dt = inTransition ? 1.0f / 60 : 1.0f / 6000;
     for (auto _ : state) {
-        channel->update(1.0f / 60);
+        channel->update(dt);
         localToModel(ch.skeleton(), channel->pose(), model);
         skinningMatrices(model, ch.inverseBind(), skin);
         benchmark::DoNotOptimize(skin.data());
-        if (inTransition && channel->state() != GestureChannel::State::Transition) {
+        const auto wanted = inTransition ? GestureChannel::State::Transition : GestureChannel::State::Gesture;
+        if (channel->state() != wanted) {
             state.PauseTiming();
             channel = fresh();
             state.ResumeTiming();
