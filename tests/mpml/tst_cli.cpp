@@ -1,4 +1,5 @@
-// `mpml3d check`, `schema` and `reference` as a shell script or an editor calls them.
+// `mpml3d check`, `schema`, `reference`, `run` and `anim` as a shell script or an editor
+// calls them.
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -32,6 +33,7 @@ private slots:
     void usageErrors();
     void schemaAndReference();
     void runWritesTheTrace();
+    void animInspects();
 };
 
 void TestCli::checkCleanExitsZero()
@@ -145,6 +147,54 @@ void TestCli::runWritesTheTrace()
     QVERIFY2(c.err.contains(
                  "bad.txt:1:1: error: user has no state 'atention' (did you mean 'attention'?)"),
              c.err.constData());
+}
+
+void TestCli::animInspects()
+{
+    const QString catalog = QStringLiteral(MPML3D_SOURCE_DIR "/resources/characters/mannequin");
+    // Weights: one line per sample, summing to 1; at a sample's position that sample alone.
+    const Run w = run({QStringLiteral("anim"), QStringLiteral("weights"), catalog, QStringLiteral("beat"),
+                       QStringLiteral("0.3"), QStringLiteral("0.7")});
+    QCOMPARE(w.exitCode, 0);
+    double sum = 0;
+    int samples = 0;
+    for (const QByteArray &line : w.out.split('\n'))
+        if (line.contains(".anim.xml")) {
+            sum += line.split('\t').first().toDouble();
+            ++samples;
+        }
+    QCOMPARE(samples, 4);
+    QVERIFY(std::abs(sum - 1) < 1e-4);
+    const Run corner = run({QStringLiteral("anim"), QStringLiteral("weights"), catalog, QStringLiteral("beat"),
+                            QStringLiteral("speed=1"), QStringLiteral("amplitude=1")});
+    QVERIFY2(corner.out.contains("1\tanimations/beat_fast_large.anim.xml"), corner.out.constData());
+    // A transition: d_max, per channel d_i and control points; the CSV has its header.
+    QTemporaryDir dir;
+    const QString csv = dir.filePath(QStringLiteral("tr.csv"));
+    const Run t = run({QStringLiteral("anim"), QStringLiteral("transition"), catalog, QStringLiteral("--from"),
+                       QStringLiteral("beat@0.5"), QStringLiteral("--to"), QStringLiteral("point"),
+                       QStringLiteral("--variant"), QStringLiteral("C1ALS"), QStringLiteral("--csv"), csv});
+    QCOMPARE(t.exitCode, 0);
+    QVERIFY(t.out.contains("variant C1ALS, d_max "));
+    QVERIFY(t.out.contains("d_i ") && t.out.contains("b0..b3"));
+    QFile f(csv);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QVERIFY(f.readLine().startsWith("t,joint,channel,c0,c1,c2,c3,d0,d1,d2"));
+    // A trigger session: queue, interrupt, stop; the same run twice gives the same output.
+    const QStringList session{QStringLiteral("anim"), QStringLiteral("trigger"), catalog,
+                              QStringLiteral("beat@0; invite@0.5!; stop@1.2")};
+    const Run a = run(session), b = run(session);
+    QCOMPARE(a.exitCode, 0);
+    QCOMPARE(a.out, b.out);
+    QVERIFY2(a.out.contains("0.5      gesture.end beat#1 (interrupted)"), a.out.constData());
+    QVERIFY(a.out.contains("transition.begin C1AL") && a.out.contains("-> rest"));
+    // Mistakes are named with what exists.
+    const Run bad = run({QStringLiteral("anim"), QStringLiteral("trigger"), catalog, QStringLiteral("bet@0")});
+    QCOMPARE(bad.exitCode, 1);
+    QVERIFY2(bad.err.contains("column 1: unknown gesture 'bet'"), bad.err.constData());
+    const Run syntax = run({QStringLiteral("anim"), QStringLiteral("trigger"), catalog, QStringLiteral("beat 0")});
+    QCOMPARE(syntax.exitCode, 1);
+    QVERIFY2(syntax.err.contains("expected '@TIME'"), syntax.err.constData());
 }
 
 QTEST_GUILESS_MAIN(TestCli)
