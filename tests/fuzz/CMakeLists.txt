@@ -1,4 +1,4 @@
-# The script fuzzer, built by the asan preset (clang, libFuzzer, ASan + UBSan). CTest
+# The fuzzers, built by the asan preset (clang, libFuzzer, ASan + UBSan). CTest
 # runs it for a bounded time, seeded from the golden cases and the examples; a crash,
 # a leak, a hang (-timeout) or a sanitizer report fails the test.
 if(NOT MPML3D_FUZZ)
@@ -17,5 +17,21 @@ add_test(NAME fuzz_script
            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/fuzz-work
            -DSECONDS=${MPML3D_FUZZ_SECONDS}
            -DRUNS=${MPML3D_FUZZ_RUNS}
+           -DKIND=script
            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
 set_tests_properties(fuzz_script PROPERTIES TIMEOUT 120 LABELS fuzz)
+
+# The native formats' readers, seeded from the default character's small files.
+add_executable(fuzz_formats fuzz_formats.cpp)
+target_link_libraries(fuzz_formats PRIVATE mpml3d::formats mpml3d::warnings)
+target_link_options(fuzz_formats PRIVATE -fsanitize=fuzzer)
+add_test(NAME fuzz_formats
+         COMMAND ${CMAKE_COMMAND}
+           -DFUZZER=$<TARGET_FILE:fuzz_formats>
+           -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/fuzz-formats-work
+           -DSECONDS=${MPML3D_FUZZ_SECONDS}
+           -DRUNS=${MPML3D_FUZZ_RUNS}
+           -DKIND=formats
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
+set_tests_properties(fuzz_formats PROPERTIES TIMEOUT 120 LABELS fuzz)

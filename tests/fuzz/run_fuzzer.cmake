@@ -1,21 +1,47 @@
 # Seeds a fresh corpus from the golden cases and the examples, then fuzzes for SECONDS.
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR}/corpus ${WORK_DIR}/seeds ${WORK_DIR}/artifacts)
-file(GLOB _cases ${SOURCE_DIR}/tests/mpml/cases/*/script.mpml3d)
-file(GLOB _examples ${SOURCE_DIR}/examples/*.mpml3d)
-# Inputs that once crashed; they stay in the seeds.
-file(GLOB _regressions ${SOURCE_DIR}/tests/fuzz/regressions/*)
-set(_i 0)
-foreach(_f IN LISTS _cases _examples _regressions)
-  math(EXPR _i "${_i} + 1")
-  file(COPY_FILE ${_f} ${WORK_DIR}/seeds/seed${_i}.mpml3d)
-endforeach()
+if(KIND STREQUAL "formats")
+  # Each seed is the format's number (0 mesh, 1 animation, 2 model, 3 gestures) and a file.
+  set(_dir ${SOURCE_DIR}/resources/characters/mannequin)
+  file(GLOB _anims ${_dir}/animations/*.anim.xml)
+  list(SUBLIST _anims 0 6 _anims)
+  set(_i 0)
+  foreach(_pair IN ITEMS "0|${_dir}/mannequin.pupils.mesh.xml" "0|${_dir}/mannequin.irises.mesh.xml"
+                         "2|${_dir}/mannequin.model.xml" "3|${_dir}/gestures.xml")
+    string(REPLACE "|" ";" _p "${_pair}")
+    list(GET _p 0 _k)
+    list(GET _p 1 _f)
+    math(EXPR _i "${_i} + 1")
+    file(READ ${_f} _text)
+    file(WRITE ${WORK_DIR}/seeds/seed${_i}.xml "${_k}${_text}")
+  endforeach()
+  foreach(_f IN LISTS _anims)
+    math(EXPR _i "${_i} + 1")
+    file(READ ${_f} _text)
+    file(WRITE ${WORK_DIR}/seeds/seed${_i}.xml "1${_text}")
+  endforeach()
+  set(_dict "")
+  set(_maxlen 65536)
+else()
+  file(GLOB _cases ${SOURCE_DIR}/tests/mpml/cases/*/script.mpml3d)
+  file(GLOB _examples ${SOURCE_DIR}/examples/*.mpml3d)
+  # Inputs that once crashed; they stay in the seeds.
+  file(GLOB _regressions ${SOURCE_DIR}/tests/fuzz/regressions/*)
+  set(_i 0)
+  foreach(_f IN LISTS _cases _examples _regressions)
+    math(EXPR _i "${_i} + 1")
+    file(COPY_FILE ${_f} ${WORK_DIR}/seeds/seed${_i}.mpml3d)
+  endforeach()
+  set(_dict -dict=${SOURCE_DIR}/tests/fuzz/mpml3d.dict)
+  set(_maxlen 16384)
+endif()
 execute_process(
   # A fixed seed and a run count make the run repeatable: CI explores the same inputs
   # as a developer's machine; the time limit only caps a slow machine.
   COMMAND ${FUZZER} -seed=1 -runs=${RUNS} -max_total_time=${SECONDS} -timeout=10
-          -rss_limit_mb=2048 -max_len=16384
-          -dict=${SOURCE_DIR}/tests/fuzz/mpml3d.dict -artifact_prefix=${WORK_DIR}/artifacts/
+          -rss_limit_mb=2048 -max_len=${_maxlen}
+          ${_dict} -artifact_prefix=${WORK_DIR}/artifacts/
           -print_final_stats=1 ${WORK_DIR}/corpus ${WORK_DIR}/seeds
   RESULT_VARIABLE _rc)
 if(NOT _rc EQUAL 0)
