@@ -31,6 +31,7 @@ set(CMAKE_AUTOMOC OFF)
 enable_testing()
 
 add_subdirectory(runtime)
+add_subdirectory(viewport)
 add_subdirectory(app)
 add_subdirectory(tests)
 add_subdirectory(resources/generator)

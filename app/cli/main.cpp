@@ -1,5 +1,6 @@
 // mpml3d: check, inspect and (in later versions) run MPML3D presentations headless.
 #include "anim.h"
+#include "render.h"
 #include "formats/importer.h"
 #include "mpml/diagnostic.h"
 #include "mpml/reference.h"
@@ -34,6 +35,9 @@ const char *const kUsage =
     "  anim weights|sample|transition|trigger CATALOG ...\n"
     "                                       inspect gesture catalogs and the animation\n"
     "                                       engine (mpml3d anim help)\n"
+    "  render FILE --at T1,T2 --out DIR [--input IN] [--size WxH]\n"
+    "                                       frames of a presentation as PNG (OpenGL;\n"
+    "                                       headless under Xvfb: xvfb-run -a mpml3d ...)\n"
     "  schema                               print the XML Schema of the dialect\n"
     "  reference                            print the language reference (Markdown)\n"
     "  help                                 this text\n";
@@ -221,6 +225,8 @@ int import(const QStringList &args)
 
 int main(int argc, char **argv)
 {
+    // Rendering needs a QGuiApplication (OpenGL); everything else stays GUI-free.
+    if (argc > 1 && QByteArrayView(argv[1]) == "render") return cli::render(argc, argv);
     QCoreApplication app(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("mpml3d"));
     QStringList args = app.arguments().mid(1);

@@ -71,6 +71,8 @@ public:
     /// entity's pose now.
     const anim::GestureChannel *body(const QString &entity) const;
     anim::GestureChannel *body(const QString &entity);
+    /// Where an entity stands (its `position` property, metres), the origin if it has none.
+    glm::vec3 entityPosition(const QString &entity) const { return m_positions.value(entity, glm::vec3(0.0f)); }
     /// The character (model and engine data) of a human entity, nullptr if it has none.
     std::shared_ptr<const formats::LoadedCharacter> character(const QString &entity) const;
 
@@ -129,6 +131,7 @@ private:
     std::vector<Channel> m_channels;
     std::vector<Body> m_bodies;
     QHash<QString, int> m_bodyOf; ///< entity name -> body
+    QHash<QString, glm::vec3> m_positions;
     QHash<QString, int> m_byName;     ///< activity names -> activity
     QHash<int, int> m_ofElement;      ///< element -> activity
     QHash<QString, int> m_managerOf;  ///< entity name -> manager

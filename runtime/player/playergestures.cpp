@@ -17,6 +17,14 @@ void Player::loadBodies()
     const ResourceLocator &resources = m_options.resources ? *m_options.resources : fallback;
     for (int i : m_doc->elementsNamed(QStringLiteral("Entity"))) {
         const Element &e = m_doc->element(i);
+        for (int c : e.children)
+            if (m_doc->element(c).is(ElementKind::Property) &&
+                m_doc->element(c).attributeValue(QStringLiteral("name")) == u"position") {
+                const QStringList xyz = m_doc->element(c).text.trimmed().toString().split(u' ', Qt::SkipEmptyParts);
+                if (xyz.size() == 3)
+                    m_positions.insert(e.attributeValue(QStringLiteral("name")),
+                                       glm::vec3(xyz[0].toFloat(), xyz[1].toFloat(), xyz[2].toFloat()));
+            }
         if (e.attributeValue(QStringLiteral("type")) != u"human") continue;
         QString resourcePath = e.attributeValue(QStringLiteral("resourcePath"));
         for (int c : e.children)

@@ -1,0 +1,6 @@
+# Rendering needs an OpenGL context: under Xvfb with Mesa (installed by setup.sh).
+add_executable(tst_render tst_render.cpp)
+set_target_properties(tst_render PROPERTIES AUTOMOC ON)
+target_link_libraries(tst_render PRIVATE mpml3d::viewport Qt6::Test mpml3d::warnings)
+find_program(XVFB_RUN xvfb-run REQUIRED)
+add_test(NAME tst_render COMMAND ${XVFB_RUN} -a $<TARGET_FILE:tst_render>)

@@ -1,0 +1,132 @@
+// The offscreen renderer draws the player's poses: under Xvfb with Mesa's software OpenGL.
+#include "anim/skeleton.h"
+#include "mpml/resources.h"
+#include "mpml/validator.h"
+#include "player/player.h"
+#include "viewport/playerscene.h"
+
+#include <QGuiApplication>
+#include <QImage>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+using namespace mpml3d;
+
+class TestRender : public QObject
+{
+    Q_OBJECT
+
+    std::shared_ptr<const Document> load(const QByteArray &script)
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("s.mpml3d"));
+        QFile f(path);
+        if (!f.open(QIODevice::WriteOnly)) return nullptr;
+        f.write(script);
+        f.close();
+        const ResourceLocator resources;
+        const CheckResult r = checkFile(path, &resources);
+        return hasErrors(r.diagnostics) ? nullptr : r.document;
+    }
+
+    static QByteArray script(const char *actions)
+    {
+        return QByteArray("<MPML3D version=\"1.0\"><Head><Entities>"
+                          "<Entity type=\"human\" name=\"yuki\" resourcePath=\"mannequin\"/>"
+                          "</Entities></Head><Body startImmediately=\"t\"><Task name=\"t\"><Sequential>") +
+               actions + "</Sequential></Task></Body></MPML3D>";
+    }
+
+    /// Where a model-space point of the first character lands in the image.
+    static QPoint project(const viewport::PlayerScene &scene, const viewport::Camera &camera, QSize size,
+                          const glm::vec3 &p)
+    {
+        const glm::vec4 clip = camera.projection(float(size.width()) / float(size.height())) * camera.view() *
+                               scene.characters.front().model * glm::vec4(p, 1.0f);
+        const glm::vec3 ndc = glm::vec3(clip) / clip.w;
+        return {int((ndc.x * 0.5f + 0.5f) * float(size.width())), int((0.5f - ndc.y * 0.5f) * float(size.height()))};
+    }
+
+    static bool covered(const QImage &withCharacter, const QImage &without, QPoint at, int radius = 2)
+    {
+        for (int dy = -radius; dy <= radius; ++dy)
+            for (int dx = -radius; dx <= radius; ++dx) {
+                const QPoint q = at + QPoint(dx, dy);
+                if (!withCharacter.rect().contains(q)) continue;
+                if (withCharacter.pixel(q) != without.pixel(q)) return true;
+            }
+        return false;
+    }
+
+private slots:
+    void rendersWhereTheJointsAre()
+    {
+        // The right hand of a pointing gesture, the head and the feet, projected from the
+        // pose the player computed, fall on pixels the character covers.
+        const auto doc = load(script("<Action>yuki.gesture(\"point\", direction=0.0, height=1.0)</Action>"));
+        QVERIFY(doc);
+        player::Player p(doc, player::Player::Options{});
+        p.start();
+        const QSize size(320, 400);
+        viewport::OffscreenRenderer renderer;
+        QString error;
+        QVERIFY2(renderer.create(size, &error), qPrintable(error));
+        viewport::PlayerScene scene = viewport::PlayerScene::of(p);
+        QCOMPARE(scene.characters.size(), size_t(1));
+        const viewport::Camera camera = viewport::Camera::framing(scene.min, scene.max, 320.0f / 400.0f);
+        const QImage empty = renderer.render({}, camera);
+        for (int f = 0; f < 60; ++f) p.step(); // 1 s: the stroke
+        scene = viewport::PlayerScene::of(p);
+        const QImage frame = renderer.render(scene.characters, camera);
+        QCOMPARE(frame.size(), size);
+        const anim::Character &ch = *scene.characters.front().character->character;
+        std::vector<glm::mat4> joints;
+        anim::localToModel(ch.skeleton(), p.body(QStringLiteral("yuki"))->pose(), joints);
+        for (const char *joint : {"hand_R", "index3_R", "head", "foot_L", "foot_R", "chest"}) {
+            const QPoint at = project(scene, camera, size, glm::vec3(joints[size_t(ch.skeleton().find(joint))][3]));
+            QVERIFY2(covered(frame, empty, at), qPrintable(QStringLiteral("%1 at %2,%3").arg(joint).arg(at.x()).arg(at.y())));
+        }
+        // Far from the character, the background is untouched.
+        QVERIFY(!covered(frame, empty, QPoint(5, 5)));
+        // The same pose renders the same image.
+        QCOMPARE(renderer.render(scene.characters, camera), frame);
+        QTemporaryDir out;
+        QVERIFY(frame.save(out.filePath(QStringLiteral("point.png"))));
+    }
+
+    void theImageFollowsThePose()
+    {
+        // Rest pose and the stroke of a wave differ where the arm moved, hardly below the
+        // waist (the secondary sway, which moves everything a little, is off).
+        const auto doc = load(script("<Action>yuki.gesture(\"wave\", amplitude=1.0)</Action>"));
+        QVERIFY(doc);
+        player::Player p(doc, player::Player::Options{});
+        p.body(QStringLiteral("yuki"))->setSecondaryEnabled(false); // only the gesture moves
+        p.start();
+        const QSize size(240, 320);
+        viewport::OffscreenRenderer renderer;
+        QString error;
+        QVERIFY2(renderer.create(size, &error), qPrintable(error));
+        viewport::PlayerScene rest = viewport::PlayerScene::of(p);
+        const viewport::Camera camera = viewport::Camera::framing(rest.min, rest.max, 240.0f / 320.0f);
+        const QImage a = renderer.render(rest.characters, camera);
+        for (int f = 0; f < 60; ++f) p.step();
+        const QImage b = renderer.render(viewport::PlayerScene::of(p).characters, camera);
+        int changedTop = 0, changedBottom = 0;
+        for (int y = 0; y < size.height(); ++y)
+            for (int x = 0; x < size.width(); ++x)
+                if (a.pixel(x, y) != b.pixel(x, y)) (y < size.height() / 2 ? changedTop : changedBottom)++;
+        QVERIFY2(changedTop > 500, qPrintable(QString::number(changedTop)));
+        QVERIFY2(changedBottom < changedTop / 4, qPrintable(QString("%1 %2").arg(changedTop).arg(changedBottom)));
+    }
+};
+
+int main(int argc, char **argv)
+{
+    QGuiApplication app(argc, argv);
+    TestRender t;
+    return QTest::qExec(&t, argc, argv);
+}
+#include "tst_render.moc"

@@ -1,0 +1,18 @@
+# The renderer: OpenGL 3.3 core through Qt (Gui, OpenGL). It draws what the runtime
+# computed and nothing else.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Gui OpenGL)
+add_library(mpml3d_viewport STATIC
+  scenerenderer.cpp scenerenderer.h
+  playerscene.cpp playerscene.h
+)
+qt_add_resources(mpml3d_viewport shaders
+  PREFIX /shaders
+  BASE ${PROJECT_SOURCE_DIR}/resources/shaders
+  FILES
+    ${PROJECT_SOURCE_DIR}/resources/shaders/character.vert
+    ${PROJECT_SOURCE_DIR}/resources/shaders/character.frag
+    ${PROJECT_SOURCE_DIR}/resources/shaders/floor.vert
+    ${PROJECT_SOURCE_DIR}/resources/shaders/floor.frag)
+add_library(mpml3d::viewport ALIAS mpml3d_viewport)
+target_include_directories(mpml3d_viewport PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mpml3d_viewport PUBLIC mpml3d::runtime Qt6::Gui Qt6::OpenGL PRIVATE mpml3d::warnings)

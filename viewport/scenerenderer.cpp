@@ -1,0 +1,250 @@
+#include "scenerenderer.h"
+
+#include "anim/skeleton.h"
+
+#include <QFile>
+#include <QImage>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QOpenGLFramebufferObject>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+static void initShaderResources() { Q_INIT_RESOURCE(shaders); }
+
+namespace mpml3d::viewport {
+
+glm::mat4 Camera::view() const { return glm::lookAt(eye, target, glm::vec3(0, 1, 0)); }
+
+glm::mat4 Camera::projection(float aspect) const
+{
+    const float distance = glm::length(eye - target);
+    return glm::perspective(glm::radians(fovY), aspect, std::max(0.01f, distance * 0.02f), distance * 20 + 10);
+}
+
+Camera Camera::framing(const glm::vec3 &min, const glm::vec3 &max, float aspect)
+{
+    Camera c;
+    const glm::vec3 centre = (min + max) * 0.5f, extent = max - min;
+    const float halfHeight = std::max(extent.y, extent.x / std::max(aspect, 0.1f)) * 0.5f * 1.12f;
+    const float distance = halfHeight / std::tan(glm::radians(c.fovY) * 0.5f) + extent.z * 0.5f;
+    c.target = centre;
+    c.eye = centre + glm::vec3(0, extent.y * 0.08f, distance);
+    return c;
+}
+
+namespace {
+
+QByteArray shaderSource(const char *name)
+{
+    QFile f(QStringLiteral(":/shaders/%1").arg(QLatin1String(name)));
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+bool build(QOpenGLShaderProgram &p, const char *vertex, const char *fragment, QString *error)
+{
+    if (!p.addShaderFromSourceCode(QOpenGLShader::Vertex, shaderSource(vertex)) ||
+        !p.addShaderFromSourceCode(QOpenGLShader::Fragment, shaderSource(fragment)) || !p.link()) {
+        if (error) *error = QStringLiteral("%1/%2: %3").arg(QLatin1String(vertex), QLatin1String(fragment), p.log());
+        return false;
+    }
+    return true;
+}
+
+float shininessOf(const std::string &material)
+{
+    if (material == "eyes" || material == "iris" || material == "pupil") return 60;
+    if (material == "skin") return 14;
+    if (material == "hair") return 6;
+    if (material == "shoes") return 24;
+    return 0;
+}
+
+} // namespace
+
+SceneRenderer::~SceneRenderer() = default;
+
+bool SceneRenderer::initialize(QString *error)
+{
+    initShaderResources();
+    if (!initializeOpenGLFunctions()) {
+        if (error) *error = QStringLiteral("OpenGL 3.3 core functions are not available");
+        return false;
+    }
+    if (!build(m_characterProgram, "character.vert", "character.frag", error) ||
+        !build(m_floorProgram, "floor.vert", "floor.frag", error))
+        return false;
+    const float corners[] = {-1, -1, 1, -1, 1, 1, -1, -1, 1, 1, -1, 1};
+    glGenVertexArrays(1, &m_floorVao);
+    glBindVertexArray(m_floorVao);
+    glGenBuffers(1, &m_floorVbo);
+    glBindBuffer(GL_ARRAY_BUFFER, m_floorVbo);
+    glBufferData(GL_ARRAY_BUFFER, sizeof corners, corners, GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glBindVertexArray(0);
+    m_ready = true;
+    return true;
+}
+
+void SceneRenderer::release()
+{
+    if (!m_ready) return;
+    for (auto &[character, meshes] : m_meshes)
+        for (GpuMesh &m : meshes) {
+            glDeleteVertexArrays(1, &m.vao);
+            glDeleteBuffers(1, &m.vbo);
+            glDeleteBuffers(1, &m.ibo);
+        }
+    m_meshes.clear();
+    glDeleteVertexArrays(1, &m_floorVao);
+    glDeleteBuffers(1, &m_floorVbo);
+    m_ready = false;
+}
+
+const std::vector<SceneRenderer::GpuMesh> &SceneRenderer::upload(const formats::LoadedCharacter &character)
+{
+    auto it = m_meshes.find(&character);
+    if (it != m_meshes.end()) return it->second;
+    std::vector<GpuMesh> out;
+    // Per vertex: position, normal (6 floats), four joint indices, four weights.
+    struct Vertex
+    {
+        float p[3], n[3];
+        std::uint32_t j[4];
+        float w[4];
+    };
+    for (const anim::Mesh &mesh : character.model->meshes) {
+        std::vector<Vertex> vertices(mesh.positions.size());
+        for (size_t v = 0; v < vertices.size(); ++v) {
+            Vertex &x = vertices[v];
+            for (int k = 0; k < 3; ++k) {
+                x.p[k] = mesh.positions[v][k];
+                x.n[k] = mesh.normals[v][k];
+            }
+            for (int k = 0; k < 4; ++k) {
+                x.j[k] = std::min<std::uint32_t>(mesh.joints[v][size_t(k)], kMaxJoints - 1);
+                x.w[k] = mesh.weights[v][k];
+            }
+        }
+        GpuMesh g;
+        g.color = mesh.color;
+        g.shininess = shininessOf(mesh.material);
+        g.indices = GLsizei(mesh.indices.size());
+        glGenVertexArrays(1, &g.vao);
+        glBindVertexArray(g.vao);
+        glGenBuffers(1, &g.vbo);
+        glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
+        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(Vertex)), vertices.data(), GL_STATIC_DRAW);
+        glEnableVertexAttribArray(0);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void *>(offsetof(Vertex, p)));
+        glEnableVertexAttribArray(1);
+        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void *>(offsetof(Vertex, n)));
+        glEnableVertexAttribArray(2);
+        glVertexAttribIPointer(2, 4, GL_UNSIGNED_INT, sizeof(Vertex), reinterpret_cast<void *>(offsetof(Vertex, j)));
+        glEnableVertexAttribArray(3);
+        glVertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void *>(offsetof(Vertex, w)));
+        glGenBuffers(1, &g.ibo);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * sizeof(std::uint32_t)),
+                     mesh.indices.data(), GL_STATIC_DRAW);
+        glBindVertexArray(0);
+        out.push_back(g);
+    }
+    return m_meshes.emplace(&character, std::move(out)).first->second;
+}
+
+void SceneRenderer::render(const std::vector<CharacterDraw> &characters, const Camera &camera, QSize size)
+{
+    if (!m_ready) return;
+    glViewport(0, 0, size.width(), size.height());
+    glClearColor(0.86f, 0.87f, 0.89f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    const float aspect = float(size.width()) / float(std::max(1, size.height()));
+    const glm::mat4 viewProjection = camera.projection(aspect) * camera.view();
+
+    m_floorProgram.bind();
+    glUniformMatrix4fv(m_floorProgram.uniformLocation("viewProjection"), 1, GL_FALSE, glm::value_ptr(viewProjection));
+    glUniform1f(m_floorProgram.uniformLocation("extent"), 8.0f);
+    glBindVertexArray(m_floorVao);
+    glDrawArrays(GL_TRIANGLES, 0, 6);
+
+    m_characterProgram.bind();
+    glUniformMatrix4fv(m_characterProgram.uniformLocation("viewProjection"), 1, GL_FALSE,
+                       glm::value_ptr(viewProjection));
+    glUniform3fv(m_characterProgram.uniformLocation("eye"), 1, glm::value_ptr(camera.eye));
+    const int skinning = m_characterProgram.uniformLocation("skinning");
+    const int model = m_characterProgram.uniformLocation("model");
+    const int color = m_characterProgram.uniformLocation("color");
+    const int shininess = m_characterProgram.uniformLocation("shininess");
+    for (const CharacterDraw &c : characters) {
+        if (!c.character || c.skinning.empty()) continue;
+        glUniformMatrix4fv(model, 1, GL_FALSE, glm::value_ptr(c.model));
+        glUniformMatrix4fv(skinning, GLsizei(std::min<size_t>(c.skinning.size(), kMaxJoints)), GL_FALSE,
+                           glm::value_ptr(c.skinning.front()));
+        for (const GpuMesh &m : upload(*c.character)) {
+            glUniform4fv(color, 1, glm::value_ptr(m.color));
+            glUniform1f(shininess, m.shininess);
+            glBindVertexArray(m.vao);
+            glDrawElements(GL_TRIANGLES, m.indices, GL_UNSIGNED_INT, nullptr);
+        }
+    }
+    glBindVertexArray(0);
+}
+
+OffscreenRenderer::OffscreenRenderer() = default;
+
+OffscreenRenderer::~OffscreenRenderer()
+{
+    if (m_context && m_surface && m_context->makeCurrent(m_surface.get())) {
+        if (m_renderer) m_renderer->release();
+        m_renderer.reset();
+        m_multisampled.reset();
+        m_resolved.reset();
+        m_context->doneCurrent();
+    }
+}
+
+bool OffscreenRenderer::create(QSize size, QString *error)
+{
+    QSurfaceFormat format;
+    format.setVersion(3, 3);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    format.setDepthBufferSize(24);
+    m_context = std::make_unique<QOpenGLContext>();
+    m_context->setFormat(format);
+    m_surface = std::make_unique<QOffscreenSurface>();
+    m_surface->setFormat(format);
+    m_surface->create();
+    if (!m_context->create() || !m_context->makeCurrent(m_surface.get())) {
+        if (error)
+            *error = QStringLiteral("no OpenGL 3.3 context (headless: run under Xvfb, e.g. xvfb-run -a mpml3d render ...)");
+        return false;
+    }
+    m_size = size;
+    QOpenGLFramebufferObjectFormat ms;
+    ms.setAttachment(QOpenGLFramebufferObject::CombinedDepthStencil);
+    ms.setSamples(4);
+    m_multisampled = std::make_unique<QOpenGLFramebufferObject>(size, ms);
+    m_resolved = std::make_unique<QOpenGLFramebufferObject>(size);
+    m_renderer = std::make_unique<SceneRenderer>();
+    return m_renderer->initialize(error);
+}
+
+QImage OffscreenRenderer::render(const std::vector<CharacterDraw> &characters, const Camera &camera)
+{
+    if (!m_renderer || !m_context->makeCurrent(m_surface.get())) return {};
+    m_multisampled->bind();
+    m_renderer->render(characters, camera, m_size);
+    m_multisampled->release();
+    QOpenGLFramebufferObject::blitFramebuffer(m_resolved.get(), m_multisampled.get());
+    return m_resolved->toImage(); // flipped: OpenGL rows run bottom-up
+}
+
+} // namespace mpml3d::viewport

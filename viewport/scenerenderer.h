@@ -1,0 +1,98 @@
+#pragma once
+
+#include "formats/characterloader.h"
+
+#include <QOpenGLFunctions_3_3_Core>
+#include <QOpenGLShaderProgram>
+#include <QSize>
+
+#include <glm/mat4x4.hpp>
+
+#include <map>
+#include <memory>
+#include <vector>
+
+class QImage;
+class QOffscreenSurface;
+class QOpenGLContext;
+class QOpenGLFramebufferObject;
+
+namespace mpml3d::viewport {
+
+/// A perspective camera looking from `eye` at `target`, y up.
+struct Camera
+{
+    glm::vec3 eye{0, 1.5f, 4}, target{0, 1, 0};
+    float fovY = 30; ///< degrees
+    glm::mat4 view() const;
+    glm::mat4 projection(float aspect) const;
+    /// The camera in front of (+z) the box, framing it with a margin.
+    static Camera framing(const glm::vec3 &min, const glm::vec3 &max, float aspect);
+};
+
+/// One character to draw: its meshes, where it stands and its skinning matrices (model
+/// space, one per joint, see anim::skinningMatrices).
+struct CharacterDraw
+{
+    std::shared_ptr<const formats::LoadedCharacter> character;
+    glm::mat4 model{1.0f};
+    std::vector<glm::mat4> skinning;
+};
+
+/// Draws characters with GPU linear blend skinning, lit by a soft studio light, on a floor
+/// with a grid. OpenGL 3.3 core; every call needs the context current that initialize()
+/// ran in. It draws what it is given and computes nothing of its own.
+class SceneRenderer : protected QOpenGLFunctions_3_3_Core
+{
+public:
+    SceneRenderer() = default;
+    ~SceneRenderer();
+    SceneRenderer(const SceneRenderer &) = delete;
+    SceneRenderer &operator=(const SceneRenderer &) = delete;
+
+    /// Compiles the shaders; false with the compiler's message in `error`.
+    bool initialize(QString *error);
+    /// Renders into the bound framebuffer of `size` pixels.
+    void render(const std::vector<CharacterDraw> &characters, const Camera &camera, QSize size);
+    /// Frees the GPU objects (the context must be current).
+    void release();
+
+    static constexpr int kMaxJoints = 64;
+
+private:
+    struct GpuMesh
+    {
+        GLuint vao = 0, vbo = 0, ibo = 0;
+        GLsizei indices = 0;
+        glm::vec4 color{1.0f};
+        float shininess = 0;
+    };
+    const std::vector<GpuMesh> &upload(const formats::LoadedCharacter &character);
+
+    bool m_ready = false;
+    QOpenGLShaderProgram m_characterProgram, m_floorProgram;
+    GLuint m_floorVao = 0, m_floorVbo = 0;
+    std::map<const formats::LoadedCharacter *, std::vector<GpuMesh>> m_meshes;
+};
+
+/// Renders frames without a window: its own context, an offscreen surface and a
+/// multisampled framebuffer. Needs a QGuiApplication and an OpenGL 3.3 implementation
+/// (Mesa's llvmpipe under Xvfb will do).
+class OffscreenRenderer
+{
+public:
+    OffscreenRenderer();
+    ~OffscreenRenderer();
+    bool create(QSize size, QString *error);
+    QImage render(const std::vector<CharacterDraw> &characters, const Camera &camera);
+    QSize size() const { return m_size; }
+
+private:
+    QSize m_size;
+    std::unique_ptr<QOpenGLContext> m_context;
+    std::unique_ptr<QOffscreenSurface> m_surface;
+    std::unique_ptr<QOpenGLFramebufferObject> m_multisampled, m_resolved;
+    std::unique_ptr<SceneRenderer> m_renderer;
+};
+
+} // namespace mpml3d::viewport
