@@ -13,14 +13,14 @@ PlayerScene PlayerScene::of(const player::Player &player)
     PlayerScene scene;
     bool first = true;
     for (const QString &entity : player.bodies()) {
-        const anim::GestureChannel *channel = player.body(entity);
+        const anim::Pose *pose = player.bodyPose(entity);
         auto loaded = player.character(entity);
-        if (!channel || !loaded) continue;
+        if (!pose || !loaded) continue;
         CharacterDraw d;
         d.character = loaded;
         d.model = glm::translate(glm::mat4(1.0f), player.entityPosition(entity));
         std::vector<glm::mat4> joints;
-        anim::localToModel(loaded->character->skeleton(), channel->pose(), joints);
+        anim::localToModel(loaded->character->skeleton(), *pose, joints);
         anim::skinningMatrices(joints, loaded->character->inverseBind(), d.skinning);
         for (const glm::mat4 &j : joints) {
             const glm::vec3 p = glm::vec3(d.model * j[3]);

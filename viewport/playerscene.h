@@ -9,7 +9,7 @@ class Player;
 namespace mpml3d::viewport {
 
 /// What the viewport draws of a player now: every human with a body, at the position its
-/// `position` property gives, in the pose its gesture channel has.
+/// `position` property gives, in the pose its body has (gestures and gaze).
 struct PlayerScene
 {
     std::vector<CharacterDraw> characters;

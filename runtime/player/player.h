@@ -71,6 +71,9 @@ public:
     /// entity's pose now.
     const anim::GestureChannel *body(const QString &entity) const;
     anim::GestureChannel *body(const QString &entity);
+    /// The pose a human's body has now: its gestures with the gaze on top. nullptr for an
+    /// entity without a body.
+    const anim::Pose *bodyPose(const QString &entity) const;
     /// Where an entity stands (its `position` property, metres), the origin if it has none.
     glm::vec3 entityPosition(const QString &entity) const { return m_positions.value(entity, glm::vec3(0.0f)); }
     /// The character (model and engine data) of a human entity, nullptr if it has none.
@@ -120,6 +123,9 @@ private:
     void settle(int body);
     void bodyEvent(int body, const anim::ChannelEvent &e);
     void bindingsChanged(int slot);
+    /// Points the entity's eyes and head at `target` (an entity name or "camera"); an empty
+    /// target looks ahead again.
+    void gazeAt(const QString &entity, const QString &target);
 
     std::shared_ptr<const Document> m_doc;
     Options m_options;

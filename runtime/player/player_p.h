@@ -5,6 +5,7 @@
 
 #include "player.h"
 
+#include "anim/gaze.h"
 #include "formats/characterloader.h"
 #include "speech/synthesizer.h"
 
@@ -81,6 +82,8 @@ struct Player::Body
     QString entity;
     std::shared_ptr<const formats::LoadedCharacter> loaded;
     std::unique_ptr<anim::GestureChannel> channel;
+    anim::GazeController gaze;
+    anim::Pose pose; ///< the channel's pose with the gaze on top: what is drawn
     struct Gesture
     {
         int activity = -1;

@@ -172,9 +172,11 @@ void Player::beginAction(int a)
     } else if (command == u"gaze") {
         const QString target = positional(0) ? positional(0)->text.toString() : QString();
         setState(slot(QStringLiteral("gazeTarget")), StateValue::fromText(target));
+        gazeAt(entity, target);
         endAt(m_time + kGazeDuration);
     } else if (command == u"stopGaze") {
         setState(slot(QStringLiteral("gazeTarget")), StateValue::fromText(QString()));
+        gazeAt(entity, QString());
         finishAction(a, false);
     } else if (command == u"stopGesture" && m_bodyOf.contains(entity)) {
         // The body moves gracefully to its next queued gesture or to rest; the gesture's

@@ -4,6 +4,8 @@
 
 #include "mpml/resources.h"
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include <cmath>
 
 namespace mpml3d::player {
@@ -50,6 +52,8 @@ void Player::loadBodies()
         b.loaded = loaded;
         b.channel = std::make_unique<anim::GestureChannel>(loaded->character);
         b.channel->setSettings(m_options.transitions);
+        b.gaze = anim::GazeController(loaded->character->skeleton());
+        b.pose = loaded->character->restPose();
         m_bodyOf.insert(b.entity, int(m_bodies.size()));
         m_bodies.push_back(std::move(b));
     }
@@ -205,9 +209,38 @@ void Player::updateBodies(double dt)
 {
     for (size_t b = 0; b < m_bodies.size(); ++b) {
         std::vector<anim::ChannelEvent> events;
-        m_bodies[b].channel->update(float(dt), &events);
+        Body &body = m_bodies[b];
+        body.channel->update(float(dt), &events);
+        body.pose = body.channel->pose();
+        body.gaze.update(float(dt), body.loaded->character->skeleton(),
+                         glm::translate(glm::mat4(1.0f), entityPosition(body.entity)), body.pose);
         for (const anim::ChannelEvent &e : events) bodyEvent(int(b), e);
     }
+}
+
+const anim::Pose *Player::bodyPose(const QString &entity) const
+{
+    const int b = m_bodyOf.value(entity, -1);
+    return b < 0 ? nullptr : &m_bodies[size_t(b)].pose;
+}
+
+void Player::gazeAt(const QString &entity, const QString &target)
+{
+    const int b = m_bodyOf.value(entity, -1);
+    if (b < 0) return;
+    Body &body = m_bodies[size_t(b)];
+    if (target.isEmpty()) {
+        body.gaze.setTarget(std::nullopt);
+        return;
+    }
+    // The user sits where the viewport's camera is: in front of the scene at eye height.
+    glm::vec3 point(0.0f, 1.5f, 3.5f);
+    if (target != u"camera") {
+        point = entityPosition(target);
+        // Look a person in the eyes, an object at its centre.
+        point.y += m_bodyOf.contains(target) ? 1.6f : 0.0f;
+    }
+    body.gaze.setTarget(point);
 }
 
 void Player::bindingsChanged(int slot)

@@ -4,6 +4,7 @@
 #include "synthetic.h"
 
 #include "anim/channel.h"
+#include "anim/gaze.h"
 #include "anim/quat.h"
 #include "anim/transition.h"
 #include "formats/characterloader.h"
@@ -586,6 +587,51 @@ private slots:
                     // The footage moves at up to ~8 rad/s: 0.14 rad per frame; allow 0.25.
                     QVERIFY2(worst < 0.25f, qPrintable(QString("%1 -> %2 at %3: %4").arg(a).arg(b).arg(cut).arg(worst)));
                 }
+    }
+
+    void gazeTurnsHeadAndEyesWithinLimits()
+    {
+        mpml3d::formats::LoadedCharacter loaded;
+        mpml3d::formats::FormatErrors errors;
+        QVERIFY(mpml3d::formats::loadCharacter(QStringLiteral(MPML3D_SOURCE_DIR "/resources/characters/mannequin"),
+                                               loaded, errors));
+        const Skeleton &s = loaded.character->skeleton();
+        const int head = s.find("head"), eye = s.find("eye_L");
+        GazeController gaze(s);
+        auto forwardOf = [&](const Pose &p, int joint) {
+            std::vector<glm::mat4> m;
+            localToModel(s, p, m);
+            return glm::normalize(glm::vec3(m[size_t(joint)] * glm::vec4(0, 0, 1, 0)));
+        };
+        bool normalized = true;
+        auto run = [&](float seconds) {
+            Pose p = loaded.character->restPose();
+            for (int f = 0; f < int(seconds * 60); ++f) {
+                p = loaded.character->restPose();
+                gaze.update(1.0f / 60, s, glm::mat4(1.0f), p);
+                for (const glm::quat &q : p.rotations) normalized = normalized && unit(q);
+            }
+            return p;
+        };
+        // A person to the character's left (+x) at eye height: the head turns about 45
+        // degrees toward it, the eyes look at it.
+        gaze.setTarget(glm::vec3(1.6f, 1.62f, 1.6f));
+        Pose p = run(2);
+        const float headYaw = std::atan2(forwardOf(p, head).x, forwardOf(p, head).z);
+        QVERIFY2(std::abs(glm::degrees(headYaw) - 45) < 6, qPrintable(QString::number(glm::degrees(headYaw))));
+        const float eyeYaw = std::atan2(forwardOf(p, eye).x, forwardOf(p, eye).z);
+        QVERIFY2(std::abs(glm::degrees(eyeYaw) - 45) < 6, qPrintable(QString::number(glm::degrees(eyeYaw))));
+        // Behind the character: the head stops at its limit, the eyes add at most theirs.
+        gaze.setTarget(glm::vec3(-0.3f, 1.6f, -3));
+        p = run(2);
+        QVERIFY(std::abs(glm::degrees(gaze.headTurn().x)) <= 70.01f);
+        QVERIFY(std::abs(glm::degrees(gaze.eyeTurn().x)) <= 25.01f);
+        QVERIFY(std::abs(glm::degrees(gaze.headTurn().x)) > 65);
+        // Clearing the target looks ahead again.
+        gaze.setTarget(std::nullopt);
+        p = run(2);
+        QVERIFY(std::abs(glm::degrees(std::atan2(forwardOf(p, head).x, forwardOf(p, head).z))) < 1);
+        QVERIFY(normalized);
     }
 
     void catalogInterruptionsNeverJump_data()

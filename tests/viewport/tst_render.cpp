@@ -83,7 +83,7 @@ private slots:
         QCOMPARE(frame.size(), size);
         const anim::Character &ch = *scene.characters.front().character->character;
         std::vector<glm::mat4> joints;
-        anim::localToModel(ch.skeleton(), p.body(QStringLiteral("yuki"))->pose(), joints);
+        anim::localToModel(ch.skeleton(), *p.bodyPose(QStringLiteral("yuki")), joints);
         for (const char *joint : {"hand_R", "index3_R", "head", "foot_L", "foot_R", "chest"}) {
             const QPoint at = project(scene, camera, size, glm::vec3(joints[size_t(ch.skeleton().find(joint))][3]));
             QVERIFY2(covered(frame, empty, at), qPrintable(QStringLiteral("%1 at %2,%3").arg(joint).arg(at.x()).arg(at.y())));
