@@ -16,3 +16,10 @@ target_link_libraries(bench_anim PRIVATE mpml3d::anim mpml3d::formats benchmark:
 target_compile_definitions(bench_anim PRIVATE MPML3D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME bench_anim_smoke COMMAND bench_anim --benchmark_min_time=0.01)
 set_tests_properties(bench_anim_smoke PROPERTIES LABELS bench)
+
+add_executable(bench_viewport bench_viewport.cpp)
+target_link_libraries(bench_viewport PRIVATE mpml3d::viewport benchmark::benchmark mpml3d::warnings)
+target_compile_definitions(bench_viewport PRIVATE MPML3D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+find_program(XVFB_RUN xvfb-run REQUIRED)
+add_test(NAME bench_viewport_smoke COMMAND ${XVFB_RUN} -a $<TARGET_FILE:bench_viewport> --benchmark_min_time=0.01)
+set_tests_properties(bench_viewport_smoke PROPERTIES LABELS bench)
