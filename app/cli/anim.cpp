@@ -123,6 +123,22 @@ std::optional<anim::TransitionVariant> variantArg(const QString &v)
     return anim::parseVariant(v.toStdString());
 }
 
+/// --rate, --scale and --variant, shared by transition and trigger. Returns 1 when it took
+/// the option (and its value), 0 when `args[i]` is another option, -1 on a bad variant.
+int transitionOption(const QStringList &args, qsizetype &i, anim::TransitionSettings &settings, double &rate)
+{
+    const QString &a = args[i];
+    if (i + 1 >= args.size()) return 0;
+    if (a == u"--rate") rate = args[++i].toDouble();
+    else if (a == u"--scale") settings.durationScale = args[++i].toFloat();
+    else if (a == u"--variant") {
+        const auto v = variantArg(args[++i]);
+        if (!v) return -1;
+        settings.variant = *v;
+    } else return 0;
+    return 1;
+}
+
 std::string fmt(double v)
 {
     char buf[32];
@@ -218,13 +234,10 @@ int transition(const QStringList &args)
         else if (a == u"--from-adverbs" && more) fromAdverbs = args[++i];
         else if (a == u"--to-adverbs" && more) toAdverbs = args[++i];
         else if (a == u"--csv" && more) csv = args[++i];
-        else if (a == u"--rate" && more) rate = args[++i].toDouble();
-        else if (a == u"--scale" && more) settings.durationScale = args[++i].toFloat();
-        else if (a == u"--variant" && more) {
-            const auto v = variantArg(args[++i]);
-            if (!v) return usage("unknown variant " + args[i]);
-            settings.variant = *v;
-        } else if (a.startsWith(u"--")) return usage("unknown option " + a);
+        else if (const int took = transitionOption(args, i, settings, rate); took < 0)
+            return usage("unknown variant " + args[i]);
+        else if (took > 0) continue;
+        else if (a.startsWith(u"--")) return usage("unknown option " + a);
         else pos << a;
     }
     if (pos.size() != 1 || from.isEmpty() || to.isEmpty())
@@ -271,15 +284,12 @@ int trigger(const QStringList &args)
         const QString &a = args[i];
         const bool more = i + 1 < args.size();
         if (a == u"--csv" && more) csv = args[++i];
-        else if (a == u"--rate" && more) rate = args[++i].toDouble();
         else if (a == u"--duration" && more) duration = args[++i].toDouble();
-        else if (a == u"--scale" && more) settings.durationScale = args[++i].toFloat();
         else if (a == u"--no-secondary") secondary = false;
-        else if (a == u"--variant" && more) {
-            const auto v = variantArg(args[++i]);
-            if (!v) return usage("unknown variant " + args[i]);
-            settings.variant = *v;
-        } else if (a.startsWith(u"--")) return usage("unknown option " + a);
+        else if (const int took = transitionOption(args, i, settings, rate); took < 0)
+            return usage("unknown variant " + args[i]);
+        else if (took > 0) continue;
+        else if (a.startsWith(u"--")) return usage("unknown option " + a);
         else pos << a;
     }
     if (pos.size() != 2) return usage(QStringLiteral("trigger needs CATALOG and a script"));

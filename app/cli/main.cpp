@@ -1,5 +1,6 @@
 // mpml3d: check, inspect and (in later versions) run MPML3D presentations headless.
 #include "anim.h"
+#include "presentation.h"
 #include "render.h"
 #include "formats/importer.h"
 #include "mpml/diagnostic.h"
@@ -137,26 +138,12 @@ int run(const QStringList &args)
     }
     if (file.isEmpty()) return usageError(QStringLiteral("run needs a script"));
     const ResourceLocator resources;
-    const CheckResult r = checkFile(file, &resources);
-    if (hasErrors(r.diagnostics)) {
-        write(stderr, formatDiagnosticsText(file, r.diagnostics).toUtf8());
-        return 1;
-    }
     player::Player::Options options;
     options.step = step;
     options.seed = seed;
-    options.resources = &resources;
-    player::Player p(r.document, options);
-    if (!input.isEmpty()) {
-        const player::InputScript in = player::InputScript::parseFile(input);
-        Diagnostics d = in.diagnostics;
-        d += in.check(*r.document);
-        if (hasErrors(d)) {
-            write(stderr, formatDiagnosticsText(input, d).toUtf8());
-            return 1;
-        }
-        p.setInput(in);
-    }
+    const auto player = cli::loadPresentation(file, input, options, resources);
+    if (!player) return 1;
+    player::Player &p = *player;
     player::TraceRecorder recorder;
     p.addObserver(&recorder);
     p.start();

@@ -1,6 +1,8 @@
 // `mpml3d render`: frames of a presentation, drawn offscreen by the viewport's renderer.
 #include "render.h"
 
+#include "presentation.h"
+
 #include "mpml/diagnostic.h"
 #include "mpml/resources.h"
 #include "mpml/validator.h"
@@ -60,24 +62,9 @@ int render(int argc, char **argv)
         return fail("usage: mpml3d render FILE [--input IN] --at T1,T2,... --out DIR [--size WxH]", 2);
     std::sort(times.begin(), times.end());
     const ResourceLocator resources;
-    const CheckResult r = checkFile(file, &resources);
-    if (hasErrors(r.diagnostics)) {
-        std::fputs(qPrintable(formatDiagnosticsText(file, r.diagnostics)), stderr);
-        return 1;
-    }
-    player::Player::Options options;
-    options.resources = &resources;
-    player::Player p(r.document, options);
-    if (!input.isEmpty()) {
-        const player::InputScript in = player::InputScript::parseFile(input);
-        Diagnostics d = in.diagnostics;
-        d += in.check(*r.document);
-        if (hasErrors(d)) {
-            std::fputs(qPrintable(formatDiagnosticsText(input, d)), stderr);
-            return 1;
-        }
-        p.setInput(in);
-    }
+    const auto player = loadPresentation(file, input, player::Player::Options{}, resources);
+    if (!player) return 1;
+    player::Player &p = *player;
     if (!QDir().mkpath(out)) return fail("cannot create " + out);
     viewport::OffscreenRenderer renderer;
     QString error;

@@ -160,4 +160,13 @@ Diagnostics InputScript::check(const Document &doc, const lang::Registry &regist
     return out;
 }
 
+bool InputScript::loadChecked(const QString &path, const Document &script, InputScript &out,
+                              Diagnostics &diagnostics)
+{
+    out = parseFile(path);
+    diagnostics = out.diagnostics;
+    diagnostics += out.check(script);
+    return !hasErrors(diagnostics);
+}
+
 } // namespace mpml3d::player

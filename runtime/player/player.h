@@ -117,6 +117,7 @@ private:
     int phaseIndex(int sourceActivity, QStringView phase) const;
     int bodyOfActivity(int a) const;
     void startGesture(int a, int body);
+    void beginGestureAction(int a); ///< Running, action.begin (the engine started it)
     void cancelGesture(int a);
     void stopGestures(int body);
     void updateBodies(double dt);

@@ -125,12 +125,7 @@ void Player::startGesture(int a, int b)
                QStringLiteral("%1 has no gesture '%2'").arg(body.entity, name));
         d.number(QStringLiteral("line"), m_doc->range(m_doc->element(act.element).startTag).start.line);
         publish(d);
-        act.phase = Phase::Running;
-        act.beganAt = m_time;
-        ++act.generation;
-        TraceEvent bgn = event("action.begin");
-        describe(bgn, a);
-        publish(bgn);
+        beginGestureAction(a);
         finishAction(a, false);
         return;
     }
@@ -181,6 +176,17 @@ void Player::startGesture(int a, int b)
         body.bindings.push_back(x);
     }
     settle(b);
+}
+
+void Player::beginGestureAction(int a)
+{
+    Activity &act = m_activities[size_t(a)];
+    act.phase = Phase::Running;
+    act.beganAt = m_time;
+    ++act.generation; // its earlier timers are void
+    TraceEvent bgn = event("action.begin");
+    describe(bgn, a);
+    publish(bgn);
 }
 
 void Player::cancelGesture(int a)
@@ -278,15 +284,7 @@ void Player::bodyEvent(int b, const anim::ChannelEvent &e)
                         t.text(adverb + QStringLiteral("BoundTo"), m_states->at(x.slot).state);
             }
         }
-        if (a >= 0) {
-            Activity &act = m_activities[size_t(a)];
-            act.phase = Phase::Running;
-            act.beganAt = m_time;
-            ++act.generation;
-            TraceEvent bgn = event("action.begin");
-            describe(bgn, a);
-            publish(bgn);
-        }
+        if (a >= 0) beginGestureAction(a);
         publish(t);
         setState(m_states->slot(body.entity, QStringLiteral("gesture")), StateValue::fromText(g.name));
         if (a >= 0) fireEvent(m_activities[size_t(a)].element, 0, -1, false);
