@@ -16,7 +16,7 @@ add_library(mpml3d_runtime STATIC
   mpml/suggest.cpp mpml/suggest.h
   mpml/validator.cpp mpml/validator.h
   mpml/checker.h mpml/checkreferences.cpp mpml/startcycles.cpp
-  speech/synthesizer.cpp speech/synthesizer.h
+  speech/synthesizer.cpp speech/synthesizer.h speech/visemes.cpp speech/visemes.h
   player/inputscript.cpp player/inputscript.h
   entities/statevalue.cpp entities/statevalue.h entities/statestore.cpp entities/statestore.h
   plot/perceptions.cpp plot/perceptions.h

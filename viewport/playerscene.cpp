@@ -28,6 +28,7 @@ PlayerScene PlayerScene::of(const player::Player &player)
             scene.max = first ? p : glm::max(scene.max, p);
             first = false;
         }
+        d.morphs = player.bodyMorphs(entity);
         scene.characters.push_back(std::move(d));
     }
     scene.min -= glm::vec3(0.15f, 0.05f, 0.15f);

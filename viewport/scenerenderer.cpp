@@ -106,18 +106,12 @@ void SceneRenderer::release()
     m_ready = false;
 }
 
-const std::vector<SceneRenderer::GpuMesh> &SceneRenderer::upload(const formats::LoadedCharacter &character)
+std::vector<SceneRenderer::GpuMesh> &SceneRenderer::upload(const formats::LoadedCharacter &character)
 {
     auto it = m_meshes.find(&character);
     if (it != m_meshes.end()) return it->second;
     std::vector<GpuMesh> out;
     // Per vertex: position, normal (6 floats), four joint indices, four weights.
-    struct Vertex
-    {
-        float p[3], n[3];
-        std::uint32_t j[4];
-        float w[4];
-    };
     for (const anim::Mesh &mesh : character.model->meshes) {
         std::vector<Vertex> vertices(mesh.positions.size());
         for (size_t v = 0; v < vertices.size(); ++v) {
@@ -135,11 +129,14 @@ const std::vector<SceneRenderer::GpuMesh> &SceneRenderer::upload(const formats::
         g.color = mesh.color;
         g.shininess = shininessOf(mesh.material);
         g.indices = GLsizei(mesh.indices.size());
+        g.source = &mesh;
+        if (!mesh.morphs.empty()) g.base = vertices;
         glGenVertexArrays(1, &g.vao);
         glBindVertexArray(g.vao);
         glGenBuffers(1, &g.vbo);
         glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
-        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(Vertex)), vertices.data(), GL_STATIC_DRAW);
+        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(Vertex)), vertices.data(),
+                     mesh.morphs.empty() ? GL_STATIC_DRAW : GL_DYNAMIC_DRAW);
         glEnableVertexAttribArray(0);
         glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void *>(offsetof(Vertex, p)));
         glEnableVertexAttribArray(1);
@@ -188,7 +185,8 @@ void SceneRenderer::render(const std::vector<CharacterDraw> &characters, const C
         glUniformMatrix4fv(model, 1, GL_FALSE, glm::value_ptr(c.model));
         glUniformMatrix4fv(skinning, GLsizei(std::min<size_t>(c.skinning.size(), kMaxJoints)), GL_FALSE,
                            glm::value_ptr(c.skinning.front()));
-        for (const GpuMesh &m : upload(*c.character)) {
+        for (GpuMesh &m : upload(*c.character)) {
+            if (!m.base.empty()) applyMorphs(m, c);
             glUniform4fv(color, 1, glm::value_ptr(m.color));
             glUniform1f(shininess, m.shininess);
             glBindVertexArray(m.vao);
@@ -196,6 +194,36 @@ void SceneRenderer::render(const std::vector<CharacterDraw> &characters, const C
         }
     }
     glBindVertexArray(0);
+}
+
+void SceneRenderer::applyMorphs(GpuMesh &mesh, const CharacterDraw &draw)
+{
+    bool any = false;
+    for (const anim::MorphTarget &t : mesh.source->morphs)
+        for (const auto &[name, weight] : draw.morphs)
+            any = any || (weight > 0 && name == t.name);
+    if (!any && !mesh.morphed) return;
+    glBindBuffer(GL_ARRAY_BUFFER, mesh.vbo);
+    if (!any) { // back to the base shape
+        glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(mesh.base.size() * sizeof(Vertex)), mesh.base.data());
+        mesh.morphed = false;
+        return;
+    }
+    m_scratch = mesh.base;
+    for (const anim::MorphTarget &t : mesh.source->morphs) {
+        float w = 0;
+        for (const auto &[name, weight] : draw.morphs)
+            if (name == t.name) w = weight;
+        if (w <= 0) continue;
+        for (size_t k = 0; k < t.vertices.size(); ++k) {
+            Vertex &v = m_scratch[t.vertices[k]];
+            for (int c = 0; c < 3; ++c) v.p[c] += w * t.positionDeltas[k][c];
+            if (!t.normalDeltas.empty())
+                for (int c = 0; c < 3; ++c) v.n[c] += w * t.normalDeltas[k][c];
+        }
+    }
+    glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(m_scratch.size() * sizeof(Vertex)), m_scratch.data());
+    mesh.morphed = true;
 }
 
 OffscreenRenderer::OffscreenRenderer() = default;

@@ -37,6 +37,7 @@ struct CharacterDraw
     std::shared_ptr<const formats::LoadedCharacter> character;
     glm::mat4 model{1.0f};
     std::vector<glm::mat4> skinning;
+    std::vector<std::pair<std::string, float>> morphs; ///< morph targets by name, weights > 0
 };
 
 /// Draws characters with GPU linear blend skinning, lit by a soft studio light, on a floor
@@ -60,14 +61,27 @@ public:
     static constexpr int kMaxJoints = 64;
 
 private:
+    struct Vertex
+    {
+        float p[3], n[3];
+        std::uint32_t j[4];
+        float w[4];
+    };
     struct GpuMesh
     {
         GLuint vao = 0, vbo = 0, ibo = 0;
         GLsizei indices = 0;
         glm::vec4 color{1.0f};
         float shininess = 0;
+        const anim::Mesh *source = nullptr;
+        std::vector<Vertex> base; ///< kept for meshes with morph targets
+        bool morphed = false;     ///< the buffer holds a morphed copy
     };
-    const std::vector<GpuMesh> &upload(const formats::LoadedCharacter &character);
+    /// Uploads the mesh's vertices with the draw's morph weights applied (or the base
+    /// vertices again when none applies).
+    void applyMorphs(GpuMesh &mesh, const CharacterDraw &draw);
+    std::vector<Vertex> m_scratch;
+    std::vector<GpuMesh> &upload(const formats::LoadedCharacter &character);
 
     bool m_ready = false;
     QOpenGLShaderProgram m_characterProgram, m_floorProgram;

@@ -13,6 +13,7 @@ add_library(mpml3d_anim STATIC
   channel.cpp channel.h
   inspect.cpp inspect.h
   gaze.cpp gaze.h
+  face.cpp face.h
 )
 add_library(mpml3d::anim ALIAS mpml3d_anim)
 target_include_directories(mpml3d_anim PUBLIC ${PROJECT_SOURCE_DIR}/runtime)

@@ -15,6 +15,9 @@
 
 namespace mpml3d {
 class ResourceLocator;
+namespace speech {
+struct Utterance;
+}
 namespace formats {
 struct LoadedCharacter;
 }
@@ -74,6 +77,9 @@ public:
     /// The pose a human's body has now: its gestures with the gaze on top. nullptr for an
     /// entity without a body.
     const anim::Pose *bodyPose(const QString &entity) const;
+    /// The face of a human's body now: the morph targets with a weight above zero (mouth
+    /// shapes from the phonemes it speaks, blinks).
+    std::vector<std::pair<std::string, float>> bodyMorphs(const QString &entity) const;
     /// Where an entity stands (its `position` property, metres), the origin if it has none.
     glm::vec3 entityPosition(const QString &entity) const { return m_positions.value(entity, glm::vec3(0.0f)); }
     /// The character (model and engine data) of a human entity, nullptr if it has none.
@@ -127,6 +133,8 @@ private:
     /// Points the entity's eyes and head at `target` (an entity name or "camera"); an empty
     /// target looks ahead again.
     void gazeAt(const QString &entity, const QString &target);
+    /// The body's mouth follows the utterance's phonemes from now on (null: stops).
+    void speakWith(const QString &entity, const speech::Utterance *utterance);
 
     std::shared_ptr<const Document> m_doc;
     Options m_options;

@@ -81,6 +81,7 @@ void Player::beginAction(int a)
             publish(d);
         }
         setState(slot(QStringLiteral("speaking")), StateValue::fromBool(true));
+        speakWith(entity, &act.utterance);
         const double t0 = m_time;
         for (qsizetype i = 0; i < act.utterance.words.size(); ++i) {
             const speech::WordTiming w = act.utterance.words[i];
@@ -263,6 +264,7 @@ void Player::finishAction(int a, bool stopped)
     const script::Command &c = *act.command;
     const QString entity = c.entity.toString();
     if (c.name == u"speak") {
+        speakWith(entity, nullptr);
         setState(m_states->slot(entity, QStringLiteral("saysWord")),
                  StateValue::fromText(QString()));
         setState(m_states->slot(entity, QStringLiteral("speaking")), StateValue::fromBool(false));

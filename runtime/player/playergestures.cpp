@@ -3,6 +3,7 @@
 #include "player_p.h"
 
 #include "mpml/resources.h"
+#include "speech/visemes.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -53,6 +54,12 @@ void Player::loadBodies()
         b.channel = std::make_unique<anim::GestureChannel>(loaded->character);
         b.channel->setSettings(m_options.transitions);
         b.gaze = anim::GazeController(loaded->character->skeleton());
+        for (const anim::Mesh &mesh : loaded->model->meshes)
+            for (const anim::MorphTarget &m : mesh.morphs)
+                if (std::find(b.morphNames.begin(), b.morphNames.end(), m.name) == b.morphNames.end())
+                    b.morphNames.push_back(m.name);
+        b.morphWeights.assign(b.morphNames.size(), 0.0f);
+        b.index = int(m_bodies.size());
         b.pose = loaded->character->restPose();
         m_bodyOf.insert(b.entity, int(m_bodies.size()));
         m_bodies.push_back(std::move(b));
@@ -220,6 +227,11 @@ void Player::updateBodies(double dt)
         body.pose = body.channel->pose();
         body.gaze.update(float(dt), body.loaded->character->skeleton(),
                          glm::translate(glm::mat4(1.0f), entityPosition(body.entity)), body.pose);
+        anim::visemeWeights(body.speech, float(m_time - body.speechStart), body.morphWeights);
+        // Blinks in a rhythm of their own per body, so that two agents do not blink as one.
+        const float blink = anim::blinkWeight(m_time, 3.7 + 0.6 * body.index, 1.1 + 0.9 * body.index);
+        for (size_t k = 0; k < body.morphNames.size(); ++k)
+            if (body.morphNames[k] == "blink_L" || body.morphNames[k] == "blink_R") body.morphWeights[k] = blink;
         for (const anim::ChannelEvent &e : events) bodyEvent(int(b), e);
     }
 }
@@ -228,6 +240,33 @@ const anim::Pose *Player::bodyPose(const QString &entity) const
 {
     const int b = m_bodyOf.value(entity, -1);
     return b < 0 ? nullptr : &m_bodies[size_t(b)].pose;
+}
+
+std::vector<std::pair<std::string, float>> Player::bodyMorphs(const QString &entity) const
+{
+    std::vector<std::pair<std::string, float>> out;
+    const int b = m_bodyOf.value(entity, -1);
+    if (b < 0) return out;
+    const Body &body = m_bodies[size_t(b)];
+    for (size_t k = 0; k < body.morphNames.size(); ++k)
+        if (body.morphWeights[k] > 0) out.emplace_back(body.morphNames[k], body.morphWeights[k]);
+    return out;
+}
+
+void Player::speakWith(const QString &entity, const speech::Utterance *utterance)
+{
+    const int b = m_bodyOf.value(entity, -1);
+    if (b < 0) return;
+    Body &body = m_bodies[size_t(b)];
+    body.speech.clear();
+    body.speechStart = m_time;
+    if (!utterance) return;
+    for (const speech::PhonemeTiming &ph : utterance->phonemes) {
+        const speech::Viseme v = speech::visemeOf(ph.name);
+        const auto it = std::find(body.morphNames.begin(), body.morphNames.end(), v.target.toStdString());
+        if (it == body.morphNames.end() || v.strength <= 0) continue;
+        body.speech.push_back({int(it - body.morphNames.begin()), float(ph.begin), float(ph.end), v.strength});
+    }
 }
 
 void Player::gazeAt(const QString &entity, const QString &target)

@@ -4,6 +4,7 @@
 #include "synthetic.h"
 
 #include "anim/channel.h"
+#include "anim/face.h"
 #include "anim/gaze.h"
 #include "anim/quat.h"
 #include "anim/transition.h"
@@ -587,6 +588,25 @@ private slots:
                     // The footage moves at up to ~8 rad/s: 0.14 rad per frame; allow 0.25.
                     QVERIFY2(worst < 0.25f, qPrintable(QString("%1 -> %2 at %3: %4").arg(a).arg(b).arg(cut).arg(worst)));
                 }
+    }
+
+    void visemesOverlapAndPeakAtTheirPhoneme()
+    {
+        const std::vector<VisemeKey> keys = {{0, 0.10f, 0.20f, 1}, {1, 0.20f, 0.30f, 0.5f}, {0, 0.40f, 0.50f, 1}};
+        std::vector<float> w(2);
+        visemeWeights(keys, 0.15f, w);
+        QCOMPARE(w[0], 1.0f); // the middle of the first phoneme
+        visemeWeights(keys, 0.25f, w);
+        QCOMPARE(w[1], 0.5f); // its strength
+        visemeWeights(keys, 0.22f, w);
+        QVERIFY(w[0] > 0 && w[1] > 0); // neighbours overlap
+        visemeWeights(keys, 0.9f, w);
+        QVERIFY(w[0] == 0 && w[1] == 0);
+        // Blinks: closed at a moment, open most of the time.
+        int closed = 0;
+        for (int k = 0; k < 400; ++k) closed += blinkWeight(k * 0.01, 4.0, 0.5) > 0.5f;
+        QVERIFY(closed > 0 && closed < 20);
+        QCOMPARE(blinkWeight(0.0, 4.0, 0.5), 0.0f);
     }
 
     void gazeTurnsHeadAndEyesWithinLimits()

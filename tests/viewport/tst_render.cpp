@@ -121,6 +121,37 @@ private slots:
         QVERIFY2(changedTop > 500, qPrintable(QString::number(changedTop)));
         QVERIFY2(changedBottom < changedTop / 4, qPrintable(QString("%1 %2").arg(changedTop).arg(changedBottom)));
     }
+
+    void theMouthFollowsTheSpeech()
+    {
+        // "Hello": the rounded vowel of "-llo" opens the mouth into an O about 0.3 s in;
+        // the face (the top 30 % of a full-body frame) changes and nothing below it.
+        const auto doc = load(script("<Action>yuki.speak(\"Hello, how are you?\")</Action>"));
+        QVERIFY(doc);
+        player::Player p(doc, player::Player::Options{});
+        p.body(QStringLiteral("yuki"))->setSecondaryEnabled(false);
+        p.start();
+        const QSize size(300, 400);
+        viewport::OffscreenRenderer renderer;
+        QString error;
+        QVERIFY2(renderer.create(size, &error), qPrintable(error));
+        const viewport::PlayerScene silent = viewport::PlayerScene::of(p);
+        QVERIFY(p.bodyMorphs(QStringLiteral("yuki")).empty());
+        const viewport::Camera camera = viewport::Camera::framing(silent.min, silent.max, 300.0f / 400.0f);
+        const QImage a = renderer.render(silent.characters, camera);
+        for (int f = 0; f < 18; ++f) p.step(); // 0.3 s
+        float o = 0;
+        for (const auto &[name, weight] : p.bodyMorphs(QStringLiteral("yuki")))
+            if (name == "viseme_O") o = weight;
+        QVERIFY2(o > 0.5f, qPrintable(QString::number(o)));
+        const QImage b = renderer.render(viewport::PlayerScene::of(p).characters, camera);
+        int face = 0, below = 0;
+        for (int y = 0; y < size.height(); ++y)
+            for (int x = 0; x < size.width(); ++x)
+                if (a.pixel(x, y) != b.pixel(x, y)) (y < size.height() * 3 / 10 ? face : below)++;
+        QVERIFY2(face > 10, qPrintable(QString::number(face)));
+        QCOMPARE(below, 0);
+    }
 };
 
 int main(int argc, char **argv)
