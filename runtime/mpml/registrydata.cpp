@@ -276,7 +276,7 @@ static Registry makeBuiltin()
           false,
           "Says the text with the entity's voice. Each word is a subaction: `q[4].begin` is "
           "the moment the fourth word starts. While speaking, `saysWord` holds the current "
-          "word.",
+          "word, and the character's mouth follows the phonemes.",
           "yuki.speak(\"Now what do you think, ken?\")"},
          {"write",
           {arg("text", ArgType::String, "The text."),
@@ -324,9 +324,17 @@ static Registry makeBuiltin()
           {},
           false,
           false,
-          "Turns eyes, head and neck toward the target and keeps looking at it.",
+          "Turns eyes, head and neck toward the target (a person's eyes, an object's "
+          "centre, the viewer) and keeps looking at it, on top of any gesture: the head "
+          "turns up to 70 degrees to the side and 35 up or down, the eyes 25 more.",
           "yuki.gaze(ken)"},
-         {"stopGaze", {}, {}, false, true, "Stops looking at the gaze target.", "yuki.stopGaze()"},
+         {"stopGaze",
+          {},
+          {},
+          false,
+          true,
+          "Stops looking at the gaze target: eyes and head turn back to look ahead.",
+          "yuki.stopGaze()"},
          setStateParameterCommand(),
          waitCommand()},
         {{"saysWord", StateType::String, "The word being uttered, empty between words."},
