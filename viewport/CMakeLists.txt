@@ -1,10 +1,13 @@
 # The renderer: OpenGL 3.3 core through Qt (Gui, OpenGL). It draws what the runtime
 # computed and nothing else.
-find_package(Qt6 6.4 REQUIRED COMPONENTS Gui OpenGL)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Gui OpenGL Widgets OpenGLWidgets)
 add_library(mpml3d_viewport STATIC
   scenerenderer.cpp scenerenderer.h
   playerscene.cpp playerscene.h
+  orbitcamera.cpp orbitcamera.h
+  viewportwidget.cpp viewportwidget.h
 )
+set_target_properties(mpml3d_viewport PROPERTIES AUTOMOC ON)
 qt_add_resources(mpml3d_viewport shaders
   PREFIX /shaders
   BASE ${PROJECT_SOURCE_DIR}/resources/shaders
@@ -15,4 +18,5 @@ qt_add_resources(mpml3d_viewport shaders
     ${PROJECT_SOURCE_DIR}/resources/shaders/floor.frag)
 add_library(mpml3d::viewport ALIAS mpml3d_viewport)
 target_include_directories(mpml3d_viewport PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mpml3d_viewport PUBLIC mpml3d::runtime Qt6::Gui Qt6::OpenGL PRIVATE mpml3d::warnings)
+target_link_libraries(mpml3d_viewport PUBLIC mpml3d::runtime Qt6::Gui Qt6::OpenGL Qt6::Widgets Qt6::OpenGLWidgets
+                      PRIVATE mpml3d::warnings)

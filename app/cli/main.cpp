@@ -1,5 +1,6 @@
 // mpml3d: check, inspect and (in later versions) run MPML3D presentations headless.
 #include "anim.h"
+#include "play.h"
 #include "presentation.h"
 #include "render.h"
 #include "formats/importer.h"
@@ -39,6 +40,7 @@ const char *const kUsage =
     "  render FILE --at T1,T2 --out DIR [--input IN] [--size WxH]\n"
     "                                       frames of a presentation as PNG (OpenGL;\n"
     "                                       headless under Xvfb: xvfb-run -a mpml3d ...)\n"
+    "  play FILE [--input IN] [--speed S]   the presentation in a window, in real time\n"
     "  schema                               print the XML Schema of the dialect\n"
     "  reference                            print the language reference (Markdown)\n"
     "  help                                 this text\n";
@@ -214,6 +216,7 @@ int main(int argc, char **argv)
 {
     // Rendering needs a QGuiApplication (OpenGL); everything else stays GUI-free.
     if (argc > 1 && QByteArrayView(argv[1]) == "render") return cli::render(argc, argv);
+    if (argc > 1 && QByteArrayView(argv[1]) == "play") return cli::play(argc, argv);
     QCoreApplication app(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("mpml3d"));
     QStringList args = app.arguments().mid(1);

@@ -2,6 +2,7 @@
 add_executable(tst_render tst_render.cpp)
 set_target_properties(tst_render PROPERTIES AUTOMOC ON)
 target_link_libraries(tst_render PRIVATE mpml3d::viewport Qt6::Test mpml3d::warnings)
+target_compile_definitions(tst_render PRIVATE MPML3D_BUILD_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 find_program(XVFB_RUN xvfb-run REQUIRED)
 add_test(NAME tst_render COMMAND ${XVFB_RUN} -a $<TARGET_FILE:tst_render>)
 if(MPML3D_SANITIZE)

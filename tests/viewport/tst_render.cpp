@@ -5,7 +5,11 @@
 #include "player/player.h"
 #include "viewport/playerscene.h"
 
-#include <QGuiApplication>
+#include "viewport/orbitcamera.h"
+#include "viewport/viewportwidget.h"
+
+#include <QApplication>
+#include <QMouseEvent>
 #include <QImage>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -122,6 +126,73 @@ private slots:
         QVERIFY2(changedBottom < changedTop / 4, qPrintable(QString("%1 %2").arg(changedTop).arg(changedBottom)));
     }
 
+    void orbitCameraOrbitsZoomsPansAndResets()
+    {
+        viewport::OrbitCamera c;
+        c.frame(glm::vec3(-0.3f, 0, -0.2f), glm::vec3(0.3f, 1.8f, 0.2f), 1.0f);
+        const viewport::Camera home = c.camera();
+        QVERIFY(home.eye.z > 1 && std::abs(home.eye.x) < 1e-4f); // in front
+        // A drag across half the view's width turns a quarter turn around the centre.
+        c.orbit(-250, 0, 500);
+        const viewport::Camera side = c.camera();
+        QVERIFY(std::abs(glm::length(side.eye - side.target) - glm::length(home.eye - home.target)) < 1e-4f);
+        QVERIFY2(std::abs(side.eye.x - side.target.x - c.distance() * std::cos(c.pitch())) < 1e-3f,
+                 "a quarter turn to the character's left");
+        // Pitch stops short of the pole.
+        c.orbit(0, 100000, 500);
+        QVERIFY(c.pitch() < 1.49f);
+        // Zoom: a notch brings the camera 15 % closer, within bounds.
+        const float d = c.distance();
+        c.zoom(120);
+        QVERIFY(std::abs(c.distance() - 0.85f * d) < 1e-4f);
+        c.zoom(-120000);
+        QCOMPARE(c.distance(), 100.0f);
+        c.pan(10, 0, 500);
+        QVERIFY(glm::length(c.centre() - home.target) > 0);
+        c.reset();
+        QVERIFY(glm::length(c.camera().eye - home.eye) < 1e-4f);
+    }
+
+    void widgetShowsThePlayersPoseAndOrbits()
+    {
+        const auto doc = load(script("<Action>yuki.posture(\"armsFolded\")</Action>"));
+        QVERIFY(doc);
+        player::Player p(doc, player::Player::Options{});
+        p.start();
+        for (int f = 0; f < 150; ++f) p.step(); // arms folded
+        viewport::ViewportWidget w;
+        w.resize(320, 400);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        const viewport::PlayerScene scene = viewport::PlayerScene::of(p);
+        w.setScene(scene.characters, scene.min, scene.max);
+        const QImage front = w.grabFramebuffer();
+        QVERIFY2(w.error().isEmpty(), qPrintable(w.error()));
+        // The widget draws what the offscreen renderer draws for the same pose and view.
+        viewport::OffscreenRenderer renderer;
+        QString error;
+        QVERIFY2(renderer.create(front.size(), &error), qPrintable(error));
+        const QImage offscreen = renderer.render(scene.characters, w.orbitCamera().camera());
+        int differ = 0;
+        for (int y = 0; y < front.height(); ++y)
+            for (int x = 0; x < front.width(); ++x)
+                differ += qGray(front.pixel(x, y)) / 8 != qGray(offscreen.pixel(x, y)) / 8;
+        QVERIFY2(differ < front.width() * front.height() / 20, qPrintable(QString::number(differ)));
+        // Dragging orbits; R restores the view.
+        const float yaw = w.orbitCamera().yaw();
+        QMouseEvent press(QEvent::MouseButtonPress, QPointF(100, 200), QPointF(100, 200), Qt::LeftButton,
+                          Qt::LeftButton, Qt::NoModifier);
+        QMouseEvent move(QEvent::MouseMove, QPointF(180, 200), QPointF(180, 200), Qt::NoButton, Qt::LeftButton,
+                         Qt::NoModifier);
+        QApplication::sendEvent(&w, &press);
+        QApplication::sendEvent(&w, &move);
+        QVERIFY(w.orbitCamera().yaw() != yaw);
+        QVERIFY(w.grabFramebuffer() != front);
+        QTest::keyClick(&w, Qt::Key_R);
+        QCOMPARE(w.orbitCamera().yaw(), yaw);
+        w.grabFramebuffer().save(QStringLiteral(MPML3D_BUILD_DIR "/viewport-widget.png"));
+    }
+
     void theMouthFollowsTheSpeech()
     {
         // "Hello": the rounded vowel of "-llo" opens the mouth into an O about 0.3 s in;
@@ -156,7 +227,7 @@ private slots:
 
 int main(int argc, char **argv)
 {
-    QGuiApplication app(argc, argv);
+    QApplication app(argc, argv);
     TestRender t;
     return QTest::qExec(&t, argc, argv);
 }
