@@ -139,12 +139,7 @@ int transitionOption(const QStringList &args, qsizetype &i, anim::TransitionSett
     return 1;
 }
 
-std::string fmt(double v)
-{
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.6g", std::abs(v) < 5e-10 ? 0.0 : v);
-    return buf;
-}
+std::string fmt(double v) { return anim::formatNumber(v); }
 
 int weights(const QStringList &args)
 {

@@ -426,7 +426,6 @@ void GestureChannel::update(float dt, std::vector<ChannelEvent> *events)
         const State state = m_state;
         const std::uint64_t current = this->current();
         const size_t queued = m_queue.size();
-        const float before = remaining;
         if (m_state == State::Rest) {
             if (!m_queue.empty()) {
                 startFromRest();
@@ -440,7 +439,6 @@ void GestureChannel::update(float dt, std::vector<ChannelEvent> *events)
             remaining = stepTransition(remaining);
         }
         const bool changed = state != m_state || current != this->current() || queued != m_queue.size();
-        if (remaining <= 0 && !changed && before <= 0) break;
         if (remaining <= 0 && !changed) break;
     }
     m_events = nullptr;

@@ -12,12 +12,7 @@ namespace mpml3d::anim {
 
 namespace {
 
-std::string num(double v)
-{
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.6g", std::abs(v) < 5e-10 ? 0.0 : v);
-    return buf;
-}
+std::string num(double v) { return formatNumber(v); }
 
 struct Cursor
 {
@@ -59,6 +54,13 @@ struct Cursor
 };
 
 } // namespace
+
+std::string formatNumber(double v)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", std::abs(v) < 5e-10 ? 0.0 : v);
+    return buf;
+}
 
 bool parseTrigger(std::string_view text, std::vector<TriggerCommand> &out, std::string *error)
 {

@@ -41,6 +41,9 @@ void runTrigger(std::shared_ptr<const Character> character, const std::vector<Tr
                 const TransitionSettings &settings, bool secondary, double rate, double duration,
                 const std::function<void(const GestureChannel &, const std::vector<ChannelEvent> &)> &frame);
 
+/// A number as the inspection output writes it: 6 significant digits, no "-0".
+std::string formatNumber(double v);
+
 /// "t,joint,qw,qx,qy,qz,tx,ty,tz" header and one row per joint for a pose at time t.
 std::string poseCsvHeader();
 std::string poseCsvRows(const Skeleton &skeleton, const Pose &pose, double t, std::string_view extra = {});

@@ -70,15 +70,7 @@ struct SlerpCoefficients
 
 [[gnu::always_inline]] inline glm::quat slerpFast(const glm::quat &a, const glm::quat &b, float t)
 {
-    const float c = dot4(a, b);
-    const float d = std::abs(c);
-    const float ka = 1.0904f + d * (-3.2452f + d * (3.55645f - d * 1.43519f));
-    const float kb = 0.848013f + d * (-1.06021f + d * 0.215638f);
-    const float h = t - 0.5f;
-    const float u = t + t * h * (t - 1) * (ka * h * h + kb);
-    const float wa = 1 - u, wb = c < 0 ? -u : u;
-    const glm::quat r(a.w * wa + b.w * wb, a.x * wa + b.x * wb, a.y * wa + b.y * wb, a.z * wa + b.z * wb);
-    return r * (1.0f / std::sqrt(dot4(r, r)));
+    return slerpFast(a, b, SlerpCoefficients::of(a, b), t);
 }
 
 /// Slerp along the arc from `a` to `b` as given, the long one too when their dot product

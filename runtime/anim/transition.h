@@ -47,22 +47,28 @@ template<class T>
 struct ChannelCurve
 {
     int joint = -1;
-    T b[4];          ///< control points b0..b3 (5.6, 5.7, with d_max)
-    float d = 0;     ///< this channel's own duration d_i (5.4 or 5.5, scaled), seconds
-    float f = 1;     ///< d_i / d_max (C1ALS)
-    T tr0[4], tr1[4]; ///< C1ALS translations: the Bezier parts of tr_0 and tr_1 (5.9, 5.10)
-    // C1ALS rotations: tr_0 and tr_1 as offsets from L(t) in its tangent space (see
-    // Transition): L's body-frame velocity per unit of normalized time, and the inner
-    // control points of the two offset curves.
-    glm::vec3 omega{0.0f}, lead{0.0f}, trail{0.0f};
-    /// Rotations: slerp coefficients of the control point pairs (b0 b1, b1 b2, b2 b3).
-    SlerpCoefficients legs[3];
+    T b[4];      ///< control points b0..b3 (5.6, 5.7, with d_max)
+    float d = 0; ///< this channel's own duration d_i (5.4 or 5.5, scaled), seconds
+    float f = 1; ///< d_i / d_max (C1ALS)
     // Inertialization: offset axis (or direction), initial offset, velocity and blend time.
     glm::vec3 axis{0.0f};
     float x0 = 0, v0 = 0, t1 = 0;
 };
-using RotationCurve = ChannelCurve<glm::quat>;
-using TranslationCurve = ChannelCurve<glm::vec3>;
+
+struct RotationCurve : ChannelCurve<glm::quat>
+{
+    /// Slerp coefficients of the control point pairs (b0 b1, b1 b2, b2 b3).
+    SlerpCoefficients legs[3];
+    // C1ALS: tr_0 and tr_1 as offsets from L(t) in its tangent space (see Transition):
+    // L's body-frame velocity per unit of normalized time, and the inner control points of
+    // the two offset curves.
+    glm::vec3 omega{0.0f}, lead{0.0f}, trail{0.0f};
+};
+
+struct TranslationCurve : ChannelCurve<glm::vec3>
+{
+    glm::vec3 tr0[4], tr1[4]; ///< C1ALS: the Bezier parts of tr_0 and tr_1 (5.9, 5.10)
+};
 
 /// A transition from one skeleton configuration to another, generated at once for the
 /// whole skeleton (one duration d_max for every channel, thesis 5.2.3.2). Rotations are

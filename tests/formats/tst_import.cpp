@@ -1,0 +1,361 @@
+// The assimp import: BVH, glTF, FBX, Collada into the native data, checked against
+// assimp's own evaluation of the scene.
+#include "anim/skeleton.h"
+#include "formats/importer.h"
+#include "formats/nativeformats.h"
+#include "formatcompare.h"
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <QDir>
+#include <QDirIterator>
+#include <QFile>
+#include <QProcess>
+#include <QRandomGenerator>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <bit>
+#include <cmath>
+#include <map>
+
+using namespace mpml3d;
+using namespace mpml3d::formats;
+
+using namespace formatstest;
+
+namespace {
+
+const QString kModels = QStringLiteral("/usr/share/assimp/models");
+
+// --- Independent evaluation of an assimp scene ------------------------------------------
+
+template<class Key> const Key *keyAtOrBefore(const Key *keys, unsigned n, double ticks)
+{
+    const Key *k = &keys[0];
+    for (unsigned i = 0; i < n && keys[i].mTime <= ticks; ++i)
+        k = &keys[i];
+    return k;
+}
+
+/// World positions of every node at `ticks`, from assimp's own node transforms with the
+/// animation's keys applied (interpolated like assimp's viewer: slerp and lerp).
+void assimpWorld(const aiNode *node, const aiAnimation &anim, double ticks,
+                 const aiMatrix4x4 &parent, std::map<std::string, aiVector3D> &out)
+{
+    aiMatrix4x4 local = node->mTransformation;
+    for (unsigned c = 0; c < anim.mNumChannels; ++c) {
+        const aiNodeAnim *ch = anim.mChannels[c];
+        if (ch->mNodeName != node->mName) continue;
+        aiVector3D s, t;
+        aiQuaternion q;
+        node->mTransformation.Decompose(s, q, t);
+        auto interp = [ticks](const auto *keys, unsigned n, auto lerp) {
+            const auto *k = keyAtOrBefore(keys, n, ticks);
+            const auto *next = k + 1 < keys + n ? k + 1 : k;
+            if (next == k || next->mTime <= k->mTime) return k->mValue;
+            return lerp(k->mValue, next->mValue,
+                        float((ticks - k->mTime) / (next->mTime - k->mTime)));
+        };
+        if (ch->mNumPositionKeys)
+            t = interp(
+                ch->mPositionKeys, ch->mNumPositionKeys,
+                [](const aiVector3D &a, const aiVector3D &b, float u) { return a + (b - a) * u; });
+        if (ch->mNumRotationKeys)
+            q = interp(ch->mRotationKeys, ch->mNumRotationKeys,
+                       [](const aiQuaternion &a, const aiQuaternion &b, float u) {
+                           aiQuaternion r;
+                           aiQuaternion::Interpolate(r, a, b, u);
+                           return r.Normalize();
+                       });
+        if (ch->mNumScalingKeys)
+            s = keyAtOrBefore(ch->mScalingKeys, ch->mNumScalingKeys, ticks)->mValue;
+        local = aiMatrix4x4(s, q, t);
+    }
+    const aiMatrix4x4 global = parent * local;
+    out[node->mName.C_Str()] = aiVector3D(global.a4, global.b4, global.c4);
+    for (unsigned i = 0; i < node->mNumChildren; ++i)
+        assimpWorld(node->mChildren[i], anim, ticks, global, out);
+}
+
+#define REQUIRE_MODELS()                                                                           \
+    do {                                                                                           \
+        if (!QDir(kModels).exists())                                                               \
+            QSKIP("the assimp test models are missing (/usr/share/assimp/models); install the "    \
+                  "Debian package assimp-testmodels");                                             \
+    } while (false)
+
+} // namespace
+
+class TestImport : public QObject
+{
+    Q_OBJECT
+
+private slots:
+
+    void importBvh_data();
+    void importBvh();
+    void bvhWorldPositionsMatchAssimp();
+    void importSkinned_data();
+    void importSkinned();
+    void importMorphTargets();
+    void importInvalid();
+    void cliImport();
+};
+
+void TestImport::importBvh_data()
+{
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<int>("joints");
+    if (!QDir(kModels).exists()) {
+        QTest::newRow("missing") << QString() << 0;
+        return;
+    }
+    const QStringList files =
+        QDir(kModels + QStringLiteral("/BVH")).entryList({QStringLiteral("*.bvh")});
+    for (const QString &f : files)
+        QTest::newRow(qPrintable(f))
+            << kModels + QStringLiteral("/BVH/") + f << (f == u"01_01.bvh" ? 31 : -1);
+}
+
+void TestImport::importBvh()
+{
+    REQUIRE_MODELS();
+    QFETCH(QString, file);
+    QFETCH(int, joints);
+    ImportResult r;
+    FormatErrors errors;
+    QVERIFY2(importScene(file, r, errors), qPrintable(joined(errors)));
+    if (joints >= 0) QCOMPARE(r.model.skeleton.size(), joints);
+    QVERIFY(r.model.skeleton.size() > 10);
+    QVERIFY(r.model.meshes.empty()); // assimp's stick figure is not imported
+    QCOMPARE(r.clips.size(), size_t(1));
+    const anim::Clip &clip = r.clips[0];
+    QCOMPARE(clip.name, QFileInfo(file).completeBaseName().toStdString());
+    QVERIFY(clip.duration > 1);
+    QVERIFY(clip.rotations.size() >= size_t(r.model.skeleton.size()) - 10);
+    QCOMPARE(clip.translations.size(), size_t(1)); // the root; the others never move
+
+    // Through the native writer and reader: exact.
+    QTemporaryDir dir;
+    QStringList written;
+    QVERIFY2(writeImport(r, dir.path(), errors, &written), qPrintable(joined(errors)));
+    QCOMPARE(written.size(), 2);
+    anim::Model model;
+    QVERIFY2(readModel(written[0], model, errors), qPrintable(joined(errors)));
+    QCOMPARE(diff(r.model, model), QString());
+    anim::Clip back;
+    QVERIFY2(readAnimation(written[1], back, errors), qPrintable(joined(errors)));
+    back.bind(model.skeleton);
+    QCOMPARE(diff(clip, back), QString());
+    QFile f(written[1]);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QVERIFY(f.readAll() == serializeAnimation(back));
+    QCOMPARE(serializeModel(model, meshFileNames(written[0], model)), serializeModel(r.model, {}));
+}
+
+void TestImport::bvhWorldPositionsMatchAssimp()
+{
+    REQUIRE_MODELS();
+    const QString file = kModels + QStringLiteral("/BVH/01_01.bvh");
+    ImportResult r;
+    FormatErrors errors;
+    QVERIFY2(importScene(file, r, errors), qPrintable(joined(errors)));
+    const anim::Skeleton &skeleton = r.model.skeleton;
+    const anim::Clip &clip = r.clips[0];
+
+    Assimp::Importer importer;
+    const aiScene *scene = importer.ReadFile(file.toStdString(), aiProcess_ValidateDataStructure);
+    QVERIFY(scene && scene->mNumAnimations == 1);
+    const aiAnimation &anim = *scene->mAnimations[0];
+    const double tps = anim.mTicksPerSecond > 0 ? anim.mTicksPerSecond : 25;
+
+    double worst = 0;
+    int compared = 0;
+    const double frames = anim.mDuration;
+    for (double ticks : {0.0, 1.0, 2.5, 100.0, 555.5, 1000.0, 2000.25, frames - 1, frames}) {
+        std::map<std::string, aiVector3D> expected;
+        assimpWorld(scene->mRootNode, anim, ticks, aiMatrix4x4(), expected);
+        anim::Pose pose = anim::Pose::rest(skeleton);
+        anim::sampleClip(clip, float(ticks / tps), pose);
+        std::vector<glm::mat4> world;
+        anim::localToModel(skeleton, pose, world);
+        double size = 0;
+        for (const auto &[name, p] : expected)
+            size = std::max(size, double(p.Length()));
+        QVERIFY(size > 1);
+        for (int j = 0; j < skeleton.size(); ++j) {
+            const auto it = expected.find(skeleton[j].name);
+            QVERIFY2(it != expected.end(), skeleton[j].name.c_str());
+            const glm::vec3 ours(world[size_t(j)][3]);
+            const glm::vec3 theirs(it->second.x, it->second.y, it->second.z);
+            const double error =
+                glm::length(ours - theirs) / std::max(double(glm::length(theirs)), size * 1e-2);
+            worst = std::max(worst, error);
+            ++compared;
+            if (error > 1e-4)
+                QFAIL(qPrintable(
+                    QStringLiteral("joint %1 at tick %2: ours (%3 %4 %5), assimp's (%6 %7 %8)")
+                        .arg(QString::fromStdString(skeleton[j].name))
+                        .arg(ticks)
+                        .arg(ours.x)
+                        .arg(ours.y)
+                        .arg(ours.z)
+                        .arg(theirs.x)
+                        .arg(theirs.y)
+                        .arg(theirs.z)));
+        }
+    }
+    QCOMPARE(compared, 9 * 31);
+    qInfo("largest relative error of %d joint world positions: %.3g", compared, worst);
+}
+
+void TestImport::importSkinned_data()
+{
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<int>("clips");
+    QTest::addColumn<bool>("blended"); ///< some vertex has weights on two joints
+    QTest::newRow("glTF 2.0") << QStringLiteral("glTF2/simple_skin/simple_skin.gltf") << 1 << true;
+    QTest::newRow("Collada") << QStringLiteral("Collada/box_nested_animation.dae") << 1 << false;
+    QTest::newRow("FBX") << QStringLiteral("FBX/animation_with_skeleton.fbx") << 1 << true;
+    QTest::newRow("FBX 2") << QStringLiteral("FBX/huesitos.fbx") << 1 << true;
+    QTest::newRow("DirectX") << QStringLiteral("X/anim_test.x") << 1 << true;
+}
+
+void TestImport::importSkinned()
+{
+    REQUIRE_MODELS();
+    QFETCH(QString, file);
+    QFETCH(int, clips);
+    QFETCH(bool, blended);
+    const QString path = kModels + u'/' + file;
+    if (!QFile::exists(path)) QSKIP(qPrintable(path + QStringLiteral(" is missing")));
+    ImportResult r;
+    FormatErrors errors;
+    QVERIFY2(importScene(path, r, errors), qPrintable(joined(errors)));
+    QVERIFY(!r.model.meshes.empty());
+    QVERIFY(r.model.skeleton.size() >= 2);
+    QCOMPARE(int(r.clips.size()), clips);
+    bool skinnedToSeveral = false, skinnedToBone = false;
+    for (const anim::Mesh &m : r.model.meshes) {
+        QCOMPARE(QString::fromStdString(m.validate(r.model.skeleton.size())), QString());
+        QVERIFY(!m.indices.empty());
+        for (size_t v = 0; v < m.weights.size(); ++v) {
+            skinnedToSeveral =
+                skinnedToSeveral || (m.weights[v].y > 0 && m.joints[v][1] != m.joints[v][0]);
+            skinnedToBone = skinnedToBone || m.joints[v][0] > 0;
+        }
+    }
+    QVERIFY(skinnedToBone);
+    QCOMPARE(skinnedToSeveral, blended);
+    for (const anim::Clip &c : r.clips) {
+        QCOMPARE(QString::fromStdString(c.validate()), QString());
+        QVERIFY(!c.rotations.empty() || !c.translations.empty());
+    }
+    // The import round-trips through the native files.
+    QTemporaryDir dir;
+    QStringList written;
+    QVERIFY2(writeImport(r, dir.path(), errors, &written), qPrintable(joined(errors)));
+    anim::Model model;
+    QVERIFY2(readModel(written[0], model, errors), qPrintable(joined(errors)));
+    QCOMPARE(diff(r.model, model), QString());
+    for (size_t i = 0; i < r.clips.size(); ++i) {
+        anim::Clip back;
+        QVERIFY2(
+            readAnimation(written[written.size() - qsizetype(r.clips.size() - i)], back, errors),
+            qPrintable(joined(errors)));
+        back.bind(model.skeleton);
+        QCOMPARE(diff(r.clips[i], back), QString());
+    }
+}
+
+void TestImport::importMorphTargets()
+{
+    REQUIRE_MODELS();
+    const QString path =
+        kModels +
+        QStringLiteral("/glTF2/glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf");
+    if (!QFile::exists(path)) QSKIP("AnimatedMorphCube.gltf is missing");
+    ImportResult r;
+    FormatErrors errors;
+    QVERIFY2(importScene(path, r, errors), qPrintable(joined(errors)));
+    QCOMPARE(r.model.meshes.size(), size_t(1));
+    const anim::Mesh &m = r.model.meshes[0];
+    QCOMPARE(m.morphs.size(), size_t(2));
+    for (const anim::MorphTarget &t : m.morphs) {
+        QVERIFY(!t.vertices.empty());
+        QVERIFY(t.vertices.size() < m.positions.size()); // sparse
+        QCOMPARE(t.normalDeltas.size(), t.vertices.size());
+        for (size_t k = 0; k < t.vertices.size(); ++k)
+            QVERIFY(glm::length(t.positionDeltas[k]) > 0 || glm::length(t.normalDeltas[k]) > 0);
+    }
+    QVERIFY(r.warnings.join(u' ').contains(QStringLiteral("morph weights")));
+    QByteArray xml = serializeMesh(m);
+    anim::Mesh back;
+    QVERIFY(parseMesh(xml, QStringLiteral("cube"), back, errors));
+    QCOMPARE(diff(m, back), QString());
+}
+
+void TestImport::importInvalid()
+{
+    REQUIRE_MODELS();
+    QDirIterator it(kModels + QStringLiteral("/invalid"), QDir::Files);
+    int failed = 0, files = 0;
+    while (it.hasNext()) {
+        const QString path = it.next();
+        ++files;
+        ImportResult r;
+        FormatErrors errors;
+        QElapsedTimer timer;
+        timer.start();
+        const bool ok = importScene(path, r, errors);
+        QVERIFY2(timer.elapsed() < 20000, qPrintable(path));
+        if (ok) {
+            // malformed2.obj only names a material that does not exist.
+            QVERIFY2(path.endsWith(QStringLiteral("malformed2.obj")), qPrintable(path));
+            continue;
+        }
+        ++failed;
+        QCOMPARE(errors.size(), 1);
+        QCOMPARE(errors[0].file, path);
+        QVERIFY2(errors[0].message.size() > 10, qPrintable(errors[0].toString()));
+    }
+    QVERIFY(files >= 10);
+    QVERIFY(failed >= files - 1);
+    FormatErrors errors;
+    ImportResult r;
+    QVERIFY(!importScene(QStringLiteral("/nonexistent/x.bvh"), r, errors));
+    QVERIFY(errors[0].message.contains(QStringLiteral("does not exist")));
+}
+
+void TestImport::cliImport()
+{
+    REQUIRE_MODELS();
+    QTemporaryDir dir;
+    QProcess p;
+    p.start(QStringLiteral(MPML3D_CLI),
+            {QStringLiteral("import"), kModels + QStringLiteral("/BVH/01_01.bvh"),
+             QStringLiteral("--out"), dir.path()});
+    QVERIFY(p.waitForFinished(60000));
+    QCOMPARE(p.exitCode(), 0);
+    const QString out = QString::fromUtf8(p.readAllStandardOutput());
+    QVERIFY2(out.contains(QStringLiteral("31 joints, 0 meshes, 1 clips")), qPrintable(out));
+    QVERIFY2(
+        out.contains(QStringLiteral("wrote ") + dir.filePath(QStringLiteral("01_01.anim.xml"))),
+        qPrintable(out));
+    QVERIFY(QFile::exists(dir.filePath(QStringLiteral("01_01.model.xml"))));
+
+    const QString bad = dir.filePath(QStringLiteral("bad.bvh"));
+    QVERIFY(writeBytes(bad, "HIERARCHY\nROOT Hips\n{\n"));
+    p.start(QStringLiteral(MPML3D_CLI),
+            {QStringLiteral("import"), bad, QStringLiteral("--out"), dir.path()});
+    QVERIFY(p.waitForFinished(60000));
+    QCOMPARE(p.exitCode(), 1);
+    const QString err = QString::fromUtf8(p.readAllStandardError());
+    QVERIFY2(err.startsWith(bad + QStringLiteral(": error: ")), qPrintable(err));
+}
+
+QTEST_GUILESS_MAIN(TestImport)
+#include "tst_import.moc"
