@@ -42,7 +42,8 @@ void OrbitCamera::pan(float dx, float dy, float height)
     const glm::vec3 right = glm::normalize(glm::cross(forward, glm::vec3(0, 1, 0)));
     const glm::vec3 up = glm::cross(right, forward);
     // Metres per pixel at the centre's distance.
-    const float scale = 2 * m_distance * std::tan(glm::radians(m_fovY) / 2) / std::max(height, 1.0f);
+    const float scale =
+        2 * m_distance * std::tan(glm::radians(m_fovY) / 2) / std::max(height, 1.0f);
     m_centre += (-dx * right + dy * up) * scale;
 }
 
@@ -56,8 +57,9 @@ Camera OrbitCamera::camera() const
     Camera c;
     c.fovY = m_fovY;
     c.target = m_centre;
-    c.eye = m_centre + m_distance * glm::vec3(std::cos(m_pitch) * std::sin(m_yaw), std::sin(m_pitch),
-                                              std::cos(m_pitch) * std::cos(m_yaw));
+    c.eye =
+        m_centre + m_distance * glm::vec3(std::cos(m_pitch) * std::sin(m_yaw), std::sin(m_pitch),
+                                          std::cos(m_pitch) * std::cos(m_yaw));
     return c;
 }
 

@@ -14,16 +14,23 @@
 #include <algorithm>
 #include <cmath>
 
-static void initShaderResources() { Q_INIT_RESOURCE(shaders); }
+static void initShaderResources()
+{
+    Q_INIT_RESOURCE(shaders);
+}
 
 namespace mpml3d::viewport {
 
-glm::mat4 Camera::view() const { return glm::lookAt(eye, target, glm::vec3(0, 1, 0)); }
+glm::mat4 Camera::view() const
+{
+    return glm::lookAt(eye, target, glm::vec3(0, 1, 0));
+}
 
 glm::mat4 Camera::projection(float aspect) const
 {
     const float distance = glm::length(eye - target);
-    return glm::perspective(glm::radians(fovY), aspect, std::max(0.01f, distance * 0.02f), distance * 20 + 10);
+    return glm::perspective(glm::radians(fovY), aspect, std::max(0.01f, distance * 0.02f),
+                            distance * 20 + 10);
 }
 
 Camera Camera::framing(const glm::vec3 &min, const glm::vec3 &max, float aspect)
@@ -49,7 +56,9 @@ bool build(QOpenGLShaderProgram &p, const char *vertex, const char *fragment, QS
 {
     if (!p.addShaderFromSourceCode(QOpenGLShader::Vertex, shaderSource(vertex)) ||
         !p.addShaderFromSourceCode(QOpenGLShader::Fragment, shaderSource(fragment)) || !p.link()) {
-        if (error) *error = QStringLiteral("%1/%2: %3").arg(QLatin1String(vertex), QLatin1String(fragment), p.log());
+        if (error)
+            *error = QStringLiteral("%1/%2: %3")
+                         .arg(QLatin1String(vertex), QLatin1String(fragment), p.log());
         return false;
     }
     return true;
@@ -106,7 +115,8 @@ void SceneRenderer::release()
     m_ready = false;
 }
 
-std::vector<SceneRenderer::GpuMesh> &SceneRenderer::upload(const formats::LoadedCharacter &character)
+std::vector<SceneRenderer::GpuMesh> &
+SceneRenderer::upload(const formats::LoadedCharacter &character)
 {
     auto it = m_meshes.find(&character);
     if (it != m_meshes.end()) return it->second;
@@ -138,24 +148,30 @@ std::vector<SceneRenderer::GpuMesh> &SceneRenderer::upload(const formats::Loaded
         glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(Vertex)), vertices.data(),
                      mesh.morphs.empty() ? GL_STATIC_DRAW : GL_DYNAMIC_DRAW);
         glEnableVertexAttribArray(0);
-        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void *>(offsetof(Vertex, p)));
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                              reinterpret_cast<void *>(offsetof(Vertex, p)));
         glEnableVertexAttribArray(1);
-        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void *>(offsetof(Vertex, n)));
+        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                              reinterpret_cast<void *>(offsetof(Vertex, n)));
         glEnableVertexAttribArray(2);
-        glVertexAttribIPointer(2, 4, GL_UNSIGNED_INT, sizeof(Vertex), reinterpret_cast<void *>(offsetof(Vertex, j)));
+        glVertexAttribIPointer(2, 4, GL_UNSIGNED_INT, sizeof(Vertex),
+                               reinterpret_cast<void *>(offsetof(Vertex, j)));
         glEnableVertexAttribArray(3);
-        glVertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void *>(offsetof(Vertex, w)));
+        glVertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                              reinterpret_cast<void *>(offsetof(Vertex, w)));
         glGenBuffers(1, &g.ibo);
         glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo);
-        glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * sizeof(std::uint32_t)),
-                     mesh.indices.data(), GL_STATIC_DRAW);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                     GLsizeiptr(mesh.indices.size() * sizeof(std::uint32_t)), mesh.indices.data(),
+                     GL_STATIC_DRAW);
         glBindVertexArray(0);
         out.push_back(g);
     }
     return m_meshes.emplace(&character, std::move(out)).first->second;
 }
 
-void SceneRenderer::render(const std::vector<CharacterDraw> &characters, const Camera &camera, QSize size)
+void SceneRenderer::render(const std::vector<CharacterDraw> &characters, const Camera &camera,
+                           QSize size)
 {
     if (!m_ready) return;
     glViewport(0, 0, size.width(), size.height());
@@ -167,7 +183,8 @@ void SceneRenderer::render(const std::vector<CharacterDraw> &characters, const C
     const glm::mat4 viewProjection = camera.projection(aspect) * camera.view();
 
     m_floorProgram.bind();
-    glUniformMatrix4fv(m_floorProgram.uniformLocation("viewProjection"), 1, GL_FALSE, glm::value_ptr(viewProjection));
+    glUniformMatrix4fv(m_floorProgram.uniformLocation("viewProjection"), 1, GL_FALSE,
+                       glm::value_ptr(viewProjection));
     glUniform1f(m_floorProgram.uniformLocation("extent"), 8.0f);
     glBindVertexArray(m_floorVao);
     glDrawArrays(GL_TRIANGLES, 0, 6);
@@ -183,8 +200,8 @@ void SceneRenderer::render(const std::vector<CharacterDraw> &characters, const C
     for (const CharacterDraw &c : characters) {
         if (!c.character || c.skinning.empty()) continue;
         glUniformMatrix4fv(model, 1, GL_FALSE, glm::value_ptr(c.model));
-        glUniformMatrix4fv(skinning, GLsizei(std::min<size_t>(c.skinning.size(), kMaxJoints)), GL_FALSE,
-                           glm::value_ptr(c.skinning.front()));
+        glUniformMatrix4fv(skinning, GLsizei(std::min<size_t>(c.skinning.size(), kMaxJoints)),
+                           GL_FALSE, glm::value_ptr(c.skinning.front()));
         for (GpuMesh &m : upload(*c.character)) {
             if (!m.base.empty()) applyMorphs(m, c);
             glUniform4fv(color, 1, glm::value_ptr(m.color));
@@ -205,7 +222,8 @@ void SceneRenderer::applyMorphs(GpuMesh &mesh, const CharacterDraw &draw)
     if (!any && !mesh.morphed) return;
     glBindBuffer(GL_ARRAY_BUFFER, mesh.vbo);
     if (!any) { // back to the base shape
-        glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(mesh.base.size() * sizeof(Vertex)), mesh.base.data());
+        glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(mesh.base.size() * sizeof(Vertex)),
+                        mesh.base.data());
         mesh.morphed = false;
         return;
     }
@@ -217,12 +235,15 @@ void SceneRenderer::applyMorphs(GpuMesh &mesh, const CharacterDraw &draw)
         if (w <= 0) continue;
         for (size_t k = 0; k < t.vertices.size(); ++k) {
             Vertex &v = m_scratch[t.vertices[k]];
-            for (int c = 0; c < 3; ++c) v.p[c] += w * t.positionDeltas[k][c];
+            for (int c = 0; c < 3; ++c)
+                v.p[c] += w * t.positionDeltas[k][c];
             if (!t.normalDeltas.empty())
-                for (int c = 0; c < 3; ++c) v.n[c] += w * t.normalDeltas[k][c];
+                for (int c = 0; c < 3; ++c)
+                    v.n[c] += w * t.normalDeltas[k][c];
         }
     }
-    glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(m_scratch.size() * sizeof(Vertex)), m_scratch.data());
+    glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(m_scratch.size() * sizeof(Vertex)),
+                    m_scratch.data());
     mesh.morphed = true;
 }
 
@@ -252,7 +273,8 @@ bool OffscreenRenderer::create(QSize size, QString *error)
     m_surface->create();
     if (!m_context->create() || !m_context->makeCurrent(m_surface.get())) {
         if (error)
-            *error = QStringLiteral("no OpenGL 3.3 context (headless: run under Xvfb, e.g. xvfb-run -a mpml3d render ...)");
+            *error = QStringLiteral("no OpenGL 3.3 context (headless: run under Xvfb, e.g. "
+                                    "xvfb-run -a mpml3d render ...)");
         return false;
     }
     m_size = size;

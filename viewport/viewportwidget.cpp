@@ -28,7 +28,8 @@ ViewportWidget::~ViewportWidget()
     }
 }
 
-void ViewportWidget::setScene(std::vector<CharacterDraw> characters, const glm::vec3 &min, const glm::vec3 &max)
+void ViewportWidget::setScene(std::vector<CharacterDraw> characters, const glm::vec3 &min,
+                              const glm::vec3 &max)
 {
     m_characters = std::move(characters);
     m_min = min;
@@ -67,7 +68,8 @@ void ViewportWidget::mouseMoveEvent(QMouseEvent *e)
 {
     const QPointF d = e->position() - m_last;
     m_last = e->position();
-    if (e->buttons() & Qt::MiddleButton || (e->buttons() & Qt::LeftButton && e->modifiers() & Qt::ShiftModifier))
+    if (e->buttons() & Qt::MiddleButton ||
+        (e->buttons() & Qt::LeftButton && e->modifiers() & Qt::ShiftModifier))
         m_camera.pan(float(d.x()), float(d.y()), float(height()));
     else if (e->buttons() & Qt::LeftButton)
         m_camera.orbit(float(d.x()), float(d.y()), float(height()));

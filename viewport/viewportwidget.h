@@ -20,7 +20,8 @@ public:
     ~ViewportWidget() override;
 
     /// What to draw; the widget repaints. The first scene it gets is framed.
-    void setScene(std::vector<CharacterDraw> characters, const glm::vec3 &min, const glm::vec3 &max);
+    void setScene(std::vector<CharacterDraw> characters, const glm::vec3 &min,
+                  const glm::vec3 &max);
     /// Frames the last scene's bounds and makes that the view R restores.
     void frameAll();
     OrbitCamera &orbitCamera() { return m_camera; }

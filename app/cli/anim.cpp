@@ -54,16 +54,19 @@ bool load(const QString &path, formats::LoadedCharacter &c)
 {
     formats::FormatErrors errors;
     if (formats::loadCharacter(path, c, errors)) return true;
-    for (const formats::FormatError &e : errors) out(stderr, (e.toString() + "\n").toStdString());
+    for (const formats::FormatError &e : errors)
+        out(stderr, (e.toString() + "\n").toStdString());
     return false;
 }
 
 /// "a=0.5,b=0.2" or "0.5,0.2" into values per adverb dimension (defaults elsewhere).
-bool parseAdverbs(const anim::Verb &verb, const QString &text, std::vector<float> &values, QString &error)
+bool parseAdverbs(const anim::Verb &verb, const QString &text, std::vector<float> &values,
+                  QString &error)
 {
     const auto &dims = verb.definition().adverbs;
     values.clear();
-    for (const anim::AdverbDimension &a : dims) values.push_back(a.defaultValue);
+    for (const anim::AdverbDimension &a : dims)
+        values.push_back(a.defaultValue);
     if (text.trimmed().isEmpty()) return true;
     const QStringList parts = text.split(u',', Qt::SkipEmptyParts);
     for (qsizetype i = 0; i < parts.size(); ++i) {
@@ -78,10 +81,12 @@ bool parseAdverbs(const anim::Verb &verb, const QString &text, std::vector<float
                 if (dims[d].name == name) dim = int(d);
             if (dim < 0) {
                 QStringList names;
-                for (const anim::AdverbDimension &a : dims) names << QString::fromStdString(a.name);
+                for (const anim::AdverbDimension &a : dims)
+                    names << QString::fromStdString(a.name);
                 error = QStringLiteral("gesture '%1' has no adverb '%2' (%3)")
                             .arg(QString::fromStdString(verb.name()), QString::fromStdString(name),
-                                 names.isEmpty() ? QStringLiteral("it has none") : "it has " + names.join(", "));
+                                 names.isEmpty() ? QStringLiteral("it has none")
+                                                 : "it has " + names.join(", "));
                 return false;
             }
             number = part.mid(eq + 1).trimmed();
@@ -89,7 +94,8 @@ bool parseAdverbs(const anim::Verb &verb, const QString &text, std::vector<float
         bool ok = false;
         const float v = number.toFloat(&ok);
         if (!ok || dim >= int(dims.size())) {
-            error = QStringLiteral("'%1' is not an adverb value (write A=V or a number per adverb)").arg(part);
+            error = QStringLiteral("'%1' is not an adverb value (write A=V or a number per adverb)")
+                        .arg(part);
             return false;
         }
         values[size_t(dim)] = v;
@@ -102,7 +108,8 @@ int gestureIndex(const anim::Character &c, const QString &name, QString &error)
     const int g = c.findGesture(name.toStdString());
     if (g >= 0) return g;
     QStringList names;
-    for (int i = 0; i < c.gestureCount(); ++i) names << QString::fromStdString(c.verb(i)->name());
+    for (int i = 0; i < c.gestureCount(); ++i)
+        names << QString::fromStdString(c.verb(i)->name());
     error = QStringLiteral("unknown gesture '%1' (the catalog has %2)").arg(name, names.join(", "));
     return -1;
 }
@@ -110,8 +117,8 @@ int gestureIndex(const anim::Character &c, const QString &name, QString &error)
 bool writeFile(const QString &path, const std::string &text)
 {
     QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly) || f.write(text.data(), qint64(text.size())) != qint64(text.size()) ||
-        !f.commit()) {
+    if (!f.open(QIODevice::WriteOnly) ||
+        f.write(text.data(), qint64(text.size())) != qint64(text.size()) || !f.commit()) {
         fail(QStringLiteral("cannot write %1: %2").arg(path, f.errorString()));
         return false;
     }
@@ -125,21 +132,28 @@ std::optional<anim::TransitionVariant> variantArg(const QString &v)
 
 /// --rate, --scale and --variant, shared by transition and trigger. Returns 1 when it took
 /// the option (and its value), 0 when `args[i]` is another option, -1 on a bad variant.
-int transitionOption(const QStringList &args, qsizetype &i, anim::TransitionSettings &settings, double &rate)
+int transitionOption(const QStringList &args, qsizetype &i, anim::TransitionSettings &settings,
+                     double &rate)
 {
     const QString &a = args[i];
     if (i + 1 >= args.size()) return 0;
-    if (a == u"--rate") rate = args[++i].toDouble();
-    else if (a == u"--scale") settings.durationScale = args[++i].toFloat();
+    if (a == u"--rate")
+        rate = args[++i].toDouble();
+    else if (a == u"--scale")
+        settings.durationScale = args[++i].toFloat();
     else if (a == u"--variant") {
         const auto v = variantArg(args[++i]);
         if (!v) return -1;
         settings.variant = *v;
-    } else return 0;
+    } else
+        return 0;
     return 1;
 }
 
-std::string fmt(double v) { return anim::formatNumber(v); }
+std::string fmt(double v)
+{
+    return anim::formatNumber(v);
+}
 
 int weights(const QStringList &args)
 {
@@ -161,11 +175,13 @@ int weights(const QStringList &args)
     for (int i = 0; i < verb.sampleCount(); ++i) {
         const anim::GestureSample &sample = verb.definition().samples[size_t(i)];
         s += fmt(state.weights()[size_t(i)]) + "\t" + sample.animation + "\t(";
-        for (size_t d = 0; d < sample.position.size(); ++d) s += (d ? " " : "") + fmt(sample.position[d]);
+        for (size_t d = 0; d < sample.position.size(); ++d)
+            s += (d ? " " : "") + fmt(sample.position[d]);
         s += ")\n";
     }
     s += "keytimes";
-    for (int k = 0; k < verb.keytimeCount(); ++k) s += " " + fmt(state.keytime(k));
+    for (int k = 0; k < verb.keytimeCount(); ++k)
+        s += " " + fmt(state.keytime(k));
     s += "\n";
     out(stdout, s);
     return 0;
@@ -177,13 +193,19 @@ int sample(const QStringList &args)
     QString adverbs, csv;
     double at = -1;
     for (qsizetype i = 0; i < args.size(); ++i) {
-        if (args[i] == u"--adverbs" && i + 1 < args.size()) adverbs = args[++i];
-        else if (args[i] == u"--at" && i + 1 < args.size()) at = args[++i].toDouble();
-        else if (args[i] == u"--csv" && i + 1 < args.size()) csv = args[++i];
-        else if (args[i].startsWith(u"--")) return usage("unknown option " + args[i]);
-        else pos << args[i];
+        if (args[i] == u"--adverbs" && i + 1 < args.size())
+            adverbs = args[++i];
+        else if (args[i] == u"--at" && i + 1 < args.size())
+            at = args[++i].toDouble();
+        else if (args[i] == u"--csv" && i + 1 < args.size())
+            csv = args[++i];
+        else if (args[i].startsWith(u"--"))
+            return usage("unknown option " + args[i]);
+        else
+            pos << args[i];
     }
-    if (pos.size() != 2 || at < 0) return usage(QStringLiteral("sample needs CATALOG GESTURE --at T"));
+    if (pos.size() != 2 || at < 0)
+        return usage(QStringLiteral("sample needs CATALOG GESTURE --at T"));
     formats::LoadedCharacter c;
     if (!load(pos[0], c)) return 1;
     QString error;
@@ -205,12 +227,13 @@ int sample(const QStringList &args)
     for (int j = 0; j < sk.size(); ++j) {
         const glm::quat &q = pose.rotations[size_t(j)];
         const glm::vec3 &t = pose.translations[size_t(j)];
-        s += sk[j].name + "\t" + fmt(q.w) + " " + fmt(q.x) + " " + fmt(q.y) + " " + fmt(q.z) + "\t" +
-             fmt(glm::degrees(anim::angleBetween(q, sk[j].rotation))) + "\t" + fmt(t.x) + " " + fmt(t.y) + " " +
-             fmt(t.z) + "\n";
+        s += sk[j].name + "\t" + fmt(q.w) + " " + fmt(q.x) + " " + fmt(q.y) + " " + fmt(q.z) +
+             "\t" + fmt(glm::degrees(anim::angleBetween(q, sk[j].rotation))) + "\t" + fmt(t.x) +
+             " " + fmt(t.y) + " " + fmt(t.z) + "\n";
     }
     out(stdout, s);
-    if (!csv.isEmpty() && !writeFile(csv, anim::poseCsvHeader() + "\n" + anim::poseCsvRows(sk, pose, at)))
+    if (!csv.isEmpty() &&
+        !writeFile(csv, anim::poseCsvHeader() + "\n" + anim::poseCsvRows(sk, pose, at)))
         return 1;
     return 0;
 }
@@ -224,20 +247,29 @@ int transition(const QStringList &args)
     for (qsizetype i = 0; i < args.size(); ++i) {
         const QString &a = args[i];
         const bool more = i + 1 < args.size();
-        if (a == u"--from" && more) from = args[++i];
-        else if (a == u"--to" && more) to = args[++i];
-        else if (a == u"--from-adverbs" && more) fromAdverbs = args[++i];
-        else if (a == u"--to-adverbs" && more) toAdverbs = args[++i];
-        else if (a == u"--csv" && more) csv = args[++i];
+        if (a == u"--from" && more)
+            from = args[++i];
+        else if (a == u"--to" && more)
+            to = args[++i];
+        else if (a == u"--from-adverbs" && more)
+            fromAdverbs = args[++i];
+        else if (a == u"--to-adverbs" && more)
+            toAdverbs = args[++i];
+        else if (a == u"--csv" && more)
+            csv = args[++i];
         else if (const int took = transitionOption(args, i, settings, rate); took < 0)
             return usage("unknown variant " + args[i]);
-        else if (took > 0) continue;
-        else if (a.startsWith(u"--")) return usage("unknown option " + a);
-        else pos << a;
+        else if (took > 0)
+            continue;
+        else if (a.startsWith(u"--"))
+            return usage("unknown option " + a);
+        else
+            pos << a;
     }
     if (pos.size() != 1 || from.isEmpty() || to.isEmpty())
         return usage(QStringLiteral("transition needs CATALOG --from G1@T --to G2"));
-    if (!(rate > 0) || !(settings.durationScale > 0)) return usage(QStringLiteral("rate and scale must be positive"));
+    if (!(rate > 0) || !(settings.durationScale > 0))
+        return usage(QStringLiteral("rate and scale must be positive"));
     const qsizetype at = from.lastIndexOf(u'@');
     bool ok = at > 0;
     const float t = ok ? from.mid(at + 1).toFloat(&ok) : 0;
@@ -259,12 +291,13 @@ int transition(const QStringList &args)
     s2.setAdverbs(a2);
     s1.seek(t);
     s2.seekKey(s2.verb().performBeginKey());
-    const anim::Transition tr =
-        anim::Transition::generate(c.character->skeleton(), s1.configuration(true), s2.configuration(false), settings);
-    out(stdout, "from " + s1.verb().name() + " at " + fmt(s1.time()) + " s into " + s2.verb().name() + " at " +
-                    fmt(s2.time()) + " s (its performing phase)\n" +
+    const anim::Transition tr = anim::Transition::generate(
+        c.character->skeleton(), s1.configuration(true), s2.configuration(false), settings);
+    out(stdout, "from " + s1.verb().name() + " at " + fmt(s1.time()) + " s into " +
+                    s2.verb().name() + " at " + fmt(s2.time()) + " s (its performing phase)\n" +
                     anim::describeTransition(c.character->skeleton(), tr));
-    if (!csv.isEmpty() && !writeFile(csv, anim::transitionCsv(c.character->skeleton(), tr, rate))) return 1;
+    if (!csv.isEmpty() && !writeFile(csv, anim::transitionCsv(c.character->skeleton(), tr, rate)))
+        return 1;
     return 0;
 }
 
@@ -278,17 +311,24 @@ int trigger(const QStringList &args)
     for (qsizetype i = 0; i < args.size(); ++i) {
         const QString &a = args[i];
         const bool more = i + 1 < args.size();
-        if (a == u"--csv" && more) csv = args[++i];
-        else if (a == u"--duration" && more) duration = args[++i].toDouble();
-        else if (a == u"--no-secondary") secondary = false;
+        if (a == u"--csv" && more)
+            csv = args[++i];
+        else if (a == u"--duration" && more)
+            duration = args[++i].toDouble();
+        else if (a == u"--no-secondary")
+            secondary = false;
         else if (const int took = transitionOption(args, i, settings, rate); took < 0)
             return usage("unknown variant " + args[i]);
-        else if (took > 0) continue;
-        else if (a.startsWith(u"--")) return usage("unknown option " + a);
-        else pos << a;
+        else if (took > 0)
+            continue;
+        else if (a.startsWith(u"--"))
+            return usage("unknown option " + a);
+        else
+            pos << a;
     }
     if (pos.size() != 2) return usage(QStringLiteral("trigger needs CATALOG and a script"));
-    if (!(rate > 0) || !(settings.durationScale > 0)) return usage(QStringLiteral("rate and scale must be positive"));
+    if (!(rate > 0) || !(settings.durationScale > 0))
+        return usage(QStringLiteral("rate and scale must be positive"));
     formats::LoadedCharacter c;
     if (!load(pos[0], c)) return 1;
     std::vector<anim::TriggerCommand> commands;
@@ -307,18 +347,20 @@ int trigger(const QStringList &args)
     std::string log, rows;
     if (!csv.isEmpty()) rows = anim::poseCsvHeader() + ",state,gesture\n";
     const anim::Skeleton &sk = c.character->skeleton();
-    anim::runTrigger(c.character, commands, settings, secondary, rate, duration,
-                     [&](const anim::GestureChannel &ch, const std::vector<anim::ChannelEvent> &events) {
-                         for (const anim::ChannelEvent &e : events) log += anim::describeEvent(e, verbs) + "\n";
-                         if (csv.isEmpty()) return;
-                         const char *state = ch.state() == anim::GestureChannel::State::Rest ? "rest"
-                                             : ch.state() == anim::GestureChannel::State::Gesture ? "gesture"
-                                                                                                   : "transition";
-                         const std::uint64_t id = ch.current();
-                         const std::string extra =
-                             std::string(state) + "," + (id && id < names.size() ? names[id] : std::string());
-                         rows += anim::poseCsvRows(sk, ch.pose(), ch.time(), extra);
-                     });
+    anim::runTrigger(
+        c.character, commands, settings, secondary, rate, duration,
+        [&](const anim::GestureChannel &ch, const std::vector<anim::ChannelEvent> &events) {
+            for (const anim::ChannelEvent &e : events)
+                log += anim::describeEvent(e, verbs) + "\n";
+            if (csv.isEmpty()) return;
+            const char *state = ch.state() == anim::GestureChannel::State::Rest      ? "rest"
+                                : ch.state() == anim::GestureChannel::State::Gesture ? "gesture"
+                                                                                     : "transition";
+            const std::uint64_t id = ch.current();
+            const std::string extra =
+                std::string(state) + "," + (id && id < names.size() ? names[id] : std::string());
+            rows += anim::poseCsvRows(sk, ch.pose(), ch.time(), extra);
+        });
     out(stdout, log);
     if (!csv.isEmpty() && !writeFile(csv, rows)) return 1;
     return 0;

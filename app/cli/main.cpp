@@ -1,15 +1,15 @@
 // mpml3d: check, inspect and (in later versions) run MPML3D presentations headless.
 #include "anim.h"
-#include "play.h"
-#include "presentation.h"
-#include "render.h"
 #include "formats/importer.h"
 #include "mpml/diagnostic.h"
 #include "mpml/reference.h"
 #include "mpml/resources.h"
 #include "mpml/schema.h"
 #include "mpml/validator.h"
+#include "play.h"
 #include "player/player.h"
+#include "presentation.h"
+#include "render.h"
 
 #include <QCoreApplication>
 #include <QFile>

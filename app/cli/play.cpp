@@ -25,19 +25,23 @@ int play(int argc, char **argv)
     QString file, input;
     double speed = 1;
     for (qsizetype i = 0; i < args.size(); ++i) {
-        if (args[i] == u"--input" && i + 1 < args.size()) input = args[++i];
-        else if (args[i] == u"--speed" && i + 1 < args.size()) speed = args[++i].toDouble();
+        if (args[i] == u"--input" && i + 1 < args.size())
+            input = args[++i];
+        else if (args[i] == u"--speed" && i + 1 < args.size())
+            speed = args[++i].toDouble();
         else if (args[i].startsWith(u'-')) {
             std::fprintf(stderr, "mpml3d play: unknown option %s\n", qPrintable(args[i]));
             return 2;
-        } else file = args[i];
+        } else
+            file = args[i];
     }
     if (file.isEmpty() || !(speed > 0)) {
         std::fprintf(stderr, "usage: mpml3d play FILE [--input IN] [--speed S]\n");
         return 2;
     }
     const ResourceLocator resources;
-    std::unique_ptr<player::Player> player = loadPresentation(file, input, player::Player::Options{}, resources);
+    std::unique_ptr<player::Player> player =
+        loadPresentation(file, input, player::Player::Options{}, resources);
     if (!player) return 1;
     player->start();
 
@@ -60,7 +64,9 @@ int play(int argc, char **argv)
     auto show = [&]() {
         const viewport::PlayerScene scene = viewport::PlayerScene::of(*player);
         view->setScene(scene.characters, scene.min, scene.max);
-        clock->setText(QStringLiteral("  %1 s%2").arg(player->time(), 0, 'f', 2).arg(player->finished() ? "  (end)" : ""));
+        clock->setText(QStringLiteral("  %1 s%2")
+                           .arg(player->time(), 0, 'f', 2)
+                           .arg(player->finished() ? "  (end)" : ""));
     };
     QObject::connect(playPause, &QAction::triggered, [&]() {
         running = !running;

@@ -9,7 +9,8 @@
 namespace mpml3d::cli {
 
 std::unique_ptr<player::Player> loadPresentation(const QString &file, const QString &input,
-                                                 player::Player::Options options, const ResourceLocator &resources)
+                                                 player::Player::Options options,
+                                                 const ResourceLocator &resources)
 {
     const CheckResult r = checkFile(file, &resources);
     if (hasErrors(r.diagnostics)) {

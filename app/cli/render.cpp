@@ -45,11 +45,13 @@ int render(int argc, char **argv)
             for (const QString &t : args[++i].split(u',', Qt::SkipEmptyParts)) {
                 bool ok = false;
                 times << t.toDouble(&ok);
-                if (!ok || times.last() < 0) return fail("--at takes times in seconds, e.g. --at 0.5,1,2.5", 2);
+                if (!ok || times.last() < 0)
+                    return fail("--at takes times in seconds, e.g. --at 0.5,1,2.5", 2);
             }
         } else if (a == u"--size" && more) {
             const QStringList wh = args[++i].split(u'x');
-            if (wh.size() != 2 || wh[0].toInt() < 16 || wh[1].toInt() < 16 || wh[0].toInt() > 8192 || wh[1].toInt() > 8192)
+            if (wh.size() != 2 || wh[0].toInt() < 16 || wh[1].toInt() < 16 ||
+                wh[0].toInt() > 8192 || wh[1].toInt() > 8192)
                 return fail("--size takes WIDTHxHEIGHT, e.g. 640x480", 2);
             size = QSize(wh[0].toInt(), wh[1].toInt());
         } else if (a.startsWith(u'-')) {
@@ -59,7 +61,8 @@ int render(int argc, char **argv)
         }
     }
     if (file.isEmpty() || out.isEmpty() || times.isEmpty())
-        return fail("usage: mpml3d render FILE [--input IN] --at T1,T2,... --out DIR [--size WxH]", 2);
+        return fail("usage: mpml3d render FILE [--input IN] --at T1,T2,... --out DIR [--size WxH]",
+                    2);
     std::sort(times.begin(), times.end());
     const ResourceLocator resources;
     const auto player = loadPresentation(file, input, player::Player::Options{}, resources);
@@ -75,7 +78,8 @@ int render(int argc, char **argv)
     const viewport::Camera camera =
         viewport::Camera::framing(first.min, first.max, float(size.width()) / float(size.height()));
     for (double t : times) {
-        while (p.time() < t - 1e-9) p.step();
+        while (p.time() < t - 1e-9)
+            p.step();
         const QImage image = renderer.render(viewport::PlayerScene::of(p).characters, camera);
         const QString path = QDir(out).filePath(QStringLiteral("frame-%1.png").arg(t, 0, 'f', 3));
         if (image.isNull() || !image.save(path)) return fail("cannot write " + path);

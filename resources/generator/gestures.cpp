@@ -11,15 +11,36 @@ namespace {
 
 constexpr float kPi = 3.14159265358979f;
 
-vec3 dir(float x, float y, float z) { return glm::normalize(vec3(x, y, z)); }
-vec3 rotateAbout(vec3 v, vec3 axis, float degrees) { return rotationDeg(degrees, axis) * v; }
+vec3 dir(float x, float y, float z)
+{
+    return glm::normalize(vec3(x, y, z));
+}
+vec3 rotateAbout(vec3 v, vec3 axis, float degrees)
+{
+    return rotationDeg(degrees, axis) * v;
+}
 
 // --- Hand shapes (degrees per joint on top of the relaxed rest curl; thumb first).
-HandShape loose() { return {{8, 12, 16, 20, 24}, 0}; }
-HandShape open() { return {{-8, -14, -14, -13, -12}, 6}; }
-HandShape fist() { return {{35, 70, 78, 80, 80}, -2}; }
-HandShape pointing() { return {{30, -15, 82, 86, 86}, -2}; }
-HandShape cupped() { return {{5, 22, 26, 30, 34}, 0}; }
+HandShape loose()
+{
+    return {{8, 12, 16, 20, 24}, 0};
+}
+HandShape open()
+{
+    return {{-8, -14, -14, -13, -12}, 6};
+}
+HandShape fist()
+{
+    return {{35, 70, 78, 80, 80}, -2};
+}
+HandShape pointing()
+{
+    return {{30, -15, 82, 86, 86}, -2};
+}
+HandShape cupped()
+{
+    return {{5, 22, 26, 30, 34}, 0};
+}
 
 /// The catalog under construction.
 struct Builder
@@ -30,8 +51,8 @@ struct Builder
 
     explicit Builder(const Rig &r) : rig(r), rest(r.restParams()) {}
 
-    GestureDefinition &gesture(const std::string &name, anim::MotionType type, const std::string &doc,
-                               std::vector<anim::AdverbDimension> adverbs)
+    GestureDefinition &gesture(const std::string &name, anim::MotionType type,
+                               const std::string &doc, std::vector<anim::AdverbDimension> adverbs)
     {
         GestureDefinition g;
         g.name = name;
@@ -55,7 +76,9 @@ struct Builder
     void sample(const std::string &gesture, const std::string &file, std::vector<float> position,
                 const Timeline &timeline, const std::vector<PhaseSpec> &phases)
     {
-        sample(gesture, file, std::move(position), [timeline](float t) { return timeline.at(t); }, phases);
+        sample(
+            gesture, file, std::move(position), [timeline](float t) { return timeline.at(t); },
+            phases);
     }
 };
 
@@ -65,14 +88,16 @@ using anim::MotionType;
 
 void addBeat(Builder &b)
 {
-    b.gesture("beat", MotionType::Culmination,
-              "A baton: the right hand rises in front of the body and beats down on the stressed word. "
-              "speed shortens every phase, amplitude makes the beat larger and involves the head.",
-              {{"speed", 0, 1, 0.5f}, {"amplitude", 0, 1, 0.5f}});
+    b.gesture(
+        "beat", MotionType::Culmination,
+        "A baton: the right hand rises in front of the body and beats down on the stressed word. "
+        "speed shortens every phase, amplitude makes the beat larger and involves the head.",
+        {{"speed", 0, 1, 0.5f}, {"amplitude", 0, 1, 0.5f}});
     for (int fast = 0; fast < 2; ++fast)
         for (int large = 0; large < 2; ++large) {
             const float a = float(large);
-            const float prep = fast ? 0.34f : 0.56f, stroke = fast ? 0.28f : 0.45f, retr = fast ? 0.42f : 0.66f;
+            const float prep = fast ? 0.34f : 0.56f, stroke = fast ? 0.28f : 0.45f,
+                        retr = fast ? 0.42f : 0.66f;
             PoseParams ready = b.rest;
             ArmParams &r = ready.arm(Side::Right);
             r.wrist = {-0.19f, 1.04f + 0.05f * a, 0.19f + 0.04f * a};
@@ -116,7 +141,9 @@ void addBeat(Builder &b)
             const std::string name =
                 std::string("beat_") + (fast ? "fast" : "slow") + "_" + (large ? "large" : "small");
             b.sample("beat", name, {float(fast), a}, tl,
-                     {{"preparation", prep}, {"stroke", prep + stroke, true}, {"retraction", prep + stroke + retr}});
+                     {{"preparation", prep},
+                      {"stroke", prep + stroke, true},
+                      {"retraction", prep + stroke + retr}});
         }
 }
 
@@ -124,19 +151,24 @@ void addBeat(Builder &b)
 
 void addWave(Builder &b)
 {
-    b.gesture("wave", MotionType::Motion,
-              "Waving hello with the raised right hand. The stroke is one wave cycle that starts and ends "
-              "in the same pose, so it can be repeated. speed shortens the cycle, amplitude widens it.",
-              {{"speed", 0, 1, 0.5f}, {"amplitude", 0, 1, 0.5f}});
+    b.gesture(
+        "wave", MotionType::Motion,
+        "Waving hello with the raised right hand. The stroke is one wave cycle that starts and "
+        "ends "
+        "in the same pose, so it can be repeated. speed shortens the cycle, amplitude widens it.",
+        {{"speed", 0, 1, 0.5f}, {"amplitude", 0, 1, 0.5f}});
     for (int fast = 0; fast < 2; ++fast)
         for (int large = 0; large < 2; ++large) {
             const float a = float(large);
-            const float prep = fast ? 0.45f : 0.65f, cycle = fast ? 0.62f : 1.0f, retr = fast ? 0.5f : 0.75f;
+            const float prep = fast ? 0.45f : 0.65f, cycle = fast ? 0.62f : 1.0f,
+                        retr = fast ? 0.5f : 0.75f;
             const float swing = 0.035f + 0.035f * a, tilt = 14 + 14 * a;
             PoseParams center = b.rest;
             ArmParams &r = center.arm(Side::Right);
             r.wrist = {-0.30f, 1.47f, 0.09f};
-            r.pole = dir(-0.7f, -0.35f, -0.6f); // out and back: away from the arm's sweep, so the elbow never flips
+            r.pole =
+                dir(-0.7f, -0.35f,
+                    -0.6f); // out and back: away from the arm's sweep, so the elbow never flips
             r.fingers = dir(-0.08f, 1, 0.05f);
             r.palm = dir(0, 0, 1);
             r.hand = open();
@@ -149,10 +181,13 @@ void addWave(Builder &b)
             // forearm a little later (drag), with the same period, so the cycle closes.
             auto cyclePose = [=](float u) {
                 PoseParams p = center;
-                const float c = std::cos(2 * kPi * u / cycle), cl = std::cos(2 * kPi * (u - 0.09f * cycle) / cycle);
+                const float c = std::cos(2 * kPi * u / cycle),
+                            cl = std::cos(2 * kPi * (u - 0.09f * cycle) / cycle);
                 p.arm(Side::Right).wrist += vec3(swing * c, -0.008f * (1 - c * c), 0);
-                p.arm(Side::Right).fingers = rotateAbout(center.arm(Side::Right).fingers, {0, 0, 1}, -tilt * cl);
-                p.arm(Side::Right).palm = rotateAbout(center.arm(Side::Right).palm, {0, 0, 1}, -tilt * cl);
+                p.arm(Side::Right).fingers =
+                    rotateAbout(center.arm(Side::Right).fingers, {0, 0, 1}, -tilt * cl);
+                p.arm(Side::Right).palm =
+                    rotateAbout(center.arm(Side::Right).palm, {0, 0, 1}, -tilt * cl);
                 p.body.head.z += 1.0f * c;
                 return p;
             };
@@ -167,7 +202,8 @@ void addWave(Builder &b)
             Timeline in, out;
             in.handLag = out.handLag = 0.05f;
             in.keys = {{0, b.rest}, {0.5f * prep, mid, true}, {prep, cyclePose(0)}};
-            out.keys = {{prep + cycle, cyclePose(cycle)}, {prep + cycle + 0.5f * retr, mid, true},
+            out.keys = {{prep + cycle, cyclePose(cycle)},
+                        {prep + cycle + 0.5f * retr, mid, true},
                         {prep + cycle + retr, b.rest}};
             auto pose = [=](float t) {
                 if (t <= prep) return in.at(t);
@@ -177,7 +213,9 @@ void addWave(Builder &b)
             const std::string name =
                 std::string("wave_") + (fast ? "fast" : "slow") + "_" + (large ? "large" : "small");
             b.sample("wave", name, {float(fast), a}, pose,
-                     {{"preparation", prep}, {"stroke", prep + cycle, true}, {"retraction", prep + cycle + retr}});
+                     {{"preparation", prep},
+                      {"stroke", prep + cycle, true},
+                      {"retraction", prep + cycle + retr}});
         }
 }
 
@@ -185,17 +223,20 @@ void addWave(Builder &b)
 
 void addPoint(Builder &b)
 {
-    b.gesture("point", MotionType::Culmination,
-              "Points with the right index finger. direction runs from the character's left (0) over "
-              "straight ahead (0.5) to its right (1), height from low (0) to high (1).",
-              {{"direction", 0, 1, 0.5f}, {"height", 0, 1, 0.5f}});
+    b.gesture(
+        "point", MotionType::Culmination,
+        "Points with the right index finger. direction runs from the character's left (0) over "
+        "straight ahead (0.5) to its right (1), height from low (0) to high (1).",
+        {{"direction", 0, 1, 0.5f}, {"height", 0, 1, 0.5f}});
     const vec3 shoulder = b.rig.rest("upperArm_R");
     const char *dirNames[3] = {"left", "ahead", "right"};
     for (int d = 0; d < 3; ++d)
         for (int h = 0; h < 2; ++h) {
             const float direction = 0.5f * float(d), height = float(h);
-            const float yaw = glm::mix(32.0f, -70.0f, direction), pitch = glm::mix(-22.0f, 28.0f, height);
-            const vec3 aim(std::sin(glm::radians(yaw)) * std::cos(glm::radians(pitch)), std::sin(glm::radians(pitch)),
+            const float yaw = glm::mix(32.0f, -70.0f, direction),
+                        pitch = glm::mix(-22.0f, 28.0f, height);
+            const vec3 aim(std::sin(glm::radians(yaw)) * std::cos(glm::radians(pitch)),
+                           std::sin(glm::radians(pitch)),
                            std::cos(glm::radians(yaw)) * std::cos(glm::radians(pitch)));
             PoseParams target = b.rest;
             ArmParams &r = target.arm(Side::Right);
@@ -219,10 +260,16 @@ void addPoint(Builder &b)
 
             const float prep = 0.5f, stroke = 0.8f, retr = 0.65f;
             Timeline tl;
-            tl.keys = {{0, b.rest}, {prep, approach}, {prep + 0.18f, target}, {prep + stroke, settle},
+            tl.keys = {{0, b.rest},
+                       {prep, approach},
+                       {prep + 0.18f, target},
+                       {prep + stroke, settle},
                        {prep + stroke + retr, b.rest}};
-            b.sample("point", std::string("point_") + dirNames[d] + "_" + (h ? "high" : "low"), {direction, height}, tl,
-                     {{"preparation", prep}, {"stroke", prep + stroke, true}, {"retraction", prep + stroke + retr}});
+            b.sample("point", std::string("point_") + dirNames[d] + "_" + (h ? "high" : "low"),
+                     {direction, height}, tl,
+                     {{"preparation", prep},
+                      {"stroke", prep + stroke, true},
+                      {"retraction", prep + stroke + retr}});
         }
 }
 
@@ -230,10 +277,11 @@ void addPoint(Builder &b)
 
 void addInvite(Builder &b)
 {
-    b.gesture("invite", MotionType::Culmination,
-              "Offers the open right palm to the listener (\"please\", \"go ahead\"). With amplitude the "
-              "hand reaches further and the left hand joins in.",
-              {{"amplitude", 0, 1, 0.5f}});
+    b.gesture(
+        "invite", MotionType::Culmination,
+        "Offers the open right palm to the listener (\"please\", \"go ahead\"). With amplitude the "
+        "hand reaches further and the left hand joins in.",
+        {{"amplitude", 0, 1, 0.5f}});
     for (int large = 0; large < 2; ++large) {
         const float a = float(large);
         PoseParams offer = b.rest;
@@ -245,10 +293,13 @@ void addInvite(Builder &b)
         r.hand = open();
         r.clavicleForward = 4 + 3 * a;
         ArmParams &l = offer.arm(Side::Left);
-        l.wrist = glm::mix(b.rest.arm(Side::Left).wrist, vec3(0.21f, 0.98f, 0.20f), 0.3f + 0.7f * a);
+        l.wrist =
+            glm::mix(b.rest.arm(Side::Left).wrist, vec3(0.21f, 0.98f, 0.20f), 0.3f + 0.7f * a);
         l.pole = dir(0.6f, -0.75f, -0.3f);
-        l.fingers = glm::normalize(glm::mix(b.rest.arm(Side::Left).fingers, dir(0.3f, -0.1f, 1), 0.3f + 0.7f * a));
-        l.palm = glm::normalize(glm::mix(b.rest.arm(Side::Left).palm, dir(-0.2f, 1, 0), 0.3f + 0.7f * a));
+        l.fingers = glm::normalize(
+            glm::mix(b.rest.arm(Side::Left).fingers, dir(0.3f, -0.1f, 1), 0.3f + 0.7f * a));
+        l.palm = glm::normalize(
+            glm::mix(b.rest.arm(Side::Left).palm, dir(-0.2f, 1, 0), 0.3f + 0.7f * a));
         l.hand = a > 0 ? open() : loose();
         offer.body.chest = {3 + 2 * a, -3, 0};
         offer.body.head = {2, -5, -3 - 2 * a};
@@ -262,10 +313,15 @@ void addInvite(Builder &b)
         settle.body.head.x += 1;
         const float prep = 0.55f + 0.1f * a, stroke = 0.8f, retr = 0.7f;
         Timeline tl;
-        tl.keys = {{0, b.rest}, {prep, rise}, {prep + 0.35f, offer}, {prep + stroke, settle},
+        tl.keys = {{0, b.rest},
+                   {prep, rise},
+                   {prep + 0.35f, offer},
+                   {prep + stroke, settle},
                    {prep + stroke + retr, b.rest}};
         b.sample("invite", std::string("invite_") + (large ? "large" : "small"), {a}, tl,
-                 {{"preparation", prep}, {"stroke", prep + stroke, true}, {"retraction", prep + stroke + retr}});
+                 {{"preparation", prep},
+                  {"stroke", prep + stroke, true},
+                  {"retraction", prep + stroke + retr}});
     }
 }
 
@@ -274,7 +330,8 @@ void addInvite(Builder &b)
 void addShrug(Builder &b)
 {
     b.gesture("shrug", MotionType::Culmination,
-              "\"I don't know\": both shoulders rise, the forearms turn out with the palms up and the head "
+              "\"I don't know\": both shoulders rise, the forearms turn out with the palms up and "
+              "the head "
               "tilts. amplitude raises the shoulders higher and opens the arms wider.",
               {{"amplitude", 0, 1, 0.5f}});
     for (int large = 0; large < 2; ++large) {
@@ -303,9 +360,12 @@ void addShrug(Builder &b)
         held.body.head.z -= 1;
         const float prep = 0.38f, stroke = 0.62f, retr = 0.62f;
         Timeline tl;
-        tl.keys = {{0, b.rest}, {prep, peak}, {prep + stroke, held}, {prep + stroke + retr, b.rest}};
+        tl.keys = {
+            {0, b.rest}, {prep, peak}, {prep + stroke, held}, {prep + stroke + retr, b.rest}};
         b.sample("shrug", std::string("shrug_") + (large ? "large" : "small"), {a}, tl,
-                 {{"preparation", prep}, {"stroke", prep + stroke, true}, {"retraction", prep + stroke + retr}});
+                 {{"preparation", prep},
+                  {"stroke", prep + stroke, true},
+                  {"retraction", prep + stroke + retr}});
     }
 }
 
@@ -313,7 +373,8 @@ void addShrug(Builder &b)
 
 void addNod(Builder &b)
 {
-    b.gesture("nod", MotionType::Culmination, "Nods in agreement: down, a little up, down again. amplitude deepens it.",
+    b.gesture("nod", MotionType::Culmination,
+              "Nods in agreement: down, a little up, down again. amplitude deepens it.",
               {{"amplitude", 0, 1, 0.5f}});
     for (int large = 0; large < 2; ++large) {
         const float a = 7 + 9 * float(large);
@@ -336,7 +397,9 @@ void addNod(Builder &b)
                    {prep + stroke, head(0.15f * a)},
                    {prep + stroke + retr, b.rest}};
         b.sample("nod", std::string("nod_") + (large ? "large" : "small"), {float(large)}, tl,
-                 {{"preparation", prep}, {"stroke", prep + stroke, true}, {"retraction", prep + stroke + retr}});
+                 {{"preparation", prep},
+                  {"stroke", prep + stroke, true},
+                  {"retraction", prep + stroke + retr}});
     }
 }
 
@@ -344,10 +407,11 @@ void addNod(Builder &b)
 
 void addThink(Builder &b)
 {
-    b.gesture("think", MotionType::Posture,
-              "Pondering: the right hand goes to the chin, the left forearm rests across the waist under "
-              "the right elbow, the eyes look up and aside.",
-              {});
+    b.gesture(
+        "think", MotionType::Posture,
+        "Pondering: the right hand goes to the chin, the left forearm rests across the waist under "
+        "the right elbow, the eyes look up and aside.",
+        {});
     PoseParams hold = b.rest;
     ArmParams &r = hold.arm(Side::Right);
     r.wrist = {-0.045f, 1.385f, 0.110f};
@@ -384,8 +448,13 @@ void addThink(Builder &b)
     later.arm(Side::Right).wrist += vec3(0.004f, 0.004f, 0);
     const float prep = 0.8f, holdEnd = prep + 2.0f, retr = 0.85f;
     Timeline tl;
-    tl.keys = {{0, b.rest}, {0.45f, midway, true}, {prep, hold}, {prep + 1.2f, later}, {holdEnd, hold},
-               {holdEnd + 0.45f, midway, true}, {holdEnd + retr, b.rest}};
+    tl.keys = {{0, b.rest},
+               {0.45f, midway, true},
+               {prep, hold},
+               {prep + 1.2f, later},
+               {holdEnd, hold},
+               {holdEnd + 0.45f, midway, true},
+               {holdEnd + retr, b.rest}};
     b.sample("think", "think", {}, tl,
              {{"preparation", prep}, {"hold", holdEnd, true}, {"retraction", holdEnd + retr}});
 }
@@ -394,10 +463,12 @@ void addThink(Builder &b)
 
 void addRestPose(Builder &b)
 {
-    b.gesture("restPose", MotionType::Posture, "Stands relaxed with the arms hanging beside the torso.", {});
+    b.gesture("restPose", MotionType::Posture,
+              "Stands relaxed with the arms hanging beside the torso.", {});
     Timeline tl;
     tl.keys = {{0, b.rest}, {1, b.rest}};
-    b.sample("restPose", "restPose", {}, tl, {{"preparation", 0.2f}, {"hold", 0.8f, true}, {"retraction", 1.0f}});
+    b.sample("restPose", "restPose", {}, tl,
+             {{"preparation", 0.2f}, {"hold", 0.8f, true}, {"retraction", 1.0f}});
 }
 
 // --- armsFolded: the arms fold on the chest (vital: arms cross each other and the torso).
@@ -405,7 +476,8 @@ void addRestPose(Builder &b)
 void addArmsFolded(Builder &b)
 {
     b.gesture("armsFolded", MotionType::Posture,
-              "Folds the arms on the chest, the right forearm over the left. Folding, holding and unfolding "
+              "Folds the arms on the chest, the right forearm over the left. Folding, holding and "
+              "unfolding "
               "are vital: an interruption waits until the arms are apart again.",
               {});
     PoseParams folded = b.rest;
@@ -441,9 +513,10 @@ void addArmsFolded(Builder &b)
     breath.body.head = {-1.5f, 3, 1.5f};
     const float prep = 0.35f, fold = 1.05f, hold = 2.65f, unfold = 3.3f, end = 3.8f;
     Timeline tl;
-    tl.keys = {{0, b.rest},         {prep, forward, true}, {0.72f, crossing, true}, {fold, folded},
-               {1.85f, breath},     {hold, folded},        {2.95f, crossing, true}, {unfold, forward, true},
-               {end, b.rest}};
+    tl.keys = {
+        {0, b.rest},     {prep, forward, true}, {0.72f, crossing, true}, {fold, folded},
+        {1.85f, breath}, {hold, folded},        {2.95f, crossing, true}, {unfold, forward, true},
+        {end, b.rest}};
     b.sample("armsFolded", "armsFolded", {}, tl,
              {{"preparation", prep},
               {"fold", fold, false, true},
@@ -456,10 +529,11 @@ void addArmsFolded(Builder &b)
 
 void addHandsBehindBack(Builder &b)
 {
-    b.gesture("handsBehindBack", MotionType::Posture,
-              "Clasps the hands behind the back. Reaching back and returning are vital, the hold is a "
-              "vital hold that an interruption skips.",
-              {});
+    b.gesture(
+        "handsBehindBack", MotionType::Posture,
+        "Clasps the hands behind the back. Reaching back and returning are vital, the hold is a "
+        "vital hold that an interruption skips.",
+        {});
     PoseParams behind = b.rest;
     ArmParams &r = behind.arm(Side::Right), &l = behind.arm(Side::Left);
     l.wrist = {0.055f, 0.985f, -0.16f};
@@ -493,8 +567,8 @@ void addHandsBehindBack(Builder &b)
     proud.body.head = {-3, 2, 0};
     const float prep = 0.35f, reach = 1.0f, hold = 2.45f, ret = 3.05f, end = 3.45f;
     Timeline tl;
-    tl.keys = {{0, b.rest},      {prep, outward, true}, {0.68f, passing, true}, {reach, behind},
-               {1.7f, proud},    {hold, behind},        {2.75f, passing, true}, {ret, outward, true},
+    tl.keys = {{0, b.rest},   {prep, outward, true}, {0.68f, passing, true}, {reach, behind},
+               {1.7f, proud}, {hold, behind},        {2.75f, passing, true}, {ret, outward, true},
                {end, b.rest}};
     b.sample("handsBehindBack", "handsBehindBack", {}, tl,
              {{"preparation", prep},
@@ -520,8 +594,10 @@ anim::Clip makeSway(const Rig &rig)
         p.body.spine = {-0.3f * breath, -0.3f * std::sin(w + 1.2f), -0.4f * shift};
         p.body.chest = {-0.9f * breath, 0.2f * std::sin(2 * w + 0.4f), -0.35f * shift};
         p.body.neck = {0.5f * breath, 0.4f * std::sin(w + 2.0f), 0.1f * shift};
-        p.body.head = {0.4f * breath + 0.3f * std::sin(3 * w), 0.6f * std::sin(w + 2.6f), 0.2f * std::sin(2 * w + 1)};
-        for (ArmParams &a : p.arms) a.clavicleUp = 0.7f * breath;
+        p.body.head = {0.4f * breath + 0.3f * std::sin(3 * w), 0.6f * std::sin(w + 2.6f),
+                       0.2f * std::sin(2 * w + 1)};
+        for (ArmParams &a : p.arms)
+            a.clavicleUp = 0.7f * breath;
         return p;
     };
     return bakeClip(rig, "sway", pose, {{"loop", period, true}}, {}, 15.0f, 0.05f);

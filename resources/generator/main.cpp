@@ -35,14 +35,17 @@ anim::Model makeModel(const Rig &rig)
     anim::Model model;
     model.name = "mannequin";
     model.skeleton = rig.skeleton();
-    for (anim::Mesh &m : makeBodyMeshes(rig)) model.meshes.push_back(std::move(m));
-    for (anim::Mesh &m : makeHeadMeshes(rig)) model.meshes.push_back(std::move(m));
+    for (anim::Mesh &m : makeBodyMeshes(rig))
+        model.meshes.push_back(std::move(m));
+    for (anim::Mesh &m : makeHeadMeshes(rig))
+        model.meshes.push_back(std::move(m));
     return model;
 }
 
 bool report(const formats::FormatErrors &errors)
 {
-    for (const formats::FormatError &e : errors) err() << e.toString() << "\n";
+    for (const formats::FormatError &e : errors)
+        err() << e.toString() << "\n";
     err().flush();
     return errors.isEmpty();
 }
@@ -57,7 +60,9 @@ bool writeCharacter(const QString &folder, const anim::Model &model, const Gestu
     bool ok = formats::writeModel(folder + "/mannequin.model.xml", model, errors);
     ok = formats::writeCatalog(folder + "/gestures.xml", gestures.catalog, errors) && ok;
     for (const AnimationFile &f : gestures.files)
-        ok = formats::writeAnimation(folder + "/" + QString::fromStdString(f.path), f.clip, errors) && ok;
+        ok = formats::writeAnimation(folder + "/" + QString::fromStdString(f.path), f.clip,
+                                     errors) &&
+             ok;
     return report(errors) && ok;
 }
 
@@ -78,13 +83,14 @@ anim::Pose poseAt(const Rig &rig, const anim::Clip &clip, float t)
     return pose;
 }
 
-bool writePreviews(const QString &dir, const Rig &rig, const anim::Model &model, const GestureSet &g)
+bool writePreviews(const QString &dir, const Rig &rig, const anim::Model &model,
+                   const GestureSet &g)
 {
     QDir().mkpath(dir);
     const anim::Pose rest = anim::Pose::rest(rig.skeleton());
     bool ok = true;
-    auto save = [&](const QString &name, const anim::Pose &pose, const std::map<std::string, float> &morphs,
-                    const Camera &camera) {
+    auto save = [&](const QString &name, const anim::Pose &pose,
+                    const std::map<std::string, float> &morphs, const Camera &camera) {
         const QString path = dir + "/" + name + ".png";
         if (!renderPreview(model, pose, morphs, camera).save(path)) {
             err() << "cannot write " << path << "\n";
@@ -131,7 +137,8 @@ bool writePreviews(const QString &dir, const Rig &rig, const anim::Model &model,
         QImage out(w * columns, h * rows, QImage::Format_RGB32);
         out.fill(QColor(200, 204, 212));
         QPainter p(&out);
-        for (size_t i = 0; i < images.size(); ++i) p.drawImage(int(i) % columns * w, int(i) / columns * h, images[i]);
+        for (size_t i = 0; i < images.size(); ++i)
+            p.drawImage(int(i) % columns * w, int(i) / columns * h, images[i]);
         p.end();
         if (!out.save(dir + "/" + name + ".png")) ok = false;
     };
@@ -139,7 +146,8 @@ bool writePreviews(const QString &dir, const Rig &rig, const anim::Model &model,
     small.width = small.height = 280;
     small.pixelsPerMetre = 1150;
     std::vector<QImage> faces;
-    for (const std::string &m : faceMorphNames()) faces.push_back(renderPreview(model, rest, {{m, 1}}, small));
+    for (const std::string &m : faceMorphNames())
+        faces.push_back(renderPreview(model, rest, {{m, 1}}, small));
     sheet("face_morphs", faces, 5);
     Camera frame = front;
     frame.width = 300;
@@ -151,7 +159,8 @@ bool writePreviews(const QString &dir, const Rig &rig, const anim::Model &model,
         for (int k = 0; k < 10; ++k) {
             Camera cam = frame;
             cam.yawDeg = std::string(file) == "handsBehindBack" ? 150 : 35;
-            frames.push_back(renderPreview(model, poseAt(rig, c, c.duration * float(k) / 9), {}, cam));
+            frames.push_back(
+                renderPreview(model, poseAt(rig, c, c.duration * float(k) / 9), {}, cam));
         }
         sheet(QString("sequence_%1").arg(file), frames, 5);
     }
@@ -166,8 +175,10 @@ int main(int argc, char **argv)
     QString out = QStringLiteral(MPML3D_CHARACTERS_DIR), preview;
     const QStringList args = app.arguments();
     for (int i = 1; i < args.size(); ++i) {
-        if (args[i] == "--out" && i + 1 < args.size()) out = args[++i];
-        else if (args[i] == "--preview" && i + 1 < args.size()) preview = args[++i];
+        if (args[i] == "--out" && i + 1 < args.size())
+            out = args[++i];
+        else if (args[i] == "--preview" && i + 1 < args.size())
+            preview = args[++i];
         else {
             err() << "usage: mpml3d-make-characters [--out CHARACTERS_DIR] [--preview PNG_DIR]\n";
             return 2;
@@ -187,7 +198,8 @@ int main(int argc, char **argv)
     const GestureSet gestures = makeGestures(rig, "mannequin.model.xml");
     for (const AnimationFile &f : gestures.files)
         if (const std::string problem = f.clip.validate(); !problem.empty()) {
-            err() << QString::fromStdString(f.path) << ": " << QString::fromStdString(problem) << "\n";
+            err() << QString::fromStdString(f.path) << ": " << QString::fromStdString(problem)
+                  << "\n";
             return 1;
         }
     const QString folder = QFileInfo(out).absoluteFilePath() + "/mannequin";

@@ -25,8 +25,10 @@ void Influences::add(int joint, float weight)
 Influences Influences::blend(const Influences &other, float t) const
 {
     Influences r;
-    for (const auto &[j, w] : m_items) r.add(j, w * (1 - t));
-    for (const auto &[j, w] : other.m_items) r.add(j, w * t);
+    for (const auto &[j, w] : m_items)
+        r.add(j, w * (1 - t));
+    for (const auto &[j, w] : other.m_items)
+        r.add(j, w * t);
     return r;
 }
 
@@ -39,7 +41,8 @@ void Influences::toVertex(std::array<std::uint16_t, 4> &joints, glm::vec4 &weigh
     });
     if (items.size() > 4) items.resize(4);
     float sum = 0;
-    for (const auto &item : items) sum += item.second;
+    for (const auto &item : items)
+        sum += item.second;
     joints = {0, 0, 0, 0};
     weights = glm::vec4(0);
     for (size_t k = 0; k < items.size(); ++k) {
@@ -61,7 +64,8 @@ float smoothstep(float edge0, float edge1, float x)
     return t * t * (3 - 2 * t);
 }
 
-WeightChain::WeightChain(std::vector<int> joints, std::vector<float> boundaries, std::vector<float> widths)
+WeightChain::WeightChain(std::vector<int> joints, std::vector<float> boundaries,
+                         std::vector<float> widths)
     : m_joints(std::move(joints)), m_boundaries(std::move(boundaries)), m_widths(std::move(widths))
 {
 }
@@ -69,8 +73,10 @@ WeightChain::WeightChain(std::vector<int> joints, std::vector<float> boundaries,
 Influences WeightChain::at(float s) const
 {
     size_t k = 0;
-    while (k < m_boundaries.size() && s > m_boundaries[k] + m_widths[k]) ++k;
-    if (k == m_boundaries.size() || s < m_boundaries[k] - m_widths[k]) return Influences(m_joints[k]);
+    while (k < m_boundaries.size() && s > m_boundaries[k] + m_widths[k])
+        ++k;
+    if (k == m_boundaries.size() || s < m_boundaries[k] - m_widths[k])
+        return Influences(m_joints[k]);
     const float t = smoothstep(m_boundaries[k] - m_widths[k], m_boundaries[k] + m_widths[k], s);
     return Influences(m_joints[k]).blend(Influences(m_joints[k + 1]), t);
 }
@@ -99,7 +105,9 @@ namespace {
 glm::vec3 ringPoint(const Ring &r, float theta, float scale)
 {
     const float c = std::cos(theta), s = std::sin(theta);
-    auto power = [&](float v) { return std::copysign(std::pow(std::abs(v), 2.0f / r.exponent), v); };
+    auto power = [&](float v) {
+        return std::copysign(std::pow(std::abs(v), 2.0f / r.exponent), v);
+    };
     const float x = r.rx * power(c);
     const float y = (s >= 0 ? r.ryPos : r.ryNeg) * power(s);
     return r.center + scale * (r.axisX * x + r.axisY * y);
@@ -108,15 +116,18 @@ glm::vec3 ringPoint(const Ring &r, float theta, float scale)
 } // namespace
 
 void MeshBuilder::loft(const std::vector<Ring> &rings, int segments, float startCap, float endCap,
-                       const std::function<Influences(glm::vec3, const Ring &)> &weight, int capRings)
+                       const std::function<Influences(glm::vec3, const Ring &)> &weight,
+                       int capRings)
 {
     const glm::vec3 t0 = glm::normalize(rings[1].center - rings[0].center);
     const glm::vec3 t1 = glm::normalize(rings.back().center - rings[rings.size() - 2].center);
     // Triangles (a, next ring, next segment) face outward when t x axisY points along axisX.
     const bool flip = glm::dot(glm::cross(t0, rings[0].axisY), rings[0].axisX) < 0;
     auto tri = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-        if (flip) addTriangle(a, c, b);
-        else addTriangle(a, b, c);
+        if (flip)
+            addTriangle(a, c, b);
+        else
+            addTriangle(a, b, c);
     };
 
     // All rings including the cap rings, in order along the loft.
@@ -132,7 +143,8 @@ void MeshBuilder::loft(const std::vector<Ring> &rings, int segments, float start
             const float phi = 0.5f * kPi * float(i) / float(capRings + 1);
             rows.push_back({&rings.front(), -t0 * startCap * std::sin(phi), std::cos(phi)});
         }
-    for (const Ring &r : rings) rows.push_back({&r, glm::vec3(0), 1.0f});
+    for (const Ring &r : rings)
+        rows.push_back({&r, glm::vec3(0), 1.0f});
     if (endCap > 0)
         for (int i = 1; i <= capRings; ++i) {
             const float phi = 0.5f * kPi * float(i) / float(capRings + 1);
@@ -142,10 +154,13 @@ void MeshBuilder::loft(const std::vector<Ring> &rings, int segments, float start
     const std::uint32_t first = vertexCount();
     for (const Row &row : rows)
         for (int k = 0; k < segments; ++k) {
-            const glm::vec3 p = ringPoint(*row.ring, 2 * kPi * float(k) / float(segments), row.scale) + row.shift;
+            const glm::vec3 p =
+                ringPoint(*row.ring, 2 * kPi * float(k) / float(segments), row.scale) + row.shift;
             addVertex(p, weight(p, *row.ring));
         }
-    auto at = [&](size_t row, int k) { return first + std::uint32_t(row * size_t(segments) + size_t(k % segments)); };
+    auto at = [&](size_t row, int k) {
+        return first + std::uint32_t(row * size_t(segments) + size_t(k % segments));
+    };
     for (size_t r = 0; r + 1 < rows.size(); ++r)
         for (int k = 0; k < segments; ++k) {
             tri(at(r, k), at(r + 1, k), at(r, k + 1));
@@ -154,13 +169,15 @@ void MeshBuilder::loft(const std::vector<Ring> &rings, int segments, float start
     if (startCap > 0) {
         const glm::vec3 p = rings.front().center - t0 * startCap;
         const std::uint32_t pole = addVertex(p, weight(p, rings.front()));
-        for (int k = 0; k < segments; ++k) tri(pole, at(0, k), at(0, k + 1));
+        for (int k = 0; k < segments; ++k)
+            tri(pole, at(0, k), at(0, k + 1));
     }
     if (endCap > 0) {
         const glm::vec3 p = rings.back().center + t1 * endCap;
         const std::uint32_t pole = addVertex(p, weight(p, rings.back()));
         const size_t last = rows.size() - 1;
-        for (int k = 0; k < segments; ++k) tri(at(last, k), pole, at(last, k + 1));
+        for (int k = 0; k < segments; ++k)
+            tri(at(last, k), pole, at(last, k + 1));
     }
 }
 
@@ -179,7 +196,8 @@ MeshBuilder::Grid MeshBuilder::sphereGrid(int rows, int columns,
     g.bottomPole = add(0, 0);
     g.first = vertexCount();
     for (int r = 1; r < rows - 1; ++r)
-        for (int c = 0; c < columns; ++c) add(r, c);
+        for (int c = 0; c < columns; ++c)
+            add(r, c);
     g.topPole = add(rows - 1, 0);
     for (int c = 0; c < columns; ++c) {
         addTriangle(g.bottomPole, g.at(1, c + 1), g.at(1, c));
@@ -194,11 +212,13 @@ MeshBuilder::Grid MeshBuilder::sphereGrid(int rows, int columns,
     return g;
 }
 
-std::vector<glm::vec3> vertexNormals(const std::vector<glm::vec3> &positions, const std::vector<std::uint32_t> &indices)
+std::vector<glm::vec3> vertexNormals(const std::vector<glm::vec3> &positions,
+                                     const std::vector<std::uint32_t> &indices)
 {
     std::vector<glm::vec3> n(positions.size(), glm::vec3(0));
     for (size_t i = 0; i + 2 < indices.size(); i += 3) {
-        const glm::vec3 &a = positions[indices[i]], &b = positions[indices[i + 1]], &c = positions[indices[i + 2]];
+        const glm::vec3 &a = positions[indices[i]], &b = positions[indices[i + 1]],
+                        &c = positions[indices[i + 2]];
         const glm::vec3 f = glm::cross(b - a, c - a); // length = twice the area
         n[indices[i]] += f;
         n[indices[i + 1]] += f;
@@ -211,25 +231,31 @@ std::vector<glm::vec3> vertexNormals(const std::vector<glm::vec3> &positions, co
     return n;
 }
 
-void MeshBuilder::computeNormals() { m_mesh.normals = vertexNormals(m_mesh.positions, m_mesh.indices); }
+void MeshBuilder::computeNormals()
+{
+    m_mesh.normals = vertexNormals(m_mesh.positions, m_mesh.indices);
+}
 
 anim::Mesh MeshBuilder::take()
 {
     computeNormals();
     m_mesh.joints.resize(m_influences.size());
     m_mesh.weights.resize(m_influences.size());
-    for (size_t v = 0; v < m_influences.size(); ++v) m_influences[v].toVertex(m_mesh.joints[v], m_mesh.weights[v]);
+    for (size_t v = 0; v < m_influences.size(); ++v)
+        m_influences[v].toVertex(m_mesh.joints[v], m_mesh.weights[v]);
     return std::move(m_mesh);
 }
 
-std::vector<Ring> ringsAlong(const std::vector<glm::vec3> &points, float s0, float s1, int count, glm::vec3 up,
-                             const std::function<void(Ring &, float s)> &shape)
+std::vector<Ring> ringsAlong(const std::vector<glm::vec3> &points, float s0, float s1, int count,
+                             glm::vec3 up, const std::function<void(Ring &, float s)> &shape)
 {
     std::vector<float> acc{0};
-    for (size_t i = 1; i < points.size(); ++i) acc.push_back(acc.back() + glm::length(points[i] - points[i - 1]));
+    for (size_t i = 1; i < points.size(); ++i)
+        acc.push_back(acc.back() + glm::length(points[i] - points[i - 1]));
     auto pointAt = [&](float s) {
         size_t i = 0;
-        while (i + 2 < points.size() && s > acc[i + 1]) ++i;
+        while (i + 2 < points.size() && s > acc[i + 1])
+            ++i;
         const float t = (s - acc[i]) / (acc[i + 1] - acc[i]); // extrapolates past the ends
         return glm::mix(points[i], points[i + 1], t);
     };

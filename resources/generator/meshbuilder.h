@@ -83,10 +83,12 @@ public:
         int rows = 0, columns = 0;
         std::uint32_t at(int row, int column) const
         {
-            return first + std::uint32_t((row - 1) * columns + ((column % columns) + columns) % columns);
+            return first +
+                   std::uint32_t((row - 1) * columns + ((column % columns) + columns) % columns);
         }
     };
-    Grid sphereGrid(int rows, int columns, const std::function<glm::vec3(int row, int column)> &position,
+    Grid sphereGrid(int rows, int columns,
+                    const std::function<glm::vec3(int row, int column)> &position,
                     const std::function<Influences(glm::vec3)> &weight,
                     const std::function<bool(int row, int column)> &skipQuad = {});
 
@@ -101,11 +103,12 @@ private:
 };
 
 /// Vertex normals of `positions` with the triangles of `indices` (area weighted).
-std::vector<glm::vec3> vertexNormals(const std::vector<glm::vec3> &positions, const std::vector<std::uint32_t> &indices);
+std::vector<glm::vec3> vertexNormals(const std::vector<glm::vec3> &positions,
+                                     const std::vector<std::uint32_t> &indices);
 
 /// Rings along a polyline: `count` rings evenly by arc length from s0 to s1 (s measured from
 /// points[0], may extend past the ends), frames from the smoothed tangent and `up`.
-std::vector<Ring> ringsAlong(const std::vector<glm::vec3> &points, float s0, float s1, int count, glm::vec3 up,
-                             const std::function<void(Ring &, float s)> &shape);
+std::vector<Ring> ringsAlong(const std::vector<glm::vec3> &points, float s0, float s1, int count,
+                             glm::vec3 up, const std::function<void(Ring &, float s)> &shape);
 
 } // namespace mpml3d::generator

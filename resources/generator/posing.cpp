@@ -39,8 +39,14 @@ quat euler(glm::vec3 pitchYawRoll)
            rotationDeg(pitchYawRoll.z, {0, 0, 1});
 }
 
-quat rotationOf(const glm::mat4 &m) { return glm::normalize(glm::quat_cast(glm::mat3(m))); }
-vec3 positionOf(const glm::mat4 &m) { return vec3(m[3]); }
+quat rotationOf(const glm::mat4 &m)
+{
+    return glm::normalize(glm::quat_cast(glm::mat3(m)));
+}
+vec3 positionOf(const glm::mat4 &m)
+{
+    return vec3(m[3]);
+}
 
 /// Direction of `v` with its component along `axis` removed; `fallback` when degenerate.
 vec3 perpendicular(vec3 v, vec3 axis, vec3 fallback)
@@ -104,7 +110,8 @@ Rig::Rig(anim::Skeleton skeleton) : m_skeleton(std::move(skeleton))
 {
     std::vector<glm::mat4> m;
     anim::localToModel(m_skeleton, anim::Pose::rest(m_skeleton), m);
-    for (const glm::mat4 &x : m) m_rest.push_back(positionOf(x));
+    for (const glm::mat4 &x : m)
+        m_rest.push_back(positionOf(x));
 }
 
 int Rig::joint(const std::string &name) const
@@ -119,8 +126,8 @@ PoseParams Rig::restParams() const
     PoseParams p;
     for (Side side : {Side::Left, Side::Right}) {
         ArmParams &a = p.arm(side);
-        const TwoBone chain(m_skeleton, m_rest, joint(sided("upperArm", side)), joint(sided("forearm", side)),
-                            joint(sided("hand", side)));
+        const TwoBone chain(m_skeleton, m_rest, joint(sided("upperArm", side)),
+                            joint(sided("forearm", side)), joint(sided("hand", side)));
         a.wrist = rest(sided("hand", side));
         a.pole = chain.restPole(m_rest);
         a.fingers = glm::normalize(rest(sided("middle1", side)) - a.wrist);
@@ -158,8 +165,8 @@ anim::Pose Rig::solve(const PoseParams &params, float *twistMemory) const
 
     // Legs: the feet stay where they are in the rest pose.
     for (Side side : {Side::Left, Side::Right}) {
-        const TwoBone leg(m_skeleton, m_rest, joint(sided("thigh", side)), joint(sided("shin", side)),
-                          joint(sided("foot", side)));
+        const TwoBone leg(m_skeleton, m_rest, joint(sided("thigh", side)),
+                          joint(sided("shin", side)), joint(sided("foot", side)));
         const glm::mat4 &hips = world[size_t(joint("hips"))];
         const vec3 S = vec3(hips * glm::vec4(m_skeleton[leg.upper].offset, 1));
         quat upperW, lowerW;
@@ -173,21 +180,24 @@ anim::Pose Rig::solve(const PoseParams &params, float *twistMemory) const
     // the forearm takes most of the hand's twist.
     for (Side side : {Side::Left, Side::Right}) {
         const int shoulder = joint(sided("shoulder", side));
-        const glm::mat4 chestMove = world[size_t(shoulder)] * glm::translate(glm::mat4(1), -m_rest[size_t(shoulder)]);
+        const glm::mat4 chestMove =
+            world[size_t(shoulder)] * glm::translate(glm::mat4(1), -m_rest[size_t(shoulder)]);
         const quat chestRot = rotationOf(world[size_t(shoulder)]);
         const ArmParams &a = params.arm(side);
         const ArmParams restArm = restParams().arm(side);
-        const TwoBone arm(m_skeleton, m_rest, joint(sided("upperArm", side)), joint(sided("forearm", side)),
-                          joint(sided("hand", side)));
+        const TwoBone arm(m_skeleton, m_rest, joint(sided("upperArm", side)),
+                          joint(sided("forearm", side)), joint(sided("hand", side)));
         const glm::mat4 &clavicle = world[size_t(joint(sided("shoulder", side)))];
         const vec3 S = vec3(clavicle * glm::vec4(m_skeleton[arm.upper].offset, 1));
         const vec3 target = vec3(chestMove * glm::vec4(a.wrist, 1));
         quat upperW, lowerW;
         arm.solve(S, target, chestRot * a.pole, upperW, lowerW);
 
-        const quat handW = chestRot * frameRotation(restArm.fingers, restArm.palm, a.fingers, a.palm);
+        const quat handW =
+            chestRot * frameRotation(restArm.fingers, restArm.palm, a.fingers, a.palm);
         const quat handLocal = glm::inverse(lowerW) * handW;
-        float twist = 2 * std::atan2(glm::dot(vec3(handLocal.x, handLocal.y, handLocal.z), arm.f0), handLocal.w);
+        float twist = 2 * std::atan2(glm::dot(vec3(handLocal.x, handLocal.y, handLocal.z), arm.f0),
+                                     handLocal.w);
         if (twist > kPi) twist -= 2 * kPi;
         if (twist < -kPi) twist += 2 * kPi;
         if (twistMemory) {
@@ -197,7 +207,8 @@ anim::Pose Rig::solve(const PoseParams &params, float *twistMemory) const
         }
         lowerW = glm::normalize(lowerW * glm::angleAxis(0.65f * twist, arm.f0));
 
-        pose.rotations[size_t(arm.upper)] = glm::normalize(glm::inverse(rotationOf(clavicle)) * upperW);
+        pose.rotations[size_t(arm.upper)] =
+            glm::normalize(glm::inverse(rotationOf(clavicle)) * upperW);
         pose.rotations[size_t(arm.lower)] = glm::normalize(glm::inverse(upperW) * lowerW);
         pose.rotations[size_t(arm.end)] = glm::normalize(glm::inverse(lowerW) * handW);
 
@@ -210,8 +221,9 @@ anim::Pose Rig::solve(const PoseParams &params, float *twistMemory) const
                 const std::string base = std::string(kFingers[f]);
                 const int j = joint(base + std::to_string(k + 1) + sideSuffix(side));
                 const vec3 from = m_rest[size_t(j)];
-                const vec3 to = k < 2 ? m_rest[size_t(joint(base + std::to_string(k + 2) + sideSuffix(side)))]
-                                      : from + (from - m_rest[size_t(m_skeleton[j].parent)]);
+                const vec3 to =
+                    k < 2 ? m_rest[size_t(joint(base + std::to_string(k + 2) + sideSuffix(side)))]
+                          : from + (from - m_rest[size_t(m_skeleton[j].parent)]);
                 const vec3 dir = glm::normalize(to - from);
                 const vec3 axis = glm::normalize(glm::cross(dir, palm0));
                 float share = curlShare[k];
@@ -228,8 +240,7 @@ anim::Pose Rig::solve(const PoseParams &params, float *twistMemory) const
 namespace {
 
 /// Calls `f(float&)` for every number of the parameters, in a fixed order.
-template<class P, class F>
-void forEachNumber(P &p, F &&f)
+template<class P, class F> void forEachNumber(P &p, F &&f)
 {
     auto v3 = [&](auto &v) { f(v.x), f(v.y), f(v.z); };
     v3(p.body.hipsShift);
@@ -242,7 +253,8 @@ void forEachNumber(P &p, F &&f)
     for (auto &a : p.arms) {
         v3(a.wrist), v3(a.pole), v3(a.fingers), v3(a.palm);
         f(a.clavicleUp), f(a.clavicleForward);
-        for (auto &c : a.hand.curl) f(c);
+        for (auto &c : a.hand.curl)
+            f(c);
         f(a.hand.spread);
     }
 }
@@ -268,7 +280,8 @@ PoseParams interpolate(const std::vector<Key> &keys, float t)
     if (t <= keys.front().time) return keys.front().pose;
     if (t >= keys.back().time) return keys.back().pose;
     size_t i = 0;
-    while (i + 2 < keys.size() && keys[i + 1].time <= t) ++i;
+    while (i + 2 < keys.size() && keys[i + 1].time <= t)
+        ++i;
     const Key &k0 = keys[i], &k1 = keys[i + 1];
     const std::vector<float> p0 = flatten(k0.pose), p1 = flatten(k1.pose);
     const float h = k1.time - k0.time;
@@ -278,12 +291,14 @@ PoseParams interpolate(const std::vector<Key> &keys, float t)
         if (!keys[k].passThrough || k == 0 || k + 1 == keys.size()) return m;
         const std::vector<float> a = flatten(keys[k - 1].pose), c = flatten(keys[k + 1].pose);
         const float dt = keys[k + 1].time - keys[k - 1].time;
-        for (size_t n = 0; n < m.size(); ++n) m[n] = (c[n] - a[n]) / dt;
+        for (size_t n = 0; n < m.size(); ++n)
+            m[n] = (c[n] - a[n]) / dt;
         return m;
     };
     const std::vector<float> m0 = tangent(i), m1 = tangent(i + 1);
     const float s = (t - k0.time) / h, s2 = s * s, s3 = s2 * s;
-    const float h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
+    const float h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2,
+                h11 = s3 - s2;
     std::vector<float> out(p0.size());
     for (size_t n = 0; n < out.size(); ++n)
         out[n] = h00 * p0[n] + h10 * h * m0[n] + h01 * p1[n] + h11 * h * m1[n];
@@ -335,7 +350,8 @@ quat slerpShortest(const quat &a, quat b, float t)
 /// Marks the keys of [first, last] that linear interpolation between the kept neighbours
 /// cannot drop (Douglas-Peucker). `error(i, j, k)` is the error at k of interpolating i..j.
 template<class Error>
-void simplify(size_t first, size_t last, std::vector<bool> &keep, const Error &error, float tolerance)
+void simplify(size_t first, size_t last, std::vector<bool> &keep, const Error &error,
+              float tolerance)
 {
     if (last <= first + 1) return;
     float worst = 0;
@@ -365,9 +381,10 @@ std::vector<bool> reduceKeys(const std::vector<bool> &forced, const Error &error
 
 } // namespace
 
-anim::Clip bakeClip(const Rig &rig, const std::string &name, const std::function<PoseParams(float)> &poseAt,
-                    const std::vector<PhaseSpec> &phases, const std::vector<std::string> &alwaysTracked,
-                    float fps, float toleranceDeg)
+anim::Clip bakeClip(const Rig &rig, const std::string &name,
+                    const std::function<PoseParams(float)> &poseAt,
+                    const std::vector<PhaseSpec> &phases,
+                    const std::vector<std::string> &alwaysTracked, float fps, float toleranceDeg)
 {
     anim::Clip clip;
     clip.name = name;
@@ -386,14 +403,16 @@ anim::Clip bakeClip(const Rig &rig, const std::string &name, const std::function
     }
     clip.duration = clip.phases.back().end;
     std::vector<float> boundaries{0};
-    for (const anim::Phase &p : clip.phases) boundaries.push_back(p.end);
+    for (const anim::Phase &p : clip.phases)
+        boundaries.push_back(p.end);
     std::vector<float> times;
     std::vector<bool> forced;
     for (size_t b = 0; b + 1 < boundaries.size(); ++b) {
         const float t0 = boundaries[b], t1 = boundaries[b + 1];
         const int steps = std::max(1, int(std::round((t1 - t0) * fps)));
         for (int k = 0; k < steps; ++k) {
-            times.push_back(std::round((t0 + (t1 - t0) * float(k) / float(steps)) * 1000.0f) / 1000.0f);
+            times.push_back(std::round((t0 + (t1 - t0) * float(k) / float(steps)) * 1000.0f) /
+                            1000.0f);
             forced.push_back(k == 0);
         }
     }
@@ -402,14 +421,17 @@ anim::Clip bakeClip(const Rig &rig, const std::string &name, const std::function
 
     std::vector<anim::Pose> poses;
     float twist[2] = {NAN, NAN};
-    for (float t : times) poses.push_back(rig.solve(poseAt(t), twist));
+    for (float t : times)
+        poses.push_back(rig.solve(poseAt(t), twist));
 
     const anim::Skeleton &sk = rig.skeleton();
     for (int j = 0; j < sk.size(); ++j) {
         const std::string &joint = sk[j].name;
         float moved = 0;
-        for (const anim::Pose &p : poses) moved = std::max(moved, angleDeg(p.rotations[size_t(j)], sk[j].rotation));
-        const bool always = std::find(alwaysTracked.begin(), alwaysTracked.end(), joint) != alwaysTracked.end();
+        for (const anim::Pose &p : poses)
+            moved = std::max(moved, angleDeg(p.rotations[size_t(j)], sk[j].rotation));
+        const bool always =
+            std::find(alwaysTracked.begin(), alwaysTracked.end(), joint) != alwaysTracked.end();
         if (moved < 0.02f && !always) continue;
         // Keep the quaternions in one hemisphere so neighbouring keys interpolate the short way.
         std::vector<quat> q;
@@ -425,8 +447,10 @@ anim::Clip bakeClip(const Rig &rig, const std::string &name, const std::function
         };
         // Fingers and eyes are small: a coarser tolerance keeps their tracks short.
         bool small = joint.rfind("eye", 0) == 0;
-        for (const char *finger : kFingers) small = small || joint.rfind(finger, 0) == 0;
-        const std::vector<bool> keep = reduceKeys(forced, error, small ? 2.5f * toleranceDeg : toleranceDeg);
+        for (const char *finger : kFingers)
+            small = small || joint.rfind(finger, 0) == 0;
+        const std::vector<bool> keep =
+            reduceKeys(forced, error, small ? 2.5f * toleranceDeg : toleranceDeg);
         anim::RotationTrack track;
         track.joint = joint;
         for (size_t k = 0; k < times.size(); ++k)
@@ -445,7 +469,8 @@ anim::Clip bakeClip(const Rig &rig, const std::string &name, const std::function
     if (shifted > 1e-4f) {
         auto error = [&](size_t i0, size_t i1, size_t k) {
             const float s = (times[k] - times[i0]) / (times[i1] - times[i0]);
-            const vec3 v = glm::mix(poses[i0].translations[size_t(hips)], poses[i1].translations[size_t(hips)], s);
+            const vec3 v = glm::mix(poses[i0].translations[size_t(hips)],
+                                    poses[i1].translations[size_t(hips)], s);
             return glm::length(v - poses[k].translations[size_t(hips)]);
         };
         const std::vector<bool> keep = reduceKeys(forced, error, 2e-4f);

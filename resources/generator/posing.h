@@ -18,18 +18,19 @@ namespace mpml3d::generator {
 /// Finger posture, added to the relaxed curl of the rest pose. Degrees per joint.
 struct HandShape
 {
-    std::array<float, 5> curl{0, 0, 0, 0, 0}; ///< thumb, index, middle, ring, pinky; < 0 straightens
-    float spread = 0;                          ///< fans the fingers apart (> 0) or together
+    std::array<float, 5> curl{0, 0, 0, 0,
+                              0}; ///< thumb, index, middle, ring, pinky; < 0 straightens
+    float spread = 0;             ///< fans the fingers apart (> 0) or together
 };
 
 /// One arm. Positions and directions are in the shoulder frame: model coordinates of the rest
 /// pose that move along when the trunk bends or the clavicle lifts.
 struct ArmParams
 {
-    glm::vec3 wrist{0};   ///< where the wrist (joint hand_S) goes
-    glm::vec3 pole{0};    ///< the direction the elbow points to
-    glm::vec3 fingers{0}; ///< direction from the wrist to the middle knuckle
-    glm::vec3 palm{0};    ///< palm normal (out of the palm)
+    glm::vec3 wrist{0};                        ///< where the wrist (joint hand_S) goes
+    glm::vec3 pole{0};                         ///< the direction the elbow points to
+    glm::vec3 fingers{0};                      ///< direction from the wrist to the middle knuckle
+    glm::vec3 palm{0};                         ///< palm normal (out of the palm)
     float clavicleUp = 0, clavicleForward = 0; ///< degrees, lifts/protracts the shoulder
     HandShape hand;
 };
@@ -40,7 +41,7 @@ struct BodyParams
 {
     glm::vec3 hipsShift{0}; ///< metres; the feet stay planted (leg IK)
     glm::vec3 pelvis{0}, spine{0}, chest{0}, neck{0}, head{0};
-    glm::vec2 eyes{0};      ///< (yaw, pitch) degrees, pitch > 0 looks up
+    glm::vec2 eyes{0}; ///< (yaw, pitch) degrees, pitch > 0 looks up
 };
 
 struct PoseParams
@@ -105,9 +106,11 @@ struct PhaseSpec
 /// Samples `pose(t)` at `fps` keys per second (plus every phase boundary), solves the joint
 /// rotations and removes keys that slerp reproduces within `toleranceDeg`. Joints that never
 /// leave the rest pose get no track unless they are in `alwaysTracked`.
-anim::Clip bakeClip(const Rig &rig, const std::string &name, const std::function<PoseParams(float)> &pose,
-                    const std::vector<PhaseSpec> &phases, const std::vector<std::string> &alwaysTracked = {},
-                    float fps = 30.0f, float toleranceDeg = 0.3f);
+anim::Clip bakeClip(const Rig &rig, const std::string &name,
+                    const std::function<PoseParams(float)> &pose,
+                    const std::vector<PhaseSpec> &phases,
+                    const std::vector<std::string> &alwaysTracked = {}, float fps = 30.0f,
+                    float toleranceDeg = 0.3f);
 
 /// Rotation of `degrees` about `axis` (need not be normalized).
 glm::quat rotationDeg(float degrees, glm::vec3 axis);

@@ -22,8 +22,8 @@ struct Face
 
 } // namespace
 
-QImage renderPreview(const anim::Model &model, const anim::Pose &pose, const std::map<std::string, float> &morphs,
-                     const Camera &camera)
+QImage renderPreview(const anim::Model &model, const anim::Pose &pose,
+                     const std::map<std::string, float> &morphs, const Camera &camera)
 {
     std::vector<glm::mat4> world, skin;
     anim::localToModel(model.skeleton, pose, world);
@@ -41,17 +41,20 @@ QImage renderPreview(const anim::Model &model, const anim::Pose &pose, const std
         for (const anim::MorphTarget &m : mesh.morphs) {
             auto it = morphs.find(m.name);
             if (it == morphs.end() || it->second == 0) continue;
-            for (size_t k = 0; k < m.vertices.size(); ++k) p[m.vertices[k]] += it->second * m.positionDeltas[k];
+            for (size_t k = 0; k < m.vertices.size(); ++k)
+                p[m.vertices[k]] += it->second * m.positionDeltas[k];
         }
         for (size_t v = 0; v < p.size(); ++v) {
             glm::vec4 acc(0);
             for (int k = 0; k < 4; ++k)
                 if (mesh.weights[v][k] > 0)
-                    acc += mesh.weights[v][k] * (skin[mesh.joints[v][size_t(k)]] * glm::vec4(p[v], 1));
+                    acc +=
+                        mesh.weights[v][k] * (skin[mesh.joints[v][size_t(k)]] * glm::vec4(p[v], 1));
             p[v] = view * (glm::vec3(acc) - camera.center);
         }
         for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
-            const glm::vec3 &a = p[mesh.indices[i]], &b = p[mesh.indices[i + 1]], &c = p[mesh.indices[i + 2]];
+            const glm::vec3 &a = p[mesh.indices[i]], &b = p[mesh.indices[i + 1]],
+                            &c = p[mesh.indices[i + 2]];
             glm::vec3 n = glm::cross(b - a, c - a);
             const float len = glm::length(n);
             if (len < 1e-14f) continue;
@@ -62,7 +65,8 @@ QImage renderPreview(const anim::Model &model, const anim::Pose &pose, const std
             }
             const float diffuse = std::max(0.0f, glm::dot(n, light));
             const float shade = 0.38f + 0.62f * diffuse;
-            const glm::vec3 rgb = glm::clamp(glm::vec3(mesh.color) * shade + 0.08f * std::pow(diffuse, 24.0f), 0.0f, 1.0f);
+            const glm::vec3 rgb = glm::clamp(
+                glm::vec3(mesh.color) * shade + 0.08f * std::pow(diffuse, 24.0f), 0.0f, 1.0f);
             QPolygonF poly;
             for (const glm::vec3 *q : {&a, &b, &c})
                 poly << QPointF(camera.width * 0.5 + q->x * camera.pixelsPerMetre,
@@ -70,7 +74,8 @@ QImage renderPreview(const anim::Model &model, const anim::Pose &pose, const std
             faces.push_back({(a.z + b.z + c.z) / 3, poly, QColor::fromRgbF(rgb.r, rgb.g, rgb.b)});
         }
     }
-    std::stable_sort(faces.begin(), faces.end(), [](const Face &x, const Face &y) { return x.depth < y.depth; });
+    std::stable_sort(faces.begin(), faces.end(),
+                     [](const Face &x, const Face &y) { return x.depth < y.depth; });
 
     QImage image(camera.width, camera.height, QImage::Format_RGB32);
     QPainter painter(&image);

@@ -13,11 +13,20 @@ namespace mpml3d::generator {
 enum class Side { Left, Right };
 
 /// +1 for the left side (+X), -1 for the right side.
-inline float sideSign(Side s) { return s == Side::Left ? 1.0f : -1.0f; }
+inline float sideSign(Side s)
+{
+    return s == Side::Left ? 1.0f : -1.0f;
+}
 /// "_L" or "_R".
-inline std::string sideSuffix(Side s) { return s == Side::Left ? "_L" : "_R"; }
+inline std::string sideSuffix(Side s)
+{
+    return s == Side::Left ? "_L" : "_R";
+}
 /// `base` + "_L" or "_R".
-inline std::string sided(const std::string &base, Side s) { return base + sideSuffix(s); }
+inline std::string sided(const std::string &base, Side s)
+{
+    return base + sideSuffix(s);
+}
 
 /// The five fingers in the order thumb, index, middle, ring, pinky.
 inline const char *const kFingers[5] = {"thumb", "index", "middle", "ring", "pinky"};

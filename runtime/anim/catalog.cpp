@@ -21,9 +21,12 @@ int GestureCatalog::findClip(std::string_view animation) const
 std::string_view motionTypeName(MotionType type)
 {
     switch (type) {
-    case MotionType::Posture: return "posture";
-    case MotionType::Culmination: return "culmination";
-    case MotionType::Motion: return "motion";
+    case MotionType::Posture:
+        return "posture";
+    case MotionType::Culmination:
+        return "culmination";
+    case MotionType::Motion:
+        return "motion";
     }
     return "culmination";
 }
@@ -35,30 +38,36 @@ std::string GestureCatalog::validate() const
         if (g.samples.empty()) return where + " has no samples";
         for (const AdverbDimension &a : g.adverbs)
             if (!(a.max > a.min) || a.defaultValue < a.min || a.defaultValue > a.max)
-                return where + ": adverb '" + a.name + "' needs min < max and a default between them";
+                return where + ": adverb '" + a.name +
+                       "' needs min < max and a default between them";
         const Clip *first = nullptr;
         for (size_t s = 0; s < g.samples.size(); ++s) {
             const GestureSample &sample = g.samples[s];
             const std::string at = where + ", sample '" + sample.animation + "'";
-            if (sample.clip < 0 || sample.clip >= int(clips.size())) return at + ": the animation is not loaded";
+            if (sample.clip < 0 || sample.clip >= int(clips.size()))
+                return at + ": the animation is not loaded";
             if (sample.position.size() != g.adverbs.size())
                 return at + ": the position has " + std::to_string(sample.position.size()) +
-                       " coordinates but the gesture has " + std::to_string(g.adverbs.size()) + " adverbs";
+                       " coordinates but the gesture has " + std::to_string(g.adverbs.size()) +
+                       " adverbs";
             for (size_t d = 0; d < g.adverbs.size(); ++d)
                 if (!std::isfinite(sample.position[d]) || sample.position[d] < g.adverbs[d].min ||
                     sample.position[d] > g.adverbs[d].max)
-                    return at + ": coordinate '" + g.adverbs[d].name + "' lies outside the adverb's range";
+                    return at + ": coordinate '" + g.adverbs[d].name +
+                           "' lies outside the adverb's range";
             for (size_t o = 0; o < s; ++o)
                 if (g.samples[o].position == sample.position)
-                    return at + ": sits at the same position as sample '" + g.samples[o].animation + "'";
+                    return at + ": sits at the same position as sample '" + g.samples[o].animation +
+                           "'";
             const Clip &clip = clips[size_t(sample.clip)];
             if (!first) {
                 first = &clip;
                 continue;
             }
             if (clip.phases.size() != first->phases.size())
-                return at + ": has " + std::to_string(clip.phases.size()) + " phases, the first sample " +
-                       std::to_string(first->phases.size()) + "; samples are aligned by their phases";
+                return at + ": has " + std::to_string(clip.phases.size()) +
+                       " phases, the first sample " + std::to_string(first->phases.size()) +
+                       "; samples are aligned by their phases";
             for (size_t p = 0; p < clip.phases.size(); ++p) {
                 const Phase &a = first->phases[p], &b = clip.phases[p];
                 if (a.name != b.name || a.performing != b.performing || a.vital != b.vital ||

@@ -20,7 +20,7 @@ struct AdverbDimension
 /// A sample motion placed in the adverb space.
 struct GestureSample
 {
-    std::string animation;      ///< the animation file, relative to the catalog
+    std::string animation;       ///< the animation file, relative to the catalog
     std::vector<float> position; ///< one coordinate per adverb dimension
     int clip = -1;               ///< index into GestureCatalog::clips, set on load
 };

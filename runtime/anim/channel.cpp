@@ -7,7 +7,8 @@
 
 namespace mpml3d::anim {
 
-GestureChannel::GestureChannel(std::shared_ptr<const Character> character) : m_character(std::move(character))
+GestureChannel::GestureChannel(std::shared_ptr<const Character> character)
+    : m_character(std::move(character))
 {
     const Pose &rest = m_character->restPose();
     m_primary = m_pose = m_previous = m_scratch = m_target = m_sourcePose = m_secondaryPose = rest;
@@ -19,7 +20,8 @@ GestureChannel::GestureChannel(std::shared_ptr<const Character> character) : m_c
         std::sort(m_secondaryJoints.begin(), m_secondaryJoints.end());
         m_secondaryJoints.erase(std::unique(m_secondaryJoints.begin(), m_secondaryJoints.end()),
                                 m_secondaryJoints.end());
-        for (int j : m_secondaryJoints) m_secondaryRestInverse.push_back(glm::conjugate(rest.rotations[size_t(j)]));
+        for (int j : m_secondaryJoints)
+            m_secondaryRestInverse.push_back(glm::conjugate(rest.rotations[size_t(j)]));
     }
 }
 
@@ -97,7 +99,8 @@ const GestureState *GestureChannel::gestureState(std::uint64_t id) const
 std::vector<std::uint64_t> GestureChannel::queued() const
 {
     std::vector<std::uint64_t> ids;
-    for (const Entry &e : m_queue) ids.push_back(e.id);
+    for (const Entry &e : m_queue)
+        ids.push_back(e.id);
     return ids;
 }
 
@@ -162,9 +165,12 @@ Configuration GestureChannel::currentConfiguration()
 {
     const Pose &rest = m_character->restPose();
     switch (m_state) {
-    case State::Rest: return {rest, PoseVelocity::zero(rest.size())};
-    case State::Gesture: return m_current->state.configuration(true);
-    case State::Transition: break;
+    case State::Rest:
+        return {rest, PoseVelocity::zero(rest.size())};
+    case State::Gesture:
+        return m_current->state.configuration(true);
+    case State::Transition:
+        break;
     }
     Configuration c;
     c.velocity = PoseVelocity::zero(rest.size());
@@ -181,7 +187,8 @@ Configuration GestureChannel::currentConfiguration()
         const float dt = m_transitionTime - t0;
         for (int j = 0; j < c.pose.size(); ++j) {
             const size_t i = size_t(j);
-            c.velocity.angular[i] = angularVelocity(m_scratch.rotations[i], c.pose.rotations[i], dt);
+            c.velocity.angular[i] =
+                angularVelocity(m_scratch.rotations[i], c.pose.rotations[i], dt);
             c.velocity.linear[i] = (c.pose.translations[i] - m_scratch.translations[i]) / dt;
         }
         return c;
@@ -191,8 +198,10 @@ Configuration GestureChannel::currentConfiguration()
     if (m_previousDt > 0)
         for (int j = 0; j < c.pose.size(); ++j) {
             const size_t i = size_t(j);
-            c.velocity.angular[i] = angularVelocity(m_previous.rotations[i], m_primary.rotations[i], m_previousDt);
-            c.velocity.linear[i] = (m_primary.translations[i] - m_previous.translations[i]) / m_previousDt;
+            c.velocity.angular[i] =
+                angularVelocity(m_previous.rotations[i], m_primary.rotations[i], m_previousDt);
+            c.velocity.linear[i] =
+                (m_primary.translations[i] - m_previous.translations[i]) / m_previousDt;
         }
     return c;
 }
@@ -225,7 +234,8 @@ void GestureChannel::transitTo(std::optional<Entry> next, bool interrupted, int 
         end = {m_character->restPose(), PoseVelocity::zero(m_character->restPose().size())};
     }
     m_source.reset();
-    if (settings.variant == TransitionVariant::LinearFade && m_state == State::Gesture && m_current && !repeat)
+    if (settings.variant == TransitionVariant::LinearFade && m_state == State::Gesture &&
+        m_current && !repeat)
         m_source = std::move(m_current);
     else if (settings.variant == TransitionVariant::LinearFade && repeat)
         m_source = *m_current; // the ending cycle fades out while the next one fades in
@@ -272,7 +282,8 @@ void GestureChannel::startFromRest()
     const Pose &rest = m_character->restPose();
     float worst = 0;
     for (int j = 0; j < rest.size(); ++j)
-        worst = std::max(worst, angleBetween(rest.rotations[size_t(j)], m_scratch.rotations[size_t(j)]));
+        worst = std::max(worst,
+                         angleBetween(rest.rotations[size_t(j)], m_scratch.rotations[size_t(j)]));
     if (worst > 0.01f) {
         transitTo(std::move(e), false, 0);
         return;
@@ -438,7 +449,8 @@ void GestureChannel::update(float dt, std::vector<ChannelEvent> *events)
         } else {
             remaining = stepTransition(remaining);
         }
-        const bool changed = state != m_state || current != this->current() || queued != m_queue.size();
+        const bool changed =
+            state != m_state || current != this->current() || queued != m_queue.size();
         if (remaining <= 0 && !changed) break;
     }
     m_events = nullptr;
@@ -454,7 +466,9 @@ void GestureChannel::compose()
         m_primary.rotations = rest.rotations;
         m_primary.translations = rest.translations;
         break;
-    case State::Gesture: m_current->state.evaluate(m_primary); break;
+    case State::Gesture:
+        m_current->state.evaluate(m_primary);
+        break;
     case State::Transition:
         if (!m_transition.targetPlays()) {
             m_transition.evaluate(m_transitionTime, m_primary);
@@ -466,7 +480,8 @@ void GestureChannel::compose()
                 m_target.translations = rest.translations;
             }
             if (m_source) m_source->state.evaluate(m_sourcePose);
-            m_transition.evaluate(m_transitionTime, m_source ? &m_sourcePose : nullptr, m_target, m_primary);
+            m_transition.evaluate(m_transitionTime, m_source ? &m_sourcePose : nullptr, m_target,
+                                  m_primary);
         }
         break;
     }
@@ -478,7 +493,8 @@ void GestureChannel::compose()
     sampleClip(*secondary, t, m_secondaryCursor, m_secondaryPose);
     for (size_t k = 0; k < m_secondaryJoints.size(); ++k) {
         const size_t i = size_t(m_secondaryJoints[k]);
-        m_pose.rotations[i] = m_primary.rotations[i] * (m_secondaryRestInverse[k] * m_secondaryPose.rotations[i]);
+        m_pose.rotations[i] =
+            m_primary.rotations[i] * (m_secondaryRestInverse[k] * m_secondaryPose.rotations[i]);
         m_pose.translations[i] += m_secondaryPose.translations[i] - rest.translations[i];
     }
 }

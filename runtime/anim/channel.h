@@ -104,7 +104,10 @@ public:
     std::uint64_t current() const { return m_current ? m_current->id : 0; }
     const GestureState *gestureState(std::uint64_t id) const;
     /// The running transition, nullptr unless state() is Transition.
-    const Transition *transition() const { return m_state == State::Transition ? &m_transition : nullptr; }
+    const Transition *transition() const
+    {
+        return m_state == State::Transition ? &m_transition : nullptr;
+    }
     float transitionTime() const { return m_transitionTime; }
     std::vector<std::uint64_t> queued() const;
     /// Whether an interruption waits for a vital phase to end.
@@ -153,7 +156,8 @@ private:
     std::vector<ChannelEvent> *m_events = nullptr;
     Pose m_primary, m_pose, m_previous, m_scratch, m_target, m_sourcePose, m_secondaryPose;
     float m_previousDt = 0;
-    bool m_targetIsStart = false; ///< the running transition goes to keytime 0, not the performing phase
+    bool m_targetIsStart =
+        false; ///< the running transition goes to keytime 0, not the performing phase
     ClipCursor m_secondaryCursor;
     std::vector<int> m_secondaryJoints;
     std::vector<glm::quat> m_secondaryRestInverse; ///< per secondary joint

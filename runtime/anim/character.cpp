@@ -2,7 +2,8 @@
 
 namespace mpml3d::anim {
 
-std::shared_ptr<const Character> Character::build(Skeleton skeleton, std::shared_ptr<const GestureCatalog> catalog,
+std::shared_ptr<const Character> Character::build(Skeleton skeleton,
+                                                  std::shared_ptr<const GestureCatalog> catalog,
                                                   std::string *error)
 {
     auto fail = [error](std::string message) -> std::shared_ptr<const Character> {

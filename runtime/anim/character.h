@@ -17,8 +17,8 @@ class Character
 public:
     /// Binds the catalog's clips to the skeleton and builds every gesture. `error` gets the
     /// first problem (an unknown joint, gestures that cannot be aligned).
-    static std::shared_ptr<const Character> build(Skeleton skeleton, std::shared_ptr<const GestureCatalog> catalog,
-                                                  std::string *error);
+    static std::shared_ptr<const Character>
+    build(Skeleton skeleton, std::shared_ptr<const GestureCatalog> catalog, std::string *error);
 
     const Skeleton &skeleton() const { return m_skeleton; }
     const GestureCatalog &catalog() const { return *m_catalog; }

@@ -56,19 +56,20 @@ std::vector<std::string> Clip::bind(const Skeleton &skeleton)
 
 namespace {
 
-template<class Track>
-std::string validateTrack(const Track &track, const char *kind)
+template<class Track> std::string validateTrack(const Track &track, const char *kind)
 {
-    if (track.times.empty()) return std::string(kind) + " track of '" + track.joint + "' has no keys";
+    if (track.times.empty())
+        return std::string(kind) + " track of '" + track.joint + "' has no keys";
     if (track.times.size() != track.values.size())
-        return std::string(kind) + " track of '" + track.joint + "' has " + std::to_string(track.times.size()) +
-               " keytimes but " + std::to_string(track.values.size()) + " values";
+        return std::string(kind) + " track of '" + track.joint + "' has " +
+               std::to_string(track.times.size()) + " keytimes but " +
+               std::to_string(track.values.size()) + " values";
     for (size_t i = 0; i < track.times.size(); ++i) {
         if (!std::isfinite(track.times[i]))
             return std::string(kind) + " track of '" + track.joint + "' has a non-finite keytime";
         if (i > 0 && !(track.times[i] > track.times[i - 1]))
-            return std::string(kind) + " track of '" + track.joint + "': keytimes must ascend (key " +
-                   std::to_string(i) + ")";
+            return std::string(kind) + " track of '" + track.joint +
+                   "': keytimes must ascend (key " + std::to_string(i) + ")";
     }
     return {};
 }
@@ -77,12 +78,14 @@ std::string validateTrack(const Track &track, const char *kind)
 
 std::string Clip::validate() const
 {
-    if (!std::isfinite(duration) || duration <= 0) return "the duration must be a positive number of seconds";
+    if (!std::isfinite(duration) || duration <= 0)
+        return "the duration must be a positive number of seconds";
     float last = 0;
     for (const Phase &p : phases) {
         if (p.name.empty()) return "a phase has no name";
         if (!(p.begin >= last - 1e-6f) || !(p.end >= p.begin) || p.end > duration + 1e-5f)
-            return "phase '" + p.name + "' must lie within [0, duration], after the phase before it";
+            return "phase '" + p.name +
+                   "' must lie within [0, duration], after the phase before it";
         last = p.end;
     }
     for (const RotationTrack &r : rotations) {
@@ -90,7 +93,8 @@ std::string Clip::validate() const
         for (const glm::quat &q : r.values) {
             const float n = std::sqrt(dot4(q, q));
             if (!std::isfinite(n) || std::abs(n - 1) > 1e-3f)
-                return "rotation track of '" + r.joint + "' has a key that is not a unit quaternion";
+                return "rotation track of '" + r.joint +
+                       "' has a key that is not a unit quaternion";
         }
     }
     for (const TranslationTrack &t : translations)
@@ -108,7 +112,8 @@ inline int locate(const std::vector<float> &times, float t, int &cursor)
     if (k < 0 || k >= n || times[size_t(k)] > t) {
         k = int(std::upper_bound(times.begin(), times.end(), t) - times.begin()) - 1;
     } else {
-        while (k + 1 < n && times[size_t(k + 1)] <= t) ++k;
+        while (k + 1 < n && times[size_t(k + 1)] <= t)
+            ++k;
     }
     cursor = std::max(k, 0);
     return k;
@@ -129,22 +134,23 @@ inline auto sampleTrack(const Track &track, float t, int &cursor, Lerp lerp)
 void sampleClip(const Clip &clip, float t, ClipCursor &cursor, Pose &pose)
 {
     t = std::clamp(t, 0.0f, clip.duration);
-    if (cursor.rotation.size() != clip.rotations.size()) cursor.rotation.resize(clip.rotations.size(), 0);
+    if (cursor.rotation.size() != clip.rotations.size())
+        cursor.rotation.resize(clip.rotations.size(), 0);
     if (cursor.translation.size() != clip.translations.size())
         cursor.translation.resize(clip.translations.size(), 0);
     for (size_t i = 0; i < clip.rotations.size(); ++i) {
         const RotationTrack &r = clip.rotations[i];
         if (r.jointIndex < 0) continue;
-        pose.rotations[size_t(r.jointIndex)] =
-            sampleTrack(r, t, cursor.rotation[i],
-                        [](const glm::quat &a, const glm::quat &b, float u) { return slerpFast(a, b, u); });
+        pose.rotations[size_t(r.jointIndex)] = sampleTrack(
+            r, t, cursor.rotation[i],
+            [](const glm::quat &a, const glm::quat &b, float u) { return slerpFast(a, b, u); });
     }
     for (size_t i = 0; i < clip.translations.size(); ++i) {
         const TranslationTrack &r = clip.translations[i];
         if (r.jointIndex < 0) continue;
-        pose.translations[size_t(r.jointIndex)] =
-            sampleTrack(r, t, cursor.translation[i],
-                        [](const glm::vec3 &a, const glm::vec3 &b, float u) { return a + (b - a) * u; });
+        pose.translations[size_t(r.jointIndex)] = sampleTrack(
+            r, t, cursor.translation[i],
+            [](const glm::vec3 &a, const glm::vec3 &b, float u) { return a + (b - a) * u; });
     }
 }
 

@@ -13,18 +13,18 @@ namespace mpml3d::anim {
 struct Phase
 {
     std::string name;
-    float begin = 0, end = 0;  ///< seconds, begin <= end
-    bool performing = false;   ///< part of the performing phase (what a transition joins)
-    bool vital = false;        ///< a transition waits until the next non-vital phase
-    bool vitalHold = false;    ///< a vital hold (vital too), skipped once the gesture is interrupted
+    float begin = 0, end = 0; ///< seconds, begin <= end
+    bool performing = false;  ///< part of the performing phase (what a transition joins)
+    bool vital = false;       ///< a transition waits until the next non-vital phase
+    bool vitalHold = false;   ///< a vital hold (vital too), skipped once the gesture is interrupted
 };
 
 /// Keyframes of one joint's rotation. Values between keys are interpolated by slerp
 /// (shortest arc); before the first and after the last key the end values hold.
 struct RotationTrack
 {
-    std::string joint;    ///< joint name as in the file
-    int jointIndex = -1;  ///< set by Clip::bind()
+    std::string joint;   ///< joint name as in the file
+    int jointIndex = -1; ///< set by Clip::bind()
     std::vector<float> times;
     std::vector<glm::quat> values;
 };

@@ -12,7 +12,10 @@ namespace mpml3d::anim {
 
 namespace {
 
-std::string num(double v) { return formatNumber(v); }
+std::string num(double v)
+{
+    return formatNumber(v);
+}
 
 struct Cursor
 {
@@ -20,7 +23,8 @@ struct Cursor
     size_t pos = 0;
     void skipSpace()
     {
-        while (pos < text.size() && std::isspace(static_cast<unsigned char>(text[pos]))) ++pos;
+        while (pos < text.size() && std::isspace(static_cast<unsigned char>(text[pos])))
+            ++pos;
     }
     bool eat(char c)
     {
@@ -35,8 +39,8 @@ struct Cursor
     {
         skipSpace();
         const size_t b = pos;
-        while (pos < text.size() &&
-               (std::isalnum(static_cast<unsigned char>(text[pos])) || text[pos] == '_' || text[pos] == '-'))
+        while (pos < text.size() && (std::isalnum(static_cast<unsigned char>(text[pos])) ||
+                                     text[pos] == '_' || text[pos] == '-'))
             ++pos;
         return std::string(text.substr(b, pos - b));
     }
@@ -84,10 +88,12 @@ bool parseTrigger(std::string_view text, std::vector<TriggerCommand> &out, std::
         } else if (c.eat('(')) {
             while (!c.eat(')')) {
                 const std::string adverb = c.name();
-                if (adverb.empty()) return fail(c.at() + "expected an adverb name, e.g. beat(speed=0.5)@0");
+                if (adverb.empty())
+                    return fail(c.at() + "expected an adverb name, e.g. beat(speed=0.5)@0");
                 if (!c.eat('=')) return fail(c.at() + "expected '=' after adverb '" + adverb + "'");
                 double v;
-                if (!c.number(v)) return fail(c.at() + "expected a number for adverb '" + adverb + "'");
+                if (!c.number(v))
+                    return fail(c.at() + "expected a number for adverb '" + adverb + "'");
                 cmd.adverbs.emplace_back(adverb, float(v));
                 if (!c.eat(',') && (c.skipSpace(), c.pos >= text.size() || text[c.pos] != ')'))
                     return fail(c.at() + "expected ',' or ')'");
@@ -95,14 +101,17 @@ bool parseTrigger(std::string_view text, std::vector<TriggerCommand> &out, std::
         }
         if (!cmd.stop && c.eat('*')) cmd.repeat = true;
         if (!c.eat('@')) return fail(c.at() + "expected '@TIME' after the command, e.g. beat@0.5");
-        if (!c.number(cmd.time) || cmd.time < 0) return fail(c.at() + "expected a time in seconds (>= 0)");
+        if (!c.number(cmd.time) || cmd.time < 0)
+            return fail(c.at() + "expected a time in seconds (>= 0)");
         if (c.eat('!')) cmd.interrupt = true;
         c.skipSpace();
-        if (c.pos < text.size() && text[c.pos] != ';') return fail(c.at() + "expected ';' between commands");
+        if (c.pos < text.size() && text[c.pos] != ';')
+            return fail(c.at() + "expected ';' between commands");
         out.push_back(std::move(cmd));
     }
-    std::stable_sort(out.begin(), out.end(),
-                     [](const TriggerCommand &a, const TriggerCommand &b) { return a.time < b.time; });
+    std::stable_sort(out.begin(), out.end(), [](const TriggerCommand &a, const TriggerCommand &b) {
+        return a.time < b.time;
+    });
     return true;
 }
 
@@ -115,8 +124,8 @@ std::string checkTrigger(const Character &character, const std::vector<TriggerCo
             std::string names;
             for (int i = 0; i < character.gestureCount(); ++i)
                 names += (i ? ", " : "") + character.verb(i)->name();
-            return "column " + std::to_string(c.column) + ": unknown gesture '" + c.gesture + "' (the catalog has " +
-                   names + ")";
+            return "column " + std::to_string(c.column) + ": unknown gesture '" + c.gesture +
+                   "' (the catalog has " + names + ")";
         }
         const GestureDefinition &def = character.verb(g)->definition();
         for (const auto &[name, value] : c.adverbs) {
@@ -127,16 +136,18 @@ std::string checkTrigger(const Character &character, const std::vector<TriggerCo
                 names += (names.empty() ? "" : ", ") + a.name;
             }
             if (!found)
-                return "column " + std::to_string(c.column) + ": gesture '" + c.gesture + "' has no adverb '" + name +
-                       "' (" + (names.empty() ? std::string("it has none") : "it has " + names) + ")";
+                return "column " + std::to_string(c.column) + ": gesture '" + c.gesture +
+                       "' has no adverb '" + name + "' (" +
+                       (names.empty() ? std::string("it has none") : "it has " + names) + ")";
         }
     }
     return {};
 }
 
-void runTrigger(std::shared_ptr<const Character> character, const std::vector<TriggerCommand> &commands,
-                const TransitionSettings &settings, bool secondary, double rate, double duration,
-                const std::function<void(const GestureChannel &, const std::vector<ChannelEvent> &)> &frame)
+void runTrigger(
+    std::shared_ptr<const Character> character, const std::vector<TriggerCommand> &commands,
+    const TransitionSettings &settings, bool secondary, double rate, double duration,
+    const std::function<void(const GestureChannel &, const std::vector<ChannelEvent> &)> &frame)
 {
     GestureChannel channel(character);
     channel.setSettings(settings);
@@ -163,7 +174,8 @@ void runTrigger(std::shared_ptr<const Character> character, const std::vector<Tr
             r.gesture = character->findGesture(c.gesture);
             if (r.gesture < 0) continue;
             const GestureDefinition &def = character->verb(r.gesture)->definition();
-            for (const AdverbDimension &a : def.adverbs) r.adverbs.push_back(a.defaultValue);
+            for (const AdverbDimension &a : def.adverbs)
+                r.adverbs.push_back(a.defaultValue);
             for (const auto &[name, value] : c.adverbs)
                 for (size_t d = 0; d < def.adverbs.size(); ++d)
                     if (def.adverbs[d].name == name) r.adverbs[d] = value;
@@ -173,22 +185,26 @@ void runTrigger(std::shared_ptr<const Character> character, const std::vector<Tr
         }
         if (played || step == 0) channel.update(0.0f, &events); // act on them now
         frame(channel, events);
-        if (duration < 0 && next >= commands.size() && channel.state() == GestureChannel::State::Rest &&
-            channel.queued().empty())
+        if (duration < 0 && next >= commands.size() &&
+            channel.state() == GestureChannel::State::Rest && channel.queued().empty())
             break;
     }
 }
 
-std::string poseCsvHeader() { return "t,joint,qw,qx,qy,qz,tx,ty,tz"; }
+std::string poseCsvHeader()
+{
+    return "t,joint,qw,qx,qy,qz,tx,ty,tz";
+}
 
-std::string poseCsvRows(const Skeleton &skeleton, const Pose &pose, double t, std::string_view extra)
+std::string poseCsvRows(const Skeleton &skeleton, const Pose &pose, double t,
+                        std::string_view extra)
 {
     std::string s;
     for (int j = 0; j < skeleton.size(); ++j) {
         const glm::quat &q = pose.rotations[size_t(j)];
         const glm::vec3 &p = pose.translations[size_t(j)];
-        s += num(t) + "," + skeleton[j].name + "," + num(q.w) + "," + num(q.x) + "," + num(q.y) + "," + num(q.z) + "," +
-             num(p.x) + "," + num(p.y) + "," + num(p.z);
+        s += num(t) + "," + skeleton[j].name + "," + num(q.w) + "," + num(q.x) + "," + num(q.y) +
+             "," + num(q.z) + "," + num(p.x) + "," + num(p.y) + "," + num(p.z);
         if (!extra.empty()) s += "," + std::string(extra);
         s += "\n";
     }
@@ -197,7 +213,9 @@ std::string poseCsvRows(const Skeleton &skeleton, const Pose &pose, double t, st
 
 std::string describeEvent(const ChannelEvent &e, const std::vector<const Verb *> &verbOfId)
 {
-    auto verb = [&](std::uint64_t id) -> const Verb * { return id < verbOfId.size() ? verbOfId[id] : nullptr; };
+    auto verb = [&](std::uint64_t id) -> const Verb * {
+        return id < verbOfId.size() ? verbOfId[id] : nullptr;
+    };
     auto who = [&](std::uint64_t id) {
         if (id == 0) return std::string("rest");
         const Verb *v = verb(id);
@@ -205,47 +223,68 @@ std::string describeEvent(const ChannelEvent &e, const std::vector<const Verb *>
     };
     auto phaseName = [&](std::uint64_t id, int phase) {
         if (const Verb *v = verb(id))
-            if (phase >= 0 && phase < int(v->phases().size())) return v->phases()[size_t(phase)].name;
+            if (phase >= 0 && phase < int(v->phases().size()))
+                return v->phases()[size_t(phase)].name;
         return "phase " + std::to_string(phase + 1);
     };
     std::string s = num(e.time);
     s.resize(std::max<size_t>(s.size(), 8), ' ');
     switch (e.type) {
-    case ChannelEvent::GestureBegan: return s + " gesture.begin " + who(e.id);
-    case ChannelEvent::GestureEnded: return s + " gesture.end " + who(e.id) + (e.interrupted ? " (interrupted)" : "");
-    case ChannelEvent::PhaseBegan: return s + " phase.begin " + who(e.id) + " " + phaseName(e.id, e.phase);
-    case ChannelEvent::PhaseEnded: return s + " phase.end " + who(e.id) + " " + phaseName(e.id, e.phase);
-    case ChannelEvent::Repeated: return s + " repeat " + who(e.id);
+    case ChannelEvent::GestureBegan:
+        return s + " gesture.begin " + who(e.id);
+    case ChannelEvent::GestureEnded:
+        return s + " gesture.end " + who(e.id) + (e.interrupted ? " (interrupted)" : "");
+    case ChannelEvent::PhaseBegan:
+        return s + " phase.begin " + who(e.id) + " " + phaseName(e.id, e.phase);
+    case ChannelEvent::PhaseEnded:
+        return s + " phase.end " + who(e.id) + " " + phaseName(e.id, e.phase);
+    case ChannelEvent::Repeated:
+        return s + " repeat " + who(e.id);
     case ChannelEvent::TransitionBegan:
-        return s + " transition.begin " + std::string(variantName(e.variant)) + " " + num(e.duration) + " s: " +
-               (e.id ? who(e.id) : std::string("(transition)")) + " -> " + who(e.target);
-    case ChannelEvent::TransitionEnded: return s + " transition.end -> " + who(e.target);
+        return s + " transition.begin " + std::string(variantName(e.variant)) + " " +
+               num(e.duration) + " s: " + (e.id ? who(e.id) : std::string("(transition)")) +
+               " -> " + who(e.target);
+    case ChannelEvent::TransitionEnded:
+        return s + " transition.end -> " + who(e.target);
     case ChannelEvent::InterruptDeferred:
-        return s + " interrupt.deferred " + who(e.id) + " in vital phase " + phaseName(e.id, e.phase) + ": the interruption waits for the next non-vital phase";
+        return s + " interrupt.deferred " + who(e.id) + " in vital phase " +
+               phaseName(e.id, e.phase) + ": the interruption waits for the next non-vital phase";
     }
     return s;
 }
 
 std::string describeTransition(const Skeleton &skeleton, const Transition &tr)
 {
-    std::string s = "variant " + std::string(variantName(tr.variant())) + ", d_max " + num(tr.duration()) + " s";
-    if (tr.longestChannelDuration() > 0) s += " (longest channel " + num(tr.longestChannelDuration()) + " s before bounds)";
+    std::string s = "variant " + std::string(variantName(tr.variant())) + ", d_max " +
+                    num(tr.duration()) + " s";
+    if (tr.longestChannelDuration() > 0)
+        s += " (longest channel " + num(tr.longestChannelDuration()) + " s before bounds)";
     s += "\n";
-    auto q = [](const glm::quat &v) { return "(" + num(v.w) + " " + num(v.x) + " " + num(v.y) + " " + num(v.z) + ")"; };
-    auto v3 = [](const glm::vec3 &v) { return "(" + num(v.x) + " " + num(v.y) + " " + num(v.z) + ")"; };
+    auto q = [](const glm::quat &v) {
+        return "(" + num(v.w) + " " + num(v.x) + " " + num(v.y) + " " + num(v.z) + ")";
+    };
+    auto v3 = [](const glm::vec3 &v) {
+        return "(" + num(v.x) + " " + num(v.y) + " " + num(v.z) + ")";
+    };
     for (const RotationCurve &c : tr.rotationCurves()) {
         const size_t i = size_t(c.joint);
         s += skeleton[c.joint].name + " rotation: d_i " + num(c.d) + " s, f_i " + num(c.f) + "\n";
-        s += "  J_S " + q(tr.start().pose.rotations[i]) + " velocity " + v3(tr.start().velocity.angular[i]) + "\n";
-        s += "  J_E " + q(tr.end().pose.rotations[i]) + " velocity " + v3(tr.end().velocity.angular[i]) + "\n";
+        s += "  J_S " + q(tr.start().pose.rotations[i]) + " velocity " +
+             v3(tr.start().velocity.angular[i]) + "\n";
+        s += "  J_E " + q(tr.end().pose.rotations[i]) + " velocity " +
+             v3(tr.end().velocity.angular[i]) + "\n";
         s += "  b0..b3 " + q(c.b[0]) + " " + q(c.b[1]) + " " + q(c.b[2]) + " " + q(c.b[3]) + "\n";
     }
     for (const TranslationCurve &c : tr.translationCurves()) {
         const size_t i = size_t(c.joint);
-        s += skeleton[c.joint].name + " translation: d_i " + num(c.d) + " s, f_i " + num(c.f) + "\n";
-        s += "  J_S " + v3(tr.start().pose.translations[i]) + " velocity " + v3(tr.start().velocity.linear[i]) + "\n";
-        s += "  J_E " + v3(tr.end().pose.translations[i]) + " velocity " + v3(tr.end().velocity.linear[i]) + "\n";
-        s += "  b0..b3 " + v3(c.b[0]) + " " + v3(c.b[1]) + " " + v3(c.b[2]) + " " + v3(c.b[3]) + "\n";
+        s +=
+            skeleton[c.joint].name + " translation: d_i " + num(c.d) + " s, f_i " + num(c.f) + "\n";
+        s += "  J_S " + v3(tr.start().pose.translations[i]) + " velocity " +
+             v3(tr.start().velocity.linear[i]) + "\n";
+        s += "  J_E " + v3(tr.end().pose.translations[i]) + " velocity " +
+             v3(tr.end().velocity.linear[i]) + "\n";
+        s += "  b0..b3 " + v3(c.b[0]) + " " + v3(c.b[1]) + " " + v3(c.b[2]) + " " + v3(c.b[3]) +
+             "\n";
     }
     return s;
 }
@@ -267,15 +306,17 @@ std::string transitionCsv(const Skeleton &skeleton, const Transition &tr, double
             const size_t i = size_t(c.joint);
             const glm::quat &v = p.rotations[i];
             const glm::vec3 w = angularVelocity(a.rotations[i], b.rotations[i], t1 - t0);
-            s += num(t) + "," + skeleton[c.joint].name + ",rotation," + num(v.w) + "," + num(v.x) + "," + num(v.y) +
-                 "," + num(v.z) + "," + num(w.x) + "," + num(w.y) + "," + num(w.z) + "\n";
+            s += num(t) + "," + skeleton[c.joint].name + ",rotation," + num(v.w) + "," + num(v.x) +
+                 "," + num(v.y) + "," + num(v.z) + "," + num(w.x) + "," + num(w.y) + "," +
+                 num(w.z) + "\n";
         }
         for (const TranslationCurve &c : tr.translationCurves()) {
             const size_t i = size_t(c.joint);
             const glm::vec3 &v = p.translations[i];
             const glm::vec3 w = (b.translations[i] - a.translations[i]) / (t1 - t0);
-            s += num(t) + "," + skeleton[c.joint].name + ",translation," + num(v.x) + "," + num(v.y) + "," + num(v.z) +
-                 ",," + num(w.x) + "," + num(w.y) + "," + num(w.z) + "\n";
+            s += num(t) + "," + skeleton[c.joint].name + ",translation," + num(v.x) + "," +
+                 num(v.y) + "," + num(v.z) + ",," + num(w.x) + "," + num(w.y) + "," + num(w.z) +
+                 "\n";
         }
     }
     return s;

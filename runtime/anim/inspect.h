@@ -16,12 +16,12 @@ namespace mpml3d::anim {
 struct TriggerCommand
 {
     double time = 0;
-    bool stop = false;          ///< "stop@T": interrupt, transit to the next queued or rest
+    bool stop = false; ///< "stop@T": interrupt, transit to the next queued or rest
     std::string gesture;
     std::vector<std::pair<std::string, float>> adverbs;
-    bool interrupt = false;     ///< "!": anytime interruption instead of queueing
-    bool repeat = false;        ///< "*": repeat mode
-    int column = 1;             ///< where the command starts in the script (1-based)
+    bool interrupt = false; ///< "!": anytime interruption instead of queueing
+    bool repeat = false;    ///< "*": repeat mode
+    int column = 1;         ///< where the command starts in the script (1-based)
 };
 
 /// Parses "beat@0; invite(amplitude=0.8)@0.5!; wave*@1; stop@2.4". Commands are separated
@@ -37,16 +37,18 @@ std::string checkTrigger(const Character &character, const std::vector<TriggerCo
 /// (a negative duration: until the channel rests after the last command, at most 60 s
 /// after it). A command at time T acts when the channel's clock reaches T (rounded up to
 /// the frame). `frame` is called every frame with the channel and that frame's events.
-void runTrigger(std::shared_ptr<const Character> character, const std::vector<TriggerCommand> &commands,
-                const TransitionSettings &settings, bool secondary, double rate, double duration,
-                const std::function<void(const GestureChannel &, const std::vector<ChannelEvent> &)> &frame);
+void runTrigger(
+    std::shared_ptr<const Character> character, const std::vector<TriggerCommand> &commands,
+    const TransitionSettings &settings, bool secondary, double rate, double duration,
+    const std::function<void(const GestureChannel &, const std::vector<ChannelEvent> &)> &frame);
 
 /// A number as the inspection output writes it: 6 significant digits, no "-0".
 std::string formatNumber(double v);
 
 /// "t,joint,qw,qx,qy,qz,tx,ty,tz" header and one row per joint for a pose at time t.
 std::string poseCsvHeader();
-std::string poseCsvRows(const Skeleton &skeleton, const Pose &pose, double t, std::string_view extra = {});
+std::string poseCsvRows(const Skeleton &skeleton, const Pose &pose, double t,
+                        std::string_view extra = {});
 
 /// A readable line for a channel event ("0.5  transition.begin C1AL 0.43 s: beat#1 -> invite#2").
 /// `verbOfId[id]` is the verb of the gesture with that id (nullptr for unknown ids).

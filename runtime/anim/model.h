@@ -25,14 +25,14 @@ struct MorphTarget
 struct Mesh
 {
     std::string name;
-    std::string material;           ///< a name the viewport maps to a shading style
+    std::string material; ///< a name the viewport maps to a shading style
     glm::vec4 color{0.8f, 0.8f, 0.8f, 1.0f};
-    std::vector<glm::vec3> positions; ///< model space, rest pose
-    std::vector<glm::vec3> normals;   ///< one per position
-    std::vector<glm::vec2> uvs;       ///< empty, or one per position
+    std::vector<glm::vec3> positions;                 ///< model space, rest pose
+    std::vector<glm::vec3> normals;                   ///< one per position
+    std::vector<glm::vec2> uvs;                       ///< empty, or one per position
     std::vector<std::array<std::uint16_t, 4>> joints; ///< skin joints per vertex
-    std::vector<glm::vec4> weights;   ///< skin weights per vertex, summing to 1
-    std::vector<std::uint32_t> indices; ///< triangles, three per face
+    std::vector<glm::vec4> weights;                   ///< skin weights per vertex, summing to 1
+    std::vector<std::uint32_t> indices;               ///< triangles, three per face
     std::vector<MorphTarget> morphs;
 
     /// Empty when usable, otherwise the first problem (sizes that do not match, an index

@@ -52,19 +52,20 @@ struct SlerpCoefficients
     static SlerpCoefficients of(const glm::quat &a, const glm::quat &b)
     {
         const float c = dot4(a, b), d = std::abs(c);
-        return {1.0904f + d * (-3.2452f + d * (3.55645f - d * 1.43519f)), 0.848013f + d * (-1.06021f + d * 0.215638f),
-                c < 0 ? -1.0f : 1.0f};
+        return {1.0904f + d * (-3.2452f + d * (3.55645f - d * 1.43519f)),
+                0.848013f + d * (-1.06021f + d * 0.215638f), c < 0 ? -1.0f : 1.0f};
     }
 };
 
 /// slerpFast(a, b, t) with the coefficients of (a, b) computed beforehand.
-[[gnu::always_inline]] inline glm::quat slerpFast(const glm::quat &a, const glm::quat &b, const SlerpCoefficients &k,
-                                                  float t)
+[[gnu::always_inline]] inline glm::quat slerpFast(const glm::quat &a, const glm::quat &b,
+                                                  const SlerpCoefficients &k, float t)
 {
     const float h = t - 0.5f;
     const float u = t + t * h * (t - 1) * (k.ka * h * h + k.kb);
     const float wa = 1 - u, wb = k.sign * u;
-    const glm::quat r(a.w * wa + b.w * wb, a.x * wa + b.x * wb, a.y * wa + b.y * wb, a.z * wa + b.z * wb);
+    const glm::quat r(a.w * wa + b.w * wb, a.x * wa + b.x * wb, a.y * wa + b.y * wb,
+                      a.z * wa + b.z * wb);
     return r * (1.0f / std::sqrt(dot4(r, r)));
 }
 
@@ -78,7 +79,8 @@ struct SlerpCoefficients
 /// common reference.
 namespace detail {
 /// The long-arc part of slerpDirected, out of line so that the common case inlines.
-[[gnu::noinline]] inline glm::quat slerpLongArc(const glm::quat &a, const glm::quat &b, float c, float t)
+[[gnu::noinline]] inline glm::quat slerpLongArc(const glm::quat &a, const glm::quat &b, float c,
+                                                float t)
 {
     const float angle = std::acos(std::max(c, -1.0f));
     const float s = std::sin(angle);
@@ -88,7 +90,8 @@ namespace detail {
 }
 } // namespace detail
 
-[[gnu::always_inline]] inline glm::quat slerpDirected(const glm::quat &a, const glm::quat &b, float t)
+[[gnu::always_inline]] inline glm::quat slerpDirected(const glm::quat &a, const glm::quat &b,
+                                                      float t)
 {
     const float c = dot4(a, b);
     if (c >= 0) [[likely]]
@@ -106,15 +109,23 @@ inline void sinCos(float x, float &s, float &c)
         return;
     }
     const float x2 = x * x;
-    s = x * (1 + x2 * (-1.0f / 6 + x2 * (1.0f / 120 + x2 * (-1.0f / 5040 + x2 * (1.0f / 362880 + x2 * (-1.0f / 39916800))))));
-    c = 1 + x2 * (-0.5f + x2 * (1.0f / 24 + x2 * (-1.0f / 720 + x2 * (1.0f / 40320 + x2 * (-1.0f / 3628800 + x2 * (1.0f / 479001600))))));
+    s = x * (1 + x2 * (-1.0f / 6 +
+                       x2 * (1.0f / 120 + x2 * (-1.0f / 5040 +
+                                                x2 * (1.0f / 362880 + x2 * (-1.0f / 39916800))))));
+    c = 1 + x2 * (-0.5f +
+                  x2 * (1.0f / 24 +
+                        x2 * (-1.0f / 720 + x2 * (1.0f / 40320 + x2 * (-1.0f / 3628800 +
+                                                                       x2 * (1.0f / 479001600))))));
 }
 
 /// atan(x) for x in [0, 1] by a minimax polynomial (error below 2e-6 rad).
 inline float atanUnit(float x)
 {
     const float x2 = x * x;
-    return x * (0.99997726f + x2 * (-0.33262347f + x2 * (0.19354346f + x2 * (-0.11643287f + x2 * (0.05265332f + x2 * -0.01172120f)))));
+    return x * (0.99997726f +
+                x2 * (-0.33262347f +
+                      x2 * (0.19354346f +
+                            x2 * (-0.11643287f + x2 * (0.05265332f + x2 * -0.01172120f)))));
 }
 
 /// angleBetween with a polynomial arctangent: error below 4e-6 rad. For durations, where
@@ -123,7 +134,8 @@ inline float angleBetweenFast(const glm::quat &a, const glm::quat &b)
 {
     const glm::quat r = glm::conjugate(a) * b;
     const float s = std::sqrt(r.x * r.x + r.y * r.y + r.z * r.z), w = std::abs(r.w);
-    const float half = s <= w ? (w > 0 ? atanUnit(s / w) : 0.0f) : float(M_PI) / 2 - atanUnit(w / s);
+    const float half =
+        s <= w ? (w > 0 ? atanUnit(s / w) : 0.0f) : float(M_PI) / 2 - atanUnit(w / s);
     return 2 * half;
 }
 

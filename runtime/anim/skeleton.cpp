@@ -24,7 +24,8 @@ std::string Skeleton::validate() const
         if (!names.insert(j.name).second) return "joint name '" + j.name + "' is used twice";
         if (j.parent >= int(i) || j.parent < -1)
             return "joint '" + j.name + "' must come after its parent";
-        const float n = glm::length(glm::vec4(j.rotation.x, j.rotation.y, j.rotation.z, j.rotation.w));
+        const float n =
+            glm::length(glm::vec4(j.rotation.x, j.rotation.y, j.rotation.z, j.rotation.w));
         if (!std::isfinite(n) || std::abs(n - 1.0f) > 1e-3f)
             return "joint '" + j.name + "' has a rest rotation that is not a unit quaternion";
         if (!std::isfinite(j.offset.x) || !std::isfinite(j.offset.y) || !std::isfinite(j.offset.z))
@@ -92,18 +93,20 @@ void localToModel(const Skeleton &skeleton, const Pose &pose, std::vector<glm::m
     }
 }
 
-void skinningMatrices(const std::vector<glm::mat4> &model, const std::vector<glm::mat4> &inverseBind,
-                      std::vector<glm::mat4> &out)
+void skinningMatrices(const std::vector<glm::mat4> &model,
+                      const std::vector<glm::mat4> &inverseBind, std::vector<glm::mat4> &out)
 {
     out.resize(model.size());
-    for (size_t i = 0; i < model.size(); ++i) out[i] = model[i] * inverseBind[i];
+    for (size_t i = 0; i < model.size(); ++i)
+        out[i] = model[i] * inverseBind[i];
 }
 
 std::vector<glm::mat4> inverseBindMatrices(const Skeleton &skeleton)
 {
     std::vector<glm::mat4> m;
     localToModel(skeleton, Pose::rest(skeleton), m);
-    for (glm::mat4 &x : m) x = glm::inverse(x);
+    for (glm::mat4 &x : m)
+        x = glm::inverse(x);
     return m;
 }
 

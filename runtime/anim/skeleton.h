@@ -81,8 +81,8 @@ struct Configuration
 void localToModel(const Skeleton &skeleton, const Pose &pose, std::vector<glm::mat4> &out);
 
 /// Skinning matrices: model transform times the inverse bind (rest-pose) transform.
-void skinningMatrices(const std::vector<glm::mat4> &model, const std::vector<glm::mat4> &inverseBind,
-                      std::vector<glm::mat4> &out);
+void skinningMatrices(const std::vector<glm::mat4> &model,
+                      const std::vector<glm::mat4> &inverseBind, std::vector<glm::mat4> &out);
 
 /// Inverse model-space rest transforms, for skinningMatrices().
 std::vector<glm::mat4> inverseBindMatrices(const Skeleton &skeleton);

@@ -10,13 +10,20 @@ namespace mpml3d::anim {
 std::string_view variantName(TransitionVariant variant)
 {
     switch (variant) {
-    case TransitionVariant::C0: return "C0";
-    case TransitionVariant::C1: return "C1";
-    case TransitionVariant::C1A: return "C1A";
-    case TransitionVariant::C1AL: return "C1AL";
-    case TransitionVariant::C1ALS: return "C1ALS";
-    case TransitionVariant::LinearFade: return "fade";
-    case TransitionVariant::Inertialization: return "inertialization";
+    case TransitionVariant::C0:
+        return "C0";
+    case TransitionVariant::C1:
+        return "C1";
+    case TransitionVariant::C1A:
+        return "C1A";
+    case TransitionVariant::C1AL:
+        return "C1AL";
+    case TransitionVariant::C1ALS:
+        return "C1ALS";
+    case TransitionVariant::LinearFade:
+        return "fade";
+    case TransitionVariant::Inertialization:
+        return "inertialization";
     }
     return "C1AL";
 }
@@ -38,11 +45,12 @@ glm::quat bezier(const glm::quat b[4], float u)
 glm::vec3 bezier(const glm::vec3 b[4], float u)
 {
     const float v = 1 - u;
-    return (v * v * v) * b[0] + (3 * v * v * u) * b[1] + (3 * v * u * u) * b[2] + (u * u * u) * b[3];
+    return (v * v * v) * b[0] + (3 * v * v * u) * b[1] + (3 * v * u * u) * b[2] +
+           (u * u * u) * b[3];
 }
 
-float rotationChannelDuration(const glm::quat &from, const glm::vec3 &fromVelocity, const glm::quat &to,
-                              const glm::vec3 &toVelocity, float rate)
+float rotationChannelDuration(const glm::quat &from, const glm::vec3 &fromVelocity,
+                              const glm::quat &to, const glm::vec3 &toVelocity, float rate)
 {
     // Control points for a unit duration: b1 = b0 turned by a third of the velocity, b2 = b3
     // turned back by a third of its velocity (5.6, 5.7 with d_max = 1).
@@ -55,14 +63,14 @@ float rotationChannelDuration(const glm::quat &from, const glm::vec3 &fromVeloci
     const glm::quat b0 = from, b3 = alignTo(from, to);
     const glm::quat b1 = b0 * rotationVector(fromVelocity / 3.0f);
     const glm::quat b2 = b3 * rotationVector(-toVelocity / 3.0f);
-    const float polygon =
-        arc(glm::length(fromVelocity) / 3) + angleBetweenFast(b1, b2) + arc(glm::length(toVelocity) / 3);
+    const float polygon = arc(glm::length(fromVelocity) / 3) + angleBetweenFast(b1, b2) +
+                          arc(glm::length(toVelocity) / 3);
     const float chord = angleBetweenFast(b0, b3);
     return (polygon + chord) / 2 * rate;
 }
 
-float translationChannelDuration(const glm::vec3 &from, const glm::vec3 &fromVelocity, const glm::vec3 &to,
-                                 const glm::vec3 &toVelocity, float rate)
+float translationChannelDuration(const glm::vec3 &from, const glm::vec3 &fromVelocity,
+                                 const glm::vec3 &to, const glm::vec3 &toVelocity, float rate)
 {
     const glm::vec3 b1 = from + fromVelocity / 3.0f, b2 = to - toVelocity / 3.0f;
     const float polygon = glm::length(b1 - from) + glm::length(b2 - b1) + glm::length(to - b2);
@@ -73,8 +81,8 @@ namespace {
 
 bool constantVariant(TransitionVariant v)
 {
-    return v == TransitionVariant::C0 || v == TransitionVariant::C1 || v == TransitionVariant::LinearFade ||
-           v == TransitionVariant::Inertialization;
+    return v == TransitionVariant::C0 || v == TransitionVariant::C1 ||
+           v == TransitionVariant::LinearFade || v == TransitionVariant::Inertialization;
 }
 
 constexpr float kStill = 1e-5f; // below this a channel neither moves nor has velocity
@@ -83,7 +91,8 @@ constexpr float kStill = 1e-5f; // below this a channel neither moves nor has ve
 /// follow the short arcs between neighbours without ever flipping sign.
 void alignChain(glm::quat b[4])
 {
-    for (int k = 1; k < 4; ++k) b[k] = alignTo(b[k - 1], b[k]);
+    for (int k = 1; k < 4; ++k)
+        b[k] = alignTo(b[k - 1], b[k]);
 }
 
 /// A control point's turn away from its junction, `v` (axis times angle), at most 0.9 pi:
@@ -119,8 +128,8 @@ float inertialTime(float x0, float v0, float duration)
 
 } // namespace
 
-Transition Transition::generate(const Skeleton &skeleton, const Configuration &start, const Configuration &end,
-                                const TransitionSettings &settings)
+Transition Transition::generate(const Skeleton &skeleton, const Configuration &start,
+                                const Configuration &end, const TransitionSettings &settings)
 {
     Transition tr;
     tr.m_variant = settings.variant;
@@ -137,7 +146,8 @@ Transition Transition::generate(const Skeleton &skeleton, const Configuration &s
         const glm::vec3 &ws = start.velocity.angular[i], &we = end.velocity.angular[i];
         // sin(angle / 2) of the relative rotation, cheaper than the angle itself.
         const glm::quat rel = glm::conjugate(qs) * qe;
-        if (rel.x * rel.x + rel.y * rel.y + rel.z * rel.z > 0.25f * kStill * kStill || moving(ws) || moving(we)) {
+        if (rel.x * rel.x + rel.y * rel.y + rel.z * rel.z > 0.25f * kStill * kStill || moving(ws) ||
+            moving(we)) {
             RotationCurve c;
             c.joint = j;
             c.d = rotationChannelDuration(qs, ws, qe, we, settings.rotationRate);
@@ -156,9 +166,12 @@ Transition Transition::generate(const Skeleton &skeleton, const Configuration &s
     if (constantVariant(settings.variant)) {
         tr.m_duration = settings.constantDuration;
     } else {
-        for (const RotationCurve &c : tr.m_rotations) tr.m_longest = std::max(tr.m_longest, c.d);
-        for (const TranslationCurve &c : tr.m_translations) tr.m_longest = std::max(tr.m_longest, c.d);
-        tr.m_duration = std::clamp(tr.m_longest, settings.minDuration, std::max(settings.minDuration, settings.maxDuration));
+        for (const RotationCurve &c : tr.m_rotations)
+            tr.m_longest = std::max(tr.m_longest, c.d);
+        for (const TranslationCurve &c : tr.m_translations)
+            tr.m_longest = std::max(tr.m_longest, c.d);
+        tr.m_duration = std::clamp(tr.m_longest, settings.minDuration,
+                                   std::max(settings.minDuration, settings.maxDuration));
     }
     const float scale = std::max(settings.durationScale, 1e-3f);
     tr.m_duration = std::max(tr.m_duration * scale, 1e-3f);
@@ -207,7 +220,8 @@ void Transition::fit()
             c.trail = -(we * D - c.omega) * (c.f / 3);
         }
         alignChain(c.b);
-        for (int k = 0; k < 3; ++k) c.legs[k] = SlerpCoefficients::of(c.b[k], c.b[k + 1]);
+        for (int k = 0; k < 3; ++k)
+            c.legs[k] = SlerpCoefficients::of(c.b[k], c.b[k + 1]);
         if (m_variant == TransitionVariant::Inertialization) {
             // Offset of the source from the target, in the target's frame, and its rate of
             // change from both junction velocities (one-sided difference over h).
@@ -301,17 +315,22 @@ void Transition::evaluate(float t, Pose &out) const
     out.translations = m_end.pose.translations;
     const float u = std::clamp(t / m_duration, 0.0f, 1.0f);
     if (m_variant == TransitionVariant::C1ALS) {
-        for (const RotationCurve &c : m_rotations) out.rotations[size_t(c.joint)] = compound(c, u);
-        for (const TranslationCurve &c : m_translations) out.translations[size_t(c.joint)] = compound(c, u);
+        for (const RotationCurve &c : m_rotations)
+            out.rotations[size_t(c.joint)] = compound(c, u);
+        for (const TranslationCurve &c : m_translations)
+            out.translations[size_t(c.joint)] = compound(c, u);
         return;
     }
     for (const RotationCurve &c : m_rotations) {
         // De Casteljau (5.8) with the first level's coefficients computed at fit time.
-        const glm::quat p01 = slerpFast(c.b[0], c.b[1], c.legs[0], u), p12 = slerpFast(c.b[1], c.b[2], c.legs[1], u),
+        const glm::quat p01 = slerpFast(c.b[0], c.b[1], c.legs[0], u),
+                        p12 = slerpFast(c.b[1], c.b[2], c.legs[1], u),
                         p23 = slerpFast(c.b[2], c.b[3], c.legs[2], u);
-        out.rotations[size_t(c.joint)] = slerpDirected(slerpDirected(p01, p12, u), slerpDirected(p12, p23, u), u);
+        out.rotations[size_t(c.joint)] =
+            slerpDirected(slerpDirected(p01, p12, u), slerpDirected(p12, p23, u), u);
     }
-    for (const TranslationCurve &c : m_translations) out.translations[size_t(c.joint)] = bezier(c.b, u);
+    for (const TranslationCurve &c : m_translations)
+        out.translations[size_t(c.joint)] = bezier(c.b, u);
 }
 
 void Transition::evaluate(float t, const Pose *source, const Pose &target, Pose &out) const
@@ -328,13 +347,15 @@ void Transition::evaluate(float t, const Pose *source, const Pose &target, Pose 
         for (int j = 0; j < out.size(); ++j) {
             const size_t i = size_t(j);
             out.rotations[i] = slerpFast(s.rotations[i], target.rotations[i], u);
-            out.translations[i] = s.translations[i] + (target.translations[i] - s.translations[i]) * u;
+            out.translations[i] =
+                s.translations[i] + (target.translations[i] - s.translations[i]) * u;
         }
         return;
     }
     for (const RotationCurve &c : m_rotations) {
         const float x = inertialOffset(c.x0, c.v0, c.t1, t);
-        out.rotations[size_t(c.joint)] = target.rotations[size_t(c.joint)] * rotationVector(c.axis * x);
+        out.rotations[size_t(c.joint)] =
+            target.rotations[size_t(c.joint)] * rotationVector(c.axis * x);
     }
     for (const TranslationCurve &c : m_translations)
         out.translations[size_t(c.joint)] += c.axis * inertialOffset(c.x0, c.v0, c.t1, t);

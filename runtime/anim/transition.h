@@ -11,21 +11,24 @@ namespace mpml3d::anim {
 
 /// How a transition curve is made (thesis 5.2.3.4), plus two baselines to compare with.
 enum class TransitionVariant {
-    C0,    ///< constant duration, flat ends (b1 = b0, b2 = b3): C0 only
-    C1,    ///< constant duration, ends fitted to the junction velocities (5.6, 5.7)
-    C1A,   ///< as C1, duration d_max = max_i d_i by 5.4
-    C1AL,  ///< as C1A, durations weighted by bone length (5.5)
-    C1ALS, ///< durations as C1AL, curves shaped by each joint's own d_i (5.9-5.12)
-    LinearFade,       ///< Verbs and Adverbs: both motions play, output faded linearly (5.2.2)
-    Inertialization,  ///< Bollo (GDC 2018): target plays, the offset decays by a quintic
+    C0,              ///< constant duration, flat ends (b1 = b0, b2 = b3): C0 only
+    C1,              ///< constant duration, ends fitted to the junction velocities (5.6, 5.7)
+    C1A,             ///< as C1, duration d_max = max_i d_i by 5.4
+    C1AL,            ///< as C1A, durations weighted by bone length (5.5)
+    C1ALS,           ///< durations as C1AL, curves shaped by each joint's own d_i (5.9-5.12)
+    LinearFade,      ///< Verbs and Adverbs: both motions play, output faded linearly (5.2.2)
+    Inertialization, ///< Bollo (GDC 2018): target plays, the offset decays by a quintic
 };
 
 std::string_view variantName(TransitionVariant variant);
 std::optional<TransitionVariant> parseVariant(std::string_view name);
-inline constexpr TransitionVariant kAllVariants[] = {
-    TransitionVariant::C0,   TransitionVariant::C1,         TransitionVariant::C1A,
-    TransitionVariant::C1AL, TransitionVariant::C1ALS,      TransitionVariant::LinearFade,
-    TransitionVariant::Inertialization};
+inline constexpr TransitionVariant kAllVariants[] = {TransitionVariant::C0,
+                                                     TransitionVariant::C1,
+                                                     TransitionVariant::C1A,
+                                                     TransitionVariant::C1AL,
+                                                     TransitionVariant::C1ALS,
+                                                     TransitionVariant::LinearFade,
+                                                     TransitionVariant::Inertialization};
 
 /// The constants of transition timing. Defaults make an arm swing of about one radian at
 /// rest-to-rest speed take roughly half a second.
@@ -43,8 +46,7 @@ struct TransitionSettings
 };
 
 /// The cubic curve of one joint's rotation or translation between the junctions.
-template<class T>
-struct ChannelCurve
+template<class T> struct ChannelCurve
 {
     int joint = -1;
     T b[4];      ///< control points b0..b3 (5.6, 5.7, with d_max)
@@ -88,8 +90,8 @@ public:
     Transition() = default;
     /// `start` is where the motion is now (with its arriving velocity), `end` the first
     /// configuration of what follows (with its leaving velocity).
-    static Transition generate(const Skeleton &skeleton, const Configuration &start, const Configuration &end,
-                               const TransitionSettings &settings);
+    static Transition generate(const Skeleton &skeleton, const Configuration &start,
+                               const Configuration &end, const TransitionSettings &settings);
 
     /// Moves the far junction (the target's adverbs changed while the transition runs):
     /// the curves are fitted anew, keeping every duration, so the motion stays continuous.
@@ -105,7 +107,8 @@ public:
     /// Inertialization) rather than waiting at the far junction (the Bezier variants).
     bool targetPlays() const
     {
-        return m_variant == TransitionVariant::LinearFade || m_variant == TransitionVariant::Inertialization;
+        return m_variant == TransitionVariant::LinearFade ||
+               m_variant == TransitionVariant::Inertialization;
     }
     /// Whether the source motion must keep playing (LinearFade).
     bool sourcePlays() const { return m_variant == TransitionVariant::LinearFade; }
@@ -135,10 +138,10 @@ private:
 /// Duration d_i of one rotation channel by eq. 5.4 (before 5.5): the mean of the control
 /// polygon's length and its chord, for control points placed for a unit duration, times
 /// `rate`. Angles in radians, velocities in rad/s (body frame).
-float rotationChannelDuration(const glm::quat &from, const glm::vec3 &fromVelocity, const glm::quat &to,
-                              const glm::vec3 &toVelocity, float rate);
-float translationChannelDuration(const glm::vec3 &from, const glm::vec3 &fromVelocity, const glm::vec3 &to,
-                                 const glm::vec3 &toVelocity, float rate);
+float rotationChannelDuration(const glm::quat &from, const glm::vec3 &fromVelocity,
+                              const glm::quat &to, const glm::vec3 &toVelocity, float rate);
+float translationChannelDuration(const glm::vec3 &from, const glm::vec3 &fromVelocity,
+                                 const glm::vec3 &to, const glm::vec3 &toVelocity, float rate);
 
 /// Quaternion cubic Bezier by slerp de Casteljau (eq. 5.8), u in [0, 1]. The control
 /// points are taken with their signs as given (the transition aligns each to the one

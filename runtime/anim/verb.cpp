@@ -53,10 +53,12 @@ void shepardWeights(std::span<const float> positions, int dims, std::span<const 
         weights[size_t(i)] = float(w);
         sum += w;
     }
-    for (int i = 0; i < count; ++i) weights[size_t(i)] = float(weights[size_t(i)] / sum);
+    for (int i = 0; i < count; ++i)
+        weights[size_t(i)] = float(weights[size_t(i)] / sum);
 }
 
-std::shared_ptr<const Verb> Verb::build(const GestureCatalog &catalog, int gesture, std::string *error)
+std::shared_ptr<const Verb> Verb::build(const GestureCatalog &catalog, int gesture,
+                                        std::string *error)
 {
     auto fail = [error](std::string message) -> std::shared_ptr<const Verb> {
         if (error) *error = std::move(message);
@@ -70,9 +72,11 @@ std::shared_ptr<const Verb> Verb::build(const GestureCatalog &catalog, int gestu
     const int dims = int(def.adverbs.size());
     for (const GestureSample &s : def.samples) {
         if (s.clip < 0 || s.clip >= int(catalog.clips.size()))
-            return fail("gesture '" + def.name + "': animation '" + s.animation + "' is not loaded");
+            return fail("gesture '" + def.name + "': animation '" + s.animation +
+                        "' is not loaded");
         if (int(s.position.size()) != dims)
-            return fail("gesture '" + def.name + "': sample '" + s.animation + "' has a position of the wrong size");
+            return fail("gesture '" + def.name + "': sample '" + s.animation +
+                        "' has a position of the wrong size");
         const Clip &clip = catalog.clips[size_t(s.clip)];
         verb->m_clips.push_back(&clip);
         for (int d = 0; d < dims; ++d) {
@@ -82,8 +86,8 @@ std::shared_ptr<const Verb> Verb::build(const GestureCatalog &catalog, int gestu
         const std::vector<float> keys = clip.keytimes();
         if (verb->m_keyCount == 0) verb->m_keyCount = int(keys.size());
         if (int(keys.size()) != verb->m_keyCount)
-            return fail("gesture '" + def.name + "': the phase boundaries of sample '" + s.animation +
-                        "' do not match the first sample's");
+            return fail("gesture '" + def.name + "': the phase boundaries of sample '" +
+                        s.animation + "' do not match the first sample's");
         verb->m_keytimes.insert(verb->m_keytimes.end(), keys.begin(), keys.end());
     }
     // Phase table from the first sample: which keytime segment belongs to which phase.
@@ -99,7 +103,8 @@ std::shared_ptr<const Verb> Verb::build(const GestureCatalog &catalog, int gestu
     for (size_t p = 0; p < first.phases.size(); ++p) {
         const int b = keyIndex(first.phases[p].begin), e = keyIndex(first.phases[p].end);
         verb->m_phaseKeys.emplace_back(b, e);
-        for (int m = b; m < e; ++m) verb->m_segmentPhase[size_t(m)] = int(p);
+        for (int m = b; m < e; ++m)
+            verb->m_segmentPhase[size_t(m)] = int(p);
     }
     verb->m_performKeys = {keyIndex(first.performBegin()), keyIndex(first.performEnd())};
     return verb;
@@ -111,7 +116,9 @@ void Verb::weights(std::span<const float> adverbs, std::vector<float> &out) cons
     float p[16];
     for (int d = 0; d < dims && d < 16; ++d) {
         const AdverbDimension &a = m_definition->adverbs[size_t(d)];
-        const float v = d < int(adverbs.size()) && std::isfinite(adverbs[size_t(d)]) ? adverbs[size_t(d)] : a.defaultValue;
+        const float v = d < int(adverbs.size()) && std::isfinite(adverbs[size_t(d)])
+                            ? adverbs[size_t(d)]
+                            : a.defaultValue;
         p[d] = (std::clamp(v, a.min, a.max) - a.min) / (a.max - a.min);
     }
     shepardWeights(m_positions, dims, std::span<const float>(p, size_t(std::min(dims, 16))), out);
@@ -123,7 +130,8 @@ GestureState::GestureState(std::shared_ptr<const Verb> verb, const Pose &rest)
     m_scratch.assign(size_t(m_verb->sampleCount()), rest);
     m_cursors.resize(size_t(m_verb->sampleCount()));
     std::vector<float> defaults;
-    for (const AdverbDimension &a : m_verb->definition().adverbs) defaults.push_back(a.defaultValue);
+    for (const AdverbDimension &a : m_verb->definition().adverbs)
+        defaults.push_back(a.defaultValue);
     setAdverbs(defaults);
 }
 
@@ -133,7 +141,8 @@ void GestureState::setAdverbs(std::span<const float> adverbs)
     m_adverbs.resize(size_t(m_verb->dimensions()), 0.0f);
     for (int d = 0; d < m_verb->dimensions(); ++d) {
         const AdverbDimension &a = m_verb->definition().adverbs[size_t(d)];
-        if (d >= int(adverbs.size()) || !std::isfinite(adverbs[size_t(d)])) m_adverbs[size_t(d)] = a.defaultValue;
+        if (d >= int(adverbs.size()) || !std::isfinite(adverbs[size_t(d)]))
+            m_adverbs[size_t(d)] = a.defaultValue;
         m_adverbs[size_t(d)] = std::clamp(m_adverbs[size_t(d)], a.min, a.max);
     }
     m_verb->weights(m_adverbs, m_weights);
@@ -142,7 +151,8 @@ void GestureState::setAdverbs(std::span<const float> adverbs)
     for (int s = 0; s < m_verb->sampleCount(); ++s) {
         const float w = m_weights[size_t(s)];
         if (w == 0) continue;
-        for (int k = 0; k < keys; ++k) m_blendedKeys[size_t(k)] += w * m_verb->keytime(s, k);
+        for (int k = 0; k < keys; ++k)
+            m_blendedKeys[size_t(k)] += w * m_verb->keytime(s, k);
     }
 }
 
@@ -169,7 +179,8 @@ void GestureState::seek(float t)
     const int last = m_verb->keytimeCount() - 2;
     t = std::clamp(t, 0.0f, duration());
     int m = 0;
-    while (m < last && t >= m_blendedKeys[size_t(m + 1)]) ++m;
+    while (m < last && t >= m_blendedKeys[size_t(m + 1)])
+        ++m;
     const float k0 = m_blendedKeys[size_t(m)], k1 = m_blendedKeys[size_t(m + 1)];
     m_segment = m;
     m_fraction = k1 > k0 ? std::clamp((t - k0) / (k1 - k0), 0.0f, 1.0f) : 1.0f;
@@ -187,7 +198,8 @@ float GestureState::advance(float dt, int stopKey)
             m_fraction = 0;
             continue;
         }
-        const float length = m_blendedKeys[size_t(m_segment + 1)] - m_blendedKeys[size_t(m_segment)];
+        const float length =
+            m_blendedKeys[size_t(m_segment + 1)] - m_blendedKeys[size_t(m_segment)];
         if (length <= 1e-6f) {
             m_fraction = 1;
             continue;

@@ -26,7 +26,8 @@ class Verb
 {
 public:
     /// `error` receives why the definition cannot be played (see GestureCatalog::validate).
-    static std::shared_ptr<const Verb> build(const GestureCatalog &catalog, int gesture, std::string *error);
+    static std::shared_ptr<const Verb> build(const GestureCatalog &catalog, int gesture,
+                                             std::string *error);
 
     const GestureDefinition &definition() const { return *m_definition; }
     const std::string &name() const { return m_definition->name; }
@@ -122,8 +123,8 @@ private:
     std::vector<float> m_blendedKeys;
     int m_segment = 0;
     float m_fraction = 0;
-    std::vector<Pose> m_scratch;          ///< one per sample
-    std::vector<ClipCursor> m_cursors;    ///< one per sample
+    std::vector<Pose> m_scratch;       ///< one per sample
+    std::vector<ClipCursor> m_cursors; ///< one per sample
     Pose m_rest;
 };
 

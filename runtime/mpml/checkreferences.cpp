@@ -129,7 +129,8 @@ void Checker::checkEventRef(const EventRef &r)
         for (const anim::Phase &p : verb->phases())
             phases << QString::fromStdString(p.name);
         const QString gesture = QString::fromStdString(verb->name());
-        if (r.isNumericIndex() ? r.numericIndex() > phases.size() : !phases.contains(r.index.toString()))
+        if (r.isNumericIndex() ? r.numericIndex() > phases.size()
+                               : !phases.contains(r.index.toString()))
             error(r.indexSpan, QStringLiteral("invalid-subaction"),
                   QStringLiteral("'%1' performs %2, whose phases are %3; there is no phase '%4'%5")
                       .arg(r.name, gesture, phases.join(", "), r.index,
@@ -252,12 +253,14 @@ void Checker::checkArgument(const EntityInfo &target, const lang::CommandSpec &c
             QStringList gestures;
             for (int k = 0; k < target.character->gestureCount(); ++k)
                 gestures << QString::fromStdString(target.character->verb(k)->name());
-            Diagnostic &d = error(v.span, QStringLiteral("unknown-gesture"),
-                                  QStringLiteral("%1's character '%2' has no gesture '%3'%4; it has %5")
-                                      .arg(target.name, target.characterName, v.text,
-                                           didYouMean(v.text, gestures), gestures.join(", ")));
+            Diagnostic &d =
+                error(v.span, QStringLiteral("unknown-gesture"),
+                      QStringLiteral("%1's character '%2' has no gesture '%3'%4; it has %5")
+                          .arg(target.name, target.characterName, v.text,
+                               didYouMean(v.text, gestures), gestures.join(", ")));
             if (const QString best = closestMatch(v.text, gestures); !best.isEmpty())
-                renameFix(d, QStringLiteral("Change to '%1'").arg(best), {v.span}, QStringLiteral("\"%1\"").arg(best));
+                renameFix(d, QStringLiteral("Change to '%1'").arg(best), {v.span},
+                          QStringLiteral("\"%1\"").arg(best));
         } else if (!spec.enumValues.isEmpty() && !spec.enumValues.contains(v.text)) {
             wrong(QStringLiteral("one of %1%2")
                       .arg(spec.enumValues.join(QStringLiteral(", ")),
@@ -460,8 +463,10 @@ Type Checker::checkExpr(const script::ExprTree &tree, int index)
 const anim::Verb *Checker::gestureOf(const script::Command &c) const
 {
     const EntityInfo *target = entity(c.entity);
-    if (!target || !target->character || c.args.isEmpty() || !c.args.first().name.isEmpty()) return nullptr;
-    const int g = target->character->findGesture(c.args.first().value.text.toString().toStdString());
+    if (!target || !target->character || c.args.isEmpty() || !c.args.first().name.isEmpty())
+        return nullptr;
+    const int g =
+        target->character->findGesture(c.args.first().value.text.toString().toStdString());
     return g < 0 ? nullptr : target->character->verb(g).get();
 }
 
@@ -471,20 +476,25 @@ void Checker::checkGestureArguments(const EntityInfo &target, const script::Comm
     if (!verb) return;
     const auto &dims = verb->definition().adverbs;
     QStringList adverbs;
-    for (const anim::AdverbDimension &d : dims) adverbs << QString::fromStdString(d.name);
+    for (const anim::AdverbDimension &d : dims)
+        adverbs << QString::fromStdString(d.name);
     for (const script::Argument &a : c.args) {
-        if (a.name.isEmpty() || a.name == u"interrupt" || a.name == u"repeat" || a.name == u"variant") continue;
+        if (a.name.isEmpty() || a.name == u"interrupt" || a.name == u"repeat" ||
+            a.name == u"variant")
+            continue;
         const qsizetype d = adverbs.indexOf(a.name.toString());
         if (d < 0) {
             error(a.nameSpan, QStringLiteral("unknown-adverb"),
                   QStringLiteral("gesture '%1' of %2 has no adverb '%3'%4; %5")
-                      .arg(QString::fromStdString(verb->name()), target.name, a.name, didYouMean(a.name, adverbs),
+                      .arg(QString::fromStdString(verb->name()), target.name, a.name,
+                           didYouMean(a.name, adverbs),
                            adverbs.isEmpty() ? QStringLiteral("it has none")
                                              : QStringLiteral("it has ") + adverbs.join(", ")));
         } else if (a.value.kind == Value::Kind::Number &&
                    (a.value.number < dims[size_t(d)].min || a.value.number > dims[size_t(d)].max)) {
             add(Severity::Warning, a.value.span, QStringLiteral("adverb-range"),
-                QStringLiteral("adverb '%1' of '%2' ranges over [%3, %4]; %5 is clamped to the nearer end")
+                QStringLiteral(
+                    "adverb '%1' of '%2' ranges over [%3, %4]; %5 is clamped to the nearer end")
                     .arg(a.name, QString::fromStdString(verb->name()))
                     .arg(double(dims[size_t(d)].min))
                     .arg(double(dims[size_t(d)].max))

@@ -296,17 +296,22 @@ void Checker::checkEntityChildren(const Element &e, EntityInfo &info)
         // The character whose gestures the checks below know: the one found, or the
         // default character that stands in (as the player does).
         const Attribute *rp = e.attribute(QStringLiteral("resourcePath"));
-        QString folder = rp ? m_options.resources->findCharacter(rp->value.toString(), m_doc.fileName) : QString();
+        QString folder =
+            rp ? m_options.resources->findCharacter(rp->value.toString(), m_doc.fileName)
+               : QString();
         if (folder.isEmpty())
-            folder = m_options.resources->findCharacter(ResourceLocator::defaultCharacterName(), m_doc.fileName);
+            folder = m_options.resources->findCharacter(ResourceLocator::defaultCharacterName(),
+                                                        m_doc.fileName);
         if (!folder.isEmpty() && typeName == u"human") {
             formats::FormatErrors errors;
             if (auto loaded = formats::sharedCharacter(folder, errors)) {
                 info.character = loaded->character;
                 info.characterName = QFileInfo(folder).fileName();
             } else if (!errors.isEmpty()) {
-                add(Severity::Warning, rp ? rp->valueSpan : e.nameSpan, QStringLiteral("character-load"),
-                    QStringLiteral("the character in %1 cannot be loaded, so its gestures are not checked: %2")
+                add(Severity::Warning, rp ? rp->valueSpan : e.nameSpan,
+                    QStringLiteral("character-load"),
+                    QStringLiteral(
+                        "the character in %1 cannot be loaded, so its gestures are not checked: %2")
                         .arg(folder, errors.first().toString()));
             }
         }
@@ -417,7 +422,8 @@ void Checker::checkEntityChildren(const Element &e, EntityInfo &info)
         if (gi < 0) {
             error(g->valueSpan, QStringLiteral("unknown-gesture"),
                   QStringLiteral("the character '%1' has no gesture '%2'%3; it has %4")
-                      .arg(info.characterName, g->value, didYouMean(g->value, gestures), gestures.join(", ")));
+                      .arg(info.characterName, g->value, didYouMean(g->value, gestures),
+                           gestures.join(", ")));
             continue;
         }
         if (!a) continue;

@@ -50,7 +50,8 @@ public:
     static InputScript parseFile(const QString &path);
     /// parseFile() and check() against `script` in one: the diagnostics of both go to
     /// `diagnostics`; false when there is an error among them.
-    static bool loadChecked(const QString &path, const Document &script, InputScript &out, Diagnostics &diagnostics);
+    static bool loadChecked(const QString &path, const Document &script, InputScript &out,
+                            Diagnostics &diagnostics);
 
     QString fileName;
     std::vector<InputEvent> events;

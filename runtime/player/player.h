@@ -47,8 +47,9 @@ public:
         double step = 1.0 / 60.0;     ///< seconds per step
         quint32 seed = 0;             ///< for Selected's weighted choices
         int eventsPerInstant = 10000; ///< a cascade longer than this is a runaway loop
-        const ResourceLocator *resources = nullptr; ///< where characters are found; default dirs if null
-        anim::TransitionSettings transitions;       ///< the engine's transition settings
+        const ResourceLocator *resources =
+            nullptr;                          ///< where characters are found; default dirs if null
+        anim::TransitionSettings transitions; ///< the engine's transition settings
     };
 
     /// `document` must have passed validation without errors.
@@ -81,7 +82,10 @@ public:
     /// shapes from the phonemes it speaks, blinks).
     std::vector<std::pair<std::string, float>> bodyMorphs(const QString &entity) const;
     /// Where an entity stands (its `position` property, metres), the origin if it has none.
-    glm::vec3 entityPosition(const QString &entity) const { return m_positions.value(entity, glm::vec3(0.0f)); }
+    glm::vec3 entityPosition(const QString &entity) const
+    {
+        return m_positions.value(entity, glm::vec3(0.0f));
+    }
     /// The character (model and engine data) of a human entity, nullptr if it has none.
     std::shared_ptr<const formats::LoadedCharacter> character(const QString &entity) const;
 

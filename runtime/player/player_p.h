@@ -84,12 +84,12 @@ struct Player::Body
     std::shared_ptr<const formats::LoadedCharacter> loaded;
     std::unique_ptr<anim::GestureChannel> channel;
     anim::GazeController gaze;
-    anim::Pose pose; ///< the channel's pose with the gaze on top: what is drawn
+    anim::Pose pose;                     ///< the channel's pose with the gaze on top: what is drawn
     std::vector<std::string> morphNames; ///< every morph target of the character's meshes
     std::vector<float> morphWeights;     ///< one per name, now
     std::vector<anim::VisemeKey> speech; ///< the mouth shapes of the utterance being spoken
     double speechStart = 0;
-    int index = 0;                       ///< for the blink rhythm
+    int index = 0; ///< for the blink rhythm
     struct Gesture
     {
         int activity = -1;

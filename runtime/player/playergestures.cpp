@@ -23,10 +23,12 @@ void Player::loadBodies()
         for (int c : e.children)
             if (m_doc->element(c).is(ElementKind::Property) &&
                 m_doc->element(c).attributeValue(QStringLiteral("name")) == u"position") {
-                const QStringList xyz = m_doc->element(c).text.trimmed().toString().split(u' ', Qt::SkipEmptyParts);
+                const QStringList xyz =
+                    m_doc->element(c).text.trimmed().toString().split(u' ', Qt::SkipEmptyParts);
                 if (xyz.size() == 3)
-                    m_positions.insert(e.attributeValue(QStringLiteral("name")),
-                                       glm::vec3(xyz[0].toFloat(), xyz[1].toFloat(), xyz[2].toFloat()));
+                    m_positions.insert(
+                        e.attributeValue(QStringLiteral("name")),
+                        glm::vec3(xyz[0].toFloat(), xyz[1].toFloat(), xyz[2].toFloat()));
             }
         if (e.attributeValue(QStringLiteral("type")) != u"human") continue;
         QString resourcePath = e.attributeValue(QStringLiteral("resourcePath"));
@@ -36,7 +38,8 @@ void Player::loadBodies()
                 resourcePath = m_doc->element(c).text.trimmed().toString();
         QString folder = resources.findCharacter(resourcePath, m_doc->fileName);
         if (folder.isEmpty())
-            folder = resources.findCharacter(ResourceLocator::defaultCharacterName(), m_doc->fileName);
+            folder =
+                resources.findCharacter(ResourceLocator::defaultCharacterName(), m_doc->fileName);
         if (folder.isEmpty()) continue;
         formats::FormatErrors errors;
         auto loaded = formats::sharedCharacter(folder, errors);
@@ -56,7 +59,8 @@ void Player::loadBodies()
         b.gaze = anim::GazeController(loaded->character->skeleton());
         for (const anim::Mesh &mesh : loaded->model->meshes)
             for (const anim::MorphTarget &m : mesh.morphs)
-                if (std::find(b.morphNames.begin(), b.morphNames.end(), m.name) == b.morphNames.end())
+                if (std::find(b.morphNames.begin(), b.morphNames.end(), m.name) ==
+                    b.morphNames.end())
                     b.morphNames.push_back(m.name);
         b.morphWeights.assign(b.morphNames.size(), 0.0f);
         b.index = int(m_bodies.size());
@@ -69,7 +73,8 @@ void Player::loadBodies()
 QStringList Player::bodies() const
 {
     QStringList names;
-    for (const Body &b : m_bodies) names << b.entity;
+    for (const Body &b : m_bodies)
+        names << b.entity;
     return names;
 }
 
@@ -94,7 +99,8 @@ std::shared_ptr<const formats::LoadedCharacter> Player::character(const QString 
 int Player::bodyOfActivity(int a) const
 {
     const Activity &act = m_activities[size_t(a)];
-    if (!act.command || (act.command->name != u"gesture" && act.command->name != u"posture")) return -1;
+    if (!act.command || (act.command->name != u"gesture" && act.command->name != u"posture"))
+        return -1;
     return m_bodyOf.value(act.command->entity.toString(), -1);
 }
 
@@ -130,14 +136,16 @@ void Player::startGesture(int a, int b)
         TraceEvent d = event("diag");
         d.text(QStringLiteral("message"),
                QStringLiteral("%1 has no gesture '%2'").arg(body.entity, name));
-        d.number(QStringLiteral("line"), m_doc->range(m_doc->element(act.element).startTag).start.line);
+        d.number(QStringLiteral("line"),
+                 m_doc->range(m_doc->element(act.element).startTag).start.line);
         publish(d);
         beginGestureAction(a);
         finishAction(a, false);
         return;
     }
     const anim::GestureDefinition &def = ch.verb(r.gesture)->definition();
-    for (const anim::AdverbDimension &d : def.adverbs) r.adverbs.push_back(d.defaultValue);
+    for (const anim::AdverbDimension &d : def.adverbs)
+        r.adverbs.push_back(d.defaultValue);
     auto dimension = [&def](QStringView adverb) {
         for (size_t d = 0; d < def.adverbs.size(); ++d)
             if (adverb == QString::fromStdString(def.adverbs[d].name)) return int(d);
@@ -153,9 +161,11 @@ void Player::startGesture(int a, int b)
             binding.attributeValue(QStringLiteral("gesture")) != name)
             continue;
         const int d = dimension(binding.attributeValue(QStringLiteral("adverb")));
-        const int slot = m_states->slot(body.entity, binding.attributeValue(QStringLiteral("parameter")));
+        const int slot =
+            m_states->slot(body.entity, binding.attributeValue(QStringLiteral("parameter")));
         if (d < 0 || slot < 0) continue;
-        if (m_states->value(slot).isNumber()) r.adverbs[size_t(d)] = float(m_states->value(slot).number);
+        if (m_states->value(slot).isNumber())
+            r.adverbs[size_t(d)] = float(m_states->value(slot).number);
         bindings.push_back({slot, 0, d});
     }
     for (const script::Argument &arg : c.args) {
@@ -166,7 +176,8 @@ void Player::startGesture(int a, int b)
             r.repeat = arg.value.boolean;
         } else if (arg.name == u"variant") {
             r.variant = anim::parseVariant(arg.value.text.toString().toStdString());
-        } else if (const int d = dimension(arg.name); d >= 0 && arg.value.kind == script::Value::Kind::Number) {
+        } else if (const int d = dimension(arg.name);
+                   d >= 0 && arg.value.kind == script::Value::Kind::Number) {
             r.adverbs[size_t(d)] = float(arg.value.number);
             bindings.erase(std::remove_if(bindings.begin(), bindings.end(),
                                           [d](const Body::Binding &x) { return x.dimension == d; }),
@@ -215,7 +226,8 @@ void Player::settle(int b)
     // Lets the channel act on a request at once (start from rest, cut in), then reports.
     std::vector<anim::ChannelEvent> events;
     m_bodies[size_t(b)].channel->update(0, &events);
-    for (const anim::ChannelEvent &e : events) bodyEvent(b, e);
+    for (const anim::ChannelEvent &e : events)
+        bodyEvent(b, e);
 }
 
 void Player::updateBodies(double dt)
@@ -229,10 +241,13 @@ void Player::updateBodies(double dt)
                          glm::translate(glm::mat4(1.0f), entityPosition(body.entity)), body.pose);
         anim::visemeWeights(body.speech, float(m_time - body.speechStart), body.morphWeights);
         // Blinks in a rhythm of their own per body, so that two agents do not blink as one.
-        const float blink = anim::blinkWeight(m_time, 3.7 + 0.6 * body.index, 1.1 + 0.9 * body.index);
+        const float blink =
+            anim::blinkWeight(m_time, 3.7 + 0.6 * body.index, 1.1 + 0.9 * body.index);
         for (size_t k = 0; k < body.morphNames.size(); ++k)
-            if (body.morphNames[k] == "blink_L" || body.morphNames[k] == "blink_R") body.morphWeights[k] = blink;
-        for (const anim::ChannelEvent &e : events) bodyEvent(int(b), e);
+            if (body.morphNames[k] == "blink_L" || body.morphNames[k] == "blink_R")
+                body.morphWeights[k] = blink;
+        for (const anim::ChannelEvent &e : events)
+            bodyEvent(int(b), e);
     }
 }
 
@@ -263,9 +278,11 @@ void Player::speakWith(const QString &entity, const speech::Utterance *utterance
     if (!utterance) return;
     for (const speech::PhonemeTiming &ph : utterance->phonemes) {
         const speech::Viseme v = speech::visemeOf(ph.name);
-        const auto it = std::find(body.morphNames.begin(), body.morphNames.end(), v.target.toStdString());
+        const auto it =
+            std::find(body.morphNames.begin(), body.morphNames.end(), v.target.toStdString());
         if (it == body.morphNames.end() || v.strength <= 0) continue;
-        body.speech.push_back({int(it - body.morphNames.begin()), float(ph.begin), float(ph.end), v.strength});
+        body.speech.push_back(
+            {int(it - body.morphNames.begin()), float(ph.begin), float(ph.end), v.strength});
     }
 }
 
@@ -302,7 +319,8 @@ void Player::bodyEvent(int b, const anim::ChannelEvent &e)
     const auto it = body.gestures.constFind(e.id);
     const Body::Gesture g = it != body.gestures.constEnd() ? *it : Body::Gesture{};
     // The activity, if it still waits for or performs this gesture.
-    const int a = g.activity >= 0 && m_activities[size_t(g.activity)].gesture == e.id ? g.activity : -1;
+    const int a =
+        g.activity >= 0 && m_activities[size_t(g.activity)].gesture == e.id ? g.activity : -1;
     const anim::Character &ch = *body.loaded->character;
     auto phaseName = [&](int phase) {
         const int gi = ch.findGesture(g.name.toStdString());
@@ -325,7 +343,8 @@ void Player::bodyEvent(int b, const anim::ChannelEvent &e)
         }
         if (a >= 0) beginGestureAction(a);
         publish(t);
-        setState(m_states->slot(body.entity, QStringLiteral("gesture")), StateValue::fromText(g.name));
+        setState(m_states->slot(body.entity, QStringLiteral("gesture")),
+                 StateValue::fromText(g.name));
         if (a >= 0) fireEvent(m_activities[size_t(a)].element, 0, -1, false);
         break;
     }
@@ -335,7 +354,8 @@ void Player::bodyEvent(int b, const anim::ChannelEvent &e)
         const bool end = e.type == anim::ChannelEvent::PhaseEnded;
         TraceEvent s = event(end ? "subaction.end" : "subaction.begin");
         describe(s, a);
-        s.number(QStringLiteral("index"), e.phase + 1).text(QStringLiteral("phase"), phaseName(e.phase));
+        s.number(QStringLiteral("index"), e.phase + 1)
+            .text(QStringLiteral("phase"), phaseName(e.phase));
         publish(s);
         fireEvent(m_activities[size_t(a)].element, end ? 1 : 0, e.phase, false);
         // A posture is taken once its performing phase begins; the body holds it on.
@@ -358,7 +378,8 @@ void Player::bodyEvent(int b, const anim::ChannelEvent &e)
         if (e.interrupted) t.field(QStringLiteral("interrupted"), QStringLiteral("true"));
         publish(t);
         const int slot = m_states->slot(body.entity, QStringLiteral("gesture"));
-        if (slot >= 0 && m_states->value(slot).text == g.name) setState(slot, StateValue::fromText(QString()));
+        if (slot >= 0 && m_states->value(slot).text == g.name)
+            setState(slot, StateValue::fromText(QString()));
         // The record stays: the transition away from it still names it.
         body.bindings.erase(std::remove_if(body.bindings.begin(), body.bindings.end(),
                                            [&e](const Body::Binding &x) { return x.id == e.id; }),
@@ -374,8 +395,11 @@ void Player::bodyEvent(int b, const anim::ChannelEvent &e)
         const auto from = body.gestures.constFind(e.id), to = body.gestures.constFind(e.target);
         t.text(QStringLiteral("entity"), body.entity)
             .text(QStringLiteral("from"), from != body.gestures.constEnd() ? from->name : QString())
-            .text(QStringLiteral("to"), to != body.gestures.constEnd() ? to->name : QStringLiteral("rest"))
-            .text(QStringLiteral("variant"), QString::fromUtf8(anim::variantName(e.variant).data(), qsizetype(anim::variantName(e.variant).size())))
+            .text(QStringLiteral("to"),
+                  to != body.gestures.constEnd() ? to->name : QStringLiteral("rest"))
+            .text(QStringLiteral("variant"),
+                  QString::fromUtf8(anim::variantName(e.variant).data(),
+                                    qsizetype(anim::variantName(e.variant).size())))
             .number(QStringLiteral("duration"), std::round(double(e.duration) * 1e4) / 1e4);
         publish(t);
         break;
@@ -389,7 +413,8 @@ void Player::bodyEvent(int b, const anim::ChannelEvent &e)
         break;
     }
     case anim::ChannelEvent::TransitionEnded:
-    case anim::ChannelEvent::Repeated: break;
+    case anim::ChannelEvent::Repeated:
+        break;
     }
 }
 

@@ -17,9 +17,12 @@ using namespace mpml3d::anim;
 inline Skeleton skeleton()
 {
     std::vector<Joint> j = {
-        {"hips", -1, {0, 1.0f, 0}, {1, 0, 0, 0}, 0.10f},   {"spine", 0, {0, 0.10f, 0}, {1, 0, 0, 0}, 0.20f},
-        {"chest", 1, {0, 0.20f, 0}, {1, 0, 0, 0}, 0.20f},  {"upperArm", 2, {0.20f, 0.10f, 0}, {1, 0, 0, 0}, 0.30f},
-        {"forearm", 3, {0.30f, 0, 0}, {1, 0, 0, 0}, 0.25f}, {"hand", 4, {0.25f, 0, 0}, {1, 0, 0, 0}, 0.08f},
+        {"hips", -1, {0, 1.0f, 0}, {1, 0, 0, 0}, 0.10f},
+        {"spine", 0, {0, 0.10f, 0}, {1, 0, 0, 0}, 0.20f},
+        {"chest", 1, {0, 0.20f, 0}, {1, 0, 0, 0}, 0.20f},
+        {"upperArm", 2, {0.20f, 0.10f, 0}, {1, 0, 0, 0}, 0.30f},
+        {"forearm", 3, {0.30f, 0, 0}, {1, 0, 0, 0}, 0.25f},
+        {"hand", 4, {0.25f, 0, 0}, {1, 0, 0, 0}, 0.08f},
         {"finger", 5, {0.08f, 0, 0}, {1, 0, 0, 0}, 0.03f},
     };
     return Skeleton(j);
@@ -93,7 +96,8 @@ inline Clip fold(const std::string &name, bool vitalHold)
         return -1.2f * (1 - smooth((t - 1.2f) / 0.6f));
     };
     c.rotations.push_back(track("upperArm", c.duration, {0, 1, 0}, arm));
-    c.rotations.push_back(track("forearm", c.duration, {0, 1, 0}, [=](float t) { return 1.5f * arm(t); }));
+    c.rotations.push_back(
+        track("forearm", c.duration, {0, 1, 0}, [=](float t) { return 1.5f * arm(t); }));
     return c;
 }
 
@@ -102,19 +106,27 @@ inline Clip sway()
     Clip c;
     c.name = "sway";
     c.duration = 4;
-    c.rotations.push_back(track("spine", 4, {0, 0, 1}, [](float t) { return 0.02f * std::sin(float(M_PI) * t / 2); }));
+    c.rotations.push_back(track("spine", 4, {0, 0, 1},
+                                [](float t) { return 0.02f * std::sin(float(M_PI) * t / 2); }));
     return c;
 }
 
 inline std::shared_ptr<GestureCatalog> catalog()
 {
     auto cat = std::make_shared<GestureCatalog>();
-    cat->clips = {lift("lift-slow-low", 0.6f, 0), lift("lift-slow-high", 1.4f, 0), lift("lift-fast-low", 0.6f, 1),
-                  lift("lift-fast-high", 1.4f, 1), fold("fold", false), fold("hide", true), sway()};
+    cat->clips = {lift("lift-slow-low", 0.6f, 0),
+                  lift("lift-slow-high", 1.4f, 0),
+                  lift("lift-fast-low", 0.6f, 1),
+                  lift("lift-fast-high", 1.4f, 1),
+                  fold("fold", false),
+                  fold("hide", true),
+                  sway()};
     GestureDefinition lift;
     lift.name = "lift";
     lift.adverbs = {{"speed", 0, 1, 0}, {"amplitude", 0, 1, 0.5f}};
-    lift.samples = {{"lift-slow-low", {0, 0}, 0}, {"lift-slow-high", {0, 1}, 1}, {"lift-fast-low", {1, 0}, 2},
+    lift.samples = {{"lift-slow-low", {0, 0}, 0},
+                    {"lift-slow-high", {0, 1}, 1},
+                    {"lift-fast-low", {1, 0}, 2},
                     {"lift-fast-high", {1, 1}, 3}};
     GestureDefinition foldDef;
     foldDef.name = "fold";

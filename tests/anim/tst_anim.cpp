@@ -45,19 +45,24 @@ Configuration randomConfiguration(const Skeleton &s, std::mt19937 &rng, float sp
     return c;
 }
 
-bool unit(const glm::quat &q) { return std::abs(std::sqrt(dot4(q, q)) - 1) < 1e-4f; }
+bool unit(const glm::quat &q)
+{
+    return std::abs(std::sqrt(dot4(q, q)) - 1) < 1e-4f;
+}
 
 bool finite(const Pose &p)
 {
     for (const glm::quat &q : p.rotations)
-        if (!std::isfinite(q.w) || !std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z)) return false;
+        if (!std::isfinite(q.w) || !std::isfinite(q.x) || !std::isfinite(q.y) ||
+            !std::isfinite(q.z))
+            return false;
     for (const glm::vec3 &v : p.translations)
         if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) return false;
     return true;
 }
 
-GestureRequest request(int gesture, std::vector<float> adverbs = {}, bool interrupt = false, bool repeat = false,
-                       bool hold = false)
+GestureRequest request(int gesture, std::vector<float> adverbs = {}, bool interrupt = false,
+                       bool repeat = false, bool hold = false)
 {
     GestureRequest r;
     r.gesture = gesture;
@@ -70,8 +75,8 @@ GestureRequest request(int gesture, std::vector<float> adverbs = {}, bool interr
 
 bool promisesC1(TransitionVariant v)
 {
-    return v == TransitionVariant::C1 || v == TransitionVariant::C1A || v == TransitionVariant::C1AL ||
-           v == TransitionVariant::C1ALS;
+    return v == TransitionVariant::C1 || v == TransitionVariant::C1A ||
+           v == TransitionVariant::C1AL || v == TransitionVariant::C1ALS;
 }
 
 } // namespace
@@ -120,7 +125,8 @@ private slots:
             const float t = float(f) / 100;
             sampleClip(c, t, cursor, a);
             sampleClip(c, t, b);
-            for (int j = 0; j < s.size(); ++j) QCOMPARE(angleBetween(a.rotations[size_t(j)], b.rotations[size_t(j)]), 0.0f);
+            for (int j = 0; j < s.size(); ++j)
+                QCOMPARE(angleBetween(a.rotations[size_t(j)], b.rotations[size_t(j)]), 0.0f);
         }
         // Backwards still works.
         sampleClip(c, 0.1f, cursor, a);
@@ -145,7 +151,8 @@ private slots:
         std::vector<float> w;
         for (int i = 0; i < 5; ++i) {
             shepardWeights(pos, 2, std::span<const float>(&pos[size_t(2 * i)], 2), w);
-            for (int k = 0; k < 5; ++k) QCOMPARE(w[size_t(k)], k == i ? 1.0f : 0.0f);
+            for (int k = 0; k < 5; ++k)
+                QCOMPARE(w[size_t(k)], k == i ? 1.0f : 0.0f);
         }
     }
 
@@ -166,7 +173,8 @@ private slots:
             QVERIFY(std::abs(sum - 1) < 1e-5f);
             const float q[2] = {p[0] + 1e-4f, p[1] - 1e-4f};
             shepardWeights(pos, 2, q, w2);
-            for (size_t k = 0; k < w.size(); ++k) QVERIFY2(std::abs(w[k] - w2[k]) < 1e-2f, "weights jump");
+            for (size_t k = 0; k < w.size(); ++k)
+                QVERIFY2(std::abs(w[k] - w2[k]) < 1e-2f, "weights jump");
         }
         // Approaching a sample, its weight tends to 1.
         const float near[2] = {1e-3f, 1e-3f};
@@ -197,7 +205,8 @@ private slots:
         s.setAdverbs(adverbs);
         const Verb &v = s.verb();
         float expected = 0;
-        for (int i = 0; i < v.sampleCount(); ++i) expected += s.weights()[size_t(i)] * v.sample(i).phases[1].begin;
+        for (int i = 0; i < v.sampleCount(); ++i)
+            expected += s.weights()[size_t(i)] * v.sample(i).phases[1].begin;
         QCOMPARE(s.keytime(1), expected);
         s.seekKey(1);
         QCOMPARE(s.time(), expected);
@@ -210,7 +219,8 @@ private slots:
         s.evaluate(blended);
         sampleClip(ch->catalog().clips[3], 0.25f, single);
         for (int j = 0; j < blended.size(); ++j)
-            QVERIFY(angleBetween(blended.rotations[size_t(j)], single.rotations[size_t(j)]) < 1e-6f);
+            QVERIFY(angleBetween(blended.rotations[size_t(j)], single.rotations[size_t(j)]) <
+                    1e-6f);
     }
 
     void adverbChangeWhilePlayingIsContinuous()
@@ -233,7 +243,8 @@ private slots:
     void continuityAtJunctions_data()
     {
         QTest::addColumn<TransitionVariant>("variant");
-        for (TransitionVariant v : kAllVariants) QTest::newRow(std::string(variantName(v)).c_str()) << v;
+        for (TransitionVariant v : kAllVariants)
+            QTest::newRow(std::string(variantName(v)).c_str()) << v;
     }
 
     void continuityAtJunctions()
@@ -246,7 +257,8 @@ private slots:
         const Skeleton s = synthetic::skeleton();
         std::mt19937 rng(42);
         for (int trial = 0; trial < 50; ++trial) {
-            const Configuration a = randomConfiguration(s, rng, 2.0f), b = randomConfiguration(s, rng, 2.0f);
+            const Configuration a = randomConfiguration(s, rng, 2.0f),
+                                b = randomConfiguration(s, rng, 2.0f);
             TransitionSettings settings;
             settings.variant = variant;
             const Transition tr = Transition::generate(s, a, b, settings);
@@ -260,25 +272,34 @@ private slots:
             tr.evaluate(D - h, &a.pose, b.pose, q0);
             for (int j = 0; j < s.size(); ++j) {
                 const size_t i = size_t(j);
-                QVERIFY2(angleBetween(p0.rotations[i], a.pose.rotations[i]) < 1e-4f, "C0 at the start");
-                QVERIFY2(angleBetween(q1.rotations[i], b.pose.rotations[i]) < 1e-4f, "C0 at the end");
+                QVERIFY2(angleBetween(p0.rotations[i], a.pose.rotations[i]) < 1e-4f,
+                         "C0 at the start");
+                QVERIFY2(angleBetween(q1.rotations[i], b.pose.rotations[i]) < 1e-4f,
+                         "C0 at the end");
                 QVERIFY(glm::length(p0.translations[i] - a.pose.translations[i]) < 1e-5f);
                 QVERIFY(glm::length(q1.translations[i] - b.pose.translations[i]) < 1e-5f);
                 if (!promisesC1(variant)) continue;
                 const glm::vec3 w0 = angularVelocity(p0.rotations[i], p1.rotations[i], h);
                 const glm::vec3 w1 = angularVelocity(q0.rotations[i], q1.rotations[i], h);
                 const glm::vec3 ws = a.velocity.angular[i], we = b.velocity.angular[i];
-                QVERIFY2(glm::length(w0 - ws) < 0.05f + 0.02f * glm::length(ws) + 2.0f * h / (D * D),
-                         qPrintable(QString("start joint %1: %2 vs %3").arg(j).arg(glm::length(w0)).arg(glm::length(ws))));
-                QVERIFY2(glm::length(w1 - we) < 0.05f + 0.02f * glm::length(we) + 2.0f * h / (D * D),
+                QVERIFY2(glm::length(w0 - ws) <
+                             0.05f + 0.02f * glm::length(ws) + 2.0f * h / (D * D),
+                         qPrintable(QString("start joint %1: %2 vs %3")
+                                        .arg(j)
+                                        .arg(glm::length(w0))
+                                        .arg(glm::length(ws))));
+                QVERIFY2(glm::length(w1 - we) <
+                             0.05f + 0.02f * glm::length(we) + 2.0f * h / (D * D),
                          qPrintable(QString("end joint %1").arg(j)));
                 const glm::vec3 v0 = (p1.translations[i] - p0.translations[i]) / h;
-                QVERIFY(glm::length(v0 - a.velocity.linear[i]) < 0.01f + 0.02f * glm::length(a.velocity.linear[i]));
+                QVERIFY(glm::length(v0 - a.velocity.linear[i]) <
+                        0.01f + 0.02f * glm::length(a.velocity.linear[i]));
             }
             if (variant == TransitionVariant::C0) {
                 // Flat ends: the velocity at the junctions is zero.
                 for (int j = 0; j < s.size(); ++j)
-                    QVERIFY(angleBetween(p0.rotations[size_t(j)], p1.rotations[size_t(j)]) / h < 0.05f);
+                    QVERIFY(angleBetween(p0.rotations[size_t(j)], p1.rotations[size_t(j)]) / h <
+                            0.05f);
             }
         }
     }
@@ -296,8 +317,10 @@ private slots:
         a.velocity.angular[size_t(arm)] = {w, 0, 0};
         TransitionSettings st;
         const float d = (w / 3 + std::abs(theta - w / 3) + theta) / 2 * st.rotationRate;
-        QVERIFY(std::abs(rotationChannelDuration(a.pose.rotations[size_t(arm)], a.velocity.angular[size_t(arm)],
-                                                 b.pose.rotations[size_t(arm)], {0, 0, 0}, st.rotationRate) - d) < 1e-5f);
+        QVERIFY(std::abs(rotationChannelDuration(
+                             a.pose.rotations[size_t(arm)], a.velocity.angular[size_t(arm)],
+                             b.pose.rotations[size_t(arm)], {0, 0, 0}, st.rotationRate) -
+                         d) < 1e-5f);
         st.variant = TransitionVariant::C1A;
         QVERIFY(std::abs(Transition::generate(s, a, b, st).duration() - d) < 1e-5f);
         st.variant = TransitionVariant::C1AL; // eq. 5.5
@@ -311,7 +334,8 @@ private slots:
         st.durationScale = 2;
         QVERIFY(std::abs(Transition::generate(s, a, b, st).duration() - 2 * dl) < 1e-5f);
         st.variant = TransitionVariant::C1;
-        QVERIFY(std::abs(Transition::generate(s, a, b, st).duration() - 2 * st.constantDuration) < 1e-5f);
+        QVERIFY(std::abs(Transition::generate(s, a, b, st).duration() - 2 * st.constantDuration) <
+                1e-5f);
         // C1ALS: f_i = d_i / d_max.
         st.variant = TransitionVariant::C1ALS;
         st.durationScale = 1;
@@ -327,7 +351,8 @@ private slots:
         TransitionSettings st;
         st.variant = TransitionVariant::C0;
         for (int trial = 0; trial < 50; ++trial) {
-            const Configuration a = randomConfiguration(s, rng, 3), b = randomConfiguration(s, rng, 3);
+            const Configuration a = randomConfiguration(s, rng, 3),
+                                b = randomConfiguration(s, rng, 3);
             const Transition tr = Transition::generate(s, a, b, st);
             Pose p = Pose::rest(s);
             for (int k = 0; k <= 50; ++k) {
@@ -340,9 +365,12 @@ private slots:
                                       angleBetween(p.rotations[i], b.pose.rotations[i]);
                     QVERIFY2(via - total < 1e-3f, qPrintable(QString::number(via - total)));
                     for (int c = 0; c < 3; ++c) {
-                        const float lo = std::min(a.pose.translations[i][c], b.pose.translations[i][c]);
-                        const float hi = std::max(a.pose.translations[i][c], b.pose.translations[i][c]);
-                        QVERIFY(p.translations[i][c] >= lo - 1e-6f && p.translations[i][c] <= hi + 1e-6f);
+                        const float lo =
+                            std::min(a.pose.translations[i][c], b.pose.translations[i][c]);
+                        const float hi =
+                            std::max(a.pose.translations[i][c], b.pose.translations[i][c]);
+                        QVERIFY(p.translations[i][c] >= lo - 1e-6f &&
+                                p.translations[i][c] <= hi + 1e-6f);
                     }
                 }
             }
@@ -377,11 +405,14 @@ private slots:
         const auto g1 = c.play(request(ch->findGesture("lift")));
         const auto g2 = c.play(request(ch->findGesture("lift"), {1, 1}));
         std::vector<ChannelEvent> ev;
-        for (int f = 0; f < 240; ++f) c.update(1.0f / 60, &ev);
+        for (int f = 0; f < 240; ++f)
+            c.update(1.0f / 60, &ev);
         // g1 begins at 0, its stroke ends at the blended performing end, then the transition.
         auto find = [&](ChannelEvent::Type t, std::uint64_t id) -> const ChannelEvent * {
             for (const ChannelEvent &e : ev)
-                if (e.type == t && (e.id == id || (t == ChannelEvent::TransitionEnded && e.target == id))) return &e;
+                if (e.type == t &&
+                    (e.id == id || (t == ChannelEvent::TransitionEnded && e.target == id)))
+                    return &e;
             return nullptr;
         };
         QVERIFY(find(ChannelEvent::GestureBegan, g1));
@@ -399,7 +430,8 @@ private slots:
         QVERIFY(te && std::abs(te->time - (tb->time + tb->duration)) < 1e-4);
         bool strokeAtEnd = false;
         for (const ChannelEvent &e : ev)
-            if (e.type == ChannelEvent::PhaseBegan && e.id == g2 && e.phase == 1) strokeAtEnd = std::abs(e.time - te->time) < 1e-9;
+            if (e.type == ChannelEvent::PhaseBegan && e.id == g2 && e.phase == 1)
+                strokeAtEnd = std::abs(e.time - te->time) < 1e-9;
         QVERIFY(strokeAtEnd);
         QVERIFY(find(ChannelEvent::GestureEnded, g2));
         QCOMPARE(c.state(), GestureChannel::State::Rest);
@@ -412,24 +444,29 @@ private slots:
         c.setSecondaryEnabled(false);
         const auto g = c.play(request(ch->findGesture("lift")));
         std::vector<ChannelEvent> ev;
-        for (int f = 0; f < 15; ++f) c.update(1.0f / 60, &ev);
+        for (int f = 0; f < 15; ++f)
+            c.update(1.0f / 60, &ev);
         c.stop();
         c.update(1.0f / 60, &ev);
         QCOMPARE(c.state(), GestureChannel::State::Transition);
         QCOMPARE(c.current(), std::uint64_t(0));
-        for (int f = 0; f < 120; ++f) c.update(1.0f / 60, &ev);
+        for (int f = 0; f < 120; ++f)
+            c.update(1.0f / 60, &ev);
         QCOMPARE(c.state(), GestureChannel::State::Rest);
         int open = 0;
         bool ended = false;
         for (const ChannelEvent &e : ev) {
             if (e.id != g) continue;
-            open += e.type == ChannelEvent::PhaseBegan ? 1 : e.type == ChannelEvent::PhaseEnded ? -1 : 0;
+            open += e.type == ChannelEvent::PhaseBegan   ? 1
+                    : e.type == ChannelEvent::PhaseEnded ? -1
+                                                         : 0;
             if (e.type == ChannelEvent::GestureEnded) ended = e.interrupted;
         }
         QCOMPARE(open, 0);
         QVERIFY(ended);
         for (int j = 0; j < ch->restPose().size(); ++j)
-            QVERIFY(angleBetween(c.pose().rotations[size_t(j)], ch->restPose().rotations[size_t(j)]) < 1e-5f);
+            QVERIFY(angleBetween(c.pose().rotations[size_t(j)],
+                                 ch->restPose().rotations[size_t(j)]) < 1e-5f);
     }
 
     void vitalPhaseDefersTheInterruption()
@@ -438,7 +475,8 @@ private slots:
         GestureChannel c(ch);
         c.play(request(ch->findGesture("fold"), {}, false, false, true));
         std::vector<ChannelEvent> ev;
-        for (int f = 0; f < 24; ++f) c.update(1.0f / 60, &ev); // 0.4 s: in "fold" (vital)
+        for (int f = 0; f < 24; ++f)
+            c.update(1.0f / 60, &ev); // 0.4 s: in "fold" (vital)
         c.stop();
         double transitionAt = -1;
         for (int f = 0; f < 180 && transitionAt < 0; ++f) {
@@ -458,7 +496,8 @@ private slots:
         GestureChannel c(ch);
         c.play(request(ch->findGesture("hide"), {}, false, false, true));
         std::vector<ChannelEvent> ev;
-        for (int f = 0; f < 24; ++f) c.update(1.0f / 60, &ev); // 0.4 s, in "reach" (vital)
+        for (int f = 0; f < 24; ++f)
+            c.update(1.0f / 60, &ev); // 0.4 s, in "reach" (vital)
         c.stop();
         double transitionAt = -1;
         Pose last = c.primaryPose();
@@ -469,7 +508,8 @@ private slots:
             for (const ChannelEvent &e : ev)
                 if (e.type == ChannelEvent::TransitionBegan) transitionAt = e.time;
             for (int j = 0; j < last.size(); ++j)
-                worst = std::max(worst, angleBetween(last.rotations[size_t(j)], c.primaryPose().rotations[size_t(j)]));
+                worst = std::max(worst, angleBetween(last.rotations[size_t(j)],
+                                                     c.primaryPose().rotations[size_t(j)]));
             last = c.primaryPose();
         }
         // 0.2 s left of the fold, the hold skipped, 0.3 s of unfold: at 0.4 + 0.2 + 0.3.
@@ -482,12 +522,14 @@ private slots:
         auto ch = synthetic::character();
         GestureChannel c(ch);
         const auto p = c.play(request(ch->findGesture("fold"), {}, false, false, true));
-        for (int f = 0; f < 300; ++f) c.update(1.0f / 60);
+        for (int f = 0; f < 300; ++f)
+            c.update(1.0f / 60);
         QCOMPARE(c.state(), GestureChannel::State::Gesture);
         QCOMPARE(c.current(), p);
         const auto g = c.play(request(ch->findGesture("lift")));
         std::vector<ChannelEvent> ev;
-        for (int f = 0; f < 100 && c.current() != g; ++f) c.update(1.0f / 60, &ev);
+        for (int f = 0; f < 100 && c.current() != g; ++f)
+            c.update(1.0f / 60, &ev);
         QCOMPARE(c.current(), g); // the hold is over: unfold (vital) first, then the lift
     }
 
@@ -497,13 +539,16 @@ private slots:
         GestureChannel c(ch);
         const auto g = c.play(request(ch->findGesture("lift"), {}, false, true));
         std::vector<ChannelEvent> ev;
-        for (int f = 0; f < 400; ++f) c.update(1.0f / 60, &ev);
+        for (int f = 0; f < 400; ++f)
+            c.update(1.0f / 60, &ev);
         int cycles = 0;
-        for (const ChannelEvent &e : ev) cycles += e.type == ChannelEvent::Repeated && e.id == g;
+        for (const ChannelEvent &e : ev)
+            cycles += e.type == ChannelEvent::Repeated && e.id == g;
         QVERIFY2(cycles >= 3, qPrintable(QString::number(cycles)));
         QCOMPARE(c.current(), g);
         const auto h = c.play(request(ch->findGesture("fold")));
-        for (int f = 0; f < 120; ++f) c.update(1.0f / 60, &ev);
+        for (int f = 0; f < 120; ++f)
+            c.update(1.0f / 60, &ev);
         QCOMPARE(c.current(), h);
     }
 
@@ -513,7 +558,8 @@ private slots:
         GestureChannel c(ch);
         c.setSecondaryEnabled(false);
         c.play(request(ch->findGesture("lift"), {0, 0}));
-        for (int f = 0; f < 10; ++f) c.update(1.0f / 60);
+        for (int f = 0; f < 10; ++f)
+            c.update(1.0f / 60);
         const auto g = c.play(request(ch->findGesture("lift"), {0, 0}, true));
         c.update(1.0f / 60);
         QCOMPARE(c.state(), GestureChannel::State::Transition);
@@ -536,21 +582,28 @@ private slots:
     {
         auto ch = synthetic::character();
         GestureChannel c(ch);
-        for (int f = 0; f < 60; ++f) c.update(1.0f / 60);
+        for (int f = 0; f < 60; ++f)
+            c.update(1.0f / 60);
         const int spine = ch->skeleton().find("spine");
         const float expected = 0.02f * std::sin(float(M_PI) * 1.0f / 2);
-        QVERIFY(std::abs(angleBetween(c.pose().rotations[size_t(spine)], ch->restPose().rotations[size_t(spine)]) -
+        QVERIFY(std::abs(angleBetween(c.pose().rotations[size_t(spine)],
+                                      ch->restPose().rotations[size_t(spine)]) -
                          expected) < 1e-4f);
-        QCOMPARE(angleBetween(c.primaryPose().rotations[size_t(spine)], ch->restPose().rotations[size_t(spine)]), 0.0f);
+        QCOMPARE(angleBetween(c.primaryPose().rotations[size_t(spine)],
+                              ch->restPose().rotations[size_t(spine)]),
+                 0.0f);
         c.setSecondaryEnabled(false);
         c.update(1.0f / 60);
-        QCOMPARE(angleBetween(c.pose().rotations[size_t(spine)], ch->restPose().rotations[size_t(spine)]), 0.0f);
+        QCOMPARE(angleBetween(c.pose().rotations[size_t(spine)],
+                              ch->restPose().rotations[size_t(spine)]),
+                 0.0f);
     }
 
     void interruptAnywhereNeverJumps_data()
     {
         QTest::addColumn<TransitionVariant>("variant");
-        for (TransitionVariant v : kAllVariants) QTest::newRow(std::string(variantName(v)).c_str()) << v;
+        for (TransitionVariant v : kAllVariants)
+            QTest::newRow(std::string(variantName(v)).c_str()) << v;
     }
 
     void interruptAnywhereNeverJumps()
@@ -581,18 +634,22 @@ private slots:
                         QVERIFY(finite(p));
                         for (int j = 0; j < p.size(); ++j) {
                             QVERIFY(unit(p.rotations[size_t(j)]));
-                            worst = std::max(worst, angleBetween(last.rotations[size_t(j)], p.rotations[size_t(j)]));
+                            worst = std::max(worst, angleBetween(last.rotations[size_t(j)],
+                                                                 p.rotations[size_t(j)]));
                         }
                         last = p;
                     }
                     // The footage moves at up to ~8 rad/s: 0.14 rad per frame; allow 0.25.
-                    QVERIFY2(worst < 0.25f, qPrintable(QString("%1 -> %2 at %3: %4").arg(a).arg(b).arg(cut).arg(worst)));
+                    QVERIFY2(worst < 0.25f,
+                             qPrintable(
+                                 QString("%1 -> %2 at %3: %4").arg(a).arg(b).arg(cut).arg(worst)));
                 }
     }
 
     void visemesOverlapAndPeakAtTheirPhoneme()
     {
-        const std::vector<VisemeKey> keys = {{0, 0.10f, 0.20f, 1}, {1, 0.20f, 0.30f, 0.5f}, {0, 0.40f, 0.50f, 1}};
+        const std::vector<VisemeKey> keys = {
+            {0, 0.10f, 0.20f, 1}, {1, 0.20f, 0.30f, 0.5f}, {0, 0.40f, 0.50f, 1}};
         std::vector<float> w(2);
         visemeWeights(keys, 0.15f, w);
         QCOMPARE(w[0], 1.0f); // the middle of the first phoneme
@@ -604,7 +661,8 @@ private slots:
         QVERIFY(w[0] == 0 && w[1] == 0);
         // Blinks: closed at a moment, open most of the time.
         int closed = 0;
-        for (int k = 0; k < 400; ++k) closed += blinkWeight(k * 0.01, 4.0, 0.5) > 0.5f;
+        for (int k = 0; k < 400; ++k)
+            closed += blinkWeight(k * 0.01, 4.0, 0.5) > 0.5f;
         QVERIFY(closed > 0 && closed < 20);
         QCOMPARE(blinkWeight(0.0, 4.0, 0.5), 0.0f);
     }
@@ -613,8 +671,8 @@ private slots:
     {
         mpml3d::formats::LoadedCharacter loaded;
         mpml3d::formats::FormatErrors errors;
-        QVERIFY(mpml3d::formats::loadCharacter(QStringLiteral(MPML3D_SOURCE_DIR "/resources/characters/mannequin"),
-                                               loaded, errors));
+        QVERIFY(mpml3d::formats::loadCharacter(
+            QStringLiteral(MPML3D_SOURCE_DIR "/resources/characters/mannequin"), loaded, errors));
         const Skeleton &s = loaded.character->skeleton();
         const int head = s.find("head"), eye = s.find("eye_L");
         GazeController gaze(s);
@@ -629,7 +687,8 @@ private slots:
             for (int f = 0; f < int(seconds * 60); ++f) {
                 p = loaded.character->restPose();
                 gaze.update(1.0f / 60, s, glm::mat4(1.0f), p);
-                for (const glm::quat &q : p.rotations) normalized = normalized && unit(q);
+                for (const glm::quat &q : p.rotations)
+                    normalized = normalized && unit(q);
             }
             return p;
         };
@@ -638,9 +697,11 @@ private slots:
         gaze.setTarget(glm::vec3(1.6f, 1.62f, 1.6f));
         Pose p = run(2);
         const float headYaw = std::atan2(forwardOf(p, head).x, forwardOf(p, head).z);
-        QVERIFY2(std::abs(glm::degrees(headYaw) - 45) < 6, qPrintable(QString::number(glm::degrees(headYaw))));
+        QVERIFY2(std::abs(glm::degrees(headYaw) - 45) < 6,
+                 qPrintable(QString::number(glm::degrees(headYaw))));
         const float eyeYaw = std::atan2(forwardOf(p, eye).x, forwardOf(p, eye).z);
-        QVERIFY2(std::abs(glm::degrees(eyeYaw) - 45) < 6, qPrintable(QString::number(glm::degrees(eyeYaw))));
+        QVERIFY2(std::abs(glm::degrees(eyeYaw) - 45) < 6,
+                 qPrintable(QString::number(glm::degrees(eyeYaw))));
         // Behind the character: the head stops at its limit, the eyes add at most theirs.
         gaze.setTarget(glm::vec3(-0.3f, 1.6f, -3));
         p = run(2);
@@ -660,7 +721,8 @@ private slots:
         QTest::addColumn<int>("times");
         // 200 random times per pair for the default variant, 20 for the others.
         for (TransitionVariant v : kAllVariants)
-            QTest::newRow(std::string(variantName(v)).c_str()) << v << (v == TransitionVariant::C1AL ? 200 : 20);
+            QTest::newRow(std::string(variantName(v)).c_str())
+                << v << (v == TransitionVariant::C1AL ? 200 : 20);
     }
 
     void catalogInterruptionsNeverJump()
@@ -674,8 +736,9 @@ private slots:
         QFETCH(int, times);
         mpml3d::formats::LoadedCharacter loaded;
         mpml3d::formats::FormatErrors errors;
-        QVERIFY2(mpml3d::formats::loadCharacter(QStringLiteral(MPML3D_SOURCE_DIR "/resources/characters/mannequin"), loaded,
-                                        errors),
+        QVERIFY2(mpml3d::formats::loadCharacter(
+                     QStringLiteral(MPML3D_SOURCE_DIR "/resources/characters/mannequin"), loaded,
+                     errors),
                  errors.isEmpty() ? "" : qPrintable(errors.first().toString()));
         auto ch = loaded.character;
         const float dt = 1.0f / 60;
@@ -691,7 +754,8 @@ private slots:
             for (int f = 0; f < 600 && (f == 0 || c.state() != GestureChannel::State::Rest); ++f) {
                 c.update(dt);
                 for (int j = 0; j < last.size(); ++j)
-                    footage = std::max(footage, angleBetween(last.rotations[size_t(j)], c.pose().rotations[size_t(j)]));
+                    footage = std::max(footage, angleBetween(last.rotations[size_t(j)],
+                                                             c.pose().rotations[size_t(j)]));
                 last = c.pose();
             }
         }
@@ -722,18 +786,22 @@ private slots:
                         for (int j = 0; j < p.size(); ++j) {
                             const glm::quat &q = p.rotations[size_t(j)];
                             if (!std::isfinite(q.w) || !unit(q))
-                                QFAIL(qPrintable(QString("%1 -> %2 at frame %3: bad rotation").arg(a).arg(b).arg(cut)));
+                                QFAIL(qPrintable(QString("%1 -> %2 at frame %3: bad rotation")
+                                                     .arg(a)
+                                                     .arg(b)
+                                                     .arg(cut)));
                             worst = std::max(worst, angleBetween(last.rotations[size_t(j)], q));
                         }
                         last = p;
                     }
                     if (worst > bound)
-                        QFAIL(qPrintable(QString("%1 -> %2 cut at frame %3: %4 rad in a frame (bound %5)")
-                                             .arg(QString::fromStdString(ch->verb(a)->name()),
-                                                  QString::fromStdString(ch->verb(b)->name()))
-                                             .arg(cut)
-                                             .arg(worst)
-                                             .arg(bound)));
+                        QFAIL(qPrintable(
+                            QString("%1 -> %2 cut at frame %3: %4 rad in a frame (bound %5)")
+                                .arg(QString::fromStdString(ch->verb(a)->name()),
+                                     QString::fromStdString(ch->verb(b)->name()))
+                                .arg(cut)
+                                .arg(worst)
+                                .arg(bound)));
                 }
         }
     }

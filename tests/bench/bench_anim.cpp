@@ -28,7 +28,8 @@ Clip slice(const Clip &clip, float from, float length, const std::string &name)
     Clip c;
     c.name = name;
     c.duration = length;
-    c.phases = {{"preparation", 0, 0.3f * length}, {"stroke", 0.3f * length, 0.6f * length, true},
+    c.phases = {{"preparation", 0, 0.3f * length},
+                {"stroke", 0.3f * length, 0.6f * length, true},
                 {"retraction", 0.6f * length, length}};
     auto cut = [&](const auto &track, auto &out) {
         out.joint = track.joint;
@@ -43,8 +44,10 @@ Clip slice(const Clip &clip, float from, float length, const std::string &name)
             out.values.push_back(track.values.front());
         }
     };
-    for (const RotationTrack &r : clip.rotations) cut(r, c.rotations.emplace_back());
-    for (const TranslationTrack &t : clip.translations) cut(t, c.translations.emplace_back());
+    for (const RotationTrack &r : clip.rotations)
+        cut(r, c.rotations.emplace_back());
+    for (const TranslationTrack &t : clip.translations)
+        cut(t, c.translations.emplace_back());
     return c;
 }
 
@@ -52,13 +55,15 @@ Clip slice(const Clip &clip, float from, float length, const std::string &name)
 /// catalog), placed in a two-dimensional adverb space.
 void addBenchGestures(GestureCatalog &cat, const std::vector<int> &clips)
 {
-    const float pos[8][2] = {{0, 0}, {1, 0}, {0, 1}, {1, 1}, {0.5f, 0}, {0, 0.5f}, {1, 0.5f}, {0.5f, 1}};
+    const float pos[8][2] = {{0, 0},    {1, 0},    {0, 1},    {1, 1},
+                             {0.5f, 0}, {0, 0.5f}, {1, 0.5f}, {0.5f, 1}};
     for (int n : {1, 3, 8}) {
         GestureDefinition g;
         g.name = "blend" + std::to_string(n);
         g.adverbs = {{"a", 0, 1, 0.4f}, {"b", 0, 1, 0.3f}};
         for (int i = 0; i < n; ++i)
-            g.samples.push_back({cat.clips[size_t(clips[size_t(i) % clips.size()])].name, {pos[i][0], pos[i][1]},
+            g.samples.push_back({cat.clips[size_t(clips[size_t(i) % clips.size()])].name,
+                                 {pos[i][0], pos[i][1]},
                                  clips[size_t(i) % clips.size()]});
         cat.gestures.push_back(g);
     }
@@ -83,7 +88,8 @@ Rig cmu()
     auto cat = std::make_shared<GestureCatalog>();
     std::vector<int> clips;
     for (int i = 0; i < 8; ++i) {
-        cat->clips.push_back(slice(imported.clips.front(), 0.5f + float(i), 1.0f, "slice" + std::to_string(i)));
+        cat->clips.push_back(
+            slice(imported.clips.front(), 0.5f + float(i), 1.0f, "slice" + std::to_string(i)));
         clips.push_back(i);
     }
     // A subtle sway as secondary motion: the first slice's spine, damped.
@@ -106,7 +112,8 @@ Rig mannequin()
     auto cat = std::make_shared<GestureCatalog>();
     if (!formats::readModel(dir + "mannequin.model.xml", model, errors) ||
         !formats::readCatalog(dir + "gestures.xml", *cat, errors, &model.skeleton)) {
-        rig.error = errors.isEmpty() ? "cannot load the mannequin" : errors.first().toString().toStdString();
+        rig.error = errors.isEmpty() ? "cannot load the mannequin"
+                                     : errors.first().toString().toStdString();
         return rig;
     }
     std::vector<int> clips;
@@ -115,7 +122,8 @@ Rig mannequin()
         rig.error = "the mannequin has no beat";
         return rig;
     }
-    for (const GestureSample &s : cat->gestures[size_t(beat)].samples) clips.push_back(s.clip);
+    for (const GestureSample &s : cat->gestures[size_t(beat)].samples)
+        clips.push_back(s.clip);
     addBenchGestures(*cat, clips);
     rig.character = Character::build(model.skeleton, cat, &rig.error);
     return rig;
@@ -129,21 +137,21 @@ const Rig &rig(int which)
     return it->second;
 }
 
-#define NEED_RIG(state)                                                                                        \
-    const Rig &r = rig(int(state.range(0)));                                                                   \
-    if (!r.character) {                                                                                        \
-        state.SkipWithError(r.error.c_str());                                                                  \
-        return;                                                                                                \
-    }                                                                                                          \
-    const Character &ch = *r.character;                                                                        \
+#define NEED_RIG(state)                                                                            \
+    const Rig &r = rig(int(state.range(0)));                                                       \
+    if (!r.character) {                                                                            \
+        state.SkipWithError(r.error.c_str());                                                      \
+        return;                                                                                    \
+    }                                                                                              \
+    const Character &ch = *r.character;                                                            \
     state.SetLabel(std::to_string(ch.skeleton().size()) + " joints");
 
-template<bool Exact>
-void BM_Slerp(benchmark::State &state)
+template<bool Exact> void BM_Slerp(benchmark::State &state)
 {
     // Two orientations state.range(0) milliradians apart, interpolated at varying t.
     const glm::quat a = glm::angleAxis(0.3f, glm::normalize(glm::vec3(1, 2, 3)));
-    const glm::quat b = a * glm::angleAxis(float(state.range(0)) / 1000, glm::normalize(glm::vec3(-2, 1, 0.5f)));
+    const glm::quat b =
+        a * glm::angleAxis(float(state.range(0)) / 1000, glm::normalize(glm::vec3(-2, 1, 0.5f)));
     float t = 0;
     glm::quat acc(0, 0, 0, 0);
     for (auto _ : state) {
@@ -172,7 +180,8 @@ void BM_SampleClip(benchmark::State &state)
 void BM_Blend(benchmark::State &state)
 {
     NEED_RIG(state)
-    GestureState g(ch.verb(ch.findGesture("blend" + std::to_string(state.range(1)))), ch.restPose());
+    GestureState g(ch.verb(ch.findGesture("blend" + std::to_string(state.range(1)))),
+                   ch.restPose());
     Pose pose = ch.restPose();
     for (auto _ : state) {
         if (g.advance(1.0f / 60, 99) > 0) g.seekKey(0);
@@ -197,7 +206,8 @@ void BM_TransitionGenerate(benchmark::State &state)
     const auto [start, end] = junctions(ch);
     TransitionSettings s;
     s.variant = TransitionVariant(state.range(1));
-    state.SetLabel(std::to_string(ch.skeleton().size()) + " joints, " + std::string(variantName(s.variant)));
+    state.SetLabel(std::to_string(ch.skeleton().size()) + " joints, " +
+                   std::string(variantName(s.variant)));
     for (auto _ : state) {
         Transition t = Transition::generate(ch.skeleton(), start, end, s);
         benchmark::DoNotOptimize(t.duration());
@@ -210,7 +220,8 @@ void BM_TransitionEvaluate(benchmark::State &state)
     const auto [start, end] = junctions(ch);
     TransitionSettings s;
     s.variant = TransitionVariant(state.range(1));
-    state.SetLabel(std::to_string(ch.skeleton().size()) + " joints, " + std::string(variantName(s.variant)));
+    state.SetLabel(std::to_string(ch.skeleton().size()) + " joints, " +
+                   std::string(variantName(s.variant)));
     const Transition tr = Transition::generate(ch.skeleton(), start, end, s);
     Pose pose = ch.restPose();
     float t = 0;
@@ -240,8 +251,9 @@ void BM_Frame(benchmark::State &state)
 {
     NEED_RIG(state)
     const bool inTransition = state.range(1) != 0;
-    state.SetLabel(std::to_string(ch.skeleton().size()) + " joints, " +
-                   (inTransition ? "transition into a 3-sample gesture" : "3-sample gesture playing"));
+    state.SetLabel(
+        std::to_string(ch.skeleton().size()) + " joints, " +
+        (inTransition ? "transition into a 3-sample gesture" : "3-sample gesture playing"));
     std::shared_ptr<const Character> shared = r.character;
     auto fresh = [&]() {
         auto c = std::make_unique<GestureChannel>(shared);
@@ -272,7 +284,8 @@ void BM_Frame(benchmark::State &state)
         localToModel(ch.skeleton(), channel->pose(), model);
         skinningMatrices(model, ch.inverseBind(), skin);
         benchmark::DoNotOptimize(skin.data());
-        const auto wanted = inTransition ? GestureChannel::State::Transition : GestureChannel::State::Gesture;
+        const auto wanted =
+            inTransition ? GestureChannel::State::Transition : GestureChannel::State::Gesture;
         if (channel->state() != wanted) {
             state.PauseTiming();
             channel = fresh();
@@ -290,8 +303,16 @@ BENCHMARK(BM_Slerp<false>)->Arg(10)->Arg(300)->Arg(1500);
 BENCHMARK(BM_Slerp<true>)->Arg(10)->Arg(300)->Arg(1500);
 BENCHMARK(BM_SampleClip)->Arg(kCmu)->Arg(kMannequin);
 BENCHMARK(BM_Blend)->Args({kCmu, 3})->Args({kCmu, 8})->Args({kMannequin, 3})->Args({kMannequin, 8});
-BENCHMARK(BM_TransitionGenerate)->Args({kCmu, kC1AL})->Args({kCmu, kC1ALS})->Args({kMannequin, kC1AL})->Args({kMannequin, kC1ALS});
-BENCHMARK(BM_TransitionEvaluate)->Args({kCmu, kC1AL})->Args({kCmu, kC1ALS})->Args({kMannequin, kC1AL})->Args({kMannequin, kC1ALS});
+BENCHMARK(BM_TransitionGenerate)
+    ->Args({kCmu, kC1AL})
+    ->Args({kCmu, kC1ALS})
+    ->Args({kMannequin, kC1AL})
+    ->Args({kMannequin, kC1ALS});
+BENCHMARK(BM_TransitionEvaluate)
+    ->Args({kCmu, kC1AL})
+    ->Args({kCmu, kC1ALS})
+    ->Args({kMannequin, kC1AL})
+    ->Args({kMannequin, kC1ALS});
 BENCHMARK(BM_ForwardKinematicsAndSkinning)->Arg(kCmu)->Arg(kMannequin);
 BENCHMARK(BM_Frame)->Args({kCmu, 1})->Args({kCmu, 0})->Args({kMannequin, 1})->Args({kMannequin, 0});
 

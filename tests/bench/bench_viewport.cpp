@@ -21,7 +21,8 @@ namespace {
 void BM_RenderCharacters(benchmark::State &state)
 {
     formats::FormatErrors errors;
-    auto loaded = formats::sharedCharacter(QStringLiteral(MPML3D_SOURCE_DIR "/resources/characters/mannequin"), errors);
+    auto loaded = formats::sharedCharacter(
+        QStringLiteral(MPML3D_SOURCE_DIR "/resources/characters/mannequin"), errors);
     if (!loaded) {
         state.SkipWithError("cannot load the mannequin");
         return;
@@ -42,11 +43,12 @@ void BM_RenderCharacters(benchmark::State &state)
     const int side = int(std::ceil(std::sqrt(double(n))));
     for (int i = 0; i < n; ++i) {
         draws[size_t(i)].character = loaded;
-        draws[size_t(i)].model =
-            glm::translate(glm::mat4(1.0f), glm::vec3(float(i % side) * 0.9f, 0, -float(i / side) * 0.9f));
+        draws[size_t(i)].model = glm::translate(
+            glm::mat4(1.0f), glm::vec3(float(i % side) * 0.9f, 0, -float(i / side) * 0.9f));
     }
-    const viewport::Camera camera = viewport::Camera::framing(glm::vec3(-0.5f, 0, -0.9f * float(side)),
-                                                              glm::vec3(0.9f * float(side), 1.8f, 0.5f), 320.0f / 240.0f);
+    const viewport::Camera camera =
+        viewport::Camera::framing(glm::vec3(-0.5f, 0, -0.9f * float(side)),
+                                  glm::vec3(0.9f * float(side), 1.8f, 0.5f), 320.0f / 240.0f);
     std::vector<glm::mat4> joints;
     for (auto _ : state) {
         // Each character's pose of this frame: FK and skinning matrices, then the draw.

@@ -29,7 +29,8 @@ const QString kFolder = QStringLiteral(MPML3D_SOURCE_DIR "/resources/characters/
 QString joinErrors(const formats::FormatErrors &errors)
 {
     QStringList lines;
-    for (const formats::FormatError &e : errors) lines << e.toString();
+    for (const formats::FormatError &e : errors)
+        lines << e.toString();
     return lines.join('\n');
 }
 
@@ -66,18 +67,33 @@ anim::Pose poseAt(const anim::Skeleton &skeleton, const anim::Clip &clip, float 
 float maxAngle(const anim::Pose &a, const anim::Pose &b)
 {
     float worst = 0;
-    for (int i = 0; i < a.size(); ++i) worst = std::max(worst, angleDeg(a.rotations[size_t(i)], b.rotations[size_t(i)]));
+    for (int i = 0; i < a.size(); ++i)
+        worst = std::max(worst, angleDeg(a.rotations[size_t(i)], b.rotations[size_t(i)]));
     return worst;
 }
 
-bool near(float a, float b) { return std::abs(a - b) <= 1e-5f; }
-bool near(glm::vec2 a, glm::vec2 b) { return near(a.x, b.x) && near(a.y, b.y); }
-bool near(glm::vec3 a, glm::vec3 b) { return near(a.x, b.x) && near(a.y, b.y) && near(a.z, b.z); }
-bool near(glm::vec4 a, glm::vec4 b) { return near(glm::vec2(a), glm::vec2(b)) && near(a.z, b.z) && near(a.w, b.w); }
-bool near(glm::quat a, glm::quat b) { return near(glm::vec4(a.x, a.y, a.z, a.w), glm::vec4(b.x, b.y, b.z, b.w)); }
+bool near(float a, float b)
+{
+    return std::abs(a - b) <= 1e-5f;
+}
+bool near(glm::vec2 a, glm::vec2 b)
+{
+    return near(a.x, b.x) && near(a.y, b.y);
+}
+bool near(glm::vec3 a, glm::vec3 b)
+{
+    return near(a.x, b.x) && near(a.y, b.y) && near(a.z, b.z);
+}
+bool near(glm::vec4 a, glm::vec4 b)
+{
+    return near(glm::vec2(a), glm::vec2(b)) && near(a.z, b.z) && near(a.w, b.w);
+}
+bool near(glm::quat a, glm::quat b)
+{
+    return near(glm::vec4(a.x, a.y, a.z, a.w), glm::vec4(b.x, b.y, b.z, b.w));
+}
 
-template<class T>
-bool nearAll(const std::vector<T> &a, const std::vector<T> &b)
+template<class T> bool nearAll(const std::vector<T> &a, const std::vector<T> &b)
 {
     if (a.size() != b.size()) return false;
     for (size_t i = 0; i < a.size(); ++i)
@@ -86,10 +102,10 @@ bool nearAll(const std::vector<T> &a, const std::vector<T> &b)
 }
 
 const char *const kJoints[] = {"hips", "spine", "chest", "neck", "head", "eye_L", "eye_R"};
-const char *const kSidedJoints[] = {"shoulder", "upperArm", "forearm", "hand",   "thumb1",  "thumb2",
-                                    "thumb3",   "index1",   "index2",  "index3", "middle1", "middle2",
-                                    "middle3",  "ring1",    "ring2",   "ring3",  "pinky1",  "pinky2",
-                                    "pinky3",   "thigh",    "shin",    "foot",   "toe"};
+const char *const kSidedJoints[] = {
+    "shoulder", "upperArm", "forearm", "hand",    "thumb1",  "thumb2", "thumb3", "index1",
+    "index2",   "index3",   "middle1", "middle2", "middle3", "ring1",  "ring2",  "ring3",
+    "pinky1",   "pinky2",   "pinky3",  "thigh",   "shin",    "foot",   "toe"};
 const char *const kMorphs[] = {"mouthOpen", "viseme_A",   "viseme_E",  "viseme_I", "viseme_O",
                                "viseme_U",  "viseme_MBP", "viseme_FV", "smile",    "frown",
                                "surprise",  "blink_L",    "blink_R"};
@@ -127,7 +143,8 @@ private slots:
     {
         const anim::Skeleton &s = m_checkedIn.model.skeleton;
         QCOMPARE(s.size(), 53);
-        for (const char *j : kJoints) QVERIFY2(s.find(j) >= 0, j);
+        for (const char *j : kJoints)
+            QVERIFY2(s.find(j) >= 0, j);
         for (const char *j : kSidedJoints)
             for (const char *side : {"_L", "_R"}) {
                 const std::string name = std::string(j) + side;
@@ -150,7 +167,8 @@ private slots:
                 low = std::min(low, mesh.positions[v].y);
                 high = std::max(high, mesh.positions[v].y);
                 float sum = 0, largest = 0;
-                for (int k = 0; k < 4; ++k) sum += mesh.weights[v][k], largest = std::max(largest, mesh.weights[v][k]);
+                for (int k = 0; k < 4; ++k)
+                    sum += mesh.weights[v][k], largest = std::max(largest, mesh.weights[v][k]);
                 QVERIFY2(std::abs(sum - 1) < 1e-3f && largest > 0, mesh.name.c_str());
                 QVERIFY(std::abs(glm::length(mesh.normals[v]) - 1) < 1e-3f);
             }
@@ -159,7 +177,8 @@ private slots:
             std::map<std::pair<std::uint32_t, std::uint32_t>, int> edges;
             for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3)
                 for (int k = 0; k < 3; ++k) {
-                    std::uint32_t a = mesh.indices[i + size_t(k)], b = mesh.indices[i + size_t((k + 1) % 3)];
+                    std::uint32_t a = mesh.indices[i + size_t(k)],
+                                  b = mesh.indices[i + size_t((k + 1) % 3)];
                     ++edges[{std::min(a, b), std::max(a, b)}];
                 }
             size_t open = 0;
@@ -168,15 +187,18 @@ private slots:
                 if (count == 1) ++open;
             }
             // The irises and pupils are caps on the eyeballs, the hair a shell on the scalp.
-            const bool shell = mesh.material == "iris" || mesh.material == "pupil" || mesh.material == "hair";
-            QVERIFY2(shell || open * 20 <= edges.size(), qPrintable(QStringLiteral("%1: %2 of %3 edges are open")
-                                                               .arg(QString::fromStdString(mesh.name))
-                                                               .arg(open)
-                                                               .arg(edges.size())));
+            const bool shell =
+                mesh.material == "iris" || mesh.material == "pupil" || mesh.material == "hair";
+            QVERIFY2(shell || open * 20 <= edges.size(),
+                     qPrintable(QStringLiteral("%1: %2 of %3 edges are open")
+                                    .arg(QString::fromStdString(mesh.name))
+                                    .arg(open)
+                                    .arg(edges.size())));
         }
         QVERIFY2(low > -0.01f && low < 0.02f, "the soles stand on the ground");
         QVERIFY2(high - low > 1.6f && high - low < 1.8f, "about 1.70 m tall");
-        for (const char *mat : {"skin", "shirt", "trousers", "shoes", "hair", "eyes"}) QVERIFY2(materials.count(mat), mat);
+        for (const char *mat : {"skin", "shirt", "trousers", "shoes", "hair", "eyes"})
+            QVERIFY2(materials.count(mat), mat);
         // Eyes skinned to the eye joints.
         const int eyeL = m.skeleton.find("eye_L"), eyeR = m.skeleton.find("eye_R");
         bool eyes = false;
@@ -188,7 +210,8 @@ private slots:
             }
         QVERIFY(eyes);
         // The face morph targets on the head mesh.
-        auto head = std::find_if(m.meshes.begin(), m.meshes.end(), [](const anim::Mesh &x) { return x.name == "head"; });
+        auto head = std::find_if(m.meshes.begin(), m.meshes.end(),
+                                 [](const anim::Mesh &x) { return x.name == "head"; });
         QVERIFY(head != m.meshes.end());
         for (const char *name : kMorphs) {
             auto it = std::find_if(head->morphs.begin(), head->morphs.end(),
@@ -203,7 +226,8 @@ private slots:
         QTemporaryDir dir;
         QVERIFY(dir.isValid());
         QProcess generator;
-        generator.start(QStringLiteral(MPML3D_CHARACTER_GENERATOR), {QStringLiteral("--out"), dir.path()});
+        generator.start(QStringLiteral(MPML3D_CHARACTER_GENERATOR),
+                        {QStringLiteral("--out"), dir.path()});
         QVERIFY(generator.waitForFinished(120000));
         QVERIFY2(generator.exitCode() == 0, generator.readAllStandardError().constData());
         Character fresh;
@@ -215,7 +239,8 @@ private slots:
         for (int i = 0; i < a.skeleton.size(); ++i) {
             QCOMPARE(a.skeleton[i].name, b.skeleton[i].name);
             QCOMPARE(a.skeleton[i].parent, b.skeleton[i].parent);
-            QVERIFY2(near(a.skeleton[i].offset, b.skeleton[i].offset) && near(a.skeleton[i].rotation, b.skeleton[i].rotation) &&
+            QVERIFY2(near(a.skeleton[i].offset, b.skeleton[i].offset) &&
+                         near(a.skeleton[i].rotation, b.skeleton[i].rotation) &&
                          near(a.skeleton[i].length, b.skeleton[i].length),
                      a.skeleton[i].name.c_str());
         }
@@ -226,8 +251,12 @@ private slots:
             QCOMPARE(x.name, y.name);
             QCOMPARE(x.material, y.material);
             QVERIFY2(near(x.color, y.color), what);
-            QVERIFY2(nearAll(x.positions, y.positions) && nearAll(x.normals, y.normals) && nearAll(x.uvs, y.uvs), what);
-            QVERIFY2(x.joints == y.joints && nearAll(x.weights, y.weights) && x.indices == y.indices, what);
+            QVERIFY2(nearAll(x.positions, y.positions) && nearAll(x.normals, y.normals) &&
+                         nearAll(x.uvs, y.uvs),
+                     what);
+            QVERIFY2(x.joints == y.joints && nearAll(x.weights, y.weights) &&
+                         x.indices == y.indices,
+                     what);
             QCOMPARE(x.morphs.size(), y.morphs.size());
             for (size_t t = 0; t < x.morphs.size(); ++t) {
                 QCOMPARE(x.morphs[t].name, y.morphs[t].name);
@@ -250,7 +279,8 @@ private slots:
             QCOMPARE(x.adverbs.size(), y.adverbs.size());
             for (size_t k = 0; k < x.adverbs.size(); ++k) {
                 QCOMPARE(x.adverbs[k].name, y.adverbs[k].name);
-                QVERIFY(near(x.adverbs[k].min, y.adverbs[k].min) && near(x.adverbs[k].max, y.adverbs[k].max) &&
+                QVERIFY(near(x.adverbs[k].min, y.adverbs[k].min) &&
+                        near(x.adverbs[k].max, y.adverbs[k].max) &&
                         near(x.adverbs[k].defaultValue, y.adverbs[k].defaultValue));
             }
             QCOMPARE(x.samples.size(), y.samples.size());
@@ -268,7 +298,8 @@ private slots:
             QCOMPARE(x.phases.size(), y.phases.size());
             for (size_t p = 0; p < x.phases.size(); ++p) {
                 QCOMPARE(x.phases[p].name, y.phases[p].name);
-                QVERIFY(near(x.phases[p].begin, y.phases[p].begin) && near(x.phases[p].end, y.phases[p].end));
+                QVERIFY(near(x.phases[p].begin, y.phases[p].begin) &&
+                        near(x.phases[p].end, y.phases[p].end));
                 QCOMPARE(x.phases[p].performing, y.phases[p].performing);
                 QCOMPARE(x.phases[p].vital, y.phases[p].vital);
                 QCOMPARE(x.phases[p].vitalHold, y.phases[p].vitalHold);
@@ -278,10 +309,14 @@ private slots:
             // differently). What must not differ is the motion: sampled at 120 Hz, every
             // joint within 0.7 degrees (twice the reduction's tolerance) and 1 mm.
             int joints = 0;
-            for (const anim::RotationTrack &r : x.rotations) joints = std::max(joints, r.jointIndex + 1);
-            for (const anim::RotationTrack &r : y.rotations) joints = std::max(joints, r.jointIndex + 1);
-            for (const anim::TranslationTrack &r : x.translations) joints = std::max(joints, r.jointIndex + 1);
-            for (const anim::TranslationTrack &r : y.translations) joints = std::max(joints, r.jointIndex + 1);
+            for (const anim::RotationTrack &r : x.rotations)
+                joints = std::max(joints, r.jointIndex + 1);
+            for (const anim::RotationTrack &r : y.rotations)
+                joints = std::max(joints, r.jointIndex + 1);
+            for (const anim::TranslationTrack &r : x.translations)
+                joints = std::max(joints, r.jointIndex + 1);
+            for (const anim::TranslationTrack &r : y.translations)
+                joints = std::max(joints, r.jointIndex + 1);
             QVERIFY2(joints > 0, "the clips must be bound to the skeleton");
             anim::Pose px, py;
             px.rotations.assign(size_t(joints), glm::quat(1, 0, 0, 0));
@@ -292,9 +327,13 @@ private slots:
                 anim::sampleClip(x, float(k) / 120, qx);
                 anim::sampleClip(y, float(k) / 120, py);
                 for (int jj = 0; jj < joints; ++jj) {
-                    const float cosHalf = std::min(1.0f, std::abs(glm::dot(qx.rotations[size_t(jj)], py.rotations[size_t(jj)])));
-                    QVERIFY2(glm::degrees(2 * std::acos(cosHalf)) < 0.7f, (x.name + " joint " + std::to_string(jj)).c_str());
-                    QVERIFY2(glm::length(qx.translations[size_t(jj)] - py.translations[size_t(jj)]) < 1e-3f,
+                    const float cosHalf = std::min(
+                        1.0f,
+                        std::abs(glm::dot(qx.rotations[size_t(jj)], py.rotations[size_t(jj)])));
+                    QVERIFY2(glm::degrees(2 * std::acos(cosHalf)) < 0.7f,
+                             (x.name + " joint " + std::to_string(jj)).c_str());
+                    QVERIFY2(glm::length(qx.translations[size_t(jj)] -
+                                         py.translations[size_t(jj)]) < 1e-3f,
                              x.name.c_str());
                 }
             }
@@ -305,7 +344,7 @@ private slots:
     {
         QTest::addColumn<QString>("gesture");
         QTest::addColumn<int>("minSamples");
-        QTest::addColumn<QStringList>("phases");   // name, '*' performing, '!' vital, '~' vital hold
+        QTest::addColumn<QStringList>("phases"); // name, '*' performing, '!' vital, '~' vital hold
         const QStringList culmination{"preparation", "stroke*", "retraction"};
         const QStringList posture{"preparation", "hold*", "retraction"};
         QTest::newRow("beat") << "beat" << 4 << culmination;
@@ -316,10 +355,12 @@ private slots:
         QTest::newRow("nod") << "nod" << 1 << culmination;
         QTest::newRow("think") << "think" << 1 << posture;
         QTest::newRow("restPose") << "restPose" << 1 << posture;
-        QTest::newRow("armsFolded") << "armsFolded" << 1
-                                    << QStringList{"preparation", "fold!", "hold*!", "unfold!", "retraction"};
-        QTest::newRow("handsBehindBack") << "handsBehindBack" << 1
-                                         << QStringList{"preparation", "reach!", "hold*~", "return!", "retraction"};
+        QTest::newRow("armsFolded")
+            << "armsFolded" << 1
+            << QStringList{"preparation", "fold!", "hold*!", "unfold!", "retraction"};
+        QTest::newRow("handsBehindBack")
+            << "handsBehindBack" << 1
+            << QStringList{"preparation", "reach!", "hold*~", "return!", "retraction"};
     }
 
     void gesturesHaveTheirPhases()
@@ -337,7 +378,8 @@ private slots:
             QCOMPARE(int(clip.phases.size()), int(phases.size()));
             for (int p = 0; p < phases.size(); ++p) {
                 QString want = phases[p];
-                const bool performing = want.contains('*'), vital = want.contains('!'), hold = want.contains('~');
+                const bool performing = want.contains('*'), vital = want.contains('!'),
+                           hold = want.contains('~');
                 want.remove('*').remove('!').remove('~');
                 const anim::Phase &phase = clip.phases[size_t(p)];
                 QCOMPARE(QString::fromStdString(phase.name), want);
@@ -362,11 +404,15 @@ private slots:
         const anim::GestureDefinition &wave = c.gestures[size_t(c.find("wave"))];
         for (const anim::GestureSample &s : wave.samples) {
             const anim::Clip &clip = c.clips[size_t(s.clip)];
-            const float d = maxAngle(poseAt(sk, clip, clip.performBegin()), poseAt(sk, clip, clip.performEnd()));
-            QVERIFY2(d < 0.5f, qPrintable(QStringLiteral("%1: %2 degrees").arg(QString::fromStdString(s.animation)).arg(d)));
+            const float d = maxAngle(poseAt(sk, clip, clip.performBegin()),
+                                     poseAt(sk, clip, clip.performEnd()));
+            QVERIFY2(d < 0.5f, qPrintable(QStringLiteral("%1: %2 degrees")
+                                              .arg(QString::fromStdString(s.animation))
+                                              .arg(d)));
             // and it is a motion: the hand moves during the cycle
-            const float mid = maxAngle(poseAt(sk, clip, clip.performBegin()),
-                                       poseAt(sk, clip, 0.5f * (clip.performBegin() + clip.performEnd())));
+            const float mid =
+                maxAngle(poseAt(sk, clip, clip.performBegin()),
+                         poseAt(sk, clip, 0.5f * (clip.performBegin() + clip.performEnd())));
             QVERIFY(mid > 5);
         }
     }
@@ -386,9 +432,12 @@ private slots:
                 const float d = angleDeg(p.rotations[size_t(j)], rest.rotations[size_t(j)]);
                 if (d > worst) worst = d, worstJoint = sk[j].name;
             }
-            shift = std::max(shift, glm::length(p.translations[size_t(hips)] - rest.translations[size_t(hips)]));
+            shift = std::max(
+                shift, glm::length(p.translations[size_t(hips)] - rest.translations[size_t(hips)]));
         }
-        QVERIFY2(worst < 3.0f, qPrintable(QStringLiteral("%1 turns by %2 degrees").arg(QString::fromStdString(worstJoint)).arg(worst)));
+        QVERIFY2(worst < 3.0f, qPrintable(QStringLiteral("%1 turns by %2 degrees")
+                                              .arg(QString::fromStdString(worstJoint))
+                                              .arg(worst)));
         QVERIFY(worst > 0.2f);
         QVERIFY(shift < 0.02f);
         QVERIFY(maxAngle(poseAt(sk, sway, 0), poseAt(sk, sway, sway.duration)) < 0.05f);

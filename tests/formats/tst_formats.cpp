@@ -1,8 +1,8 @@
 // Native XML formats (model, mesh, animation, gestures): exact round trips, positioned
 // errors, hostile input.
 #include "anim/skeleton.h"
-#include "formats/nativeformats.h"
 #include "formatcompare.h"
+#include "formats/nativeformats.h"
 
 #include <QDir>
 #include <QDirIterator>
@@ -38,7 +38,6 @@ private slots:
     void parseErrors();
     void hostileInput();
     void hugeInputIsRefused();
-
 };
 
 void TestFormats::meshRoundTrip()

@@ -1,9 +1,9 @@
 // The assimp import: BVH, glTF, FBX, Collada into the native data, checked against
 // assimp's own evaluation of the scene.
 #include "anim/skeleton.h"
+#include "formatcompare.h"
 #include "formats/importer.h"
 #include "formats/nativeformats.h"
-#include "formatcompare.h"
 
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>

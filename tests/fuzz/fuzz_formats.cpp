@@ -33,7 +33,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         anim::Clip c;
         if (formats::parseAnimation(xml, name, c, errors)) {
             anim::Clip again;
-            if (!formats::parseAnimation(formats::serializeAnimation(c), name, again, errors)) std::abort();
+            if (!formats::parseAnimation(formats::serializeAnimation(c), name, again, errors))
+                std::abort();
         }
         break;
     }
@@ -43,7 +44,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         if (formats::parseModel(xml, name, m, meshes, errors)) {
             anim::Model again;
             QStringList meshesAgain;
-            if (!formats::parseModel(formats::serializeModel(m, meshes), name, again, meshesAgain, errors))
+            if (!formats::parseModel(formats::serializeModel(m, meshes), name, again, meshesAgain,
+                                     errors))
                 std::abort();
         }
         break;
@@ -52,7 +54,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         anim::GestureCatalog c;
         if (formats::parseCatalog(xml, name, c, errors)) {
             anim::GestureCatalog again;
-            if (!formats::parseCatalog(formats::serializeCatalog(c), name, again, errors)) std::abort();
+            if (!formats::parseCatalog(formats::serializeCatalog(c), name, again, errors))
+                std::abort();
         }
         break;
     }

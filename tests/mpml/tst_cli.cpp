@@ -153,8 +153,8 @@ void TestCli::animInspects()
 {
     const QString catalog = QStringLiteral(MPML3D_SOURCE_DIR "/resources/characters/mannequin");
     // Weights: one line per sample, summing to 1; at a sample's position that sample alone.
-    const Run w = run({QStringLiteral("anim"), QStringLiteral("weights"), catalog, QStringLiteral("beat"),
-                       QStringLiteral("0.3"), QStringLiteral("0.7")});
+    const Run w = run({QStringLiteral("anim"), QStringLiteral("weights"), catalog,
+                       QStringLiteral("beat"), QStringLiteral("0.3"), QStringLiteral("0.7")});
     QCOMPARE(w.exitCode, 0);
     double sum = 0;
     int samples = 0;
@@ -165,15 +165,17 @@ void TestCli::animInspects()
         }
     QCOMPARE(samples, 4);
     QVERIFY(std::abs(sum - 1) < 1e-4);
-    const Run corner = run({QStringLiteral("anim"), QStringLiteral("weights"), catalog, QStringLiteral("beat"),
-                            QStringLiteral("speed=1"), QStringLiteral("amplitude=1")});
+    const Run corner =
+        run({QStringLiteral("anim"), QStringLiteral("weights"), catalog, QStringLiteral("beat"),
+             QStringLiteral("speed=1"), QStringLiteral("amplitude=1")});
     QVERIFY2(corner.out.contains("1\tanimations/beat_fast_large.anim.xml"), corner.out.constData());
     // A transition: d_max, per channel d_i and control points; the CSV has its header.
     QTemporaryDir dir;
     const QString csv = dir.filePath(QStringLiteral("tr.csv"));
-    const Run t = run({QStringLiteral("anim"), QStringLiteral("transition"), catalog, QStringLiteral("--from"),
-                       QStringLiteral("beat@0.5"), QStringLiteral("--to"), QStringLiteral("point"),
-                       QStringLiteral("--variant"), QStringLiteral("C1ALS"), QStringLiteral("--csv"), csv});
+    const Run t = run({QStringLiteral("anim"), QStringLiteral("transition"), catalog,
+                       QStringLiteral("--from"), QStringLiteral("beat@0.5"), QStringLiteral("--to"),
+                       QStringLiteral("point"), QStringLiteral("--variant"),
+                       QStringLiteral("C1ALS"), QStringLiteral("--csv"), csv});
     QCOMPARE(t.exitCode, 0);
     QVERIFY(t.out.contains("variant C1ALS, d_max "));
     QVERIFY(t.out.contains("d_i ") && t.out.contains("b0..b3"));
@@ -189,10 +191,12 @@ void TestCli::animInspects()
     QVERIFY2(a.out.contains("0.5      gesture.end beat#1 (interrupted)"), a.out.constData());
     QVERIFY(a.out.contains("transition.begin C1AL") && a.out.contains("-> rest"));
     // Mistakes are named with what exists.
-    const Run bad = run({QStringLiteral("anim"), QStringLiteral("trigger"), catalog, QStringLiteral("bet@0")});
+    const Run bad =
+        run({QStringLiteral("anim"), QStringLiteral("trigger"), catalog, QStringLiteral("bet@0")});
     QCOMPARE(bad.exitCode, 1);
     QVERIFY2(bad.err.contains("column 1: unknown gesture 'bet'"), bad.err.constData());
-    const Run syntax = run({QStringLiteral("anim"), QStringLiteral("trigger"), catalog, QStringLiteral("beat 0")});
+    const Run syntax =
+        run({QStringLiteral("anim"), QStringLiteral("trigger"), catalog, QStringLiteral("beat 0")});
     QCOMPARE(syntax.exitCode, 1);
     QVERIFY2(syntax.err.contains("expected '@TIME'"), syntax.err.constData());
 }

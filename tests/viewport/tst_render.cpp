@@ -9,8 +9,8 @@
 #include "viewport/viewportwidget.h"
 
 #include <QApplication>
-#include <QMouseEvent>
 #include <QImage>
+#include <QMouseEvent>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -37,23 +37,26 @@ class TestRender : public QObject
 
     static QByteArray script(const char *actions)
     {
-        return QByteArray("<MPML3D version=\"1.0\"><Head><Entities>"
-                          "<Entity type=\"human\" name=\"yuki\" resourcePath=\"mannequin\"/>"
-                          "</Entities></Head><Body startImmediately=\"t\"><Task name=\"t\"><Sequential>") +
+        return QByteArray(
+                   "<MPML3D version=\"1.0\"><Head><Entities>"
+                   "<Entity type=\"human\" name=\"yuki\" resourcePath=\"mannequin\"/>"
+                   "</Entities></Head><Body startImmediately=\"t\"><Task name=\"t\"><Sequential>") +
                actions + "</Sequential></Task></Body></MPML3D>";
     }
 
     /// Where a model-space point of the first character lands in the image.
-    static QPoint project(const viewport::PlayerScene &scene, const viewport::Camera &camera, QSize size,
-                          const glm::vec3 &p)
+    static QPoint project(const viewport::PlayerScene &scene, const viewport::Camera &camera,
+                          QSize size, const glm::vec3 &p)
     {
-        const glm::vec4 clip = camera.projection(float(size.width()) / float(size.height())) * camera.view() *
-                               scene.characters.front().model * glm::vec4(p, 1.0f);
+        const glm::vec4 clip = camera.projection(float(size.width()) / float(size.height())) *
+                               camera.view() * scene.characters.front().model * glm::vec4(p, 1.0f);
         const glm::vec3 ndc = glm::vec3(clip) / clip.w;
-        return {int((ndc.x * 0.5f + 0.5f) * float(size.width())), int((0.5f - ndc.y * 0.5f) * float(size.height()))};
+        return {int((ndc.x * 0.5f + 0.5f) * float(size.width())),
+                int((0.5f - ndc.y * 0.5f) * float(size.height()))};
     }
 
-    static bool covered(const QImage &withCharacter, const QImage &without, QPoint at, int radius = 2)
+    static bool covered(const QImage &withCharacter, const QImage &without, QPoint at,
+                        int radius = 2)
     {
         for (int dy = -radius; dy <= radius; ++dy)
             for (int dx = -radius; dx <= radius; ++dx) {
@@ -69,7 +72,8 @@ private slots:
     {
         // The right hand of a pointing gesture, the head and the feet, projected from the
         // pose the player computed, fall on pixels the character covers.
-        const auto doc = load(script("<Action>yuki.gesture(\"point\", direction=0.0, height=1.0)</Action>"));
+        const auto doc =
+            load(script("<Action>yuki.gesture(\"point\", direction=0.0, height=1.0)</Action>"));
         QVERIFY(doc);
         player::Player p(doc, player::Player::Options{});
         p.start();
@@ -79,9 +83,11 @@ private slots:
         QVERIFY2(renderer.create(size, &error), qPrintable(error));
         viewport::PlayerScene scene = viewport::PlayerScene::of(p);
         QCOMPARE(scene.characters.size(), size_t(1));
-        const viewport::Camera camera = viewport::Camera::framing(scene.min, scene.max, 320.0f / 400.0f);
+        const viewport::Camera camera =
+            viewport::Camera::framing(scene.min, scene.max, 320.0f / 400.0f);
         const QImage empty = renderer.render({}, camera);
-        for (int f = 0; f < 60; ++f) p.step(); // 1 s: the stroke
+        for (int f = 0; f < 60; ++f)
+            p.step(); // 1 s: the stroke
         scene = viewport::PlayerScene::of(p);
         const QImage frame = renderer.render(scene.characters, camera);
         QCOMPARE(frame.size(), size);
@@ -89,8 +95,10 @@ private slots:
         std::vector<glm::mat4> joints;
         anim::localToModel(ch.skeleton(), *p.bodyPose(QStringLiteral("yuki")), joints);
         for (const char *joint : {"hand_R", "index3_R", "head", "foot_L", "foot_R", "chest"}) {
-            const QPoint at = project(scene, camera, size, glm::vec3(joints[size_t(ch.skeleton().find(joint))][3]));
-            QVERIFY2(covered(frame, empty, at), qPrintable(QStringLiteral("%1 at %2,%3").arg(joint).arg(at.x()).arg(at.y())));
+            const QPoint at = project(scene, camera, size,
+                                      glm::vec3(joints[size_t(ch.skeleton().find(joint))][3]));
+            QVERIFY2(covered(frame, empty, at),
+                     qPrintable(QStringLiteral("%1 at %2,%3").arg(joint).arg(at.x()).arg(at.y())));
         }
         // Far from the character, the background is untouched.
         QVERIFY(!covered(frame, empty, QPoint(5, 5)));
@@ -114,16 +122,20 @@ private slots:
         QString error;
         QVERIFY2(renderer.create(size, &error), qPrintable(error));
         viewport::PlayerScene rest = viewport::PlayerScene::of(p);
-        const viewport::Camera camera = viewport::Camera::framing(rest.min, rest.max, 240.0f / 320.0f);
+        const viewport::Camera camera =
+            viewport::Camera::framing(rest.min, rest.max, 240.0f / 320.0f);
         const QImage a = renderer.render(rest.characters, camera);
-        for (int f = 0; f < 60; ++f) p.step();
+        for (int f = 0; f < 60; ++f)
+            p.step();
         const QImage b = renderer.render(viewport::PlayerScene::of(p).characters, camera);
         int changedTop = 0, changedBottom = 0;
         for (int y = 0; y < size.height(); ++y)
             for (int x = 0; x < size.width(); ++x)
-                if (a.pixel(x, y) != b.pixel(x, y)) (y < size.height() / 2 ? changedTop : changedBottom)++;
+                if (a.pixel(x, y) != b.pixel(x, y))
+                    (y < size.height() / 2 ? changedTop : changedBottom)++;
         QVERIFY2(changedTop > 500, qPrintable(QString::number(changedTop)));
-        QVERIFY2(changedBottom < changedTop / 4, qPrintable(QString("%1 %2").arg(changedTop).arg(changedBottom)));
+        QVERIFY2(changedBottom < changedTop / 4,
+                 qPrintable(QString("%1 %2").arg(changedTop).arg(changedBottom)));
     }
 
     void orbitCameraOrbitsZoomsPansAndResets()
@@ -135,7 +147,8 @@ private slots:
         // A drag across half the view's width turns a quarter turn around the centre.
         c.orbit(-250, 0, 500);
         const viewport::Camera side = c.camera();
-        QVERIFY(std::abs(glm::length(side.eye - side.target) - glm::length(home.eye - home.target)) < 1e-4f);
+        QVERIFY(std::abs(glm::length(side.eye - side.target) -
+                         glm::length(home.eye - home.target)) < 1e-4f);
         QVERIFY2(std::abs(side.eye.x - side.target.x - c.distance() * std::cos(c.pitch())) < 1e-3f,
                  "a quarter turn to the character's left");
         // Pitch stops short of the pole.
@@ -159,7 +172,8 @@ private slots:
         QVERIFY(doc);
         player::Player p(doc, player::Player::Options{});
         p.start();
-        for (int f = 0; f < 150; ++f) p.step(); // arms folded
+        for (int f = 0; f < 150; ++f)
+            p.step(); // arms folded
         viewport::ViewportWidget w;
         w.resize(320, 400);
         w.show();
@@ -180,10 +194,10 @@ private slots:
         QVERIFY2(differ < front.width() * front.height() / 20, qPrintable(QString::number(differ)));
         // Dragging orbits; R restores the view.
         const float yaw = w.orbitCamera().yaw();
-        QMouseEvent press(QEvent::MouseButtonPress, QPointF(100, 200), QPointF(100, 200), Qt::LeftButton,
-                          Qt::LeftButton, Qt::NoModifier);
-        QMouseEvent move(QEvent::MouseMove, QPointF(180, 200), QPointF(180, 200), Qt::NoButton, Qt::LeftButton,
-                         Qt::NoModifier);
+        QMouseEvent press(QEvent::MouseButtonPress, QPointF(100, 200), QPointF(100, 200),
+                          Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+        QMouseEvent move(QEvent::MouseMove, QPointF(180, 200), QPointF(180, 200), Qt::NoButton,
+                         Qt::LeftButton, Qt::NoModifier);
         QApplication::sendEvent(&w, &press);
         QApplication::sendEvent(&w, &move);
         QVERIFY(w.orbitCamera().yaw() != yaw);
@@ -208,9 +222,11 @@ private slots:
         QVERIFY2(renderer.create(size, &error), qPrintable(error));
         const viewport::PlayerScene silent = viewport::PlayerScene::of(p);
         QVERIFY(p.bodyMorphs(QStringLiteral("yuki")).empty());
-        const viewport::Camera camera = viewport::Camera::framing(silent.min, silent.max, 300.0f / 400.0f);
+        const viewport::Camera camera =
+            viewport::Camera::framing(silent.min, silent.max, 300.0f / 400.0f);
         const QImage a = renderer.render(silent.characters, camera);
-        for (int f = 0; f < 18; ++f) p.step(); // 0.3 s
+        for (int f = 0; f < 18; ++f)
+            p.step(); // 0.3 s
         float o = 0;
         for (const auto &[name, weight] : p.bodyMorphs(QStringLiteral("yuki")))
             if (name == "viseme_O") o = weight;
