@@ -21,7 +21,7 @@ add_library(mpml3d_runtime STATIC
   entities/statevalue.cpp entities/statevalue.h entities/statestore.cpp entities/statestore.h
   plot/perceptions.cpp plot/perceptions.h
   player/trace.cpp player/trace.h player/player.cpp player/player.h
-  player/player_p.h player/playeractions.cpp player/playergestures.cpp
+  player/player_p.h player/playeractions.cpp player/playergestures.cpp player/playerview.cpp
 )
 add_library(mpml3d::runtime ALIAS mpml3d_runtime)
 target_include_directories(mpml3d_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

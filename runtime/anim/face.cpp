@@ -37,4 +37,12 @@ float blinkWeight(double t, double period, double phase)
     return float(x < 0.4 ? smooth(float(x / 0.4)) : smooth(float((1 - x) / 0.6)));
 }
 
+std::string_view expressionMorph(std::string_view e)
+{
+    if (e == "smile" || e == "happy" || e == "joy") return "smile";
+    if (e == "frown" || e == "sad" || e == "angry") return "frown";
+    if (e == "surprise" || e == "surprised") return "surprise";
+    return {};
+}
+
 } // namespace mpml3d::anim

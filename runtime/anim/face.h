@@ -2,6 +2,7 @@
 
 // Face animation: morph target weights over time (mouth shapes while speaking, blinks).
 
+#include <string_view>
 #include <vector>
 
 namespace mpml3d::anim {
@@ -24,5 +25,14 @@ void visemeWeights(const std::vector<VisemeKey> &keys, float t, std::vector<floa
 /// How closed the eyelids are at time `t` (0 open, 1 closed) for a blink every `period`
 /// seconds starting at `phase`, each lasting 0.16 s.
 float blinkWeight(double t, double period, double phase);
+
+/// The morph target that shows a facial expression: `smile` (also `happy`, `joy`), `frown`
+/// (`sad`, `angry`), `surprise` (`surprised`); empty for `neutral`, the empty text and
+/// anything else. The names are those of the default character's face.
+std::string_view expressionMorph(std::string_view expression);
+
+/// The expressions expressionMorph() knows, for documentation and completion.
+inline constexpr std::string_view kExpressions[] = {"neutral", "smile", "happy", "joy", "frown",
+                                                    "sad", "angry", "surprise", "surprised"};
 
 } // namespace mpml3d::anim

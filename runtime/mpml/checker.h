@@ -145,6 +145,7 @@ struct StateInfo
 {
     StateType type = StateType::String;
     int element = -1; ///< the StateParameter, or -1 for a built-in state
+    bool writable = false; ///< a built-in state that scripts may set
 };
 
 struct EntityInfo

@@ -317,7 +317,7 @@ void Checker::checkSetState(const EntityInfo &target, const script::Command &c,
     Q_UNUSED(c);
     const StateInfo *it = target.states.find(name.value.text);
     if (!it || name.value.kind != Value::Kind::String) return;
-    if (it->element < 0 && target.type->name != u"user") {
+    if (it->element < 0 && !it->writable && target.type->name != u"user") {
         error(name.value.span, QStringLiteral("read-only-state"),
               QStringLiteral("'%1' is a built-in state of %2 entities that the player "
                              "keeps; declare a StateParameter to set your own")

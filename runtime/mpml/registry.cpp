@@ -128,6 +128,7 @@ void Registry::addElement(ElementSpec spec)
         {u"MPML3D", ElementKind::MPML3D},
         {u"Head", ElementKind::Head},
         {u"Title", ElementKind::Title},
+        {u"Camera", ElementKind::Camera},
         {u"Entities", ElementKind::Entities},
         {u"Entity", ElementKind::Entity},
         {u"Property", ElementKind::Property},

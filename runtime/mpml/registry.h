@@ -59,6 +59,7 @@ enum class ElementKind {
     MPML3D,
     Head,
     Title,
+    Camera,
     Entities,
     Entity,
     Property,
@@ -133,6 +134,7 @@ struct StateSpec
     QString name;
     StateType type = StateType::String;
     QString doc;
+    bool writable = false; ///< setStateParameter may change it (most built-ins the player keeps)
 };
 
 struct PropertySpec

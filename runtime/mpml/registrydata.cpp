@@ -98,9 +98,24 @@ static Registry makeBuiltin()
                   "The static description of the scene: its title and its entities.",
                   Content::None,
                   {},
-                  {"Title", "Entities"},
+                  {"Title", "Camera", "Entities"},
                   false,
                   "<Head>\n  <Title>Yuki and Ken</Title>\n  <Entities>...</Entities>\n</Head>"});
+    r.addElement(
+        {"Camera",
+         "Where the viewer sits: the player's initial view (R in the viewport returns to it) "
+         "and the point `gaze(camera)` looks at. Without it the view frames the scene and the "
+         "viewer sits 3.5 m in front of it at eye height.",
+         Content::None,
+         {attr("position", ValueType::Vector3, "The viewer's eye, in metres (x y z; y is up).",
+               true),
+          attr("target", ValueType::Vector3, "The point the view is centred on.", false,
+               "0 1.1 0"),
+          attr("fov", ValueType::Number, "The vertical field of view in degrees (10 to 120).",
+               false, "30")},
+         {},
+         false,
+         "<Camera position=\"0.4 1.55 2.8\" target=\"0 1.3 0\" fov=\"30\"/>"});
     r.addElement({"Title",
                   "The presentation's title, shown by the player.",
                   Content::Text,
@@ -340,7 +355,12 @@ static Registry makeBuiltin()
         {{"saysWord", StateType::String, "The word being uttered, empty between words."},
          {"speaking", StateType::Bool, "True while a speech action runs."},
          {"gesture", StateType::String, "The name of the gesture being performed, or empty."},
-         {"gazeTarget", StateType::String, "The name of the gaze target, or empty."}},
+         {"gazeTarget", StateType::String, "The name of the gaze target, or empty."},
+         {"expression", StateType::String,
+          "The facial expression: `neutral` (the default), `smile` (or `happy`, `joy`), "
+          "`frown` (`sad`, `angry`) or `surprise` (`surprised`); the face blends into it "
+          "within about 0.3 s. Set it with `setStateParameter`.",
+          true}},
         [] {
             QList<PropertySpec> p{{"voice", ValueType::String,
                                    "The espeak-ng voice, e.g. `en+f3` or `en-us+m1`.", "en+f3"}};

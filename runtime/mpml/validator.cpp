@@ -283,7 +283,7 @@ void Checker::collectEntities()
         if (info.type && !info.type->declarable) info.type = nullptr;
         if (info.type)
             for (const lang::StateSpec &s : info.type->states)
-                info.states.insert(s.name, {s.type, -1});
+                info.states.insert(s.name, {s.type, -1, s.writable});
         checkEntityChildren(e, info);
         m_entities.insert(name, info);
     }

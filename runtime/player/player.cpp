@@ -74,7 +74,7 @@ void Player::build()
     for (int t : m_doc->elementsNamed(QStringLiteral("Task")))
         add(t, -1);
     // Channels: four per human entity.
-    QHash<QString, int> channelBase;
+    QHash<QString, int> &channelBase = m_channelBase;
     for (int i : m_doc->elementsNamed(QStringLiteral("Entity"))) {
         channelBase.insert(m_doc->element(i).attributeValue(QStringLiteral("name")),
                            int(m_channels.size()));

@@ -9,6 +9,7 @@
 
 #include <deque>
 #include <map>
+#include <optional>
 #include <memory>
 #include <random>
 #include <vector>
@@ -84,8 +85,36 @@ public:
     /// Where an entity stands (its `position` property, metres), the origin if it has none.
     glm::vec3 entityPosition(const QString &entity) const
     {
-        return m_positions.value(entity, glm::vec3(0.0f));
+        return m_placements.value(entity).position;
     }
+    /// The entity's placement as a matrix: its position, its heading (`rotation`, degrees
+    /// about y) and its `scale`.
+    glm::mat4 entityTransform(const QString &entity) const;
+
+    /// The view of the scene: the script's `Camera` in the Head, or in front of the scene at
+    /// eye height. `gaze(camera)` looks at its position: the user sits there.
+    struct SceneCamera
+    {
+        glm::vec3 position{0.0f, 1.5f, 3.5f};
+        glm::vec3 target{0.0f, 1.1f, 0.0f};
+        float fovY = 30; ///< degrees
+        bool fromScript = false;
+    };
+    const SceneCamera &camera() const { return m_camera; }
+
+    /// What an agent does now, for the viewport's overlays.
+    struct AgentStatus
+    {
+        QString task;    ///< the task its latest running action belongs to
+        QString gesture; ///< the gesture performing, or the one a transition goes to
+        bool inTransition = false;
+        QString speech;                    ///< the text of the speech act running
+        qsizetype wordBegin = -1, wordEnd = -1; ///< the word spoken now, in `speech`
+        QString written;                   ///< the text bubble shown
+        QString gazeTarget;                ///< the entity (or `camera`) looked at
+        std::optional<glm::vec3> gazePoint; ///< where that is (world space)
+    };
+    AgentStatus agentStatus(const QString &entity) const;
     /// The character (model and engine data) of a human entity, nullptr if it has none.
     std::shared_ptr<const formats::LoadedCharacter> character(const QString &entity) const;
 
@@ -137,6 +166,8 @@ private:
     /// Points the entity's eyes and head at `target` (an entity name or "camera"); an empty
     /// target looks ahead again.
     void gazeAt(const QString &entity, const QString &target);
+    /// Reads placements and the scene camera from the document.
+    void readScene();
     /// The body's mouth follows the utterance's phonemes from now on (null: stops).
     void speakWith(const QString &entity, const speech::Utterance *utterance);
 
@@ -150,7 +181,14 @@ private:
     std::vector<Channel> m_channels;
     std::vector<Body> m_bodies;
     QHash<QString, int> m_bodyOf; ///< entity name -> body
-    QHash<QString, glm::vec3> m_positions;
+    struct Placement
+    {
+        glm::vec3 position{0.0f};
+        float heading = 0, scale = 1;
+    };
+    QHash<QString, Placement> m_placements;
+    SceneCamera m_camera;
+    QHash<QString, int> m_channelBase; ///< entity -> its first channel (four per entity)
     QHash<QString, int> m_byName;     ///< activity names -> activity
     QHash<int, int> m_ofElement;      ///< element -> activity
     QHash<QString, int> m_managerOf;  ///< entity name -> manager

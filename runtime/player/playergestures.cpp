@@ -18,18 +18,9 @@ void Player::loadBodies()
 {
     const ResourceLocator fallback;
     const ResourceLocator &resources = m_options.resources ? *m_options.resources : fallback;
+    readScene();
     for (int i : m_doc->elementsNamed(QStringLiteral("Entity"))) {
         const Element &e = m_doc->element(i);
-        for (int c : e.children)
-            if (m_doc->element(c).is(ElementKind::Property) &&
-                m_doc->element(c).attributeValue(QStringLiteral("name")) == u"position") {
-                const QStringList xyz =
-                    m_doc->element(c).text.trimmed().toString().split(u' ', Qt::SkipEmptyParts);
-                if (xyz.size() == 3)
-                    m_positions.insert(
-                        e.attributeValue(QStringLiteral("name")),
-                        glm::vec3(xyz[0].toFloat(), xyz[1].toFloat(), xyz[2].toFloat()));
-            }
         if (e.attributeValue(QStringLiteral("type")) != u"human") continue;
         QString resourcePath = e.attributeValue(QStringLiteral("resourcePath"));
         for (int c : e.children)
@@ -65,6 +56,8 @@ void Player::loadBodies()
         b.morphWeights.assign(b.morphNames.size(), 0.0f);
         b.index = int(m_bodies.size());
         b.pose = loaded->character->restPose();
+        b.expressionSlot = m_states->slot(b.entity, QStringLiteral("expression"));
+        b.expression.assign(b.morphNames.size(), 0.0f);
         m_bodyOf.insert(b.entity, int(m_bodies.size()));
         m_bodies.push_back(std::move(b));
     }
@@ -238,14 +231,25 @@ void Player::updateBodies(double dt)
         body.channel->update(float(dt), &events);
         body.pose = body.channel->pose();
         body.gaze.update(float(dt), body.loaded->character->skeleton(),
-                         glm::translate(glm::mat4(1.0f), entityPosition(body.entity)), body.pose);
+                         entityTransform(body.entity), body.pose);
         anim::visemeWeights(body.speech, float(m_time - body.speechStart), body.morphWeights);
         // Blinks in a rhythm of their own per body, so that two agents do not blink as one.
         const float blink =
             anim::blinkWeight(m_time, 3.7 + 0.6 * body.index, 1.1 + 0.9 * body.index);
-        for (size_t k = 0; k < body.morphNames.size(); ++k)
+        // The expression state: its morph target fades in, the others out (0.15 s).
+        const std::string expression =
+            body.expressionSlot >= 0 ? m_states->value(body.expressionSlot).text.toStdString()
+                                     : std::string();
+        const std::string_view wanted = anim::expressionMorph(expression);
+        const float follow = 1.0f - std::exp(-float(dt) / 0.15f);
+        for (size_t k = 0; k < body.morphNames.size(); ++k) {
             if (body.morphNames[k] == "blink_L" || body.morphNames[k] == "blink_R")
                 body.morphWeights[k] = blink;
+            const float goal = body.morphNames[k] == wanted ? 1.0f : 0.0f;
+            body.expression[k] += (goal - body.expression[k]) * follow;
+            if (body.expression[k] > 1e-3f)
+                body.morphWeights[k] = std::min(1.0f, body.morphWeights[k] + body.expression[k]);
+        }
         for (const anim::ChannelEvent &e : events)
             bodyEvent(int(b), e);
     }
@@ -295,8 +299,8 @@ void Player::gazeAt(const QString &entity, const QString &target)
         body.gaze.setTarget(std::nullopt);
         return;
     }
-    // The user sits where the viewport's camera is: in front of the scene at eye height.
-    glm::vec3 point(0.0f, 1.5f, 3.5f);
+    // The user sits where the viewport's camera is.
+    glm::vec3 point = m_camera.position;
     if (target != u"camera") {
         point = entityPosition(target);
         // Look a person in the eyes, an object at its centre.

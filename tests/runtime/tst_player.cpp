@@ -4,6 +4,9 @@
 #include "player/player.h"
 
 #include <QRegularExpression>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <memory>
 #include <QtTest>
 
 using namespace mpml3d;
@@ -77,6 +80,10 @@ private slots:
     void selectedIsSeeded();
     void runawayLoopIsBounded();
     void tracesAreIdentical();
+    void agentStatusTellsWhatAnAgentDoes();
+    void theScriptsCameraIsWhereTheUserSits();
+    void rotationAndScalePlaceTheEntity();
+    void expressionShowsOnTheFace();
 };
 
 void TestPlayer::preemptionContinues()
@@ -200,6 +207,135 @@ void TestPlayer::tracesAreIdentical()
     const QStringList a = run(text, {}, 7, QStringLiteral(".*"));
     QVERIFY(a.size() > 100);
     QCOMPARE(a, run(text, {}, 7, QStringLiteral(".*")));
+}
+
+namespace {
+
+std::unique_ptr<player::Player> started(const QString &text)
+{
+    const CheckResult r = checkText(text, QStringLiteral("t.mpml3d"));
+    if (hasErrors(r.diagnostics)) {
+        qWarning("%s",
+                 qPrintable(formatDiagnosticsText(QStringLiteral("t.mpml3d"), r.diagnostics)));
+        return nullptr;
+    }
+    auto p = std::make_unique<player::Player>(r.document, player::Player::Options{});
+    p->start();
+    return p;
+}
+
+void stepFor(player::Player &p, double seconds)
+{
+    const double until = p.time() + seconds;
+    while (p.time() < until - 1e-9)
+        p.step();
+}
+
+float morph(const player::Player &p, const char *name)
+{
+    for (const auto &[n, w] : p.bodyMorphs(QStringLiteral("yuki")))
+        if (n == name) return w;
+    return 0;
+}
+
+} // namespace
+
+void TestPlayer::agentStatusTellsWhatAnAgentDoes()
+{
+    // What the viewport's overlays show: the task, the gesture, the word being spoken, the
+    // text bubble and the gaze target of each agent, now.
+    const auto p = started(document(
+        {},
+        QStringLiteral("<Task name=\"greet\"><Parallel>"
+                       "<Action>yuki.speak(\"Hello there, ken.\")</Action>"
+                       "<Action>yuki.write(\"Welcome!\", 3)</Action>"
+                       "<Action>yuki.gesture(\"wave\")</Action>"
+                       "<Action>yuki.gaze(ken)</Action>"
+                       "</Parallel></Task>"),
+        QStringLiteral("greet")));
+    QVERIFY(p);
+    const player::Player::AgentStatus idle = p->agentStatus(QStringLiteral("ken"));
+    QVERIFY(idle.task.isEmpty() && idle.speech.isEmpty() && idle.gesture.isEmpty());
+    stepFor(*p, 0.2);
+    const player::Player::AgentStatus s = p->agentStatus(QStringLiteral("yuki"));
+    QCOMPARE(s.task, QStringLiteral("greet"));
+    QCOMPARE(s.speech, QStringLiteral("Hello there, ken."));
+    QCOMPARE(s.speech.mid(s.wordBegin, s.wordEnd - s.wordBegin), QStringLiteral("Hello"));
+    QCOMPARE(s.written, QStringLiteral("Welcome!"));
+    QCOMPARE(s.gesture, QStringLiteral("wave"));
+    QCOMPARE(s.gazeTarget, QStringLiteral("ken"));
+    QVERIFY(s.gazePoint.has_value());
+    // Later words follow the speech; once everything has ended nothing is left.
+    stepFor(*p, 0.5);
+    const player::Player::AgentStatus later = p->agentStatus(QStringLiteral("yuki"));
+    QVERIFY(later.wordBegin > s.wordBegin || later.wordBegin < 0);
+    stepFor(*p, 6);
+    const player::Player::AgentStatus done = p->agentStatus(QStringLiteral("yuki"));
+    QVERIFY(done.speech.isEmpty() && done.written.isEmpty() && done.gesture.isEmpty());
+    QVERIFY(done.task.isEmpty());
+}
+
+void TestPlayer::theScriptsCameraIsWhereTheUserSits()
+{
+    const QString body =
+        QStringLiteral("<Task name=\"t\"><Action>yuki.gaze(camera)</Action></Task>");
+    QString text = document({}, body, QStringLiteral("t"));
+    const auto p = started(text);
+    QVERIFY(p);
+    QVERIFY(!p->camera().fromScript);
+    QCOMPARE(p->agentStatus(QStringLiteral("yuki")).gazePoint.value(), p->camera().position);
+    text.replace(QStringLiteral("<Head>"),
+                 QStringLiteral("<Head><Camera position=\"2 1.4 3\" target=\"0 1 0\" fov=\"40\"/>"));
+    const auto q = started(text);
+    QVERIFY(q);
+    QVERIFY(q->camera().fromScript);
+    QCOMPARE(q->camera().position, glm::vec3(2, 1.4f, 3));
+    QCOMPARE(q->camera().target, glm::vec3(0, 1, 0));
+    QCOMPARE(q->camera().fovY, 40.0f);
+    QCOMPARE(q->agentStatus(QStringLiteral("yuki")).gazePoint.value(), glm::vec3(2, 1.4f, 3));
+}
+
+void TestPlayer::rotationAndScalePlaceTheEntity()
+{
+    const auto p = started(document(
+        QStringLiteral("<Entity type=\"object\" name=\"box\">"
+                       "<Property name=\"position\">1 0 -2</Property>"
+                       "<Property name=\"rotation\">90</Property>"
+                       "<Property name=\"scale\">2</Property></Entity>"),
+        QStringLiteral("<Task name=\"t\"><Action>yuki.wait(0)</Action></Task>"),
+        QStringLiteral("t")));
+    QVERIFY(p);
+    const glm::mat4 m = p->entityTransform(QStringLiteral("box"));
+    // Facing the camera (+z) turned a quarter turn to the left faces +x, twice as large.
+    const glm::vec3 front = glm::vec3(m * glm::vec4(0, 0, 1, 1));
+    QVERIFY(glm::length(front - glm::vec3(3, 0, -2)) < 1e-5f);
+    QCOMPARE(p->entityPosition(QStringLiteral("box")), glm::vec3(1, 0, -2));
+    QCOMPARE(p->entityTransform(QStringLiteral("yuki")), glm::mat4(1.0f));
+}
+
+void TestPlayer::expressionShowsOnTheFace()
+{
+    const auto p = started(document(
+        {},
+        QStringLiteral("<Task name=\"t\">"
+                       "<Action>yuki.setStateParameter(\"expression\", \"happy\")</Action>"
+                       "<Action>yuki.wait(1)</Action>"
+                       "<Action>yuki.setStateParameter(\"expression\", \"surprised\")</Action>"
+                       "<Action>yuki.wait(1)</Action>"
+                       "<Action>yuki.setStateParameter(\"expression\", \"neutral\")</Action>"
+                       "<Action>yuki.wait(1)</Action></Task>"),
+        QStringLiteral("t")));
+    QVERIFY(p);
+    stepFor(*p, 0.05);
+    const float early = morph(*p, "smile");
+    QVERIFY2(early > 0.05f && early < 0.6f, qPrintable(QString::number(early))); // fades in
+    stepFor(*p, 0.9);
+    QVERIFY(morph(*p, "smile") > 0.95f);
+    stepFor(*p, 1);
+    QVERIFY(morph(*p, "surprise") > 0.95f);
+    QVERIFY(morph(*p, "smile") < 0.05f);
+    stepFor(*p, 1);
+    QVERIFY(morph(*p, "surprise") < 0.05f && morph(*p, "smile") < 0.05f);
 }
 
 QTEST_GUILESS_MAIN(TestPlayer)
