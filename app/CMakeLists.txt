@@ -1,4 +1,12 @@
-# The command line tool: argument parsing only; the work is in the libraries.
-add_executable(mpml3d cli/main.cpp cli/anim.cpp cli/anim.h cli/render.cpp cli/render.h
-  cli/presentation.cpp cli/presentation.h cli/play.cpp cli/play.h)
-target_link_libraries(mpml3d PRIVATE mpml3d::runtime mpml3d::viewport mpml3d::warnings)
+# The command line tool and the IDE: argument parsing only; the work is in the libraries.
+add_library(mpml3d_app STATIC cli/presentation.cpp cli/presentation.h cli/play.cpp cli/play.h)
+target_include_directories(mpml3d_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mpml3d_app PUBLIC mpml3d::runtime mpml3d::viewport PRIVATE mpml3d::warnings)
+
+add_executable(mpml3d cli/main.cpp cli/anim.cpp cli/anim.h cli/render.cpp cli/render.h)
+target_link_libraries(mpml3d PRIVATE mpml3d_app mpml3d::warnings)
+
+add_executable(mpml3d-studio studio/main.cpp)
+target_compile_definitions(mpml3d-studio PRIVATE
+  MPML3D_DEFAULT_EXAMPLE="${PROJECT_SOURCE_DIR}/examples/yuki-and-ken.mpml3d")
+target_link_libraries(mpml3d-studio PRIVATE mpml3d_app mpml3d::warnings)

@@ -6,6 +6,10 @@ add_library(mpml3d_viewport STATIC
   playerscene.cpp playerscene.h
   orbitcamera.cpp orbitcamera.h
   viewportwidget.cpp viewportwidget.h
+  overlays.cpp overlays.h
+  selection.h
+  playerwindow.cpp playerwindow.h
+  headless.cpp headless.h
 )
 set_target_properties(mpml3d_viewport PROPERTIES AUTOMOC ON)
 qt_add_resources(mpml3d_viewport shaders

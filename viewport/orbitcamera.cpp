@@ -7,7 +7,18 @@ namespace mpml3d::viewport {
 
 void OrbitCamera::frame(const glm::vec3 &min, const glm::vec3 &max, float aspect)
 {
+    setHome(Camera::framing(min, max, aspect));
+}
+
+void OrbitCamera::focus(const glm::vec3 &min, const glm::vec3 &max, float aspect)
+{
     const Camera c = Camera::framing(min, max, aspect);
+    m_centre = c.target;
+    m_distance = std::clamp(glm::length(c.eye - c.target), 0.2f, 100.0f);
+}
+
+void OrbitCamera::setHome(const Camera &c)
+{
     const glm::vec3 d = c.eye - c.target;
     m_centre = c.target;
     m_distance = glm::length(d);

@@ -13,7 +13,12 @@ public:
     /// Looks at the box from the front (+z), as Camera::framing does, and remembers that as
     /// the view reset() restores.
     void frame(const glm::vec3 &min, const glm::vec3 &max, float aspect);
-    /// The view frame() set last.
+    /// Takes the camera's view (its eye, target and field of view) and remembers it as the
+    /// view reset() restores.
+    void setHome(const Camera &camera);
+    /// Centres on the box and comes as close as fits it, looking from where it looks now.
+    void focus(const glm::vec3 &min, const glm::vec3 &max, float aspect);
+    /// The view frame() or setHome() set last.
     void reset();
 
     /// Turns around the centre: dx, dy in pixels of a view `height` pixels high (a drag

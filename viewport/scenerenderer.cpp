@@ -64,6 +64,19 @@ bool build(QOpenGLShaderProgram &p, const char *vertex, const char *fragment, QS
     return true;
 }
 
+/// Whether a sphere lies wholly outside the view volume of `m` (clip = m * world): tested
+/// against its six planes (Gribb and Hartmann).
+bool outside(const glm::mat4 &m, const glm::vec3 &centre, float radius)
+{
+    const glm::vec4 r0(m[0][0], m[1][0], m[2][0], m[3][0]), r1(m[0][1], m[1][1], m[2][1], m[3][1]),
+        r2(m[0][2], m[1][2], m[2][2], m[3][2]), r3(m[0][3], m[1][3], m[2][3], m[3][3]);
+    for (const glm::vec4 &plane : {r3 + r0, r3 - r0, r3 + r1, r3 - r1, r3 + r2, r3 - r2}) {
+        const float length = glm::length(glm::vec3(plane));
+        if (glm::dot(glm::vec3(plane), centre) + plane.w < -radius * length) return true;
+    }
+    return false;
+}
+
 float shininessOf(const std::string &material)
 {
     if (material == "eyes" || material == "iris" || material == "pupil") return 60;
@@ -96,6 +109,26 @@ bool SceneRenderer::initialize(QString *error)
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
     glBindVertexArray(0);
+    // The unit cube objects are drawn as: 24 vertices (flat faces), bound to joint 0.
+    std::vector<Vertex> cube;
+    std::vector<std::uint32_t> cubeIndices;
+    for (int axis = 0; axis < 3; ++axis)
+        for (float side : {-1.0f, 1.0f}) {
+            const auto base = std::uint32_t(cube.size());
+            const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+            for (int k = 0; k < 4; ++k) {
+                Vertex x{};
+                x.p[axis] = 0.5f * side;
+                x.p[u] = (k == 1 || k == 2) ? 0.5f : -0.5f;
+                x.p[v] = (k >= 2 ? 0.5f : -0.5f) * side;
+                x.n[axis] = side;
+                x.w[0] = 1;
+                cube.push_back(x);
+            }
+            for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u})
+                cubeIndices.push_back(base + i);
+        }
+    m_cube = makeMesh(cube, cubeIndices, false);
     m_ready = true;
     return true;
 }
@@ -104,15 +137,53 @@ void SceneRenderer::release()
 {
     if (!m_ready) return;
     for (auto &[character, meshes] : m_meshes)
-        for (GpuMesh &m : meshes) {
-            glDeleteVertexArrays(1, &m.vao);
-            glDeleteBuffers(1, &m.vbo);
-            glDeleteBuffers(1, &m.ibo);
-        }
+        for (GpuMesh &m : meshes)
+            deleteMesh(m);
     m_meshes.clear();
+    deleteMesh(m_cube);
     glDeleteVertexArrays(1, &m_floorVao);
     glDeleteBuffers(1, &m_floorVbo);
     m_ready = false;
+}
+
+SceneRenderer::GpuMesh SceneRenderer::makeMesh(const std::vector<Vertex> &vertices,
+                                               const std::vector<std::uint32_t> &indices,
+                                               bool dynamic)
+{
+    GpuMesh g;
+    g.indices = GLsizei(indices.size());
+    glGenVertexArrays(1, &g.vao);
+    glBindVertexArray(g.vao);
+    glGenBuffers(1, &g.vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(Vertex)), vertices.data(),
+                 dynamic ? GL_DYNAMIC_DRAW : GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                          reinterpret_cast<void *>(offsetof(Vertex, p)));
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                          reinterpret_cast<void *>(offsetof(Vertex, n)));
+    glEnableVertexAttribArray(2);
+    glVertexAttribIPointer(2, 4, GL_UNSIGNED_INT, sizeof(Vertex),
+                           reinterpret_cast<void *>(offsetof(Vertex, j)));
+    glEnableVertexAttribArray(3);
+    glVertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                          reinterpret_cast<void *>(offsetof(Vertex, w)));
+    glGenBuffers(1, &g.ibo);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(std::uint32_t)),
+                 indices.data(), GL_STATIC_DRAW);
+    glBindVertexArray(0);
+    return g;
+}
+
+void SceneRenderer::deleteMesh(GpuMesh &m)
+{
+    glDeleteVertexArrays(1, &m.vao);
+    glDeleteBuffers(1, &m.vbo);
+    glDeleteBuffers(1, &m.ibo);
+    m = GpuMesh{};
 }
 
 std::vector<SceneRenderer::GpuMesh> &
@@ -135,43 +206,18 @@ SceneRenderer::upload(const formats::LoadedCharacter &character)
                 x.w[k] = mesh.weights[v][k];
             }
         }
-        GpuMesh g;
+        GpuMesh g = makeMesh(vertices, mesh.indices, !mesh.morphs.empty());
         g.color = mesh.color;
         g.shininess = shininessOf(mesh.material);
-        g.indices = GLsizei(mesh.indices.size());
         g.source = &mesh;
         if (!mesh.morphs.empty()) g.base = vertices;
-        glGenVertexArrays(1, &g.vao);
-        glBindVertexArray(g.vao);
-        glGenBuffers(1, &g.vbo);
-        glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
-        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(Vertex)), vertices.data(),
-                     mesh.morphs.empty() ? GL_STATIC_DRAW : GL_DYNAMIC_DRAW);
-        glEnableVertexAttribArray(0);
-        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
-                              reinterpret_cast<void *>(offsetof(Vertex, p)));
-        glEnableVertexAttribArray(1);
-        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
-                              reinterpret_cast<void *>(offsetof(Vertex, n)));
-        glEnableVertexAttribArray(2);
-        glVertexAttribIPointer(2, 4, GL_UNSIGNED_INT, sizeof(Vertex),
-                               reinterpret_cast<void *>(offsetof(Vertex, j)));
-        glEnableVertexAttribArray(3);
-        glVertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, sizeof(Vertex),
-                              reinterpret_cast<void *>(offsetof(Vertex, w)));
-        glGenBuffers(1, &g.ibo);
-        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo);
-        glBufferData(GL_ELEMENT_ARRAY_BUFFER,
-                     GLsizeiptr(mesh.indices.size() * sizeof(std::uint32_t)), mesh.indices.data(),
-                     GL_STATIC_DRAW);
-        glBindVertexArray(0);
         out.push_back(g);
     }
     return m_meshes.emplace(&character, std::move(out)).first->second;
 }
 
 void SceneRenderer::render(const std::vector<CharacterDraw> &characters, const Camera &camera,
-                           QSize size)
+                           QSize size, const std::vector<PropDraw> &props)
 {
     if (!m_ready) return;
     glViewport(0, 0, size.width(), size.height());
@@ -197,8 +243,14 @@ void SceneRenderer::render(const std::vector<CharacterDraw> &characters, const C
     const int model = m_characterProgram.uniformLocation("model");
     const int color = m_characterProgram.uniformLocation("color");
     const int shininess = m_characterProgram.uniformLocation("shininess");
+    m_stats = {};
     for (const CharacterDraw &c : characters) {
         if (!c.character || c.skinning.empty()) continue;
+        if (c.radius > 0 && outside(viewProjection, c.centre, c.radius)) {
+            ++m_stats.culled;
+            continue;
+        }
+        ++m_stats.drawn;
         glUniformMatrix4fv(model, 1, GL_FALSE, glm::value_ptr(c.model));
         glUniformMatrix4fv(skinning, GLsizei(std::min<size_t>(c.skinning.size(), kMaxJoints)),
                            GL_FALSE, glm::value_ptr(c.skinning.front()));
@@ -209,6 +261,15 @@ void SceneRenderer::render(const std::vector<CharacterDraw> &characters, const C
             glBindVertexArray(m.vao);
             glDrawElements(GL_TRIANGLES, m.indices, GL_UNSIGNED_INT, nullptr);
         }
+    }
+    const glm::mat4 identity(1.0f);
+    glUniformMatrix4fv(skinning, 1, GL_FALSE, glm::value_ptr(identity));
+    glUniform1f(shininess, 10);
+    glBindVertexArray(m_cube.vao);
+    for (const PropDraw &prop : props) {
+        glUniformMatrix4fv(model, 1, GL_FALSE, glm::value_ptr(prop.model));
+        glUniform4fv(color, 1, glm::value_ptr(prop.color));
+        glDrawElements(GL_TRIANGLES, m_cube.indices, GL_UNSIGNED_INT, nullptr);
     }
     glBindVertexArray(0);
 }
@@ -287,11 +348,12 @@ bool OffscreenRenderer::create(QSize size, QString *error)
     return m_renderer->initialize(error);
 }
 
-QImage OffscreenRenderer::render(const std::vector<CharacterDraw> &characters, const Camera &camera)
+QImage OffscreenRenderer::render(const std::vector<CharacterDraw> &characters, const Camera &camera,
+                                 const std::vector<PropDraw> &props)
 {
     if (!m_renderer || !m_context->makeCurrent(m_surface.get())) return {};
     m_multisampled->bind();
-    m_renderer->render(characters, camera, m_size);
+    m_renderer->render(characters, camera, m_size, props);
     m_multisampled->release();
     QOpenGLFramebufferObject::blitFramebuffer(m_resolved.get(), m_multisampled.get());
     return m_resolved->toImage(); // flipped: OpenGL rows run bottom-up

@@ -38,6 +38,17 @@ struct CharacterDraw
     glm::mat4 model{1.0f};
     std::vector<glm::mat4> skinning;
     std::vector<std::pair<std::string, float>> morphs; ///< morph targets by name, weights > 0
+    /// A sphere (world space) that holds the character in any pose it has now; radius 0:
+    /// never culled.
+    glm::vec3 centre{0.0f};
+    float radius = 0;
+};
+
+/// An object entity: drawn as a box (the unit cube placed by `model`).
+struct PropDraw
+{
+    glm::mat4 model{1.0f};
+    glm::vec4 color{0.74f, 0.46f, 0.3f, 1.0f};
 };
 
 /// Draws characters with GPU linear blend skinning, lit by a soft studio light, on a floor
@@ -54,9 +65,17 @@ public:
     /// Compiles the shaders; false with the compiler's message in `error`.
     bool initialize(QString *error);
     /// Renders into the bound framebuffer of `size` pixels.
-    void render(const std::vector<CharacterDraw> &characters, const Camera &camera, QSize size);
+    void render(const std::vector<CharacterDraw> &characters, const Camera &camera, QSize size,
+                const std::vector<PropDraw> &props = {});
     /// Frees the GPU objects (the context must be current).
     void release();
+
+    /// What the last render() did: characters drawn and those outside the view (culled).
+    struct Stats
+    {
+        int drawn = 0, culled = 0;
+    };
+    Stats stats() const { return m_stats; }
 
     static constexpr int kMaxJoints = 64;
 
@@ -81,9 +100,14 @@ private:
     /// vertices again when none applies).
     void applyMorphs(GpuMesh &mesh, const CharacterDraw &draw);
     std::vector<Vertex> m_scratch;
+    GpuMesh makeMesh(const std::vector<Vertex> &vertices, const std::vector<std::uint32_t> &indices,
+                     bool dynamic);
+    void deleteMesh(GpuMesh &mesh);
+    GpuMesh m_cube;
     std::vector<GpuMesh> &upload(const formats::LoadedCharacter &character);
 
     bool m_ready = false;
+    Stats m_stats;
     QOpenGLShaderProgram m_characterProgram, m_floorProgram;
     GLuint m_floorVao = 0, m_floorVbo = 0;
     std::map<const formats::LoadedCharacter *, std::vector<GpuMesh>> m_meshes;
@@ -98,8 +122,11 @@ public:
     OffscreenRenderer();
     ~OffscreenRenderer();
     bool create(QSize size, QString *error);
-    QImage render(const std::vector<CharacterDraw> &characters, const Camera &camera);
+    QImage render(const std::vector<CharacterDraw> &characters, const Camera &camera,
+                  const std::vector<PropDraw> &props = {});
     QSize size() const { return m_size; }
+    /// What the last frame drew (see SceneRenderer::stats).
+    SceneRenderer::Stats stats() const { return m_renderer ? m_renderer->stats() : SceneRenderer::Stats{}; }
 
 private:
     QSize m_size;

@@ -1,9 +1,16 @@
 #pragma once
 
+#include <QStringList>
+
+class QApplication;
+
 namespace mpml3d::cli {
 
-/// `mpml3d play FILE [--input IN] [--speed S]`: a window with the viewport and transport
-/// controls that plays the presentation in real time (thesis 6.3.2, the MPML3D Player).
+/// `mpml3d play FILE [--input IN] [--speed S] [--overlays LIST]`: the player window (thesis
+/// 6.3, the MPML3D Player) with the viewport and transport controls, in real time.
 int play(int argc, char **argv);
+
+/// The player window for the arguments after the command name; `usage` on a bad argument.
+int playWindow(QApplication &app, const QStringList &args, const char *usage);
 
 } // namespace mpml3d::cli

@@ -3,16 +3,17 @@
 
 #include "presentation.h"
 
-#include "mpml/diagnostic.h"
 #include "mpml/resources.h"
-#include "mpml/validator.h"
 #include "player/player.h"
+#include "viewport/headless.h"
 #include "viewport/playerscene.h"
 
 #include <QDir>
 #include <QGuiApplication>
 #include <QImage>
+#include <QPainter>
 
+#include <cmath>
 #include <cstdio>
 
 namespace mpml3d::cli {
@@ -25,15 +26,28 @@ int fail(const QString &message, int code = 1)
     return code;
 }
 
+const char *kUsage = "usage: mpml3d render FILE [--input IN] (--at T1,T2,... | --fps N --until S) "
+                     "--out DIR [--size WxH] [--overlays LIST]";
+
 } // namespace
 
 int render(int argc, char **argv)
 {
+    viewport::HeadlessDisplay display; // a machine without a display gets a private Xvfb
+    QString error;
+    if (!display.ensure(&error)) return fail(error);
     QGuiApplication app(argc, argv);
     QStringList args = app.arguments().mid(2); // past "mpml3d render"
     QString file, input, out;
     QList<double> times;
+    double fps = 0, until = -1;
     QSize size(640, 480);
+    viewport::OverlayOptions overlays;
+    auto number = [](const QString &s, double *v) {
+        bool ok = false;
+        *v = s.toDouble(&ok);
+        return ok && std::isfinite(*v);
+    };
     for (qsizetype i = 0; i < args.size(); ++i) {
         const QString &a = args[i];
         const bool more = i + 1 < args.size();
@@ -43,44 +57,61 @@ int render(int argc, char **argv)
             out = args[++i];
         } else if (a == u"--at" && more) {
             for (const QString &t : args[++i].split(u',', Qt::SkipEmptyParts)) {
-                bool ok = false;
-                times << t.toDouble(&ok);
-                if (!ok || times.last() < 0)
+                double v = 0;
+                if (!number(t, &v) || v < 0)
                     return fail("--at takes times in seconds, e.g. --at 0.5,1,2.5", 2);
+                times << v;
             }
+        } else if (a == u"--fps" && more) {
+            if (!number(args[++i], &fps) || fps <= 0 || fps > 240)
+                return fail("--fps takes frames per second, e.g. --fps 25", 2);
+        } else if (a == u"--until" && more) {
+            if (!number(args[++i], &until) || until < 0 || until > 3600)
+                return fail("--until takes the last time in seconds, e.g. --until 10", 2);
         } else if (a == u"--size" && more) {
             const QStringList wh = args[++i].split(u'x');
             if (wh.size() != 2 || wh[0].toInt() < 16 || wh[1].toInt() < 16 ||
                 wh[0].toInt() > 8192 || wh[1].toInt() > 8192)
                 return fail("--size takes WIDTHxHEIGHT, e.g. 640x480", 2);
             size = QSize(wh[0].toInt(), wh[1].toInt());
+        } else if (a == u"--overlays" && more) {
+            const auto o = viewport::parseOverlays(args[++i], &error);
+            if (!o) return fail(error, 2);
+            overlays = *o;
         } else if (a.startsWith(u'-')) {
-            return fail("unknown option " + a, 2);
+            return fail("unknown option " + a + "\n" + kUsage, 2);
         } else {
             file = a;
         }
     }
-    if (file.isEmpty() || out.isEmpty() || times.isEmpty())
-        return fail("usage: mpml3d render FILE [--input IN] --at T1,T2,... --out DIR [--size WxH]",
-                    2);
+    if ((fps > 0) != (until >= 0))
+        return fail("--fps and --until go together: --fps 25 --until 10", 2);
+    for (qint64 k = 0; fps > 0 && double(k) / fps <= until + 1e-9; ++k)
+        times << double(k) / fps;
+    if (file.isEmpty() || out.isEmpty() || times.isEmpty()) return fail(kUsage, 2);
     std::sort(times.begin(), times.end());
+    times.erase(std::unique(times.begin(), times.end()), times.end());
     const ResourceLocator resources;
     const auto player = loadPresentation(file, input, player::Player::Options{}, resources);
     if (!player) return 1;
     player::Player &p = *player;
     if (!QDir().mkpath(out)) return fail("cannot create " + out);
     viewport::OffscreenRenderer renderer;
-    QString error;
     if (!renderer.create(size, &error)) return fail(error);
     p.start();
-    // The camera frames everybody at the start and stays, so that frames compare.
-    const viewport::PlayerScene first = viewport::PlayerScene::of(p);
-    const viewport::Camera camera =
-        viewport::Camera::framing(first.min, first.max, float(size.width()) / float(size.height()));
+    // The camera is the script's, or frames everybody at the start; it stays, so that
+    // frames compare.
+    const viewport::Camera camera = viewport::PlayerScene::of(p).initialCamera(
+        float(size.width()) / float(size.height()));
     for (double t : times) {
         while (p.time() < t - 1e-9)
             p.step();
-        const QImage image = renderer.render(viewport::PlayerScene::of(p).characters, camera);
+        const viewport::PlayerScene scene = viewport::PlayerScene::of(p);
+        QImage image = renderer.render(scene.characters, camera, scene.props);
+        if (!image.isNull()) {
+            QPainter painter(&image);
+            viewport::paintOverlays(painter, scene.agents, scene.objects, camera, size, overlays);
+        }
         const QString path = QDir(out).filePath(QStringLiteral("frame-%1.png").arg(t, 0, 'f', 3));
         if (image.isNull() || !image.save(path)) return fail("cannot write " + path);
         std::printf("%s\n", qPrintable(path));

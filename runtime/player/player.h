@@ -72,6 +72,8 @@ public:
 
     /// The human entities that have a body (a character on the animation engine).
     QStringList bodies() const;
+    /// The object entities, in document order.
+    QStringList objects() const;
     /// The gesture channel of a human entity, nullptr if it has none. Its pose is the
     /// entity's pose now.
     const anim::GestureChannel *body(const QString &entity) const;

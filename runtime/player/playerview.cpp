@@ -61,6 +61,15 @@ void Player::readScene()
     }
 }
 
+QStringList Player::objects() const
+{
+    QStringList names;
+    for (int i : m_doc->elementsNamed(QStringLiteral("Entity")))
+        if (m_doc->element(i).attributeValue(QStringLiteral("type")) == u"object")
+            names << m_doc->element(i).attributeValue(QStringLiteral("name"));
+    return names;
+}
+
 glm::mat4 Player::entityTransform(const QString &entity) const
 {
     const Placement p = m_placements.value(entity);

@@ -179,7 +179,7 @@ private slots:
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         const viewport::PlayerScene scene = viewport::PlayerScene::of(p);
-        w.setScene(scene.characters, scene.min, scene.max);
+        w.setScene(scene);
         const QImage front = w.grabFramebuffer();
         QVERIFY2(w.error().isEmpty(), qPrintable(w.error()));
         // The widget draws what the offscreen renderer draws for the same pose and view.

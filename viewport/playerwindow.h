@@ -1,0 +1,67 @@
+#pragma once
+
+#include "player/player.h"
+#include "viewport/overlays.h"
+
+#include <QElapsedTimer>
+#include <QMainWindow>
+#include <QTimer>
+
+#include <functional>
+#include <memory>
+
+class QAction;
+class QLabel;
+class QComboBox;
+
+namespace mpml3d::viewport {
+
+class ViewportWidget;
+
+/// The MPML3D Player of thesis 6.3: a window with only the viewport and transport controls
+/// (play/pause, restart, step, speed) and the overlay switches. The presentation runs in
+/// the player's fixed steps, paced by the wall clock, so that it moves as it would headless.
+class PlayerWindow : public QMainWindow
+{
+    Q_OBJECT
+
+public:
+    /// `load` builds the player afresh (on start and on Restart); nullptr when the file
+    /// no longer checks.
+    using Loader = std::function<std::unique_ptr<player::Player>()>;
+    explicit PlayerWindow(Loader load, QWidget *parent = nullptr);
+    ~PlayerWindow() override;
+
+    /// Loads and starts the presentation; false if it could not be loaded.
+    bool restart();
+    void setSpeed(double speed);
+    void setRunning(bool running);
+    /// Switches overlays on and off (the toolbar follows).
+    void setOverlays(const OverlayOptions &options);
+    /// Advances by one player step (pausing first).
+    void stepOnce();
+
+    ViewportWidget *viewport() const { return m_view; }
+    player::Player *player() const { return m_player.get(); }
+
+private:
+    void tick();
+    void present(bool redraw);
+    void overlaysChanged();
+
+    Loader m_load;
+    std::unique_ptr<player::Player> m_player;
+    ViewportWidget *m_view = nullptr;
+    QAction *m_playPause = nullptr;
+    QLabel *m_clock = nullptr;
+    QComboBox *m_speedBox = nullptr;
+    QAction *m_skeleton = nullptr, *m_gaze = nullptr, *m_subtitles = nullptr,
+            *m_bubbles = nullptr, *m_status = nullptr;
+    QTimer m_timer;
+    QElapsedTimer m_wall;
+    bool m_running = true;
+    double m_speed = 1;
+    double m_owed = 0; ///< seconds of presentation time owed to the clock
+};
+
+} // namespace mpml3d::viewport
