@@ -27,9 +27,9 @@ const QColor kHighlight(0xff, 0xc4, 0x00);
 QRectF label(QPainter &p, QPointF anchor, const QString &text, const QColor &accent)
 {
     const QFontMetricsF fm(p.font());
-    const QRectF box(anchor.x() - fm.horizontalAdvance(text) / 2 - 6,
-                     anchor.y() - fm.height() - 4, fm.horizontalAdvance(text) + 12,
-                     fm.height() + 4);
+    QRectF box(anchor.x() - fm.horizontalAdvance(text) / 2 - 6, anchor.y() - fm.height() - 4,
+               fm.horizontalAdvance(text) + 12, fm.height() + 4);
+    box.moveTop(std::max(box.top(), p.viewport().top() + 1.0)); // kept inside the view
     p.setPen(Qt::NoPen);
     p.setBrush(QColor(20, 22, 28, 190));
     p.drawRoundedRect(box, 4, 4);
@@ -48,12 +48,19 @@ QRectF bubble(QPainter &p, QPointF tip, const QString &text, float bottomGap)
     QRectF r = fm.boundingRect(QRectF(0, 0, maxWidth, 1000), Qt::TextWordWrap, text);
     r.setSize(r.size() + QSizeF(20, 14));
     r.moveCenter(QPointF(tip.x(), tip.y() - bottomGap - r.height() / 2));
+    // Kept inside the view; the tail still points at the head if there is room for it.
+    const QRectF view = p.viewport();
+    r.moveTop(std::max(r.top(), view.top() + 2));
+    r.moveLeft(std::clamp(r.left(), view.left() + 2, std::max(view.left() + 2, view.right() - r.width() - 2)));
     QPainterPath path;
     path.addRoundedRect(r, 9, 9);
-    QPolygonF tail;
-    tail << QPointF(tip.x() - 7, r.bottom() - 1) << QPointF(tip.x() + 7, r.bottom() - 1)
-         << QPointF(tip.x() + 2, tip.y() - 2);
-    path.addPolygon(tail);
+    if (r.bottom() + 4 < tip.y()) {
+        QPolygonF tail;
+        const qreal x = std::clamp(tip.x(), r.left() + 12, r.right() - 12);
+        tail << QPointF(x - 7, r.bottom() - 1) << QPointF(x + 7, r.bottom() - 1)
+             << QPointF(tip.x() + 2, tip.y() - 2);
+        path.addPolygon(tail);
+    }
     path.setFillRule(Qt::WindingFill);
     p.setPen(QPen(QColor(40, 44, 52), 1.5));
     p.setBrush(QColor(255, 255, 250));

@@ -11,7 +11,8 @@ namespace mpml3d::viewport {
 namespace {
 
 constexpr float kObjectSize = 0.3f;
-const glm::vec3 kHeadMargin(0.15f, 0.05f, 0.15f), kHeadTop(0.15f, 0.15f, 0.15f);
+// Around the joints: the body's width, and room above the head for a label.
+const glm::vec3 kHeadMargin(0.15f, 0.05f, 0.15f), kHeadTop(0.15f, 0.3f, 0.15f);
 
 } // namespace
 
