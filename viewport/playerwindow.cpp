@@ -47,6 +47,14 @@ PlayerWindow::PlayerWindow(Loader load, QWidget *parent)
     m_subtitles = toggle(tr("Subtitles"), o.subtitles);
     m_bubbles = toggle(tr("Bubbles"), o.bubbles);
     m_status = toggle(tr("Tasks"), o.status);
+    show->addSeparator();
+    QAction *dq = show->addAction(tr("Dual quaternion"));
+    dq->setCheckable(true);
+    dq->setToolTip(tr("Dual quaternion skinning instead of linear blend skinning"));
+    connect(dq, &QAction::toggled, this, [this](bool on) {
+        m_view->setSkinning(on ? SceneRenderer::Skinning::DualQuaternion
+                               : SceneRenderer::Skinning::LinearBlend);
+    });
 
     connect(&m_timer, &QTimer::timeout, this, &PlayerWindow::tick);
     m_timer.start(16);

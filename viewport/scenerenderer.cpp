@@ -7,8 +7,10 @@
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
 #include <QOpenGLFramebufferObject>
+#include <QOpenGLFunctions>
 
 #include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
@@ -240,6 +242,9 @@ void SceneRenderer::render(const std::vector<CharacterDraw> &characters, const C
                        glm::value_ptr(viewProjection));
     glUniform3fv(m_characterProgram.uniformLocation("eye"), 1, glm::value_ptr(camera.eye));
     const int skinning = m_characterProgram.uniformLocation("skinning");
+    const int dualQuaternions = m_characterProgram.uniformLocation("dualQuaternions");
+    const bool dq = m_skinningMode == Skinning::DualQuaternion;
+    glUniform1i(m_characterProgram.uniformLocation("dualQuaternion"), dq ? 1 : 0);
     const int model = m_characterProgram.uniformLocation("model");
     const int color = m_characterProgram.uniformLocation("color");
     const int shininess = m_characterProgram.uniformLocation("shininess");
@@ -252,8 +257,23 @@ void SceneRenderer::render(const std::vector<CharacterDraw> &characters, const C
         }
         ++m_stats.drawn;
         glUniformMatrix4fv(model, 1, GL_FALSE, glm::value_ptr(c.model));
-        glUniformMatrix4fv(skinning, GLsizei(std::min<size_t>(c.skinning.size(), kMaxJoints)),
-                           GL_FALSE, glm::value_ptr(c.skinning.front()));
+        const auto joints = GLsizei(std::min<size_t>(c.skinning.size(), kMaxJoints));
+        if (dq) {
+            // Each skinning matrix is a rigid motion: rotation q, translation t; as a unit
+            // dual quaternion q + e (t q) / 2.
+            m_dualQuaternions.resize(size_t(joints) * 2);
+            for (GLsizei j = 0; j < joints; ++j) {
+                const glm::mat4 &m = c.skinning[size_t(j)];
+                const glm::quat q = glm::normalize(glm::quat_cast(glm::mat3(m)));
+                const glm::vec3 t(m[3]);
+                const glm::quat d = 0.5f * (glm::quat(0.0f, t.x, t.y, t.z) * q);
+                m_dualQuaternions[size_t(j) * 2] = glm::vec4(q.x, q.y, q.z, q.w);
+                m_dualQuaternions[size_t(j) * 2 + 1] = glm::vec4(d.x, d.y, d.z, d.w);
+            }
+            glUniform4fv(dualQuaternions, joints * 2, glm::value_ptr(m_dualQuaternions.front()));
+        } else {
+            glUniformMatrix4fv(skinning, joints, GL_FALSE, glm::value_ptr(c.skinning.front()));
+        }
         for (GpuMesh &m : upload(*c.character)) {
             if (!m.base.empty()) applyMorphs(m, c);
             glUniform4fv(color, 1, glm::value_ptr(m.color));
@@ -263,7 +283,9 @@ void SceneRenderer::render(const std::vector<CharacterDraw> &characters, const C
         }
     }
     const glm::mat4 identity(1.0f);
+    const glm::vec4 rest[2] = {glm::vec4(0, 0, 0, 1), glm::vec4(0.0f)};
     glUniformMatrix4fv(skinning, 1, GL_FALSE, glm::value_ptr(identity));
+    glUniform4fv(dualQuaternions, 2, glm::value_ptr(rest[0]));
     glUniform1f(shininess, 10);
     glBindVertexArray(m_cube.vao);
     for (const PropDraw &prop : props) {
@@ -346,6 +368,20 @@ bool OffscreenRenderer::create(QSize size, QString *error)
     m_resolved = std::make_unique<QOpenGLFramebufferObject>(size);
     m_renderer = std::make_unique<SceneRenderer>();
     return m_renderer->initialize(error);
+}
+
+void OffscreenRenderer::submit(const std::vector<CharacterDraw> &characters,
+                               const Camera &camera, const std::vector<PropDraw> &props)
+{
+    if (!m_renderer || !m_context->makeCurrent(m_surface.get())) return;
+    m_multisampled->bind();
+    m_renderer->render(characters, camera, m_size, props);
+    m_context->functions()->glFlush();
+}
+
+void OffscreenRenderer::finish()
+{
+    if (m_context && m_context->makeCurrent(m_surface.get())) m_context->functions()->glFinish();
 }
 
 QImage OffscreenRenderer::render(const std::vector<CharacterDraw> &characters, const Camera &camera,

@@ -79,6 +79,12 @@ public:
 
     static constexpr int kMaxJoints = 64;
 
+    /// How meshes follow the joints: linear blend skinning (the default) or dual
+    /// quaternion skinning, which keeps twisted forearms and bent elbows from thinning.
+    enum class Skinning { LinearBlend, DualQuaternion };
+    void setSkinning(Skinning s) { m_skinningMode = s; }
+    Skinning skinning() const { return m_skinningMode; }
+
 private:
     struct Vertex
     {
@@ -108,6 +114,8 @@ private:
 
     bool m_ready = false;
     Stats m_stats;
+    Skinning m_skinningMode = Skinning::LinearBlend;
+    std::vector<glm::vec4> m_dualQuaternions;
     QOpenGLShaderProgram m_characterProgram, m_floorProgram;
     GLuint m_floorVao = 0, m_floorVbo = 0;
     std::map<const formats::LoadedCharacter *, std::vector<GpuMesh>> m_meshes;
@@ -125,6 +133,16 @@ public:
     QImage render(const std::vector<CharacterDraw> &characters, const Camera &camera,
                   const std::vector<PropDraw> &props = {});
     QSize size() const { return m_size; }
+    void setSkinning(SceneRenderer::Skinning s)
+    {
+        if (m_renderer) m_renderer->setSkinning(s);
+    }
+    /// Draws into the framebuffer without waiting for the result: what a frame costs the
+    /// CPU up to the hand-over to the driver (render() also resolves and reads back).
+    void submit(const std::vector<CharacterDraw> &characters, const Camera &camera,
+                const std::vector<PropDraw> &props = {});
+    /// Waits until the GPU (or Mesa's rasterizer threads) finished what was submitted.
+    void finish();
     /// What the last frame drew (see SceneRenderer::stats).
     SceneRenderer::Stats stats() const { return m_renderer ? m_renderer->stats() : SceneRenderer::Stats{}; }
 

@@ -64,6 +64,12 @@ void ViewportWidget::setOverlays(const OverlayOptions &options)
     update();
 }
 
+void ViewportWidget::setSkinning(SceneRenderer::Skinning s)
+{
+    m_skinning = s;
+    update();
+}
+
 void ViewportWidget::setSelection(Selection *selection)
 {
     if (m_selection && m_selection != selection) disconnect(m_selection, nullptr, this, nullptr);
@@ -83,6 +89,7 @@ void ViewportWidget::paintGL()
     if (!m_renderer) return;
     const qreal ratio = devicePixelRatioF();
     const Camera camera = m_camera.camera();
+    m_renderer->setSkinning(m_skinning);
     m_renderer->render(m_scene.characters, camera,
                        QSize(int(width() * ratio), int(height() * ratio)), m_scene.props);
     QPainter painter(this);

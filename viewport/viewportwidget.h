@@ -41,6 +41,10 @@ public:
     /// The joint under the mouse (shown by name while the skeleton is on).
     JointRef hovered() const { return m_hovered; }
 
+    /// Linear blend (default) or dual quaternion skinning.
+    void setSkinning(SceneRenderer::Skinning s);
+    SceneRenderer::Skinning skinning() const { return m_skinning; }
+
     /// The last OpenGL problem (shader compilation), empty if none.
     QString error() const { return m_error; }
 
@@ -59,6 +63,7 @@ private:
     bool m_framed = false;
     OrbitCamera m_camera;
     OverlayOptions m_overlays;
+    SceneRenderer::Skinning m_skinning = SceneRenderer::Skinning::LinearBlend;
     Selection *m_selection = nullptr;
     JointRef m_hovered;
     QPointF m_last, m_pressed;

@@ -38,7 +38,7 @@ const char *const kUsage =
     "                                       inspect gesture catalogs and the animation\n"
     "                                       engine (mpml3d anim help)\n"
     "  render FILE (--at T1,T2 | --fps N --until S) --out DIR\n"
-    "         [--input IN] [--size WxH] [--overlays LIST]\n"
+    "         [--input IN] [--size WxH] [--overlays LIST] [--skinning lbs|dq]\n"
     "                                       frames of a presentation as PNG (OpenGL; with\n"
     "                                       no display it starts a private Xvfb)\n"
     "  play FILE [--input IN] [--speed S] [--overlays LIST]\n"

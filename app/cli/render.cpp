@@ -27,7 +27,7 @@ int fail(const QString &message, int code = 1)
 }
 
 const char *kUsage = "usage: mpml3d render FILE [--input IN] (--at T1,T2,... | --fps N --until S) "
-                     "--out DIR [--size WxH] [--overlays LIST]";
+                     "--out DIR [--size WxH] [--overlays LIST] [--skinning lbs|dq]";
 
 } // namespace
 
@@ -43,6 +43,7 @@ int render(int argc, char **argv)
     double fps = 0, until = -1;
     QSize size(640, 480);
     viewport::OverlayOptions overlays;
+    auto skinning = viewport::SceneRenderer::Skinning::LinearBlend;
     auto number = [](const QString &s, double *v) {
         bool ok = false;
         *v = s.toDouble(&ok);
@@ -74,6 +75,12 @@ int render(int argc, char **argv)
                 wh[0].toInt() > 8192 || wh[1].toInt() > 8192)
                 return fail("--size takes WIDTHxHEIGHT, e.g. 640x480", 2);
             size = QSize(wh[0].toInt(), wh[1].toInt());
+        } else if (a == u"--skinning" && more) {
+            const QString s = args[++i];
+            if (s != u"lbs" && s != u"dq")
+                return fail("--skinning takes lbs (linear blend) or dq (dual quaternion)", 2);
+            skinning = s == u"dq" ? viewport::SceneRenderer::Skinning::DualQuaternion
+                                  : viewport::SceneRenderer::Skinning::LinearBlend;
         } else if (a == u"--overlays" && more) {
             const auto o = viewport::parseOverlays(args[++i], &error);
             if (!o) return fail(error, 2);
@@ -98,6 +105,7 @@ int render(int argc, char **argv)
     if (!QDir().mkpath(out)) return fail("cannot create " + out);
     viewport::OffscreenRenderer renderer;
     if (!renderer.create(size, &error)) return fail(error);
+    renderer.setSkinning(skinning);
     p.start();
     // The camera is the script's, or frames everybody at the start; it stays, so that
     // frames compare.

@@ -1,11 +1,15 @@
-// The renderer's CPU cost per frame (pose upload, draw submission; Mesa's software
-// rasterizer finishes the frame before the timer stops, so the figures include it) for
-// 1, 4 and 16 characters. Run under Xvfb: xvfb-run -a bench_viewport.
+// The renderer's CPU cost per frame for 1, 4 and 16 characters, each in its own pose:
+//  - BM_SubmitFrame: pose upload (forward kinematics, skinning matrices, uniforms),
+//    culling and draw submission, up to the hand-over to the driver. With Mesa's llvmpipe
+//    the driver runs the vertex shaders (the skinning) on the calling thread, so this
+//    includes work a GPU would do; rasterization runs on Mesa's threads and is excluded.
+//  - BM_RenderFrame: the whole frame, rasterized, resolved and read back.
+// Run under Xvfb: xvfb-run -a bench_viewport.
 
-#include "player/player.h"
-#include "viewport/scenerenderer.h"
-
+#include "anim/channel.h"
+#include "anim/skeleton.h"
 #include "formats/characterloader.h"
+#include "viewport/scenerenderer.h"
 
 #include <benchmark/benchmark.h>
 
@@ -14,56 +18,106 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <chrono>
+
 using namespace mpml3d;
 
 namespace {
 
-void BM_RenderCharacters(benchmark::State &state)
+struct Crowd
 {
-    formats::FormatErrors errors;
-    auto loaded = formats::sharedCharacter(
-        QStringLiteral(MPML3D_SOURCE_DIR "/resources/characters/mannequin"), errors);
-    if (!loaded) {
-        state.SkipWithError("cannot load the mannequin");
-        return;
+    std::shared_ptr<const formats::LoadedCharacter> loaded;
+    std::vector<std::unique_ptr<anim::GestureChannel>> channels;
+    std::vector<viewport::CharacterDraw> draws;
+    viewport::Camera camera;
+    std::vector<glm::mat4> joints;
+
+    bool make(int n)
+    {
+        formats::FormatErrors errors;
+        loaded = formats::sharedCharacter(
+            QStringLiteral(MPML3D_SOURCE_DIR "/resources/characters/mannequin"), errors);
+        if (!loaded) return false;
+        const int side = int(std::ceil(std::sqrt(double(n))));
+        const char *gestures[] = {"wave", "beat", "point", "shrug"};
+        for (int i = 0; i < n; ++i) {
+            channels.push_back(std::make_unique<anim::GestureChannel>(loaded->character));
+            anim::GestureRequest r;
+            r.gesture = loaded->character->findGesture(gestures[i % 4]);
+            r.repeat = true;
+            channels.back()->play(r);
+            channels.back()->update(0.1f * float(i)); // out of step with each other
+            viewport::CharacterDraw d;
+            d.character = loaded;
+            d.model = glm::translate(glm::mat4(1.0f), glm::vec3(float(i % side) * 0.9f, 0,
+                                                                -float(i / side) * 0.9f));
+            d.centre = glm::vec3(d.model[3]) + glm::vec3(0, 0.9f, 0);
+            d.radius = 1.1f;
+            draws.push_back(std::move(d));
+        }
+        camera = viewport::Camera::framing(glm::vec3(-0.5f, 0, -0.9f * float(side)),
+                                           glm::vec3(0.9f * float(side), 1.8f, 0.5f),
+                                           320.0f / 240.0f);
+        return true;
     }
+
+    /// This frame's poses: each character's channel advances, then FK and skinning.
+    void pose()
+    {
+        for (size_t i = 0; i < draws.size(); ++i) {
+            channels[i]->update(1.0f / 60);
+            anim::localToModel(loaded->character->skeleton(), channels[i]->pose(), joints);
+            anim::skinningMatrices(joints, loaded->character->inverseBind(), draws[i].skinning);
+        }
+    }
+};
+
+void BM_SubmitFrame(benchmark::State &state)
+{
+    Crowd crowd;
     viewport::OffscreenRenderer renderer;
     QString error;
-    if (!renderer.create(QSize(320, 240), &error)) {
-        state.SkipWithError(qPrintable(error));
+    if (!crowd.make(int(state.range(0))) || !renderer.create(QSize(320, 240), &error)) {
+        state.SkipWithError("no character or no OpenGL context");
         return;
     }
-    const int n = int(state.range(0));
-    anim::GestureChannel channel(loaded->character);
-    anim::GestureRequest wave;
-    wave.gesture = loaded->character->findGesture("wave");
-    wave.repeat = true;
-    channel.play(wave);
-    std::vector<viewport::CharacterDraw> draws(static_cast<size_t>(n));
-    const int side = int(std::ceil(std::sqrt(double(n))));
-    for (int i = 0; i < n; ++i) {
-        draws[size_t(i)].character = loaded;
-        draws[size_t(i)].model = glm::translate(
-            glm::mat4(1.0f), glm::vec3(float(i % side) * 0.9f, 0, -float(i / side) * 0.9f));
-    }
-    const viewport::Camera camera =
-        viewport::Camera::framing(glm::vec3(-0.5f, 0, -0.9f * float(side)),
-                                  glm::vec3(0.9f * float(side), 1.8f, 0.5f), 320.0f / 240.0f);
-    std::vector<glm::mat4> joints;
     for (auto _ : state) {
-        // Each character's pose of this frame: FK and skinning matrices, then the draw.
-        channel.update(1.0f / 60);
-        anim::localToModel(loaded->character->skeleton(), channel.pose(), joints);
-        for (viewport::CharacterDraw &d : draws)
-            anim::skinningMatrices(joints, loaded->character->inverseBind(), d.skinning);
-        benchmark::DoNotOptimize(renderer.render(draws, camera).constBits());
+        crowd.pose(); // not timed: the engine's share, measured by bench_anim
+        const auto start = std::chrono::steady_clock::now();
+        renderer.submit(crowd.draws, crowd.camera);
+        const auto end = std::chrono::steady_clock::now();
+        renderer.finish(); // the rasterizer's share, not the CPU's submission
+        state.SetIterationTime(std::chrono::duration<double>(end - start).count());
     }
-    state.SetLabel(std::to_string(n) + " characters, 320x240, readback included");
+    state.SetLabel(std::to_string(state.range(0)) + " characters: uniforms, culling, draws");
+}
+
+void BM_RenderFrame(benchmark::State &state)
+{
+    Crowd crowd;
+    viewport::OffscreenRenderer renderer;
+    QString error;
+    if (!crowd.make(int(state.range(0))) || !renderer.create(QSize(320, 240), &error)) {
+        state.SkipWithError("no character or no OpenGL context");
+        return;
+    }
+    for (auto _ : state) {
+        crowd.pose();
+        benchmark::DoNotOptimize(renderer.render(crowd.draws, crowd.camera).constBits());
+    }
+    state.SetLabel(std::to_string(state.range(0)) +
+                   " characters, 320x240: poses, draws, rasterization, readback");
 }
 
 } // namespace
 
-BENCHMARK(BM_RenderCharacters)->Arg(1)->Arg(4)->Arg(16)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SubmitFrame)
+    ->Arg(1)
+    ->Arg(4)
+    ->Arg(16)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RenderFrame)->Arg(1)->Arg(4)->Arg(16)->Unit(benchmark::kMillisecond);
 
 int main(int argc, char **argv)
 {

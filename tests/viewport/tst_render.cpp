@@ -108,6 +108,54 @@ private slots:
         QVERIFY(frame.save(out.filePath(QStringLiteral("point.png"))));
     }
 
+    void dualQuaternionSkinningIsAnOption()
+    {
+        // At rest both skinnings give the same frame; while pointing they cover the same
+        // joints and differ a little around the bent ones.
+        const auto doc = load(script("<Action>yuki.gesture(\"shrug\")</Action>"));
+        QVERIFY(doc);
+        player::Player p(doc, player::Player::Options{});
+        p.start();
+        const QSize size(240, 320);
+        viewport::OffscreenRenderer renderer;
+        QString error;
+        QVERIFY2(renderer.create(size, &error), qPrintable(error));
+        viewport::PlayerScene scene = viewport::PlayerScene::of(p);
+        const viewport::Camera camera = scene.initialCamera(240.0f / 320.0f);
+        const QImage empty = renderer.render({}, camera);
+        auto both = [&](QImage &lbs, QImage &dq) {
+            renderer.setSkinning(viewport::SceneRenderer::Skinning::LinearBlend);
+            lbs = renderer.render(scene.characters, camera);
+            renderer.setSkinning(viewport::SceneRenderer::Skinning::DualQuaternion);
+            dq = renderer.render(scene.characters, camera);
+        };
+        QImage lbs, dq;
+        both(lbs, dq);
+        auto differ = [](const QImage &a, const QImage &b) {
+            int n = 0;
+            for (int y = 0; y < a.height(); ++y)
+                for (int x = 0; x < a.width(); ++x)
+                    n += qGray(a.pixel(x, y)) / 16 != qGray(b.pixel(x, y)) / 16;
+            return n;
+        };
+        QVERIFY2(differ(lbs, dq) < 20, qPrintable(QString::number(differ(lbs, dq))));
+        for (int f = 0; f < 50; ++f)
+            p.step();
+        scene = viewport::PlayerScene::of(p);
+        both(lbs, dq);
+        const int character = differ(lbs, empty), changed = differ(lbs, dq);
+        QVERIFY2(changed > 0 && changed < character / 10,
+                 qPrintable(QStringLiteral("%1 of %2").arg(changed).arg(character)));
+        const anim::Skeleton &s = scene.characters.front().character->character->skeleton();
+        for (const char *joint : {"hand_R", "hand_L", "forearm_L", "head"}) {
+            QVERIFY2(s.find(joint) >= 0, joint);
+            const auto at = viewport::project(camera, size,
+                                              scene.agents.front().joints[size_t(s.find(joint))]);
+            QVERIFY2(at && covered(dq, empty, at->toPoint()), joint);
+        }
+        qInfo("dual quaternion and linear blend differ in %d of %d pixels", changed, character);
+    }
+
     void theImageFollowsThePose()
     {
         // Rest pose and the stroke of a wave differ where the arm moved, hardly below the
