@@ -32,6 +32,7 @@ enable_testing()
 
 add_subdirectory(runtime)
 add_subdirectory(viewport)
+add_subdirectory(editor)
 add_subdirectory(app)
 add_subdirectory(tests)
 add_subdirectory(resources/generator)

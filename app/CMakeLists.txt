@@ -9,4 +9,4 @@ target_link_libraries(mpml3d PRIVATE mpml3d_app mpml3d::warnings)
 add_executable(mpml3d-studio studio/main.cpp)
 target_compile_definitions(mpml3d-studio PRIVATE
   MPML3D_DEFAULT_EXAMPLE="${PROJECT_SOURCE_DIR}/examples/yuki-and-ken.mpml3d")
-target_link_libraries(mpml3d-studio PRIVATE mpml3d_app mpml3d::warnings)
+target_link_libraries(mpml3d-studio PRIVATE mpml3d_app mpml3d::editor mpml3d::warnings)

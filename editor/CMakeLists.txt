@@ -1,0 +1,25 @@
+# The authoring views and the IDE's main window: Qt Widgets and QScintilla over the runtime
+# and the viewport.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets)
+find_path(QSCINTILLA_INCLUDE_DIR Qsci/qsciscintilla.h
+          PATHS /usr/include/x86_64-linux-gnu/qt6 /usr/include/qt6 REQUIRED)
+find_library(QSCINTILLA_LIBRARY NAMES qscintilla2_qt6 REQUIRED)
+
+add_library(mpml3d_editor STATIC
+  recovery.cpp recovery.h
+  livevalidator.cpp livevalidator.h
+  languageservice.cpp languageservice.h
+  scripteditor.cpp scripteditor.h
+  problemspane.cpp problemspane.h
+  eventlog.cpp eventlog.h
+  playback.cpp playback.h
+  mainwindow.cpp mainwindow.h
+)
+set_target_properties(mpml3d_editor PROPERTIES AUTOMOC ON)
+add_library(mpml3d::editor ALIAS mpml3d_editor)
+target_include_directories(mpml3d_editor PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(mpml3d_editor SYSTEM PUBLIC ${QSCINTILLA_INCLUDE_DIR})
+target_compile_definitions(mpml3d_editor PUBLIC QSCINTILLA_DLL
+                           PRIVATE MPML3D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(mpml3d_editor PUBLIC mpml3d::runtime mpml3d::viewport Qt6::Widgets
+                      ${QSCINTILLA_LIBRARY} PRIVATE mpml3d::warnings)

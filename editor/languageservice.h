@@ -1,0 +1,61 @@
+#pragma once
+
+#include <QList>
+#include <QString>
+
+#include <memory>
+
+namespace mpml3d {
+class Document;
+class ResourceLocator;
+} // namespace mpml3d
+
+namespace mpml3d::editor {
+
+/// One completion proposal.
+struct CompletionItem
+{
+    enum class Kind { Element, Attribute, Value, Entity, Command, Argument, Gesture, Name, State };
+    QString label;  ///< what the list shows and what is typed to filter it
+    QString insert; ///< what replaces the prefix (may differ: a command with parentheses)
+    QString detail; ///< a signature or a one-line doc
+    Kind kind = Kind::Value;
+};
+
+/// The proposals at a place in the text: they replace [begin, offset) (UTF-16 indices).
+struct Completion
+{
+    qsizetype begin = -1;
+    QString prefix;
+    QList<CompletionItem> items;
+    bool empty() const { return items.isEmpty(); }
+};
+
+/// What the editor knows of the language at a place in a script that may not even be
+/// well-formed while it is typed: completion and hover docs, from the language registry
+/// and the names the document declares (entities, tasks, perceptions, actions, states)
+/// and the gesture catalogs of its characters. The names come from `names`, the last
+/// document that was checked (it may be a few keystrokes old).
+class LanguageService
+{
+public:
+    explicit LanguageService(const ResourceLocator *resources = nullptr);
+
+    /// Completion at UTF-16 index `offset` of `text`: element names after '<' (those the
+    /// enclosing element allows), attribute names in a tag, attribute values (enums,
+    /// booleans, entity names, sync references in startOn/stopOn), and in command text
+    /// entity names, the commands of the entity's type with their signatures, gesture
+    /// names and adverbs from its catalog, gaze targets and state names.
+    Completion complete(const QString &text, qsizetype offset,
+                        const std::shared_ptr<const Document> &names) const;
+
+    /// The docs of what stands at `offset`: an element, an attribute or a command (with
+    /// its signature), a gesture of a catalog. Plain text; empty if nothing.
+    QString docsAt(const QString &text, qsizetype offset,
+                   const std::shared_ptr<const Document> &names) const;
+
+private:
+    const ResourceLocator *m_resources;
+};
+
+} // namespace mpml3d::editor

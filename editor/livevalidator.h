@@ -1,0 +1,77 @@
+#pragma once
+
+#include "mpml/validator.h"
+
+#include <QObject>
+#include <QTimer>
+
+#include <memory>
+#include <vector>
+
+namespace mpml3d {
+class ResourceLocator;
+}
+
+namespace mpml3d::editor {
+
+/// What the editor colours inside command text and event references.
+enum class TokenKind { Entity, Command, String, Number, Keyword, Reference };
+
+/// One coloured run, in UTF-8 byte offsets of the text that was checked.
+struct Token
+{
+    qsizetype begin = 0, end = 0;
+    TokenKind kind = TokenKind::Entity;
+};
+
+/// The outcome of checking one version of the text.
+struct Validation
+{
+    quint64 generation = 0;
+    QString text;              ///< the text that was checked
+    CheckResult result;        ///< its document and diagnostics
+    std::vector<Token> tokens; ///< command-text colouring
+};
+
+/// Validation while typing: schedule() restarts a short debounce; then the text is checked
+/// on a worker thread (parser, validator and colouring tokens), and finished() delivers the
+/// result on the GUI thread. A result for text that has changed since is dropped, so what
+/// arrives always belongs to the newest text the editor had when it was checked.
+class LiveValidator : public QObject
+{
+    Q_OBJECT
+
+public:
+    explicit LiveValidator(QObject *parent = nullptr);
+    ~LiveValidator() override;
+
+    void setDelay(int milliseconds) { m_timer.setInterval(milliseconds); }
+    void setFileName(const QString &name) { m_fileName = name; }
+    /// The text changed: check it after the delay (the latest text wins).
+    void schedule(const QString &text);
+    /// Checks now, without the delay.
+    void checkNow(const QString &text);
+    /// The generation of the newest scheduled text.
+    quint64 generation() const { return m_generation; }
+    /// Whether a check is waiting or running.
+    bool busy() const { return m_timer.isActive() || m_running > 0; }
+
+    /// The check itself, as the worker runs it (tests and benchmarks call it directly).
+    static Validation run(quint64 generation, const QString &text, const QString &fileName,
+                          const ResourceLocator *resources);
+
+Q_SIGNALS:
+    void finished(const std::shared_ptr<const mpml3d::editor::Validation> &validation);
+
+private:
+    void start();
+
+    QTimer m_timer;
+    QString m_pending, m_fileName;
+    quint64 m_generation = 0;
+    int m_running = 0;
+    std::shared_ptr<const ResourceLocator> m_resources;
+    std::shared_ptr<bool> m_alive;
+};
+
+} // namespace mpml3d::editor

@@ -1,0 +1,467 @@
+#include "mainwindow.h"
+
+#include "editor/eventlog.h"
+#include "editor/playback.h"
+#include "editor/problemspane.h"
+#include "editor/scripteditor.h"
+#include "mpml/validator.h"
+#include "viewport/playerscene.h"
+#include "viewport/selection.h"
+#include "viewport/viewportwidget.h"
+
+#include <QApplication>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDesktopServices>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTabWidget>
+#include <QToolBar>
+#include <QUrl>
+
+namespace mpml3d::editor {
+
+namespace {
+
+constexpr int kMaxRecent = 10;
+
+} // namespace
+
+MainWindow::MainWindow(const QString &recoveryFolder, QWidget *parent)
+    : QMainWindow(parent), m_recovery(recoveryFolder), m_tabs(new QTabWidget)
+{
+    setWindowTitle(tr("MPML3D Studio"));
+    m_tabs->setDocumentMode(true);
+    m_tabs->setTabsClosable(true);
+    m_tabs->setMovable(true);
+    setCentralWidget(m_tabs);
+    connect(m_tabs, &QTabWidget::tabCloseRequested, this, &MainWindow::closeTab);
+    connect(m_tabs, &QTabWidget::currentChanged, this, &MainWindow::currentChanged);
+    m_playback = new Playback(this);
+    buildDocks();
+    buildMenus();
+    m_playback->addObserver(m_eventLog);
+    // Runtime diagnostics (runaway loops, speech problems) go to their script lines.
+    m_diagnosticObserver = std::make_unique<FunctionObserver>([this](const player::TraceEvent &ev) {
+        if (ev.kind != u"diag" || !m_playing) return;
+        QString message;
+        for (const auto &[k, v] : ev.fields)
+            if (k == u"message") message = v.mid(1).chopped(1);
+        m_runtimeDiagnostics << qMakePair(EventModel::lineOf(ev), message);
+        m_playing->setRuntimeDiagnostics(m_runtimeDiagnostics);
+    });
+    m_playback->addObserver(m_diagnosticObserver.get());
+    connect(m_playback, &Playback::stepped, this, &MainWindow::showScene);
+    connect(m_playback, &Playback::runningChanged, this, &MainWindow::updatePlaybackUi);
+    connect(m_playback, &Playback::stopped, this, &MainWindow::updatePlaybackUi);
+    connect(m_playback, &Playback::finished, this,
+            [this] { statusBar()->showMessage(tr("The presentation has ended."), 5000); });
+    QSettings settings;
+    restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+    restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+    if (!settings.contains(QStringLiteral("window/geometry"))) {
+        resize(1400, 900);
+        resizeDocks({findChild<QDockWidget *>(QStringLiteral("viewport"))}, {560}, Qt::Horizontal);
+        resizeDocks({findChild<QDockWidget *>(QStringLiteral("problems"))}, {190}, Qt::Vertical);
+    }
+    refreshRecentMenu();
+    updatePlaybackUi();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildDocks()
+{
+    auto dock = [this](const QString &title, const QString &name, QWidget *w, Qt::DockWidgetArea area) {
+        auto *d = new QDockWidget(title, this);
+        d->setObjectName(name);
+        d->setWidget(w);
+        addDockWidget(area, d);
+        return d;
+    };
+    m_viewport = new viewport::ViewportWidget;
+    dock(tr("Viewport"), QStringLiteral("viewport"), m_viewport, Qt::RightDockWidgetArea);
+    m_problems = new ProblemsPane;
+    QDockWidget *problems = dock(tr("Problems"), QStringLiteral("problems"), m_problems, Qt::BottomDockWidgetArea);
+    m_eventLog = new EventLog;
+    QDockWidget *events = dock(tr("Event log"), QStringLiteral("events"), m_eventLog, Qt::BottomDockWidgetArea);
+    tabifyDockWidget(problems, events);
+    problems->raise();
+    connect(m_problems, &ProblemsPane::jumpTo, this, [this](qsizetype offset) {
+        if (ScriptEditor *e = currentEditor()) e->goToOffset(offset);
+    });
+    connect(m_problems, &ProblemsPane::fixRequested, this, [this](const Fix &fix) {
+        ScriptEditor *e = currentEditor();
+        if (e && !e->applyFix(fix))
+            statusBar()->showMessage(tr("The text changed since it was checked; try again in a moment."), 4000);
+    });
+    connect(m_eventLog, &EventLog::jumpToLine, this, &MainWindow::jumpToLine);
+}
+
+void MainWindow::buildMenus()
+{
+    QMenu *file = menuBar()->addMenu(tr("&File"));
+    file->addAction(tr("&New"), QKeySequence::New, this, [this] { newDocument(); });
+    file->addAction(tr("&Open..."), QKeySequence::Open, this, [this] {
+        const QString path = QFileDialog::getOpenFileName(
+            this, tr("Open"), QString(), tr("MPML3D files (*.mpml3d *.xml);;All files (*)"));
+        if (!path.isEmpty()) open(path);
+    });
+    m_recentMenu = file->addMenu(tr("Open &Recent"));
+    file->addAction(tr("&Save"), QKeySequence::Save, this, [this] { save(currentEditor()); });
+    file->addAction(tr("Save &As..."), QKeySequence::SaveAs, this, [this] {
+        if (ScriptEditor *e = currentEditor()) {
+            const QString path = QFileDialog::getSaveFileName(this, tr("Save As"), e->path());
+            if (!path.isEmpty()) saveAs(e, path);
+        }
+    });
+    file->addAction(tr("&Close"), QKeySequence::Close, this, [this] { closeTab(m_tabs->currentIndex()); });
+    file->addSeparator();
+    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+    QMenu *edit = menuBar()->addMenu(tr("&Edit"));
+    auto forward = [this](void (QsciScintilla::*fn)()) {
+        return [this, fn] {
+            if (ScriptEditor *e = currentEditor()) (e->*fn)();
+        };
+    };
+    edit->addAction(tr("&Undo"), QKeySequence::Undo, this, forward(&QsciScintilla::undo));
+    edit->addAction(tr("&Redo"), QKeySequence::Redo, this, forward(&QsciScintilla::redo));
+    edit->addSeparator();
+    edit->addAction(tr("Cu&t"), QKeySequence::Cut, this, forward(&QsciScintilla::cut));
+    edit->addAction(tr("&Copy"), QKeySequence::Copy, this, forward(&QsciScintilla::copy));
+    edit->addAction(tr("&Paste"), QKeySequence::Paste, this, forward(&QsciScintilla::paste));
+    edit->addAction(tr("Select &All"), QKeySequence::SelectAll, this, [this] {
+        if (ScriptEditor *e = currentEditor()) e->selectAll();
+    });
+    edit->addSeparator();
+    edit->addAction(tr("Complete"), QKeySequence(Qt::CTRL | Qt::Key_Space), this, [this] {
+        if (ScriptEditor *e = currentEditor()) e->complete();
+    });
+    for (QAction *a : edit->actions())
+        a->setShortcutContext(Qt::WidgetWithChildrenShortcut); // the editor handles its own keys
+
+    m_viewMenu = menuBar()->addMenu(tr("&View"));
+    for (QDockWidget *d : findChildren<QDockWidget *>())
+        m_viewMenu->addAction(d->toggleViewAction());
+
+    QMenu *run = menuBar()->addMenu(tr("&Run"));
+    QToolBar *bar = addToolBar(tr("Run"));
+    bar->setObjectName(QStringLiteral("run"));
+    m_playAction = run->addAction(tr("&Play"), QKeySequence(Qt::Key_F5), this, [this] {
+        if (m_playback->loaded() && !m_playback->running())
+            m_playback->play();
+        else if (m_playback->running())
+            m_playback->pause();
+        else
+            play();
+    });
+    m_stopAction = run->addAction(tr("&Stop"), QKeySequence(Qt::SHIFT | Qt::Key_F5), this,
+                                  [this] { m_playback->stop(); });
+    QAction *step = run->addAction(tr("S&tep"), QKeySequence(Qt::Key_F10), this, [this] {
+        if (!m_playback->loaded() && !play()) return;
+        m_playback->stepOnce();
+    });
+    QAction *restart = run->addAction(tr("&Restart"), QKeySequence(Qt::CTRL | Qt::Key_F5), this,
+                                      [this] { play(); });
+    bar->addAction(m_playAction);
+    bar->addAction(m_stopAction);
+    bar->addAction(step);
+    bar->addAction(restart);
+    m_speed = new QComboBox;
+    for (double s : {0.1, 0.25, 0.5, 1.0, 1.5, 2.0})
+        m_speed->addItem(QStringLiteral("%1\u00d7").arg(s), s);
+    m_speed->setCurrentIndex(3);
+    m_speed->setToolTip(tr("Playback speed (0.1\u00d7 is slow motion)"));
+    connect(m_speed, &QComboBox::currentIndexChanged, this,
+            [this](int i) { m_playback->setSpeed(m_speed->itemData(i).toDouble()); });
+    bar->addWidget(m_speed);
+    m_clock = new QLabel;
+    m_clock->setMinimumWidth(90);
+    bar->addWidget(m_clock);
+
+    QMenu *help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&Language Reference"), QKeySequence::HelpContents, this, [] {
+        QDesktopServices::openUrl(
+            QUrl::fromLocalFile(QStringLiteral(MPML3D_SOURCE_DIR "/resources/doc/language-reference.md")));
+    });
+    help->addAction(tr("&About MPML3D Studio"), this, [this] {
+        QMessageBox::about(this, tr("About MPML3D Studio"),
+                           tr("MPML3D Studio: write, play and debug MPML3D presentations and "
+                              "the gesture catalogs of their agents."));
+    });
+}
+
+ScriptEditor *MainWindow::newDocument()
+{
+    auto *e = new ScriptEditor(&m_recovery);
+    addEditor(e);
+    return e;
+}
+
+void MainWindow::addEditor(ScriptEditor *e)
+{
+    const int i = m_tabs->addTab(e, e->title());
+    m_tabs->setCurrentIndex(i);
+    connect(e, &ScriptEditor::titleChanged, this, [this, e] {
+        const int k = m_tabs->indexOf(e);
+        if (k >= 0) {
+            m_tabs->setTabText(k, e->title());
+            m_tabs->setTabToolTip(k, e->path());
+        }
+    });
+    connect(e, &ScriptEditor::validated, this, [this, e] {
+        if (e != currentEditor()) return;
+        showValidation();
+        if (!m_playback->loaded()) showStill();
+    });
+    connect(e, &ScriptEditor::changedOnDisk, this, [this, e] {
+        const bool reload = m_externalChange
+                                ? m_externalChange(e)
+                                : QMessageBox::question(
+                                      this, tr("File changed on disk"),
+                                      tr("%1 was changed by another program.\n\nReload it (your "
+                                         "edits here are lost) or keep the text in the editor?")
+                                          .arg(e->path()),
+                                      QMessageBox::StandardButtons(QMessageBox::Yes | QMessageBox::No),
+                                      QMessageBox::No) == QMessageBox::Yes;
+        QString error;
+        if (reload && !e->reload(&error)) QMessageBox::warning(this, tr("Reload"), error);
+        if (!reload) e->markUnsaved(); // the text here differs from the file now
+    });
+    e->setFocus();
+}
+
+bool MainWindow::open(const QString &path)
+{
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    for (int i = 0; i < m_tabs->count(); ++i)
+        if (editorAt(i)->path() == absolute) {
+            m_tabs->setCurrentIndex(i);
+            return true;
+        }
+    auto *e = new ScriptEditor(&m_recovery);
+    QString error;
+    if (!e->load(absolute, &error)) {
+        delete e;
+        statusBar()->showMessage(error, 8000);
+        QMessageBox::warning(this, tr("Open"), error);
+        return false;
+    }
+    addEditor(e);
+    updateRecent(absolute);
+    return true;
+}
+
+ScriptEditor *MainWindow::recover(const RecoveryStore::Entry &entry)
+{
+    ScriptEditor *e = nullptr;
+    for (int i = 0; i < m_tabs->count() && !e; ++i)
+        if (!entry.path.isEmpty() && editorAt(i)->path() == QFileInfo(entry.path).absoluteFilePath())
+            e = editorAt(i);
+    if (!e) {
+        e = new ScriptEditor(&m_recovery);
+        addEditor(e);
+    }
+    e->restore(entry.path, entry.text);
+    m_recovery.remove(entry.id); // the editor keeps it under its own id from now on
+    m_tabs->setCurrentWidget(e);
+    return e;
+}
+
+void MainWindow::offerRecovery()
+{
+    for (const RecoveryStore::Entry &entry : m_recovery.entries()) {
+        const QString name = entry.path.isEmpty() ? tr("an untitled document") : entry.path;
+        const auto answer = QMessageBox::question(
+            this, tr("Recover unsaved work"),
+            tr("MPML3D Studio ended without saving %1 (last autosave %2).\n\nRecover the unsaved "
+               "text? It opens as a modified document; the file itself is unchanged.")
+                .arg(name, QLocale().toString(entry.written.toLocalTime(), QLocale::ShortFormat)),
+            QMessageBox::StandardButtons(QMessageBox::Yes | QMessageBox::Discard), QMessageBox::Yes);
+        if (answer == QMessageBox::Yes)
+            recover(entry);
+        else
+            m_recovery.remove(entry.id);
+    }
+}
+
+ScriptEditor *MainWindow::currentEditor() const
+{
+    return qobject_cast<ScriptEditor *>(m_tabs->currentWidget());
+}
+
+int MainWindow::documentCount() const
+{
+    return m_tabs->count();
+}
+
+ScriptEditor *MainWindow::editorAt(int i) const
+{
+    return qobject_cast<ScriptEditor *>(m_tabs->widget(i));
+}
+
+bool MainWindow::save(ScriptEditor *e)
+{
+    if (!e) return false;
+    if (e->path().isEmpty()) {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Save As"), QStringLiteral("untitled.mpml3d"));
+        return !path.isEmpty() && saveAs(e, path);
+    }
+    QString error;
+    if (!e->save(&error)) {
+        QMessageBox::warning(this, tr("Save"), error + tr("\n\nThe file on disk is unchanged; your text is still here."));
+        return false;
+    }
+    statusBar()->showMessage(tr("Saved %1").arg(e->path()), 3000);
+    return true;
+}
+
+bool MainWindow::saveAs(ScriptEditor *e, const QString &path)
+{
+    QString error;
+    if (!e->saveAs(path, &error)) {
+        QMessageBox::warning(this, tr("Save As"), error + tr("\n\nYour text is still here."));
+        return false;
+    }
+    updateRecent(e->path());
+    return true;
+}
+
+bool MainWindow::closeTab(int index)
+{
+    ScriptEditor *e = editorAt(index);
+    if (!e) return false;
+    if (e->hasUnsavedChanges()) {
+        const auto answer = QMessageBox::question(
+            this, tr("Close"), tr("Save the changes to %1?").arg(e->title()),
+            QMessageBox::StandardButtons(QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel),
+            QMessageBox::Save);
+        if (answer == QMessageBox::Cancel) return false;
+        if (answer == QMessageBox::Save && !save(e)) return false;
+    }
+    if (e == m_playing) {
+        m_playback->stop();
+        m_playing = nullptr;
+    }
+    e->discardRecovery();
+    m_tabs->removeTab(index);
+    e->deleteLater();
+    return true;
+}
+
+void MainWindow::closeEvent(QCloseEvent *ev)
+{
+    while (m_tabs->count() > 0)
+        if (!closeTab(0)) {
+            ev->ignore();
+            return;
+        }
+    QSettings settings;
+    settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    settings.setValue(QStringLiteral("window/state"), saveState());
+    ev->accept();
+}
+
+void MainWindow::currentChanged()
+{
+    showValidation();
+    if (!m_playback->loaded()) showStill();
+    if (ScriptEditor *e = currentEditor())
+        setWindowTitle(tr("%1 - MPML3D Studio").arg(e->title()));
+}
+
+void MainWindow::showValidation()
+{
+    ScriptEditor *e = currentEditor();
+    const auto v = e ? e->validation() : nullptr;
+    m_problems->setDiagnostics(e ? e->path() : QString(), v ? v->result.diagnostics : Diagnostics{});
+}
+
+QStringList MainWindow::recentFiles() const
+{
+    return QSettings().value(QStringLiteral("recentFiles")).toStringList();
+}
+
+void MainWindow::updateRecent(const QString &path)
+{
+    QStringList recent = recentFiles();
+    recent.removeAll(path);
+    recent.prepend(path);
+    while (recent.size() > kMaxRecent)
+        recent.removeLast();
+    QSettings().setValue(QStringLiteral("recentFiles"), recent);
+    refreshRecentMenu();
+}
+
+void MainWindow::refreshRecentMenu()
+{
+    m_recentMenu->clear();
+    for (const QString &path : recentFiles())
+        m_recentMenu->addAction(path, this, [this, path] { open(path); });
+    m_recentMenu->setEnabled(!m_recentMenu->isEmpty());
+}
+
+bool MainWindow::play()
+{
+    ScriptEditor *e = currentEditor();
+    if (!e) return false;
+    // The text as it is now: a check of its own, so that unsaved edits play too.
+    const CheckResult r = checkText(e->text(), e->path());
+    if (hasErrors(r.diagnostics)) {
+        m_problems->setDiagnostics(e->path(), r.diagnostics);
+        if (auto *d = findChild<QDockWidget *>(QStringLiteral("problems"))) d->raise();
+        statusBar()->showMessage(tr("Fix the errors first: the presentation cannot play."), 6000);
+        return false;
+    }
+    m_eventLog->clear();
+    m_runtimeDiagnostics.clear();
+    e->setRuntimeDiagnostics({});
+    m_playing = e;
+    m_viewport->selection()->clear();
+    m_playback->load(r.document, nullptr, true);
+    return true;
+}
+
+void MainWindow::showStill()
+{
+    // While nothing plays, the viewport shows the scene as the current text sets it up.
+    ScriptEditor *e = currentEditor();
+    const auto v = e ? e->validation() : nullptr;
+    if (!v || hasErrors(v->result.diagnostics)) return;
+    const player::Player still(v->result.document, player::Player::Options{});
+    m_viewport->setScene(viewport::PlayerScene::of(still));
+}
+
+void MainWindow::showScene()
+{
+    player::Player *p = m_playback->player();
+    if (!p) return;
+    m_viewport->setScene(viewport::PlayerScene::of(*p));
+    m_clock->setText(QStringLiteral(" %1 s").arg(p->time(), 0, 'f', 2));
+}
+
+void MainWindow::updatePlaybackUi()
+{
+    m_playAction->setText(m_playback->running() ? tr("&Pause") : tr("&Play"));
+    m_stopAction->setEnabled(m_playback->loaded());
+    if (!m_playback->loaded()) m_clock->setText(tr(" stopped"));
+}
+
+void MainWindow::jumpToLine(int line)
+{
+    ScriptEditor *e = m_playing ? m_playing : currentEditor();
+    if (!e) return;
+    m_tabs->setCurrentWidget(e);
+    e->setCursorPosition(line - 1, 0);
+    e->ensureLineVisible(line - 1);
+    e->setFocus();
+}
+
+} // namespace mpml3d::editor

@@ -1,0 +1,108 @@
+#pragma once
+
+#include "editor/recovery.h"
+
+#include <QMainWindow>
+
+#include <functional>
+#include <memory>
+
+class QAction;
+class QComboBox;
+class QLabel;
+class QMenu;
+class QTabWidget;
+
+namespace mpml3d::player {
+class PlayerObserver;
+}
+namespace mpml3d::viewport {
+class ViewportWidget;
+}
+
+namespace mpml3d::editor {
+
+class EventLog;
+class Playback;
+class ProblemsPane;
+class ScriptEditor;
+
+/// The IDE's main window: documents in tabs in the centre; docks for the viewport, the
+/// problems, the event log (the graph, adverb space and curve plots dock here later); File,
+/// Edit, View, Run and Help menus. Layout and recent files are kept in QSettings.
+class MainWindow : public QMainWindow
+{
+    Q_OBJECT
+
+public:
+    /// `recoveryFolder` empty: the per-user one.
+    explicit MainWindow(const QString &recoveryFolder = {}, QWidget *parent = nullptr);
+    ~MainWindow() override;
+
+    /// Opens a file in a new tab (or shows its tab); false with a message on failure.
+    bool open(const QString &path);
+    ScriptEditor *newDocument();
+    ScriptEditor *currentEditor() const;
+    int documentCount() const;
+    ScriptEditor *editorAt(int i) const;
+
+    /// Unsaved text a crash left behind, and taking it back into a tab.
+    QList<RecoveryStore::Entry> pendingRecoveries() const { return m_recovery.entries(); }
+    ScriptEditor *recover(const RecoveryStore::Entry &entry);
+    /// Asks about each entry (at start); recovered ones open, declined ones are deleted.
+    void offerRecovery();
+
+    bool save(ScriptEditor *e);
+    bool saveAs(ScriptEditor *e, const QString &path);
+
+    /// What to do when a file changed on disk: true reloads, false keeps the editor's
+    /// text. By default the user is asked.
+    void setExternalChangeHandler(std::function<bool(ScriptEditor *)> handler)
+    {
+        m_externalChange = std::move(handler);
+    }
+
+    Playback *playback() const { return m_playback; }
+    viewport::ViewportWidget *viewport() const { return m_viewport; }
+    ProblemsPane *problems() const { return m_problems; }
+    EventLog *eventLog() const { return m_eventLog; }
+    QStringList recentFiles() const;
+
+    /// Plays the current document's text as it is now, unsaved edits included; false
+    /// (and the problems shown) if it has errors.
+    bool play();
+
+protected:
+    void closeEvent(QCloseEvent *e) override;
+
+private:
+    void buildMenus();
+    void buildDocks();
+    void addEditor(ScriptEditor *e);
+    bool closeTab(int index);
+    void currentChanged();
+    void showValidation();
+    void updateRecent(const QString &path);
+    void refreshRecentMenu();
+    void updatePlaybackUi();
+    void showScene();
+    void showStill();
+    void jumpToLine(int line);
+
+    RecoveryStore m_recovery;
+    QTabWidget *m_tabs;
+    viewport::ViewportWidget *m_viewport = nullptr;
+    ProblemsPane *m_problems = nullptr;
+    EventLog *m_eventLog = nullptr;
+    Playback *m_playback = nullptr;
+    ScriptEditor *m_playing = nullptr; ///< the document the run came from
+    QMenu *m_recentMenu = nullptr, *m_viewMenu = nullptr;
+    QAction *m_playAction = nullptr, *m_stopAction = nullptr;
+    QComboBox *m_speed = nullptr;
+    QLabel *m_clock = nullptr;
+    std::function<bool(ScriptEditor *)> m_externalChange;
+    std::unique_ptr<player::PlayerObserver> m_diagnosticObserver;
+    QList<QPair<int, QString>> m_runtimeDiagnostics;
+};
+
+} // namespace mpml3d::editor

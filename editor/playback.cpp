@@ -1,0 +1,102 @@
+#include "playback.h"
+
+#include <algorithm>
+
+namespace mpml3d::editor {
+
+Playback::Playback(QObject *parent) : QObject(parent)
+{
+    m_timer.setInterval(16);
+    connect(&m_timer, &QTimer::timeout, this, &Playback::tick);
+}
+
+Playback::~Playback() = default;
+
+void Playback::load(std::shared_ptr<const Document> document, const player::InputScript *input,
+                    bool running)
+{
+    stop();
+    player::Player::Options options;
+    m_player = std::make_unique<player::Player>(std::move(document), options);
+    m_player->addObserver(this);
+    if (input) m_player->setInput(*input);
+    m_finishedReported = false;
+    m_owed = 0;
+    m_player->start();
+    Q_EMIT started();
+    Q_EMIT stepped();
+    if (running) play();
+}
+
+void Playback::play()
+{
+    if (!m_player) return;
+    m_running = true;
+    m_wall.restart();
+    m_timer.start();
+    Q_EMIT runningChanged(true);
+}
+
+void Playback::pause()
+{
+    if (!m_running) return;
+    m_running = false;
+    m_timer.stop();
+    Q_EMIT runningChanged(false);
+}
+
+void Playback::stop()
+{
+    pause();
+    if (!m_player) return;
+    m_player.reset();
+    Q_EMIT stopped();
+}
+
+void Playback::stepOnce()
+{
+    pause();
+    if (!m_player) return;
+    m_player->step();
+    Q_EMIT stepped();
+}
+
+void Playback::setSpeed(double speed)
+{
+    m_speed = std::clamp(speed, 0.1, 2.0);
+}
+
+void Playback::event(const player::TraceEvent &e)
+{
+    for (player::PlayerObserver *o : m_observers)
+        o->event(e);
+}
+
+void Playback::tick()
+{
+    advance(double(m_wall.restart()) / 1000.0);
+}
+
+void Playback::advance(double seconds)
+{
+    if (!m_player) return;
+    m_owed += seconds * m_speed;
+    const double step = 1.0 / 60;
+    // At most a quarter second of catching up per call: a stalled GUI does not freeze in
+    // a burst of steps.
+    m_owed = std::min(m_owed, 0.25);
+    bool any = false;
+    while (m_owed >= step) {
+        m_player->step();
+        m_owed -= step;
+        any = true;
+    }
+    if (any) Q_EMIT stepped();
+    if (m_player->finished() && !m_finishedReported) {
+        m_finishedReported = true;
+        pause();
+        Q_EMIT finished();
+    }
+}
+
+} // namespace mpml3d::editor

@@ -1,0 +1,406 @@
+#include "scripteditor.h"
+
+#include "editor/languageservice.h"
+#include "editor/recovery.h"
+
+#include <Qsci/qscilexerxml.h>
+
+#include <QFile>
+#include <QFileInfo>
+#include <QFontDatabase>
+#include <QKeyEvent>
+#include <QSaveFile>
+#include <QToolTip>
+
+namespace mpml3d::editor {
+
+namespace {
+
+// Indicators (Scintilla numbers them 0..35; the lexer uses none of these).
+constexpr int kErrorIndicator = 8, kWarningIndicator = 9, kNoteIndicator = 10;
+constexpr int kTokenIndicator = 12; // + TokenKind: Entity .. Reference
+// Markers in the symbol margin.
+constexpr int kErrorMarker = 1, kWarningMarker = 2, kRuntimeMarker = 3;
+
+QColor tokenColor(TokenKind k)
+{
+    switch (k) {
+    case TokenKind::Entity: return QColor(0x00, 0x6d, 0x8f);
+    case TokenKind::Command: return QColor(0x7a, 0x2e, 0xb8);
+    case TokenKind::String: return QColor(0xa3, 0x4a, 0x00);
+    case TokenKind::Number: return QColor(0x1a, 0x7f, 0x37);
+    case TokenKind::Keyword: return QColor(0x00, 0x45, 0xb5);
+    case TokenKind::Reference: return QColor(0x8f, 0x00, 0x5e);
+    }
+    return Qt::black;
+}
+
+const LanguageService &languageService()
+{
+    static const LanguageService service;
+    return service;
+}
+
+/// UTF-16 index of a UTF-8 byte offset of `text`.
+qsizetype utf16Index(const QString &text, qsizetype byteOffset)
+{
+    qsizetype bytes = 0;
+    for (qsizetype i = 0; i < text.size(); ++i) {
+        if (bytes >= byteOffset) return i;
+        const char16_t c = text[i].unicode();
+        if (QChar::isHighSurrogate(c) && i + 1 < text.size()) {
+            bytes += 4;
+            ++i;
+        } else {
+            bytes += c < 0x80 ? 1 : c < 0x800 ? 2 : 3;
+        }
+    }
+    return text.size();
+}
+
+} // namespace
+
+ScriptEditor::ScriptEditor(RecoveryStore *recovery, QWidget *parent)
+    : QsciScintilla(parent), m_recovery(recovery), m_recoveryId(RecoveryStore::newId())
+{
+    setUtf8(true);
+    m_lexer = new QsciLexerXML(this);
+    const QFont mono = QFontDatabase::systemFont(QFontDatabase::FixedFont);
+    m_lexer->setDefaultFont(mono);
+    m_lexer->setFont(mono);
+    m_lexer->setFoldCompact(false);
+    setLexer(m_lexer);
+    setFolding(QsciScintilla::BoxedTreeFoldStyle, 2);
+    setMarginType(0, QsciScintilla::NumberMargin);
+    setMarginWidth(0, QStringLiteral("00000"));
+    setMarginType(1, QsciScintilla::SymbolMargin);
+    setMarginWidth(1, 16);
+    setMarginMarkerMask(1, (1 << kErrorMarker) | (1 << kWarningMarker) | (1 << kRuntimeMarker));
+    markerDefine(QsciScintilla::Circle, kErrorMarker);
+    setMarkerBackgroundColor(QColor(0xd3, 0x2f, 0x2f), kErrorMarker);
+    setMarkerForegroundColor(QColor(0x8b, 0x00, 0x00), kErrorMarker);
+    markerDefine(QsciScintilla::Circle, kWarningMarker);
+    setMarkerBackgroundColor(QColor(0xf0, 0xa0, 0x00), kWarningMarker);
+    setMarkerForegroundColor(QColor(0x99, 0x66, 0x00), kWarningMarker);
+    markerDefine(QsciScintilla::RightTriangle, kRuntimeMarker);
+    setMarkerBackgroundColor(QColor(0xc0, 0x30, 0xc0), kRuntimeMarker);
+    indicatorDefine(QsciScintilla::SquiggleLowIndicator, kErrorIndicator);
+    setIndicatorForegroundColor(QColor(0xe0, 0x20, 0x20), kErrorIndicator);
+    indicatorDefine(QsciScintilla::SquiggleLowIndicator, kWarningIndicator);
+    setIndicatorForegroundColor(QColor(0xd0, 0x90, 0x00), kWarningIndicator);
+    indicatorDefine(QsciScintilla::DotsIndicator, kNoteIndicator);
+    setIndicatorForegroundColor(QColor(0x60, 0x60, 0x60), kNoteIndicator);
+    for (int k = 0; k <= int(TokenKind::Reference); ++k) {
+        indicatorDefine(QsciScintilla::TextColorIndicator, kTokenIndicator + k);
+        setIndicatorForegroundColor(tokenColor(TokenKind(k)), kTokenIndicator + k);
+    }
+    setAnnotationDisplay(QsciScintilla::AnnotationBoxed);
+    setAutoIndent(true);
+    setIndentationsUseTabs(false);
+    setIndentationWidth(2);
+    setTabWidth(2);
+    setBraceMatching(QsciScintilla::SloppyBraceMatch);
+    setCaretLineVisible(true);
+    setCaretLineBackgroundColor(QColor(0xf4, 0xf6, 0xfa));
+    setWrapMode(QsciScintilla::WrapNone);
+    SendScintilla(SCI_SETMOUSEDWELLTIME, 500);
+
+    m_autosave.setSingleShot(true);
+    m_autosave.setInterval(2000); // well within the 15 s promised
+    connect(&m_autosave, &QTimer::timeout, this, &ScriptEditor::autosaveNow);
+    connect(this, &QsciScintilla::textChanged, this, &ScriptEditor::onTextChanged);
+    connect(this, &QsciScintilla::modificationChanged, this, &ScriptEditor::titleChanged);
+    connect(&m_validator, &LiveValidator::finished, this, &ScriptEditor::showValidation);
+    connect(this, &QsciScintillaBase::SCN_DWELLSTART, this, [this](int position, int x, int y) {
+        if (position < 0) return;
+        const QString tip = hoverText(position);
+        if (!tip.isEmpty()) QToolTip::showText(mapToGlobal(QPoint(x, y + 12)), tip, this);
+    });
+    connect(this, &QsciScintillaBase::SCN_DWELLEND, this, [] { QToolTip::hideText(); });
+    connect(this, &QsciScintilla::userListActivated, this,
+            [this](int, const QString &item) { insertCompletion(item); });
+    connect(&m_watcher, &QFileSystemWatcher::fileChanged, this, [this](const QString &) {
+        QFile f(m_path);
+        const QByteArray now = f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+        watch(); // an atomic replace drops the watch
+        if (QFileInfo::exists(m_path) && now != m_diskBytes) Q_EMIT changedOnDisk();
+    });
+}
+
+ScriptEditor::~ScriptEditor() = default;
+
+QByteArray ScriptEditor::currentBytes() const
+{
+    return text().toUtf8();
+}
+
+bool ScriptEditor::load(const QString &path, QString *error)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) {
+        if (error) *error = QStringLiteral("%1: %2").arg(path, f.errorString());
+        return false;
+    }
+    m_diskBytes = f.readAll();
+    m_path = QFileInfo(path).absoluteFilePath();
+    m_loading = true;
+    setText(QString::fromUtf8(m_diskBytes));
+    m_loading = false;
+    setModified(false);
+    m_diverged = false;
+    SendScintilla(SCI_EMPTYUNDOBUFFER);
+    m_validator.setFileName(m_path);
+    m_validator.checkNow(text());
+    watch();
+    Q_EMIT titleChanged();
+    return true;
+}
+
+bool ScriptEditor::reload(QString *error)
+{
+    const int line = SendScintilla(SCI_LINEFROMPOSITION, SendScintilla(SCI_GETCURRENTPOS));
+    if (!load(m_path, error)) return false;
+    setCursorPosition(line, 0);
+    m_recovery->remove(m_recoveryId);
+    return true;
+}
+
+void ScriptEditor::restore(const QString &path, const QString &recovered)
+{
+    if (!path.isEmpty()) {
+        QString ignored;
+        if (!load(path, &ignored)) {
+            m_path = path; // the file is gone: saving writes it anew
+            m_diskBytes.clear();
+        }
+    }
+    setText(recovered);
+    m_diverged = true; // unsaved, even where the recovered text equals the file
+    m_validator.setFileName(m_path);
+    m_validator.checkNow(text());
+    autosaveNow();
+    Q_EMIT titleChanged();
+}
+
+bool ScriptEditor::writeFile(const QString &path, QString *error)
+{
+    const QByteArray bytes = currentBytes();
+    QSaveFile f(path);
+    if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size() || !f.commit()) {
+        if (error) *error = QStringLiteral("cannot save %1: %2").arg(path, f.errorString());
+        return false; // QSaveFile left the old file as it was
+    }
+    m_diskBytes = bytes;
+    return true;
+}
+
+bool ScriptEditor::save(QString *error)
+{
+    if (m_path.isEmpty()) {
+        if (error) *error = QStringLiteral("the document has no file yet: use Save As");
+        return false;
+    }
+    return saveAs(m_path, error);
+}
+
+bool ScriptEditor::saveAs(const QString &path, QString *error)
+{
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    if (!writeFile(absolute, error)) return false;
+    const bool renamed = absolute != m_path;
+    m_path = absolute;
+    setModified(false);
+    m_diverged = false;
+    m_recovery->remove(m_recoveryId);
+    watch();
+    if (renamed) {
+        m_validator.setFileName(m_path);
+        m_validator.checkNow(text());
+    }
+    Q_EMIT titleChanged();
+    return true;
+}
+
+void ScriptEditor::watch()
+{
+    if (!m_watcher.files().isEmpty()) m_watcher.removePaths(m_watcher.files());
+    if (!m_path.isEmpty() && QFileInfo::exists(m_path)) m_watcher.addPath(m_path);
+}
+
+QString ScriptEditor::title() const
+{
+    const QString name = m_path.isEmpty() ? QStringLiteral("untitled.mpml3d") : QFileInfo(m_path).fileName();
+    return hasUnsavedChanges() ? name + u'*' : name;
+}
+
+void ScriptEditor::markUnsaved()
+{
+    m_diverged = true;
+    autosaveNow();
+    Q_EMIT titleChanged();
+}
+
+bool ScriptEditor::isCatalog() const
+{
+    const QString head = text().left(400);
+    return head.contains(QStringLiteral("<Gestures")) || m_path.endsWith(QStringLiteral("gestures.xml"));
+}
+
+void ScriptEditor::onTextChanged()
+{
+    if (m_loading) return;
+    m_validator.schedule(text());
+    if (hasUnsavedChanges()) m_autosave.start();
+}
+
+void ScriptEditor::autosaveNow()
+{
+    m_autosave.stop();
+    if (!hasUnsavedChanges()) return;
+    QString error;
+    if (!m_recovery->write(m_recoveryId, m_path, text(), &error))
+        qWarning("autosave failed: %s", qPrintable(error));
+}
+
+void ScriptEditor::discardRecovery()
+{
+    m_autosave.stop();
+    m_recovery->remove(m_recoveryId);
+}
+
+bool ScriptEditor::validationCurrent() const
+{
+    return m_validation && m_validation->generation == m_validator.generation() && !m_validator.busy();
+}
+
+void ScriptEditor::showValidation(const std::shared_ptr<const Validation> &v)
+{
+    m_validation = v;
+    const int length = int(SendScintilla(SCI_GETLENGTH));
+    for (int ind = kErrorIndicator; ind <= kTokenIndicator + int(TokenKind::Reference); ++ind) {
+        SendScintilla(SCI_SETINDICATORCURRENT, ind);
+        SendScintilla(SCI_INDICATORCLEARRANGE, 0, length);
+    }
+    markerDeleteAll(kErrorMarker);
+    markerDeleteAll(kWarningMarker);
+    for (const Token &t : v->tokens) {
+        SendScintilla(SCI_SETINDICATORCURRENT, kTokenIndicator + int(t.kind));
+        SendScintilla(SCI_INDICATORFILLRANGE, t.begin, t.end - t.begin);
+    }
+    for (const Diagnostic &d : v->result.diagnostics) {
+        const int indicator = d.severity == Severity::Error     ? kErrorIndicator
+                              : d.severity == Severity::Warning ? kWarningIndicator
+                                                                : kNoteIndicator;
+        qsizetype begin = d.range.start.offset, end = d.range.end.offset;
+        if (begin < 0) continue;
+        if (end <= begin) end = begin + 1; // an empty range still shows a mark
+        SendScintilla(SCI_SETINDICATORCURRENT, indicator);
+        SendScintilla(SCI_INDICATORFILLRANGE, begin, std::min<qsizetype>(end, length) - begin);
+        if (d.severity != Severity::Note)
+            markerAdd(d.range.start.line - 1, d.severity == Severity::Error ? kErrorMarker : kWarningMarker);
+    }
+    Q_EMIT validated(v);
+}
+
+void ScriptEditor::setRuntimeDiagnostics(const QList<QPair<int, QString>> &lineMessages)
+{
+    markerDeleteAll(kRuntimeMarker);
+    clearAnnotations();
+    QMap<int, QStringList> byLine;
+    for (const auto &[line, message] : lineMessages)
+        if (line > 0) byLine[line - 1] << message;
+    for (auto it = byLine.cbegin(); it != byLine.cend(); ++it) {
+        markerAdd(it.key(), kRuntimeMarker);
+        annotate(it.key(), QStringLiteral("while playing: ") + it.value().join(u'\n'), 0);
+    }
+}
+
+void ScriptEditor::goToOffset(qsizetype byteOffset)
+{
+    SendScintilla(SCI_GOTOPOS, static_cast<unsigned long>(byteOffset));
+    SendScintilla(SCI_SCROLLCARET);
+    setFocus();
+}
+
+bool ScriptEditor::applyFix(const Fix &fix)
+{
+    if (!m_validation || !validationCurrent()) return false; // offsets of another text
+    QList<TextEdit> edits = fix.edits;
+    std::sort(edits.begin(), edits.end(), [](const TextEdit &a, const TextEdit &b) {
+        return a.range.start.offset > b.range.start.offset; // back to front
+    });
+    beginUndoAction();
+    for (const TextEdit &e : edits) {
+        SendScintilla(SCI_SETTARGETRANGE, e.range.start.offset, e.range.end.offset);
+        const QByteArray bytes = e.newText.toUtf8();
+        SendScintilla(SCI_REPLACETARGET, bytes.size(), bytes.constData());
+    }
+    endUndoAction();
+    return true;
+}
+
+QString ScriptEditor::hoverText(qsizetype byteOffset) const
+{
+    QStringList parts;
+    if (m_validation)
+        for (const Diagnostic &d : m_validation->result.diagnostics) {
+            const qsizetype b = d.range.start.offset, e = std::max(d.range.end.offset, b + 1);
+            if (byteOffset >= b && byteOffset < e)
+                parts << QStringLiteral("%1: %2 [%3]").arg(severityName(d.severity), d.message, d.code);
+        }
+    const QString t = text();
+    const QString docs = languageService().docsAt(
+        t, utf16Index(t, byteOffset), m_validation ? m_validation->result.document : nullptr);
+    if (!docs.isEmpty()) parts << docs;
+    return parts.join(QStringLiteral("\n\n"));
+}
+
+void ScriptEditor::complete()
+{
+    const QString t = text();
+    const qsizetype cursor = utf16Index(t, SendScintilla(SCI_GETCURRENTPOS));
+    const Completion c = languageService().complete(
+        t, cursor, m_validation ? m_validation->result.document : nullptr);
+    if (c.empty()) return;
+    m_completionBegin = c.begin;
+    m_completionInserts.clear();
+    m_completionLabels.clear();
+    for (const CompletionItem &i : c.items) {
+        m_completionLabels << i.label;
+        m_completionInserts << i.insert;
+    }
+    // Scintilla filters the list by what is typed after the prefix's start.
+    SendScintilla(SCI_AUTOCSETSEPARATOR, '\n');
+    SendScintilla(SCI_AUTOCSETIGNORECASE, true);
+    SendScintilla(SCI_AUTOCSETAUTOHIDE, true);
+    showUserList(1, m_completionLabels);
+}
+
+void ScriptEditor::insertCompletion(const QString &item)
+{
+    if (m_completionBegin < 0) return;
+    const qsizetype k = m_completionLabels.indexOf(item);
+    const QString insert = k >= 0 ? m_completionInserts[k] : item;
+    // Replace from the prefix's start (a byte offset) to the cursor.
+    const qsizetype begin = text().left(m_completionBegin).toUtf8().size();
+    const qsizetype cursor = SendScintilla(SCI_GETCURRENTPOS);
+    SendScintilla(SCI_SETTARGETRANGE, begin, cursor);
+    const QByteArray bytes = insert.toUtf8();
+    SendScintilla(SCI_REPLACETARGET, bytes.size(), bytes.constData());
+    SendScintilla(SCI_GOTOPOS, static_cast<unsigned long>(begin + bytes.size()));
+    m_completionBegin = -1;
+}
+
+void ScriptEditor::keyPressEvent(QKeyEvent *e)
+{
+    if (e->key() == Qt::Key_Space && e->modifiers() & Qt::ControlModifier) {
+        complete();
+        return;
+    }
+    QsciScintilla::keyPressEvent(e);
+    const QString typed = e->text();
+    if (typed == u"<" || typed == u"." || typed == u"(" || typed == u"\"" || typed == u",")
+        complete();
+}
+
+} // namespace mpml3d::editor

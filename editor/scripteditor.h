@@ -1,0 +1,113 @@
+#pragma once
+
+#include "editor/livevalidator.h"
+
+#include <Qsci/qsciscintilla.h>
+
+#include <QFileSystemWatcher>
+#include <QTimer>
+
+#include <memory>
+
+class QsciLexerXML;
+
+namespace mpml3d::editor {
+
+class RecoveryStore;
+
+/// One open document: an MPML3D script (or a gesture catalog, any XML) in a QScintilla
+/// editor with XML highlighting, colouring inside command text, folding, validation while
+/// typing (squiggles, gutter markers, hover text), completion and hover docs. The file
+/// behind it is written atomically (QSaveFile: a failed save leaves the old file as it
+/// was); unsaved text goes to the recovery store a moment after each edit; a change of the
+/// file by another program is reported by changedOnDisk().
+class ScriptEditor : public QsciScintilla
+{
+    Q_OBJECT
+
+public:
+    explicit ScriptEditor(RecoveryStore *recovery, QWidget *parent = nullptr);
+    ~ScriptEditor() override;
+
+    /// Reads a file; false with the reason in `error`.
+    bool load(const QString &path, QString *error);
+    /// Writes the text to path() (or `path`, which becomes the document's); false with the
+    /// reason in `error`, and the file on disk is as it was.
+    bool save(QString *error);
+    bool saveAs(const QString &path, QString *error);
+    /// Re-reads the file from disk (after changedOnDisk, if the user chooses so).
+    bool reload(QString *error);
+    QString path() const { return m_path; }
+    /// Whether the text differs from the file: edited since the last save, or kept when
+    /// the file changed on disk.
+    bool hasUnsavedChanges() const { return isModified() || m_diverged; }
+    /// The text no longer matches the file (the user kept it over a change on disk).
+    void markUnsaved();
+    /// The name shown on the tab: the file name, `*` when modified.
+    QString title() const;
+    /// Whether this is a gesture catalog (gestures XML) rather than a presentation.
+    bool isCatalog() const;
+
+    /// Sets the text as unsaved edits over `path` (recovering after a crash).
+    void restore(const QString &path, const QString &text);
+    /// The recovery entry of this document; removed when it is saved or closed on purpose.
+    QString recoveryId() const { return m_recoveryId; }
+    /// Writes the recovery entry now if there are unsaved edits.
+    void autosaveNow();
+    /// Forgets the recovery entry (the user closed the document without saving).
+    void discardRecovery();
+
+    /// The newest validation (of the current text or one being checked).
+    std::shared_ptr<const Validation> validation() const { return m_validation; }
+    /// Whether the diagnostics shown belong to the current text.
+    bool validationCurrent() const;
+    LiveValidator &validator() { return m_validator; }
+
+    /// Moves the cursor to a UTF-8 byte offset and shows it.
+    void goToOffset(qsizetype byteOffset);
+    /// Applies a fix (its edits, in UTF-8 byte offsets of the validated text).
+    bool applyFix(const Fix &fix);
+
+    /// Opens completion at the cursor (Ctrl+Space; also after '<', '.', '(' and quotes).
+    void complete();
+    /// The proposals complete() showed last (labels), and picks one as a click would.
+    QStringList completionLabels() const { return m_completionLabels; }
+    void chooseCompletion(const QString &label) { insertCompletion(label); }
+    /// What hovering at a UTF-8 byte offset shows: a diagnostic's message or the docs of
+    /// the name there (empty if nothing).
+    QString hoverText(qsizetype byteOffset) const;
+
+    /// Diagnostics from running the presentation (e.g. a runaway loop), by 1-based line.
+    void setRuntimeDiagnostics(const QList<QPair<int, QString>> &lineMessages);
+
+Q_SIGNALS:
+    void validated(const std::shared_ptr<const mpml3d::editor::Validation> &validation);
+    void changedOnDisk();
+    void titleChanged();
+
+protected:
+    void keyPressEvent(QKeyEvent *e) override;
+
+private:
+    void onTextChanged();
+    void showValidation(const std::shared_ptr<const Validation> &v);
+    void watch();
+    QByteArray currentBytes() const;
+    bool writeFile(const QString &path, QString *error);
+    void insertCompletion(const QString &item);
+
+    RecoveryStore *m_recovery;
+    QString m_path, m_recoveryId;
+    QByteArray m_diskBytes; ///< what the file held when we last read or wrote it
+    QsciLexerXML *m_lexer = nullptr;
+    LiveValidator m_validator;
+    std::shared_ptr<const Validation> m_validation;
+    QTimer m_autosave;
+    QFileSystemWatcher m_watcher;
+    bool m_loading = false;
+    bool m_diverged = false;
+    qsizetype m_completionBegin = -1; ///< UTF-16 index the chosen completion replaces from
+    QStringList m_completionLabels, m_completionInserts;
+};
+
+} // namespace mpml3d::editor

@@ -1,0 +1,403 @@
+// The IDE: live validation, completion, documents that never lose work, playback. Under
+// Xvfb. The crash test runs this binary a second time as the IDE that gets killed.
+#include "editor/eventlog.h"
+#include "editor/languageservice.h"
+#include "editor/mainwindow.h"
+#include "editor/playback.h"
+#include "editor/problemspane.h"
+#include "editor/scripteditor.h"
+#include "mpml/validator.h"
+#include "viewport/viewportwidget.h"
+
+#include <QApplication>
+#include <QProcess>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <csignal>
+#include <cstdio>
+#include <sys/resource.h>
+
+using namespace mpml3d;
+using namespace mpml3d::editor;
+
+namespace {
+
+const QString kExample = QStringLiteral(MPML3D_SOURCE_DIR "/examples/yuki-and-ken.mpml3d");
+
+QString readAll(const QString &path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? QString::fromUtf8(f.readAll()) : QString();
+}
+
+bool writeAll(const QString &path, const QByteArray &bytes)
+{
+    QFile f(path);
+    return f.open(QIODevice::WriteOnly) && f.write(bytes) == bytes.size();
+}
+
+/// A copy of an example in a temporary folder (the tests edit and save it).
+QString copyOf(const QTemporaryDir &dir, const QString &example = kExample)
+{
+    const QString path = dir.filePath(QFileInfo(example).fileName());
+    QFile::copy(example, path);
+    QFile(path).setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner);
+    return path;
+}
+
+/// The byte offset in the editor of the first occurrence of `needle`.
+qsizetype byteOffsetOf(const QString &text, const QString &needle)
+{
+    const qsizetype i = text.indexOf(needle);
+    return i < 0 ? -1 : text.left(i).toUtf8().size();
+}
+
+QStringList labels(const Completion &c)
+{
+    QStringList out;
+    for (const CompletionItem &i : c.items)
+        out << i.label;
+    return out;
+}
+
+/// The child process of the crash test: opens FILE, types TEXT at its end, waits until
+/// the autosave wrote it, says "ready" and runs until it is killed.
+int childEdit(int argc, char **argv)
+{
+    QApplication app(argc, argv);
+    QStandardPaths::setTestModeEnabled(true);
+    MainWindow w(QString::fromLocal8Bit(argv[3]));
+    w.show();
+    if (!w.open(QString::fromLocal8Bit(argv[2]))) return 3;
+    ScriptEditor *e = w.currentEditor();
+    e->setCursorPosition(e->lines() - 1, 0);
+    QTest::keyClicks(e, QString::fromUtf8(argv[4]));
+    QElapsedTimer t;
+    t.start();
+    while (w.pendingRecoveries().isEmpty() && t.elapsed() < 15000)
+        QTest::qWait(50);
+    std::printf("%s after %lld ms\n", w.pendingRecoveries().isEmpty() ? "late" : "ready",
+                static_cast<long long>(t.elapsed()));
+    std::fflush(stdout);
+    return app.exec();
+}
+
+} // namespace
+
+class TestEditor : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+    void typingAnErrorShowsItsDiagnostic()
+    {
+        RecoveryStore recovery(m_dir.filePath(QStringLiteral("r1")));
+        ScriptEditor e(&recovery);
+        QString error;
+        QVERIFY2(e.load(kExample, &error), qPrintable(error));
+        QTRY_VERIFY(e.validationCurrent());
+        QVERIFY(!hasErrors(e.validation()->result.diagnostics));
+        // Type a typo into a command name: "speak" becomes "speek".
+        const qsizetype at = byteOffsetOf(e.text(), QStringLiteral("speak(\"Now"));
+        QVERIFY(at > 0);
+        e.SendScintilla(QsciScintilla::SCI_GOTOPOS, static_cast<unsigned long>(at + 3));
+        QTest::keyClick(&e, Qt::Key_Delete);
+        QTest::keyClicks(&e, QStringLiteral("e"));
+        QVERIFY(e.text().contains(QStringLiteral("yuki.speek(")));
+        QTRY_VERIFY(e.validationCurrent());
+        const Diagnostics &d = e.validation()->result.diagnostics;
+        const auto it = std::find_if(d.begin(), d.end(),
+                                     [](const Diagnostic &x) { return x.code == u"unknown-command"; });
+        QVERIFY2(it != d.end(), qPrintable(formatDiagnosticsText({}, d)));
+        QCOMPARE(it->range.start.offset, at);
+        QCOMPARE(it->range.end.offset, at + 5);
+        QVERIFY(it->message.contains(QStringLiteral("speak")));
+        // A squiggle over the word, a marker in the gutter, the message on hover.
+        constexpr int kErrorIndicator = 8;
+        QCOMPARE(e.SendScintilla(QsciScintilla::SCI_INDICATORVALUEAT, kErrorIndicator, at + 2), 1L);
+        QCOMPARE(e.SendScintilla(QsciScintilla::SCI_INDICATORVALUEAT, kErrorIndicator, at + 6), 0L);
+        QVERIFY(e.markersAtLine(it->range.start.line - 1) & (1 << 1));
+        QVERIFY(e.hoverText(at + 1).contains(QStringLiteral("unknown-command")));
+        // Undo takes the error away again.
+        e.undo();
+        e.undo();
+        QTRY_VERIFY(e.validationCurrent() && !hasErrors(e.validation()->result.diagnostics));
+        QCOMPARE(e.SendScintilla(QsciScintilla::SCI_INDICATORVALUEAT, kErrorIndicator, at + 2), 0L);
+    }
+
+    void problemsPaneJumpsAndFixes()
+    {
+        MainWindow w(m_dir.filePath(QStringLiteral("r2")));
+        QTemporaryDir dir;
+        const QString path = copyOf(dir);
+        QVERIFY(w.open(path));
+        ScriptEditor *e = w.currentEditor();
+        // Typographic quotes pasted from the web: the fix replaces them.
+        const qsizetype at = byteOffsetOf(e->text(), QStringLiteral("\"Hmm."));
+        e->SendScintilla(QsciScintilla::SCI_SETTARGETRANGE, at, at + 1);
+        e->SendScintilla(QsciScintilla::SCI_REPLACETARGET, 3, "\xe2\x80\x9c");
+        QTRY_VERIFY(e->validationCurrent() && w.problems()->count() > 0);
+        e->SendScintilla(QsciScintilla::SCI_GOTOPOS, 0UL);
+        w.problems()->activate(0);
+        QCOMPARE(e->SendScintilla(QsciScintilla::SCI_GETCURRENTPOS), long(at));
+        const auto &d = e->validation()->result.diagnostics.front();
+        QVERIFY2(d.fix.has_value(), qPrintable(d.message));
+        QVERIFY(e->applyFix(*d.fix));
+        QVERIFY(!e->text().contains(QChar(0x201c)));
+        QTRY_VERIFY(e->validationCurrent() && w.problems()->count() == 0);
+        e->discardRecovery();
+        e->setModified(false);
+    }
+
+    void completionOffersWhatTheLanguageAllows()
+    {
+        const QString text = readAll(kExample);
+        const CheckResult r = checkText(text, kExample);
+        const LanguageService service;
+        auto at = [&](const QString &marker, const QString &insert) {
+            // The text with `insert` typed right after `marker`, completed at its end.
+            QString t = text;
+            const qsizetype i = t.indexOf(marker) + marker.size();
+            t.insert(i, insert);
+            return service.complete(t, i + insert.size(), r.document);
+        };
+        // The commands of a human, with signatures; the scene's are its own.
+        const Completion human = at(QStringLiteral("<Action>"), QStringLiteral(" yuki."));
+        for (const char *c : {"speak", "gesture", "posture", "gaze", "stopGaze", "write",
+                              "stopGesture", "setStateParameter", "wait"})
+            QVERIFY2(labels(human).contains(QLatin1String(c)), c);
+        QVERIFY(!labels(human).contains(QStringLiteral("startTask")));
+        QCOMPARE(human.items.front().kind, CompletionItem::Kind::Command);
+        QVERIFY(human.items.front().detail.contains(u'('));
+        QVERIFY(labels(at(QStringLiteral("<Action>"), QStringLiteral(" scene."))).contains(QStringLiteral("startTask")));
+        // A prefix filters: "ge" offers gesture only.
+        QCOMPARE(labels(at(QStringLiteral("<Action>"), QStringLiteral(" yuki.ge"))), QStringList{QStringLiteral("gesture")});
+        // Entity names at the start of command text.
+        const Completion entities = at(QStringLiteral("<Action>"), QStringLiteral(" k"));
+        QCOMPARE(labels(entities), QStringList{QStringLiteral("ken")});
+        QCOMPARE(entities.items.front().insert, QStringLiteral("ken."));
+        // Gesture names from the character's catalog, then its adverbs.
+        const QStringList gestures = labels(at(QStringLiteral("<Action>"), QStringLiteral(" yuki.gesture(\"")));
+        for (const char *g : {"beat", "wave", "point", "invite", "shrug", "nod"})
+            QVERIFY2(gestures.contains(QLatin1String(g)), g);
+        const QStringList adverbs =
+            labels(at(QStringLiteral("<Action>"), QStringLiteral(" yuki.gesture(\"point\", ")));
+        QVERIFY(adverbs.contains(QStringLiteral("direction")) && adverbs.contains(QStringLiteral("height")));
+        QVERIFY(adverbs.contains(QStringLiteral("variant")) && adverbs.contains(QStringLiteral("interrupt")));
+        // Gaze targets: the other entities and the viewer.
+        const QStringList targets = labels(at(QStringLiteral("<Action>"), QStringLiteral(" yuki.gaze(")));
+        QVERIFY(targets.contains(QStringLiteral("ken")) && targets.contains(QStringLiteral("camera")));
+        // Elements the enclosing element allows; attributes not yet given; values.
+        const QStringList inBody = labels(at(QStringLiteral("<Body startImmediately=\"intro\">"), QStringLiteral("<")));
+        QVERIFY(inBody.contains(QStringLiteral("Task")) && inBody.contains(QStringLiteral("Perception")));
+        QVERIFY(!inBody.contains(QStringLiteral("Entity")));
+        const QStringList taskAttributes =
+            labels(at(QStringLiteral("<Body startImmediately=\"intro\">"), QStringLiteral("<Task name=\"x\" ")));
+        QVERIFY(taskAttributes.contains(QStringLiteral("priority")) && taskAttributes.contains(QStringLiteral("startOn")));
+        QVERIFY(!taskAttributes.contains(QStringLiteral("name")));
+        const QStringList startOn =
+            labels(at(QStringLiteral("<Body startImmediately=\"intro\">"), QStringLiteral("<Task name=\"x\" startOn=\"")));
+        QVERIFY(startOn.contains(QStringLiteral("yukiSaysTomorrow")));
+        QVERIFY(startOn.contains(QStringLiteral("intro.end")));
+        QVERIFY(startOn.contains(QStringLiteral("yukisQuestion.begin")));
+        QVERIFY(labels(at(QStringLiteral("<Body startImmediately=\"intro\">"),
+                          QStringLiteral("<Task name=\"x\" resume=\"")))
+                    .contains(QStringLiteral("restart")));
+        // Hover docs for a command.
+        const qsizetype speak = text.indexOf(QStringLiteral("speak(")) + 2;
+        QVERIFY(service.docsAt(text, speak, r.document).startsWith(QStringLiteral("speak(")));
+
+        // In the editor: the list opens after the dot and the chosen item is inserted.
+        RecoveryStore recovery(m_dir.filePath(QStringLiteral("r3")));
+        ScriptEditor e(&recovery);
+        e.setText(text);
+        QTRY_VERIFY(e.validationCurrent());
+        const qsizetype line = byteOffsetOf(e.text(), QStringLiteral("<Action> ken.gaze(yuki)"));
+        e.SendScintilla(QsciScintilla::SCI_GOTOPOS, static_cast<unsigned long>(line + 9));
+        QTest::keyClicks(&e, QStringLiteral("yuki."));
+        QVERIFY(e.completionLabels().contains(QStringLiteral("speak")));
+        e.chooseCompletion(QStringLiteral("speak"));
+        QVERIFY(e.text().contains(QStringLiteral("<Action> yuki.speak(ken.gaze(yuki)")));
+        e.discardRecovery();
+    }
+
+    void aFailingSaveLeavesTheOldFileIntact()
+    {
+        QTemporaryDir dir;
+        const QString path = copyOf(dir);
+        const QString before = readAll(path);
+        RecoveryStore recovery(m_dir.filePath(QStringLiteral("r4")));
+        ScriptEditor e(&recovery);
+        QString error;
+        QVERIFY(e.load(path, &error));
+        // A long edit, and a file size limit the new text exceeds: the write fails midway
+        // (this works for root too, who may write into read-only folders).
+        e.append(QString(64 * 1024, u' ') + QStringLiteral("<!-- edit -->\n"));
+        QVERIFY(e.isModified());
+        const QString edited = e.text();
+        rlimit old{};
+        getrlimit(RLIMIT_FSIZE, &old);
+        std::signal(SIGXFSZ, SIG_IGN);
+        rlimit small = old;
+        small.rlim_cur = 16 * 1024;
+        QCOMPARE(setrlimit(RLIMIT_FSIZE, &small), 0);
+        const bool saved = e.save(&error);
+        setrlimit(RLIMIT_FSIZE, &old);
+        QVERIFY(!saved);
+        QVERIFY2(error.contains(QStringLiteral("cannot save")), qPrintable(error));
+        QCOMPARE(readAll(path), before);      // the old file, untouched
+        QCOMPARE(e.text(), edited);           // the edit, still there
+        QVERIFY(e.isModified());
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files).size(), qsizetype(1)); // no temporary left
+        // Without the limit the same save goes through.
+        QVERIFY2(e.save(&error), qPrintable(error));
+        QCOMPARE(readAll(path), edited);
+        QVERIFY(!e.isModified());
+    }
+
+    void killedWithUnsavedTextTheNextStartRecoversIt()
+    {
+        QTemporaryDir dir;
+        const QString path = copyOf(dir);
+        const QString before = readAll(path);
+        const QString recoveryDir = dir.filePath(QStringLiteral("recovery"));
+        const QString typed = QStringLiteral("<!-- typed, never saved -->");
+        QProcess child;
+        child.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+        child.start(QCoreApplication::applicationFilePath(),
+                    {QStringLiteral("--child-edit"), path, recoveryDir, typed});
+        QVERIFY(child.waitForStarted());
+        QByteArray said;
+        QElapsedTimer t;
+        t.start();
+        while (!said.contains('\n') && t.elapsed() < 30000)
+            if (child.waitForReadyRead(1000)) said += child.readAllStandardOutput();
+        QVERIFY2(said.startsWith("ready"), said.constData());
+        child.kill(); // SIGKILL: nothing gets to clean up
+        QVERIFY(child.waitForFinished());
+        QCOMPARE(child.exitStatus(), QProcess::CrashExit);
+        QCOMPARE(readAll(path), before); // never saved
+
+        MainWindow w(recoveryDir);
+        const QList<RecoveryStore::Entry> pending = w.pendingRecoveries();
+        QCOMPARE(pending.size(), qsizetype(1));
+        QCOMPARE(pending.front().path, QFileInfo(path).absoluteFilePath());
+        ScriptEditor *e = w.recover(pending.front());
+        QVERIFY(e->text().contains(typed));
+        QCOMPARE(e->text().size(), before.size() + typed.size());
+        QVERIFY(e->hasUnsavedChanges());
+        QCOMPARE(e->path(), QFileInfo(path).absoluteFilePath());
+        // Saving it ends the recovery.
+        QString error;
+        QVERIFY(e->save(&error));
+        QVERIFY(readAll(path).contains(typed));
+        QVERIFY(w.pendingRecoveries().isEmpty());
+    }
+
+    void aFileChangedOnDiskIsNoticed()
+    {
+        QTemporaryDir dir;
+        const QString path = copyOf(dir);
+        MainWindow w(m_dir.filePath(QStringLiteral("r5")));
+        int asked = 0;
+        bool reload = true;
+        w.setExternalChangeHandler([&](ScriptEditor *) {
+            ++asked;
+            return reload;
+        });
+        QVERIFY(w.open(path));
+        ScriptEditor *e = w.currentEditor();
+        const QByteArray changed = readAll(path).replace(QStringLiteral("Yuki and Ken"), QStringLiteral("Changed")).toUtf8();
+        QVERIFY(writeAll(path, changed));
+        QTRY_COMPARE(asked, 1);
+        QVERIFY(e->text().contains(QStringLiteral("<Title>Changed</Title>")));
+        QVERIFY(!e->isModified());
+        // Keep: the editor's text stays and counts as unsaved.
+        reload = false;
+        QVERIFY(writeAll(path, QByteArray(changed).replace("Changed", "Again")));
+        QTRY_COMPARE(asked, 2);
+        QVERIFY(e->text().contains(QStringLiteral("<Title>Changed</Title>")));
+        QVERIFY(e->hasUnsavedChanges());
+        // Our own save is not a change by another program.
+        QString error;
+        QVERIFY(e->save(&error));
+        QTest::qWait(300);
+        QCOMPARE(asked, 2);
+    }
+
+    void playingAnExampleReachesItsEnd()
+    {
+        QTemporaryDir dir;
+        MainWindow w(m_dir.filePath(QStringLiteral("r6")));
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(w.open(copyOf(dir)));
+        ScriptEditor *e = w.currentEditor();
+        // An unsaved edit plays too: ken says something else.
+        e->setText(e->text().replace(QStringLiteral("Hmm. I am not sure yet."), QStringLiteral("Perhaps tomorrow then.")));
+        QSignalSpy finished(w.playback(), &Playback::finished);
+        QVERIFY(w.play());
+        w.playback()->pause(); // the test drives the clock
+        for (int i = 0; i < 400 && finished.isEmpty(); ++i)
+            w.playback()->advance(0.25);
+        QCOMPARE(finished.size(), 1);
+        QVERIFY(w.playback()->time() > 5);
+        const EventModel *log = w.eventLog()->model();
+        QVERIFY(log->rowCount() > 50);
+        bool said = false, ended = false;
+        for (int i = 0; i < log->rowCount(); ++i) {
+            const player::TraceEvent &ev = log->at(i);
+            said = said || ev.toJsonLine().contains(QStringLiteral("\"word\":\"Perhaps\""));
+            ended = ended || (ev.kind == u"task.end" && ev.toJsonLine().contains(QStringLiteral("\"intro\"")));
+        }
+        QVERIFY(said);
+        QVERIFY(ended);
+        // The viewport shows both agents; the log filters and jumps to the source line.
+        QCOMPARE(w.viewport()->scene().agents.size(), size_t(2));
+        w.eventLog()->setFilter(QStringLiteral("Perhaps"));
+        QVERIFY(w.eventLog()->shownCount() >= 1);
+        // A click on an event with a source line (the word's subaction) shows the line.
+        bool jumped = false;
+        for (int row = 0; row < w.eventLog()->shownCount() && !jumped; ++row) {
+            e->setCursorPosition(0, 0);
+            w.eventLog()->activate(row);
+            int line = 0, index = 0;
+            e->getCursorPosition(&line, &index);
+            jumped = e->text(line).contains(QStringLiteral("Perhaps tomorrow then."));
+        }
+        QVERIFY(jumped);
+        w.grab().save(QStringLiteral(MPML3D_BUILD_DIR "/ide-played.png"));
+        e->discardRecovery();
+        e->setModified(false);
+    }
+
+    void aScriptWithErrorsDoesNotPlay()
+    {
+        MainWindow w(m_dir.filePath(QStringLiteral("r7")));
+        ScriptEditor *e = w.newDocument();
+        e->setText(QStringLiteral("<MPML3D><Head><Entities><Entity type=\"human\" name=\"a\"/></Entities></Head>"
+                                  "<Body><Task name=\"t\"><Action>a.speek(\"x\")</Action></Task></Body></MPML3D>"));
+        QVERIFY(!w.play());
+        QVERIFY(!w.playback()->loaded());
+        QVERIFY(w.problems()->count() >= 1);
+        e->discardRecovery();
+        e->setModified(false);
+    }
+
+private:
+    QTemporaryDir m_dir;
+};
+
+int main(int argc, char **argv)
+{
+    if (argc == 5 && qstrcmp(argv[1], "--child-edit") == 0) return childEdit(argc, argv);
+    QApplication app(argc, argv);
+    TestEditor t;
+    return QTest::qExec(&t, argc, argv);
+}
+#include "tst_editor.moc"
