@@ -57,6 +57,9 @@ public:
     /// Forgets the recovery entry (the user closed the document without saving).
     void discardRecovery();
 
+    /// Shows a validation's squiggles, markers and colouring (what arrives from the
+    /// validator; public for the benchmark of the GUI thread's share).
+    void showValidation(const std::shared_ptr<const Validation> &v);
     /// The newest validation (of the current text or one being checked).
     std::shared_ptr<const Validation> validation() const { return m_validation; }
     /// Whether the diagnostics shown belong to the current text.
@@ -90,7 +93,6 @@ protected:
 
 private:
     void onTextChanged();
-    void showValidation(const std::shared_ptr<const Validation> &v);
     void watch();
     QByteArray currentBytes() const;
     bool writeFile(const QString &path, QString *error);

@@ -23,3 +23,8 @@ target_compile_definitions(bench_viewport PRIVATE MPML3D_SOURCE_DIR="${PROJECT_S
 find_program(XVFB_RUN xvfb-run REQUIRED)
 add_test(NAME bench_viewport_smoke COMMAND ${XVFB_RUN} -a $<TARGET_FILE:bench_viewport> --benchmark_min_time=0.01)
 set_tests_properties(bench_viewport_smoke PROPERTIES LABELS bench)
+
+add_executable(bench_editor bench_editor.cpp)
+target_link_libraries(bench_editor PRIVATE mpml3d::editor benchmark::benchmark mpml3d::warnings)
+add_test(NAME bench_editor_smoke COMMAND ${XVFB_RUN} -a $<TARGET_FILE:bench_editor> --benchmark_min_time=0.01)
+set_tests_properties(bench_editor_smoke PROPERTIES LABELS bench)
