@@ -14,6 +14,9 @@ add_library(mpml3d_editor STATIC
   eventlog.cpp eventlog.h
   playback.cpp playback.h
   mainwindow.cpp mainwindow.h
+  stateinspector.cpp stateinspector.h
+  inputpanel.cpp inputpanel.h
+  gesturetrigger.cpp gesturetrigger.h
 )
 set_target_properties(mpml3d_editor PROPERTIES AUTOMOC ON)
 add_library(mpml3d::editor ALIAS mpml3d_editor)

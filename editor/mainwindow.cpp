@@ -1,10 +1,14 @@
 #include "mainwindow.h"
 
 #include "editor/eventlog.h"
+#include "editor/gesturetrigger.h"
+#include "editor/inputpanel.h"
+#include "editor/stateinspector.h"
 #include "editor/playback.h"
 #include "editor/problemspane.h"
 #include "editor/scripteditor.h"
 #include "mpml/validator.h"
+#include "player/inputscript.h"
 #include "viewport/playerscene.h"
 #include "viewport/selection.h"
 #include "viewport/viewportwidget.h"
@@ -60,6 +64,11 @@ MainWindow::MainWindow(const QString &recoveryFolder, QWidget *parent)
     connect(m_playback, &Playback::stepped, this, &MainWindow::showScene);
     connect(m_playback, &Playback::runningChanged, this, &MainWindow::updatePlaybackUi);
     connect(m_playback, &Playback::stopped, this, &MainWindow::updatePlaybackUi);
+    connect(m_playback, &Playback::stopped, this, [this] {
+        m_inspector->setPlayer(nullptr);
+        m_input->setPresentation(nullptr, nullptr);
+        m_trigger->setPlayer(nullptr);
+    });
     connect(m_playback, &Playback::finished, this,
             [this] { statusBar()->showMessage(tr("The presentation has ended."), 5000); });
     QSettings settings;
@@ -93,6 +102,20 @@ void MainWindow::buildDocks()
     QDockWidget *events = dock(tr("Event log"), QStringLiteral("events"), m_eventLog, Qt::BottomDockWidgetArea);
     tabifyDockWidget(problems, events);
     problems->raise();
+    m_inspector = new StateInspector;
+    QDockWidget *inspector = dock(tr("States"), QStringLiteral("states"), m_inspector, Qt::RightDockWidgetArea);
+    m_input = new InputPanel;
+    QDockWidget *input = dock(tr("User input"), QStringLiteral("input"), m_input, Qt::RightDockWidgetArea);
+    m_trigger = new GestureTrigger(m_playback);
+    QDockWidget *trigger = dock(tr("Gesture Trigger"), QStringLiteral("trigger"), m_trigger, Qt::RightDockWidgetArea);
+    tabifyDockWidget(inspector, input);
+    tabifyDockWidget(input, trigger);
+    input->raise();
+    connect(m_inspector, &StateInspector::edited, m_input, &InputPanel::note);
+    connect(m_input, &InputPanel::replayRequested, this, [this](const QString &file) { play(file); });
+    connect(m_viewport->selection(), &viewport::Selection::changed, this, [this](const viewport::JointRef &r) {
+        if (!r.agent.isEmpty()) m_trigger->selectAgent(r.agent);
+    });
     connect(m_problems, &ProblemsPane::jumpTo, this, [this](qsizetype offset) {
         if (ScriptEditor *e = currentEditor()) e->goToOffset(offset);
     });
@@ -408,7 +431,7 @@ void MainWindow::refreshRecentMenu()
     m_recentMenu->setEnabled(!m_recentMenu->isEmpty());
 }
 
-bool MainWindow::play()
+bool MainWindow::play(const QString &inputFile)
 {
     ScriptEditor *e = currentEditor();
     if (!e) return false;
@@ -420,12 +443,24 @@ bool MainWindow::play()
         statusBar()->showMessage(tr("Fix the errors first: the presentation cannot play."), 6000);
         return false;
     }
+    player::InputScript input;
+    if (!inputFile.isEmpty()) {
+        Diagnostics d;
+        if (!player::InputScript::loadChecked(inputFile, *r.document, input, d)) {
+            m_problems->setDiagnostics(inputFile, d);
+            statusBar()->showMessage(tr("The input file has errors."), 6000);
+            return false;
+        }
+    }
     m_eventLog->clear();
     m_runtimeDiagnostics.clear();
     e->setRuntimeDiagnostics({});
     m_playing = e;
     m_viewport->selection()->clear();
-    m_playback->load(r.document, nullptr, true);
+    m_playback->load(r.document, inputFile.isEmpty() ? nullptr : &input, true);
+    m_inspector->setPlayer(m_playback->player());
+    m_input->setPresentation(r.document, m_playback->player());
+    m_trigger->setPlayer(m_playback->player());
     return true;
 }
 
@@ -445,6 +480,7 @@ void MainWindow::showScene()
     if (!p) return;
     m_viewport->setScene(viewport::PlayerScene::of(*p));
     m_clock->setText(QStringLiteral(" %1 s").arg(p->time(), 0, 'f', 2));
+    m_inspector->refresh();
 }
 
 void MainWindow::updatePlaybackUi()

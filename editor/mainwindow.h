@@ -23,6 +23,9 @@ class ViewportWidget;
 namespace mpml3d::editor {
 
 class EventLog;
+class GestureTrigger;
+class InputPanel;
+class StateInspector;
 class Playback;
 class ProblemsPane;
 class ScriptEditor;
@@ -66,11 +69,14 @@ public:
     viewport::ViewportWidget *viewport() const { return m_viewport; }
     ProblemsPane *problems() const { return m_problems; }
     EventLog *eventLog() const { return m_eventLog; }
+    StateInspector *inspector() const { return m_inspector; }
+    InputPanel *inputPanel() const { return m_input; }
+    GestureTrigger *gestureTrigger() const { return m_trigger; }
     QStringList recentFiles() const;
 
     /// Plays the current document's text as it is now, unsaved edits included; false
     /// (and the problems shown) if it has errors.
-    bool play();
+    bool play(const QString &inputFile = {});
 
 protected:
     void closeEvent(QCloseEvent *e) override;
@@ -94,6 +100,9 @@ private:
     viewport::ViewportWidget *m_viewport = nullptr;
     ProblemsPane *m_problems = nullptr;
     EventLog *m_eventLog = nullptr;
+    StateInspector *m_inspector = nullptr;
+    InputPanel *m_input = nullptr;
+    GestureTrigger *m_trigger = nullptr;
     Playback *m_playback = nullptr;
     ScriptEditor *m_playing = nullptr; ///< the document the run came from
     QMenu *m_recentMenu = nullptr, *m_viewMenu = nullptr;

@@ -74,7 +74,9 @@ void Playback::event(const player::TraceEvent &e)
 
 void Playback::tick()
 {
-    advance(double(m_wall.restart()) / 1000.0);
+    // At most a quarter second of catching up per tick: a stalled GUI does not freeze in
+    // a burst of steps afterwards.
+    advance(std::min(double(m_wall.restart()) / 1000.0, 0.25 / m_speed));
 }
 
 void Playback::advance(double seconds)
@@ -82,9 +84,6 @@ void Playback::advance(double seconds)
     if (!m_player) return;
     m_owed += seconds * m_speed;
     const double step = 1.0 / 60;
-    // At most a quarter second of catching up per call: a stalled GUI does not freeze in
-    // a burst of steps.
-    m_owed = std::min(m_owed, 0.25);
     bool any = false;
     while (m_owed >= step) {
         m_player->step();

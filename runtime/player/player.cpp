@@ -25,6 +25,24 @@ void Player::setInput(const InputScript &input)
     m_nextInput = 0;
 }
 
+void Player::inject(InputEvent e)
+{
+    e.time = std::max(e.time, m_time);
+    auto at = std::upper_bound(m_input.begin() + qsizetype(m_nextInput), m_input.end(), e.time,
+                               [](double t, const InputEvent &x) { return t < x.time; });
+    m_input.insert(at, std::move(e));
+}
+
+bool Player::fire(const QString &perception)
+{
+    for (int p = 0; p < m_perceptions->count(); ++p)
+        if (m_perceptions->name(p) == perception) {
+            react([this, p] { firePerception(p); });
+            return true;
+        }
+    return false;
+}
+
 void Player::build()
 {
     // Managers: the scene's first, then one per entity in declaration order.

@@ -59,6 +59,13 @@ public:
 
     void addObserver(PlayerObserver *observer) { m_observers.push_back(observer); }
     void setInput(const InputScript &input);
+    /// Simulated user input while it runs (the IDE's input panel and state inspector): as
+    /// if the input file had this line. It takes effect at the next step, or at `e.time`
+    /// if that is later; events at one time keep the order they were given in.
+    void inject(InputEvent e);
+    /// Fires a perception by name now, as if its trigger had happened (the IDE's fire
+    /// buttons); false if there is no such perception.
+    bool fire(const QString &perception);
 
     /// Starts the presentation (Body startImmediately) at time 0.
     void start();

@@ -1,6 +1,10 @@
 // The IDE: live validation, completion, documents that never lose work, playback. Under
 // Xvfb. The crash test runs this binary a second time as the IDE that gets killed.
+#include "anim/channel.h"
 #include "editor/eventlog.h"
+#include "editor/gesturetrigger.h"
+#include "editor/inputpanel.h"
+#include "editor/stateinspector.h"
 #include "editor/languageservice.h"
 #include "editor/mainwindow.h"
 #include "editor/playback.h"
@@ -374,6 +378,90 @@ private slots:
         w.grab().save(QStringLiteral(MPML3D_BUILD_DIR "/ide-played.png"));
         e->discardRecovery();
         e->setModified(false);
+    }
+
+    void simulatedInputFiresThePerception()
+    {
+        // The museum guide explains the vase when the visitor asks how old it is.
+        MainWindow w(m_dir.filePath(QStringLiteral("r8")));
+        QVERIFY(w.open(QStringLiteral(MPML3D_SOURCE_DIR "/examples/museum-guide.mpml3d")));
+        QVERIFY(w.play());
+        Playback *p = w.playback();
+        p->pause();
+        p->advance(1.0);
+        auto fired = [&](const QString &perception) {
+            const EventModel *log = w.eventLog()->model();
+            for (int i = 0; i < log->rowCount(); ++i)
+                if (log->at(i).kind == u"perception.fire" &&
+                    log->at(i).toJsonLine().contains(u'"' + perception + u'"'))
+                    return log->at(i).time;
+            return -1.0;
+        };
+        QCOMPARE(fired(QStringLiteral("visitorAsks")), -1.0);
+        // A typed sentence arrives word by word: "old", the second word, one gap later.
+        const double said = p->time();
+        w.inputPanel()->say(QStringLiteral("visitor"), QStringLiteral("How old is it?"));
+        p->advance(1.5);
+        const double asked = fired(QStringLiteral("visitorAsks"));
+        QVERIFY2(std::abs(asked - (said + InputPanel::kWordGap)) < 1.0 / 60 + 1e-9,
+                 qPrintable(QStringLiteral("%1 %2").arg(asked).arg(said)));
+        // The inspector shows the states live, and an edit there is input too.
+        QCOMPARE(w.inspector()->shown(QStringLiteral("visitor"), QStringLiteral("saysWord")), QStringLiteral("\"it\""));
+        QVERIFY(w.inspector()->edit(QStringLiteral("visitor"), QStringLiteral("gazeAt"), QStringLiteral("vase")));
+        QVERIFY(!w.inspector()->edit(QStringLiteral("visitor"), QStringLiteral("attention"), QStringLiteral("very")));
+        p->advance(0.1);
+        QVERIFY(fired(QStringLiteral("visitorLooksAtVase")) > 0);
+        QCOMPARE(w.inspector()->shown(QStringLiteral("visitor"), QStringLiteral("gazeAt")), QStringLiteral("\"vase\""));
+        // The fire button fires a perception at once.
+        QVERIFY(w.inputPanel()->fire(QStringLiteral("visitorLooksAtVase")));
+        QVERIFY(!w.inputPanel()->fire(QStringLiteral("nobodyLooks")));
+        // The session's input, as an input file, replays to the same reaction.
+        const QString recorded = w.inputPanel()->recorded();
+        QVERIFY2(recorded.contains(QStringLiteral("visitor.saysWord \"old\"")), qPrintable(recorded));
+        QVERIFY(recorded.contains(QStringLiteral("visitor.gazeAt \"vase\"")));
+        QTemporaryDir dir;
+        const QString file = dir.filePath(QStringLiteral("session.input"));
+        QVERIFY(writeAll(file, recorded.toUtf8()));
+        QVERIFY(w.play(file));
+        p->pause();
+        p->advance(3.0);
+        // (the file keeps milliseconds)
+        QVERIFY2(std::abs(fired(QStringLiteral("visitorAsks")) - asked) < 1e-3,
+                 qPrintable(QString::number(fired(QStringLiteral("visitorAsks")))));
+    }
+
+    void gestureTriggerInterruptsARunningGesture()
+    {
+        MainWindow w(m_dir.filePath(QStringLiteral("r9")));
+        QVERIFY(w.open(kExample));
+        QVERIFY(w.play());
+        Playback *p = w.playback();
+        p->pause();
+        GestureTrigger *t = w.gestureTrigger();
+        t->selectAgent(QStringLiteral("ken"));
+        QVERIFY(t->gestureButtons().contains(QStringLiteral("wave")));
+        QVERIFY(t->gestureButtons().contains(QStringLiteral("point")));
+        anim::GestureChannel *ken = p->player()->body(QStringLiteral("ken"));
+        t->setRepeat(true);
+        QVERIFY(t->trigger(QStringLiteral("wave")));
+        p->advance(0.8);
+        const std::uint64_t wave = ken->current();
+        QVERIFY(wave != 0);
+        QCOMPARE(ken->state(), anim::GestureChannel::State::Gesture);
+        // Anytime interruption: pointing cuts into the wave with a transition at once.
+        t->setRepeat(false);
+        t->setAdverb(QStringLiteral("direction"), 1.0f);
+        QVERIFY(t->trigger(QStringLiteral("point")));
+        p->stepOnce();
+        QCOMPARE(ken->state(), anim::GestureChannel::State::Transition);
+        QVERIFY(ken->current() != wave);
+        QVERIFY(!t->trigger(QStringLiteral("moonwalk")));
+        // Stop (S) returns to rest gracefully.
+        p->advance(1.0);
+        t->stop();
+        for (int i = 0; i < 20 && ken->state() != anim::GestureChannel::State::Rest; ++i)
+            p->advance(0.25);
+        QCOMPARE(ken->state(), anim::GestureChannel::State::Rest);
     }
 
     void aScriptWithErrorsDoesNotPlay()

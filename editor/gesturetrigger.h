@@ -1,0 +1,67 @@
+#pragma once
+
+#include <QHash>
+#include <QWidget>
+
+#include <cstdint>
+
+class QCheckBox;
+class QComboBox;
+class QGridLayout;
+class QSlider;
+class QLabel;
+class QVBoxLayout;
+
+namespace mpml3d::player {
+class Player;
+}
+
+namespace mpml3d::editor {
+
+class Playback;
+
+/// The Gesture Trigger panel (thesis 6.3.1): a button per gesture of the selected agent's
+/// catalog that plays it on the agent's engine channel now, with the adverbs set by the
+/// sliders; Anytime Interruption (cut in rather than queue), Stop (and the S key), the
+/// transition variant, Repeat, Slow motion, Secondary motion and the transition duration
+/// scale. It acts on the running presentation's bodies directly, as the thesis's tool does.
+class GestureTrigger : public QWidget
+{
+    Q_OBJECT
+
+public:
+    explicit GestureTrigger(Playback *playback, QWidget *parent = nullptr);
+    /// The running player (null: nothing runs); the agent list is rebuilt.
+    void setPlayer(player::Player *player);
+    /// Selects the agent whose catalog the buttons show.
+    void selectAgent(const QString &agent);
+    QString agent() const;
+
+    /// What a click on a gesture's button does; false if the agent has no such gesture.
+    bool trigger(const QString &gesture);
+    /// Stops what the agent performs (a graceful transition to rest or to what is queued).
+    void stop();
+    void setInterrupt(bool on);
+    void setRepeat(bool on);
+    void setAdverb(const QString &name, float value);
+    QStringList gestureButtons() const;
+
+private:
+    void rebuildGestures();
+    void applySettings();
+    void showAdverbs(const QString &gesture);
+
+    Playback *m_playback;
+    player::Player *m_player = nullptr;
+    QComboBox *m_agent, *m_variant;
+    QCheckBox *m_interrupt, *m_repeat, *m_slow, *m_secondary;
+    QSlider *m_scale;
+    QLabel *m_scaleLabel;
+    QGridLayout *m_buttons;
+    QVBoxLayout *m_adverbs;
+    QString m_adverbGesture;
+    QHash<QString, float> m_adverbValues; ///< by adverb name, kept across gestures
+    std::uint64_t m_triggered = 0;        ///< the engine id of the gesture triggered last
+};
+
+} // namespace mpml3d::editor
