@@ -26,6 +26,7 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <QTimer>
 #include <QToolBar>
 #include <QUrl>
 
@@ -76,8 +77,14 @@ MainWindow::MainWindow(const QString &recoveryFolder, QWidget *parent)
     restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
     if (!settings.contains(QStringLiteral("window/geometry"))) {
         resize(1400, 900);
-        resizeDocks({findChild<QDockWidget *>(QStringLiteral("viewport"))}, {560}, Qt::Horizontal);
-        resizeDocks({findChild<QDockWidget *>(QStringLiteral("problems"))}, {190}, Qt::Vertical);
+        // The first layout, once the window has its size: a large viewport at the right.
+        QTimer::singleShot(0, this, [this] {
+            resizeDocks({findChild<QDockWidget *>(QStringLiteral("viewport"))}, {560}, Qt::Horizontal);
+            resizeDocks({findChild<QDockWidget *>(QStringLiteral("problems"))}, {170}, Qt::Vertical);
+            resizeDocks({findChild<QDockWidget *>(QStringLiteral("viewport")),
+                         findChild<QDockWidget *>(QStringLiteral("input"))},
+                        {480, 240}, Qt::Vertical);
+        });
     }
     refreshRecentMenu();
     updatePlaybackUi();

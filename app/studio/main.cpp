@@ -20,11 +20,14 @@ int main(int argc, char **argv)
                                        "[--speed S] [--overlays LIST]");
     QString recoveryFolder;
     QStringList files;
+    bool run = false;
     for (qsizetype i = 0; i < args.size(); ++i) {
         if (args[i] == u"--recovery-dir" && i + 1 < args.size()) {
             recoveryFolder = args[++i];
+        } else if (args[i] == u"--run") {
+            run = true;
         } else if (args[i].startsWith(u'-')) {
-            std::fprintf(stderr, "usage: mpml3d-studio [FILE...] [--recovery-dir DIR]\n"
+            std::fprintf(stderr, "usage: mpml3d-studio [FILE...] [--run] [--recovery-dir DIR]\n"
                                  "       mpml3d-studio --play FILE [--input IN] [--speed S] "
                                  "[--overlays LIST]\n");
             return 2;
@@ -48,5 +51,6 @@ int main(int argc, char **argv)
             window.open(QStringLiteral(MPML3D_DEFAULT_EXAMPLE));
     }
     settings.setValue(QStringLiteral("started"), true);
+    if (run) window.play(); // --run: play the (last) file at once
     return app.exec();
 }
