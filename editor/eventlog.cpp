@@ -46,10 +46,14 @@ QVariant EventModel::data(const QModelIndex &index, int role) const
     if (!index.isValid() || role != Qt::DisplayRole) return {};
     const player::TraceEvent &e = m_events[size_t(index.row())];
     switch (index.column()) {
-    case 0: return QString::number(e.time, 'f', 3);
-    case 1: return e.kind;
-    case 2: return field(e, u"name");
-    case 3: return field(e, u"entity");
+    case 0:
+        return QString::number(e.time, 'f', 3);
+    case 1:
+        return e.kind;
+    case 2:
+        return field(e, u"name");
+    case 3:
+        return field(e, u"entity");
     default: {
         QStringList rest;
         for (const auto &[k, v] : e.fields)

@@ -19,10 +19,13 @@ namespace mpml3d::editor {
 
 namespace {
 
-constexpr anim::TransitionVariant kVariants[] = {
-    anim::TransitionVariant::C0,  anim::TransitionVariant::C1,         anim::TransitionVariant::C1A,
-    anim::TransitionVariant::C1AL, anim::TransitionVariant::C1ALS,     anim::TransitionVariant::LinearFade,
-    anim::TransitionVariant::Inertialization};
+constexpr anim::TransitionVariant kVariants[] = {anim::TransitionVariant::C0,
+                                                 anim::TransitionVariant::C1,
+                                                 anim::TransitionVariant::C1A,
+                                                 anim::TransitionVariant::C1AL,
+                                                 anim::TransitionVariant::C1ALS,
+                                                 anim::TransitionVariant::LinearFade,
+                                                 anim::TransitionVariant::Inertialization};
 
 } // namespace
 
@@ -140,7 +143,8 @@ void GestureTrigger::rebuildGestures()
         m_buttons->addWidget(b, k / 3, k % 3);
         ++k;
     }
-    showAdverbs(catalog.gestures.empty() ? QString() : QString::fromStdString(catalog.gestures.front().name));
+    showAdverbs(catalog.gestures.empty() ? QString()
+                                         : QString::fromStdString(catalog.gestures.front().name));
 }
 
 void GestureTrigger::showAdverbs(const QString &gesture)
@@ -203,7 +207,8 @@ bool GestureTrigger::trigger(const QString &gesture)
 
 void GestureTrigger::stop()
 {
-    if (anim::GestureChannel *channel = m_player ? m_player->body(agent()) : nullptr) channel->stop();
+    if (anim::GestureChannel *channel = m_player ? m_player->body(agent()) : nullptr)
+        channel->stop();
 }
 
 void GestureTrigger::setInterrupt(bool on)

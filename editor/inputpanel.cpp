@@ -42,7 +42,8 @@ InputPanel::InputPanel(QWidget *parent) : QWidget(parent)
     scroll->setWidget(m_controls);
     outer->addWidget(scroll);
     connect(save, &QPushButton::clicked, this, [this] {
-        const QString path = QFileDialog::getSaveFileName(this, tr("Save input"), QStringLiteral("session.input"));
+        const QString path =
+            QFileDialog::getSaveFileName(this, tr("Save input"), QStringLiteral("session.input"));
         if (path.isEmpty()) return;
         QSaveFile f(path);
         const QByteArray bytes = recorded().toUtf8();
@@ -98,13 +99,15 @@ void InputPanel::rebuild()
         attention->setRange(0, 100);
         attention->setValue(100);
         connect(attention, &QSlider::valueChanged, this, [this, name](int v) {
-            set(name, QStringLiteral("attention"), {InputValue::Type::Number, v / 100.0, false, {}});
+            set(name, QStringLiteral("attention"),
+                {InputValue::Type::Number, v / 100.0, false, {}});
         });
         form->addRow(tr("Attention"), attention);
         auto *emotion = new QComboBox;
         emotion->setEditable(true);
-        emotion->addItems({QString(), QStringLiteral("neutral"), QStringLiteral("happy"), QStringLiteral("sad"),
-                           QStringLiteral("angry"), QStringLiteral("surprised"), QStringLiteral("bored")});
+        emotion->addItems({QString(), QStringLiteral("neutral"), QStringLiteral("happy"),
+                           QStringLiteral("sad"), QStringLiteral("angry"),
+                           QStringLiteral("surprised"), QStringLiteral("bored")});
         connect(emotion, &QComboBox::textActivated, this, [this, name](const QString &t) {
             set(name, QStringLiteral("emotion"), {InputValue::Type::String, 0, false, t});
         });
@@ -218,7 +221,8 @@ void InputPanel::note(const QString &entity, const QString &state, const QString
     if (m_player) record(m_player->time(), entity, state, valueText);
 }
 
-void InputPanel::record(double time, const QString &entity, const QString &state, const QString &value)
+void InputPanel::record(double time, const QString &entity, const QString &state,
+                        const QString &value)
 {
     m_recorded << QStringLiteral("%1 %2.%3 %4").arg(time, 0, 'f', 3).arg(entity, state, value);
 }

@@ -140,7 +140,8 @@ Context analyze(const QString &text, qsizetype offset)
         // The Entity around (for properties, states and bindings).
         for (auto it = stack.rbegin(); it != stack.rend(); ++it)
             if (it->name == u"Entity") {
-                const QStringView tag = QStringView(text).mid(it->tagBegin, it->tagEnd - it->tagBegin);
+                const QStringView tag =
+                    QStringView(text).mid(it->tagBegin, it->tagEnd - it->tagBegin);
                 c.enclosingType = attributeIn(tag, u"type");
                 c.entityName = attributeIn(tag, u"name");
                 break;
@@ -237,7 +238,8 @@ struct Names
         for (const Element &e : doc->elements) {
             const QString name = e.attributeValue(QStringLiteral("name"));
             if (e.is(lang::ElementKind::Entity)) {
-                Entity x{name, e.attributeValue(QStringLiteral("type")),
+                Entity x{name,
+                         e.attributeValue(QStringLiteral("type")),
                          e.attributeValue(QStringLiteral("resourcePath")),
                          {}};
                 for (int c : e.children)
@@ -356,7 +358,8 @@ std::shared_ptr<const anim::Character> characterOf(const ResourceLocator *resour
     const ResourceLocator fallback;
     const ResourceLocator &r = resources ? *resources : fallback;
     const QString script = doc ? doc->fileName : QString();
-    QString folder = e->resourcePath.isEmpty() ? QString() : r.findCharacter(e->resourcePath, script);
+    QString folder =
+        e->resourcePath.isEmpty() ? QString() : r.findCharacter(e->resourcePath, script);
     if (folder.isEmpty()) folder = r.findCharacter(ResourceLocator::defaultCharacterName(), script);
     if (folder.isEmpty()) return nullptr;
     formats::FormatErrors errors;
@@ -399,7 +402,8 @@ void commandCompletion(Completion &c, const QString &text, qsizetype begin, qsiz
         c.prefix = m.captured(2);
         if (const lang::EntityTypeSpec *t = names.typeOf(m.capturedView(1)))
             for (const lang::CommandSpec &cmd : t->commands)
-                add(c, cmd.name, Kind::Command, cmd.signature() + QStringLiteral(" - ") + firstSentence(cmd.doc),
+                add(c, cmd.name, Kind::Command,
+                    cmd.signature() + QStringLiteral(" - ") + firstSentence(cmd.doc),
                     cmd.name + (cmd.args.isEmpty() && cmd.options.isEmpty() ? QStringLiteral("()")
                                                                             : QStringLiteral("(")));
         filter(c);
@@ -419,7 +423,7 @@ void commandCompletion(Completion &c, const QString &text, qsizetype begin, qsiz
     if (s.inString) {
         c.begin = argsBegin + s.stringBegin;
         c.prefix = args.mid(s.stringBegin).toString();
-        const lang::ArgSpec *a = !s.name.isEmpty() ? spec->option(s.name)
+        const lang::ArgSpec *a = !s.name.isEmpty()             ? spec->option(s.name)
                                  : s.index < spec->args.size() ? &spec->args[s.index]
                                                                : nullptr;
         if (!a) return;
@@ -437,7 +441,8 @@ void commandCompletion(Completion &c, const QString &text, qsizetype begin, qsiz
         } else if (a->type == lang::ArgType::EntityRef) {
             for (const Names::Entity &e : names.entities)
                 if (e.name != entity) add(c, e.name, Kind::Entity, e.type);
-            if (spec->name == u"gaze") add(c, QStringLiteral("camera"), Kind::Entity, QStringLiteral("the viewer"));
+            if (spec->name == u"gaze")
+                add(c, QStringLiteral("camera"), Kind::Entity, QStringLiteral("the viewer"));
         }
         for (const QString &v : a->enumValues)
             add(c, v, Kind::Value);
@@ -454,7 +459,8 @@ void commandCompletion(Completion &c, const QString &text, qsizetype begin, qsiz
         if (s.index < spec->args.size() && spec->args[s.index].type == lang::ArgType::EntityRef) {
             for (const Names::Entity &e : names.entities)
                 if (e.name != entity) add(c, e.name, Kind::Entity, e.type);
-            if (spec->name == u"gaze") add(c, QStringLiteral("camera"), Kind::Entity, QStringLiteral("the viewer"));
+            if (spec->name == u"gaze")
+                add(c, QStringLiteral("camera"), Kind::Entity, QStringLiteral("the viewer"));
         }
         for (const lang::ArgSpec &o : spec->options)
             if (!s.given.contains(o.name))
@@ -463,11 +469,15 @@ void commandCompletion(Completion &c, const QString &text, qsizetype begin, qsiz
             if (const auto ch = gestures()) {
                 const int g = ch->catalog().find(s.firstString.toStdString());
                 if (g >= 0)
-                    for (const anim::AdverbDimension &d : ch->catalog().gestures[size_t(g)].adverbs) {
+                    for (const anim::AdverbDimension &d :
+                         ch->catalog().gestures[size_t(g)].adverbs) {
                         const QString n = QString::fromStdString(d.name);
                         if (!s.given.contains(n))
                             add(c, n, Kind::Argument,
-                                QStringLiteral("adverb, %1 to %2 (default %3)").arg(d.min).arg(d.max).arg(d.defaultValue),
+                                QStringLiteral("adverb, %1 to %2 (default %3)")
+                                    .arg(d.min)
+                                    .arg(d.max)
+                                    .arg(d.defaultValue),
                                 n + u'=');
                     }
             }
@@ -497,14 +507,16 @@ void triggerCompletion(Completion &c, const QString &text, qsizetype begin, qsiz
 {
     const QString body = text.mid(begin, offset - begin);
     static const QRegularExpression start(QStringLiteral("^\\s*([A-Za-z]*)$"));
-    static const QRegularExpression first(QStringLiteral("^\\s*on(?:Event|Change)\\s*\\(\\s*([A-Za-z_][\\w-]*)?$"));
+    static const QRegularExpression first(
+        QStringLiteral("^\\s*on(?:Event|Change)\\s*\\(\\s*([A-Za-z_][\\w-]*)?$"));
     static const QRegularExpression state(
         QStringLiteral("^\\s*on(?:Event|Change)\\s*\\(\\s*([A-Za-z_][\\w-]*)\\s*,\\s*\"([^\"]*)$"));
     if (const auto m = start.match(body); m.hasMatch()) {
         c.begin = offset - m.capturedLength(1);
         c.prefix = m.captured(1);
         add(c, QStringLiteral("onEvent"), Kind::Command,
-            QStringLiteral("onEvent(entity, \"state\", value): fires when the state takes the value"),
+            QStringLiteral(
+                "onEvent(entity, \"state\", value): fires when the state takes the value"),
             QStringLiteral("onEvent("));
         add(c, QStringLiteral("onChange"), Kind::Command,
             QStringLiteral("onChange(entity, \"state\"): fires on every change of the state"),
@@ -541,11 +553,12 @@ Completion LanguageService::complete(const QString &text, qsizetype offset,
         return {};
     case Context::TagName: {
         const lang::ElementSpec *parent = reg.element(ctx.parent);
-        const QStringList children = parent ? parent->children
+        const QStringList children = parent                 ? parent->children
                                      : ctx.parent.isEmpty() ? QStringList{QStringLiteral("MPML3D")}
                                                             : QStringList{};
         for (const QString &name : children)
-            if (const lang::ElementSpec *e = reg.element(name)) add(c, name, Kind::Element, firstSentence(e->doc));
+            if (const lang::ElementSpec *e = reg.element(name))
+                add(c, name, Kind::Element, firstSentence(e->doc));
         break;
     }
     case Context::ClosingTag:
@@ -556,7 +569,8 @@ Completion LanguageService::complete(const QString &text, qsizetype offset,
             for (const lang::AttributeSpec &a : e->attributes)
                 if (!ctx.present.contains(a.name))
                     add(c, a.name, Kind::Attribute,
-                        (a.required ? QStringLiteral("required. ") : QString()) + firstSentence(a.doc),
+                        (a.required ? QStringLiteral("required. ") : QString()) +
+                            firstSentence(a.doc),
                         a.name + QStringLiteral("=\""));
         break;
     case Context::AttributeValue: {
@@ -586,7 +600,8 @@ Completion LanguageService::complete(const QString &text, qsizetype offset,
         case lang::ValueType::ManagerRef:
             for (const Names::Entity &x : names.entities)
                 add(c, x.name, Kind::Entity, x.type);
-            if (a->type == lang::ValueType::ManagerRef) add(c, QStringLiteral("scene"), Kind::Entity);
+            if (a->type == lang::ValueType::ManagerRef)
+                add(c, QStringLiteral("scene"), Kind::Entity);
             break;
         case lang::ValueType::TaskRefList:
             for (const QString &t : names.tasks)
@@ -654,7 +669,8 @@ QString LanguageService::docsAt(const QString &text, qsizetype offset,
     switch (ctx.where) {
     case Context::TagName:
     case Context::ClosingTag:
-        if (const lang::ElementSpec *s = reg.element(word)) return QStringLiteral("<%1>\n%2").arg(word, s->doc);
+        if (const lang::ElementSpec *s = reg.element(word))
+            return QStringLiteral("<%1>\n%2").arg(word, s->doc);
         return {};
     case Context::AttributeName:
         if (const lang::ElementSpec *s = reg.element(ctx.element))
@@ -662,7 +678,8 @@ QString LanguageService::docsAt(const QString &text, qsizetype offset,
                 return QStringLiteral("%1 (%2%3%4)\n%5")
                     .arg(word, lang::valueTypeName(a->type),
                          a->required ? QStringLiteral(", required") : QString(),
-                         a->defaultValue.isEmpty() ? QString() : QStringLiteral(", default ") + a->defaultValue,
+                         a->defaultValue.isEmpty() ? QString()
+                                                   : QStringLiteral(", default ") + a->defaultValue,
                          a->doc);
         return {};
     case Context::Text: {
@@ -688,7 +705,8 @@ QString LanguageService::docsAt(const QString &text, qsizetype offset,
         static const QRegularExpression gestureCall(
             QStringLiteral("([A-Za-z_][\\w-]*)\\s*\\.\\s*(?:gesture|posture)\\s*\\(\\s*\"$"));
         if (const auto m = gestureCall.match(before); m.hasMatch())
-            if (const auto ch = characterOf(m_resources, names.entity(m.capturedView(1)), doc.get())) {
+            if (const auto ch =
+                    characterOf(m_resources, names.entity(m.capturedView(1)), doc.get())) {
                 const int g = ch->catalog().find(word.toStdString());
                 if (g >= 0) {
                     const anim::GestureDefinition &def = ch->catalog().gestures[size_t(g)];

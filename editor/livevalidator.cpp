@@ -75,7 +75,8 @@ void LiveValidator::start()
     auto alive = m_alive;
     ++m_running;
     QThreadPool::globalInstance()->start([this, generation, text, fileName, resources, alive] {
-        auto v = std::make_shared<const Validation>(run(generation, text, fileName, resources.get()));
+        auto v =
+            std::make_shared<const Validation>(run(generation, text, fileName, resources.get()));
         // Delivered through the application object, which outlives the validator: `alive`
         // tells on the GUI thread whether the validator still exists.
         QMetaObject::invokeMethod(

@@ -3,10 +3,10 @@
 #include "editor/eventlog.h"
 #include "editor/gesturetrigger.h"
 #include "editor/inputpanel.h"
-#include "editor/stateinspector.h"
 #include "editor/playback.h"
 #include "editor/problemspane.h"
 #include "editor/scripteditor.h"
+#include "editor/stateinspector.h"
 #include "mpml/validator.h"
 #include "player/inputscript.h"
 #include "viewport/playerscene.h"
@@ -79,8 +79,10 @@ MainWindow::MainWindow(const QString &recoveryFolder, QWidget *parent)
         resize(1400, 900);
         // The first layout, once the window has its size: a large viewport at the right.
         QTimer::singleShot(0, this, [this] {
-            resizeDocks({findChild<QDockWidget *>(QStringLiteral("viewport"))}, {560}, Qt::Horizontal);
-            resizeDocks({findChild<QDockWidget *>(QStringLiteral("problems"))}, {170}, Qt::Vertical);
+            resizeDocks({findChild<QDockWidget *>(QStringLiteral("viewport"))}, {560},
+                        Qt::Horizontal);
+            resizeDocks({findChild<QDockWidget *>(QStringLiteral("problems"))}, {170},
+                        Qt::Vertical);
             resizeDocks({findChild<QDockWidget *>(QStringLiteral("viewport")),
                          findChild<QDockWidget *>(QStringLiteral("input"))},
                         {480, 240}, Qt::Vertical);
@@ -94,7 +96,8 @@ MainWindow::~MainWindow() = default;
 
 void MainWindow::buildDocks()
 {
-    auto dock = [this](const QString &title, const QString &name, QWidget *w, Qt::DockWidgetArea area) {
+    auto dock = [this](const QString &title, const QString &name, QWidget *w,
+                       Qt::DockWidgetArea area) {
         auto *d = new QDockWidget(title, this);
         d->setObjectName(name);
         d->setWidget(w);
@@ -104,32 +107,40 @@ void MainWindow::buildDocks()
     m_viewport = new viewport::ViewportWidget;
     dock(tr("Viewport"), QStringLiteral("viewport"), m_viewport, Qt::RightDockWidgetArea);
     m_problems = new ProblemsPane;
-    QDockWidget *problems = dock(tr("Problems"), QStringLiteral("problems"), m_problems, Qt::BottomDockWidgetArea);
+    QDockWidget *problems =
+        dock(tr("Problems"), QStringLiteral("problems"), m_problems, Qt::BottomDockWidgetArea);
     m_eventLog = new EventLog;
-    QDockWidget *events = dock(tr("Event log"), QStringLiteral("events"), m_eventLog, Qt::BottomDockWidgetArea);
+    QDockWidget *events =
+        dock(tr("Event log"), QStringLiteral("events"), m_eventLog, Qt::BottomDockWidgetArea);
     tabifyDockWidget(problems, events);
     problems->raise();
     m_inspector = new StateInspector;
-    QDockWidget *inspector = dock(tr("States"), QStringLiteral("states"), m_inspector, Qt::RightDockWidgetArea);
+    QDockWidget *inspector =
+        dock(tr("States"), QStringLiteral("states"), m_inspector, Qt::RightDockWidgetArea);
     m_input = new InputPanel;
-    QDockWidget *input = dock(tr("User input"), QStringLiteral("input"), m_input, Qt::RightDockWidgetArea);
+    QDockWidget *input =
+        dock(tr("User input"), QStringLiteral("input"), m_input, Qt::RightDockWidgetArea);
     m_trigger = new GestureTrigger(m_playback);
-    QDockWidget *trigger = dock(tr("Gesture Trigger"), QStringLiteral("trigger"), m_trigger, Qt::RightDockWidgetArea);
+    QDockWidget *trigger =
+        dock(tr("Gesture Trigger"), QStringLiteral("trigger"), m_trigger, Qt::RightDockWidgetArea);
     tabifyDockWidget(inspector, input);
     tabifyDockWidget(input, trigger);
     input->raise();
     connect(m_inspector, &StateInspector::edited, m_input, &InputPanel::note);
-    connect(m_input, &InputPanel::replayRequested, this, [this](const QString &file) { play(file); });
-    connect(m_viewport->selection(), &viewport::Selection::changed, this, [this](const viewport::JointRef &r) {
-        if (!r.agent.isEmpty()) m_trigger->selectAgent(r.agent);
-    });
+    connect(m_input, &InputPanel::replayRequested, this,
+            [this](const QString &file) { play(file); });
+    connect(m_viewport->selection(), &viewport::Selection::changed, this,
+            [this](const viewport::JointRef &r) {
+                if (!r.agent.isEmpty()) m_trigger->selectAgent(r.agent);
+            });
     connect(m_problems, &ProblemsPane::jumpTo, this, [this](qsizetype offset) {
         if (ScriptEditor *e = currentEditor()) e->goToOffset(offset);
     });
     connect(m_problems, &ProblemsPane::fixRequested, this, [this](const Fix &fix) {
         ScriptEditor *e = currentEditor();
         if (e && !e->applyFix(fix))
-            statusBar()->showMessage(tr("The text changed since it was checked; try again in a moment."), 4000);
+            statusBar()->showMessage(
+                tr("The text changed since it was checked; try again in a moment."), 4000);
     });
     connect(m_eventLog, &EventLog::jumpToLine, this, &MainWindow::jumpToLine);
 }
@@ -151,7 +162,8 @@ void MainWindow::buildMenus()
             if (!path.isEmpty()) saveAs(e, path);
         }
     });
-    file->addAction(tr("&Close"), QKeySequence::Close, this, [this] { closeTab(m_tabs->currentIndex()); });
+    file->addAction(tr("&Close"), QKeySequence::Close, this,
+                    [this] { closeTab(m_tabs->currentIndex()); });
     file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
@@ -218,8 +230,8 @@ void MainWindow::buildMenus()
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&Language Reference"), QKeySequence::HelpContents, this, [] {
-        QDesktopServices::openUrl(
-            QUrl::fromLocalFile(QStringLiteral(MPML3D_SOURCE_DIR "/resources/doc/language-reference.md")));
+        QDesktopServices::openUrl(QUrl::fromLocalFile(
+            QStringLiteral(MPML3D_SOURCE_DIR "/resources/doc/language-reference.md")));
     });
     help->addAction(tr("&About MPML3D Studio"), this, [this] {
         QMessageBox::about(this, tr("About MPML3D Studio"),
@@ -252,15 +264,15 @@ void MainWindow::addEditor(ScriptEditor *e)
         if (!m_playback->loaded()) showStill();
     });
     connect(e, &ScriptEditor::changedOnDisk, this, [this, e] {
-        const bool reload = m_externalChange
-                                ? m_externalChange(e)
-                                : QMessageBox::question(
-                                      this, tr("File changed on disk"),
-                                      tr("%1 was changed by another program.\n\nReload it (your "
-                                         "edits here are lost) or keep the text in the editor?")
-                                          .arg(e->path()),
-                                      QMessageBox::StandardButtons(QMessageBox::Yes | QMessageBox::No),
-                                      QMessageBox::No) == QMessageBox::Yes;
+        const bool reload =
+            m_externalChange ? m_externalChange(e)
+                             : QMessageBox::question(
+                                   this, tr("File changed on disk"),
+                                   tr("%1 was changed by another program.\n\nReload it (your "
+                                      "edits here are lost) or keep the text in the editor?")
+                                       .arg(e->path()),
+                                   QMessageBox::StandardButtons(QMessageBox::Yes | QMessageBox::No),
+                                   QMessageBox::No) == QMessageBox::Yes;
         QString error;
         if (reload && !e->reload(&error)) QMessageBox::warning(this, tr("Reload"), error);
         if (!reload) e->markUnsaved(); // the text here differs from the file now
@@ -293,7 +305,8 @@ ScriptEditor *MainWindow::recover(const RecoveryStore::Entry &entry)
 {
     ScriptEditor *e = nullptr;
     for (int i = 0; i < m_tabs->count() && !e; ++i)
-        if (!entry.path.isEmpty() && editorAt(i)->path() == QFileInfo(entry.path).absoluteFilePath())
+        if (!entry.path.isEmpty() &&
+            editorAt(i)->path() == QFileInfo(entry.path).absoluteFilePath())
             e = editorAt(i);
     if (!e) {
         e = new ScriptEditor(&m_recovery);
@@ -314,7 +327,8 @@ void MainWindow::offerRecovery()
             tr("MPML3D Studio ended without saving %1 (last autosave %2).\n\nRecover the unsaved "
                "text? It opens as a modified document; the file itself is unchanged.")
                 .arg(name, QLocale().toString(entry.written.toLocalTime(), QLocale::ShortFormat)),
-            QMessageBox::StandardButtons(QMessageBox::Yes | QMessageBox::Discard), QMessageBox::Yes);
+            QMessageBox::StandardButtons(QMessageBox::Yes | QMessageBox::Discard),
+            QMessageBox::Yes);
         if (answer == QMessageBox::Yes)
             recover(entry);
         else
@@ -341,12 +355,15 @@ bool MainWindow::save(ScriptEditor *e)
 {
     if (!e) return false;
     if (e->path().isEmpty()) {
-        const QString path = QFileDialog::getSaveFileName(this, tr("Save As"), QStringLiteral("untitled.mpml3d"));
+        const QString path =
+            QFileDialog::getSaveFileName(this, tr("Save As"), QStringLiteral("untitled.mpml3d"));
         return !path.isEmpty() && saveAs(e, path);
     }
     QString error;
     if (!e->save(&error)) {
-        QMessageBox::warning(this, tr("Save"), error + tr("\n\nThe file on disk is unchanged; your text is still here."));
+        QMessageBox::warning(this, tr("Save"),
+                             error +
+                                 tr("\n\nThe file on disk is unchanged; your text is still here."));
         return false;
     }
     statusBar()->showMessage(tr("Saved %1").arg(e->path()), 3000);
@@ -371,7 +388,8 @@ bool MainWindow::closeTab(int index)
     if (e->hasUnsavedChanges()) {
         const auto answer = QMessageBox::question(
             this, tr("Close"), tr("Save the changes to %1?").arg(e->title()),
-            QMessageBox::StandardButtons(QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel),
+            QMessageBox::StandardButtons(QMessageBox::Save | QMessageBox::Discard |
+                                         QMessageBox::Cancel),
             QMessageBox::Save);
         if (answer == QMessageBox::Cancel) return false;
         if (answer == QMessageBox::Save && !save(e)) return false;
@@ -403,15 +421,15 @@ void MainWindow::currentChanged()
 {
     showValidation();
     if (!m_playback->loaded()) showStill();
-    if (ScriptEditor *e = currentEditor())
-        setWindowTitle(tr("%1 - MPML3D Studio").arg(e->title()));
+    if (ScriptEditor *e = currentEditor()) setWindowTitle(tr("%1 - MPML3D Studio").arg(e->title()));
 }
 
 void MainWindow::showValidation()
 {
     ScriptEditor *e = currentEditor();
     const auto v = e ? e->validation() : nullptr;
-    m_problems->setDiagnostics(e ? e->path() : QString(), v ? v->result.diagnostics : Diagnostics{});
+    m_problems->setDiagnostics(e ? e->path() : QString(),
+                               v ? v->result.diagnostics : Diagnostics{});
 }
 
 QStringList MainWindow::recentFiles() const

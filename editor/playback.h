@@ -15,7 +15,10 @@ namespace mpml3d::editor {
 class FunctionObserver : public player::PlayerObserver
 {
 public:
-    explicit FunctionObserver(std::function<void(const player::TraceEvent &)> fn) : m_fn(std::move(fn)) {}
+    explicit FunctionObserver(std::function<void(const player::TraceEvent &)> fn)
+        : m_fn(std::move(fn))
+    {
+    }
     void event(const player::TraceEvent &e) override { m_fn(e); }
 
 private:

@@ -63,9 +63,10 @@ void ProblemsPane::setDiagnostics(const QString &fileName, const Diagnostics &di
     for (qsizetype k = 0; k < diagnostics.size(); ++k) {
         const Diagnostic &d = diagnostics[k];
         auto *item = new QTreeWidgetItem(m_tree);
-        const QStyle::StandardPixmap icon = d.severity == Severity::Error     ? QStyle::SP_MessageBoxCritical
-                                            : d.severity == Severity::Warning ? QStyle::SP_MessageBoxWarning
-                                                                              : QStyle::SP_MessageBoxInformation;
+        const QStyle::StandardPixmap icon =
+            d.severity == Severity::Error     ? QStyle::SP_MessageBoxCritical
+            : d.severity == Severity::Warning ? QStyle::SP_MessageBoxWarning
+                                              : QStyle::SP_MessageBoxInformation;
         item->setIcon(0, style()->standardIcon(icon));
         item->setText(0, d.message + (d.fix ? QStringLiteral("  (fix available)") : QString()));
         item->setToolTip(0, d.message);
@@ -78,8 +79,9 @@ void ProblemsPane::setDiagnostics(const QString &fileName, const Diagnostics &di
         errors += d.severity == Severity::Error;
         warnings += d.severity == Severity::Warning;
     }
-    m_summary->setText(diagnostics.isEmpty() ? tr("No problems")
-                                             : tr("%1 errors, %2 warnings").arg(errors).arg(warnings));
+    m_summary->setText(diagnostics.isEmpty()
+                           ? tr("No problems")
+                           : tr("%1 errors, %2 warnings").arg(errors).arg(warnings));
     m_fix->setEnabled(false);
     m_fix->setText(tr("Apply fix"));
 }

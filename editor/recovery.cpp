@@ -39,10 +39,11 @@ bool RecoveryStore::write(const QString &id, const QString &path, const QString 
     QJsonObject o;
     o.insert(QStringLiteral("path"), path);
     o.insert(QStringLiteral("text"), text);
-    o.insert(QStringLiteral("written"), QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs));
+    o.insert(QStringLiteral("written"),
+             QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs));
     QSaveFile f(fileOf(id));
-    if (!f.open(QIODevice::WriteOnly) || f.write(QJsonDocument(o).toJson(QJsonDocument::Compact)) < 0 ||
-        !f.commit()) {
+    if (!f.open(QIODevice::WriteOnly) ||
+        f.write(QJsonDocument(o).toJson(QJsonDocument::Compact)) < 0 || !f.commit()) {
         if (error) *error = f.errorString();
         return false;
     }
@@ -68,8 +69,8 @@ QList<RecoveryStore::Entry> RecoveryStore::entries() const
         e.id = name.chopped(int(qstrlen(".recovery.json")));
         e.path = o.value(QStringLiteral("path")).toString();
         e.text = o.value(QStringLiteral("text")).toString();
-        e.written = QDateTime::fromString(o.value(QStringLiteral("written")).toString(),
-                                          Qt::ISODateWithMs);
+        e.written =
+            QDateTime::fromString(o.value(QStringLiteral("written")).toString(), Qt::ISODateWithMs);
         out << e;
     }
     std::sort(out.begin(), out.end(),

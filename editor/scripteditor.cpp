@@ -25,12 +25,18 @@ constexpr int kErrorMarker = 1, kWarningMarker = 2, kRuntimeMarker = 3;
 QColor tokenColor(TokenKind k)
 {
     switch (k) {
-    case TokenKind::Entity: return QColor(0x00, 0x6d, 0x8f);
-    case TokenKind::Command: return QColor(0x7a, 0x2e, 0xb8);
-    case TokenKind::String: return QColor(0xa3, 0x4a, 0x00);
-    case TokenKind::Number: return QColor(0x1a, 0x7f, 0x37);
-    case TokenKind::Keyword: return QColor(0x00, 0x45, 0xb5);
-    case TokenKind::Reference: return QColor(0x8f, 0x00, 0x5e);
+    case TokenKind::Entity:
+        return QColor(0x00, 0x6d, 0x8f);
+    case TokenKind::Command:
+        return QColor(0x7a, 0x2e, 0xb8);
+    case TokenKind::String:
+        return QColor(0xa3, 0x4a, 0x00);
+    case TokenKind::Number:
+        return QColor(0x1a, 0x7f, 0x37);
+    case TokenKind::Keyword:
+        return QColor(0x00, 0x45, 0xb5);
+    case TokenKind::Reference:
+        return QColor(0x8f, 0x00, 0x5e);
     }
     return Qt::black;
 }
@@ -229,7 +235,8 @@ void ScriptEditor::watch()
 
 QString ScriptEditor::title() const
 {
-    const QString name = m_path.isEmpty() ? QStringLiteral("untitled.mpml3d") : QFileInfo(m_path).fileName();
+    const QString name =
+        m_path.isEmpty() ? QStringLiteral("untitled.mpml3d") : QFileInfo(m_path).fileName();
     return hasUnsavedChanges() ? name + u'*' : name;
 }
 
@@ -243,7 +250,8 @@ void ScriptEditor::markUnsaved()
 bool ScriptEditor::isCatalog() const
 {
     const QString head = text().left(400);
-    return head.contains(QStringLiteral("<Gestures")) || m_path.endsWith(QStringLiteral("gestures.xml"));
+    return head.contains(QStringLiteral("<Gestures")) ||
+           m_path.endsWith(QStringLiteral("gestures.xml"));
 }
 
 void ScriptEditor::onTextChanged()
@@ -270,7 +278,8 @@ void ScriptEditor::discardRecovery()
 
 bool ScriptEditor::validationCurrent() const
 {
-    return m_validation && m_validation->generation == m_validator.generation() && !m_validator.busy();
+    return m_validation && m_validation->generation == m_validator.generation() &&
+           !m_validator.busy();
 }
 
 void ScriptEditor::showValidation(const std::shared_ptr<const Validation> &v)
@@ -297,7 +306,8 @@ void ScriptEditor::showValidation(const std::shared_ptr<const Validation> &v)
         SendScintilla(SCI_SETINDICATORCURRENT, indicator);
         SendScintilla(SCI_INDICATORFILLRANGE, begin, std::min<qsizetype>(end, length) - begin);
         if (d.severity != Severity::Note)
-            markerAdd(d.range.start.line - 1, d.severity == Severity::Error ? kErrorMarker : kWarningMarker);
+            markerAdd(d.range.start.line - 1,
+                      d.severity == Severity::Error ? kErrorMarker : kWarningMarker);
     }
     Q_EMIT validated(v);
 }
@@ -346,7 +356,8 @@ QString ScriptEditor::hoverText(qsizetype byteOffset) const
         for (const Diagnostic &d : m_validation->result.diagnostics) {
             const qsizetype b = d.range.start.offset, e = std::max(d.range.end.offset, b + 1);
             if (byteOffset >= b && byteOffset < e)
-                parts << QStringLiteral("%1: %2 [%3]").arg(severityName(d.severity), d.message, d.code);
+                parts << QStringLiteral("%1: %2 [%3]")
+                             .arg(severityName(d.severity), d.message, d.code);
         }
     const QString t = text();
     const QString docs = languageService().docsAt(

@@ -23,7 +23,8 @@ std::optional<player::InputValue> parseTyped(lang::StateType type, const QString
         bool ok = false;
         v.type = player::InputValue::Type::Number;
         v.number = t.toDouble(&ok);
-        if (!ok || (type == lang::StateType::Int && v.number != std::floor(v.number))) return std::nullopt;
+        if (!ok || (type == lang::StateType::Int && v.number != std::floor(v.number)))
+            return std::nullopt;
         return v;
     }
     case lang::StateType::Bool:
@@ -33,7 +34,8 @@ std::optional<player::InputValue> parseTyped(lang::StateType type, const QString
         return v;
     case lang::StateType::String:
         v.type = player::InputValue::Type::String;
-        v.text = t.startsWith(u'"') && t.endsWith(u'"') && t.size() >= 2 ? t.mid(1, t.size() - 2) : t;
+        v.text =
+            t.startsWith(u'"') && t.endsWith(u'"') && t.size() >= 2 ? t.mid(1, t.size() - 2) : t;
         return v;
     }
     return std::nullopt;
@@ -75,7 +77,8 @@ void StateInspector::setPlayer(player::Player *player)
                 parent = new QTreeWidgetItem(m_tree, {slot.entity});
                 parent->setExpanded(true);
             }
-            auto *item = new QTreeWidgetItem(parent, {slot.state, QString(), lang::stateTypeName(slot.value.type)});
+            auto *item = new QTreeWidgetItem(
+                parent, {slot.state, QString(), lang::stateTypeName(slot.value.type)});
             item->setFlags(item->flags() | Qt::ItemIsEditable);
             m_items[size_t(s)] = item;
         }

@@ -31,8 +31,9 @@ bool HeadlessDisplay::ensure(QString *error)
     if (set("DISPLAY") || set("WAYLAND_DISPLAY") || set("QT_QPA_PLATFORM")) return true;
     int fds[2];
     if (::pipe2(fds, O_CLOEXEC) != 0) {
-        if (error) *error = QStringLiteral("no display, and no pipe to start Xvfb: %1")
-                                .arg(QString::fromLocal8Bit(std::strerror(errno)));
+        if (error)
+            *error = QStringLiteral("no display, and no pipe to start Xvfb: %1")
+                         .arg(QString::fromLocal8Bit(std::strerror(errno)));
         return false;
     }
     const pid_t pid = ::fork();

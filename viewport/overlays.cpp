@@ -51,7 +51,8 @@ QRectF bubble(QPainter &p, QPointF tip, const QString &text, float bottomGap)
     // Kept inside the view; the tail still points at the head if there is room for it.
     const QRectF view = p.viewport();
     r.moveTop(std::max(r.top(), view.top() + 2));
-    r.moveLeft(std::clamp(r.left(), view.left() + 2, std::max(view.left() + 2, view.right() - r.width() - 2)));
+    r.moveLeft(std::clamp(r.left(), view.left() + 2,
+                          std::max(view.left() + 2, view.right() - r.width() - 2)));
     QPainterPath path;
     path.addRoundedRect(r, 9, 9);
     if (r.bottom() + 4 < tip.y()) {
@@ -154,8 +155,8 @@ std::optional<QPointF> project(const Camera &camera, QSize size, const glm::vec3
 }
 
 void paintOverlays(QPainter &p, const std::vector<AgentOverlay> &agents,
-                   const std::vector<ObjectOverlay> &objects, const Camera &camera, QSize size, const OverlayOptions &options, const JointRef &selected,
-                   const JointRef &hovered)
+                   const std::vector<ObjectOverlay> &objects, const Camera &camera, QSize size,
+                   const OverlayOptions &options, const JointRef &selected, const JointRef &hovered)
 {
     p.save();
     p.setRenderHint(QPainter::Antialiasing);

@@ -52,11 +52,11 @@ struct JointRef
 /// Which overlays are drawn; each can be switched on its own.
 struct OverlayOptions
 {
-    bool skeleton = false;  ///< bones and joints (joint names on hover)
-    bool gazeRays = false;  ///< a line from the eyes to what the agent looks at
-    bool subtitles = true;  ///< what is being said, the word spoken now highlighted
-    bool bubbles = true;    ///< `write` text bubbles above the agents
-    bool status = false;    ///< the current task and gesture above each agent, objects' names
+    bool skeleton = false; ///< bones and joints (joint names on hover)
+    bool gazeRays = false; ///< a line from the eyes to what the agent looks at
+    bool subtitles = true; ///< what is being said, the word spoken now highlighted
+    bool bubbles = true;   ///< `write` text bubbles above the agents
+    bool status = false;   ///< the current task and gesture above each agent, objects' names
 };
 
 /// Reads a list of overlays to switch on, as the command line gives it: names separated by
@@ -70,7 +70,8 @@ std::optional<QPointF> project(const Camera &camera, QSize size, const glm::vec3
 /// Paints the overlays over a rendered frame of `size` pixels (the same camera and size the
 /// frame was drawn with). `selected` is highlighted; `hovered` has its name shown.
 void paintOverlays(QPainter &painter, const std::vector<AgentOverlay> &agents,
-                   const std::vector<ObjectOverlay> &objects, const Camera &camera, QSize size, const OverlayOptions &options, const JointRef &selected = {},
+                   const std::vector<ObjectOverlay> &objects, const Camera &camera, QSize size,
+                   const OverlayOptions &options, const JointRef &selected = {},
                    const JointRef &hovered = {});
 
 /// The joint nearest to `at` within `radius` pixels (of any agent), if any.

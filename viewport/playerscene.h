@@ -15,11 +15,11 @@ namespace mpml3d::viewport {
 struct PlayerScene
 {
     std::vector<CharacterDraw> characters;
-    std::vector<AgentOverlay> agents;        ///< one per character, in the same order
-    std::vector<PropDraw> props;             ///< the object entities
-    std::vector<ObjectOverlay> objects;      ///< one per prop
-    glm::vec3 min{0.0f}, max{0.0f};          ///< bounds of every joint, widened by a head's size
-    std::optional<Camera> scriptCamera;      ///< the script's Camera, if it has one
+    std::vector<AgentOverlay> agents;   ///< one per character, in the same order
+    std::vector<PropDraw> props;        ///< the object entities
+    std::vector<ObjectOverlay> objects; ///< one per prop
+    glm::vec3 min{0.0f}, max{0.0f};     ///< bounds of every joint, widened by a head's size
+    std::optional<Camera> scriptCamera; ///< the script's Camera, if it has one
 
     static PlayerScene of(const player::Player &player);
 

@@ -55,8 +55,8 @@ private:
     QAction *m_playPause = nullptr;
     QLabel *m_clock = nullptr;
     QComboBox *m_speedBox = nullptr;
-    QAction *m_skeleton = nullptr, *m_gaze = nullptr, *m_subtitles = nullptr,
-            *m_bubbles = nullptr, *m_status = nullptr;
+    QAction *m_skeleton = nullptr, *m_gaze = nullptr, *m_subtitles = nullptr, *m_bubbles = nullptr,
+            *m_status = nullptr;
     QTimer m_timer;
     QElapsedTimer m_wall;
     bool m_running = true;

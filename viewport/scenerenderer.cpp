@@ -370,8 +370,8 @@ bool OffscreenRenderer::create(QSize size, QString *error)
     return m_renderer->initialize(error);
 }
 
-void OffscreenRenderer::submit(const std::vector<CharacterDraw> &characters,
-                               const Camera &camera, const std::vector<PropDraw> &props)
+void OffscreenRenderer::submit(const std::vector<CharacterDraw> &characters, const Camera &camera,
+                               const std::vector<PropDraw> &props)
 {
     if (!m_renderer || !m_context->makeCurrent(m_surface.get())) return;
     m_multisampled->bind();

@@ -144,7 +144,10 @@ public:
     /// Waits until the GPU (or Mesa's rasterizer threads) finished what was submitted.
     void finish();
     /// What the last frame drew (see SceneRenderer::stats).
-    SceneRenderer::Stats stats() const { return m_renderer ? m_renderer->stats() : SceneRenderer::Stats{}; }
+    SceneRenderer::Stats stats() const
+    {
+        return m_renderer ? m_renderer->stats() : SceneRenderer::Stats{};
+    }
 
 private:
     QSize m_size;

@@ -93,8 +93,8 @@ void ViewportWidget::paintGL()
     m_renderer->render(m_scene.characters, camera,
                        QSize(int(width() * ratio), int(height() * ratio)), m_scene.props);
     QPainter painter(this);
-    paintOverlays(painter, m_scene.agents, m_scene.objects, camera, size(), m_overlays, m_selection->current(),
-                  m_hovered);
+    paintOverlays(painter, m_scene.agents, m_scene.objects, camera, size(), m_overlays,
+                  m_selection->current(), m_hovered);
 }
 
 void ViewportWidget::mousePressEvent(QMouseEvent *e)
@@ -108,10 +108,10 @@ void ViewportWidget::mouseMoveEvent(QMouseEvent *e)
     const QPointF d = e->position() - m_last;
     m_last = e->position();
     if (e->buttons() == Qt::NoButton) {
-        const JointRef over =
-            m_overlays.skeleton
-                ? pickJoint(m_scene.agents, m_camera.camera(), size(), e->position()).value_or(JointRef{})
-                : JointRef{};
+        const JointRef over = m_overlays.skeleton ? pickJoint(m_scene.agents, m_camera.camera(),
+                                                              size(), e->position())
+                                                        .value_or(JointRef{})
+                                                  : JointRef{};
         if (!(over == m_hovered)) {
             m_hovered = over;
             update();

@@ -109,8 +109,8 @@ int render(int argc, char **argv)
     p.start();
     // The camera is the script's, or frames everybody at the start; it stays, so that
     // frames compare.
-    const viewport::Camera camera = viewport::PlayerScene::of(p).initialCamera(
-        float(size.width()) / float(size.height()));
+    const viewport::Camera camera =
+        viewport::PlayerScene::of(p).initialCamera(float(size.width()) / float(size.height()));
     for (double t : times) {
         while (p.time() < t - 1e-9)
             p.step();

@@ -32,7 +32,7 @@ float blinkWeight(double t, double period, double phase);
 std::string_view expressionMorph(std::string_view expression);
 
 /// The expressions expressionMorph() knows, for documentation and completion.
-inline constexpr std::string_view kExpressions[] = {"neutral", "smile", "happy", "joy", "frown",
-                                                    "sad", "angry", "surprise", "surprised"};
+inline constexpr std::string_view kExpressions[] = {
+    "neutral", "smile", "happy", "joy", "frown", "sad", "angry", "surprise", "surprised"};
 
 } // namespace mpml3d::anim

@@ -144,7 +144,7 @@ private:
 struct StateInfo
 {
     StateType type = StateType::String;
-    int element = -1; ///< the StateParameter, or -1 for a built-in state
+    int element = -1;      ///< the StateParameter, or -1 for a built-in state
     bool writable = false; ///< a built-in state that scripts may set
 };
 

@@ -9,8 +9,8 @@
 
 #include <deque>
 #include <map>
-#include <optional>
 #include <memory>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -117,11 +117,11 @@ public:
         QString task;    ///< the task its latest running action belongs to
         QString gesture; ///< the gesture performing, or the one a transition goes to
         bool inTransition = false;
-        QString speech;                    ///< the text of the speech act running
+        QString speech;                         ///< the text of the speech act running
         qsizetype wordBegin = -1, wordEnd = -1; ///< the word spoken now, in `speech`
-        QString written;                   ///< the text bubble shown
-        QString gazeTarget;                ///< the entity (or `camera`) looked at
-        std::optional<glm::vec3> gazePoint; ///< where that is (world space)
+        QString written;                        ///< the text bubble shown
+        QString gazeTarget;                     ///< the entity (or `camera`) looked at
+        std::optional<glm::vec3> gazePoint;     ///< where that is (world space)
     };
     AgentStatus agentStatus(const QString &entity) const;
     /// The character (model and engine data) of a human entity, nullptr if it has none.
@@ -198,10 +198,10 @@ private:
     QHash<QString, Placement> m_placements;
     SceneCamera m_camera;
     QHash<QString, int> m_channelBase; ///< entity -> its first channel (four per entity)
-    QHash<QString, int> m_byName;     ///< activity names -> activity
-    QHash<int, int> m_ofElement;      ///< element -> activity
-    QHash<QString, int> m_managerOf;  ///< entity name -> manager
-    QHash<QString, QString> m_voices; ///< entity name -> espeak-ng voice
+    QHash<QString, int> m_byName;      ///< activity names -> activity
+    QHash<int, int> m_ofElement;       ///< element -> activity
+    QHash<QString, int> m_managerOf;   ///< entity name -> manager
+    QHash<QString, QString> m_voices;  ///< entity name -> espeak-ng voice
     /// Listeners of events: (source activity or perception element) -> links.
     struct Link
     {

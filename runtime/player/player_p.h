@@ -89,7 +89,7 @@ struct Player::Body
     std::vector<float> morphWeights;     ///< one per name, now
     std::vector<anim::VisemeKey> speech; ///< the mouth shapes of the utterance being spoken
     double speechStart = 0;
-    int index = 0; ///< for the blink rhythm
+    int index = 0;                 ///< for the blink rhythm
     int expressionSlot = -1;       ///< its `expression` state
     std::vector<float> expression; ///< per morph target: the expression's weight now
     struct Gesture

@@ -237,9 +237,9 @@ void Player::updateBodies(double dt)
         const float blink =
             anim::blinkWeight(m_time, 3.7 + 0.6 * body.index, 1.1 + 0.9 * body.index);
         // The expression state: its morph target fades in, the others out (0.15 s).
-        const std::string expression =
-            body.expressionSlot >= 0 ? m_states->value(body.expressionSlot).text.toStdString()
-                                     : std::string();
+        const std::string expression = body.expressionSlot >= 0
+                                           ? m_states->value(body.expressionSlot).text.toStdString()
+                                           : std::string();
         const std::string_view wanted = anim::expressionMorph(expression);
         const float follow = 1.0f - std::exp(-float(dt) / 0.15f);
         for (size_t k = 0; k < body.morphNames.size(); ++k) {

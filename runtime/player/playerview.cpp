@@ -102,9 +102,8 @@ Player::AgentStatus Player::agentStatus(const QString &entity) const
     auto current = [&](ChannelKind k) -> const Activity * {
         if (base < 0) return nullptr;
         const int a = m_channels[size_t(base + int(k) - 1)].current;
-        return a >= 0 && m_activities[size_t(a)].phase == Phase::Running
-                   ? &m_activities[size_t(a)]
-                   : nullptr;
+        return a >= 0 && m_activities[size_t(a)].phase == Phase::Running ? &m_activities[size_t(a)]
+                                                                         : nullptr;
     };
     if (const Activity *speech = current(ChannelKind::Speech)) {
         s.speech = speech->utterance.text;

@@ -38,8 +38,10 @@ QString script(int lines)
     while (n < lines - 2) {
         s += QStringLiteral("    <Task name=\"t%1\" priority=\"%2\">\n"
                             "      <Parallel>\n"
-                            "        <Action name=\"s%1\"> yuki.speak(\"Sentence number %1 of the talk.\") </Action>\n"
-                            "        <Action startOn=\"s%1[2].begin\"> yuki.gesture(\"beat\", amplitude=0.6) </Action>\n"
+                            "        <Action name=\"s%1\"> yuki.speak(\"Sentence number %1 of the "
+                            "talk.\") </Action>\n"
+                            "        <Action startOn=\"s%1[2].begin\"> yuki.gesture(\"beat\", "
+                            "amplitude=0.6) </Action>\n"
                             "        <Action startOn=\"s%1[3].begin\"> yuki.gaze(ken) </Action>\n"
                             "      </Parallel>\n"
                             "      <Sequential>\n"
@@ -70,8 +72,8 @@ void BM_Revalidate(benchmark::State &state)
     const ResourceLocator resources; // the characters' catalogs are checked too (loaded once)
     for (auto _ : state) {
         text[at] = (generation & 1) ? u'n' : u'N'; // one keystroke's difference
-        const editor::Validation v =
-            editor::LiveValidator::run(++generation, text, QStringLiteral("big.mpml3d"), &resources);
+        const editor::Validation v = editor::LiveValidator::run(
+            ++generation, text, QStringLiteral("big.mpml3d"), &resources);
         benchmark::DoNotOptimize(v.tokens.data());
     }
     state.SetLabel(std::to_string(text.count(u'\n')) + " lines, " +
@@ -89,7 +91,8 @@ void BM_Keystroke(benchmark::State &state)
         if (insert)
             e.insert(QStringLiteral("x")); // textChanged: the validator gets the text
         else
-            e.SendScintilla(QsciScintilla::SCI_DELETERANGE, e.SendScintilla(QsciScintilla::SCI_GETCURRENTPOS), 1L);
+            e.SendScintilla(QsciScintilla::SCI_DELETERANGE,
+                            e.SendScintilla(QsciScintilla::SCI_GETCURRENTPOS), 1L);
         insert = !insert;
     }
     e.discardRecovery();

@@ -49,15 +49,15 @@ struct Crowd
             channels.back()->update(0.1f * float(i)); // out of step with each other
             viewport::CharacterDraw d;
             d.character = loaded;
-            d.model = glm::translate(glm::mat4(1.0f), glm::vec3(float(i % side) * 0.9f, 0,
-                                                                -float(i / side) * 0.9f));
+            d.model = glm::translate(glm::mat4(1.0f),
+                                     glm::vec3(float(i % side) * 0.9f, 0, -float(i / side) * 0.9f));
             d.centre = glm::vec3(d.model[3]) + glm::vec3(0, 0.9f, 0);
             d.radius = 1.1f;
             draws.push_back(std::move(d));
         }
-        camera = viewport::Camera::framing(glm::vec3(-0.5f, 0, -0.9f * float(side)),
-                                           glm::vec3(0.9f * float(side), 1.8f, 0.5f),
-                                           320.0f / 240.0f);
+        camera =
+            viewport::Camera::framing(glm::vec3(-0.5f, 0, -0.9f * float(side)),
+                                      glm::vec3(0.9f * float(side), 1.8f, 0.5f), 320.0f / 240.0f);
         return true;
     }
 
@@ -111,12 +111,7 @@ void BM_RenderFrame(benchmark::State &state)
 
 } // namespace
 
-BENCHMARK(BM_SubmitFrame)
-    ->Arg(1)
-    ->Arg(4)
-    ->Arg(16)
-    ->UseManualTime()
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SubmitFrame)->Arg(1)->Arg(4)->Arg(16)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RenderFrame)->Arg(1)->Arg(4)->Arg(16)->Unit(benchmark::kMillisecond);
 
 int main(int argc, char **argv)

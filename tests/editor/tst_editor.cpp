@@ -4,12 +4,12 @@
 #include "editor/eventlog.h"
 #include "editor/gesturetrigger.h"
 #include "editor/inputpanel.h"
-#include "editor/stateinspector.h"
 #include "editor/languageservice.h"
 #include "editor/mainwindow.h"
 #include "editor/playback.h"
 #include "editor/problemspane.h"
 #include "editor/scripteditor.h"
+#include "editor/stateinspector.h"
 #include "mpml/validator.h"
 #include "viewport/viewportwidget.h"
 
@@ -115,8 +115,8 @@ private slots:
         QVERIFY(e.text().contains(QStringLiteral("yuki.speek(")));
         QTRY_VERIFY(e.validationCurrent());
         const Diagnostics &d = e.validation()->result.diagnostics;
-        const auto it = std::find_if(d.begin(), d.end(),
-                                     [](const Diagnostic &x) { return x.code == u"unknown-command"; });
+        const auto it = std::find_if(
+            d.begin(), d.end(), [](const Diagnostic &x) { return x.code == u"unknown-command"; });
         QVERIFY2(it != d.end(), qPrintable(formatDiagnosticsText({}, d)));
         QCOMPARE(it->range.start.offset, at);
         QCOMPARE(it->range.end.offset, at + 5);
@@ -178,34 +178,45 @@ private slots:
         QVERIFY(!labels(human).contains(QStringLiteral("startTask")));
         QCOMPARE(human.items.front().kind, CompletionItem::Kind::Command);
         QVERIFY(human.items.front().detail.contains(u'('));
-        QVERIFY(labels(at(QStringLiteral("<Action>"), QStringLiteral(" scene."))).contains(QStringLiteral("startTask")));
+        QVERIFY(labels(at(QStringLiteral("<Action>"), QStringLiteral(" scene.")))
+                    .contains(QStringLiteral("startTask")));
         // A prefix filters: "ge" offers gesture only.
-        QCOMPARE(labels(at(QStringLiteral("<Action>"), QStringLiteral(" yuki.ge"))), QStringList{QStringLiteral("gesture")});
+        QCOMPARE(labels(at(QStringLiteral("<Action>"), QStringLiteral(" yuki.ge"))),
+                 QStringList{QStringLiteral("gesture")});
         // Entity names at the start of command text.
         const Completion entities = at(QStringLiteral("<Action>"), QStringLiteral(" k"));
         QCOMPARE(labels(entities), QStringList{QStringLiteral("ken")});
         QCOMPARE(entities.items.front().insert, QStringLiteral("ken."));
         // Gesture names from the character's catalog, then its adverbs.
-        const QStringList gestures = labels(at(QStringLiteral("<Action>"), QStringLiteral(" yuki.gesture(\"")));
+        const QStringList gestures =
+            labels(at(QStringLiteral("<Action>"), QStringLiteral(" yuki.gesture(\"")));
         for (const char *g : {"beat", "wave", "point", "invite", "shrug", "nod"})
             QVERIFY2(gestures.contains(QLatin1String(g)), g);
         const QStringList adverbs =
             labels(at(QStringLiteral("<Action>"), QStringLiteral(" yuki.gesture(\"point\", ")));
-        QVERIFY(adverbs.contains(QStringLiteral("direction")) && adverbs.contains(QStringLiteral("height")));
-        QVERIFY(adverbs.contains(QStringLiteral("variant")) && adverbs.contains(QStringLiteral("interrupt")));
+        QVERIFY(adverbs.contains(QStringLiteral("direction")) &&
+                adverbs.contains(QStringLiteral("height")));
+        QVERIFY(adverbs.contains(QStringLiteral("variant")) &&
+                adverbs.contains(QStringLiteral("interrupt")));
         // Gaze targets: the other entities and the viewer.
-        const QStringList targets = labels(at(QStringLiteral("<Action>"), QStringLiteral(" yuki.gaze(")));
-        QVERIFY(targets.contains(QStringLiteral("ken")) && targets.contains(QStringLiteral("camera")));
+        const QStringList targets =
+            labels(at(QStringLiteral("<Action>"), QStringLiteral(" yuki.gaze(")));
+        QVERIFY(targets.contains(QStringLiteral("ken")) &&
+                targets.contains(QStringLiteral("camera")));
         // Elements the enclosing element allows; attributes not yet given; values.
-        const QStringList inBody = labels(at(QStringLiteral("<Body startImmediately=\"intro\">"), QStringLiteral("<")));
-        QVERIFY(inBody.contains(QStringLiteral("Task")) && inBody.contains(QStringLiteral("Perception")));
+        const QStringList inBody =
+            labels(at(QStringLiteral("<Body startImmediately=\"intro\">"), QStringLiteral("<")));
+        QVERIFY(inBody.contains(QStringLiteral("Task")) &&
+                inBody.contains(QStringLiteral("Perception")));
         QVERIFY(!inBody.contains(QStringLiteral("Entity")));
         const QStringList taskAttributes =
-            labels(at(QStringLiteral("<Body startImmediately=\"intro\">"), QStringLiteral("<Task name=\"x\" ")));
-        QVERIFY(taskAttributes.contains(QStringLiteral("priority")) && taskAttributes.contains(QStringLiteral("startOn")));
+            labels(at(QStringLiteral("<Body startImmediately=\"intro\">"),
+                      QStringLiteral("<Task name=\"x\" ")));
+        QVERIFY(taskAttributes.contains(QStringLiteral("priority")) &&
+                taskAttributes.contains(QStringLiteral("startOn")));
         QVERIFY(!taskAttributes.contains(QStringLiteral("name")));
-        const QStringList startOn =
-            labels(at(QStringLiteral("<Body startImmediately=\"intro\">"), QStringLiteral("<Task name=\"x\" startOn=\"")));
+        const QStringList startOn = labels(at(QStringLiteral("<Body startImmediately=\"intro\">"),
+                                              QStringLiteral("<Task name=\"x\" startOn=\"")));
         QVERIFY(startOn.contains(QStringLiteral("yukiSaysTomorrow")));
         QVERIFY(startOn.contains(QStringLiteral("intro.end")));
         QVERIFY(startOn.contains(QStringLiteral("yukisQuestion.begin")));
@@ -254,8 +265,8 @@ private slots:
         setrlimit(RLIMIT_FSIZE, &old);
         QVERIFY(!saved);
         QVERIFY2(error.contains(QStringLiteral("cannot save")), qPrintable(error));
-        QCOMPARE(readAll(path), before);      // the old file, untouched
-        QCOMPARE(e.text(), edited);           // the edit, still there
+        QCOMPARE(readAll(path), before); // the old file, untouched
+        QCOMPARE(e.text(), edited);      // the edit, still there
         QVERIFY(e.isModified());
         QCOMPARE(QDir(dir.path()).entryList(QDir::Files).size(), qsizetype(1)); // no temporary left
         // Without the limit the same save goes through.
@@ -316,7 +327,10 @@ private slots:
         });
         QVERIFY(w.open(path));
         ScriptEditor *e = w.currentEditor();
-        const QByteArray changed = readAll(path).replace(QStringLiteral("Yuki and Ken"), QStringLiteral("Changed")).toUtf8();
+        const QByteArray changed =
+            readAll(path)
+                .replace(QStringLiteral("Yuki and Ken"), QStringLiteral("Changed"))
+                .toUtf8();
         QVERIFY(writeAll(path, changed));
         QTRY_COMPARE(asked, 1);
         QVERIFY(e->text().contains(QStringLiteral("<Title>Changed</Title>")));
@@ -343,7 +357,8 @@ private slots:
         QVERIFY(w.open(copyOf(dir)));
         ScriptEditor *e = w.currentEditor();
         // An unsaved edit plays too: ken says something else.
-        e->setText(e->text().replace(QStringLiteral("Hmm. I am not sure yet."), QStringLiteral("Perhaps tomorrow then.")));
+        e->setText(e->text().replace(QStringLiteral("Hmm. I am not sure yet."),
+                                     QStringLiteral("Perhaps tomorrow then.")));
         QSignalSpy finished(w.playback(), &Playback::finished);
         QVERIFY(w.play());
         w.playback()->pause(); // the test drives the clock
@@ -357,7 +372,8 @@ private slots:
         for (int i = 0; i < log->rowCount(); ++i) {
             const player::TraceEvent &ev = log->at(i);
             said = said || ev.toJsonLine().contains(QStringLiteral("\"word\":\"Perhaps\""));
-            ended = ended || (ev.kind == u"task.end" && ev.toJsonLine().contains(QStringLiteral("\"intro\"")));
+            ended = ended || (ev.kind == u"task.end" &&
+                              ev.toJsonLine().contains(QStringLiteral("\"intro\"")));
         }
         QVERIFY(said);
         QVERIFY(ended);
@@ -406,18 +422,23 @@ private slots:
         QVERIFY2(std::abs(asked - (said + InputPanel::kWordGap)) < 1.0 / 60 + 1e-9,
                  qPrintable(QStringLiteral("%1 %2").arg(asked).arg(said)));
         // The inspector shows the states live, and an edit there is input too.
-        QCOMPARE(w.inspector()->shown(QStringLiteral("visitor"), QStringLiteral("saysWord")), QStringLiteral("\"it\""));
-        QVERIFY(w.inspector()->edit(QStringLiteral("visitor"), QStringLiteral("gazeAt"), QStringLiteral("vase")));
-        QVERIFY(!w.inspector()->edit(QStringLiteral("visitor"), QStringLiteral("attention"), QStringLiteral("very")));
+        QCOMPARE(w.inspector()->shown(QStringLiteral("visitor"), QStringLiteral("saysWord")),
+                 QStringLiteral("\"it\""));
+        QVERIFY(w.inspector()->edit(QStringLiteral("visitor"), QStringLiteral("gazeAt"),
+                                    QStringLiteral("vase")));
+        QVERIFY(!w.inspector()->edit(QStringLiteral("visitor"), QStringLiteral("attention"),
+                                     QStringLiteral("very")));
         p->advance(0.1);
         QVERIFY(fired(QStringLiteral("visitorLooksAtVase")) > 0);
-        QCOMPARE(w.inspector()->shown(QStringLiteral("visitor"), QStringLiteral("gazeAt")), QStringLiteral("\"vase\""));
+        QCOMPARE(w.inspector()->shown(QStringLiteral("visitor"), QStringLiteral("gazeAt")),
+                 QStringLiteral("\"vase\""));
         // The fire button fires a perception at once.
         QVERIFY(w.inputPanel()->fire(QStringLiteral("visitorLooksAtVase")));
         QVERIFY(!w.inputPanel()->fire(QStringLiteral("nobodyLooks")));
         // The session's input, as an input file, replays to the same reaction.
         const QString recorded = w.inputPanel()->recorded();
-        QVERIFY2(recorded.contains(QStringLiteral("visitor.saysWord \"old\"")), qPrintable(recorded));
+        QVERIFY2(recorded.contains(QStringLiteral("visitor.saysWord \"old\"")),
+                 qPrintable(recorded));
         QVERIFY(recorded.contains(QStringLiteral("visitor.gazeAt \"vase\"")));
         QTemporaryDir dir;
         const QString file = dir.filePath(QStringLiteral("session.input"));
@@ -468,8 +489,9 @@ private slots:
     {
         MainWindow w(m_dir.filePath(QStringLiteral("r7")));
         ScriptEditor *e = w.newDocument();
-        e->setText(QStringLiteral("<MPML3D><Head><Entities><Entity type=\"human\" name=\"a\"/></Entities></Head>"
-                                  "<Body><Task name=\"t\"><Action>a.speek(\"x\")</Action></Task></Body></MPML3D>"));
+        e->setText(QStringLiteral(
+            "<MPML3D><Head><Entities><Entity type=\"human\" name=\"a\"/></Entities></Head>"
+            "<Body><Task name=\"t\"><Action>a.speek(\"x\")</Action></Task></Body></MPML3D>"));
         QVERIFY(!w.play());
         QVERIFY(!w.playback()->loaded());
         QVERIFY(w.problems()->count() >= 1);

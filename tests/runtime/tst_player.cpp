@@ -5,9 +5,9 @@
 
 #include <QRegularExpression>
 
+#include <QtTest>
 #include <glm/gtc/matrix_transform.hpp>
 #include <memory>
-#include <QtTest>
 
 using namespace mpml3d;
 
@@ -244,15 +244,15 @@ void TestPlayer::agentStatusTellsWhatAnAgentDoes()
 {
     // What the viewport's overlays show: the task, the gesture, the word being spoken, the
     // text bubble and the gaze target of each agent, now.
-    const auto p = started(document(
-        {},
-        QStringLiteral("<Task name=\"greet\"><Parallel>"
-                       "<Action>yuki.speak(\"Hello there, ken.\")</Action>"
-                       "<Action>yuki.write(\"Welcome!\", 3)</Action>"
-                       "<Action>yuki.gesture(\"wave\")</Action>"
-                       "<Action>yuki.gaze(ken)</Action>"
-                       "</Parallel></Task>"),
-        QStringLiteral("greet")));
+    const auto p =
+        started(document({},
+                         QStringLiteral("<Task name=\"greet\"><Parallel>"
+                                        "<Action>yuki.speak(\"Hello there, ken.\")</Action>"
+                                        "<Action>yuki.write(\"Welcome!\", 3)</Action>"
+                                        "<Action>yuki.gesture(\"wave\")</Action>"
+                                        "<Action>yuki.gaze(ken)</Action>"
+                                        "</Parallel></Task>"),
+                         QStringLiteral("greet")));
     QVERIFY(p);
     const player::Player::AgentStatus idle = p->agentStatus(QStringLiteral("ken"));
     QVERIFY(idle.task.isEmpty() && idle.speech.isEmpty() && idle.gesture.isEmpty());
@@ -284,8 +284,9 @@ void TestPlayer::theScriptsCameraIsWhereTheUserSits()
     QVERIFY(p);
     QVERIFY(!p->camera().fromScript);
     QCOMPARE(p->agentStatus(QStringLiteral("yuki")).gazePoint.value(), p->camera().position);
-    text.replace(QStringLiteral("<Head>"),
-                 QStringLiteral("<Head><Camera position=\"2 1.4 3\" target=\"0 1 0\" fov=\"40\"/>"));
+    text.replace(
+        QStringLiteral("<Head>"),
+        QStringLiteral("<Head><Camera position=\"2 1.4 3\" target=\"0 1 0\" fov=\"40\"/>"));
     const auto q = started(text);
     QVERIFY(q);
     QVERIFY(q->camera().fromScript);
@@ -297,13 +298,13 @@ void TestPlayer::theScriptsCameraIsWhereTheUserSits()
 
 void TestPlayer::rotationAndScalePlaceTheEntity()
 {
-    const auto p = started(document(
-        QStringLiteral("<Entity type=\"object\" name=\"box\">"
-                       "<Property name=\"position\">1 0 -2</Property>"
-                       "<Property name=\"rotation\">90</Property>"
-                       "<Property name=\"scale\">2</Property></Entity>"),
-        QStringLiteral("<Task name=\"t\"><Action>yuki.wait(0)</Action></Task>"),
-        QStringLiteral("t")));
+    const auto p =
+        started(document(QStringLiteral("<Entity type=\"object\" name=\"box\">"
+                                        "<Property name=\"position\">1 0 -2</Property>"
+                                        "<Property name=\"rotation\">90</Property>"
+                                        "<Property name=\"scale\">2</Property></Entity>"),
+                         QStringLiteral("<Task name=\"t\"><Action>yuki.wait(0)</Action></Task>"),
+                         QStringLiteral("t")));
     QVERIFY(p);
     const glm::mat4 m = p->entityTransform(QStringLiteral("box"));
     // Facing the camera (+z) turned a quarter turn to the left faces +x, twice as large.

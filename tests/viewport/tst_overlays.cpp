@@ -142,21 +142,26 @@ void TestOverlays::overlaysShowWhatTheAgentsDo()
     const QImage skeleton = withOverlays(bare, scene, camera, only(&O::skeleton));
     const anim::Skeleton &s = *scene.agents[0].skeleton;
     for (const char *joint : {"hand_R", "head", "foot_L", "spine"}) {
-        const auto at = viewport::project(camera, size, scene.agents[0].joints[size_t(s.find(joint))]);
+        const auto at =
+            viewport::project(camera, size, scene.agents[0].joints[size_t(s.find(joint))]);
         QVERIFY(at);
-        QVERIFY2(changed(bare, skeleton, QRect(int(at->x()) - 2, int(at->y()) - 2, 5, 5)) > 0, joint);
+        QVERIFY2(changed(bare, skeleton, QRect(int(at->x()) - 2, int(at->y()) - 2, 5, 5)) > 0,
+                 joint);
     }
-    const auto hand = viewport::project(camera, size, scene.agents[0].joints[size_t(s.find("hand_R"))]);
+    const auto hand =
+        viewport::project(camera, size, scene.agents[0].joints[size_t(s.find("hand_R"))]);
     const QImage selected =
         withOverlays(bare, scene, camera, only(&O::subtitles), {QStringLiteral("yuki"), "hand_R"});
-    QVERIFY(changed(subtitles, selected, QRect(int(hand->x()) - 8, int(hand->y()) - 8, 17, 17)) > 30);
+    QVERIFY(changed(subtitles, selected, QRect(int(hand->x()) - 8, int(hand->y()) - 8, 17, 17)) >
+            30);
 
     // Tasks: a label with the agent's task and gesture over each head, the lamp's name.
     QCOMPARE(scene.agents[0].status.task, QStringLiteral("t"));
     QCOMPARE(scene.agents[0].status.gesture, QStringLiteral("point"));
     const QImage status = withOverlays(bare, scene, camera, only(&O::status));
     const auto yukiTop = viewport::project(camera, size, scene.agents[0].top);
-    QVERIFY(changed(bare, status, QRect(int(yukiTop->x()) - 30, int(yukiTop->y()) - 24, 60, 22)) > 100);
+    QVERIFY(changed(bare, status, QRect(int(yukiTop->x()) - 30, int(yukiTop->y()) - 24, 60, 22)) >
+            100);
 
     QImage all = withOverlays(bare, scene, camera, *viewport::parseOverlays(QStringLiteral("all")));
     all.save(QStringLiteral(MPML3D_BUILD_DIR "/overlays.png"));
@@ -171,7 +176,8 @@ void TestOverlays::parseOverlayLists()
     QVERIFY(none && none->status && !none->skeleton);
     QString error;
     QVERIFY(!viewport::parseOverlays(QStringLiteral("skeleton,skelton"), &error));
-    QVERIFY2(error.contains(QStringLiteral("'skelton'")) && error.contains(QStringLiteral("skeleton")),
+    QVERIFY2(error.contains(QStringLiteral("'skelton'")) &&
+                 error.contains(QStringLiteral("skeleton")),
              qPrintable(error));
 }
 
@@ -318,10 +324,9 @@ void TestOverlays::framesMatchTheGoldenImages()
     QVERIFY2(renderer.create(size, &error), qPrintable(error));
     const viewport::PlayerScene scene = viewport::PlayerScene::of(p);
     const viewport::Camera camera = scene.initialCamera(float(size.width()) / float(size.height()));
-    const QImage frame =
-        withOverlays(renderer.render(scene.characters, camera, scene.props), scene, camera,
-                     *viewport::parseOverlays(overlays))
-            .convertToFormat(QImage::Format_RGB32);
+    const QImage frame = withOverlays(renderer.render(scene.characters, camera, scene.props), scene,
+                                      camera, *viewport::parseOverlays(overlays))
+                             .convertToFormat(QImage::Format_RGB32);
     const QString golden = QStringLiteral(MPML3D_SOURCE_DIR "/tests/viewport/golden/%1.png")
                                .arg(QString::fromLatin1(QTest::currentDataTag()));
     if (qEnvironmentVariableIntValue("MPML3D_UPDATE_GOLDEN")) QVERIFY(frame.save(golden));
@@ -342,7 +347,8 @@ void TestOverlays::framesMatchTheGoldenImages()
         }
     const double mean = sum / (size.width() * size.height());
     if (mean > 1.0 || far > size.width() * size.height() / 200) frame.save(actualPath);
-    QVERIFY2(mean <= 1.0, qPrintable(QStringLiteral("mean difference %1 (see %2)").arg(mean).arg(actualPath)));
+    QVERIFY2(mean <= 1.0,
+             qPrintable(QStringLiteral("mean difference %1 (see %2)").arg(mean).arg(actualPath)));
     QVERIFY2(far <= size.width() * size.height() / 200,
              qPrintable(QStringLiteral("%1 pixels differ much (see %2)").arg(far).arg(actualPath)));
 }

@@ -149,8 +149,8 @@ private slots:
         const anim::Skeleton &s = scene.characters.front().character->character->skeleton();
         for (const char *joint : {"hand_R", "hand_L", "forearm_L", "head"}) {
             QVERIFY2(s.find(joint) >= 0, joint);
-            const auto at = viewport::project(camera, size,
-                                              scene.agents.front().joints[size_t(s.find(joint))]);
+            const auto at =
+                viewport::project(camera, size, scene.agents.front().joints[size_t(s.find(joint))]);
             QVERIFY2(at && covered(dq, empty, at->toPoint()), joint);
         }
         qInfo("dual quaternion and linear blend differ in %d of %d pixels", changed, character);
