@@ -1,6 +1,12 @@
 #include "livevalidator.h"
 
+#include "anim/catalog.h"
+#include "anim/clip.h"
+#include "anim/model.h"
+#include "formats/nativeformats.h"
 #include "mpml/resources.h"
+
+#include <QRegularExpression>
 
 #include <QCoreApplication>
 #include <QThreadPool>
@@ -90,12 +96,76 @@ void LiveValidator::start()
     });
 }
 
+namespace {
+
+/// The root element's name, from the start of the text ("" if none is found there).
+QString rootName(const QString &text)
+{
+    static const QRegularExpression root(QStringLiteral("<([A-Za-z_][\\w.-]*)"));
+    qsizetype from = 0;
+    for (int tries = 0; tries < 32; ++tries) {
+        const auto m = root.match(text, from);
+        if (!m.hasMatch()) return {};
+        const qsizetype at = m.capturedStart();
+        // Skip the XML declaration, comments and the doctype.
+        if (at > 0 && (text.mid(at - 1, 2) == u"<?" || text.mid(at - 1, 2) == u"<!")) {
+            from = m.capturedEnd();
+            continue;
+        }
+        return m.captured(1);
+    }
+    return {};
+}
+
+/// A gesture catalog, model, mesh or animation file: checked by the native formats'
+/// reader; its errors become diagnostics at their line and column.
+bool checkNativeFormat(const QString &root, const QString &text, const QString &fileName,
+                       CheckResult &out)
+{
+    const QByteArray xml = text.toUtf8();
+    formats::FormatErrors errors;
+    if (root == u"Gestures") {
+        // The file itself: its samples' animations are checked when the catalog loads.
+        anim::GestureCatalog catalog;
+        formats::parseCatalog(xml, fileName, catalog, errors);
+    } else if (root == u"Animation") {
+        anim::Clip clip;
+        formats::parseAnimation(xml, fileName, clip, errors);
+    } else if (root == u"Mesh") {
+        anim::Mesh mesh;
+        formats::parseMesh(xml, fileName, mesh, errors);
+    } else if (root == u"Model") {
+        anim::Model model;
+        QStringList meshes;
+        formats::parseModel(xml, fileName, model, meshes, errors);
+    } else {
+        return false;
+    }
+    auto doc = std::make_shared<Document>();
+    doc->fileName = fileName;
+    doc->text = text;
+    for (const formats::FormatError &e : errors) {
+        Diagnostic d;
+        const qsizetype at = doc->sourceMap().indexOf(std::max(1, e.line), std::max(1, e.column));
+        d.range =
+            doc->sourceMap().range(std::max<qsizetype>(at, 0), std::max<qsizetype>(at, 0) + 1);
+        d.code = QStringLiteral("format");
+        d.message = e.message;
+        out.diagnostics << d;
+    }
+    out.document = doc;
+    return true;
+}
+
+} // namespace
+
 Validation LiveValidator::run(quint64 generation, const QString &text, const QString &fileName,
                               const ResourceLocator *resources)
 {
     Validation v;
     v.generation = generation;
     v.text = text;
+    if (checkNativeFormat(rootName(text), text, fileName, v.result)) return v;
     v.result = checkText(text, fileName, resources);
     const Document &doc = *v.result.document;
     std::vector<std::pair<script::Span, TokenKind>> spans;

@@ -72,15 +72,23 @@ struct Crowd
     }
 };
 
+/// The crowd of state.range(0) characters and a 320x240 renderer; false (the benchmark
+/// skipped) without a character or an OpenGL context.
+bool setUp(benchmark::State &state, Crowd &crowd, viewport::OffscreenRenderer &renderer)
+{
+    QString error;
+    if (!crowd.make(int(state.range(0))) || !renderer.create(QSize(320, 240), &error)) {
+        state.SkipWithError("no character or no OpenGL context");
+        return false;
+    }
+    return true;
+}
+
 void BM_SubmitFrame(benchmark::State &state)
 {
     Crowd crowd;
     viewport::OffscreenRenderer renderer;
-    QString error;
-    if (!crowd.make(int(state.range(0))) || !renderer.create(QSize(320, 240), &error)) {
-        state.SkipWithError("no character or no OpenGL context");
-        return;
-    }
+    if (!setUp(state, crowd, renderer)) return;
     for (auto _ : state) {
         crowd.pose(); // not timed: the engine's share, measured by bench_anim
         const auto start = std::chrono::steady_clock::now();
@@ -96,11 +104,7 @@ void BM_RenderFrame(benchmark::State &state)
 {
     Crowd crowd;
     viewport::OffscreenRenderer renderer;
-    QString error;
-    if (!crowd.make(int(state.range(0))) || !renderer.create(QSize(320, 240), &error)) {
-        state.SkipWithError("no character or no OpenGL context");
-        return;
-    }
+    if (!setUp(state, crowd, renderer)) return;
     for (auto _ : state) {
         crowd.pose();
         benchmark::DoNotOptimize(renderer.render(crowd.draws, crowd.camera).constBits());

@@ -485,6 +485,32 @@ private slots:
         QCOMPARE(ken->state(), anim::GestureChannel::State::Rest);
     }
 
+    void gestureCatalogsAreDocumentsToo()
+    {
+        // A gestures file is checked by the catalog reader, not as a presentation.
+        RecoveryStore recovery(m_dir.filePath(QStringLiteral("r10")));
+        ScriptEditor e(&recovery);
+        QString error;
+        QVERIFY(
+            e.load(QStringLiteral(MPML3D_SOURCE_DIR "/resources/characters/mannequin/gestures.xml"),
+                   &error));
+        QVERIFY(e.isCatalog());
+        QTRY_VERIFY(e.validationCurrent());
+        QVERIFY2(e.validation()->result.diagnostics.isEmpty(),
+                 qPrintable(formatDiagnosticsText({}, e.validation()->result.diagnostics)));
+        const int line =
+            int(e.text().left(e.text().indexOf(QStringLiteral("type=\"posture\""))).count(u'\n'));
+        e.setText(e.text().replace(QStringLiteral("type=\"posture\""),
+                                   QStringLiteral("type=\"postur\"")));
+        QTRY_VERIFY(e.validationCurrent());
+        const Diagnostics &d = e.validation()->result.diagnostics;
+        QVERIFY(!d.isEmpty());
+        QCOMPARE(d.front().range.start.line, line + 1);
+        QVERIFY2(d.front().message.contains(QStringLiteral("postur")),
+                 qPrintable(d.front().message));
+        e.discardRecovery();
+    }
+
     void aScriptWithErrorsDoesNotPlay()
     {
         MainWindow w(m_dir.filePath(QStringLiteral("r7")));
