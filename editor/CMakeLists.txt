@@ -17,6 +17,7 @@ add_library(mpml3d_editor STATIC
   stateinspector.cpp stateinspector.h
   inputpanel.cpp inputpanel.h
   gesturetrigger.cpp gesturetrigger.h
+  findbar.cpp findbar.h
 )
 set_target_properties(mpml3d_editor PROPERTIES AUTOMOC ON)
 add_library(mpml3d::editor ALIAS mpml3d_editor)

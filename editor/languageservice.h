@@ -31,6 +31,22 @@ struct Completion
     bool empty() const { return items.isEmpty(); }
 };
 
+/// One place where a name of the document stands: its definition (the name attribute of
+/// an Entity, StateParameter, Task, Perception or named action) or a use of it (a command's
+/// entity, an argument, a sync reference, a trigger, a condition, a manager, a binding).
+struct Occurrence
+{
+    QString key;   ///< what it names: "entity:yuki", "state:yuki.arousal", "name:intro"
+    QString label; ///< for lists: "entity yuki", "state yuki.arousal", "task intro"
+    qsizetype begin = 0, end = 0; ///< UTF-16 indices into the document's text
+    bool definition = false;
+};
+
+/// Every name's occurrences in a document, in document order.
+QList<Occurrence> occurrences(const Document &doc);
+/// The occurrence at a UTF-16 index, if any.
+const Occurrence *occurrenceAt(const QList<Occurrence> &all, qsizetype index);
+
 /// What the editor knows of the language at a place in a script that may not even be
 /// well-formed while it is typed: completion and hover docs, from the language registry
 /// and the names the document declares (entities, tasks, perceptions, actions, states)

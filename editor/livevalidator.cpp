@@ -176,6 +176,7 @@ Validation LiveValidator::run(quint64 generation, const QString &text, const QSt
                 for (const script::EventRef &r : *a.eventRefs)
                     spans.emplace_back(r.span, TokenKind::Reference);
     }
+    v.names = occurrences(doc);
     v.tokens.reserve(spans.size());
     for (const auto &[span, kind] : spans)
         if (span.end > span.begin)

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "editor/languageservice.h"
 #include "mpml/validator.h"
 
 #include <QObject>
@@ -31,6 +32,10 @@ struct Validation
     QString text;              ///< the text that was checked
     CheckResult result;        ///< its document and diagnostics
     std::vector<Token> tokens; ///< command-text colouring
+    QList<Occurrence> names;   ///< every name's definition and uses (UTF-16 indices)
+
+    /// The UTF-8 byte offset of a UTF-16 index of `text`.
+    qsizetype byteOffset(qsizetype index) const { return result.document->sourceMap().pos(index).offset; }
 };
 
 /// Validation while typing: schedule() restarts a short debounce; then the text is checked

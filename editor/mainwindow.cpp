@@ -1,6 +1,7 @@
 #include "mainwindow.h"
 
 #include "editor/eventlog.h"
+#include "editor/findbar.h"
 #include "editor/gesturetrigger.h"
 #include "editor/inputpanel.h"
 #include "editor/playback.h"
@@ -21,6 +22,9 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
+#include <QListWidget>
+#include <QTreeWidget>
+#include <QVBoxLayout>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
@@ -45,7 +49,14 @@ MainWindow::MainWindow(const QString &recoveryFolder, QWidget *parent)
     m_tabs->setDocumentMode(true);
     m_tabs->setTabsClosable(true);
     m_tabs->setMovable(true);
-    setCentralWidget(m_tabs);
+    auto *centre = new QWidget;
+    auto *column = new QVBoxLayout(centre);
+    column->setContentsMargins(0, 0, 0, 0);
+    column->setSpacing(0);
+    column->addWidget(m_tabs);
+    m_find = new FindBar;
+    column->addWidget(m_find);
+    setCentralWidget(centre);
     connect(m_tabs, &QTabWidget::tabCloseRequested, this, &MainWindow::closeTab);
     connect(m_tabs, &QTabWidget::currentChanged, this, &MainWindow::currentChanged);
     m_playback = new Playback(this);
@@ -126,6 +137,23 @@ void MainWindow::buildDocks()
     tabifyDockWidget(inspector, input);
     tabifyDockWidget(input, trigger);
     input->raise();
+    m_outline = new QTreeWidget;
+    m_outline->setHeaderHidden(true);
+    QDockWidget *outline = dock(tr("Outline"), QStringLiteral("outline"), m_outline, Qt::LeftDockWidgetArea);
+    m_references = new QListWidget;
+    QDockWidget *refs = dock(tr("References"), QStringLiteral("references"), m_references, Qt::BottomDockWidgetArea);
+    tabifyDockWidget(events, refs);
+    problems->raise();
+    outline->hide(); // View > Outline shows it
+    auto jumpToItem = [this](qsizetype offset) {
+        if (ScriptEditor *e = currentEditor(); e && offset >= 0) e->goToOffset(offset);
+    };
+    connect(m_outline, &QTreeWidget::itemClicked, this, [jumpToItem](QTreeWidgetItem *i) {
+        jumpToItem(i->data(0, Qt::UserRole).toLongLong());
+    });
+    connect(m_references, &QListWidget::itemClicked, this, [jumpToItem](QListWidgetItem *i) {
+        jumpToItem(i->data(Qt::UserRole).toLongLong());
+    });
     connect(m_inspector, &StateInspector::edited, m_input, &InputPanel::note);
     connect(m_input, &InputPanel::replayRequested, this,
             [this](const QString &file) { play(file); });
@@ -185,6 +213,26 @@ void MainWindow::buildMenus()
     edit->addSeparator();
     edit->addAction(tr("Complete"), QKeySequence(Qt::CTRL | Qt::Key_Space), this, [this] {
         if (ScriptEditor *e = currentEditor()) e->complete();
+    });
+    edit->addAction(tr("Go to &Definition"), QKeySequence(Qt::Key_F12), this, [this] {
+        if (ScriptEditor *e = currentEditor(); e && !e->goToDefinition())
+            statusBar()->showMessage(tr("No name with a definition at the cursor."), 3000);
+    });
+    edit->addAction(tr("Find &References"), QKeySequence(Qt::SHIFT | Qt::Key_F12), this, [this] {
+        if (ScriptEditor *e = currentEditor()) e->findReferences();
+    });
+    edit->addSeparator();
+    edit->addAction(tr("&Find / Replace..."), QKeySequence::Find, this, [this] {
+        m_find->setEditor(currentEditor());
+        m_find->open();
+    });
+    edit->addAction(tr("Find &Next"), QKeySequence::FindNext, this, [this] {
+        m_find->setEditor(currentEditor());
+        m_find->findNext(true);
+    });
+    edit->addAction(tr("Find Pre&vious"), QKeySequence::FindPrevious, this, [this] {
+        m_find->setEditor(currentEditor());
+        m_find->findNext(false);
     });
     for (QAction *a : edit->actions())
         a->setShortcutContext(Qt::WidgetWithChildrenShortcut); // the editor handles its own keys
@@ -258,9 +306,11 @@ void MainWindow::addEditor(ScriptEditor *e)
             m_tabs->setTabToolTip(k, e->path());
         }
     });
+    connect(e, &ScriptEditor::referencesFound, this, &MainWindow::showReferences);
     connect(e, &ScriptEditor::validated, this, [this, e] {
         if (e != currentEditor()) return;
         showValidation();
+        updateOutline();
         if (!m_playback->loaded()) showStill();
     });
     connect(e, &ScriptEditor::changedOnDisk, this, [this, e] {
@@ -420,6 +470,8 @@ void MainWindow::closeEvent(QCloseEvent *ev)
 void MainWindow::currentChanged()
 {
     showValidation();
+    updateOutline();
+    m_find->setEditor(currentEditor());
     if (!m_playback->loaded()) showStill();
     if (ScriptEditor *e = currentEditor()) setWindowTitle(tr("%1 - MPML3D Studio").arg(e->title()));
 }
@@ -513,6 +565,61 @@ void MainWindow::updatePlaybackUi()
     m_playAction->setText(m_playback->running() ? tr("&Pause") : tr("&Play"));
     m_stopAction->setEnabled(m_playback->loaded());
     if (!m_playback->loaded()) m_clock->setText(tr(" stopped"));
+}
+
+void MainWindow::updateOutline()
+{
+    m_outline->clear();
+    ScriptEditor *e = currentEditor();
+    const auto v = e ? e->validation() : nullptr;
+    if (!v) return;
+    // Entities (with their state parameters), tasks and perceptions, where they are defined.
+    auto *entities = new QTreeWidgetItem(m_outline, {tr("Entities")});
+    auto *tasks = new QTreeWidgetItem(m_outline, {tr("Tasks")});
+    auto *perceptions = new QTreeWidgetItem(m_outline, {tr("Perceptions")});
+    QHash<QString, QTreeWidgetItem *> entityItems;
+    for (const Occurrence &o : v->names) {
+        if (!o.definition) continue;
+        QTreeWidgetItem *parent = nullptr;
+        QString text = o.label.section(u' ', 1);
+        if (o.key.startsWith(u"entity:")) {
+            parent = entities;
+        } else if (o.key.startsWith(u"state:")) {
+            parent = entityItems.value(text.section(u'.', 0, 0), entities);
+            text = text.section(u'.', 1);
+        } else if (o.label.startsWith(u"task ")) {
+            parent = tasks;
+        } else if (o.label.startsWith(u"perception ")) {
+            parent = perceptions;
+        }
+        if (!parent) continue;
+        auto *item = new QTreeWidgetItem(parent, {text});
+        item->setData(0, Qt::UserRole, qlonglong(v->byteOffset(o.begin)));
+        if (parent == entities) entityItems.insert(text, item);
+    }
+    m_outline->expandAll();
+}
+
+void MainWindow::showReferences(const QList<Occurrence> &found)
+{
+    m_references->clear();
+    ScriptEditor *e = currentEditor();
+    const auto v = e ? e->validation() : nullptr;
+    if (!v) return;
+    for (const Occurrence &o : found) {
+        const SourcePos at = v->result.document->sourceMap().pos(o.begin);
+        const QString line = v->text.mid(o.begin - (at.column - 1)).section(u'\n', 0, 0).trimmed();
+        auto *item = new QListWidgetItem(QStringLiteral("%1:%2  %3%4")
+                                             .arg(at.line)
+                                             .arg(at.column)
+                                             .arg(o.definition ? tr("(definition) ") : QString(), line));
+        item->setData(Qt::UserRole, qlonglong(at.offset));
+        m_references->addItem(item);
+    }
+    if (auto *d = findChild<QDockWidget *>(QStringLiteral("references"))) d->raise();
+    statusBar()->showMessage(tr("%n occurrences of %1", nullptr, int(found.size()))
+                                 .arg(found.isEmpty() ? QString() : found.front().label),
+                             4000);
 }
 
 void MainWindow::jumpToLine(int line)

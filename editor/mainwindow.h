@@ -1,5 +1,6 @@
 #pragma once
 
+#include "editor/languageservice.h"
 #include "editor/recovery.h"
 
 #include <QMainWindow>
@@ -12,6 +13,8 @@ class QComboBox;
 class QLabel;
 class QMenu;
 class QTabWidget;
+class QTreeWidget;
+class QListWidget;
 
 namespace mpml3d::player {
 class PlayerObserver;
@@ -23,6 +26,7 @@ class ViewportWidget;
 namespace mpml3d::editor {
 
 class EventLog;
+class FindBar;
 class GestureTrigger;
 class InputPanel;
 class StateInspector;
@@ -72,6 +76,9 @@ public:
     StateInspector *inspector() const { return m_inspector; }
     InputPanel *inputPanel() const { return m_input; }
     GestureTrigger *gestureTrigger() const { return m_trigger; }
+    FindBar *findBar() const { return m_find; }
+    QTreeWidget *outline() const { return m_outline; }
+    QListWidget *references() const { return m_references; }
     QStringList recentFiles() const;
 
     /// Plays the current document's text as it is now, unsaved edits included; false
@@ -94,6 +101,8 @@ private:
     void showScene();
     void showStill();
     void jumpToLine(int line);
+    void updateOutline();
+    void showReferences(const QList<Occurrence> &found);
 
     RecoveryStore m_recovery;
     QTabWidget *m_tabs;
@@ -103,6 +112,9 @@ private:
     StateInspector *m_inspector = nullptr;
     InputPanel *m_input = nullptr;
     GestureTrigger *m_trigger = nullptr;
+    FindBar *m_find = nullptr;
+    QTreeWidget *m_outline = nullptr;
+    QListWidget *m_references = nullptr;
     Playback *m_playback = nullptr;
     ScriptEditor *m_playing = nullptr; ///< the document the run came from
     QMenu *m_recentMenu = nullptr, *m_viewMenu = nullptr;

@@ -19,6 +19,7 @@ namespace {
 // Indicators (Scintilla numbers them 0..35; the lexer uses none of these).
 constexpr int kErrorIndicator = 8, kWarningIndicator = 9, kNoteIndicator = 10;
 constexpr int kTokenIndicator = 12; // + TokenKind: Entity .. Reference
+constexpr int kReferenceIndicator = 20;
 // Markers in the symbol margin.
 constexpr int kErrorMarker = 1, kWarningMarker = 2, kRuntimeMarker = 3;
 
@@ -100,6 +101,8 @@ ScriptEditor::ScriptEditor(RecoveryStore *recovery, QWidget *parent)
         indicatorDefine(QsciScintilla::TextColorIndicator, kTokenIndicator + k);
         setIndicatorForegroundColor(tokenColor(TokenKind(k)), kTokenIndicator + k);
     }
+    indicatorDefine(QsciScintilla::StraightBoxIndicator, kReferenceIndicator);
+    setIndicatorForegroundColor(QColor(0x3d, 0x8b, 0xff, 90), kReferenceIndicator);
     setAnnotationDisplay(QsciScintilla::AnnotationBoxed);
     setAutoIndent(true);
     setIndentationsUseTabs(false);
@@ -402,8 +405,48 @@ void ScriptEditor::insertCompletion(const QString &item)
     m_completionBegin = -1;
 }
 
+bool ScriptEditor::goToDefinition()
+{
+    if (!m_validation) return false;
+    const qsizetype cursor = utf16Index(text(), SendScintilla(SCI_GETCURRENTPOS));
+    const Occurrence *o = occurrenceAt(m_validation->names, cursor);
+    if (!o) return false;
+    for (const Occurrence &d : m_validation->names)
+        if (d.definition && d.key == o->key) {
+            goToOffset(m_validation->byteOffset(d.begin));
+            return true;
+        }
+    return false;
+}
+
+QList<Occurrence> ScriptEditor::findReferences()
+{
+    QList<Occurrence> found;
+    SendScintilla(SCI_SETINDICATORCURRENT, kReferenceIndicator);
+    SendScintilla(SCI_INDICATORCLEARRANGE, 0, SendScintilla(SCI_GETLENGTH));
+    if (!m_validation) return found;
+    const qsizetype cursor = utf16Index(text(), SendScintilla(SCI_GETCURRENTPOS));
+    const Occurrence *o = occurrenceAt(m_validation->names, cursor);
+    if (!o) return found;
+    for (const Occurrence &x : m_validation->names)
+        if (x.key == o->key) {
+            found << x;
+            const qsizetype b = m_validation->byteOffset(x.begin), e = m_validation->byteOffset(x.end);
+            SendScintilla(SCI_INDICATORFILLRANGE, b, e - b);
+        }
+    Q_EMIT referencesFound(found);
+    return found;
+}
+
 void ScriptEditor::keyPressEvent(QKeyEvent *e)
 {
+    if (e->key() == Qt::Key_F12) {
+        if (e->modifiers() & Qt::ShiftModifier)
+            findReferences();
+        else
+            goToDefinition();
+        return;
+    }
     if (e->key() == Qt::Key_Space && e->modifiers() & Qt::ControlModifier) {
         complete();
         return;

@@ -80,12 +80,19 @@ public:
     /// the name there (empty if nothing).
     QString hoverText(qsizetype byteOffset) const;
 
+    /// The definition of the name at the cursor (F12): moves there; false if there is none.
+    bool goToDefinition();
+    /// Every occurrence of the name at the cursor (Shift+F12), highlighted in the text and
+    /// reported by referencesFound().
+    QList<Occurrence> findReferences();
+
     /// Diagnostics from running the presentation (e.g. a runaway loop), by 1-based line.
     void setRuntimeDiagnostics(const QList<QPair<int, QString>> &lineMessages);
 
 Q_SIGNALS:
     void validated(const std::shared_ptr<const mpml3d::editor::Validation> &validation);
     void changedOnDisk();
+    void referencesFound(const QList<mpml3d::editor::Occurrence> &occurrences);
     void titleChanged();
 
 protected:

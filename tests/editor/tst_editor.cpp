@@ -2,6 +2,7 @@
 // Xvfb. The crash test runs this binary a second time as the IDE that gets killed.
 #include "anim/channel.h"
 #include "editor/eventlog.h"
+#include "editor/findbar.h"
 #include "editor/gesturetrigger.h"
 #include "editor/inputpanel.h"
 #include "editor/languageservice.h"
@@ -14,6 +15,8 @@
 #include "viewport/viewportwidget.h"
 
 #include <QApplication>
+#include <QListWidget>
+#include <QTreeWidget>
 #include <QProcess>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -509,6 +512,72 @@ private slots:
         QVERIFY2(d.front().message.contains(QStringLiteral("postur")),
                  qPrintable(d.front().message));
         e.discardRecovery();
+    }
+
+    void goToDefinitionFindReferencesOutline()
+    {
+        MainWindow w(m_dir.filePath(QStringLiteral("r11")));
+        QVERIFY(w.open(kExample));
+        ScriptEditor *e = w.currentEditor();
+        QTRY_VERIFY(e->validationCurrent());
+        const QString text = e->text();
+        // From a use of ken (the gaze target) to the Entity that declares him.
+        const qsizetype use = byteOffsetOf(text, QStringLiteral("yuki.gaze(ken)")) + 11;
+        e->SendScintilla(QsciScintilla::SCI_GOTOPOS, static_cast<unsigned long>(use));
+        QVERIFY(e->goToDefinition());
+        QCOMPARE(e->SendScintilla(QsciScintilla::SCI_GETCURRENTPOS),
+                 long(byteOffsetOf(text, QStringLiteral("ken\" resourcePath"))));
+        // Every use of a perception: its definition and the task that starts on it.
+        const qsizetype perception = byteOffsetOf(text, QStringLiteral("yukiSaysTomorrow")) + 2;
+        e->SendScintilla(QsciScintilla::SCI_GOTOPOS, static_cast<unsigned long>(perception));
+        const QList<Occurrence> refs = e->findReferences();
+        QCOMPARE(refs.size(), qsizetype(2));
+        QVERIFY(refs.front().definition);
+        QVERIFY(text.mid(refs.back().begin - 9, 9) == QStringLiteral("startOn=\""));
+        QCOMPARE(w.references()->count(), 2);
+        // A state: its StateParameter, the binding and the setStateParameter that sets it.
+        const qsizetype state = byteOffsetOf(text, QStringLiteral("\"arousal\", 0.9")) + 2;
+        e->SendScintilla(QsciScintilla::SCI_GOTOPOS, static_cast<unsigned long>(state));
+        QVERIFY(e->findReferences().size() >= 3);
+        // The outline lists the entities with their states, the tasks and perceptions.
+        QTreeWidget *outline = w.outline();
+        QCOMPARE(outline->topLevelItemCount(), 3);
+        QStringList entities, tasks;
+        for (int i = 0; i < outline->topLevelItem(0)->childCount(); ++i)
+            entities << outline->topLevelItem(0)->child(i)->text(0);
+        for (int i = 0; i < outline->topLevelItem(1)->childCount(); ++i)
+            tasks << outline->topLevelItem(1)->child(i)->text(0);
+        QCOMPARE(entities, (QStringList{QStringLiteral("yuki"), QStringLiteral("ken"), QStringLiteral("user")}));
+        QVERIFY(tasks.contains(QStringLiteral("intro")) && tasks.contains(QStringLiteral("reply")));
+        QCOMPARE(outline->topLevelItem(0)->child(0)->childCount(), 2); // arousal, extraversion
+    }
+
+    void findAndReplace()
+    {
+        MainWindow w(m_dir.filePath(QStringLiteral("r12")));
+        QTemporaryDir dir;
+        QVERIFY(w.open(copyOf(dir)));
+        ScriptEditor *e = w.currentEditor();
+        FindBar *find = w.findBar();
+        find->setEditor(e);
+        find->setFindText(QStringLiteral("ken"));
+        QVERIFY(find->findNext());
+        QCOMPARE(e->selectedText().toLower(), QStringLiteral("ken")); // "Ken" in the comment too
+        find->setOptions(true, true, false);
+        const QRegularExpression word(QStringLiteral("\\bken\\b"));
+        const int before = int(e->text().count(word));
+        QVERIFY(before >= 5);
+        find->setReplaceText(QStringLiteral("kenji"));
+        QCOMPARE(find->replaceAll(), before);
+        QCOMPARE(int(e->text().count(QStringLiteral("kenji"))), before);
+        QVERIFY(!e->text().contains(word));
+        QVERIFY(e->text().contains(QStringLiteral("Ken"))); // case kept apart
+        e->undo(); // one step undoes them all
+        QCOMPARE(int(e->text().count(QStringLiteral("kenji"))), 0);
+        find->setFindText(QStringLiteral("no such text"));
+        QVERIFY(!find->findNext());
+        e->discardRecovery();
+        e->setModified(false);
     }
 
     void aScriptWithErrorsDoesNotPlay()
