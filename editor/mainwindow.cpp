@@ -21,7 +21,12 @@
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
 #include <QLabel>
+#include <QSpinBox>
 #include <QListWidget>
 #include <QTreeWidget>
 #include <QVBoxLayout>
@@ -234,6 +239,8 @@ void MainWindow::buildMenus()
         m_find->setEditor(currentEditor());
         m_find->findNext(false);
     });
+    edit->addSeparator();
+    edit->addAction(tr("Pr&eferences..."), QKeySequence::Preferences, this, &MainWindow::editPreferences);
     for (QAction *a : edit->actions())
         a->setShortcutContext(Qt::WidgetWithChildrenShortcut); // the editor handles its own keys
 
@@ -295,9 +302,53 @@ ScriptEditor *MainWindow::newDocument()
     return e;
 }
 
+void MainWindow::applyPreferences()
+{
+    const QSettings s;
+    for (int i = 0; i < m_tabs->count(); ++i)
+        editorAt(i)->setPreferences(s.value(QStringLiteral("editor/fontSize"), 10).toInt(),
+                                    s.value(QStringLiteral("editor/validationDelay"), 250).toInt(),
+                                    s.value(QStringLiteral("editor/autosaveDelay"), 2000).toInt());
+}
+
+void MainWindow::editPreferences()
+{
+    QDialog dialog(this);
+    dialog.setWindowTitle(tr("Preferences"));
+    QSettings s;
+    auto *font = new QSpinBox;
+    font->setRange(6, 48);
+    font->setValue(s.value(QStringLiteral("editor/fontSize"), 10).toInt());
+    auto *check = new QSpinBox;
+    check->setRange(0, 5000);
+    check->setSuffix(tr(" ms"));
+    check->setValue(s.value(QStringLiteral("editor/validationDelay"), 250).toInt());
+    auto *autosave = new QDoubleSpinBox;
+    autosave->setRange(0.5, 15);
+    autosave->setSuffix(tr(" s"));
+    autosave->setValue(s.value(QStringLiteral("editor/autosaveDelay"), 2000).toInt() / 1000.0);
+    auto *form = new QFormLayout(&dialog);
+    form->addRow(tr("Editor font size"), font);
+    form->addRow(tr("Check after typing pauses for"), check);
+    form->addRow(tr("Keep unsaved text for recovery after"), autosave);
+    auto *buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
+    form->addRow(buttons);
+    connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    if (dialog.exec() != QDialog::Accepted) return;
+    s.setValue(QStringLiteral("editor/fontSize"), font->value());
+    s.setValue(QStringLiteral("editor/validationDelay"), check->value());
+    s.setValue(QStringLiteral("editor/autosaveDelay"), int(autosave->value() * 1000));
+    applyPreferences();
+}
+
 void MainWindow::addEditor(ScriptEditor *e)
 {
     const int i = m_tabs->addTab(e, e->title());
+    const QSettings s;
+    e->setPreferences(s.value(QStringLiteral("editor/fontSize"), 10).toInt(),
+                      s.value(QStringLiteral("editor/validationDelay"), 250).toInt(),
+                      s.value(QStringLiteral("editor/autosaveDelay"), 2000).toInt());
     m_tabs->setCurrentIndex(i);
     connect(e, &ScriptEditor::titleChanged, this, [this, e] {
         const int k = m_tabs->indexOf(e);

@@ -85,6 +85,11 @@ public:
     /// (and the problems shown) if it has errors.
     bool play(const QString &inputFile = {});
 
+    /// Applies the preferences kept in QSettings (editor/fontSize, editor/validationDelay
+    /// in ms, editor/autosaveDelay in ms) to every open document.
+    void applyPreferences();
+    void editPreferences();
+
 protected:
     void closeEvent(QCloseEvent *e) override;
 

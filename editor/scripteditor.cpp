@@ -257,6 +257,17 @@ bool ScriptEditor::isCatalog() const
            m_path.endsWith(QStringLiteral("gestures.xml"));
 }
 
+void ScriptEditor::setPreferences(int pointSize, int validationDelayMs, int autosaveDelayMs)
+{
+    QFont f = m_lexer->font(0);
+    f.setPointSize(std::clamp(pointSize, 6, 48));
+    m_lexer->setDefaultFont(f);
+    m_lexer->setFont(f);
+    setMarginsFont(f);
+    m_validator.setDelay(std::clamp(validationDelayMs, 0, 5000));
+    m_autosave.setInterval(std::clamp(autosaveDelayMs, 500, 15000));
+}
+
 void ScriptEditor::onTextChanged()
 {
     if (m_loading) return;

@@ -60,6 +60,10 @@ public:
     /// Shows a validation's squiggles, markers and colouring (what arrives from the
     /// validator; public for the benchmark of the GUI thread's share).
     void showValidation(const std::shared_ptr<const Validation> &v);
+    /// The preferences: the text's point size, how long typing pauses before a check, how
+    /// soon after an edit the recovery file is written (at most 15 s).
+    void setPreferences(int pointSize, int validationDelayMs, int autosaveDelayMs);
+    int autosaveDelay() const { return m_autosave.interval(); }
     /// The newest validation (of the current text or one being checked).
     std::shared_ptr<const Validation> validation() const { return m_validation; }
     /// Whether the diagnostics shown belong to the current text.

@@ -18,6 +18,7 @@
 #include <QListWidget>
 #include <QTreeWidget>
 #include <QProcess>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -578,6 +579,53 @@ private slots:
         QVERIFY(!find->findNext());
         e->discardRecovery();
         e->setModified(false);
+    }
+
+    void aRunawayLoopShowsOnItsScriptLine()
+    {
+        // Each task's state change starts the other in the same instant, forever: the
+        // player stops the cascade and the editor marks the line it names.
+        MainWindow w(m_dir.filePath(QStringLiteral("r13")));
+        ScriptEditor *e = w.newDocument();
+        e->setText(QStringLiteral(
+            "<MPML3D><Head><Entities><Entity type=\"human\" name=\"yuki\">\n"
+            "<StateParameter name=\"x\" type=\"int\" value=\"0\"/>\n"
+            "<StateParameter name=\"y\" type=\"int\" value=\"0\"/></Entity></Entities></Head>\n"
+            "<Body startImmediately=\"tb\">\n"
+            "<Perception name=\"px\"> onChange(yuki, \"x\") </Perception>\n"
+            "<Perception name=\"py\"> onChange(yuki, \"y\") </Perception>\n"
+            "<Task name=\"ta\" startOn=\"px\"><Action>yuki.setStateParameter(\"y\", 1)</Action>\n"
+            "<Action>yuki.setStateParameter(\"y\", 0)</Action></Task>\n"
+            "<Task name=\"tb\" startOn=\"py\"><Action>yuki.setStateParameter(\"x\", 1)</Action>\n"
+            "<Action>yuki.setStateParameter(\"x\", 0)</Action></Task>\n"
+            "</Body></MPML3D>\n"));
+        QVERIFY(w.play());
+        w.playback()->pause();
+        w.playback()->advance(0.1);
+        int marked = -1;
+        for (int line = 0; line < e->lines(); ++line)
+            if (e->markersAtLine(line) & (1 << 3)) marked = line;
+        QVERIFY(marked >= 0);
+        QVERIFY(e->annotation(marked).contains(QStringLiteral("while playing")));
+        e->discardRecovery();
+        e->setModified(false);
+    }
+
+    void preferencesAndRecentFilesAreKept()
+    {
+        QSettings().setValue(QStringLiteral("editor/autosaveDelay"), 5000);
+        {
+            MainWindow w(m_dir.filePath(QStringLiteral("r14")));
+            QVERIFY(w.open(kExample));
+            QCOMPARE(w.currentEditor()->autosaveDelay(), 5000);
+            QCOMPARE(w.recentFiles().front(), QFileInfo(kExample).absoluteFilePath());
+            QSettings().setValue(QStringLiteral("editor/autosaveDelay"), 60000); // capped at 15 s
+            w.applyPreferences();
+            QCOMPARE(w.currentEditor()->autosaveDelay(), 15000);
+        }
+        QSettings().remove(QStringLiteral("editor/autosaveDelay"));
+        MainWindow again(m_dir.filePath(QStringLiteral("r14")));
+        QCOMPARE(again.recentFiles().front(), QFileInfo(kExample).absoluteFilePath());
     }
 
     void aScriptWithErrorsDoesNotPlay()
