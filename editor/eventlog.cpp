@@ -1,5 +1,7 @@
 #include "eventlog.h"
 
+#include "editor/playback.h"
+
 #include <QHeaderView>
 #include <QLineEdit>
 #include <QSortFilterProxyModel>
@@ -82,8 +84,12 @@ int EventModel::lineOf(const player::TraceEvent &e)
     return field(e, u"line").toInt();
 }
 
+EventLog::~EventLog() = default;
+
 EventLog::EventLog(QWidget *parent) : QWidget(parent), m_model(new EventModel(this))
 {
+    m_observer = std::make_unique<FunctionObserver>(
+        [model = m_model](const player::TraceEvent &e) { model->append(e); });
     m_proxy = new QSortFilterProxyModel(this);
     m_proxy->setSourceModel(m_model);
     m_proxy->setFilterKeyColumn(-1);

@@ -5,6 +5,7 @@
 #include <QAbstractTableModel>
 #include <QWidget>
 
+#include <memory>
 #include <vector>
 
 class QLineEdit;
@@ -38,13 +39,15 @@ private:
 
 /// The Event log pane: the table, filtered by what the filter field holds (any column); a
 /// click on an event with a source line jumps there.
-class EventLog : public QWidget, public player::PlayerObserver
+class EventLog : public QWidget
 {
     Q_OBJECT
 
 public:
     explicit EventLog(QWidget *parent = nullptr);
-    void event(const player::TraceEvent &e) override { m_model->append(e); }
+    ~EventLog() override;
+    /// What the player reports to: each event becomes a row.
+    player::PlayerObserver *observer() const { return m_observer.get(); }
     void clear() { m_model->clear(); }
     void setFilter(const QString &text);
     EventModel *model() const { return m_model; }
@@ -61,6 +64,7 @@ private:
     QSortFilterProxyModel *m_proxy;
     QTableView *m_view;
     QLineEdit *m_filter;
+    std::unique_ptr<player::PlayerObserver> m_observer;
 };
 
 } // namespace mpml3d::editor

@@ -67,7 +67,7 @@ MainWindow::MainWindow(const QString &recoveryFolder, QWidget *parent)
     m_playback = new Playback(this);
     buildDocks();
     buildMenus();
-    m_playback->addObserver(m_eventLog);
+    m_playback->addObserver(m_eventLog->observer());
     // Runtime diagnostics (runaway loops, speech problems) go to their script lines.
     m_diagnosticObserver = std::make_unique<FunctionObserver>([this](const player::TraceEvent &ev) {
         if (ev.kind != u"diag" || !m_playing) return;

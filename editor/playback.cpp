@@ -4,7 +4,11 @@
 
 namespace mpml3d::editor {
 
-Playback::Playback(QObject *parent) : QObject(parent)
+Playback::Playback(QObject *parent)
+    : QObject(parent), m_forward([this](const player::TraceEvent &e) {
+          for (player::PlayerObserver *o : m_observers)
+              o->event(e);
+      })
 {
     m_timer.setInterval(16);
     connect(&m_timer, &QTimer::timeout, this, &Playback::tick);
@@ -18,7 +22,7 @@ void Playback::load(std::shared_ptr<const Document> document, const player::Inpu
     stop();
     player::Player::Options options;
     m_player = std::make_unique<player::Player>(std::move(document), options);
-    m_player->addObserver(this);
+    m_player->addObserver(&m_forward);
     if (input) m_player->setInput(*input);
     m_finishedReported = false;
     m_owed = 0;
@@ -64,12 +68,6 @@ void Playback::stepOnce()
 void Playback::setSpeed(double speed)
 {
     m_speed = std::clamp(speed, 0.1, 2.0);
-}
-
-void Playback::event(const player::TraceEvent &e)
-{
-    for (player::PlayerObserver *o : m_observers)
-        o->event(e);
 }
 
 void Playback::tick()

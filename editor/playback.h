@@ -29,7 +29,7 @@ private:
 /// at a speed from 0.1x (slow motion) to 2x; pause, stop, single steps. Every event goes
 /// to the observers (the event log, the inspector), and stepped() tells the views to
 /// redraw.
-class Playback : public QObject, public player::PlayerObserver
+class Playback : public QObject
 {
     Q_OBJECT
 
@@ -69,11 +69,11 @@ Q_SIGNALS:
     void finished();
 
 private:
-    void event(const player::TraceEvent &e) override;
     void tick();
 
     std::unique_ptr<player::Player> m_player;
     std::vector<player::PlayerObserver *> m_observers;
+    FunctionObserver m_forward; ///< what the player reports to: every observer in turn
     QTimer m_timer;
     QElapsedTimer m_wall;
     double m_owed = 0, m_speed = 1;
