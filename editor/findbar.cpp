@@ -112,7 +112,8 @@ int FindBar::replaceAll()
     m_editor->setCursorPosition(0, 0);
     // No wrap: each replacement moves on, so the loop ends at the document's end.
     while (m_editor->findFirst(m_find->text(), m_regex->isChecked(), m_case->isChecked(),
-                               m_word->isChecked(), false, true, -1, -1, true) && n < 1000000) {
+                               m_word->isChecked(), false, true, -1, -1, true) &&
+           n < 1000000) {
         m_editor->replace(m_replace->text());
         ++n;
     }

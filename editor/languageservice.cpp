@@ -359,17 +359,20 @@ QList<Occurrence> occurrences(const Document &doc)
         const QString name = e.attributeValue(QStringLiteral("name"));
         if (name.isEmpty() || !e.spec) continue;
         if (e.is(lang::ElementKind::Entity)) {
-            typeOf.insert(name, Registry::builtin().entityType(e.attributeValue(QStringLiteral("type"))));
+            typeOf.insert(name,
+                          Registry::builtin().entityType(e.attributeValue(QStringLiteral("type"))));
             continue;
         }
-        if (e.is(lang::ElementKind::Task) || e.is(lang::ElementKind::Perception) || e.spec->activity)
+        if (e.is(lang::ElementKind::Task) || e.is(lang::ElementKind::Perception) ||
+            e.spec->activity)
             kindOf.insert(name, e.name.toString().toLower());
     }
     auto add = [&](const QString &key, const QString &label, script::Span span, bool definition) {
         if (span.end > span.begin) out << Occurrence{key, label, span.begin, span.end, definition};
     };
     auto entity = [&](QStringView name, script::Span span, bool def = false) {
-        add(QStringLiteral("entity:") + name.toString(), QStringLiteral("entity ") + name.toString(), span, def);
+        add(QStringLiteral("entity:") + name.toString(),
+            QStringLiteral("entity ") + name.toString(), span, def);
     };
     auto state = [&](QStringView ent, QStringView st, script::Span span, bool def = false) {
         const QString full = ent.toString() + u'.' + st.toString();
@@ -377,7 +380,8 @@ QList<Occurrence> occurrences(const Document &doc)
     };
     auto activity = [&](QStringView name, script::Span span, bool def = false) {
         const QString n = name.toString();
-        add(QStringLiteral("name:") + n, kindOf.value(n, QStringLiteral("name")) + u' ' + n, span, def);
+        add(QStringLiteral("name:") + n, kindOf.value(n, QStringLiteral("name")) + u' ' + n, span,
+            def);
     };
     /// The span of a string value without its quotes.
     auto inner = [](const script::Value &v) {
@@ -395,7 +399,8 @@ QList<Occurrence> occurrences(const Document &doc)
             if (e.is(lang::ElementKind::Entity)) {
                 entity(n->value, n->valueSpan, true);
             } else if (e.is(lang::ElementKind::StateParameter) && e.parent >= 0) {
-                state(doc.element(e.parent).attributeValue(QStringLiteral("name")), n->value, n->valueSpan, true);
+                state(doc.element(e.parent).attributeValue(QStringLiteral("name")), n->value,
+                      n->valueSpan, true);
             } else if (kindOf.contains(n->value.toString())) {
                 activity(n->value, n->valueSpan, true);
             }
@@ -414,13 +419,16 @@ QList<Occurrence> occurrences(const Document &doc)
                         entity(x.entity, x.entitySpan);
                         state(x.entity, x.state, x.stateSpan);
                     }
-            if (a.spec && (a.spec->type == lang::ValueType::EntityRef || a.spec->type == lang::ValueType::ManagerRef) &&
+            if (a.spec &&
+                (a.spec->type == lang::ValueType::EntityRef ||
+                 a.spec->type == lang::ValueType::ManagerRef) &&
                 a.value != u"scene")
                 entity(a.value, a.valueSpan);
         }
         if (e.is(lang::ElementKind::AdverbBinding) && e.parent >= 0)
             if (const Attribute *p = e.attribute(u"parameter"))
-                state(doc.element(e.parent).attributeValue(QStringLiteral("name")), p->value, p->valueSpan);
+                state(doc.element(e.parent).attributeValue(QStringLiteral("name")), p->value,
+                      p->valueSpan);
         // Uses in a trigger and in a command.
         if (e.trigger) {
             entity(e.trigger->entity.text, inner(e.trigger->entity));
@@ -428,8 +436,9 @@ QList<Occurrence> occurrences(const Document &doc)
         }
         if (const script::Command *c = e.command) {
             entity(c->entity, c->entitySpan);
-            const lang::EntityTypeSpec *type =
-                c->entity == u"scene" ? reg.entityType(u"scene") : typeOf.value(c->entity.toString());
+            const lang::EntityTypeSpec *type = c->entity == u"scene"
+                                                   ? reg.entityType(u"scene")
+                                                   : typeOf.value(c->entity.toString());
             const lang::CommandSpec *spec = type ? type->command(c->name) : nullptr;
             int k = 0;
             for (const script::Argument &arg : c->args) {
@@ -453,7 +462,8 @@ QList<Occurrence> occurrences(const Document &doc)
             }
         }
     }
-    std::sort(out.begin(), out.end(), [](const Occurrence &a, const Occurrence &b) { return a.begin < b.begin; });
+    std::sort(out.begin(), out.end(),
+              [](const Occurrence &a, const Occurrence &b) { return a.begin < b.begin; });
     return out;
 }
 

@@ -35,7 +35,10 @@ struct Validation
     QList<Occurrence> names;   ///< every name's definition and uses (UTF-16 indices)
 
     /// The UTF-8 byte offset of a UTF-16 index of `text`.
-    qsizetype byteOffset(qsizetype index) const { return result.document->sourceMap().pos(index).offset; }
+    qsizetype byteOffset(qsizetype index) const
+    {
+        return result.document->sourceMap().pos(index).offset;
+    }
 };
 
 /// Validation while typing: schedule() restarts a short debounce; then the text is checked

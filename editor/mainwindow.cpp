@@ -18,26 +18,26 @@
 #include <QCloseEvent>
 #include <QComboBox>
 #include <QDesktopServices>
-#include <QDockWidget>
-#include <QFileDialog>
-#include <QFileInfo>
 #include <QDialog>
 #include <QDialogButtonBox>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QLabel>
-#include <QSpinBox>
 #include <QListWidget>
-#include <QTreeWidget>
-#include <QVBoxLayout>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
+#include <QSpinBox>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QTimer>
 #include <QToolBar>
+#include <QTreeWidget>
 #include <QUrl>
+#include <QVBoxLayout>
 
 namespace mpml3d::editor {
 
@@ -144,9 +144,11 @@ void MainWindow::buildDocks()
     input->raise();
     m_outline = new QTreeWidget;
     m_outline->setHeaderHidden(true);
-    QDockWidget *outline = dock(tr("Outline"), QStringLiteral("outline"), m_outline, Qt::LeftDockWidgetArea);
+    QDockWidget *outline =
+        dock(tr("Outline"), QStringLiteral("outline"), m_outline, Qt::LeftDockWidgetArea);
     m_references = new QListWidget;
-    QDockWidget *refs = dock(tr("References"), QStringLiteral("references"), m_references, Qt::BottomDockWidgetArea);
+    QDockWidget *refs = dock(tr("References"), QStringLiteral("references"), m_references,
+                             Qt::BottomDockWidgetArea);
     tabifyDockWidget(events, refs);
     problems->raise();
     outline->hide(); // View > Outline shows it
@@ -156,9 +158,8 @@ void MainWindow::buildDocks()
     connect(m_outline, &QTreeWidget::itemClicked, this, [jumpToItem](QTreeWidgetItem *i) {
         jumpToItem(i->data(0, Qt::UserRole).toLongLong());
     });
-    connect(m_references, &QListWidget::itemClicked, this, [jumpToItem](QListWidgetItem *i) {
-        jumpToItem(i->data(Qt::UserRole).toLongLong());
-    });
+    connect(m_references, &QListWidget::itemClicked, this,
+            [jumpToItem](QListWidgetItem *i) { jumpToItem(i->data(Qt::UserRole).toLongLong()); });
     connect(m_inspector, &StateInspector::edited, m_input, &InputPanel::note);
     connect(m_input, &InputPanel::replayRequested, this,
             [this](const QString &file) { play(file); });
@@ -240,7 +241,8 @@ void MainWindow::buildMenus()
         m_find->findNext(false);
     });
     edit->addSeparator();
-    edit->addAction(tr("Pr&eferences..."), QKeySequence::Preferences, this, &MainWindow::editPreferences);
+    edit->addAction(tr("Pr&eferences..."), QKeySequence::Preferences, this,
+                    &MainWindow::editPreferences);
     for (QAction *a : edit->actions())
         a->setShortcutContext(Qt::WidgetWithChildrenShortcut); // the editor handles its own keys
 
@@ -660,10 +662,11 @@ void MainWindow::showReferences(const QList<Occurrence> &found)
     for (const Occurrence &o : found) {
         const SourcePos at = v->result.document->sourceMap().pos(o.begin);
         const QString line = v->text.mid(o.begin - (at.column - 1)).section(u'\n', 0, 0).trimmed();
-        auto *item = new QListWidgetItem(QStringLiteral("%1:%2  %3%4")
-                                             .arg(at.line)
-                                             .arg(at.column)
-                                             .arg(o.definition ? tr("(definition) ") : QString(), line));
+        auto *item =
+            new QListWidgetItem(QStringLiteral("%1:%2  %3%4")
+                                    .arg(at.line)
+                                    .arg(at.column)
+                                    .arg(o.definition ? tr("(definition) ") : QString(), line));
         item->setData(Qt::UserRole, qlonglong(at.offset));
         m_references->addItem(item);
     }

@@ -442,7 +442,8 @@ QList<Occurrence> ScriptEditor::findReferences()
     for (const Occurrence &x : m_validation->names)
         if (x.key == o->key) {
             found << x;
-            const qsizetype b = m_validation->byteOffset(x.begin), e = m_validation->byteOffset(x.end);
+            const qsizetype b = m_validation->byteOffset(x.begin),
+                            e = m_validation->byteOffset(x.end);
             SendScintilla(SCI_INDICATORFILLRANGE, b, e - b);
         }
     Q_EMIT referencesFound(found);

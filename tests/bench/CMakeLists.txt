@@ -25,6 +25,7 @@ add_test(NAME bench_viewport_smoke COMMAND ${XVFB_RUN} -a $<TARGET_FILE:bench_vi
 set_tests_properties(bench_viewport_smoke PROPERTIES LABELS bench)
 
 add_executable(bench_editor bench_editor.cpp)
-target_link_libraries(bench_editor PRIVATE mpml3d::editor benchmark::benchmark mpml3d::warnings)
-add_test(NAME bench_editor_smoke COMMAND ${XVFB_RUN} -a $<TARGET_FILE:bench_editor> --benchmark_min_time=0.01)
+target_link_libraries(bench_editor PRIVATE mpml3d::editor Qt6::Test benchmark::benchmark mpml3d::warnings)
+add_test(NAME bench_editor_smoke COMMAND ${XVFB_RUN} -a $<TARGET_FILE:bench_editor> --benchmark_min_time=0.01
+         --benchmark_filter=-TypingLatency)
 set_tests_properties(bench_editor_smoke PROPERTIES LABELS bench)

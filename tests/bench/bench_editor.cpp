@@ -16,7 +16,9 @@
 #include <benchmark/benchmark.h>
 
 #include <QApplication>
+#include <QElapsedTimer>
 #include <QTemporaryDir>
+#include <QTest>
 
 using namespace mpml3d;
 
@@ -111,8 +113,49 @@ void BM_ShowValidation(benchmark::State &state)
     e.discardRecovery();
 }
 
+/// Typing 40 characters into the 5,000-line script with the event loop running between
+/// keys (validation results arrive and are shown as they would while a user types): the
+/// longest the GUI thread was busy in one go, and the time from the last key to its
+/// squiggles on screen (the 30 ms debounce included).
+void BM_TypingLatency(benchmark::State &state)
+{
+    editor::RecoveryStore recovery(QTemporaryDir().path());
+    editor::ScriptEditor e(&recovery);
+    e.setText(bigScript());
+    e.validator().setDelay(30); // results arrive while typing goes on
+    double longest = 0, settle = 0;
+    for (auto _ : state) {
+        e.setCursorPosition(2500, 10);
+        QElapsedTimer t, sinceKey;
+        for (int k = 0; k < 40; ++k) {
+            t.start();
+            sinceKey.start();
+            QTest::keyClick(&e, Qt::Key(Qt::Key_A + k % 26));
+            longest = std::max(longest, double(t.nsecsElapsed()) / 1e6);
+            // 80 ms between keys, a fast typist; the loop runs all the while.
+            QElapsedTimer pause;
+            pause.start();
+            while (k < 39 && pause.elapsed() < 80) {
+                t.start();
+                QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
+                longest = std::max(longest, double(t.nsecsElapsed()) / 1e6);
+            }
+        }
+        while (!e.validationCurrent()) {
+            t.start();
+            QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
+            longest = std::max(longest, double(t.nsecsElapsed()) / 1e6);
+        }
+        settle = double(sinceKey.nsecsElapsed()) / 1e6; // debounce + check + showing it
+    }
+    state.counters["longest_gui_ms"] = longest;
+    state.counters["last_result_ms"] = settle;
+    e.discardRecovery();
+}
+
 } // namespace
 
+BENCHMARK(BM_TypingLatency)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_Revalidate)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Keystroke)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ShowValidation)->Unit(benchmark::kMillisecond);

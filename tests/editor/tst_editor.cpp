@@ -15,13 +15,14 @@
 #include "viewport/viewportwidget.h"
 
 #include <QApplication>
+#include <QDockWidget>
 #include <QListWidget>
-#include <QTreeWidget>
 #include <QProcess>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QTreeWidget>
 #include <QtTest>
 
 #include <csignal>
@@ -436,6 +437,12 @@ private slots:
         QVERIFY(fired(QStringLiteral("visitorLooksAtVase")) > 0);
         QCOMPARE(w.inspector()->shown(QStringLiteral("visitor"), QStringLiteral("gazeAt")),
                  QStringLiteral("\"vase\""));
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.findChild<QDockWidget *>(QStringLiteral("states"))->raise();
+        w.findChild<QDockWidget *>(QStringLiteral("events"))->raise();
+        QTest::qWait(50);
+        w.grab().save(QStringLiteral(MPML3D_BUILD_DIR "/ide-states.png"));
         // The fire button fires a perception at once.
         QVERIFY(w.inputPanel()->fire(QStringLiteral("visitorLooksAtVase")));
         QVERIFY(!w.inputPanel()->fire(QStringLiteral("nobodyLooks")));
@@ -487,6 +494,11 @@ private slots:
         for (int i = 0; i < 20 && ken->state() != anim::GestureChannel::State::Rest; ++i)
             p->advance(0.25);
         QCOMPARE(ken->state(), anim::GestureChannel::State::Rest);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.findChild<QDockWidget *>(QStringLiteral("trigger"))->raise();
+        QTest::qWait(50);
+        w.grab().save(QStringLiteral(MPML3D_BUILD_DIR "/ide-gesture-trigger.png"));
     }
 
     void gestureCatalogsAreDocumentsToo()
@@ -548,7 +560,8 @@ private slots:
             entities << outline->topLevelItem(0)->child(i)->text(0);
         for (int i = 0; i < outline->topLevelItem(1)->childCount(); ++i)
             tasks << outline->topLevelItem(1)->child(i)->text(0);
-        QCOMPARE(entities, (QStringList{QStringLiteral("yuki"), QStringLiteral("ken"), QStringLiteral("user")}));
+        QCOMPARE(entities, (QStringList{QStringLiteral("yuki"), QStringLiteral("ken"),
+                                        QStringLiteral("user")}));
         QVERIFY(tasks.contains(QStringLiteral("intro")) && tasks.contains(QStringLiteral("reply")));
         QCOMPARE(outline->topLevelItem(0)->child(0)->childCount(), 2); // arousal, extraversion
     }
@@ -573,7 +586,7 @@ private slots:
         QCOMPARE(int(e->text().count(QStringLiteral("kenji"))), before);
         QVERIFY(!e->text().contains(word));
         QVERIFY(e->text().contains(QStringLiteral("Ken"))); // case kept apart
-        e->undo(); // one step undoes them all
+        e->undo();                                          // one step undoes them all
         QCOMPARE(int(e->text().count(QStringLiteral("kenji"))), 0);
         find->setFindText(QStringLiteral("no such text"));
         QVERIFY(!find->findNext());
