@@ -16,6 +16,7 @@
 
 #include <QApplication>
 #include <QCloseEvent>
+#include <QKeyEvent>
 #include <QComboBox>
 #include <QDesktopServices>
 #include <QDialog>
@@ -518,6 +519,15 @@ void MainWindow::closeEvent(QCloseEvent *ev)
     settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
     settings.setValue(QStringLiteral("window/state"), saveState());
     ev->accept();
+}
+
+void MainWindow::keyPressEvent(QKeyEvent *e)
+{
+    if (e->key() == Qt::Key_S && e->modifiers() == Qt::NoModifier && m_playback->loaded()) {
+        m_trigger->stop();
+        return;
+    }
+    QMainWindow::keyPressEvent(e);
 }
 
 void MainWindow::currentChanged()

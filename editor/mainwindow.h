@@ -92,6 +92,8 @@ public:
 
 protected:
     void closeEvent(QCloseEvent *e) override;
+    /// S (in the viewport, or wherever a key is not taken) stops the agent's gesture.
+    void keyPressEvent(QKeyEvent *e) override;
 
 private:
     void buildMenus();

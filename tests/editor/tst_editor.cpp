@@ -488,9 +488,14 @@ private slots:
         QCOMPARE(ken->state(), anim::GestureChannel::State::Transition);
         QVERIFY(ken->current() != wave);
         QVERIFY(!t->trigger(QStringLiteral("moonwalk")));
-        // Stop (S) returns to rest gracefully.
+        // Stop (S, here pressed in the viewport) returns to rest gracefully.
         p->advance(1.0);
-        t->stop();
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QCOMPARE(ken->state(), anim::GestureChannel::State::Gesture); // pointing
+        QTest::keyClick(w.viewport(), Qt::Key_S);
+        p->stepOnce();
+        QCOMPARE(ken->state(), anim::GestureChannel::State::Transition);
         for (int i = 0; i < 20 && ken->state() != anim::GestureChannel::State::Rest; ++i)
             p->advance(0.25);
         QCOMPARE(ken->state(), anim::GestureChannel::State::Rest);
