@@ -2,6 +2,7 @@
 
 #include "anim/catalog.h"
 #include "anim/character.h"
+#include "anim/verb.h"
 #include "formats/characterloader.h"
 #include "mpml/document.h"
 #include "mpml/registry.h"
@@ -711,6 +712,41 @@ Completion LanguageService::complete(const QString &text, qsizetype offset,
                 ++from;
             c.begin += from;
             c.prefix = value.mid(from);
+        }
+        // Inside brackets: the subactions of the named action (its words, its gesture's phases).
+        static const QRegularExpression bracket(QStringLiteral("^([A-Za-z_][\\w-]*)\\[(\\w*)$"));
+        if (const auto m = bracket.match(c.prefix);
+            m.hasMatch() && a->type == lang::ValueType::EventRefList && doc) {
+            c.begin += m.capturedStart(2);
+            c.prefix = m.captured(2);
+            for (const Element &x : doc->elements) {
+                if (!x.command || x.attributeValue(QStringLiteral("name")) != m.capturedView(1))
+                    continue;
+                const script::Command &cmd = *x.command;
+                const QString first =
+                    cmd.args.isEmpty() ? QString() : cmd.args.front().value.text.toString();
+                if (cmd.name == u"speak") {
+                    int k = 0;
+                    for (const auto &[wb, we] : lang::utteranceWords(first)) {
+                        const QString index = QString::number(++k);
+                        add(c, index, Kind::Value,
+                            QStringLiteral("word: ") + first.mid(wb, we - wb),
+                            index + QStringLiteral("]."));
+                    }
+                } else if (cmd.name == u"gesture" || cmd.name == u"posture") {
+                    if (const auto ch =
+                            characterOf(m_resources, names.entity(cmd.entity), doc.get())) {
+                        const int g = ch->findGesture(first.toStdString());
+                        if (g >= 0)
+                            for (const anim::Phase &ph : ch->verb(g)->phases())
+                                add(c, QString::fromStdString(ph.name), Kind::Value,
+                                    QStringLiteral("phase %1").arg(QString::fromStdString(ph.name)),
+                                    QString::fromStdString(ph.name) + QStringLiteral("]."));
+                    }
+                }
+            }
+            filter(c);
+            return c;
         }
         switch (a->type) {
         case lang::ValueType::Enum:

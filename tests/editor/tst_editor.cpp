@@ -225,6 +225,16 @@ private slots:
         QVERIFY(startOn.contains(QStringLiteral("yukiSaysTomorrow")));
         QVERIFY(startOn.contains(QStringLiteral("intro.end")));
         QVERIFY(startOn.contains(QStringLiteral("yukisQuestion.begin")));
+        // Inside brackets: the words of a speech act, the phases of a gesture.
+        const Completion words = at(QStringLiteral("<Body startImmediately=\"intro\">"),
+                                    QStringLiteral("<Task name=\"x\" startOn=\"yukisQuestion["));
+        QVERIFY(labels(words).contains(QStringLiteral("4")));
+        QCOMPARE(words.items[3].detail, QStringLiteral("word: you"));
+        QCOMPARE(words.items[3].insert, QStringLiteral("4]."));
+        const QStringList phases =
+            labels(at(QStringLiteral("<Body startImmediately=\"intro\">"),
+                      QStringLiteral("<Task name=\"x\" startOn=\"yukiBeat[")));
+        QVERIFY2(phases.contains(QStringLiteral("stroke")), qPrintable(phases.join(u' ')));
         QVERIFY(labels(at(QStringLiteral("<Body startImmediately=\"intro\">"),
                           QStringLiteral("<Task name=\"x\" resume=\"")))
                     .contains(QStringLiteral("restart")));
