@@ -256,6 +256,29 @@ private slots:
         e.discardRecovery();
     }
 
+    void theLanguageServiceTakesAnyTextAndOffset()
+    {
+        // Completion and hover run on text as it is being typed: at every place of an
+        // example, of the example with every seventh character gone, and of a truncated one,
+        // they answer without crashing and propose only replacements inside the text.
+        const QString text = readAll(kExample);
+        QString mangled = text;
+        for (qsizetype i = mangled.size() - 1; i >= 0; i -= 7)
+            mangled.remove(i, 1);
+        const LanguageService service;
+        const auto doc = checkText(text, kExample).document;
+        int proposals = 0;
+        for (const QString &t : {text, mangled, text.left(text.size() / 2)}) {
+            for (qsizetype at = 0; at <= t.size(); at += 3) {
+                const Completion c = service.complete(t, at, doc);
+                QVERIFY(c.empty() || (c.begin >= 0 && c.begin <= at));
+                proposals += int(c.items.size());
+                service.docsAt(t, at, doc);
+            }
+        }
+        QVERIFY(proposals > 1000);
+    }
+
     void aFailingSaveLeavesTheOldFileIntact()
     {
         QTemporaryDir dir;
