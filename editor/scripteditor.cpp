@@ -390,9 +390,11 @@ void ScriptEditor::complete()
     m_completionBegin = c.begin;
     m_completionInserts.clear();
     m_completionLabels.clear();
+    m_completionDetails.clear();
     for (const CompletionItem &i : c.items) {
         m_completionLabels << i.label;
         m_completionInserts << i.insert;
+        m_completionDetails << i.detail;
     }
     // Scintilla filters the list by what is typed after the prefix's start.
     SendScintilla(SCI_AUTOCSETSEPARATOR, '\n');
@@ -414,6 +416,12 @@ void ScriptEditor::insertCompletion(const QString &item)
     SendScintilla(SCI_REPLACETARGET, bytes.size(), bytes.constData());
     SendScintilla(SCI_GOTOPOS, static_cast<unsigned long>(begin + bytes.size()));
     m_completionBegin = -1;
+    // What was chosen, in a tip: a command's signature, an adverb's range, a word.
+    if (k >= 0 && !m_completionDetails[k].isEmpty()) {
+        const QByteArray tip = m_completionDetails[k].toUtf8();
+        SendScintilla(SCI_CALLTIPSHOW, static_cast<unsigned long>(begin + bytes.size()),
+                      tip.constData());
+    }
 }
 
 bool ScriptEditor::goToDefinition()

@@ -120,7 +120,7 @@ private:
     bool m_loading = false;
     bool m_diverged = false;
     qsizetype m_completionBegin = -1; ///< UTF-16 index the chosen completion replaces from
-    QStringList m_completionLabels, m_completionInserts;
+    QStringList m_completionLabels, m_completionInserts, m_completionDetails;
 };
 
 } // namespace mpml3d::editor

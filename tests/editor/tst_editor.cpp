@@ -18,6 +18,7 @@
 #include <QDockWidget>
 #include <QListWidget>
 #include <QProcess>
+#include <QScreen>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -245,12 +246,21 @@ private slots:
         // In the editor: the list opens after the dot and the chosen item is inserted.
         RecoveryStore recovery(m_dir.filePath(QStringLiteral("r3")));
         ScriptEditor e(&recovery);
+        e.resize(900, 600);
+        e.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&e));
         e.setText(text);
         QTRY_VERIFY(e.validationCurrent());
         const qsizetype line = byteOffsetOf(e.text(), QStringLiteral("<Action> ken.gaze(yuki)"));
         e.SendScintilla(QsciScintilla::SCI_GOTOPOS, static_cast<unsigned long>(line + 9));
         QTest::keyClicks(&e, QStringLiteral("yuki."));
         QVERIFY(e.completionLabels().contains(QStringLiteral("speak")));
+        QVERIFY(e.isListActive()); // the list is on screen
+        QTest::qWait(50);
+        e.window()->grab().save(QStringLiteral(MPML3D_BUILD_DIR "/completion.png"));
+        QScreen *screen = e.screen();
+        if (screen)
+            screen->grabWindow(0).save(QStringLiteral(MPML3D_BUILD_DIR "/completion-screen.png"));
         e.chooseCompletion(QStringLiteral("speak"));
         QVERIFY(e.text().contains(QStringLiteral("<Action> yuki.speak(ken.gaze(yuki)")));
         e.discardRecovery();
