@@ -12,7 +12,6 @@ add_library(mpml3d_editor STATIC
   scripteditor.cpp scripteditor.h
   problemspane.cpp problemspane.h
   eventlog.cpp eventlog.h
-  playback.cpp playback.h
   mainwindow.cpp mainwindow.h
   stateinspector.cpp stateinspector.h
   inputpanel.cpp inputpanel.h

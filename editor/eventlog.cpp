@@ -1,6 +1,6 @@
 #include "eventlog.h"
 
-#include "editor/playback.h"
+#include "player/playback.h"
 
 #include <QHeaderView>
 #include <QLineEdit>
@@ -88,7 +88,7 @@ EventLog::~EventLog() = default;
 
 EventLog::EventLog(QWidget *parent) : QWidget(parent), m_model(new EventModel(this))
 {
-    m_observer = std::make_unique<FunctionObserver>(
+    m_observer = std::make_unique<player::FunctionObserver>(
         [model = m_model](const player::TraceEvent &e) { model->append(e); });
     m_proxy = new QSortFilterProxyModel(this);
     m_proxy->setSourceModel(m_model);

@@ -2,7 +2,7 @@
 
 #include "anim/catalog.h"
 #include "anim/character.h"
-#include "editor/playback.h"
+#include "player/playback.h"
 #include "player/player.h"
 
 #include <QCheckBox>
@@ -29,7 +29,7 @@ constexpr anim::TransitionVariant kVariants[] = {anim::TransitionVariant::C0,
 
 } // namespace
 
-GestureTrigger::GestureTrigger(Playback *playback, QWidget *parent)
+GestureTrigger::GestureTrigger(player::Playback *playback, QWidget *parent)
     : QWidget(parent), m_playback(playback)
 {
     auto *layout = new QVBoxLayout(this);

@@ -13,12 +13,11 @@ class QLabel;
 class QVBoxLayout;
 
 namespace mpml3d::player {
+class Playback;
 class Player;
-}
+} // namespace mpml3d::player
 
 namespace mpml3d::editor {
-
-class Playback;
 
 /// The Gesture Trigger panel (thesis 6.3.1): a button per gesture of the selected agent's
 /// catalog that plays it on the agent's engine channel now, with the adverbs set by the
@@ -30,7 +29,7 @@ class GestureTrigger : public QWidget
     Q_OBJECT
 
 public:
-    explicit GestureTrigger(Playback *playback, QWidget *parent = nullptr);
+    explicit GestureTrigger(player::Playback *playback, QWidget *parent = nullptr);
     /// The running player (null: nothing runs); the agent list is rebuilt.
     void setPlayer(player::Player *player);
     /// Selects the agent whose catalog the buttons show.
@@ -51,7 +50,7 @@ private:
     void applySettings();
     void showAdverbs(const QString &gesture);
 
-    Playback *m_playback;
+    player::Playback *m_playback;
     player::Player *m_player = nullptr;
     QComboBox *m_agent, *m_variant;
     QCheckBox *m_interrupt, *m_repeat, *m_slow, *m_secondary;

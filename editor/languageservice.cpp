@@ -348,7 +348,11 @@ ArgState argState(QStringView args)
 
 } // namespace
 
-LanguageService::LanguageService(const ResourceLocator *resources) : m_resources(resources) {}
+LanguageService::LanguageService(const ResourceLocator *resources)
+    : m_ownResources(resources ? nullptr : std::make_shared<const ResourceLocator>()),
+      m_resources(resources ? resources : m_ownResources.get())
+{
+}
 
 QList<Occurrence> occurrences(const Document &doc)
 {
@@ -477,16 +481,14 @@ const Occurrence *occurrenceAt(const QList<Occurrence> &all, qsizetype index)
 
 namespace {
 
+/// The character of a human entity, as the validator and the player find it (`resources`
+/// is never null: the service's own locator when none was given).
 std::shared_ptr<const anim::Character> characterOf(const ResourceLocator *resources,
                                                    const Names::Entity *e, const Document *doc)
 {
     if (!e || e->type != u"human") return nullptr;
-    const ResourceLocator fallback;
-    const ResourceLocator &r = resources ? *resources : fallback;
-    const QString script = doc ? doc->fileName : QString();
-    QString folder =
-        e->resourcePath.isEmpty() ? QString() : r.findCharacter(e->resourcePath, script);
-    if (folder.isEmpty()) folder = r.findCharacter(ResourceLocator::defaultCharacterName(), script);
+    const QString folder =
+        resources->findCharacterOrDefault(e->resourcePath, doc ? doc->fileName : QString());
     if (folder.isEmpty()) return nullptr;
     formats::FormatErrors errors;
     auto loaded = formats::sharedCharacter(folder, errors);

@@ -55,6 +55,7 @@ const Occurrence *occurrenceAt(const QList<Occurrence> &all, qsizetype index);
 class LanguageService
 {
 public:
+    /// `resources` null: the default character folders (looked up once, here).
     explicit LanguageService(const ResourceLocator *resources = nullptr);
 
     /// Completion at UTF-16 index `offset` of `text`: element names after '<' (those the
@@ -71,6 +72,7 @@ public:
                    const std::shared_ptr<const Document> &names) const;
 
 private:
+    std::shared_ptr<const ResourceLocator> m_ownResources;
     const ResourceLocator *m_resources;
 };
 

@@ -6,8 +6,6 @@
 #include "formats/nativeformats.h"
 #include "mpml/resources.h"
 
-#include <QRegularExpression>
-
 #include <QCoreApplication>
 #include <QThreadPool>
 
@@ -96,26 +94,31 @@ void LiveValidator::start()
     });
 }
 
-namespace {
-
-/// The root element's name, from the start of the text ("" if none is found there).
-QString rootName(const QString &text)
+QString rootElementName(const QString &text)
 {
-    static const QRegularExpression root(QStringLiteral("<([A-Za-z_][\\w.-]*)"));
-    qsizetype from = 0;
-    for (int tries = 0; tries < 32; ++tries) {
-        const auto m = root.match(text, from);
-        if (!m.hasMatch()) return {};
-        const qsizetype at = m.capturedStart();
-        // Skip the XML declaration, comments and the doctype.
-        if (at > 0 && (text.mid(at - 1, 2) == u"<?" || text.mid(at - 1, 2) == u"<!")) {
-            from = m.capturedEnd();
-            continue;
-        }
-        return m.captured(1);
+    qsizetype i = 0;
+    for (;;) {
+        i = text.indexOf(u'<', i);
+        if (i < 0 || i + 1 >= text.size()) return {};
+        // The XML declaration, processing instructions, comments and the doctype come first.
+        const QChar next = text[i + 1];
+        const char *end = text.mid(i, 4) == u"<!--" ? "-->"
+                          : next == u'?'            ? "?>"
+                          : next == u'!'            ? ">"
+                                                    : nullptr;
+        if (!end) break;
+        const qsizetype close = text.indexOf(QLatin1String(end), i + 2);
+        if (close < 0) return {};
+        i = close + qsizetype(qstrlen(end));
     }
-    return {};
+    qsizetype e = i + 1;
+    while (e < text.size() && (text[e].isLetterOrNumber() || text[e] == u'_' || text[e] == u'-' ||
+                               text[e] == u'.' || text[e] == u':'))
+        ++e;
+    return text.mid(i + 1, e - i - 1);
 }
+
+namespace {
 
 /// A gesture catalog, model, mesh or animation file: checked by the native formats'
 /// reader; its errors become diagnostics at their line and column.
@@ -165,7 +168,7 @@ Validation LiveValidator::run(quint64 generation, const QString &text, const QSt
     Validation v;
     v.generation = generation;
     v.text = text;
-    if (checkNativeFormat(rootName(text), text, fileName, v.result)) return v;
+    if (checkNativeFormat(rootElementName(text), text, fileName, v.result)) return v;
     v.result = checkText(text, fileName, resources);
     const Document &doc = *v.result.document;
     std::vector<std::pair<script::Span, TokenKind>> spans;

@@ -25,6 +25,10 @@ struct Token
     TokenKind kind = TokenKind::Entity;
 };
 
+/// The name of a document's root element ("" if the text has none yet): tells a
+/// presentation from a gesture catalog, model, mesh or animation file.
+QString rootElementName(const QString &text);
+
 /// The outcome of checking one version of the text.
 struct Validation
 {

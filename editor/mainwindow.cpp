@@ -4,12 +4,12 @@
 #include "editor/findbar.h"
 #include "editor/gesturetrigger.h"
 #include "editor/inputpanel.h"
-#include "editor/playback.h"
 #include "editor/problemspane.h"
 #include "editor/scripteditor.h"
 #include "editor/stateinspector.h"
 #include "mpml/validator.h"
 #include "player/inputscript.h"
+#include "player/playback.h"
 #include "viewport/playerscene.h"
 #include "viewport/selection.h"
 #include "viewport/viewportwidget.h"
@@ -65,29 +65,30 @@ MainWindow::MainWindow(const QString &recoveryFolder, QWidget *parent)
     setCentralWidget(centre);
     connect(m_tabs, &QTabWidget::tabCloseRequested, this, &MainWindow::closeTab);
     connect(m_tabs, &QTabWidget::currentChanged, this, &MainWindow::currentChanged);
-    m_playback = new Playback(this);
+    m_playback = new player::Playback(this);
     buildDocks();
     buildMenus();
     m_playback->addObserver(m_eventLog->observer());
     // Runtime diagnostics (runaway loops, speech problems) go to their script lines.
-    m_diagnosticObserver = std::make_unique<FunctionObserver>([this](const player::TraceEvent &ev) {
-        if (ev.kind != u"diag" || !m_playing) return;
-        QString message;
-        for (const auto &[k, v] : ev.fields)
-            if (k == u"message") message = v.mid(1).chopped(1);
-        m_runtimeDiagnostics << qMakePair(EventModel::lineOf(ev), message);
-        m_playing->setRuntimeDiagnostics(m_runtimeDiagnostics);
-    });
+    m_diagnosticObserver =
+        std::make_unique<player::FunctionObserver>([this](const player::TraceEvent &ev) {
+            if (ev.kind != u"diag" || !m_playing) return;
+            QString message;
+            for (const auto &[k, v] : ev.fields)
+                if (k == u"message") message = v.mid(1).chopped(1);
+            m_runtimeDiagnostics << qMakePair(EventModel::lineOf(ev), message);
+            m_playing->setRuntimeDiagnostics(m_runtimeDiagnostics);
+        });
     m_playback->addObserver(m_diagnosticObserver.get());
-    connect(m_playback, &Playback::stepped, this, &MainWindow::showScene);
-    connect(m_playback, &Playback::runningChanged, this, &MainWindow::updatePlaybackUi);
-    connect(m_playback, &Playback::stopped, this, &MainWindow::updatePlaybackUi);
-    connect(m_playback, &Playback::stopped, this, [this] {
+    connect(m_playback, &player::Playback::stepped, this, &MainWindow::showScene);
+    connect(m_playback, &player::Playback::runningChanged, this, &MainWindow::updatePlaybackUi);
+    connect(m_playback, &player::Playback::stopped, this, &MainWindow::updatePlaybackUi);
+    connect(m_playback, &player::Playback::stopped, this, [this] {
         m_inspector->setPlayer(nullptr);
         m_input->setPresentation(nullptr, nullptr);
         m_trigger->setPlayer(nullptr);
     });
-    connect(m_playback, &Playback::finished, this,
+    connect(m_playback, &player::Playback::finished, this,
             [this] { statusBar()->showMessage(tr("The presentation has ended."), 5000); });
     QSettings settings;
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
@@ -122,7 +123,11 @@ void MainWindow::buildDocks()
         return d;
     };
     m_viewport = new viewport::ViewportWidget;
-    dock(tr("Viewport"), QStringLiteral("viewport"), m_viewport, Qt::RightDockWidgetArea);
+    QDockWidget *view =
+        dock(tr("Viewport"), QStringLiteral("viewport"), m_viewport, Qt::RightDockWidgetArea);
+    connect(view, &QDockWidget::visibilityChanged, this, [this](bool shown) {
+        if (shown && !m_playback->loaded()) showStill();
+    });
     m_problems = new ProblemsPane;
     QDockWidget *problems =
         dock(tr("Problems"), QStringLiteral("problems"), m_problems, Qt::BottomDockWidgetArea);
@@ -275,10 +280,10 @@ void MainWindow::buildMenus()
     bar->addAction(step);
     bar->addAction(restart);
     m_speed = new QComboBox;
-    for (double s : {0.1, 0.25, 0.5, 1.0, 1.5, 2.0})
+    for (double s : player::kPlaybackSpeeds)
         m_speed->addItem(QStringLiteral("%1\u00d7").arg(s), s);
-    m_speed->setCurrentIndex(3);
-    m_speed->setToolTip(tr("Playback speed (0.1\u00d7 is slow motion)"));
+    m_speed->setCurrentIndex(m_speed->findData(1.0));
+    m_speed->setToolTip(tr("player::Playback speed (0.1\u00d7 is slow motion)"));
     connect(m_speed, &QComboBox::currentIndexChanged, this,
             [this](int i) { m_playback->setSpeed(m_speed->itemData(i).toDouble()); });
     bar->addWidget(m_speed);
@@ -606,7 +611,9 @@ bool MainWindow::play(const QString &inputFile)
 
 void MainWindow::showStill()
 {
-    // While nothing plays, the viewport shows the scene as the current text sets it up.
+    // While nothing plays, the viewport shows the scene as the current text sets it up
+    // (a player built, not started: 3.5 ms for 5,000 lines, so only while it is seen).
+    if (!m_viewport->isVisible()) return;
     ScriptEditor *e = currentEditor();
     const auto v = e ? e->validation() : nullptr;
     if (!v || hasErrors(v->result.diagnostics)) return;

@@ -17,8 +17,9 @@ class QTreeWidget;
 class QListWidget;
 
 namespace mpml3d::player {
+class Playback;
 class PlayerObserver;
-}
+} // namespace mpml3d::player
 namespace mpml3d::viewport {
 class ViewportWidget;
 }
@@ -30,7 +31,6 @@ class FindBar;
 class GestureTrigger;
 class InputPanel;
 class StateInspector;
-class Playback;
 class ProblemsPane;
 class ScriptEditor;
 
@@ -69,7 +69,7 @@ public:
         m_externalChange = std::move(handler);
     }
 
-    Playback *playback() const { return m_playback; }
+    player::Playback *playback() const { return m_playback; }
     viewport::ViewportWidget *viewport() const { return m_viewport; }
     ProblemsPane *problems() const { return m_problems; }
     EventLog *eventLog() const { return m_eventLog; }
@@ -122,7 +122,7 @@ private:
     FindBar *m_find = nullptr;
     QTreeWidget *m_outline = nullptr;
     QListWidget *m_references = nullptr;
-    Playback *m_playback = nullptr;
+    player::Playback *m_playback = nullptr;
     ScriptEditor *m_playing = nullptr; ///< the document the run came from
     QMenu *m_recentMenu = nullptr, *m_viewMenu = nullptr;
     QAction *m_playAction = nullptr, *m_stopAction = nullptr;

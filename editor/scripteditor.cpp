@@ -252,9 +252,7 @@ void ScriptEditor::markUnsaved()
 
 bool ScriptEditor::isCatalog() const
 {
-    const QString head = text().left(400);
-    return head.contains(QStringLiteral("<Gestures")) ||
-           m_path.endsWith(QStringLiteral("gestures.xml"));
+    return rootElementName(text()) == u"Gestures";
 }
 
 void ScriptEditor::setPreferences(int pointSize, int validationDelayMs, int autosaveDelayMs)

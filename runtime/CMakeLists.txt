@@ -22,7 +22,9 @@ add_library(mpml3d_runtime STATIC
   plot/perceptions.cpp plot/perceptions.h
   player/trace.cpp player/trace.h player/player.cpp player/player.h
   player/player_p.h player/playeractions.cpp player/playergestures.cpp player/playerview.cpp
+  player/playback.cpp player/playback.h
 )
+set_target_properties(mpml3d_runtime PROPERTIES AUTOMOC ON)
 add_library(mpml3d::runtime ALIAS mpml3d_runtime)
 target_include_directories(mpml3d_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(PkgConfig REQUIRED)

@@ -145,19 +145,31 @@ std::optional<OverlayOptions> parseOverlays(const QString &list, QString *error)
     return o;
 }
 
-std::optional<QPointF> project(const Camera &camera, QSize size, const glm::vec3 &p)
+Projection::Projection(const Camera &camera, QSize size)
+    : m_viewProjection(camera.projection(float(size.width()) / float(std::max(1, size.height()))) *
+                       camera.view()),
+      m_size(size)
 {
-    const float aspect = float(size.width()) / float(std::max(1, size.height()));
-    const glm::vec4 clip = camera.projection(aspect) * camera.view() * glm::vec4(p, 1.0f);
+}
+
+std::optional<QPointF> Projection::operator()(const glm::vec3 &p) const
+{
+    const glm::vec4 clip = m_viewProjection * glm::vec4(p, 1.0f);
     if (clip.w <= 1e-4f) return std::nullopt;
     const glm::vec3 ndc = glm::vec3(clip) / clip.w;
-    return QPointF((ndc.x * 0.5 + 0.5) * size.width(), (0.5 - ndc.y * 0.5) * size.height());
+    return QPointF((ndc.x * 0.5 + 0.5) * m_size.width(), (0.5 - ndc.y * 0.5) * m_size.height());
+}
+
+std::optional<QPointF> project(const Camera &camera, QSize size, const glm::vec3 &p)
+{
+    return Projection(camera, size)(p);
 }
 
 void paintOverlays(QPainter &p, const std::vector<AgentOverlay> &agents,
                    const std::vector<ObjectOverlay> &objects, const Camera &camera, QSize size,
                    const OverlayOptions &options, const JointRef &selected, const JointRef &hovered)
 {
+    const Projection toScreen(camera, size);
     p.save();
     p.setRenderHint(QPainter::Antialiasing);
     p.setRenderHint(QPainter::TextAntialiasing);
@@ -169,7 +181,7 @@ void paintOverlays(QPainter &p, const std::vector<AgentOverlay> &agents,
         const QColor color = agentColor(i);
         std::vector<std::optional<QPointF>> at(a.joints.size());
         for (size_t j = 0; j < a.joints.size(); ++j)
-            at[j] = project(camera, size, a.joints[j]);
+            at[j] = toScreen(a.joints[j]);
         if (options.skeleton && a.skeleton) {
             p.setPen(QPen(color, 2.0, Qt::SolidLine, Qt::RoundCap));
             for (int j = 0; j < a.skeleton->size(); ++j) {
@@ -183,8 +195,8 @@ void paintOverlays(QPainter &p, const std::vector<AgentOverlay> &agents,
                 if (q) p.drawEllipse(*q, 2.6, 2.6);
         }
         if (options.gazeRays && a.status.gazePoint) {
-            const auto from = project(camera, size, a.eyes);
-            const auto to = project(camera, size, *a.status.gazePoint);
+            const auto from = toScreen(a.eyes);
+            const auto to = toScreen(*a.status.gazePoint);
             if (from && to) {
                 p.setPen(QPen(color, 1.6, Qt::DashLine));
                 p.drawLine(*from, *to);
@@ -206,7 +218,7 @@ void paintOverlays(QPainter &p, const std::vector<AgentOverlay> &agents,
         if (const auto q = jointAt(hovered); q && !(hovered == selected))
             label(p, *q - QPointF(0, 8), QString::fromStdString(hovered.joint), color);
 
-        const auto top = project(camera, size, a.top);
+        const auto top = toScreen(a.top);
         if (!top) continue;
         qreal above = 6; // how far above the head the next box goes
         if (options.status || (selected.agent == a.name && selected.joint.empty())) {
@@ -231,8 +243,7 @@ void paintOverlays(QPainter &p, const std::vector<AgentOverlay> &agents,
     }
     if (options.status)
         for (const ObjectOverlay &o : objects)
-            if (const auto q = project(camera, size, o.top))
-                label(p, *q, o.name, QColor(150, 150, 150));
+            if (const auto q = toScreen(o.top)) label(p, *q, o.name, QColor(150, 150, 150));
     if (options.subtitles) paintSubtitles(p, agents, size);
     p.restore();
 }
@@ -240,12 +251,13 @@ void paintOverlays(QPainter &p, const std::vector<AgentOverlay> &agents,
 std::optional<JointRef> pickJoint(const std::vector<AgentOverlay> &agents, const Camera &camera,
                                   QSize size, QPointF at, float radius)
 {
+    const Projection toScreen(camera, size);
     std::optional<JointRef> best;
     qreal bestDistance = radius;
     for (const AgentOverlay &a : agents) {
         if (!a.skeleton) continue;
         for (size_t j = 0; j < a.joints.size(); ++j) {
-            const auto q = project(camera, size, a.joints[j]);
+            const auto q = toScreen(a.joints[j]);
             if (!q) continue;
             const qreal d = std::hypot(q->x() - at.x(), q->y() - at.y());
             if (d <= bestDistance) {

@@ -64,6 +64,19 @@ struct OverlayOptions
 /// named are off. nullopt (with the reason in `error`) for an unknown name.
 std::optional<OverlayOptions> parseOverlays(const QString &list, QString *error = nullptr);
 
+/// Where world-space points land in a view of `size` pixels (the camera's matrices, once).
+class Projection
+{
+public:
+    Projection(const Camera &camera, QSize size);
+    /// nullopt behind the camera.
+    std::optional<QPointF> operator()(const glm::vec3 &p) const;
+
+private:
+    glm::mat4 m_viewProjection;
+    QSize m_size;
+};
+
 /// Where a world-space point lands in a view of `size` pixels; nullopt behind the camera.
 std::optional<QPointF> project(const Camera &camera, QSize size, const glm::vec3 &p);
 

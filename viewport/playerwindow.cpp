@@ -22,11 +22,11 @@ PlayerWindow::PlayerWindow(Loader load, QWidget *parent)
     QAction *step = bar->addAction(tr("Step"), this, &PlayerWindow::stepOnce);
     step->setShortcut(Qt::Key_Period);
     m_speedBox = new QComboBox;
-    for (double s : {0.1, 0.25, 0.5, 1.0, 1.5, 2.0})
+    for (double s : player::kPlaybackSpeeds)
         m_speedBox->addItem(QStringLiteral("%1\u00d7").arg(s), s);
-    m_speedBox->setCurrentIndex(3);
+    m_speedBox->setCurrentIndex(m_speedBox->findData(1.0));
     connect(m_speedBox, &QComboBox::activated, this,
-            [this](int i) { m_speed = m_speedBox->itemData(i).toDouble(); });
+            [this](int i) { m_playback.setSpeed(m_speedBox->itemData(i).toDouble()); });
     bar->addWidget(m_speedBox);
     m_clock = new QLabel;
     m_clock->setMinimumWidth(110);
@@ -56,8 +56,10 @@ PlayerWindow::PlayerWindow(Loader load, QWidget *parent)
                                : SceneRenderer::Skinning::LinearBlend);
     });
 
-    connect(&m_timer, &QTimer::timeout, this, &PlayerWindow::tick);
-    m_timer.start(16);
+    connect(&m_playback, &player::Playback::stepped, this, &PlayerWindow::present);
+    connect(&m_playback, &player::Playback::runningChanged, this,
+            [this](bool running) { m_playPause->setText(running ? tr("Pause") : tr("Play")); });
+    connect(&m_playback, &player::Playback::finished, this, &PlayerWindow::present);
     resize(960, 720);
 }
 
@@ -67,17 +69,13 @@ bool PlayerWindow::restart()
 {
     auto next = m_load();
     if (!next) return false;
-    m_player = std::move(next);
-    m_player->start();
-    m_owed = 0;
-    m_wall.restart();
-    present(true);
+    m_playback.load(std::move(next), m_running);
     return true;
 }
 
 void PlayerWindow::setSpeed(double speed)
 {
-    m_speed = speed;
+    m_playback.setSpeed(speed);
     const int i = m_speedBox->findData(speed);
     if (i >= 0) m_speedBox->setCurrentIndex(i);
 }
@@ -85,8 +83,11 @@ void PlayerWindow::setSpeed(double speed)
 void PlayerWindow::setRunning(bool running)
 {
     m_running = running;
+    if (running)
+        m_playback.play();
+    else
+        m_playback.pause();
     m_playPause->setText(running ? tr("Pause") : tr("Play"));
-    m_wall.restart();
 }
 
 void PlayerWindow::setOverlays(const OverlayOptions &o)
@@ -101,37 +102,18 @@ void PlayerWindow::setOverlays(const OverlayOptions &o)
 
 void PlayerWindow::stepOnce()
 {
-    setRunning(false);
-    if (m_player) m_player->step();
-    present(true);
+    m_running = false;
+    m_playback.stepOnce();
 }
 
-void PlayerWindow::tick()
+void PlayerWindow::present()
 {
-    if (!m_player) return;
-    if (!m_running) {
-        m_wall.restart();
-        return;
-    }
-    m_owed += double(m_wall.restart()) / 1000.0 * m_speed;
-    // Fixed steps, as headless: the same script gives the same motion at any frame rate.
-    const double step = 1.0 / 60;
-    bool stepped = false;
-    while (m_owed >= step) {
-        m_player->step();
-        m_owed -= step;
-        stepped = true;
-    }
-    present(stepped);
-}
-
-void PlayerWindow::present(bool redraw)
-{
-    if (!m_player) return;
-    if (redraw) m_view->setScene(PlayerScene::of(*m_player));
+    const player::Player *p = m_playback.player();
+    if (!p) return;
+    m_view->setScene(PlayerScene::of(*p));
     m_clock->setText(QStringLiteral("  %1 s%2")
-                         .arg(m_player->time(), 0, 'f', 2)
-                         .arg(m_player->finished() ? tr("  (end)") : QString()));
+                         .arg(p->time(), 0, 'f', 2)
+                         .arg(p->finished() ? tr("  (end)") : QString()));
 }
 
 void PlayerWindow::overlaysChanged()

@@ -1,11 +1,9 @@
 #pragma once
 
-#include "player/player.h"
+#include "player/playback.h"
 #include "viewport/overlays.h"
 
-#include <QElapsedTimer>
 #include <QMainWindow>
-#include <QTimer>
 
 #include <functional>
 #include <memory>
@@ -20,7 +18,8 @@ class ViewportWidget;
 
 /// The MPML3D Player of thesis 6.3: a window with only the viewport and transport controls
 /// (play/pause, restart, step, speed) and the overlay switches. The presentation runs in
-/// the player's fixed steps, paced by the wall clock, so that it moves as it would headless.
+/// the player's fixed steps, paced by the wall clock (player::Playback, as in the IDE), so
+/// that it moves as it would headless.
 class PlayerWindow : public QMainWindow
 {
     Q_OBJECT
@@ -42,26 +41,21 @@ public:
     void stepOnce();
 
     ViewportWidget *viewport() const { return m_view; }
-    player::Player *player() const { return m_player.get(); }
+    player::Player *player() const { return m_playback.player(); }
 
 private:
-    void tick();
-    void present(bool redraw);
+    void present();
     void overlaysChanged();
 
     Loader m_load;
-    std::unique_ptr<player::Player> m_player;
+    player::Playback m_playback;
     ViewportWidget *m_view = nullptr;
     QAction *m_playPause = nullptr;
     QLabel *m_clock = nullptr;
     QComboBox *m_speedBox = nullptr;
     QAction *m_skeleton = nullptr, *m_gaze = nullptr, *m_subtitles = nullptr, *m_bubbles = nullptr,
             *m_status = nullptr;
-    QTimer m_timer;
-    QElapsedTimer m_wall;
-    bool m_running = true;
-    double m_speed = 1;
-    double m_owed = 0; ///< seconds of presentation time owed to the clock
+    bool m_running = true; ///< what the user chose: a restart keeps it
 };
 
 } // namespace mpml3d::viewport

@@ -38,7 +38,11 @@ int playWindow(QApplication &app, const QStringList &args, const char *usage)
             file = args[i];
         }
     }
-    if (file.isEmpty() || !(speed >= 0.05 && speed <= 4)) {
+    if (!(speed >= 0.1 && speed <= 2)) {
+        std::fprintf(stderr, "--speed takes 0.1 (slow motion) to 2\n%s\n", usage);
+        return 2;
+    }
+    if (file.isEmpty()) {
         std::fprintf(stderr, "%s\n", usage);
         return 2;
     }

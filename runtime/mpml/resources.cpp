@@ -42,6 +42,13 @@ static bool isCharacterFolder(const QString &path)
     return dir.exists() && !dir.entryList({QStringLiteral("*.model.xml")}, QDir::Files).isEmpty();
 }
 
+QString ResourceLocator::findCharacterOrDefault(const QString &resourcePath,
+                                                const QString &scriptFile) const
+{
+    const QString folder = findCharacter(resourcePath, scriptFile);
+    return folder.isEmpty() ? findCharacter(defaultCharacterName(), scriptFile) : folder;
+}
+
 QString ResourceLocator::findCharacter(const QString &resourcePath, const QString &scriptFile) const
 {
     if (resourcePath.isEmpty()) return {};

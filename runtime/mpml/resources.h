@@ -23,6 +23,10 @@ public:
 
     const QStringList &characterDirs() const { return m_characterDirs; }
 
+    /// The character a human with this resourcePath gets: its folder, or the default
+    /// character's when it cannot be found (or is empty); empty if neither exists.
+    QString findCharacterOrDefault(const QString &resourcePath, const QString &scriptFile) const;
+
     /// The character that stands in when a resourcePath cannot be found.
     static QString defaultCharacterName() { return QStringLiteral("mannequin"); }
 

@@ -296,12 +296,8 @@ void Checker::checkEntityChildren(const Element &e, EntityInfo &info)
         // The character whose gestures the checks below know: the one found, or the
         // default character that stands in (as the player does).
         const Attribute *rp = e.attribute(QStringLiteral("resourcePath"));
-        QString folder =
-            rp ? m_options.resources->findCharacter(rp->value.toString(), m_doc.fileName)
-               : QString();
-        if (folder.isEmpty())
-            folder = m_options.resources->findCharacter(ResourceLocator::defaultCharacterName(),
-                                                        m_doc.fileName);
+        const QString folder = m_options.resources->findCharacterOrDefault(
+            rp ? rp->value.toString() : QString(), m_doc.fileName);
         if (!folder.isEmpty() && typeName == u"human") {
             formats::FormatErrors errors;
             if (auto loaded = formats::sharedCharacter(folder, errors)) {

@@ -27,10 +27,7 @@ void Player::loadBodies()
             if (m_doc->element(c).is(ElementKind::Property) &&
                 m_doc->element(c).attributeValue(QStringLiteral("name")) == u"resourcePath")
                 resourcePath = m_doc->element(c).text.trimmed().toString();
-        QString folder = resources.findCharacter(resourcePath, m_doc->fileName);
-        if (folder.isEmpty())
-            folder =
-                resources.findCharacter(ResourceLocator::defaultCharacterName(), m_doc->fileName);
+        const QString folder = resources.findCharacterOrDefault(resourcePath, m_doc->fileName);
         if (folder.isEmpty()) continue;
         formats::FormatErrors errors;
         auto loaded = formats::sharedCharacter(folder, errors);

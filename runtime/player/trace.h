@@ -43,6 +43,17 @@ private:
     QString m_lines;
 };
 
+/// An observer that calls a function for each event.
+class FunctionObserver : public PlayerObserver
+{
+public:
+    explicit FunctionObserver(std::function<void(const TraceEvent &)> fn) : m_fn(std::move(fn)) {}
+    void event(const TraceEvent &e) override { m_fn(e); }
+
+private:
+    std::function<void(const TraceEvent &)> m_fn;
+};
+
 QString jsonString(const QString &s);
 
 } // namespace mpml3d::player

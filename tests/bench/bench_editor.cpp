@@ -12,6 +12,9 @@
 #include "editor/recovery.h"
 #include "editor/scripteditor.h"
 #include "mpml/resources.h"
+#include "mpml/validator.h"
+#include "player/player.h"
+#include "viewport/playerscene.h"
 
 #include <benchmark/benchmark.h>
 
@@ -153,8 +156,21 @@ void BM_TypingLatency(benchmark::State &state)
     e.discardRecovery();
 }
 
+/// While nothing plays, the IDE's viewport shows the scene the current text sets up: a
+/// player is built (not started) and its scene taken, on the GUI thread, after a check.
+void BM_StillScene(benchmark::State &state)
+{
+    const ResourceLocator resources;
+    const CheckResult r = checkText(bigScript(), QStringLiteral("big.mpml3d"), &resources);
+    for (auto _ : state) {
+        const player::Player still(r.document, player::Player::Options{});
+        benchmark::DoNotOptimize(viewport::PlayerScene::of(still).characters.data());
+    }
+}
+
 } // namespace
 
+BENCHMARK(BM_StillScene)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TypingLatency)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_Revalidate)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Keystroke)->Unit(benchmark::kMicrosecond);

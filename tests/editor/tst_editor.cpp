@@ -7,11 +7,11 @@
 #include "editor/inputpanel.h"
 #include "editor/languageservice.h"
 #include "editor/mainwindow.h"
-#include "editor/playback.h"
 #include "editor/problemspane.h"
 #include "editor/scripteditor.h"
 #include "editor/stateinspector.h"
 #include "mpml/validator.h"
+#include "player/playback.h"
 #include "viewport/viewportwidget.h"
 
 #include <QApplication>
@@ -407,7 +407,7 @@ private slots:
         // An unsaved edit plays too: ken says something else.
         e->setText(e->text().replace(QStringLiteral("Hmm. I am not sure yet."),
                                      QStringLiteral("Perhaps tomorrow then.")));
-        QSignalSpy finished(w.playback(), &Playback::finished);
+        QSignalSpy finished(w.playback(), &player::Playback::finished);
         QVERIFY(w.play());
         w.playback()->pause(); // the test drives the clock
         for (int i = 0; i < 400 && finished.isEmpty(); ++i)
@@ -450,7 +450,7 @@ private slots:
         MainWindow w(m_dir.filePath(QStringLiteral("r8")));
         QVERIFY(w.open(QStringLiteral(MPML3D_SOURCE_DIR "/examples/museum-guide.mpml3d")));
         QVERIFY(w.play());
-        Playback *p = w.playback();
+        player::Playback *p = w.playback();
         p->pause();
         p->advance(1.0);
         auto fired = [&](const QString &perception) {
@@ -510,7 +510,7 @@ private slots:
         MainWindow w(m_dir.filePath(QStringLiteral("r9")));
         QVERIFY(w.open(kExample));
         QVERIFY(w.play());
-        Playback *p = w.playback();
+        player::Playback *p = w.playback();
         p->pause();
         GestureTrigger *t = w.gestureTrigger();
         t->selectAgent(QStringLiteral("ken"));

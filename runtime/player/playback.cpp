@@ -2,11 +2,11 @@
 
 #include <algorithm>
 
-namespace mpml3d::editor {
+namespace mpml3d::player {
 
 Playback::Playback(QObject *parent)
-    : QObject(parent), m_forward([this](const player::TraceEvent &e) {
-          for (player::PlayerObserver *o : m_observers)
+    : QObject(parent), m_forward([this](const TraceEvent &e) {
+          for (PlayerObserver *o : m_observers)
               o->event(e);
       })
 {
@@ -16,14 +16,19 @@ Playback::Playback(QObject *parent)
 
 Playback::~Playback() = default;
 
-void Playback::load(std::shared_ptr<const Document> document, const player::InputScript *input,
+void Playback::load(std::shared_ptr<const Document> document, const InputScript *input,
                     bool running)
 {
+    auto player = std::make_unique<Player>(std::move(document), Player::Options{});
+    if (input) player->setInput(*input);
+    load(std::move(player), running);
+}
+
+void Playback::load(std::unique_ptr<Player> player, bool running)
+{
     stop();
-    player::Player::Options options;
-    m_player = std::make_unique<player::Player>(std::move(document), options);
+    m_player = std::move(player);
     m_player->addObserver(&m_forward);
-    if (input) m_player->setInput(*input);
     m_finishedReported = false;
     m_owed = 0;
     m_player->start();
@@ -96,4 +101,4 @@ void Playback::advance(double seconds)
     }
 }
 
-} // namespace mpml3d::editor
+} // namespace mpml3d::player

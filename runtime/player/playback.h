@@ -1,6 +1,7 @@
 #pragma once
 
 #include "player/player.h"
+#include "player/trace.h"
 
 #include <QElapsedTimer>
 #include <QObject>
@@ -9,26 +10,15 @@
 #include <functional>
 #include <memory>
 
-namespace mpml3d::editor {
+namespace mpml3d::player {
 
-/// An observer that calls a function for each event.
-class FunctionObserver : public player::PlayerObserver
-{
-public:
-    explicit FunctionObserver(std::function<void(const player::TraceEvent &)> fn)
-        : m_fn(std::move(fn))
-    {
-    }
-    void event(const player::TraceEvent &e) override { m_fn(e); }
+/// Plays a presentation in real time (the IDE, the player window): the player in its fixed
+/// steps, paced by the wall clock at a speed from 0.1x (slow motion) to 2x; pause, stop,
+/// single steps. Every event goes to the observers (the event log, the inspector), and
+/// stepped() tells the views to redraw.
+/// The speeds the transport controls offer (1 is real time, 0.1 slow motion).
+inline constexpr double kPlaybackSpeeds[] = {0.1, 0.25, 0.5, 1.0, 1.5, 2.0};
 
-private:
-    std::function<void(const player::TraceEvent &)> m_fn;
-};
-
-/// Plays a presentation in the IDE: the player in its fixed steps, paced by the wall clock
-/// at a speed from 0.1x (slow motion) to 2x; pause, stop, single steps. Every event goes
-/// to the observers (the event log, the inspector), and stepped() tells the views to
-/// redraw.
 class Playback : public QObject
 {
     Q_OBJECT
@@ -38,8 +28,9 @@ public:
     ~Playback() override;
 
     /// Builds the player of a checked document (no errors) and starts it paused or running.
-    void load(std::shared_ptr<const Document> document, const player::InputScript *input,
-              bool running);
+    void load(std::shared_ptr<const Document> document, const InputScript *input, bool running);
+    /// Takes a player that was built but not started, and starts it paused or running.
+    void load(std::unique_ptr<Player> player, bool running);
     void play();
     void pause();
     /// Ends the run; the player is gone.
@@ -51,11 +42,11 @@ public:
 
     bool loaded() const { return bool(m_player); }
     bool running() const { return m_running; }
-    player::Player *player() const { return m_player.get(); }
+    Player *player() const { return m_player.get(); }
     double time() const { return m_player ? m_player->time() : 0; }
 
     /// Receives every event of the player (added before load(): kept across runs).
-    void addObserver(player::PlayerObserver *o) { m_observers.push_back(o); }
+    void addObserver(PlayerObserver *o) { m_observers.push_back(o); }
 
     /// Advances as if `seconds` of wall time passed (tests drive the clock with it).
     void advance(double seconds);
@@ -71,8 +62,8 @@ Q_SIGNALS:
 private:
     void tick();
 
-    std::unique_ptr<player::Player> m_player;
-    std::vector<player::PlayerObserver *> m_observers;
+    std::unique_ptr<Player> m_player;
+    std::vector<PlayerObserver *> m_observers;
     FunctionObserver m_forward; ///< what the player reports to: every observer in turn
     QTimer m_timer;
     QElapsedTimer m_wall;
@@ -80,4 +71,4 @@ private:
     bool m_running = false, m_finishedReported = false;
 };
 
-} // namespace mpml3d::editor
+} // namespace mpml3d::player
