@@ -81,18 +81,23 @@ struct NameHash
     }
 };
 
-/// The activities by name: open addressing over one flat array, the hash kept beside each
-/// key so that a probe rarely touches the text. Keys are views into the document.
+/// The activities by name: open addressing over one flat array of 24-byte slots, part of
+/// the hash kept beside each key so that a probe rarely touches the text. Keys are views
+/// into the document.
 class NameIndex
 {
 public:
     struct Slot
     {
-        uint64_t hash = 0;
-        QStringView first; ///< the name (null: the slot is free)
-        int second = -1;   ///< the element
+        const QChar *data = nullptr; ///< the name's characters (null: the slot is free)
+        int size = 0;
+        uint32_t hash = 0;
+        int second = -1; ///< the element
+
+        QStringView name() const { return {data, size}; }
     };
 
+    /// Room for `n` names at a load of at most one half.
     void reserve(size_t n)
     {
         size_t capacity = 16;
@@ -105,10 +110,11 @@ public:
     {
         if (m_slots.empty()) return nullptr;
         const uint64_t h = NameHash{}(key);
+        const uint32_t tag = uint32_t(h >> 32);
         for (size_t i = h & (m_slots.size() - 1);; i = (i + 1) & (m_slots.size() - 1)) {
             const Slot &slot = m_slots[i];
-            if (slot.first.isNull()) return nullptr;
-            if (slot.hash == h && slot.first == key) return &slot;
+            if (!slot.data) return nullptr;
+            if (slot.hash == tag && slot.name() == key) return &slot;
         }
     }
     const Slot *end() const { return nullptr; }
@@ -117,15 +123,18 @@ public:
         if (2 * (m_size + 1) > m_slots.size()) grow();
         const uint64_t h = NameHash{}(key);
         size_t i = h & (m_slots.size() - 1);
-        while (!m_slots[i].first.isNull())
+        while (m_slots[i].data)
             i = (i + 1) & (m_slots.size() - 1);
-        m_slots[i] = {h, key, value};
+        // An empty key still needs a non-null pointer to mark the slot used.
+        static const QChar empty{};
+        m_slots[i] = {key.isEmpty() ? &empty : key.data(), int(key.size()), uint32_t(h >> 32),
+                      value};
         ++m_size;
     }
     template<typename F> void forEach(F &&f) const
     {
         for (const Slot &slot : m_slots)
-            if (!slot.first.isNull()) f(slot.first, slot.second);
+            if (slot.data) f(slot.name(), slot.second);
     }
 
 private:
@@ -134,7 +143,7 @@ private:
         std::vector<Slot> old = std::move(m_slots);
         reserve(std::max<size_t>(8, old.size()));
         for (const Slot &slot : old)
-            if (!slot.first.isNull()) emplace(slot.first, slot.second);
+            if (slot.data) emplace(slot.name(), slot.second);
     }
 
     std::vector<Slot> m_slots;
@@ -276,7 +285,10 @@ private:
 
     QStringList allowedParents(QStringView child) const;
 
-    void checkStructure(int index);
+    /// One walk over the elements in document order: structure, attributes and values;
+    /// it collects the entities and the named activities on the way.
+    void checkStructure();
+    void checkElement(const Element &e);
 
     void checkAttributes(const Element &e);
 
@@ -289,15 +301,15 @@ private:
 
     // ---- entities ---------------------------------------------------------------------
 
-    void collectEntities();
+    void collectEntity(int i);
 
     void checkEntityChildren(const Element &e, EntityInfo &info);
 
     // ---- activities -------------------------------------------------------------------
 
-    void collectActivities();
+    void collectActivity(int i, const Attribute *nameAttr);
 
-    bool isInBody(int i) const { return m_inBody[size_t(i)]; }
+    bool isInBody(int i) const { return m_flags[size_t(i)] & InBody; }
 
     QStringList activityNames(const std::function<bool(const Element &)> &filter = {}) const;
 
@@ -311,7 +323,8 @@ private:
 
     void checkTaskNames(const QList<std::pair<QStringView, Span>> &names);
 
-    void checkEventRef(const EventRef &r);
+    /// Returns the activity or perception the reference names, or -1.
+    int checkEventRef(const EventRef &r);
     /// The gesture of a gesture or posture command in its entity's catalog, or null (no
     /// catalog, or no such gesture: reported by checkArgument).
     const anim::Verb *gestureOf(const script::Command &c) const;
@@ -338,12 +351,7 @@ private:
 
     // ---- start-link cycles --------------------------------------------------------------
 
-    bool isInstantLeaf(const Element &e) const;
-
-    bool hasStartOn(const Element &e) const
-    {
-        return m_startOn[size_t(&e - m_doc.elements.data())];
-    }
+    bool isInstantLeaf(const lang::CommandSpec &spec, const script::Command &c) const;
 
     void checkCycles();
 
@@ -353,9 +361,31 @@ private:
     Diagnostics m_diags;
     SmallMap<EntityInfo> m_entities;
     NameIndex m_activities;
-    std::vector<char> m_inBody;
-    std::vector<const Attribute *> m_startOn;              ///< per element
-    std::vector<const lang::CommandSpec *> m_commandSpecs; ///< per Action, once checked
+
+    // Per element, compact (the elements themselves are large): what the later passes,
+    // above all the cycle check, need without touching the elements again.
+    enum Flag : uint8_t {
+        InBody = 1,      ///< inside <Body>
+        Activity = 2,    ///< a known element that is an activity
+        StartOn = 4,     ///< has a startOn attribute
+        InstantLeaf = 8, ///< an action whose command can end in the instant it begins
+    };
+    std::vector<uint8_t> m_flags;
+    std::vector<lang::ElementKind> m_kinds;
+    std::vector<int> m_parents;
+    /// A named activity whose name the index holds once collecting is done.
+    std::vector<std::pair<int, const Attribute *>> m_named;
+    /// Start links found by checkReferences: the element they start, the reference, and
+    /// the activity or perception it names.
+    struct StartLink
+    {
+        int element;
+        const EventRef *ref;
+        int source;
+    };
+    std::vector<StartLink> m_startLinks;
+    /// Words per speech action, counted once however many references index them.
+    std::vector<int> m_wordCounts;
 };
 
 } // namespace mpml3d::detail

@@ -10,9 +10,16 @@ void Checker::checkReferences()
         if (!e.spec) continue;
         for (const Attribute &a : e.attributes) {
             if (!a.spec) continue;
-            if (a.eventRefs)
-                for (const EventRef &r : *a.eventRefs)
-                    checkEventRef(r);
+            if (a.eventRefs) {
+                // Start links of activities in the body, for the cycle check.
+                const bool startLinks = (m_flags[i] & (Activity | InBody)) == (Activity | InBody) &&
+                                        a.name.size() == 7 && a.name == u"startOn";
+                for (const EventRef &r : *a.eventRefs) {
+                    const int source = checkEventRef(r);
+                    if (startLinks && source >= 0 && !r.hasIndex())
+                        m_startLinks.push_back({int(i), &r, source});
+                }
+            }
             if (a.names) checkTaskNames(*a.names);
             if (a.spec->type == ValueType::ManagerRef && script::isName(a.value) &&
                 !entity(a.value))
@@ -37,7 +44,10 @@ void Checker::checkReferences()
                             .arg(a.name));
             }
         }
-        if (e.command && isInBody(int(i))) m_commandSpecs[i] = checkCommand(e, *e.command);
+        if (e.command && isInBody(int(i))) {
+            const lang::CommandSpec *spec = checkCommand(e, *e.command);
+            if (spec && isInstantLeaf(*spec, *e.command)) m_flags[i] |= InstantLeaf;
+        }
         if (e.is(lang::ElementKind::Perception)) {
             if (e.trigger)
                 checkTrigger(*e.trigger);
@@ -67,31 +77,32 @@ void Checker::checkTaskNames(const QList<std::pair<QStringView, Span>> &names)
     }
 }
 
-void Checker::checkEventRef(const EventRef &r)
+int Checker::checkEventRef(const EventRef &r)
 {
     auto it = m_activities.find(r.name);
     if (it == m_activities.end()) {
         error(r.nameSpan, QStringLiteral("unresolved-reference"),
               QStringLiteral("there is no activity or perception named '%1'%2")
                   .arg(r.name, didYouMean(r.name, activityNames())));
-        return;
+        return -1;
     }
-    const Element &target = el(it->second);
+    const int targetIndex = it->second;
+    const Element &target = el(targetIndex);
     if (target.is(lang::ElementKind::Perception)) {
         if (r.hasIndex() || r.point != EventRef::Point::None)
             error(r.span, QStringLiteral("wrong-reference"),
                   QStringLiteral("'%1' is a perception: it fires, it has no begin, end or "
                                  "subactions; write just '%1'")
                       .arg(r.name));
-        return;
+        return targetIndex;
     }
     if (r.point == EventRef::Point::None) {
         error(r.span, QStringLiteral("wrong-reference"),
               QStringLiteral("'%1' is a <%2>; say which event: %1.begin or %1.end")
                   .arg(r.name, target.name));
-        return;
+        return targetIndex;
     }
-    if (!r.hasIndex()) return;
+    if (!r.hasIndex()) return targetIndex;
     const QStringView command = target.command ? target.command->name : QStringView();
     if (command == u"speak") {
         if (!r.isNumericIndex()) {
@@ -99,12 +110,14 @@ void Checker::checkEventRef(const EventRef &r)
                   QStringLiteral("the subactions of a speech action are its words, numbered "
                                  "from 1; '%1' is not a number")
                       .arg(r.index));
-            return;
+            return targetIndex;
         }
         const int index = r.numericIndex();
         const script::Command &c = *target.command;
         const QStringView text = c.args.isEmpty() ? QStringView() : c.args.first().value.text;
-        const qsizetype words = lang::utteranceWordCount(text);
+        int &counted = m_wordCounts[size_t(targetIndex)];
+        if (counted < 0) counted = int(lang::utteranceWordCount(text));
+        const int words = counted;
         if (index < 1 || index > words) {
             Diagnostic &d = error(r.indexSpan, QStringLiteral("invalid-subaction"),
                                   index < 1 ? QStringLiteral("words are numbered from 1")
@@ -121,10 +134,10 @@ void Checker::checkEventRef(const EventRef &r)
         if (r.isNumericIndex() && r.numericIndex() < 1) {
             error(r.indexSpan, QStringLiteral("invalid-subaction"),
                   QStringLiteral("gesture phases are numbered from 1"));
-            return;
+            return targetIndex;
         }
         const anim::Verb *verb = gestureOf(*target.command);
-        if (!verb) return;
+        if (!verb) return targetIndex;
         QStringList phases;
         for (const anim::Phase &p : verb->phases())
             phases << QString::fromStdString(p.name);
@@ -141,6 +154,7 @@ void Checker::checkEventRef(const EventRef &r)
                   .arg(r.name, command.isEmpty() ? QStringLiteral("a <%1>").arg(target.name)
                                                  : QStringLiteral("a %1 action").arg(command)));
     }
+    return targetIndex;
 }
 
 void Checker::quoteFix(Diagnostic &d, const Value &v)
@@ -178,7 +192,7 @@ const lang::CommandSpec *Checker::checkCommand(const Element &e, const script::C
                       suggestion);
         return nullptr;
     }
-    QList<const script::Argument *> positional;
+    QVarLengthArray<const script::Argument *, 8> positional;
     QVarLengthArray<QStringView, 8> seen;
     for (const script::Argument &a : c.args) {
         if (a.name.isEmpty()) {

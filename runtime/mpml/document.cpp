@@ -31,7 +31,7 @@ qsizetype Document::textToSource(const Element &e, qsizetype i) const
                          [](qsizetype v, const TextSegment &s) { return v < s.decodedBegin; });
     const TextSegment &seg = it == e.textSegments.begin() ? e.textSegments.front() : *(it - 1);
     const qsizetype offset = std::max<qsizetype>(0, i - seg.decodedBegin);
-    if (seg.verbatim) return std::min(seg.raw.begin + offset, seg.raw.end);
+    if (seg.verbatim) return std::min<qsizetype>(seg.raw.begin + offset, seg.raw.end);
     std::vector<qsizetype> map;
     decodeXmlText(QStringView(text).sliced(seg.raw.begin, seg.raw.end - seg.raw.begin), false,
                   &map);

@@ -69,9 +69,6 @@ struct Element
     const Attribute *attribute(QStringView name) const;
     QString attributeValue(QStringView name, const QString &fallback = {}) const;
     bool hasNonBlankText() const;
-
-    // Where the spans above start in the Document's storage (used while parsing).
-    qsizetype childBegin = 0, attributeBegin = 0, segmentBegin = 0;
 };
 
 /// A parsed MPML3D document: the XML tree with exact source ranges, the parsed command

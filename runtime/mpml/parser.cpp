@@ -56,14 +56,17 @@ public:
     {
         readXml();
         // The stores no longer grow: point the elements' spans into them.
-        for (Element &e : m_doc.elements) {
+        for (size_t i = 0; i < m_doc.elements.size(); ++i) {
+            Element &e = m_doc.elements[i];
+            const Offsets &o = m_offsets[i];
             e.attributes = std::span<const Attribute>(m_doc.attributeStore)
-                               .subspan(size_t(e.attributeBegin), e.attributes.size());
-            e.children = std::span<const int>(m_doc.childStore)
-                             .subspan(size_t(e.childBegin), e.children.size());
+                               .subspan(o.attributes, e.attributes.size());
+            e.children =
+                std::span<const int>(m_doc.childStore).subspan(o.children, e.children.size());
             e.textSegments = std::span<const TextSegment>(m_doc.segmentStore)
-                                 .subspan(size_t(e.segmentBegin), e.textSegments.size());
+                                 .subspan(o.segments, e.textSegments.size());
         }
+        m_offsets = {};
         for (Element &e : m_doc.elements)
             parseScripts(e);
     }
@@ -97,13 +100,14 @@ private:
     void close(Open &o)
     {
         Element &e = m_doc.elements[size_t(o.index)];
-        e.childBegin = qsizetype(m_doc.childStore.size());
+        Offsets &offsets = m_offsets[size_t(o.index)];
+        offsets.children = m_doc.childStore.size();
         m_doc.childStore.insert(m_doc.childStore.end(),
                                 m_childScratch.begin() + qsizetype(o.childBase),
                                 m_childScratch.end());
         setCount(e.children, m_childScratch.size() - o.childBase);
         m_childScratch.resize(o.childBase);
-        e.segmentBegin = qsizetype(m_doc.segmentStore.size());
+        offsets.segments = m_doc.segmentStore.size();
         const size_t segments = m_segmentScratch.size() - o.segmentBase;
         m_doc.segmentStore.insert(m_doc.segmentStore.end(),
                                   m_segmentScratch.begin() + qsizetype(o.segmentBase),
@@ -126,6 +130,7 @@ private:
         r.setNamespaceProcessing(true);
         r.setEntityExpansionLimit(m_limits.maxEntityExpansion);
         m_doc.elements.reserve(size_t(text.size() / 48 + 16));
+        m_offsets.reserve(m_doc.elements.capacity());
         m_doc.attributeStore.reserve(size_t(text.size() / 48 + 16));
         m_doc.childStore.reserve(size_t(text.size() / 48 + 16));
         std::vector<Open> stack;
@@ -258,7 +263,7 @@ private:
         // Elements left open by an error keep what was read of them.
         while (!stack.empty()) {
             Element &e = m_doc.elements[size_t(stack.back().index)];
-            e.span.end = std::max(e.span.end, std::min(prevEnd, text.size()));
+            e.span.end = std::max<qsizetype>(e.span.end, std::min(prevEnd, text.size()));
             e.endTag = {e.span.end, e.span.end};
             close(stack.back());
             stack.pop_back();
@@ -294,7 +299,7 @@ private:
         const QString &text = m_doc.text;
         qsizetype i = e.nameSpan.end;
         const qsizetype tagEnd = e.startTag.end;
-        e.attributeBegin = qsizetype(m_doc.attributeStore.size());
+        m_offsets.push_back({m_doc.attributeStore.size(), 0, 0});
         size_t count = 0;
         for (;;) {
             while (i < tagEnd && isXmlSpace(text[i]))
@@ -480,7 +485,7 @@ private:
     void parseScripts(Element &e)
     {
         for (size_t k = 0; k < e.attributes.size(); ++k) {
-            Attribute &a = m_doc.attributeStore[size_t(e.attributeBegin) + k];
+            Attribute &a = const_cast<Attribute &>(e.attributes[k]); // the Builder's own
             if (!a.spec) continue;
             const lang::ValueType type = a.spec->type;
             if (type != lang::ValueType::EventRefList && type != lang::ValueType::TaskRefList &&
@@ -580,7 +585,7 @@ private:
                 report(parsed.problems, map);
             }
             if (parsed.value) {
-                script::Command c = *parsed.value;
+                script::Command &c = *parsed.value;
                 c.entitySpan = map(c.entitySpan);
                 c.nameSpan = map(c.nameSpan);
                 c.argsSpan = map(c.argsSpan);
@@ -597,7 +602,7 @@ private:
             auto parsed = script::parseTrigger(e.text);
             report(parsed.problems, map);
             if (parsed.value) {
-                script::Trigger t = *parsed.value;
+                script::Trigger &t = *parsed.value;
                 t.functionSpan = map(t.functionSpan);
                 t.span = map(t.span);
                 t.entity = mapValue(t.entity, map);
@@ -614,6 +619,13 @@ private:
     const ParseLimits &m_limits;
     std::vector<int> m_childScratch;
     std::vector<TextSegment> m_segmentScratch;
+    /// Per element, where its attributes, children and text runs start in the Document's
+    /// stores, until run() points the elements' spans there.
+    struct Offsets
+    {
+        size_t attributes, children, segments;
+    };
+    std::vector<Offsets> m_offsets;
 };
 
 } // namespace

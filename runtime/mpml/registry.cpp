@@ -122,7 +122,9 @@ QString CommandSpec::signature() const
     return QStringLiteral("%1(%2)").arg(name, parts.join(QStringLiteral(", ")));
 }
 
-void Registry::addElement(ElementSpec spec)
+namespace {
+
+ElementKind kindNamed(QStringView n)
 {
     static const std::pair<const char16_t *, ElementKind> kinds[] = {
         {u"MPML3D", ElementKind::MPML3D},
@@ -143,7 +145,31 @@ void Registry::addElement(ElementSpec spec)
         {u"Selected", ElementKind::Selected},
     };
     for (const auto &[name, kind] : kinds)
-        if (spec.name == QStringView(name)) spec.kind = kind;
+        if (n == QStringView(name)) return kind;
+    return ElementKind::Unknown;
+}
+
+} // namespace
+
+bool ElementSpec::allowsChild(const ElementSpec &child) const
+{
+    if (child.kind != ElementKind::Unknown && !unknownChildren)
+        return childKinds & (1u << unsigned(child.kind));
+    return children.contains(child.name);
+}
+
+void Registry::addElement(ElementSpec spec)
+{
+    spec.kind = kindNamed(spec.name);
+    spec.childKinds = 0;
+    spec.unknownChildren = false;
+    for (const QString &child : spec.children) {
+        const ElementKind kind = kindNamed(child);
+        if (kind == ElementKind::Unknown)
+            spec.unknownChildren = true;
+        else
+            spec.childKinds |= 1u << unsigned(kind);
+    }
     m_elements.append(std::move(spec));
 }
 

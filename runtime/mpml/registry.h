@@ -4,6 +4,7 @@
 #include <QString>
 #include <QStringList>
 #include <QStringView>
+#include <cstdint>
 
 /// The one registry of the MPML3D dialect: element types with their attributes, entity
 /// types with their commands, properties and built-in states. The parser, the
@@ -84,8 +85,13 @@ struct ElementSpec
     bool activity = false; ///< a node of the plot that can be named and referenced
     QString example;
     ElementKind kind = ElementKind::Unknown; ///< set from the name by Registry::addElement
+    /// `children` as a set of kinds, and whether it names elements outside ElementKind
+    /// (set by Registry::addElement): a quick test for the validator.
+    uint32_t childKinds = 0;
+    bool unknownChildren = false;
 
     const AttributeSpec *attribute(QStringView name) const;
+    bool allowsChild(const ElementSpec &child) const;
 };
 
 /// The type of a command argument.

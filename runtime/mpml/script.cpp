@@ -2,6 +2,8 @@
 
 #include "scriptparser_p.h"
 
+#include <QVarLengthArray>
+
 namespace mpml3d::script {
 
 using namespace detail;
@@ -115,7 +117,7 @@ Parsed<Command> parseCommand(QStringView text)
             p.error(entity.span,
                     QStringLiteral("expected a command such as yuki.speak(\"Hello\") but found %1")
                         .arg(p.describe(entity)));
-        out.problems = p.m_problems;
+        out.problems = std::move(p.m_problems);
         return out;
     }
     p.take();
@@ -126,13 +128,13 @@ Parsed<Command> parseCommand(QStringView text)
             return QStringLiteral("'.' between the entity and the command (%1.command(...))")
                 .arg(entity.text);
         })) {
-        out.problems = p.m_problems;
+        out.problems = std::move(p.m_problems);
         return out;
     }
     const Token name = p.peek();
     if (name.kind != Token::Kind::Name) {
         p.error(name.span, QStringLiteral("expected a command name after '%1.'").arg(entity.text));
-        out.problems = p.m_problems;
+        out.problems = std::move(p.m_problems);
         return out;
     }
     p.take();
@@ -140,7 +142,7 @@ Parsed<Command> parseCommand(QStringView text)
     c.nameSpan = name.span;
     const qsizetype open = p.peek().span.begin;
     if (!p.expect("(", [&] { return QStringLiteral("'(' after %1.%2").arg(c.entity, c.name); })) {
-        out.problems = p.m_problems;
+        out.problems = std::move(p.m_problems);
         return out;
     }
     bool sawNamed = false;
@@ -187,8 +189,8 @@ Parsed<Command> parseCommand(QStringView text)
             p.expectEnd(QStringLiteral("the command (an action holds one command)"));
         }
     }
-    out.problems = p.m_problems;
-    if (!p.failed) out.value = c;
+    out.problems = std::move(p.m_problems);
+    if (!p.failed) out.value = std::move(c);
     return out;
 }
 
@@ -221,12 +223,12 @@ Parsed<InputLine> parseInputLine(QStringView line)
         if (time)
             p.error(time->span, QStringLiteral("a line starts with the time in seconds, e.g. "
                                                "2.5 user.saysWord \"yes\""));
-        out.problems = p.m_problems;
+        out.problems = std::move(p.m_problems);
         return out;
     }
     if (time->number < 0) {
         p.error(time->span, QStringLiteral("times are 0 or more seconds"));
-        out.problems = p.m_problems;
+        out.problems = std::move(p.m_problems);
         return out;
     }
     l.time = *time;
@@ -234,18 +236,18 @@ Parsed<InputLine> parseInputLine(QStringView line)
     if (entity.kind != Token::Kind::Name) {
         p.error(entity.span, QStringLiteral("expected entity.state after the time, e.g. "
                                             "user.attention"));
-        out.problems = p.m_problems;
+        out.problems = std::move(p.m_problems);
         return out;
     }
     p.take();
     if (!p.expect(".", "'.' between the entity and its state")) {
-        out.problems = p.m_problems;
+        out.problems = std::move(p.m_problems);
         return out;
     }
     const Token state = p.peek();
     if (state.kind != Token::Kind::Name) {
         p.error(state.span, QStringLiteral("expected a state name after '%1.'").arg(entity.text));
-        out.problems = p.m_problems;
+        out.problems = std::move(p.m_problems);
         return out;
     }
     p.take();
@@ -256,12 +258,12 @@ Parsed<InputLine> parseInputLine(QStringView line)
     if (p.atEnd()) {
         p.error({text.size(), text.size()},
                 QStringLiteral("expected the new value of %1.%2").arg(entity.text, state.text));
-        out.problems = p.m_problems;
+        out.problems = std::move(p.m_problems);
         return out;
     }
     std::optional<Value> value = p.value();
     if (!value) {
-        out.problems = p.m_problems;
+        out.problems = std::move(p.m_problems);
         return out;
     }
     if (value->kind == Value::Kind::Identifier)
@@ -269,7 +271,7 @@ Parsed<InputLine> parseInputLine(QStringView line)
     l.value = std::move(*value);
     l.span = {l.time.span.begin, l.value.span.end};
     p.expectEnd(QStringLiteral("the value (one change per line)"));
-    out.problems = p.m_problems;
+    out.problems = std::move(p.m_problems);
     if (!p.failed) out.value = std::move(l);
     return out;
 }
@@ -288,7 +290,7 @@ Parsed<Trigger> parseTrigger(QStringView text)
                                    "onChange(entity, \"state\") but found %1")
                         .arg(p.describe(fn)),
                     QStringLiteral("unknown-trigger"));
-        out.problems = p.m_problems;
+        out.problems = std::move(p.m_problems);
         return out;
     }
     p.take();
@@ -300,7 +302,7 @@ Parsed<Trigger> parseTrigger(QStringView text)
                               ? QStringLiteral("onEvent(entity, \"state\", value)")
                               : QStringLiteral("onChange(entity, \"state\")");
     if (p.expect("(", [&] { return QStringLiteral("'(' after %1").arg(fn.text); })) {
-        QList<Value> args;
+        QVarLengthArray<Value, 3> args;
         while (!p.failed) {
             std::optional<Value> v = p.value();
             if (!v) break;
@@ -329,8 +331,8 @@ Parsed<Trigger> parseTrigger(QStringView text)
             }
         }
     }
-    out.problems = p.m_problems;
-    if (!p.failed) out.value = t;
+    out.problems = std::move(p.m_problems);
+    if (!p.failed) out.value = std::move(t);
     return out;
 }
 
@@ -403,8 +405,8 @@ Parsed<QList<EventRef>> parseEventRefs(QStringView text)
         if (!p.expect(",", "',' between references")) break;
         if (p.atEnd()) p.error(p.peek().span, QStringLiteral("expected a reference after ','"));
     }
-    out.problems = p.m_problems;
-    if (!p.failed) out.value = refs;
+    out.problems = std::move(p.m_problems);
+    if (!p.failed) out.value = std::move(refs);
     return out;
 }
 
@@ -428,8 +430,8 @@ Parsed<QList<std::pair<QStringView, Span>>> parseNameList(QStringView text)
         if (p.atEnd()) break;
         if (!p.expect(",", "',' between names")) break;
     }
-    out.problems = p.m_problems;
-    if (!p.failed) out.value = names;
+    out.problems = std::move(p.m_problems);
+    if (!p.failed) out.value = std::move(names);
     return out;
 }
 
@@ -446,10 +448,12 @@ Parsed<ExprTree> parseCondition(QStringView text)
         return out;
     }
     Parser p(text);
-    p.m_nodes.reserve(16);
+    // Room for the usual condition in one allocation without holding on to much more:
+    // every node takes a few characters of text (a.b > 0.5 is three nodes in nine).
+    p.m_nodes.reserve(size_t(text.size() / 5 + 2));
     const int root = p.orExpr();
     if (root >= 0) p.expectEnd(QStringLiteral("the condition"));
-    out.problems = p.m_problems;
+    out.problems = std::move(p.m_problems);
     if (root >= 0 && !p.failed) out.value = ExprTree{std::move(p.m_nodes), root};
     return out;
 }

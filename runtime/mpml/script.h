@@ -3,6 +3,7 @@
 #include <QList>
 #include <QString>
 #include <QStringView>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -16,10 +17,16 @@
 /// keep the parsed string alive as long as the results.
 namespace mpml3d::script {
 
+/// Half-open [begin, end) in UTF-16 code units. 32 bits each: the parser refuses files of
+/// over 64 MiB, and a document holds several spans per element, attribute, argument and
+/// condition node, so their size is much of a document's memory.
 struct Span
 {
-    qsizetype begin = -1;
-    qsizetype end = -1;
+    int32_t begin = -1;
+    int32_t end = -1;
+
+    constexpr Span() = default;
+    constexpr Span(qsizetype b, qsizetype e) : begin(int32_t(b)), end(int32_t(e)) {}
     bool isValid() const { return begin >= 0; }
 };
 

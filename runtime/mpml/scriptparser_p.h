@@ -7,8 +7,8 @@
 
 #include <charconv>
 #include <cstdint>
-#include <deque>
 #include <type_traits>
+#include <vector>
 
 namespace mpml3d::script::detail {
 
@@ -273,7 +273,10 @@ private:
     QStringView m_s;
     qsizetype m_i = 0;
     QList<Problem> &m_problems;
-    std::deque<QString> m_escaped; ///< strings with escapes resolved (stable addresses)
+    /// Strings with escapes resolved. A vector, not a deque: it costs nothing until a
+    /// string has escapes, and moving a QString keeps its characters where they are, so
+    /// views stay valid when the vector grows.
+    std::vector<QString> m_escaped;
 };
 
 class Parser

@@ -5,55 +5,46 @@
 
 namespace mpml3d::detail {
 
-bool Checker::isInstantLeaf(const Element &e) const
+bool Checker::isInstantLeaf(const lang::CommandSpec &spec, const script::Command &c) const
 {
-    if (!e.command) return false;
-    const lang::CommandSpec *spec = m_commandSpecs[size_t(&e - m_doc.elements.data())];
-    if (!spec || !spec->instant) return false;
+    if (!spec.instant) return false;
     // A positional "seconds" argument above zero makes the action take time (a ramp).
-    for (qsizetype k = 0; k < std::min(spec->args.size(), e.command->args.size()); ++k) {
-        const script::Argument &a = e.command->args[k];
-        if (a.name.isEmpty() && spec->args[k].name == u"seconds" &&
+    for (qsizetype k = 0; k < std::min(spec.args.size(), c.args.size()); ++k) {
+        const script::Argument &a = c.args[k];
+        if (a.name.isEmpty() && spec.args[k].name == u"seconds" &&
             a.value.kind == Value::Kind::Number && a.value.number > 0)
             return false;
     }
     return true;
 }
 
+// Works on the compact per-element arrays that the earlier passes filled (kinds, flags,
+// parents, start links) and never on the elements themselves: on a large document they
+// are far apart in memory.
 void Checker::checkCycles()
 {
+    using lang::ElementKind;
     const int n = int(m_doc.elements.size());
     // Only a link from an activity's begin or end can close a cycle: nothing starts a
     // perception in zero time, and subaction events (words, phases) take time to come.
-    bool anyActivityLink = false;
-    for (int i = 0; i < n && !anyActivityLink; ++i) {
-        const Attribute *a = m_startOn[size_t(i)];
-        if (!a || !a->eventRefs || !m_inBody[size_t(i)]) continue;
-        for (const EventRef &r : *a->eventRefs) {
-            auto it = m_activities.find(r.name);
-            if (it != m_activities.end() && !r.hasIndex() &&
-                !el(it->second).is(lang::ElementKind::Perception))
-                anyActivityLink = true;
-        }
-    }
-    if (!anyActivityLink) return;
-    // Whether an activity can end in the instant it begins. Elements are in document
-    // order, so children follow their parent: walk backwards.
-    std::vector<char> instant(size_t(n), 0);
+    if (std::none_of(m_startLinks.begin(), m_startLinks.end(), [&](const StartLink &l) {
+            return m_kinds[size_t(l.source)] != ElementKind::Perception;
+        }))
+        return;
+    auto activity = [&](int i) { return (m_flags[size_t(i)] & Activity) != 0; };
+    auto startOn = [&](int i) { return (m_flags[size_t(i)] & StartOn) != 0; };
+    // Whether an activity can end in the instant it begins: an instant action, or a
+    // container whose activities all can and wait for no start link. Children follow
+    // their parent: walk backwards, each child telling its parent.
+    std::vector<char> instant(size_t(n), 0), all(size_t(n), 1);
     for (int i = n - 1; i >= 0; --i) {
-        const Element &e = el(i);
-        if (!e.spec || !e.spec->activity) continue;
-        if (e.is(lang::ElementKind::Action)) {
-            instant[size_t(i)] = isInstantLeaf(e);
-            continue;
-        }
-        bool all = true;
-        for (int c : e.children) {
-            const Element &child = el(c);
-            if (child.spec && child.spec->activity && (!instant[size_t(c)] || hasStartOn(child)))
-                all = false;
-        }
-        instant[size_t(i)] = all && !e.is(lang::ElementKind::Perception);
+        if (!activity(i)) continue;
+        const ElementKind kind = m_kinds[size_t(i)];
+        instant[size_t(i)] = kind == ElementKind::Action ? (m_flags[size_t(i)] & InstantLeaf) != 0
+                             : kind == ElementKind::Perception ? 0
+                                                               : all[size_t(i)];
+        const int p = m_parents[size_t(i)];
+        if (p >= 0 && activity(p) && (!instant[size_t(i)] || startOn(i))) all[size_t(p)] = 0;
     }
     // Zero-time edges. Node 2i: element i begins (a perception: fires); 2i+1: it ends.
     struct Edge
@@ -63,36 +54,34 @@ void Checker::checkCycles()
     };
     std::vector<Edge> edges;
     edges.reserve(size_t(3 * n));
-    std::vector<int> kids;
+    std::vector<int> lastKid(size_t(n), -1); ///< of sequences and tasks, so far
     for (int i = 0; i < n; ++i) {
-        const Element &e = el(i);
-        if (!e.spec || !e.spec->activity || !m_inBody[size_t(i)]) continue;
+        if (!activity(i) || !isInBody(i)) continue;
         if (instant[size_t(i)]) edges.push_back({2 * i, 2 * i + 1, nullptr});
-        kids.clear();
-        for (int c : e.children)
-            if (el(c).spec && el(c).spec->activity) kids.push_back(c);
-        if (e.is(lang::ElementKind::Parallel)) {
-            for (int c : kids)
-                if (!hasStartOn(el(c))) edges.push_back({2 * i, 2 * c, nullptr});
-        } else if ((e.is(lang::ElementKind::Sequential) || e.is(lang::ElementKind::Task)) &&
-                   !kids.empty()) {
-            if (!hasStartOn(el(kids.front()))) edges.push_back({2 * i, 2 * kids.front(), nullptr});
-            for (size_t k = 0; k + 1 < kids.size(); ++k)
-                if (!hasStartOn(el(kids[k + 1])))
-                    edges.push_back({2 * kids[k] + 1, 2 * kids[k + 1], nullptr});
-            edges.push_back({2 * kids.back() + 1, 2 * i + 1, nullptr});
+        // The edge from the parent's structure into this activity.
+        const int p = m_parents[size_t(i)];
+        if (p < 0 || !activity(p)) continue;
+        const ElementKind parent = m_kinds[size_t(p)];
+        if (parent == ElementKind::Parallel) {
+            if (!startOn(i)) edges.push_back({2 * p, 2 * i, nullptr});
+        } else if (parent == ElementKind::Sequential || parent == ElementKind::Task) {
+            const int previous = lastKid[size_t(p)];
+            if (!startOn(i))
+                edges.push_back({previous < 0 ? 2 * p : 2 * previous + 1, 2 * i, nullptr});
+            lastKid[size_t(p)] = i;
         }
-        const Attribute *a = m_startOn[size_t(i)];
-        if (!a || !a->eventRefs) continue;
-        for (const EventRef &r : *a->eventRefs) {
-            auto it = m_activities.find(r.name);
-            if (it == m_activities.end() || r.hasIndex()) continue;
-            const int src = it->second;
-            const bool perception = el(src).is(lang::ElementKind::Perception);
-            if (!perception && r.point == EventRef::Point::None) continue;
-            const int node = !perception && r.point == EventRef::Point::End ? 2 * src + 1 : 2 * src;
-            edges.push_back({node, 2 * i, &r});
-        }
+    }
+    // A sequence or task ends when its last activity does.
+    for (int p = 0; p < n; ++p)
+        if (lastKid[size_t(p)] >= 0)
+            edges.push_back({2 * lastKid[size_t(p)] + 1, 2 * p + 1, nullptr});
+    // The start links, in document order.
+    for (const StartLink &l : m_startLinks) {
+        const bool perception = m_kinds[size_t(l.source)] == ElementKind::Perception;
+        if (!perception && l.ref->point == EventRef::Point::None) continue;
+        const int node =
+            !perception && l.ref->point == EventRef::Point::End ? 2 * l.source + 1 : 2 * l.source;
+        edges.push_back({node, 2 * l.element, l.ref});
     }
     if (std::none_of(edges.begin(), edges.end(), [](const Edge &x) { return x.link; }))
         return; // no start link, no loop

@@ -14,14 +14,7 @@ Diagnostics Checker::run()
 {
     m_diags = m_doc.diagnostics;
     if (m_doc.elements.empty()) return m_diags;
-    m_inBody.assign(m_doc.elements.size(), 0);
-    for (size_t i = 0; i < m_doc.elements.size(); ++i) {
-        const int p = m_doc.elements[i].parent;
-        m_inBody[i] = p >= 0 && (m_inBody[size_t(p)] || el(p).is(lang::ElementKind::Body));
-    }
-    checkStructure(m_doc.root());
-    collectEntities();
-    collectActivities();
+    checkStructure();
     checkReferences();
     checkCycles();
     sortDiagnostics(m_diags);
@@ -76,9 +69,55 @@ QStringList Checker::allowedParents(QStringView child) const
     return parents;
 }
 
-void Checker::checkStructure(int index)
+void Checker::checkStructure()
 {
-    const Element &e = el(index);
+    const size_t n = m_doc.elements.size();
+    m_flags.assign(n, 0);
+    m_kinds.assign(n, lang::ElementKind::Unknown);
+    m_parents.resize(n);
+    m_wordCounts.assign(n, -1);
+    EntityInfo scene;
+    scene.name = u"scene";
+    scene.type = m_registry.entityType(QStringLiteral("scene"));
+    m_entities.insert(scene.name, scene);
+    // Elements inside an unknown element are not checked: their content means nothing to
+    // this player. Parents come before their children, so one walk in order will do.
+    std::vector<char> unchecked(n, 0);
+    for (size_t i = 0; i < n; ++i) {
+        const Element &e = m_doc.elements[i];
+        const int p = e.parent;
+        m_parents[i] = p;
+        const lang::ElementKind kind = e.spec ? e.spec->kind : lang::ElementKind::Unknown;
+        m_kinds[i] = kind;
+        uint8_t flags = 0;
+        if (p >= 0 &&
+            ((m_flags[size_t(p)] & InBody) || m_kinds[size_t(p)] == lang::ElementKind::Body))
+            flags |= InBody;
+        if (e.spec && e.spec->activity) flags |= Activity;
+        m_flags[i] = flags;
+        if (p >= 0 && (unchecked[size_t(p)] || !el(p).spec))
+            unchecked[i] = 1;
+        else
+            checkElement(e);
+        if (kind == lang::ElementKind::Entity) collectEntity(int(i));
+        if (flags & Activity) {
+            const Attribute *nameAttr = nullptr;
+            for (const Attribute &a : e.attributes) {
+                if (a.name == u"startOn") m_flags[i] |= StartOn;
+                if (a.name == u"name") nameAttr = &a;
+            }
+            if ((flags & InBody) && nameAttr && script::isName(nameAttr->value))
+                m_named.emplace_back(int(i), nameAttr);
+        }
+    }
+    // The index of activities, sized once and to fit (a small index stays in the cache).
+    m_activities.reserve(m_named.size());
+    for (const auto &[i, nameAttr] : m_named)
+        collectActivity(i, nameAttr);
+}
+
+void Checker::checkElement(const Element &e)
+{
     const Element *parent = e.parent >= 0 ? &el(e.parent) : nullptr;
     if (!e.spec) {
         const QStringList candidates =
@@ -97,13 +136,13 @@ void Checker::checkStructure(int index)
                 spans.append({e.endTag.begin + 2, e.endTag.begin + 2 + e.name.size()});
             renameFix(d, QStringLiteral("Rename to <%1>").arg(suggestion), spans, suggestion);
         }
-        return; // its content means nothing to this player
+        return;
     }
     if (!parent) {
         if (!e.is(lang::ElementKind::MPML3D))
             error(e.nameSpan, QStringLiteral("misplaced-element"),
                   QStringLiteral("the document element must be <MPML3D>, not <%1>").arg(e.name));
-    } else if (parent->spec && !parent->spec->children.contains(e.name)) {
+    } else if (parent->spec && !parent->spec->allowsChild(*e.spec)) {
         const QStringList parents = allowedParents(e.name);
         error(e.nameSpan, QStringLiteral("misplaced-element"),
               QStringLiteral("<%1> is not allowed inside <%2>%3")
@@ -122,8 +161,6 @@ void Checker::checkStructure(int index)
                         .arg(e.name)
                   : QStringLiteral("<%1> holds no text, only elements").arg(e.name));
     }
-    for (int child : e.children)
-        checkStructure(child);
 }
 
 void Checker::checkAttributes(const Element &e)
@@ -158,7 +195,8 @@ void Checker::checkAttributes(const Element &e)
         checkValue(e, a);
     }
     for (const lang::AttributeSpec &s : e.spec->attributes)
-        if (s.required && !e.attribute(s.name))
+        if (s.required && std::none_of(e.attributes.begin(), e.attributes.end(),
+                                       [&](const Attribute &a) { return a.spec == &s; }))
             error(e.nameSpan, QStringLiteral("missing-attribute"),
                   QStringLiteral("<%1> needs the '%2' attribute: %3").arg(e.name, s.name, s.doc));
 }
@@ -246,47 +284,38 @@ void Checker::checkTypedValue(Span span, QStringView type, QStringView v, const 
                        problem, v));
 }
 
-void Checker::collectEntities()
+void Checker::collectEntity(int i)
 {
-    EntityInfo scene;
-    scene.name = u"scene";
-    scene.type = m_registry.entityType(QStringLiteral("scene"));
-    m_entities.insert(scene.name, scene);
-    QHash<QStringView, int> firstByName;
-    for (int i : m_doc.elementsNamed(QStringLiteral("Entity"))) {
-        const Element &e = el(i);
-        const Attribute *nameAttr = e.attribute(QStringLiteral("name"));
-        const Attribute *typeAttr = e.attribute(QStringLiteral("type"));
-        if (!nameAttr || !script::isName(nameAttr->value)) continue;
-        const QStringView name = nameAttr->value;
-        if (name == u"scene" || name == u"camera") {
-            error(nameAttr->valueSpan, QStringLiteral("reserved-name"),
-                  QStringLiteral("'%1' is a reserved name (%2); choose another entity name")
-                      .arg(name, name == u"scene" ? QStringLiteral("the scene itself")
-                                                  : QStringLiteral("the viewer's camera")));
-            continue;
-        }
-        if (firstByName.contains(name)) {
-            const Element &first = el(firstByName[name]);
-            Diagnostic &d =
-                error(nameAttr->valueSpan, QStringLiteral("duplicate-name"),
-                      QStringLiteral("there is already an entity named '%1'").arg(name));
-            related(d, first.attribute(QStringLiteral("name"))->valueSpan,
-                    QStringLiteral("'%1' first declared here").arg(name));
-            continue;
-        }
-        firstByName.insert(name, i);
-        EntityInfo info;
-        info.name = name;
-        info.element = i;
-        info.type = typeAttr ? m_registry.entityType(typeAttr->value) : nullptr;
-        if (info.type && !info.type->declarable) info.type = nullptr;
-        if (info.type)
-            for (const lang::StateSpec &s : info.type->states)
-                info.states.insert(s.name, {s.type, -1, s.writable});
-        checkEntityChildren(e, info);
-        m_entities.insert(name, info);
+    const Element &e = el(i);
+    const Attribute *nameAttr = e.attribute(QStringLiteral("name"));
+    const Attribute *typeAttr = e.attribute(QStringLiteral("type"));
+    if (!nameAttr || !script::isName(nameAttr->value)) return;
+    const QStringView name = nameAttr->value;
+    if (name == u"scene" || name == u"camera") {
+        error(nameAttr->valueSpan, QStringLiteral("reserved-name"),
+              QStringLiteral("'%1' is a reserved name (%2); choose another entity name")
+                  .arg(name, name == u"scene" ? QStringLiteral("the scene itself")
+                                              : QStringLiteral("the viewer's camera")));
+        return;
     }
+    if (const EntityInfo *existing = m_entities.find(name)) {
+        const Element &first = el(existing->element);
+        Diagnostic &d = error(nameAttr->valueSpan, QStringLiteral("duplicate-name"),
+                              QStringLiteral("there is already an entity named '%1'").arg(name));
+        related(d, first.attribute(QStringLiteral("name"))->valueSpan,
+                QStringLiteral("'%1' first declared here").arg(name));
+        return;
+    }
+    EntityInfo info;
+    info.name = name;
+    info.element = i;
+    info.type = typeAttr ? m_registry.entityType(typeAttr->value) : nullptr;
+    if (info.type && !info.type->declarable) info.type = nullptr;
+    if (info.type)
+        for (const lang::StateSpec &s : info.type->states)
+            info.states.insert(s.name, {s.type, -1, s.writable});
+    checkEntityChildren(e, info);
+    m_entities.insert(name, info);
 }
 
 void Checker::checkEntityChildren(const Element &e, EntityInfo &info)
@@ -435,31 +464,21 @@ void Checker::checkEntityChildren(const Element &e, EntityInfo &info)
     }
 }
 
-void Checker::collectActivities()
+void Checker::collectActivity(int i, const Attribute *nameAttr)
 {
-    m_activities.reserve(m_doc.elements.size() / 2 + 1);
-    m_startOn.assign(m_doc.elements.size(), nullptr);
-    m_commandSpecs.assign(m_doc.elements.size(), nullptr);
-    for (size_t i = 0; i < m_doc.elements.size(); ++i) {
-        const Element &e = m_doc.elements[i];
-        if (e.spec && e.spec->activity) m_startOn[i] = e.attribute(QStringLiteral("startOn"));
-        if (!e.spec || !e.spec->activity || !isInBody(int(i))) continue;
-        const Attribute *nameAttr = e.attribute(QStringLiteral("name"));
-        if (!nameAttr || !script::isName(nameAttr->value)) continue;
-        const QStringView name = nameAttr->value;
-        if (auto found = m_activities.find(name); found != m_activities.end()) {
-            const Element &first = el(found->second);
-            Diagnostic &d = error(nameAttr->valueSpan, QStringLiteral("duplicate-name"),
-                                  QStringLiteral("the name '%1' is already used by the <%2> "
-                                                 "at line %3; activity names must be unique")
-                                      .arg(name, first.name)
-                                      .arg(m_doc.range(first.startTag).start.line));
-            related(d, first.attribute(QStringLiteral("name"))->valueSpan,
-                    QStringLiteral("'%1' first defined here").arg(name));
-            continue;
-        }
-        m_activities.emplace(name, int(i));
+    const QStringView name = nameAttr->value;
+    if (auto found = m_activities.find(name); found != m_activities.end()) {
+        const Element &first = el(found->second);
+        Diagnostic &d = error(nameAttr->valueSpan, QStringLiteral("duplicate-name"),
+                              QStringLiteral("the name '%1' is already used by the <%2> "
+                                             "at line %3; activity names must be unique")
+                                  .arg(name, first.name)
+                                  .arg(m_doc.range(first.startTag).start.line));
+        related(d, first.attribute(QStringLiteral("name"))->valueSpan,
+                QStringLiteral("'%1' first defined here").arg(name));
+        return;
     }
+    m_activities.emplace(name, i);
 }
 
 QStringList Checker::activityNames(const std::function<bool(const Element &)> &filter) const
