@@ -532,7 +532,7 @@ void commandCompletion(Completion &c, const QString &text, qsizetype begin, qsiz
             for (const lang::CommandSpec &cmd : t->commands)
                 add(c, cmd.name, Kind::Command,
                     cmd.signature() + QStringLiteral(" - ") + firstSentence(cmd.doc),
-                    cmd.name + (cmd.args.isEmpty() && cmd.options.isEmpty() ? QStringLiteral("()")
+                    cmd.name + (cmd.args.empty() && cmd.options.isEmpty() ? QStringLiteral("()")
                                                                             : QStringLiteral("(")));
         filter(c);
         return;
@@ -726,7 +726,7 @@ Completion LanguageService::complete(const QString &text, qsizetype offset,
                     continue;
                 const script::Command &cmd = *x.command;
                 const QString first =
-                    cmd.args.isEmpty() ? QString() : cmd.args.front().value.text.toString();
+                    cmd.args.empty() ? QString() : cmd.args.front().value.text.toString();
                 if (cmd.name == u"speak") {
                     int k = 0;
                     for (const auto &[wb, we] : lang::utteranceWords(first)) {

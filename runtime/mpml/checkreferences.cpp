@@ -114,7 +114,7 @@ int Checker::checkEventRef(const EventRef &r)
         }
         const int index = r.numericIndex();
         const script::Command &c = *target.command;
-        const QStringView text = c.args.isEmpty() ? QStringView() : c.args.first().value.text;
+        const QStringView text = c.args.empty() ? QStringView() : c.args.front().value.text;
         int &counted = m_wordCounts[size_t(targetIndex)];
         if (counted < 0) counted = int(lang::utteranceWordCount(text));
         const int words = counted;
@@ -127,8 +127,8 @@ int Checker::checkEventRef(const EventRef &r)
                                                   .arg(words)
                                                   .arg(words == 1 ? "" : "s")
                                                   .arg(index));
-            if (!c.args.isEmpty())
-                related(d, c.args.first().value.span, QStringLiteral("the utterance"));
+            if (!c.args.empty())
+                related(d, c.args.front().value.span, QStringLiteral("the utterance"));
         }
     } else if (command == u"gesture" || command == u"posture") {
         if (r.isNumericIndex() && r.numericIndex() < 1) {
@@ -477,10 +477,10 @@ Type Checker::checkExpr(const script::ExprTree &tree, int index)
 const anim::Verb *Checker::gestureOf(const script::Command &c) const
 {
     const EntityInfo *target = entity(c.entity);
-    if (!target || !target->character || c.args.isEmpty() || !c.args.first().name.isEmpty())
+    if (!target || !target->character || c.args.empty() || !c.args.front().name.isEmpty())
         return nullptr;
     const int g =
-        target->character->findGesture(c.args.first().value.text.toString().toStdString());
+        target->character->findGesture(c.args.front().value.text.toString().toStdString());
     return g < 0 ? nullptr : target->character->verb(g).get();
 }
 

@@ -6,8 +6,10 @@
 #include "sourcemap.h"
 
 #include <QString>
+#include <algorithm>
 #include <deque>
 #include <memory>
+#include <memory_resource>
 #include <mutex>
 #include <optional>
 #include <span>
@@ -30,7 +32,7 @@ struct Attribute
 
     // Parsed forms, by the attribute's registry type (spans are document spans); null
     // when the attribute is of another type or did not parse.
-    const QList<script::EventRef> *eventRefs = nullptr;         ///< EventRefList
+    const script::EventRefs *eventRefs = nullptr;               ///< EventRefList
     const QList<std::pair<QStringView, Span>> *names = nullptr; ///< TaskRefList
     const script::ExprTree *condition = nullptr;                ///< Condition
 };
@@ -93,16 +95,27 @@ public:
     Diagnostics diagnostics;       ///< parse diagnostics (well-formedness, syntax, limits)
     bool wellFormed = false;
 
-    // Storage behind the elements' spans and views.
+    // Storage behind the elements' spans and views. The parsed scripts (commands, their
+    // arguments, conditions, references) and decoded texts live in one arena: a document
+    // holds tens of thousands of them, and allocating and freeing each on its own heap
+    // block costs more than parsing them.
+    std::pmr::monotonic_buffer_resource arena;
     std::vector<Attribute> attributeStore;
     std::vector<int> childStore;
     std::vector<TextSegment> segmentStore;
-    std::deque<QString> stringPool; ///< decoded values and texts (stable addresses)
-    std::deque<script::Command> commandStore;
-    std::deque<script::Trigger> triggerStore;
-    std::deque<QList<script::EventRef>> eventRefStore;
+    std::pmr::deque<script::Command> commandStore{&arena};
+    std::pmr::deque<script::Trigger> triggerStore{&arena};
+    std::pmr::deque<script::EventRefs> eventRefStore{&arena};
     std::deque<QList<std::pair<QStringView, Span>>> nameListStore;
-    std::deque<script::ExprTree> conditionStore;
+    std::pmr::deque<script::ExprTree> conditionStore{&arena};
+    std::deque<QString> stringPool; ///< texts that need a QString of their own
+
+    /// Room in the arena for `size` characters (decoded texts; views stay valid).
+    QChar *allocateText(qsizetype size)
+    {
+        return static_cast<QChar *>(
+            arena.allocate(size_t(std::max<qsizetype>(size, 1)) * 2, alignof(QChar)));
+    }
 
     int root() const { return elements.empty() ? -1 : 0; }
     const Element &element(int i) const { return elements[size_t(i)]; }

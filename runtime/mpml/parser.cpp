@@ -12,6 +12,36 @@ namespace mpml3d {
 
 static qsizetype entityAt(QStringView raw, qsizetype i, char32_t *cp);
 
+/// Decodes XML text as decodeXmlText() does, calling put(character, raw index) for each
+/// decoded character.
+template<typename Put> static void forEachDecoded(QStringView raw, bool attribute, Put &&put)
+{
+    qsizetype i = 0;
+    while (i < raw.size()) {
+        const QChar c = raw[i];
+        if (c == u'&') {
+            char32_t cp = 0;
+            if (const qsizetype length = entityAt(raw, i, &cp)) {
+                if (QChar::requiresSurrogates(cp)) {
+                    put(QChar(QChar::highSurrogate(cp)), i);
+                    put(QChar(QChar::lowSurrogate(cp)), i);
+                } else {
+                    put(QChar(cp), i);
+                }
+                i += length;
+                continue;
+            }
+        }
+        if (c == u'\r') {
+            put(attribute ? QChar(u' ') : QChar(u'\n'), i);
+            i += (i + 1 < raw.size() && raw[i + 1] == u'\n') ? 2 : 1;
+            continue;
+        }
+        put((attribute && (c == u'\n' || c == u'\t')) ? QChar(u' ') : c, i);
+        ++i;
+    }
+}
+
 namespace {
 
 using script::Problem;
@@ -114,8 +144,9 @@ private:
                                   m_segmentScratch.end());
         setCount(e.textSegments, segments);
         if (o.usePending) {
-            m_doc.stringPool.push_back(std::move(o.pending));
-            e.text = m_doc.stringPool.back();
+            QChar *copy = m_doc.allocateText(o.pending.size());
+            std::copy(o.pending.cbegin(), o.pending.cend(), copy);
+            e.text = QStringView(copy, o.pending.size());
         } else if (segments == 1) {
             const TextSegment &seg = m_segmentScratch[o.segmentBase];
             e.text = QStringView(m_doc.text).sliced(seg.raw.begin, seg.raw.end - seg.raw.begin);
@@ -330,8 +361,10 @@ private:
             if (plain) {
                 a.value = raw;
             } else {
-                m_doc.stringPool.push_back(decodeXmlText(raw, true));
-                a.value = m_doc.stringPool.back();
+                QChar *decoded = m_doc.allocateText(raw.size());
+                qsizetype n = 0;
+                forEachDecoded(raw, true, [&](QChar c, qsizetype) { decoded[n++] = c; });
+                a.value = QStringView(decoded, n);
             }
             a.spec = e.spec ? e.spec->attribute(a.name) : nullptr;
             m_doc.attributeStore.push_back(std::move(a));
@@ -443,9 +476,11 @@ private:
         /// Records only the places where decoded and raw text shift against each other
         /// (entities, CR LF; tabs and line feeds in attributes keep their length), so
         /// mapping costs nothing for plain values.
-        SpanMap(qsizetype rawBegin, QStringView raw, bool attribute) : m_begin(rawBegin)
+        SpanMap(qsizetype rawBegin, QStringView raw,
+                std::vector<std::pair<qsizetype, qsizetype>> &scratch)
+            : m_begin(rawBegin), m_points(scratch)
         {
-            Q_UNUSED(attribute);
+            m_points.clear();
             qsizetype decoded = 0;
             for (qsizetype i = 0; i < raw.size();) {
                 char32_t cp = 0;
@@ -479,7 +514,7 @@ private:
 
     private:
         qsizetype m_begin;
-        std::vector<std::pair<qsizetype, qsizetype>> m_points; ///< (decoded, raw) from here on
+        std::vector<std::pair<qsizetype, qsizetype>> &m_points; ///< (decoded, raw) from here on
     };
 
     void parseScripts(Element &e)
@@ -495,13 +530,13 @@ private:
                 a.valueSpan.begin,
                 QStringView(m_doc.text)
                     .sliced(a.valueSpan.begin, a.valueSpan.end - a.valueSpan.begin),
-                true);
+                m_points);
             auto map = [&](Span s) {
                 return s.isValid() ? Span{offsets(s.begin), offsets(s.end)} : Span{};
             };
             switch (a.spec->type) {
             case lang::ValueType::EventRefList: {
-                auto parsed = script::parseEventRefs(a.value);
+                auto parsed = script::parseEventRefs(a.value, &m_doc.arena);
                 report(parsed.problems, map);
                 if (parsed.value) {
                     for (script::EventRef &ref : *parsed.value) {
@@ -527,7 +562,7 @@ private:
                 break;
             }
             case lang::ValueType::Condition: {
-                auto parsed = script::parseCondition(a.value);
+                auto parsed = script::parseCondition(a.value, &m_doc.arena);
                 report(parsed.problems, map);
                 if (parsed.value) {
                     mapExpr(*parsed.value, map);
@@ -542,12 +577,12 @@ private:
         }
         if (!e.spec) return;
         // Element text: one table for the whole text when any run holds entities.
-        std::vector<qsizetype> table;
+        std::vector<qsizetype> &table = m_table;
+        table.clear();
         const bool verbatim = std::all_of(e.textSegments.begin(), e.textSegments.end(),
                                           [](const TextSegment &t) { return t.verbatim; });
         if (!verbatim) {
             table.reserve(size_t(e.text.size() + 1));
-            std::vector<qsizetype> segMap;
             for (const TextSegment &t : e.textSegments) {
                 const QStringView raw =
                     QStringView(m_doc.text).sliced(t.raw.begin, t.raw.end - t.raw.begin);
@@ -555,9 +590,9 @@ private:
                     for (qsizetype k = 0; k < raw.size(); ++k)
                         table.push_back(t.raw.begin + k);
                 } else {
-                    decodeXmlText(raw, false, &segMap);
-                    for (size_t k = 0; k + 1 < segMap.size(); ++k)
-                        table.push_back(t.raw.begin + segMap[k]);
+                    forEachDecoded(raw, false, [&](QChar, qsizetype from) {
+                        table.push_back(t.raw.begin + from);
+                    });
                 }
             }
             table.push_back(e.textSegments.empty() ? e.startTag.end
@@ -574,7 +609,7 @@ private:
             return s.isValid() ? Span{toSource(s.begin), toSource(s.end)} : Span{};
         };
         if (e.spec->content == lang::Content::Command) {
-            auto parsed = script::parseCommand(e.text);
+            auto parsed = script::parseCommand(e.text, &m_doc.arena);
             if (e.textSegments.empty()) {
                 // An empty <Action/>: point at the element itself.
                 for (Problem &p : parsed.problems)
@@ -626,6 +661,9 @@ private:
         size_t attributes, children, segments;
     };
     std::vector<Offsets> m_offsets;
+    // Scratch space of parseScripts, kept from element to element.
+    std::vector<qsizetype> m_table;
+    std::vector<std::pair<qsizetype, qsizetype>> m_points;
 };
 
 } // namespace
@@ -661,41 +699,17 @@ static qsizetype entityAt(QStringView raw, qsizetype i, char32_t *cp)
 
 QString decodeXmlText(QStringView raw, bool attribute, std::vector<qsizetype> *map)
 {
-    QString out(raw.size(), Qt::Uninitialized);
+    QString out(raw.size(), Qt::Uninitialized); // decoding never lengthens the text
     QChar *o = out.data();
     qsizetype n = 0;
     if (map) {
         map->clear();
         map->reserve(size_t(raw.size() + 1));
     }
-    auto put = [&](QChar c, qsizetype from) {
+    forEachDecoded(raw, attribute, [&](QChar c, qsizetype from) {
         o[n++] = c;
         if (map) map->push_back(from);
-    };
-    qsizetype i = 0;
-    while (i < raw.size()) {
-        const QChar c = raw[i];
-        if (c == u'&') {
-            char32_t cp = 0;
-            if (const qsizetype length = entityAt(raw, i, &cp)) {
-                if (QChar::requiresSurrogates(cp)) {
-                    put(QChar(QChar::highSurrogate(cp)), i);
-                    put(QChar(QChar::lowSurrogate(cp)), i);
-                } else {
-                    put(QChar(cp), i);
-                }
-                i += length;
-                continue;
-            }
-        }
-        if (c == u'\r') {
-            put(attribute ? u' ' : u'\n', i);
-            i += (i + 1 < raw.size() && raw[i + 1] == u'\n') ? 2 : 1;
-            continue;
-        }
-        put((attribute && (c == u'\n' || c == u'\t')) ? QChar(u' ') : c, i);
-        ++i;
-    }
+    });
     if (map) map->push_back(raw.size());
     out.truncate(n);
     return out;

@@ -97,7 +97,7 @@ int EventRef::numericIndex() const
     return isNumericIndex() ? index.toInt() : 0;
 }
 
-Parsed<Command> parseCommand(QStringView text)
+Parsed<Command> parseCommand(QStringView text, std::pmr::memory_resource *memory)
 {
     Parsed<Command> out;
     if (isBlank(text)) {
@@ -110,7 +110,7 @@ Parsed<Command> parseCommand(QStringView text)
         return out;
     }
     Parser p(text);
-    Command c;
+    Command c(memory);
     const Token entity = p.peek();
     if (entity.kind != Token::Kind::Name) {
         if (entity.kind != Token::Kind::Error)
@@ -147,7 +147,7 @@ Parsed<Command> parseCommand(QStringView text)
     }
     bool sawNamed = false;
     if (!p.isPunct(")")) {
-        c.args.reserve(text.count(u',') + 1); // one allocation for the usual cases
+        c.args.reserve(size_t(text.count(u',') + 1)); // one allocation for the usual cases
         for (;;) {
             Argument a;
             const qsizetype argStart = p.peek().span.begin;
@@ -175,7 +175,7 @@ Parsed<Command> parseCommand(QStringView text)
             if (!v) break;
             a.value = std::move(*v);
             a.span = {argStart, a.value.span.end};
-            c.args.append(std::move(a));
+            c.args.push_back(std::move(a));
             if (p.accept(",")) continue;
             break;
         }
@@ -336,11 +336,11 @@ Parsed<Trigger> parseTrigger(QStringView text)
     return out;
 }
 
-Parsed<QList<EventRef>> parseEventRefs(QStringView text)
+Parsed<EventRefs> parseEventRefs(QStringView text, std::pmr::memory_resource *memory)
 {
-    Parsed<QList<EventRef>> out;
+    Parsed<EventRefs> out;
     Parser p(text);
-    QList<EventRef> refs;
+    EventRefs refs(memory);
     if (p.atEnd()) {
         p.error({0, text.size()}, QStringLiteral("no event given; write e.g. intro.end or a "
                                                  "perception name"));
@@ -400,7 +400,7 @@ Parsed<QList<EventRef>> parseEventRefs(QStringView text)
                         .arg(r.name, r.index));
             break;
         }
-        refs.append(r);
+        refs.push_back(r);
         if (p.atEnd()) break;
         if (!p.expect(",", "',' between references")) break;
         if (p.atEnd()) p.error(p.peek().span, QStringLiteral("expected a reference after ','"));
@@ -435,7 +435,7 @@ Parsed<QList<std::pair<QStringView, Span>>> parseNameList(QStringView text)
     return out;
 }
 
-Parsed<ExprTree> parseCondition(QStringView text)
+Parsed<ExprTree> parseCondition(QStringView text, std::pmr::memory_resource *memory)
 {
     Parsed<ExprTree> out;
     if (isBlank(text)) {
@@ -447,7 +447,7 @@ Parsed<ExprTree> parseCondition(QStringView text)
                              {}});
         return out;
     }
-    Parser p(text);
+    Parser p(text, memory);
     // Room for the usual condition in one allocation without holding on to much more:
     // every node takes a few characters of text (a.b > 0.5 is three nodes in nine).
     p.m_nodes.reserve(size_t(text.size() / 5 + 2));

@@ -5,6 +5,7 @@
 #include <QStringView>
 #include <cstdint>
 #include <memory>
+#include <memory_resource>
 #include <optional>
 #include <vector>
 
@@ -14,7 +15,9 @@
 /// The parse functions are pure: spans are UTF-16 indices into the string they were
 /// given; the Document maps them to source positions. Names and texts in the results are
 /// views into that string (or into the value's own storage for a string with escapes):
-/// keep the parsed string alive as long as the results.
+/// keep the parsed string alive as long as the results. The lists in the results
+/// allocate from the memory resource given (a Document passes its arena), by default
+/// from the heap.
 namespace mpml3d::script {
 
 /// Half-open [begin, end) in UTF-16 code units. 32 bits each: the parser refuses files of
@@ -53,11 +56,16 @@ struct Argument
 
 struct Command
 {
+    explicit Command(std::pmr::memory_resource *memory = std::pmr::get_default_resource())
+        : args(memory)
+    {
+    }
+
     QStringView entity;
     Span entitySpan;
     QStringView name;
     Span nameSpan;
-    QList<Argument> args;
+    std::pmr::vector<Argument> args;
     Span argsSpan; ///< from '(' to ')' inclusive
     Span span;
 };
@@ -109,7 +117,7 @@ struct Expr
 /// A parsed condition: its nodes in one block, and the root.
 struct ExprTree
 {
-    std::vector<Expr> nodes;
+    std::pmr::vector<Expr> nodes;
     int root = -1;
 
     const Expr &node(int i) const { return nodes[size_t(i)]; }
@@ -151,8 +159,11 @@ template<typename T> struct Parsed
     QList<Problem> problems;
 };
 
+using EventRefs = std::pmr::vector<EventRef>;
+
 /// One command: `entity.command(arg, ..., name=value, ...)`, optionally followed by ';'.
-Parsed<Command> parseCommand(QStringView text);
+Parsed<Command> parseCommand(QStringView text,
+                             std::pmr::memory_resource *memory = std::pmr::get_default_resource());
 
 /// `onEvent(entity, "state", value)` or `onChange(entity, "state")`. Text that is only
 /// white space yields no value and no problem (a perception with only a condition).
@@ -176,10 +187,14 @@ struct InputLine
 Parsed<InputLine> parseInputLine(QStringView line);
 
 /// A condition expression (see the language reference).
-Parsed<ExprTree> parseCondition(QStringView text);
+Parsed<ExprTree>
+parseCondition(QStringView text,
+               std::pmr::memory_resource *memory = std::pmr::get_default_resource());
 
 /// Sync references / perception names separated by commas.
-Parsed<QList<EventRef>> parseEventRefs(QStringView text);
+Parsed<EventRefs>
+parseEventRefs(QStringView text,
+               std::pmr::memory_resource *memory = std::pmr::get_default_resource());
 
 /// Names separated by commas (startImmediately).
 Parsed<QList<std::pair<QStringView, Span>>> parseNameList(QStringView text);

@@ -9,8 +9,8 @@ bool Checker::isInstantLeaf(const lang::CommandSpec &spec, const script::Command
 {
     if (!spec.instant) return false;
     // A positional "seconds" argument above zero makes the action take time (a ramp).
-    for (qsizetype k = 0; k < std::min(spec.args.size(), c.args.size()); ++k) {
-        const script::Argument &a = c.args[k];
+    for (qsizetype k = 0; k < std::min(spec.args.size(), qsizetype(c.args.size())); ++k) {
+        const script::Argument &a = c.args[size_t(k)];
         if (a.name.isEmpty() && spec.args[k].name == u"seconds" &&
             a.value.kind == Value::Kind::Number && a.value.number > 0)
             return false;

@@ -276,7 +276,7 @@ void Player::finishAction(int a, bool stopped)
         TraceEvent g = event("gesture.end");
         g.text(QStringLiteral("entity"), entity)
             .text(QStringLiteral("gesture"),
-                  c.args.isEmpty() ? QString() : c.args.front().value.text.toString());
+                  c.args.empty() ? QString() : c.args.front().value.text.toString());
         if (stopped) g.field(QStringLiteral("interrupted"), QStringLiteral("true"));
         publish(g);
         if (c.name == u"gesture")

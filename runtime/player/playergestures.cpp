@@ -103,7 +103,7 @@ int Player::phaseIndex(int sourceActivity, QStringView phase) const
         return -2;
     }
     const script::Command &c = *m_activities[size_t(sourceActivity)].command;
-    const QString name = c.args.isEmpty() ? QString() : c.args.front().value.text.toString();
+    const QString name = c.args.empty() ? QString() : c.args.front().value.text.toString();
     const anim::Character &ch = *m_bodies[size_t(b)].loaded->character;
     const int g = ch.findGesture(name.toStdString());
     if (g < 0) return -2;
@@ -118,7 +118,7 @@ void Player::startGesture(int a, int b)
     Activity &act = m_activities[size_t(a)];
     Body &body = m_bodies[size_t(b)];
     const script::Command &c = *act.command;
-    const QString name = c.args.isEmpty() ? QString() : c.args.front().value.text.toString();
+    const QString name = c.args.empty() ? QString() : c.args.front().value.text.toString();
     const anim::Character &ch = *body.loaded->character;
     anim::GestureRequest r;
     r.gesture = ch.findGesture(name.toStdString());

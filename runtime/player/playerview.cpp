@@ -129,7 +129,7 @@ Player::AgentStatus Player::agentStatus(const QString &entity) const
         s.inTransition = body.channel->state() == anim::GestureChannel::State::Transition;
         s.gazePoint = body.gaze.target();
     } else if (const Activity *g = current(ChannelKind::Gesture)) {
-        if (!g->command->args.isEmpty()) s.gesture = g->command->args.front().value.text.toString();
+        if (!g->command->args.empty()) s.gesture = g->command->args.front().value.text.toString();
     }
     const int slot = m_states->slot(entity, QStringLiteral("gazeTarget"));
     if (slot >= 0) s.gazeTarget = m_states->value(slot).text;

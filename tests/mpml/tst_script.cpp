@@ -189,8 +189,8 @@ void TestScript::eventRefs()
     const QString text = QStringLiteral("q[4].begin, g[stroke].end , intro.end,perception");
     const auto p = parseEventRefs(text);
     QVERIFY(p.value);
-    const QList<EventRef> &r = *p.value;
-    QCOMPARE(r.size(), 4);
+    const EventRefs &r = *p.value;
+    QCOMPARE(r.size(), size_t(4));
     QCOMPARE(r[0].name, QStringLiteral("q"));
     QVERIFY(r[0].isNumericIndex());
     QCOMPARE(r[0].numericIndex(), 4);
