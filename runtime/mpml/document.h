@@ -108,7 +108,6 @@ public:
     std::pmr::deque<script::EventRefs> eventRefStore{&arena};
     std::deque<QList<std::pair<QStringView, Span>>> nameListStore;
     std::pmr::deque<script::ExprTree> conditionStore{&arena};
-    std::deque<QString> stringPool; ///< texts that need a QString of their own
 
     /// Room in the arena for `size` characters (decoded texts; views stay valid).
     QChar *allocateText(qsizetype size)

@@ -1,5 +1,7 @@
 #include "parser.h"
 
+#include "xmltokens_p.h"
+
 #include <QFile>
 #include <QFileInfo>
 #include <QStringDecoder>
@@ -97,8 +99,8 @@ public:
                                  .subspan(o.segments, e.textSegments.size());
         }
         m_offsets = {};
-        for (Element &e : m_doc.elements)
-            parseScripts(e);
+        // Scripts were parsed element by element as they closed; report in source order.
+        sortDiagnostics(m_doc.diagnostics);
     }
 
 private:
@@ -152,14 +154,21 @@ private:
             e.text = QStringView(m_doc.text).sliced(seg.raw.begin, seg.raw.end - seg.raw.begin);
         }
         m_segmentScratch.resize(o.segmentBase);
+        // Its scripts now, while the element is fresh in the cache (and the reader runs
+        // ahead on its own thread); the spans hold until the stores grow again.
+        e.attributes = std::span<const Attribute>(m_doc.attributeStore)
+                           .subspan(offsets.attributes, e.attributes.size());
+        e.textSegments =
+            std::span<const TextSegment>(m_doc.segmentStore).subspan(offsets.segments, segments);
+        parseScripts(e);
     }
 
     void readXml()
     {
         const QString &text = m_doc.text;
-        QXmlStreamReader r(text);
-        r.setNamespaceProcessing(true);
-        r.setEntityExpansionLimit(m_limits.maxEntityExpansion);
+        const bool threaded =
+            text.size() >= m_limits.pipelineThreshold && std::thread::hardware_concurrency() > 1;
+        detail::XmlTokenStream tokens(text, m_limits.maxEntityExpansion, threaded);
         m_doc.elements.reserve(size_t(text.size() / 48 + 16));
         m_offsets.reserve(m_doc.elements.capacity());
         m_doc.attributeStore.reserve(size_t(text.size() / 48 + 16));
@@ -175,21 +184,19 @@ private:
         QList<ExternalEntity> externalEntities;
         QString encoding;
         Span encodingSpan;
-        while (!r.atEnd()) {
-            const QXmlStreamReader::TokenType type = r.readNext();
-            const qsizetype end = qsizetype(r.characterOffset());
-            switch (type) {
+        while (const detail::XmlToken *token = tokens.next()) {
+            const qsizetype end = token->end;
+            switch (token->type) {
             case QXmlStreamReader::StartDocument:
-                encoding = r.documentEncoding().toString();
+                encoding = token->text;
                 encodingSpan = {0, end};
                 break;
             case QXmlStreamReader::StartElement: {
                 const qsizetype lt = std::max<qsizetype>(0, text.lastIndexOf(u'<', end - 1));
                 Element e;
-                const QStringView qname = r.qualifiedName();
+                const QStringView qname = QStringView(text).sliced(lt + 1, token->nameSize);
                 e.spec = m_registry.element(qname);
-                e.name = e.spec ? QStringView(e.spec->name)
-                                : QStringView(text).sliced(lt + 1, qname.size());
+                e.name = e.spec ? QStringView(e.spec->name) : qname;
                 e.parent = stack.empty() ? -1 : stack.back().index;
                 e.depth = int(stack.size());
                 e.startTag = {lt, end};
@@ -225,25 +232,11 @@ private:
                 break;
             }
             case QXmlStreamReader::Characters: {
-                if (stack.empty() || (r.isWhitespace() && !r.isCDATA())) break;
+                if (stack.empty() || (token->whitespace && !token->cdata)) break;
                 Open &o = stack.back();
                 TextSegment seg;
-                // The reader has already consumed the '<' that ends a run of text.
-                if (r.isCDATA()) {
-                    // The section starts at prevEnd, or one before when the previous run
-                    // of text has consumed its '<'.
-                    const qsizetype open =
-                        std::max<qsizetype>(0, text.indexOf(QStringLiteral("<![CDATA["),
-                                                            std::max<qsizetype>(0, prevEnd - 1)));
-                    const qsizetype closing = text.lastIndexOf(QStringLiteral("]]>"), end);
-                    seg.raw = {open + 9, std::max(open + 9, closing)};
-                } else {
-                    seg.raw = {prevEnd, end > prevEnd && text[end - 1] == u'<' ? end - 1 : end};
-                }
-                const QStringView t = r.text();
-                const QStringView raw =
-                    QStringView(text).sliced(seg.raw.begin, seg.raw.end - seg.raw.begin);
-                seg.verbatim = raw.size() == t.size() && (r.isCDATA() || !raw.contains(u'&'));
+                seg.raw = {token->rawBegin, token->rawEnd};
+                seg.verbatim = token->verbatim;
                 const size_t runs = m_segmentScratch.size() - o.segmentBase;
                 if (!o.usePending && (runs > 0 || !seg.verbatim)) {
                     // From now on the text is built rather than viewed; an earlier run
@@ -257,7 +250,11 @@ private:
                 }
                 if (o.usePending) {
                     seg.decodedBegin = o.pending.size();
-                    o.pending += t;
+                    if (seg.verbatim)
+                        o.pending +=
+                            QStringView(text).sliced(seg.raw.begin, seg.raw.end - seg.raw.begin);
+                    else
+                        o.pending += token->text;
                 }
                 m_segmentScratch.push_back(seg);
                 break;
@@ -271,10 +268,9 @@ private:
                                      "their entities would be expanded or lost without notice, "
                                      "and external ones are never fetched. Remove the "
                                      "<!DOCTYPE ...> and write the text out"));
-                for (const QXmlStreamEntityDeclaration &decl : r.entityDeclarations())
-                    if (!decl.systemId().isEmpty() || !decl.publicId().isEmpty())
-                        externalEntities.append(
-                            {decl.name().toString(), decl.systemId().toString(), end});
+                for (qsizetype k = 0; k + 1 < token->externalEntities.size(); k += 2)
+                    externalEntities.append(
+                        {token->externalEntities[k], token->externalEntities[k + 1], end});
                 break;
             }
             case QXmlStreamReader::EntityReference:
@@ -282,15 +278,20 @@ private:
                       QStringLiteral("the entity &%1; is not defined; only &lt; &gt; &amp; "
                                      "&quot; &apos; and character references such as &#233; "
                                      "are allowed")
-                          .arg(r.name()));
+                          .arg(token->text));
                 break;
             default:
                 break;
             }
             prevEnd = end;
-            if (aborted) break;
+            if (aborted) {
+                tokens.stop();
+                break;
+            }
         }
-        if (r.hasError() && !aborted) reportXmlError(r, stack);
+        // Where the reader stopped; what it found after an abort does not count.
+        const detail::XmlEnd xmlEnd = aborted ? detail::XmlEnd{} : tokens.end();
+        if (xmlEnd.hasError) reportXmlError(xmlEnd, stack);
         // Elements left open by an error keep what was read of them.
         while (!stack.empty()) {
             Element &e = m_doc.elements[size_t(stack.back().index)];
@@ -315,8 +316,8 @@ private:
                                      "its text is missing here. Write the text out instead")
                           .arg(ref, x.systemId));
         }
-        m_doc.wellFormed = !r.hasError() && !aborted;
-        if (!r.hasError() && m_doc.elements.empty())
+        m_doc.wellFormed = !xmlEnd.hasError && !aborted;
+        if (!xmlEnd.hasError && m_doc.elements.empty())
             error({0, 0}, QStringLiteral("xml-empty"),
                   QStringLiteral("the file holds no XML element; an MPML3D script starts with "
                                  "<MPML3D version=\"1.0\">"));
@@ -373,10 +374,10 @@ private:
         e.attributes = {static_cast<const Attribute *>(nullptr), count};
     }
 
-    void reportXmlError(const QXmlStreamReader &r, const std::vector<Open> &stack)
+    void reportXmlError(const detail::XmlEnd &r, const std::vector<Open> &stack)
     {
         const QString &text = m_doc.text;
-        const qsizetype at = std::min<qsizetype>(qsizetype(r.characterOffset()), text.size());
+        const qsizetype at = std::min<qsizetype>(r.offset, text.size());
         // Typographic quotes used as attribute delimiters: name=“value”.
         const qsizetype tagStart =
             std::max<qsizetype>(0, text.lastIndexOf(u'<', std::max<qsizetype>(0, at - 1)));
@@ -406,13 +407,13 @@ private:
             }
         }
         if (typographic) return;
-        if (m_doc.elements.empty() && r.error() == QXmlStreamReader::PrematureEndOfDocumentError) {
+        if (m_doc.elements.empty() && r.error == QXmlStreamReader::PrematureEndOfDocumentError) {
             error({0, 0}, QStringLiteral("xml-empty"),
                   QStringLiteral("the file holds no XML element; an MPML3D script starts with "
                                  "<MPML3D version=\"1.0\">"));
             return;
         }
-        QString message = r.errorString();
+        QString message = r.errorString;
         if (message.endsWith(u'.')) message.chop(1);
         Diagnostic d = makeError(m_doc, {at, std::min(text.size(), at + 1)}, QStringLiteral("xml"),
                                  QStringLiteral("not well-formed XML: %1").arg(message));

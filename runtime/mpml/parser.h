@@ -12,6 +12,9 @@ struct ParseLimits
     qsizetype maxBytes = 64 * 1024 * 1024; ///< larger files are refused
     int maxDepth = 256;                    ///< element nesting
     int maxEntityExpansion = 4096;         ///< characters one entity may expand to
+    /// From this many characters on, the XML reader runs on a thread of its own, ahead of
+    /// the document builder (on a machine with more than one core).
+    qsizetype pipelineThreshold = 64 * 1024;
 };
 
 /// Parses MPML3D source text into a Document: XML well-formedness (QXmlStreamReader),

@@ -1,12 +1,18 @@
 // Parse + validate throughput on generated scripts of 100 KB, 1 MB and 10 MB, next to
 // QXmlStreamReader alone on the same text (the floor any QXmlStreamReader-based parser
 // stands on). Target: >= 40 MB/s and linear in size.
+//
+// From 64 K characters on the parser runs the XML reader on a second thread, ahead of the
+// document builder, so these figures are wall-clock time (UseRealTime); the CPU column
+// shows the calling thread only. The *OneThread variants keep everything on one thread.
 #include "mpml/parser.h"
 #include "mpml/script.h"
 #include "mpml/validator.h"
 
 #include <QXmlStreamReader>
 #include <benchmark/benchmark.h>
+
+#include <limits>
 
 using namespace mpml3d;
 
@@ -72,11 +78,19 @@ const QByteArray &script(qsizetype bytes)
     return it->second;
 }
 
-void BM_ParseValidate(benchmark::State &state)
+ParseLimits limitsFor(bool oneThread)
+{
+    ParseLimits limits;
+    if (oneThread) limits.pipelineThreshold = std::numeric_limits<qsizetype>::max();
+    return limits;
+}
+
+void parseValidate(benchmark::State &state, bool oneThread)
 {
     const QByteArray &bytes = script(state.range(0));
+    const Parser parser(lang::Registry::builtin(), limitsFor(oneThread));
     {
-        const auto doc = Parser().parse(bytes, QStringLiteral("bench.mpml3d"));
+        const auto doc = parser.parse(bytes, QStringLiteral("bench.mpml3d"));
         const Diagnostics d = Validator().validate(*doc);
         if (hasErrors(d)) {
             state.SkipWithError(
@@ -85,11 +99,21 @@ void BM_ParseValidate(benchmark::State &state)
         }
     }
     for (auto _ : state) {
-        const auto doc = Parser().parse(bytes, QStringLiteral("bench.mpml3d"));
+        const auto doc = parser.parse(bytes, QStringLiteral("bench.mpml3d"));
         Diagnostics d = Validator().validate(*doc);
         benchmark::DoNotOptimize(d);
     }
     state.SetBytesProcessed(int64_t(state.iterations()) * bytes.size());
+}
+
+void BM_ParseValidate(benchmark::State &state)
+{
+    parseValidate(state, false);
+}
+
+void BM_ParseValidateOneThread(benchmark::State &state)
+{
+    parseValidate(state, true);
 }
 
 void BM_ValidateOnly(benchmark::State &state)
@@ -103,14 +127,25 @@ void BM_ValidateOnly(benchmark::State &state)
     state.SetBytesProcessed(int64_t(state.iterations()) * bytes.size());
 }
 
-void BM_ParseOnly(benchmark::State &state)
+void parseOnly(benchmark::State &state, bool oneThread)
 {
     const QByteArray &bytes = script(state.range(0));
+    const Parser parser(lang::Registry::builtin(), limitsFor(oneThread));
     for (auto _ : state) {
-        const auto doc = Parser().parse(bytes, QStringLiteral("bench.mpml3d"));
+        const auto doc = parser.parse(bytes, QStringLiteral("bench.mpml3d"));
         benchmark::DoNotOptimize(doc);
     }
     state.SetBytesProcessed(int64_t(state.iterations()) * bytes.size());
+}
+
+void BM_ParseOnly(benchmark::State &state)
+{
+    parseOnly(state, false);
+}
+
+void BM_ParseOnlyOneThread(benchmark::State &state)
+{
+    parseOnly(state, true);
 }
 
 void BM_QXmlStreamReaderAlone(benchmark::State &state)
@@ -173,8 +208,10 @@ void sizes(benchmark::internal::Benchmark *b)
 
 } // namespace
 
-BENCHMARK(BM_ParseValidate)->Apply(sizes)->Name("ParseValidate");
-BENCHMARK(BM_ParseOnly)->Apply(sizes)->Name("ParseOnly");
+BENCHMARK(BM_ParseValidate)->Apply(sizes)->UseRealTime()->Name("ParseValidate");
+BENCHMARK(BM_ParseValidateOneThread)->Apply(sizes)->UseRealTime()->Name("ParseValidateOneThread");
+BENCHMARK(BM_ParseOnly)->Apply(sizes)->UseRealTime()->Name("ParseOnly");
+BENCHMARK(BM_ParseOnlyOneThread)->Apply(sizes)->UseRealTime()->Name("ParseOnlyOneThread");
 BENCHMARK(BM_ValidateOnly)->Apply(sizes)->Name("ValidateOnly");
 BENCHMARK(BM_QXmlStreamReaderAlone)->Apply(sizes)->Name("QXmlStreamReaderAlone");
 

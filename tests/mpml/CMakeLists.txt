@@ -4,6 +4,7 @@ mpml3d_add_qtest(tst_conformance tst_conformance.cpp)
 mpml3d_add_qtest(tst_cli tst_cli.cpp)
 mpml3d_add_qtest(tst_speech tst_speech.cpp)
 mpml3d_add_qtest(tst_input tst_input.cpp)
+mpml3d_add_qtest(tst_pipeline tst_pipeline.cpp)
 target_compile_definitions(tst_cli PRIVATE MPML3D_CLI="$<TARGET_FILE:mpml3d>")
 add_dependencies(tst_cli mpml3d)
 

@@ -1,0 +1,189 @@
+#include "xmltokens_p.h"
+
+#include <algorithm>
+#include <system_error>
+
+namespace mpml3d::detail {
+
+namespace {
+
+// Tokens are handed over in chunks: small ones first, so that the builder starts soon,
+// then larger ones, so that handing over costs little.
+constexpr size_t kFirstChunkTokens = 64;
+constexpr size_t kChunkTokens = 512;
+constexpr size_t kMaxQueued = 128; ///< chunks the reader may run ahead
+
+QXmlStreamReader *makeReader(const QString &text, int entityExpansionLimit)
+{
+    auto *r = new QXmlStreamReader(text);
+    r->setNamespaceProcessing(true);
+    r->setEntityExpansionLimit(entityExpansionLimit);
+    return r;
+}
+
+/// Copies what the builder needs of the reader's current token.
+void takeToken(const QXmlStreamReader &r, const QString &text, qsizetype prevEnd, XmlToken &t)
+{
+    t.type = r.tokenType();
+    t.end = qsizetype(r.characterOffset());
+    t.verbatim = true;
+    t.text.clear();
+    t.externalEntities.clear();
+    switch (t.type) {
+    case QXmlStreamReader::StartDocument:
+        t.text = r.documentEncoding().toString();
+        break;
+    case QXmlStreamReader::StartElement:
+        t.nameSize = r.qualifiedName().size();
+        break;
+    case QXmlStreamReader::Characters: {
+        t.cdata = r.isCDATA();
+        t.whitespace = r.isWhitespace();
+        if (t.whitespace && !t.cdata) break; // white space between elements: ignored
+        const qsizetype end = t.end;
+        // The reader has already consumed the '<' that ends a run of text.
+        if (t.cdata) {
+            // The section starts at prevEnd, or one before when the previous run of text
+            // has consumed its '<'.
+            const qsizetype open = std::max<qsizetype>(
+                0, text.indexOf(QStringLiteral("<![CDATA["), std::max<qsizetype>(0, prevEnd - 1)));
+            const qsizetype closing = text.lastIndexOf(QStringLiteral("]]>"), end);
+            t.rawBegin = open + 9;
+            t.rawEnd = std::max(open + 9, closing);
+        } else {
+            t.rawBegin = prevEnd;
+            t.rawEnd = end > prevEnd && text[end - 1] == u'<' ? end - 1 : end;
+        }
+        const QStringView decoded = r.text();
+        const QStringView raw = QStringView(text).sliced(t.rawBegin, t.rawEnd - t.rawBegin);
+        // Verbatim unless the reader decoded something: an entity or a line end.
+        t.verbatim = raw.size() == decoded.size() && !raw.contains(u'\r') &&
+                     (t.cdata || !raw.contains(u'&'));
+        if (!t.verbatim) t.text = decoded.toString();
+        break;
+    }
+    case QXmlStreamReader::DTD:
+        for (const QXmlStreamEntityDeclaration &decl : r.entityDeclarations())
+            if (!decl.systemId().isEmpty() || !decl.publicId().isEmpty())
+                t.externalEntities << decl.name().toString() << decl.systemId().toString();
+        break;
+    case QXmlStreamReader::EntityReference:
+        t.text = r.name().toString();
+        break;
+    default:
+        break;
+    }
+}
+
+XmlEnd endOf(const QXmlStreamReader &r)
+{
+    XmlEnd e;
+    e.hasError = r.hasError();
+    e.error = r.error();
+    e.errorString = r.errorString();
+    e.offset = qsizetype(r.characterOffset());
+    return e;
+}
+
+} // namespace
+
+XmlTokenStream::XmlTokenStream(const QString &text, int entityExpansionLimit, bool threaded)
+    : m_text(text), m_entityExpansionLimit(entityExpansionLimit), m_threaded(threaded)
+{
+    if (m_threaded) {
+        try {
+            m_thread = std::thread([this] { produce(); });
+        } catch (const std::system_error &) {
+            m_threaded = false; // no thread to be had: read on this one
+        }
+    }
+    if (!m_threaded) m_reader.reset(makeReader(m_text, m_entityExpansionLimit));
+}
+
+XmlTokenStream::~XmlTokenStream()
+{
+    stop();
+    if (m_thread.joinable()) m_thread.join();
+}
+
+void XmlTokenStream::stop()
+{
+    m_stop = true;
+    m_finished = true;
+    if (m_threaded) {
+        std::lock_guard lock(m_mutex);
+        m_room.notify_all();
+    }
+}
+
+const XmlToken *XmlTokenStream::next()
+{
+    if (m_finished) return nullptr;
+    if (!m_threaded) {
+        if (m_reader->atEnd()) {
+            m_end = endOf(*m_reader);
+            m_finished = true;
+            return nullptr;
+        }
+        m_reader->readNext();
+        takeToken(*m_reader, m_text, m_prevEnd, m_token);
+        m_prevEnd = m_token.end;
+        return &m_token;
+    }
+    if (m_next < m_chunk.size()) return &m_chunk[m_next++];
+    std::unique_lock lock(m_mutex);
+    if (!m_chunk.empty()) {
+        m_spare.push_back(std::move(m_chunk));
+        m_chunk = {};
+    }
+    m_ready.wait(lock, [this] { return !m_queue.empty() || m_done; });
+    if (m_queue.empty()) {
+        m_finished = true;
+        return nullptr; // m_end was set by the reader before m_done
+    }
+    m_chunk = std::move(m_queue.front());
+    m_queue.pop_front();
+    m_room.notify_one();
+    m_next = 0;
+    return &m_chunk[m_next++];
+}
+
+void XmlTokenStream::produce()
+{
+    std::unique_ptr<QXmlStreamReader> r(makeReader(m_text, m_entityExpansionLimit));
+    qsizetype prevEnd = 0;
+    Chunk chunk;
+    size_t chunkTokens = kFirstChunkTokens;
+    chunk.resize(chunkTokens);
+    size_t filled = 0;
+    auto publish = [&] {
+        chunk.resize(filled);
+        std::unique_lock lock(m_mutex);
+        m_room.wait(lock, [this] { return m_queue.size() < kMaxQueued || m_stop; });
+        m_queue.push_back(std::move(chunk));
+        if (!m_spare.empty()) {
+            chunk = std::move(m_spare.back());
+            m_spare.pop_back();
+        } else {
+            chunk = {};
+        }
+        lock.unlock();
+        m_ready.notify_one();
+        chunkTokens = std::min(2 * chunkTokens, kChunkTokens);
+        chunk.resize(chunkTokens);
+        filled = 0;
+    };
+    while (!r->atEnd() && !m_stop) {
+        r->readNext();
+        takeToken(*r, m_text, prevEnd, chunk[filled]);
+        prevEnd = chunk[filled].end;
+        if (++filled == chunkTokens) publish();
+    }
+    if (filled > 0 && !m_stop) publish();
+    std::lock_guard lock(m_mutex);
+    m_end = endOf(*r);
+    m_done = true;
+    m_ready.notify_one();
+}
+
+} // namespace mpml3d::detail

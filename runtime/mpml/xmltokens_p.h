@@ -1,0 +1,95 @@
+#pragma once
+
+// Internal to the parser: QXmlStreamReader's tokens, copied into plain records, so that
+// the reader can run ahead of the document builder on a second core. The reader is the
+// larger half of parsing; with the builder beside it, a large script is read in about
+// the time the reader alone takes.
+
+#include <QString>
+#include <QStringList>
+#include <QXmlStreamReader>
+
+#include <atomic>
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace mpml3d::detail {
+
+/// What the document builder needs of one token.
+struct XmlToken
+{
+    QXmlStreamReader::TokenType type = QXmlStreamReader::NoToken;
+    qsizetype end = 0;      ///< the reader's character offset after the token
+    qsizetype nameSize = 0; ///< StartElement: the length of the qualified name
+    // Characters (not for white space between elements):
+    qsizetype rawBegin = 0, rawEnd = 0; ///< the run in the source; for CDATA its content
+    bool whitespace = false;
+    bool cdata = false;
+    bool verbatim = true; ///< the decoded text equals the source run
+    /// Characters that are not verbatim: the decoded text. StartDocument: the declared
+    /// encoding. EntityReference: the entity's name.
+    QString text;
+    QStringList externalEntities; ///< DTD: name, system id, name, system id, ...
+};
+
+/// The reader's state after its last token.
+struct XmlEnd
+{
+    bool hasError = false;
+    QXmlStreamReader::Error error = QXmlStreamReader::NoError;
+    QString errorString;
+    qsizetype offset = 0;
+};
+
+/// The tokens of a text, read in order: on the calling thread, or on a thread of its own
+/// that keeps a few thousand tokens ahead. Either way the tokens are the same.
+class XmlTokenStream
+{
+public:
+    /// `text` must outlive the stream.
+    XmlTokenStream(const QString &text, int entityExpansionLimit, bool threaded);
+    ~XmlTokenStream();
+    XmlTokenStream(const XmlTokenStream &) = delete;
+    XmlTokenStream &operator=(const XmlTokenStream &) = delete;
+
+    /// The next token, or null after the last one; valid until the next call.
+    const XmlToken *next();
+    /// Reads no further: next() returns null from now on.
+    void stop();
+    /// The reader's state once next() has returned null.
+    const XmlEnd &end() const { return m_end; }
+
+private:
+    using Chunk = std::vector<XmlToken>;
+
+    void produce();
+
+    const QString &m_text;
+    const int m_entityExpansionLimit;
+    bool m_threaded;
+
+    // Read on the calling thread.
+    std::unique_ptr<QXmlStreamReader> m_reader;
+    qsizetype m_prevEnd = 0;
+    XmlToken m_token;
+
+    // Read on a thread of its own.
+    std::thread m_thread;
+    std::mutex m_mutex;
+    std::condition_variable m_ready; ///< a chunk was queued, or the reader finished
+    std::condition_variable m_room;  ///< the queue has room again
+    std::deque<Chunk> m_queue;
+    std::vector<Chunk> m_spare; ///< chunks read, for the reader to fill again
+    bool m_done = false;
+    std::atomic<bool> m_stop{false};
+    Chunk m_chunk;
+    size_t m_next = 0;
+
+    XmlEnd m_end;
+    bool m_finished = false;
+};
+
+} // namespace mpml3d::detail

@@ -1,0 +1,236 @@
+// Large scripts are read with the XML reader on a thread of its own, ahead of the document
+// builder. An author must get the very same document and diagnostics either way: every
+// range, every decoded text, every parsed command, every message. These tests parse each
+// input both ways and compare everything the document holds.
+#include "mpml/parser.h"
+#include "mpml/validator.h"
+
+#include <QDir>
+#include <QFile>
+#include <QtTest>
+
+using namespace mpml3d;
+
+namespace {
+
+QString sourcePath(const QString &rel)
+{
+    return QStringLiteral(MPML3D_SOURCE_DIR "/") + rel;
+}
+
+QString span(script::Span s)
+{
+    return QStringLiteral("[%1,%2)").arg(s.begin).arg(s.end);
+}
+
+QString value(const script::Value &v)
+{
+    return QStringLiteral("%1:%2:%3%4")
+        .arg(int(v.kind))
+        .arg(v.text)
+        .arg(v.number)
+        .arg(span(v.span));
+}
+
+/// Everything a Document holds, as text.
+QString dump(const Document &doc)
+{
+    QString out;
+    QTextStream s(&out);
+    s << "wellFormed " << doc.wellFormed << " elements " << doc.elements.size() << '\n';
+    for (const Element &e : doc.elements) {
+        s << e.name << " parent " << e.parent << " depth " << e.depth << ' ' << span(e.span)
+          << span(e.startTag) << span(e.nameSpan) << span(e.endTag) << " children";
+        for (int c : e.children)
+            s << ' ' << c;
+        s << "\n  text '" << e.text << "' runs";
+        for (const TextSegment &t : e.textSegments)
+            s << ' ' << t.decodedBegin << span(t.raw) << t.verbatim;
+        s << '\n';
+        for (const Attribute &a : e.attributes) {
+            s << "  @" << a.name << "='" << a.value << "' " << span(a.nameSpan) << span(a.valueSpan)
+              << (a.spec ? " known" : " unknown");
+            if (a.eventRefs)
+                for (const script::EventRef &r : *a.eventRefs)
+                    s << " ref " << r.name << span(r.nameSpan) << r.index << span(r.indexSpan)
+                      << int(r.point) << span(r.pointSpan) << span(r.span);
+            if (a.names)
+                for (const auto &[n, sp] : *a.names)
+                    s << " name " << n << span(sp);
+            if (a.condition) {
+                s << " condition root " << a.condition->root;
+                for (const script::Expr &x : a.condition->nodes)
+                    s << " (" << int(x.op) << ' ' << value(x.literal) << ' ' << x.entity
+                      << span(x.entitySpan) << x.state << span(x.stateSpan) << ' ' << x.lhs << ' '
+                      << x.rhs << span(x.span) << ')';
+            }
+            s << '\n';
+        }
+        if (const script::Command *c = e.command) {
+            s << "  command " << c->entity << span(c->entitySpan) << c->name << span(c->nameSpan)
+              << span(c->argsSpan) << span(c->span);
+            for (const script::Argument &a : c->args)
+                s << " (" << a.name << span(a.nameSpan) << ' ' << value(a.value) << span(a.span)
+                  << ')';
+            s << '\n';
+        }
+        if (const script::Trigger *t = e.trigger)
+            s << "  trigger " << int(t->kind) << span(t->functionSpan) << ' ' << value(t->entity)
+              << ' ' << value(t->state) << ' ' << value(t->value) << span(t->span) << '\n';
+    }
+    s << formatDiagnosticsText(doc.fileName, doc.diagnostics);
+    return out;
+}
+
+std::shared_ptr<const Document> parse(const QByteArray &bytes, bool pipelined)
+{
+    ParseLimits limits;
+    limits.pipelineThreshold = pipelined ? 0 : std::numeric_limits<qsizetype>::max();
+    return Parser(lang::Registry::builtin(), limits).parse(bytes, QStringLiteral("p.mpml3d"));
+}
+
+/// A presentation of about `bytes` bytes with a bit of everything the reader reports:
+/// entities, CDATA, comments, processing instructions, unknown elements and attributes,
+/// syntax errors in commands and conditions, and (`crlf`) Windows line ends.
+QByteArray generate(qsizetype bytes, bool crlf)
+{
+    QString s = QStringLiteral(
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<MPML3D version=\"1.0\">\n<Head>\n"
+        "<Title>Gen &amp; more</Title>\n<Entities>\n"
+        "<Entity type=\"human\" name=\"yuki\">\n"
+        "<StateParameter name=\"arousal\" type=\"float\" value=\"0.3\"/>\n</Entity>\n"
+        "<Entity type=\"user\" name=\"user\"/>\n</Entities>\n</Head>\n"
+        "<Body startImmediately=\"t0\">\n");
+    for (int t = 0; s.size() < bytes; ++t) {
+        s += QStringLiteral(
+                 "<!-- task %1 -->\n<?note %1?>\n"
+                 "<Perception name=\"p%1\" condition=\"yuki.arousal &gt; 0.%2 and "
+                 "user.attention &lt; 0.3\"> onEvent(user, \"saysWord\", \"w%1\") </Perception>\n"
+                 "<Task name=\"t%1\" priority=\"%2\" startOn=\"p%1\" colour=\"blue\">\n"
+                 "<Sequential>\n"
+                 "<Action name=\"q%1\"> yuki.speak(\"Caf\u00e9 number %1 &#233;t\u00e9 "
+                 "&lt;now&gt;\") "
+                 "</Action>\n"
+                 "<Action startOn=\"q%1[2].end\"><![CDATA[ yuki.gaze(user) ]]></Action>\n"
+                 "<Action> yuki.gesture(\"beat\", speed=%3) </Action>\n"
+                 "<Action> yuki.speak(\u201cquoted\u201d) </Action>\n"
+                 "<Gesture name=\"g%1\">unknown</Gesture>\n"
+                 "<Action condition=\"yuki.arousal &gt;\"> yuki.wait(1) </Action>\n"
+                 "</Sequential>\n</Task>\n")
+                 .arg(t)
+                 .arg(t % 9)
+                 .arg(t % 3 == 0 ? QStringLiteral("0.5") : QStringLiteral("fast"));
+    }
+    s += QStringLiteral("</Body>\n</MPML3D>\n");
+    if (crlf) s.replace(u'\n', QStringLiteral("\r\n"));
+    return s.toUtf8();
+}
+
+} // namespace
+
+class TestPipeline : public QObject
+{
+    Q_OBJECT
+
+private Q_SLOTS:
+    void sameDocument_data();
+    void sameDocument();
+    void sameDiagnosticsAfterValidation();
+};
+
+void TestPipeline::sameDocument_data()
+{
+    QTest::addColumn<QByteArray>("bytes");
+    QTest::addColumn<QString>("code"); ///< a diagnostic the input must give, if any
+    // Every golden case and example.
+    const QDir cases(sourcePath(QStringLiteral("tests/mpml/cases")));
+    for (const QString &dir : cases.entryList(QDir::Dirs | QDir::NoDotAndDotDot, QDir::Name)) {
+        QFile f(cases.filePath(dir + QStringLiteral("/script.mpml3d")));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QTest::newRow(qPrintable(dir)) << f.readAll() << QString();
+    }
+    const QDir examples(sourcePath(QStringLiteral("examples")));
+    for (const QString &name : examples.entryList({QStringLiteral("*.mpml3d")}, QDir::Files)) {
+        QFile f(examples.filePath(name));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QTest::newRow(qPrintable(name)) << f.readAll() << QString();
+    }
+    // Large ones: many chunks of tokens; the largest more than the reader may queue, so
+    // that it waits for the builder.
+    const QByteArray big = generate(400 * 1000, false);
+    QTest::newRow("400 KB") << big << QStringLiteral("typographic-quote");
+    QTest::newRow("400 KB, CR LF") << generate(400 * 1000, true) << QStringLiteral("syntax");
+    QTest::newRow("3 MB") << generate(3000 * 1000, false) << QStringLiteral("syntax");
+    // Broken after many chunks: a truncated file, a mismatched tag, an undefined entity,
+    // nesting too deep (the builder stops while the reader is ahead), a DTD.
+    QTest::newRow("truncated") << big.left(big.size() * 2 / 3) << QStringLiteral("xml");
+    QByteArray mismatched = big;
+    mismatched.replace(mismatched.indexOf("</Sequential>", mismatched.size() / 2), 13,
+                       "</Sequentiel>");
+    QTest::newRow("mismatched tag") << mismatched << QStringLiteral("xml");
+    QByteArray entity = big;
+    entity.replace(entity.indexOf("&lt;now", entity.size() / 2), 4, "&nbsp;");
+    QTest::newRow("undefined entity") << entity << QStringLiteral("xml");
+    QByteArray deep = big;
+    QByteArray nest;
+    for (int i = 0; i < 300; ++i)
+        nest += "<Sequential>";
+    deep.insert(deep.indexOf("<Task ", deep.size() / 3), nest);
+    QTest::newRow("too deep") << deep << QStringLiteral("too-deep");
+    QByteArray dtd = big;
+    dtd.insert(dtd.indexOf("<MPML3D"), "<!DOCTYPE MPML3D [ <!ENTITY x SYSTEM \"file:///x\"> ]>\n");
+    dtd.replace(dtd.indexOf("&lt;now", dtd.size() / 2), 4, "&x;");
+    QTest::newRow("DTD") << dtd << QStringLiteral("xml-entity");
+    QTest::newRow("empty") << QByteArray() << QStringLiteral("xml-empty");
+    QTest::newRow("no element") << QByteArray("<?xml version=\"1.0\"?>\n<!-- nothing -->\n")
+                                << QStringLiteral("xml-empty");
+}
+
+void TestPipeline::sameDocument()
+{
+    QFETCH(QByteArray, bytes);
+    QFETCH(QString, code);
+    const auto inlineDoc = parse(bytes, false);
+    const auto pipelined = parse(bytes, true);
+    const QString a = dump(*inlineDoc), b = dump(*pipelined);
+    if (a != b) {
+        // Point at the first difference rather than printing megabytes.
+        qsizetype i = 0;
+        while (i < a.size() && i < b.size() && a[i] == b[i])
+            ++i;
+        QFAIL(qPrintable(QStringLiteral("documents differ at %1:\ninline:    %2\npipelined: %3")
+                             .arg(i)
+                             .arg(a.mid(std::max<qsizetype>(0, i - 80), 200),
+                                  b.mid(std::max<qsizetype>(0, i - 80), 200))));
+    }
+    // The inputs do what they are meant to: hold elements, and break where they should.
+    if (bytes.size() > 1000) QVERIFY(inlineDoc->elements.size() > 10);
+    if (!code.isEmpty())
+        QVERIFY2(
+            std::any_of(inlineDoc->diagnostics.begin(), inlineDoc->diagnostics.end(),
+                        [&](const Diagnostic &d) { return d.code == code; }),
+            qPrintable(
+                formatDiagnosticsText(QStringLiteral("p"), inlineDoc->diagnostics).left(2000)));
+}
+
+void TestPipeline::sameDiagnosticsAfterValidation()
+{
+    // The generated script holds errors of several kinds; validation sees the same
+    // document either way, so it says the same.
+    const QByteArray bytes = generate(400 * 1000, false);
+    const auto a = parse(bytes, false);
+    const auto b = parse(bytes, true);
+    const Diagnostics da = Validator().validate(*a), db = Validator().validate(*b);
+    QVERIFY(da.size() > 100);
+    QCOMPARE(formatDiagnosticsText(QStringLiteral("p"), db),
+             formatDiagnosticsText(QStringLiteral("p"), da));
+    QStringList codes;
+    for (const Diagnostic &d : da)
+        if (!codes.contains(d.code)) codes << d.code;
+    for (const char *expected :
+         {"unknown-element", "unknown-attribute", "typographic-quote", "syntax", "wrong-arguments"})
+        QVERIFY2(codes.contains(QLatin1String(expected)), qPrintable(codes.join(u' ')));
+}
+
+QTEST_GUILESS_MAIN(TestPipeline)
+#include "tst_pipeline.moc"
