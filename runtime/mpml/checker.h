@@ -36,7 +36,7 @@ public:
     V *find(QStringView key)
     {
         for (auto &[k, v] : m_items)
-            if (k.size() == key.size() && k == key) return &v;
+            if (lang::sameName(k, key)) return &v;
         return nullptr;
     }
     const V *find(QStringView key) const { return const_cast<SmallMap *>(this)->find(key); }
@@ -106,22 +106,23 @@ public:
         m_slots.assign(capacity, Slot{});
         m_size = 0;
     }
-    const Slot *find(QStringView key) const
+    const Slot *find(QStringView key) const { return find(key, NameHash{}(key)); }
+    const Slot *find(QStringView key, uint64_t h) const
     {
         if (m_slots.empty()) return nullptr;
-        const uint64_t h = NameHash{}(key);
         const uint32_t tag = uint32_t(h >> 32);
         for (size_t i = h & (m_slots.size() - 1);; i = (i + 1) & (m_slots.size() - 1)) {
             const Slot &slot = m_slots[i];
             if (!slot.data) return nullptr;
-            if (slot.hash == tag && slot.name() == key) return &slot;
+            if (slot.hash == tag && lang::sameName(slot.name(), key)) return &slot;
         }
     }
     const Slot *end() const { return nullptr; }
-    void emplace(QStringView key, int value)
+    void emplace(QStringView key, int value) { emplace(key, value, NameHash{}(key)); }
+    /// With the key's hash already computed (NameHash).
+    void emplace(QStringView key, int value, uint64_t h)
     {
         if (2 * (m_size + 1) > m_slots.size()) grow();
-        const uint64_t h = NameHash{}(key);
         size_t i = h & (m_slots.size() - 1);
         while (m_slots[i].data)
             i = (i + 1) & (m_slots.size() - 1);
@@ -307,7 +308,8 @@ private:
 
     // ---- activities -------------------------------------------------------------------
 
-    void collectActivity(int i, const Attribute *nameAttr);
+    struct Named;
+    void collectActivity(const Named &named);
 
     bool isInBody(int i) const { return m_flags[size_t(i)] & InBody; }
 
@@ -373,8 +375,15 @@ private:
     std::vector<uint8_t> m_flags;
     std::vector<lang::ElementKind> m_kinds;
     std::vector<int> m_parents;
-    /// A named activity whose name the index holds once collecting is done.
-    std::vector<std::pair<int, const Attribute *>> m_named;
+    /// The named activities, for the index once collecting is done; the name's hash is
+    /// taken while the walk has the name at hand.
+    struct Named
+    {
+        int element;
+        const Attribute *name;
+        uint64_t hash;
+    };
+    std::vector<Named> m_named;
     /// Start links found by checkReferences: the element they start, the reference, and
     /// the activity or perception it names.
     struct StartLink

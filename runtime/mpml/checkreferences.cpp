@@ -13,7 +13,7 @@ void Checker::checkReferences()
             if (a.eventRefs) {
                 // Start links of activities in the body, for the cycle check.
                 const bool startLinks = (m_flags[i] & (Activity | InBody)) == (Activity | InBody) &&
-                                        a.name.size() == 7 && a.name == u"startOn";
+                                        lang::sameName(a.name, u"startOn");
                 for (const EventRef &r : *a.eventRefs) {
                     const int source = checkEventRef(r);
                     if (startLinks && source >= 0 && !r.hasIndex())
@@ -69,7 +69,7 @@ void Checker::checkTaskNames(const QList<std::pair<QStringView, Span>> &names)
                       .arg(name, didYouMean(name, activityNames([](const Element &x) {
                                                 return x.is(lang::ElementKind::Task);
                                             }))));
-        } else if (!el(it->second).is(lang::ElementKind::Task)) {
+        } else if (m_kinds[size_t(it->second)] != lang::ElementKind::Task) {
             error(span, QStringLiteral("wrong-reference"),
                   QStringLiteral("'%1' is a <%2>; only tasks can be started here")
                       .arg(name, el(it->second).name));
@@ -87,8 +87,10 @@ int Checker::checkEventRef(const EventRef &r)
         return -1;
     }
     const int targetIndex = it->second;
-    const Element &target = el(targetIndex);
-    if (target.is(lang::ElementKind::Perception)) {
+    // The kinds are at hand; the element itself (far away in a large document) is read
+    // only for a message or a subaction.
+    const lang::ElementKind kind = m_kinds[size_t(targetIndex)];
+    if (kind == lang::ElementKind::Perception) {
         if (r.hasIndex() || r.point != EventRef::Point::None)
             error(r.span, QStringLiteral("wrong-reference"),
                   QStringLiteral("'%1' is a perception: it fires, it has no begin, end or "
@@ -99,10 +101,11 @@ int Checker::checkEventRef(const EventRef &r)
     if (r.point == EventRef::Point::None) {
         error(r.span, QStringLiteral("wrong-reference"),
               QStringLiteral("'%1' is a <%2>; say which event: %1.begin or %1.end")
-                  .arg(r.name, target.name));
+                  .arg(r.name, el(targetIndex).name));
         return targetIndex;
     }
     if (!r.hasIndex()) return targetIndex;
+    const Element &target = el(targetIndex);
     const QStringView command = target.command ? target.command->name : QStringView();
     if (command == u"speak") {
         if (!r.isNumericIndex()) {

@@ -8,7 +8,7 @@ namespace mpml3d {
 const Attribute *Element::attribute(QStringView n) const
 {
     for (const Attribute &a : attributes)
-        if (a.name.size() == n.size() && a.name == n) return &a;
+        if (lang::sameName(a.name, n)) return &a;
     return nullptr;
 }
 

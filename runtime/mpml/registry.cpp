@@ -78,7 +78,7 @@ QString argTypeName(ArgType t)
 template<typename T> static const T *findByName(const QList<T> &list, QStringView name)
 {
     for (const T &item : list)
-        if (item.name.size() == name.size() && item.name == name) return &item;
+        if (sameName(item.name, name)) return &item;
     return nullptr;
 }
 
@@ -184,20 +184,20 @@ QStringList Registry::elementNames() const
 namespace {
 
 // The word rules of utteranceWords(), with ASCII fast paths.
-bool isWordSpace(QChar c)
+inline bool isWordSpace(QChar c)
 {
     const char16_t u = c.unicode();
     return u < 128 ? (u == ' ' || (u >= '\t' && u <= '\r')) : c.isSpace();
 }
 
-bool isWordLetter(QChar c)
+inline bool isWordLetter(QChar c)
 {
     const char16_t u = c.unicode();
     return u < 128 ? (((u | 0x20) >= 'a' && (u | 0x20) <= 'z') || (u >= '0' && u <= '9'))
                    : c.isLetterOrNumber();
 }
 
-template<typename F> void forEachWord(QStringView text, F &&f)
+template<typename F> inline void forEachWord(QStringView text, F &&f)
 {
     qsizetype i = 0;
     const qsizetype n = text.size();

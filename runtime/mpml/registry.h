@@ -5,12 +5,25 @@
 #include <QStringList>
 #include <QStringView>
 #include <cstdint>
+#include <cstring>
 
 /// The one registry of the MPML3D dialect: element types with their attributes, entity
 /// types with their commands, properties and built-in states. The parser, the
 /// validator, the XSD generator and the language reference are driven by it; the
 /// editor's completion, hover docs and the graph legend read it too.
 namespace mpml3d::lang {
+
+/// Whether two names are equal. Names in scripts are short and most lookups compare
+/// names of the same length that differ at the end (agent1, agent2, ...): the ends are
+/// compared inline before the rest.
+inline bool sameName(QStringView a, QStringView b)
+{
+    const qsizetype n = a.size();
+    if (n != b.size()) return false;
+    if (n == 0) return true;
+    if (a[n - 1] != b[n - 1] || a[0] != b[0]) return false;
+    return std::memcmp(a.data(), b.data(), size_t(n) * sizeof(QChar)) == 0;
+}
 
 /// How an attribute value, a property value or a state is read.
 enum class ValueType {

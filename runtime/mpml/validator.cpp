@@ -103,17 +103,17 @@ void Checker::checkStructure()
         if (flags & Activity) {
             const Attribute *nameAttr = nullptr;
             for (const Attribute &a : e.attributes) {
-                if (a.name == u"startOn") m_flags[i] |= StartOn;
-                if (a.name == u"name") nameAttr = &a;
+                if (lang::sameName(a.name, u"startOn")) m_flags[i] |= StartOn;
+                if (lang::sameName(a.name, u"name")) nameAttr = &a;
             }
             if ((flags & InBody) && nameAttr && script::isName(nameAttr->value))
-                m_named.emplace_back(int(i), nameAttr);
+                m_named.push_back({int(i), nameAttr, NameHash{}(nameAttr->value)});
         }
     }
     // The index of activities, sized once and to fit (a small index stays in the cache).
     m_activities.reserve(m_named.size());
-    for (const auto &[i, nameAttr] : m_named)
-        collectActivity(i, nameAttr);
+    for (const Named &named : m_named)
+        collectActivity(named);
 }
 
 void Checker::checkElement(const Element &e)
@@ -464,10 +464,11 @@ void Checker::checkEntityChildren(const Element &e, EntityInfo &info)
     }
 }
 
-void Checker::collectActivity(int i, const Attribute *nameAttr)
+void Checker::collectActivity(const Named &named)
 {
+    const Attribute *nameAttr = named.name;
     const QStringView name = nameAttr->value;
-    if (auto found = m_activities.find(name); found != m_activities.end()) {
+    if (auto found = m_activities.find(name, named.hash); found != m_activities.end()) {
         const Element &first = el(found->second);
         Diagnostic &d = error(nameAttr->valueSpan, QStringLiteral("duplicate-name"),
                               QStringLiteral("the name '%1' is already used by the <%2> "
@@ -478,7 +479,7 @@ void Checker::collectActivity(int i, const Attribute *nameAttr)
                 QStringLiteral("'%1' first defined here").arg(name));
         return;
     }
-    m_activities.emplace(name, i);
+    m_activities.emplace(name, named.element, named.hash);
 }
 
 QStringList Checker::activityNames(const std::function<bool(const Element &)> &filter) const
