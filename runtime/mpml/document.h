@@ -79,6 +79,8 @@ class Document
 {
 public:
     Document() = default;
+    /// With room for `arenaBytes` of parsed scripts in the arena's first block.
+    explicit Document(size_t arenaBytes) : arena(std::max<size_t>(arenaBytes, 64)) {}
     Document(const Document &) = delete; // sourceMap views `text`
     Document &operator=(const Document &) = delete;
 

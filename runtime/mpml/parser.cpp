@@ -79,8 +79,12 @@ bool isXmlSpace(QChar c)
 class Builder
 {
 public:
-    Builder(Document &doc, const lang::Registry &registry, const ParseLimits &limits)
-        : m_doc(doc), m_registry(registry), m_limits(limits)
+    /// `utf8`, when given, is the text's source: the reader reads it rather than
+    /// converting the text back to UTF-8 (the caller has made sure that it declares no
+    /// other encoding, so that the reader's offsets are the text's).
+    Builder(Document &doc, const lang::Registry &registry, const ParseLimits &limits,
+            QByteArrayView utf8 = {})
+        : m_doc(doc), m_registry(registry), m_limits(limits), m_utf8(utf8)
     {
     }
 
@@ -168,7 +172,7 @@ private:
         const QString &text = m_doc.text;
         const bool threaded =
             text.size() >= m_limits.pipelineThreshold && std::thread::hardware_concurrency() > 1;
-        detail::XmlTokenStream tokens(text, m_limits.maxEntityExpansion, threaded);
+        detail::XmlTokenStream tokens(text, m_utf8, m_limits.maxEntityExpansion, threaded);
         m_doc.elements.reserve(size_t(text.size() / 48 + 16));
         m_offsets.reserve(m_doc.elements.capacity());
         m_doc.attributeStore.reserve(size_t(text.size() / 48 + 16));
@@ -186,6 +190,16 @@ private:
         Span encodingSpan;
         while (const detail::XmlToken *token = tokens.next()) {
             const qsizetype end = token->end;
+            if (end < prevEnd || end > text.size()) {
+                // Cannot happen while reader and text agree on the encoding; never index
+                // the text with offsets they disagree on.
+                error({prevEnd, prevEnd}, QStringLiteral("xml"),
+                      QStringLiteral("the XML reader and the decoded text disagree about the "
+                                     "positions in this file; save it as UTF-8"));
+                aborted = true;
+                tokens.stop();
+                break;
+            }
             switch (token->type) {
             case QXmlStreamReader::StartDocument:
                 encoding = token->text;
@@ -653,6 +667,7 @@ private:
     Document &m_doc;
     const lang::Registry &m_registry;
     const ParseLimits &m_limits;
+    QByteArrayView m_utf8;
     std::vector<int> m_childScratch;
     std::vector<TextSegment> m_segmentScratch;
     /// Per element, where its attributes, children and text runs start in the Document's
@@ -724,7 +739,40 @@ Parser::Parser(const lang::Registry &registry, ParseLimits limits)
 std::shared_ptr<const Document> Parser::parseText(const QString &text,
                                                   const QString &fileName) const
 {
-    auto doc = std::make_shared<Document>();
+    return build(text, fileName, {});
+}
+
+/// Whether QXmlStreamReader, given these bytes, reads them as UTF-8: no declaration of
+/// another encoding, and none of the NUL bytes by which it would guess UTF-16 or UTF-32.
+static bool readsAsUtf8(QByteArrayView bytes)
+{
+    if (bytes.first(std::min<qsizetype>(4, bytes.size())).contains('\0')) return false;
+    if (!bytes.startsWith("<?xml")) return true; // no declaration: UTF-8
+    const qsizetype close = bytes.first(std::min<qsizetype>(512, bytes.size())).indexOf("?>");
+    if (close < 0) return false;
+    const QByteArrayView declaration = bytes.first(close);
+    qsizetype at = declaration.indexOf("encoding");
+    if (at < 0) return true;
+    at = declaration.indexOf('=', at);
+    if (at < 0) return false;
+    ++at;
+    while (at < declaration.size() && (declaration[at] == ' ' || declaration[at] == '\t' ||
+                                       declaration[at] == '\r' || declaration[at] == '\n'))
+        ++at;
+    if (at >= declaration.size() || (declaration[at] != '"' && declaration[at] != '\''))
+        return false;
+    const qsizetype end = declaration.indexOf(declaration[at], at + 1);
+    if (end < 0) return false;
+    const QByteArrayView name = declaration.sliced(at + 1, end - at - 1);
+    return name.compare("UTF-8", Qt::CaseInsensitive) == 0 ||
+           name.compare("UTF8", Qt::CaseInsensitive) == 0;
+}
+
+std::shared_ptr<const Document> Parser::build(const QString &text, const QString &fileName,
+                                              QByteArrayView utf8) const
+{
+    // The arena's first block holds what a script of this size usually needs.
+    auto doc = std::make_shared<Document>(size_t(text.size()) * 3 + 4096);
     doc->fileName = fileName;
     doc->text = text;
     if (text.size() > m_limits.maxBytes) {
@@ -735,7 +783,7 @@ std::shared_ptr<const Document> Parser::parseText(const QString &text,
                                               .arg(m_limits.maxBytes / (1024 * 1024))));
         return doc;
     }
-    Builder(*doc, m_registry, m_limits).run();
+    Builder(*doc, m_registry, m_limits, utf8).run();
     return doc;
 }
 
@@ -770,7 +818,7 @@ std::shared_ptr<const Document> Parser::parse(const QByteArray &utf8, const QStr
                                                          "UTF-8")));
         return doc;
     }
-    return parseText(text, fileName);
+    return build(text, fileName, readsAsUtf8(bytes) ? bytes : QByteArrayView());
 }
 
 std::shared_ptr<const Document> Parser::parseFile(const QString &path) const

@@ -4,6 +4,8 @@
 
 #include <QVarLengthArray>
 
+#include <iterator>
+
 namespace mpml3d::script {
 
 using namespace detail;
@@ -447,14 +449,19 @@ Parsed<ExprTree> parseCondition(QStringView text, std::pmr::memory_resource *mem
                              {}});
         return out;
     }
-    Parser p(text, memory);
-    // Room for the usual condition in one allocation without holding on to much more:
-    // every node takes a few characters of text (a.b > 0.5 is three nodes in nine).
-    p.m_nodes.reserve(size_t(text.size() / 5 + 2));
+    // The nodes are built on the heap, then moved into `memory` in a block of their
+    // exact size: a document holds thousands of conditions.
+    Parser p(text);
+    p.m_nodes.reserve(16);
     const int root = p.orExpr();
     if (root >= 0) p.expectEnd(QStringLiteral("the condition"));
     out.problems = std::move(p.m_problems);
-    if (root >= 0 && !p.failed) out.value = ExprTree{std::move(p.m_nodes), root};
+    if (root >= 0 && !p.failed) {
+        std::pmr::vector<Expr> nodes(memory);
+        nodes.reserve(p.m_nodes.size());
+        std::move(p.m_nodes.begin(), p.m_nodes.end(), std::back_inserter(nodes));
+        out.value = ExprTree{std::move(nodes), root};
+    }
     return out;
 }
 

@@ -282,12 +282,7 @@ private:
 class Parser
 {
 public:
-    explicit Parser(QStringView text,
-                    std::pmr::memory_resource *memory = std::pmr::get_default_resource())
-        : m_nodes(memory), m_text(text), m_lex(text, m_problems)
-    {
-        advance();
-    }
+    explicit Parser(QStringView text) : m_text(text), m_lex(text, m_problems) { advance(); }
 
     QList<Problem> m_problems;
     bool failed = false;
@@ -414,7 +409,7 @@ public:
     }
 
     // Conditions: precedence climbing into m_nodes; a node is its index, -1 on failure.
-    std::pmr::vector<Expr> m_nodes;
+    std::vector<Expr> m_nodes;
 
     int add(Expr e)
     {

@@ -13,9 +13,11 @@ constexpr size_t kFirstChunkTokens = 64;
 constexpr size_t kChunkTokens = 512;
 constexpr size_t kMaxQueued = 128; ///< chunks the reader may run ahead
 
-QXmlStreamReader *makeReader(const QString &text, int entityExpansionLimit)
+QXmlStreamReader *makeReader(const QString &text, QByteArrayView utf8, int entityExpansionLimit)
 {
-    auto *r = new QXmlStreamReader(text);
+    auto *r = utf8.isEmpty() ? new QXmlStreamReader(text)
+                             : new QXmlStreamReader(QByteArray::fromRawData(
+                                   utf8.data(), utf8.size())); // no copy: `utf8` outlives it
     r->setNamespaceProcessing(true);
     r->setEntityExpansionLimit(entityExpansionLimit);
     return r;
@@ -87,8 +89,9 @@ XmlEnd endOf(const QXmlStreamReader &r)
 
 } // namespace
 
-XmlTokenStream::XmlTokenStream(const QString &text, int entityExpansionLimit, bool threaded)
-    : m_text(text), m_entityExpansionLimit(entityExpansionLimit), m_threaded(threaded)
+XmlTokenStream::XmlTokenStream(const QString &text, QByteArrayView utf8, int entityExpansionLimit,
+                               bool threaded)
+    : m_text(text), m_utf8(utf8), m_entityExpansionLimit(entityExpansionLimit), m_threaded(threaded)
 {
     if (m_threaded) {
         try {
@@ -97,7 +100,7 @@ XmlTokenStream::XmlTokenStream(const QString &text, int entityExpansionLimit, bo
             m_threaded = false; // no thread to be had: read on this one
         }
     }
-    if (!m_threaded) m_reader.reset(makeReader(m_text, m_entityExpansionLimit));
+    if (!m_threaded) m_reader.reset(makeReader(m_text, m_utf8, m_entityExpansionLimit));
 }
 
 XmlTokenStream::~XmlTokenStream()
@@ -150,7 +153,7 @@ const XmlToken *XmlTokenStream::next()
 
 void XmlTokenStream::produce()
 {
-    std::unique_ptr<QXmlStreamReader> r(makeReader(m_text, m_entityExpansionLimit));
+    std::unique_ptr<QXmlStreamReader> r(makeReader(m_text, m_utf8, m_entityExpansionLimit));
     qsizetype prevEnd = 0;
     Chunk chunk;
     size_t chunkTokens = kFirstChunkTokens;
@@ -169,7 +172,12 @@ void XmlTokenStream::produce()
         }
         lock.unlock();
         m_ready.notify_one();
-        chunkTokens = std::min(2 * chunkTokens, kChunkTokens);
+        // Larger chunks while much is left, smaller ones towards the end, so that the
+        // builder has little left to do once the reader is done (a token is some 30
+        // characters).
+        const size_t remaining = size_t(std::max<qsizetype>(0, m_text.size() - prevEnd));
+        chunkTokens =
+            std::clamp(remaining / 128, kFirstChunkTokens, std::min(2 * chunkTokens, kChunkTokens));
         chunk.resize(chunkTokens);
         filled = 0;
     };

@@ -49,8 +49,10 @@ struct XmlEnd
 class XmlTokenStream
 {
 public:
-    /// `text` must outlive the stream.
-    XmlTokenStream(const QString &text, int entityExpansionLimit, bool threaded);
+    /// `text` (and `utf8`) must outlive the stream. `utf8`, when not empty, is what the
+    /// reader reads: the text's UTF-8 source, which it then need not make again.
+    XmlTokenStream(const QString &text, QByteArrayView utf8, int entityExpansionLimit,
+                   bool threaded);
     ~XmlTokenStream();
     XmlTokenStream(const XmlTokenStream &) = delete;
     XmlTokenStream &operator=(const XmlTokenStream &) = delete;
@@ -68,6 +70,7 @@ private:
     void produce();
 
     const QString &m_text;
+    const QByteArrayView m_utf8;
     const int m_entityExpansionLimit;
     bool m_threaded;
 

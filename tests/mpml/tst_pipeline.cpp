@@ -135,6 +135,8 @@ class TestPipeline : public QObject
 private Q_SLOTS:
     void sameDocument_data();
     void sameDocument();
+    void bytesAndTextAgree_data() { sameDocument_data(); }
+    void bytesAndTextAgree();
     void sameDiagnosticsAfterValidation();
 };
 
@@ -182,6 +184,12 @@ void TestPipeline::sameDocument_data()
     dtd.replace(dtd.indexOf("&lt;now", dtd.size() / 2), 4, "&x;");
     QTest::newRow("DTD") << dtd << QStringLiteral("xml-entity");
     QTest::newRow("empty") << QByteArray() << QStringLiteral("xml-empty");
+    // The reader is given the file's bytes only when it reads them as UTF-8 too.
+    QTest::newRow("BOM") << QByteArray("\xEF\xBB\xBF") + big << QStringLiteral("syntax");
+    QByteArray latin = big;
+    latin.replace("encoding=\"UTF-8\"", "encoding=\"ISO-8859-1\"");
+    QTest::newRow("declares Latin-1") << latin << QStringLiteral("encoding");
+    QTest::newRow("no declaration") << big.mid(big.indexOf("<MPML3D")) << QStringLiteral("syntax");
     QTest::newRow("no element") << QByteArray("<?xml version=\"1.0\"?>\n<!-- nothing -->\n")
                                 << QStringLiteral("xml-empty");
 }
@@ -211,6 +219,17 @@ void TestPipeline::sameDocument()
                         [&](const Diagnostic &d) { return d.code == code; }),
             qPrintable(
                 formatDiagnosticsText(QStringLiteral("p"), inlineDoc->diagnostics).left(2000)));
+}
+
+void TestPipeline::bytesAndTextAgree()
+{
+    // parse() hands the reader the file's UTF-8 bytes, parseText() the decoded text.
+    QFETCH(QByteArray, bytes);
+    const auto fromBytes = parse(bytes, true);
+    QByteArrayView body(bytes);
+    if (body.startsWith("\xEF\xBB\xBF")) body = body.sliced(3);
+    const auto fromText = Parser().parseText(QString::fromUtf8(body), QStringLiteral("p.mpml3d"));
+    QCOMPARE(dump(*fromBytes), dump(*fromText));
 }
 
 void TestPipeline::sameDiagnosticsAfterValidation()
