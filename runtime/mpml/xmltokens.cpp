@@ -1,6 +1,7 @@
 #include "xmltokens_p.h"
 
 #include <algorithm>
+#include <functional>
 #include <system_error>
 
 namespace mpml3d::detail {
@@ -77,6 +78,64 @@ void takeToken(const QXmlStreamReader &r, const QString &text, qsizetype prevEnd
     }
 }
 
+/// One reader thread kept for the whole process: starting a thread for every script
+/// costs more than reading a script of 100 KB takes on the second core. A parse that
+/// finds it busy (another parse on another thread) starts a thread of its own.
+class ReaderThread
+{
+public:
+    /// Runs `job` on the thread, unless it is busy or could not be started.
+    static bool tryRun(std::function<void()> job)
+    {
+        ReaderThread *t = instance();
+        if (!t) return false;
+        std::lock_guard lock(t->m_mutex);
+        if (t->m_busy) return false;
+        t->m_busy = true;
+        t->m_job = std::move(job);
+        t->m_wake.notify_one();
+        return true;
+    }
+
+private:
+    ReaderThread()
+    {
+        std::thread([this] { loop(); }).detach();
+    }
+
+    static ReaderThread *instance()
+    {
+        // Never destroyed: the thread waits on it until the process ends.
+        static ReaderThread *const thread = []() -> ReaderThread * {
+            try {
+                return new ReaderThread;
+            } catch (const std::system_error &) {
+                return nullptr;
+            }
+        }();
+        return thread;
+    }
+
+    void loop()
+    {
+        std::unique_lock lock(m_mutex);
+        for (;;) {
+            m_wake.wait(lock, [this] { return bool(m_job); });
+            std::function<void()> job = std::move(m_job);
+            m_job = nullptr;
+            lock.unlock();
+            job();
+            lock.lock();
+            m_busy = false;
+        }
+    }
+
+    std::mutex m_mutex;
+    std::condition_variable m_wake;
+    std::function<void()> m_job;
+    bool m_busy = false;
+};
+
 XmlEnd endOf(const QXmlStreamReader &r)
 {
     XmlEnd e;
@@ -93,7 +152,7 @@ XmlTokenStream::XmlTokenStream(const QString &text, QByteArrayView utf8, int ent
                                bool threaded)
     : m_text(text), m_utf8(utf8), m_entityExpansionLimit(entityExpansionLimit), m_threaded(threaded)
 {
-    if (m_threaded) {
+    if (m_threaded && !ReaderThread::tryRun([this] { produce(); })) {
         try {
             m_thread = std::thread([this] { produce(); });
         } catch (const std::system_error &) {
@@ -106,6 +165,11 @@ XmlTokenStream::XmlTokenStream(const QString &text, QByteArrayView utf8, int ent
 XmlTokenStream::~XmlTokenStream()
 {
     stop();
+    if (m_threaded) {
+        // The reader is done with this stream once it says so.
+        std::unique_lock lock(m_mutex);
+        m_ready.wait(lock, [this] { return m_done; });
+    }
     if (m_thread.joinable()) m_thread.join();
 }
 
@@ -188,10 +252,14 @@ void XmlTokenStream::produce()
         if (++filled == chunkTokens) publish();
     }
     if (filled > 0 && !m_stop) publish();
+    const XmlEnd end = endOf(*r);
+    r.reset();
+    chunk = {};
+    // The last touch of the stream: its owner may destroy it once m_done is seen.
     std::lock_guard lock(m_mutex);
-    m_end = endOf(*r);
+    m_end = end;
     m_done = true;
-    m_ready.notify_one();
+    m_ready.notify_all();
 }
 
 } // namespace mpml3d::detail
