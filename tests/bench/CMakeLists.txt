@@ -3,7 +3,7 @@ add_executable(bench_language bench_language.cpp)
 target_link_libraries(bench_language PRIVATE mpml3d::runtime benchmark::benchmark mpml3d::warnings)
 # A smoke run keeps the benchmark building and working; it asserts no timings.
 add_test(NAME bench_language_smoke
-         COMMAND bench_language --benchmark_filter=bytes:100000$ --benchmark_min_time=0.01)
+         COMMAND bench_language "--benchmark_filter=bytes:100000(/real_time)?$" --benchmark_min_time=0.01)
 set_tests_properties(bench_language_smoke PROPERTIES LABELS bench)
 
 add_executable(bench_player bench_player.cpp)
