@@ -202,7 +202,7 @@ private:
             }
             switch (token->type) {
             case QXmlStreamReader::StartDocument:
-                encoding = token->text;
+                encoding = tokens.string(token->string);
                 encodingSpan = {0, end};
                 break;
             case QXmlStreamReader::StartElement: {
@@ -249,8 +249,23 @@ private:
                 if (stack.empty() || (token->whitespace && !token->cdata)) break;
                 Open &o = stack.back();
                 TextSegment seg;
-                seg.raw = {token->rawBegin, token->rawEnd};
-                seg.verbatim = token->verbatim;
+                // The reader has already consumed the '<' that ends a run of text.
+                if (token->cdata) {
+                    // The section starts at prevEnd, or one before when the previous run
+                    // of text has consumed its '<'.
+                    const qsizetype open =
+                        std::max<qsizetype>(0, text.indexOf(QStringLiteral("<![CDATA["),
+                                                            std::max<qsizetype>(0, prevEnd - 1)));
+                    const qsizetype closing = text.lastIndexOf(QStringLiteral("]]>"), end);
+                    seg.raw = {open + 9, std::max(open + 9, closing)};
+                } else {
+                    seg.raw = {prevEnd, end > prevEnd && text[end - 1] == u'<' ? end - 1 : end};
+                }
+                const QStringView raw =
+                    QStringView(text).sliced(seg.raw.begin, seg.raw.end - seg.raw.begin);
+                // Verbatim unless the reader decoded something: an entity or a line end.
+                seg.verbatim = raw.size() == token->textSize && !raw.contains(u'\r') &&
+                               (token->cdata || !raw.contains(u'&'));
                 const size_t runs = m_segmentScratch.size() - o.segmentBase;
                 if (!o.usePending && (runs > 0 || !seg.verbatim)) {
                     // From now on the text is built rather than viewed; an earlier run
@@ -265,10 +280,11 @@ private:
                 if (o.usePending) {
                     seg.decodedBegin = o.pending.size();
                     if (seg.verbatim)
-                        o.pending +=
-                            QStringView(text).sliced(seg.raw.begin, seg.raw.end - seg.raw.begin);
-                    else
-                        o.pending += token->text;
+                        o.pending += raw;
+                    else if (token->string >= 0)
+                        o.pending += tokens.string(token->string); // the reader's decoding
+                    else // the run ends where the reader stopped (an invalid character)
+                        o.pending += decodeRun(raw, token->cdata).left(token->textSize);
                 }
                 m_segmentScratch.push_back(seg);
                 break;
@@ -282,9 +298,9 @@ private:
                                      "their entities would be expanded or lost without notice, "
                                      "and external ones are never fetched. Remove the "
                                      "<!DOCTYPE ...> and write the text out"));
-                for (qsizetype k = 0; k + 1 < token->externalEntities.size(); k += 2)
-                    externalEntities.append(
-                        {token->externalEntities[k], token->externalEntities[k + 1], end});
+                for (int k = 0; k + 1 < token->strings; k += 2)
+                    externalEntities.append({tokens.string(token->string + k),
+                                             tokens.string(token->string + k + 1), end});
                 break;
             }
             case QXmlStreamReader::EntityReference:
@@ -292,7 +308,7 @@ private:
                       QStringLiteral("the entity &%1; is not defined; only &lt; &gt; &amp; "
                                      "&quot; &apos; and character references such as &#233; "
                                      "are allowed")
-                          .arg(token->text));
+                          .arg(tokens.string(token->string)));
                 break;
             default:
                 break;
@@ -335,6 +351,24 @@ private:
             error({0, 0}, QStringLiteral("xml-empty"),
                   QStringLiteral("the file holds no XML element; an MPML3D script starts with "
                                  "<MPML3D version=\"1.0\">"));
+    }
+
+    /// A run of text as the reader decodes it, where the reader did not say: line ends
+    /// (and, outside CDATA, the predefined entities and character references).
+    static QString decodeRun(QStringView raw, bool cdata)
+    {
+        if (!cdata) return decodeXmlText(raw, false);
+        QString out;
+        out.reserve(raw.size());
+        for (qsizetype i = 0; i < raw.size(); ++i) {
+            if (raw[i] != u'\r') {
+                out += raw[i];
+            } else {
+                out += u'\n';
+                if (i + 1 < raw.size() && raw[i + 1] == u'\n') ++i;
+            }
+        }
+        return out;
     }
 
     /// Reads the attributes from the start tag's text (the reader has checked its syntax),
@@ -744,9 +778,11 @@ std::shared_ptr<const Document> Parser::parseText(const QString &text,
 
 /// Whether QXmlStreamReader, given these bytes, reads them as UTF-8: no declaration of
 /// another encoding, and none of the NUL bytes by which it would guess UTF-16 or UTF-32.
+/// Short files are left to the text: the reader waits for a few bytes before it guesses,
+/// and would report a file of one byte as cut short rather than say what is wrong.
 static bool readsAsUtf8(QByteArrayView bytes)
 {
-    if (bytes.first(std::min<qsizetype>(4, bytes.size())).contains('\0')) return false;
+    if (bytes.size() < 64 || bytes.first(4).contains('\0')) return false;
     if (!bytes.startsWith("<?xml")) return true; // no declaration: UTF-8
     const qsizetype close = bytes.first(std::min<qsizetype>(512, bytes.size())).indexOf("?>");
     if (close < 0) return false;

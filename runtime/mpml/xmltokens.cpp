@@ -24,54 +24,46 @@ QXmlStreamReader *makeReader(const QString &text, QByteArrayView utf8, int entit
     return r;
 }
 
-/// Copies what the builder needs of the reader's current token.
-void takeToken(const QXmlStreamReader &r, const QString &text, qsizetype prevEnd, XmlToken &t)
+/// Copies what the builder needs of the reader's current token; strings go to `strings`.
+void takeToken(const QXmlStreamReader &r, qsizetype prevEnd, XmlToken &t,
+               std::vector<QString> &strings)
 {
     t.type = r.tokenType();
-    t.end = qsizetype(r.characterOffset());
-    t.verbatim = true;
-    t.text.clear();
-    t.externalEntities.clear();
+    t.end = int32_t(r.characterOffset());
+    t.string = -1;
+    auto keep = [&](QString s) {
+        if (t.string < 0) t.string = int32_t(strings.size());
+        strings.push_back(std::move(s));
+    };
     switch (t.type) {
     case QXmlStreamReader::StartDocument:
-        t.text = r.documentEncoding().toString();
+        keep(r.documentEncoding().toString());
         break;
     case QXmlStreamReader::StartElement:
-        t.nameSize = r.qualifiedName().size();
+        t.nameSize = int32_t(r.qualifiedName().size());
         break;
     case QXmlStreamReader::Characters: {
         t.cdata = r.isCDATA();
         t.whitespace = r.isWhitespace();
         if (t.whitespace && !t.cdata) break; // white space between elements: ignored
-        const qsizetype end = t.end;
-        // The reader has already consumed the '<' that ends a run of text.
-        if (t.cdata) {
-            // The section starts at prevEnd, or one before when the previous run of text
-            // has consumed its '<'.
-            const qsizetype open = std::max<qsizetype>(
-                0, text.indexOf(QStringLiteral("<![CDATA["), std::max<qsizetype>(0, prevEnd - 1)));
-            const qsizetype closing = text.lastIndexOf(QStringLiteral("]]>"), end);
-            t.rawBegin = open + 9;
-            t.rawEnd = std::max(open + 9, closing);
-        } else {
-            t.rawBegin = prevEnd;
-            t.rawEnd = end > prevEnd && text[end - 1] == u'<' ? end - 1 : end;
-        }
         const QStringView decoded = r.text();
-        const QStringView raw = QStringView(text).sliced(t.rawBegin, t.rawEnd - t.rawBegin);
-        // Verbatim unless the reader decoded something: an entity or a line end.
-        t.verbatim = raw.size() == decoded.size() && !raw.contains(u'\r') &&
-                     (t.cdata || !raw.contains(u'&'));
-        if (!t.verbatim) t.text = decoded.toString();
+        t.textSize = int32_t(decoded.size());
+        // The builder compares the source run with the decoded text; it needs the text
+        // only where their lengths differ (entities, CR LF), and for CDATA sections.
+        if (t.cdata || decoded.size() != t.end - 1 - prevEnd) keep(decoded.toString());
         break;
     }
     case QXmlStreamReader::DTD:
+        t.strings = 0;
         for (const QXmlStreamEntityDeclaration &decl : r.entityDeclarations())
-            if (!decl.systemId().isEmpty() || !decl.publicId().isEmpty())
-                t.externalEntities << decl.name().toString() << decl.systemId().toString();
+            if (!decl.systemId().isEmpty() || !decl.publicId().isEmpty()) {
+                keep(decl.name().toString());
+                keep(decl.systemId().toString());
+                t.strings += 2;
+            }
         break;
     case QXmlStreamReader::EntityReference:
-        t.text = r.name().toString();
+        keep(r.name().toString());
         break;
     default:
         break;
@@ -193,13 +185,14 @@ const XmlToken *XmlTokenStream::next()
             return nullptr;
         }
         m_reader->readNext();
-        takeToken(*m_reader, m_text, m_prevEnd, m_token);
+        m_strings.clear();
+        takeToken(*m_reader, m_prevEnd, m_token, m_strings);
         m_prevEnd = m_token.end;
         return &m_token;
     }
-    if (m_next < m_chunk.size()) return &m_chunk[m_next++];
+    if (m_next < m_chunk.tokens.size()) return &m_chunk.tokens[m_next++];
     std::unique_lock lock(m_mutex);
-    if (!m_chunk.empty()) {
+    if (!m_chunk.tokens.empty()) {
         m_spare.push_back(std::move(m_chunk));
         m_chunk = {};
     }
@@ -212,7 +205,7 @@ const XmlToken *XmlTokenStream::next()
     m_queue.pop_front();
     m_room.notify_one();
     m_next = 0;
-    return &m_chunk[m_next++];
+    return &m_chunk.tokens[m_next++];
 }
 
 void XmlTokenStream::produce()
@@ -221,10 +214,10 @@ void XmlTokenStream::produce()
     qsizetype prevEnd = 0;
     Chunk chunk;
     size_t chunkTokens = kFirstChunkTokens;
-    chunk.resize(chunkTokens);
+    chunk.tokens.resize(chunkTokens);
     size_t filled = 0;
     auto publish = [&] {
-        chunk.resize(filled);
+        chunk.tokens.resize(filled);
         std::unique_lock lock(m_mutex);
         m_room.wait(lock, [this] { return m_queue.size() < kMaxQueued || m_stop; });
         m_queue.push_back(std::move(chunk));
@@ -242,13 +235,14 @@ void XmlTokenStream::produce()
         const size_t remaining = size_t(std::max<qsizetype>(0, m_text.size() - prevEnd));
         chunkTokens =
             std::clamp(remaining / 128, kFirstChunkTokens, std::min(2 * chunkTokens, kChunkTokens));
-        chunk.resize(chunkTokens);
+        chunk.tokens.resize(chunkTokens);
+        chunk.strings.clear();
         filled = 0;
     };
     while (!r->atEnd() && !m_stop) {
         r->readNext();
-        takeToken(*r, m_text, prevEnd, chunk[filled]);
-        prevEnd = chunk[filled].end;
+        takeToken(*r, prevEnd, chunk.tokens[filled], chunk.strings);
+        prevEnd = chunk.tokens[filled].end;
         if (++filled == chunkTokens) publish();
     }
     if (filled > 0 && !m_stop) publish();

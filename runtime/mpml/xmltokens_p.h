@@ -18,21 +18,23 @@
 
 namespace mpml3d::detail {
 
-/// What the document builder needs of one token.
+/// What the document builder needs of one token: a few numbers (the builder finds the
+/// rest in the source text), and now and then a string.
 struct XmlToken
 {
     QXmlStreamReader::TokenType type = QXmlStreamReader::NoToken;
-    qsizetype end = 0;      ///< the reader's character offset after the token
-    qsizetype nameSize = 0; ///< StartElement: the length of the qualified name
-    // Characters (not for white space between elements):
-    qsizetype rawBegin = 0, rawEnd = 0; ///< the run in the source; for CDATA its content
+    int32_t end = 0;      ///< the reader's character offset after the token
+    int32_t nameSize = 0; ///< StartElement: the length of the qualified name
+    // Characters:
+    int32_t textSize = 0; ///< the length of the decoded text
     bool whitespace = false;
     bool cdata = false;
-    bool verbatim = true; ///< the decoded text equals the source run
-    /// Characters that are not verbatim: the decoded text. StartDocument: the declared
-    /// encoding. EntityReference: the entity's name.
-    QString text;
-    QStringList externalEntities; ///< DTD: name, system id, name, system id, ...
+    /// Index of the token's string (XmlTokenStream::string), or -1. Characters: the decoded
+    /// text, when it is not the source run up to the '<' that ends it, and always for
+    /// CDATA. StartDocument: the declared encoding. EntityReference: the entity's name.
+    /// DTD: the first of `strings` names and system ids of external entities, in pairs.
+    int32_t string = -1;
+    int32_t strings = 0;
 };
 
 /// The reader's state after its last token.
@@ -59,13 +61,22 @@ public:
 
     /// The next token, or null after the last one; valid until the next call.
     const XmlToken *next();
+    /// A string of the token last returned (XmlToken::string).
+    const QString &string(int index) const
+    {
+        return (m_threaded ? m_chunk.strings : m_strings)[size_t(index)];
+    }
     /// Reads no further: next() returns null from now on.
     void stop();
     /// The reader's state once next() has returned null.
     const XmlEnd &end() const { return m_end; }
 
 private:
-    using Chunk = std::vector<XmlToken>;
+    struct Chunk
+    {
+        std::vector<XmlToken> tokens;
+        std::vector<QString> strings;
+    };
 
     void produce();
 
@@ -78,6 +89,7 @@ private:
     std::unique_ptr<QXmlStreamReader> m_reader;
     qsizetype m_prevEnd = 0;
     XmlToken m_token;
+    std::vector<QString> m_strings;
 
     // Read on a thread of its own.
     std::thread m_thread;

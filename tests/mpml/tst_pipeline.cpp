@@ -190,6 +190,14 @@ void TestPipeline::sameDocument_data()
     latin.replace("encoding=\"UTF-8\"", "encoding=\"ISO-8859-1\"");
     QTest::newRow("declares Latin-1") << latin << QStringLiteral("encoding");
     QTest::newRow("no declaration") << big.mid(big.indexOf("<MPML3D")) << QStringLiteral("syntax");
+    // Tiny broken files: the reader must say what is wrong, not that the file is cut short.
+    QTest::newRow("one byte") << QByteArray("@") << QStringLiteral("xml");
+    QTest::newRow("bad markup") << QByteArray("<;") << QStringLiteral("xml");
+    QTest::newRow("open tag") << QByteArray("<MPML3D") << QStringLiteral("xml-empty");
+    QTest::newRow("control character")
+        << QByteArray("<MPML3D><Body><Task name=\"t\"><Action>yuki.speak(\"a\", \x1a\"b\")"
+                      "</Action></Task></Body></MPML3D>")
+        << QStringLiteral("xml");
     QTest::newRow("no element") << QByteArray("<?xml version=\"1.0\"?>\n<!-- nothing -->\n")
                                 << QStringLiteral("xml-empty");
 }
