@@ -371,6 +371,7 @@ private:
         Activity = 2,    ///< a known element that is an activity
         StartOn = 4,     ///< has a startOn attribute
         InstantLeaf = 8, ///< an action whose command can end in the instant it begins
+        Unchecked = 16,  ///< inside an unknown element: its content means nothing here
     };
     std::vector<uint8_t> m_flags;
     std::vector<lang::ElementKind> m_kinds;

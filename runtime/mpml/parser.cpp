@@ -358,17 +358,8 @@ private:
     static QString decodeRun(QStringView raw, bool cdata)
     {
         if (!cdata) return decodeXmlText(raw, false);
-        QString out;
-        out.reserve(raw.size());
-        for (qsizetype i = 0; i < raw.size(); ++i) {
-            if (raw[i] != u'\r') {
-                out += raw[i];
-            } else {
-                out += u'\n';
-                if (i + 1 < raw.size() && raw[i + 1] == u'\n') ++i;
-            }
-        }
-        return out;
+        QString out = raw.toString();
+        return out.replace(QStringLiteral("\r\n"), QStringLiteral("\n")).replace(u'\r', u'\n');
     }
 
     /// Reads the attributes from the start tag's text (the reader has checked its syntax),

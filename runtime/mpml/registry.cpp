@@ -151,6 +151,8 @@ ElementKind kindNamed(QStringView n)
 
 } // namespace
 
+static_assert(int(ElementKind::Selected) < 32, "ElementSpec::childKinds holds one bit per kind");
+
 bool ElementSpec::allowsChild(const ElementSpec &child) const
 {
     if (child.kind != ElementKind::Unknown && !unknownChildren)

@@ -82,7 +82,6 @@ void Checker::checkStructure()
     m_entities.insert(scene.name, scene);
     // Elements inside an unknown element are not checked: their content means nothing to
     // this player. Parents come before their children, so one walk in order will do.
-    std::vector<char> unchecked(n, 0);
     for (size_t i = 0; i < n; ++i) {
         const Element &e = m_doc.elements[i];
         const int p = e.parent;
@@ -95,8 +94,8 @@ void Checker::checkStructure()
             flags |= InBody;
         if (e.spec && e.spec->activity) flags |= Activity;
         m_flags[i] = flags;
-        if (p >= 0 && (unchecked[size_t(p)] || !el(p).spec))
-            unchecked[i] = 1;
+        if (p >= 0 && ((m_flags[size_t(p)] & Unchecked) || !el(p).spec))
+            m_flags[i] |= Unchecked;
         else
             checkElement(e);
         if (kind == lang::ElementKind::Entity) collectEntity(int(i));
