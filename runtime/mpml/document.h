@@ -110,6 +110,9 @@ public:
     std::pmr::deque<script::EventRefs> eventRefStore{&arena};
     std::deque<QList<std::pair<QStringView, Span>>> nameListStore;
     std::pmr::deque<script::ExprTree> conditionStore{&arena};
+    /// Documents built from parts of the text (one per core), whose stores hold the
+    /// attributes, texts and scripts of elements that now belong to this one.
+    std::vector<std::unique_ptr<Document>> parts;
 
     /// Room in the arena for `size` characters (decoded texts; views stay valid).
     QChar *allocateText(qsizetype size)

@@ -8,7 +8,11 @@
 #include <QXmlStreamReader>
 
 #include <algorithm>
+#include <atomic>
+#include <condition_variable>
 #include <functional>
+#include <limits>
+#include <mutex>
 
 namespace mpml3d {
 
@@ -76,23 +80,83 @@ bool isXmlSpace(QChar c)
     return c == u' ' || c == u'\t' || c == u'\n' || c == u'\r';
 }
 
+/// The second part of a text cut in two (detail::XmlSplit), read and built on another
+/// core into a document of its own, for the first part's builder to take over.
+struct TailPart
+{
+    detail::XmlSplit split;
+    std::unique_ptr<Document> doc;
+    /// An element open where the text was cut, as the second part ends it.
+    struct Closed
+    {
+        Span endTag;
+        std::vector<int> children; ///< indices into the part's elements
+        std::vector<TextSegment> segments;
+        QString pending;
+        bool usePending = false;
+    };
+    std::vector<Closed> closed; ///< innermost first
+    bool ok = false;            ///< read to the end without an error or an abort
+    std::atomic<bool> cancel{false};
+    qsizetype ownSize = 0; ///< about the first part's size
+    /// The cut is at no text index below this (the scan starts looking at byte `target`,
+    /// and a character takes at most three bytes per UTF-16 unit).
+    qsizetype cutFrom = 0;
+    static constexpr qsizetype kUnknown = -1, kNone = std::numeric_limits<qsizetype>::max();
+    /// split.charAt once the scan has found the cut (split is set then), kNone when it
+    /// found none, kUnknown before.
+    std::atomic<qsizetype> cutAt{kUnknown};
+
+    void scanned(qsizetype at)
+    {
+        std::lock_guard lock(mutex);
+        cutAt.store(at, std::memory_order_release);
+        changed.notify_all();
+    }
+    /// Where the cut is, once the scan is done.
+    qsizetype waitForScan()
+    {
+        std::unique_lock lock(mutex);
+        changed.wait(lock, [this] { return cutAt.load(std::memory_order_acquire) != kUnknown; });
+        return cutAt.load(std::memory_order_acquire);
+    }
+    void finished()
+    {
+        std::lock_guard lock(mutex);
+        done = true;
+        changed.notify_all();
+    }
+    void wait()
+    {
+        std::unique_lock lock(mutex);
+        changed.wait(lock, [this] { return done; });
+    }
+
+private:
+    std::mutex mutex;
+    std::condition_variable changed;
+    bool done = false;
+};
+
 class Builder
 {
 public:
     /// `utf8`, when given, is the text's source: the reader reads it rather than
     /// converting the text back to UTF-8 (the caller has made sure that it declares no
-    /// other encoding, so that the reader's offsets are the text's).
+    /// other encoding, so that the reader's offsets are the text's). With `tail`, this
+    /// builder builds the second part of a split text into tail->doc.
     Builder(Document &doc, const lang::Registry &registry, const ParseLimits &limits,
-            QByteArrayView utf8 = {})
-        : m_doc(doc), m_registry(registry), m_limits(limits), m_utf8(utf8)
+            QByteArrayView utf8 = {}, TailPart *tail = nullptr)
+        : m_doc(doc), m_registry(registry), m_limits(limits), m_utf8(utf8), m_tail(tail)
     {
     }
 
     void run()
     {
         readXml();
-        // The stores no longer grow: point the elements' spans into them.
-        for (size_t i = 0; i < m_doc.elements.size(); ++i) {
+        // The stores no longer grow: point the elements' spans into them (those of a
+        // second part's elements point into its document's stores already).
+        for (size_t i = 0; i < m_offsets.size(); ++i) {
             Element &e = m_doc.elements[i];
             const Offsets &o = m_offsets[i];
             e.attributes = std::span<const Attribute>(m_doc.attributeStore)
@@ -167,19 +231,131 @@ private:
         parseScripts(e);
     }
 
+    /// The second part of the text, read and built on another core while this builder
+    /// reads the first; null when the text is not worth cutting or cannot be cut.
+    std::unique_ptr<TailPart> startTail()
+    {
+        const QString &text = m_doc.text;
+        if (m_utf8.isEmpty() || m_utf8.size() < m_limits.splitThreshold ||
+            std::thread::hardware_concurrency() < 2)
+            return {};
+        const double at = std::clamp(m_limits.splitAt, 0.0, 1.0);
+        const qsizetype target = qsizetype(double(m_utf8.size()) * at);
+        auto tail = std::make_unique<TailPart>();
+        tail->ownSize = qsizetype(double(text.size()) * at);
+        tail->cutFrom = target / 3;
+        tail->doc = std::make_unique<Document>(size_t(double(text.size()) * (1 - at)) * 3 + 4096);
+        tail->doc->fileName = m_doc.fileName;
+        tail->doc->text = text;
+        TailPart *t = tail.get();
+        const lang::Registry &registry = m_registry;
+        const ParseLimits &limits = m_limits;
+        const QByteArrayView utf8 = m_utf8;
+        if (!detail::runElsewhere([t, &registry, &limits, utf8, target] {
+                // The scan, too, is the other core's work; the first part's reader
+                // learns where the cut is once it is found.
+                if (auto split = detail::findSplit(utf8, target)) {
+                    t->split = std::move(*split);
+                    t->scanned(t->split.charAt);
+                    Builder(*t->doc, registry, limits, t->split.input, t).run();
+                } else {
+                    t->scanned(TailPart::kNone);
+                }
+                t->finished(); // the last touch: the first part's builder may now take it
+            }))
+            return {};
+        return tail;
+    }
+
+    /// Whether the first part's reader, having just read a tag that ends at the cut, has
+    /// the same elements open as the scan that made the cut.
+    bool atCut(const detail::XmlToken &token, const TailPart &tail, const std::vector<Open> &stack,
+               bool sawDtd) const
+    {
+        const detail::XmlSplit &split = tail.split;
+        if (token.end != split.charAt || sawDtd || stack.size() != split.openTags.size())
+            return false;
+        if (token.type != QXmlStreamReader::StartElement &&
+            token.type != QXmlStreamReader::EndElement)
+            return false;
+        for (size_t i = 0; i < stack.size(); ++i)
+            if (m_doc.elements[size_t(stack[i].index)].startTag != split.openTags[i]) return false;
+        return true;
+    }
+
+    /// Takes over the second part: its elements follow this part's, and the elements
+    /// open at the cut get its children and text, and end where it ends them.
+    void takeTail(TailPart &tail, std::vector<Open> &stack)
+    {
+        Document &part = *tail.doc;
+        const int base = int(m_doc.elements.size());
+        for (int &child : part.childStore)
+            child += base;
+        m_doc.elements.reserve(m_doc.elements.size() + part.elements.size());
+        for (Element &e : part.elements) {
+            e.parent = e.parent >= 0 ? e.parent + base : stack[size_t(-2 - e.parent)].index;
+            m_doc.elements.push_back(e);
+        }
+        const QString &text = m_doc.text;
+        auto raw = [&](const TextSegment &t) {
+            return QStringView(text).sliced(t.raw.begin, t.raw.end - t.raw.begin);
+        };
+        for (TailPart::Closed &c : tail.closed) {
+            Open &o = stack.back();
+            for (int child : c.children)
+                m_childScratch.push_back(child + base);
+            const size_t ownRuns = m_segmentScratch.size() - o.segmentBase;
+            if (!c.segments.empty()) {
+                const bool pending = o.usePending || c.usePending || ownRuns > 0;
+                if (pending && !o.usePending) {
+                    o.usePending = true; // this part's one verbatim run, if any
+                    for (size_t k = o.segmentBase; k < m_segmentScratch.size(); ++k)
+                        o.pending += raw(m_segmentScratch[k]);
+                }
+                const qsizetype shift = pending ? o.pending.size() : 0;
+                if (pending) {
+                    if (c.usePending)
+                        o.pending += c.pending;
+                    else
+                        o.pending += raw(c.segments.front()); // one verbatim run
+                }
+                for (TextSegment seg : c.segments) {
+                    seg.decodedBegin += shift;
+                    m_segmentScratch.push_back(seg);
+                }
+            }
+            Element &e = m_doc.elements[size_t(o.index)];
+            e.endTag = c.endTag;
+            e.span.end = c.endTag.end;
+            close(o);
+            stack.pop_back();
+        }
+        m_doc.diagnostics.append(part.diagnostics);
+        m_doc.parts.push_back(std::move(tail.doc));
+    }
+
     void readXml()
     {
         const QString &text = m_doc.text;
-        const bool threaded =
-            text.size() >= m_limits.pipelineThreshold && std::thread::hardware_concurrency() > 1;
-        detail::XmlTokenStream tokens(text, m_utf8, m_limits.maxEntityExpansion, threaded);
-        m_doc.elements.reserve(size_t(text.size() / 48 + 16));
+        std::unique_ptr<TailPart> tail = m_tail ? nullptr : startTail();
+        const bool threaded = !m_tail && !tail && text.size() >= m_limits.pipelineThreshold &&
+                              std::thread::hardware_concurrency() > 1;
+        const qsizetype begin = m_tail ? m_tail->split.charAt : 0;
+        detail::XmlTokenStream tokens(text, m_utf8, m_limits.maxEntityExpansion, threaded,
+                                      m_tail ? m_tail->split.shift : 0);
+        const qsizetype own = tail ? tail->ownSize : text.size() - begin;
+        const size_t expected = size_t(own / 48 + 16);
+        m_doc.elements.reserve(expected);
         m_offsets.reserve(m_doc.elements.capacity());
-        m_doc.attributeStore.reserve(size_t(text.size() / 48 + 16));
-        m_doc.childStore.reserve(size_t(text.size() / 48 + 16));
+        m_doc.attributeStore.reserve(expected);
+        m_doc.childStore.reserve(expected);
         std::vector<Open> stack;
-        qsizetype prevEnd = 0;
-        bool aborted = false;
+        qsizetype prevEnd = begin;
+        bool aborted = false, merged = false, sawDtd = false;
+        size_t skipped = 0; ///< second part: start tags of the elements open at the cut
+        if (m_tail)
+            for (size_t i = 0; i < m_tail->split.openTags.size(); ++i)
+                stack.push_back({-2 - int(i), 0, 0, {}, false});
         struct ExternalEntity
         {
             QString name, systemId;
@@ -190,6 +366,17 @@ private:
         Span encodingSpan;
         while (const detail::XmlToken *token = tokens.next()) {
             const qsizetype end = token->end;
+            if (m_tail) {
+                if (end <= begin) { // the open start tags in front of the second part
+                    skipped += token->type == QXmlStreamReader::StartElement;
+                    continue;
+                }
+                if (m_tail->cancel.load(std::memory_order_relaxed)) {
+                    aborted = true;
+                    tokens.stop();
+                    break;
+                }
+            }
             if (end < prevEnd || end > text.size()) {
                 // Cannot happen while reader and text agree on the encoding; never index
                 // the text with offsets they disagree on.
@@ -233,6 +420,22 @@ private:
             }
             case QXmlStreamReader::EndElement: {
                 if (stack.empty()) break;
+                if (Open &o = stack.back(); o.index < 0) { // open at the cut: for the first part
+                    const qsizetype lt = std::max<qsizetype>(0, text.lastIndexOf(u'<', end - 1));
+                    TailPart::Closed c;
+                    c.endTag = {lt, end};
+                    c.children.assign(m_childScratch.begin() + qsizetype(o.childBase),
+                                      m_childScratch.end());
+                    m_childScratch.resize(o.childBase);
+                    c.segments.assign(m_segmentScratch.begin() + qsizetype(o.segmentBase),
+                                      m_segmentScratch.end());
+                    m_segmentScratch.resize(o.segmentBase);
+                    c.pending = std::move(o.pending);
+                    c.usePending = o.usePending;
+                    m_tail->closed.push_back(std::move(c));
+                    stack.pop_back();
+                    break;
+                }
                 Element &e = m_doc.elements[size_t(stack.back().index)];
                 if (end == e.startTag.end && text.at(end - 2) == u'/') {
                     e.endTag = e.startTag; // <empty/>
@@ -290,10 +493,11 @@ private:
                 break;
             }
             case QXmlStreamReader::DTD: {
-                qsizetype begin = prevEnd;
-                while (begin < end && isXmlSpace(text[begin]))
-                    ++begin;
-                error({begin, end}, QStringLiteral("xml-dtd"),
+                sawDtd = true;
+                qsizetype from = prevEnd;
+                while (from < end && isXmlSpace(text[from]))
+                    ++from;
+                error({from, end}, QStringLiteral("xml-dtd"),
                       QStringLiteral("DOCTYPE declarations are not supported in MPML3D scripts: "
                                      "their entities would be expanded or lost without notice, "
                                      "and external ones are never fetched. Remove the "
@@ -318,9 +522,36 @@ private:
                 tokens.stop();
                 break;
             }
+            qsizetype cutAt = tail ? tail->cutAt.load(std::memory_order_acquire) : 0;
+            if (tail && cutAt == TailPart::kUnknown && end >= tail->cutFrom)
+                cutAt = tail->waitForScan();
+            if (tail && cutAt != TailPart::kUnknown && end >= cutAt) {
+                // The cut: take over the second part, or read on where the cut did not hold.
+                const bool cut = atCut(*token, *tail, stack, sawDtd);
+                if (!cut) tail->cancel = true;
+                tail->wait();
+                if (cut && tail->ok) {
+                    takeTail(*tail, stack);
+                    merged = true;
+                    tokens.stop();
+                    break;
+                }
+                tail.reset();
+            }
         }
-        // Where the reader stopped; what it found after an abort does not count.
-        const detail::XmlEnd xmlEnd = aborted ? detail::XmlEnd{} : tokens.end();
+        if (tail) { // this part ended before the cut
+            tail->cancel = true;
+            tail->wait();
+        }
+        if (m_tail) {
+            m_tail->ok = !aborted && tokens.end().hasError == false && stack.empty() &&
+                         skipped == m_tail->split.openTags.size() &&
+                         m_tail->closed.size() == skipped;
+            return; // the rest is the first part's business
+        }
+        // Where the reader stopped; what it found after an abort does not count, nor,
+        // once the second part is taken over, that this reader stopped at the cut.
+        const detail::XmlEnd xmlEnd = aborted || merged ? detail::XmlEnd{} : tokens.end();
         if (xmlEnd.hasError) reportXmlError(xmlEnd, stack);
         // Elements left open by an error keep what was read of them.
         while (!stack.empty()) {
@@ -693,6 +924,7 @@ private:
     const lang::Registry &m_registry;
     const ParseLimits &m_limits;
     QByteArrayView m_utf8;
+    TailPart *m_tail; ///< set when this builder builds the second part of a split text
     std::vector<int> m_childScratch;
     std::vector<TextSegment> m_segmentScratch;
     /// Per element, where its attributes, children and text runs start in the Document's
@@ -761,12 +993,6 @@ Parser::Parser(const lang::Registry &registry, ParseLimits limits)
 {
 }
 
-std::shared_ptr<const Document> Parser::parseText(const QString &text,
-                                                  const QString &fileName) const
-{
-    return build(text, fileName, {});
-}
-
 /// Whether QXmlStreamReader, given these bytes, reads them as UTF-8: no declaration of
 /// another encoding, and none of the NUL bytes by which it would guess UTF-16 or UTF-32.
 /// Short files are left to the text: the reader waits for a few bytes before it guesses,
@@ -793,6 +1019,19 @@ static bool readsAsUtf8(QByteArrayView bytes)
     const QByteArrayView name = declaration.sliced(at + 1, end - at - 1);
     return name.compare("UTF-8", Qt::CaseInsensitive) == 0 ||
            name.compare("UTF8", Qt::CaseInsensitive) == 0;
+}
+
+std::shared_ptr<const Document> Parser::parseText(const QString &text,
+                                                  const QString &fileName) const
+{
+    // A large text is read from UTF-8 in two parts, as a file would be. The reader makes
+    // the same UTF-8 of the text anyway, and reads it as UTF-8 whatever its declaration
+    // says; only a text that says UTF-8 (or nothing) is given the reader as UTF-8 bytes.
+    if (text.size() >= m_limits.splitThreshold && text.size() <= m_limits.maxBytes) {
+        const QByteArray utf8 = text.toUtf8();
+        if (readsAsUtf8(utf8)) return build(text, fileName, utf8);
+    }
+    return build(text, fileName, {});
 }
 
 std::shared_ptr<const Document> Parser::build(const QString &text, const QString &fileName,

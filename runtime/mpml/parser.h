@@ -15,6 +15,11 @@ struct ParseLimits
     /// From this many characters on, the XML reader runs on a thread of its own, ahead of
     /// the document builder (on a machine with more than one core).
     qsizetype pipelineThreshold = 64 * 1024;
+    /// From this many bytes on, a UTF-8 script is cut in two at a tag (near `splitAt`, a
+    /// fraction of its size), and each part is read and built on a core of its own; where
+    /// the cut does not hold (broken XML, a DOCTYPE), the first part's reader reads on.
+    qsizetype splitThreshold = 64 * 1024;
+    double splitAt = 0.47;
 };
 
 /// Parses MPML3D source text into a Document: XML well-formedness (QXmlStreamReader),

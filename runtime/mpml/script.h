@@ -31,6 +31,7 @@ struct Span
     constexpr Span() = default;
     constexpr Span(qsizetype b, qsizetype e) : begin(int32_t(b)), end(int32_t(e)) {}
     bool isValid() const { return begin >= 0; }
+    friend constexpr bool operator==(Span, Span) = default;
 };
 
 struct Value

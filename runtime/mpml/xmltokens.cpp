@@ -1,6 +1,7 @@
 #include "xmltokens_p.h"
 
 #include <algorithm>
+#include <cstring>
 #include <functional>
 #include <system_error>
 
@@ -25,11 +26,11 @@ QXmlStreamReader *makeReader(const QString &text, QByteArrayView utf8, int entit
 }
 
 /// Copies what the builder needs of the reader's current token; strings go to `strings`.
-void takeToken(const QXmlStreamReader &r, qsizetype prevEnd, XmlToken &t,
+void takeToken(const QXmlStreamReader &r, qsizetype shift, qsizetype prevEnd, XmlToken &t,
                std::vector<QString> &strings)
 {
     t.type = r.tokenType();
-    t.end = int32_t(r.characterOffset());
+    t.end = int32_t(r.characterOffset() + shift);
     t.string = -1;
     auto keep = [&](QString s) {
         if (t.string < 0) t.string = int32_t(strings.size());
@@ -128,21 +129,22 @@ private:
     bool m_busy = false;
 };
 
-XmlEnd endOf(const QXmlStreamReader &r)
+XmlEnd endOf(const QXmlStreamReader &r, qsizetype shift)
 {
     XmlEnd e;
     e.hasError = r.hasError();
     e.error = r.error();
     e.errorString = r.errorString();
-    e.offset = qsizetype(r.characterOffset());
+    e.offset = qsizetype(r.characterOffset()) + shift;
     return e;
 }
 
 } // namespace
 
 XmlTokenStream::XmlTokenStream(const QString &text, QByteArrayView utf8, int entityExpansionLimit,
-                               bool threaded)
-    : m_text(text), m_utf8(utf8), m_entityExpansionLimit(entityExpansionLimit), m_threaded(threaded)
+                               bool threaded, qsizetype shift)
+    : m_text(text), m_utf8(utf8), m_entityExpansionLimit(entityExpansionLimit), m_shift(shift),
+      m_threaded(threaded), m_prevEnd(shift)
 {
     if (m_threaded && !ReaderThread::tryRun([this] { produce(); })) {
         try {
@@ -180,13 +182,13 @@ const XmlToken *XmlTokenStream::next()
     if (m_finished) return nullptr;
     if (!m_threaded) {
         if (m_reader->atEnd()) {
-            m_end = endOf(*m_reader);
+            m_end = endOf(*m_reader, m_shift);
             m_finished = true;
             return nullptr;
         }
         m_reader->readNext();
         m_strings.clear();
-        takeToken(*m_reader, m_prevEnd, m_token, m_strings);
+        takeToken(*m_reader, m_shift, m_prevEnd, m_token, m_strings);
         m_prevEnd = m_token.end;
         return &m_token;
     }
@@ -211,7 +213,7 @@ const XmlToken *XmlTokenStream::next()
 void XmlTokenStream::produce()
 {
     std::unique_ptr<QXmlStreamReader> r(makeReader(m_text, m_utf8, m_entityExpansionLimit));
-    qsizetype prevEnd = 0;
+    qsizetype prevEnd = m_shift;
     Chunk chunk;
     size_t chunkTokens = kFirstChunkTokens;
     chunk.tokens.resize(chunkTokens);
@@ -241,12 +243,12 @@ void XmlTokenStream::produce()
     };
     while (!r->atEnd() && !m_stop) {
         r->readNext();
-        takeToken(*r, prevEnd, chunk.tokens[filled], chunk.strings);
+        takeToken(*r, m_shift, prevEnd, chunk.tokens[filled], chunk.strings);
         prevEnd = chunk.tokens[filled].end;
         if (++filled == chunkTokens) publish();
     }
     if (filled > 0 && !m_stop) publish();
-    const XmlEnd end = endOf(*r);
+    const XmlEnd end = endOf(*r, m_shift);
     r.reset();
     chunk = {};
     // The last touch of the stream: its owner may destroy it once m_done is seen.
@@ -254,6 +256,105 @@ void XmlTokenStream::produce()
     m_end = end;
     m_done = true;
     m_ready.notify_all();
+}
+
+bool runElsewhere(std::function<void()> job)
+{
+    if (ReaderThread::tryRun(job)) return true;
+    try {
+        std::thread(std::move(job)).detach();
+        return true;
+    } catch (const std::system_error &) {
+        return false;
+    }
+}
+
+std::optional<XmlSplit> findSplit(QByteArrayView utf8, qsizetype target)
+{
+    const char *const b = utf8.data();
+    const qsizetype n = utf8.size();
+    auto find = [&](QByteArrayView what, qsizetype from) { return utf8.indexOf(what, from); };
+    auto findChar = [&](char c, qsizetype from) -> qsizetype {
+        if (from >= n) return -1;
+        const void *p = std::memchr(b + from, c, size_t(n - from));
+        return p ? static_cast<const char *>(p) - b : -1;
+    };
+    struct Tag
+    {
+        qsizetype begin, end;
+    };
+    std::vector<Tag> open;
+    qsizetype i = 0;
+    for (;;) {
+        const qsizetype lt = findChar('<', i);
+        if (lt < 0 || lt + 1 >= n) return std::nullopt;
+        const char c = b[lt + 1];
+        if (c == '!') {
+            const QByteArrayView rest = utf8.sliced(lt);
+            qsizetype close = -1;
+            if (rest.startsWith("<!--"))
+                close = find("-->", lt + 4) + 3;
+            else if (rest.startsWith("<![CDATA["))
+                close = find("]]>", lt + 9) + 3;
+            else
+                return std::nullopt; // a DOCTYPE, or markup the reader will reject
+            if (close < 3) return std::nullopt;
+            i = close;
+            continue;
+        }
+        if (c == '?') {
+            const qsizetype close = find("?>", lt + 2);
+            if (close < 0) return std::nullopt;
+            i = close + 2;
+            continue;
+        }
+        if (c == '/') {
+            const qsizetype gt = findChar('>', lt);
+            if (gt < 0 || open.empty()) return std::nullopt;
+            open.pop_back();
+            i = gt + 1;
+        } else {
+            qsizetype j = lt + 1;
+            while (j < n && b[j] != '>') {
+                if (b[j] == '"' || b[j] == '\'') {
+                    j = findChar(b[j], j + 1);
+                    if (j < 0) return std::nullopt;
+                }
+                ++j;
+            }
+            if (j >= n) return std::nullopt;
+            i = j + 1;
+            if (b[j - 1] == '/') continue; // <empty/>: nothing stays open
+            open.push_back({lt, i});
+        }
+        if (i >= target && !open.empty()) break;
+    }
+    // Byte positions to text indices: one UTF-16 unit per byte that starts a character,
+    // two for a character beyond the BMP.
+    qsizetype units = 0, at = 0;
+    auto unitsTo = [&](qsizetype to) {
+        for (; at < to; ++at) {
+            const auto byte = uchar(b[at]);
+            units += ((byte & 0xC0) != 0x80) + (byte >= 0xF0);
+        }
+        return units;
+    };
+    XmlSplit split;
+    split.byteAt = i;
+    qsizetype prefixBytes = 0, prefixChars = 0;
+    for (const Tag &t : open) {
+        const qsizetype begin = unitsTo(t.begin), end = unitsTo(t.end);
+        split.openTags.push_back({begin, end});
+        prefixBytes += t.end - t.begin;
+        prefixChars += end - begin;
+    }
+    split.charAt = unitsTo(i);
+    split.shift = split.charAt - prefixChars;
+    split.input.reserve(prefixBytes + n - i);
+    for (const Tag &t : open)
+        split.input.append(b + t.begin, t.end - t.begin);
+    split.input.append(b + i, n - i);
+    return split;
 }
 
 } // namespace mpml3d::detail

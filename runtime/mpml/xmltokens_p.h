@@ -5,6 +5,8 @@
 // larger half of parsing; with the builder beside it, a large script is read in about
 // the time the reader alone takes.
 
+#include "script.h"
+
 #include <QString>
 #include <QStringList>
 #include <QXmlStreamReader>
@@ -12,7 +14,9 @@
 #include <atomic>
 #include <condition_variable>
 #include <deque>
+#include <functional>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -52,9 +56,10 @@ class XmlTokenStream
 {
 public:
     /// `text` (and `utf8`) must outlive the stream. `utf8`, when not empty, is what the
-    /// reader reads: the text's UTF-8 source, which it then need not make again.
+    /// reader reads: the text's UTF-8 source, which it then need not make again. `shift`
+    /// is added to the reader's offsets (XmlSplit::shift, for the second part of a text).
     XmlTokenStream(const QString &text, QByteArrayView utf8, int entityExpansionLimit,
-                   bool threaded);
+                   bool threaded, qsizetype shift = 0);
     ~XmlTokenStream();
     XmlTokenStream(const XmlTokenStream &) = delete;
     XmlTokenStream &operator=(const XmlTokenStream &) = delete;
@@ -83,6 +88,7 @@ private:
     const QString &m_text;
     const QByteArrayView m_utf8;
     const int m_entityExpansionLimit;
+    const qsizetype m_shift;
     bool m_threaded;
 
     // Read on the calling thread.
@@ -106,5 +112,31 @@ private:
     XmlEnd m_end;
     bool m_finished = false;
 };
+
+/// Where a UTF-8 script may be cut in two, so that each part is read and built on a core
+/// of its own: right after the '>' of a start tag or an end tag, inside the root element.
+/// A quick scan for tags (it knows comments, CDATA sections, processing instructions and
+/// quoted attribute values) finds it; the scan only guesses, and the reader of the first
+/// part confirms the guess (the same elements open, a tag ending right there) before the
+/// second part counts.
+struct XmlSplit
+{
+    qsizetype byteAt = 0; ///< the second part starts at this byte of the UTF-8 source
+    qsizetype charAt = 0; ///< ... which is this index of the text
+    /// The start tags of the elements open there, outermost first (text indices).
+    std::vector<script::Span> openTags;
+    /// What the second part's reader reads: those start tags, then the rest of the file.
+    QByteArray input;
+    /// Added to that reader's offsets, they are indices of the text.
+    qsizetype shift = 0;
+};
+
+/// The first place from byte `target` on where `utf8` may be cut, or none (no such place,
+/// or a DOCTYPE, whose declarations could change how the rest reads).
+std::optional<XmlSplit> findSplit(QByteArrayView utf8, qsizetype target);
+
+/// Runs `job` on another thread: the process's reader thread when it is free, else a
+/// thread of its own. False when no thread could be had.
+bool runElsewhere(std::function<void()> job);
 
 } // namespace mpml3d::detail

@@ -2,8 +2,8 @@
 // QXmlStreamReader alone on the same text (the floor any QXmlStreamReader-based parser
 // stands on). Target: >= 40 MB/s and linear in size.
 //
-// From 64 K characters on the parser runs the XML reader on a second thread, ahead of the
-// document builder, so these figures are wall-clock time (UseRealTime); the CPU column
+// From 64 KB on the parser cuts a script in two at a tag and reads and builds each part on
+// a core of its own, so these figures are wall-clock time (UseRealTime); the CPU column
 // shows the calling thread only. The *OneThread variants keep everything on one thread.
 #include "mpml/parser.h"
 #include "mpml/script.h"
@@ -81,7 +81,10 @@ const QByteArray &script(qsizetype bytes)
 ParseLimits limitsFor(bool oneThread)
 {
     ParseLimits limits;
-    if (oneThread) limits.pipelineThreshold = std::numeric_limits<qsizetype>::max();
+    if (oneThread) {
+        limits.pipelineThreshold = std::numeric_limits<qsizetype>::max();
+        limits.splitThreshold = std::numeric_limits<qsizetype>::max();
+    }
     return limits;
 }
 

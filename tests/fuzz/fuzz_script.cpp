@@ -1,6 +1,7 @@
 // libFuzzer target: any bytes through the parser and the validator must give diagnostics
 // (never a crash, a leak, a hang or undefined behaviour), and every range must lie inside
-// the text.
+// the text. Read in two parts (cut at a tag, one part per core), the bytes must give the
+// same elements and the same diagnostics as read in one piece.
 #include "mpml/diagnostic.h"
 #include "mpml/parser.h"
 #include "mpml/validator.h"
@@ -33,6 +34,23 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             for (const TextEdit &e : d.fix->edits)
                 checkRange(*doc, e.range, textBytes);
     }
-    (void)formatDiagnosticsText(QStringLiteral("fuzz.mpml3d"), diagnostics);
+    const QString text = formatDiagnosticsText(QStringLiteral("fuzz.mpml3d"), diagnostics);
+
+    ParseLimits limits;
+    limits.splitThreshold = 0;
+    limits.splitAt = double(size % 7 + 1) / 8; // cuts from an eighth to seven eighths in
+    const auto cut =
+        Parser(lang::Registry::builtin(), limits).parse(bytes, QStringLiteral("fuzz.mpml3d"));
+    if (cut->elements.size() != doc->elements.size() || cut->wellFormed != doc->wellFormed)
+        std::abort();
+    for (size_t i = 0; i < doc->elements.size(); ++i) {
+        const Element &a = doc->elements[i], &b = cut->elements[i];
+        if (a.parent != b.parent || a.span != b.span || a.startTag != b.startTag ||
+            a.endTag != b.endTag || a.text != b.text || a.children.size() != b.children.size() ||
+            a.attributes.size() != b.attributes.size() || !a.command != !b.command)
+            std::abort();
+    }
+    if (formatDiagnosticsText(QStringLiteral("fuzz.mpml3d"), Validator().validate(*cut)) != text)
+        std::abort();
     return 0;
 }

@@ -1,7 +1,9 @@
-// Large scripts are read with the XML reader on a thread of its own, ahead of the document
-// builder. An author must get the very same document and diagnostics either way: every
-// range, every decoded text, every parsed command, every message. These tests parse each
-// input both ways and compare everything the document holds.
+// Large scripts are read on two cores: cut in two at a tag, each part read and built on a
+// core of its own (or, where they cannot be cut, with the XML reader on a thread of its
+// own, ahead of the document builder). An author must get the very same document and
+// diagnostics every way: every range, every decoded text, every parsed command, every
+// message. These tests parse each input every way and compare everything the document
+// holds.
 #include "mpml/parser.h"
 #include "mpml/validator.h"
 
@@ -82,11 +84,33 @@ QString dump(const Document &doc)
     return out;
 }
 
-std::shared_ptr<const Document> parse(const QByteArray &bytes, bool pipelined)
+enum class Mode {
+    Inline,    ///< one thread
+    Pipelined, ///< the reader on a thread of its own
+    Split,     ///< cut in two, each part on a thread
+};
+
+std::shared_ptr<const Document> parse(const QByteArray &bytes, Mode mode, double splitAt = 0.47)
 {
     ParseLimits limits;
-    limits.pipelineThreshold = pipelined ? 0 : std::numeric_limits<qsizetype>::max();
+    constexpr qsizetype never = std::numeric_limits<qsizetype>::max();
+    limits.pipelineThreshold = mode == Mode::Pipelined ? 0 : never;
+    limits.splitThreshold = mode == Mode::Split ? 0 : never;
+    limits.splitAt = splitAt;
     return Parser(lang::Registry::builtin(), limits).parse(bytes, QStringLiteral("p.mpml3d"));
+}
+
+/// Fails with the first difference of two dumps rather than megabytes of them.
+void compareDumps(const QString &a, const QString &b, const char *what)
+{
+    if (a == b) return;
+    qsizetype i = 0;
+    while (i < a.size() && i < b.size() && a[i] == b[i])
+        ++i;
+    QFAIL(qPrintable(QStringLiteral("documents differ at %1:\ninline: %2\n%3: %4")
+                         .arg(i)
+                         .arg(a.mid(std::max<qsizetype>(0, i - 80), 200), QLatin1String(what),
+                              b.mid(std::max<qsizetype>(0, i - 80), 200))));
 }
 
 /// A presentation of about `bytes` bytes with a bit of everything the reader reports:
@@ -138,6 +162,8 @@ private Q_SLOTS:
     void bytesAndTextAgree_data() { sameDocument_data(); }
     void bytesAndTextAgree();
     void sameDiagnosticsAfterValidation();
+    void cutAnywhere_data();
+    void cutAnywhere();
 };
 
 void TestPipeline::sameDocument_data()
@@ -206,19 +232,16 @@ void TestPipeline::sameDocument()
 {
     QFETCH(QByteArray, bytes);
     QFETCH(QString, code);
-    const auto inlineDoc = parse(bytes, false);
-    const auto pipelined = parse(bytes, true);
-    const QString a = dump(*inlineDoc), b = dump(*pipelined);
-    if (a != b) {
-        // Point at the first difference rather than printing megabytes.
-        qsizetype i = 0;
-        while (i < a.size() && i < b.size() && a[i] == b[i])
-            ++i;
-        QFAIL(qPrintable(QStringLiteral("documents differ at %1:\ninline:    %2\npipelined: %3")
-                             .arg(i)
-                             .arg(a.mid(std::max<qsizetype>(0, i - 80), 200),
-                                  b.mid(std::max<qsizetype>(0, i - 80), 200))));
-    }
+    const auto inlineDoc = parse(bytes, Mode::Inline);
+    const QString a = dump(*inlineDoc);
+    compareDumps(a, dump(*parse(bytes, Mode::Pipelined)), "pipelined");
+    const auto split = parse(bytes, Mode::Split);
+    compareDumps(a, dump(*split), "split");
+    // Large well-formed inputs are cut (broken ones may be, where the cut comes first),
+    // unless a DOCTYPE or the declaration of another encoding keeps them in one piece.
+    const bool keptWhole = code == u"xml-entity" || code == u"encoding";
+    if (inlineDoc->wellFormed && bytes.size() > 100000)
+        QCOMPARE(split->parts.size(), size_t(keptWhole ? 0 : 1));
     // The inputs do what they are meant to: hold elements, and break where they should.
     if (bytes.size() > 1000) QVERIFY(inlineDoc->elements.size() > 10);
     if (!code.isEmpty())
@@ -233,7 +256,7 @@ void TestPipeline::bytesAndTextAgree()
 {
     // parse() hands the reader the file's UTF-8 bytes, parseText() the decoded text.
     QFETCH(QByteArray, bytes);
-    const auto fromBytes = parse(bytes, true);
+    const auto fromBytes = parse(bytes, Mode::Split);
     QByteArrayView body(bytes);
     if (body.startsWith("\xEF\xBB\xBF")) body = body.sliced(3);
     const auto fromText = Parser().parseText(QString::fromUtf8(body), QStringLiteral("p.mpml3d"));
@@ -245,8 +268,8 @@ void TestPipeline::sameDiagnosticsAfterValidation()
     // The generated script holds errors of several kinds; validation sees the same
     // document either way, so it says the same.
     const QByteArray bytes = generate(400 * 1000, false);
-    const auto a = parse(bytes, false);
-    const auto b = parse(bytes, true);
+    const auto a = parse(bytes, Mode::Inline);
+    const auto b = parse(bytes, Mode::Split);
     const Diagnostics da = Validator().validate(*a), db = Validator().validate(*b);
     QVERIFY(da.size() > 100);
     QCOMPARE(formatDiagnosticsText(QStringLiteral("p"), db),
@@ -257,6 +280,74 @@ void TestPipeline::sameDiagnosticsAfterValidation()
     for (const char *expected :
          {"unknown-element", "unknown-attribute", "typographic-quote", "syntax", "wrong-arguments"})
         QVERIFY2(codes.contains(QLatin1String(expected)), qPrintable(codes.join(u' ')));
+}
+
+void TestPipeline::cutAnywhere_data()
+{
+    QTest::addColumn<QByteArray>("bytes");
+    QTest::addColumn<bool>("cuts"); ///< whether some cut must hold
+    const QDir cases(sourcePath(QStringLiteral("tests/mpml/cases")));
+    for (const QString &dir : cases.entryList(QDir::Dirs | QDir::NoDotAndDotDot, QDir::Name)) {
+        QFile f(cases.filePath(dir + QStringLiteral("/script.mpml3d")));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QTest::newRow(qPrintable(dir)) << f.readAll() << false;
+    }
+    const QDir examples(sourcePath(QStringLiteral("examples")));
+    for (const QString &name : examples.entryList({QStringLiteral("*.mpml3d")}, QDir::Files)) {
+        QFile f(examples.filePath(name));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QTest::newRow(qPrintable(name)) << f.readAll() << true;
+    }
+    // What the scan for a cut must see through: tags inside comments, CDATA sections,
+    // processing instructions and attribute values; empty elements; text with entities
+    // and line ends on both sides of a cut; namespaces declared outside it.
+    const QByteArray tricky =
+        "<?xml version=\"1.0\"?>\r\n<!-- <Body> --><MPML3D version=\"1.0\" xmlns:x=\"urn:x\">\r\n"
+        "<Head><Title>A &amp; <![CDATA[<b>]]> B\r\nC</Title><Entities>"
+        "<Entity type=\"human\" name=\"yuki\"><Property name=\"p\" x:q='a>b/'>v</Property>"
+        "</Entity><Entity type=\"user\" name=\"user\"/></Entities></Head>\n"
+        "<Body startImmediately=\"t\"><?pi <Task>?><Task name=\"t\"><Sequential>"
+        "<Action name=\"q\"> yuki.speak(\"caf\xc3\xa9 \xf0\x9f\x98\x80 &lt;x&gt;\") </Action>"
+        "text &#233; <!-- > --> more<Action startOn=\"q[1].end\"> yuki.gaze(user) </Action>"
+        "<x:Unknown a=\"&quot;>\"/></Sequential></Task></Body>\n</MPML3D>\n<!-- after -->\n";
+    QTest::newRow("tricky") << tricky << true;
+    QByteArray broken = tricky;
+    broken.replace("</Sequential>", "</Sequentiel>");
+    QTest::newRow("mismatched") << broken << false;
+    QTest::newRow("truncated") << tricky.left(tricky.size() - 40) << false;
+    QTest::newRow("undeclared prefix") << QByteArray(tricky).replace("xmlns:x", "xmlns:y") << false;
+}
+
+void TestPipeline::cutAnywhere()
+{
+    // Cut at every tag (the first place from each byte on where a cut may be): the
+    // document is the same as read in one piece, whether the cut holds or not.
+    QFETCH(QByteArray, bytes);
+    QFETCH(bool, cuts);
+    const QString whole = dump(*parse(bytes, Mode::Inline));
+    int held = 0;
+    qsizetype previous = -1;
+    for (qsizetype at = 0; at < bytes.size(); ++at) {
+        if (bytes[at] != '>') continue;
+        // Cut right after this '>': ask for the byte just before it, so that rounding
+        // the fraction cannot land on the next one.
+        const double fraction = (double(at) + 0.5) / double(bytes.size());
+        const auto doc = parse(bytes, Mode::Split, fraction);
+        held += int(doc->parts.size());
+        const QString d = dump(*doc);
+        if (d != whole) {
+            qWarning("cut near byte %lld", qlonglong(at));
+            compareDumps(whole, d, "cut");
+            return;
+        }
+        previous = at;
+    }
+    QVERIFY(previous > 0);
+    // The cuts must hold where they can: in every well-formed file the reader is given
+    // as bytes (64 and more), and at many of the tags of the larger ones.
+    const auto doc = parse(bytes, Mode::Inline);
+    if (doc->wellFormed && bytes.size() >= 64 && !bytes.contains("<!DOCTYPE")) QVERIFY(held > 0);
+    if (cuts) QVERIFY2(held > 10, qPrintable(QString::number(held)));
 }
 
 QTEST_GUILESS_MAIN(TestPipeline)
