@@ -12,13 +12,16 @@ struct ParseLimits
     qsizetype maxBytes = 64 * 1024 * 1024; ///< larger files are refused
     int maxDepth = 256;                    ///< element nesting
     int maxEntityExpansion = 4096;         ///< characters one entity may expand to
-    /// From this many characters on, the XML reader runs on a thread of its own, ahead of
-    /// the document builder (on a machine with more than one core).
+    /// From this many characters on, a text that is not cut in two (below) is read with the
+    /// XML reader on a thread of its own, ahead of the document builder (on a machine with
+    /// more than one core).
     qsizetype pipelineThreshold = 64 * 1024;
     /// From this many bytes on, a UTF-8 script is cut in two at a tag (near `splitAt`, a
     /// fraction of its size), and each part is read and built on a core of its own; where
     /// the cut does not hold (broken XML, a DOCTYPE), the first part's reader reads on.
     qsizetype splitThreshold = 64 * 1024;
+    /// The first part is a little smaller: its core also decodes the text before and
+    /// takes the second part over after.
     double splitAt = 0.47;
 };
 
