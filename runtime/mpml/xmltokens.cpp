@@ -1,5 +1,7 @@
 #include "xmltokens_p.h"
 
+#include <QBuffer>
+
 #include <algorithm>
 #include <cstring>
 #include <functional>
@@ -15,15 +17,34 @@ constexpr size_t kFirstChunkTokens = 64;
 constexpr size_t kChunkTokens = 512;
 constexpr size_t kMaxQueued = 128; ///< chunks the reader may run ahead
 
-QXmlStreamReader *makeReader(const QString &text, QByteArrayView utf8, int entityExpansionLimit)
+} // namespace
+
+/// The XML reader and what it reads. UTF-8 bytes are read through a QBuffer: the reader
+/// then decodes them 8 KB at a time as it goes, rather than all of them before the first
+/// token (which costs time and memory, most of it for nothing when only the first part of
+/// a cut text is read).
+struct XmlReader
 {
-    auto *r = utf8.isEmpty() ? new QXmlStreamReader(text)
-                             : new QXmlStreamReader(QByteArray::fromRawData(
-                                   utf8.data(), utf8.size())); // no copy: `utf8` outlives it
-    r->setNamespaceProcessing(true);
-    r->setEntityExpansionLimit(entityExpansionLimit);
-    return r;
-}
+    XmlReader(const QString &text, QByteArrayView utf8, int entityExpansionLimit)
+        : raw(QByteArray::fromRawData(utf8.data(), utf8.size())) // no copy: `utf8` outlives it
+    {
+        if (utf8.isEmpty()) {
+            xml.addData(text);
+        } else {
+            buffer.setBuffer(&raw);
+            buffer.open(QIODevice::ReadOnly);
+            xml.setDevice(&buffer);
+        }
+        xml.setNamespaceProcessing(true);
+        xml.setEntityExpansionLimit(entityExpansionLimit);
+    }
+
+    QByteArray raw;
+    QBuffer buffer;
+    QXmlStreamReader xml;
+};
+
+namespace {
 
 /// Copies what the builder needs of the reader's current token; strings go to `strings`.
 void takeToken(const QXmlStreamReader &r, qsizetype shift, qsizetype prevEnd, XmlToken &t,
@@ -153,7 +174,7 @@ XmlTokenStream::XmlTokenStream(const QString &text, QByteArrayView utf8, int ent
             m_threaded = false; // no thread to be had: read on this one
         }
     }
-    if (!m_threaded) m_reader.reset(makeReader(m_text, m_utf8, m_entityExpansionLimit));
+    if (!m_threaded) m_reader = std::make_unique<XmlReader>(m_text, m_utf8, m_entityExpansionLimit);
 }
 
 XmlTokenStream::~XmlTokenStream()
@@ -181,14 +202,15 @@ const XmlToken *XmlTokenStream::next()
 {
     if (m_finished) return nullptr;
     if (!m_threaded) {
-        if (m_reader->atEnd()) {
-            m_end = endOf(*m_reader, m_shift);
+        QXmlStreamReader &r = m_reader->xml;
+        if (r.atEnd()) {
+            m_end = endOf(r, m_shift);
             m_finished = true;
             return nullptr;
         }
-        m_reader->readNext();
+        r.readNext();
         m_strings.clear();
-        takeToken(*m_reader, m_shift, m_prevEnd, m_token, m_strings);
+        takeToken(r, m_shift, m_prevEnd, m_token, m_strings);
         m_prevEnd = m_token.end;
         return &m_token;
     }
@@ -212,7 +234,8 @@ const XmlToken *XmlTokenStream::next()
 
 void XmlTokenStream::produce()
 {
-    std::unique_ptr<QXmlStreamReader> r(makeReader(m_text, m_utf8, m_entityExpansionLimit));
+    auto reader = std::make_unique<XmlReader>(m_text, m_utf8, m_entityExpansionLimit);
+    QXmlStreamReader *r = &reader->xml;
     qsizetype prevEnd = m_shift;
     Chunk chunk;
     size_t chunkTokens = kFirstChunkTokens;
@@ -249,7 +272,7 @@ void XmlTokenStream::produce()
     }
     if (filled > 0 && !m_stop) publish();
     const XmlEnd end = endOf(*r, m_shift);
-    r.reset();
+    reader.reset();
     chunk = {};
     // The last touch of the stream: its owner may destroy it once m_done is seen.
     std::lock_guard lock(m_mutex);

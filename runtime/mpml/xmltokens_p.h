@@ -50,6 +50,8 @@ struct XmlEnd
     qsizetype offset = 0;
 };
 
+struct XmlReader;
+
 /// The tokens of a text, read in order: on the calling thread, or on a thread of its own
 /// that keeps a few thousand tokens ahead. Either way the tokens are the same.
 class XmlTokenStream
@@ -92,7 +94,7 @@ private:
     bool m_threaded;
 
     // Read on the calling thread.
-    std::unique_ptr<QXmlStreamReader> m_reader;
+    std::unique_ptr<XmlReader> m_reader;
     qsizetype m_prevEnd = 0;
     XmlToken m_token;
     std::vector<QString> m_strings;
