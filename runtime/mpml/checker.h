@@ -321,7 +321,10 @@ private:
 
     // ---- references, commands, perceptions ---------------------------------------------
 
-    void checkReferences();
+    /// References, commands, perceptions and conditions of the elements [from, to).
+    void checkReferences(size_t from, size_t to);
+    /// Of all elements: in a large document, half of them on another core.
+    void checkAllReferences();
 
     void checkTaskNames(const QList<std::pair<QStringView, Span>> &names);
 

@@ -1,11 +1,45 @@
 // The validator's checks of references, commands, perceptions and conditions.
 #include "checker.h"
+#include "worker_p.h"
+
+#include <thread>
 
 namespace mpml3d::detail {
 
-void Checker::checkReferences()
+void Checker::checkAllReferences()
 {
-    for (size_t i = 0; i < m_doc.elements.size(); ++i) {
+    const size_t n = m_doc.elements.size();
+    if (n < m_options.parallelThreshold || std::thread::hardware_concurrency() < 2) {
+        checkReferences(0, n);
+        return;
+    }
+    // The second half on a copy of this checker (what the walk collected is only read
+    // from here on); its findings follow the first half's, as they would one after the
+    // other.
+    const size_t mid = n / 2;
+    Checker second(*this);
+    second.m_diags.clear();
+    second.m_startLinks.clear();
+    Signal done;
+    if (!runElsewhere([&second, &done, mid, n] {
+            second.checkReferences(mid, n);
+            done.raise();
+        })) {
+        checkReferences(0, n);
+        return;
+    }
+    checkReferences(0, mid);
+    done.wait();
+    m_diags.append(second.m_diags);
+    m_startLinks.insert(m_startLinks.end(), second.m_startLinks.begin(), second.m_startLinks.end());
+    // The flags it set (InstantLeaf) are of its own elements.
+    std::copy(second.m_flags.begin() + qsizetype(mid), second.m_flags.end(),
+              m_flags.begin() + qsizetype(mid));
+}
+
+void Checker::checkReferences(size_t from, size_t to)
+{
+    for (size_t i = from; i < to; ++i) {
         const Element &e = m_doc.elements[i];
         if (!e.spec) continue;
         for (const Attribute &a : e.attributes) {

@@ -1,5 +1,6 @@
 #include "parser.h"
 
+#include "worker_p.h"
 #include "xmltokens_p.h"
 
 #include <QFile>

@@ -15,7 +15,7 @@ Diagnostics Checker::run()
     m_diags = m_doc.diagnostics;
     if (m_doc.elements.empty()) return m_diags;
     checkStructure();
-    checkReferences();
+    checkAllReferences();
     checkCycles();
     sortDiagnostics(m_diags);
     return m_diags;

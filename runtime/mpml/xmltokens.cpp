@@ -1,3 +1,4 @@
+#include "worker_p.h"
 #include "xmltokens_p.h"
 
 #include <QBuffer>

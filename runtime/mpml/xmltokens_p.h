@@ -137,8 +137,4 @@ struct XmlSplit
 /// or a DOCTYPE, whose declarations could change how the rest reads).
 std::optional<XmlSplit> findSplit(QByteArrayView utf8, qsizetype target);
 
-/// Runs `job` on another thread: the process's reader thread when it is free, else a
-/// thread of its own. False when no thread could be had.
-bool runElsewhere(std::function<void()> job);
-
 } // namespace mpml3d::detail

@@ -3,8 +3,10 @@
 // stands on). Target: >= 40 MB/s and linear in size.
 //
 // From 64 KB on the parser cuts a script in two at a tag and reads and builds each part on
-// a core of its own, so these figures are wall-clock time (UseRealTime); the CPU column
-// shows the calling thread only. The *OneThread variants keep everything on one thread.
+// a core of its own, and the validator checks the references of half the elements of a
+// large document on the second core, so these figures are wall-clock time (UseRealTime);
+// the CPU column shows the calling thread only. The *OneThread variants keep parsing on
+// one thread.
 #include "mpml/parser.h"
 #include "mpml/script.h"
 #include "mpml/validator.h"
@@ -215,7 +217,7 @@ BENCHMARK(BM_ParseValidate)->Apply(sizes)->UseRealTime()->Name("ParseValidate");
 BENCHMARK(BM_ParseValidateOneThread)->Apply(sizes)->UseRealTime()->Name("ParseValidateOneThread");
 BENCHMARK(BM_ParseOnly)->Apply(sizes)->UseRealTime()->Name("ParseOnly");
 BENCHMARK(BM_ParseOnlyOneThread)->Apply(sizes)->UseRealTime()->Name("ParseOnlyOneThread");
-BENCHMARK(BM_ValidateOnly)->Apply(sizes)->Name("ValidateOnly");
+BENCHMARK(BM_ValidateOnly)->Apply(sizes)->UseRealTime()->Name("ValidateOnly");
 BENCHMARK(BM_QXmlStreamReaderAlone)->Apply(sizes)->Name("QXmlStreamReaderAlone");
 
 BENCHMARK(BM_QXmlStreamReaderOnString)

@@ -161,6 +161,8 @@ private Q_SLOTS:
     void sameDocument();
     void bytesAndTextAgree_data() { sameDocument_data(); }
     void bytesAndTextAgree();
+    void validationOnTwoCores_data() { sameDocument_data(); }
+    void validationOnTwoCores();
     void sameDiagnosticsAfterValidation();
     void cutAnywhere_data();
     void cutAnywhere();
@@ -252,6 +254,18 @@ void TestPipeline::sameDocument()
                 formatDiagnosticsText(QStringLiteral("p"), inlineDoc->diagnostics).left(2000)));
 }
 
+void TestPipeline::validationOnTwoCores()
+{
+    // Every case and example (small: forced), checked on one core and on two.
+    QFETCH(QByteArray, bytes);
+    const auto doc = parse(bytes, Mode::Inline);
+    ValidatorOptions oneCore, twoCores;
+    oneCore.parallelThreshold = std::numeric_limits<size_t>::max();
+    twoCores.parallelThreshold = 0;
+    QCOMPARE(formatDiagnosticsText(QStringLiteral("p"), Validator().validate(*doc, twoCores)),
+             formatDiagnosticsText(QStringLiteral("p"), Validator().validate(*doc, oneCore)));
+}
+
 void TestPipeline::bytesAndTextAgree()
 {
     // parse() hands the reader the file's UTF-8 bytes, parseText() the decoded text.
@@ -274,6 +288,15 @@ void TestPipeline::sameDiagnosticsAfterValidation()
     QVERIFY(da.size() > 100);
     QCOMPARE(formatDiagnosticsText(QStringLiteral("p"), db),
              formatDiagnosticsText(QStringLiteral("p"), da));
+    // Checked on one core or on two (half the references each), the same again.
+    ValidatorOptions oneCore, twoCores;
+    oneCore.parallelThreshold = std::numeric_limits<size_t>::max();
+    twoCores.parallelThreshold = 0;
+    const QString serial =
+        formatDiagnosticsText(QStringLiteral("p"), Validator().validate(*a, oneCore));
+    QCOMPARE(formatDiagnosticsText(QStringLiteral("p"), da), serial);
+    QCOMPARE(formatDiagnosticsText(QStringLiteral("p"), Validator().validate(*a, twoCores)),
+             serial);
     QStringList codes;
     for (const Diagnostic &d : da)
         if (!codes.contains(d.code)) codes << d.code;
