@@ -1,9 +1,10 @@
 #pragma once
 
-// Internal to the parser: QXmlStreamReader's tokens, copied into plain records, so that
-// the reader can run ahead of the document builder on a second core. The reader is the
-// larger half of parsing; with the builder beside it, a large script is read in about
-// the time the reader alone takes.
+// Internal to the parser: QXmlStreamReader's tokens, copied into plain records (so that
+// the reader can run ahead of the document builder on a second core), and the cut of a
+// large script into two parts that are read and built on two cores. The reader is the
+// larger half of parsing; read in two parts, a large script is parsed in about the time
+// the reader alone takes to read it.
 
 #include "script.h"
 
