@@ -346,8 +346,11 @@ private:
                                       m_tail ? m_tail->split.shift : 0);
         const qsizetype own = tail ? tail->ownSize : text.size() - begin;
         const size_t expected = size_t(own / 48 + 16);
-        m_doc.elements.reserve(expected);
-        m_offsets.reserve(m_doc.elements.capacity());
+        // Room for the second part's elements too, which follow this part's: taking them
+        // over then copies them once, not this part's along with them. (Pages of the room
+        // that stay unused are never touched.)
+        m_doc.elements.reserve(size_t((text.size() - begin) / 48 + 16));
+        m_offsets.reserve(expected);
         m_doc.attributeStore.reserve(expected);
         m_doc.childStore.reserve(expected);
         std::vector<Open> stack;
