@@ -10,10 +10,8 @@
 
 #include <algorithm>
 #include <atomic>
-#include <condition_variable>
 #include <functional>
 #include <limits>
-#include <mutex>
 
 namespace mpml3d {
 
@@ -110,33 +108,20 @@ struct TailPart
 
     void scanned(qsizetype at)
     {
-        std::lock_guard lock(mutex);
         cutAt.store(at, std::memory_order_release);
-        changed.notify_all();
+        m_scanned.raise();
     }
     /// Where the cut is, once the scan is done.
     qsizetype waitForScan()
     {
-        std::unique_lock lock(mutex);
-        changed.wait(lock, [this] { return cutAt.load(std::memory_order_acquire) != kUnknown; });
+        m_scanned.wait();
         return cutAt.load(std::memory_order_acquire);
     }
-    void finished()
-    {
-        std::lock_guard lock(mutex);
-        done = true;
-        changed.notify_all();
-    }
-    void wait()
-    {
-        std::unique_lock lock(mutex);
-        changed.wait(lock, [this] { return done; });
-    }
+    void finished() { m_done.raise(); }
+    void wait() { m_done.wait(); }
 
 private:
-    std::mutex mutex;
-    std::condition_variable changed;
-    bool done = false;
+    detail::Signal m_scanned, m_done;
 };
 
 class Builder
@@ -526,21 +511,23 @@ private:
                 tokens.stop();
                 break;
             }
-            qsizetype cutAt = tail ? tail->cutAt.load(std::memory_order_acquire) : 0;
-            if (tail && cutAt == TailPart::kUnknown && end >= tail->cutFrom)
-                cutAt = tail->waitForScan();
-            if (tail && cutAt != TailPart::kUnknown && end >= cutAt) {
-                // The cut: take over the second part, or read on where the cut did not hold.
-                const bool cut = atCut(*token, *tail, stack, sawDtd);
-                if (!cut) tail->cancel = true;
-                tail->wait();
-                if (cut && tail->ok) {
-                    takeTail(*tail, stack);
-                    merged = true;
-                    tokens.stop();
-                    break;
+            if (tail) {
+                qsizetype cutAt = tail->cutAt.load(std::memory_order_acquire);
+                if (cutAt == TailPart::kUnknown && end >= tail->cutFrom)
+                    cutAt = tail->waitForScan();
+                if (cutAt != TailPart::kUnknown && end >= cutAt) {
+                    // The cut: take over the second part, or read on where the cut did not hold.
+                    const bool cut = atCut(*token, *tail, stack, sawDtd);
+                    if (!cut) tail->cancel = true;
+                    tail->wait();
+                    if (cut && tail->ok) {
+                        takeTail(*tail, stack);
+                        merged = true;
+                        tokens.stop();
+                        break;
+                    }
+                    tail.reset();
                 }
-                tail.reset();
             }
         }
         if (tail) { // this part ended before the cut
