@@ -5,7 +5,7 @@ add_subdirectory(formats)
 # Widgets and OpenGL are never available to it.
 add_library(mpml3d_runtime STATIC
   mpml/diagnostic.cpp mpml/diagnostic.h
-  mpml/document.cpp mpml/document.h
+  mpml/document.cpp mpml/document.h mpml/largeblocks.cpp mpml/largeblocks.h
   mpml/parser.cpp mpml/parser.h mpml/xmltokens.cpp mpml/xmltokens_p.h mpml/worker_p.h
   mpml/registry.cpp mpml/registry.h mpml/registrydata.cpp
   mpml/reference.cpp mpml/reference.h

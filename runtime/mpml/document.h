@@ -1,6 +1,7 @@
 #pragma once
 
 #include "diagnostic.h"
+#include "largeblocks.h"
 #include "registry.h"
 #include "script.h"
 #include "sourcemap.h"
@@ -80,7 +81,7 @@ class Document
 public:
     Document() = default;
     /// With room for `arenaBytes` of parsed scripts in the arena's first block.
-    explicit Document(size_t arenaBytes) : arena(std::max<size_t>(arenaBytes, 64)) {}
+    explicit Document(size_t arenaBytes) : arena(std::max<size_t>(arenaBytes, 64), largeBlocks()) {}
     Document(const Document &) = delete; // sourceMap views `text`
     Document &operator=(const Document &) = delete;
 
@@ -93,18 +94,20 @@ public:
         std::call_once(m_sourceMapOnce, [this] { m_sourceMap = SourceMap(text); });
         return m_sourceMap;
     }
-    std::vector<Element> elements; ///< in document order; elements[0] is the root when parsed
-    Diagnostics diagnostics;       ///< parse diagnostics (well-formedness, syntax, limits)
+    /// In document order; elements[0] is the root when parsed.
+    std::pmr::vector<Element> elements{largeBlocks()};
+    Diagnostics diagnostics; ///< parse diagnostics (well-formedness, syntax, limits)
     bool wellFormed = false;
 
     // Storage behind the elements' spans and views. The parsed scripts (commands, their
     // arguments, conditions, references) and decoded texts live in one arena: a document
     // holds tens of thousands of them, and allocating and freeing each on its own heap
-    // block costs more than parsing them.
-    std::pmr::monotonic_buffer_resource arena;
-    std::vector<Attribute> attributeStore;
-    std::vector<int> childStore;
-    std::vector<TextSegment> segmentStore;
+    // block costs more than parsing them. The arena's blocks and the large arrays come
+    // from largeBlocks().
+    std::pmr::monotonic_buffer_resource arena{largeBlocks()};
+    std::pmr::vector<Attribute> attributeStore{largeBlocks()};
+    std::pmr::vector<int> childStore{largeBlocks()};
+    std::pmr::vector<TextSegment> segmentStore{largeBlocks()};
     std::pmr::deque<script::Command> commandStore{&arena};
     std::pmr::deque<script::Trigger> triggerStore{&arena};
     std::pmr::deque<script::EventRefs> eventRefStore{&arena};

@@ -1,5 +1,7 @@
 #include "parser.h"
 
+#include "largeblocks.h"
+
 #include "worker_p.h"
 #include "xmltokens_p.h"
 
@@ -152,7 +154,8 @@ public:
             e.textSegments = std::span<const TextSegment>(m_doc.segmentStore)
                                  .subspan(o.segments, e.textSegments.size());
         }
-        m_offsets = {};
+        m_offsets.clear();
+        m_offsets.shrink_to_fit();
         // Scripts were parsed element by element as they closed; report in source order.
         sortDiagnostics(m_doc.diagnostics);
     }
@@ -243,7 +246,7 @@ private:
                 if (auto split = detail::findSplit(utf8, target)) {
                     t->split = std::move(*split);
                     t->scanned(t->split.charAt);
-                    Builder(*t->doc, registry, limits, t->split.input, t).run();
+                    Builder(*t->doc, registry, limits, t->split.rest, t).run();
                 } else {
                     t->scanned(TailPart::kNone);
                 }
@@ -327,8 +330,9 @@ private:
         const bool threaded = !m_tail && !tail && text.size() >= m_limits.pipelineThreshold &&
                               std::thread::hardware_concurrency() > 1;
         const qsizetype begin = m_tail ? m_tail->split.charAt : 0;
-        detail::XmlTokenStream tokens(text, m_utf8, m_limits.maxEntityExpansion, threaded,
-                                      m_tail ? m_tail->split.shift : 0);
+        detail::XmlTokenStream tokens(
+            text, m_utf8, m_limits.maxEntityExpansion, threaded, m_tail ? m_tail->split.shift : 0,
+            m_tail ? QByteArrayView(m_tail->split.prefix) : QByteArrayView());
         const qsizetype own = tail ? tail->ownSize : text.size() - begin;
         const size_t expected = size_t(own / 48 + 16);
         // Room for the second part's elements too, which follow this part's: taking them
@@ -924,7 +928,7 @@ private:
     {
         size_t attributes, children, segments;
     };
-    std::vector<Offsets> m_offsets;
+    std::pmr::vector<Offsets> m_offsets{largeBlocks()};
     // Scratch space of parseScripts, kept from element to element.
     std::vector<qsizetype> m_table;
     std::vector<std::pair<qsizetype, qsizetype>> m_points;

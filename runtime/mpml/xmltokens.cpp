@@ -1,7 +1,7 @@
 #include "worker_p.h"
 #include "xmltokens_p.h"
 
-#include <QBuffer>
+#include <QIODevice>
 
 #include <algorithm>
 #include <cstring>
@@ -18,30 +18,65 @@ constexpr size_t kFirstChunkTokens = 64;
 constexpr size_t kChunkTokens = 512;
 constexpr size_t kMaxQueued = 128; ///< chunks the reader may run ahead
 
+/// Two byte ranges read one after the other, neither copied: the open start tags in
+/// front of the second part of a text, and that part.
+class JoinedBytes final : public QIODevice
+{
+public:
+    JoinedBytes(QByteArrayView first, QByteArrayView second) : m_first(first), m_second(second) {}
+    qint64 size() const override { return m_first.size() + m_second.size(); }
+    bool seek(qint64 pos) override
+    {
+        if (!QIODevice::seek(pos)) return false;
+        m_pos = pos;
+        return true;
+    }
+
+protected:
+    qint64 readData(char *data, qint64 maxSize) override
+    {
+        qint64 n = 0;
+        while (n < maxSize && m_pos < size()) {
+            const QByteArrayView from = m_pos < m_first.size()
+                                            ? m_first.sliced(m_pos)
+                                            : m_second.sliced(m_pos - m_first.size());
+            const qint64 k = std::min(maxSize - n, qint64(from.size()));
+            std::memcpy(data + n, from.data(), size_t(k));
+            n += k;
+            m_pos += k;
+        }
+        return n;
+    }
+    qint64 writeData(const char *, qint64) override { return -1; }
+
+private:
+    QByteArrayView m_first, m_second;
+    qint64 m_pos = 0;
+};
+
 } // namespace
 
-/// The XML reader and what it reads. UTF-8 bytes are read through a QBuffer: the reader
+/// The XML reader and what it reads. UTF-8 bytes are read through a device: the reader
 /// then decodes them 8 KB at a time as it goes, rather than all of them before the first
 /// token (which costs time and memory, most of it for nothing when only the first part of
 /// a cut text is read).
 struct XmlReader
 {
-    XmlReader(const QString &text, QByteArrayView utf8, int entityExpansionLimit)
-        : raw(QByteArray::fromRawData(utf8.data(), utf8.size())) // no copy: `utf8` outlives it
+    XmlReader(const QString &text, QByteArrayView utf8, QByteArrayView prefix,
+              int entityExpansionLimit)
+        : bytes(prefix, utf8) // no copy: both outlive the reader
     {
         if (utf8.isEmpty()) {
             xml.addData(text);
         } else {
-            buffer.setBuffer(&raw);
-            buffer.open(QIODevice::ReadOnly);
-            xml.setDevice(&buffer);
+            bytes.open(QIODevice::ReadOnly | QIODevice::Unbuffered);
+            xml.setDevice(&bytes);
         }
         xml.setNamespaceProcessing(true);
         xml.setEntityExpansionLimit(entityExpansionLimit);
     }
 
-    QByteArray raw;
-    QBuffer buffer;
+    JoinedBytes bytes;
     QXmlStreamReader xml;
 };
 
@@ -164,9 +199,9 @@ XmlEnd endOf(const QXmlStreamReader &r, qsizetype shift)
 } // namespace
 
 XmlTokenStream::XmlTokenStream(const QString &text, QByteArrayView utf8, int entityExpansionLimit,
-                               bool threaded, qsizetype shift)
-    : m_text(text), m_utf8(utf8), m_entityExpansionLimit(entityExpansionLimit), m_shift(shift),
-      m_threaded(threaded), m_prevEnd(shift)
+                               bool threaded, qsizetype shift, QByteArrayView prefix)
+    : m_text(text), m_utf8(utf8), m_prefix(prefix), m_entityExpansionLimit(entityExpansionLimit),
+      m_shift(shift), m_threaded(threaded), m_prevEnd(shift)
 {
     if (m_threaded && !ReaderThread::tryRun([this] { produce(); })) {
         try {
@@ -175,7 +210,8 @@ XmlTokenStream::XmlTokenStream(const QString &text, QByteArrayView utf8, int ent
             m_threaded = false; // no thread to be had: read on this one
         }
     }
-    if (!m_threaded) m_reader = std::make_unique<XmlReader>(m_text, m_utf8, m_entityExpansionLimit);
+    if (!m_threaded)
+        m_reader = std::make_unique<XmlReader>(m_text, m_utf8, m_prefix, m_entityExpansionLimit);
 }
 
 XmlTokenStream::~XmlTokenStream()
@@ -235,7 +271,7 @@ const XmlToken *XmlTokenStream::next()
 
 void XmlTokenStream::produce()
 {
-    auto reader = std::make_unique<XmlReader>(m_text, m_utf8, m_entityExpansionLimit);
+    auto reader = std::make_unique<XmlReader>(m_text, m_utf8, m_prefix, m_entityExpansionLimit);
     QXmlStreamReader *r = &reader->xml;
     qsizetype prevEnd = m_shift;
     Chunk chunk;
@@ -374,10 +410,10 @@ std::optional<XmlSplit> findSplit(QByteArrayView utf8, qsizetype target)
     }
     split.charAt = unitsTo(i);
     split.shift = split.charAt - prefixChars;
-    split.input.reserve(prefixBytes + n - i);
+    split.prefix.reserve(prefixBytes);
     for (const Tag &t : open)
-        split.input.append(b + t.begin, t.end - t.begin);
-    split.input.append(b + i, n - i);
+        split.prefix.append(b + t.begin, t.end - t.begin);
+    split.rest = utf8.sliced(i);
     return split;
 }
 

@@ -59,10 +59,11 @@ class XmlTokenStream
 {
 public:
     /// `text` (and `utf8`) must outlive the stream. `utf8`, when not empty, is what the
-    /// reader reads: the text's UTF-8 source, which it then need not make again. `shift`
-    /// is added to the reader's offsets (XmlSplit::shift, for the second part of a text).
+    /// reader reads: the text's UTF-8 source, which it then need not make again. For the
+    /// second part of a text, the reader reads `prefix` (XmlSplit::prefix) first, and
+    /// `shift` is added to its offsets (XmlSplit::shift).
     XmlTokenStream(const QString &text, QByteArrayView utf8, int entityExpansionLimit,
-                   bool threaded, qsizetype shift = 0);
+                   bool threaded, qsizetype shift = 0, QByteArrayView prefix = {});
     ~XmlTokenStream();
     XmlTokenStream(const XmlTokenStream &) = delete;
     XmlTokenStream &operator=(const XmlTokenStream &) = delete;
@@ -89,7 +90,7 @@ private:
     void produce();
 
     const QString &m_text;
-    const QByteArrayView m_utf8;
+    const QByteArrayView m_utf8, m_prefix;
     const int m_entityExpansionLimit;
     const qsizetype m_shift;
     bool m_threaded;
@@ -128,8 +129,10 @@ struct XmlSplit
     qsizetype charAt = 0; ///< ... which is this index of the text
     /// The start tags of the elements open there, outermost first (text indices).
     std::vector<script::Span> openTags;
-    /// What the second part's reader reads: those start tags, then the rest of the file.
-    QByteArray input;
+    /// What the second part's reader reads: those start tags (`prefix`), then the rest of
+    /// the file (`rest`, a view of the UTF-8 source).
+    QByteArray prefix;
+    QByteArrayView rest;
     /// Added to that reader's offsets, they are indices of the text.
     qsizetype shift = 0;
 };

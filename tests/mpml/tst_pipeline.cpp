@@ -4,6 +4,7 @@
 // diagnostics every way: every range, every decoded text, every parsed command, every
 // message. These tests parse each input every way and compare everything the document
 // holds.
+#include "mpml/largeblocks.h"
 #include "mpml/parser.h"
 #include "mpml/validator.h"
 
@@ -166,6 +167,7 @@ private Q_SLOTS:
     void sameDiagnosticsAfterValidation();
     void cutAnywhere_data();
     void cutAnywhere();
+    void largeBlocksComeBack();
 };
 
 void TestPipeline::sameDocument_data()
@@ -371,6 +373,40 @@ void TestPipeline::cutAnywhere()
     const auto doc = parse(bytes, Mode::Inline);
     if (doc->wellFormed && bytes.size() >= 64 && !bytes.contains("<!DOCTYPE")) QVERIFY(held > 0);
     if (cuts) QVERIFY2(held > 10, qPrintable(QString::number(held)));
+}
+
+void TestPipeline::largeBlocksComeBack()
+{
+    // The blocks of a large document are kept when it goes, bounded, and the next parse
+    // of the script gets them back; the documents are the same either way.
+    const QByteArray bytes = generate(3000 * 1000, false);
+    releaseLargeBlocks();
+    QCOMPARE(largeBlockStats().kept, size_t(0));
+    const QString first = dump(*parse(bytes, Mode::Split));
+    const LargeBlockStats afterFirst = largeBlockStats();
+#if defined(__SANITIZE_ADDRESS__)
+    QCOMPARE(afterFirst.kept, size_t(0)); // AddressSanitizer must see every block freed
+    return;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+    QCOMPARE(afterFirst.kept, size_t(0));
+    return;
+#endif
+#endif
+    QVERIFY(afterFirst.kept > 0);
+    QVERIFY(afterFirst.kept <= LargeBlockStats::keepLimit);
+    {
+        // Two alive at once, and another kind of parse: each gets blocks of its own.
+        const auto a = parse(bytes, Mode::Split);
+        const auto b = parse(bytes, Mode::Inline);
+        compareDumps(first, dump(*a), "split, blocks kept");
+        compareDumps(first, dump(*b), "inline, blocks kept");
+    }
+    const LargeBlockStats afterMore = largeBlockStats();
+    QVERIFY(afterMore.reused > afterFirst.reused);
+    QVERIFY(afterMore.kept <= LargeBlockStats::keepLimit);
+    releaseLargeBlocks();
+    QCOMPARE(largeBlockStats().kept, size_t(0));
 }
 
 QTEST_GUILESS_MAIN(TestPipeline)

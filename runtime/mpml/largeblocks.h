@@ -1,0 +1,36 @@
+#pragma once
+
+#include <cstddef>
+#include <memory_resource>
+
+namespace mpml3d {
+
+/// The memory of a document's large arrays and arena: blocks of 256 KiB and more are kept
+/// when freed (up to LargeBlockStats::keepLimit bytes in all, process-wide) and handed out
+/// again to the next document that asks for a block of the same size class.
+///
+/// Why: a script of 10 MB makes some 60 MB of arrays. The C library gives blocks that
+/// large back to the system when they are freed, so every parse of the script faulted
+/// all those pages in again (the kernel zeroes each one), which cost a fifth of the parse.
+/// The editor parses the script it shows on every pause in typing; kept blocks come back
+/// already mapped. Smaller blocks are the C library's business and go straight to it.
+/// Thread-safe. Built with AddressSanitizer, nothing is kept (so that it still sees a use
+/// after free).
+std::pmr::memory_resource *largeBlocks();
+
+struct LargeBlockStats
+{
+    static constexpr size_t minBlock = size_t(256) * 1024;
+    static constexpr size_t keepLimit = size_t(256) * 1024 * 1024;
+    size_t kept = 0;      ///< bytes of the blocks kept now
+    size_t reused = 0;    ///< blocks handed out again so far
+    size_t allocated = 0; ///< blocks taken from the C library so far
+};
+
+LargeBlockStats largeBlockStats();
+
+/// Gives the kept blocks back to the C library (for a long-running process that is done
+/// with large scripts for a while).
+void releaseLargeBlocks();
+
+} // namespace mpml3d
