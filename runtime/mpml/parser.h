@@ -20,9 +20,9 @@ struct ParseLimits
     /// fraction of its size), and each part is read and built on a core of its own; where
     /// the cut does not hold (broken XML, a DOCTYPE), the first part's reader reads on.
     qsizetype splitThreshold = 64 * 1024;
-    /// The first part is a little smaller: its core also decodes the text before and
-    /// takes the second part over after.
-    double splitAt = 0.47;
+    /// Half and half: the second core starts a little later (it scans for the cut first),
+    /// and the first takes the second part over after; measured, they come out even.
+    double splitAt = 0.5;
 };
 
 /// Parses MPML3D source text into a Document: XML well-formedness (QXmlStreamReader),

@@ -4,6 +4,7 @@
 #include <QIODevice>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <functional>
 #include <system_error>
@@ -393,6 +394,16 @@ std::optional<XmlSplit> findSplit(QByteArrayView utf8, qsizetype target)
     // two for a character beyond the BMP.
     qsizetype units = 0, at = 0;
     auto unitsTo = [&](qsizetype to) {
+        // Eight bytes at a time: the top bit of each byte says whether it counts.
+        constexpr uint64_t top = 0x8080808080808080u, ones = 0x0101010101010101u;
+        auto sum = [&](uint64_t bits) { return qsizetype((((bits & top) >> 7) * ones) >> 56); };
+        for (; at + 8 <= to; at += 8) {
+            uint64_t w;
+            std::memcpy(&w, b + at, 8);
+            const uint64_t continuation = w & ~(w << 1);                   // 10xxxxxx
+            const uint64_t fourBytes = w & (w << 1) & (w << 2) & (w << 3); // 1111xxxx
+            units += 8 - sum(continuation) + sum(fourBytes);
+        }
         for (; at < to; ++at) {
             const auto byte = uchar(b[at]);
             units += ((byte & 0xC0) != 0x80) + (byte >= 0xF0);

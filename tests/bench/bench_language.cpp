@@ -10,6 +10,7 @@
 #include "mpml/parser.h"
 #include "mpml/script.h"
 #include "mpml/validator.h"
+#include "mpml/xmltokens_p.h"
 
 #include <QXmlStreamReader>
 #include <benchmark/benchmark.h>
@@ -167,6 +168,19 @@ void BM_QXmlStreamReaderAlone(benchmark::State &state)
     state.SetBytesProcessed(int64_t(state.iterations()) * bytes.size());
 }
 
+/// The scan for the place to cut a script in two (about half of it), which the second
+/// core does before it starts reading.
+void BM_FindSplit(benchmark::State &state)
+{
+    const QByteArray &bytes = script(state.range(0));
+    for (auto _ : state) {
+        auto split = detail::findSplit(bytes, bytes.size() / 2);
+        if (!split) state.SkipWithError("no cut found");
+        benchmark::DoNotOptimize(split);
+    }
+    state.SetBytesProcessed(int64_t(state.iterations()) * bytes.size() / 2);
+}
+
 void BM_QXmlStreamReaderOnString(benchmark::State &state)
 {
     const QString text = QString::fromUtf8(script(state.range(0)));
@@ -219,6 +233,7 @@ BENCHMARK(BM_ParseOnly)->Apply(sizes)->UseRealTime()->Name("ParseOnly");
 BENCHMARK(BM_ParseOnlyOneThread)->Apply(sizes)->UseRealTime()->Name("ParseOnlyOneThread");
 BENCHMARK(BM_ValidateOnly)->Apply(sizes)->UseRealTime()->Name("ValidateOnly");
 BENCHMARK(BM_QXmlStreamReaderAlone)->Apply(sizes)->Name("QXmlStreamReaderAlone");
+BENCHMARK(BM_FindSplit)->Apply(sizes)->Name("FindSplit");
 
 BENCHMARK(BM_QXmlStreamReaderOnString)
     ->ArgNames({"bytes", "namespaces"})

@@ -91,7 +91,7 @@ enum class Mode {
     Split,     ///< cut in two, each part on a thread
 };
 
-std::shared_ptr<const Document> parse(const QByteArray &bytes, Mode mode, double splitAt = 0.47)
+std::shared_ptr<const Document> parse(const QByteArray &bytes, Mode mode, double splitAt = 0.5)
 {
     ParseLimits limits;
     constexpr qsizetype never = std::numeric_limits<qsizetype>::max();
