@@ -141,13 +141,13 @@ public:
 private:
     void grow()
     {
-        std::vector<Slot> old = std::move(m_slots);
+        PooledVector<Slot> old = std::move(m_slots);
         reserve(std::max<size_t>(8, old.size()));
         for (const Slot &slot : old)
             if (slot.data) emplace(slot.name(), slot.second);
     }
 
-    std::vector<Slot> m_slots;
+    PooledVector<Slot> m_slots;
     size_t m_size = 0;
 };
 
@@ -278,6 +278,9 @@ private:
                    const QString &to);
 
     const Element &el(int i) const { return m_doc.element(i); }
+    /// Asks the memory for what checking the elements after `i` (up to `to`) will read.
+    void prefetch(size_t i, size_t to) const;
+    static constexpr size_t kAhead = 4;
 
     /// The span of an element's text without surrounding white space.
     Span trimmedText(const Element &e) const;
@@ -376,9 +379,9 @@ private:
         InstantLeaf = 8, ///< an action whose command can end in the instant it begins
         Unchecked = 16,  ///< inside an unknown element: its content means nothing here
     };
-    std::vector<uint8_t> m_flags;
-    std::vector<lang::ElementKind> m_kinds;
-    std::vector<int> m_parents;
+    PooledVector<uint8_t> m_flags;
+    PooledVector<lang::ElementKind> m_kinds;
+    PooledVector<int> m_parents;
     /// The named activities, for the index once collecting is done; the name's hash is
     /// taken while the walk has the name at hand.
     struct Named
@@ -387,7 +390,7 @@ private:
         const Attribute *name;
         uint64_t hash;
     };
-    std::vector<Named> m_named;
+    PooledVector<Named> m_named;
     /// Start links found by checkReferences: the element they start, the reference, and
     /// the activity or perception it names.
     struct StartLink
@@ -396,9 +399,9 @@ private:
         const EventRef *ref;
         int source;
     };
-    std::vector<StartLink> m_startLinks;
+    PooledVector<StartLink> m_startLinks;
     /// Words per speech action, counted once however many references index them.
-    std::vector<int> m_wordCounts;
+    PooledVector<int> m_wordCounts;
 };
 
 } // namespace mpml3d::detail

@@ -40,6 +40,7 @@ void Checker::checkAllReferences()
 void Checker::checkReferences(size_t from, size_t to)
 {
     for (size_t i = from; i < to; ++i) {
+        prefetch(i, to);
         const Element &e = m_doc.elements[i];
         if (!e.spec) continue;
         for (const Attribute &a : e.attributes) {
@@ -47,7 +48,7 @@ void Checker::checkReferences(size_t from, size_t to)
             if (a.eventRefs) {
                 // Start links of activities in the body, for the cycle check.
                 const bool startLinks = (m_flags[i] & (Activity | InBody)) == (Activity | InBody) &&
-                                        lang::sameName(a.name, u"startOn");
+                                        a.isNamed(u"startOn");
                 for (const EventRef &r : *a.eventRefs) {
                     const int source = checkEventRef(r);
                     if (startLinks && source >= 0 && !r.hasIndex())

@@ -8,7 +8,7 @@ namespace mpml3d {
 const Attribute *Element::attribute(QStringView n) const
 {
     for (const Attribute &a : attributes)
-        if (lang::sameName(a.name, n)) return &a;
+        if (a.isNamed(n)) return &a;
     return nullptr;
 }
 

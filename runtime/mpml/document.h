@@ -31,6 +31,14 @@ struct Attribute
     Span valueSpan;                            ///< the raw value, inside the quotes
     const lang::AttributeSpec *spec = nullptr; ///< null for an unknown attribute
 
+    /// Whether the attribute is named `n`. A known attribute is compared by its spec's
+    /// name, which stays in the cache, rather than by the text (far away in a large
+    /// document); the two are the same.
+    bool isNamed(QStringView n) const
+    {
+        return lang::sameName(spec ? QStringView(spec->name) : name, n);
+    }
+
     // Parsed forms, by the attribute's registry type (spans are document spans); null
     // when the attribute is of another type or did not parse.
     const script::EventRefs *eventRefs = nullptr;               ///< EventRefList

@@ -1,7 +1,9 @@
 #pragma once
 
 #include <cstddef>
+#include <iterator>
 #include <memory_resource>
+#include <vector>
 
 namespace mpml3d {
 
@@ -32,5 +34,23 @@ LargeBlockStats largeBlockStats();
 /// Gives the kept blocks back to the C library (for a long-running process that is done
 /// with large scripts for a while).
 void releaseLargeBlocks();
+
+/// A vector whose memory comes from largeBlocks(), copies included (a std::pmr::vector
+/// copy would take the default resource): for the per-element arrays of the parser and
+/// the validator, which are as large as the document.
+template<typename T> class PooledVector : public std::pmr::vector<T>
+{
+    using Base = std::pmr::vector<T>;
+
+public:
+    PooledVector() : Base(largeBlocks()) {}
+    explicit PooledVector(size_t n, const T &value = T()) : Base(n, value, largeBlocks()) {}
+    template<std::input_iterator It> PooledVector(It b, It e) : Base(b, e, largeBlocks()) {}
+    PooledVector(const PooledVector &other) : Base(other, largeBlocks()) {}
+    PooledVector(PooledVector &&other) noexcept = default;
+    PooledVector &operator=(const PooledVector &other) = default;
+    PooledVector &operator=(PooledVector &&other) noexcept = default;
+    ~PooledVector() = default;
+};
 
 } // namespace mpml3d

@@ -36,7 +36,7 @@ void Checker::checkCycles()
     // Whether an activity can end in the instant it begins: an instant action, or a
     // container whose activities all can and wait for no start link. Children follow
     // their parent: walk backwards, each child telling its parent.
-    std::vector<char> instant(size_t(n), 0), all(size_t(n), 1);
+    PooledVector<char> instant(size_t(n), 0), all(size_t(n), 1);
     for (int i = n - 1; i >= 0; --i) {
         if (!activity(i)) continue;
         const ElementKind kind = m_kinds[size_t(i)];
@@ -52,9 +52,9 @@ void Checker::checkCycles()
         int from, to;
         const EventRef *link; ///< the start link, or null for the plot's own structure
     };
-    std::vector<Edge> edges;
+    PooledVector<Edge> edges;
     edges.reserve(size_t(3 * n));
-    std::vector<int> lastKid(size_t(n), -1); ///< of sequences and tasks, so far
+    PooledVector<int> lastKid(size_t(n), -1); ///< of sequences and tasks, so far
     for (int i = 0; i < n; ++i) {
         if (!activity(i) || !isInBody(i)) continue;
         if (instant[size_t(i)]) edges.push_back({2 * i, 2 * i + 1, nullptr});
@@ -87,21 +87,21 @@ void Checker::checkCycles()
         return; // no start link, no loop
     // Compressed adjacency.
     const int nodes = 2 * n;
-    std::vector<int> first(size_t(nodes + 1), 0), target(edges.size());
+    PooledVector<int> first(size_t(nodes + 1), 0), target(edges.size());
     for (const Edge &x : edges)
         ++first[size_t(x.from + 1)];
     for (int v = 0; v < nodes; ++v)
         first[size_t(v + 1)] += first[size_t(v)];
     {
-        std::vector<int> fill(first.begin(), first.end() - 1);
+        PooledVector<int> fill(first.begin(), first.end() - 1);
         for (const Edge &x : edges)
             target[size_t(fill[size_t(x.from)]++)] = x.to;
     }
     // Tarjan's strongly connected components, iteratively.
-    std::vector<int> index(size_t(nodes), -1), low(size_t(nodes), 0), comp(size_t(nodes), -1);
-    std::vector<char> onStack(size_t(nodes), 0);
-    std::vector<int> stack;
-    std::vector<std::pair<int, int>> work;
+    PooledVector<int> index(size_t(nodes), -1), low(size_t(nodes), 0), comp(size_t(nodes), -1);
+    PooledVector<char> onStack(size_t(nodes), 0);
+    PooledVector<int> stack;
+    PooledVector<std::pair<int, int>> work;
     int counter = 0, comps = 0;
     for (int start = 0; start < nodes; ++start) {
         if (index[size_t(start)] >= 0 || first[size_t(start)] == first[size_t(start + 1)]) continue;

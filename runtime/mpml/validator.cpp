@@ -69,6 +69,37 @@ QStringList Checker::allowedParents(QStringView child) const
     return parents;
 }
 
+void Checker::prefetch(size_t i, size_t to) const
+{
+    // What checking an element reads: the element, its attributes, its start tag (their
+    // names and values), its command. In a large document they are far apart, and fetched
+    // one after the other they cost a wait each. The element comes first; what it points
+    // to, once it is here.
+    const Element *elements = m_doc.elements.data();
+    if (i + 2 * kAhead < to) {
+        __builtin_prefetch(elements + i + 2 * kAhead);
+        __builtin_prefetch(reinterpret_cast<const char *>(elements + i + 2 * kAhead) + 64);
+    }
+    if (i + kAhead < to) {
+        const Element &e = elements[i + kAhead];
+        __builtin_prefetch(e.attributes.data());
+        const qsizetype size = m_doc.text.size();
+        __builtin_prefetch(m_doc.text.constData() +
+                           std::clamp<qsizetype>(e.startTag.begin, 0, size));
+        __builtin_prefetch(m_doc.text.constData() +
+                           std::clamp<qsizetype>(e.startTag.begin + 32, 0, size));
+        if (e.command) __builtin_prefetch(e.command);
+    }
+    if (i + kAhead / 2 < to) {
+        const Element &e = elements[i + kAhead / 2];
+        for (const Attribute &a : e.attributes) {
+            if (a.eventRefs) __builtin_prefetch(a.eventRefs->data());
+            if (a.condition) __builtin_prefetch(a.condition->nodes.data());
+        }
+        if (e.command) __builtin_prefetch(e.command->args.data());
+    }
+}
+
 void Checker::checkStructure()
 {
     const size_t n = m_doc.elements.size();
@@ -83,6 +114,7 @@ void Checker::checkStructure()
     // Elements inside an unknown element are not checked: their content means nothing to
     // this player. Parents come before their children, so one walk in order will do.
     for (size_t i = 0; i < n; ++i) {
+        prefetch(i, n);
         const Element &e = m_doc.elements[i];
         const int p = e.parent;
         m_parents[i] = p;
@@ -102,8 +134,8 @@ void Checker::checkStructure()
         if (flags & Activity) {
             const Attribute *nameAttr = nullptr;
             for (const Attribute &a : e.attributes) {
-                if (lang::sameName(a.name, u"startOn")) m_flags[i] |= StartOn;
-                if (lang::sameName(a.name, u"name")) nameAttr = &a;
+                if (a.isNamed(u"startOn")) m_flags[i] |= StartOn;
+                if (a.isNamed(u"name")) nameAttr = &a;
             }
             if ((flags & InBody) && nameAttr && script::isName(nameAttr->value))
                 m_named.push_back({int(i), nameAttr, NameHash{}(nameAttr->value)});

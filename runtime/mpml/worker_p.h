@@ -3,9 +3,12 @@
 // Internal: work for the second core (the parser's second part, the validator's second
 // half of the references).
 
+#include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <functional>
 #include <mutex>
+#include <thread>
 
 namespace mpml3d::detail {
 
@@ -21,19 +24,33 @@ public:
     void raise()
     {
         std::lock_guard lock(m_mutex);
-        m_raised = true;
+        m_raised.store(true, std::memory_order_release);
         m_changed.notify_all();
     }
     void wait()
     {
+        // The other core is usually about done by the time this one waits: spinning a
+        // little saves being put to sleep and woken, which takes tens of microseconds in
+        // a virtual machine (a tenth of the time of a 100 KB parse).
+        const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(50);
+        for (int i = 1; !m_raised.load(std::memory_order_acquire); ++i) {
+            if (i % 64 == 0 && std::chrono::steady_clock::now() > until) break;
+#if defined(__x86_64__) || defined(__i386__)
+            __builtin_ia32_pause();
+#else
+            std::this_thread::yield();
+#endif
+        }
+        // Also when the flag was seen spinning: the raiser lets go of the mutex before
+        // the signal may be destroyed.
         std::unique_lock lock(m_mutex);
-        m_changed.wait(lock, [this] { return m_raised; });
+        m_changed.wait(lock, [this] { return m_raised.load(std::memory_order_relaxed); });
     }
 
 private:
     std::mutex m_mutex;
     std::condition_variable m_changed;
-    bool m_raised = false;
+    std::atomic<bool> m_raised{false};
 };
 
 } // namespace mpml3d::detail
