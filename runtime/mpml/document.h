@@ -90,6 +90,8 @@ public:
     Document() = default;
     /// With room for `arenaBytes` of parsed scripts in the arena's first block.
     explicit Document(size_t arenaBytes) : arena(std::max<size_t>(arenaBytes, 64), largeBlocks()) {}
+    /// A large document built on two cores is also taken apart on two.
+    ~Document();
     Document(const Document &) = delete; // sourceMap views `text`
     Document &operator=(const Document &) = delete;
 
