@@ -122,8 +122,25 @@ struct TailPart
     void finished() { m_done.raise(); }
     void wait() { m_done.wait(); }
 
+    /// The scan starts on the UTF-8 bytes while this core decodes them; the second part
+    /// is built once the text is here. Given exactly once, before anyone waits for the part.
+    void giveText(const QString &text, const QString &fileName)
+    {
+        doc->text = text;
+        doc->fileName = fileName;
+        m_text.raise();
+    }
+    void waitForText() { m_text.wait(); }
+    /// Not needed after all (the bytes do not decode): the other core stops.
+    void abandon()
+    {
+        cancel = true;
+        giveText({}, {});
+        wait();
+    }
+
 private:
-    detail::Signal m_scanned, m_done;
+    detail::Signal m_scanned, m_done, m_text;
 };
 
 class Builder
@@ -133,10 +150,50 @@ public:
     /// converting the text back to UTF-8 (the caller has made sure that it declares no
     /// other encoding, so that the reader's offsets are the text's). With `tail`, this
     /// builder builds the second part of a split text into tail->doc.
+    /// `started`, when given, is the second part of this text, started by startTail()
+    /// before the text was decoded.
     Builder(Document &doc, const lang::Registry &registry, const ParseLimits &limits,
-            QByteArrayView utf8 = {}, TailPart *tail = nullptr)
-        : m_doc(doc), m_registry(registry), m_limits(limits), m_utf8(utf8), m_tail(tail)
+            QByteArrayView utf8 = {}, TailPart *tail = nullptr,
+            std::unique_ptr<TailPart> started = {})
+        : m_doc(doc), m_registry(registry), m_limits(limits), m_utf8(utf8), m_tail(tail),
+          m_started(std::move(started))
     {
+    }
+
+    /// The second part of the text whose UTF-8 source `utf8` is, read and built on another
+    /// core while this one reads the first; null when the text is not worth cutting or
+    /// cannot be cut. The other core first scans for the cut, then waits for
+    /// TailPart::giveText().
+    static std::unique_ptr<TailPart> startTail(QByteArrayView utf8, const lang::Registry &registry,
+                                               const ParseLimits &limits)
+    {
+        if (utf8.isEmpty() || utf8.size() < limits.splitThreshold ||
+            std::thread::hardware_concurrency() < 2)
+            return {};
+        const double at = std::clamp(limits.splitAt, 0.0, 1.0);
+        const qsizetype target = qsizetype(double(utf8.size()) * at);
+        auto tail = std::make_unique<TailPart>();
+        // Sizes from the bytes: a text has at most as many UTF-16 units as bytes.
+        tail->ownSize = target;
+        tail->cutFrom = target / 3;
+        tail->doc = std::make_unique<Document>(size_t(utf8.size() - target) * 3 + 4096);
+        TailPart *t = tail.get();
+        if (!detail::runElsewhere([t, &registry, &limits, utf8, target] {
+                // The scan, too, is the other core's work; the first part's reader
+                // learns where the cut is once it is found.
+                if (auto split = detail::findSplit(utf8, target)) {
+                    t->split = std::move(*split);
+                    t->scanned(t->split.charAt);
+                    t->waitForText();
+                    if (!t->cancel.load(std::memory_order_relaxed))
+                        Builder(*t->doc, registry, limits, t->split.rest, t).run();
+                } else {
+                    t->scanned(TailPart::kNone);
+                }
+                t->finished(); // the last touch: the first part's builder may now take it
+            }))
+            return {};
+        return tail;
     }
 
     void run()
@@ -220,42 +277,6 @@ private:
         parseScripts(e);
     }
 
-    /// The second part of the text, read and built on another core while this builder
-    /// reads the first; null when the text is not worth cutting or cannot be cut.
-    std::unique_ptr<TailPart> startTail()
-    {
-        const QString &text = m_doc.text;
-        if (m_utf8.isEmpty() || m_utf8.size() < m_limits.splitThreshold ||
-            std::thread::hardware_concurrency() < 2)
-            return {};
-        const double at = std::clamp(m_limits.splitAt, 0.0, 1.0);
-        const qsizetype target = qsizetype(double(m_utf8.size()) * at);
-        auto tail = std::make_unique<TailPart>();
-        tail->ownSize = qsizetype(double(text.size()) * at);
-        tail->cutFrom = target / 3;
-        tail->doc = std::make_unique<Document>(size_t(double(text.size()) * (1 - at)) * 3 + 4096);
-        tail->doc->fileName = m_doc.fileName;
-        tail->doc->text = text;
-        TailPart *t = tail.get();
-        const lang::Registry &registry = m_registry;
-        const ParseLimits &limits = m_limits;
-        const QByteArrayView utf8 = m_utf8;
-        if (!detail::runElsewhere([t, &registry, &limits, utf8, target] {
-                // The scan, too, is the other core's work; the first part's reader
-                // learns where the cut is once it is found.
-                if (auto split = detail::findSplit(utf8, target)) {
-                    t->split = std::move(*split);
-                    t->scanned(t->split.charAt);
-                    Builder(*t->doc, registry, limits, t->split.rest, t).run();
-                } else {
-                    t->scanned(TailPart::kNone);
-                }
-                t->finished(); // the last touch: the first part's builder may now take it
-            }))
-            return {};
-        return tail;
-    }
-
     /// Whether the first part's reader, having just read a tag that ends at the cut, has
     /// the same elements open as the scan that made the cut.
     bool atCut(const detail::XmlToken &token, const TailPart &tail, const std::vector<Open> &stack,
@@ -326,7 +347,11 @@ private:
     void readXml()
     {
         const QString &text = m_doc.text;
-        std::unique_ptr<TailPart> tail = m_tail ? nullptr : startTail();
+        std::unique_ptr<TailPart> tail;
+        if (!m_tail) {
+            tail = m_started ? std::move(m_started) : startTail(m_utf8, m_registry, m_limits);
+            if (tail) tail->giveText(text, m_doc.fileName);
+        }
         const bool threaded = !m_tail && !tail && text.size() >= m_limits.pipelineThreshold &&
                               std::thread::hardware_concurrency() > 1;
         const qsizetype begin = m_tail ? m_tail->split.charAt : 0;
@@ -920,6 +945,7 @@ private:
     const ParseLimits &m_limits;
     QByteArrayView m_utf8;
     TailPart *m_tail; ///< set when this builder builds the second part of a split text
+    std::unique_ptr<TailPart> m_started;
     std::vector<int> m_childScratch;
     std::vector<TextSegment> m_segmentScratch;
     /// Per element, where its attributes, children and text runs start in the Document's
@@ -1016,6 +1042,34 @@ static bool readsAsUtf8(QByteArrayView bytes)
            name.compare("UTF8", Qt::CaseInsensitive) == 0;
 }
 
+namespace {
+
+/// The document of `text`, read from `utf8` when given (see Builder), with the second part
+/// `started` when the other core has already started it.
+std::shared_ptr<const Document> buildDocument(const lang::Registry &registry,
+                                              const ParseLimits &limits, const QString &text,
+                                              const QString &fileName, QByteArrayView utf8,
+                                              std::unique_ptr<TailPart> started = {})
+{
+    // The arena's first block holds what a script of this size usually needs.
+    auto doc = std::make_shared<Document>(size_t(text.size()) * 3 + 4096);
+    doc->fileName = fileName;
+    doc->text = text;
+    if (text.size() > limits.maxBytes) {
+        if (started) started->abandon();
+        doc->diagnostics.append(makeError(*doc, {0, 0}, QStringLiteral("too-large"),
+                                          QStringLiteral("the script has %1 characters, more "
+                                                         "than the %2 MiB this player reads")
+                                              .arg(text.size())
+                                              .arg(limits.maxBytes / (1024 * 1024))));
+        return doc;
+    }
+    Builder(*doc, registry, limits, utf8, nullptr, std::move(started)).run();
+    return doc;
+}
+
+} // namespace
+
 std::shared_ptr<const Document> Parser::parseText(const QString &text,
                                                   const QString &fileName) const
 {
@@ -1024,28 +1078,9 @@ std::shared_ptr<const Document> Parser::parseText(const QString &text,
     // says; only a text that says UTF-8 (or nothing) is given the reader as UTF-8 bytes.
     if (text.size() >= m_limits.splitThreshold && text.size() <= m_limits.maxBytes) {
         const QByteArray utf8 = text.toUtf8();
-        if (readsAsUtf8(utf8)) return build(text, fileName, utf8);
+        if (readsAsUtf8(utf8)) return buildDocument(m_registry, m_limits, text, fileName, utf8);
     }
-    return build(text, fileName, {});
-}
-
-std::shared_ptr<const Document> Parser::build(const QString &text, const QString &fileName,
-                                              QByteArrayView utf8) const
-{
-    // The arena's first block holds what a script of this size usually needs.
-    auto doc = std::make_shared<Document>(size_t(text.size()) * 3 + 4096);
-    doc->fileName = fileName;
-    doc->text = text;
-    if (text.size() > m_limits.maxBytes) {
-        doc->diagnostics.append(makeError(*doc, {0, 0}, QStringLiteral("too-large"),
-                                          QStringLiteral("the script has %1 characters, more "
-                                                         "than the %2 MiB this player reads")
-                                              .arg(text.size())
-                                              .arg(m_limits.maxBytes / (1024 * 1024))));
-        return doc;
-    }
-    Builder(*doc, m_registry, m_limits, utf8).run();
-    return doc;
+    return buildDocument(m_registry, m_limits, text, fileName, {});
 }
 
 std::shared_ptr<const Document> Parser::parse(const QByteArray &utf8, const QString &fileName) const
@@ -1064,9 +1099,15 @@ std::shared_ptr<const Document> Parser::parse(const QByteArray &utf8, const QStr
         return fail(QStringLiteral("encoding"),
                     QStringLiteral("the file is UTF-16; MPML3D scripts are UTF-8: save it as "
                                    "UTF-8"));
+    // A large file is cut in two; the other core scans the bytes for the cut while this
+    // one decodes them.
+    const bool utf8Source = readsAsUtf8(bytes);
+    std::unique_ptr<TailPart> started =
+        utf8Source ? Builder::startTail(bytes, m_registry, m_limits) : nullptr;
     QStringDecoder decoder(QStringDecoder::Utf8, QStringDecoder::Flag::Stateless);
     QString text = decoder(bytes);
     if (decoder.hasError()) {
+        if (started) started->abandon();
         // Find the first invalid sequence to point at it.
         const qsizetype at = text.indexOf(QChar::ReplacementCharacter);
         auto doc = std::make_shared<Document>();
@@ -1079,7 +1120,8 @@ std::shared_ptr<const Document> Parser::parse(const QByteArray &utf8, const QStr
                                                          "UTF-8")));
         return doc;
     }
-    return build(text, fileName, readsAsUtf8(bytes) ? bytes : QByteArrayView());
+    return buildDocument(m_registry, m_limits, text, fileName,
+                         utf8Source ? bytes : QByteArrayView(), std::move(started));
 }
 
 std::shared_ptr<const Document> Parser::parseFile(const QString &path) const

@@ -44,9 +44,6 @@ public:
     std::shared_ptr<const Document> parseFile(const QString &path) const;
 
 private:
-    std::shared_ptr<const Document> build(const QString &text, const QString &fileName,
-                                          QByteArrayView utf8) const;
-
     const lang::Registry &m_registry;
     ParseLimits m_limits;
 };

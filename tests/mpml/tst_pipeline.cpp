@@ -168,6 +168,7 @@ private Q_SLOTS:
     void cutAnywhere_data();
     void cutAnywhere();
     void largeBlocksComeBack();
+    void invalidUtf8CallsOffTheCut();
 };
 
 void TestPipeline::sameDocument_data()
@@ -214,6 +215,7 @@ void TestPipeline::sameDocument_data()
     dtd.replace(dtd.indexOf("&lt;now", dtd.size() / 2), 4, "&x;");
     QTest::newRow("DTD") << dtd << QStringLiteral("xml-entity");
     QTest::newRow("empty") << QByteArray() << QStringLiteral("xml-empty");
+
     // The reader is given the file's bytes only when it reads them as UTF-8 too.
     QTest::newRow("BOM") << QByteArray("\xEF\xBB\xBF") + big << QStringLiteral("syntax");
     QByteArray latin = big;
@@ -407,6 +409,27 @@ void TestPipeline::largeBlocksComeBack()
     QVERIFY(afterMore.kept <= LargeBlockStats::keepLimit);
     releaseLargeBlocks();
     QCOMPARE(largeBlockStats().kept, size_t(0));
+}
+
+void TestPipeline::invalidUtf8CallsOffTheCut()
+{
+    // The other core scans a large file for the cut while this one decodes it. Bytes
+    // that do not decode call the second part off: the author gets the encoding error,
+    // and the next parse is cut as usual (nothing is left waiting).
+    const QByteArray good = generate(400 * 1000, false);
+    QByteArray bad = good;
+    const qsizetype at = bad.indexOf("<Task ", bad.size() * 2 / 3);
+    bad.insert(at, "\xC3\x28");
+    const int line = int(good.left(at).count('\n')) + 1;
+    for (int round = 0; round < 3; ++round) {
+        const auto doc = parse(bad, Mode::Split);
+        QCOMPARE(doc->diagnostics.size(), qsizetype(1));
+        QCOMPARE(doc->diagnostics.front().code, QStringLiteral("encoding"));
+        QCOMPARE(doc->diagnostics.front().range.start.line, line);
+        const auto next = parse(good, Mode::Split);
+        QCOMPARE(next->parts.size(), size_t(1));
+        QVERIFY(next->wellFormed);
+    }
 }
 
 QTEST_GUILESS_MAIN(TestPipeline)
