@@ -35,18 +35,18 @@ public:
 
     void release()
     {
-        std::vector<std::pair<void *, size_t>> blocks;
+        std::vector<void *> blocks;
         {
             std::lock_guard lock(m_mutex);
             for (size_t c = 0; c < m_free.size(); ++c) {
-                for (void *p : m_free[c])
-                    blocks.push_back({p, classBytes(c)});
+                blocks.insert(blocks.end(), m_free[c].begin(), m_free[c].end());
                 m_free[c].clear();
             }
             m_stats.kept = 0;
         }
-        for (auto [p, bytes] : blocks)
-            ::operator delete(p, bytes);
+        // Unsized: clang has no sized delete unless asked for it (-fsized-deallocation).
+        for (void *p : blocks)
+            ::operator delete(p);
     }
 
 private:
@@ -81,7 +81,7 @@ private:
     void do_deallocate(void *p, size_t bytes, size_t alignment) override
     {
         if (!pooled(bytes, alignment)) {
-            ::operator delete(p, bytes, std::align_val_t(alignment));
+            ::operator delete(p, std::align_val_t(alignment));
             return;
         }
         const size_t c = sizeClass(bytes);
@@ -93,7 +93,7 @@ private:
                 return;
             }
         }
-        ::operator delete(p, classBytes(c));
+        ::operator delete(p);
     }
 
     bool do_is_equal(const std::pmr::memory_resource &other) const noexcept override
