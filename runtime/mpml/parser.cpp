@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <functional>
 #include <limits>
 
@@ -103,6 +104,10 @@ struct TailPart
     /// The cut is at no text index below this (the scan starts looking at byte `target`,
     /// and a character takes at most three bytes per UTF-16 unit).
     qsizetype cutFrom = 0;
+    /// For learning where the cores come out even (ParseLimits::splitAt < 0): when each
+    /// part started and ended being read.
+    bool learn = false;
+    std::chrono::steady_clock::time_point headFrom, tailFrom, tailDone;
     static constexpr qsizetype kUnknown = -1, kNone = std::numeric_limits<qsizetype>::max();
     /// split.charAt once the scan has found the cut (split is set then), kNone when it
     /// found none, kUnknown before.
@@ -143,6 +148,34 @@ private:
     detail::Signal m_scanned, m_done, m_text;
 };
 
+/// Where the two parts of a cut script come out even, as a fraction of its bytes
+/// (ParseLimits::splitAt < 0): learned from each cut that held.
+std::atomic<double> &evenSplit()
+{
+    static std::atomic<double> split{0.5};
+    return split;
+}
+
+/// From how fast each core read its part, the fraction at which both would have ended
+/// together; half of the way there (one parse is a noisy measure).
+void learnEvenSplit(const TailPart &tail, std::chrono::steady_clock::time_point headDone)
+{
+    using Ms = std::chrono::duration<double, std::milli>;
+    const double headBytes = double(tail.split.byteAt);
+    const double tailBytes = double(tail.split.rest.size());
+    const double headTime = Ms(headDone - tail.headFrom).count();
+    const double tailTime = Ms(tail.tailDone - tail.tailFrom).count();
+    const double tailStart = std::max(0.0, Ms(tail.tailFrom - tail.headFrom).count());
+    if (headBytes <= 0 || tailBytes <= 0 || headTime <= 0 || tailTime <= 0) return;
+    // Milliseconds per byte on each core; f * B * h = tailStart + (1 - f) * B * t.
+    const double total = headBytes + tailBytes;
+    const double h = headTime / headBytes, t = tailTime / tailBytes;
+    const double even = (tailStart + total * t) / (total * (h + t));
+    std::atomic<double> &split = evenSplit();
+    const double learned = 0.5 * split.load(std::memory_order_relaxed) + 0.5 * even;
+    split.store(std::clamp(learned, 0.25, 0.75), std::memory_order_relaxed);
+}
+
 class Builder
 {
 public:
@@ -170,9 +203,12 @@ public:
         if (utf8.isEmpty() || utf8.size() < limits.splitThreshold ||
             std::thread::hardware_concurrency() < 2)
             return {};
-        const double at = std::clamp(limits.splitAt, 0.0, 1.0);
+        const bool learn = limits.splitAt < 0;
+        const double at = learn ? evenSplit().load(std::memory_order_relaxed)
+                                : std::clamp(limits.splitAt, 0.0, 1.0);
         const qsizetype target = qsizetype(double(utf8.size()) * at);
         auto tail = std::make_unique<TailPart>();
+        tail->learn = learn;
         // Sizes from the bytes: a text has at most as many UTF-16 units as bytes.
         tail->ownSize = target;
         tail->cutFrom = target / 3;
@@ -185,8 +221,10 @@ public:
                     t->split = std::move(*split);
                     t->scanned(t->split.charAt);
                     t->waitForText();
+                    t->tailFrom = std::chrono::steady_clock::now();
                     if (!t->cancel.load(std::memory_order_relaxed))
                         Builder(*t->doc, registry, limits, t->split.rest, t).run();
+                    t->tailDone = std::chrono::steady_clock::now();
                 } else {
                     t->scanned(TailPart::kNone);
                 }
@@ -350,7 +388,10 @@ private:
         std::unique_ptr<TailPart> tail;
         if (!m_tail) {
             tail = m_started ? std::move(m_started) : startTail(m_utf8, m_registry, m_limits);
-            if (tail) tail->giveText(text, m_doc.fileName);
+            if (tail) {
+                tail->headFrom = std::chrono::steady_clock::now();
+                tail->giveText(text, m_doc.fileName);
+            }
         }
         const bool threaded = !m_tail && !tail && text.size() >= m_limits.pipelineThreshold &&
                               std::thread::hardware_concurrency() > 1;
@@ -548,8 +589,10 @@ private:
                     // The cut: take over the second part, or read on where the cut did not hold.
                     const bool cut = atCut(*token, *tail, stack, sawDtd);
                     if (!cut) tail->cancel = true;
+                    const auto headDone = std::chrono::steady_clock::now();
                     tail->wait();
                     if (cut && tail->ok) {
+                        if (tail->learn) learnEvenSplit(*tail, headDone);
                         takeTail(*tail, stack);
                         merged = true;
                         tokens.stop();

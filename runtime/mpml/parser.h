@@ -20,9 +20,11 @@ struct ParseLimits
     /// fraction of its size), and each part is read and built on a core of its own; where
     /// the cut does not hold (broken XML, a DOCTYPE), the first part's reader reads on.
     qsizetype splitThreshold = 64 * 1024;
-    /// Half and half: the second core starts a little later (it scans for the cut first),
-    /// and the first takes the second part over after; measured, they come out even.
-    double splitAt = 0.5;
+    /// Where to cut, as a fraction of the bytes. Negative (the default): where the two
+    /// cores came out even on the large scripts parsed so far, starting at a half. The
+    /// cores of a virtual machine are often not equally fast, for seconds at a time; the
+    /// document is the same wherever the cut is.
+    double splitAt = -1;
 };
 
 /// Parses MPML3D source text into a Document: XML well-formedness (QXmlStreamReader),

@@ -169,6 +169,7 @@ private Q_SLOTS:
     void cutAnywhere();
     void largeBlocksComeBack();
     void invalidUtf8CallsOffTheCut();
+    void learnedCutGivesTheSameDocument();
 };
 
 void TestPipeline::sameDocument_data()
@@ -429,6 +430,21 @@ void TestPipeline::invalidUtf8CallsOffTheCut()
         const auto next = parse(good, Mode::Split);
         QCOMPARE(next->parts.size(), size_t(1));
         QVERIFY(next->wellFormed);
+    }
+}
+
+void TestPipeline::learnedCutGivesTheSameDocument()
+{
+    // By default the cut moves to where the two cores came out even on the scripts parsed
+    // before: parse after parse it may be elsewhere, and the document is the same.
+    const QByteArray bytes = generate(3000 * 1000, false);
+    const QString whole = dump(*parse(bytes, Mode::Inline));
+    const Parser parser; // default limits: the learned cut
+    QVERIFY(ParseLimits().splitAt < 0);
+    for (int round = 0; round < 6; ++round) {
+        const auto doc = parser.parse(bytes, QStringLiteral("p.mpml3d"));
+        QCOMPARE(doc->parts.size(), size_t(1));
+        compareDumps(whole, dump(*doc), "learned cut");
     }
 }
 
