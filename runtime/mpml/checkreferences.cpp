@@ -20,16 +20,8 @@ void Checker::checkAllReferences()
     Checker second(*this);
     second.m_diags.clear();
     second.m_startLinks.clear();
-    Signal done;
-    if (!runElsewhere([&second, &done, mid, n] {
-            second.checkReferences(mid, n);
-            done.raise();
-        })) {
-        checkReferences(0, n);
-        return;
-    }
-    checkReferences(0, mid);
-    done.wait();
+    inParallel([&second, mid, n] { second.checkReferences(mid, n); },
+               [this, mid] { checkReferences(0, mid); });
     m_diags.append(second.m_diags);
     m_startLinks.insert(m_startLinks.end(), second.m_startLinks.begin(), second.m_startLinks.end());
     // The flags it set (InstantLeaf) are of its own elements.

@@ -25,19 +25,15 @@ Document::~Document()
     // milliseconds for a script of 10 MB, which the other core can spend while this one
     // takes this document's own half apart. Small documents are not worth a hand-over.
     if (parts.empty() || elements.size() < 4000) return;
-    detail::Signal done;
-    if (!detail::runElsewhere([this, &done] {
-            parts.clear();
-            done.raise();
-        }))
-        return;
-    commandStore.clear();
-    triggerStore.clear();
-    eventRefStore.clear();
-    conditionStore.clear();
-    nameListStore.clear();
-    diagnostics.clear();
-    done.wait();
+    detail::inParallel([this] { parts.clear(); },
+                       [this] {
+                           commandStore.clear();
+                           triggerStore.clear();
+                           eventRefStore.clear();
+                           conditionStore.clear();
+                           nameListStore.clear();
+                           diagnostics.clear();
+                       });
 }
 
 bool Element::hasNonBlankText() const

@@ -105,7 +105,7 @@ public:
         return m_sourceMap;
     }
     /// In document order; elements[0] is the root when parsed.
-    std::pmr::vector<Element> elements{largeBlocks()};
+    PooledVector<Element> elements;
     Diagnostics diagnostics; ///< parse diagnostics (well-formedness, syntax, limits)
     bool wellFormed = false;
 
@@ -115,9 +115,9 @@ public:
     // block costs more than parsing them. The arena's blocks and the large arrays come
     // from largeBlocks().
     std::pmr::monotonic_buffer_resource arena{largeBlocks()};
-    std::pmr::vector<Attribute> attributeStore{largeBlocks()};
-    std::pmr::vector<int> childStore{largeBlocks()};
-    std::pmr::vector<TextSegment> segmentStore{largeBlocks()};
+    PooledVector<Attribute> attributeStore;
+    PooledVector<int> childStore;
+    PooledVector<TextSegment> segmentStore;
     std::pmr::deque<script::Command> commandStore{&arena};
     std::pmr::deque<script::Trigger> triggerStore{&arena};
     std::pmr::deque<script::EventRefs> eventRefStore{&arena};

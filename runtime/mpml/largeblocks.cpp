@@ -6,17 +6,6 @@
 #include <new>
 #include <vector>
 
-#if defined(__SANITIZE_ADDRESS__)
-#define MPML3D_KEEP_BLOCKS 0
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define MPML3D_KEEP_BLOCKS 0
-#endif
-#endif
-#ifndef MPML3D_KEEP_BLOCKS
-#define MPML3D_KEEP_BLOCKS 1
-#endif
-
 namespace mpml3d {
 
 namespace {
@@ -85,7 +74,7 @@ private:
             return;
         }
         const size_t c = sizeClass(bytes);
-        if (MPML3D_KEEP_BLOCKS && c < m_free.size()) {
+        if (largeBlocksKept && c < m_free.size()) {
             std::lock_guard lock(m_mutex);
             if (m_stats.kept + classBytes(c) <= LargeBlockStats::keepLimit) {
                 m_free[c].push_back(p);

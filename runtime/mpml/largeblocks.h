@@ -20,6 +20,19 @@ namespace mpml3d {
 /// after free).
 std::pmr::memory_resource *largeBlocks();
 
+/// Whether freed blocks are kept: not under AddressSanitizer.
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool largeBlocksKept = false;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+inline constexpr bool largeBlocksKept = false;
+#else
+inline constexpr bool largeBlocksKept = true;
+#endif
+#else
+inline constexpr bool largeBlocksKept = true;
+#endif
+
 struct LargeBlockStats
 {
     static constexpr size_t minBlock = size_t(256) * 1024;

@@ -997,7 +997,7 @@ private:
     {
         size_t attributes, children, segments;
     };
-    std::pmr::vector<Offsets> m_offsets{largeBlocks()};
+    PooledVector<Offsets> m_offsets;
     // Scratch space of parseScripts, kept from element to element.
     std::vector<qsizetype> m_table;
     std::vector<std::pair<qsizetype, qsizetype>> m_points;

@@ -53,4 +53,21 @@ private:
     std::atomic<bool> m_raised{false};
 };
 
+/// Runs `elsewhere` on another thread and `here` on this one, and returns when both are
+/// done; without another thread, runs `here` and then `elsewhere` on this one.
+inline void inParallel(const std::function<void()> &elsewhere, const std::function<void()> &here)
+{
+    Signal done;
+    if (!runElsewhere([&elsewhere, &done] {
+            elsewhere();
+            done.raise();
+        })) {
+        here();
+        elsewhere();
+        return;
+    }
+    here();
+    done.wait();
+}
+
 } // namespace mpml3d::detail

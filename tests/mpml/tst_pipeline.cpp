@@ -387,15 +387,10 @@ void TestPipeline::largeBlocksComeBack()
     QCOMPARE(largeBlockStats().kept, size_t(0));
     const QString first = dump(*parse(bytes, Mode::Split));
     const LargeBlockStats afterFirst = largeBlockStats();
-#if defined(__SANITIZE_ADDRESS__)
-    QCOMPARE(afterFirst.kept, size_t(0)); // AddressSanitizer must see every block freed
-    return;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-    QCOMPARE(afterFirst.kept, size_t(0));
-    return;
-#endif
-#endif
+    if (!largeBlocksKept) {
+        QCOMPARE(afterFirst.kept, size_t(0)); // AddressSanitizer must see every block freed
+        return;
+    }
     QVERIFY(afterFirst.kept > 0);
     QVERIFY(afterFirst.kept <= LargeBlockStats::keepLimit);
     {
