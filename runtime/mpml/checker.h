@@ -289,9 +289,11 @@ private:
 
     QStringList allowedParents(QStringView child) const;
 
-    /// One walk over the elements in document order: structure, attributes and values;
-    /// it collects the entities and the named activities on the way.
+    /// One walk over the elements in document order: where each one is (its parent, in
+    /// the body, inside an unknown element); it collects the entities and the named
+    /// activities on the way. Each element's own checks come after, in checkElements().
     void checkStructure();
+    /// An element's place, attributes and values (checkElements() calls it).
     void checkElement(const Element &e);
 
     void checkAttributes(const Element &e);
@@ -324,10 +326,11 @@ private:
 
     // ---- references, commands, perceptions ---------------------------------------------
 
-    /// References, commands, perceptions and conditions of the elements [from, to).
-    void checkReferences(size_t from, size_t to);
+    /// Each of the elements [from, to) on its own: its place, attributes and values
+    /// (checkElement), then its references, commands, perceptions and conditions.
+    void checkElements(size_t from, size_t to);
     /// Of all elements: in a large document, half of them on another core.
-    void checkAllReferences();
+    void checkAllElements();
 
     void checkTaskNames(const QList<std::pair<QStringView, Span>> &names);
 
@@ -391,7 +394,7 @@ private:
         uint64_t hash;
     };
     PooledVector<Named> m_named;
-    /// Start links found by checkReferences: the element they start, the reference, and
+    /// Start links found by checkElements: the element they start, the reference, and
     /// the activity or perception it names.
     struct StartLink
     {

@@ -6,11 +6,11 @@
 
 namespace mpml3d::detail {
 
-void Checker::checkAllReferences()
+void Checker::checkAllElements()
 {
     const size_t n = m_doc.elements.size();
     if (n < m_options.parallelThreshold || std::thread::hardware_concurrency() < 2) {
-        checkReferences(0, n);
+        checkElements(0, n);
         return;
     }
     // The second half on a copy of this checker (what the walk collected is only read
@@ -20,8 +20,8 @@ void Checker::checkAllReferences()
     Checker second(*this);
     second.m_diags.clear();
     second.m_startLinks.clear();
-    inParallel([&second, mid, n] { second.checkReferences(mid, n); },
-               [this, mid] { checkReferences(0, mid); });
+    inParallel([&second, mid, n] { second.checkElements(mid, n); },
+               [this, mid] { checkElements(0, mid); });
     m_diags.append(second.m_diags);
     m_startLinks.insert(m_startLinks.end(), second.m_startLinks.begin(), second.m_startLinks.end());
     // The flags it set (InstantLeaf) are of its own elements.
@@ -29,11 +29,14 @@ void Checker::checkAllReferences()
               m_flags.begin() + qsizetype(mid));
 }
 
-void Checker::checkReferences(size_t from, size_t to)
+void Checker::checkElements(size_t from, size_t to)
 {
     for (size_t i = from; i < to; ++i) {
         prefetch(i, to);
         const Element &e = m_doc.elements[i];
+        // Its findings and those below have codes of their own, so that sorting puts
+        // them in the order one walk after the other would.
+        if (!(m_flags[i] & Unchecked)) checkElement(e);
         if (!e.spec) continue;
         for (const Attribute &a : e.attributes) {
             if (!a.spec) continue;

@@ -452,7 +452,12 @@ private:
                 encodingSpan = {0, end};
                 break;
             case QXmlStreamReader::StartElement: {
-                const qsizetype lt = std::max<qsizetype>(0, text.lastIndexOf(u'<', end - 1));
+                // The tag starts where the previous token ended, or one before when that
+                // was text (which has consumed the '<'): searching forward from there is
+                // much shorter than back over the attributes.
+                qsizetype lt = text.indexOf(u'<', std::max<qsizetype>(0, prevEnd - 1));
+                if (lt < 0 || lt >= end)
+                    lt = std::max<qsizetype>(0, text.lastIndexOf(u'<', end - 1));
                 Element e;
                 const QStringView qname = QStringView(text).sliced(lt + 1, token->nameSize);
                 e.spec = m_registry.element(qname);

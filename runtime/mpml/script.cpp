@@ -148,8 +148,9 @@ Parsed<Command> parseCommand(QStringView text, std::pmr::memory_resource *memory
         return out;
     }
     bool sawNamed = false;
+    // Gathered here, then put into the result's list at its size: one allocation.
+    QVarLengthArray<Argument, 4> args;
     if (!p.isPunct(")")) {
-        c.args.reserve(size_t(text.count(u',') + 1)); // one allocation for the usual cases
         for (;;) {
             Argument a;
             const qsizetype argStart = p.peek().span.begin;
@@ -177,11 +178,13 @@ Parsed<Command> parseCommand(QStringView text, std::pmr::memory_resource *memory
             if (!v) break;
             a.value = std::move(*v);
             a.span = {argStart, a.value.span.end};
-            c.args.push_back(std::move(a));
+            args.push_back(std::move(a));
             if (p.accept(",")) continue;
             break;
         }
     }
+    c.args.reserve(size_t(args.size()));
+    std::move(args.begin(), args.end(), std::back_inserter(c.args));
     if (!p.failed) {
         const qsizetype close = p.peek().span.end;
         if (p.expect(")", "',' or ')' in the argument list")) {

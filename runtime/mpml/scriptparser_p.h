@@ -71,15 +71,18 @@ class Lexer
 public:
     Lexer(QStringView text, QList<Problem> &problems) : m_s(text), m_problems(problems) {}
 
-    Token next()
+    /// Lexes the next token into `t` (in place: a token returned by value would be
+    /// copied once more on every step of the parser).
+    void next(Token &t)
     {
         skipSpace();
-        Token t;
         const qsizetype start = m_i;
         t.span = {start, start};
+        t.text = {};
+        t.escaped = false;
         if (m_i >= m_s.size()) {
             t.kind = Token::Kind::End;
-            return t;
+            return;
         }
         const QChar c = m_s[m_i];
         if (isNameStart(c)) {
@@ -105,7 +108,7 @@ public:
                 t.code = uint32_t(u) | (uint32_t(next) << 8);
                 m_i += 2;
                 t.span.end = m_i;
-                return t;
+                return;
             }
             bool single = false;
             switch (u) {
@@ -147,7 +150,6 @@ public:
             }
         }
         t.span.end = m_i;
-        return t;
     }
 
     qsizetype pos() const { return m_i; }
@@ -411,31 +413,28 @@ public:
     // Conditions: precedence climbing into m_nodes; a node is its index, -1 on failure.
     std::vector<Expr> m_nodes;
 
-    int add(Expr e)
+    /// A new node of `op` over `span`, made in place (a node is large: moving one costs).
+    int add(Expr::Op op, Span span, int lhs = -1, int rhs = -1)
     {
-        m_nodes.push_back(std::move(e));
+        Expr &e = m_nodes.emplace_back();
+        e.op = op;
+        e.span = span;
+        e.lhs = lhs;
+        e.rhs = rhs;
         return int(m_nodes.size()) - 1;
     }
+    Expr &node(int i) { return m_nodes[size_t(i)]; }
     const Span &spanOf(int i) const { return m_nodes[size_t(i)].span; }
 
     int unaryNode(Expr::Op op, qsizetype begin, int operand)
     {
-        Expr e;
-        e.op = op;
-        e.span = {begin, spanOf(operand).end};
-        e.lhs = operand;
-        return add(std::move(e));
+        return add(op, {begin, spanOf(operand).end}, operand);
     }
 
     int binary(Expr::Op op, int lhs, int rhs)
     {
         if (lhs < 0 || rhs < 0) return -1;
-        Expr e;
-        e.op = op;
-        e.span = {spanOf(lhs).begin, spanOf(rhs).end};
-        e.lhs = lhs;
-        e.rhs = rhs;
-        return add(std::move(e));
+        return add(op, {spanOf(lhs).begin, spanOf(rhs).end}, lhs, rhs);
     }
 
     int orExpr()
@@ -532,7 +531,6 @@ public:
             error(t.span, QStringLiteral("expected a value but found '%1'").arg(t.text));
             return -1;
         }
-        Expr e;
         if (t.kind == Token::Kind::Name && t.text != u"true" && t.text != u"false") {
             advance();
             if (!isPunct(".")) {
@@ -546,28 +544,28 @@ public:
                 error(m_tok.span, QStringLiteral("expected a state name after '%1.'").arg(t.text));
                 return -1;
             }
-            e.op = Expr::Op::State;
+            const int i = add(Expr::Op::State, {t.span.begin, m_tok.span.end});
+            Expr &e = node(i);
             e.entity = t.text;
             e.entitySpan = t.span;
             e.state = m_tok.text;
             e.stateSpan = m_tok.span;
-            e.span = {t.span.begin, m_tok.span.end};
             advance();
-            return add(std::move(e));
+            return i;
         }
         std::optional<Value> v = value();
         if (!v) return -1;
-        e.op = Expr::Op::Literal;
-        e.span = v->span;
-        e.literal = std::move(*v);
-        return add(std::move(e));
+        const int i = add(Expr::Op::Literal, v->span);
+        node(i).literal = std::move(*v);
+        return i;
     }
 
     bool isNextPunct(const char *p)
     {
         const qsizetype save = m_lex.pos();
         const qsizetype problems = m_problems.size();
-        const Token next = m_lex.next();
+        Token next;
+        m_lex.next(next);
         m_lex.reset(save);
         m_problems.resize(problems); // the token is lexed again later
         return next.kind == Token::Kind::Punct && next.code == punctCode(p);
@@ -578,7 +576,7 @@ public:
         return m_tok.kind == Token::Kind::Name && m_tok.text == QLatin1String(w);
     }
 
-    void advance() { m_tok = m_lex.next(); }
+    void advance() { m_lex.next(m_tok); }
 
     QStringView m_text;
     Lexer m_lex;

@@ -15,7 +15,7 @@ Diagnostics Checker::run()
     m_diags = m_doc.diagnostics;
     if (m_doc.elements.empty()) return m_diags;
     checkStructure();
-    checkAllReferences();
+    checkAllElements();
     checkCycles();
     sortDiagnostics(m_diags);
     return m_diags;
@@ -126,10 +126,7 @@ void Checker::checkStructure()
             flags |= InBody;
         if (e.spec && e.spec->activity) flags |= Activity;
         m_flags[i] = flags;
-        if (p >= 0 && ((m_flags[size_t(p)] & Unchecked) || !el(p).spec))
-            m_flags[i] |= Unchecked;
-        else
-            checkElement(e);
+        if (p >= 0 && ((m_flags[size_t(p)] & Unchecked) || !el(p).spec)) m_flags[i] |= Unchecked;
         if (kind == lang::ElementKind::Entity) collectEntity(int(i));
         if (flags & Activity) {
             const Attribute *nameAttr = nullptr;

@@ -15,7 +15,10 @@
 #include <QXmlStreamReader>
 #include <benchmark/benchmark.h>
 
+#include <chrono>
+#include <ctime>
 #include <limits>
+#include <sys/resource.h>
 
 using namespace mpml3d;
 
@@ -81,6 +84,22 @@ const QByteArray &script(qsizetype bytes)
     return it->second;
 }
 
+/// Page faults of the process so far (a page the kernel had to find and zero).
+double processPageFaults()
+{
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return double(u.ru_minflt + u.ru_majflt);
+}
+
+/// CPU time of all the process's threads.
+double processCpuSeconds()
+{
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return double(t.tv_sec) + double(t.tv_nsec) * 1e-9;
+}
+
 ParseLimits limitsFor(bool oneThread)
 {
     ParseLimits limits;
@@ -104,17 +123,60 @@ void parseValidate(benchmark::State &state, bool oneThread)
             return;
         }
     }
+    const double cpu0 = processCpuSeconds();
+    const auto wall0 = std::chrono::steady_clock::now();
     for (auto _ : state) {
         const auto doc = parser.parse(bytes, QStringLiteral("bench.mpml3d"));
         Diagnostics d = Validator().validate(*doc);
         benchmark::DoNotOptimize(d);
     }
+    const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - wall0;
+    // Both cores' time over the wall-clock time: 2 means neither core waited.
+    state.counters["cores"] = (processCpuSeconds() - cpu0) / wall.count();
     state.SetBytesProcessed(int64_t(state.iterations()) * bytes.size());
 }
 
 void BM_ParseValidate(benchmark::State &state)
 {
     parseValidate(state, false);
+}
+
+/// ParseValidate taken apart: the wall-clock milliseconds of parsing, validating and
+/// freeing the document, the cores each used on average (2: neither waited), and the
+/// page faults each took.
+void BM_Phases(benchmark::State &state)
+{
+    const QByteArray &bytes = script(state.range(0));
+    const Parser parser;
+    double wall[3] = {}, cpu[3] = {}, faults[3] = {};
+    for (auto _ : state) {
+        double c0 = processCpuSeconds(), f0 = processPageFaults();
+        auto w0 = std::chrono::steady_clock::now();
+        auto lap = [&](int phase) {
+            const double c = processCpuSeconds(), f = processPageFaults();
+            const auto w = std::chrono::steady_clock::now();
+            wall[phase] += std::chrono::duration<double>(w - w0).count();
+            cpu[phase] += c - c0;
+            faults[phase] += f - f0;
+            c0 = c;
+            f0 = f;
+            w0 = w;
+        };
+        auto doc = parser.parse(bytes, QStringLiteral("bench.mpml3d"));
+        lap(0);
+        Diagnostics d = Validator().validate(*doc);
+        benchmark::DoNotOptimize(d);
+        lap(1);
+        doc.reset();
+        lap(2);
+    }
+    const char *names[3] = {"parse", "validate", "free"};
+    for (int i = 0; i < 3; ++i) {
+        state.counters[std::string(names[i]) + "_ms"] = 1e3 * wall[i] / double(state.iterations());
+        state.counters[std::string(names[i]) + "_cores"] = cpu[i] / wall[i];
+        state.counters[std::string(names[i]) + "_faults"] = faults[i] / double(state.iterations());
+    }
+    state.SetBytesProcessed(int64_t(state.iterations()) * bytes.size());
 }
 
 void BM_ParseValidateOneThread(benchmark::State &state)
@@ -228,6 +290,7 @@ void sizes(benchmark::internal::Benchmark *b)
 } // namespace
 
 BENCHMARK(BM_ParseValidate)->Apply(sizes)->UseRealTime()->Name("ParseValidate");
+BENCHMARK(BM_Phases)->Apply(sizes)->UseRealTime()->Name("Phases");
 BENCHMARK(BM_ParseValidateOneThread)->Apply(sizes)->UseRealTime()->Name("ParseValidateOneThread");
 BENCHMARK(BM_ParseOnly)->Apply(sizes)->UseRealTime()->Name("ParseOnly");
 BENCHMARK(BM_ParseOnlyOneThread)->Apply(sizes)->UseRealTime()->Name("ParseOnlyOneThread");
