@@ -118,6 +118,11 @@ public:
         }
     }
     const Slot *end() const { return nullptr; }
+    /// Asks the memory for the slot where a key of this hash would be looked up first.
+    void prefetch(uint64_t h) const
+    {
+        if (!m_slots.empty()) __builtin_prefetch(&m_slots[h & (m_slots.size() - 1)]);
+    }
     void emplace(QStringView key, int value) { emplace(key, value, NameHash{}(key)); }
     /// With the key's hash already computed (NameHash).
     void emplace(QStringView key, int value, uint64_t h)
@@ -314,7 +319,7 @@ private:
     // ---- activities -------------------------------------------------------------------
 
     struct Named;
-    void collectActivity(const Named &named);
+    void collectActivity(const Named &named, NameIndex &index);
 
     bool isInBody(int i) const { return m_flags[size_t(i)] & InBody; }
 
@@ -371,7 +376,9 @@ private:
     const ValidatorOptions &m_options;
     Diagnostics m_diags;
     SmallMap<EntityInfo> m_entities;
-    NameIndex m_activities;
+    /// Built by checkStructure() and only read after: the copy of this checker that
+    /// checks half of the elements shares it.
+    std::shared_ptr<const NameIndex> m_activities = std::make_shared<NameIndex>();
 
     // Per element, compact (the elements themselves are large): what the later passes,
     // above all the cycle check, need without touching the elements again.
@@ -381,19 +388,19 @@ private:
         StartOn = 4,     ///< has a startOn attribute
         InstantLeaf = 8, ///< an action whose command can end in the instant it begins
         Unchecked = 16,  ///< inside an unknown element: its content means nothing here
+        Unknown = 32,    ///< an element this player does not know
     };
     PooledVector<uint8_t> m_flags;
     PooledVector<lang::ElementKind> m_kinds;
     PooledVector<int> m_parents;
-    /// The named activities, for the index once collecting is done; the name's hash is
-    /// taken while the walk has the name at hand.
+    /// A named activity, for the index; the name's hash is taken while the walk has the
+    /// name at hand.
     struct Named
     {
         int element;
         const Attribute *name;
         uint64_t hash;
     };
-    PooledVector<Named> m_named;
     /// Start links found by checkElements: the element they start, the reference, and
     /// the activity or perception it names.
     struct StartLink

@@ -92,8 +92,8 @@ void Checker::checkElements(size_t from, size_t to)
 void Checker::checkTaskNames(const QList<std::pair<QStringView, Span>> &names)
 {
     for (const auto &[name, span] : names) {
-        auto it = m_activities.find(name);
-        if (it == m_activities.end()) {
+        auto it = m_activities->find(name);
+        if (it == m_activities->end()) {
             error(span, QStringLiteral("unresolved-reference"),
                   QStringLiteral("there is no task '%1'%2")
                       .arg(name, didYouMean(name, activityNames([](const Element &x) {
@@ -109,8 +109,8 @@ void Checker::checkTaskNames(const QList<std::pair<QStringView, Span>> &names)
 
 int Checker::checkEventRef(const EventRef &r)
 {
-    auto it = m_activities.find(r.name);
-    if (it == m_activities.end()) {
+    auto it = m_activities->find(r.name);
+    if (it == m_activities->end()) {
         error(r.nameSpan, QStringLiteral("unresolved-reference"),
               QStringLiteral("there is no activity or perception named '%1'%2")
                   .arg(r.name, didYouMean(r.name, activityNames())));

@@ -5,6 +5,9 @@
 #include <QFileInfo>
 
 #include "checker.h"
+#include "worker_p.h"
+
+#include <thread>
 
 namespace mpml3d {
 
@@ -111,37 +114,71 @@ void Checker::checkStructure()
     scene.name = u"scene";
     scene.type = m_registry.entityType(QStringLiteral("scene"));
     m_entities.insert(scene.name, scene);
-    // Elements inside an unknown element are not checked: their content means nothing to
-    // this player. Parents come before their children, so one walk in order will do.
-    for (size_t i = 0; i < n; ++i) {
-        prefetch(i, n);
-        const Element &e = m_doc.elements[i];
-        const int p = e.parent;
-        m_parents[i] = p;
-        const lang::ElementKind kind = e.spec ? e.spec->kind : lang::ElementKind::Unknown;
-        m_kinds[i] = kind;
-        uint8_t flags = 0;
-        if (p >= 0 &&
-            ((m_flags[size_t(p)] & InBody) || m_kinds[size_t(p)] == lang::ElementKind::Body))
-            flags |= InBody;
-        if (e.spec && e.spec->activity) flags |= Activity;
-        m_flags[i] = flags;
-        if (p >= 0 && ((m_flags[size_t(p)] & Unchecked) || !el(p).spec)) m_flags[i] |= Unchecked;
-        if (kind == lang::ElementKind::Entity) collectEntity(int(i));
-        if (flags & Activity) {
-            const Attribute *nameAttr = nullptr;
-            for (const Attribute &a : e.attributes) {
-                if (a.isNamed(u"startOn")) m_flags[i] |= StartOn;
-                if (a.isNamed(u"name")) nameAttr = &a;
+    // First what each element is on its own, read from the elements (on a large document
+    // they are far apart in memory: half of them on each core), with the entities and
+    // the named activities in document order.
+    struct Found
+    {
+        PooledVector<int> entities;
+        PooledVector<Named> named;
+    };
+    Found first, second;
+    auto scan = [this](size_t from, size_t to, Found &found) {
+        const Element *elements = m_doc.elements.data();
+        for (size_t i = from; i < to; ++i) {
+            if (i + 2 * kAhead < to) __builtin_prefetch(elements + i + 2 * kAhead);
+            if (i + kAhead < to) __builtin_prefetch(elements[i + kAhead].attributes.data());
+            const Element &e = elements[i];
+            m_parents[i] = e.parent;
+            const lang::ElementKind kind = e.spec ? e.spec->kind : lang::ElementKind::Unknown;
+            m_kinds[i] = kind;
+            uint8_t flags = e.spec ? 0 : Unknown;
+            if (e.spec && e.spec->activity) {
+                flags |= Activity;
+                const Attribute *nameAttr = nullptr;
+                for (const Attribute &a : e.attributes) {
+                    if (a.isNamed(u"startOn")) flags |= StartOn;
+                    if (a.isNamed(u"name")) nameAttr = &a;
+                }
+                if (nameAttr && script::isName(nameAttr->value))
+                    found.named.push_back({int(i), nameAttr, NameHash{}(nameAttr->value)});
             }
-            if ((flags & InBody) && nameAttr && script::isName(nameAttr->value))
-                m_named.push_back({int(i), nameAttr, NameHash{}(nameAttr->value)});
+            m_flags[i] = flags;
+            if (kind == lang::ElementKind::Entity) found.entities.push_back(int(i));
         }
+    };
+    if (n >= m_options.parallelThreshold && std::thread::hardware_concurrency() >= 2)
+        inParallel([&] { scan(n / 2, n, second); }, [&] { scan(0, n / 2, first); });
+    else
+        scan(0, n, first);
+    // Then where each one is, from the compact arrays: parents come before their children.
+    // Elements inside an unknown element are not checked: their content means nothing to
+    // this player.
+    for (size_t i = 0; i < n; ++i) {
+        const int p = m_parents[i];
+        if (p < 0) continue;
+        const uint8_t parent = m_flags[size_t(p)];
+        if ((parent & InBody) || m_kinds[size_t(p)] == lang::ElementKind::Body)
+            m_flags[i] |= InBody;
+        if (parent & (Unchecked | Unknown)) m_flags[i] |= Unchecked;
     }
-    // The index of activities, sized once and to fit (a small index stays in the cache).
-    m_activities.reserve(m_named.size());
-    for (const Named &named : m_named)
-        collectActivity(named);
+    for (const Found *found : {&first, &second})
+        for (int i : found->entities)
+            collectEntity(i);
+    // The index of activities (those in the body), sized once and to fit.
+    PooledVector<const Named *> named;
+    named.reserve(first.named.size() + second.named.size());
+    for (const Found *found : {&first, &second})
+        for (const Named &candidate : found->named)
+            if (m_flags[size_t(candidate.element)] & InBody) named.push_back(&candidate);
+    auto index = std::make_shared<NameIndex>();
+    index->reserve(named.size());
+    m_activities = index;
+    for (size_t k = 0; k < named.size(); ++k) {
+        // The index is larger than the cache: ask for the slot a few names ahead.
+        if (k + 8 < named.size()) index->prefetch(named[k + 8]->hash);
+        collectActivity(*named[k], *index);
+    }
 }
 
 void Checker::checkElement(const Element &e)
@@ -492,11 +529,11 @@ void Checker::checkEntityChildren(const Element &e, EntityInfo &info)
     }
 }
 
-void Checker::collectActivity(const Named &named)
+void Checker::collectActivity(const Named &named, NameIndex &index)
 {
     const Attribute *nameAttr = named.name;
     const QStringView name = nameAttr->value;
-    if (auto found = m_activities.find(name, named.hash); found != m_activities.end()) {
+    if (auto found = index.find(name, named.hash); found != index.end()) {
         const Element &first = el(found->second);
         Diagnostic &d = error(nameAttr->valueSpan, QStringLiteral("duplicate-name"),
                               QStringLiteral("the name '%1' is already used by the <%2> "
@@ -507,13 +544,13 @@ void Checker::collectActivity(const Named &named)
                 QStringLiteral("'%1' first defined here").arg(name));
         return;
     }
-    m_activities.emplace(name, named.element, named.hash);
+    index.emplace(name, named.element, named.hash);
 }
 
 QStringList Checker::activityNames(const std::function<bool(const Element &)> &filter) const
 {
     QStringList names;
-    m_activities.forEach([&](QStringView name, int index) {
+    m_activities->forEach([&](QStringView name, int index) {
         if (!filter || filter(el(index))) names << name.toString();
     });
     names.sort();
