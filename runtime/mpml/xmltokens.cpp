@@ -144,6 +144,7 @@ public:
         if (t->m_busy) return false;
         t->m_busy = true;
         t->m_job = std::move(job);
+        t->m_pending.store(true, std::memory_order_release);
         t->m_wake.notify_one();
         return true;
     }
@@ -171,9 +172,19 @@ private:
     {
         std::unique_lock lock(m_mutex);
         for (;;) {
+            if (!m_job) {
+                // One job often follows another within a millisecond (a parse's second
+                // part, then halves of its validation, then of its freeing): spinning that
+                // long saves being put to sleep and woken, which takes 30 to 100
+                // microseconds in a virtual machine.
+                lock.unlock();
+                spinUntil(m_pending, std::chrono::microseconds(1000));
+                lock.lock();
+            }
             m_wake.wait(lock, [this] { return bool(m_job); });
             std::function<void()> job = std::move(m_job);
             m_job = nullptr;
+            m_pending.store(false, std::memory_order_relaxed);
             lock.unlock();
             job();
             lock.lock();
@@ -184,6 +195,7 @@ private:
     std::mutex m_mutex;
     std::condition_variable m_wake;
     std::function<void()> m_job;
+    std::atomic<bool> m_pending{false}; ///< a job is waiting: for spinning without the mutex
     bool m_busy = false;
 };
 

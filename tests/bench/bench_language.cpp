@@ -10,6 +10,7 @@
 #include "mpml/parser.h"
 #include "mpml/script.h"
 #include "mpml/validator.h"
+#include "mpml/worker_p.h"
 #include "mpml/xmltokens_p.h"
 
 #include <QXmlStreamReader>
@@ -257,6 +258,23 @@ void BM_QXmlStreamReaderOnString(benchmark::State &state)
     }
     state.SetBytesProcessed(int64_t(state.iterations()) * text.size());
 }
+
+/// Handing work to the second core and waiting for it, with nothing to do on either:
+/// back to back, and after 100 microseconds on this core alone (the other may have gone
+/// to sleep by then).
+void BM_InParallel(benchmark::State &state)
+{
+    std::atomic<int> jobs{0};
+    const auto gap = std::chrono::microseconds(state.range(0));
+    for (auto _ : state) {
+        detail::inParallel([&] { ++jobs; }, [&] { ++jobs; });
+        const auto until = std::chrono::steady_clock::now() + gap;
+        while (std::chrono::steady_clock::now() < until) {
+        }
+    }
+    benchmark::DoNotOptimize(jobs.load());
+}
+BENCHMARK(BM_InParallel)->ArgName("gap_us")->Arg(0)->Arg(100)->UseRealTime();
 
 void BM_ParseCommand(benchmark::State &state)
 {
