@@ -9,9 +9,10 @@ struct ValidatorOptions
 {
     /// Where character folders are looked up; null: no resource checks.
     const ResourceLocator *resources = nullptr;
-    /// From this many elements on, half of them have their references, commands and
-    /// conditions checked on another core (on a machine with more than one).
-    size_t parallelThreshold = 4000;
+    /// From this many elements on (a script of some 80 KB), half of them are checked on
+    /// another core (on a machine with more than one). Below, handing the work over
+    /// costs more than it saves.
+    size_t parallelThreshold = 1000;
 };
 
 /// Checks a parsed document against the registry and the rules of the dialect: names,
