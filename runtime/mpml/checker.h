@@ -393,12 +393,13 @@ private:
     PooledVector<uint8_t> m_flags;
     PooledVector<lang::ElementKind> m_kinds;
     PooledVector<int> m_parents;
-    /// A named activity, for the index; the name's hash is taken while the walk has the
-    /// name at hand.
+    /// A named activity, for the index; the name and its hash are taken while the walk
+    /// has the attribute at hand (filling the index then touches no attribute).
     struct Named
     {
         int element;
         const Attribute *name;
+        QStringView value;
         uint64_t hash;
     };
     /// Start links found by checkElements: the element they start, the reference, and

@@ -141,7 +141,8 @@ void Checker::checkStructure()
                     if (a.isNamed(u"name")) nameAttr = &a;
                 }
                 if (nameAttr && script::isName(nameAttr->value))
-                    found.named.push_back({int(i), nameAttr, NameHash{}(nameAttr->value)});
+                    found.named.push_back(
+                        {int(i), nameAttr, nameAttr->value, NameHash{}(nameAttr->value)});
             }
             m_flags[i] = flags;
             if (kind == lang::ElementKind::Entity) found.entities.push_back(int(i));
@@ -531,9 +532,9 @@ void Checker::checkEntityChildren(const Element &e, EntityInfo &info)
 
 void Checker::collectActivity(const Named &named, NameIndex &index)
 {
-    const Attribute *nameAttr = named.name;
-    const QStringView name = nameAttr->value;
+    const QStringView name = named.value;
     if (auto found = index.find(name, named.hash); found != index.end()) {
+        const Attribute *nameAttr = named.name;
         const Element &first = el(found->second);
         Diagnostic &d = error(nameAttr->valueSpan, QStringLiteral("duplicate-name"),
                               QStringLiteral("the name '%1' is already used by the <%2> "
