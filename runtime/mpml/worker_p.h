@@ -1,7 +1,7 @@
 #pragma once
 
-// Internal: work for the second core (the parser's second part, the validator's second
-// half of the references).
+// Internal: work for the second core (the parser's second part, the validator's walk and
+// its check of half of the elements, taking a document apart).
 
 #include <atomic>
 #include <chrono>

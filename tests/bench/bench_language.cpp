@@ -3,10 +3,11 @@
 // stands on). Target: >= 40 MB/s and linear in size.
 //
 // From 64 KB on the parser cuts a script in two at a tag and reads and builds each part on
-// a core of its own, and the validator checks the references of half the elements of a
-// large document on the second core, so these figures are wall-clock time (UseRealTime);
-// the CPU column shows the calling thread only. The *OneThread variants keep parsing on
-// one thread.
+// a core of its own, and from 1000 elements the validator checks half of them on the second
+// core, so these figures are wall-clock time (UseRealTime); the CPU column shows the
+// calling thread only, the `cores` counter both. The *OneThread variants keep parsing on
+// one thread. Phases takes parse + validate apart; InParallel is the cost of one hand-over
+// to the second core.
 #include "mpml/parser.h"
 #include "mpml/script.h"
 #include "mpml/validator.h"

@@ -293,7 +293,7 @@ void TestPipeline::sameDiagnosticsAfterValidation()
     QVERIFY(da.size() > 100);
     QCOMPARE(formatDiagnosticsText(QStringLiteral("p"), db),
              formatDiagnosticsText(QStringLiteral("p"), da));
-    // Checked on one core or on two (half the references each), the same again.
+    // Checked on one core or on two (half of the elements each), the same again.
     ValidatorOptions oneCore, twoCores;
     oneCore.parallelThreshold = std::numeric_limits<size_t>::max();
     twoCores.parallelThreshold = 0;
