@@ -1,6 +1,7 @@
 #include "parser.h"
 
 #include "largeblocks.h"
+#include "xmltext_p.h"
 
 #include "worker_p.h"
 #include "xmltokens_p.h"
@@ -17,38 +18,6 @@
 #include <limits>
 
 namespace mpml3d {
-
-static qsizetype entityAt(QStringView raw, qsizetype i, char32_t *cp);
-
-/// Decodes XML text as decodeXmlText() does, calling put(character, raw index) for each
-/// decoded character.
-template<typename Put> static void forEachDecoded(QStringView raw, bool attribute, Put &&put)
-{
-    qsizetype i = 0;
-    while (i < raw.size()) {
-        const QChar c = raw[i];
-        if (c == u'&') {
-            char32_t cp = 0;
-            if (const qsizetype length = entityAt(raw, i, &cp)) {
-                if (QChar::requiresSurrogates(cp)) {
-                    put(QChar(QChar::highSurrogate(cp)), i);
-                    put(QChar(QChar::lowSurrogate(cp)), i);
-                } else {
-                    put(QChar(cp), i);
-                }
-                i += length;
-                continue;
-            }
-        }
-        if (c == u'\r') {
-            put(attribute ? QChar(u' ') : QChar(u'\n'), i);
-            i += (i + 1 < raw.size() && raw[i + 1] == u'\n') ? 2 : 1;
-            continue;
-        }
-        put((attribute && (c == u'\n' || c == u'\t')) ? QChar(u' ') : c, i);
-        ++i;
-    }
-}
 
 namespace {
 
@@ -702,7 +671,7 @@ private:
             } else {
                 QChar *decoded = m_doc.allocateText(raw.size());
                 qsizetype n = 0;
-                forEachDecoded(raw, true, [&](QChar c, qsizetype) { decoded[n++] = c; });
+                detail::forEachDecoded(raw, true, [&](QChar c, qsizetype) { decoded[n++] = c; });
                 a.value = QStringView(decoded, n);
             }
             a.spec = e.spec ? e.spec->attribute(a.name) : nullptr;
@@ -823,7 +792,7 @@ private:
             qsizetype decoded = 0;
             for (qsizetype i = 0; i < raw.size();) {
                 char32_t cp = 0;
-                const qsizetype length = raw[i] == u'&' ? entityAt(raw, i, &cp) : 0;
+                const qsizetype length = raw[i] == u'&' ? detail::entityAt(raw, i, &cp) : 0;
                 if (length) {
                     m_points.push_back({decoded, i});
                     decoded += QChar::requiresSurrogates(cp) ? 2 : 1;
@@ -929,7 +898,7 @@ private:
                     for (qsizetype k = 0; k < raw.size(); ++k)
                         table.push_back(t.raw.begin + k);
                 } else {
-                    forEachDecoded(raw, false, [&](QChar, qsizetype from) {
+                    detail::forEachDecoded(raw, false, [&](QChar, qsizetype from) {
                         table.push_back(t.raw.begin + from);
                     });
                 }
@@ -1009,53 +978,6 @@ private:
 };
 
 } // namespace
-
-/// The entity or character reference starting at raw[i] ('&'): its length in the raw
-/// text and the code point it stands for, or 0 when it is none this parser decodes.
-static qsizetype entityAt(QStringView raw, qsizetype i, char32_t *cp)
-{
-    const qsizetype semi = raw.indexOf(u';', i);
-    if (semi <= i || semi - i > 12) return 0;
-    const QStringView name = raw.sliced(i + 1, semi - i - 1);
-    char32_t v = 0;
-    if (name == u"lt")
-        v = '<';
-    else if (name == u"gt")
-        v = '>';
-    else if (name == u"amp")
-        v = '&';
-    else if (name == u"quot")
-        v = '"';
-    else if (name == u"apos")
-        v = '\'';
-    else if (name.startsWith(u'#')) {
-        bool ok = false;
-        const uint n = name.startsWith(u"#x") ? name.sliced(2).toUInt(&ok, 16)
-                                              : name.sliced(1).toUInt(&ok, 10);
-        if (ok && n > 0 && n <= 0x10FFFF) v = n;
-    }
-    if (!v) return 0;
-    *cp = v;
-    return semi - i + 1;
-}
-
-QString decodeXmlText(QStringView raw, bool attribute, std::vector<qsizetype> *map)
-{
-    QString out(raw.size(), Qt::Uninitialized); // decoding never lengthens the text
-    QChar *o = out.data();
-    qsizetype n = 0;
-    if (map) {
-        map->clear();
-        map->reserve(size_t(raw.size() + 1));
-    }
-    forEachDecoded(raw, attribute, [&](QChar c, qsizetype from) {
-        o[n++] = c;
-        if (map) map->push_back(from);
-    });
-    if (map) map->push_back(raw.size());
-    out.truncate(n);
-    return out;
-}
 
 Parser::Parser(const lang::Registry &registry, ParseLimits limits)
     : m_registry(registry), m_limits(limits)
