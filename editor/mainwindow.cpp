@@ -20,6 +20,7 @@
 #include <QDesktopServices>
 #include <QDialog>
 #include <QDialogButtonBox>
+#include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
@@ -30,8 +31,10 @@
 #include <QListWidget>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QSettings>
 #include <QSpinBox>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QTimer>
@@ -373,20 +376,39 @@ void MainWindow::addEditor(ScriptEditor *e)
         if (!m_playback->loaded()) showStill();
     });
     connect(e, &ScriptEditor::changedOnDisk, this, [this, e] {
-        const bool reload =
-            m_externalChange ? m_externalChange(e)
-                             : QMessageBox::question(
-                                   this, tr("File changed on disk"),
-                                   tr("%1 was changed by another program.\n\nReload it (your "
-                                      "edits here are lost) or keep the text in the editor?")
-                                       .arg(e->path()),
-                                   QMessageBox::StandardButtons(QMessageBox::Yes | QMessageBox::No),
-                                   QMessageBox::No) == QMessageBox::Yes;
+        if (m_askingReload.contains(e)) return; // the open prompt reloads the newest
+        m_askingReload << e;
+        const bool reload = m_externalChange ? m_externalChange(e) : askReload(e);
+        m_askingReload.removeAll(e);
         QString error;
         if (reload && !e->reload(&error)) QMessageBox::warning(this, tr("Reload"), error);
         if (!reload) e->markUnsaved(); // the text here differs from the file now
     });
     e->setFocus();
+}
+
+bool MainWindow::askReload(ScriptEditor *e)
+{
+    const bool edits = e->hasUnsavedChanges();
+    QMessageBox box(QMessageBox::Question, tr("File changed on disk"),
+                    tr("%1 was changed by another program.").arg(e->path()), QMessageBox::NoButton,
+                    this);
+    box.setInformativeText(
+        edits ? tr("You have unsaved edits here.\n\n"
+                   "Reload: show the file as it is now. Your edits here are lost.\n"
+                   "Keep: leave your text here, unsaved. Saving it replaces the other "
+                   "program's change.")
+              : tr("You have no unsaved edits here: reloading loses nothing.\n\n"
+                   "Reload: show the file as it is now.\n"
+                   "Keep: leave the old text here; it then counts as unsaved, and saving it "
+                   "replaces the other program's change."));
+    QPushButton *reload = box.addButton(tr("&Reload"), QMessageBox::AcceptRole);
+    QPushButton *keep =
+        box.addButton(edits ? tr("&Keep My Edits") : tr("&Keep Old Text"), QMessageBox::RejectRole);
+    box.setDefaultButton(edits ? keep : reload); // Return never loses work
+    box.setEscapeButton(keep);
+    box.exec();
+    return box.clickedButton() == reload;
 }
 
 bool MainWindow::open(const QString &path)
@@ -407,14 +429,46 @@ bool MainWindow::open(const QString &path)
     }
     addEditor(e);
     updateRecent(absolute);
+    if (!e->readOnlyReason().isEmpty()) statusBar()->showMessage(e->readOnlyReason(), 8000);
     return true;
+}
+
+ScriptEditor *MainWindow::openExampleCopy(const QString &example, QString folder)
+{
+    if (folder.isEmpty()) {
+        const QString docs = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+        if (!docs.isEmpty()) folder = docs + QStringLiteral("/MPML3D Studio");
+    }
+    if (!folder.isEmpty()) {
+        const QString copy = QDir(folder).filePath(QFileInfo(example).fileName());
+        // A copy already there is the user's, edited or not: never copied over.
+        const bool there =
+            QFileInfo(copy).isFile() ||
+            (QDir().mkpath(folder) && QFile::copy(example, copy) &&
+             QFile::setPermissions(copy, QFileDevice::ReadOwner | QFileDevice::WriteOwner |
+                                             QFileDevice::ReadGroup | QFileDevice::ReadOther));
+        if (there && open(copy)) return currentEditor();
+    }
+    QFile f(example);
+    if (!f.open(QIODevice::ReadOnly)) {
+        QMessageBox::warning(this, tr("Open"),
+                             QStringLiteral("%1: %2").arg(example, f.errorString()));
+        return nullptr;
+    }
+    ScriptEditor *e = newDocument();
+    e->setText(QString::fromUtf8(f.readAll()));
+    e->setModified(false); // the example as it ships: Save asks where it goes
+    statusBar()->showMessage(tr("%1 opened as an untitled copy.").arg(example), 8000);
+    return e;
 }
 
 ScriptEditor *MainWindow::recover(const RecoveryStore::Entry &entry)
 {
+    // The file's tab unless it has unsaved text (another recovery, the user's edits): that
+    // is never written over.
     ScriptEditor *e = nullptr;
     for (int i = 0; i < m_tabs->count() && !e; ++i)
-        if (!entry.path.isEmpty() &&
+        if (!entry.path.isEmpty() && !editorAt(i)->hasUnsavedChanges() &&
             editorAt(i)->path() == QFileInfo(entry.path).absoluteFilePath())
             e = editorAt(i);
     if (!e) {
@@ -429,19 +483,40 @@ ScriptEditor *MainWindow::recover(const RecoveryStore::Entry &entry)
 
 void MainWindow::offerRecovery()
 {
-    for (const RecoveryStore::Entry &entry : m_recovery.entries()) {
+    const QList<RecoveryStore::Entry> entries = m_recovery.entries(); // newest first
+    for (const RecoveryStore::Entry &entry : entries) {
         const QString name = entry.path.isEmpty() ? tr("an untitled document") : entry.path;
-        const auto answer = QMessageBox::question(
-            this, tr("Recover unsaved work"),
-            tr("MPML3D Studio ended without saving %1 (last autosave %2).\n\nRecover the unsaved "
-               "text? It opens as a modified document; the file itself is unchanged.")
+        int ofFile = 0, nth = 0;
+        for (const RecoveryStore::Entry &other : entries)
+            if (!entry.path.isEmpty() && other.path == entry.path) {
+                ++ofFile;
+                if (other.id == entry.id) nth = ofFile;
+            }
+        QMessageBox box(
+            QMessageBox::Question, tr("Recover unsaved work"),
+            tr("MPML3D Studio ended without saving %1 (last autosave %2).")
                 .arg(name, QLocale().toString(entry.written.toLocalTime(), QLocale::ShortFormat)),
-            QMessageBox::StandardButtons(QMessageBox::Yes | QMessageBox::Discard),
-            QMessageBox::Yes);
-        if (answer == QMessageBox::Yes)
+            QMessageBox::NoButton, this);
+        box.setInformativeText(
+            (ofFile > 1 ? tr("This is recovery %1 of %2 of this file, newest first; each opens "
+                             "in a tab of its own.\n\n")
+                              .arg(nth)
+                              .arg(ofFile)
+                        : QString()) +
+            tr("Recover: open the unsaved text as a modified document; the file itself is "
+               "unchanged.\nDecide Later: keep it for the next start.\nDiscard: delete it."));
+        QPushButton *yes = box.addButton(tr("&Recover"), QMessageBox::AcceptRole);
+        QPushButton *later = box.addButton(tr("Decide &Later"), QMessageBox::RejectRole);
+        QPushButton *discard = box.addButton(tr("&Discard"), QMessageBox::DestructiveRole);
+        box.setDefaultButton(yes);
+        box.setEscapeButton(later);
+        box.exec();
+        if (box.clickedButton() == yes)
             recover(entry);
-        else
+        else if (box.clickedButton() == discard)
             m_recovery.remove(entry.id);
+        else
+            m_recovery.release(entry.id);
     }
 }
 

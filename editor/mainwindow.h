@@ -48,22 +48,32 @@ public:
 
     /// Opens a file in a new tab (or shows its tab); false with a message on failure.
     bool open(const QString &path);
+    /// Opens a shipped example (the first start's) as the user's own copy, so that saving
+    /// never changes the shipped file: a copy in `folder` (empty: the user's documents,
+    /// QStandardPaths::DocumentsLocation/MPML3D Studio), made once and from then on opened
+    /// as the user left it. Where no copy can be made, the example's text opens as an
+    /// untitled document (Save asks where). Returns its editor, null if the example is
+    /// unreadable.
+    ScriptEditor *openExampleCopy(const QString &example, QString folder = {});
     ScriptEditor *newDocument();
     ScriptEditor *currentEditor() const;
     int documentCount() const;
     ScriptEditor *editorAt(int i) const;
 
-    /// Unsaved text a crash left behind, and taking it back into a tab.
-    QList<RecoveryStore::Entry> pendingRecoveries() const { return m_recovery.entries(); }
+    /// Unsaved text that IDEs no longer running left behind (never another live
+    /// instance's), newest first, and taking one back into a tab: the file's tab if it has
+    /// no unsaved edits, else a tab of its own, so two recoveries of a file open side by side.
+    QList<RecoveryStore::Entry> pendingRecoveries() { return m_recovery.entries(); }
     ScriptEditor *recover(const RecoveryStore::Entry &entry);
-    /// Asks about each entry (at start); recovered ones open, declined ones are deleted.
+    /// Asks about each entry (at start): Recover opens it, Discard deletes it, Decide Later
+    /// (also Escape) leaves it for the next start.
     void offerRecovery();
 
     bool save(ScriptEditor *e);
     bool saveAs(ScriptEditor *e, const QString &path);
 
     /// What to do when a file changed on disk: true reloads, false keeps the editor's
-    /// text. By default the user is asked.
+    /// text. By default the user is asked (askReload()).
     void setExternalChangeHandler(std::function<bool(ScriptEditor *)> handler)
     {
         m_externalChange = std::move(handler);
@@ -110,6 +120,9 @@ private:
     void jumpToLine(int line);
     void updateOutline();
     void showReferences(const QList<Occurrence> &found);
+    /// The prompt for a file changed on disk: Reload or Keep, each said what it does; the
+    /// default (Return) is Reload without unsaved edits, Keep with them.
+    bool askReload(ScriptEditor *e);
 
     RecoveryStore m_recovery;
     QTabWidget *m_tabs;
@@ -129,6 +142,7 @@ private:
     QComboBox *m_speed = nullptr;
     QLabel *m_clock = nullptr;
     std::function<bool(ScriptEditor *)> m_externalChange;
+    QList<ScriptEditor *> m_askingReload; ///< a prompt is open (a second change waits for it)
     std::unique_ptr<player::PlayerObserver> m_diagnosticObserver;
     QList<QPair<int, QString>> m_runtimeDiagnostics;
 };

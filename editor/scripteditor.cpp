@@ -9,6 +9,7 @@
 #include <QFileInfo>
 #include <QFontDatabase>
 #include <QKeyEvent>
+#include <QLabel>
 #include <QSaveFile>
 #include <QToolTip>
 
@@ -65,6 +66,45 @@ qsizetype utf16Index(const QString &text, qsizetype byteOffset)
     return text.size();
 }
 
+constexpr char kBom[] = "\xef\xbb\xbf";
+constexpr QChar kNulSymbol(0x2400); ///< SYMBOL FOR NULL
+constexpr char kNulSymbolUtf8[] = "\xe2\x90\x80";
+
+/// Why `bytes` (a file's content after `skipped` bytes of byte order mark) is not text
+/// that the editor holds unchanged, or empty: the first NUL byte, or the first character
+/// where decoding as UTF-8 and encoding again differ (a byte that starts no character, an
+/// overlong, truncated or surrogate sequence), with where it is.
+QString notTextReason(const QString &path, const QByteArray &bytes, const QString &decoded,
+                      qsizetype skipped)
+{
+    const QByteArray again = decoded.toUtf8();
+    qsizetype bad = 0;
+    while (bad < bytes.size() && bad < again.size() && bytes[bad] == again[bad])
+        ++bad;
+    if (bad == bytes.size() && bad == again.size()) bad = -1;
+    // The start of the character that differs (the bytes before it are the same).
+    while (bad > 0 && bad < again.size() && (uchar(again[bad]) & 0xc0) == 0x80)
+        --bad;
+    const qsizetype nul = bytes.indexOf('\0');
+    const bool isNul = nul >= 0 && (bad < 0 || nul <= bad);
+    const qsizetype at = isNul ? nul : bad;
+    if (at < 0) return {};
+    const qsizetype line = bytes.left(at).count('\n') + 1;
+    const qsizetype column = at - (at > 0 ? bytes.lastIndexOf('\n', at - 1) + 1 : 0) + 1;
+    const QString where =
+        QStringLiteral("byte %1 (line %2, column %3)").arg(at + skipped).arg(line).arg(column);
+    const QString what =
+        isNul ? QStringLiteral("%1 is not text: %2 is a NUL byte").arg(path, where)
+              : QStringLiteral("%1 is not UTF-8 text: %2 starts an invalid UTF-8 sequence (%3)")
+                    .arg(path, where, QString::fromLatin1(bytes.mid(at, 4).toHex(' ').toUpper()));
+    return what +
+           QStringLiteral(". It is open read-only: the text shown is not what the file "
+                          "holds, and saving it would destroy the file.") +
+           (isNul ? QString()
+                  : QStringLiteral(" To edit it here, convert it to UTF-8 first (for a Latin-1 "
+                                   "file: iconv -f LATIN1 -t UTF-8)."));
+}
+
 } // namespace
 
 ScriptEditor::ScriptEditor(RecoveryStore *recovery, QWidget *parent)
@@ -114,8 +154,15 @@ ScriptEditor::ScriptEditor(RecoveryStore *recovery, QWidget *parent)
     setWrapMode(QsciScintilla::WrapNone);
     SendScintilla(SCI_SETMOUSEDWELLTIME, 500);
 
-    m_autosave.setSingleShot(true);
-    m_autosave.setInterval(2000); // well within the 15 s promised
+    m_banner = new QLabel(this);
+    m_banner->setObjectName(QStringLiteral("readOnlyBanner"));
+    m_banner->setWordWrap(true);
+    m_banner->setTextFormat(Qt::PlainText);
+    m_banner->setStyleSheet(QStringLiteral("QLabel { background: #fff3cd; color: #4d3800; "
+                                           "border-bottom: 1px solid #d9b64a; padding: 6px; }"));
+    m_banner->hide();
+
+    m_autosave.setSingleShot(true); // 2 s unless the preferences say otherwise
     connect(&m_autosave, &QTimer::timeout, this, &ScriptEditor::autosaveNow);
     connect(this, &QsciScintilla::textChanged, this, &ScriptEditor::onTextChanged);
     connect(this, &QsciScintilla::modificationChanged, this, &ScriptEditor::titleChanged);
@@ -140,7 +187,34 @@ ScriptEditor::~ScriptEditor() = default;
 
 QByteArray ScriptEditor::currentBytes() const
 {
-    return text().toUtf8();
+    return m_bom ? QByteArray(kBom) + text().toUtf8() : text().toUtf8();
+}
+
+void ScriptEditor::setReadOnlyReason(const QString &reason)
+{
+    m_readOnlyReason = reason;
+    setReadOnly(!reason.isEmpty());
+    m_banner->setText(tr("Read-only. %1").arg(reason));
+    m_banner->setVisible(!reason.isEmpty());
+    placeBanner();
+}
+
+void ScriptEditor::placeBanner()
+{
+    if (m_banner->isHidden()) {
+        setViewportMargins(0, 0, 0, 0);
+        return;
+    }
+    const QRect r = contentsRect();
+    const int h = m_banner->heightForWidth(r.width());
+    m_banner->setGeometry(r.x(), r.y(), r.width(), h);
+    setViewportMargins(0, h, 0, 0);
+}
+
+void ScriptEditor::resizeEvent(QResizeEvent *e)
+{
+    QsciScintilla::resizeEvent(e);
+    placeBanner();
 }
 
 bool ScriptEditor::load(const QString &path, QString *error)
@@ -152,14 +226,28 @@ bool ScriptEditor::load(const QString &path, QString *error)
     }
     m_diskBytes = f.readAll();
     m_path = QFileInfo(path).absoluteFilePath();
+    m_bom = m_diskBytes.startsWith(kBom);
+    const QByteArray body = m_bom ? m_diskBytes.mid(3) : m_diskBytes;
+    const QString decoded = QString::fromUtf8(body);
+    QString reason = notTextReason(m_path, body, decoded, m_bom ? 3 : 0);
     m_loading = true;
-    setText(QString::fromUtf8(m_diskBytes));
+    setReadOnly(false); // Scintilla ignores even setText() while read-only
+    // A NUL would end the text Scintilla is given: shown as the symbol for null instead.
+    setText(reason.isEmpty() ? decoded : QString(decoded).replace(QChar(0), kNulSymbol));
+    // ...drawn as Scintilla draws control characters, a "NUL" blob.
+    if (reason.isEmpty())
+        SendScintilla(SCI_CLEARREPRESENTATION, kNulSymbolUtf8, static_cast<const char *>(nullptr));
+    else
+        SendScintilla(SCI_SETREPRESENTATION, kNulSymbolUtf8, "NUL");
     m_loading = false;
+    if (reason.isEmpty() && text().toUtf8() != body) // what the editor holds is the file
+        reason = QStringLiteral("%1 cannot be shown unchanged. It is open read-only.").arg(m_path);
+    setReadOnlyReason(reason);
     setModified(false);
     m_diverged = false;
     SendScintilla(SCI_EMPTYUNDOBUFFER);
     m_validator.setFileName(m_path);
-    m_validator.checkNow(text());
+    if (reason.isEmpty()) m_validator.checkNow(text());
     watch();
     Q_EMIT titleChanged();
     return true;
@@ -181,8 +269,14 @@ void ScriptEditor::restore(const QString &path, const QString &recovered)
         if (!load(path, &ignored)) {
             m_path = path; // the file is gone: saving writes it anew
             m_diskBytes.clear();
+        } else if (!m_readOnlyReason.isEmpty()) {
+            m_path.clear(); // the file is no text now: Save asks where the text goes
+            m_diskBytes.clear();
+            m_bom = false;
+            watch();
         }
     }
+    setReadOnlyReason({});
     setText(recovered);
     m_diverged = true; // unsaved, even where the recovered text equals the file
     m_validator.setFileName(m_path);
@@ -214,6 +308,10 @@ bool ScriptEditor::save(QString *error)
 
 bool ScriptEditor::saveAs(const QString &path, QString *error)
 {
+    if (!m_readOnlyReason.isEmpty()) {
+        if (error) *error = QStringLiteral("not saved: %1").arg(m_readOnlyReason);
+        return false;
+    }
     const QString absolute = QFileInfo(path).absoluteFilePath();
     if (!writeFile(absolute, error)) return false;
     const bool renamed = absolute != m_path;
@@ -245,6 +343,7 @@ QString ScriptEditor::title() const
 
 void ScriptEditor::markUnsaved()
 {
+    if (!m_readOnlyReason.isEmpty()) return; // nothing here is the user's
     m_diverged = true;
     autosaveNow();
     Q_EMIT titleChanged();
@@ -263,20 +362,27 @@ void ScriptEditor::setPreferences(int pointSize, int validationDelayMs, int auto
     m_lexer->setFont(f);
     setMarginsFont(f);
     m_validator.setDelay(std::clamp(validationDelayMs, 0, 5000));
-    m_autosave.setInterval(std::clamp(autosaveDelayMs, 500, 15000));
+    m_autosaveDelay = std::clamp(autosaveDelayMs, 500, 15000);
+    if (m_autosave.isActive() && m_autosave.remainingTime() > m_autosaveDelay)
+        m_autosave.start(m_autosaveDelay); // a shorter delay counts from now
 }
 
 void ScriptEditor::onTextChanged()
 {
     if (m_loading) return;
     m_validator.schedule(text());
-    if (hasUnsavedChanges()) m_autosave.start();
+    // The deadline runs from the first unsaved edit: typing on does not put it off.
+    if (hasUnsavedChanges() && !m_autosave.isActive()) m_autosave.start(m_autosaveDelay);
 }
 
 void ScriptEditor::autosaveNow()
 {
     m_autosave.stop();
-    if (!hasUnsavedChanges()) return;
+    if (!m_readOnlyReason.isEmpty()) return;
+    if (!hasUnsavedChanges()) {
+        m_recovery->remove(m_recoveryId); // undone back to the file: nothing to recover
+        return;
+    }
     QString error;
     if (!m_recovery->write(m_recoveryId, m_path, text(), &error))
         qWarning("autosave failed: %s", qPrintable(error));

@@ -9,6 +9,7 @@
 
 #include <memory>
 
+class QLabel;
 class QsciLexerXML;
 
 namespace mpml3d::editor {
@@ -19,8 +20,10 @@ class RecoveryStore;
 /// editor with XML highlighting, colouring inside command text, folding, validation while
 /// typing (squiggles, gutter markers, hover text), completion and hover docs. The file
 /// behind it is written atomically (QSaveFile: a failed save leaves the old file as it
-/// was); unsaved text goes to the recovery store a moment after each edit; a change of the
-/// file by another program is reported by changedOnDisk().
+/// was); unsaved text goes to the recovery store at most the autosave delay after the first
+/// unsaved edit, however long the typing goes on; a change of the file by another program
+/// is reported by changedOnDisk(). A file that is not UTF-8 text opens read-only, with a
+/// banner that says why, and is never written back.
 class ScriptEditor : public QsciScintilla
 {
     Q_OBJECT
@@ -29,17 +32,25 @@ public:
     explicit ScriptEditor(RecoveryStore *recovery, QWidget *parent = nullptr);
     ~ScriptEditor() override;
 
-    /// Reads a file; false with the reason in `error`.
+    /// Reads a file; false with the reason in `error`. A file the editor cannot hold byte
+    /// for byte (a NUL byte, a sequence that is not UTF-8) loads read-only: its text is
+    /// shown with replacement characters, readOnlyReason() and the banner say why.
     bool load(const QString &path, QString *error);
     /// Writes the text to path() (or `path`, which becomes the document's); false with the
-    /// reason in `error`, and the file on disk is as it was.
+    /// reason in `error`, and the file on disk is as it was. Refused for a document that
+    /// is read-only because it is not text: what it shows is not what the file holds.
     bool save(QString *error);
     bool saveAs(const QString &path, QString *error);
     /// Re-reads the file from disk (after changedOnDisk, if the user chooses so).
     bool reload(QString *error);
     QString path() const { return m_path; }
+    /// Why the document is read-only (its file is not UTF-8 text: where and what the first
+    /// offending byte is); empty while it is editable text.
+    QString readOnlyReason() const { return m_readOnlyReason; }
+    /// The banner above the text that shows readOnlyReason() (hidden when it is empty).
+    QLabel *banner() const { return m_banner; }
     /// Whether the text differs from the file: edited since the last save, or kept when
-    /// the file changed on disk.
+    /// the file changed on disk (never for a read-only document).
     bool hasUnsavedChanges() const { return isModified() || m_diverged; }
     /// The text no longer matches the file (the user kept it over a change on disk).
     void markUnsaved();
@@ -61,9 +72,9 @@ public:
     /// validator; public for the benchmark of the GUI thread's share).
     void showValidation(const std::shared_ptr<const Validation> &v);
     /// The preferences: the text's point size, how long typing pauses before a check, how
-    /// soon after an edit the recovery file is written (at most 15 s).
+    /// soon after the first unsaved edit the recovery file is written (at most 15 s).
     void setPreferences(int pointSize, int validationDelayMs, int autosaveDelayMs);
-    int autosaveDelay() const { return m_autosave.interval(); }
+    int autosaveDelay() const { return m_autosaveDelay; }
     /// The newest validation (of the current text or one being checked).
     std::shared_ptr<const Validation> validation() const { return m_validation; }
     /// Whether the diagnostics shown belong to the current text.
@@ -101,8 +112,12 @@ Q_SIGNALS:
 
 protected:
     void keyPressEvent(QKeyEvent *e) override;
+    void resizeEvent(QResizeEvent *e) override;
 
 private:
+    /// Read-only with the banner for `reason`, or editable without it (reason empty).
+    void setReadOnlyReason(const QString &reason);
+    void placeBanner();
     void onTextChanged();
     void watch();
     QByteArray currentBytes() const;
@@ -112,10 +127,14 @@ private:
     RecoveryStore *m_recovery;
     QString m_path, m_recoveryId;
     QByteArray m_diskBytes; ///< what the file held when we last read or wrote it
+    bool m_bom = false;     ///< the file starts with a UTF-8 byte order mark (kept on save)
+    QString m_readOnlyReason;
+    QLabel *m_banner = nullptr;
     QsciLexerXML *m_lexer = nullptr;
     LiveValidator m_validator;
     std::shared_ptr<const Validation> m_validation;
-    QTimer m_autosave;
+    QTimer m_autosave; ///< runs from the first unsaved edit since the last recovery write
+    int m_autosaveDelay = 2000;
     QFileSystemWatcher m_watcher;
     bool m_loading = false;
     bool m_diverged = false;

@@ -42,13 +42,14 @@ int main(int argc, char **argv)
         window.open(f);
     QSettings settings;
     if (window.documentCount() == 0) {
-        // The default example on first start; afterwards the file worked on last.
+        // The default example on first start, as the user's copy (saving never changes the
+        // shipped file); afterwards the file worked on last.
         const QStringList recent = window.recentFiles();
         const bool first = !settings.value(QStringLiteral("started")).toBool();
         if (!first && !recent.isEmpty() && QFileInfo::exists(recent.first()))
             window.open(recent.first());
         else
-            window.open(QStringLiteral(MPML3D_DEFAULT_EXAMPLE));
+            window.openExampleCopy(QStringLiteral(MPML3D_DEFAULT_EXAMPLE));
     }
     settings.setValue(QStringLiteral("started"), true);
     if (run) window.play(); // --run: play the (last) file at once

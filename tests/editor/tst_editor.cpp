@@ -23,6 +23,7 @@
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QTreeWidget>
 #include <QtTest>
 
@@ -73,8 +74,8 @@ QStringList labels(const Completion &c)
     return out;
 }
 
-/// The child process of the crash test: opens FILE, types TEXT at its end, waits until
-/// the autosave wrote it, says "ready" and runs until it is killed.
+/// The child process of the crash test: opens FILE and types TEXT at its end, one key
+/// every 50 ms, over and over without a pause, until it is killed.
 int childEdit(int argc, char **argv)
 {
     QApplication app(argc, argv);
@@ -83,15 +84,14 @@ int childEdit(int argc, char **argv)
     w.show();
     if (!w.open(QString::fromLocal8Bit(argv[2]))) return 3;
     ScriptEditor *e = w.currentEditor();
-    e->setCursorPosition(e->lines() - 1, 0);
-    QTest::keyClicks(e, QString::fromUtf8(argv[4]));
-    QElapsedTimer t;
-    t.start();
-    while (w.pendingRecoveries().isEmpty() && t.elapsed() < 15000)
-        QTest::qWait(50);
-    std::printf("%s after %lld ms\n", w.pendingRecoveries().isEmpty() ? "late" : "ready",
-                static_cast<long long>(t.elapsed()));
-    std::fflush(stdout);
+    e->setPreferences(10, 250, 1000); // the recovery file at most 1 s after the first key
+    e->SendScintilla(QsciScintilla::SCI_DOCUMENTEND);
+    const QString typed = QString::fromUtf8(argv[4]);
+    qsizetype next = 0;
+    QTimer keys;
+    QObject::connect(&keys, &QTimer::timeout, e,
+                     [&] { QTest::keyClicks(e, typed.mid(next++ % typed.size(), 1)); });
+    keys.start(50);
     return app.exec();
 }
 
@@ -329,18 +329,22 @@ private slots:
         const QString path = copyOf(dir);
         const QString before = readAll(path);
         const QString recoveryDir = dir.filePath(QStringLiteral("recovery"));
-        const QString typed = QStringLiteral("<!-- typed, never saved -->");
+        const QString typed = QStringLiteral("typed but never saved ");
+        // The child types without a pause from its start to its end, so the autosave has to
+        // write while the typing goes on (it used to wait for a pause that never came).
         QProcess child;
-        child.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+        child.setProcessChannelMode(QProcess::ForwardedChannels);
         child.start(QCoreApplication::applicationFilePath(),
                     {QStringLiteral("--child-edit"), path, recoveryDir, typed});
         QVERIFY(child.waitForStarted());
-        QByteArray said;
-        QElapsedTimer t;
-        t.start();
-        while (!said.contains('\n') && t.elapsed() < 30000)
-            if (child.waitForReadyRead(1000)) said += child.readAllStandardOutput();
-        QVERIFY2(said.startsWith("ready"), said.constData());
+        const auto written = [&] {
+            return !QDir(recoveryDir)
+                        .entryList({QStringLiteral("*.recovery.json")}, QDir::Files)
+                        .isEmpty();
+        };
+        QTRY_VERIFY_WITH_TIMEOUT(written() || child.state() != QProcess::Running, 60000);
+        QCOMPARE(child.state(), QProcess::Running); // still typing when the file came
+        QVERIFY(written());
         child.kill(); // SIGKILL: nothing gets to clean up
         QVERIFY(child.waitForFinished());
         QCOMPARE(child.exitStatus(), QProcess::CrashExit);
@@ -351,15 +355,19 @@ private slots:
         QCOMPARE(pending.size(), qsizetype(1));
         QCOMPARE(pending.front().path, QFileInfo(path).absoluteFilePath());
         ScriptEditor *e = w.recover(pending.front());
-        QVERIFY(e->text().contains(typed));
-        QCOMPARE(e->text().size(), before.size() + typed.size());
+        // The file with what was typed up to the last autosave: keys of `typed`, repeated.
+        QVERIFY(e->text().startsWith(before));
+        const QString kept = e->text().mid(before.size());
+        QVERIFY(!kept.isEmpty());
+        QVERIFY2(typed.repeated(kept.size() / typed.size() + 1).startsWith(kept), qPrintable(kept));
         QVERIFY(e->hasUnsavedChanges());
         QCOMPARE(e->path(), QFileInfo(path).absoluteFilePath());
-        // Saving it ends the recovery.
+        // Saving it ends the recovery, and nothing of it is left (no entry, no lock).
         QString error;
         QVERIFY(e->save(&error));
-        QVERIFY(readAll(path).contains(typed));
+        QCOMPARE(readAll(path), before + kept);
         QVERIFY(w.pendingRecoveries().isEmpty());
+        QCOMPARE(QDir(recoveryDir).entryList(QDir::Files), QStringList());
     }
 
     void aFileChangedOnDiskIsNoticed()
