@@ -341,7 +341,9 @@ void MainWindow::editPreferences()
     auto *form = new QFormLayout(&dialog);
     form->addRow(tr("Editor font size"), font);
     form->addRow(tr("Check after typing pauses for"), check);
-    form->addRow(tr("Keep unsaved text for recovery after"), autosave);
+    autosave->setToolTip(tr("At most this long after the first unsaved edit, even while you "
+                            "type, the text is kept where a crash cannot take it."));
+    form->addRow(tr("Keep unsaved text for recovery within"), autosave);
     auto *buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
     form->addRow(buttons);
     connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);

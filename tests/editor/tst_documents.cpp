@@ -7,6 +7,8 @@
 #include "editor/scripteditor.h"
 
 #include <QApplication>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QLabel>
 #include <QMessageBox>
 #include <QProcess>
@@ -300,6 +302,7 @@ private slots:
         ScriptEditor e(&recovery);
         QString error;
         QVERIFY(e.load(copyOf(dir), &error));
+        const QString original = e.text();
         e.setPreferences(10, 250, 1000);
         e.SendScintilla(QsciScintilla::SCI_DOCUMENTEND);
         int keys = 0;
@@ -310,15 +313,26 @@ private slots:
         });
         typing.start(50);
         const QString entry = QDir(folder).filePath(e.recoveryId() + ".recovery.json");
+        // How many of the keys the recovery file holds (-1: not the file with keys typed).
+        const auto kept = [&] {
+            const QString t =
+                QJsonDocument::fromJson(bytesOf(entry)).object().value(u"text").toString();
+            const QString typed = t.mid(original.size());
+            return t.startsWith(original) && !typed.isEmpty() &&
+                           typed == QString(typed.size(), u'k')
+                       ? int(typed.size())
+                       : -1;
+        };
         QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(entry), 30000);
         QVERIFY(typing.isActive());
-        const QByteArray first = bytesOf(entry);
-        QVERIFY(first.contains("kkk") || keys < 3);
-        const int keysAtFirst = keys;
-        // More keys, a newer recovery file (with more of them), typing all the while.
-        QTRY_VERIFY_WITH_TIMEOUT(keys > keysAtFirst && bytesOf(entry) != first, 30000);
+        const int first = kept();
+        QVERIFY(first >= 1);
+        QVERIFY(first <= keys);
+        // A newer recovery file with more of the keys, typing all the while.
+        QTRY_VERIFY_WITH_TIMEOUT(kept() > first, 30000);
+        QVERIFY(typing.isActive());
         typing.stop();
-        QVERIFY(bytesOf(entry).size() > first.size());
+        QVERIFY(kept() <= keys);
         e.discardRecovery();
     }
 
@@ -378,6 +392,8 @@ private slots:
         QStringList prompts;
         Answerer recover([&](QMessageBox *box) {
             prompts << box->text() + u'\n' + box->informativeText();
+            if (prompts.size() == 1)
+                box->grab().save(QStringLiteral(MPML3D_BUILD_DIR "/recovery-prompt.png"));
             QCOMPARE(defaultText(box), QStringLiteral("Recover"));
             press(box, Qt::Key_Return);
         });
