@@ -56,7 +56,8 @@ QString copyOf(const QTemporaryDir &dir)
 }
 
 /// Answers the message boxes that open while it lives: `answer` gets each one once, from
-/// inside the box's own event loop, and presses a key or clicks a button.
+/// inside the box's own event loop, and presses a key or clicks a button (always: the
+/// checks come after, outside the box's loop).
 class Answerer : public QObject
 {
 public:
@@ -183,9 +184,10 @@ private slots:
         QByteArray le("\xff\xfe");
         le.append(reinterpret_cast<const char *>(utf16.utf16()), utf16.size() * 2);
         QTest::newRow("UTF-16 with its byte order mark") << le << qsizetype(0);
-        QByteArray noise(300 * 1024, '\0');
-        QRandomGenerator random(16);
-        random.fillRange(reinterpret_cast<quint32 *>(noise.data()), noise.size() / 4);
+        QList<quint32> words(300 * 1024 / 4);
+        QRandomGenerator(16).fillRange(words.data(), words.size());
+        const QByteArray noise(reinterpret_cast<const char *>(words.constData()),
+                               words.size() * qsizetype(sizeof(quint32)));
         QTest::newRow("300 KB of random bytes") << noise << qsizetype(-1);
         QTest::newRow("a PNG image")
             << bytesOf(QStringLiteral(MPML3D_SOURCE_DIR "/resources/doc/ide.png")) << qsizetype(0);
@@ -389,16 +391,17 @@ private slots:
         QVERIFY(newer.kill());
         MainWindow w(folder);
         QVERIFY(w.open(file)); // the file is open already, without edits
-        QStringList prompts;
+        QStringList prompts, defaults;
         Answerer recover([&](QMessageBox *box) {
             prompts << box->text() + u'\n' + box->informativeText();
+            defaults << defaultText(box);
             if (prompts.size() == 1)
                 box->grab().save(QStringLiteral(MPML3D_BUILD_DIR "/recovery-prompt.png"));
-            QCOMPARE(defaultText(box), QStringLiteral("Recover"));
             press(box, Qt::Key_Return);
         });
         w.offerRecovery();
         QCOMPARE(recover.asked, 2);
+        QCOMPARE(defaults, (QStringList{QStringLiteral("Recover"), QStringLiteral("Recover")}));
         QVERIFY2(prompts[0].contains(QStringLiteral("recovery 1 of 2")), qPrintable(prompts[0]));
         QVERIFY2(prompts[1].contains(QStringLiteral("recovery 2 of 2")), qPrintable(prompts[1]));
         // The newest into the file's tab, the older beside it; neither over the other.
@@ -427,12 +430,15 @@ private slots:
         QVERIFY(gone.kill());
         {
             MainWindow w(folder);
-            Answerer later([](QMessageBox *box) {
-                QVERIFY(buttonTexts(box).contains(QStringLiteral("Decide Later")));
+            QStringList buttons;
+            Answerer later([&](QMessageBox *box) {
+                buttons = buttonTexts(box);
                 press(box, Qt::Key_Escape);
             });
             w.offerRecovery();
             QCOMPARE(later.asked, 1);
+            QVERIFY2(buttons.contains(QStringLiteral("Decide Later")),
+                     qPrintable(buttons.join(u'|')));
             QCOMPARE(w.documentCount(), 0);
             // Given back at once: another IDE may take it.
             MainWindow other(folder);
