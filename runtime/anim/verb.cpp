@@ -16,10 +16,13 @@ void shepardWeights(std::span<const float> positions, int dims, std::span<const 
         weights[0] = 1;
         return;
     }
-    // Distances and difference vectors from p to every sample.
-    constexpr int kMaxSamples = 64;
-    float dist[kMaxSamples];
-    const int count = std::min(n, kMaxSamples);
+    // Distances from p to every sample; any number of samples (on the stack up to 64).
+    constexpr int kLocalSamples = 64;
+    float local[kLocalSamples];
+    std::vector<float> heap;
+    if (n > kLocalSamples) heap.resize(size_t(n));
+    float *dist = n > kLocalSamples ? heap.data() : local;
+    const int count = n;
     for (int i = 0; i < count; ++i) {
         double d2 = 0;
         for (int k = 0; k < dims; ++k) {

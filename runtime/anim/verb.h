@@ -15,7 +15,7 @@ namespace mpml3d::anim {
 ///   w_i = s_i^2 (1 + t_i),  normalized to sum 1.
 /// A sample that p sits on (d_i < 1e-6) gets weight 1 and all others 0; otherwise the
 /// weights are positive and vary continuously with p. `positions` holds `dims` floats per
-/// sample; `weights` is resized to the number of samples.
+/// sample, any number of samples; `weights` is resized to the number of samples.
 void shepardWeights(std::span<const float> positions, int dims, std::span<const float> p,
                     std::vector<float> &weights);
 
