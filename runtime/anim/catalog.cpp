@@ -1,13 +1,22 @@
 #include "catalog.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace mpml3d::anim {
 
+bool sameGestureName(std::string_view a, std::string_view b)
+{
+    auto lower = [](char c) { return c >= 'A' && c <= 'Z' ? char(c - 'A' + 'a') : c; };
+    return a.size() == b.size() &&
+           std::equal(a.begin(), a.end(), b.begin(),
+                      [&lower](char x, char y) { return lower(x) == lower(y); });
+}
+
 int GestureCatalog::find(std::string_view gesture) const
 {
     for (size_t i = 0; i < gestures.size(); ++i)
-        if (gestures[i].name == gesture) return int(i);
+        if (sameGestureName(gestures[i].name, gesture)) return int(i);
     return -1;
 }
 
@@ -33,8 +42,14 @@ std::string_view motionTypeName(MotionType type)
 
 std::string GestureCatalog::validate() const
 {
-    for (const GestureDefinition &g : gestures) {
+    for (size_t gi = 0; gi < gestures.size(); ++gi) {
+        const GestureDefinition &g = gestures[gi];
         const std::string where = "gesture '" + g.name + "'";
+        for (size_t o = 0; o < gi; ++o)
+            if (sameGestureName(gestures[o].name, g.name))
+                return where + ": gesture '" + gestures[o].name +
+                       "' has the same name (gesture names are compared ignoring case); "
+                       "rename one of them";
         if (g.samples.empty()) return where + " has no samples";
         for (const AdverbDimension &a : g.adverbs)
             if (!(a.max > a.min) || a.defaultValue < a.min || a.defaultValue > a.max)

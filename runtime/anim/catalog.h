@@ -50,16 +50,23 @@ struct GestureCatalog
     std::vector<Clip> clips; ///< loaded animations, referenced by GestureSample::clip
     int secondaryClip = -1;
 
+    /// Index of the gesture named `gesture`, -1 if none. Names match ignoring the case of
+    /// ASCII letters (`"Invite"` finds `invite`; validate() refuses names that differ only
+    /// in case).
     int find(std::string_view gesture) const;
     /// Index of the clip loaded from `animation`, -1 if none.
     int findClip(std::string_view animation) const;
     /// Empty when every gesture can be played, otherwise the first problem: a gesture
     /// without samples, a sample position with the wrong number of coordinates or outside
     /// the dimension's range, two samples at the same position, samples whose phases do
-    /// not match in number, names and flags (they must be alignable, thesis 5.2).
+    /// not match in number, names and flags (they must be alignable, thesis 5.2), two
+    /// gestures whose names differ only in case.
     std::string validate() const;
 };
 
 std::string_view motionTypeName(MotionType type);
+
+/// Whether two gesture names are the same ignoring the case of ASCII letters.
+bool sameGestureName(std::string_view a, std::string_view b);
 
 } // namespace mpml3d::anim

@@ -39,7 +39,7 @@ std::shared_ptr<const Character> Character::build(Skeleton skeleton,
 int Character::findGesture(std::string_view name) const
 {
     for (size_t i = 0; i < m_verbs.size(); ++i)
-        if (m_verbs[i]->name() == name) return int(i);
+        if (sameGestureName(m_verbs[i]->name(), name)) return int(i);
     return -1;
 }
 

@@ -25,6 +25,8 @@ public:
     const Pose &restPose() const { return m_rest; }
     const std::vector<glm::mat4> &inverseBind() const { return m_inverseBind; }
     int gestureCount() const { return int(m_verbs.size()); }
+    /// Index of the gesture (verb) named `name` ignoring the case of ASCII letters (as
+    /// GestureCatalog::find), -1 if none.
     int findGesture(std::string_view name) const;
     const std::shared_ptr<const Verb> &verb(int gesture) const { return m_verbs[size_t(gesture)]; }
     /// The secondary motion (thesis 5.3.3), nullptr when the catalog has none.

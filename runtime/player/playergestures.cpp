@@ -118,10 +118,14 @@ void Player::startGesture(int a, int b)
     Activity &act = m_activities[size_t(a)];
     Body &body = m_bodies[size_t(b)];
     const script::Command &c = *act.command;
-    const QString name = c.args.empty() ? QString() : c.args.front().value.text.toString();
+    const QString written = c.args.empty() ? QString() : c.args.front().value.text.toString();
     const anim::Character &ch = *body.loaded->character;
     anim::GestureRequest r;
-    r.gesture = ch.findGesture(name.toStdString());
+    r.gesture = ch.findGesture(written.toStdString());
+    // Names resolve ignoring case; the trace and the entity's `gesture` state carry the
+    // catalog's spelling.
+    const QString name =
+        r.gesture < 0 ? written : QString::fromStdString(ch.verb(r.gesture)->name());
     if (r.gesture < 0) {
         TraceEvent d = event("diag");
         d.text(QStringLiteral("message"),
@@ -148,7 +152,8 @@ void Player::startGesture(int a, int b)
         const Element &binding = m_doc->element(i);
         const Element &owner = m_doc->element(binding.parent);
         if (owner.attributeValue(QStringLiteral("name")) != body.entity ||
-            binding.attributeValue(QStringLiteral("gesture")) != name)
+            ch.findGesture(binding.attributeValue(QStringLiteral("gesture")).toStdString()) !=
+                r.gesture)
             continue;
         const int d = dimension(binding.attributeValue(QStringLiteral("adverb")));
         const int slot =

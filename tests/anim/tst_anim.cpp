@@ -182,6 +182,88 @@ private slots:
         QVERIFY(w[0] > 0.99f);
     }
 
+    void weightsCoverEverySampleOfALargeGesture_data()
+    {
+        QTest::addColumn<int>("samples");
+        for (int n : {2, 63, 64, 65, 100, 300})
+            QTest::addRow("%d samples", n) << n;
+    }
+
+    void weightsCoverEverySampleOfALargeGesture()
+    {
+        // Every sample counts however many there are: each is reproduced at its own
+        // position, and between samples every one has a share.
+        QFETCH(int, samples);
+        std::vector<float> pos;
+        for (int i = 0; i < samples; ++i) {
+            pos.push_back(float(i % 17) / 16.0f);
+            pos.push_back(float(i) / float(samples));
+        }
+        std::vector<float> w;
+        for (int i = 0; i < samples; ++i) {
+            shepardWeights(pos, 2, std::span<const float>(&pos[size_t(2 * i)], 2), w);
+            QCOMPARE(int(w.size()), samples);
+            QVERIFY2(w[size_t(i)] == 1.0f, qPrintable(QString("sample %1 weighs %2 at its own "
+                                                              "position")
+                                                          .arg(i)
+                                                          .arg(w[size_t(i)])));
+        }
+        const float p[2] = {0.51f, 0.999f};
+        shepardWeights(pos, 2, p, w);
+        float sum = 0;
+        for (float x : w) {
+            QVERIFY(x > 0);
+            sum += x;
+        }
+        QVERIFY(std::abs(sum - 1) < 1e-4f);
+    }
+
+    void verbWithManySamplesReachesEach()
+    {
+        // A gesture of 70 samples along one adverb: at a sample's own adverb value it is
+        // played exactly (sample 70 used to weigh 0 anywhere).
+        auto cat = synthetic::catalog();
+        GestureDefinition many;
+        many.name = "many";
+        many.adverbs = {{"amplitude", 0, 69, 0}};
+        for (int i = 0; i < 70; ++i)
+            many.samples.push_back({"lift-slow-low", {float(i)}, 0});
+        cat->gestures.push_back(many);
+        std::string error;
+        auto ch = Character::build(synthetic::skeleton(), cat, &error);
+        QVERIFY2(ch, error.c_str());
+        const auto &verb = ch->verb(ch->findGesture("many"));
+        QCOMPARE(verb->sampleCount(), 70);
+        std::vector<float> w;
+        for (int i : {0, 63, 64, 69}) {
+            const float adverb[1] = {float(i)};
+            verb->weights(adverb, w);
+            QCOMPARE(w[size_t(i)], 1.0f);
+        }
+    }
+
+    void gestureNamesIgnoreCase()
+    {
+        auto ch = synthetic::character();
+        const int fold = ch->findGesture("fold");
+        QVERIFY(fold >= 0);
+        for (const char *name : {"Fold", "FOLD", "fOlD"})
+            QCOMPARE(ch->findGesture(name), fold);
+        QCOMPARE(ch->catalog().find("LIFT"), ch->catalog().find("lift"));
+        QCOMPARE(ch->findGesture("folds"), -1);
+        QCOMPARE(ch->findGesture("fol"), -1);
+        // Two names that differ only in case would be ambiguous: the catalog is refused.
+        auto cat = synthetic::catalog();
+        GestureDefinition twin = cat->gestures[1];
+        twin.name = "Fold";
+        cat->gestures.push_back(twin);
+        const QString e = QString::fromStdString(cat->validate());
+        QVERIFY2(e.contains("gesture 'Fold'") && e.contains("'fold' has the same name"),
+                 qPrintable(e));
+        std::string error;
+        QVERIFY(!Character::build(synthetic::skeleton(), cat, &error));
+    }
+
     void directionalStageShadowsHiddenSamples()
     {
         // Seen from p = 0, samples at 1 and 2 lie in the same direction and 3 opposite: the
