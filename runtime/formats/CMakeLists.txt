@@ -6,7 +6,7 @@ add_library(mpml3d_formats STATIC
   animationformats.cpp
   formats_p.h
   xmlinput.cpp xmlinput_p.h
-  importer.cpp importer.h
+  importer.cpp importer.h bvhcheck.cpp
   characterloader.cpp characterloader.h
 )
 add_library(mpml3d::formats ALIAS mpml3d_formats)

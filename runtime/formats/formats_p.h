@@ -5,6 +5,8 @@
 
 #include "formats/nativeformats.h"
 
+#include <QDir>
+#include <QStringList>
 #include <QXmlStreamWriter>
 
 #include <cmath>
@@ -49,6 +51,21 @@ bool parseAnimationImpl(const QByteArray &xml, const QString &fileName, anim::Cl
                         AnimationPlaces *places, FormatErrors &errors);
 bool parseCatalogImpl(const QByteArray &xml, const QString &fileName, anim::GestureCatalog &out,
                       CatalogPlaces *places, FormatErrors &errors);
+
+/// Checks a BVH file as assimp's reader would read it, before assimp does: the keywords in
+/// their places, joints nested at most 256 deep (assimp recurses per joint), channel names,
+/// finite numbers of at most 1e7 in magnitude, a whole number of frames from 1 (at most 10
+/// million keys over all joints), a frame time above 0 and at least as many motion values
+/// as the frames and channels call for. The first problem goes to `errors` with line and
+/// column; values after the announced frames (which assimp leaves out) are a warning.
+bool checkBvh(const QByteArray &data, const QString &path, FormatErrors &errors,
+              QStringList *warnings = nullptr);
+
+/// Whether `name`, relative to the folder `dir`, lies in `dir` or below it, symlinks
+/// followed as far as the path exists; `pointsTo` receives where it leads (absolute). The
+/// files a character names (meshes, model, animations) must, and nothing outside is
+/// opened.
+bool staysInside(const QDir &dir, const QString &name, QString *pointsTo = nullptr);
 
 /// Reads a whole file (at most kMaxFileSize bytes).
 bool readFileBytes(const QString &path, QByteArray &out, FormatErrors &errors);

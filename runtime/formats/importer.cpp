@@ -1,4 +1,5 @@
 #include "formats/importer.h"
+#include "formats_p.h"
 
 #include <assimp/Importer.hpp>
 #include <assimp/material.h>
@@ -99,6 +100,22 @@ bool checkOffHeader(const QString &path, FormatErrors &errors)
         }
     }
     return true;
+}
+
+/// A BVH file (by its suffix or its first word, as assimp recognizes it) passes
+/// detail::checkBvh(); other files pass untouched.
+bool checkBvhFile(const QString &path, FormatErrors &errors, QStringList &warnings)
+{
+    const bool bySuffix =
+        QFileInfo(path).suffix().compare(QStringLiteral("bvh"), Qt::CaseInsensitive) == 0;
+    if (!bySuffix) {
+        QFile f(path);
+        if (!f.open(QIODevice::ReadOnly)) return true; // assimp reports it
+        if (!f.read(64).trimmed().startsWith("HIERARCHY")) return true;
+    }
+    QByteArray data;
+    if (!detail::readFileBytes(path, data, errors)) return false;
+    return detail::checkBvh(data, path, errors, &warnings);
 }
 
 class SceneImport
@@ -601,6 +618,7 @@ bool importScene(const QString &path, ImportResult &out, FormatErrors &errors,
     if (QFileInfo(path).suffix().compare(QStringLiteral("off"), Qt::CaseInsensitive) == 0 &&
         !checkOffHeader(path, errors))
         return false;
+    if (!checkBvhFile(path, errors, out.warnings)) return false;
     try {
         Assimp::Importer importer;
         importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);

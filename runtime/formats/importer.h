@@ -34,7 +34,9 @@
 //   clip is named after the file, others after the animation (made unique).
 // - Lengths are in the file's units times ImportOptions::scale; nothing guesses units.
 // Bad files give an error with assimp's message; assimp's data validation runs first, so
-// broken scenes are refused before anything else looks at them.
+// broken scenes are refused before anything else looks at them. BVH files are checked
+// before assimp reads them (structure, nesting at most 256 joints deep, finite numbers,
+// frame count and frame time; see detail::checkBvh()), with file, line and column.
 
 #include "formats/nativeformats.h"
 
@@ -56,8 +58,8 @@ struct ImportResult
     QStringList warnings;          ///< what was approximated or left out
 };
 
-/// Imports the file at `path`. On failure `errors` says why (with the file name; assimp
-/// reports no line numbers) and `out` is unspecified. The result passes
+/// Imports the file at `path`. On failure `errors` says why (with the file name, and line
+/// and column for BVH; assimp reports none) and `out` is unspecified. The result passes
 /// Skeleton::validate(), Mesh::validate() and Clip::validate().
 bool importScene(const QString &path, ImportResult &out, FormatErrors &errors,
                  const ImportOptions &options = {});

@@ -102,8 +102,67 @@ private slots:
     void importSkinned();
     void importMorphTargets();
     void importInvalid();
+    void malformedBvh_data();
+    void malformedBvh();
+    void wellFormedBvh_data();
+    void wellFormedBvh();
     void cliImport();
 };
+
+namespace {
+
+/// A small BVH clip that imports: two joints and an end site, two frames. Rows of the
+/// tables below edit it.
+const QByteArray kBvh = "HIERARCHY\n"
+                        "ROOT Hips\n"
+                        "{\n"
+                        "  OFFSET 0 0 0\n"
+                        "  CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation\n"
+                        "  JOINT Spine\n"
+                        "  {\n"
+                        "    OFFSET 0 10 0\n"
+                        "    CHANNELS 3 Zrotation Yrotation Xrotation\n"
+                        "    End Site\n"
+                        "    {\n"
+                        "      OFFSET 0 5 0\n"
+                        "    }\n"
+                        "  }\n"
+                        "}\n"
+                        "MOTION\n"
+                        "Frames: 2\n"
+                        "Frame Time: 0.04\n"
+                        "0 0 0 0 0 0 0 0 0\n"
+                        "1 2 3 4 5 6 7 8 9\n";
+
+/// kBvh with `from` replaced by `to` (which must occur once).
+QByteArray bvhWith(const QByteArray &from, const QByteArray &to)
+{
+    Q_ASSERT(kBvh.count(from) == 1);
+    QByteArray b = kBvh;
+    return b.replace(from, to);
+}
+
+/// A hierarchy of `depth` joints, each the child of the one before, with one frame in
+/// which the last joint turns (so that every joint is imported); '@' before joint
+/// `markBefore`.
+QByteArray nestedBvh(int depth, int markBefore = -1)
+{
+    QByteArray b = "HIERARCHY\nROOT J1\n{\nOFFSET 0 0 0\n";
+    for (int i = 2; i <= depth; ++i) {
+        b += "CHANNELS 3 Zrotation Xrotation Yrotation\n";
+        if (i == markBefore) b += '@';
+        b += "JOINT J" + QByteArray::number(i) + "\n{\nOFFSET 0 1 0\n";
+    }
+    b += "CHANNELS 3 Zrotation Xrotation Yrotation\nEnd Site\n{\nOFFSET 0 1 0\n}\n";
+    for (int i = 0; i < depth; ++i)
+        b += "}\n";
+    b += "MOTION\nFrames: 1\nFrame Time: 0.04\n";
+    for (int i = 1; i < depth; ++i)
+        b += "0 0 0 ";
+    return b + "0 0 30\n";
+}
+
+} // namespace
 
 void TestImport::importBvh_data()
 {
@@ -330,6 +389,133 @@ void TestImport::importInvalid()
     QVERIFY(errors[0].message.contains(QStringLiteral("does not exist")));
 }
 
+void TestImport::malformedBvh_data()
+{
+    // Each row is a BVH file with '@' where the error must point; the message must contain
+    // the last column's text.
+    QTest::addColumn<QByteArray>("bvh");
+    QTest::addColumn<QString>("message");
+    const QByteArray frame2 = "1 2 3 4 5 6 7 8 9";
+    for (const char *bad :
+         {"nan", "NaN", "inf", "-inf", "infinity", "1e308", "-1e308", "1e999", "1e8"}) {
+        QTest::addRow("motion %s", bad)
+            << bvhWith(frame2, "1 2 3 4 @" + QByteArray(bad) + " 6 7 8 9")
+            << QStringLiteral("frame 2's Yrotation of joint 'Hips'");
+    }
+    QTest::newRow("motion abc") << bvhWith(frame2, "1 2 3 4 5 6 7 @abc 9")
+                                << QStringLiteral("frame 2's Yrotation of joint 'Spine' must be a "
+                                                  "number, not 'abc'");
+    QTest::newRow("motion 1.5x") << bvhWith(frame2, "1 2 3 4 5 6 7 8 @1.5x")
+                                 << QStringLiteral("not '1.5x'");
+    QTest::newRow("motion too few values") << bvhWith(frame2 + "\n", "1 2 3 4 5 6 7 8\n@")
+                                           << QStringLiteral("the file ends where frame 2's "
+                                                             "Xrotation of joint 'Spine'");
+    QTest::newRow("frames negative")
+        << bvhWith("Frames: 2", "Frames: @-5") << QStringLiteral("at least 1, not '-5'");
+    QTest::newRow("frames zero") << bvhWith("Frames: 2", "Frames: @0")
+                                 << QStringLiteral("at least 1, not '0'");
+    QTest::newRow("frames fraction")
+        << bvhWith("Frames: 2", "Frames: @2.5") << QStringLiteral("whole number");
+    QTest::newRow("frames nan") << bvhWith("Frames: 2", "Frames: @nan")
+                                << QStringLiteral("the number of frames is 'nan'");
+    QTest::newRow("frames abc") << bvhWith("Frames: 2", "Frames: @abc")
+                                << QStringLiteral("the number of frames must be a number");
+    QTest::newRow("frames huge") << bvhWith("Frames: 2", "Frames: @9000000")
+                                 << QStringLiteral("split the file");
+    QTest::newRow("frames keyword")
+        << bvhWith("Frames: 2", "@Frame: 2") << QStringLiteral("expected Frames: here");
+    for (const char *bad : {"0", "-0.04", "-0", "nan", "inf"})
+        QTest::addRow("frame time %s", bad)
+            << bvhWith("Frame Time: 0.04", "Frame Time: @" + QByteArray(bad))
+            << QStringLiteral("the frame time");
+    QTest::newRow("frame time missing")
+        << bvhWith("Frame Time: 0.04\n", "Frame Time:\n@") << QStringLiteral("the frame time");
+    QTest::newRow("no hierarchy") << "@HIERARCH\n" + kBvh.mid(10)
+                                  << QStringLiteral("expected HIERARCHY here, found 'HIERARCH'");
+    QTest::newRow("empty") << QByteArray("@") << QStringLiteral("found the end of the file");
+    QTest::newRow("truncated") << QByteArray("HIERARCHY\nROOT Hips\n{\n@")
+                               << QStringLiteral("found the end of the file");
+    QTest::newRow("offset abc") << bvhWith("OFFSET 0 10 0", "OFFSET 0 @ten 0")
+                                << QStringLiteral("the offset's y must be a number");
+    QTest::newRow("offset nan") << bvhWith("OFFSET 0 10 0", "OFFSET 0 10 @nan")
+                                << QStringLiteral("the offset's z is 'nan'");
+    QTest::newRow("channels 7") << bvhWith("CHANNELS 3 Zrotation", "CHANNELS @7 Zrotation")
+                                << QStringLiteral("0 to 6");
+    QTest::newRow("channels -1") << bvhWith("CHANNELS 3 Zrotation", "CHANNELS @-1 Zrotation")
+                                 << QStringLiteral("0 to 6");
+    QTest::newRow("channel name") << bvhWith("3 Zrotation Yrotation", "3 Zrotation @Wrotation")
+                                  << QStringLiteral("found 'Wrotation'");
+    QTest::newRow("unknown keyword") << bvhWith("  JOINT Spine", "  @JOINTS Spine")
+                                     << QStringLiteral("in joint 'Hips', found 'JOINTS'");
+    QTest::newRow("end without site")
+        << bvhWith("End Site", "End @Sight") << QStringLiteral("End Site");
+    QTest::newRow("joint without name")
+        << bvhWith("  JOINT Spine\n  {", "  JOINT\n  @{") << QStringLiteral("the joint's name");
+    QTest::newRow("nested 257 deep") << nestedBvh(257, 257) << QStringLiteral("more than 256 deep");
+    QTest::newRow("nested 40000 deep")
+        << nestedBvh(40000, 257) << QStringLiteral("more than 256 deep");
+}
+
+void TestImport::malformedBvh()
+{
+    QFETCH(QByteArray, bvh);
+    QFETCH(QString, message);
+    const qsizetype at = bvh.indexOf('@');
+    QVERIFY(at >= 0);
+    const int line = int(bvh.left(at).count('\n')) + 1;
+    const qsizetype lineStart = at == 0 ? 0 : bvh.lastIndexOf('\n', at - 1) + 1;
+    const int column = int(at - lineStart) + 1;
+    bvh.remove(at, 1);
+    QTemporaryDir dir;
+    // By its suffix and, named otherwise, by its first word as assimp recognizes it.
+    for (const QString &name : {QStringLiteral("clip.bvh"), QStringLiteral("clip.txt")}) {
+        if (name == u"clip.txt" && !bvh.startsWith("HIERARCHY")) continue;
+        const QString path = dir.filePath(name);
+        QVERIFY(writeBytes(path, bvh));
+        ImportResult r;
+        FormatErrors errors;
+        QVERIFY2(!importScene(path, r, errors), qPrintable(name));
+        QCOMPARE(errors.size(), 1);
+        const FormatError &e = errors.front();
+        QCOMPARE(e.file, path);
+        QVERIFY2(e.message.contains(message), qPrintable(e.toString()));
+        QCOMPARE(e.line, line);
+        QCOMPARE(e.column, column);
+    }
+}
+
+void TestImport::wellFormedBvh_data()
+{
+    QTest::addColumn<QByteArray>("bvh");
+    QTest::addColumn<int>("joints");
+    QTest::newRow("the base clip") << kBvh << 2;
+    QTest::newRow("signs and short forms")
+        << bvhWith("1 2 3 4 5 6 7 8 9", "+1 -2 .5 -.5 1. 1e3 -1E-3 0.0 9999999") << 2;
+    QTest::newRow("braces without spaces")
+        << bvhWith("  {\n    OFFSET 0 10 0", "  {OFFSET 0 10 0") << 2;
+    QTest::newRow("CRLF") << QByteArray(kBvh).replace("\n", "\r\n") << 2;
+    QTest::newRow("trailing space") << kBvh + "  \n\n" << 2;
+    QTest::newRow("nested 256 deep") << nestedBvh(256) << 256;
+    // More frames than announced (Boxing_Toes.bvh has one): assimp reads the announced.
+    QTest::newRow("values beyond the frames") << kBvh + "1 2 3 4 5 6 7 8 9\n" << 2;
+}
+
+void TestImport::wellFormedBvh()
+{
+    QFETCH(QByteArray, bvh);
+    QFETCH(int, joints);
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("clip.bvh"));
+    QVERIFY(writeBytes(path, bvh));
+    ImportResult r;
+    FormatErrors errors;
+    QVERIFY2(importScene(path, r, errors), qPrintable(joined(errors)));
+    QCOMPARE(r.model.skeleton.size(), joints);
+    QCOMPARE(r.clips.size(), size_t(1));
+    const bool extra = QTest::currentDataTag() == QByteArray("values beyond the frames");
+    QCOMPARE(r.warnings.join(u'\n').contains(QStringLiteral("line 21")), extra);
+}
+
 void TestImport::cliImport()
 {
     REQUIRE_MODELS();
@@ -354,7 +540,8 @@ void TestImport::cliImport()
     QVERIFY(p.waitForFinished(60000));
     QCOMPARE(p.exitCode(), 1);
     const QString err = QString::fromUtf8(p.readAllStandardError());
-    QVERIFY2(err.startsWith(bad + QStringLiteral(": error: ")), qPrintable(err));
+    // The end of the file, where the root joint's contents should follow.
+    QVERIFY2(err.startsWith(bad + QStringLiteral(":4:1: error: ")), qPrintable(err));
 }
 
 QTEST_GUILESS_MAIN(TestImport)
