@@ -453,11 +453,18 @@ bool readCatalog(const QString &path, anim::GestureCatalog &out, FormatErrors &e
         const QString name = str(animation);
         if (const auto it = loaded.constFind(name); it != loaded.constEnd()) return *it;
         int index = -1;
-        const QString file = dir.filePath(name);
+        const QString file = QDir::cleanPath(dir.filePath(name)); // opened as checked
+        QString target;
         QByteArray bytes;
         anim::Clip clip;
         AnimationPlaces at;
-        if (!QFileInfo(file).isFile()) {
+        if (!staysInside(dir, name, &target)) {
+            errors.append({path, from.line, from.column,
+                           QStringLiteral("animation file '%1' points to %2, outside the gestures "
+                                          "file's folder; the files a character names stay in "
+                                          "its folder (or below), and nothing outside is opened")
+                               .arg(name, target)});
+        } else if (!QFileInfo(file).isFile()) {
             errors.append({path, from.line, from.column,
                            QStringLiteral("animation file '%1' does not exist; animation files "
                                           "are named relative to the gestures file")

@@ -1,4 +1,5 @@
 #include "characterloader.h"
+#include "formats_p.h"
 
 #include <QDir>
 #include <QFileInfo>
@@ -23,10 +24,17 @@ bool loadCharacter(const QString &path, LoadedCharacter &out, FormatErrors &erro
             return fail(path, QStringLiteral(
                                   "the folder has no model file (*.model.xml); a character folder "
                                   "holds NAME.model.xml and gestures.xml"));
+        if (!QFileInfo::exists(dir.filePath(QStringLiteral("gestures.xml"))))
+            return fail(path, QStringLiteral("the folder has no gestures.xml"));
         modelFile = dir.filePath(models.front());
         catalogFile = dir.filePath(QStringLiteral("gestures.xml"));
-        if (!QFileInfo::exists(catalogFile))
-            return fail(path, QStringLiteral("the folder has no gestures.xml"));
+        // Both may be links, which must not lead out of the folder.
+        for (const QString &name : {models.front(), QStringLiteral("gestures.xml")})
+            if (QString target; !detail::staysInside(dir, name, &target))
+                return fail(dir.filePath(name),
+                            QStringLiteral("the file is a link to %1, outside the character's "
+                                           "folder; nothing outside it is opened")
+                                .arg(target));
     } else if (info.isFile()) {
         catalogFile = info.absoluteFilePath();
     } else {
@@ -44,7 +52,15 @@ bool loadCharacter(const QString &path, LoadedCharacter &out, FormatErrors &erro
             return fail(catalogFile,
                         QStringLiteral("the gestures file names no model (attribute 'model' of "
                                        "the root element)"));
-        modelFile = QFileInfo(catalogFile).dir().filePath(QString::fromStdString(catalog->model));
+        const QDir dir = QFileInfo(catalogFile).dir();
+        const QString model = QString::fromStdString(catalog->model);
+        modelFile = QDir::cleanPath(dir.filePath(model)); // opened as checked
+        if (QString target; !detail::staysInside(dir, model, &target))
+            return fail(catalogFile,
+                        QStringLiteral("the model '%1' points to %2, outside the gestures file's "
+                                       "folder; the files a character names stay in its folder "
+                                       "(or below), and nothing outside is opened")
+                            .arg(model, target));
     }
     auto model = std::make_shared<anim::Model>();
     if (!readModel(modelFile, *model, errors)) return false;

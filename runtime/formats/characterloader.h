@@ -19,7 +19,9 @@ struct LoadedCharacter
 /// Loads a character from its folder (the `*.model.xml` and `gestures.xml` in it) or from
 /// a gestures file (whose `model` attribute names the model file). Reads the model and its
 /// meshes, the catalog and every animation, binds them and builds the engine's Character.
-/// Errors carry file, line and column; nothing is returned on error.
+/// Every file a character names (meshes, the model, animations) must lie in the folder of
+/// the file that names it or below (symlinks followed); a file elsewhere is an error and is
+/// never opened. Errors carry file, line and column; nothing is returned on error.
 bool loadCharacter(const QString &path, LoadedCharacter &out, FormatErrors &errors);
 
 /// The same, loaded once per process and shared (thread-safe): players that show the

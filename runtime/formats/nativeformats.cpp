@@ -60,6 +60,21 @@ void writeRows(QXmlStreamWriter &w, int depth, size_t rows,
     w.writeCharacters(text);
 }
 
+bool staysInside(const QDir &dir, const QString &name, QString *pointsTo)
+{
+    const QString absolute = QDir::cleanPath(dir.absoluteFilePath(name));
+    QString target = absolute;
+    if (const QFileInfo info(absolute); info.exists()) {
+        target = info.canonicalFilePath();
+    } else if (const QFileInfo parent(QFileInfo(absolute).absolutePath()); parent.exists()) {
+        target = parent.canonicalFilePath() + u'/' + QFileInfo(absolute).fileName();
+    }
+    if (pointsTo) *pointsTo = target;
+    QString root = dir.canonicalPath();
+    if (root.isEmpty()) root = QDir::cleanPath(dir.absolutePath());
+    return target.startsWith(root.endsWith(u'/') ? root : root + u'/');
+}
+
 bool readFileBytes(const QString &path, QByteArray &out, FormatErrors &errors)
 {
     QFile f(path);
@@ -561,7 +576,17 @@ bool readModel(const QString &path, anim::Model &out, FormatErrors &errors)
     bool ok = true;
     for (size_t i = 0; i < refs.size(); ++i) {
         const MeshRef &r = refs[i];
-        const QString meshPath = dir.filePath(r.file);
+        // Opened as checked: with `..` resolved.
+        const QString meshPath = QDir::cleanPath(dir.filePath(r.file));
+        if (QString target; !staysInside(dir, r.file, &target)) {
+            errors.append({path, r.filePlace.line, r.filePlace.column,
+                           QStringLiteral("mesh file '%1' points to %2, outside the model's "
+                                          "folder; the files a character names stay in its "
+                                          "folder (or below), and nothing outside is opened")
+                               .arg(r.file, target)});
+            ok = false;
+            continue;
+        }
         if (!QFileInfo(meshPath).isFile()) {
             errors.append({path, r.filePlace.line, r.filePlace.column,
                            QStringLiteral("mesh file '%1' does not exist; mesh files are named "

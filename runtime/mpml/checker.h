@@ -315,6 +315,11 @@ private:
     void collectEntity(int i);
 
     void checkEntityChildren(const Element &e, EntityInfo &info);
+    /// The character of a human entity: where its resourcePath leads (and whether it may
+    /// be loaded from there), and its catalog for the gesture checks.
+    void checkCharacter(const Element &e, EntityInfo &info);
+    /// Warns of a voice Property espeak-ng does not know.
+    void checkVoice(const Element &property, QStringView voice);
 
     // ---- activities -------------------------------------------------------------------
 

@@ -141,7 +141,14 @@ static Registry makeBuiltin()
           attr("resourcePath", ValueType::String,
                "For humans: the character folder (model, meshes, animations, gesture catalog), "
                "looked up beside the script and then in the player's resources/characters. "
-               "When it cannot be found the default character stands in.")},
+               "When it cannot be found the default character stands in for playback, and "
+               "the gestures the script gives the entity are not checked. Characters are "
+               "loaded only from the script's folder (and below) and the shipped characters: "
+               "a path that leads elsewhere (`../`, an absolute path, a symlink) is refused, "
+               "one that leaves the script's folder for the shipped characters is a warning "
+               "that says where it points. The files a character names (meshes, model, "
+               "animations) must lie in its own folder. A `resourcePath` Property overrides "
+               "the attribute.")},
          {"Property", "StateParameter", "AdverbBinding"},
          false,
          "<Entity type=\"human\" name=\"yuki\" resourcePath=\"mannequin\">\n"
@@ -173,7 +180,8 @@ static Registry makeBuiltin()
          "the gesture plays, the adverb follows the parameter.",
          Content::None,
          {attr("parameter", ValueType::Name, "A float or int StateParameter of this entity.", true),
-          attr("gesture", ValueType::Name, "A gesture of the entity's catalog.", true),
+          attr("gesture", ValueType::Name,
+               "A gesture of the entity's catalog; the case of letters does not matter.", true),
           attr("adverb", ValueType::Name, "An adverb dimension of that gesture.", true)},
          {},
          false,
@@ -301,7 +309,9 @@ static Registry makeBuiltin()
           "Shows the text in a bubble beside the agent.",
           "yuki.write(\"Welcome!\")"},
          {"gesture",
-          {arg("name", ArgType::GestureRef, "A gesture of the entity's catalog.")},
+          {arg("name", ArgType::GestureRef,
+               "A gesture of the entity's catalog; the case of letters does not matter "
+               "(`\"Invite\"` is `invite`).")},
           {arg("repeat", ArgType::Bool, "Repeat the performing phase until stopped.", true,
                "false"),
            arg("interrupt", ArgType::Bool,
@@ -319,7 +329,8 @@ static Registry makeBuiltin()
           "`speed=0.8, amplitude=0.3`. Its phases are subactions: `g[stroke].begin`.",
           "yuki.gesture(\"beat\", speed=0.8, amplitude=0.5)"},
          {"posture",
-          {arg("name", ArgType::GestureRef, "A posture of the entity's catalog.")},
+          {arg("name", ArgType::GestureRef,
+               "A posture of the entity's catalog; the case of letters does not matter.")},
           {},
           true,
           false,
@@ -361,8 +372,15 @@ static Registry makeBuiltin()
           "within about 0.3 s. Set it with `setStateParameter`.",
           true}},
         [] {
-            QList<PropertySpec> p{{"voice", ValueType::String,
-                                   "The espeak-ng voice, e.g. `en+f3` or `en-us+m1`.", "en+f3"}};
+            QList<PropertySpec> p{
+                {"voice", ValueType::String,
+                 "The espeak-ng voice, e.g. `en+f3` or `en-us+m1`; one espeak-ng does not "
+                 "know is a warning.",
+                 "en+f3"},
+                {"resourcePath", ValueType::String,
+                 "The character folder, as the Entity's `resourcePath` attribute (which it "
+                 "overrides), under the same rules.",
+                 "mannequin"}};
             p += placementProperties();
             return p;
         }(),
@@ -525,13 +543,21 @@ static Registry makeBuiltin()
          "| `empty-perception` | error | a perception with neither trigger nor condition |\n"
          "| `missing-resource` | warning | a character folder that cannot be found; the "
          "default character stands in |\n"
+         "| `unchecked-gestures` | note | the gestures, adverbs and phases of an entity whose "
+         "character cannot be found go unchecked (the stand-in is only for playback) |\n"
+         "| `resource-outside` | error | a `resourcePath` that points outside the script's "
+         "folder and the shipped characters; nothing there is opened |\n"
+         "| `resource-leaves-folder` | warning | a `resourcePath` that leaves the script's "
+         "folder for the shipped characters; the message says where it points |\n"
+         "| `unknown-voice` | warning | a `voice` espeak-ng does not know; its speech would "
+         "be silent, with estimated word times |\n"
          "| `unknown-gesture`, `unknown-adverb` | error | a gesture the character's catalog "
          "does not have, or an adverb its gesture does not have (in commands and "
          "`<AdverbBinding>`) |\n"
          "| `adverb-range` | warning | an adverb value outside its dimension's range (it is "
          "clamped) |\n"
-         "| `character-load` | warning | a character whose files cannot be read; its gestures "
-         "go unchecked |\n"
+         "| `character-load` | error | a character folder that exists but cannot be loaded "
+         "(the message gives the file, line and problem); `run` refuses the script |\n"
          "| `ineffective-attribute` | warning | `condition` or `weight` outside "
          "`<Selected>` |\n"
          "| `unknown-property` | note | a property this player ignores (properties are "

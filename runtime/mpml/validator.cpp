@@ -1,6 +1,7 @@
 #include "validator.h"
 
 #include "formats/characterloader.h"
+#include "speech/synthesizer.h"
 
 #include <QFileInfo>
 
@@ -384,40 +385,88 @@ void Checker::collectEntity(int i)
     m_entities.insert(name, info);
 }
 
+void Checker::checkCharacter(const Element &e, EntityInfo &info)
+{
+    // The resourcePath: the attribute, or a Property of that name, which the player lets
+    // override it.
+    const Attribute *rp = e.attribute(QStringLiteral("resourcePath"));
+    QString path = rp ? rp->value.toString() : QString();
+    Span span = rp ? rp->valueSpan : e.nameSpan;
+    for (int c : e.children) {
+        const Element &child = el(c);
+        if (child.is(lang::ElementKind::Property) &&
+            child.attributeValue(QStringLiteral("name")) == u"resourcePath") {
+            path = child.text.trimmed().toString();
+            span = trimmedText(child);
+        }
+    }
+    using Kind = CharacterLookup::Kind;
+    const CharacterLookup found = m_options.resources->lookupCharacter(path, m_doc.fileName);
+    switch (found.kind) {
+    case Kind::Outside:
+        error(span, QStringLiteral("resource-outside"),
+              QStringLiteral("resourcePath '%1' points to %2, outside the document's folder and "
+                             "the shipped characters; nothing is loaded from there: put the "
+                             "character folder beside the script (or below it)")
+                  .arg(path, found.pointsTo));
+        return;
+    case Kind::Leaves:
+        add(Severity::Warning, span, QStringLiteral("resource-leaves-folder"),
+            QStringLiteral("resourcePath '%1' leaves the document's folder: it points to %2")
+                .arg(path, found.pointsTo));
+        break;
+    case Kind::Missing: {
+        QStringList looked;
+        if (!m_doc.fileName.isEmpty()) looked << QStringLiteral("beside the script");
+        looked += m_options.resources->characterDirs();
+        add(Severity::Warning, span, QStringLiteral("missing-resource"),
+            QStringLiteral("no character folder '%1' found (looked %2); the default "
+                           "character stands in")
+                .arg(path, looked.join(QStringLiteral(", "))));
+        // The stand-in is for playback: the gestures the script means are its character's.
+        add(Severity::Note, span, QStringLiteral("unchecked-gestures"),
+            QStringLiteral("the gestures, adverbs and phases of %1 are not checked, since its "
+                           "character is not there")
+                .arg(info.name));
+        return;
+    }
+    case Kind::Default:
+    case Kind::Found:
+        break;
+    }
+    if (found.folder.isEmpty()) return;
+    formats::FormatErrors errors;
+    if (auto loaded = formats::sharedCharacter(found.folder, errors)) {
+        info.character = loaded->character;
+        info.characterName = QFileInfo(found.folder).fileName();
+    } else {
+        error(span, QStringLiteral("character-load"),
+              QStringLiteral("the character in %1 cannot be loaded: %2")
+                  .arg(found.folder, errors.isEmpty() ? QStringLiteral("unknown error")
+                                                      : errors.first().toString()));
+    }
+}
+
+void Checker::checkVoice(const Element &property, QStringView voice)
+{
+    if (speech::voiceKnown(voice.toString()) != 0) return; // known, or no espeak-ng to ask
+    // A suggestion for the voice or language before the variant (`en` of `en+f3`).
+    const qsizetype plus = voice.indexOf(u'+');
+    const QStringView base = plus < 0 ? voice : voice.left(plus);
+    QString suggestion = closestMatch(base, speech::voiceLanguages());
+    if (!suggestion.isEmpty() && plus >= 0) suggestion += voice.mid(plus);
+    add(Severity::Warning, trimmedText(property), QStringLiteral("unknown-voice"),
+        QStringLiteral("espeak-ng has no voice '%1'%2; the entity's speech would be silent, "
+                       "its words timed at an estimate of 0.3 s each")
+            .arg(voice, suggestion.isEmpty() || suggestion == voice
+                            ? QStringLiteral(" (voices are e.g. en, en+f3, en-us+m1)")
+                            : QStringLiteral(" (did you mean '%1'?)").arg(suggestion)));
+}
+
 void Checker::checkEntityChildren(const Element &e, EntityInfo &info)
 {
     const QString typeName = info.type ? info.type->name : QString();
-    if (info.type && info.type->usesResource && m_options.resources) {
-        // The character whose gestures the checks below know: the one found, or the
-        // default character that stands in (as the player does).
-        const Attribute *rp = e.attribute(QStringLiteral("resourcePath"));
-        const QString folder = m_options.resources->findCharacterOrDefault(
-            rp ? rp->value.toString() : QString(), m_doc.fileName);
-        if (!folder.isEmpty() && typeName == u"human") {
-            formats::FormatErrors errors;
-            if (auto loaded = formats::sharedCharacter(folder, errors)) {
-                info.character = loaded->character;
-                info.characterName = QFileInfo(folder).fileName();
-            } else if (!errors.isEmpty()) {
-                add(Severity::Warning, rp ? rp->valueSpan : e.nameSpan,
-                    QStringLiteral("character-load"),
-                    QStringLiteral(
-                        "the character in %1 cannot be loaded, so its gestures are not checked: %2")
-                        .arg(folder, errors.first().toString()));
-            }
-        }
-        if (rp) {
-            if (m_options.resources->findCharacter(rp->value.toString(), m_doc.fileName)
-                    .isEmpty()) {
-                QStringList looked{QStringLiteral("beside the script")};
-                looked += m_options.resources->characterDirs();
-                add(Severity::Warning, rp->valueSpan, QStringLiteral("missing-resource"),
-                    QStringLiteral("no character folder '%1' found (looked %2); the default "
-                                   "character stands in")
-                        .arg(rp->value, looked.join(QStringLiteral(", "))));
-            }
-        }
-    }
+    if (info.type && info.type->usesResource && m_options.resources) checkCharacter(e, info);
     for (int c : e.children) {
         const Element &child = el(c);
         if (child.is(lang::ElementKind::Property) && info.type) {
@@ -451,6 +500,7 @@ void Checker::checkEntityChildren(const Element &e, EntityInfo &info)
                                p->type == ValueType::Vector3 ? QStringLiteral("three numbers")
                                                              : QStringLiteral("a number"),
                                p->example, value));
+            if (name == u"voice" && typeName == u"human") checkVoice(child, value);
         } else if (child.is(lang::ElementKind::StateParameter)) {
             const Attribute *nameAttr = child.attribute(QStringLiteral("name"));
             const Attribute *typeAttr = child.attribute(QStringLiteral("type"));

@@ -5,6 +5,7 @@
 #include <QHash>
 #include <QMutex>
 #include <QPair>
+#include <QStringList>
 
 #include <espeak-ng/speak_lib.h>
 
@@ -98,6 +99,48 @@ Utterance synthesize(const QString &text, const QString &voice)
     if (cache.size() >= 4096) cache.clear();
     cache.insert(key, u);
     return u;
+}
+
+int voiceKnown(const QString &voice)
+{
+    static QMutex knownMutex;
+    static QHash<QString, int> known;
+    const QString name = voice.isEmpty() ? QStringLiteral("en") : voice;
+    {
+        QMutexLocker lock(&knownMutex);
+        if (auto it = known.constFind(name); it != known.constEnd()) return *it;
+    }
+    int answer = -1;
+    {
+        // Selecting a voice only sets what the next synthesis uses, and every synthesis
+        // selects its own first.
+        QMutexLocker lock(&engineMutex());
+        if (sampleRate() > 0)
+            answer = espeak_SetVoiceByName(name.toUtf8().constData()) == EE_OK ? 1 : 0;
+    }
+    QMutexLocker lock(&knownMutex);
+    if (known.size() >= 256) known.clear();
+    known.insert(name, answer);
+    return answer;
+}
+
+QStringList voiceLanguages()
+{
+    QStringList languages;
+    QMutexLocker lock(&engineMutex());
+    if (sampleRate() <= 0) return languages;
+    const espeak_VOICE **voices = espeak_ListVoices(nullptr);
+    for (int i = 0; voices && voices[i]; ++i) {
+        // Pairs of a priority byte and a language name, ended by a zero byte.
+        for (const char *p = voices[i]->languages; p && *p;) {
+            ++p;
+            const QString language = QString::fromUtf8(p);
+            if (!language.isEmpty() && !languages.contains(language)) languages << language;
+            p += qstrlen(p) + 1;
+        }
+    }
+    languages.sort();
+    return languages;
 }
 
 static Utterance synthesizeUncached(const QString &text, const QString &voice)

@@ -51,4 +51,13 @@ struct Utterance
 /// says so; its words then carry an estimate of 0.3 s per word so that a plot still runs.
 Utterance synthesize(const QString &text, const QString &voice = {});
 
+/// Whether espeak-ng selects `voice` ("en+f3": a voice or language, then optionally `+`
+/// and a variant) the way synthesize() does: 1 yes, 0 no, -1 when espeak-ng cannot be
+/// initialized. Thread-safe; the answer is remembered per voice.
+int voiceKnown(const QString &voice);
+
+/// The languages espeak-ng has voices for ("en", "en-us", "de", ...), sorted; empty
+/// without espeak-ng.
+QStringList voiceLanguages();
+
 } // namespace mpml3d::speech

@@ -2,6 +2,7 @@
 // errors, hostile input.
 #include "anim/skeleton.h"
 #include "formatcompare.h"
+#include "formats/characterloader.h"
 #include "formats/nativeformats.h"
 
 #include <QDir>
@@ -34,6 +35,9 @@ private slots:
     void readCatalogLoadsAndBinds();
     void readCatalogErrors();
     void readModelErrors();
+    void filesStayInTheirFolder_data();
+    void filesStayInTheirFolder();
+    void characterFilesStayInTheirFolder();
     void parseErrors_data();
     void parseErrors();
     void hostileInput();
@@ -260,6 +264,185 @@ void TestFormats::readModelErrors()
     QCOMPARE(errors[0].line, 30);
     QCOMPARE(errors[0].column, 9);
     QVERIFY2(errors[0].message.contains(QStringLiteral("joint 7")), qPrintable(errors[0].message));
+}
+
+void TestFormats::filesStayInTheirFolder_data()
+{
+    // A model in ROOT/char names one of its meshes, and a gestures file there one of its
+    // animations, as `name`. The file is put at `copyTo` (under ROOT) and `link` (under
+    // ROOT/char) is made a symlink to `linkTo` (under ROOT). Only files inside ROOT/char
+    // may be opened; `target` is where an outside name points.
+    QTest::addColumn<QString>("name");
+    QTest::addColumn<QString>("copyTo");
+    QTest::addColumn<QString>("link");
+    QTest::addColumn<QString>("linkTo");
+    QTest::addColumn<QString>("target"); // empty: the file is inside and loads
+    QTest::newRow("absolute, outside") << "/etc/passwd"
+                                       << ""
+                                       << ""
+                                       << ""
+                                       << "/etc/passwd";
+    QTest::newRow("parent folder") << "../x.xml"
+                                   << "x.xml"
+                                   << ""
+                                   << ""
+                                   << "ROOT/x.xml";
+    QTest::newRow("down and up out") << "sub/../../x.xml"
+                                     << "x.xml"
+                                     << ""
+                                     << ""
+                                     << "ROOT/x.xml";
+    QTest::newRow("symlinked file out") << "link.xml"
+                                        << "x.xml"
+                                        << "link.xml"
+                                        << "x.xml"
+                                        << "ROOT/x.xml";
+    QTest::newRow("symlinked folder out") << "linked/x.xml"
+                                          << "x.xml"
+                                          << "linked"
+                                          << "."
+                                          << "ROOT/x.xml";
+    QTest::newRow("absolute, inside") << "ROOT/char/in/x.xml"
+                                      << "char/in/x.xml"
+                                      << ""
+                                      << ""
+                                      << "";
+    QTest::newRow("subfolder") << "in/x.xml"
+                               << "char/in/x.xml"
+                               << ""
+                               << ""
+                               << "";
+    QTest::newRow("dot segments inside") << "./in/../in/x.xml"
+                                         << "char/in/x.xml"
+                                         << ""
+                                         << ""
+                                         << "";
+    QTest::newRow("symlink inside") << "inner.xml"
+                                    << "char/in/x.xml"
+                                    << "inner.xml"
+                                    << "char/in/x.xml"
+                                    << "";
+}
+
+void TestFormats::filesStayInTheirFolder()
+{
+    QFETCH(QString, name);
+    QFETCH(QString, copyTo);
+    QFETCH(QString, link);
+    QFETCH(QString, linkTo);
+    QFETCH(QString, target);
+    QTemporaryDir tmp;
+    const QString root = QDir(tmp.path()).canonicalPath();
+    name.replace(QStringLiteral("ROOT"), root);
+    target.replace(QStringLiteral("ROOT"), root);
+    const QDir dir(root + QStringLiteral("/char"));
+    QVERIFY(dir.mkpath(QStringLiteral("in")));
+    FormatErrors errors;
+
+    // A mesh of a model.
+    const QString modelPath = dir.filePath(QStringLiteral("m.model.xml"));
+    const anim::Model model = makeModel();
+    QVERIFY(writeModel(modelPath, model, errors));
+    auto place = [&](const QString &from) {
+        if (!copyTo.isEmpty()) {
+            QFile::remove(root + u'/' + copyTo);
+            QVERIFY(QFile::copy(from, root + u'/' + copyTo));
+        }
+        if (!link.isEmpty() && !QFileInfo(dir.filePath(link)).isSymLink())
+            QVERIFY(QFile::link(root + u'/' + linkTo, dir.filePath(link)));
+    };
+    place(dir.filePath(QStringLiteral("m.face.mesh.xml")));
+    QFile::remove(dir.filePath(QStringLiteral("m.face.mesh.xml")));
+    QByteArray xml;
+    {
+        QFile f(modelPath);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        xml = f.readAll();
+    }
+    QVERIFY(xml.contains("file=\"m.face.mesh.xml\""));
+    QVERIFY(writeBytes(modelPath, QByteArray(xml).replace("m.face.mesh.xml", name.toUtf8())));
+    anim::Model back;
+    errors.clear();
+    const bool modelOk = readModel(modelPath, back, errors);
+    if (target.isEmpty()) {
+        QVERIFY2(modelOk, qPrintable(joined(errors)));
+        QCOMPARE(back.meshes.size(), model.meshes.size());
+    } else {
+        QVERIFY(!modelOk);
+        QCOMPARE(errors.size(), 1);
+        QCOMPARE(errors[0].file, modelPath);
+        QCOMPARE(errors[0].line, 11); // the <Mesh>'s file attribute
+        QCOMPARE(errors[0].column, 15);
+        QVERIFY2(errors[0].message.contains(QStringLiteral("points to %1, outside the model's "
+                                                           "folder")
+                                                .arg(target)),
+                 qPrintable(errors[0].toString()));
+    }
+
+    // An animation of a gestures file.
+    const QString catalogPath = dir.filePath(QStringLiteral("gestures.xml"));
+    QVERIFY(writeCatalog(catalogPath, makeCatalog(), errors));
+    for (const char *f : {"beat-slow-small.anim.xml", "beat-fast-small.anim.xml", "sway.anim.xml",
+                          "sub/wave.anim.xml"}) {
+        QVERIFY(dir.mkpath(QStringLiteral("sub")));
+        QVERIFY(writeAnimation(dir.filePath(QString::fromLatin1(f)), makeClip("x"), errors));
+    }
+    const QString clip = root + QStringLiteral("/clip.anim.xml");
+    QVERIFY(writeAnimation(clip, makeClip("x"), errors));
+    place(clip);
+    {
+        QFile f(catalogPath);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        xml = f.readAll();
+    }
+    QVERIFY(xml.contains("\"beat-slow-big.anim.xml\""));
+    QVERIFY(writeBytes(catalogPath,
+                       xml.replace("\"beat-slow-big.anim.xml\"", '"' + name.toUtf8() + '"')));
+    anim::GestureCatalog catalog;
+    errors.clear();
+    const bool catalogOk = readCatalog(catalogPath, catalog, errors);
+    if (target.isEmpty()) {
+        QVERIFY2(catalogOk, qPrintable(joined(errors)));
+    } else {
+        QVERIFY(!catalogOk);
+        QVERIFY(!errors.isEmpty());
+        QCOMPARE(errors[0].file, catalogPath);
+        QVERIFY2(
+            errors[0].message.contains(
+                QStringLiteral("points to %1, outside the gestures file's folder").arg(target)),
+            qPrintable(errors[0].toString()));
+    }
+}
+
+void TestFormats::characterFilesStayInTheirFolder()
+{
+    // The model a gestures file names, and the model and gestures files of a character
+    // folder when they are links, stay in the character's folder too.
+    QTemporaryDir tmp;
+    const QString root = QDir(tmp.path()).canonicalPath();
+    const QDir dir(root + QStringLiteral("/char"));
+    QVERIFY(dir.mkpath(QStringLiteral(".")));
+    FormatErrors errors;
+    QVERIFY(writeModel(root + QStringLiteral("/m.model.xml"), makeModel(), errors));
+    anim::GestureCatalog catalog = makeCatalog();
+    catalog.model = "../m.model.xml";
+    QVERIFY(writeCatalog(dir.filePath(QStringLiteral("gestures.xml")), catalog, errors));
+    LoadedCharacter loaded;
+    QVERIFY(!loadCharacter(dir.filePath(QStringLiteral("gestures.xml")), loaded, errors));
+    QCOMPARE(errors.size(), 1);
+    QVERIFY2(
+        errors[0].message.contains(QStringLiteral("points to %1/m.model.xml, outside").arg(root)),
+        qPrintable(errors[0].toString()));
+
+    QVERIFY(QFile::link(root + QStringLiteral("/m.model.xml"),
+                        dir.filePath(QStringLiteral("m.model.xml"))));
+    errors.clear();
+    QVERIFY(!loadCharacter(dir.path(), loaded, errors));
+    QCOMPARE(errors.size(), 1);
+    QCOMPARE(errors[0].file, dir.filePath(QStringLiteral("m.model.xml")));
+    QVERIFY2(
+        errors[0].message.contains(QStringLiteral("a link to %1/m.model.xml, outside").arg(root)),
+        qPrintable(errors[0].toString()));
 }
 
 void TestFormats::parseErrors_data()

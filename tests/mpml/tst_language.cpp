@@ -5,12 +5,14 @@
 #include "mpml/reference.h"
 #include "mpml/schema.h"
 #include "mpml/validator.h"
+#include "speech/synthesizer.h"
 
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QRegularExpression>
 #include <QSet>
+#include <QTemporaryDir>
 #include <QtTest>
 
 using namespace mpml3d;
@@ -98,6 +100,10 @@ private slots:
     void referenceListsEveryDiagnosticCode();
     void examplesCheckClean_data();
     void examplesCheckClean();
+    void charactersStayInTheirPlaces_data();
+    void charactersStayInTheirPlaces();
+    void brokenCharacterIsAnError();
+    void unknownVoiceIsAWarning();
     void nestingLimit();
     void billionLaughs();
     void doctypeAndExternalEntities();
@@ -118,9 +124,12 @@ void TestLanguage::goldenCases_data()
 void TestLanguage::goldenCases()
 {
     QFETCH(QString, dir);
-    const ResourceLocator noCharacters(QStringList{});
-    const CheckResult r = checkFile(dir + QStringLiteral("/script.mpml3d"), &noCharacters);
-    const QString actual = formatDiagnosticsText(QStringLiteral("script.mpml3d"), r.diagnostics);
+    // The shipped characters are the source tree's; paths into the source tree read
+    // <source> in the expected diagnostics.
+    const ResourceLocator shipped(QStringList{sourcePath(QStringLiteral("resources/characters"))});
+    const CheckResult r = checkFile(dir + QStringLiteral("/script.mpml3d"), &shipped);
+    QString actual = formatDiagnosticsText(QStringLiteral("script.mpml3d"), r.diagnostics);
+    actual.replace(QDir(sourcePath({})).canonicalPath(), QStringLiteral("<source>"));
     const QString expectedPath = dir + QStringLiteral("/expected.txt");
     if (qEnvironmentVariableIsSet("MPML3D_UPDATE_GOLDEN")) {
         QFile f(expectedPath);
@@ -172,7 +181,9 @@ void TestLanguage::thesisFragments_data()
 void TestLanguage::thesisFragments()
 {
     QFETCH(QString, document);
-    const CheckResult r = checkText(document, QStringLiteral("fragment.mpml3d"));
+    // Against the default character's catalog, which has the thesis's gestures.
+    const ResourceLocator shipped(QStringList{sourcePath(QStringLiteral("resources/characters"))});
+    const CheckResult r = checkText(document, QStringLiteral("fragment.mpml3d"), &shipped);
     QVERIFY2(!hasErrors(r.diagnostics), qPrintable(errorsOf(r.diagnostics)));
     // Every action's command parsed into entity and command.
     for (const Element &e : r.document->elements)
@@ -457,7 +468,177 @@ void TestLanguage::examplesCheckClean()
     QVERIFY2(!hasErrors(r.diagnostics), qPrintable(errorsOf(r.diagnostics)));
     // Only resource warnings (characters arrive with the engine) are tolerated.
     for (const Diagnostic &d : r.diagnostics)
-        QVERIFY2(d.code == u"missing-resource", qPrintable(d.message));
+        QVERIFY2(d.code == u"missing-resource" || d.code == u"unchecked-gestures",
+                 qPrintable(d.message));
+}
+
+void TestLanguage::charactersStayInTheirPlaces_data()
+{
+    // A script in ROOT/doc; a character folder ROOT/elsewhere/yuki outside it and outside
+    // the shipped characters (ROOT/shipped), and ROOT/shipped/ken inside them. `path` is
+    // the resourcePath ("ROOT" stands for the folder), `link` a symlink made beside the
+    // script to `linkTo`.
+    QTest::addColumn<QString>("path");
+    QTest::addColumn<QString>("link");
+    QTest::addColumn<QString>("linkTo");
+    QTest::addColumn<QString>("code");     // the diagnostic, empty for none
+    QTest::addColumn<QString>("pointsTo"); // what its message says the path points to
+    QTest::newRow("beside the script") << "chars/amy"
+                                       << ""
+                                       << ""
+                                       << ""
+                                       << "";
+    QTest::newRow("shipped, by name") << "ken"
+                                      << ""
+                                      << ""
+                                      << ""
+                                      << "";
+    QTest::newRow("absolute, outside") << "ROOT/elsewhere/yuki"
+                                       << ""
+                                       << ""
+                                       << "resource-outside"
+                                       << "ROOT/elsewhere/yuki";
+    QTest::newRow("parent folder, outside") << "../elsewhere/yuki"
+                                            << ""
+                                            << ""
+                                            << "resource-outside"
+                                            << "ROOT/elsewhere/yuki";
+    QTest::newRow("symlink out") << "yuki"
+                                 << "yuki"
+                                 << "elsewhere/yuki"
+                                 << "resource-outside"
+                                 << "ROOT/elsewhere/yuki";
+    QTest::newRow("symlink to a file out") << "passwd"
+                                           << "passwd"
+                                           << "/etc/passwd"
+                                           << "resource-outside"
+                                           << "/etc/passwd";
+    QTest::newRow("out of the shipped characters") << "ken/../../elsewhere/yuki"
+                                                   << ""
+                                                   << ""
+                                                   << "resource-outside"
+                                                   << "ROOT/elsewhere/yuki";
+    QTest::newRow("parent folder, shipped") << "../shipped/ken"
+                                            << ""
+                                            << ""
+                                            << "resource-leaves-folder"
+                                            << "ROOT/shipped/ken";
+    QTest::newRow("absolute, shipped") << "ROOT/shipped/ken"
+                                       << ""
+                                       << ""
+                                       << "resource-leaves-folder"
+                                       << "ROOT/shipped/ken";
+    QTest::newRow("symlink to shipped") << "k"
+                                        << "k"
+                                        << "shipped/ken"
+                                        << "resource-leaves-folder"
+                                        << "ROOT/shipped/ken";
+}
+
+void TestLanguage::charactersStayInTheirPlaces()
+{
+    QFETCH(QString, path);
+    QFETCH(QString, link);
+    QFETCH(QString, linkTo);
+    QFETCH(QString, code);
+    QFETCH(QString, pointsTo);
+    QTemporaryDir tmp;
+    const QString root = QDir(tmp.path()).canonicalPath();
+    path.replace(QStringLiteral("ROOT"), root);
+    pointsTo.replace(QStringLiteral("ROOT"), root);
+    // Character folders (a model file is what makes one; these do not load, which shows
+    // whether they were opened).
+    for (const char *folder : {"doc/chars/amy", "elsewhere/yuki", "shipped/ken"}) {
+        QVERIFY(QDir(root).mkpath(QString::fromLatin1(folder)));
+        QFile f(root + u'/' + QString::fromLatin1(folder) + QStringLiteral("/c.model.xml"));
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("not a model");
+        QFile g(root + u'/' + QString::fromLatin1(folder) + QStringLiteral("/gestures.xml"));
+        QVERIFY(g.open(QIODevice::WriteOnly));
+        g.write("<Gestures version=\"1\"/>");
+    }
+    if (!link.isEmpty())
+        QVERIFY(QFile::link(linkTo.startsWith(u'/') ? linkTo : root + u'/' + linkTo,
+                            root + QStringLiteral("/doc/") + link));
+    const QString script = root + QStringLiteral("/doc/s.mpml3d");
+    QFile f(script);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(QStringLiteral("<MPML3D><Head><Entities><Entity type=\"human\" name=\"a\" "
+                           "resourcePath=\"%1\"/></Entities></Head></MPML3D>")
+                .arg(path)
+                .toUtf8());
+    f.close();
+    const ResourceLocator shipped(QStringList{root + QStringLiteral("/shipped")});
+    const CheckResult r = checkFile(script, &shipped);
+    const Diagnostic *place = code.isEmpty() ? nullptr : findCode(r.diagnostics, code);
+    if (!code.isEmpty()) {
+        QVERIFY2(place, qPrintable(formatDiagnosticsText(script, r.diagnostics)));
+        QCOMPARE(place->severity,
+                 code == u"resource-outside" ? Severity::Error : Severity::Warning);
+        QVERIFY2(place->message.contains(QStringLiteral("points to %1").arg(pointsTo)),
+                 qPrintable(place->message));
+        QCOMPARE(place->range.start.line, 1);
+        QCOMPARE(place->range.start.column, 69); // the resourcePath's value
+    }
+    // A character outside is not opened, so it cannot fail to load; one inside is.
+    const Diagnostic *load = findCode(r.diagnostics, QStringLiteral("character-load"));
+    QCOMPARE(bool(load), code != u"resource-outside");
+    if (load)
+        QVERIFY2(load->message.contains(QStringLiteral("c.model.xml")), qPrintable(load->message));
+}
+
+void TestLanguage::brokenCharacterIsAnError()
+{
+    // A character folder beside the script whose model names /etc/passwd as a mesh: the
+    // load fails (the file is not opened) and check reports an error, so run refuses.
+    QTemporaryDir tmp;
+    const QDir dir(tmp.path());
+    QVERIFY(dir.mkpath(QStringLiteral("evil")));
+    auto write = [&](const QString &name, const QByteArray &bytes) {
+        QFile f(dir.filePath(name));
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(bytes);
+    };
+    write(QStringLiteral("evil/evil.model.xml"),
+          "<Model version=\"1\" name=\"evil\">\n<Joints><Joint name=\"root\"/></Joints>\n"
+          "<Meshes><Mesh file=\"/etc/passwd\"/></Meshes>\n</Model>\n");
+    write(QStringLiteral("evil/gestures.xml"), "<Gestures version=\"1\"/>\n");
+    write(QStringLiteral("s.mpml3d"),
+          "<MPML3D><Head><Entities><Entity type=\"human\" name=\"a\" resourcePath=\"evil\"/>"
+          "</Entities></Head></MPML3D>");
+    const ResourceLocator noCharacters(QStringList{});
+    const CheckResult r = checkFile(dir.filePath(QStringLiteral("s.mpml3d")), &noCharacters);
+    const Diagnostic *d = findCode(r.diagnostics, QStringLiteral("character-load"));
+    QVERIFY2(d, qPrintable(formatDiagnosticsText(QStringLiteral("s"), r.diagnostics)));
+    QCOMPARE(d->severity, Severity::Error);
+    QVERIFY(hasErrors(r.diagnostics));
+    QVERIFY2(d->message.contains(QStringLiteral("evil.model.xml:3:15: error: mesh file "
+                                                "'/etc/passwd' points to /etc/passwd, outside")),
+             qPrintable(d->message));
+}
+
+void TestLanguage::unknownVoiceIsAWarning()
+{
+    if (speech::voiceKnown(QStringLiteral("en")) != 1) QSKIP("espeak-ng is not installed");
+    const QString doc =
+        inDocument({}, {}, QStringLiteral("<Property name=\"voice\">enn+f3</Property>"));
+    const CheckResult r = checkText(doc, QStringLiteral("voice.mpml3d"));
+    const Diagnostic *d = findCode(r.diagnostics, QStringLiteral("unknown-voice"));
+    QVERIFY2(d, qPrintable(formatDiagnosticsText(QStringLiteral("voice"), r.diagnostics)));
+    QCOMPARE(d->severity, Severity::Warning);
+    QCOMPARE(d->range.start.line, 4);
+    QCOMPARE(d->range.start.column, 57); // the Property's text
+    QVERIFY2(d->message.contains(QStringLiteral("'enn+f3' (did you mean 'en+f3'?)")),
+             qPrintable(d->message));
+    // Known voices and variants are not reported.
+    for (const char *voice : {"en", "en+f3", "en-us+m1", "de"}) {
+        const CheckResult ok =
+            checkText(inDocument({}, {},
+                                 QStringLiteral("<Property name=\"voice\">%1</Property>")
+                                     .arg(QLatin1StringView(voice))),
+                      QStringLiteral("voice.mpml3d"));
+        QVERIFY2(!findCode(ok.diagnostics, QStringLiteral("unknown-voice")), voice);
+    }
 }
 
 void TestLanguage::nestingLimit()

@@ -1,0 +1,1 @@
+<Gestures version="1" model="broken.model.xml"/>
