@@ -342,7 +342,9 @@ private:
     /// Of all elements: in a large document, half of them on another core.
     void checkAllElements();
 
-    void checkTaskNames(const QList<std::pair<QStringView, Span>> &names);
+    /// Names that must be tasks, for starting them (startImmediately, startTask) or
+    /// stopping them (stopTask).
+    void checkTaskNames(const QList<std::pair<QStringView, Span>> &names, bool stopping = false);
 
     /// Returns the activity or perception the reference names, or -1.
     int checkEventRef(const EventRef &r);

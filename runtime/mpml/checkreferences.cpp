@@ -89,7 +89,7 @@ void Checker::checkElements(size_t from, size_t to)
     }
 }
 
-void Checker::checkTaskNames(const QList<std::pair<QStringView, Span>> &names)
+void Checker::checkTaskNames(const QList<std::pair<QStringView, Span>> &names, bool stopping)
 {
     for (const auto &[name, span] : names) {
         auto it = m_activities->find(name);
@@ -101,8 +101,9 @@ void Checker::checkTaskNames(const QList<std::pair<QStringView, Span>> &names)
                                             }))));
         } else if (m_kinds[size_t(it->second)] != lang::ElementKind::Task) {
             error(span, QStringLiteral("wrong-reference"),
-                  QStringLiteral("'%1' is a <%2>; only tasks can be started here")
-                      .arg(name, el(it->second).name));
+                  QStringLiteral("'%1' is a <%2>; only tasks can be %3 here")
+                      .arg(name, el(it->second).name,
+                           stopping ? QStringLiteral("stopped") : QStringLiteral("started")));
         }
     }
 }
@@ -342,7 +343,7 @@ void Checker::checkArgument(const EntityInfo &target, const lang::CommandSpec &c
         if (v.kind != Value::Kind::String && !identifier)
             wrong(QStringLiteral("a task name"));
         else
-            checkTaskNames({{v.text, v.span}});
+            checkTaskNames({{v.text, v.span}}, cmd.name == u"stopTask");
         break;
     case ArgType::StateRef:
         if (v.kind != Value::Kind::String) {
