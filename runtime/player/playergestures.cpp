@@ -27,6 +27,8 @@ void Player::loadBodies()
             if (m_doc->element(c).is(ElementKind::Property) &&
                 m_doc->element(c).attributeValue(QStringLiteral("name")) == u"resourcePath")
                 resourcePath = m_doc->element(c).text.trimmed().toString();
+        // Nothing outside the script's folder and the shipped characters is opened (check
+        // refuses such a path): the entity then has no body.
         const QString folder = resources.findCharacterOrDefault(resourcePath, m_doc->fileName);
         if (folder.isEmpty()) continue;
         formats::FormatErrors errors;

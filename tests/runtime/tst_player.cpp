@@ -80,6 +80,8 @@ private slots:
     void selectedIsSeeded();
     void runawayLoopIsBounded();
     void tracesAreIdentical();
+    void charactersOutsideAreNotLoaded();
+    void gestureNamesIgnoreCase();
     void agentStatusTellsWhatAnAgentDoes();
     void theScriptsCameraIsWhereTheUserSits();
     void rotationAndScalePlaceTheEntity();
@@ -207,6 +209,55 @@ void TestPlayer::tracesAreIdentical()
     const QStringList a = run(text, {}, 7, QStringLiteral(".*"));
     QVERIFY(a.size() > 100);
     QCOMPARE(a, run(text, {}, 7, QStringLiteral(".*")));
+}
+
+void TestPlayer::charactersOutsideAreNotLoaded()
+{
+    // A resourcePath outside the document's folder and the shipped characters: check
+    // refuses it; a player given the document anyway opens nothing there, and the default
+    // character does not stand in either.
+    for (const char *path : {"/etc", "../../../../../../../../../../etc"}) {
+        const QString text =
+            document(QStringLiteral("<Entity type=\"human\" name=\"amy\" resourcePath=\"%1\"/>")
+                         .arg(QLatin1StringView(path)),
+                     QStringLiteral("<Task name=\"t\"><Action>yuki.wait(0.1)</Action></Task>"),
+                     QStringLiteral("t"));
+        const CheckResult r = checkText(text, QStringLiteral("t.mpml3d"), nullptr);
+        const player::Player p(r.document, player::Player::Options{});
+        QCOMPARE(p.bodies(), (QStringList{QStringLiteral("yuki"), QStringLiteral("ken")}));
+    }
+}
+
+void TestPlayer::gestureNamesIgnoreCase()
+{
+    // Thesis 4.2 writes gesture("Invite") for the catalog's invite: it plays, and the trace
+    // and the gesture state carry the catalog's spelling, as does an adverb binding.
+    const QString text = QStringLiteral(
+        "<MPML3D><Head><Entities><Entity type=\"human\" name=\"yuki\">"
+        "<StateParameter name=\"a\" type=\"float\" value=\"0.25\"/>"
+        "<AdverbBinding parameter=\"a\" gesture=\"INVITE\" adverb=\"amplitude\"/>"
+        "</Entity></Entities></Head><Body startImmediately=\"t\">"
+        "<Perception name=\"p\"> onEvent(yuki, \"gesture\", \"invite\") </Perception>"
+        "<Task name=\"t\"><Action>yuki.gesture(\"Invite\")</Action>"
+        "<Action>yuki.posture(\"ARMSFOLDED\")</Action></Task>"
+        "<Task name=\"seen\" startOn=\"p\"><Action>yuki.wait(0.1)</Action></Task>"
+        "</Body></MPML3D>");
+    const CheckResult r = checkText(text, QStringLiteral("t.mpml3d"));
+    QVERIFY2(!hasErrors(r.diagnostics),
+             qPrintable(formatDiagnosticsText(QStringLiteral("t.mpml3d"), r.diagnostics)));
+    player::Player p(r.document, player::Player::Options{});
+    player::TraceRecorder rec;
+    p.addObserver(&rec);
+    p.start();
+    while (!p.finished() && p.time() < 30)
+        p.step();
+    const QString trace = rec.lines();
+    QVERIFY2(!trace.contains(QStringLiteral("\"ev\":\"diag\"")), qPrintable(trace));
+    QVERIFY2(trace.contains(QStringLiteral("\"gesture\":\"invite\",\"amplitude\":0.25,"
+                                           "\"amplitudeBoundTo\":\"a\"")),
+             qPrintable(trace));
+    QVERIFY(trace.contains(QStringLiteral("\"gesture\":\"armsFolded\"")));
+    QVERIFY(trace.contains(QStringLiteral("\"ev\":\"task.start\",\"name\":\"seen\"")));
 }
 
 namespace {
