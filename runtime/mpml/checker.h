@@ -315,6 +315,11 @@ private:
     void collectEntity(int i);
 
     void checkEntityChildren(const Element &e, EntityInfo &info);
+    /// The character of a human entity: where its resourcePath leads (and whether it may
+    /// be loaded from there), and its catalog for the gesture checks.
+    void checkCharacter(const Element &e, EntityInfo &info);
+    /// Warns of a voice Property espeak-ng does not know.
+    void checkVoice(const Element &property, QStringView voice);
 
     // ---- activities -------------------------------------------------------------------
 
@@ -337,7 +342,9 @@ private:
     /// Of all elements: in a large document, half of them on another core.
     void checkAllElements();
 
-    void checkTaskNames(const QList<std::pair<QStringView, Span>> &names);
+    /// Names that must be tasks, for starting them (startImmediately, startTask) or
+    /// stopping them (stopTask).
+    void checkTaskNames(const QList<std::pair<QStringView, Span>> &names, bool stopping = false);
 
     /// Returns the activity or perception the reference names, or -1.
     int checkEventRef(const EventRef &r);
