@@ -1,5 +1,7 @@
 #include "recovery.h"
 
+#include "formats/readfile.h"
+
 #include <QDir>
 #include <QFile>
 #include <QJsonDocument>
@@ -61,9 +63,10 @@ QList<RecoveryStore::Entry> RecoveryStore::entries() const
     const QDir dir(m_folder);
     for (const QString &name :
          dir.entryList({QStringLiteral("*.recovery.json")}, QDir::Files, QDir::Name)) {
-        QFile f(dir.filePath(name));
-        if (!f.open(QIODevice::ReadOnly)) continue;
-        const QJsonObject o = QJsonDocument::fromJson(f.readAll()).object();
+        // A recovery file holds one script (at most the parser's limit) as JSON.
+        const formats::FileRead r = formats::readFileBounded(dir.filePath(name), qint64(512) << 20);
+        if (!r.ok()) continue;
+        const QJsonObject o = QJsonDocument::fromJson(r.bytes).object();
         if (!o.contains(QStringLiteral("text"))) continue;
         Entry e;
         e.id = name.chopped(int(qstrlen(".recovery.json")));

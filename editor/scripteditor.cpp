@@ -2,6 +2,8 @@
 
 #include "editor/languageservice.h"
 #include "editor/recovery.h"
+#include "formats/readfile.h"
+#include "mpml/parser.h"
 
 #include <Qsci/qscilexerxml.h>
 
@@ -129,8 +131,7 @@ ScriptEditor::ScriptEditor(RecoveryStore *recovery, QWidget *parent)
     connect(this, &QsciScintilla::userListActivated, this,
             [this](int, const QString &item) { insertCompletion(item); });
     connect(&m_watcher, &QFileSystemWatcher::fileChanged, this, [this](const QString &) {
-        QFile f(m_path);
-        const QByteArray now = f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+        const QByteArray now = formats::readFileBounded(m_path, ParseLimits().maxBytes).bytes;
         watch(); // an atomic replace drops the watch
         if (QFileInfo::exists(m_path) && now != m_diskBytes) Q_EMIT changedOnDisk();
     });
@@ -145,12 +146,16 @@ QByteArray ScriptEditor::currentBytes() const
 
 bool ScriptEditor::load(const QString &path, QString *error)
 {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) {
-        if (error) *error = QStringLiteral("%1: %2").arg(path, f.errorString());
+    formats::FileRead r = formats::readFileBounded(path, ParseLimits().maxBytes);
+    if (!r.ok()) {
+        if (error)
+            *error = QStringLiteral("%1: %2").arg(
+                path, r.status == formats::FileRead::Status::TooLarge
+                          ? formats::tooLargeMessage(ParseLimits().maxBytes)
+                          : r.error);
         return false;
     }
-    m_diskBytes = f.readAll();
+    m_diskBytes = std::move(r.bytes);
     m_path = QFileInfo(path).absoluteFilePath();
     m_loading = true;
     setText(QString::fromUtf8(m_diskBytes));

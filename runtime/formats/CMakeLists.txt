@@ -7,6 +7,7 @@ add_library(mpml3d_formats STATIC
   formats_p.h
   xmlinput.cpp xmlinput_p.h
   importer.cpp importer.h
+  readfile.cpp readfile.h
   characterloader.cpp characterloader.h
 )
 add_library(mpml3d::formats ALIAS mpml3d_formats)

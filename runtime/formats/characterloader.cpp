@@ -1,5 +1,7 @@
 #include "characterloader.h"
 
+#include "formats_p.h"
+
 #include <QDir>
 #include <QFileInfo>
 #include <QHash>
@@ -35,9 +37,9 @@ bool loadCharacter(const QString &path, LoadedCharacter &out, FormatErrors &erro
     auto catalog = std::make_shared<anim::GestureCatalog>();
     // The catalog names its model; read it first without binding, then bind to the model.
     {
-        QFile f(catalogFile);
-        if (!f.open(QIODevice::ReadOnly)) return fail(catalogFile, f.errorString());
-        if (!parseCatalog(f.readAll(), catalogFile, *catalog, errors)) return false;
+        QByteArray xml;
+        if (!detail::readFileBytes(catalogFile, xml, errors)) return false;
+        if (!parseCatalog(xml, catalogFile, *catalog, errors)) return false;
     }
     if (modelFile.isEmpty()) {
         if (catalog->model.empty())

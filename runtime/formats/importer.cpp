@@ -1,5 +1,7 @@
 #include "formats/importer.h"
+#include "formats/readfile.h"
 
+#include <assimp/DefaultIOSystem.h>
 #include <assimp/Importer.hpp>
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
@@ -100,6 +102,24 @@ bool checkOffHeader(const QString &path, FormatErrors &errors)
     }
     return true;
 }
+
+/// Files larger than this are not imported.
+constexpr qint64 kMaxImportBytes = qint64(1) << 30;
+
+/// assimp opens the file and the files it names (glTF buffers, OBJ materials, textures)
+/// itself and trusts their sizes: each must be a regular file (after symlinks) of at most
+/// kMaxImportBytes, so that a device, a FIFO or a symlink to one is refused rather than read
+/// until memory runs out.
+class BoundedIOSystem : public Assimp::DefaultIOSystem
+{
+public:
+    Assimp::IOStream *Open(const char *file, const char *mode = "rb") override
+    {
+        const QFileInfo info(QFile::decodeName(file));
+        if (!info.isFile() || info.size() > kMaxImportBytes) return nullptr;
+        return DefaultIOSystem::Open(file, mode);
+    }
+};
 
 class SceneImport
 {
@@ -590,8 +610,19 @@ bool importScene(const QString &path, ImportResult &out, FormatErrors &errors,
                  const ImportOptions &options)
 {
     out = {};
-    if (!QFileInfo(path).isFile()) {
+    const QFileInfo info(path);
+    if (!info.exists()) {
         errors.append({path, 0, 0, QStringLiteral("the file does not exist")});
+        return false;
+    }
+    if (!info.isFile()) {
+        errors.append({path, 0, 0,
+                       QStringLiteral("not a regular file (a folder, a device or a pipe); "
+                                      "import a file")});
+        return false;
+    }
+    if (info.size() > kMaxImportBytes) {
+        errors.append({path, 0, 0, tooLargeMessage(kMaxImportBytes)});
         return false;
     }
     if (!(options.scale > 0) || !std::isfinite(options.scale)) {
@@ -603,6 +634,7 @@ bool importScene(const QString &path, ImportResult &out, FormatErrors &errors,
         return false;
     try {
         Assimp::Importer importer;
+        importer.SetIOHandler(new BoundedIOSystem); // the importer owns it
         importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
         importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
                                     aiPrimitiveType_POINT | aiPrimitiveType_LINE);

@@ -1,11 +1,11 @@
 // Common parts of the native formats, and the model and mesh files.
 #include "formats/nativeformats.h"
 
+#include "formats/readfile.h"
 #include "formats_p.h"
 #include "xmlinput_p.h"
 
 #include <QDir>
-#include <QFile>
 #include <QFileInfo>
 #include <QSaveFile>
 #include <QSet>
@@ -62,25 +62,16 @@ void writeRows(QXmlStreamWriter &w, int depth, size_t rows,
 
 bool readFileBytes(const QString &path, QByteArray &out, FormatErrors &errors)
 {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) {
-        errors.append(
-            {path, 0, 0, QStringLiteral("cannot read the file: %1").arg(f.errorString())});
+    FileRead r = readFileBounded(path, kMaxFileSize);
+    if (r.status == FileRead::Status::TooLarge) {
+        errors.append({path, 0, 0, tooLargeMessage(kMaxFileSize)});
         return false;
     }
-    if (f.size() > kMaxFileSize) {
-        errors.append(
-            {path, 0, 0,
-             QStringLiteral("the file is larger than %1 MiB; split it").arg(kMaxFileSize >> 20)});
+    if (!r.ok()) {
+        errors.append({path, 0, 0, QStringLiteral("cannot read the file: %1").arg(r.error)});
         return false;
     }
-    out = f.read(kMaxFileSize + 1);
-    if (out.size() > kMaxFileSize) {
-        errors.append(
-            {path, 0, 0,
-             QStringLiteral("the file is larger than %1 MiB; split it").arg(kMaxFileSize >> 20)});
-        return false;
-    }
+    out = std::move(r.bytes);
     return true;
 }
 

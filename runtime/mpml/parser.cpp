@@ -1,12 +1,12 @@
 #include "parser.h"
 
+#include "formats/readfile.h"
 #include "largeblocks.h"
 #include "xmltext_p.h"
 
 #include "worker_p.h"
 #include "xmltokens_p.h"
 
-#include <QFile>
 #include <QFileInfo>
 #include <QStringDecoder>
 #include <QXmlStreamReader>
@@ -1096,17 +1096,14 @@ std::shared_ptr<const Document> Parser::parse(const QByteArray &utf8, const QStr
 
 std::shared_ptr<const Document> Parser::parseFile(const QString &path) const
 {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        return failedDocument(path, QStringLiteral("io"),
-                              QStringLiteral("cannot read the file: %1").arg(file.errorString()));
-    if (file.size() > m_limits.maxBytes)
+    formats::FileRead r = formats::readFileBounded(path, m_limits.maxBytes);
+    if (r.status == formats::FileRead::Status::TooLarge)
         return failedDocument(path, QStringLiteral("too-large"),
-                              QStringLiteral("the file has %1 bytes, more than the %2 MiB this "
-                                             "player reads")
-                                  .arg(file.size())
-                                  .arg(m_limits.maxBytes / (1024 * 1024)));
-    return parse(file.readAll(), path);
+                              formats::tooLargeMessage(m_limits.maxBytes));
+    if (!r.ok())
+        return failedDocument(path, QStringLiteral("io"),
+                              QStringLiteral("cannot read the file: %1").arg(r.error));
+    return parse(r.bytes, path);
 }
 
 } // namespace mpml3d

@@ -2,7 +2,9 @@
 // errors, hostile input.
 #include "anim/skeleton.h"
 #include "formatcompare.h"
+#include "formats/characterloader.h"
 #include "formats/nativeformats.h"
+#include "formats/readfile.h"
 
 #include <QDir>
 #include <QDirIterator>
@@ -38,6 +40,9 @@ private slots:
     void parseErrors();
     void hostileInput();
     void hugeInputIsRefused();
+    void endlessFilesAreRefused_data();
+    void endlessFilesAreRefused();
+    void readFileBoundedStopsAtTheLimit();
 };
 
 void TestFormats::meshRoundTrip()
@@ -593,6 +598,107 @@ void TestFormats::hugeInputIsRefused()
     QVERIFY(!parseModel(model, QStringLiteral("big"), mm, files, errors));
     QVERIFY2(errors[0].message.contains(QStringLiteral("at most 65536 joints")),
              qPrintable(joined(errors)));
+}
+
+void TestFormats::endlessFilesAreRefused_data()
+{
+    QTest::addColumn<QString>("file");
+    QTest::newRow("catalog") << QStringLiteral("gestures.xml");
+    QTest::newRow("model") << QStringLiteral("mannequin.model.xml");
+    QTest::newRow("mesh") << QStringLiteral("mannequin.skin.mesh.xml");
+    QTest::newRow("animation") << QStringLiteral("animations/beat_fast_large.anim.xml");
+}
+
+void TestFormats::endlessFilesAreRefused()
+{
+    // Each file of a character, replaced by a symlink to /dev/zero (whose size() is 0): the
+    // reader stops at its limit and names the file.
+    QFETCH(QString, file);
+    QTemporaryDir dir;
+    const QString source = QStringLiteral(MPML3D_SOURCE_DIR "/resources/characters/mannequin");
+    QDirIterator it(source, QDir::Files, QDirIterator::Subdirectories);
+    while (it.hasNext()) {
+        const QString from = it.next();
+        const QString to = dir.filePath(QDir(source).relativeFilePath(from));
+        QVERIFY(QDir().mkpath(QFileInfo(to).path()));
+        QVERIFY(QFile::copy(from, to));
+    }
+    LoadedCharacter copy;
+    FormatErrors errors;
+    QVERIFY2(loadCharacter(dir.path(), copy, errors), qPrintable(joined(errors)));
+    QVERIFY(QFile::remove(dir.filePath(file)));
+    QVERIFY(QFile::link(QStringLiteral("/dev/zero"), dir.filePath(file)));
+    LoadedCharacter c;
+    errors.clear();
+    QVERIFY(!loadCharacter(dir.path(), c, errors));
+    QVERIFY2(!errors.isEmpty(), "loaded");
+    // Meshes and animations are named by the model and the catalog, which refuse what is
+    // not a regular file at the reference; an animation read on its own stops at the limit.
+    const QString path = dir.filePath(file);
+    if (file.endsWith(u".mesh.xml")) {
+        QVERIFY2(joined(errors).contains(QFileInfo(file).fileName()), qPrintable(joined(errors)));
+        return;
+    }
+    if (file.endsWith(u".anim.xml")) {
+        anim::Clip clip;
+        QVERIFY(!readAnimation(path, clip, errors));
+    }
+    QVERIFY2(errors.last().file.endsWith(file) &&
+                 errors.last().message.contains(QStringLiteral("does not end")),
+             qPrintable(joined(errors)));
+}
+
+void TestFormats::readFileBoundedStopsAtTheLimit()
+{
+    QTemporaryDir dir;
+    auto file = [&](const char *name, qsizetype size) {
+        QFile f(dir.filePath(QString::fromUtf8(name)));
+        if (!f.open(QIODevice::WriteOnly)) return QString();
+        f.write(QByteArray(size, 'x'));
+        return f.fileName();
+    };
+    using Status = FileRead::Status;
+    const FileRead exact = readFileBounded(file("exact", 1000), 1000);
+    QCOMPARE(exact.status, Status::Ok);
+    QCOMPARE(exact.bytes, QByteArray(1000, 'x'));
+    QCOMPARE(readFileBounded(file("over", 1001), 1000).status, Status::TooLarge);
+    const FileRead empty = readFileBounded(file("empty", 0), 1000);
+    QCOMPARE(empty.status, Status::Ok);
+    QVERIFY(empty.bytes.isEmpty());
+    // Larger than the first chunks: read whole.
+    const FileRead big = readFileBounded(file("big", 3 << 20), 4 << 20);
+    QCOMPARE(big.status, Status::Ok);
+    QCOMPARE(big.bytes.size(), 3 << 20);
+    const FileRead missing = readFileBounded(dir.filePath(QStringLiteral("missing")), 1000);
+    QCOMPARE(missing.status, Status::CannotOpen);
+    QVERIFY(!missing.error.isEmpty());
+    // Streams whose size() is 0: a device, a symlink to it, a FIFO fed without end.
+    QCOMPARE(readFileBounded(QStringLiteral("/dev/zero"), 1 << 20).status, Status::TooLarge);
+    const QString link = dir.filePath(QStringLiteral("link"));
+    QVERIFY(QFile::link(QStringLiteral("/dev/zero"), link));
+    QCOMPARE(readFileBounded(link, 1 << 20).status, Status::TooLarge);
+    const QString fifo = dir.filePath(QStringLiteral("fifo"));
+    QProcess writer;
+    writer.start(
+        QStringLiteral("/bin/sh"),
+        {QStringLiteral("-c"), QStringLiteral("mkfifo \"$0\" && exec yes > \"$0\""), fifo});
+    QVERIFY(writer.waitForStarted(30000));
+    QTRY_VERIFY_WITH_TIMEOUT(QFileInfo(fifo).exists(), 30000);
+    QCOMPARE(readFileBounded(fifo, 1 << 20).status, Status::TooLarge);
+    writer.kill();
+    writer.waitForFinished(30000);
+    // A FIFO that ends: read whole.
+    const QString short_ = dir.filePath(QStringLiteral("short"));
+    QProcess echo;
+    echo.start(
+        QStringLiteral("/bin/sh"),
+        {QStringLiteral("-c"), QStringLiteral("mkfifo \"$0\" && printf 'a b c' > \"$0\""), short_});
+    QVERIFY(echo.waitForStarted(30000));
+    QTRY_VERIFY_WITH_TIMEOUT(QFileInfo(short_).exists(), 30000);
+    const FileRead ended = readFileBounded(short_, 1 << 20);
+    QCOMPARE(ended.status, Status::Ok);
+    QCOMPARE(ended.bytes, QByteArray("a b c"));
+    echo.waitForFinished(30000);
 }
 
 QTEST_GUILESS_MAIN(TestFormats)
