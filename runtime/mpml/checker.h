@@ -17,6 +17,7 @@
 #include <charconv>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <unordered_map>
 
 namespace mpml3d::detail {
@@ -194,14 +195,39 @@ inline bool parseNumber(QStringView s, double *out = nullptr)
     return true;
 }
 
+/// A whole number that fits an int (what the player reads it into).
 inline bool parseInteger(QStringView s)
 {
     const QStringView t = s.trimmed();
     qsizetype i = (!t.isEmpty() && (t[0] == u'+' || t[0] == u'-')) ? 1 : 0;
-    if (i >= t.size()) return false;
-    for (; i < t.size(); ++i)
-        if (t[i] < u'0' || t[i] > u'9') return false;
-    return true;
+    if (i >= t.size() || t.size() - i > 10) return false;
+    qint64 v = 0;
+    for (qsizetype k = i; k < t.size(); ++k) {
+        if (t[k] < u'0' || t[k] > u'9') return false;
+        v = v * 10 + (t[k].unicode() - u'0');
+    }
+    return (t[0] == u'-' ? -v : v) >= std::numeric_limits<int>::min() &&
+           (t[0] == u'-' ? -v : v) <= std::numeric_limits<int>::max();
+}
+
+/// Why `s`, which should be a number, is not one, when there is more to say than that:
+/// " (write the digits 0-9)" for other scripts' digits, " (out of range)" for 1e999 or a
+/// whole number too large for an int; otherwise empty.
+inline QString numberHint(QStringView s)
+{
+    const QStringView t = s.trimmed();
+    for (QChar c : t)
+        if (c.unicode() > 127 && c.isDigit()) return QStringLiteral(" (write the digits 0-9)");
+    QByteArray ascii = t.toLatin1();
+    const char *b = ascii.constData(), *e = b + ascii.size();
+    if (b != e && *b == '+') ++b;
+    double v = 0;
+    const auto [end, ec] = std::from_chars(b, e, v);
+    if (end == e && b != e &&
+        (ec == std::errc::result_out_of_range ||
+         (ec == std::errc() && v == std::floor(v) && std::abs(v) > 2147483647.0)))
+        return QStringLiteral(" (out of range)");
+    return {};
 }
 
 inline bool parseBool(QStringView s)

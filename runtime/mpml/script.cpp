@@ -88,9 +88,10 @@ QString opSymbol(Expr::Op op)
 
 bool EventRef::isNumericIndex() const
 {
-    if (index.isEmpty()) return false;
+    // 0-9 only, and few enough that toInt() cannot overflow.
+    if (index.isEmpty() || index.size() > 9) return false;
     for (QChar c : index)
-        if (!c.isDigit()) return false;
+        if (c < u'0' || c > u'9') return false;
     return true;
 }
 

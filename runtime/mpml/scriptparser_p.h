@@ -7,21 +7,40 @@
 
 #include <charconv>
 #include <cstdint>
+#include <string>
 #include <type_traits>
 #include <vector>
 
 namespace mpml3d::script::detail {
 
 /// Parses an ASCII decimal number (as the lexer accepts it) without QString's slow path.
-inline double toNumber(QStringView digits)
+/// False when it is out of the range of a double (its magnitude above about 1.8e308, or
+/// not zero and below about 4.9e-324), which from_chars would leave at 0.
+inline bool toNumber(QStringView digits, double &v)
 {
-    char buffer[64];
-    const qsizetype n = std::min<qsizetype>(digits.size(), sizeof(buffer) - 1);
+    char small[64];
+    std::string large;
+    char *buffer = small;
+    if (digits.size() >= qsizetype(sizeof small)) {
+        large.resize(size_t(digits.size()));
+        buffer = large.data();
+    }
+    const qsizetype n = digits.size();
     for (qsizetype i = 0; i < n; ++i)
         buffer[i] = char(digits[i].unicode());
-    double v = 0;
-    std::from_chars(buffer, buffer + n, v);
-    return v;
+    v = 0;
+    return std::from_chars(buffer, buffer + n, v).ec == std::errc();
+}
+
+/// 0-9 only: other scripts' digits (Arabic-Indic, fullwidth...) are not read as numbers.
+inline bool isAsciiDigit(QChar c)
+{
+    return c.unicode() >= u'0' && c.unicode() <= u'9';
+}
+/// A digit of any script (QChar::isDigit), so that the lexer can name a foreign one.
+inline bool isAnyDigit(QChar c)
+{
+    return c.unicode() < 128 ? isAsciiDigit(c) : c.isDigit();
 }
 
 inline bool isNameStart(QChar c)
@@ -90,7 +109,8 @@ public:
                 ++m_i;
             t.kind = Token::Kind::Name;
             t.text = m_s.sliced(start, m_i - start);
-        } else if (c.isDigit() || (c == u'.' && m_i + 1 < m_s.size() && m_s[m_i + 1].isDigit())) {
+        } else if (isAnyDigit(c) ||
+                   (c == u'.' && m_i + 1 < m_s.size() && isAnyDigit(m_s[m_i + 1]))) {
             lexNumber(t);
         } else if (c == u'"' || c == u'\'') {
             lexString(t, c, false);
@@ -144,7 +164,10 @@ public:
                 t.text = m_s.sliced(start, m_i - start);
                 m_problems.append({{start, m_i},
                                    QStringLiteral("syntax"),
-                                   QStringLiteral("unexpected character '%1'").arg(t.text),
+                                   c.unicode() < 0x20 || c.unicode() == 0x7f
+                                       ? QStringLiteral("unexpected control character U+%1")
+                                             .arg(c.unicode(), 4, 16, QLatin1Char('0'))
+                                       : QStringLiteral("unexpected character '%1'").arg(t.text),
                                    std::nullopt,
                                    {}});
             }
@@ -180,25 +203,28 @@ private:
     void lexNumber(Token &t)
     {
         const qsizetype start = m_i;
-        while (m_i < m_s.size() && m_s[m_i].isDigit())
-            ++m_i;
+        bool foreign = false; // a digit of another script
+        auto digits = [&] {
+            while (m_i < m_s.size() && isAnyDigit(m_s[m_i])) {
+                foreign = foreign || !isAsciiDigit(m_s[m_i]);
+                ++m_i;
+            }
+        };
+        digits();
         if (m_i < m_s.size() && m_s[m_i] == u'.') {
             ++m_i;
-            while (m_i < m_s.size() && m_s[m_i].isDigit())
-                ++m_i;
+            digits();
         }
         if (m_i < m_s.size() && (m_s[m_i] == u'e' || m_s[m_i] == u'E')) {
             qsizetype j = m_i + 1;
             if (j < m_s.size() && (m_s[j] == u'+' || m_s[j] == u'-')) ++j;
-            if (j < m_s.size() && m_s[j].isDigit()) {
+            if (j < m_s.size() && isAnyDigit(m_s[j])) {
                 m_i = j;
-                while (m_i < m_s.size() && m_s[m_i].isDigit())
-                    ++m_i;
+                digits();
             }
         }
         t.kind = Token::Kind::Number;
         t.text = m_s.sliced(start, m_i - start);
-        t.number = toNumber(m_s.sliced(start, m_i - start));
         if (m_i < m_s.size() && isNameStart(m_s[m_i])) {
             qsizetype j = m_i;
             while (j < m_s.size() && isNameChar(m_s[j]))
@@ -210,6 +236,28 @@ private:
                  std::nullopt,
                  {}});
             m_i = j;
+            t.kind = Token::Kind::Error;
+        } else if (foreign) {
+            QString ascii = t.text.toString();
+            for (QChar &c : ascii)
+                if (!isAsciiDigit(c) && c.isDigit()) c = QChar(u'0' + c.digitValue());
+            m_problems.append({{start, m_i},
+                               QStringLiteral("number-digits"),
+                               QStringLiteral("'%1' is written with digits of another script; "
+                                              "numbers use the digits 0-9: %2")
+                                   .arg(t.text, ascii),
+                               ascii,
+                               QStringLiteral("Write %1").arg(ascii)});
+            t.kind = Token::Kind::Error;
+        } else if (!toNumber(t.text, t.number)) {
+            m_problems.append({{start, m_i},
+                               QStringLiteral("number-range"),
+                               QStringLiteral("%1 is out of range: a number is at most about "
+                                              "1.8e308 in size, and one that is not 0 at least "
+                                              "about 4.9e-324")
+                                   .arg(t.text),
+                               std::nullopt,
+                               {}});
             t.kind = Token::Kind::Error;
         }
     }

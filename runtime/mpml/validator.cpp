@@ -286,17 +286,19 @@ void Checker::checkValue(const Element &e, const Attribute &a)
         break;
     case ValueType::Integer:
         if (!parseInteger(v))
-            invalidValue(a, QStringLiteral("%1 must be a whole number, not '%2'").arg(a.name, v));
+            invalidValue(a, QStringLiteral("%1 must be a whole number, not '%2'%3")
+                                .arg(a.name, v, numberHint(v)));
         break;
     case ValueType::Number:
         if (!parseNumber(v))
-            invalidValue(a, QStringLiteral("%1 must be a number, not '%2'").arg(a.name, v));
+            invalidValue(
+                a, QStringLiteral("%1 must be a number, not '%2'%3").arg(a.name, v, numberHint(v)));
         break;
     case ValueType::Weight: {
         double w = 0;
         if (!parseNumber(v, &w) || w < 0)
-            invalidValue(
-                a, QStringLiteral("%1 must be a number of 0 or more, not '%2'").arg(a.name, v));
+            invalidValue(a, QStringLiteral("%1 must be a number of 0 or more, not '%2'%3")
+                                .arg(a.name, v, numberHint(v)));
         break;
     }
     case ValueType::Bool:
@@ -345,9 +347,9 @@ void Checker::checkTypedValue(Span span, QStringView type, QStringView v, const 
         problem = QStringLiteral("true or false");
     if (!problem.isEmpty())
         error(span, QStringLiteral("invalid-value"),
-              QStringLiteral("the %1 of %2 %3 parameter must be %4, not '%5'")
+              QStringLiteral("the %1 of %2 %3 parameter must be %4, not '%5'%6")
                   .arg(what, type == u"int" ? QStringLiteral("an") : QStringLiteral("a"), type,
-                       problem, v));
+                       problem, v, type == u"bool" ? QString() : numberHint(v)));
 }
 
 void Checker::collectEntity(int i)

@@ -53,6 +53,11 @@ private slots:
     void eventRefErrors();
     void utteranceWords();
     void typographicQuotesInsideStringsAreText();
+    void numbersOutOfRangeAreErrors_data();
+    void numbersOutOfRangeAreErrors();
+    void digitsOfOtherScriptsAreErrors_data();
+    void digitsOfOtherScriptsAreErrors();
+    void longNumbersReadExactly();
 };
 
 void TestScript::command()
@@ -239,6 +244,90 @@ void TestScript::typographicQuotesInsideStringsAreText()
     QVERIFY(p.value);
     QVERIFY(p.problems.isEmpty());
     QCOMPARE(p.value->args[0].value.text, QStringLiteral("Let’s say “hi”"));
+}
+
+void TestScript::numbersOutOfRangeAreErrors_data()
+{
+    QTest::addColumn<QString>("number");
+    QTest::newRow("1e999") << QStringLiteral("1e999");
+    QTest::newRow("1E400") << QStringLiteral("1E400");
+    QTest::newRow("1e+309") << QStringLiteral("1e+309");
+    QTest::newRow("2e308") << QStringLiteral("2e308");
+    QTest::newRow("1e-999") << QStringLiteral("1e-999");
+    QTest::newRow("400 digits") << QStringLiteral("1") + QString(400, u'0');
+    QTest::newRow("fraction e999") << QStringLiteral(".5e999");
+}
+
+void TestScript::numbersOutOfRangeAreErrors()
+{
+    // In a command, a condition and an input line alike: an error at the number, never 0.
+    QFETCH(QString, number);
+    const QString command = QStringLiteral("yuki.wait(") + number + u')';
+    const auto c = parseCommand(command);
+    QVERIFY(!c.value);
+    QCOMPARE(c.problems.size(), 1);
+    QCOMPARE(c.problems[0].code, QStringLiteral("number-range"));
+    QCOMPARE(slice(command, c.problems[0].span), number);
+    QVERIFY2(c.problems[0].message.contains(QStringLiteral("out of range")),
+             qPrintable(c.problems[0].message));
+    const QString condition = QStringLiteral("user.attention < -") + number;
+    const auto e = parseCondition(condition);
+    QVERIFY(!e.problems.isEmpty());
+    QCOMPARE(e.problems[0].code, QStringLiteral("number-range"));
+    QCOMPARE(slice(condition, e.problems[0].span), number);
+    const QString line = number + QStringLiteral(" user.attention 0.5");
+    const auto l = parseInputLine(line);
+    QVERIFY(!l.value);
+    QCOMPARE(l.problems[0].code, QStringLiteral("number-range"));
+    QCOMPARE(l.problems[0].span.begin, 0);
+    // The largest and the smallest doubles still read.
+    QCOMPARE(parseCommand(u"yuki.wait(1.7976931348623157e308)").value->args[0].value.number,
+             1.7976931348623157e308);
+    QCOMPARE(parseCommand(u"yuki.wait(4.9e-324)").value->args[0].value.number, 4.9e-324);
+}
+
+void TestScript::digitsOfOtherScriptsAreErrors_data()
+{
+    QTest::addColumn<QString>("number");
+    QTest::addColumn<QString>("ascii");
+    QTest::newRow("Arabic-Indic") << QStringLiteral("\u0663") << QStringLiteral("3");
+    QTest::newRow("Arabic-Indic fraction")
+        << QStringLiteral("\u0661.\u0665") << QStringLiteral("1.5");
+    QTest::newRow("Extended Arabic-Indic") << QStringLiteral("\u06F7") << QStringLiteral("7");
+    QTest::newRow("Devanagari") << QStringLiteral("\u0968") << QStringLiteral("2");
+    QTest::newRow("fullwidth") << QStringLiteral("\uFF13\uFF10") << QStringLiteral("30");
+    QTest::newRow("mixed") << QStringLiteral("1\uFF10") << QStringLiteral("10");
+    QTest::newRow("exponent") << QStringLiteral("1e\u0662") << QStringLiteral("1e2");
+}
+
+void TestScript::digitsOfOtherScriptsAreErrors()
+{
+    QFETCH(QString, number);
+    QFETCH(QString, ascii);
+    for (const QString &text : {QStringLiteral("yuki.wait(") + number + u')',
+                                QStringLiteral("user.attention < ") + number,
+                                number + QStringLiteral(" user.attention 0.5")}) {
+        QList<Problem> problems = text.startsWith(u"yuki")   ? parseCommand(text).problems
+                                  : text.startsWith(u"user") ? parseCondition(text).problems
+                                                             : parseInputLine(text).problems;
+        QVERIFY2(!problems.isEmpty(), qPrintable(text));
+        QCOMPARE(problems[0].code, QStringLiteral("number-digits"));
+        QCOMPARE(slice(text, problems[0].span), number);
+        QCOMPARE(problems[0].replacement, std::optional<QString>(ascii));
+        QVERIFY2(problems[0].message.contains(QStringLiteral("0-9")),
+                 qPrintable(problems[0].message));
+    }
+}
+
+void TestScript::longNumbersReadExactly()
+{
+    // More digits than a fast path's buffer: still the exact value.
+    const QString tiny = QStringLiteral("0.") + QString(79, u'0') + u'1';
+    QCOMPARE(parseCommand(QStringLiteral("yuki.wait(") + tiny + u')').value->args[0].value.number,
+             1e-80);
+    const QString big = QStringLiteral("1") + QString(80, u'0');
+    QCOMPARE(parseCommand(QStringLiteral("yuki.wait(") + big + u')').value->args[0].value.number,
+             1e80);
 }
 
 QTEST_GUILESS_MAIN(TestScript)
