@@ -1,5 +1,6 @@
 # The command line tool and the IDE: argument parsing only; the work is in the libraries.
-add_library(mpml3d_app STATIC cli/presentation.cpp cli/presentation.h cli/play.cpp cli/play.h)
+add_library(mpml3d_app STATIC cli/presentation.cpp cli/presentation.h cli/play.cpp cli/play.h
+  cli/options.cpp cli/options.h)
 target_include_directories(mpml3d_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mpml3d_app PUBLIC mpml3d::runtime mpml3d::viewport PRIVATE mpml3d::warnings)
 

@@ -4,6 +4,7 @@
 #include "anim/inspect.h"
 #include "anim/quat.h"
 #include "formats/characterloader.h"
+#include "options.h"
 
 #include <QFile>
 #include <QSaveFile>
@@ -32,6 +33,12 @@ const char *const kAnimUsage =
     "      gets the pose of every frame\n"
     "CATALOG is a character folder or its gestures.xml. Variants: C0 C1 C1A C1AL C1ALS\n"
     "fade inertialization (default C1AL).\n";
+
+// The ranges of the numbers that anim's arguments take.
+const NumberRange kTime{0, 3600, false, false, "a time in seconds"};
+const NumberRange kRate{1, 10000, false, false, "the frame rate in Hz"};
+const NumberRange kScale{0, 100, true, false, "the factor on transition durations"};
+const NumberRange kAdverb{-1e6, 1e6, false, false, "an adverb value"};
 
 void out(FILE *f, const std::string &s)
 {
@@ -91,14 +98,18 @@ bool parseAdverbs(const anim::Verb &verb, const QString &text, std::vector<float
             }
             number = part.mid(eq + 1).trimmed();
         }
-        bool ok = false;
-        const float v = number.toFloat(&ok);
-        if (!ok || dim >= int(dims.size())) {
-            error = QStringLiteral("'%1' is not an adverb value (write A=V or a number per adverb)")
-                        .arg(part);
+        if (dim >= int(dims.size())) {
+            error = QStringLiteral("'%1': the gesture has %2 adverbs (write A=V or a number per "
+                                   "adverb)")
+                        .arg(part)
+                        .arg(dims.size());
             return false;
         }
-        values[size_t(dim)] = v;
+        const auto v = parseNumberOption(
+            QStringLiteral("adverb '%1'").arg(QString::fromStdString(dims[size_t(dim)].name)),
+            number, kAdverb, error);
+        if (!v) return false;
+        values[size_t(dim)] = float(*v);
     }
     return true;
 }
@@ -131,22 +142,33 @@ std::optional<anim::TransitionVariant> variantArg(const QString &v)
 }
 
 /// --rate, --scale and --variant, shared by transition and trigger. Returns 1 when it took
-/// the option (and its value), 0 when `args[i]` is another option, -1 on a bad variant.
+/// the option (and its value), 0 when `args[i]` is another option, -1 on a bad value (with
+/// `error`).
 int transitionOption(const QStringList &args, qsizetype &i, anim::TransitionSettings &settings,
-                     double &rate)
+                     double &rate, QString &error)
 {
     const QString &a = args[i];
-    if (i + 1 >= args.size()) return 0;
-    if (a == u"--rate")
-        rate = args[++i].toDouble();
-    else if (a == u"--scale")
-        settings.durationScale = args[++i].toFloat();
-    else if (a == u"--variant") {
-        const auto v = variantArg(args[++i]);
-        if (!v) return -1;
+    if (a != u"--rate" && a != u"--scale" && a != u"--variant") return 0;
+    if (i + 1 >= args.size()) {
+        error = a + QStringLiteral(" needs a value");
+        return -1;
+    }
+    const QString &value = args[++i];
+    if (a == u"--variant") {
+        const auto v = variantArg(value);
+        if (!v) {
+            error = QStringLiteral("unknown variant ") + value;
+            return -1;
+        }
         settings.variant = *v;
-    } else
-        return 0;
+    } else {
+        const auto v = parseNumberOption(a, value, a == u"--rate" ? kRate : kScale, error);
+        if (!v) return -1;
+        if (a == u"--rate")
+            rate = *v;
+        else
+            settings.durationScale = float(*v);
+    }
     return 1;
 }
 
@@ -195,9 +217,13 @@ int sample(const QStringList &args)
     for (qsizetype i = 0; i < args.size(); ++i) {
         if (args[i] == u"--adverbs" && i + 1 < args.size())
             adverbs = args[++i];
-        else if (args[i] == u"--at" && i + 1 < args.size())
-            at = args[++i].toDouble();
-        else if (args[i] == u"--csv" && i + 1 < args.size())
+        else if (args[i] == u"--at" && i + 1 < args.size()) {
+            QString error;
+            const auto v = parseNumberOption(args[i], args[i + 1], kTime, error);
+            if (!v) return usage(error);
+            at = *v;
+            ++i;
+        } else if (args[i] == u"--csv" && i + 1 < args.size())
             csv = args[++i];
         else if (args[i].startsWith(u"--"))
             return usage("unknown option " + args[i]);
@@ -241,7 +267,7 @@ int sample(const QStringList &args)
 int transition(const QStringList &args)
 {
     QStringList pos;
-    QString from, to, fromAdverbs, toAdverbs, csv;
+    QString from, to, fromAdverbs, toAdverbs, csv, error;
     anim::TransitionSettings settings;
     double rate = 60;
     for (qsizetype i = 0; i < args.size(); ++i) {
@@ -257,8 +283,8 @@ int transition(const QStringList &args)
             toAdverbs = args[++i];
         else if (a == u"--csv" && more)
             csv = args[++i];
-        else if (const int took = transitionOption(args, i, settings, rate); took < 0)
-            return usage("unknown variant " + args[i]);
+        else if (const int took = transitionOption(args, i, settings, rate, error); took < 0)
+            return usage(error);
         else if (took > 0)
             continue;
         else if (a.startsWith(u"--"))
@@ -268,15 +294,14 @@ int transition(const QStringList &args)
     }
     if (pos.size() != 1 || from.isEmpty() || to.isEmpty())
         return usage(QStringLiteral("transition needs CATALOG --from G1@T --to G2"));
-    if (!(rate > 0) || !(settings.durationScale > 0))
-        return usage(QStringLiteral("rate and scale must be positive"));
     const qsizetype at = from.lastIndexOf(u'@');
-    bool ok = at > 0;
-    const float t = ok ? from.mid(at + 1).toFloat(&ok) : 0;
-    if (!ok) return usage(QStringLiteral("--from takes GESTURE@TIME, e.g. beat@0.4"));
+    if (at <= 0) return usage(QStringLiteral("--from takes GESTURE@TIME, e.g. beat@0.4"));
+    const auto time = parseNumberOption(QStringLiteral("the time of --from (GESTURE@TIME)"),
+                                        from.mid(at + 1), kTime, error);
+    if (!time) return usage(error);
+    const float t = float(*time);
     formats::LoadedCharacter c;
     if (!load(pos[0], c)) return 1;
-    QString error;
     const int g1 = gestureIndex(*c.character, from.left(at), error);
     if (g1 < 0) return fail(error);
     const int g2 = gestureIndex(*c.character, to, error);
@@ -304,7 +329,7 @@ int transition(const QStringList &args)
 int trigger(const QStringList &args)
 {
     QStringList pos;
-    QString csv;
+    QString csv, error;
     anim::TransitionSettings settings;
     double rate = 60, duration = -1;
     bool secondary = true;
@@ -313,12 +338,15 @@ int trigger(const QStringList &args)
         const bool more = i + 1 < args.size();
         if (a == u"--csv" && more)
             csv = args[++i];
-        else if (a == u"--duration" && more)
-            duration = args[++i].toDouble();
-        else if (a == u"--no-secondary")
+        else if (a == u"--duration" && more) {
+            const auto v = parseNumberOption(a, args[i + 1], kTime, error);
+            if (!v) return usage(error);
+            duration = *v;
+            ++i;
+        } else if (a == u"--no-secondary")
             secondary = false;
-        else if (const int took = transitionOption(args, i, settings, rate); took < 0)
-            return usage("unknown variant " + args[i]);
+        else if (const int took = transitionOption(args, i, settings, rate, error); took < 0)
+            return usage(error);
         else if (took > 0)
             continue;
         else if (a.startsWith(u"--"))
@@ -327,15 +355,27 @@ int trigger(const QStringList &args)
             pos << a;
     }
     if (pos.size() != 2) return usage(QStringLiteral("trigger needs CATALOG and a script"));
-    if (!(rate > 0) || !(settings.durationScale > 0))
-        return usage(QStringLiteral("rate and scale must be positive"));
     formats::LoadedCharacter c;
     if (!load(pos[0], c)) return 1;
     std::vector<anim::TriggerCommand> commands;
-    std::string error;
-    if (!anim::parseTrigger(pos[1].toStdString(), commands, &error) ||
-        !(error = anim::checkTrigger(*c.character, commands)).empty())
-        return fail(QStringLiteral("script: ") + QString::fromStdString(error));
+    std::string problem;
+    if (!anim::parseTrigger(pos[1].toStdString(), commands, &problem) ||
+        !(problem = anim::checkTrigger(*c.character, commands)).empty())
+        return fail(QStringLiteral("script: ") + QString::fromStdString(problem));
+    // The session lasts until the last command and a minute more: its times are bounded
+    // like --duration's, its adverb values like those of the other commands.
+    for (const anim::TriggerCommand &cmd : commands) {
+        bool ok = cmd.time >= kTime.min && cmd.time <= kTime.max;
+        for (const auto &[name, value] : cmd.adverbs)
+            ok = ok && value >= kAdverb.min && value <= kAdverb.max;
+        if (!ok)
+            return fail(QStringLiteral("script: column %1: times are 0 to %2 s and adverb "
+                                       "values %3 to %4")
+                            .arg(cmd.column)
+                            .arg(kTime.max)
+                            .arg(kAdverb.min)
+                            .arg(kAdverb.max));
+    }
     // Ids are given in order of play(): the commands that are gestures.
     std::vector<const anim::Verb *> verbs{nullptr};
     std::vector<std::string> names{""};

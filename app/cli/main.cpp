@@ -6,12 +6,14 @@
 #include "mpml/resources.h"
 #include "mpml/schema.h"
 #include "mpml/validator.h"
+#include "options.h"
 #include "play.h"
 #include "player/player.h"
 #include "presentation.h"
 #include "render.h"
 
 #include <QCoreApplication>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -20,6 +22,8 @@
 #include <cstdio>
 
 using namespace mpml3d;
+using mpml3d::cli::NumberRange;
+using mpml3d::cli::parseNumberOption;
 
 namespace {
 
@@ -113,6 +117,12 @@ int check(const QStringList &args)
     return errors ? 1 : 0;
 }
 
+// The ranges of the numeric options of run. A step below 0.1 ms or a time past a billion
+// seconds would make a run that never ends (or time that stops advancing in doubles).
+const NumberRange kUntil{0, 1e9, false, false, "the last time in seconds"};
+const NumberRange kStep{1e-4, 1, false, false, "the simulation step in seconds"};
+const NumberRange kSeed{0, 4294967295.0, false, true, "the random seed"};
+
 int run(const QStringList &args)
 {
     QString file, input, traceFile;
@@ -120,27 +130,28 @@ int run(const QStringList &args)
     quint32 seed = 0;
     for (qsizetype i = 0; i < args.size(); ++i) {
         const QString &a = args[i];
-        auto value = [&]() -> QString {
-            if (i + 1 >= args.size()) return {};
-            return args[++i];
-        };
-        bool ok = true;
+        const bool takesValue = a == u"--input" || a == u"--trace" || a == u"--until" ||
+                                a == u"--step" || a == u"--seed";
+        if (takesValue && i + 1 >= args.size())
+            return usageError(QStringLiteral("%1 needs a value").arg(a));
+        QString error;
+        std::optional<double> number = 0.0;
         if (a == u"--input")
-            input = value();
+            input = args[++i];
         else if (a == u"--trace")
-            traceFile = value();
-        else if (a == u"--until")
-            until = value().toDouble(&ok);
-        else if (a == u"--step")
-            step = value().toDouble(&ok);
-        else if (a == u"--seed")
-            seed = value().toUInt(&ok);
+            traceFile = args[++i];
+        else if (a == u"--until" && (number = parseNumberOption(a, args[++i], kUntil, error)))
+            until = *number;
+        else if (a == u"--step" && (number = parseNumberOption(a, args[++i], kStep, error)))
+            step = *number;
+        else if (a == u"--seed" && (number = parseNumberOption(a, args[++i], kSeed, error)))
+            seed = quint32(*number);
+        else if (!number)
+            return usageError(error);
         else if (a.startsWith(u'-'))
             return usageError(QStringLiteral("unknown option %1").arg(a));
         else
             file = a;
-        if (!ok || (a == u"--step" && step <= 0))
-            return usageError(QStringLiteral("%1 takes a positive number").arg(a));
     }
     if (file.isEmpty()) return usageError(QStringLiteral("run needs a script"));
     const ResourceLocator resources;
@@ -149,24 +160,39 @@ int run(const QStringList &args)
     options.seed = seed;
     const auto player = cli::loadPresentation(file, input, options, resources);
     if (!player) return 1;
+    // The trace goes out as it happens: a long run holds no more of it than a buffer, and
+    // a run that is stopped leaves what it played.
+    QFile out;
+    const bool opened =
+        traceFile.isEmpty()
+            ? out.open(fileno(stdout), QIODevice::WriteOnly | QIODevice::Unbuffered)
+            : (out.setFileName(traceFile), out.open(QIODevice::WriteOnly | QIODevice::Unbuffered));
+    if (!opened) {
+        write(stderr, QStringLiteral("mpml3d: cannot write %1: %2\n")
+                          .arg(traceFile.isEmpty() ? QStringLiteral("stdout") : traceFile,
+                               out.errorString())
+                          .toUtf8());
+        return 1;
+    }
     player::Player &p = *player;
-    player::TraceRecorder recorder;
-    p.addObserver(&recorder);
+    player::TraceWriter writer(&out);
+    p.addObserver(&writer);
     p.start();
-    while (!p.finished() && p.time() < until - 1e-9)
+    QElapsedTimer sinceFlush;
+    sinceFlush.start();
+    while (!p.finished() && p.time() < until - 1e-9 && !writer.failed()) {
         p.step();
-    const QByteArray out = recorder.lines().toUtf8();
-    if (traceFile.isEmpty()) {
-        write(stdout, out);
-    } else {
-        QFile f(traceFile);
-        if (!f.open(QIODevice::WriteOnly)) {
-            write(stderr, QStringLiteral("mpml3d: cannot write %1: %2\n")
-                              .arg(traceFile, f.errorString())
-                              .toUtf8());
-            return 1;
+        if (sinceFlush.elapsed() >= 100) {
+            writer.flush();
+            sinceFlush.restart();
         }
-        f.write(out);
+    }
+    if (!writer.flush()) {
+        write(stderr,
+              QStringLiteral("mpml3d: cannot write %1: %2\n")
+                  .arg(traceFile.isEmpty() ? QStringLiteral("stdout") : traceFile, writer.error())
+                  .toUtf8());
+        return 1;
     }
     return 0;
 }
@@ -177,13 +203,16 @@ int import(const QStringList &args)
     formats::ImportOptions options;
     for (qsizetype i = 0; i < args.size(); ++i) {
         const QString &a = args[i];
-        if (a == u"--out" && i + 1 < args.size()) {
+        if ((a == u"--out" || a == u"--scale") && i + 1 >= args.size()) {
+            return usageError(QStringLiteral("%1 needs a value").arg(a));
+        } else if (a == u"--out") {
             outDir = args[++i];
-        } else if (a == u"--scale" && i + 1 < args.size()) {
-            bool ok = false;
-            options.scale = args[++i].toFloat(&ok);
-            if (!ok || !(options.scale > 0))
-                return usageError(QStringLiteral("--scale takes a positive number"));
+        } else if (a == u"--scale") {
+            QString error;
+            const auto scale = parseNumberOption(
+                a, args[++i], {0, 1e6, true, false, "the scale factor of the import"}, error);
+            if (!scale) return usageError(error);
+            options.scale = float(*scale);
         } else if (a.startsWith(u'-')) {
             return usageError(QStringLiteral("unknown option %1").arg(a));
         } else {

@@ -8,13 +8,21 @@
 
 namespace mpml3d::cli {
 
+void writeText(FILE *f, const QString &text)
+{
+    // All of it: diagnostics quote the file, and a NUL byte there ends a C string.
+    const QByteArray bytes = text.toUtf8();
+    std::fwrite(bytes.constData(), 1, size_t(bytes.size()), f);
+    std::fflush(f);
+}
+
 std::unique_ptr<player::Player> loadPresentation(const QString &file, const QString &input,
                                                  player::Player::Options options,
                                                  const ResourceLocator &resources)
 {
     const CheckResult r = checkFile(file, &resources);
     if (hasErrors(r.diagnostics)) {
-        std::fputs(formatDiagnosticsText(file, r.diagnostics).toUtf8().constData(), stderr);
+        writeText(stderr, formatDiagnosticsText(file, r.diagnostics));
         return nullptr;
     }
     options.resources = &resources;
@@ -23,7 +31,7 @@ std::unique_ptr<player::Player> loadPresentation(const QString &file, const QStr
         player::InputScript in;
         Diagnostics d;
         if (!player::InputScript::loadChecked(input, *r.document, in, d)) {
-            std::fputs(formatDiagnosticsText(input, d).toUtf8().constData(), stderr);
+            writeText(stderr, formatDiagnosticsText(input, d));
             return nullptr;
         }
         p->setInput(in);

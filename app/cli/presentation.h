@@ -2,6 +2,7 @@
 
 #include "player/player.h"
 
+#include <cstdio>
 #include <memory>
 
 namespace mpml3d {
@@ -9,6 +10,9 @@ class ResourceLocator;
 }
 
 namespace mpml3d::cli {
+
+/// Writes `text` to `f` as UTF-8, every character of it (NULs included), and flushes.
+void writeText(FILE *f, const QString &text);
 
 /// Checks a presentation and its input file (empty: none) and builds its player. On an
 /// error, writes the diagnostics to stderr in compiler style and returns nullptr.

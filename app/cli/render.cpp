@@ -1,6 +1,7 @@
 // `mpml3d render`: frames of a presentation, drawn offscreen by the viewport's renderer.
 #include "render.h"
 
+#include "options.h"
 #include "presentation.h"
 
 #include "mpml/resources.h"
@@ -22,66 +23,75 @@ namespace {
 
 int fail(const QString &message, int code = 1)
 {
-    std::fprintf(stderr, "mpml3d render: %s\n", qPrintable(message));
+    writeText(stderr, QStringLiteral("mpml3d render: ") + message + u'\n');
     return code;
 }
 
 const char *kUsage = "usage: mpml3d render FILE [--input IN] (--at T1,T2,... | --fps N --until S) "
                      "--out DIR [--size WxH] [--overlays LIST] [--skinning lbs|dq]";
 
+const NumberRange kTime{0, 3600, false, false, "times in seconds"};
+const NumberRange kFps{0, 240, true, false, "frames per second"};
+const NumberRange kUntil{0, 3600, false, false, "the last time in seconds"};
+const NumberRange kSide{16, 8192, false, true, "a side of the image in pixels"};
+
 } // namespace
 
 int render(int argc, char **argv)
 {
-    viewport::HeadlessDisplay display; // a machine without a display gets a private Xvfb
-    QString error;
-    if (!display.ensure(&error)) return fail(error);
-    QGuiApplication app(argc, argv);
-    QStringList args = app.arguments().mid(2); // past "mpml3d render"
-    QString file, input, out;
+    // The arguments are checked before a display is looked for (or started).
+    QStringList args;
+    for (int i = 2; i < argc; ++i) // past "mpml3d render"
+        args << QString::fromLocal8Bit(argv[i]);
+    QString file, input, out, error;
     QList<double> times;
     double fps = 0, until = -1;
     QSize size(640, 480);
     viewport::OverlayOptions overlays;
     auto skinning = viewport::SceneRenderer::Skinning::LinearBlend;
-    auto number = [](const QString &s, double *v) {
-        bool ok = false;
-        *v = s.toDouble(&ok);
-        return ok && std::isfinite(*v);
-    };
     for (qsizetype i = 0; i < args.size(); ++i) {
         const QString &a = args[i];
-        const bool more = i + 1 < args.size();
-        if (a == u"--input" && more) {
+        const bool takesValue = a == u"--input" || a == u"--out" || a == u"--at" || a == u"--fps" ||
+                                a == u"--until" || a == u"--size" || a == u"--skinning" ||
+                                a == u"--overlays";
+        if (takesValue && i + 1 >= args.size()) return fail(a + " needs a value", 2);
+        if (a == u"--input") {
             input = args[++i];
-        } else if (a == u"--out" && more) {
+        } else if (a == u"--out") {
             out = args[++i];
-        } else if (a == u"--at" && more) {
-            for (const QString &t : args[++i].split(u',', Qt::SkipEmptyParts)) {
-                double v = 0;
-                if (!number(t, &v) || v < 0)
-                    return fail("--at takes times in seconds, e.g. --at 0.5,1,2.5", 2);
-                times << v;
-            }
-        } else if (a == u"--fps" && more) {
-            if (!number(args[++i], &fps) || fps <= 0 || fps > 240)
-                return fail("--fps takes frames per second, e.g. --fps 25", 2);
-        } else if (a == u"--until" && more) {
-            if (!number(args[++i], &until) || until < 0 || until > 3600)
-                return fail("--until takes the last time in seconds, e.g. --until 10", 2);
-        } else if (a == u"--size" && more) {
-            const QStringList wh = args[++i].split(u'x');
-            if (wh.size() != 2 || wh[0].toInt() < 16 || wh[1].toInt() < 16 ||
-                wh[0].toInt() > 8192 || wh[1].toInt() > 8192)
-                return fail("--size takes WIDTHxHEIGHT, e.g. 640x480", 2);
-            size = QSize(wh[0].toInt(), wh[1].toInt());
-        } else if (a == u"--skinning" && more) {
-            const QString s = args[++i];
-            if (s != u"lbs" && s != u"dq")
+        } else if (a == u"--at") {
+            const auto at = parseNumberListOption(a, args[++i], kTime, error);
+            if (!at) return fail(error, 2);
+            times << *at;
+        } else if (a == u"--fps") {
+            const auto v = parseNumberOption(a, args[++i], kFps, error);
+            if (!v) return fail(error, 2);
+            fps = *v;
+        } else if (a == u"--until") {
+            const auto v = parseNumberOption(a, args[++i], kUntil, error);
+            if (!v) return fail(error, 2);
+            until = *v;
+        } else if (a == u"--size") {
+            const QString value = args[++i];
+            const QStringList wh = value.split(u'x');
+            const auto w =
+                wh.size() == 2 ? parseNumberOption(a, wh[0], kSide, error) : std::nullopt;
+            const auto h = w ? parseNumberOption(a, wh[1], kSide, error) : std::nullopt;
+            if (!w || !h)
+                return fail(QStringLiteral("--size takes WIDTHxHEIGHT, whole numbers of %1 to %2 "
+                                           "pixels such as 640x480, not '%3'")
+                                .arg(kSide.min)
+                                .arg(kSide.max)
+                                .arg(value),
+                            2);
+            size = QSize(int(*w), int(*h));
+        } else if (a == u"--skinning") {
+            const QString v = args[++i];
+            if (v != u"lbs" && v != u"dq")
                 return fail("--skinning takes lbs (linear blend) or dq (dual quaternion)", 2);
-            skinning = s == u"dq" ? viewport::SceneRenderer::Skinning::DualQuaternion
+            skinning = v == u"dq" ? viewport::SceneRenderer::Skinning::DualQuaternion
                                   : viewport::SceneRenderer::Skinning::LinearBlend;
-        } else if (a == u"--overlays" && more) {
+        } else if (a == u"--overlays") {
             const auto o = viewport::parseOverlays(args[++i], &error);
             if (!o) return fail(error, 2);
             overlays = *o;
@@ -96,6 +106,9 @@ int render(int argc, char **argv)
     for (qint64 k = 0; fps > 0 && double(k) / fps <= until + 1e-9; ++k)
         times << double(k) / fps;
     if (file.isEmpty() || out.isEmpty() || times.isEmpty()) return fail(kUsage, 2);
+    viewport::HeadlessDisplay display; // a machine without a display gets a private Xvfb
+    if (!display.ensure(&error)) return fail(error);
+    QGuiApplication app(argc, argv);
     std::sort(times.begin(), times.end());
     times.erase(std::unique(times.begin(), times.end()), times.end());
     const ResourceLocator resources;
@@ -122,7 +135,7 @@ int render(int argc, char **argv)
         }
         const QString path = QDir(out).filePath(QStringLiteral("frame-%1.png").arg(t, 0, 'f', 3));
         if (image.isNull() || !image.save(path)) return fail("cannot write " + path);
-        std::printf("%s\n", qPrintable(path));
+        writeText(stdout, path + u'\n');
     }
     return 0;
 }

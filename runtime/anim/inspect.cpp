@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -47,11 +48,11 @@ struct Cursor
     bool number(double &v)
     {
         skipSpace();
-        const std::string rest(text.substr(pos, std::min<size_t>(64, text.size() - pos)));
-        char *end = nullptr;
-        v = std::strtod(rest.c_str(), &end);
-        if (end == rest.c_str() || !std::isfinite(v)) return false;
-        pos += size_t(end - rest.c_str());
+        // Decimal only (from_chars: no locale, hex, inf or nan), and in the range of a double.
+        const char *b = text.data() + pos, *e = text.data() + text.size();
+        const auto [end, ec] = std::from_chars(b, e, v);
+        if (end == b || ec != std::errc() || !std::isfinite(v)) return false;
+        pos += size_t(end - b);
         return true;
     }
     std::string at() const { return "column " + std::to_string(pos + 1) + ": "; }

@@ -1,8 +1,8 @@
 #include "inputscript.h"
 
+#include "formats/readfile.h"
 #include "mpml/suggest.h"
 
-#include <QFile>
 #include <QHash>
 
 #include <cmath>
@@ -65,6 +65,9 @@ InputScript InputScript::parse(const QString &text, const QString &fileName)
                 break;
             }
             e.range = map.range(lineStart + l.span.begin, lineStart + l.span.end);
+            e.entityRange = map.range(lineStart + l.entitySpan.begin, lineStart + l.entitySpan.end);
+            e.stateRange = map.range(lineStart + l.stateSpan.begin, lineStart + l.stateSpan.end);
+            e.valueRange = map.range(lineStart + l.value.span.begin, lineStart + l.value.span.end);
             e.line = lineNumber;
             s.events.push_back(std::move(e));
         }
@@ -77,18 +80,21 @@ InputScript InputScript::parse(const QString &text, const QString &fileName)
 
 InputScript InputScript::parseFile(const QString &path)
 {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) {
+    formats::FileRead r = formats::readFileBounded(path, kMaxBytes);
+    if (!r.ok()) {
         InputScript s;
         s.fileName = path;
         Diagnostic d;
-        d.code = QStringLiteral("io");
-        d.message = QStringLiteral("cannot read the input file: %1").arg(f.errorString());
+        d.code = r.status == formats::FileRead::Status::TooLarge ? QStringLiteral("too-large")
+                                                                 : QStringLiteral("io");
+        d.message = r.status == formats::FileRead::Status::TooLarge
+                        ? formats::tooLargeMessage(kMaxBytes)
+                        : QStringLiteral("cannot read the input file: %1").arg(r.error);
         d.range = {{1, 1, 0}, {1, 1, 0}};
         s.diagnostics.append(d);
         return s;
     }
-    return parse(QString::fromUtf8(f.readAll()), path);
+    return parse(QString::fromUtf8(r.bytes), path);
 }
 
 Diagnostics InputScript::check(const Document &doc, const lang::Registry &registry) const
@@ -119,9 +125,9 @@ Diagnostics InputScript::check(const Document &doc, const lang::Registry &regist
         entities.insert(e.attributeValue(QStringLiteral("name")), d);
     }
     Diagnostics out;
-    auto error = [&](const InputEvent &e, const QString &code, const QString &message) {
+    auto error = [&](const SourceRange &range, const QString &code, const QString &message) {
         Diagnostic d;
-        d.range = e.range;
+        d.range = range;
         d.code = code;
         d.message = message;
         out.append(d);
@@ -129,7 +135,7 @@ Diagnostics InputScript::check(const Document &doc, const lang::Registry &regist
     for (const InputEvent &e : events) {
         auto it = entities.constFind(e.entity);
         if (it == entities.constEnd()) {
-            error(e, QStringLiteral("unknown-entity"),
+            error(e.entityRange, QStringLiteral("unknown-entity"),
                   QStringLiteral("the script declares no entity '%1'%2")
                       .arg(e.entity, didYouMean(e.entity, entities.keys())));
             continue;
@@ -138,7 +144,7 @@ Diagnostics InputScript::check(const Document &doc, const lang::Registry &regist
         if (st == it->states.constEnd()) {
             QStringList names = it->states.keys();
             names.sort();
-            error(e, QStringLiteral("unknown-state"),
+            error(e.stateRange, QStringLiteral("unknown-state"),
                   QStringLiteral("%1 has no state '%2'%3; its states are %4")
                       .arg(e.entity, e.state, didYouMean(e.state, names),
                            names.join(QStringLiteral(", "))));
@@ -149,11 +155,11 @@ Diagnostics InputScript::check(const Document &doc, const lang::Registry &regist
                         : *st == lang::StateType::Bool ? e.value.type == InputValue::Type::Bool
                                                        : e.value.type == InputValue::Type::String;
         if (!ok)
-            error(e, QStringLiteral("type-mismatch"),
+            error(e.valueRange, QStringLiteral("type-mismatch"),
                   QStringLiteral("%1.%2 is a %3 state; %4 does not fit")
                       .arg(e.entity, e.state, lang::stateTypeName(*st), e.value.toString()));
         else if (*st == lang::StateType::Int && e.value.number != std::floor(e.value.number))
-            error(e, QStringLiteral("type-mismatch"),
+            error(e.valueRange, QStringLiteral("type-mismatch"),
                   QStringLiteral("%1.%2 is an int state; %3 is not a whole number")
                       .arg(e.entity, e.state, e.value.toString()));
     }

@@ -36,7 +36,8 @@ struct InputEvent
     QString entity;
     QString state;
     InputValue value;
-    SourceRange range; ///< the line's content in the input file
+    SourceRange range;                               ///< the line's content in the input file
+    SourceRange entityRange, stateRange, valueRange; ///< where each part is written
     int line = 0;
 };
 
@@ -46,7 +47,11 @@ public:
     /// Parses an input file's text. Events come out sorted by time (lines with equal
     /// times keep their order); every problem is a diagnostic with line and column.
     static InputScript parse(const QString &text, const QString &fileName);
-    /// Reads and parses a file; an unreadable file gives one error.
+    /// Input files larger than this are refused (an error, too-large).
+    static constexpr qint64 kMaxBytes = qint64(64) << 20;
+
+    /// Reads and parses a file; an unreadable file, or one of more than kMaxBytes (also a
+    /// device or an endless stream), gives one error.
     static InputScript parseFile(const QString &path);
     /// parseFile() and check() against `script` in one: the diagnostics of both go to
     /// `diagnostics`; false when there is an error among them.

@@ -1,5 +1,7 @@
 #include "trace.h"
 
+#include <QIODevice>
+
 #include <cmath>
 
 namespace mpml3d::player {
@@ -67,6 +69,29 @@ QString TraceEvent::toJsonLine() const
         line += QStringLiteral(",%1:%2").arg(jsonString(key), value);
     line += u'}';
     return line;
+}
+
+void TraceWriter::event(const TraceEvent &e)
+{
+    if (m_failed) return;
+    m_buffer += e.toJsonLine().toUtf8();
+    m_buffer += '\n';
+    if (m_buffer.size() >= 64 * 1024) flush();
+}
+
+bool TraceWriter::flush()
+{
+    if (m_failed) return false;
+    if (!m_buffer.isEmpty()) {
+        m_failed = m_device->write(m_buffer) != m_buffer.size();
+        m_buffer.resize(0); // keeps its capacity for the next lines
+    }
+    return !m_failed;
+}
+
+QString TraceWriter::error() const
+{
+    return m_device->errorString();
 }
 
 } // namespace mpml3d::player

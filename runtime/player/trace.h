@@ -1,10 +1,13 @@
 #pragma once
 
+#include <QByteArray>
 #include <QList>
 #include <QPair>
 #include <QString>
 
 #include <functional>
+
+class QIODevice;
 
 namespace mpml3d::player {
 
@@ -41,6 +44,30 @@ public:
 
 private:
     QString m_lines;
+};
+
+/// Streams the JSON Lines of the events to a device (a file, stdout) as they happen:
+/// `mpml3d run`. Memory stays bounded however long the run: lines wait in a buffer of
+/// about 64 KiB at most, and flush() (which the caller calls often, e.g. after each step)
+/// hands them on, so that a run that is killed leaves the trace up to about then.
+class TraceWriter : public PlayerObserver
+{
+public:
+    /// `device` is open for writing and outlives the writer.
+    explicit TraceWriter(QIODevice *device) : m_device(device) {}
+    ~TraceWriter() override { flush(); }
+
+    void event(const TraceEvent &e) override;
+    /// Writes what is buffered; false (and error() says why) once a write failed, after
+    /// which events are dropped.
+    bool flush();
+    bool failed() const { return m_failed; }
+    QString error() const;
+
+private:
+    QIODevice *m_device;
+    QByteArray m_buffer;
+    bool m_failed = false;
 };
 
 /// An observer that calls a function for each event.

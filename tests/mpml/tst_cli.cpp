@@ -1,9 +1,11 @@
 // `mpml3d check`, `schema`, `reference`, `run` and `anim` as a shell script or an editor
 // calls them.
+#include <QDir>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -34,6 +36,12 @@ private slots:
     void schemaAndReference();
     void runWritesTheTrace();
     void animInspects();
+    void numericOptionsRefuseBadNumbers_data();
+    void numericOptionsRefuseBadNumbers();
+    void runStreamsTheTrace();
+    void diagnosticsSurviveNulBytes();
+    void endlessFilesAreRefused();
+    void numbersOutOfRangeArePlaced();
 };
 
 void TestCli::checkCleanExitsZero()
@@ -145,7 +153,7 @@ void TestCli::runWritesTheTrace()
     const Run c = run({QStringLiteral("run"), script, QStringLiteral("--input"), bad});
     QCOMPARE(c.exitCode, 1);
     QVERIFY2(c.err.contains(
-                 "bad.txt:1:1: error: user has no state 'atention' (did you mean 'attention'?)"),
+                 "bad.txt:1:8: error: user has no state 'atention' (did you mean 'attention'?)"),
              c.err.constData());
 }
 
@@ -199,6 +207,222 @@ void TestCli::animInspects()
         run({QStringLiteral("anim"), QStringLiteral("trigger"), catalog, QStringLiteral("beat 0")});
     QCOMPARE(syntax.exitCode, 1);
     QVERIFY2(syntax.err.contains("expected '@TIME'"), syntax.err.constData());
+}
+
+void TestCli::numericOptionsRefuseBadNumbers_data()
+{
+    // Every numeric argument of every command, with {} where the number goes. Each is given
+    // what is not a finite number in its range; the file named does not exist, so a good
+    // value gets past the option (exit 1, or a usage error that does not name it).
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<QString>("option"); ///< how the message names it
+    QTest::addColumn<QString>("good");
+    QTest::addColumn<QStringList>("bad"); ///< besides those that no option takes
+    const QString script = QStringLiteral("/nonexistent/x.mpml3d");
+    const QString catalog = QStringLiteral(MPML3D_SOURCE_DIR "/resources/characters/mannequin");
+    const QString none = QStringLiteral("/nonexistent/catalog");
+    const QStringList negative{QStringLiteral("-5"), QStringLiteral("-0.5")};
+    const QStringList nonPositive = negative + QStringList{QStringLiteral("0")};
+    auto row = [](const char *name, const QString &line, const char *option, const char *good,
+                  const QStringList &bad) {
+        QTest::newRow(name) << line.split(u' ') << QString::fromUtf8(option)
+                            << QString::fromUtf8(good) << bad;
+    };
+    row("run --until", "run " + script + " --until {}", "--until", "3", negative);
+    row("run --step", "run " + script + " --step {}", "--step", "0.01", nonPositive);
+    row("run --seed", "run " + script + " --seed {}", "--seed", "7",
+        negative + QStringList{QStringLiteral("1.5"), QStringLiteral("4294967296")});
+    row("render --fps", "render " + script + " --fps {} --until 1", "--fps", "25", nonPositive);
+    row("render --until", "render " + script + " --fps 25 --until {}", "--until", "2", negative);
+    row("render --at", "render " + script + " --at 0.5,{}", "--at", "1", negative);
+    row("render --size", "render " + script + " --at 1 --size {}x480", "--size", "640",
+        nonPositive + QStringList{QStringLiteral("8")});
+    row("play --speed", "play " + script + " --speed {}", "--speed", "0.5", nonPositive);
+    row("import --scale", "import /nonexistent/x.bvh --out /nonexistent --scale {}", "--scale",
+        "0.01", nonPositive);
+    row("anim sample --at", "anim sample " + none + " beat --at {}", "--at", "0.5", negative);
+    row("anim transition --from", "anim transition " + none + " --from beat@{} --to point",
+        "--from", "0.5", negative);
+    row("anim transition --rate", "anim transition " + none + " --from beat@1 --to point --rate {}",
+        "--rate", "30", nonPositive);
+    row("anim transition --scale",
+        "anim transition " + none + " --from beat@1 --to point --scale {}", "--scale", "0.5",
+        nonPositive);
+    row("anim trigger --rate", "anim trigger " + none + " beat@0 --rate {}", "--rate", "30",
+        nonPositive);
+    row("anim trigger --scale", "anim trigger " + none + " beat@0 --scale {}", "--scale", "2",
+        nonPositive);
+    row("anim trigger --duration", "anim trigger " + none + " beat@0 --duration {}", "--duration",
+        "5", negative);
+    row("anim weights values", "anim weights " + catalog + " beat {} 0.5", "adverb 'speed'", "0.5",
+        {});
+    row("anim sample --adverbs", "anim sample " + catalog + " beat --adverbs speed={} --at 0.5",
+        "adverb 'speed'", "0.5", {});
+    row("anim trigger time", "anim trigger " + catalog + " beat@{}", "script: column", "0.5",
+        negative);
+}
+
+void TestCli::numericOptionsRefuseBadNumbers()
+{
+    QFETCH(QStringList, args);
+    QFETCH(QString, option);
+    QFETCH(QString, good);
+    QFETCH(QStringList, bad);
+    auto with = [&](const QString &value) {
+        QStringList a = args;
+        for (QString &s : a)
+            s.replace(QStringLiteral("{}"), value);
+        return a;
+    };
+    // A good value is taken: whatever fails next does not concern the option. (play opens
+    // its window offscreen, to fail on the missing file.)
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+    const Run ok = run(with(good));
+    qunsetenv("QT_QPA_PLATFORM");
+    QVERIFY2(ok.exitCode != -1, "crashed");
+    QVERIFY2(!ok.err.contains(" takes ") && !ok.err.contains("times are"), ok.err.constData());
+    const QStringList always{
+        QStringLiteral("nan"),   QStringLiteral("NaN"),      QStringLiteral("inf"),
+        QStringLiteral("-inf"),  QStringLiteral("infinity"), QStringLiteral("1e300"),
+        QStringLiteral("1e999"), QStringLiteral("abc"),      QStringLiteral("12abc"),
+        QStringLiteral("0x10"),  QStringLiteral("\u0663"),   QStringLiteral("\uFF11")};
+    for (const QString &value : always + bad) {
+        const QStringList a = with(value);
+        const Run r = run(a);
+        const QByteArray what = (a.join(u' ')).toUtf8();
+        // 2 for a usage error; 1 where the number is checked against what a catalog holds.
+        QVERIFY2(r.exitCode == 2 || r.exitCode == 1,
+                 what + ": " + QByteArray::number(r.exitCode) + " " + r.err);
+        QVERIFY2(r.err.contains(option.toUtf8()), what + ": " + r.err);
+        if (option.startsWith(u"script")) continue; // the trigger script's own messages
+        // The message quotes what was given: the number, or the argument that holds it.
+        const QString arg = a[args.indexOf(QRegularExpression(QStringLiteral(".*\\{\\}.*")))];
+        QVERIFY2(r.err.contains(" takes ") && (r.err.contains("'" + value.toUtf8() + "'") ||
+                                               r.err.contains("'" + arg.toUtf8() + "'")),
+                 what + ": " + r.err);
+    }
+}
+
+void TestCli::runStreamsTheTrace()
+{
+    // Two tasks that start each other, with time passing: a run without end. Its trace
+    // comes out while it plays, and a run that is killed leaves whole lines behind.
+    QTemporaryDir dir;
+    const QString script = dir.filePath(QStringLiteral("loop.mpml3d"));
+    QFile f(script);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("<MPML3D><Head><Entities><Entity type=\"human\" name=\"yuki\"/></Entities></Head>"
+            "<Body startImmediately=\"ping\">"
+            "<Task name=\"ping\" startOn=\"pong.end\"><Action>yuki.speak(\"Ping.\")</Action>"
+            "<Action>yuki.wait(0.5)</Action></Task>"
+            "<Task name=\"pong\" startOn=\"ping.end\"><Action>yuki.speak(\"Pong.\")</Action>"
+            "<Action>yuki.wait(0.5)</Action></Task></Body></MPML3D>");
+    f.close();
+    const QString trace = dir.filePath(QStringLiteral("trace.jsonl"));
+    for (const bool toFile : {true, false}) {
+        QProcess p;
+        QStringList args{QStringLiteral("run"), script, QStringLiteral("--until"),
+                         QStringLiteral("1e9")};
+        if (toFile) args << QStringLiteral("--trace") << trace;
+        p.start(QStringLiteral(MPML3D_CLI), args);
+        QVERIFY(p.waitForStarted(30000));
+        QByteArray out;
+        const auto lines = [&] {
+            if (toFile) {
+                QFile t(trace);
+                return t.open(QIODevice::ReadOnly) ? t.readAll().count('\n') : qsizetype(0);
+            }
+            out += p.readAllStandardOutput();
+            return out.count('\n');
+        };
+        QTRY_VERIFY_WITH_TIMEOUT(lines() > 2000, 60000);
+        QCOMPARE(p.state(), QProcess::Running); // still playing
+        p.kill();
+        p.waitForFinished(30000);
+        if (toFile) {
+            QFile t(trace);
+            QVERIFY(t.open(QIODevice::ReadOnly));
+            out = t.readAll();
+        }
+        const QList<QByteArray> all = out.left(out.lastIndexOf('\n')).split('\n');
+        QVERIFY(all.size() > 2000);
+        for (const QByteArray &l : all)
+            QVERIFY2(QJsonDocument::fromJson(l).isObject(), l.constData());
+        QVERIFY(all.first().startsWith("{\"t\":0.000,\"ev\":\"task.start\""));
+    }
+}
+
+void TestCli::diagnosticsSurviveNulBytes()
+{
+    // Binary junk in an input file: every diagnostic is printed, those after a NUL too.
+    QTemporaryDir dir;
+    const QString input = dir.filePath(QStringLiteral("junk.txt"));
+    QFile in(input);
+    QVERIFY(in.open(QIODevice::WriteOnly));
+    static const char junk[] = "1 user.attention \0\x01\x02junk\n2 usr.attention 0.1\n"
+                               "\0\0\0\n3 user.atention 0.1\n";
+    in.write(junk, sizeof junk - 1);
+    in.close();
+    const Run r = run({QStringLiteral("run"),
+                       QStringLiteral(MPML3D_SOURCE_DIR "/examples/regain-attention.mpml3d"),
+                       QStringLiteral("--input"), input});
+    QCOMPARE(r.exitCode, 1);
+    QVERIFY2(r.err.contains("junk.txt:1:18: error: unexpected control character U+0000"),
+             r.err.constData());
+    QVERIFY2(r.err.contains("junk.txt:3:1: error: unexpected control character U+0000"),
+             r.err.constData());
+    QVERIFY2(r.err.contains("junk.txt:2:3: error: the script declares no entity 'usr'"),
+             r.err.constData());
+    QVERIFY2(r.err.contains("junk.txt:4:8: error: user has no state 'atention'"),
+             r.err.constData());
+    QVERIFY(!r.err.contains('\0'));
+}
+
+void TestCli::endlessFilesAreRefused()
+{
+    // A script, an input file, a catalog and a file to import, each a symlink to /dev/zero
+    // (size() 0, no end): refused with a message, never read until memory runs out.
+    QTemporaryDir dir;
+    const QString zero = dir.filePath(QStringLiteral("zero.mpml3d"));
+    QVERIFY(QFile::link(QStringLiteral("/dev/zero"), zero));
+    const QString catalog = dir.filePath(QStringLiteral("character"));
+    QVERIFY(QDir().mkpath(catalog));
+    QVERIFY(QFile::link(QStringLiteral("/dev/zero"), catalog + QStringLiteral("/gestures.xml")));
+    QVERIFY(QFile::link(
+        QStringLiteral(MPML3D_SOURCE_DIR "/resources/characters/mannequin/mannequin.model.xml"),
+        catalog + QStringLiteral("/mannequin.model.xml")));
+    const QString bvh = dir.filePath(QStringLiteral("zero.bvh"));
+    QVERIFY(QFile::link(QStringLiteral("/dev/zero"), bvh));
+    const QString script = QStringLiteral(MPML3D_SOURCE_DIR "/examples/regain-attention.mpml3d");
+    const QList<QStringList> commands{
+        {QStringLiteral("check"), zero},
+        {QStringLiteral("run"), zero},
+        {QStringLiteral("run"), script, QStringLiteral("--input"), zero},
+        {QStringLiteral("anim"), QStringLiteral("weights"), catalog, QStringLiteral("beat")},
+        {QStringLiteral("import"), bvh, QStringLiteral("--out"), dir.filePath("out")}};
+    for (const QStringList &c : commands) {
+        const Run r = run(c);
+        QVERIFY2(r.exitCode == 1, qPrintable(c.join(u' ') + u' ' + QString::number(r.exitCode)));
+        const QByteArray said = r.out + r.err;
+        QVERIFY2(said.contains("does not end") || said.contains("not a regular file"),
+                 said.constData());
+    }
+}
+
+void TestCli::numbersOutOfRangeArePlaced()
+{
+    // wait(1e999) used to wait 0 s: now an error at the number, file:line:col.
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("n.mpml3d"));
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("<MPML3D><Head><Entities><Entity type=\"human\" name=\"yuki\"/></Entities></Head>\n"
+            "<Body><Task name=\"t\"><Action>yuki.wait(1e999)</Action></Task></Body></MPML3D>\n");
+    f.close();
+    const Run r = run({QStringLiteral("check"), path});
+    QCOMPARE(r.exitCode, 1);
+    QVERIFY2(r.out.contains(path.toUtf8() + ":2:40: error: 1e999 is out of range"),
+             r.out.constData());
 }
 
 QTEST_GUILESS_MAIN(TestCli)

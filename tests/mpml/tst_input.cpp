@@ -2,7 +2,11 @@
 #include "mpml/parser.h"
 #include "player/inputscript.h"
 
+#include <QProcess>
+#include <QTemporaryDir>
 #include <QtTest>
+
+#include <sys/stat.h>
 
 using namespace mpml3d;
 using player::InputScript;
@@ -18,6 +22,8 @@ private slots:
     void mistakesArePositioned_data();
     void mistakesArePositioned();
     void checksAgainstTheScript();
+    void endlessFilesAreRefused_data();
+    void endlessFilesAreRefused();
 };
 
 void TestInput::parsesTimedChanges()
@@ -77,6 +83,22 @@ void TestInput::mistakesArePositioned_data()
                                   << QStringLiteral("closing");
     QTest::newRow("typographic") << QStringLiteral("1 user.saysWord “yes”") << 17
                                  << QStringLiteral("typographic");
+    // Numbers that a double cannot hold, and digits of other scripts, are errors where
+    // they are written (they used to read as 0).
+    QTest::newRow("time 1e999") << QStringLiteral("1e999 user.attention 0.2") << 1
+                                << QStringLiteral("out of range");
+    QTest::newRow("value 1e999") << QStringLiteral("1 user.attention 1e999") << 18
+                                 << QStringLiteral("out of range");
+    QTest::newRow("value -1e400") << QStringLiteral("1 user.attention -1e400") << 19
+                                  << QStringLiteral("out of range");
+    QTest::newRow("value 1e-400") << QStringLiteral("1  user.attention 1e-400") << 19
+                                  << QStringLiteral("out of range");
+    QTest::newRow("Arabic-Indic time")
+        << QStringLiteral("\u0663 user.attention 0.2") << 1 << QStringLiteral("0-9");
+    QTest::newRow("fullwidth value")
+        << QStringLiteral("1 user.attention \uFF10.\uFF15") << 18 << QStringLiteral("0-9");
+    QTest::newRow("control character")
+        << QStringLiteral("1 user.attention \u0001") << 18 << QStringLiteral("U+0001");
 }
 
 void TestInput::mistakesArePositioned()
@@ -113,7 +135,14 @@ void TestInput::checksAgainstTheScript()
     QVERIFY(s.diagnostics.isEmpty());
     const Diagnostics d = s.check(*doc);
     QCOMPARE(d.size(), 4);
+    // Each at the part that is wrong: the entity, the state or the value.
     QCOMPARE(d[0].range.start.line, 2);
+    QCOMPARE(d[0].range.start.column, 3);
+    QCOMPARE(d[0].range.end.column, 6);
+    QCOMPARE(d[1].range.start.column, 8);
+    QCOMPARE(d[1].range.end.column, 16);
+    QCOMPARE(d[2].range.start.column, 18);
+    QCOMPARE(d[3].range.start.column, 17);
     QVERIFY2(d[0].message.contains(QStringLiteral("did you mean 'user'")),
              qPrintable(d[0].message));
     QCOMPARE(d[1].code, QStringLiteral("unknown-state"));
@@ -121,6 +150,41 @@ void TestInput::checksAgainstTheScript()
     QCOMPARE(d[2].code, QStringLiteral("type-mismatch"));
     QCOMPARE(d[2].range.start.line, 4);
     QCOMPARE(d[3].range.start.line, 5);
+}
+
+void TestInput::endlessFilesAreRefused_data()
+{
+    QTest::addColumn<bool>("fifo");
+    QTest::newRow("symlink to /dev/zero") << false;
+    QTest::newRow("FIFO fed without end") << true;
+}
+
+void TestInput::endlessFilesAreRefused()
+{
+    // size() says 0 for both; reading stops at the limit and one byte more.
+    QFETCH(bool, fifo);
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("in.txt"));
+    QProcess writer;
+    if (fifo) {
+        QVERIFY(::mkfifo(QFile::encodeName(path).constData(), 0600) == 0);
+        writer.start(
+            QStringLiteral("/bin/sh"),
+            {QStringLiteral("-c"), QStringLiteral("yes '1 user.attention 0.5' > \"$0\""), path});
+        QVERIFY(writer.waitForStarted(30000));
+    } else {
+        QVERIFY(QFile::link(QStringLiteral("/dev/zero"), path));
+    }
+    const InputScript s = InputScript::parseFile(path);
+    if (fifo) {
+        writer.kill();
+        writer.waitForFinished(30000);
+    }
+    QCOMPARE(s.events.size(), size_t(0));
+    QCOMPARE(s.diagnostics.size(), 1);
+    QCOMPARE(s.diagnostics[0].code, QStringLiteral("too-large"));
+    QVERIFY2(s.diagnostics[0].message.contains(QStringLiteral("does not end")),
+             qPrintable(s.diagnostics[0].message));
 }
 
 QTEST_GUILESS_MAIN(TestInput)
