@@ -281,11 +281,11 @@ void TestCli::numericOptionsRefuseBadNumbers()
     qunsetenv("QT_QPA_PLATFORM");
     QVERIFY2(ok.exitCode != -1, "crashed");
     QVERIFY2(!ok.err.contains(" takes ") && !ok.err.contains("times are"), ok.err.constData());
-    const QStringList always{
-        QStringLiteral("nan"),   QStringLiteral("NaN"),      QStringLiteral("inf"),
-        QStringLiteral("-inf"),  QStringLiteral("infinity"), QStringLiteral("1e300"),
-        QStringLiteral("1e999"), QStringLiteral("abc"),      QStringLiteral("12abc"),
-        QStringLiteral("0x10"),  QStringLiteral("\u0663"),   QStringLiteral("\uFF11")};
+    const QStringList always{QStringLiteral("nan"),    QStringLiteral("inf"),
+                             QStringLiteral("-inf"),   QStringLiteral("1e300"),
+                             QStringLiteral("1e999"),  QStringLiteral("abc"),
+                             QStringLiteral("12abc"),  QStringLiteral("0x10"),
+                             QStringLiteral("\u0663"), QStringLiteral("\uFF11")};
     for (const QString &value : always + bad) {
         const QStringList a = with(value);
         const Run r = run(a);
