@@ -1,5 +1,7 @@
 #include "recovery.h"
 
+#include "formats/readfile.h"
+
 #include <QDir>
 #include <QFile>
 #include <QJsonDocument>
@@ -106,10 +108,9 @@ QList<RecoveryStore::Entry> RecoveryStore::entries()
         const auto held = m_held.find(id);
         if (held != m_held.end() ? held->second.ours : !lock(id))
             continue; // this process's own live work, or another live process's
-        QFile f(dir.filePath(name));
-        const QJsonObject o = f.open(QIODevice::ReadOnly)
-                                  ? QJsonDocument::fromJson(f.readAll()).object()
-                                  : QJsonObject();
+        // A recovery file holds one script (at most the parser's limit) as JSON.
+        const formats::FileRead r = formats::readFileBounded(dir.filePath(name), qint64(512) << 20);
+        const QJsonObject o = r.ok() ? QJsonDocument::fromJson(r.bytes).object() : QJsonObject();
         if (!o.contains(QStringLiteral("text"))) {
             release(id);
             continue;
