@@ -86,10 +86,8 @@ int check(const QStringList &args)
     for (const QString &file : files) {
         const CheckResult r = checkFile(file, &resources);
         errors = errors || hasErrors(r.diagnostics);
-        for (const Diagnostic &d : r.diagnostics) {
-            errorCount += d.severity == Severity::Error;
-            warningCount += d.severity == Severity::Warning;
-        }
+        errorCount += int(r.count(Severity::Error));
+        warningCount += int(r.count(Severity::Warning));
         if (format == u"json") {
             const QJsonArray part =
                 QJsonDocument::fromJson(formatDiagnosticsJson(file, r.diagnostics)).array();

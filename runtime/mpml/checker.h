@@ -267,11 +267,13 @@ class Checker
 {
 public:
     Checker(const Document &doc, const lang::Registry &registry, const ValidatorOptions &options)
-        : m_doc(doc), m_registry(registry), m_options(options)
+        : m_doc(doc), m_registry(registry), m_options(options), m_diags(options.maxDiagnostics)
     {
     }
 
-    Diagnostics run();
+    /// The diagnostics, sorted and held to ValidatorOptions::maxDiagnostics; `omitted`,
+    /// when given, receives the counts of those left out.
+    Diagnostics run(OmittedDiagnostics *omitted = nullptr);
 
 private:
     // ---- reporting ------------------------------------------------------------------
@@ -374,7 +376,7 @@ private:
     const Document &m_doc;
     const lang::Registry &m_registry;
     const ValidatorOptions &m_options;
-    Diagnostics m_diags;
+    DiagnosticCollector m_diags;
     SmallMap<EntityInfo> m_entities;
     /// Built by checkStructure() and only read after: the copy of this checker that
     /// checks half of the elements shares it.

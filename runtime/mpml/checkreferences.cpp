@@ -18,11 +18,11 @@ void Checker::checkAllElements()
     // other.
     const size_t mid = n / 2;
     Checker second(*this);
-    second.m_diags.clear();
+    second.m_diags = DiagnosticCollector(m_options.maxDiagnostics);
     second.m_startLinks.clear();
     inParallel([&second, mid, n] { second.checkElements(mid, n); },
                [this, mid] { checkElements(0, mid); });
-    m_diags.append(second.m_diags);
+    m_diags.add(std::move(second.m_diags));
     m_startLinks.insert(m_startLinks.end(), second.m_startLinks.begin(), second.m_startLinks.end());
     // The flags it set (InstantLeaf) are of its own elements.
     std::copy(second.m_flags.begin() + qsizetype(mid), second.m_flags.end(),

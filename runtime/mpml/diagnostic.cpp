@@ -3,6 +3,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QStringList>
 #include <algorithm>
 
 namespace mpml3d {
@@ -35,6 +36,97 @@ void sortDiagnostics(Diagnostics &diagnostics)
                          if (a.severity != b.severity) return a.severity < b.severity;
                          return a.code < b.code;
                      });
+}
+
+void OmittedDiagnostics::add(Severity severity, const SourceRange &range)
+{
+    if (count() == 0 || range.start.offset < first.start.offset) first = range;
+    (severity == Severity::Error ? errors : severity == Severity::Warning ? warnings : notes) += 1;
+}
+
+void OmittedDiagnostics::add(const OmittedDiagnostics &other)
+{
+    if (other.count() == 0) return;
+    if (count() == 0 || other.first.start.offset < first.start.offset) first = other.first;
+    errors += other.errors;
+    warnings += other.warnings;
+    notes += other.notes;
+}
+
+DiagnosticCollector::DiagnosticCollector(qsizetype limit) : m_limit(std::max<qsizetype>(limit, 1))
+{
+}
+
+Diagnostic &DiagnosticCollector::add(Diagnostic d)
+{
+    if (omits(d.range.start.offset)) {
+        m_omitted.add(d.severity, d.range);
+        m_scratch = std::move(d);
+        return m_scratch;
+    }
+    if (m_kept.size() >= 2 * m_limit) cut();
+    m_kept.append(std::move(d));
+    return m_kept.last();
+}
+
+void DiagnosticCollector::addAll(const Diagnostics &list, const OmittedDiagnostics &omitted)
+{
+    const qsizetype n = list.size() - (omitted.count() > 0 && !list.isEmpty() &&
+                                       list.last().code == kMoreDiagnosticsCode);
+    for (qsizetype i = 0; i < n; ++i)
+        add(list[i]);
+    m_omitted.add(omitted);
+}
+
+void DiagnosticCollector::add(DiagnosticCollector &&other)
+{
+    for (Diagnostic &d : other.m_kept)
+        add(std::move(d));
+    m_omitted.add(other.m_omitted);
+    other.m_kept.clear();
+    other.m_omitted = {};
+}
+
+void DiagnosticCollector::cut()
+{
+    sortDiagnostics(m_kept);
+    if (m_kept.size() <= m_limit) return;
+    for (qsizetype i = m_limit; i < m_kept.size(); ++i)
+        m_omitted.add(m_kept[i].severity, m_kept[i].range);
+    m_kept.resize(m_limit);
+    m_after = std::min(m_after, m_kept.last().range.start.offset);
+}
+
+Diagnostics DiagnosticCollector::take(OmittedDiagnostics *omitted)
+{
+    cut();
+    Diagnostics out = std::move(m_kept);
+    m_kept = {};
+    if (m_omitted.count() > 0) {
+        Diagnostic d;
+        d.range = {m_omitted.first.start, m_omitted.first.start};
+        d.severity = m_omitted.errors     ? Severity::Error
+                     : m_omitted.warnings ? Severity::Warning
+                                          : Severity::Note;
+        d.code = kMoreDiagnosticsCode;
+        auto counted = [](qsizetype n, const char *what) {
+            return QStringLiteral("%1 %2%3").arg(n).arg(QLatin1StringView(what), n == 1 ? "" : "s");
+        };
+        QStringList parts;
+        if (m_omitted.errors) parts << counted(m_omitted.errors, "error");
+        if (m_omitted.warnings) parts << counted(m_omitted.warnings, "warning");
+        if (m_omitted.notes) parts << counted(m_omitted.notes, "note");
+        d.message = QStringLiteral("%1 more problem%2 from here on (%3) not shown: only the "
+                                   "first %4 of a file are reported; fix these and check again")
+                        .arg(m_omitted.count())
+                        .arg(m_omitted.count() == 1 ? "" : "s", parts.join(QStringLiteral(", ")))
+                        .arg(m_limit);
+        out.append(std::move(d));
+    }
+    if (omitted) *omitted = m_omitted;
+    m_omitted = {};
+    m_after = std::numeric_limits<qsizetype>::max();
+    return out;
 }
 
 static QString location(const QString &file, const SourcePos &p)

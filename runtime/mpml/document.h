@@ -106,7 +106,10 @@ public:
     }
     /// In document order; elements[0] is the root when parsed.
     PooledVector<Element> elements;
-    Diagnostics diagnostics; ///< parse diagnostics (well-formedness, syntax, limits)
+    /// Parse diagnostics (well-formedness, syntax, limits), at most ParseLimits::maxDiagnostics
+    /// of them, then one (kMoreDiagnosticsCode) that says how many more there are.
+    Diagnostics diagnostics;
+    OmittedDiagnostics omittedDiagnostics; ///< those left out of `diagnostics`
     bool wellFormed = false;
 
     // Storage behind the elements' spans and views. The parsed scripts (commands, their

@@ -66,8 +66,9 @@ struct TailPart
         QString pending;
         bool usePending = false;
     };
-    std::vector<Closed> closed; ///< innermost first
-    bool ok = false;            ///< read to the end without an error or an abort
+    std::vector<Closed> closed;      ///< innermost first
+    DiagnosticCollector diagnostics; ///< the part's, for the first part's builder to take
+    bool ok = false;                 ///< read to the end without an error or an abort
     std::atomic<bool> cancel{false};
     qsizetype ownSize = 0; ///< about the first part's size
     /// The cut is at no text index below this (the scan starts looking at byte `target`,
@@ -158,7 +159,7 @@ public:
             QByteArrayView utf8 = {}, TailPart *tail = nullptr,
             std::unique_ptr<TailPart> started = {})
         : m_doc(doc), m_registry(registry), m_limits(limits), m_utf8(utf8), m_tail(tail),
-          m_started(std::move(started))
+          m_started(std::move(started)), m_diags(limits.maxDiagnostics)
     {
     }
 
@@ -178,6 +179,7 @@ public:
         const qsizetype target = qsizetype(double(utf8.size()) * at);
         auto tail = std::make_unique<TailPart>();
         tail->learn = learn;
+        tail->diagnostics = DiagnosticCollector(limits.maxDiagnostics);
         // Sizes from the bytes: a text has at most as many UTF-16 units as bytes.
         tail->ownSize = target;
         tail->cutFrom = target / 3;
@@ -220,14 +222,18 @@ public:
         }
         m_offsets.clear();
         m_offsets.shrink_to_fit();
-        // Scripts were parsed element by element as they closed; report in source order.
-        sortDiagnostics(m_doc.diagnostics);
+        // Scripts were parsed element by element as they closed; report in source order
+        // (a second part's diagnostics join the first part's).
+        if (m_tail)
+            m_tail->diagnostics = std::move(m_diags);
+        else
+            m_doc.diagnostics = m_diags.take(&m_doc.omittedDiagnostics);
     }
 
 private:
     void error(Span span, const QString &code, const QString &message)
     {
-        m_doc.diagnostics.append(makeError(m_doc, span, code, message));
+        m_diags.add(makeError(m_doc, span, code, message));
     }
 
     /// An element whose end tag has not been read yet.
@@ -347,7 +353,7 @@ private:
             close(o);
             stack.pop_back();
         }
-        m_doc.diagnostics.append(part.diagnostics);
+        m_diags.add(std::move(tail.diagnostics));
         m_doc.parts.push_back(std::move(tail.doc));
     }
 
@@ -366,7 +372,8 @@ private:
                               std::thread::hardware_concurrency() > 1;
         const qsizetype begin = m_tail ? m_tail->split.charAt : 0;
         detail::XmlTokenStream tokens(
-            text, m_utf8, m_limits.maxEntityExpansion, threaded, m_tail ? m_tail->split.shift : 0,
+            text, m_utf8, m_limits.maxEntityExpansion, m_limits.maxAttributes, threaded,
+            m_tail ? m_tail->split.shift : 0,
             m_tail ? QByteArrayView(m_tail->split.prefix) : QByteArrayView());
         const qsizetype own = tail ? tail->ownSize : text.size() - begin;
         const size_t expected = size_t(own / 48 + 16);
@@ -581,14 +588,21 @@ private:
             tail->wait();
         }
         if (m_tail) {
-            m_tail->ok = !aborted && tokens.end().hasError == false && stack.empty() &&
+            m_tail->ok = !aborted && tokens.end().hasError == false &&
+                         tokens.end().attributeFlood < 0 && stack.empty() &&
                          skipped == m_tail->split.openTags.size() &&
                          m_tail->closed.size() == skipped;
             return; // the rest is the first part's business
         }
         // Where the reader stopped; what it found after an abort does not count, nor,
         // once the second part is taken over, that this reader stopped at the cut.
-        const detail::XmlEnd xmlEnd = aborted || merged ? detail::XmlEnd{} : tokens.end();
+        detail::XmlEnd xmlEnd = aborted || merged ? detail::XmlEnd{} : tokens.end();
+        if (xmlEnd.attributeFlood >= 0) {
+            // The reader stopped before that tag; where it ended then does not count.
+            reportAttributeFlood(xmlEnd.attributeFlood);
+            aborted = true;
+            xmlEnd = {};
+        }
         if (xmlEnd.hasError) reportXmlError(xmlEnd, stack);
         // Elements left open by an error keep what was read of them.
         while (!stack.empty()) {
@@ -615,7 +629,7 @@ private:
                           .arg(ref, x.systemId));
         }
         m_doc.wellFormed = !xmlEnd.hasError && !aborted;
-        if (!xmlEnd.hasError && m_doc.elements.empty())
+        if (!xmlEnd.hasError && !aborted && m_doc.elements.empty())
             error({0, 0}, QStringLiteral("xml-empty"),
                   QStringLiteral("the file holds no XML element; an MPML3D script starts with "
                                  "<MPML3D version=\"1.0\">"));
@@ -681,6 +695,22 @@ private:
         e.attributes = {static_cast<const Attribute *>(nullptr), count};
     }
 
+    /// A start tag at `lt` with more than ParseLimits::maxAttributes attributes.
+    void reportAttributeFlood(qsizetype lt)
+    {
+        const QString &text = m_doc.text;
+        qsizetype nameEnd = lt + 1;
+        while (nameEnd < text.size() && !isXmlSpace(text[nameEnd]))
+            ++nameEnd;
+        const QStringView name = QStringView(text).sliced(lt + 1, nameEnd - lt - 1);
+        error({lt, nameEnd}, QStringLiteral("too-many-attributes"),
+              QStringLiteral("<%1> has more than %2 attributes; MPML3D elements have a few, so "
+                             "the rest of the file is not read: remove the attributes that do "
+                             "not belong to it")
+                  .arg(name)
+                  .arg(m_limits.maxAttributes));
+    }
+
     void reportXmlError(const detail::XmlEnd &r, const std::vector<Open> &stack)
     {
         const QString &text = m_doc.text;
@@ -708,7 +738,7 @@ private:
                 if (k < text.size() && script::isTypographicQuote(text[k]))
                     fix.edits.append({m_doc.range({k, k + 1}), QStringLiteral("\"")});
                 d.fix = fix;
-                m_doc.diagnostics.append(d);
+                m_diags.add(std::move(d));
                 typographic = true;
                 break;
             }
@@ -745,7 +775,7 @@ private:
                                   QStringLiteral("<%1> opened here").arg(open.name)});
             }
         }
-        m_doc.diagnostics.append(d);
+        m_diags.add(std::move(d));
     }
 
     // ---- the command language ----------------------------------------------------------
@@ -756,7 +786,7 @@ private:
             const Span s = map(p.span);
             Diagnostic d = makeError(m_doc, s, p.code, p.message);
             if (p.replacement) d.fix = Fix{p.fixTitle, {TextEdit{m_doc.range(s), *p.replacement}}};
-            m_doc.diagnostics.append(d);
+            m_diags.add(std::move(d));
         }
     }
 
@@ -975,6 +1005,7 @@ private:
     // Scratch space of parseScripts, kept from element to element.
     std::vector<qsizetype> m_table;
     std::vector<std::pair<qsizetype, qsizetype>> m_points;
+    DiagnosticCollector m_diags;
 };
 
 } // namespace

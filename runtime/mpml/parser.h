@@ -12,6 +12,12 @@ struct ParseLimits
     qsizetype maxBytes = 64 * 1024 * 1024; ///< larger files are refused
     int maxDepth = 256;                    ///< element nesting
     int maxEntityExpansion = 4096;         ///< characters one entity may expand to
+    /// Attributes of one element: a start tag with more is refused before the XML reader
+    /// reads it (the reader's checks take time in the square of the count).
+    int maxAttributes = 1024;
+    /// Diagnostics of one file: the first by position, then one that says how many more
+    /// there are (DiagnosticCollector).
+    qsizetype maxDiagnostics = kDiagnosticLimit;
     /// From this many characters on, a text that is not cut in two (below) is read with the
     /// XML reader on a thread of its own, ahead of the document builder (on a machine with
     /// more than one core).

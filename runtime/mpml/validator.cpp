@@ -13,15 +13,15 @@ namespace mpml3d {
 
 namespace detail {
 
-Diagnostics Checker::run()
+Diagnostics Checker::run(OmittedDiagnostics *omitted)
 {
-    m_diags = m_doc.diagnostics;
-    if (m_doc.elements.empty()) return m_diags;
-    checkStructure();
-    checkAllElements();
-    checkCycles();
-    sortDiagnostics(m_diags);
-    return m_diags;
+    m_diags.addAll(m_doc.diagnostics, m_doc.omittedDiagnostics);
+    if (!m_doc.elements.empty()) {
+        checkStructure();
+        checkAllElements();
+        checkCycles();
+    }
+    return m_diags.take(omitted);
 }
 
 Diagnostic &Checker::add(Severity severity, Span span, const QString &code, const QString &message)
@@ -31,8 +31,7 @@ Diagnostic &Checker::add(Severity severity, Span span, const QString &code, cons
     d.severity = severity;
     d.code = code;
     d.message = message;
-    m_diags.append(d);
-    return m_diags.last();
+    return m_diags.add(std::move(d));
 }
 
 Diagnostic &Checker::error(Span span, const QString &code, const QString &message)
@@ -186,6 +185,11 @@ void Checker::checkElement(const Element &e)
 {
     const Element *parent = e.parent >= 0 ? &el(e.parent) : nullptr;
     if (!e.spec) {
+        // Past the diagnostics a file reports, only counted: no suggestion is looked for.
+        if (const SourceRange where = m_doc.range(e.nameSpan); m_diags.omits(where.start.offset)) {
+            m_diags.omit(Severity::Error, where);
+            return;
+        }
         const QStringList candidates =
             parent && parent->spec ? parent->spec->children : m_registry.elementNames();
         QString suggestion = closestMatch(e.name, candidates);
@@ -576,16 +580,26 @@ using detail::Checker;
 
 Validator::Validator(const lang::Registry &registry) : m_registry(registry) {}
 
-Diagnostics Validator::validate(const Document &document, const ValidatorOptions &options) const
+Diagnostics Validator::validate(const Document &document, const ValidatorOptions &options,
+                                OmittedDiagnostics *omitted) const
 {
-    return Checker(document, m_registry, options).run();
+    return Checker(document, m_registry, options).run(omitted);
+}
+
+qsizetype CheckResult::count(Severity severity) const
+{
+    qsizetype n = omitted.count(severity);
+    const qsizetype shown = diagnostics.size() - (omitted.count() > 0 && !diagnostics.isEmpty());
+    for (qsizetype i = 0; i < shown; ++i)
+        n += diagnostics[i].severity == severity;
+    return n;
 }
 
 CheckResult checkFile(const QString &path, const ResourceLocator *resources)
 {
     CheckResult r;
     r.document = Parser().parseFile(path);
-    r.diagnostics = Validator().validate(*r.document, {resources});
+    r.diagnostics = Validator().validate(*r.document, {resources}, &r.omitted);
     return r;
 }
 
@@ -594,7 +608,7 @@ CheckResult checkText(const QString &text, const QString &fileName,
 {
     CheckResult r;
     r.document = Parser().parseText(text, fileName);
-    r.diagnostics = Validator().validate(*r.document, {resources});
+    r.diagnostics = Validator().validate(*r.document, {resources}, &r.omitted);
     return r;
 }
 

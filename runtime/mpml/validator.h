@@ -13,19 +13,25 @@ struct ValidatorOptions
     /// another core (on a machine with more than one). Below, handing the work over
     /// costs more than it saves.
     size_t parallelThreshold = 1000;
+    /// At most this many diagnostics, the first by position, then one that says how many
+    /// more there are (DiagnosticCollector).
+    qsizetype maxDiagnostics = kDiagnosticLimit;
 };
 
 /// Checks a parsed document against the registry and the rules of the dialect: names,
 /// references, commands and their arguments, perceptions, conditions, sync references
 /// and start-link cycles. Returns diagnostics as values, sorted by position; the
 /// document's own parse diagnostics are included. Nothing after validation fails on a
-/// document without errors.
+/// document without errors. At most ValidatorOptions::maxDiagnostics are returned, then
+/// one (kMoreDiagnosticsCode) that says how many more there are, as severe as the worst
+/// of them; `omitted`, when given, receives their counts.
 class Validator
 {
 public:
     explicit Validator(const lang::Registry &registry = lang::Registry::builtin());
 
-    Diagnostics validate(const Document &document, const ValidatorOptions &options = {}) const;
+    Diagnostics validate(const Document &document, const ValidatorOptions &options = {},
+                         OmittedDiagnostics *omitted = nullptr) const;
 
 private:
     const lang::Registry &m_registry;
@@ -36,6 +42,11 @@ struct CheckResult
 {
     std::shared_ptr<const Document> document;
     Diagnostics diagnostics;
+    /// Those left out of `diagnostics` (the last of which then says how many there are).
+    OmittedDiagnostics omitted;
+
+    /// How many diagnostics of this severity the file has, those left out included.
+    qsizetype count(Severity severity) const;
 };
 
 CheckResult checkFile(const QString &path, const ResourceLocator *resources = nullptr);

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstring>
 #include <functional>
+#include <limits>
 #include <system_error>
 
 namespace mpml3d::detail {
@@ -25,7 +26,9 @@ class JoinedBytes final : public QIODevice
 {
 public:
     JoinedBytes(QByteArrayView first, QByteArrayView second) : m_first(first), m_second(second) {}
-    qint64 size() const override { return m_first.size() + m_second.size(); }
+    qint64 size() const override { return std::min(m_first.size() + m_second.size(), m_end); }
+    /// Reads no further than `end` bytes.
+    void setEnd(qint64 end) { m_end = end; }
     bool seek(qint64 pos) override
     {
         if (!QIODevice::seek(pos)) return false;
@@ -41,7 +44,7 @@ protected:
             const QByteArrayView from = m_pos < m_first.size()
                                             ? m_first.sliced(m_pos)
                                             : m_second.sliced(m_pos - m_first.size());
-            const qint64 k = std::min(maxSize - n, qint64(from.size()));
+            const qint64 k = std::min({maxSize - n, qint64(from.size()), size() - m_pos});
             std::memcpy(data + n, from.data(), size_t(k));
             n += k;
             m_pos += k;
@@ -53,7 +56,100 @@ protected:
 private:
     QByteArrayView m_first, m_second;
     qint64 m_pos = 0;
+    qint64 m_end = std::numeric_limits<qint64>::max();
 };
+
+/// UTF-16 units of the UTF-8 bytes `b[0, n)`: one per byte that starts a character, two
+/// for a character beyond the BMP.
+qsizetype utf16Units(const char *b, qsizetype n)
+{
+    // Eight bytes at a time: the top bit of each byte says whether it counts.
+    constexpr uint64_t top = 0x8080808080808080u, ones = 0x0101010101010101u;
+    auto sum = [&](uint64_t bits) { return qsizetype((((bits & top) >> 7) * ones) >> 56); };
+    qsizetype units = 0, at = 0;
+    for (; at + 8 <= n; at += 8) {
+        uint64_t w;
+        std::memcpy(&w, b + at, 8);
+        const uint64_t continuation = w & ~(w << 1);                   // 10xxxxxx
+        const uint64_t fourBytes = w & (w << 1) & (w << 2) & (w << 3); // 1111xxxx
+        units += 8 - sum(continuation) + sum(fourBytes);
+    }
+    for (; at < n; ++at) {
+        const auto byte = uchar(b[at]);
+        units += ((byte & 0xC0) != 0x80) + (byte >= 0xF0);
+    }
+    return units;
+}
+
+template<typename Char> bool isTagSpace(Char c)
+{
+    return c == ' ' || c == '\t' || c == '\n' || c == '\r';
+}
+
+/// Whether `c` may be part of a name in a tag, as far as counting attributes goes.
+template<typename Char> bool isTagNameChar(Char c)
+{
+    return !isTagSpace(c) && c != '>' && c != '/' && c != '<' && c != '=' && c != '"' && c != '\'';
+}
+
+/// Whether the markup at `s[lt]` is a start tag with more than `max` attributes, read as
+/// the XML reader would up to there; anything that is not such a tag is left to the reader.
+template<typename Char> bool hasMoreAttributes(const Char *s, qsizetype n, qsizetype lt, int max)
+{
+    qsizetype i = lt + 1;
+    if (i >= n || !isTagNameChar(s[i]) || s[i] == '!' || s[i] == '?') return false;
+    while (i < n && isTagNameChar(s[i]))
+        ++i;
+    auto skipSpace = [&] {
+        while (i < n && isTagSpace(s[i]))
+            ++i;
+    };
+    for (int count = 0;;) {
+        const qsizetype before = i;
+        skipSpace();
+        if (i == before || i >= n || !isTagNameChar(s[i])) return false; // the tag ends here
+        while (i < n && isTagNameChar(s[i]))
+            ++i;
+        skipSpace();
+        if (i >= n || s[i] != '=') return false;
+        ++i;
+        skipSpace();
+        if (i >= n || (s[i] != '"' && s[i] != '\'')) return false;
+        const Char quote = s[i];
+        for (++i; i < n && s[i] != quote; ++i)
+            if (s[i] == '<') return false;
+        if (i >= n) return false;
+        ++i;
+        if (++count > max) return true;
+    }
+}
+
+template<typename Char> qsizetype findFlood(const Char *s, qsizetype n, int max)
+{
+    // Such a tag is at least 5 * (max + 1) + 2 characters long (`<a`, then ` b=""` per
+    // attribute), and it holds no '<': it covers a whole block of half that length in
+    // which there is no '<'. In a script, the first '<' of a block comes within a few
+    // dozen characters.
+    const qsizetype block = std::max<qsizetype>(1, (5 * (qsizetype(max) + 1) + 2) / 2);
+    bool previousEmpty = false;
+    for (qsizetype b = 0; b < n; b += block) {
+        const qsizetype end = std::min(n, b + block);
+        qsizetype i = b;
+        while (i < end && s[i] != '<')
+            ++i;
+        const bool empty = i == end;
+        if (empty && !previousEmpty) {
+            // The run without '<' began after the last '<' before this block (at most one
+            // block back): the tag, if it is one, starts there.
+            qsizetype lt = b - 1;
+            while (lt >= 0 && s[lt] != '<')
+                --lt;
+            if (lt >= 0 && hasMoreAttributes(s, n, lt, max)) return lt;
+        }
+        previousEmpty = empty;
+    }
+    return -1;
+}
 
 } // namespace
 
@@ -64,12 +160,30 @@ private:
 struct XmlReader
 {
     XmlReader(const QString &text, QByteArrayView utf8, QByteArrayView prefix,
-              int entityExpansionLimit)
+              int entityExpansionLimit, int maxAttributes, qsizetype shift)
         : bytes(prefix, utf8) // no copy: both outlive the reader
     {
+        // A start tag with too many attributes is never given to the reader: its checks of
+        // a tag take time in the square of the attributes.
         if (utf8.isEmpty()) {
-            xml.addData(text);
+            attributeFlood = findAttributeFlood(text, maxAttributes);
+            if (attributeFlood < 0)
+                xml.addData(text);
+            else
+                xml.addData(text.left(attributeFlood));
         } else {
+            // The prefix holds whole start tags, the rest starts after one: no tag spans both.
+            qsizetype at = findAttributeFlood(prefix, maxAttributes);
+            if (at < 0) {
+                at = findAttributeFlood(utf8, maxAttributes);
+                if (at >= 0) at += prefix.size();
+            }
+            if (at >= 0) {
+                bytes.setEnd(at);
+                attributeFlood =
+                    shift + utf16Units(prefix.data(), std::min(at, prefix.size())) +
+                    (at > prefix.size() ? utf16Units(utf8.data(), at - prefix.size()) : 0);
+            }
             bytes.open(QIODevice::ReadOnly | QIODevice::Unbuffered);
             xml.setDevice(&bytes);
         }
@@ -79,6 +193,7 @@ struct XmlReader
 
     JoinedBytes bytes;
     QXmlStreamReader xml;
+    qsizetype attributeFlood = -1; ///< XmlEnd::attributeFlood
 };
 
 namespace {
@@ -199,9 +314,11 @@ private:
     bool m_busy = false;
 };
 
-XmlEnd endOf(const QXmlStreamReader &r, qsizetype shift)
+XmlEnd endOf(const XmlReader &reader, qsizetype shift)
 {
+    const QXmlStreamReader &r = reader.xml;
     XmlEnd e;
+    e.attributeFlood = reader.attributeFlood;
     e.hasError = r.hasError();
     e.error = r.error();
     e.errorString = r.errorString();
@@ -212,9 +329,10 @@ XmlEnd endOf(const QXmlStreamReader &r, qsizetype shift)
 } // namespace
 
 XmlTokenStream::XmlTokenStream(const QString &text, QByteArrayView utf8, int entityExpansionLimit,
-                               bool threaded, qsizetype shift, QByteArrayView prefix)
+                               int maxAttributes, bool threaded, qsizetype shift,
+                               QByteArrayView prefix)
     : m_text(text), m_utf8(utf8), m_prefix(prefix), m_entityExpansionLimit(entityExpansionLimit),
-      m_shift(shift), m_threaded(threaded), m_prevEnd(shift)
+      m_maxAttributes(maxAttributes), m_shift(shift), m_threaded(threaded), m_prevEnd(shift)
 {
     if (m_threaded && !ReaderThread::tryRun([this] { produce(); })) {
         try {
@@ -224,7 +342,8 @@ XmlTokenStream::XmlTokenStream(const QString &text, QByteArrayView utf8, int ent
         }
     }
     if (!m_threaded)
-        m_reader = std::make_unique<XmlReader>(m_text, m_utf8, m_prefix, m_entityExpansionLimit);
+        m_reader = std::make_unique<XmlReader>(m_text, m_utf8, m_prefix, m_entityExpansionLimit,
+                                               m_maxAttributes, m_shift);
 }
 
 XmlTokenStream::~XmlTokenStream()
@@ -254,7 +373,7 @@ const XmlToken *XmlTokenStream::next()
     if (!m_threaded) {
         QXmlStreamReader &r = m_reader->xml;
         if (r.atEnd()) {
-            m_end = endOf(r, m_shift);
+            m_end = endOf(*m_reader, m_shift);
             m_finished = true;
             return nullptr;
         }
@@ -284,7 +403,8 @@ const XmlToken *XmlTokenStream::next()
 
 void XmlTokenStream::produce()
 {
-    auto reader = std::make_unique<XmlReader>(m_text, m_utf8, m_prefix, m_entityExpansionLimit);
+    auto reader = std::make_unique<XmlReader>(m_text, m_utf8, m_prefix, m_entityExpansionLimit,
+                                              m_maxAttributes, m_shift);
     QXmlStreamReader *r = &reader->xml;
     qsizetype prevEnd = m_shift;
     Chunk chunk;
@@ -321,7 +441,7 @@ void XmlTokenStream::produce()
         if (++filled == chunkTokens) publish();
     }
     if (filled > 0 && !m_stop) publish();
-    const XmlEnd end = endOf(*r, m_shift);
+    const XmlEnd end = endOf(*reader, m_shift);
     reader.reset();
     chunk = {};
     // The last touch of the stream: its owner may destroy it once m_done is seen.
@@ -329,6 +449,16 @@ void XmlTokenStream::produce()
     m_end = end;
     m_done = true;
     m_ready.notify_all();
+}
+
+qsizetype findAttributeFlood(QByteArrayView text, int max)
+{
+    return findFlood(text.data(), text.size(), max);
+}
+
+qsizetype findAttributeFlood(QStringView text, int max)
+{
+    return findFlood(text.utf16(), text.size(), max);
 }
 
 bool runElsewhere(std::function<void()> job)
@@ -402,24 +532,11 @@ std::optional<XmlSplit> findSplit(QByteArrayView utf8, qsizetype target)
         }
         if (i >= target && !open.empty()) break;
     }
-    // Byte positions to text indices: one UTF-16 unit per byte that starts a character,
-    // two for a character beyond the BMP.
+    // Byte positions to text indices, counted on from the last one.
     qsizetype units = 0, at = 0;
     auto unitsTo = [&](qsizetype to) {
-        // Eight bytes at a time: the top bit of each byte says whether it counts.
-        constexpr uint64_t top = 0x8080808080808080u, ones = 0x0101010101010101u;
-        auto sum = [&](uint64_t bits) { return qsizetype((((bits & top) >> 7) * ones) >> 56); };
-        for (; at + 8 <= to; at += 8) {
-            uint64_t w;
-            std::memcpy(&w, b + at, 8);
-            const uint64_t continuation = w & ~(w << 1);                   // 10xxxxxx
-            const uint64_t fourBytes = w & (w << 1) & (w << 2) & (w << 3); // 1111xxxx
-            units += 8 - sum(continuation) + sum(fourBytes);
-        }
-        for (; at < to; ++at) {
-            const auto byte = uchar(b[at]);
-            units += ((byte & 0xC0) != 0x80) + (byte >= 0xF0);
-        }
+        units += utf16Units(b + at, to - at);
+        at = to;
         return units;
     };
     XmlSplit split;

@@ -49,6 +49,10 @@ struct XmlEnd
     QXmlStreamReader::Error error = QXmlStreamReader::NoError;
     QString errorString;
     qsizetype offset = 0;
+    /// The text index of the '<' of a start tag with more attributes than the stream's
+    /// limit, or -1. The reader was given the text only up to there: whatever it said
+    /// about the end of the text does not count.
+    qsizetype attributeFlood = -1;
 };
 
 struct XmlReader;
@@ -61,9 +65,11 @@ public:
     /// `text` (and `utf8`) must outlive the stream. `utf8`, when not empty, is what the
     /// reader reads: the text's UTF-8 source, which it then need not make again. For the
     /// second part of a text, the reader reads `prefix` (XmlSplit::prefix) first, and
-    /// `shift` is added to its offsets (XmlSplit::shift).
+    /// `shift` is added to its offsets (XmlSplit::shift). The reader reads no start tag
+    /// with more than `maxAttributes` attributes (XmlEnd::attributeFlood).
     XmlTokenStream(const QString &text, QByteArrayView utf8, int entityExpansionLimit,
-                   bool threaded, qsizetype shift = 0, QByteArrayView prefix = {});
+                   int maxAttributes, bool threaded, qsizetype shift = 0,
+                   QByteArrayView prefix = {});
     ~XmlTokenStream();
     XmlTokenStream(const XmlTokenStream &) = delete;
     XmlTokenStream &operator=(const XmlTokenStream &) = delete;
@@ -91,7 +97,7 @@ private:
 
     const QString &m_text;
     const QByteArrayView m_utf8, m_prefix;
-    const int m_entityExpansionLimit;
+    const int m_entityExpansionLimit, m_maxAttributes;
     const qsizetype m_shift;
     bool m_threaded;
 
@@ -136,6 +142,12 @@ struct XmlSplit
     /// Added to that reader's offsets, they are indices of the text.
     qsizetype shift = 0;
 };
+
+/// The index of the '<' of the first start tag in `text` with more than `max` attributes,
+/// or -1. It looks closer only at runs of text without a '<' long enough to hold such a
+/// tag: on a script it reads one character in a few hundred.
+qsizetype findAttributeFlood(QByteArrayView text, int max);
+qsizetype findAttributeFlood(QStringView text, int max);
 
 /// The first place from byte `target` on where `utf8` may be cut, or none (no such place,
 /// or a DOCTYPE, whose declarations could change how the rest reads).

@@ -9,9 +9,13 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
 #include <QRegularExpression>
 #include <QSet>
 #include <QtTest>
+
+#include <random>
 
 using namespace mpml3d;
 
@@ -103,6 +107,11 @@ private slots:
     void doctypeAndExternalEntities();
     void sizeLimit();
     void invalidUtf8();
+    void attributeLimit_data();
+    void attributeLimit();
+    void diagnosticLimit_data();
+    void diagnosticLimit();
+    void diagnosticCollectorStaysBounded();
 };
 
 void TestLanguage::goldenCases_data()
@@ -548,6 +557,300 @@ void TestLanguage::invalidUtf8()
     QCOMPARE(utf16->diagnostics.first().range.start.line, 1);
     QVERIFY(utf16->sourceMap().lineCount() >= 1);
     QCOMPARE(utf16->sourceMap().pos(0).line, 1);
+}
+
+namespace {
+
+/// `count` attributes in the ways XML allows them: quotes of both kinds, white space of
+/// every kind around them and around '=', entities and line ends in values.
+QString manyAttributes(int count)
+{
+    QString out;
+    out.reserve(count * 12);
+    for (int i = 0; i < count; ++i) {
+        switch (i % 4) {
+        case 0:
+            out += QStringLiteral(" a%1=\"x\"").arg(i);
+            break;
+        case 1:
+            out += QStringLiteral("\n\ta%1 = 'y z'").arg(i);
+            break;
+        case 2:
+            out += QStringLiteral(" a%1=\"&amp;\r\nq\"").arg(i);
+            break;
+        default:
+            out += QStringLiteral("\r\n  a%1=''").arg(i);
+            break;
+        }
+    }
+    return out;
+}
+
+} // namespace
+
+void TestLanguage::attributeLimit_data()
+{
+    QTest::addColumn<QString>("before"); ///< the text before the tag's '<'
+    QTest::addColumn<QString>("name");   ///< the tag's name
+    QTest::addColumn<QString>("after");  ///< the text after the attributes
+    QTest::addColumn<int>("count");      ///< attributes on the tag
+    QTest::addColumn<int>("limit");      ///< ParseLimits::maxAttributes, 0: the default
+    QTest::addColumn<int>("how");        ///< 0 bytes, 1 text, 2 bytes that declare Latin-1
+    const QString head = QStringLiteral("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    struct Where
+    {
+        const char *row;
+        QString before, name, after;
+    };
+    const QList<Where> places{
+        {"root", head, QStringLiteral("MPML3D"), QStringLiteral("><Body/></MPML3D>\n")},
+        {"task", head + QStringLiteral("<MPML3D version=\"1.0\">\n<Body>\n  "),
+         QStringLiteral("Task"), QStringLiteral(">\n</Task>\n</Body>\n</MPML3D>\n")},
+        {"empty unknown element",
+         head + QStringLiteral("<MPML3D version=\"1.0\">\n<Body>\n<Task name=\"t\">\n"),
+         QStringLiteral("Thing"), QStringLiteral("/></Task>\n</Body>\n</MPML3D>\n")},
+        {"after the root", head + QStringLiteral("<MPML3D version=\"1.0\"><Body/></MPML3D>\n"),
+         QStringLiteral("Extra"), QStringLiteral("></Extra>\n")},
+    };
+    for (const Where &w : places) {
+        // The attributes just allowed and one too many, at the default limit and at
+        // small ones; a flood of 100,000 (a megabyte in one tag).
+        const QList<std::pair<int, int>> counts{{1024, 0}, {1025, 0}, {100000, 0}, {1, 1},
+                                                {2, 1},    {10, 10},  {11, 10},    {300, 10}};
+        for (const auto &[count, limit] : counts)
+            for (int how = 0; how < 3; ++how) {
+                static const char *const hows[] = {"bytes", "text", "Latin-1"};
+                QTest::addRow("%s, %d attributes, limit %d, %s", w.row, count, limit, hows[how])
+                    << w.before << w.name << w.after << count << limit << how;
+            }
+    }
+}
+
+void TestLanguage::attributeLimit()
+{
+    // A start tag with more attributes than the limit is refused, with its position,
+    // before the XML reader (whose checks take the square of the count) reads it; one
+    // with as many as the limit is read as usual.
+    QFETCH(QString, before);
+    QFETCH(QString, name);
+    QFETCH(QString, after);
+    QFETCH(int, count);
+    QFETCH(int, limit);
+    QFETCH(int, how);
+    if (how == 2) before.replace(QStringLiteral("UTF-8"), QStringLiteral("ISO-8859-1"));
+    const QString text = before + u'<' + name + manyAttributes(count) + after;
+    ParseLimits limits;
+    if (limit > 0) limits.maxAttributes = limit;
+    const int allowed = limits.maxAttributes;
+    QCOMPARE(allowed, limit > 0 ? limit : 1024);
+    const Parser parser(lang::Registry::builtin(), limits);
+    const auto doc = how == 1 ? parser.parseText(text, QStringLiteral("a.mpml3d"))
+                              : parser.parse(text.toUtf8(), QStringLiteral("a.mpml3d"));
+    const Diagnostics all = Validator().validate(*doc);
+    const Diagnostic *d = findCode(all, QStringLiteral("too-many-attributes"));
+    for (const Element &e : doc->elements)
+        QVERIFY(e.attributes.size() <= size_t(allowed));
+    if (count <= allowed) {
+        QVERIFY2(!d, qPrintable(d ? d->message : QString()));
+        if (name != u"Extra") {
+            const auto it = std::find_if(doc->elements.begin(), doc->elements.end(),
+                                         [&](const Element &e) { return e.name == name; });
+            QVERIFY(it != doc->elements.end());
+            QCOMPARE(it->attributes.size(), size_t(count));
+        }
+        return;
+    }
+    QVERIFY2(d, qPrintable(errorsOf(all).left(2000)));
+    QCOMPARE(d->severity, Severity::Error);
+    // Where the tag starts: the line and column of its '<'.
+    const int line = int(before.count(u'\n')) + 1;
+    const int column = int(before.size() - before.lastIndexOf(u'\n'));
+    QCOMPARE(d->range.start.line, line);
+    QCOMPARE(d->range.start.column, column);
+    QVERIFY2(d->message.contains(QStringLiteral("<%1>").arg(name)), qPrintable(d->message));
+    QVERIFY2(d->message.contains(QString::number(allowed)), qPrintable(d->message));
+    QVERIFY(!doc->wellFormed);
+    QVERIFY(hasErrors(all));
+    // The tag was never read, and the reader's view of the cut-off text is not reported.
+    QVERIFY(std::none_of(doc->elements.begin(), doc->elements.end(),
+                         [&](const Element &e) { return e.name == name; }));
+    QVERIFY2(!findCode(all, QStringLiteral("xml")), qPrintable(errorsOf(all).left(2000)));
+    QVERIFY(!findCode(all, QStringLiteral("xml-empty")));
+}
+
+void TestLanguage::diagnosticLimit_data()
+{
+    QTest::addColumn<QString>("text");
+    QTest::addColumn<int>("errors");
+    QTest::addColumn<int>("warnings");
+    QTest::addColumn<int>("notes");
+    QTest::addColumn<int>("limit"); ///< for parser and validator, 0: the default
+    auto tasks = [](int n, const QString &pattern) {
+        QString out;
+        for (int i = 0; i < n; ++i)
+            out += pattern.arg(i) + u'\n';
+        return out;
+    };
+    // Problems the validator finds (misspelled elements, with a fix each), problems the
+    // parser finds (commands that do not parse), warnings, notes, and mixtures.
+    const QString misspelled = QStringLiteral("<Tsak name=\"m%1\"/>");
+    const QString syntax = QStringLiteral("<Task name=\"s%1\"><Action>yuki.speak(</Action></Task>");
+    const QString warning = QStringLiteral("<Task name=\"w%1\"><Action weight=\"1\">yuki.wait(1)"
+                                           "</Action></Task>");
+    QTest::newRow("5000 unknown elements")
+        << inDocument({}, tasks(5000, misspelled)) << 5000 << 0 << 0 << 0;
+    QTest::newRow("3000 syntax errors")
+        << inDocument({}, tasks(3000, syntax)) << 3000 << 0 << 0 << 0;
+    QTest::newRow("parser and validator")
+        << inDocument({}, tasks(700, syntax) + tasks(700, misspelled) +
+                              tasks(700, QString(syntax).replace(QStringLiteral("\"s"),
+                                                                 QStringLiteral("\"z"))))
+        << 2100 << 0 << 0 << 0;
+    QTest::newRow("warnings first, then errors")
+        << inDocument({}, tasks(1200, warning) + tasks(50, misspelled)) << 50 << 1200 << 0 << 0;
+    QTest::newRow("notes") << inDocument({}, tasks(3, warning),
+                                         tasks(1500, QStringLiteral(
+                                                         "<Property name=\"zz%1\">1</Property>")))
+                           << 0 << 3 << 1500 << 0;
+    QTest::newRow("exactly the limit")
+        << inDocument({}, tasks(1000, misspelled)) << 1000 << 0 << 0 << 0;
+    QTest::newRow("one more than the limit")
+        << inDocument({}, tasks(1001, misspelled)) << 1001 << 0 << 0 << 0;
+    QTest::newRow("limit 1") << inDocument({}, tasks(20, syntax)) << 20 << 0 << 0 << 1;
+    QTest::newRow("limit 7, mixed")
+        << inDocument({}, tasks(5, warning) + tasks(30, syntax) + tasks(30, misspelled)) << 60 << 5
+        << 0 << 7;
+}
+
+void TestLanguage::diagnosticLimit()
+{
+    // However many problems a file has, it reports the first `limit` by position (the
+    // same as with no limit), then one diagnostic that says how many more of each kind
+    // there are, as severe as the worst of them; the counts are exact, and the exit
+    // status of `check` (any error) is kept.
+    QFETCH(QString, text);
+    QFETCH(int, errors);
+    QFETCH(int, warnings);
+    QFETCH(int, notes);
+    QFETCH(int, limit);
+    const qsizetype max = limit > 0 ? limit : kDiagnosticLimit;
+    QCOMPARE(ParseLimits().maxDiagnostics, kDiagnosticLimit);
+    QCOMPARE(ValidatorOptions().maxDiagnostics, kDiagnosticLimit);
+    QCOMPARE(kDiagnosticLimit, qsizetype(1000));
+    ParseLimits unlimitedParse;
+    unlimitedParse.maxDiagnostics = std::numeric_limits<qsizetype>::max() / 4;
+    ValidatorOptions unlimited;
+    unlimited.maxDiagnostics = unlimitedParse.maxDiagnostics;
+    const auto fullDoc = Parser(lang::Registry::builtin(), unlimitedParse)
+                             .parseText(text, QStringLiteral("d.mpml3d"));
+    const Diagnostics full = Validator().validate(*fullDoc, unlimited);
+    // The inputs hold what they are meant to.
+    auto countOf = [](const Diagnostics &ds, Severity s) {
+        return int(std::count_if(ds.begin(), ds.end(),
+                                 [&](const Diagnostic &d) { return d.severity == s; }));
+    };
+    QCOMPARE(countOf(full, Severity::Error), errors);
+    QCOMPARE(countOf(full, Severity::Warning), warnings);
+    QCOMPARE(countOf(full, Severity::Note), notes);
+
+    for (const bool twoCores : {false, true}) {
+        ParseLimits limits;
+        ValidatorOptions options;
+        if (limit > 0) limits.maxDiagnostics = options.maxDiagnostics = limit;
+        options.parallelThreshold = twoCores ? 0 : std::numeric_limits<size_t>::max();
+        CheckResult r;
+        r.document =
+            Parser(lang::Registry::builtin(), limits).parseText(text, QStringLiteral("d.mpml3d"));
+        r.diagnostics = Validator().validate(*r.document, options, &r.omitted);
+        const qsizetype total = full.size();
+        QVERIFY(r.document->diagnostics.size() <= max + 1);
+        if (total <= max) {
+            QCOMPARE(r.diagnostics.size(), total);
+            QCOMPARE(r.omitted.count(), qsizetype(0));
+            QVERIFY(!findCode(r.diagnostics, kMoreDiagnosticsCode));
+        } else {
+            QCOMPARE(r.diagnostics.size(), max + 1);
+            QCOMPARE(r.omitted.count(), total - max);
+            const Diagnostic &more = r.diagnostics.last();
+            QCOMPARE(more.code, QString(kMoreDiagnosticsCode));
+            QCOMPARE(more.severity, countOf(full.mid(max), Severity::Error)     ? Severity::Error
+                                    : countOf(full.mid(max), Severity::Warning) ? Severity::Warning
+                                                                                : Severity::Note);
+            QVERIFY2(more.message.contains(QString::number(total - max)), qPrintable(more.message));
+            // It points at the first problem left out.
+            QCOMPARE(more.range.start, full[max].range.start);
+            QCOMPARE(r.omitted.errors, qsizetype(countOf(full.mid(max), Severity::Error)));
+            QCOMPARE(r.omitted.warnings, qsizetype(countOf(full.mid(max), Severity::Warning)));
+        }
+        // The first ones are those an unlimited check reports first.
+        const Diagnostics shown = r.diagnostics.first(std::min(max, total));
+        QCOMPARE(formatDiagnosticsText(QStringLiteral("d"), shown),
+                 formatDiagnosticsText(QStringLiteral("d"), full.first(std::min(max, total))));
+        QCOMPARE(hasErrors(r.diagnostics), errors > 0);
+        QCOMPARE(r.count(Severity::Error), qsizetype(errors));
+        QCOMPARE(r.count(Severity::Warning), qsizetype(warnings));
+        QCOMPARE(r.count(Severity::Note), qsizetype(notes));
+        // What `check` prints is bounded the same way, as text and as JSON.
+        const QString printed = formatDiagnosticsText(QStringLiteral("d"), r.diagnostics);
+        QVERIFY(printed.count(u'\n') <= 3 * (max + 1));
+        QCOMPARE(QJsonDocument::fromJson(formatDiagnosticsJson(QStringLiteral("d"), r.diagnostics))
+                     .array()
+                     .size(),
+                 r.diagnostics.size());
+    }
+    // checkText (the editor's live validation) and checkFile (`mpml3d check`) hold to the
+    // default limit.
+    if (limit == 0) {
+        const CheckResult r = checkText(text, QStringLiteral("d.mpml3d"));
+        QCOMPARE(r.diagnostics.size(), std::min(full.size(), max + 1));
+        QCOMPARE(r.count(Severity::Error), qsizetype(errors));
+    }
+}
+
+void TestLanguage::diagnosticCollectorStaysBounded()
+{
+    // Diagnostics in any order (backwards, shuffled, with equal positions): the collector
+    // never holds more than twice its limit, and keeps what sorting all of them and taking
+    // the first would keep, counting the rest exactly.
+    for (const int order : {0, 1, 2}) {
+        constexpr qsizetype limit = 100, n = 50000;
+        std::mt19937 random(42);
+        Diagnostics all;
+        all.reserve(n);
+        for (qsizetype i = 0; i < n; ++i) {
+            Diagnostic d;
+            const qsizetype at = order == 0   ? n - i
+                                 : order == 1 ? qsizetype(random() % 5000)
+                                              : i / 7;
+            d.range = {{1, int(at) + 1, at}, {1, int(at) + 2, at + 1}};
+            d.severity = Severity(random() % 3);
+            d.code = QStringLiteral("c%1").arg(random() % 4);
+            d.message = QStringLiteral("m%1").arg(i);
+            all.append(d);
+        }
+        DiagnosticCollector collector(limit);
+        for (const Diagnostic &d : all) {
+            collector.add(d).message += QStringLiteral("!"); // completed by the caller
+            QVERIFY(collector.held() <= 2 * limit);
+        }
+        OmittedDiagnostics omitted;
+        const Diagnostics kept = collector.take(&omitted);
+        Diagnostics expected = all;
+        sortDiagnostics(expected);
+        QCOMPARE(kept.size(), limit + 1);
+        for (qsizetype i = 0; i < limit; ++i) {
+            QCOMPARE(kept[i].message, expected[i].message + QStringLiteral("!"));
+            QCOMPARE(kept[i].range, expected[i].range);
+        }
+        QCOMPARE(omitted.count(), n - limit);
+        qsizetype errors = 0;
+        for (qsizetype i = limit; i < n; ++i)
+            errors += expected[i].severity == Severity::Error;
+        QCOMPARE(omitted.errors, errors);
+        QCOMPARE(omitted.first.start.offset, expected[limit].range.start.offset);
+        QCOMPARE(kept.last().code, QString(kMoreDiagnosticsCode));
+        QCOMPARE(collector.held(), qsizetype(0));
+    }
 }
 
 QTEST_GUILESS_MAIN(TestLanguage)

@@ -216,6 +216,23 @@ void TestPipeline::sameDocument_data()
     dtd.replace(dtd.indexOf("&lt;now", dtd.size() / 2), 4, "&x;");
     QTest::newRow("DTD") << dtd << QStringLiteral("xml-entity");
     QTest::newRow("empty") << QByteArray() << QStringLiteral("xml-empty");
+    // A start tag with too many attributes is refused in either part, and on an element
+    // open at the cut (whose start tag the second part's reader reads first).
+    QByteArray flood;
+    for (int i = 0; i < 3000; ++i)
+        flood += " a" + QByteArray::number(i) + "=\"x\"";
+    for (const double at : {0.25, 0.75}) {
+        QByteArray flooded = big;
+        flooded.insert(flooded.indexOf("<Task ", qsizetype(double(big.size()) * at)),
+                       "<Unknown" + flood + "/>\n");
+        QTest::addRow("too many attributes at %d%%", int(at * 100))
+            << flooded << QStringLiteral("too-many-attributes");
+    }
+    // On a task whose start tag spans the middle, where the cut then comes.
+    QByteArray openAtCut = big;
+    openAtCut.insert(openAtCut.indexOf("<Task ", big.size() / 2 - 2000) + 5, flood);
+    QTest::newRow("too many attributes open at the cut")
+        << openAtCut << QStringLiteral("too-many-attributes");
 
     // The reader is given the file's bytes only when it reads them as UTF-8 too.
     QTest::newRow("BOM") << QByteArray("\xEF\xBB\xBF") + big << QStringLiteral("syntax");
@@ -251,12 +268,20 @@ void TestPipeline::sameDocument()
         QCOMPARE(split->parts.size(), size_t(keptWhole ? 0 : 1));
     // The inputs do what they are meant to: hold elements, and break where they should.
     if (bytes.size() > 1000) QVERIFY(inlineDoc->elements.size() > 10);
+    // (All of its diagnostics: the documents above report the first thousand.)
+    ParseLimits unlimited;
+    unlimited.maxDiagnostics = std::numeric_limits<qsizetype>::max() / 4;
+    const auto all =
+        Parser(lang::Registry::builtin(), unlimited).parse(bytes, QStringLiteral("p.mpml3d"));
     if (!code.isEmpty())
         QVERIFY2(
-            std::any_of(inlineDoc->diagnostics.begin(), inlineDoc->diagnostics.end(),
+            std::any_of(all->diagnostics.begin(), all->diagnostics.end(),
                         [&](const Diagnostic &d) { return d.code == code; }),
-            qPrintable(
-                formatDiagnosticsText(QStringLiteral("p"), inlineDoc->diagnostics).left(2000)));
+            qPrintable(formatDiagnosticsText(QStringLiteral("p"), all->diagnostics).left(2000)));
+    // However many there are, the first thousand are reported, the same every way.
+    QVERIFY(inlineDoc->diagnostics.size() <= kDiagnosticLimit + 1);
+    if (all->diagnostics.size() > kDiagnosticLimit)
+        QCOMPARE(inlineDoc->diagnostics.last().code, QString(kMoreDiagnosticsCode));
 }
 
 void TestPipeline::validationOnTwoCores()
