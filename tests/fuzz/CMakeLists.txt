@@ -35,3 +35,21 @@ add_test(NAME fuzz_formats
            -DKIND=formats
            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
 set_tests_properties(fuzz_formats PROPERTIES TIMEOUT 120 LABELS fuzz)
+
+# The player: scripts that validate, with an input file, played for a few simulated
+# seconds; seeded from the golden traces (script and input) and the examples. A run is
+# slower than a parse, so CTest tries fewer inputs in the same time.
+add_executable(fuzz_play fuzz_play.cpp)
+target_link_libraries(fuzz_play PRIVATE mpml3d::runtime mpml3d::warnings)
+target_link_options(fuzz_play PRIVATE -fsanitize=fuzzer)
+set(MPML3D_FUZZ_PLAY_RUNS 40000 CACHE STRING "How many inputs CTest's player fuzzer run tries")
+add_test(NAME fuzz_play
+         COMMAND ${CMAKE_COMMAND}
+           -DFUZZER=$<TARGET_FILE:fuzz_play>
+           -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/fuzz-play-work
+           -DSECONDS=${MPML3D_FUZZ_SECONDS}
+           -DRUNS=${MPML3D_FUZZ_PLAY_RUNS}
+           -DKIND=play
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
+set_tests_properties(fuzz_play PROPERTIES TIMEOUT 120 LABELS fuzz)
