@@ -153,6 +153,20 @@ int GestureChannel::phaseAhead(const Entry &e) const
     return s.phase();
 }
 
+int GestureChannel::handOverKey(const Entry &e) const
+{
+    const Verb &v = e.state.verb();
+    const int lastKey = v.keytimeCount() - 1;
+    const float pos = float(e.state.segment()) + e.state.fraction();
+    int key = std::max(v.performEndKey(), std::min(lastKey, int(std::floor(pos))));
+    while (key < lastKey) {
+        const int p = v.phaseOfSegment(key);
+        if (p < 0 || !(v.phases()[size_t(p)].vital || v.phases()[size_t(p)].vitalHold)) break;
+        key = std::max(key + 1, v.phaseEndKey(p));
+    }
+    return std::min(key, lastKey);
+}
+
 std::optional<GestureChannel::Entry> GestureChannel::takeNext()
 {
     if (m_queue.empty()) return std::nullopt;
@@ -210,7 +224,10 @@ void GestureChannel::transitTo(std::optional<Entry> next, bool interrupted, int 
 {
     const Configuration start = currentConfiguration();
     const bool repeat = next && m_current && next->id == m_current->id;
-    const std::uint64_t from = m_current ? m_current->id : 0;
+    // Cutting a transition to rest continues the move away from the gesture it left.
+    const std::uint64_t from = m_current                      ? m_current->id
+                               : m_state == State::Transition ? m_transitionFrom
+                                                              : 0;
     if (m_current && !repeat) {
         endPhases(*m_current);
         if (m_events) {
@@ -241,6 +258,7 @@ void GestureChannel::transitTo(std::optional<Entry> next, bool interrupted, int 
         m_source = *m_current; // the ending cycle fades out while the next one fades in
     m_transition = Transition::generate(m_character->skeleton(), start, end, settings);
     m_transitionTime = 0;
+    m_transitionFrom = from;
     if (m_events) {
         ChannelEvent e{ChannelEvent::TransitionBegan};
         e.time = m_time;
@@ -335,7 +353,9 @@ float GestureChannel::stepGesture(float dt)
         }
         stopKey = v.phaseEndKey(p);
     } else if (!m_queue.empty() || e.request.repeat || e.request.hold) {
-        stopKey = v.performEndKey();
+        // A queued gesture takes over once the vital phases after the performing phase
+        // are played (thesis 5.2.5); a repetition or a posture turns at its end.
+        stopKey = m_queue.empty() ? v.performEndKey() : handOverKey(e);
         if (pos >= float(stopKey)) {
             if (!m_queue.empty()) {
                 transitTo(takeNext(), false);
@@ -366,7 +386,7 @@ float GestureChannel::stepGesture(float dt)
     if (float(s.segment()) + s.fraction() >= float(target)) {
         // At the end of the performing phase, a gesture that hands over or holds does not
         // begin what follows.
-        const bool handsOver = !m_interrupt && target == v.performEndKey() &&
+        const bool handsOver = !m_interrupt && target == stopKey && target < lastKey &&
                                (!m_queue.empty() || e.request.repeat || e.request.hold);
         crossKey(e, target, !handsOver);
     }

@@ -32,8 +32,9 @@ struct ChannelEvent
         PhaseEnded,       ///< id, phase
         GestureEnded,     ///< id, interrupted
         Repeated,         ///< id: a repeating gesture starts its next cycle
-        TransitionBegan,  ///< id: the gesture transited from (0: a transition, not a
-                          ///< gesture, was cut), target: the gesture transited to (0: rest)
+        TransitionBegan,  ///< id: the gesture transited from (when a transition to rest
+                          ///< is cut, the gesture it left; 0: from rest), target: the
+                          ///< gesture transited to (0: rest)
         TransitionEnded,  ///< target
         InterruptDeferred ///< id, phase: a vital phase makes the interruption wait
     };
@@ -50,12 +51,13 @@ struct ChannelEvent
 /// The transition activity channel of thesis 6.2.5, with the secondary motion of 6.2.6.
 ///
 /// Gestures are queued. A gesture started from rest plays from its beginning. At the end
-/// of its performing phase a gesture hands over to the next queued one by a transition
-/// into that one's performing phase; with nothing queued it plays to its end and the
-/// channel rests (a repeating gesture instead transits back into its own performing
-/// phase, cycle after cycle, until something is queued or it is stopped; a holding
-/// posture stays at the end of its performing phase). Once a gesture is past its
-/// performing phase, anything queued takes over at once.
+/// of its performing phase, and of the vital phases that follow it (thesis 5.2.5: they are
+/// always played), a gesture hands over to the next queued one by a transition into that
+/// one's performing phase; with nothing queued it plays to its end and the channel rests
+/// (a repeating gesture instead transits back into its own performing phase, cycle after
+/// cycle, until something is queued or it is stopped; a holding posture stays at the end
+/// of its performing phase). Once a gesture is past its performing phase and out of its
+/// vital phases, anything queued takes over at once.
 ///
 /// stop() and interrupting requests cut in at any moment: an immediate transition to the
 /// next gesture or, if none, to the rest pose. A running transition can itself be cut by
@@ -134,6 +136,10 @@ private:
     /// performing phase's begin) or, without `next`, to rest.
     void transitTo(std::optional<Entry> next, bool interrupted, int targetKey = -1);
     int phaseAhead(const Entry &e) const;
+    /// The keytime at which `e` hands over to a queued gesture: the end of its performing
+    /// phase (or where it is now, if later) or, if vital phases follow there, the end of
+    /// the last of them; at the latest its last keytime.
+    int handOverKey(const Entry &e) const;
     std::optional<Entry> takeNext();
     Configuration currentConfiguration();
     float stepGesture(float dt);
@@ -151,6 +157,7 @@ private:
     bool m_deferredReported = false;
     Transition m_transition;
     float m_transitionTime = 0;
+    std::uint64_t m_transitionFrom = 0; ///< the gesture the running transition left
     std::uint64_t m_nextId = 1;
     double m_time = 0;
     std::vector<ChannelEvent> *m_events = nullptr;

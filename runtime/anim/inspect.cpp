@@ -242,8 +242,7 @@ std::string describeEvent(const ChannelEvent &e, const std::vector<const Verb *>
         return s + " repeat " + who(e.id);
     case ChannelEvent::TransitionBegan:
         return s + " transition.begin " + std::string(variantName(e.variant)) + " " +
-               num(e.duration) + " s: " + (e.id ? who(e.id) : std::string("(transition)")) +
-               " -> " + who(e.target);
+               num(e.duration) + " s: " + who(e.id) + " -> " + who(e.target);
     case ChannelEvent::TransitionEnded:
         return s + " transition.end -> " + who(e.target);
     case ChannelEvent::InterruptDeferred:

@@ -173,19 +173,22 @@ void Player::publish(TraceEvent e)
 
 bool Player::cascadeAllowed(int element)
 {
-    if (m_cascadeTime != m_time) {
-        m_cascadeTime = m_time;
+    // Counted per step, not per instant: a loop that lets a tiny time pass (wait(1e-12))
+    // runs on in one step just the same.
+    if (m_cascadeStep != m_steps) {
+        m_cascadeStep = m_steps;
         m_cascade = 0;
         m_runawayReported = false;
     }
-    if (++m_cascade <= m_options.eventsPerInstant) return true;
+    if (++m_cascade <= m_options.eventsPerStep) return true;
     if (!m_runawayReported) {
         m_runawayReported = true;
         TraceEvent d = event("diag");
         d.text(QStringLiteral("message"),
-               QStringLiteral("runaway loop: more than %1 events at t=%2 without time passing; "
-                              "the rest of this instant is dropped")
-                   .arg(m_options.eventsPerInstant)
+               QStringLiteral("runaway loop: more than %1 events within one step (%2 s) at "
+                              "t=%3; the rest of this step is dropped")
+                   .arg(m_options.eventsPerStep)
+                   .arg(m_options.step)
                    .arg(m_time, 0, 'f', 3));
         d.number(QStringLiteral("line"), m_doc->range(m_doc->element(element).startTag).start.line);
         publish(d);
@@ -257,7 +260,8 @@ void Player::step()
             m_ramps.erase(m_ramps.begin() + qsizetype(i));
             continue; // the ramp's end timer sets the final value
         }
-        setState(r.slot, StateValue::fromNumber(r.from + (r.to - r.from) * u));
+        // from·(1−u) + to·u: exact at both ends and at decimal midpoints such as 0.6.
+        setState(r.slot, StateValue::fromNumber(r.from * (1.0 - u) + r.to * u));
         ++i;
     }
 }
@@ -347,8 +351,19 @@ void Player::enqueueTask(int task)
     t.cursor = 0;
     t.started = false;
     t.preempted = false;
-    if (m.running < 0) {
+    if (m.running < 0 && m.waiting.empty()) {
         runTask(task, false);
+        return;
+    }
+    if (m.running < 0) {
+        // The manager is between two tasks: the hand-over is pending in the reaction queue
+        // and takes the first of those waiting, this one in its place by priority.
+        t.phase = Phase::Queued;
+        m.waiting.insert(
+            std::find_if(m.waiting.begin(), m.waiting.end(),
+                         [&](int w) { return m_activities[size_t(w)].priority < t.priority; }),
+            task);
+        handOver(t.manager);
         return;
     }
     Activity &running = m_activities[size_t(m.running)];
@@ -381,6 +396,17 @@ void Player::enqueueTask(int task)
     auto pos = std::find_if(m.waiting.begin(), m.waiting.end(),
                             [&](int w) { return m_activities[size_t(w)].priority < t.priority; });
     m.waiting.insert(pos, task);
+}
+
+void Player::handOver(int manager)
+{
+    react([this, manager] {
+        Manager &m = m_managers[size_t(manager)];
+        if (m.running >= 0 || m.waiting.empty()) return;
+        const int next = m.waiting.front();
+        m.waiting.erase(m.waiting.begin());
+        runTask(next, m_activities[size_t(next)].preempted);
+    });
 }
 
 void Player::runTask(int task, bool resumed)
@@ -422,16 +448,29 @@ void Player::startChildren(int a)
     switch (act.kind) {
     case ElementKind::Task:
     case ElementKind::Sequential: {
-        if (act.cursor >= int(act.children.size())) {
-            endActivity(a, false);
+        // Children that end as they start (instant actions, empty containers) move the
+        // cursor on from this loop, not from a nested call: a long run of them needs no
+        // deep stack.
+        if (act.advancing) {
+            act.again = true;
             return;
         }
-        const int child = act.children[size_t(act.cursor)];
-        Activity &c = m_activities[size_t(child)];
-        if (c.hasStartOn)
-            c.phase = Phase::Waiting;
-        else
-            startActivity(child);
+        act.advancing = true;
+        do {
+            act.again = false;
+            if (act.cursor >= int(act.children.size())) {
+                act.advancing = false;
+                endActivity(a, false);
+                return;
+            }
+            const int child = act.children[size_t(act.cursor)];
+            Activity &c = m_activities[size_t(child)];
+            if (c.hasStartOn)
+                c.phase = Phase::Waiting;
+            else
+                startActivity(child);
+        } while (act.again && act.phase == Phase::Running);
+        act.advancing = false;
         return;
     }
     case ElementKind::Parallel: {
@@ -439,9 +478,12 @@ void Player::startChildren(int a)
             Activity &c = m_activities[size_t(child)];
             c.phase = c.hasStartOn ? Phase::Waiting : Phase::Idle;
         }
+        // A child that ends at once must not end the parallel before its siblings start.
+        act.starting = true;
         for (int child : act.children)
             if (m_activities[size_t(child)].phase == Phase::Idle && act.phase == Phase::Running)
                 startActivity(child);
+        act.starting = false;
         if (act.phase == Phase::Running) childEnded(a, -1); // ends at once when nothing runs
         return;
     }
@@ -495,10 +537,11 @@ void Player::childEnded(int parent, int child)
         if (child >= 0 && p.cursor < int(p.children.size()) &&
             p.children[size_t(p.cursor)] == child) {
             ++p.cursor;
-            startChildren(parent);
+            startChildren(parent); // from the loop that started the child, if it still runs
         }
         return;
     case ElementKind::Parallel: {
+        if (p.starting) return;
         bool running = false;
         for (int c : p.children)
             running = running || m_activities[size_t(c)].phase == Phase::Running ||
@@ -534,13 +577,7 @@ void Player::endActivity(int a, bool stopped)
         if (!stopped) fireEvent(act.element, 1, -1, false);
         // The next task runs from the reaction queue, so that tasks handing over to each
         // other in one instant do not nest.
-        react([this, manager = act.manager] {
-            Manager &mm = m_managers[size_t(manager)];
-            if (mm.running >= 0 || mm.waiting.empty()) return;
-            const int next = mm.waiting.front();
-            mm.waiting.erase(mm.waiting.begin());
-            runTask(next, m_activities[size_t(next)].preempted);
-        });
+        handOver(act.manager);
         return;
     }
     if (!stopped) fireEvent(act.element, 1, -1, false);
@@ -565,10 +602,24 @@ void Player::stopActivity(int a)
     }
     const Phase before = act.phase;
     act.phase = Phase::Idle; // children must not advance the container while it stops
+    // What waits on a channel goes first: stopping a running action must not begin the
+    // next one of the same container on that channel.
+    withdrawQueued(a);
     for (int c : act.children)
         stopActivity(c);
     act.phase = before;
     endActivity(a, true);
+}
+
+void Player::withdrawQueued(int a)
+{
+    for (int c : m_activities[size_t(a)].children) {
+        const Activity &child = m_activities[size_t(c)];
+        if (child.kind != ElementKind::Action)
+            withdrawQueued(c);
+        else if (child.phase == Phase::Queued)
+            finishAction(c, true); // leaves the channel's queue, ends nothing
+    }
 }
 
 // ---- actions ------------------------------------------------------------------------------

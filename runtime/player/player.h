@@ -45,9 +45,11 @@ class Player
 public:
     struct Options
     {
-        double step = 1.0 / 60.0;     ///< seconds per step
-        quint32 seed = 0;             ///< for Selected's weighted choices
-        int eventsPerInstant = 10000; ///< a cascade longer than this is a runaway loop
+        double step = 1.0 / 60.0; ///< seconds per step
+        quint32 seed = 0;         ///< for Selected's weighted choices
+        /// More events than this in one step are a runaway loop, however little time
+        /// passes between them.
+        int eventsPerStep = 10000;
         const ResourceLocator *resources =
             nullptr;                          ///< where characters are found; default dirs if null
         anim::TransitionSettings transitions; ///< the engine's transition settings
@@ -142,15 +144,23 @@ private:
     // The plot.
     void enqueueTask(int task);
     void runTask(int task, bool resumed);
+    /// The manager's first waiting task runs, from the reaction queue, unless one runs.
+    void handOver(int manager);
     void startActivity(int a);
     void startChildren(int a);
     void childEnded(int parent, int child);
     void endActivity(int a, bool stopped);
     void stopActivity(int a);
+    /// Takes the actions under container `a` that wait on a channel off it, so that
+    /// stopping the container does not let them begin.
+    void withdrawQueued(int a);
     void startAction(int a);
     void beginAction(int a);
     void finishAction(int a, bool stopped);
     void fireEvent(int source, int point, int index, bool end); ///< point: 0 whole, 1 subaction
+    /// Publishes a subaction's begin or end (index from 0; a word or a phase) and keeps
+    /// track of the open ones, so that a stop ends them.
+    void subaction(int a, bool end, int index, bool word, const QString &label);
     void firePerception(int perception);
     void schedule(double time, std::function<void()> fn);
     void setState(int slot, StateValue v, bool event = false);
@@ -223,7 +233,7 @@ private:
     double m_time = 0;
     quint64 m_steps = 0;
     int m_cascade = 0;
-    double m_cascadeTime = -1;
+    quint64 m_cascadeStep = ~quint64(0); ///< the step m_cascade counts events of
     bool m_runawayReported = false;
     std::deque<std::function<void()>> m_reactions;
     bool m_draining = false;

@@ -61,8 +61,11 @@ struct Player::Activity
     int manager = -1;
     bool restart = false;
     int cursor = 0;         ///< the sequential child that runs (Task, Sequential)
+    bool advancing = false; ///< Task, Sequential: startChildren() is starting a child
+    bool again = false;     ///< ...and must look at the cursor again when that returns
     bool preempted = false; ///< waiting to resume
     bool started = false;   ///< has run before (for resume)
+    bool starting = false;  ///< Parallel: starting its children (it cannot end meanwhile)
 
     // Selected child choice
     std::optional<plot::Condition> condition;
@@ -75,6 +78,13 @@ struct Player::Activity
     quint64 generation = 0; ///< invalidates timers of an earlier run
     speech::Utterance utterance;
     std::uint64_t gesture = 0; ///< its id on the entity's gesture channel (0: none)
+    struct OpenSubaction
+    {
+        int index; ///< from 0
+        bool word; ///< a word, else a phase
+        QString label;
+    };
+    std::vector<OpenSubaction> open; ///< subactions begun and not yet ended
 };
 
 /// A human entity's body: its character and gesture channel.

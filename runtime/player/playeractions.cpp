@@ -41,6 +41,7 @@ void Player::beginAction(int a)
     Activity &act = m_activities[size_t(a)];
     act.phase = Phase::Running;
     act.beganAt = m_time;
+    act.open.clear();
     const quint64 generation = ++act.generation;
     TraceEvent b = event("action.begin");
     describe(b, a);
@@ -100,11 +101,7 @@ void Player::beginAction(int a)
                     .number(QStringLiteral("index"), double(i + 1))
                     .text(QStringLiteral("word"), word);
                 publish(s);
-                TraceEvent sb = event("subaction.begin");
-                describe(sb, a);
-                sb.number(QStringLiteral("index"), double(i + 1))
-                    .text(QStringLiteral("word"), word);
-                publish(sb);
+                subaction(a, false, int(i), true, word);
                 setState(m_states->slot(entity, QStringLiteral("saysWord")),
                          StateValue::fromText(word), true);
                 fireEvent(x.element, 0, int(i), false);
@@ -112,11 +109,7 @@ void Player::beginAction(int a)
             schedule(t0 + w.end, [this, a, generation, i, word, entity] {
                 Activity &x = m_activities[size_t(a)];
                 if (x.generation != generation || x.phase != Phase::Running) return;
-                TraceEvent se = event("subaction.end");
-                describe(se, a);
-                se.number(QStringLiteral("index"), double(i + 1))
-                    .text(QStringLiteral("word"), word);
-                publish(se);
+                subaction(a, true, int(i), true, word);
                 setState(m_states->slot(entity, QStringLiteral("saysWord")),
                          StateValue::fromText(QString()));
                 fireEvent(x.element, 1, int(i), false);
@@ -159,12 +152,8 @@ void Player::beginAction(int a)
                     schedule(t0 + (edge ? p.end : p.begin), [this, a, generation, k, edge] {
                         Activity &x = m_activities[size_t(a)];
                         if (x.generation != generation || x.phase != Phase::Running) return;
-                        TraceEvent s = event(edge ? "subaction.end" : "subaction.begin");
-                        describe(s, a);
-                        s.number(QStringLiteral("index"), k + 1)
-                            .text(QStringLiteral("phase"),
+                        subaction(a, edge != 0, k, false,
                                   QString::fromUtf16(kGesturePhases[k].name));
-                        publish(s);
                         fireEvent(x.element, edge, k, false);
                     });
             }
@@ -231,17 +220,42 @@ void Player::beginAction(int a)
             }
         }
     } else if (command == u"startTask" || command == u"stopTask") {
+        // The action ends, then the task starts (or stops), from the timers like the end of
+        // a wait(0): tasks that start each other, or themselves, in no time take turns
+        // there instead of nesting (the runaway guard ends such a loop), and the starts of
+        // consecutive actions take effect in their order.
         const int task = positional(0) ? m_byName.value(positional(0)->text.toString(), -1) : -1;
-        finishAction(a, false);
-        if (task >= 0) {
-            if (command == u"startTask")
+        const bool start = command == u"startTask";
+        schedule(m_time, [this, a, generation, task, start] {
+            const Activity &x = m_activities[size_t(a)];
+            if (x.generation != generation || x.phase != Phase::Running) return; // stopped
+            finishAction(a, false);
+            if (task < 0) return;
+            if (start)
                 enqueueTask(task);
             else
                 stopActivity(task);
-        }
+        });
     } else {
         finishAction(a, false);
     }
+}
+
+void Player::subaction(int a, bool end, int index, bool word, const QString &label)
+{
+    Activity &act = m_activities[size_t(a)];
+    TraceEvent s = event(end ? "subaction.end" : "subaction.begin");
+    describe(s, a);
+    s.number(QStringLiteral("index"), index + 1)
+        .text(word ? QStringLiteral("word") : QStringLiteral("phase"), label);
+    publish(s);
+    if (end)
+        act.open.erase(
+            std::remove_if(act.open.begin(), act.open.end(),
+                           [index](const Activity::OpenSubaction &o) { return o.index == index; }),
+            act.open.end());
+    else
+        act.open.push_back({index, word, label});
 }
 
 void Player::finishAction(int a, bool stopped)
@@ -263,6 +277,18 @@ void Player::finishAction(int a, bool stopped)
     ++act.generation; // its timers are void now
     const script::Command &c = *act.command;
     const QString entity = c.entity.toString();
+    // A word or phase cut off by the stop ends with it (its end links do not fire, as
+    // those of a stopped action do not).
+    if (stopped)
+        for (const Activity::OpenSubaction &s : std::exchange(act.open, {})) {
+            TraceEvent se = event("subaction.end");
+            describe(se, a);
+            se.number(QStringLiteral("index"), s.index + 1)
+                .text(s.word ? QStringLiteral("word") : QStringLiteral("phase"), s.label)
+                .field(QStringLiteral("stopped"), QStringLiteral("true"));
+            publish(se);
+        }
+    act.open.clear();
     if (c.name == u"speak") {
         speakWith(entity, nullptr);
         setState(m_states->slot(entity, QStringLiteral("saysWord")),

@@ -191,6 +191,7 @@ void Player::beginGestureAction(int a)
     Activity &act = m_activities[size_t(a)];
     act.phase = Phase::Running;
     act.beganAt = m_time;
+    act.open.clear();
     ++act.generation; // its earlier timers are void
     TraceEvent bgn = event("action.begin");
     describe(bgn, a);
@@ -353,11 +354,7 @@ void Player::bodyEvent(int b, const anim::ChannelEvent &e)
     case anim::ChannelEvent::PhaseEnded: {
         if (a < 0 || m_activities[size_t(a)].phase != Phase::Running) break;
         const bool end = e.type == anim::ChannelEvent::PhaseEnded;
-        TraceEvent s = event(end ? "subaction.end" : "subaction.begin");
-        describe(s, a);
-        s.number(QStringLiteral("index"), e.phase + 1)
-            .text(QStringLiteral("phase"), phaseName(e.phase));
-        publish(s);
+        subaction(a, end, e.phase, false, phaseName(e.phase));
         fireEvent(m_activities[size_t(a)].element, end ? 1 : 0, e.phase, false);
         // A posture is taken once its performing phase begins; the body holds it on.
         if (!end && g.posture && a >= 0 && m_activities[size_t(a)].phase == Phase::Running) {
@@ -395,7 +392,8 @@ void Player::bodyEvent(int b, const anim::ChannelEvent &e)
         TraceEvent t = event("gesture.transition");
         const auto from = body.gestures.constFind(e.id), to = body.gestures.constFind(e.target);
         t.text(QStringLiteral("entity"), body.entity)
-            .text(QStringLiteral("from"), from != body.gestures.constEnd() ? from->name : QString())
+            .text(QStringLiteral("from"),
+                  from != body.gestures.constEnd() ? from->name : QStringLiteral("rest"))
             .text(QStringLiteral("to"),
                   to != body.gestures.constEnd() ? to->name : QStringLiteral("rest"))
             .text(QStringLiteral("variant"),

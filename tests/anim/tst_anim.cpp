@@ -533,6 +533,60 @@ private slots:
         QCOMPARE(c.current(), g); // the hold is over: unfold (vital) first, then the lift
     }
 
+    void queuedGestureWaitsForTheVitalPhases_data()
+    {
+        QTest::addColumn<QString>("gesture");
+        QTest::addColumn<bool>("hold");
+        QTest::addColumn<double>("queueAt");
+        QTest::addColumn<double>("handOverAt");
+        // fold and hide: fold (vital) 0.3-0.6, hold (performing; vital, or for hide a vital
+        // hold) 0.6-1.2, unfold (vital) 1.2-1.5, retraction 1.5-1.8. A hand-over that is no
+        // interruption plays every vital phase, the vital hold too.
+        QTest::newRow("queued before it begins") << "fold" << false << 0.0 << 1.5;
+        QTest::newRow("queued in the hold") << "fold" << false << 0.9 << 1.5;
+        QTest::newRow("queued in the unfold") << "fold" << false << 1.3 << 1.5;
+        QTest::newRow("queued in the retraction") << "fold" << false << 1.6 << 1.6;
+        QTest::newRow("vital hold, queued before") << "hide" << false << 0.0 << 1.5;
+        QTest::newRow("posture held, then queued") << "fold" << true << 3.0 << 3.3;
+        QTest::newRow("vital-hold posture held") << "hide" << true << 3.0 << 3.3;
+    }
+
+    void queuedGestureWaitsForTheVitalPhases()
+    {
+        QFETCH(QString, gesture);
+        QFETCH(bool, hold);
+        QFETCH(double, queueAt);
+        QFETCH(double, handOverAt);
+        auto ch = synthetic::character();
+        GestureChannel c(ch);
+        const auto g =
+            c.play(request(ch->findGesture(gesture.toStdString()), {}, false, false, hold));
+        std::vector<ChannelEvent> ev;
+        std::uint64_t next = 0;
+        double transitionAt = -1;
+        for (int f = 0; f < 600 && transitionAt < 0; ++f) {
+            if (!next && c.time() >= queueAt - 1e-6)
+                next = c.play(request(ch->findGesture("lift")));
+            c.update(1.0f / 60, &ev);
+            for (const ChannelEvent &e : ev)
+                if (e.type == ChannelEvent::TransitionBegan && e.target == next && next)
+                    transitionAt = e.time;
+        }
+        QVERIFY2(std::abs(transitionAt - handOverAt) < 1e-3,
+                 qPrintable(QString::number(transitionAt)));
+        // The unfold (phase 3) began and ended before the hand-over; nothing was cut.
+        double unfoldBegan = -1, unfoldEnded = -1;
+        for (const ChannelEvent &e : ev) {
+            if (e.id != g) continue;
+            if (e.type == ChannelEvent::PhaseBegan && e.phase == 3) unfoldBegan = e.time;
+            if (e.type == ChannelEvent::PhaseEnded && e.phase == 3) unfoldEnded = e.time;
+            if (e.type == ChannelEvent::GestureEnded) QVERIFY(!e.interrupted);
+            QVERIFY(e.type != ChannelEvent::InterruptDeferred);
+        }
+        QVERIFY(unfoldBegan >= 0 && unfoldEnded >= unfoldBegan + 0.29);
+        QVERIFY(unfoldEnded <= transitionAt + 1e-9);
+    }
+
     void repeatCyclesUntilSomethingIsQueued()
     {
         auto ch = synthetic::character();

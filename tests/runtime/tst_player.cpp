@@ -57,6 +57,25 @@ QStringList run(const QString &text, const QString &input = {}, quint32 seed = 0
     return out;
 }
 
+/// The whole trace of a script, line by line.
+QStringList trace(const QString &text, const QString &input = {}, double until = 60,
+                  bool *finished = nullptr)
+{
+    const CheckResult r = checkText(text, QStringLiteral("t.mpml3d"));
+    if (hasErrors(r.diagnostics))
+        qWarning("%s",
+                 qPrintable(formatDiagnosticsText(QStringLiteral("t.mpml3d"), r.diagnostics)));
+    player::Player p(r.document, player::Player::Options{});
+    if (!input.isEmpty()) p.setInput(player::InputScript::parse(input, QStringLiteral("in.txt")));
+    player::TraceRecorder rec;
+    p.addObserver(&rec);
+    p.start();
+    while (!p.finished() && p.time() < until)
+        p.step();
+    if (finished) *finished = p.finished();
+    return rec.lines().split(u'\n', Qt::SkipEmptyParts);
+}
+
 const QString kPreemption = QStringLiteral(
     "<Perception name=\"drift\" condition=\"user.attention &lt; 0.3\"/>"
     "<Task name=\"talk\" priority=\"1\" %1>"
@@ -79,6 +98,21 @@ private slots:
     void wordSyncStartsAtTheWord();
     void selectedIsSeeded();
     void runawayLoopIsBounded();
+    void taskHandOversNeverRecurse_data();
+    void taskHandOversNeverRecurse();
+    void longRunsOfInstantStepsNeedNoDeepStack_data();
+    void longRunsOfInstantStepsNeedNoDeepStack();
+    void tinyTimesDoNotHideARunaway_data();
+    void tinyTimesDoNotHideARunaway();
+    void startsQueueInStartOrder_data();
+    void startsQueueInStartOrder();
+    void stoppingAContainerDoesNotAdvanceItsChannels_data();
+    void stoppingAContainerDoesNotAdvanceItsChannels();
+    void cutOffSubactionsEnd_data();
+    void cutOffSubactionsEnd();
+    void transitionsSayWhereTheyComeFrom();
+    void rampsInterpolateExactly_data();
+    void rampsInterpolateExactly();
     void tracesAreIdentical();
     void agentStatusTellsWhatAnAgentDoes();
     void theScriptsCameraIsWhereTheUserSits();
@@ -195,6 +229,322 @@ void TestPlayer::runawayLoopIsBounded()
     const QStringList d = run(text, {}, 0, QStringLiteral("diag"), 1.0);
     QCOMPARE(d.size(), 1);
     QVERIFY(d.first().startsWith(QStringLiteral("0.000 diag")));
+}
+
+void TestPlayer::taskHandOversNeverRecurse_data()
+{
+    QTest::addColumn<QString>("body");
+    QTest::addColumn<QString>("start");
+    QTest::newRow("itself") << QStringLiteral(
+                                   "<Task name=\"a\"><Action>scene.startTask(a)</Action></Task>")
+                            << QStringLiteral("a");
+    QTest::newRow("each other")
+        << QStringLiteral("<Task name=\"a\"><Action>scene.startTask(b)</Action></Task>"
+                          "<Task name=\"b\"><Action>scene.startTask(a)</Action></Task>")
+        << QStringLiteral("a");
+    QTest::newRow("a ring of three, on two managers")
+        << QStringLiteral(
+               "<Task name=\"a\"><Action>scene.startTask(b)</Action></Task>"
+               "<Task name=\"b\" manager=\"yuki\"><Action>scene.startTask(c)</Action></Task>"
+               "<Task name=\"c\"><Action>scene.startTask(a)</Action></Task>")
+        << QStringLiteral("a");
+    QTest::newRow("itself, after a parallel")
+        << QStringLiteral(
+               "<Task name=\"a\"><Parallel><Action>yuki.setStateParameter(\"x\", 1)</Action>"
+               "<Action>yuki.setStateParameter(\"x\", 0)</Action></Parallel>"
+               "<Action>scene.startTask(a)</Action></Task>")
+        << QStringLiteral("a");
+    QTest::newRow("itself, on an entity's manager")
+        << QStringLiteral(
+               "<Task name=\"a\" manager=\"yuki\"><Action>scene.startTask(a)</Action></Task>")
+        << QStringLiteral("a");
+}
+
+void TestPlayer::taskHandOversNeverRecurse()
+{
+    // Tasks that (re)start themselves or each other in no time take turns without nesting
+    // (no stack overflow), and the loop is reported as a runaway and cut.
+    QFETCH(QString, body);
+    QFETCH(QString, start);
+    bool finished = false;
+    const QStringList t = trace(document({}, body, start), {}, 1.0, &finished);
+    const QStringList diags = t.filter(QStringLiteral("\"ev\":\"diag\""));
+    QCOMPARE(diags.size(), 1);
+    QVERIFY2(diags.first().contains(QStringLiteral("runaway loop")), qPrintable(diags.first()));
+    QVERIFY(diags.first().contains(QStringLiteral("\"line\":1")));
+    QVERIFY(finished);
+    const qsizetype starts = t.filter(QStringLiteral("\"ev\":\"task.start\"")).size();
+    QVERIFY2(starts > 100 && starts <= player::Player::Options{}.eventsPerStep + 1,
+             qPrintable(QString::number(starts)));
+}
+
+void TestPlayer::longRunsOfInstantStepsNeedNoDeepStack_data()
+{
+    QTest::addColumn<QString>("step");
+    QTest::addColumn<QString>("container");
+    QTest::addColumn<int>("actions"); // action.begin events per step
+    const QString set = QStringLiteral("<Action>yuki.setStateParameter(\"x\", 1)</Action>");
+    QTest::newRow("instant actions") << set << QStringLiteral("Sequential") << 1;
+    QTest::newRow("instant actions in a parallel") << set << QStringLiteral("Parallel") << 1;
+    QTest::newRow("empty sequentials")
+        << QStringLiteral("<Sequential/>") << QStringLiteral("Sequential") << 0;
+    QTest::newRow("empty parallels")
+        << QStringLiteral("<Parallel/>") << QStringLiteral("Sequential") << 0;
+    QTest::newRow("selected instant actions")
+        << QStringLiteral("<Selected>%1</Selected>").arg(set) << QStringLiteral("Sequential") << 1;
+}
+
+void TestPlayer::longRunsOfInstantStepsNeedNoDeepStack()
+{
+    // Children that end as soon as they start, by the ten thousand (a script may hold a
+    // million elements): the plot moves on without nesting a call per child.
+    QFETCH(QString, step);
+    QFETCH(QString, container);
+    QFETCH(int, actions);
+    constexpr int n = 20000;
+    const QString body = QStringLiteral("<Task name=\"t\"><%1>%2</%1>"
+                                        "<Action>scene.wait(0.1)</Action></Task>")
+                             .arg(container, step.repeated(n));
+    bool finished = false;
+    const QStringList t = trace(document({}, body, QStringLiteral("t")), {}, 1, &finished);
+    QVERIFY(finished);
+    QCOMPARE(t.filter(QStringLiteral("\"ev\":\"action.begin\"")).size(), n * actions + 1);
+    QCOMPARE(t.last(), QStringLiteral("{\"t\":0.100,\"ev\":\"task.end\",\"name\":\"t\","
+                                      "\"manager\":\"scene\"}"));
+}
+
+void TestPlayer::tinyTimesDoNotHideARunaway_data()
+{
+    QTest::addColumn<QString>("body");
+    const QString pingPong = QStringLiteral(
+        "<Task name=\"a\"><Action>scene.wait(%1)</Action><Action>scene.startTask(b)</Action></Task>"
+        "<Task "
+        "name=\"b\"><Action>scene.wait(%1)</Action><Action>scene.startTask(a)</Action></Task>");
+    const QString onItsEnd =
+        QStringLiteral("<Task name=\"a\" startOn=\"a.end\"><Action>scene.wait(%1)</Action></Task>");
+    const QString perception =
+        QStringLiteral("<Perception name=\"px\"> onChange(yuki, \"x\") </Perception>"
+                       "<Perception name=\"py\"> onChange(yuki, \"y\") </Perception>"
+                       "<Task name=\"a\" startOn=\"px\"><Action>scene.wait(%1)</Action>"
+                       "<Action>yuki.setStateParameter(\"y\", 1)</Action>"
+                       "<Action>yuki.setStateParameter(\"y\", 0)</Action></Task>"
+                       "<Task name=\"b\" startOn=\"py\"><Action>scene.wait(%1)</Action>"
+                       "<Action>yuki.setStateParameter(\"x\", 1)</Action>"
+                       "<Action>yuki.setStateParameter(\"x\", 0)</Action></Task>");
+    for (const char *time : {"1e-12", "1e-7", "1e-6"}) {
+        QTest::addRow("ping-pong, %s s", time) << pingPong.arg(QLatin1String(time));
+        QTest::addRow("restart on its end, %s s", time) << onItsEnd.arg(QLatin1String(time));
+        QTest::addRow("perception loop, %s s", time) << perception.arg(QLatin1String(time));
+    }
+}
+
+void TestPlayer::tinyTimesDoNotHideARunaway()
+{
+    // A loop whose rounds let a tiny time pass is still a runaway: the events of one step
+    // are bounded, whatever the times inside it.
+    QFETCH(QString, body);
+    bool finished = false;
+    const QStringList t = trace(document({}, body, QStringLiteral("a")), {}, 0.5, &finished);
+    const QStringList diags = t.filter(QStringLiteral("\"ev\":\"diag\""));
+    QCOMPARE(diags.size(), 1);
+    QVERIFY2(diags.first().contains(QStringLiteral("runaway loop")), qPrintable(diags.first()));
+    QVERIFY(finished); // the loop is cut, not left to run on
+    QVERIFY2(t.size() < 10 * player::Player::Options{}.eventsPerStep,
+             qPrintable(QString::number(t.size())));
+}
+
+void TestPlayer::startsQueueInStartOrder_data()
+{
+    QTest::addColumn<QString>("body");
+    QTest::addColumn<QStringList>("expected");
+    const QString tasks = QStringLiteral("<Task name=\"a\"><Action>scene.wait(1)</Action></Task>"
+                                         "<Task name=\"b\"><Action>scene.wait(1)</Action></Task>"
+                                         "<Task name=\"c\"><Action>scene.wait(1)</Action></Task>");
+    const QString starts = QStringLiteral("<Action>scene.startTask(a)</Action>"
+                                          "<Action>scene.startTask(b)</Action>"
+                                          "<Action>scene.startTask(c)</Action>");
+    const QStringList abc{"1.000 task.start b", "2.000 task.start c"};
+    QTest::newRow("from another manager")
+        << QStringLiteral("<Task name=\"m\" manager=\"yuki\">%1</Task>").arg(starts) + tasks
+        << (QStringList{"0.000 task.start m", "0.000 task.start a"} + abc);
+    QTest::newRow("from the same manager")
+        << QStringLiteral("<Task name=\"m\">%1</Task>").arg(starts) + tasks
+        << (QStringList{"0.000 task.start m", "0.000 task.start a"} + abc);
+    QTest::newRow("from a parallel")
+        << QStringLiteral("<Task name=\"m\" manager=\"yuki\"><Parallel>%1</Parallel></Task>")
+                   .arg(starts) +
+               tasks
+        << (QStringList{"0.000 task.start m", "0.000 task.start a"} + abc);
+    QTest::newRow("from nested sequences")
+        << QStringLiteral("<Task name=\"m\" manager=\"yuki\"><Sequential>"
+                          "<Action>scene.startTask(a)</Action><Sequential>"
+                          "<Action>scene.startTask(b)</Action></Sequential></Sequential>"
+                          "<Action>scene.startTask(c)</Action></Task>") +
+               tasks
+        << (QStringList{"0.000 task.start m", "0.000 task.start a"} + abc);
+    QTest::newRow("by links on one event")
+        << QStringLiteral(
+               "<Task name=\"m\" manager=\"yuki\"><Action>yuki.wait(0)</Action></Task>"
+               "<Task name=\"a\" startOn=\"m.end\"><Action>scene.wait(1)</Action></Task>"
+               "<Task name=\"b\" startOn=\"m.end\"><Action>scene.wait(1)</Action></Task>"
+               "<Task name=\"c\" startOn=\"m.end\"><Action>scene.wait(1)</Action></Task>")
+        << (QStringList{"0.000 task.start m", "0.000 task.start a"} + abc);
+}
+
+void TestPlayer::startsQueueInStartOrder()
+{
+    // Equal priorities on one manager queue in the order they were started.
+    QFETCH(QString, body);
+    QFETCH(QStringList, expected);
+    const QStringList t =
+        run(document({}, body, QStringLiteral("m")), {}, 0, QStringLiteral("task\\.start"));
+    QCOMPARE(t, expected);
+}
+
+void TestPlayer::stoppingAContainerDoesNotAdvanceItsChannels_data()
+{
+    QTest::addColumn<QString>("command");
+    QTest::addColumn<QString>("state");
+    QTest::newRow("speech") << QStringLiteral("speak(\"one two three four five six\")")
+                            << QStringLiteral("speaking");
+    QTest::newRow("text") << QStringLiteral("write(\"one two three\")") << QString();
+    QTest::newRow("gaze") << QStringLiteral("gaze(ken)") << QString();
+}
+
+void TestPlayer::stoppingAContainerDoesNotAdvanceItsChannels()
+{
+    // A preempted task's parallel has one action running on a channel and one waiting
+    // behind it: the preemption stops the first and must not begin the second.
+    QFETCH(QString, command);
+    QFETCH(QString, state);
+    const QString body =
+        QStringLiteral("<Perception name=\"drift\" condition=\"user.attention &lt; 0.3\"/>"
+                       "<Task name=\"talk\" priority=\"1\"><Sequential><Parallel>"
+                       "<Action name=\"first\">yuki.%1</Action>"
+                       "<Action name=\"second\">yuki.%1</Action></Parallel>"
+                       "<Action>scene.wait(0)</Action></Sequential></Task>"
+                       "<Task name=\"urgent\" priority=\"5\" startOn=\"drift\">"
+                       "<Action>scene.wait(0.5)</Action></Task>")
+            .arg(command);
+    const QStringList t = trace(document({}, body, QStringLiteral("talk")),
+                                QStringLiteral("0.1 user.attention 0.2\n"), 10);
+    const qsizetype preempt = t.indexOf(QRegularExpression(QStringLiteral(".*task\\.preempt.*")));
+    const qsizetype resume = t.indexOf(QRegularExpression(QStringLiteral(".*task\\.resume.*")));
+    QVERIFY(preempt > 0 && resume > preempt);
+    for (qsizetype i = preempt; i < resume; ++i) {
+        QVERIFY2(!t[i].contains(QStringLiteral("\"name\":\"second\"")), qPrintable(t[i]));
+        if (!state.isEmpty() && t[i].contains(QStringLiteral("\"state\":\"%1\"").arg(state)))
+            QVERIFY2(!t[i].contains(QStringLiteral("true")),
+                     qPrintable(t[i])); // the state is reset, never set again
+    }
+    // Resumed, the parallel plays both, one after the other.
+    QCOMPARE(t.filter(QStringLiteral("\"ev\":\"action.begin\",\"name\":\"second\"")).size(), 1);
+}
+
+void TestPlayer::cutOffSubactionsEnd_data()
+{
+    QTest::addColumn<QString>("command");
+    QTest::addColumn<QString>("label");
+    QTest::newRow("a word") << QStringLiteral("speak(\"Wonderful extraordinary afternoon\")")
+                            << QStringLiteral("word");
+    QTest::newRow("a gesture phase")
+        << QStringLiteral("gesture(\"wave\")") << QStringLiteral("phase");
+    QTest::newRow("a posture phase")
+        << QStringLiteral("posture(\"think\")") << QStringLiteral("phase");
+}
+
+void TestPlayer::cutOffSubactionsEnd()
+{
+    // Every subaction that begins ends, also when a stop cuts it off.
+    QFETCH(QString, command);
+    QFETCH(QString, label);
+    const QString body =
+        QStringLiteral("<Perception name=\"halt\"> onEvent(user, \"saysWord\", \"stop\") "
+                       "</Perception><Task name=\"t\">"
+                       "<Action name=\"q\" stopOn=\"halt\">yuki.%1</Action></Task>")
+            .arg(command);
+    const QStringList t = trace(document({}, body, QStringLiteral("t")),
+                                QStringLiteral("0.3 user.saysWord stop\n"), 10);
+    const QStringList begins = t.filter(QStringLiteral("\"ev\":\"subaction.begin\""));
+    const QStringList ends = t.filter(QStringLiteral("\"ev\":\"subaction.end\""));
+    QVERIFY(!begins.isEmpty());
+    QCOMPARE(ends.size(), begins.size());
+    QVERIFY2(ends.last().contains(QStringLiteral("\"stopped\":true")), qPrintable(ends.last()));
+    QVERIFY(ends.last().contains(QStringLiteral("\"%1\":").arg(label)));
+    QVERIFY(ends.last().startsWith(QStringLiteral("{\"t\":0.300")));
+    // It ends before its action does.
+    const qsizetype end =
+        t.indexOf(QRegularExpression(QStringLiteral(".*\"ev\":\"action\\.end\",\"name\":\"q\".*")));
+    QVERIFY(end > t.indexOf(ends.last()));
+}
+
+void TestPlayer::transitionsSayWhereTheyComeFrom()
+{
+    // A gesture queued while the body moves back to rest cuts that transition: it comes
+    // from the gesture the body was leaving, never from nowhere.
+    const QString body = QStringLiteral(
+        "<Task name=\"t\"><Parallel><Action>yuki.gesture(\"wave\")</Action><Sequential>"
+        "<Action>yuki.wait(0.5)</Action><Action>yuki.stopGesture()</Action>"
+        "<Action>yuki.wait(0.1)</Action><Action>yuki.gesture(\"nod\")</Action>"
+        "</Sequential></Parallel></Task>");
+    const QStringList t = trace(document({}, body, QStringLiteral("t")), {}, 10)
+                              .filter(QStringLiteral("\"ev\":\"gesture.transition\""));
+    QCOMPARE(t.size(), 2);
+    QVERIFY2(t[0].contains(QStringLiteral("\"from\":\"wave\",\"to\":\"rest\"")), qPrintable(t[0]));
+    QVERIFY2(t[1].contains(QStringLiteral("\"from\":\"wave\",\"to\":\"nod\"")), qPrintable(t[1]));
+    // No trace of the shipped examples names an empty origin either.
+    const QDir examples(QStringLiteral(MPML3D_SOURCE_DIR "/examples"));
+    for (const QString &name : examples.entryList({QStringLiteral("*.mpml3d")})) {
+        QFile f(examples.filePath(name));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QStringList all = trace(QString::fromUtf8(f.readAll()), {}, 60);
+        QVERIFY2(all.filter(QStringLiteral("\"from\":\"\"")).isEmpty(), qPrintable(name));
+    }
+}
+
+void TestPlayer::rampsInterpolateExactly_data()
+{
+    QTest::addColumn<QString>("from");
+    QTest::addColumn<QString>("to");
+    QTest::addColumn<QString>("middle");
+    // Pairs whose midpoint from + (to - from) / 2 misses the decimal by one unit.
+    QTest::newRow("0.3 to 0.9") << "0.3"
+                                << "0.9"
+                                << "0.6";
+    QTest::newRow("0.1 to 0.5") << "0.1"
+                                << "0.5"
+                                << "0.3";
+    QTest::newRow("0.1 to 0.8") << "0.1"
+                                << "0.8"
+                                << "0.45";
+    QTest::newRow("0.2 to 1") << "0.2"
+                              << "1"
+                              << "0.6";
+    QTest::newRow("0.3 to 1") << "0.3"
+                              << "1"
+                              << "0.65";
+}
+
+void TestPlayer::rampsInterpolateExactly()
+{
+    // Halfway through a ramp the state holds the value the trace prints, so that a
+    // condition comparing with it holds.
+    QFETCH(QString, from);
+    QFETCH(QString, to);
+    QFETCH(QString, middle);
+    const QString text = document(
+        QStringLiteral("<Entity type=\"human\" name=\"ann\">"
+                       "<StateParameter name=\"level\" type=\"float\" value=\"%1\"/></Entity>")
+            .arg(from),
+        QStringLiteral("<Perception name=\"half\" condition=\"ann.level == %2\"/>"
+                       "<Task name=\"t\"><Action>ann.setStateParameter(\"level\", %1, 2)</Action>"
+                       "</Task>")
+            .arg(to, middle),
+        QStringLiteral("t"));
+    const QStringList t = trace(text, {}, 5);
+    QVERIFY2(
+        t.contains(QStringLiteral("{\"t\":1.000,\"ev\":\"perception.fire\",\"name\":\"half\"}")),
+        qPrintable(t.filter(QStringLiteral("level")).join(u'\n')));
 }
 
 void TestPlayer::tracesAreIdentical()
