@@ -263,7 +263,10 @@ static Registry makeBuiltin()
                            {},
                            false,
                            true,
-                           "Starts a task (it enters its manager's queue).",
+                           "Starts a task (it enters its manager's queue) once the action "
+                           "has ended, in the same instant; a task that runs or waits "
+                           "already is left as it is. Tasks that start each other, or "
+                           "themselves, without time passing are a runaway loop.",
                            "scene.startTask(\"reply\")"},
                           {"stopTask",
                            {arg("task", ArgType::TaskRef, "The task to stop.")},
@@ -450,21 +453,25 @@ static Registry makeBuiltin()
          "| `action.begin`, `action.end` | a concrete action; `stopped` when interrupted | "
          "`name`, `entity`, `command`, `line` |\n"
          "| `subaction.begin`, `subaction.end` | a word of a speech action, a phase of a "
-         "gesture | `index` (from 1), `word` or `phase` |\n"
+         "gesture; a stop ends the one it cuts off (`stopped`) | `index` (from 1), `word` "
+         "or `phase` |\n"
          "| `speech.word` | a word begins | `entity`, `index`, `word` |\n"
          "| `gesture.begin`, `gesture.end` | a gesture starts or ends | `entity`, "
          "`gesture`, adverbs (bound ones with `<adverb>BoundTo`), `interrupted` |\n"
          "| `gesture.transition` | the body starts a transition (thesis 5.2.3) | `entity`, "
-         "`from`, `to` (`rest` for the rest pose), `variant`, `duration` (seconds) |\n"
+         "`from`, `to` (`rest` for the rest pose; cutting a transition to rest, it comes "
+         "`from` the gesture that one left), `variant`, `duration` (seconds) |\n"
          "| `gesture.deferred` | an interruption waits for a vital phase to end | `entity`, "
          "`gesture`, `phase` |\n"
          "| `state.change` | a state takes a new value | `entity`, `state`, `value` |\n"
          "| `perception.fire` | a perception fires | `name` |\n"
-         "| `diag` | a runtime problem (runaway loop, speech fallback) | `message`, `line` |"
+         "| `diag` | a runtime problem (runaway loop: more than 10,000 events in one step, "
+         "however little time passes between them; speech fallback) | `message`, `line` |"
          "\n\n"
          "Gestures run on the animation engine with the entity's character: their "
          "phases and timing come from its gesture catalog and the adverbs, transitions "
-         "join them at the end of their performing phase or when they are interrupted, "
+         "join them at the end of their performing phase (after the vital phases that "
+         "follow it, which are always played) or when they are interrupted, "
          "and engine events are reported at the end of the step (1/60 s) they happen in. "
          "A posture action ends once its hold begins; the body holds it until the next "
          "gesture or `stopGesture()`. Only without any character do gestures fall back "
