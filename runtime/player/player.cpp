@@ -209,9 +209,12 @@ void Player::start()
             const int task = m_byName.value(name.toString(), -1);
             if (task >= 0) enqueueTask(task);
         }
+    drain();
     // Input at time 0 happens before the first step.
-    while (m_nextInput < m_input.size() && m_input[m_nextInput].time <= 0)
+    while (m_nextInput < m_input.size() && m_input[m_nextInput].time <= 0) {
         applyInput(m_input[m_nextInput++]);
+        drain();
+    }
 }
 
 void Player::applyInput(const InputEvent &e)
@@ -248,10 +251,12 @@ void Player::step()
             m_timers.erase(m_timers.begin());
             fn();
         }
+        drain();
     }
     m_time = until;
     // The bodies move on; what their gestures did is reported at the step's time.
     updateBodies(m_options.step);
+    drain();
     // Ramps sample at the step's time.
     for (size_t i = 0; i < m_ramps.size();) {
         Ramp r = m_ramps[i];
@@ -264,6 +269,7 @@ void Player::step()
         setState(r.slot, StateValue::fromNumber(r.from * (1.0 - u) + r.to * u));
         ++i;
     }
+    drain();
 }
 
 bool Player::finished() const
@@ -330,6 +336,16 @@ void Player::fireEvent(int sourceElement, int point, int index, bool /*unused*/)
 void Player::react(std::function<void()> fn)
 {
     m_reactions.push_back(std::move(fn));
+    drain();
+}
+
+void Player::later(std::function<void()> fn)
+{
+    m_reactions.push_back(std::move(fn));
+}
+
+void Player::drain()
+{
     if (m_draining) return;
     m_draining = true;
     while (!m_reactions.empty()) {

@@ -168,7 +168,13 @@ private:
     void stateChanged(int slot, const StateValue &old);
     bool cascadeAllowed(int element);
     /// Link reactions run from a queue, not nested: a long cascade needs no deep stack.
+    /// react() runs the queue at once unless it runs already.
     void react(std::function<void()> fn);
+    /// Queues `fn` behind the reactions; it runs when the queue next runs, at the latest
+    /// when the call from outside (start, step, fire) that led to it returns: never
+    /// inside the call chain that queued it.
+    void later(std::function<void()> fn);
+    void drain();
 
     // Gestures on the animation engine (playergestures.cpp).
     void loadBodies();

@@ -220,13 +220,13 @@ void Player::beginAction(int a)
             }
         }
     } else if (command == u"startTask" || command == u"stopTask") {
-        // The action ends, then the task starts (or stops), from the timers like the end of
-        // a wait(0): tasks that start each other, or themselves, in no time take turns
-        // there instead of nesting (the runaway guard ends such a loop), and the starts of
-        // consecutive actions take effect in their order.
+        // The action ends, then the task starts (or stops), from the reaction queue once
+        // the call chain that began the action has returned: tasks that start each other,
+        // or themselves, in no time take turns there instead of nesting (the runaway guard
+        // ends such a loop), and consecutive actions take effect in their order.
         const int task = positional(0) ? m_byName.value(positional(0)->text.toString(), -1) : -1;
         const bool start = command == u"startTask";
-        schedule(m_time, [this, a, generation, task, start] {
+        later([this, a, generation, task, start] {
             const Activity &x = m_activities[size_t(a)];
             if (x.generation != generation || x.phase != Phase::Running) return; // stopped
             finishAction(a, false);
