@@ -106,6 +106,8 @@ private slots:
     void tinyTimesDoNotHideARunaway();
     void startsQueueInStartOrder_data();
     void startsQueueInStartOrder();
+    void startAndStopTakeEffectInOrder_data();
+    void startAndStopTakeEffectInOrder();
     void stoppingAContainerDoesNotAdvanceItsChannels_data();
     void stoppingAContainerDoesNotAdvanceItsChannels();
     void cutOffSubactionsEnd_data();
@@ -399,6 +401,36 @@ void TestPlayer::startsQueueInStartOrder()
     const QStringList t =
         run(document({}, body, QStringLiteral("m")), {}, 0, QStringLiteral("task\\.start"));
     QCOMPARE(t, expected);
+}
+
+void TestPlayer::startAndStopTakeEffectInOrder_data()
+{
+    QTest::addColumn<QString>("body");
+    QTest::addColumn<QString>("start");
+    QTest::addColumn<QStringList>("expected");
+    const QString a = QStringLiteral("<Task name=\"a\"><Action>scene.wait(1)</Action></Task>");
+    QTest::newRow("start, then stop")
+        << QStringLiteral("<Task name=\"m\" manager=\"yuki\"><Action>scene.startTask(a)</Action>"
+                          "<Action>scene.stopTask(a)</Action></Task>") +
+               a
+        << QStringLiteral("m") << QStringList{"0.000 task.start a", "0.000 task.stop a"};
+    QTest::newRow("stop, then start again")
+        << QStringLiteral("<Task name=\"m\" manager=\"yuki\"><Action>scene.stopTask(a)</Action>"
+                          "<Action>scene.startTask(a)</Action></Task>") +
+               a
+        << QStringLiteral("a, m")
+        << QStringList{"0.000 task.start a", "0.000 task.stop a", "0.000 task.start a",
+                       "1.000 task.end a"};
+}
+
+void TestPlayer::startAndStopTakeEffectInOrder()
+{
+    // The actions of m start and stop a in the order they come in.
+    QFETCH(QString, body);
+    QFETCH(QString, start);
+    QFETCH(QStringList, expected);
+    QCOMPARE(run(document({}, body, start)).filter(QRegularExpression(QStringLiteral(" a$"))),
+             expected);
 }
 
 void TestPlayer::stoppingAContainerDoesNotAdvanceItsChannels_data()
