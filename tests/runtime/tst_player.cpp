@@ -1,5 +1,6 @@
 // The player: task managers, preemption and resumption, links, Selected, runaway loops,
 // determinism. Traces are filtered to the events a case is about.
+#include "mpml/resources.h"
 #include "mpml/validator.h"
 #include "player/player.h"
 
@@ -112,6 +113,7 @@ private slots:
     void stoppingAContainerDoesNotAdvanceItsChannels();
     void cutOffSubactionsEnd_data();
     void cutOffSubactionsEnd();
+    void cutOffPhasesEndWithoutACharacter();
     void transitionsSayWhereTheyComeFrom();
     void rampsInterpolateExactly_data();
     void rampsInterpolateExactly();
@@ -508,6 +510,38 @@ void TestPlayer::cutOffSubactionsEnd()
     const qsizetype end =
         t.indexOf(QRegularExpression(QStringLiteral(".*\"ev\":\"action\\.end\",\"name\":\"q\".*")));
     QVERIFY(end > t.indexOf(ends.last()));
+}
+
+void TestPlayer::cutOffPhasesEndWithoutACharacter()
+{
+    // Without any character gestures have fixed phases; a stop in the stroke (0.3-0.6 s)
+    // ends it.
+    QTemporaryDir empty;
+    const ResourceLocator nowhere(QStringList{empty.path()});
+    player::Player::Options options;
+    options.resources = &nowhere;
+    const CheckResult r = checkText(
+        document({},
+                 QStringLiteral("<Perception name=\"halt\"> onEvent(user, \"saysWord\", "
+                                "\"stop\") </Perception><Task name=\"t\"><Action name=\"g\" "
+                                "stopOn=\"halt\">yuki.gesture(\"wave\")</Action></Task>"),
+                 QStringLiteral("t")),
+        QStringLiteral("t.mpml3d"));
+    player::Player p(r.document, options);
+    QVERIFY(p.bodies().isEmpty());
+    p.setInput(player::InputScript::parse(QStringLiteral("0.45 user.saysWord stop\n"),
+                                          QStringLiteral("in.txt")));
+    player::TraceRecorder rec;
+    p.addObserver(&rec);
+    p.start();
+    while (!p.finished() && p.time() < 5)
+        p.step();
+    const QStringList ends =
+        rec.lines().split(u'\n', Qt::SkipEmptyParts).filter(QStringLiteral("subaction.end"));
+    QCOMPARE(ends.size(), 2);
+    QVERIFY2(ends[1].startsWith(QStringLiteral("{\"t\":0.450")) &&
+                 ends[1].contains(QStringLiteral("\"phase\":\"stroke\",\"stopped\":true")),
+             qPrintable(ends[1]));
 }
 
 void TestPlayer::transitionsSayWhereTheyComeFrom()
