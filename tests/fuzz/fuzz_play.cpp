@@ -28,7 +28,7 @@ namespace {
 constexpr double kSeconds = 3;
 /// The most events one step may report: a runaway cascade's (Player::Options, at its
 /// default, which users run with) and its report, and what else happens in 1/60 s.
-const qsizetype kEventsPerStep = 4 * qsizetype(player::Player::Options().eventsPerInstant) + 1000;
+const qsizetype kEventsPerStep = 4 * qsizetype(player::Player::Options().eventsPerStep) + 1000;
 
 /// Counts the events and formats each one, as a trace file would (the text is dropped).
 class CountingObserver : public player::PlayerObserver
