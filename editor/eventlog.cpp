@@ -52,14 +52,18 @@ QVariant EventModel::data(const QModelIndex &index, int role) const
         return QString::number(e.time, 'f', 3);
     case 1:
         return e.kind;
-    case 2:
-        return field(e, u"name");
+    case 2: {
+        // A gesture's events name it in their `gesture` field.
+        const QString name = field(e, u"name");
+        return name.isEmpty() ? field(e, u"gesture") : name;
+    }
     case 3:
         return field(e, u"entity");
     default: {
         QStringList rest;
         for (const auto &[k, v] : e.fields)
-            if (k != u"name" && k != u"entity") rest << k + u'=' + unquoted(v);
+            if (k != u"name" && k != u"entity" && !(k == u"gesture" && field(e, u"name").isEmpty()))
+                rest << k + u'=' + unquoted(v);
         return rest.join(QStringLiteral("  "));
     }
     }

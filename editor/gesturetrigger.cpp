@@ -11,6 +11,7 @@
 #include <QGridLayout>
 #include <QLabel>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QShortcut>
 #include <QSlider>
 #include <QVBoxLayout>
@@ -32,11 +33,38 @@ constexpr anim::TransitionVariant kVariants[] = {anim::TransitionVariant::C0,
 GestureTrigger::GestureTrigger(player::Playback *playback, QWidget *parent)
     : QWidget(parent), m_playback(playback)
 {
-    auto *layout = new QVBoxLayout(this);
+    // The controls scroll: the dock's minimum size is not theirs, so a run that fills in
+    // the buttons does not resize the docks around it.
+    auto *scroll = new QScrollArea;
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    auto *content = new QWidget;
+    scroll->setWidget(content);
+    auto *outer = new QVBoxLayout(this);
+    outer->setContentsMargins(0, 0, 0, 0);
+    outer->addWidget(scroll);
+    auto *layout = new QVBoxLayout(content);
     layout->setContentsMargins(4, 4, 4, 4);
-    auto *form = new QFormLayout;
+    // What is clicked most comes first (the agent, its gestures, Stop, the adverbs), so it
+    // is in sight in a low dock; the settings follow.
+    auto *top = new QFormLayout;
     m_agent = new QComboBox;
-    form->addRow(tr("Agent"), m_agent);
+    top->addRow(tr("Agent"), m_agent);
+    layout->addLayout(top);
+    m_buttons = new QGridLayout;
+    layout->addLayout(m_buttons);
+    auto *stopButton = new QPushButton(tr("Stop (S)"));
+    layout->addWidget(stopButton);
+    m_adverbs = new QVBoxLayout;
+    // Labels keep a text while hidden: an empty label is lower, and the room kept would
+    // change when the text comes.
+    m_adverbTitle = new QLabel(tr("Adverbs"));
+    QSizePolicy keep = m_adverbTitle->sizePolicy();
+    keep.setRetainSizeWhenHidden(true);
+    m_adverbTitle->setSizePolicy(keep);
+    m_adverbs->addWidget(m_adverbTitle);
+    layout->addLayout(m_adverbs);
+    auto *form = new QFormLayout;
     m_variant = new QComboBox;
     for (anim::TransitionVariant v : kVariants)
         m_variant->addItem(QString::fromUtf8(anim::variantName(v)), int(v));
@@ -63,12 +91,6 @@ GestureTrigger::GestureTrigger(player::Playback *playback, QWidget *parent)
     checks->addWidget(m_slow, 1, 0);
     checks->addWidget(m_secondary, 1, 1);
     layout->addLayout(checks);
-    m_buttons = new QGridLayout;
-    layout->addLayout(m_buttons);
-    auto *stopButton = new QPushButton(tr("Stop (S)"));
-    layout->addWidget(stopButton);
-    m_adverbs = new QVBoxLayout;
-    layout->addLayout(m_adverbs);
     layout->addStretch();
 
     connect(m_agent, &QComboBox::currentTextChanged, this, [this] { rebuildGestures(); });
@@ -122,12 +144,27 @@ QStringList GestureTrigger::gestureButtons() const
     return out;
 }
 
+QStringList GestureTrigger::adverbRows() const
+{
+    QStringList out;
+    for (const AdverbRow &row : m_rows)
+        if (!row.name.isEmpty()) out << row.name;
+    return out;
+}
+
 void GestureTrigger::rebuildGestures()
 {
     while (QLayoutItem *item = m_buttons->takeAt(0)) {
         delete item->widget();
         delete item;
     }
+    for (const AdverbRow &row : m_rows) {
+        delete row.label;
+        delete row.slider;
+    }
+    m_rows.clear();
+    while (QLayoutItem *item = m_adverbs->takeAt(1)) // the title stays
+        delete item;
     const anim::GestureChannel *channel = m_player ? m_player->body(agent()) : nullptr;
     if (!channel) {
         showAdverbs({});
@@ -135,6 +172,7 @@ void GestureTrigger::rebuildGestures()
     }
     const anim::GestureCatalog &catalog = channel->character().catalog();
     int k = 0;
+    size_t mostAdverbs = 0;
     for (const anim::GestureDefinition &g : catalog.gestures) {
         const QString name = QString::fromStdString(g.name);
         auto *b = new QPushButton(name);
@@ -142,6 +180,32 @@ void GestureTrigger::rebuildGestures()
         connect(b, &QPushButton::clicked, this, [this, name] { trigger(name); });
         m_buttons->addWidget(b, k / 3, k % 3);
         ++k;
+        mostAdverbs = std::max(mostAdverbs, g.adverbs.size());
+    }
+    // A row for each adverb the richest gesture has: a hidden row keeps its room.
+    for (size_t r = 0; r < mostAdverbs; ++r) {
+        AdverbRow row;
+        row.label = new QLabel(QStringLiteral("0.00"));
+        row.label->setMinimumWidth(120);
+        row.slider = new QSlider(Qt::Horizontal);
+        row.slider->setRange(0, 100);
+        for (QWidget *w : {static_cast<QWidget *>(row.label), static_cast<QWidget *>(row.slider)}) {
+            QSizePolicy p = w->sizePolicy();
+            p.setRetainSizeWhenHidden(true);
+            w->setSizePolicy(p);
+        }
+        auto *line = new QHBoxLayout;
+        line->addWidget(row.label);
+        line->addWidget(row.slider);
+        m_adverbs->addLayout(line);
+        connect(row.slider, &QSlider::valueChanged, this, [this, r](int v) {
+            const AdverbRow &at = m_rows[r];
+            if (at.name.isEmpty()) return;
+            const float x = at.lo + (at.hi - at.lo) * float(v) / 100.0f;
+            at.label->setText(QStringLiteral("%1 %2").arg(at.name).arg(x, 0, 'f', 2));
+            setAdverb(at.name, x);
+        });
+        m_rows.push_back(row);
     }
     showAdverbs(catalog.gestures.empty() ? QString()
                                          : QString::fromStdString(catalog.gestures.front().name));
@@ -149,40 +213,29 @@ void GestureTrigger::rebuildGestures()
 
 void GestureTrigger::showAdverbs(const QString &gesture)
 {
-    while (QLayoutItem *item = m_adverbs->takeAt(0)) {
-        if (QLayout *l = item->layout())
-            while (QLayoutItem *inner = l->takeAt(0)) {
-                delete inner->widget();
-                delete inner;
-            }
-        delete item->widget();
-        delete item;
-    }
     m_adverbGesture = gesture;
     const anim::GestureChannel *channel = m_player ? m_player->body(agent()) : nullptr;
-    if (!channel || gesture.isEmpty()) return;
-    const anim::GestureCatalog &catalog = channel->character().catalog();
-    const int g = catalog.find(gesture.toStdString());
-    if (g < 0) return;
-    m_adverbs->addWidget(new QLabel(tr("Adverbs of %1").arg(gesture)));
-    for (const anim::AdverbDimension &d : catalog.gestures[size_t(g)].adverbs) {
-        const QString name = QString::fromStdString(d.name);
-        auto *row = new QHBoxLayout;
-        auto *slider = new QSlider(Qt::Horizontal);
-        slider->setRange(0, 100);
-        const float value = m_adverbValues.value(name, d.defaultValue);
-        slider->setValue(int(std::lround((value - d.min) / std::max(1e-6f, d.max - d.min) * 100)));
-        auto *label = new QLabel(QStringLiteral("%1 %2").arg(name).arg(value, 0, 'f', 2));
-        label->setMinimumWidth(120);
-        const float lo = d.min, hi = d.max;
-        connect(slider, &QSlider::valueChanged, this, [this, name, label, lo, hi](int v) {
-            const float x = lo + (hi - lo) * float(v) / 100.0f;
-            label->setText(QStringLiteral("%1 %2").arg(name).arg(x, 0, 'f', 2));
-            setAdverb(name, x);
-        });
-        row->addWidget(label);
-        row->addWidget(slider);
-        m_adverbs->addLayout(row);
+    const anim::GestureCatalog *catalog = channel ? &channel->character().catalog() : nullptr;
+    const int g = catalog && !gesture.isEmpty() ? catalog->find(gesture.toStdString()) : -1;
+    const std::vector<anim::AdverbDimension> none;
+    const auto &adverbs = g >= 0 ? catalog->gestures[size_t(g)].adverbs : none;
+    if (g >= 0) m_adverbTitle->setText(tr("Adverbs of %1").arg(gesture));
+    m_adverbTitle->setVisible(g >= 0);
+    for (size_t r = 0; r < m_rows.size(); ++r) {
+        AdverbRow &row = m_rows[r];
+        const bool shown = r < adverbs.size();
+        row.name = shown ? QString::fromStdString(adverbs[r].name) : QString();
+        row.label->setVisible(shown);
+        row.slider->setVisible(shown);
+        if (!shown) continue;
+        const anim::AdverbDimension &d = adverbs[r];
+        row.lo = d.min;
+        row.hi = d.max;
+        const float value = m_adverbValues.value(row.name, d.defaultValue);
+        const QSignalBlocker quiet(row.slider);
+        row.slider->setValue(
+            int(std::lround((value - d.min) / std::max(1e-6f, d.max - d.min) * 100)));
+        row.label->setText(QStringLiteral("%1 %2").arg(row.name).arg(value, 0, 'f', 2));
     }
 }
 
@@ -201,7 +254,17 @@ bool GestureTrigger::trigger(const QString &gesture)
     r.repeat = m_repeat->isChecked();
     r.variant = kVariants[m_variant->currentIndex()];
     if (gesture != m_adverbGesture) showAdverbs(gesture);
-    m_triggered = channel->play(r);
+    const bool ended = m_player->finished();
+    m_triggered = m_player->playGesture(agent(), r);
+    if (ended) {
+        // The presentation is over and the clock stood still: it runs on for the gesture.
+        m_playback->play();
+        Q_EMIT message(tr("The presentation has ended: %1 plays on %2 alone (F5 plays the "
+                          "presentation again).")
+                           .arg(gesture, agent()));
+    } else if (!m_playback->running()) {
+        Q_EMIT message(tr("Paused: %1 starts when the presentation goes on (F5).").arg(gesture));
+    }
     return true;
 }
 

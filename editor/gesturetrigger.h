@@ -4,6 +4,7 @@
 #include <QWidget>
 
 #include <cstdint>
+#include <vector>
 
 class QCheckBox;
 class QComboBox;
@@ -24,6 +25,9 @@ namespace mpml3d::editor {
 /// sliders; Anytime Interruption (cut in rather than queue), Stop (and the S key), the
 /// transition variant, Repeat, Slow motion, Secondary motion and the transition duration
 /// scale. It acts on the running presentation's bodies directly, as the thesis's tool does.
+/// Its size does not follow what it shows: the controls scroll in a small dock, and room
+/// for the most adverbs any gesture of the agent has is kept, so that choosing a gesture
+/// moves no button.
 class GestureTrigger : public QWidget
 {
     Q_OBJECT
@@ -44,6 +48,12 @@ public:
     void setRepeat(bool on);
     void setAdverb(const QString &name, float value);
     QStringList gestureButtons() const;
+    /// The adverb sliders shown now (for the gesture triggered last), by name.
+    QStringList adverbRows() const;
+
+Q_SIGNALS:
+    /// Something the user should know about a click (for the status bar).
+    void message(const QString &text);
 
 private:
     void rebuildGestures();
@@ -58,6 +68,15 @@ private:
     QLabel *m_scaleLabel;
     QGridLayout *m_buttons;
     QVBoxLayout *m_adverbs;
+    QLabel *m_adverbTitle;
+    struct AdverbRow
+    {
+        QLabel *label;
+        QSlider *slider;
+        QString name;
+        float lo = 0, hi = 1;
+    };
+    std::vector<AdverbRow> m_rows; ///< as many as the agent's gestures have adverbs at most
     QString m_adverbGesture;
     QHash<QString, float> m_adverbValues; ///< by adverb name, kept across gestures
     std::uint64_t m_triggered = 0;        ///< the engine id of the gesture triggered last

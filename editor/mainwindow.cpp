@@ -30,6 +30,8 @@
 #include <QListWidget>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPushButton>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSpinBox>
 #include <QStatusBar>
@@ -65,10 +67,15 @@ MainWindow::MainWindow(const QString &recoveryFolder, QWidget *parent)
     setCentralWidget(centre);
     connect(m_tabs, &QTabWidget::tabCloseRequested, this, &MainWindow::closeTab);
     connect(m_tabs, &QTabWidget::currentChanged, this, &MainWindow::currentChanged);
+    // The status bar from the start: made by its first message, it would push every dock
+    // up under the pointer.
+    statusBar();
     m_playback = new player::Playback(this);
     buildDocks();
     buildMenus();
     m_playback->addObserver(m_eventLog->observer());
+    connect(m_trigger, &GestureTrigger::message, this,
+            [this](const QString &text) { statusBar()->showMessage(text, 8000); });
     // Runtime diagnostics (runaway loops, speech problems) go to their script lines.
     m_diagnosticObserver =
         std::make_unique<player::FunctionObserver>([this](const player::TraceEvent &ev) {
@@ -84,6 +91,7 @@ MainWindow::MainWindow(const QString &recoveryFolder, QWidget *parent)
     connect(m_playback, &player::Playback::runningChanged, this, &MainWindow::updatePlaybackUi);
     connect(m_playback, &player::Playback::stopped, this, &MainWindow::updatePlaybackUi);
     connect(m_playback, &player::Playback::stopped, this, [this] {
+        showPlaying();
         m_inspector->setPlayer(nullptr);
         m_input->setPresentation(nullptr, nullptr);
         m_trigger->setPlayer(nullptr);
@@ -95,25 +103,31 @@ MainWindow::MainWindow(const QString &recoveryFolder, QWidget *parent)
     restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
     if (!settings.contains(QStringLiteral("window/geometry"))) {
         resize(1400, 900);
-        // The first layout, once the window has its size: a large viewport at the right.
+        // The first layout, once the window has its size: a large viewport at the right
+        // over the panels, the problems under the text, in proportion to the window.
         QTimer::singleShot(0, this, [this] {
-            resizeDocks({findChild<QDockWidget *>(QStringLiteral("viewport"))}, {560},
-                        Qt::Horizontal);
-            resizeDocks({findChild<QDockWidget *>(QStringLiteral("problems"))}, {170},
-                        Qt::Vertical);
+            const int w = width(), h = height();
+            resizeDocks({findChild<QDockWidget *>(QStringLiteral("viewport"))},
+                        {std::max(360, w * 2 / 5)}, Qt::Horizontal);
+            resizeDocks({findChild<QDockWidget *>(QStringLiteral("problems"))},
+                        {std::clamp(h / 5, 120, 220)}, Qt::Vertical);
             resizeDocks({findChild<QDockWidget *>(QStringLiteral("viewport")),
                          findChild<QDockWidget *>(QStringLiteral("input"))},
-                        {480, 240}, Qt::Vertical);
+                        {h * 11 / 20, h * 9 / 20}, Qt::Vertical);
         });
     }
     refreshRecentMenu();
     updatePlaybackUi();
+    showPlaying();
 }
 
 MainWindow::~MainWindow() = default;
 
 void MainWindow::buildDocks()
 {
+    // The right column (viewport over the panels) goes down to the status bar; the
+    // problems and the log sit under the text only.
+    setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
     auto dock = [this](const QString &title, const QString &name, QWidget *w,
                        Qt::DockWidgetArea area) {
         auto *d = new QDockWidget(title, this);
@@ -125,6 +139,15 @@ void MainWindow::buildDocks()
     m_viewport = new viewport::ViewportWidget;
     QDockWidget *view =
         dock(tr("Viewport"), QStringLiteral("viewport"), m_viewport, Qt::RightDockWidgetArea);
+    // S stops the gesture wherever the viewport is, docked or floating (a floating dock is
+    // a window of its own: its keys never reach this one's keyPressEvent).
+    auto *stopGesture = new QAction(tr("Stop the gesture"), view);
+    stopGesture->setShortcut(Qt::Key_S);
+    stopGesture->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+    connect(stopGesture, &QAction::triggered, this, [this] {
+        if (m_playback->loaded()) m_trigger->stop();
+    });
+    view->addAction(stopGesture);
     connect(view, &QDockWidget::visibilityChanged, this, [this](bool shown) {
         if (shown && !m_playback->loaded()) showStill();
     });
@@ -164,8 +187,12 @@ void MainWindow::buildDocks()
     connect(m_outline, &QTreeWidget::itemClicked, this, [jumpToItem](QTreeWidgetItem *i) {
         jumpToItem(i->data(0, Qt::UserRole).toLongLong());
     });
-    connect(m_references, &QListWidget::itemClicked, this,
-            [jumpToItem](QListWidgetItem *i) { jumpToItem(i->data(Qt::UserRole).toLongLong()); });
+    connect(m_references, &QListWidget::itemClicked, this, [this](QListWidgetItem *i) {
+        // The references belong to the document they were found in, whichever tab is shown.
+        if (!m_referencesOf) return;
+        m_tabs->setCurrentWidget(m_referencesOf);
+        m_referencesOf->goToOffset(i->data(Qt::UserRole).toLongLong());
+    });
     connect(m_inspector, &StateInspector::edited, m_input, &InputPanel::note);
     connect(m_input, &InputPanel::replayRequested, this,
             [this](const QString &file) { play(file); });
@@ -178,9 +205,11 @@ void MainWindow::buildDocks()
     });
     connect(m_problems, &ProblemsPane::fixRequested, this, [this](const Fix &fix) {
         ScriptEditor *e = currentEditor();
-        if (e && !e->applyFix(fix))
+        if (!e) return;
+        if (!e->applyFix(fix))
             statusBar()->showMessage(
                 tr("The text changed since it was checked; try again in a moment."), 4000);
+        e->setFocus(); // typing (and Ctrl+Z) goes on in the text
     });
     connect(m_eventLog, &EventLog::jumpToLine, this, &MainWindow::jumpToLine);
 }
@@ -247,10 +276,12 @@ void MainWindow::buildMenus()
         m_find->findNext(false);
     });
     edit->addSeparator();
-    edit->addAction(tr("Pr&eferences..."), QKeySequence::Preferences, this,
-                    &MainWindow::editPreferences);
-    for (QAction *a : edit->actions())
-        a->setShortcutContext(Qt::WidgetWithChildrenShortcut); // the editor handles its own keys
+    QAction *preferences =
+        edit->addAction(tr("Pr&eferences..."), this, &MainWindow::editPreferences);
+    QList<QKeySequence> preferenceKeys = QKeySequence::keyBindings(QKeySequence::Preferences);
+    if (!preferenceKeys.contains(QKeySequence(Qt::CTRL | Qt::Key_Comma)))
+        preferenceKeys << QKeySequence(Qt::CTRL | Qt::Key_Comma);
+    preferences->setShortcuts(preferenceKeys);
 
     m_viewMenu = menuBar()->addMenu(tr("&View"));
     for (QDockWidget *d : findChildren<QDockWidget *>())
@@ -260,6 +291,9 @@ void MainWindow::buildMenus()
     QToolBar *bar = addToolBar(tr("Run"));
     bar->setObjectName(QStringLiteral("run"));
     m_playAction = run->addAction(tr("&Play"), QKeySequence(Qt::Key_F5), this, [this] {
+        if (m_playback->loaded() && m_playing && currentEditor() && currentEditor() != m_playing &&
+            !askSwitchRun())
+            return;
         if (m_playback->loaded() && !m_playback->running())
             m_playback->play();
         else if (m_playback->running())
@@ -283,13 +317,17 @@ void MainWindow::buildMenus()
     for (double s : player::kPlaybackSpeeds)
         m_speed->addItem(QStringLiteral("%1\u00d7").arg(s), s);
     m_speed->setCurrentIndex(m_speed->findData(1.0));
-    m_speed->setToolTip(tr("player::Playback speed (0.1\u00d7 is slow motion)"));
+    m_speed->setToolTip(tr("Playback speed (0.1\u00d7 is slow motion)"));
     connect(m_speed, &QComboBox::currentIndexChanged, this,
             [this](int i) { m_playback->setSpeed(m_speed->itemData(i).toDouble()); });
     bar->addWidget(m_speed);
     m_clock = new QLabel;
     m_clock->setMinimumWidth(90);
     bar->addWidget(m_clock);
+    m_playingLabel = new QLabel;
+    m_playingLabel->setObjectName(QStringLiteral("playing"));
+    m_playingLabel->setContentsMargins(8, 0, 8, 0);
+    bar->addWidget(m_playingLabel);
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&Language Reference"), QKeySequence::HelpContents, this, [] {
@@ -358,12 +396,19 @@ void MainWindow::addEditor(ScriptEditor *e)
                       s.value(QStringLiteral("editor/validationDelay"), 250).toInt(),
                       s.value(QStringLiteral("editor/autosaveDelay"), 2000).toInt());
     m_tabs->setCurrentIndex(i);
+    // Every shortcut of the window works in the text too: QScintilla's own bindings of
+    // those keys are taken away.
+    QList<QKeySequence> keys;
+    for (const QAction *a : findChildren<QAction *>())
+        keys << a->shortcuts();
+    e->releaseKeys(keys);
     connect(e, &ScriptEditor::titleChanged, this, [this, e] {
         const int k = m_tabs->indexOf(e);
         if (k >= 0) {
             m_tabs->setTabText(k, e->title());
             m_tabs->setTabToolTip(k, e->path());
         }
+        showPlaying();
     });
     connect(e, &ScriptEditor::referencesFound, this, &MainWindow::showReferences);
     connect(e, &ScriptEditor::validated, this, [this, e] {
@@ -496,7 +541,7 @@ bool MainWindow::closeTab(int index)
     if (!e) return false;
     if (e->hasUnsavedChanges()) {
         const auto answer = QMessageBox::question(
-            this, tr("Close"), tr("Save the changes to %1?").arg(e->title()),
+            this, tr("Close"), tr("Save the changes to %1?").arg(e->displayName()),
             QMessageBox::StandardButtons(QMessageBox::Save | QMessageBox::Discard |
                                          QMessageBox::Cancel),
             QMessageBox::Save);
@@ -506,6 +551,10 @@ bool MainWindow::closeTab(int index)
     if (e == m_playing) {
         m_playback->stop();
         m_playing = nullptr;
+    }
+    if (e == m_referencesOf) {
+        m_references->clear();
+        m_referencesOf = nullptr;
     }
     e->discardRecovery();
     m_tabs->removeTab(index);
@@ -542,6 +591,59 @@ void MainWindow::currentChanged()
     m_find->setEditor(currentEditor());
     if (!m_playback->loaded()) showStill();
     if (ScriptEditor *e = currentEditor()) setWindowTitle(tr("%1 - MPML3D Studio").arg(e->title()));
+    showPlaying();
+}
+
+void MainWindow::showPlaying()
+{
+    // Which document the viewport, F5 and the docks act on: the playing one while a run
+    // is loaded, whichever tab is shown; otherwise the current tab, as a still.
+    QDockWidget *view = findChild<QDockWidget *>(QStringLiteral("viewport"));
+    if (!m_playingLabel || !view) return;
+    auto title = [view](const QString &text) {
+        view->setWindowTitle(text);
+        view->toggleViewAction()->setText(tr("Viewport")); // the View menu keeps its name
+    };
+    ScriptEditor *current = currentEditor();
+    if (m_playback->loaded() && m_playing) {
+        m_playingLabel->setText(tr("Playing: %1").arg(m_playing->displayName()));
+        m_playingLabel->setToolTip(m_playing->path());
+        const bool elsewhere = current && current != m_playing;
+        title(elsewhere
+                  ? tr("Viewport: %1 playing (not the file shown)").arg(m_playing->displayName())
+                  : tr("Viewport: %1 playing").arg(m_playing->displayName()));
+        return;
+    }
+    m_playingLabel->setText(tr("Not playing"));
+    m_playingLabel->setToolTip(QString());
+    if (!current) {
+        title(tr("Viewport"));
+        return;
+    }
+    const auto v = current->validation();
+    title(v && hasErrors(v->result.diagnostics)
+              ? tr("Viewport: %1 has errors, nothing to show").arg(current->displayName())
+              : tr("Viewport: %1 (not playing)").arg(current->displayName()));
+}
+
+bool MainWindow::askSwitchRun()
+{
+    const QString playing = m_playing->displayName(), shown = currentEditor()->displayName();
+    QMessageBox box(QMessageBox::Question, tr("Another document is playing"),
+                    tr("%1 is playing, not %2 (the tab shown).").arg(playing, shown), {}, this);
+    box.setInformativeText(tr("Play %1 stops %2 and plays the tab shown from its start; Go on "
+                              "with %2 pauses or resumes it as F5 does.")
+                               .arg(shown, playing));
+    QPushButton *switchTo = box.addButton(tr("Play %1").arg(shown), QMessageBox::AcceptRole);
+    QPushButton *goOn = box.addButton(tr("Go on with %1").arg(playing), QMessageBox::RejectRole);
+    box.addButton(QMessageBox::Cancel);
+    box.setDefaultButton(goOn);
+    box.exec();
+    if (box.clickedButton() == switchTo) {
+        play();
+        return false;
+    }
+    return box.clickedButton() == goOn;
 }
 
 void MainWindow::showValidation()
@@ -606,6 +708,7 @@ bool MainWindow::play(const QString &inputFile)
     m_inspector->setPlayer(m_playback->player());
     m_input->setPresentation(r.document, m_playback->player());
     m_trigger->setPlayer(m_playback->player());
+    showPlaying();
     return true;
 }
 
@@ -616,7 +719,12 @@ void MainWindow::showStill()
     if (!m_viewport->isVisible()) return;
     ScriptEditor *e = currentEditor();
     const auto v = e ? e->validation() : nullptr;
-    if (!v || hasErrors(v->result.diagnostics)) return;
+    showPlaying();
+    if (!v || hasErrors(v->result.diagnostics) || !v->result.document) {
+        // Not the previous document's scene: an empty one, and the title says why.
+        if (v) m_viewport->setScene(viewport::PlayerScene{});
+        return;
+    }
     const player::Player still(v->result.document, player::Player::Options{});
     m_viewport->setScene(viewport::PlayerScene::of(still));
 }
@@ -673,7 +781,9 @@ void MainWindow::updateOutline()
 void MainWindow::showReferences(const QList<Occurrence> &found)
 {
     m_references->clear();
-    ScriptEditor *e = currentEditor();
+    ScriptEditor *e = qobject_cast<ScriptEditor *>(sender());
+    if (!e) e = currentEditor();
+    m_referencesOf = e;
     const auto v = e ? e->validation() : nullptr;
     if (!v) return;
     for (const Occurrence &o : found) {

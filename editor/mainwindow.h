@@ -110,6 +110,11 @@ private:
     void jumpToLine(int line);
     void updateOutline();
     void showReferences(const QList<Occurrence> &found);
+    /// The playing document in the toolbar and the viewport's title.
+    void showPlaying();
+    /// F5 on a tab other than the playing one: asks whether to play that tab instead
+    /// (and does); true if F5 goes on acting on the playing document.
+    bool askSwitchRun();
 
     RecoveryStore m_recovery;
     QTabWidget *m_tabs;
@@ -123,11 +128,13 @@ private:
     QTreeWidget *m_outline = nullptr;
     QListWidget *m_references = nullptr;
     player::Playback *m_playback = nullptr;
-    ScriptEditor *m_playing = nullptr; ///< the document the run came from
+    ScriptEditor *m_playing = nullptr;      ///< the document the run came from
+    ScriptEditor *m_referencesOf = nullptr; ///< the document the References pane lists
     QMenu *m_recentMenu = nullptr, *m_viewMenu = nullptr;
     QAction *m_playAction = nullptr, *m_stopAction = nullptr;
     QComboBox *m_speed = nullptr;
     QLabel *m_clock = nullptr;
+    QLabel *m_playingLabel = nullptr;
     std::function<bool(ScriptEditor *)> m_externalChange;
     std::unique_ptr<player::PlayerObserver> m_diagnosticObserver;
     QList<QPair<int, QString>> m_runtimeDiagnostics;

@@ -1,6 +1,7 @@
 #include "problemspane.h"
 
 #include <QFileInfo>
+
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -9,6 +10,7 @@
 #include <QStyle>
 #include <QTreeWidget>
 #include <QVBoxLayout>
+#include <algorithm>
 
 namespace mpml3d::editor {
 
@@ -19,14 +21,22 @@ ProblemsPane::ProblemsPane(QWidget *parent) : QWidget(parent)
     m_tree->setHeaderLabels({tr("Problem"), tr("Place"), tr("Code")});
     m_tree->setRootIsDecorated(false);
     m_tree->setUniformRowHeights(true);
+    m_tree->header()->setStretchLastSection(false);
     m_tree->header()->setSectionResizeMode(0, QHeaderView::Stretch);
+    // The place (file:line:column) and the code are short: always whole.
+    m_tree->header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
+    m_tree->header()->setSectionResizeMode(2, QHeaderView::ResizeToContents);
     m_tree->setContextMenuPolicy(Qt::CustomContextMenu);
     m_fix = new QPushButton(tr("Apply fix"));
     m_fix->setEnabled(false);
+    m_fixAll = new QPushButton(tr("Fix all"));
+    m_fixAll->setObjectName(QStringLiteral("fixAll"));
+    m_fixAll->setEnabled(false);
     m_summary = new QLabel;
     auto *bar = new QHBoxLayout;
     bar->addWidget(m_summary, 1);
     bar->addWidget(m_fix);
+    bar->addWidget(m_fixAll);
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(2, 2, 2, 2);
     layout->addLayout(bar);
@@ -37,6 +47,16 @@ ProblemsPane::ProblemsPane(QWidget *parent) : QWidget(parent)
         const int row = i ? i->data(0, Qt::UserRole).toInt() : -1;
         m_fix->setEnabled(row >= 0 && row < m_diagnostics.size() && m_diagnostics[row].fix);
         if (m_fix->isEnabled()) m_fix->setText(m_diagnostics[row].fix->title);
+        const int all = m_fix->isEnabled() ? fixAll(m_diagnostics[row].code).second : 0;
+        m_fixAll->setEnabled(all > 1);
+        m_fixAll->setText(all > 1 ? tr("Fix all %1 in this file").arg(all) : tr("Fix all"));
+    });
+    connect(m_fixAll, &QPushButton::clicked, this, [this] {
+        const QTreeWidgetItem *i = m_tree->currentItem();
+        const int row = i ? i->data(0, Qt::UserRole).toInt() : -1;
+        if (row < 0 || row >= m_diagnostics.size()) return;
+        const auto [fix, n] = fixAll(m_diagnostics[row].code);
+        if (n > 0) Q_EMIT fixRequested(fix);
     });
     connect(m_fix, &QPushButton::clicked, this, [this] {
         const QTreeWidgetItem *i = m_tree->currentItem();
@@ -51,6 +71,9 @@ ProblemsPane::ProblemsPane(QWidget *parent) : QWidget(parent)
         QMenu menu;
         const Fix fix = *m_diagnostics[row].fix;
         menu.addAction(fix.title, this, [this, fix] { Q_EMIT fixRequested(fix); });
+        if (const auto [all, n] = fixAll(m_diagnostics[row].code); n > 1)
+            menu.addAction(tr("Fix all %1 in this file").arg(n), this,
+                           [this, all] { Q_EMIT fixRequested(all); });
         menu.exec(m_tree->viewport()->mapToGlobal(at));
     });
 }
@@ -84,6 +107,30 @@ void ProblemsPane::setDiagnostics(const QString &fileName, const Diagnostics &di
                            : tr("%1 errors, %2 warnings").arg(errors).arg(warnings));
     m_fix->setEnabled(false);
     m_fix->setText(tr("Apply fix"));
+    m_fixAll->setEnabled(false);
+    m_fixAll->setText(tr("Fix all"));
+}
+
+std::pair<Fix, int> ProblemsPane::fixAll(const QString &code) const
+{
+    Fix all;
+    int fixed = 0;
+    for (const Diagnostic &d : m_diagnostics) {
+        if (d.code != code || !d.fix) continue;
+        for (const TextEdit &e : d.fix->edits) {
+            // A pair's two diagnostics carry the same two edits: each is made once.
+            const auto overlaps = [&e](const TextEdit &x) {
+                return x.range.start.offset <
+                           std::max(e.range.end.offset, e.range.start.offset + 1) &&
+                       e.range.start.offset <
+                           std::max(x.range.end.offset, x.range.start.offset + 1);
+            };
+            if (std::none_of(all.edits.cbegin(), all.edits.cend(), overlaps)) all.edits.append(e);
+        }
+        ++fixed;
+    }
+    all.title = tr("Fix all %1 in this file").arg(fixed);
+    return {all, fixed};
 }
 
 int ProblemsPane::count() const

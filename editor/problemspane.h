@@ -4,6 +4,8 @@
 
 #include <QWidget>
 
+#include <utility>
+
 class QTreeWidget;
 class QTreeWidgetItem;
 class QPushButton;
@@ -13,7 +15,8 @@ namespace mpml3d::editor {
 
 /// The Problems pane: the diagnostics of the current document, errors first; a click
 /// jumps to the place, and a diagnostic that has a fix offers it (button, context menu,
-/// or double-click on the fix line).
+/// or double-click on the fix line), and where several diagnostics of one kind have fixes,
+/// "Fix all" applies them all in one step.
 class ProblemsPane : public QWidget
 {
     Q_OBJECT
@@ -24,6 +27,9 @@ public:
     int count() const;
     /// Activates the row as a click would.
     void activate(int row);
+    /// The fixes of every diagnostic of `code` in one (edits that repeat or overlap
+    /// another once), and how many diagnostics it fixes.
+    std::pair<Fix, int> fixAll(const QString &code) const;
 
 Q_SIGNALS:
     void jumpTo(qsizetype byteOffset);
@@ -32,7 +38,7 @@ Q_SIGNALS:
 private:
     void current(QTreeWidgetItem *item);
     QTreeWidget *m_tree;
-    QPushButton *m_fix;
+    QPushButton *m_fix, *m_fixAll;
     QLabel *m_summary;
     Diagnostics m_diagnostics;
 };

@@ -3,6 +3,8 @@
 #include "editor/languageservice.h"
 #include "editor/recovery.h"
 
+#include <Qsci/qscicommand.h>
+#include <Qsci/qscicommandset.h>
 #include <Qsci/qscilexerxml.h>
 
 #include <QFile>
@@ -79,7 +81,8 @@ ScriptEditor::ScriptEditor(RecoveryStore *recovery, QWidget *parent)
     setLexer(m_lexer);
     setFolding(QsciScintilla::BoxedTreeFoldStyle, 2);
     setMarginType(0, QsciScintilla::NumberMargin);
-    setMarginWidth(0, QStringLiteral("00000"));
+    fitLineNumbers();
+    connect(this, &QsciScintilla::linesChanged, this, &ScriptEditor::fitLineNumbers);
     setMarginType(1, QsciScintilla::SymbolMargin);
     setMarginWidth(1, 16);
     setMarginMarkerMask(1, (1 << kErrorMarker) | (1 << kWarningMarker) | (1 << kRuntimeMarker));
@@ -236,6 +239,19 @@ void ScriptEditor::watch()
     if (!m_path.isEmpty() && QFileInfo::exists(m_path)) m_watcher.addPath(m_path);
 }
 
+QString ScriptEditor::displayName() const
+{
+    return m_path.isEmpty() ? QStringLiteral("untitled.mpml3d") : QFileInfo(m_path).fileName();
+}
+
+void ScriptEditor::fitLineNumbers()
+{
+    const int digits = std::max(4, int(QString::number(std::max(1, lines())).size())) + 1;
+    if (digits == m_marginDigits) return;
+    m_marginDigits = digits;
+    setMarginWidth(0, QString(digits, u'0'));
+}
+
 QString ScriptEditor::title() const
 {
     const QString name =
@@ -262,6 +278,8 @@ void ScriptEditor::setPreferences(int pointSize, int validationDelayMs, int auto
     m_lexer->setDefaultFont(f);
     m_lexer->setFont(f);
     setMarginsFont(f);
+    m_marginDigits = 0; // the digits' width changed with the font
+    fitLineNumbers();
     m_validator.setDelay(std::clamp(validationDelayMs, 0, 5000));
     m_autosave.setInterval(std::clamp(autosaveDelayMs, 500, 15000));
 }
@@ -456,6 +474,23 @@ QList<Occurrence> ScriptEditor::findReferences()
     return found;
 }
 
+void ScriptEditor::releaseKeys(const QList<QKeySequence> &keys)
+{
+    // What the editor does for these itself is what the window's actions ask of it.
+    static const QList<QsciCommand::Command> same = {
+        QsciCommand::Undo,          QsciCommand::Redo,  QsciCommand::SelectionCut,
+        QsciCommand::SelectionCopy, QsciCommand::Paste, QsciCommand::SelectAll};
+    for (QsciCommand *c : standardCommands()->commands()) {
+        if (same.contains(c->command())) continue;
+        for (const QKeySequence &k : keys) {
+            if (k.isEmpty()) continue;
+            const int key = k[0].toCombined();
+            if (c->key() == key) c->setKey(0);
+            if (c->alternateKey() == key) c->setAlternateKey(0);
+        }
+    }
+}
+
 void ScriptEditor::keyPressEvent(QKeyEvent *e)
 {
     if (e->key() == Qt::Key_F12) {
@@ -467,6 +502,16 @@ void ScriptEditor::keyPressEvent(QKeyEvent *e)
     }
     if (e->key() == Qt::Key_Space && e->modifiers() & Qt::ControlModifier) {
         complete();
+        return;
+    }
+    // Ctrl, Alt or Meta with a key the key map does not bind edits nothing: it goes on to
+    // the window (Ctrl+Alt stays text: it is AltGr on some systems).
+    const Qt::KeyboardModifiers mods = e->modifiers() & ~Qt::KeypadModifier;
+    const bool command =
+        (mods & (Qt::ControlModifier | Qt::AltModifier | Qt::MetaModifier)) &&
+        (mods & (Qt::ControlModifier | Qt::AltModifier)) != (Qt::ControlModifier | Qt::AltModifier);
+    if (command && !e->text().isEmpty() && !standardCommands()->boundTo(e->key() | int(mods))) {
+        e->ignore();
         return;
     }
     QsciScintilla::keyPressEvent(e);

@@ -45,6 +45,9 @@ public:
     void markUnsaved();
     /// The name shown on the tab: the file name, `*` when modified.
     QString title() const;
+    /// The document's name in messages: the file name (untitled.mpml3d if it has none),
+    /// without the modified marker.
+    QString displayName() const;
     /// Whether this is a gesture catalog (gestures XML) rather than a presentation.
     bool isCatalog() const;
 
@@ -93,6 +96,10 @@ public:
     /// Diagnostics from running the presentation (e.g. a runaway loop), by 1-based line.
     void setRuntimeDiagnostics(const QList<QPair<int, QString>> &lineMessages);
 
+    /// Lets the window's shortcuts have these keys: the editor's own bindings of them
+    /// (QScintilla's key map) are removed, except where they do what the window's would.
+    void releaseKeys(const QList<QKeySequence> &keys);
+
 Q_SIGNALS:
     void validated(const std::shared_ptr<const mpml3d::editor::Validation> &validation);
     void changedOnDisk();
@@ -100,9 +107,13 @@ Q_SIGNALS:
     void titleChanged();
 
 protected:
+    /// A key with Ctrl, Alt or Meta that neither the key map nor a shortcut takes is
+    /// ignored rather than typed (QScintilla would insert Ctrl+, as a `,`).
     void keyPressEvent(QKeyEvent *e) override;
 
 private:
+    /// Makes the line-number margin as wide as the largest line number (and one more digit).
+    void fitLineNumbers();
     void onTextChanged();
     void watch();
     QByteArray currentBytes() const;
@@ -119,6 +130,7 @@ private:
     QFileSystemWatcher m_watcher;
     bool m_loading = false;
     bool m_diverged = false;
+    int m_marginDigits = 0;
     qsizetype m_completionBegin = -1; ///< UTF-16 index the chosen completion replaces from
     QStringList m_completionLabels, m_completionInserts, m_completionDetails;
 };

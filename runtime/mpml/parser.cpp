@@ -755,7 +755,11 @@ private:
         for (const Problem &p : problems) {
             const Span s = map(p.span);
             Diagnostic d = makeError(m_doc, s, p.code, p.message);
-            if (p.replacement) d.fix = Fix{p.fixTitle, {TextEdit{m_doc.range(s), *p.replacement}}};
+            if (p.replacement) {
+                d.fix = Fix{p.fixTitle, {TextEdit{m_doc.range(s), *p.replacement}}};
+                for (const script::Span &more : p.alsoReplace)
+                    d.fix->edits.append(TextEdit{m_doc.range(map(more)), *p.replacement});
+            }
             m_doc.diagnostics.append(d);
         }
     }

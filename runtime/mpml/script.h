@@ -152,6 +152,9 @@ struct Problem
     /// When set, replacing the text of `span` by this fixes the problem.
     std::optional<QString> replacement;
     QString fixTitle;
+    /// More spans the fix replaces by the same text (a typographic quote's partner), so
+    /// that one fix leaves no half-fixed pair behind.
+    QList<Span> alsoReplace = {};
 };
 
 template<typename T> struct Parsed

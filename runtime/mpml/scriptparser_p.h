@@ -93,10 +93,9 @@ public:
         } else if (c.isDigit() || (c == u'.' && m_i + 1 < m_s.size() && m_s[m_i + 1].isDigit())) {
             lexNumber(t);
         } else if (c == u'"' || c == u'\'') {
-            lexString(t, c, false);
+            lexString(t, c);
         } else if (isOpenTypographicQuote(c)) {
-            typographic(m_i);
-            lexString(t, c, true);
+            lexString(t, c, typographic(m_i));
         } else {
             t.kind = Token::Kind::Punct;
             const char16_t u = c.unicode();
@@ -162,7 +161,8 @@ private:
             ++m_i;
     }
 
-    void typographic(qsizetype at)
+    /// Reports a typographic quote used as a string delimiter; returns the problem's index.
+    qsizetype typographic(qsizetype at)
     {
         const QChar q = m_s[at];
         m_problems.append({{at, at + 1},
@@ -175,6 +175,33 @@ private:
                                         .rightJustified(4, QLatin1Char('0'))),
                            QStringLiteral("\""),
                            QStringLiteral("Replace by a plain quote")});
+        return m_problems.size() - 1;
+    }
+
+    /// The two quotes of one string: the fix of either replaces both.
+    void pairQuotes(qsizetype open, qsizetype close)
+    {
+        Problem &a = m_problems[open], &b = m_problems[close];
+        a.alsoReplace.append(b.span);
+        b.alsoReplace.append(a.span);
+        a.fixTitle = b.fixTitle = QStringLiteral("Replace both quotes by plain quotes");
+    }
+
+    /// Where a typographic quote inside an unterminated plain string looks like the
+    /// string's end (followed by `)`, `,`, `;`, `]` or the end of the text): its index,
+    /// or -1.
+    qsizetype typographicEnd(qsizetype from) const
+    {
+        for (qsizetype i = from; i < m_s.size(); ++i) {
+            if (!isTypographicQuote(m_s[i])) continue;
+            qsizetype j = i + 1;
+            while (j < m_s.size() && isSpaceChar(m_s[j]))
+                ++j;
+            if (j == m_s.size() || m_s[j] == u')' || m_s[j] == u',' || m_s[j] == u';' ||
+                m_s[j] == u']')
+                return i;
+        }
+        return -1;
     }
 
     void lexNumber(Token &t)
@@ -214,8 +241,10 @@ private:
         }
     }
 
-    void lexString(Token &t, QChar open, bool typographicOpen)
+    /// `openProblem`: the typographic-quote problem of the opening quote, -1 for a plain one.
+    void lexString(Token &t, QChar open, qsizetype openProblem = -1)
     {
+        const bool typographicOpen = openProblem >= 0;
         const qsizetype start = m_i;
         ++m_i;
         // Fast path: a plain string without escapes is a slice of the text.
@@ -233,6 +262,19 @@ private:
         QString content;
         for (;;) {
             if (m_i >= m_s.size()) {
+                // "text” : a typographic quote where the string ends (pasted text, or one
+                // quote of a pair fixed by hand): replacing it closes the string.
+                if (const qsizetype q = typographicOpen ? -1 : typographicEnd(start + 1); q >= 0) {
+                    m_problems.append({{q, q + 1},
+                                       QStringLiteral("unterminated-string"),
+                                       QStringLiteral("the string has no closing %1 quote; the "
+                                                      "typographic quote %2 cannot close it")
+                                           .arg(open, m_s[q]),
+                                       QString(open),
+                                       QStringLiteral("Replace %1 by a plain quote").arg(m_s[q])});
+                    t.kind = Token::Kind::Error;
+                    return;
+                }
                 m_problems.append({{start, m_s.size()},
                                    QStringLiteral("unterminated-string"),
                                    QStringLiteral("the string has no closing %1 quote")
@@ -248,7 +290,7 @@ private:
                 break;
             }
             if (typographicOpen && (isTypographicQuote(c) || c == u'"')) {
-                if (c != u'"') typographic(m_i);
+                if (c != u'"') pairQuotes(openProblem, typographic(m_i));
                 ++m_i;
                 break;
             }

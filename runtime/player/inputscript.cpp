@@ -44,7 +44,12 @@ InputScript InputScript::parse(const QString &text, const QString &fileName)
             d.severity = Severity::Error;
             d.code = p.code == u"syntax" ? QStringLiteral("input-syntax") : p.code;
             d.message = p.message;
-            if (p.replacement) d.fix = Fix{p.fixTitle, {TextEdit{d.range, *p.replacement}}};
+            if (p.replacement) {
+                d.fix = Fix{p.fixTitle, {TextEdit{d.range, *p.replacement}}};
+                for (const script::Span &more : p.alsoReplace)
+                    d.fix->edits.append(TextEdit{
+                        map.range(lineStart + more.begin, lineStart + more.end), *p.replacement});
+            }
             s.diagnostics.append(d);
         }
         if (parsed.value) {

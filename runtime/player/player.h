@@ -85,6 +85,10 @@ public:
     /// entity's pose now.
     const anim::GestureChannel *body(const QString &entity) const;
     anim::GestureChannel *body(const QString &entity);
+    /// Plays a gesture on an entity's body from outside the script (the IDE's Gesture
+    /// Trigger), traced by name as the script's gestures are. Its engine id, 0 if the entity
+    /// has no body or its catalog no such gesture.
+    std::uint64_t playGesture(const QString &entity, const anim::GestureRequest &request);
     /// The pose a human's body has now: its gestures with the gaze on top. nullptr for an
     /// entity without a body.
     const anim::Pose *bodyPose(const QString &entity) const;

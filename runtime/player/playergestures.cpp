@@ -80,6 +80,20 @@ anim::GestureChannel *Player::body(const QString &entity)
     return b < 0 ? nullptr : m_bodies[size_t(b)].channel.get();
 }
 
+std::uint64_t Player::playGesture(const QString &entity, const anim::GestureRequest &request)
+{
+    const int b = m_bodyOf.value(entity, -1);
+    if (b < 0) return 0;
+    Body &body = m_bodies[size_t(b)];
+    const auto &gestures = body.loaded->character->catalog().gestures;
+    if (request.gesture < 0 || size_t(request.gesture) >= gestures.size()) return 0;
+    const std::uint64_t id = body.channel->play(request);
+    if (id)
+        body.gestures.insert(
+            id, {-1, QString::fromStdString(gestures[size_t(request.gesture)].name), request.hold});
+    return id;
+}
+
 std::shared_ptr<const formats::LoadedCharacter> Player::character(const QString &entity) const
 {
     const int b = m_bodyOf.value(entity, -1);

@@ -9,3 +9,14 @@ add_test(NAME tst_editor COMMAND ${XVFB_RUN} -a $<TARGET_FILE:tst_editor>)
 if(MPML3D_SANITIZE)
   set_tests_properties(tst_editor PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endif()
+
+# The IDE as a user works in it: shortcuts, fixes, the playing document, the layout.
+add_executable(tst_workbench tst_workbench.cpp)
+set_target_properties(tst_workbench PROPERTIES AUTOMOC ON)
+target_link_libraries(tst_workbench PRIVATE mpml3d::editor Qt6::Test mpml3d::warnings)
+target_compile_definitions(tst_workbench PRIVATE MPML3D_BUILD_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+                           MPML3D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME tst_workbench COMMAND ${XVFB_RUN} -a $<TARGET_FILE:tst_workbench>)
+if(MPML3D_SANITIZE)
+  set_tests_properties(tst_workbench PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+endif()

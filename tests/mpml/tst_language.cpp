@@ -4,6 +4,7 @@
 #include "mpml/parser.h"
 #include "mpml/reference.h"
 #include "mpml/schema.h"
+#include "mpml/script.h"
 #include "mpml/validator.h"
 
 #include <QDir>
@@ -89,6 +90,7 @@ private slots:
     void sourceRangesNonAscii();
     void entityInText();
     void textThenCdata();
+    void typographicQuoteFix_data();
     void typographicQuoteFix();
     void typographicAttributeQuoteFix();
     void didYouMeanFixes();
@@ -323,30 +325,51 @@ void TestLanguage::textThenCdata()
     QVERIFY(d->range.start.line <= d->range.end.line);
 }
 
+void TestLanguage::typographicQuoteFix_data()
+{
+    QTest::addColumn<QString>("string");
+    // Every pair a word processor or a web page makes, and strings whose one quote is
+    // already plain (the other fixed by hand, or typed): one fix makes each a plain string.
+    const QStringList open = {QStringLiteral("“"), QStringLiteral("‘"), QStringLiteral("„"),
+                              QStringLiteral("″"), QStringLiteral("«"), QStringLiteral("‟")};
+    const QStringList close = {QStringLiteral("”"), QStringLiteral("’"), QStringLiteral("“"),
+                               QStringLiteral("″"), QStringLiteral("»"), QStringLiteral("”")};
+    for (qsizetype i = 0; i < open.size(); ++i) {
+        QTest::addRow("%s%s", qPrintable(open[i]), qPrintable(close[i]))
+            << open[i] + QStringLiteral("Hello") + close[i];
+        QTest::addRow("\"%s", qPrintable(close[i])) << QStringLiteral("\"Hello") + close[i];
+        QTest::addRow("%s\"", qPrintable(open[i])) << open[i] + QStringLiteral("Hello\"");
+    }
+}
+
 void TestLanguage::typographicQuoteFix()
 {
+    QFETCH(QString, string);
     const QString text = inDocument(
-        {}, QStringLiteral("<Task name=\"t\"><Action>yuki.speak(“Hello”)</Action></Task>"));
+        {}, QStringLiteral("<Task name=\"t\"><Action>yuki.speak(%1)</Action></Task>").arg(string));
     const CheckResult r = checkText(text, QStringLiteral("q.mpml3d"));
-    int count = 0;
-    QString fixed = text;
-    // Apply the fixes from the last to the first so offsets stay valid.
-    Diagnostics quotes;
-    for (const Diagnostic &d : r.diagnostics)
-        if (d.code == u"typographic-quote") quotes.append(d);
-    QCOMPARE(quotes.size(), 2);
     const QByteArray bytes = text.toUtf8();
-    QCOMPARE(quotes[0].range.start.offset, bytes.indexOf("“"));
-    QCOMPARE(quotes[0].range.end.offset, bytes.indexOf("“") + 3);
-    QCOMPARE(quotes[1].range.start.offset, bytes.indexOf("”"));
-    for (qsizetype i = quotes.size() - 1; i >= 0; --i) {
-        QVERIFY(quotes[i].fix);
-        fixed = applyFix(fixed, *quotes[i].fix);
-        ++count;
+    const Diagnostic *first = nullptr;
+    for (const Diagnostic &d : r.diagnostics) {
+        if (d.severity != Severity::Error) continue;
+        // Each error is at one of the string's quotes and has a fix.
+        QVERIFY2(d.code == u"typographic-quote" || d.code == u"unterminated-string",
+                 qPrintable(errorsOf(r.diagnostics)));
+        QVERIFY2(d.fix, qPrintable(d.message));
+        const QString quote = QString::fromUtf8(
+            bytes.mid(d.range.start.offset, d.range.end.offset - d.range.start.offset));
+        QVERIFY2(quote.size() == 1 && script::isTypographicQuote(quote[0]), qPrintable(quote));
+        if (!first) first = &d;
     }
-    QVERIFY(fixed.contains(QStringLiteral("yuki.speak(\"Hello\")")));
-    const CheckResult after = checkText(fixed, QStringLiteral("q.mpml3d"));
-    QVERIFY2(!hasErrors(after.diagnostics), qPrintable(errorsOf(after.diagnostics)));
+    QVERIFY2(first, qPrintable(errorsOf(r.diagnostics)));
+    // Either quote's fix alone leaves a plain string and nothing to fix.
+    for (const Diagnostic &d : r.diagnostics) {
+        if (d.severity != Severity::Error) continue;
+        const QString fixed = applyFix(text, *d.fix);
+        QVERIFY2(fixed.contains(QStringLiteral("yuki.speak(\"Hello\")")), qPrintable(fixed));
+        const CheckResult after = checkText(fixed, QStringLiteral("q.mpml3d"));
+        QVERIFY2(!hasErrors(after.diagnostics), qPrintable(errorsOf(after.diagnostics)));
+    }
 }
 
 void TestLanguage::typographicAttributeQuoteFix()
