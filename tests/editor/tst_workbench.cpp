@@ -568,6 +568,25 @@ private slots:
         QTest::keyClick(w.windowHandle(), Qt::Key_S);
         p->stepOnce();
         QCOMPARE(ken->state(), anim::GestureChannel::State::Transition);
+        // The same in a floating viewport: a window of its own.
+        QVERIFY(t->trigger(QStringLiteral("point")));
+        p->advance(1.0);
+        QCOMPARE(ken->state(), anim::GestureChannel::State::Gesture);
+        QDockWidget *view = w.findChild<QDockWidget *>(QStringLiteral("viewport"));
+        view->setFloating(true);
+        QTRY_VERIFY_WITH_TIMEOUT(view->isWindow() && view->windowHandle() &&
+                                     view->windowHandle()->isExposed(),
+                                 kWait);
+        view->activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(view, kWait));
+        w.viewport()->setFocus();
+        QTRY_COMPARE_WITH_TIMEOUT(QApplication::focusWidget(),
+                                  static_cast<QWidget *>(w.viewport()), kWait);
+        QTest::keyClick(view->windowHandle(), Qt::Key_S);
+        p->stepOnce();
+        QCOMPARE(ken->state(), anim::GestureChannel::State::Transition);
+        view->setFloating(false);
+        QVERIFY(activate(w));
         // After the end, a click still plays the gesture, and the status bar says so.
         QSignalSpy finished(p, &player::Playback::finished);
         for (int i = 0; i < 800 && finished.isEmpty(); ++i)
