@@ -121,7 +121,13 @@ MainWindow::MainWindow(const QString &recoveryFolder, QWidget *parent)
     showPlaying();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow()
+{
+    // The tabs and the playback outlive this object's members while the children go:
+    // what they would still report (a tab removed, a run stopped) finds nobody.
+    m_tabs->disconnect(this);
+    m_playback->disconnect(this);
+}
 
 void MainWindow::buildDocks()
 {
