@@ -71,9 +71,9 @@ ProblemsPane::ProblemsPane(QWidget *parent) : QWidget(parent)
         QMenu menu;
         const Fix fix = *m_diagnostics[row].fix;
         menu.addAction(fix.title, this, [this, fix] { Q_EMIT fixRequested(fix); });
-        if (const auto [all, n] = fixAll(m_diagnostics[row].code); n > 1)
-            menu.addAction(tr("Fix all %1 in this file").arg(n), this,
-                           [this, all] { Q_EMIT fixRequested(all); });
+        if (const std::pair<Fix, int> all = fixAll(m_diagnostics[row].code); all.second > 1)
+            menu.addAction(tr("Fix all %1 in this file").arg(all.second), this,
+                           [this, fix = all.first] { Q_EMIT fixRequested(fix); });
         menu.exec(m_tree->viewport()->mapToGlobal(at));
     });
 }

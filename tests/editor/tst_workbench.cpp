@@ -574,14 +574,13 @@ private slots:
         QCOMPARE(ken->state(), anim::GestureChannel::State::Gesture);
         QDockWidget *view = w.findChild<QDockWidget *>(QStringLiteral("viewport"));
         view->setFloating(true);
-        QTRY_VERIFY_WITH_TIMEOUT(view->isWindow() && view->windowHandle() &&
-                                     view->windowHandle()->isExposed(),
-                                 kWait);
+        QTRY_VERIFY_WITH_TIMEOUT(
+            view->isWindow() && view->windowHandle() && view->windowHandle()->isExposed(), kWait);
         view->activateWindow();
         QVERIFY(QTest::qWaitForWindowActive(view, kWait));
         w.viewport()->setFocus();
-        QTRY_COMPARE_WITH_TIMEOUT(QApplication::focusWidget(),
-                                  static_cast<QWidget *>(w.viewport()), kWait);
+        QTRY_COMPARE_WITH_TIMEOUT(QApplication::focusWidget(), static_cast<QWidget *>(w.viewport()),
+                                  kWait);
         QTest::keyClick(view->windowHandle(), Qt::Key_S);
         p->stepOnce();
         QCOMPARE(ken->state(), anim::GestureChannel::State::Transition);
