@@ -259,7 +259,7 @@ bool GestureTrigger::trigger(const QString &gesture)
     if (ended) {
         // The presentation is over and the clock stood still: it runs on for the gesture.
         m_playback->play();
-        Q_EMIT message(tr("The presentation has ended: %1 plays on %2 alone (F5 plays the "
+        Q_EMIT message(tr("The presentation has ended: %1 plays on %2 alone (Ctrl+F5 plays the "
                           "presentation again).")
                            .arg(gesture, agent()));
     } else if (!m_playback->running()) {
