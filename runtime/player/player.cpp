@@ -199,6 +199,9 @@ bool Player::cascadeAllowed(int element)
 void Player::start()
 {
     m_time = 0;
+    for (TraceEvent &d : m_buildDiagnostics)
+        publish(std::move(d));
+    m_buildDiagnostics.clear();
     const std::vector<int> bodies = m_doc->elementsNamed(QStringLiteral("Body"));
     if (bodies.empty()) return;
     if (const Attribute *s =

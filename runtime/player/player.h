@@ -248,6 +248,7 @@ private:
     std::deque<std::function<void()>> m_reactions;
     bool m_draining = false;
     std::mt19937 m_random;
+    std::vector<TraceEvent> m_buildDiagnostics; ///< found while building, reported by start()
     std::vector<InputEvent> m_input;
     size_t m_nextInput = 0;
 };

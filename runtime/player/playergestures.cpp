@@ -34,10 +34,11 @@ void Player::loadBodies()
         formats::FormatErrors errors;
         auto loaded = formats::sharedCharacter(folder, errors);
         if (!loaded) {
+            // Observers are added after construction: start() reports these.
             for (const formats::FormatError &fe : errors) {
                 TraceEvent d = event("diag");
                 d.text(QStringLiteral("message"), fe.toString());
-                publish(d);
+                m_buildDiagnostics.push_back(std::move(d));
             }
             continue;
         }

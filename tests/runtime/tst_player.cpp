@@ -4,7 +4,10 @@
 #include "mpml/validator.h"
 #include "player/player.h"
 
+#include <QDir>
+#include <QFile>
 #include <QRegularExpression>
+#include <QTemporaryDir>
 
 #include <QtTest>
 #include <glm/gtc/matrix_transform.hpp>
@@ -119,6 +122,7 @@ private slots:
     void rampsInterpolateExactly();
     void tracesAreIdentical();
     void charactersOutsideAreNotLoaded();
+    void aCharacterThatFailsToLoadIsReported();
     void gestureNamesIgnoreCase();
     void agentStatusTellsWhatAnAgentDoes();
     void theScriptsCameraIsWhereTheUserSits();
@@ -642,6 +646,37 @@ void TestPlayer::charactersOutsideAreNotLoaded()
         const player::Player p(r.document, player::Player::Options{});
         QCOMPARE(p.bodies(), (QStringList{QStringLiteral("yuki"), QStringLiteral("ken")}));
     }
+}
+
+void TestPlayer::aCharacterThatFailsToLoadIsReported()
+{
+    // check refuses a character that does not load, but the files can break between the
+    // check and the start (an author editing the model while the IDE plays): the player's
+    // trace then says why the entity has no body, although observers are added after the
+    // player is built.
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString broken =
+        QStringLiteral(MPML3D_SOURCE_DIR "/tests/mpml/cases/character-load/broken");
+    QVERIFY(QDir().mkpath(dir.filePath(QStringLiteral("broken"))));
+    for (const QString &f : QDir(broken).entryList(QDir::Files))
+        QVERIFY(QFile::copy(broken + u'/' + f, dir.filePath(QStringLiteral("broken/")) + f));
+    const QString text =
+        document(QStringLiteral("<Entity type=\"human\" name=\"amy\" resourcePath=\"broken\"/>"),
+                 QStringLiteral("<Task name=\"t\"><Action>yuki.wait(0.1)</Action></Task>"),
+                 QStringLiteral("t"));
+    const CheckResult r = checkText(text, dir.filePath(QStringLiteral("t.mpml3d")), nullptr);
+    QVERIFY(hasErrors(r.diagnostics));
+    player::Player p(r.document, player::Player::Options{});
+    QVERIFY(!p.bodies().contains(QStringLiteral("amy")));
+    player::TraceRecorder rec;
+    p.addObserver(&rec);
+    p.start();
+    const QStringList lines = rec.lines().split(u'\n', Qt::SkipEmptyParts);
+    QVERIFY(!lines.isEmpty());
+    QVERIFY2(lines.front().startsWith(QStringLiteral("{\"t\":0,\"ev\":\"diag\"")) &&
+                 lines.front().contains(QStringLiteral("broken.model.xml:4:39")),
+             qPrintable(lines.front()));
 }
 
 void TestPlayer::gestureNamesIgnoreCase()
