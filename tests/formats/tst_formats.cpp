@@ -11,6 +11,7 @@
 #include <QFile>
 #include <QProcess>
 #include <QRandomGenerator>
+#include <QScopeGuard>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -785,17 +786,24 @@ void TestFormats::hugeInputIsRefused()
 void TestFormats::endlessFilesAreRefused_data()
 {
     QTest::addColumn<QString>("file");
-    QTest::newRow("catalog") << QStringLiteral("gestures.xml");
-    QTest::newRow("model") << QStringLiteral("mannequin.model.xml");
-    QTest::newRow("mesh") << QStringLiteral("mannequin.skin.mesh.xml");
-    QTest::newRow("animation") << QStringLiteral("animations/beat_fast_large.anim.xml");
+    QTest::addColumn<bool>("fifo"); ///< a FIFO fed without end, or a symlink to /dev/zero
+    for (const bool fifo : {true, false}) {
+        const char *how = fifo ? "fifo" : "link to /dev/zero";
+        QTest::addRow("catalog, %s", how) << QStringLiteral("gestures.xml") << fifo;
+        QTest::addRow("model, %s", how) << QStringLiteral("mannequin.model.xml") << fifo;
+        QTest::addRow("mesh, %s", how) << QStringLiteral("mannequin.skin.mesh.xml") << fifo;
+        QTest::addRow("animation, %s", how)
+            << QStringLiteral("animations/beat_fast_large.anim.xml") << fifo;
+    }
 }
 
 void TestFormats::endlessFilesAreRefused()
 {
-    // Each file of a character, replaced by a symlink to /dev/zero (whose size() is 0): the
-    // reader stops at its limit and names the file.
+    // Each file of a character, replaced by an endless stream (whose size() is 0): a FIFO
+    // in the folder is read up to the limit, a link to /dev/zero leaves the folder and is
+    // not opened at all; either way the loader names the file.
     QFETCH(QString, file);
+    QFETCH(bool, fifo);
     QTemporaryDir dir;
     const QString source = QStringLiteral(MPML3D_SOURCE_DIR "/resources/characters/mannequin");
     QDirIterator it(source, QDir::Files, QDirIterator::Subdirectories);
@@ -809,14 +817,39 @@ void TestFormats::endlessFilesAreRefused()
     FormatErrors errors;
     QVERIFY2(loadCharacter(dir.path(), copy, errors), qPrintable(joined(errors)));
     QVERIFY(QFile::remove(dir.filePath(file)));
-    QVERIFY(QFile::link(QStringLiteral("/dev/zero"), dir.filePath(file)));
+    const QString path = dir.filePath(file);
+    QProcess writer;
+    if (fifo) {
+        writer.start(
+            QStringLiteral("/bin/sh"),
+            {QStringLiteral("-c"), QStringLiteral("mkfifo \"$0\" && exec yes > \"$0\""), path});
+        QVERIFY(writer.waitForStarted(30000));
+        QTRY_VERIFY_WITH_TIMEOUT(QFileInfo(path).exists(), 30000);
+    } else {
+        QVERIFY(QFile::link(QStringLiteral("/dev/zero"), path));
+    }
+    const auto stopWriter = qScopeGuard([&] {
+        writer.kill();
+        writer.waitForFinished(30000);
+    });
     LoadedCharacter c;
     errors.clear();
     QVERIFY(!loadCharacter(dir.path(), c, errors));
     QVERIFY2(!errors.isEmpty(), "loaded");
+    if (fifo && file.endsWith(u".model.xml")) {
+        // The folder is searched for its model among regular files: a FIFO is not one.
+        QVERIFY2(joined(errors).contains(QStringLiteral("no model file")),
+                 qPrintable(joined(errors)));
+        return;
+    }
+    if (!fifo) {
+        QVERIFY2(joined(errors).contains(QFileInfo(file).fileName()) &&
+                     joined(errors).contains(QStringLiteral("outside")),
+                 qPrintable(joined(errors)));
+        return;
+    }
     // Meshes and animations are named by the model and the catalog, which refuse what is
     // not a regular file at the reference; an animation read on its own stops at the limit.
-    const QString path = dir.filePath(file);
     if (file.endsWith(u".mesh.xml")) {
         QVERIFY2(joined(errors).contains(QFileInfo(file).fileName()), qPrintable(joined(errors)));
         return;

@@ -404,7 +404,9 @@ void TestCli::endlessFilesAreRefused()
         const Run r = run(c);
         QVERIFY2(r.exitCode == 1, qPrintable(c.join(u' ') + u' ' + QString::number(r.exitCode)));
         const QByteArray said = r.out + r.err;
-        QVERIFY2(said.contains("does not end") || said.contains("not a regular file"),
+        // Refused unread: at the limit, or (a link out of a character's folder) before it.
+        QVERIFY2(said.contains("does not end") || said.contains("not a regular file") ||
+                     said.contains("outside the character's folder"),
                  said.constData());
     }
 }

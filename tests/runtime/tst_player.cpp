@@ -665,7 +665,8 @@ void TestPlayer::aCharacterThatFailsToLoadIsReported()
         document(QStringLiteral("<Entity type=\"human\" name=\"amy\" resourcePath=\"broken\"/>"),
                  QStringLiteral("<Task name=\"t\"><Action>yuki.wait(0.1)</Action></Task>"),
                  QStringLiteral("t"));
-    const CheckResult r = checkText(text, dir.filePath(QStringLiteral("t.mpml3d")), nullptr);
+    const ResourceLocator resources;
+    const CheckResult r = checkText(text, dir.filePath(QStringLiteral("t.mpml3d")), &resources);
     QVERIFY(hasErrors(r.diagnostics));
     player::Player p(r.document, player::Player::Options{});
     QVERIFY(!p.bodies().contains(QStringLiteral("amy")));
@@ -674,7 +675,7 @@ void TestPlayer::aCharacterThatFailsToLoadIsReported()
     p.start();
     const QStringList lines = rec.lines().split(u'\n', Qt::SkipEmptyParts);
     QVERIFY(!lines.isEmpty());
-    QVERIFY2(lines.front().startsWith(QStringLiteral("{\"t\":0,\"ev\":\"diag\"")) &&
+    QVERIFY2(lines.front().startsWith(QStringLiteral("{\"t\":0.000,\"ev\":\"diag\"")) &&
                  lines.front().contains(QStringLiteral("broken.model.xml:4:39")),
              qPrintable(lines.front()));
 }
