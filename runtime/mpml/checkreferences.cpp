@@ -9,7 +9,7 @@ namespace mpml3d::detail {
 void Checker::checkAllElements()
 {
     const size_t n = m_doc.elements.size();
-    if (n < m_options.parallelThreshold || std::thread::hardware_concurrency() < 2) {
+    if (n < m_options.parallelThreshold || !detail::secondCore(m_options.cores)) {
         checkElements(0, n);
         return;
     }

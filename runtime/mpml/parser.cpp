@@ -170,7 +170,7 @@ public:
                                                const ParseLimits &limits)
     {
         if (utf8.isEmpty() || utf8.size() < limits.splitThreshold ||
-            std::thread::hardware_concurrency() < 2)
+            !detail::secondCore(limits.cores))
             return {};
         const bool learn = limits.splitAt < 0;
         const double at = learn ? evenSplit().load(std::memory_order_relaxed)
@@ -363,7 +363,7 @@ private:
             }
         }
         const bool threaded = !m_tail && !tail && text.size() >= m_limits.pipelineThreshold &&
-                              std::thread::hardware_concurrency() > 1;
+                              detail::secondCore(m_limits.cores);
         const qsizetype begin = m_tail ? m_tail->split.charAt : 0;
         detail::XmlTokenStream tokens(
             text, m_utf8, m_limits.maxEntityExpansion, threaded, m_tail ? m_tail->split.shift : 0,

@@ -25,6 +25,9 @@ struct ParseLimits
     /// cores of a virtual machine are often not equally fast, for seconds at a time; the
     /// document is the same wherever the cut is.
     double splitAt = -1;
+    /// How many cores a parse may use (1 or 2); 0: two on a machine with more than one.
+    /// Tests set 2 to read the two-core ways on any machine.
+    int cores = 0;
 };
 
 /// Parses MPML3D source text into a Document: XML well-formedness (QXmlStreamReader),

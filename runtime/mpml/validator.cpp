@@ -148,7 +148,7 @@ void Checker::checkStructure()
             if (kind == lang::ElementKind::Entity) found.entities.push_back(int(i));
         }
     };
-    if (n >= m_options.parallelThreshold && std::thread::hardware_concurrency() >= 2)
+    if (n >= m_options.parallelThreshold && detail::secondCore(m_options.cores))
         inParallel([&] { scan(n / 2, n, second); }, [&] { scan(0, n / 2, first); });
     else
         scan(0, n, first);

@@ -13,6 +13,9 @@ struct ValidatorOptions
     /// another core (on a machine with more than one). Below, handing the work over
     /// costs more than it saves.
     size_t parallelThreshold = 1000;
+    /// How many cores validating may use (1 or 2); 0: two on a machine with more than one.
+    /// Tests set 2 to check the two-core way on any machine.
+    int cores = 0;
 };
 
 /// Checks a parsed document against the registry and the rules of the dialect: names,

@@ -16,6 +16,13 @@ namespace mpml3d::detail {
 /// thread of its own. False when no thread could be had.
 bool runElsewhere(std::function<void()> job);
 
+/// Whether work may go to a second core: as ParseLimits::cores or ValidatorOptions::cores
+/// say (1: no, 2: yes), or where they say 0, whether the machine has more than one.
+inline bool secondCore(int cores)
+{
+    return cores > 0 ? cores > 1 : std::thread::hardware_concurrency() > 1;
+}
+
 /// Spins until `flag` is set or `limit` has passed; whether it is set.
 inline bool spinUntil(const std::atomic<bool> &flag, std::chrono::microseconds limit)
 {

@@ -7,6 +7,7 @@
 #include "anim/model.h"
 #include "anim/skeleton.h"
 #include "formats/nativeformats.h"
+#include "waits.h"
 
 #include <QDir>
 #include <QProcess>
@@ -228,7 +229,7 @@ private slots:
         QProcess generator;
         generator.start(QStringLiteral(MPML3D_CHARACTER_GENERATOR),
                         {QStringLiteral("--out"), dir.path()});
-        QVERIFY(generator.waitForFinished(120000));
+        QVERIFY(generator.waitForFinished(mpml3d::test::kProcessTimeoutMs));
         QVERIFY2(generator.exitCode() == 0, generator.readAllStandardError().constData());
         Character fresh;
         QString problem;

@@ -13,9 +13,13 @@
 #include "mpml/validator.h"
 #include "player/playback.h"
 #include "viewport/viewportwidget.h"
+#include "waits.h"
 
 #include <QApplication>
 #include <QDockWidget>
+#include <QFileSystemWatcher>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QListWidget>
 #include <QProcess>
 #include <QScreen>
@@ -32,6 +36,7 @@
 
 using namespace mpml3d;
 using namespace mpml3d::editor;
+using mpml3d::test::kEventTimeoutMs;
 
 namespace {
 
@@ -63,6 +68,14 @@ qsizetype byteOffsetOf(const QString &text, const QString &needle)
 {
     const qsizetype i = text.indexOf(needle);
     return i < 0 ? -1 : text.left(i).toUtf8().size();
+}
+
+/// Lets the work a test's last step posted (layouts, the raised dock's resize) run before a
+/// screenshot: grab() paints at once, without what still waits in the event queue.
+void settle()
+{
+    QCoreApplication::sendPostedEvents();
+    QCoreApplication::processEvents();
 }
 
 QStringList labels(const Completion &c)
@@ -110,7 +123,7 @@ private slots:
         ScriptEditor e(&recovery);
         QString error;
         QVERIFY2(e.load(kExample, &error), qPrintable(error));
-        QTRY_VERIFY(e.validationCurrent());
+        QTRY_VERIFY_WITH_TIMEOUT(e.validationCurrent(), kEventTimeoutMs);
         QVERIFY(!hasErrors(e.validation()->result.diagnostics));
         // Type a typo into a command name: "speak" becomes "speek".
         const qsizetype at = byteOffsetOf(e.text(), QStringLiteral("speak(\"Now"));
@@ -119,7 +132,7 @@ private slots:
         QTest::keyClick(&e, Qt::Key_Delete);
         QTest::keyClicks(&e, QStringLiteral("e"));
         QVERIFY(e.text().contains(QStringLiteral("yuki.speek(")));
-        QTRY_VERIFY(e.validationCurrent());
+        QTRY_VERIFY_WITH_TIMEOUT(e.validationCurrent(), kEventTimeoutMs);
         const Diagnostics &d = e.validation()->result.diagnostics;
         const auto it = std::find_if(
             d.begin(), d.end(), [](const Diagnostic &x) { return x.code == u"unknown-command"; });
@@ -136,7 +149,9 @@ private slots:
         // Undo takes the error away again.
         e.undo();
         e.undo();
-        QTRY_VERIFY(e.validationCurrent() && !hasErrors(e.validation()->result.diagnostics));
+        QTRY_VERIFY_WITH_TIMEOUT(e.validationCurrent() &&
+                                     !hasErrors(e.validation()->result.diagnostics),
+                                 kEventTimeoutMs);
         QCOMPARE(e.SendScintilla(QsciScintilla::SCI_INDICATORVALUEAT, kErrorIndicator, at + 2), 0L);
     }
 
@@ -151,7 +166,8 @@ private slots:
         const qsizetype at = byteOffsetOf(e->text(), QStringLiteral("\"Hmm."));
         e->SendScintilla(QsciScintilla::SCI_SETTARGETRANGE, at, at + 1);
         e->SendScintilla(QsciScintilla::SCI_REPLACETARGET, 3, "\xe2\x80\x9c");
-        QTRY_VERIFY(e->validationCurrent() && w.problems()->count() > 0);
+        QTRY_VERIFY_WITH_TIMEOUT(e->validationCurrent() && w.problems()->count() > 0,
+                                 kEventTimeoutMs);
         e->SendScintilla(QsciScintilla::SCI_GOTOPOS, 0UL);
         w.problems()->activate(0);
         QCOMPARE(e->SendScintilla(QsciScintilla::SCI_GETCURRENTPOS), long(at));
@@ -159,7 +175,8 @@ private slots:
         QVERIFY2(d.fix.has_value(), qPrintable(d.message));
         QVERIFY(e->applyFix(*d.fix));
         QVERIFY(!e->text().contains(QChar(0x201c)));
-        QTRY_VERIFY(e->validationCurrent() && w.problems()->count() == 0);
+        QTRY_VERIFY_WITH_TIMEOUT(e->validationCurrent() && w.problems()->count() == 0,
+                                 kEventTimeoutMs);
         e->discardRecovery();
         e->setModified(false);
     }
@@ -248,15 +265,15 @@ private slots:
         ScriptEditor e(&recovery);
         e.resize(900, 600);
         e.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&e));
+        QVERIFY(QTest::qWaitForWindowExposed(&e, kEventTimeoutMs));
         e.setText(text);
-        QTRY_VERIFY(e.validationCurrent());
+        QTRY_VERIFY_WITH_TIMEOUT(e.validationCurrent(), kEventTimeoutMs);
         const qsizetype line = byteOffsetOf(e.text(), QStringLiteral("<Action> ken.gaze(yuki)"));
         e.SendScintilla(QsciScintilla::SCI_GOTOPOS, static_cast<unsigned long>(line + 9));
         QTest::keyClicks(&e, QStringLiteral("yuki."));
         QVERIFY(e.completionLabels().contains(QStringLiteral("speak")));
         QVERIFY(e.isListActive()); // the list is on screen
-        QTest::qWait(50);
+        settle();
         e.window()->grab().save(QStringLiteral(MPML3D_BUILD_DIR "/completion.png"));
         QScreen *screen = e.screen();
         if (screen)
@@ -380,19 +397,24 @@ private slots:
                 .replace(QStringLiteral("Yuki and Ken"), QStringLiteral("Changed"))
                 .toUtf8();
         QVERIFY(writeAll(path, changed));
-        QTRY_COMPARE(asked, 1);
+        QTRY_COMPARE_WITH_TIMEOUT(asked, 1, kEventTimeoutMs);
         QVERIFY(e->text().contains(QStringLiteral("<Title>Changed</Title>")));
         QVERIFY(!e->isModified());
         // Keep: the editor's text stays and counts as unsaved.
         reload = false;
         QVERIFY(writeAll(path, QByteArray(changed).replace("Changed", "Again")));
-        QTRY_COMPARE(asked, 2);
+        QTRY_COMPARE_WITH_TIMEOUT(asked, 2, kEventTimeoutMs);
         QVERIFY(e->text().contains(QStringLiteral("<Title>Changed</Title>")));
         QVERIFY(e->hasUnsavedChanges());
-        // Our own save is not a change by another program.
+        // Our own save is not a change by another program: once a watcher of our own has
+        // seen the save, the editor's notice of it (if any) is due, and none came.
+        QFileSystemWatcher saved({path});
+        QSignalSpy seen(&saved, &QFileSystemWatcher::fileChanged);
         QString error;
         QVERIFY(e->save(&error));
-        QTest::qWait(300);
+        QVERIFY(seen.count() > 0 || seen.wait(kEventTimeoutMs));
+        QCoreApplication::processEvents();
+        QCoreApplication::processEvents();
         QCOMPARE(asked, 2);
     }
 
@@ -401,7 +423,7 @@ private slots:
         QTemporaryDir dir;
         MainWindow w(m_dir.filePath(QStringLiteral("r6")));
         w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(QTest::qWaitForWindowExposed(&w, kEventTimeoutMs));
         QVERIFY(w.open(copyOf(dir)));
         ScriptEditor *e = w.currentEditor();
         // An unsaved edit plays too: ken says something else.
@@ -481,10 +503,10 @@ private slots:
         QCOMPARE(w.inspector()->shown(QStringLiteral("visitor"), QStringLiteral("gazeAt")),
                  QStringLiteral("\"vase\""));
         w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(QTest::qWaitForWindowExposed(&w, kEventTimeoutMs));
         w.findChild<QDockWidget *>(QStringLiteral("states"))->raise();
         w.findChild<QDockWidget *>(QStringLiteral("events"))->raise();
-        QTest::qWait(50);
+        settle();
         w.grab().save(QStringLiteral(MPML3D_BUILD_DIR "/ide-states.png"));
         // The fire button fires a perception at once.
         QVERIFY(w.inputPanel()->fire(QStringLiteral("visitorLooksAtVase")));
@@ -534,7 +556,7 @@ private slots:
         // Stop (S, here pressed in the viewport) returns to rest gracefully.
         p->advance(1.0);
         w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(QTest::qWaitForWindowExposed(&w, kEventTimeoutMs));
         QCOMPARE(ken->state(), anim::GestureChannel::State::Gesture); // pointing
         QTest::keyClick(w.viewport(), Qt::Key_S);
         p->stepOnce();
@@ -543,9 +565,9 @@ private slots:
             p->advance(0.25);
         QCOMPARE(ken->state(), anim::GestureChannel::State::Rest);
         w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(QTest::qWaitForWindowExposed(&w, kEventTimeoutMs));
         w.findChild<QDockWidget *>(QStringLiteral("trigger"))->raise();
-        QTest::qWait(50);
+        settle();
         w.grab().save(QStringLiteral(MPML3D_BUILD_DIR "/ide-gesture-trigger.png"));
     }
 
@@ -559,14 +581,14 @@ private slots:
             e.load(QStringLiteral(MPML3D_SOURCE_DIR "/resources/characters/mannequin/gestures.xml"),
                    &error));
         QVERIFY(e.isCatalog());
-        QTRY_VERIFY(e.validationCurrent());
+        QTRY_VERIFY_WITH_TIMEOUT(e.validationCurrent(), kEventTimeoutMs);
         QVERIFY2(e.validation()->result.diagnostics.isEmpty(),
                  qPrintable(formatDiagnosticsText({}, e.validation()->result.diagnostics)));
         const int line =
             int(e.text().left(e.text().indexOf(QStringLiteral("type=\"posture\""))).count(u'\n'));
         e.setText(e.text().replace(QStringLiteral("type=\"posture\""),
                                    QStringLiteral("type=\"postur\"")));
-        QTRY_VERIFY(e.validationCurrent());
+        QTRY_VERIFY_WITH_TIMEOUT(e.validationCurrent(), kEventTimeoutMs);
         const Diagnostics &d = e.validation()->result.diagnostics;
         QVERIFY(!d.isEmpty());
         QCOMPARE(d.front().range.start.line, line + 1);
@@ -580,7 +602,7 @@ private slots:
         MainWindow w(m_dir.filePath(QStringLiteral("r11")));
         QVERIFY(w.open(kExample));
         ScriptEditor *e = w.currentEditor();
-        QTRY_VERIFY(e->validationCurrent());
+        QTRY_VERIFY_WITH_TIMEOUT(e->validationCurrent(), kEventTimeoutMs);
         const QString text = e->text();
         // From a use of ken (the gaze target) to the Entity that declares him.
         const qsizetype use = byteOffsetOf(text, QStringLiteral("yuki.gaze(ken)")) + 11;
@@ -663,11 +685,24 @@ private slots:
         QVERIFY(w.play());
         w.playback()->pause();
         w.playback()->advance(0.1);
-        int marked = -1;
+        // The player names the start tag of the element whose event was one too many: one of
+        // the loop's perceptions or tasks (lines 5, 6, 7 and 9).
+        const EventModel *log = w.eventLog()->model();
+        int named = 0;
+        for (int i = 0; i < log->rowCount() && named == 0; ++i)
+            if (log->at(i).kind == u"diag")
+                named = QJsonDocument::fromJson(log->at(i).toJsonLine().toUtf8())
+                            .object()
+                            .value(QStringLiteral("line"))
+                            .toInt();
+        QVERIFY2(QList<int>({5, 6, 7, 9}).contains(named), qPrintable(QString::number(named)));
+        // That line, and no other, carries the marker and the message (lines count from 0).
+        QList<int> marked;
         for (int line = 0; line < e->lines(); ++line)
-            if (e->markersAtLine(line) & (1 << 3)) marked = line;
-        QVERIFY(marked >= 0);
-        QVERIFY(e->annotation(marked).contains(QStringLiteral("while playing")));
+            if (e->markersAtLine(line) & (1 << 3)) marked << line;
+        QCOMPARE(marked, QList<int>{named - 1});
+        QVERIFY2(e->annotation(named - 1).contains(QStringLiteral("while playing: runaway loop")),
+                 qPrintable(e->annotation(named - 1)));
         e->discardRecovery();
         e->setModified(false);
     }

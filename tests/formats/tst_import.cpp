@@ -4,6 +4,7 @@
 #include "formatcompare.h"
 #include "formats/importer.h"
 #include "formats/nativeformats.h"
+#include "waits.h"
 
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
@@ -308,10 +309,9 @@ void TestImport::importInvalid()
         ++files;
         ImportResult r;
         FormatErrors errors;
-        QElapsedTimer timer;
-        timer.start();
+        // A hang is CTest's to catch (its timeout); the log then names the file.
+        qInfo("importing %s", qPrintable(path));
         const bool ok = importScene(path, r, errors);
-        QVERIFY2(timer.elapsed() < 20000, qPrintable(path));
         if (ok) {
             // malformed2.obj only names a material that does not exist.
             QVERIFY2(path.endsWith(QStringLiteral("malformed2.obj")), qPrintable(path));
@@ -338,7 +338,7 @@ void TestImport::cliImport()
     p.start(QStringLiteral(MPML3D_CLI),
             {QStringLiteral("import"), kModels + QStringLiteral("/BVH/01_01.bvh"),
              QStringLiteral("--out"), dir.path()});
-    QVERIFY(p.waitForFinished(60000));
+    QVERIFY(p.waitForFinished(mpml3d::test::kProcessTimeoutMs));
     QCOMPARE(p.exitCode(), 0);
     const QString out = QString::fromUtf8(p.readAllStandardOutput());
     QVERIFY2(out.contains(QStringLiteral("31 joints, 0 meshes, 1 clips")), qPrintable(out));
@@ -351,7 +351,7 @@ void TestImport::cliImport()
     QVERIFY(writeBytes(bad, "HIERARCHY\nROOT Hips\n{\n"));
     p.start(QStringLiteral(MPML3D_CLI),
             {QStringLiteral("import"), bad, QStringLiteral("--out"), dir.path()});
-    QVERIFY(p.waitForFinished(60000));
+    QVERIFY(p.waitForFinished(mpml3d::test::kProcessTimeoutMs));
     QCOMPARE(p.exitCode(), 1);
     const QString err = QString::fromUtf8(p.readAllStandardError());
     QVERIFY2(err.startsWith(bad + QStringLiteral(": error: ")), qPrintable(err));

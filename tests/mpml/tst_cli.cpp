@@ -1,5 +1,7 @@
 // `mpml3d check`, `schema`, `reference`, `run` and `anim` as a shell script or an editor
 // calls them.
+#include "waits.h"
+
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -21,8 +23,8 @@ private:
     {
         QProcess p;
         p.start(QStringLiteral(MPML3D_CLI), args);
-        p.waitForFinished(60000);
-        return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
+        const bool finished = p.waitForFinished(mpml3d::test::kProcessTimeoutMs);
+        return {finished && p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
                 p.readAllStandardOutput(), p.readAllStandardError()};
     }
 

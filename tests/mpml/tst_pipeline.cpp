@@ -98,6 +98,7 @@ std::shared_ptr<const Document> parse(const QByteArray &bytes, Mode mode, double
     limits.pipelineThreshold = mode == Mode::Pipelined ? 0 : never;
     limits.splitThreshold = mode == Mode::Split ? 0 : never;
     limits.splitAt = splitAt;
+    limits.cores = 2; // on a machine with one core too: its two threads then take turns
     return Parser(lang::Registry::builtin(), limits).parse(bytes, QStringLiteral("p.mpml3d"));
 }
 
@@ -266,7 +267,9 @@ void TestPipeline::validationOnTwoCores()
     const auto doc = parse(bytes, Mode::Inline);
     ValidatorOptions oneCore, twoCores;
     oneCore.parallelThreshold = std::numeric_limits<size_t>::max();
+    oneCore.cores = 1;
     twoCores.parallelThreshold = 0;
+    twoCores.cores = 2;
     QCOMPARE(formatDiagnosticsText(QStringLiteral("p"), Validator().validate(*doc, twoCores)),
              formatDiagnosticsText(QStringLiteral("p"), Validator().validate(*doc, oneCore)));
 }
@@ -296,7 +299,9 @@ void TestPipeline::sameDiagnosticsAfterValidation()
     // Checked on one core or on two (half of the elements each), the same again.
     ValidatorOptions oneCore, twoCores;
     oneCore.parallelThreshold = std::numeric_limits<size_t>::max();
+    oneCore.cores = 1;
     twoCores.parallelThreshold = 0;
+    twoCores.cores = 2;
     const QString serial =
         formatDiagnosticsText(QStringLiteral("p"), Validator().validate(*a, oneCore));
     QCOMPARE(formatDiagnosticsText(QStringLiteral("p"), da), serial);
@@ -434,8 +439,10 @@ void TestPipeline::learnedCutGivesTheSameDocument()
     // before: parse after parse it may be elsewhere, and the document is the same.
     const QByteArray bytes = generate(3000 * 1000, false);
     const QString whole = dump(*parse(bytes, Mode::Inline));
-    const Parser parser; // default limits: the learned cut
-    QVERIFY(ParseLimits().splitAt < 0);
+    ParseLimits limits; // default limits (the learned cut), on two cores on any machine
+    limits.cores = 2;
+    QVERIFY(limits.splitAt < 0);
+    const Parser parser(lang::Registry::builtin(), limits);
     for (int round = 0; round < 6; ++round) {
         const auto doc = parser.parse(bytes, QStringLiteral("p.mpml3d"));
         QCOMPARE(doc->parts.size(), size_t(1));

@@ -1,6 +1,7 @@
 // Speech timing from espeak-ng: the subaction timeline of speak actions.
 #include "mpml/registry.h"
 #include "speech/synthesizer.h"
+#include "waits.h"
 
 #include <QProcess>
 #include <QtTest>
@@ -49,12 +50,11 @@ void TestSpeech::wordsFollowTheSynthesizer()
     QVERIFY(!u.phonemes.isEmpty());
 }
 
-/// Prints the timeline of a fixed sequence of utterances (run in a child process).
+/// Prints the timeline of each text of MPML3D_SPEECH_DUMP (separated by '|'), spoken in that
+/// order by one voice, a line each (run in a child process).
 static void dumpTimeline()
 {
-    const QStringList texts = {QStringLiteral("Now what do you think, ken?"),
-                               QStringLiteral("Let's talk about this tomorrow.")};
-    for (const QString &t : texts) {
+    for (const QString &t : qEnvironmentVariable("MPML3D_SPEECH_DUMP").split(u'|')) {
         const speech::Utterance u = speech::synthesize(t, QStringLiteral("en+m3"));
         QString line = QStringLiteral("%1 %2").arg(u.samples.size()).arg(u.duration, 0, 'f', 6);
         for (const speech::WordTiming &w : u.words)
@@ -63,28 +63,40 @@ static void dumpTimeline()
     }
 }
 
+/// The timelines a fresh process prints for `texts` spoken in order, a line each.
+static QList<QByteArray> timelines(const QStringList &texts)
+{
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("MPML3D_SPEECH_DUMP"), texts.join(u'|'));
+    p.setProcessEnvironment(env);
+    p.start(QCoreApplication::applicationFilePath(), {});
+    if (!p.waitForFinished(mpml3d::test::kProcessTimeoutMs) || p.exitCode() != 0) return {};
+    QList<QByteArray> lines = p.readAllStandardOutput().split('\n');
+    if (!lines.isEmpty() && lines.back().isEmpty()) lines.removeLast();
+    return lines;
+}
+
 void TestSpeech::sameTextSameTimeline()
 {
+    const QString question = QStringLiteral("Now what do you think, ken?");
+    const QString answer = QStringLiteral("Let's talk about this tomorrow.");
+    const QString other = QStringLiteral("Hello, my name is Yuki.");
     // Two fresh processes speaking the same texts in the same order get the same
     // timeline and the same audio length, sample for sample.
-    auto run = [] {
-        QProcess p;
-        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-        env.insert(QStringLiteral("MPML3D_SPEECH_DUMP"), QStringLiteral("1"));
-        p.setProcessEnvironment(env);
-        p.start(QCoreApplication::applicationFilePath(), {});
-        p.waitForFinished(60000);
-        return p.readAllStandardOutput();
-    };
-    const QByteArray a = run(), b = run();
-    QVERIFY(a.count('\n') == 2);
+    const QList<QByteArray> a = timelines({question, answer}), b = timelines({question, answer});
+    QCOMPARE(a.size(), qsizetype(2));
     QCOMPARE(a, b);
-    // Within a process a text is synthesized once: repeated calls agree exactly.
-    const QString text = QStringLiteral("Let's talk about this tomorrow.");
-    const speech::Utterance x = speech::synthesize(text, QStringLiteral("en+m3"));
-    const speech::Utterance y = speech::synthesize(text, QStringLiteral("en+m3"));
-    QVERIFY(x.samples == y.samples);
-    QCOMPARE(x.words.size(), y.words.size());
+    // A text spoken again later in a process, after others, keeps the timeline it had the
+    // first time, as an independent process that spoke only what came before it the first
+    // time gets it. (espeak-ng carries state from one utterance to the next: synthesized
+    // afresh after other texts, the same text comes out a few samples longer or shorter.)
+    const QList<QByteArray> again = timelines({question, answer, other, question, answer});
+    QCOMPARE(again.size(), qsizetype(5));
+    QCOMPARE(again[0], a[0]);
+    QCOMPARE(again[1], a[1]);
+    QCOMPARE(again[3], a[0]);
+    QCOMPARE(again[4], a[1]);
 }
 
 void TestSpeech::voicesDiffer()

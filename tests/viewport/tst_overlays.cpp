@@ -6,6 +6,7 @@
 #include "viewport/playerscene.h"
 #include "viewport/selection.h"
 #include "viewport/viewportwidget.h"
+#include "waits.h"
 
 #include <QApplication>
 #include <QImage>
@@ -190,7 +191,7 @@ void TestOverlays::clickSelectsAJointAndFFramesTheAgent()
     viewport::ViewportWidget w;
     w.resize(480, 360);
     w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(QTest::qWaitForWindowExposed(&w, mpml3d::test::kEventTimeoutMs));
     w.setScene(viewport::PlayerScene::of(p));
     viewport::OverlayOptions o;
     o.skeleton = true;

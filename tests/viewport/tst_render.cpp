@@ -7,6 +7,7 @@
 
 #include "viewport/orbitcamera.h"
 #include "viewport/viewportwidget.h"
+#include "waits.h"
 
 #include <QApplication>
 #include <QImage>
@@ -225,7 +226,7 @@ private slots:
         viewport::ViewportWidget w;
         w.resize(320, 400);
         w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(QTest::qWaitForWindowExposed(&w, mpml3d::test::kEventTimeoutMs));
         const viewport::PlayerScene scene = viewport::PlayerScene::of(p);
         w.setScene(scene);
         const QImage front = w.grabFramebuffer();
