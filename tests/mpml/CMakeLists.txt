@@ -13,3 +13,6 @@ file(GLOB _examples CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.mpml3d)
 find_program(XMLLINT xmllint REQUIRED)
 add_test(NAME xmllint_examples
          COMMAND ${XMLLINT} --noout --schema ${PROJECT_SOURCE_DIR}/resources/schema/mpml3d.xsd ${_examples})
+# Without its data (setup.sh fetches it; `./setup.sh test` requires it) the test skips, and
+# CTest says so rather than count it as passed.
+set_tests_properties(tst_conformance PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP   : TestConformance")
