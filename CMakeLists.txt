@@ -10,16 +10,13 @@ option(MPML3D_WERROR "Treat warnings as errors" OFF)
 option(MPML3D_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MPML3D_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 option(MPML3D_BENCH "Build the Google Benchmark targets" ON)
+option(MPML3D_PCH "Precompile the Qt headers of the Qt-heavy targets" ON)
 
 add_library(mpml3d_warnings INTERFACE)
 target_compile_options(mpml3d_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                        $<$<BOOL:${MPML3D_WERROR}>:-Werror>)
 add_library(mpml3d::warnings ALIAS mpml3d_warnings)
 
-if(MPML3D_FUZZ)
-  # Coverage feedback for libFuzzer in every library the fuzzers link.
-  add_compile_options(-fsanitize=fuzzer-no-link)
-endif()
 if(MPML3D_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -27,6 +24,24 @@ endif()
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Test)
 set(CMAKE_AUTOMOC OFF)
+
+# Qt's headers are most of the work of compiling an IDE source or a test (a 100-line test
+# spends three quarters of its compile time in <QtTest>): a target with many such sources
+# parses them once, and targets with the same flags reuse its result.
+#   mpml3d_precompile(TARGET HEADER...)    TARGET precompiles the HEADERs
+#   mpml3d_reuse_pch(FROM TARGET...)       the TARGETs use FROM's precompiled headers
+function(mpml3d_precompile target)
+  if(MPML3D_PCH)
+    target_precompile_headers(${target} PRIVATE ${ARGN})
+  endif()
+endfunction()
+function(mpml3d_reuse_pch from)
+  if(MPML3D_PCH)
+    foreach(target IN LISTS ARGN)
+      target_precompile_headers(${target} REUSE_FROM ${from})
+    endforeach()
+  endif()
+endfunction()
 
 enable_testing()
 
@@ -36,3 +51,13 @@ add_subdirectory(editor)
 add_subdirectory(app)
 add_subdirectory(tests)
 add_subdirectory(resources/generator)
+
+if(MPML3D_FUZZ)
+  # Coverage feedback for libFuzzer in the fuzzers (tests/fuzz) and the libraries they
+  # exercise; the rest (the IDE, the viewport, the tests) would only compile and run slower
+  # for it. A fuzzer of another library adds that library here.
+  get_property(_fuzzers DIRECTORY tests/fuzz PROPERTY BUILDSYSTEM_TARGETS)
+  foreach(_target IN ITEMS mpml3d_runtime mpml3d_anim mpml3d_formats LISTS _fuzzers)
+    target_compile_options(${_target} PRIVATE -fsanitize=fuzzer-no-link)
+  endforeach()
+endif()

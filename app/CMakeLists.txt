@@ -10,3 +10,6 @@ add_executable(mpml3d-studio studio/main.cpp)
 target_compile_definitions(mpml3d-studio PRIVATE
   MPML3D_DEFAULT_EXAMPLE="${PROJECT_SOURCE_DIR}/examples/yuki-and-ken.mpml3d")
 target_link_libraries(mpml3d-studio PRIVATE mpml3d_app mpml3d::editor mpml3d::warnings)
+# The tools compile with the Qt headers of the libraries they link, precompiled there.
+mpml3d_reuse_pch(mpml3d_viewport mpml3d_app mpml3d)
+mpml3d_reuse_pch(mpml3d_editor mpml3d-studio)

@@ -19,6 +19,7 @@ add_library(mpml3d_editor STATIC
   findbar.cpp findbar.h
 )
 set_target_properties(mpml3d_editor PROPERTIES AUTOMOC ON)
+mpml3d_precompile(mpml3d_editor <QtWidgets> <Qsci/qsciscintilla.h>)
 add_library(mpml3d::editor ALIAS mpml3d_editor)
 target_include_directories(mpml3d_editor PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(mpml3d_editor SYSTEM PUBLIC ${QSCINTILLA_INCLUDE_DIR})

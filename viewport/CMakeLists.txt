@@ -12,6 +12,7 @@ add_library(mpml3d_viewport STATIC
   headless.cpp headless.h
 )
 set_target_properties(mpml3d_viewport PROPERTIES AUTOMOC ON)
+mpml3d_precompile(mpml3d_viewport <QtWidgets> <QtOpenGL> <QtOpenGLWidgets>)
 qt_add_resources(mpml3d_viewport shaders
   PREFIX /shaders
   BASE ${PROJECT_SOURCE_DIR}/resources/shaders

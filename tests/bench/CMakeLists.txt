@@ -29,3 +29,5 @@ target_link_libraries(bench_editor PRIVATE mpml3d::editor Qt6::Test benchmark::b
 add_test(NAME bench_editor_smoke COMMAND ${XVFB_RUN} -a $<TARGET_FILE:bench_editor> --benchmark_min_time=0.01
          --benchmark_filter=-TypingLatency)
 set_tests_properties(bench_editor_smoke PROPERTIES LABELS bench)
+mpml3d_reuse_pch(mpml3d_viewport bench_viewport)
+mpml3d_reuse_pch(mpml3d_editor bench_editor)

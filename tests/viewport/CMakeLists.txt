@@ -20,6 +20,7 @@ target_include_directories(tst_overlays PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(tst_overlays PRIVATE MPML3D_BUILD_DIR="${CMAKE_CURRENT_BINARY_DIR}"
                            MPML3D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME tst_overlays COMMAND ${XVFB_RUN} -a $<TARGET_FILE:tst_overlays>)
+mpml3d_reuse_pch(mpml3d_viewport tst_render tst_overlays)
 
 # mpml3d render on a machine without a display starts its own Xvfb; --fps/--until give a
 # sequence (0, 0.25, ..., 1: five frames).
