@@ -10,7 +10,15 @@ option(MPML3D_WERROR "Treat warnings as errors" OFF)
 option(MPML3D_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MPML3D_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 option(MPML3D_BENCH "Build the Google Benchmark targets" ON)
-option(MPML3D_PCH "Precompile the Qt headers of the Qt-heavy targets" ON)
+# Measured (CPU time, line tables only): clang makes a precompiled <QtTest> in 4.4 s and a
+# test then compiles in 1.6 s rather than 4.6 s; GCC takes 17 s to make it (24 s for the
+# IDE's Qt Widgets and QScintilla), more than its targets save. Hence on with clang only.
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  set(_pch_default ON)
+else()
+  set(_pch_default OFF)
+endif()
+option(MPML3D_PCH "Precompile the Qt headers of the Qt-heavy targets" ${_pch_default})
 
 add_library(mpml3d_warnings INTERFACE)
 target_compile_options(mpml3d_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
