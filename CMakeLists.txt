@@ -10,9 +10,10 @@ option(MPML3D_WERROR "Treat warnings as errors" OFF)
 option(MPML3D_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MPML3D_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 option(MPML3D_BENCH "Build the Google Benchmark targets" ON)
-# Measured (CPU time, line tables only): clang makes a precompiled <QtTest> in 4.4 s and a
-# test then compiles in 1.6 s rather than 4.6 s; GCC takes 17 s to make it (24 s for the
-# IDE's Qt Widgets and QScintilla), more than its targets save. Hence on with clang only.
+# Measured (CPU time, line tables only): clang makes a precompiled <QtTest> in 4.4 s, and a
+# test then compiles in 1.6 s rather than 4.6 s. GCC takes 17 s to make it and 24 s for the
+# IDE's Qt Widgets and QScintilla, which the few targets that share them barely win back.
+# Hence on with clang (the asan preset) only.
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   set(_pch_default ON)
 else()
