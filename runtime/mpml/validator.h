@@ -16,6 +16,9 @@ struct ValidatorOptions
     /// At most this many diagnostics, the first by position, then one that says how many
     /// more there are (DiagnosticCollector).
     qsizetype maxDiagnostics = kDiagnosticLimit;
+    /// How many cores validating may use (1 or 2); 0: two on a machine with more than one.
+    /// Tests set 2 to check the two-core way on any machine.
+    int cores = 0;
 };
 
 /// Checks a parsed document against the registry and the rules of the dialect: names,

@@ -4,6 +4,8 @@ foreach(suite tst_editor tst_documents tst_workbench)
   add_executable(${suite} ${suite}.cpp)
   set_target_properties(${suite} PROPERTIES AUTOMOC ON)
   target_link_libraries(${suite} PRIVATE mpml3d::editor Qt6::Test mpml3d::warnings)
+  mpml3d_reuse_pch(mpml3d_editor ${suite})
+  target_include_directories(${suite} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${suite} PRIVATE MPML3D_BUILD_DIR="${CMAKE_CURRENT_BINARY_DIR}"
                              MPML3D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME ${suite} COMMAND ${XVFB_RUN} -a $<TARGET_FILE:${suite}>)

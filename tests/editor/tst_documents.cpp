@@ -5,6 +5,7 @@
 #include "editor/mainwindow.h"
 #include "editor/recovery.h"
 #include "editor/scripteditor.h"
+#include "waits.h"
 
 #include <QApplication>
 #include <QJsonDocument>
@@ -24,6 +25,8 @@
 
 using namespace mpml3d;
 using namespace mpml3d::editor;
+using mpml3d::test::kEventTimeoutMs;
+using mpml3d::test::kProcessTimeoutMs;
 
 namespace {
 
@@ -127,7 +130,7 @@ struct Owner
         process.start(QCoreApplication::applicationFilePath(),
                       {QStringLiteral("--child-store"), folder, path, text});
         QByteArray said;
-        while (!said.contains('\n') && process.waitForReadyRead(30000))
+        while (!said.contains('\n') && process.waitForReadyRead(kProcessTimeoutMs))
             said += process.readAllStandardOutput();
         return said.startsWith("ready");
     }
@@ -135,7 +138,8 @@ struct Owner
     bool kill()
     {
         process.kill();
-        return process.waitForFinished(30000) && process.exitStatus() == QProcess::CrashExit;
+        return process.waitForFinished(kProcessTimeoutMs) &&
+               process.exitStatus() == QProcess::CrashExit;
     }
     ~Owner()
     {
@@ -325,13 +329,13 @@ private slots:
                        ? int(typed.size())
                        : -1;
         };
-        QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(entry), 30000);
+        QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(entry), kEventTimeoutMs);
         QVERIFY(typing.isActive());
         const int first = kept();
         QVERIFY(first >= 1);
         QVERIFY(first <= keys);
         // A newer recovery file with more of the keys, typing all the while.
-        QTRY_VERIFY_WITH_TIMEOUT(kept() > first, 30000);
+        QTRY_VERIFY_WITH_TIMEOUT(kept() > first, kEventTimeoutMs);
         QVERIFY(typing.isActive());
         typing.stop();
         QVERIFY(kept() <= keys);
@@ -514,20 +518,21 @@ private slots:
         });
         // No edits: Return reloads, and the prompt does not warn about edits to lose.
         QVERIFY(writeAll(path, bytesOf(kExample).replace("Yuki and Ken", "Changed once")));
-        QTRY_COMPARE_WITH_TIMEOUT(answer.asked, 1, 30000);
+        QTRY_COMPARE_WITH_TIMEOUT(answer.asked, 1, kEventTimeoutMs);
         QVERIFY2(buttons.contains(QStringLiteral("Reload")) && buttons.contains(u"Keep"),
                  qPrintable(buttons));
         QVERIFY(!buttons.contains(QStringLiteral("Yes")) && !buttons.contains(u"No"));
         QCOMPARE(byDefault, QStringLiteral("Reload"));
         QVERIFY2(text.contains(QStringLiteral("no unsaved edits")), qPrintable(text));
         QVERIFY(!text.contains(QStringLiteral("edits here are lost")));
-        QTRY_VERIFY(e->text().contains(QStringLiteral("Changed once")));
+        QTRY_VERIFY_WITH_TIMEOUT(e->text().contains(QStringLiteral("Changed once")),
+                                 kEventTimeoutMs);
         QVERIFY(!e->hasUnsavedChanges());
         // With edits: Return keeps them; the prompt says that Reload would lose them.
         e->SendScintilla(QsciScintilla::SCI_DOCUMENTEND);
         QTest::keyClicks(e, QStringLiteral("<!-- my edit -->"));
         QVERIFY(writeAll(path, bytesOf(kExample).replace("Yuki and Ken", "Changed twice")));
-        QTRY_COMPARE_WITH_TIMEOUT(answer.asked, 2, 30000);
+        QTRY_COMPARE_WITH_TIMEOUT(answer.asked, 2, kEventTimeoutMs);
         QCOMPARE(byDefault, QStringLiteral("Keep My Edits"));
         QVERIFY2(text.contains(QStringLiteral("Your edits here are lost")), qPrintable(text));
         QVERIFY(e->text().contains(QStringLiteral("<!-- my edit -->")));

@@ -12,6 +12,7 @@
 #include "player/playback.h"
 #include "player/player.h"
 #include "viewport/viewportwidget.h"
+#include "waits.h"
 
 #include <Qsci/qscicommandset.h>
 
@@ -42,7 +43,7 @@ using namespace mpml3d::editor;
 
 namespace {
 
-constexpr int kWait = 30000; // ms: generous, the machine may be busy
+constexpr int kWait = mpml3d::test::kEventTimeoutMs;
 
 const QString kExample = QStringLiteral(MPML3D_SOURCE_DIR "/examples/yuki-and-ken.mpml3d");
 

@@ -5,6 +5,9 @@ mpml3d_add_qtest(tst_cli tst_cli.cpp)
 mpml3d_add_qtest(tst_speech tst_speech.cpp)
 mpml3d_add_qtest(tst_input tst_input.cpp)
 mpml3d_add_qtest(tst_pipeline tst_pipeline.cpp)
+# <QtTest> is parsed once for the seven (the same flags, the same folder).
+mpml3d_precompile(tst_language <QtTest>)
+mpml3d_reuse_pch(tst_language tst_script tst_conformance tst_cli tst_speech tst_input tst_pipeline)
 target_compile_definitions(tst_cli PRIVATE MPML3D_CLI="$<TARGET_FILE:mpml3d>")
 add_dependencies(tst_cli mpml3d)
 
@@ -13,3 +16,6 @@ file(GLOB _examples CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.mpml3d)
 find_program(XMLLINT xmllint REQUIRED)
 add_test(NAME xmllint_examples
          COMMAND ${XMLLINT} --noout --schema ${PROJECT_SOURCE_DIR}/resources/schema/mpml3d.xsd ${_examples})
+# Without its data (setup.sh fetches it; `./setup.sh test` requires it) the test skips, and
+# CTest says so rather than count it as passed.
+set_tests_properties(tst_conformance PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP   : TestConformance")

@@ -2,6 +2,7 @@
 add_executable(tst_render tst_render.cpp)
 set_target_properties(tst_render PROPERTIES AUTOMOC ON)
 target_link_libraries(tst_render PRIVATE mpml3d::viewport Qt6::Test mpml3d::warnings)
+target_include_directories(tst_render PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(tst_render PRIVATE MPML3D_BUILD_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 find_program(XVFB_RUN xvfb-run REQUIRED)
 add_test(NAME tst_render COMMAND ${XVFB_RUN} -a $<TARGET_FILE:tst_render>)
@@ -15,9 +16,11 @@ endif()
 add_executable(tst_overlays tst_overlays.cpp)
 set_target_properties(tst_overlays PROPERTIES AUTOMOC ON)
 target_link_libraries(tst_overlays PRIVATE mpml3d::viewport Qt6::Test mpml3d::warnings)
+target_include_directories(tst_overlays PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(tst_overlays PRIVATE MPML3D_BUILD_DIR="${CMAKE_CURRENT_BINARY_DIR}"
                            MPML3D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME tst_overlays COMMAND ${XVFB_RUN} -a $<TARGET_FILE:tst_overlays>)
+mpml3d_reuse_pch(mpml3d_viewport tst_render tst_overlays)
 
 # mpml3d render on a machine without a display starts its own Xvfb; --fps/--until give a
 # sequence (0, 0.25, ..., 1: five frames).
