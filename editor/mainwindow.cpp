@@ -730,6 +730,11 @@ bool MainWindow::askSwitchRun()
 void MainWindow::showValidation()
 {
     ScriptEditor *e = currentEditor();
+    if (e && !e->readOnlyReason().isEmpty()) {
+        m_problems->setNotChecked(
+            tr("Not checked: the file is not UTF-8 text (the banner above it says why)"));
+        return;
+    }
     const auto v = e ? e->validation() : nullptr;
     m_problems->setDiagnostics(e ? e->path() : QString(),
                                v ? v->result.diagnostics : Diagnostics{});

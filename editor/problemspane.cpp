@@ -111,6 +111,17 @@ void ProblemsPane::setDiagnostics(const QString &fileName, const Diagnostics &di
     m_fixAll->setText(tr("Fix all"));
 }
 
+void ProblemsPane::setNotChecked(const QString &why)
+{
+    setDiagnostics(QString(), {});
+    m_summary->setText(why);
+}
+
+QString ProblemsPane::summary() const
+{
+    return m_summary->text();
+}
+
 std::pair<Fix, int> ProblemsPane::fixAll(const QString &code) const
 {
     Fix all;

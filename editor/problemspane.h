@@ -24,6 +24,10 @@ class ProblemsPane : public QWidget
 public:
     explicit ProblemsPane(QWidget *parent = nullptr);
     void setDiagnostics(const QString &fileName, const Diagnostics &diagnostics);
+    /// No diagnostics because the document was not checked; the summary says `why`.
+    void setNotChecked(const QString &why);
+    /// The line above the list: "No problems", "N errors, M warnings" or why nothing was checked.
+    QString summary() const;
     int count() const;
     /// Activates the row as a click would.
     void activate(int row);

@@ -3,6 +3,7 @@
 // the prompt for a file changed by another program. Under Xvfb. Tests that need a second
 // process (a recovery file's owner) run this binary again as that process.
 #include "editor/mainwindow.h"
+#include "editor/problemspane.h"
 #include "editor/recovery.h"
 #include "editor/scripteditor.h"
 #include "waits.h"
@@ -226,6 +227,9 @@ private slots:
         QVERIFY(e->isReadOnly());
         QVERIFY(e->banner()->isVisible());
         QVERIFY(e->banner()->text().contains(reason));
+        // Nothing was checked, and the Problems pane does not claim "No problems".
+        QTRY_VERIFY_WITH_TIMEOUT(w.problems()->summary().startsWith(QStringLiteral("Not checked")),
+                                 kEventTimeoutMs);
         QVERIFY(e->banner()->geometry().bottom() < e->viewport()->geometry().top() + 1);
         if (bytes.endsWith("</MPML3D>\n")) // what follows the bad byte is shown too
             QVERIFY(e->text().endsWith(QStringLiteral("</MPML3D>\n")));
