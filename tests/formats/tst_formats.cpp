@@ -5,6 +5,7 @@
 #include "formats/characterloader.h"
 #include "formats/nativeformats.h"
 #include "formats/readfile.h"
+#include "waits.h"
 
 #include <QDir>
 #include <QDirIterator>
@@ -23,6 +24,21 @@ using namespace mpml3d;
 using namespace mpml3d::formats;
 
 using namespace formatstest;
+
+namespace {
+
+/// Makes a FIFO at `path` and starts `writer` feeding it with the output of the shell
+/// command `feed` (`exec yes`: without end); true once the FIFO exists.
+bool startFifo(QProcess &writer, const QString &path, const QString &feed)
+{
+    writer.start(
+        QStringLiteral("/bin/sh"),
+        {QStringLiteral("-c"), QStringLiteral("mkfifo \"$0\" && %1 > \"$0\"").arg(feed), path});
+    return writer.waitForStarted(test::kProcessTimeoutMs) &&
+           QTest::qWaitFor([&] { return QFileInfo(path).exists(); }, test::kEventTimeoutMs);
+}
+
+} // namespace
 
 class TestFormats : public QObject
 {
@@ -820,17 +836,13 @@ void TestFormats::endlessFilesAreRefused()
     const QString path = dir.filePath(file);
     QProcess writer;
     if (fifo) {
-        writer.start(
-            QStringLiteral("/bin/sh"),
-            {QStringLiteral("-c"), QStringLiteral("mkfifo \"$0\" && exec yes > \"$0\""), path});
-        QVERIFY(writer.waitForStarted(30000));
-        QTRY_VERIFY_WITH_TIMEOUT(QFileInfo(path).exists(), 30000);
+        QVERIFY(startFifo(writer, path, QStringLiteral("exec yes")));
     } else {
         QVERIFY(QFile::link(QStringLiteral("/dev/zero"), path));
     }
     const auto stopWriter = qScopeGuard([&] {
         writer.kill();
-        writer.waitForFinished(30000);
+        writer.waitForFinished(test::kProcessTimeoutMs);
     });
     LoadedCharacter c;
     errors.clear();
@@ -894,26 +906,18 @@ void TestFormats::readFileBoundedStopsAtTheLimit()
     QCOMPARE(readFileBounded(link, 1 << 20).status, Status::TooLarge);
     const QString fifo = dir.filePath(QStringLiteral("fifo"));
     QProcess writer;
-    writer.start(
-        QStringLiteral("/bin/sh"),
-        {QStringLiteral("-c"), QStringLiteral("mkfifo \"$0\" && exec yes > \"$0\""), fifo});
-    QVERIFY(writer.waitForStarted(30000));
-    QTRY_VERIFY_WITH_TIMEOUT(QFileInfo(fifo).exists(), 30000);
+    QVERIFY(startFifo(writer, fifo, QStringLiteral("exec yes")));
     QCOMPARE(readFileBounded(fifo, 1 << 20).status, Status::TooLarge);
     writer.kill();
-    writer.waitForFinished(30000);
+    writer.waitForFinished(test::kProcessTimeoutMs);
     // A FIFO that ends: read whole.
     const QString short_ = dir.filePath(QStringLiteral("short"));
     QProcess echo;
-    echo.start(
-        QStringLiteral("/bin/sh"),
-        {QStringLiteral("-c"), QStringLiteral("mkfifo \"$0\" && printf 'a b c' > \"$0\""), short_});
-    QVERIFY(echo.waitForStarted(30000));
-    QTRY_VERIFY_WITH_TIMEOUT(QFileInfo(short_).exists(), 30000);
+    QVERIFY(startFifo(echo, short_, QStringLiteral("printf 'a b c'")));
     const FileRead ended = readFileBounded(short_, 1 << 20);
     QCOMPARE(ended.status, Status::Ok);
     QCOMPARE(ended.bytes, QByteArray("a b c"));
-    echo.waitForFinished(30000);
+    echo.waitForFinished(test::kProcessTimeoutMs);
 }
 
 QTEST_GUILESS_MAIN(TestFormats)
