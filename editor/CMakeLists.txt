@@ -1,5 +1,7 @@
 # The authoring views and the IDE's main window: Qt Widgets and QScintilla over the runtime
-# and the viewport.
+# and the viewport. documents/: the GUI-free documents they are views of.
+add_subdirectory(documents)
+
 find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets)
 find_path(QSCINTILLA_INCLUDE_DIR Qsci/qsciscintilla.h
           PATHS /usr/include/x86_64-linux-gnu/qt6 /usr/include/qt6 REQUIRED)

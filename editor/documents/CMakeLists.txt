@@ -1,0 +1,19 @@
+# The documents the IDE edits, GUI-free: Qt Core and Gui (QUndoStack lives in Gui), never
+# Widgets. Views (the script editor, the adverb-space editor) mirror them.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui)
+add_library(mpml3d_documents STATIC
+  textdocument.cpp textdocument.h
+)
+set_target_properties(mpml3d_documents PROPERTIES AUTOMOC ON)
+add_library(mpml3d::documents ALIAS mpml3d_documents)
+target_include_directories(mpml3d_documents PUBLIC ${PROJECT_SOURCE_DIR}/editor)
+target_link_libraries(mpml3d_documents PUBLIC Qt6::Core Qt6::Gui mpml3d::formats
+                      PRIVATE mpml3d::warnings)
+
+# Guard: the documents must never see Widgets or OpenGL.
+get_target_property(_documents_libs mpml3d_documents LINK_LIBRARIES)
+foreach(_lib IN LISTS _documents_libs)
+  if(_lib MATCHES "Widgets|OpenGL")
+    message(FATAL_ERROR "mpml3d::documents must not link ${_lib}")
+  endif()
+endforeach()
