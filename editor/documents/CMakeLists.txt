@@ -3,6 +3,9 @@
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui)
 add_library(mpml3d_documents STATIC
   textdocument.cpp textdocument.h
+  xmlspans.cpp xmlspans.h
+  catalogdocument.cpp catalogdocument.h
+  catalogcommands.cpp catalogcommands.h
 )
 set_target_properties(mpml3d_documents PROPERTIES AUTOMOC ON)
 add_library(mpml3d::documents ALIAS mpml3d_documents)

@@ -1,0 +1,159 @@
+#pragma once
+
+// A gestures file (thesis 6.2.4; runtime/formats/nativeformats.h) as a document: its text
+// and a structured view of it kept in step both ways, with one undo history for both.
+
+#include "documents/textdocument.h"
+
+#include "anim/catalog.h"
+#include "anim/clip.h"
+#include "formats/nativeformats.h"
+
+#include <QObject>
+#include <QString>
+#include <QStringList>
+
+#include <map>
+#include <memory>
+#include <vector>
+
+namespace mpml3d::studio {
+
+struct TextEdit;
+class CatalogCommand;
+class MoveSampleCommand;
+
+/// A gesture catalog being edited: the gestures file's text (textDocument(), what a text view
+/// shows and edits) and the catalog it reads as (catalog(), what the adverb-space view shows).
+///
+/// Every change is an undo command on undoStack(), the text document's: typing in the text
+/// view and structured edits are undone in the order they were made. A structured edit
+/// replaces only what it changes (an attribute value, an attribute, one element's line), so
+/// the file written back is byte for byte the same elsewhere: comments, order, indentation
+/// and quoting stay. After every change of the text the catalog is read again; when the text
+/// does not read as a catalog, catalog() keeps the last one that did and error() says why.
+///
+/// Phases and their flags live in the samples' animation files (NAME.anim.xml): the document
+/// holds the text of those given to setAnimationText() and edits their <Phase> elements the
+/// same way, on the same undo stack.
+///
+/// Structured edits refuse (return false, push nothing, refusal() says why) an edit whose
+/// result would not read back: a position with the wrong number of coordinates, outside the
+/// adverb's range or on another sample, the last sample of a gesture, an empty name, and any
+/// edit while the text does not read as a catalog. Indices are those of catalog().
+class CatalogDocument : public QObject
+{
+    Q_OBJECT
+public:
+    explicit CatalogDocument(QObject *parent = nullptr);
+    ~CatalogDocument() override;
+
+    TextDocument *textDocument();
+    const TextDocument *textDocument() const;
+    QUndoStack *undoStack();
+    const QString &text() const;
+
+    /// Loads a gestures file's text (opening, reloading): no undo step, the history is
+    /// cleared. `fileName` only names the file in error().
+    void load(const QString &text, const QString &fileName = QString());
+    QString fileName() const;
+
+    /// The structured view: the catalog the text last read as (clips empty, sample clip -1).
+    const anim::GestureCatalog &catalog() const;
+    /// Whether the current text reads as a catalog.
+    bool isValid() const;
+    /// Why the current text does not read as a catalog (file, 1-based line and column,
+    /// message); empty message when it does.
+    const formats::FormatError &error() const;
+    /// Why the last structured edit returned false.
+    const QString &refusal() const;
+
+    // --- Structured edits of the gestures file.
+    /// Moves a sample to `position` (one coordinate per adverb). A drag sends every move with
+    /// `commit` false and the last with `commit` true: the moves of one sample merge into one
+    /// undo step until a committing one.
+    bool moveSample(int gesture, int sample, const std::vector<float> &position,
+                    bool commit = true);
+    /// Makes the sample play `animation` (relative to the gestures file).
+    bool setSampleAnimation(int gesture, int sample, const QString &animation);
+    /// Adds a sample after the gesture's last one, on a line of its own indented like it.
+    bool addSample(int gesture, const QString &animation, const std::vector<float> &position);
+    /// Removes a sample (with its line, when it has the line to itself).
+    bool removeSample(int gesture, int sample);
+    bool renameAdverb(int gesture, int adverb, const QString &name);
+    /// Sets an adverb's range; samples and the default must stay inside it.
+    bool setAdverbRange(int gesture, int adverb, float min, float max);
+    bool setAdverbDefault(int gesture, int adverb, float value);
+
+    // --- The samples' animation files, for their phases.
+    /// Gives the text of the animation file that samples name as `animation` (no undo step).
+    /// Replacing a text that differs from the one held clears the undo history, as load()
+    /// does, since commands in it may refer to the old text.
+    void setAnimationText(const QString &animation, const QString &text);
+    /// The animation files given, in name order.
+    QStringList animations() const;
+    /// The current text of an animation file given ("" for one not given).
+    QString animationText(const QString &animation) const;
+    /// The phases that animation file last read with; nullptr when it was not given.
+    const std::vector<anim::Phase> *phases(const QString &animation) const;
+    /// Why the animation file's text does not read (empty message when it does).
+    formats::FormatError animationError(const QString &animation) const;
+    /// Sets name, begin, end and the flags of one phase, changing only the attributes that
+    /// differ: a flag is written only when true, as the writer does, and removed when cleared.
+    bool setPhase(const QString &animation, int phase, const anim::Phase &value);
+    bool setPhaseFlags(const QString &animation, int phase, bool performing, bool vital,
+                       bool vitalHold);
+
+Q_SIGNALS:
+    /// The sample's position changed (a structured edit, a text edit, undo or redo).
+    void sampleMoved(int gesture, int sample);
+    /// The sample's animation changed.
+    void sampleChanged(int gesture, int sample);
+    /// The adverb's name, range or default changed.
+    void adverbChanged(int gesture, int adverb);
+    /// The gesture's name, type or doc changed.
+    void gestureChanged(int gesture);
+    /// Gestures, samples or adverbs were added, removed or reordered, or the root changed:
+    /// indices from before no longer hold. Sent instead of the finer signals.
+    void structureChanged();
+    /// After any change of catalog(), following the finer signals.
+    void catalogChanged();
+    /// The animation file's phases changed.
+    void phasesChanged(const QString &animation);
+    /// An animation file's text changed (what its save writes).
+    void animationTextChanged(const QString &animation);
+    /// isValid() or error() changed.
+    void validityChanged(bool valid);
+
+private:
+    friend class CatalogCommand;
+    struct Animation;
+    struct Spans;
+
+    /// Applies (or, with `undo`, reverts) a command's edits, then reads the texts once.
+    void applyEdits(const std::vector<TextEdit> &edits, bool undo);
+    void textChanged();
+    void reread();
+    void rereadAnimation(const QString &name, Animation &animation);
+    bool refuse(const QString &why);
+    bool editable();
+    bool checkGesture(int gesture);
+    bool checkSample(int gesture, int sample);
+    bool checkAdverb(int gesture, int adverb);
+    /// Pushes `edits` as one command if the result reads back; else refuses with the reason.
+    bool push(std::unique_ptr<CatalogCommand> command, const std::vector<TextEdit> &edits);
+    bool resultReads(const std::vector<TextEdit> &edits);
+    TextEdit setAttribute(int element, const QString &attribute, const QString &value);
+    MoveSampleCommand *openDrag(int gesture, int sample);
+
+    TextDocument m_text;
+    QString m_fileName;
+    anim::GestureCatalog m_catalog;
+    formats::FormatError m_error;
+    QString m_refusal;
+    std::unique_ptr<Spans> m_spans;
+    std::map<QString, std::unique_ptr<Animation>> m_animations;
+    int m_applying = 0;
+};
+
+} // namespace mpml3d::studio
