@@ -66,7 +66,8 @@ if(MPML3D_FUZZ)
   # exercise; the rest (the IDE, the viewport, the tests) would only compile and run slower
   # for it. A fuzzer of another library adds that library here.
   get_property(_fuzzers DIRECTORY tests/fuzz PROPERTY BUILDSYSTEM_TARGETS)
-  foreach(_target IN ITEMS mpml3d_runtime mpml3d_anim mpml3d_formats LISTS _fuzzers)
+  foreach(_target IN ITEMS mpml3d_runtime mpml3d_anim mpml3d_formats mpml3d_documents
+                          LISTS _fuzzers)
     target_compile_options(${_target} PRIVATE -fsanitize=fuzzer-no-link)
   endforeach()
 endif()

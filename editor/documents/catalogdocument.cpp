@@ -82,6 +82,7 @@ struct CatalogDocument::Spans
 struct CatalogDocument::Animation
 {
     TextDocument text;
+    QString saved; ///< the text on disk, as far as the document knows
     std::vector<anim::Phase> phases;
     formats::FormatError error;
     bool read = false; ///< the text has read once: phases are the last good ones
@@ -502,6 +503,7 @@ void CatalogDocument::setAnimationText(const QString &name, const QString &text)
     else
         slot = std::make_unique<Animation>();
     slot->text.resetText(text);
+    slot->saved = text;
     rereadAnimation(name, *slot);
     Q_EMIT animationTextChanged(name);
 }
@@ -524,6 +526,26 @@ const std::vector<anim::Phase> *CatalogDocument::phases(const QString &name) con
 {
     const auto it = m_animations.find(name);
     return it == m_animations.end() || !it->second->read ? nullptr : &it->second->phases;
+}
+
+const std::vector<anim::Phase> *CatalogDocument::samplePhases(int gesture, int sample) const
+{
+    if (gesture < 0 || gesture >= int(m_catalog.gestures.size())) return nullptr;
+    const anim::GestureDefinition &g = m_catalog.gestures[size_t(gesture)];
+    if (sample < 0 || sample >= int(g.samples.size())) return nullptr;
+    return phases(str(g.samples[size_t(sample)].animation));
+}
+
+bool CatalogDocument::isAnimationModified(const QString &name) const
+{
+    const auto it = m_animations.find(name);
+    return it != m_animations.end() && it->second->text.text() != it->second->saved;
+}
+
+void CatalogDocument::setAnimationSaved(const QString &name)
+{
+    const auto it = m_animations.find(name);
+    if (it != m_animations.end()) it->second->saved = it->second->text.text();
 }
 
 formats::FormatError CatalogDocument::animationError(const QString &name) const

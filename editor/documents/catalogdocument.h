@@ -94,8 +94,16 @@ public:
     QStringList animations() const;
     /// The current text of an animation file given ("" for one not given).
     QString animationText(const QString &animation) const;
-    /// The phases that animation file last read with; nullptr when it was not given.
+    /// The phases that animation file last read with; nullptr when it was not given (or
+    /// never read).
     const std::vector<anim::Phase> *phases(const QString &animation) const;
+    /// The phases of a sample's animation file; nullptr as phases() says.
+    const std::vector<anim::Phase> *samplePhases(int gesture, int sample) const;
+    /// Whether the animation file's text differs from the one last given or marked saved:
+    /// the animation files a save writes besides the gestures file.
+    bool isAnimationModified(const QString &animation) const;
+    /// The animation file's current text is what is on disk now.
+    void setAnimationSaved(const QString &animation);
     /// Why the animation file's text does not read (empty message when it does).
     formats::FormatError animationError(const QString &animation) const;
     /// Sets name, begin, end and the flags of one phase, changing only the attributes that

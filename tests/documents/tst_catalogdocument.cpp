@@ -579,6 +579,8 @@ void TestCatalogDocument::phasesAndFlags()
     QString expected = original;
     expected.insert(original.indexOf(prep) + prep.size(), QStringLiteral(" vital=\"true\""));
     QCOMPARE(doc.animationText(name), expected);
+    QVERIFY(doc.isAnimationModified(name));
+    QCOMPARE(doc.samplePhases(doc.catalog().find("armsFolded"), 0), doc.phases(name));
     QCOMPARE(phases.size(), 1);
     QVERIFY((*doc.phases(name))[0].vital);
     QVERIFY(doc.setPhaseFlags(name, 2, false, true, true));
@@ -604,6 +606,7 @@ void TestCatalogDocument::phasesAndFlags()
     while (doc.undoStack()->canUndo())
         doc.undoStack()->undo();
     QCOMPARE(doc.animationText(name), original);
+    QVERIFY(!doc.isAnimationModified(name));
     QVERIFY(original.contains(hold));
     // Refused: a phase that ends before it begins, and no such phase.
     anim::Phase bad = (*doc.phases(name))[0];

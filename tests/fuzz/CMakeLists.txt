@@ -53,3 +53,21 @@ add_test(NAME fuzz_play
            -DKIND=play
            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
 set_tests_properties(fuzz_play PROPERTIES TIMEOUT 120 LABELS fuzz)
+
+# The catalog document: random edit sequences (structured and typed, undo and redo) on the
+# shipped gestures file; the seeds are a few edit scripts (any bytes are one).
+add_executable(fuzz_catalog fuzz_catalog.cpp)
+target_link_libraries(fuzz_catalog PRIVATE mpml3d::documents mpml3d::warnings)
+target_compile_definitions(fuzz_catalog PRIVATE MPML3D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_options(fuzz_catalog PRIVATE -fsanitize=fuzzer)
+set(MPML3D_FUZZ_CATALOG_RUNS 1000 CACHE STRING "How many inputs CTest's catalog fuzzer run tries")
+add_test(NAME fuzz_catalog
+         COMMAND ${CMAKE_COMMAND}
+           -DFUZZER=$<TARGET_FILE:fuzz_catalog>
+           -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/fuzz-catalog-work
+           -DSECONDS=${MPML3D_FUZZ_SECONDS}
+           -DRUNS=${MPML3D_FUZZ_CATALOG_RUNS}
+           -DKIND=catalog
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
+set_tests_properties(fuzz_catalog PROPERTIES TIMEOUT 120 LABELS fuzz)

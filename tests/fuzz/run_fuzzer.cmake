@@ -23,6 +23,20 @@ if(KIND STREQUAL "formats")
   endforeach()
   set(_dict "")
   set(_maxlen 65536)
+elseif(KIND STREQUAL "catalog")
+  # Edit scripts (fuzz_catalog.cpp): each byte picks a gesture, a sample, a value or an edit.
+  # A drag of the first sample, edits of every kind, and typing between them.
+  set(_i 0)
+  foreach(_codes IN ITEMS "1 1 1 16 32 1 1 1 1 48 64 1 1 1 1 1 1 80 96 1 13"
+                          "2 1 1 1 2 3 1 2 5 4 1 1 1 4 5 10 11 6 2 1 3 7"
+                          "3 1 2 1 9 1 64 3 2 7 8 6 1 1 2 5 10 10 11 8 7 1 3")
+    string(REPLACE " " ";" _codes "${_codes}")
+    string(ASCII ${_codes} _bytes)
+    math(EXPR _i "${_i} + 1")
+    file(WRITE ${WORK_DIR}/seeds/seed${_i}.bin "${_bytes}")
+  endforeach()
+  set(_dict "")
+  set(_maxlen 4096)
 elseif(KIND STREQUAL "play")
   # A script, then a line `%%`, then an input file (fuzz_play.cpp): the golden traces with
   # their inputs, the examples, and the inputs that once crashed the player.
