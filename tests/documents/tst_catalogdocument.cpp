@@ -9,6 +9,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <cstring>
 #include <functional>
 #include <set>
 
@@ -100,6 +101,7 @@ private Q_SLOTS:
     void readsTheStructure();
     void everyCommandUndoRedoAndChangesOnlyItsValue();
     void escapesWhatItWrites();
+    void numbersReadBackExactly();
     void dragIsOneUndoStep();
     void textAndStructuredEditsShareOneHistory();
     void textEditsReachTheStructure();
@@ -260,6 +262,31 @@ void TestCatalogDocument::escapesWhatItWrites()
         QCOMPARE(QString::fromStdString(parsed(doc.text()).gestures[1].samples[0].animation), name);
         QCOMPARE(QString::fromStdString(parsed(doc.text()).gestures[2].samples[3].animation), name);
         QCOMPARE(QString::fromStdString(doc.catalog().gestures[2].samples[3].animation), name);
+    }
+}
+
+void TestCatalogDocument::numbersReadBackExactly()
+{
+    CatalogDocument doc;
+    doc.load(decoratedCatalog());
+    const int invite = gestureIndex(doc, "invite");
+    QVERIFY(doc.setAdverbRange(invite, 0, -3e38f, 3e38f));
+    QCOMPARE(doc.catalog().gestures[size_t(invite)].adverbs[0].min, -3e38f);
+    QVERIFY(doc.removeSample(invite, 0)); // one sample: no other to collide with
+    // Values of every magnitude, with and without short decimal forms, -0 and the extremes.
+    std::vector<float> values{
+        -0.f,   0.1f,        0.3f,   1.f / 3, 2.f / 3,     1e-7f, 1.17549435e-38f,
+        1e-45f, 123456789.f, -3e38f, 3e38f,   0.560000002f};
+    for (quint32 bits = 0x00800000u; bits < 0x7f000000u; bits += 0x00f12345u) {
+        float v;
+        std::memcpy(&v, &bits, sizeof v);
+        values.push_back(v);
+        values.push_back(-v);
+    }
+    for (float v : values) {
+        QVERIFY2(doc.moveSample(invite, 0, {v}), qPrintable(doc.refusal()));
+        const float read = parsed(doc.text()).gestures[size_t(invite)].samples[0].position[0];
+        QVERIFY2(std::memcmp(&read, &v, sizeof v) == 0, qPrintable(QString::number(v, 'g', 9)));
     }
 }
 
