@@ -1,13 +1,17 @@
 #include "documents/catalogcommands.h"
 #include "documents/catalogdocument.h"
+#include "documents/xmlspans.h"
 
 #include "formats/nativeformats.h"
 
 #include <QDir>
+#include <QDirIterator>
 #include <QFile>
+#include <QRegularExpression>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QXmlStreamReader>
 
 #include <cstring>
 #include <functional>
@@ -98,6 +102,7 @@ class TestCatalogDocument : public QObject
     Q_OBJECT
 
 private Q_SLOTS:
+    void scansElementAndAttributeSpans();
     void readsTheStructure();
     void everyCommandUndoRedoAndChangesOnlyItsValue();
     void escapesWhatItWrites();
@@ -111,6 +116,55 @@ private Q_SLOTS:
     void readsBackWithReadCatalog();
     void phasesAndFlags();
 };
+
+void TestCatalogDocument::scansElementAndAttributeSpans()
+{
+    // Every shipped character file, and markup that moves offsets: comments, CDATA, entity
+    // references, single quotes, spaces around '=', text outside the basic plane.
+    QStringList texts{decoratedCatalog(),
+                      QStringLiteral("<?xml version=\"1.0\"?>\n<!-- <a b='c'/> -->\n"
+                                     "<r x = '1' y=\"&lt;&quot;\U0001F600\"><![CDATA[<q z='2'/>]]>"
+                                     "<e\n  f='&amp;'\t/><g></g ><h>t&amp;<i/></h></r>")};
+    QDirIterator it(kCharacter, {QStringLiteral("*.xml")}, QDir::Files,
+                    QDirIterator::Subdirectories);
+    while (it.hasNext())
+        texts << readText(it.next());
+    for (const QString &text : texts) {
+        studio::XmlSpans spans;
+        QVERIFY(studio::scanXml(text, spans));
+        QXmlStreamReader reader(text);
+        size_t index = 0;
+        while (!reader.atEnd()) {
+            if (reader.readNext() != QXmlStreamReader::StartElement) continue;
+            QVERIFY(index < spans.elements.size());
+            const studio::XmlElementSpan &e = spans.elements[index++];
+            QCOMPARE(e.name, reader.name().toString());
+            const QString element = text.mid(e.begin, e.end - e.begin);
+            QVERIFY(element.startsWith(u'<' + e.name));
+            if (e.empty)
+                QVERIFY(element.endsWith(QStringLiteral("/>")));
+            else
+                QVERIFY2(QRegularExpression(QStringLiteral("</%1\\s*>$").arg(e.name))
+                             .match(element)
+                             .hasMatch(),
+                         qPrintable(element.right(40)));
+            const QXmlStreamAttributes attributes = reader.attributes();
+            QCOMPARE(e.attributes.size(), size_t(attributes.size()));
+            for (qsizetype a = 0; a < attributes.size(); ++a) {
+                const studio::XmlAttributeSpan &span = e.attributes[size_t(a)];
+                QCOMPARE(span.name, attributes[a].qualifiedName().toString());
+                const QString raw = text.mid(span.valueBegin, span.valueEnd - span.valueBegin);
+                if (!raw.contains(u'&')) QCOMPARE(raw, attributes[a].value().toString());
+                QCOMPARE(text[span.valueBegin - 1], span.quote);
+                QCOMPARE(text[span.valueEnd], span.quote);
+            }
+        }
+        QCOMPARE(index, spans.elements.size());
+    }
+    studio::XmlSpans spans;
+    QVERIFY(!studio::scanXml(QStringLiteral("<a><b></a>"), spans));
+    QVERIFY(spans.elements.empty());
+}
 
 void TestCatalogDocument::readsTheStructure()
 {
