@@ -52,6 +52,36 @@ function(mpml3d_reuse_pch from)
   endif()
 endfunction()
 
+# Each module publishes its public headers, and only those, in an include folder of its
+# own: <build>/include/TARGET/<path from BASE>, links to the sources. A target that does
+# not link a module cannot include its headers, and no module sees another one's private
+# headers (*_p.h, and those named after PRIVATE), which its own sources include by their
+# relative name. There is no include path to the repository's root.
+#   mpml3d_publish_headers(TARGET BASE DIR [PRIVATE HEADER...])
+function(mpml3d_publish_headers target)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "BASE" "PRIVATE")
+  get_target_property(_sources ${target} SOURCES)
+  get_target_property(_dir ${target} SOURCE_DIR)
+  set(_root ${PROJECT_BINARY_DIR}/include/${target})
+  file(REMOVE_RECURSE ${_root})
+  foreach(_file IN LISTS _sources)
+    if(NOT _file MATCHES "\\.h$" OR _file MATCHES "_p\\.h$" OR _file IN_LIST arg_PRIVATE)
+      continue()
+    endif()
+    cmake_path(ABSOLUTE_PATH _file BASE_DIRECTORY ${_dir} OUTPUT_VARIABLE _abs)
+    file(RELATIVE_PATH _rel ${arg_BASE} ${_abs})
+    cmake_path(GET _rel PARENT_PATH _parent)
+    file(MAKE_DIRECTORY ${_root}/${_parent})
+    file(CREATE_LINK ${_abs} ${_root}/${_rel} SYMBOLIC)
+  endforeach()
+  get_target_property(_type ${target} TYPE)
+  if(_type STREQUAL "INTERFACE_LIBRARY")
+    target_include_directories(${target} INTERFACE ${_root})
+  else()
+    target_include_directories(${target} PUBLIC ${_root})
+  endif()
+endfunction()
+
 enable_testing()
 
 add_subdirectory(runtime)
@@ -66,7 +96,8 @@ if(MPML3D_FUZZ)
   # exercise; the rest (the IDE, the viewport, the tests) would only compile and run slower
   # for it. A fuzzer of another library adds that library here.
   get_property(_fuzzers DIRECTORY tests/fuzz PROPERTY BUILDSYSTEM_TARGETS)
-  foreach(_target IN ITEMS mpml3d_runtime mpml3d_anim mpml3d_formats LISTS _fuzzers)
+  foreach(_target IN ITEMS mpml3d_anim mpml3d_formats mpml3d_speech mpml3d_language mpml3d_plot
+                          mpml3d_player LISTS _fuzzers)
     target_compile_options(${_target} PRIVATE -fsanitize=fuzzer-no-link)
   endforeach()
 endif()

@@ -1,8 +1,8 @@
 # The command line tool and the IDE: argument parsing only; the work is in the libraries.
 add_library(mpml3d_app STATIC cli/presentation.cpp cli/presentation.h cli/play.cpp cli/play.h
   cli/options.cpp cli/options.h)
-target_include_directories(mpml3d_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mpml3d_app PUBLIC mpml3d::runtime mpml3d::viewport PRIVATE mpml3d::warnings)
+mpml3d_publish_headers(mpml3d_app BASE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mpml3d_app PUBLIC mpml3d::player mpml3d::viewport PRIVATE mpml3d::warnings)
 
 add_executable(mpml3d cli/main.cpp cli/anim.cpp cli/anim.h cli/render.cpp cli/render.h)
 target_link_libraries(mpml3d PRIVATE mpml3d_app mpml3d::warnings)

@@ -21,12 +21,12 @@ add_library(mpml3d_editor STATIC
 set_target_properties(mpml3d_editor PROPERTIES AUTOMOC ON)
 mpml3d_precompile(mpml3d_editor <QtWidgets> <Qsci/qsciscintilla.h>)
 add_library(mpml3d::editor ALIAS mpml3d_editor)
-target_include_directories(mpml3d_editor PUBLIC ${PROJECT_SOURCE_DIR})
+mpml3d_publish_headers(mpml3d_editor BASE ${PROJECT_SOURCE_DIR})
 target_include_directories(mpml3d_editor SYSTEM PUBLIC ${QSCINTILLA_INCLUDE_DIR})
 target_compile_definitions(mpml3d_editor PUBLIC QSCINTILLA_DLL)
 # Only the main window's source: the precompiled headers that the tools and tests reuse are
 # made without it.
 set_source_files_properties(mainwindow.cpp PROPERTIES COMPILE_DEFINITIONS
                             MPML3D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(mpml3d_editor PUBLIC mpml3d::runtime mpml3d::viewport Qt6::Widgets
+target_link_libraries(mpml3d_editor PUBLIC mpml3d::player mpml3d::viewport Qt6::Widgets
                       ${QSCINTILLA_LIBRARY} PRIVATE mpml3d::warnings)

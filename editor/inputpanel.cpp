@@ -2,6 +2,7 @@
 
 #include "mpml/document.h"
 #include "player/player.h"
+#include "speech/words.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -180,7 +181,7 @@ void InputPanel::say(const QString &entity, const QString &sentence)
 {
     if (!m_player) return;
     double t = m_player->time();
-    for (const auto &[b, e] : lang::utteranceWords(sentence)) {
+    for (const auto &[b, e] : speech::utteranceWords(sentence)) {
         // saysWord holds the word without the punctuation around it, as the player's own
         // speech sets it.
         qsizetype wb = b, we = e;

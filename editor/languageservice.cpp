@@ -7,6 +7,7 @@
 #include "mpml/document.h"
 #include "mpml/registry.h"
 #include "mpml/resources.h"
+#include "speech/words.h"
 
 #include <QFileInfo>
 #include <QRegularExpression>
@@ -729,7 +730,7 @@ Completion LanguageService::complete(const QString &text, qsizetype offset,
                     cmd.args.empty() ? QString() : cmd.args.front().value.text.toString();
                 if (cmd.name == u"speak") {
                     int k = 0;
-                    for (const auto &[wb, we] : lang::utteranceWords(first)) {
+                    for (const auto &[wb, we] : speech::utteranceWords(first)) {
                         const QString index = QString::number(++k);
                         add(c, index, Kind::Value,
                             QStringLiteral("word: ") + first.mid(wb, we - wb),

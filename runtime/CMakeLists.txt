@@ -1,9 +1,29 @@
+# The runtime: GUI-free modules that link Qt Core at most (QXmlStreamReader lives there in
+# Qt 6); Widgets, OpenGL and Gui are never available to them. From the bottom up:
+#   anim      the animation engine (GLM only)
+#   formats   the file formats, characters (anim)
+#   speech    espeak-ng: utterances, words, phonemes, visemes
+#   language  the MPML3D dialect: registry, parser, validator (formats, speech)
+#   plot      the plot model, entity states, perceptions (language)
+#   player    the reactive player, its trace and playback (plot, speech, formats)
+# Each publishes its headers under <build>/include/TARGET (mpml3d_publish_headers).
 add_subdirectory(anim)
 add_subdirectory(formats)
 
-# The runtime: GUI-free. It links Qt Core only (QXmlStreamReader lives there in Qt 6);
-# Widgets and OpenGL are never available to it.
-add_library(mpml3d_runtime STATIC
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ESPEAK_NG REQUIRED IMPORTED_TARGET espeak-ng)
+
+set(_runtime ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_library(mpml3d_speech STATIC
+  speech/synthesizer.cpp speech/synthesizer.h speech/visemes.cpp speech/visemes.h
+  speech/words.cpp speech/words.h
+)
+add_library(mpml3d::speech ALIAS mpml3d_speech)
+mpml3d_publish_headers(mpml3d_speech BASE ${_runtime})
+target_link_libraries(mpml3d_speech PUBLIC Qt6::Core PRIVATE mpml3d::warnings PkgConfig::ESPEAK_NG)
+
+add_library(mpml3d_language STATIC
   mpml/diagnostic.cpp mpml/diagnostic.h
   mpml/document.cpp mpml/document.h mpml/largeblocks.cpp mpml/largeblocks.h
   mpml/parser.cpp mpml/parser.h mpml/xmltext.cpp mpml/xmltext_p.h mpml/xmltokens.cpp mpml/xmltokens_p.h mpml/worker_p.h
@@ -16,27 +36,46 @@ add_library(mpml3d_runtime STATIC
   mpml/suggest.cpp mpml/suggest.h
   mpml/validator.cpp mpml/validator.h
   mpml/checker.h mpml/checkreferences.cpp mpml/startcycles.cpp
-  speech/synthesizer.cpp speech/synthesizer.h speech/visemes.cpp speech/visemes.h
-  player/inputscript.cpp player/inputscript.h
+)
+add_library(mpml3d::language ALIAS mpml3d_language)
+mpml3d_publish_headers(mpml3d_language BASE ${_runtime} PRIVATE mpml/checker.h)
+target_link_libraries(mpml3d_language PUBLIC Qt6::Core mpml3d::anim mpml3d::formats mpml3d::speech
+                      PRIVATE mpml3d::warnings)
+set_source_files_properties(mpml/resources.cpp PROPERTIES COMPILE_DEFINITIONS
+  "MPML3D_SOURCE_RESOURCES=\"${PROJECT_SOURCE_DIR}/resources\"")
+
+add_library(mpml3d_plot STATIC
   entities/statevalue.cpp entities/statevalue.h entities/statestore.cpp entities/statestore.h
   plot/perceptions.cpp plot/perceptions.h
+)
+add_library(mpml3d::plot ALIAS mpml3d_plot)
+mpml3d_publish_headers(mpml3d_plot BASE ${_runtime})
+target_link_libraries(mpml3d_plot PUBLIC mpml3d::language PRIVATE mpml3d::warnings)
+
+add_library(mpml3d_player STATIC
+  player/inputscript.cpp player/inputscript.h
   player/trace.cpp player/trace.h player/player.cpp player/player.h
   player/player_p.h player/playeractions.cpp player/playergestures.cpp player/playerview.cpp
   player/playback.cpp player/playback.h
 )
-set_target_properties(mpml3d_runtime PROPERTIES AUTOMOC ON)
-add_library(mpml3d::runtime ALIAS mpml3d_runtime)
-target_include_directories(mpml3d_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(ESPEAK_NG REQUIRED IMPORTED_TARGET espeak-ng)
-target_link_libraries(mpml3d_runtime PUBLIC Qt6::Core mpml3d::anim mpml3d::formats PRIVATE mpml3d::warnings PkgConfig::ESPEAK_NG)
-set_source_files_properties(mpml/resources.cpp PROPERTIES COMPILE_DEFINITIONS
-  "MPML3D_SOURCE_RESOURCES=\"${PROJECT_SOURCE_DIR}/resources\"")
+set_target_properties(mpml3d_player PROPERTIES AUTOMOC ON)
+add_library(mpml3d::player ALIAS mpml3d_player)
+mpml3d_publish_headers(mpml3d_player BASE ${_runtime})
+target_link_libraries(mpml3d_player PUBLIC mpml3d::plot mpml3d::speech mpml3d::formats mpml3d::anim
+                      PRIVATE mpml3d::warnings)
 
-# Guard: the runtime must never see Widgets or OpenGL.
-get_target_property(_runtime_libs mpml3d_runtime LINK_LIBRARIES)
-foreach(_lib IN LISTS _runtime_libs)
-  if(_lib MATCHES "Widgets|OpenGL|Gui")
-    message(FATAL_ERROR "mpml3d::runtime must not link ${_lib}")
-  endif()
+# All of the runtime, for the tools and tests that use most of it.
+add_library(mpml3d_runtime INTERFACE)
+add_library(mpml3d::runtime ALIAS mpml3d_runtime)
+target_link_libraries(mpml3d_runtime INTERFACE mpml3d::player)
+
+# Guard: the runtime must never see Widgets, OpenGL or Gui.
+foreach(_module IN ITEMS mpml3d_anim mpml3d_formats mpml3d_speech mpml3d_language mpml3d_plot
+                         mpml3d_player)
+  get_target_property(_libs ${_module} LINK_LIBRARIES)
+  foreach(_lib IN LISTS _libs)
+    if(_lib MATCHES "Widgets|OpenGL|Gui")
+      message(FATAL_ERROR "${_module} must not link ${_lib}")
+    endif()
+  endforeach()
 endforeach()

@@ -22,6 +22,6 @@ qt_add_resources(mpml3d_viewport shaders
     ${PROJECT_SOURCE_DIR}/resources/shaders/floor.vert
     ${PROJECT_SOURCE_DIR}/resources/shaders/floor.frag)
 add_library(mpml3d::viewport ALIAS mpml3d_viewport)
-target_include_directories(mpml3d_viewport PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mpml3d_viewport PUBLIC mpml3d::runtime Qt6::Gui Qt6::OpenGL Qt6::Widgets Qt6::OpenGLWidgets
+mpml3d_publish_headers(mpml3d_viewport BASE ${PROJECT_SOURCE_DIR})
+target_link_libraries(mpml3d_viewport PUBLIC mpml3d::player Qt6::Gui Qt6::OpenGL Qt6::Widgets Qt6::OpenGLWidgets
                       PRIVATE mpml3d::warnings)

@@ -16,5 +16,5 @@ add_library(mpml3d_anim STATIC
   face.cpp face.h
 )
 add_library(mpml3d::anim ALIAS mpml3d_anim)
-target_include_directories(mpml3d_anim PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
+mpml3d_publish_headers(mpml3d_anim BASE ${PROJECT_SOURCE_DIR}/runtime)
 target_link_libraries(mpml3d_anim PUBLIC glm::glm PRIVATE mpml3d::warnings)

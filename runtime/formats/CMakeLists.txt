@@ -11,5 +11,5 @@ add_library(mpml3d_formats STATIC
   characterloader.cpp characterloader.h
 )
 add_library(mpml3d::formats ALIAS mpml3d_formats)
-target_include_directories(mpml3d_formats PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
+mpml3d_publish_headers(mpml3d_formats BASE ${PROJECT_SOURCE_DIR}/runtime)
 target_link_libraries(mpml3d_formats PUBLIC Qt6::Core mpml3d::anim PRIVATE assimp::assimp mpml3d::warnings)

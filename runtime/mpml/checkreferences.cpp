@@ -1,5 +1,6 @@
 // The validator's checks of references, commands, perceptions and conditions.
 #include "checker.h"
+#include "speech/words.h"
 #include "worker_p.h"
 
 #include <thread>
@@ -150,7 +151,7 @@ int Checker::checkEventRef(const EventRef &r)
         const script::Command &c = *target.command;
         const QStringView text = c.args.empty() ? QStringView() : c.args.front().value.text;
         int &counted = m_wordCounts[size_t(targetIndex)];
-        if (counted < 0) counted = int(lang::utteranceWordCount(text));
+        if (counted < 0) counted = int(speech::utteranceWordCount(text));
         const int words = counted;
         if (index < 1 || index > words) {
             Diagnostic &d = error(r.indexSpan, QStringLiteral("invalid-subaction"),

@@ -1,6 +1,6 @@
 #include "synthesizer.h"
 
-#include "mpml/registry.h"
+#include "speech/words.h"
 
 #include <QHash>
 #include <QMutex>
@@ -68,7 +68,7 @@ int sampleRate()
 
 void estimate(Utterance &u)
 {
-    const auto words = lang::utteranceWords(u.text);
+    const auto words = speech::utteranceWords(u.text);
     double t = 0;
     for (const auto &[b, e] : words) {
         u.words.append({b, e, t, t + 0.3});
@@ -204,7 +204,7 @@ static Utterance synthesizeUncached(const QString &text, const QString &voice)
         else if (e.type == espeakEVENT_END)
             boundaries.push_back(&e);
     }
-    const auto words = lang::utteranceWords(text);
+    const auto words = speech::utteranceWords(text);
     double previousEnd = 0;
     size_t next = 0;
     for (const auto &[b, e] : words) {

@@ -12,7 +12,7 @@
 /// says it does. The same text and voice always give the same timeline.
 namespace mpml3d::speech {
 
-/// One word of the utterance, as lang::utteranceWords() counts them.
+/// One word of the utterance, as speech::utteranceWords() counts them.
 struct WordTiming
 {
     qsizetype textBegin = 0; ///< UTF-16 indices into Utterance::text

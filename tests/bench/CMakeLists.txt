@@ -1,6 +1,9 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_language bench_language.cpp)
 target_link_libraries(bench_language PRIVATE mpml3d::runtime benchmark::benchmark mpml3d::warnings)
+# It times the parser's private stages (the tokenizer) too: the one target that sees the
+# language module's private headers.
+target_include_directories(bench_language PRIVATE ${PROJECT_SOURCE_DIR}/runtime/mpml)
 # A smoke run keeps the benchmark building and working; it asserts no timings.
 add_test(NAME bench_language_smoke
          COMMAND bench_language "--benchmark_filter=bytes:100000(/real_time)?$" --benchmark_min_time=0.01)

@@ -11,8 +11,8 @@
 #include "mpml/parser.h"
 #include "mpml/script.h"
 #include "mpml/validator.h"
-#include "mpml/worker_p.h"
-#include "mpml/xmltokens_p.h"
+#include "worker_p.h"
+#include "xmltokens_p.h"
 
 #include <QXmlStreamReader>
 #include <benchmark/benchmark.h>

@@ -5,7 +5,7 @@ if(NOT MPML3D_FUZZ)
   return()
 endif()
 add_executable(fuzz_script fuzz_script.cpp)
-target_link_libraries(fuzz_script PRIVATE mpml3d::runtime mpml3d::warnings)
+target_link_libraries(fuzz_script PRIVATE mpml3d::language mpml3d::warnings)
 target_link_options(fuzz_script PRIVATE -fsanitize=fuzzer)
 
 set(MPML3D_FUZZ_SECONDS 55 CACHE STRING "At most this long CTest runs the script fuzzer")
@@ -40,7 +40,7 @@ set_tests_properties(fuzz_formats PROPERTIES TIMEOUT 120 LABELS fuzz)
 # seconds; seeded from the golden traces (script and input) and the examples. A run is
 # slower than a parse, so CTest tries fewer inputs in the same time.
 add_executable(fuzz_play fuzz_play.cpp)
-target_link_libraries(fuzz_play PRIVATE mpml3d::runtime mpml3d::warnings)
+target_link_libraries(fuzz_play PRIVATE mpml3d::player mpml3d::warnings)
 target_link_options(fuzz_play PRIVATE -fsanitize=fuzzer)
 set(MPML3D_FUZZ_PLAY_RUNS 40000 CACHE STRING "How many inputs CTest's player fuzzer run tries")
 add_test(NAME fuzz_play

@@ -1,6 +1,7 @@
 // The languages inside MPML3D's XML: commands, triggers, conditions, sync references.
 #include "mpml/registry.h"
 #include "mpml/script.h"
+#include "speech/words.h"
 
 #include <QtTest>
 
@@ -231,11 +232,11 @@ void TestScript::eventRefErrors()
 void TestScript::utteranceWords()
 {
     const QString text = QStringLiteral("Now what do you think, ken?");
-    const auto words = lang::utteranceWords(text);
+    const auto words = speech::utteranceWords(text);
     QCOMPARE(words.size(), 6);
     QCOMPARE(text.mid(words[3].first, words[3].second - words[3].first), QStringLiteral("you"));
-    QCOMPARE(lang::utteranceWords(QStringLiteral(" - ... ")).size(), 0);
-    QCOMPARE(lang::utteranceWords(QStringLiteral("Let's go - now!")).size(), 3);
+    QCOMPARE(speech::utteranceWords(QStringLiteral(" - ... ")).size(), 0);
+    QCOMPARE(speech::utteranceWords(QStringLiteral("Let's go - now!")).size(), 3);
 }
 
 void TestScript::typographicQuotesInsideStringsAreText()

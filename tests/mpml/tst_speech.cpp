@@ -1,6 +1,7 @@
 // Speech timing from espeak-ng: the subaction timeline of speak actions.
 #include "mpml/registry.h"
 #include "speech/synthesizer.h"
+#include "speech/words.h"
 #include "waits.h"
 
 #include <QProcess>
@@ -123,7 +124,7 @@ void TestSpeech::punctuationAndNumbers()
     const QString text = QStringLiteral("It is about 1600 years old - really!");
     const speech::Utterance u = speech::synthesize(text, QStringLiteral("en"));
     QVERIFY(u.ok());
-    QCOMPARE(u.words.size(), lang::utteranceWordCount(text)); // "-" is not a word
+    QCOMPARE(u.words.size(), speech::utteranceWordCount(text)); // "-" is not a word
     QCOMPARE(u.words.size(), 7);
     for (qsizetype i = 1; i < u.words.size(); ++i)
         QVERIFY(u.words[i].begin >= u.words[i - 1].end - 1e-9);
