@@ -9,7 +9,7 @@ add_library(mpml3d_documents STATIC
 )
 set_target_properties(mpml3d_documents PROPERTIES AUTOMOC ON)
 add_library(mpml3d::documents ALIAS mpml3d_documents)
-target_include_directories(mpml3d_documents PUBLIC ${PROJECT_SOURCE_DIR}/editor)
+mpml3d_publish_headers(mpml3d_documents BASE ${PROJECT_SOURCE_DIR}/editor)
 target_link_libraries(mpml3d_documents PUBLIC Qt6::Core Qt6::Gui mpml3d::formats
                       PRIVATE mpml3d::warnings)
 
