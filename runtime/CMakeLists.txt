@@ -23,6 +23,7 @@ add_library(mpml3d_runtime STATIC
   player/trace.cpp player/trace.h player/player.cpp player/player.h
   player/player_p.h player/playeractions.cpp player/playergestures.cpp player/playerview.cpp
   player/playback.cpp player/playback.h
+  player/events.h player/playersnapshot.cpp player/clock.cpp player/clock.h
 )
 set_target_properties(mpml3d_runtime PROPERTIES AUTOMOC ON)
 add_library(mpml3d::runtime ALIAS mpml3d_runtime)

@@ -1,17 +1,15 @@
 #include "playback.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace mpml3d::player {
 
-Playback::Playback(QObject *parent)
-    : QObject(parent), m_forward([this](const TraceEvent &e) {
-          for (PlayerObserver *o : m_observers)
-              o->event(e);
-      })
+Playback::Playback(QObject *parent) : QObject(parent)
 {
     m_timer.setInterval(16);
     connect(&m_timer, &QTimer::timeout, this, &Playback::tick);
+    attachClock(false);
 }
 
 Playback::~Playback() = default;
@@ -28,21 +26,44 @@ void Playback::load(std::unique_ptr<Player> player, bool running)
 {
     stop();
     m_player = std::move(player);
-    m_player->addObserver(&m_forward);
+    m_player->addObserver(&m_observers);
     m_finishedReported = false;
     m_owed = 0;
+    m_steps = 0;
     m_player->start();
     Q_EMIT started();
     Q_EMIT stepped();
     if (running) play();
 }
 
+void Playback::attachClock(bool running)
+{
+    disconnect(m_clockConnection);
+    m_clockConnection = connect(m_clock, &Clock::advanced, this, &Playback::tick);
+    m_timer.stop();
+    if (!running) return;
+    m_lastReading = m_clock->now();
+    m_clock->setRunning(true);
+    if (m_clock->needsPolling()) m_timer.start();
+}
+
+void Playback::setClock(Clock *clock)
+{
+    Clock *next = clock ? clock : &m_wall;
+    if (next == m_clock) return;
+    if (m_running) {
+        tick(); // what the old clock moved plays first
+        m_clock->setRunning(false);
+    }
+    m_clock = next;
+    attachClock(m_running);
+}
+
 void Playback::play()
 {
-    if (!m_player) return;
+    if (!m_player || m_running) return;
     m_running = true;
-    m_wall.restart();
-    m_timer.start();
+    attachClock(true);
     Q_EMIT runningChanged(true);
 }
 
@@ -51,6 +72,7 @@ void Playback::pause()
     if (!m_running) return;
     m_running = false;
     m_timer.stop();
+    m_clock->setRunning(false);
     Q_EMIT runningChanged(false);
 }
 
@@ -67,32 +89,42 @@ void Playback::stepOnce()
     pause();
     if (!m_player) return;
     m_player->step();
+    ++m_steps;
     Q_EMIT stepped();
 }
 
 void Playback::setSpeed(double speed)
 {
+    if (m_running) tick(); // the time so far at the speed it had
     m_speed = std::clamp(speed, 0.1, 2.0);
 }
 
 void Playback::tick()
 {
-    // At most a quarter second of catching up per tick: a stalled GUI does not freeze in
-    // a burst of steps afterwards.
-    advance(std::min(double(m_wall.restart()) / 1000.0, 0.25 / m_speed));
+    if (!m_running) return;
+    const double now = m_clock->now();
+    const double moved = std::max(0.0, now - m_lastReading);
+    m_lastReading = now;
+    // A gap longer than the clock allows (a stalled GUI) plays as that much of the
+    // presentation, not as a burst of steps afterwards.
+    advance(std::min(moved, m_clock->maxCatchUp() / m_speed));
 }
 
 void Playback::advance(double seconds)
 {
-    if (!m_player) return;
+    if (!m_player || !(seconds > 0)) return;
+    const double step = m_player->options().step > 0 ? m_player->options().step : 1.0 / 60;
     m_owed += seconds * m_speed;
-    const double step = 1.0 / 60;
+    // Whole steps of what is owed; a hair short of a step counts as one, so that n
+    // readings of 1/n s play n steps of 1/n s however the sums round.
+    const double whole = std::floor(m_owed / step + 1e-6);
     bool any = false;
-    while (m_owed >= step) {
+    for (double i = 0; i < whole; ++i) {
         m_player->step();
-        m_owed -= step;
+        ++m_steps;
         any = true;
     }
+    m_owed = std::max(0.0, m_owed - whole * step);
     if (any) Q_EMIT stepped();
     if (m_player->finished() && !m_finishedReported) {
         m_finishedReported = true;

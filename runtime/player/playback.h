@@ -1,21 +1,20 @@
 #pragma once
 
+#include "player/clock.h"
+#include "player/events.h"
 #include "player/player.h"
-#include "player/trace.h"
 
-#include <QElapsedTimer>
 #include <QObject>
 #include <QTimer>
 
-#include <functional>
 #include <memory>
 
 namespace mpml3d::player {
 
-/// Plays a presentation in real time (the IDE, the player window): the player in its fixed
-/// steps, paced by the wall clock at a speed from 0.1x (slow motion) to 2x; pause, stop,
-/// single steps. Every event goes to the observers (the event log, the inspector), and
-/// stepped() tells the views to redraw.
+/// Plays a presentation in time (the IDE, the player window): the player in its fixed
+/// steps (Player::Options::step), paced by a clock (the wall clock unless told otherwise)
+/// at a speed from 0.1x (slow motion) to 2x; pause, stop, single steps. Every event goes to
+/// the observers (the event log, the inspector), and stepped() tells the views to redraw.
 /// The speeds the transport controls offer (1 is real time, 0.1 slow motion).
 inline constexpr double kPlaybackSpeeds[] = {0.1, 0.25, 0.5, 1.0, 1.5, 2.0};
 
@@ -37,18 +36,30 @@ public:
     void stop();
     /// One player step (pauses first).
     void stepOnce();
+    /// Changes the speed (clamped to 0.1-2); the time the clock moved before the change
+    /// plays at the speed it had.
     void setSpeed(double speed);
     double speed() const { return m_speed; }
+
+    /// The clock that paces the playback from now on (not owned: it outlives the
+    /// playback, or is replaced first); null: the wall clock. Running goes on, from the
+    /// new clock's present.
+    void setClock(Clock *clock);
+    Clock *clock() const { return m_clock; }
 
     bool loaded() const { return bool(m_player); }
     bool running() const { return m_running; }
     Player *player() const { return m_player.get(); }
     double time() const { return m_player ? m_player->time() : 0; }
+    /// The player steps taken since load() (single steps included).
+    quint64 steps() const { return m_steps; }
 
     /// Receives every event of the player (added before load(): kept across runs).
-    void addObserver(PlayerObserver *o) { m_observers.push_back(o); }
+    void addObserver(PlayerObserver *o) { m_observers.add(o); }
+    void removeObserver(PlayerObserver *o) { m_observers.remove(o); }
 
-    /// Advances as if `seconds` of wall time passed (tests drive the clock with it).
+    /// Plays `seconds` of clock time at the current speed, running or not (tests, and
+    /// what the clock's readings come to).
     void advance(double seconds);
 
 Q_SIGNALS:
@@ -60,14 +71,20 @@ Q_SIGNALS:
     void finished();
 
 private:
+    /// Reads the clock and plays the time it moved since the last reading.
     void tick();
+    void attachClock(bool running);
 
     std::unique_ptr<Player> m_player;
-    std::vector<PlayerObserver *> m_observers;
-    FunctionObserver m_forward; ///< what the player reports to: every observer in turn
-    QTimer m_timer;
-    QElapsedTimer m_wall;
-    double m_owed = 0, m_speed = 1;
+    ObserverList m_observers; ///< what the player reports to: every observer in turn
+    QTimer m_timer;           ///< polls a clock that needs it
+    WallClock m_wall;
+    Clock *m_clock = &m_wall;
+    QMetaObject::Connection m_clockConnection;
+    double m_lastReading = 0; ///< the clock's time at the last reading
+    double m_owed = 0;        ///< presentation time not yet stepped (less than one step)
+    double m_speed = 1;
+    quint64 m_steps = 0;
     bool m_running = false, m_finishedReported = false;
 };
 

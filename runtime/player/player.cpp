@@ -154,21 +154,35 @@ TraceEvent Player::event(const char *kind) const
     return e;
 }
 
-void Player::describe(TraceEvent &e, int activity) const
+ActivityRef Player::ref(int activity) const
 {
     const Activity &a = m_activities[size_t(activity)];
-    if (!a.name.isEmpty()) e.text(QStringLiteral("name"), a.name);
+    ActivityRef r;
+    r.id = a.element;
+    r.name = a.name;
     if (a.command) {
-        e.text(QStringLiteral("entity"), a.command->entity.toString());
-        e.text(QStringLiteral("command"), a.command->name.toString());
+        r.entity = a.command->entity.toString();
+        r.command = a.command->name.toString();
     }
-    e.number(QStringLiteral("line"), m_doc->range(m_doc->element(a.element).startTag).start.line);
+    r.line = int(m_doc->range(m_doc->element(a.element).startTag).start.line);
+    return r;
 }
 
-void Player::publish(TraceEvent e)
+void Player::notifyTask(TaskState state, int task, int by)
 {
-    for (PlayerObserver *o : m_observers)
-        o->event(e);
+    const Activity &t = m_activities[size_t(task)];
+    TaskEvent e;
+    e.time = m_time;
+    e.state = state;
+    e.task = t.element;
+    e.name = t.name;
+    e.manager = m_managers[size_t(t.manager)].name;
+    e.priority = t.priority;
+    if (by >= 0) {
+        e.by = m_activities[size_t(by)].element;
+        e.byName = m_activities[size_t(by)].name;
+    }
+    notify(&PlayerObserver::taskChanged, e);
 }
 
 bool Player::cascadeAllowed(int element)
@@ -183,15 +197,17 @@ bool Player::cascadeAllowed(int element)
     if (++m_cascade <= m_options.eventsPerStep) return true;
     if (!m_runawayReported) {
         m_runawayReported = true;
-        TraceEvent d = event("diag");
-        d.text(QStringLiteral("message"),
-               QStringLiteral("runaway loop: more than %1 events within one step (%2 s) at "
-                              "t=%3; the rest of this step is dropped")
-                   .arg(m_options.eventsPerStep)
-                   .arg(m_options.step)
-                   .arg(m_time, 0, 'f', 3));
-        d.number(QStringLiteral("line"), m_doc->range(m_doc->element(element).startTag).start.line);
-        publish(d);
+        DiagnosticEvent d;
+        d.time = m_time;
+        d.kind = DiagnosticEvent::Kind::Runaway;
+        d.message = QStringLiteral("runaway loop: more than %1 events within one step (%2 s) at "
+                                   "t=%3; the rest of this step is dropped")
+                        .arg(m_options.eventsPerStep)
+                        .arg(m_options.step)
+                        .arg(m_time, 0, 'f', 3);
+        d.line = int(m_doc->range(m_doc->element(element).startTag).start.line);
+        d.activity = element;
+        notify(&PlayerObserver::diagnostic, d);
     }
     return false;
 }
@@ -199,8 +215,15 @@ bool Player::cascadeAllowed(int element)
 void Player::start()
 {
     m_time = 0;
-    for (TraceEvent &d : m_buildDiagnostics)
-        publish(std::move(d));
+    for (Activity &a : m_activities)
+        a.phase.follow(&m_time);
+    for (const TraceEvent &b : m_buildDiagnostics) {
+        DiagnosticEvent d;
+        d.time = b.time;
+        d.kind = DiagnosticEvent::Kind::Build;
+        d.message = b.value(u"message");
+        notify(&PlayerObserver::diagnostic, d);
+    }
     m_buildDiagnostics.clear();
     const std::vector<int> bodies = m_doc->elementsNamed(QStringLiteral("Body"));
     if (bodies.empty()) return;
@@ -290,13 +313,15 @@ void Player::setState(int slot, StateValue v, bool event)
 
 void Player::stateChanged(int slot, const StateValue &old)
 {
-    Q_UNUSED(old);
     const StateStore::Slot &s = m_states->at(slot);
-    TraceEvent e = event("state.change");
-    e.text(QStringLiteral("entity"), s.entity)
-        .text(QStringLiteral("state"), s.state)
-        .field(QStringLiteral("value"), s.value.toJson());
-    publish(e);
+    StateChangeEvent e;
+    e.time = m_time;
+    e.slot = slot;
+    e.entity = s.entity;
+    e.state = s.state;
+    e.old = old;
+    e.value = s.value;
+    notify(&PlayerObserver::stateChanged, e);
     bindingsChanged(slot);
     std::vector<int> fired;
     m_perceptions->stateChanged(slot, old, *m_states, fired);
@@ -308,9 +333,11 @@ void Player::firePerception(int p)
 {
     const int element = m_perceptions->element(p);
     if (!cascadeAllowed(element)) return;
-    TraceEvent e = event("perception.fire");
-    e.text(QStringLiteral("name"), m_perceptions->name(p));
-    publish(e);
+    PerceptionEvent e;
+    e.time = m_time;
+    e.perception = element;
+    e.name = m_perceptions->name(p);
+    notify(&PlayerObserver::perceptionFired, e);
     fireEvent(element, 2, -1, false);
 }
 
@@ -321,8 +348,11 @@ void Player::fireEvent(int sourceElement, int point, int index, bool /*unused*/)
     for (auto it = first; it != last; ++it)
         if (it->second.point == point && it->second.index == index) links.push_back(it->second);
     for (const Link &l : links) {
-        react([this, l] {
+        react([this, l, sourceElement] {
             Activity &target = m_activities[size_t(l.target)];
+            notify(&PlayerObserver::linkFired,
+                   LinkEvent{m_time, sourceElement, target.element, l.stop,
+                             LinkEvent::Point(l.point), l.index});
             if (l.stop) {
                 if (target.phase == Phase::Running || target.phase == Phase::Queued ||
                     target.phase == Phase::Waiting)
@@ -382,17 +412,14 @@ void Player::enqueueTask(int task)
             std::find_if(m.waiting.begin(), m.waiting.end(),
                          [&](int w) { return m_activities[size_t(w)].priority < t.priority; }),
             task);
+        notifyTask(TaskState::Queued, task);
         handOver(t.manager);
         return;
     }
     Activity &running = m_activities[size_t(m.running)];
     if (t.priority > running.priority) {
         const int preempted = m.running;
-        TraceEvent e = event("task.preempt");
-        e.text(QStringLiteral("name"), running.name)
-            .text(QStringLiteral("manager"), m.name)
-            .text(QStringLiteral("by"), t.name);
-        publish(e);
+        notifyTask(TaskState::Preempted, preempted, task);
         // Interrupt what runs; the task waits to resume at the interrupted child (its
         // phase changes first, so that the stopped child does not advance it).
         running.phase = Phase::Queued;
@@ -415,6 +442,7 @@ void Player::enqueueTask(int task)
     auto pos = std::find_if(m.waiting.begin(), m.waiting.end(),
                             [&](int w) { return m_activities[size_t(w)].priority < t.priority; });
     m.waiting.insert(pos, task);
+    notifyTask(TaskState::Queued, task);
 }
 
 void Player::handOver(int manager)
@@ -434,11 +462,9 @@ void Player::runTask(int task, bool resumed)
     Manager &m = m_managers[size_t(t.manager)];
     m.running = task;
     t.phase = Phase::Running;
-    TraceEvent e = event(resumed ? (t.restart ? "task.restart" : "task.resume") : "task.start");
-    e.text(QStringLiteral("name"), t.name)
-        .text(QStringLiteral("manager"), m.name)
-        .number(QStringLiteral("priority"), t.priority);
-    publish(e);
+    notifyTask(resumed ? (t.restart ? TaskState::Restarted : TaskState::Resumed)
+                       : TaskState::Running,
+               task);
     if (!resumed || t.restart) t.cursor = 0;
     t.preempted = false;
     if (!resumed) fireEvent(t.element, 0, -1, false);
@@ -588,9 +614,7 @@ void Player::endActivity(int a, bool stopped)
     act.phase = Phase::Done;
     if (act.kind == ElementKind::Task) {
         Manager &m = m_managers[size_t(act.manager)];
-        TraceEvent e = event(stopped ? "task.stop" : "task.end");
-        e.text(QStringLiteral("name"), act.name).text(QStringLiteral("manager"), m.name);
-        publish(e);
+        notifyTask(stopped ? TaskState::Stopped : TaskState::Ended, a);
         if (m.running == a) m.running = -1;
         m.waiting.erase(std::remove(m.waiting.begin(), m.waiting.end(), a), m.waiting.end());
         if (!stopped) fireEvent(act.element, 1, -1, false);

@@ -3,6 +3,7 @@
 #include "anim/channel.h"
 #include "entities/statestore.h"
 #include "mpml/document.h"
+#include "player/events.h"
 #include "player/inputscript.h"
 #include "player/trace.h"
 #include "plot/perceptions.h"
@@ -59,7 +60,11 @@ public:
     Player(std::shared_ptr<const Document> document, Options options);
     ~Player();
 
-    void addObserver(PlayerObserver *observer) { m_observers.push_back(observer); }
+    /// Every event from now on goes to `observer` too (it outlives the player, or is
+    /// removed first), after those added before it.
+    void addObserver(PlayerObserver *observer) { m_observers.add(observer); }
+    void removeObserver(PlayerObserver *observer) { m_observers.remove(observer); }
+    const Options &options() const { return m_options; }
     void setInput(const InputScript &input);
     /// Simulated user input while it runs (the IDE's input panel and state inspector): as
     /// if the input file had this line. It takes effect at the next step, or at `e.time`
@@ -78,6 +83,58 @@ public:
     bool finished() const;
 
     const StateStore &states() const { return *m_states; }
+
+    /// The plot at one moment, read-only: what a graph view colours, what an inspector
+    /// shows when it opens. Activities by id as the events name them (PlayerObserver).
+    struct Snapshot
+    {
+        enum class Phase {
+            Idle,    ///< not started, or stopped before it began
+            Waiting, ///< its container reached it; it waits for its startOn event
+            Queued,  ///< a task waiting for its manager, an action for its channel or body
+            Running,
+            Done, ///< ran to its end or was stopped
+        };
+        enum class ChannelKind { Speech, Gesture, Gaze, Text };
+        struct Activity
+        {
+            int id = -1; ///< the index of its element in the Document
+            lang::ElementKind kind = lang::ElementKind::Unknown;
+            QString name;
+            int parent = -1; ///< the container's id, -1 for a task
+            Phase phase = Phase::Idle;
+            double since = 0;       ///< when it entered `phase` (0 if it never left Idle)
+            bool preempted = false; ///< a task interrupted, waiting to resume
+            int channel = -1;       ///< an action's index in `channels`, -1 if it has none
+        };
+        /// One of an entity's four channels (speech, gesture, gaze, text).
+        struct Channel
+        {
+            QString entity;
+            ChannelKind kind = ChannelKind::Speech;
+            std::vector<int> running; ///< the action that runs on it (one at most)
+            std::vector<int> queued;  ///< the actions waiting for it, in the order they run
+        };
+        struct Manager
+        {
+            QString name;             ///< "scene" or the entity's
+            int running = -1;         ///< the task that runs, -1 if none
+            std::vector<int> waiting; ///< by priority, then start order
+        };
+        struct State
+        {
+            QString entity, state;
+            StateValue value;
+        };
+        double time = 0;
+        std::vector<Activity> activities; ///< in document order
+        std::vector<Manager> managers;    ///< the scene's first, then one per entity
+        std::vector<Channel> channels;
+        std::vector<State> states; ///< by StateStore slot
+        /// The activity with this id, nullptr if there is none.
+        const Activity *activity(int id) const;
+    };
+    Snapshot snapshot() const;
 
     /// The human entities that have a body (a character on the animation engine).
     QStringList bodies() const;
@@ -141,9 +198,17 @@ private:
     enum class Phase { Idle, Waiting, Queued, Running, Done };
 
     void build();
-    void publish(TraceEvent e);
+    /// A trace event at the current time (the build diagnostics kept for start()).
     TraceEvent event(const char *kind) const;
-    void describe(TraceEvent &e, int activity) const;
+    /// What the events say of activity `activity` (an index into m_activities).
+    ActivityRef ref(int activity) const;
+    /// Hands `e` to every observer.
+    template<class Event>
+    void notify(void (PlayerObserver::*callback)(const Event &), const Event &e) const
+    {
+        m_observers.each(callback, e);
+    }
+    void notifyTask(TaskState state, int task, int by = -1);
 
     // The plot.
     void enqueueTask(int task);
@@ -204,7 +269,7 @@ private:
     Options m_options;
     std::unique_ptr<StateStore> m_states;
     std::unique_ptr<plot::Perceptions> m_perceptions;
-    std::vector<PlayerObserver *> m_observers;
+    ObserverList m_observers;
     std::vector<Activity> m_activities;
     std::vector<Manager> m_managers;
     std::vector<Channel> m_channels;

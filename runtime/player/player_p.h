@@ -53,7 +53,30 @@ struct Player::Activity
     QString name;
     int parent = -1;
     std::vector<int> children;
-    Phase phase = Phase::Idle;
+    /// Its phase, and when it entered it (for the snapshot): assigned as a Phase, read
+    /// as one.
+    class TrackedPhase
+    {
+    public:
+        TrackedPhase &operator=(Phase p)
+        {
+            if (p != m_phase) {
+                m_phase = p;
+                m_since = m_clock ? *m_clock : 0;
+            }
+            return *this;
+        }
+        operator Phase() const { return m_phase; }
+        double since() const { return m_since; }
+        /// The time the player is at (Player::m_time), read at each change.
+        void follow(const double *clock) { m_clock = clock; }
+
+    private:
+        Phase m_phase = Phase::Idle;
+        double m_since = 0;
+        const double *m_clock = nullptr;
+    };
+    TrackedPhase phase;
     bool hasStartOn = false;
 
     // Task

@@ -43,9 +43,7 @@ void Player::beginAction(int a)
     act.beganAt = m_time;
     act.open.clear();
     const quint64 generation = ++act.generation;
-    TraceEvent b = event("action.begin");
-    describe(b, a);
-    publish(b);
+    notify(&PlayerObserver::actionChanged, ActionEvent{m_time, ActionState::Began, ref(a)});
     fireEvent(act.element, 0, -1, false);
     if (act.phase != Phase::Running) return; // stopped by a link on its own begin
     const script::Command &c = *act.command;
@@ -75,12 +73,15 @@ void Player::beginAction(int a)
         const QString text = positional(0) ? positional(0)->text.toString() : QString();
         act.utterance = speech::synthesize(text, m_voices.value(entity));
         if (!act.utterance.ok()) {
-            TraceEvent d = event("diag");
-            d.text(QStringLiteral("message"), act.utterance.error);
-            d.number(QStringLiteral("line"),
-                     m_doc->range(m_doc->element(act.element).startTag).start.line);
-            publish(d);
+            DiagnosticEvent d;
+            d.time = m_time;
+            d.kind = DiagnosticEvent::Kind::Speech;
+            d.message = act.utterance.error;
+            d.line = int(m_doc->range(m_doc->element(act.element).startTag).start.line);
+            d.activity = act.element;
+            notify(&PlayerObserver::diagnostic, d);
         }
+        notify(&PlayerObserver::speechStarted, SpeechEvent{m_time, ref(a), &act.utterance});
         setState(slot(QStringLiteral("speaking")), StateValue::fromBool(true));
         speakWith(entity, &act.utterance);
         const double t0 = m_time;
@@ -96,11 +97,8 @@ void Player::beginAction(int a)
             schedule(t0 + w.begin, [this, a, generation, i, word, entity] {
                 Activity &x = m_activities[size_t(a)];
                 if (x.generation != generation || x.phase != Phase::Running) return;
-                TraceEvent s = event("speech.word");
-                s.text(QStringLiteral("entity"), entity)
-                    .number(QStringLiteral("index"), double(i + 1))
-                    .text(QStringLiteral("word"), word);
-                publish(s);
+                notify(&PlayerObserver::speechWord,
+                       WordEvent{m_time, x.element, entity, int(i), word});
                 subaction(a, false, int(i), true, word);
                 setState(m_states->slot(entity, QStringLiteral("saysWord")),
                          StateValue::fromText(word), true);
@@ -119,11 +117,14 @@ void Player::beginAction(int a)
     } else if (command == u"gesture" || command == u"posture") {
         const QString name = positional(0) ? positional(0)->text.toString() : QString();
         const bool repeat = named(u"repeat") && named(u"repeat")->boolean;
-        TraceEvent g = event("gesture.begin");
-        g.text(QStringLiteral("entity"), entity).text(QStringLiteral("gesture"), name);
+        GestureEvent g;
+        g.time = m_time;
+        g.entity = entity;
+        g.gesture = name;
+        g.action = act.element;
         for (const script::Argument &arg : c.args)
             if (!arg.name.isEmpty() && arg.value.kind == script::Value::Kind::Number)
-                g.number(arg.name.toString(), arg.value.number);
+                g.adverbs.push_back({arg.name.toString(), arg.value.number, {}});
         // Adverbs bound to state parameters take the parameter's value now, unless the
         // command gives them.
         for (int i : m_doc->elementsNamed(QStringLiteral("AdverbBinding"))) {
@@ -136,11 +137,9 @@ void Player::beginAction(int a)
             if (named(adverb)) continue;
             const QString parameter = binding.attributeValue(QStringLiteral("parameter"));
             const int p = slot(parameter);
-            if (p >= 0)
-                g.number(adverb, m_states->value(p).number)
-                    .text(adverb + QStringLiteral("BoundTo"), parameter);
+            if (p >= 0) g.adverbs.push_back({adverb, m_states->value(p).number, {parameter}});
         }
-        publish(g);
+        notify(&PlayerObserver::gesture, g);
         setState(slot(QStringLiteral("gesture")), StateValue::fromText(name));
         if (command == u"posture") {
             endAt(m_time + kPostureDuration);
@@ -244,11 +243,8 @@ void Player::beginAction(int a)
 void Player::subaction(int a, bool end, int index, bool word, const QString &label)
 {
     Activity &act = m_activities[size_t(a)];
-    TraceEvent s = event(end ? "subaction.end" : "subaction.begin");
-    describe(s, a);
-    s.number(QStringLiteral("index"), index + 1)
-        .text(word ? QStringLiteral("word") : QStringLiteral("phase"), label);
-    publish(s);
+    notify(&PlayerObserver::subaction,
+           SubactionEvent{m_time, ref(a), !end, index, word, label, false});
     if (end)
         act.open.erase(
             std::remove_if(act.open.begin(), act.open.end(),
@@ -280,14 +276,9 @@ void Player::finishAction(int a, bool stopped)
     // A word or phase cut off by the stop ends with it (its end links do not fire, as
     // those of a stopped action do not).
     if (stopped)
-        for (const Activity::OpenSubaction &s : std::exchange(act.open, {})) {
-            TraceEvent se = event("subaction.end");
-            describe(se, a);
-            se.number(QStringLiteral("index"), s.index + 1)
-                .text(s.word ? QStringLiteral("word") : QStringLiteral("phase"), s.label)
-                .field(QStringLiteral("stopped"), QStringLiteral("true"));
-            publish(se);
-        }
+        for (const Activity::OpenSubaction &s : std::exchange(act.open, {}))
+            notify(&PlayerObserver::subaction,
+                   SubactionEvent{m_time, ref(a), false, s.index, s.word, s.label, true});
     act.open.clear();
     if (c.name == u"speak") {
         speakWith(entity, nullptr);
@@ -299,12 +290,14 @@ void Player::finishAction(int a, bool stopped)
         // gesture.end follows from the engine.
         if (act.gesture != 0) cancelGesture(a);
     } else if (c.name == u"gesture" || c.name == u"posture") {
-        TraceEvent g = event("gesture.end");
-        g.text(QStringLiteral("entity"), entity)
-            .text(QStringLiteral("gesture"),
-                  c.args.empty() ? QString() : c.args.front().value.text.toString());
-        if (stopped) g.field(QStringLiteral("interrupted"), QStringLiteral("true"));
-        publish(g);
+        GestureEvent g;
+        g.time = m_time;
+        g.begin = false;
+        g.entity = entity;
+        g.gesture = c.args.empty() ? QString() : c.args.front().value.text.toString();
+        g.action = act.element;
+        g.interrupted = stopped;
+        notify(&PlayerObserver::gesture, g);
         if (c.name == u"gesture")
             setState(m_states->slot(entity, QStringLiteral("gesture")),
                      StateValue::fromText(QString()));
@@ -313,10 +306,8 @@ void Player::finishAction(int a, bool stopped)
                                      [&](const Ramp &r) { return r.action == a; }),
                       m_ramps.end());
     }
-    TraceEvent e = event("action.end");
-    describe(e, a);
-    if (stopped) e.field(QStringLiteral("stopped"), QStringLiteral("true"));
-    publish(e);
+    notify(&PlayerObserver::actionChanged,
+           ActionEvent{m_time, stopped ? ActionState::Stopped : ActionState::Ended, ref(a)});
     // The channel moves on.
     if (act.channel >= 0) {
         Channel &ch = m_channels[size_t(act.channel)];

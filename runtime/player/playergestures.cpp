@@ -144,12 +144,13 @@ void Player::startGesture(int a, int b)
     const QString name =
         r.gesture < 0 ? written : QString::fromStdString(ch.verb(r.gesture)->name());
     if (r.gesture < 0) {
-        TraceEvent d = event("diag");
-        d.text(QStringLiteral("message"),
-               QStringLiteral("%1 has no gesture '%2'").arg(body.entity, name));
-        d.number(QStringLiteral("line"),
-                 m_doc->range(m_doc->element(act.element).startTag).start.line);
-        publish(d);
+        DiagnosticEvent d;
+        d.time = m_time;
+        d.kind = DiagnosticEvent::Kind::Gesture;
+        d.message = QStringLiteral("%1 has no gesture '%2'").arg(body.entity, name);
+        d.line = int(m_doc->range(m_doc->element(act.element).startTag).start.line);
+        d.activity = act.element;
+        notify(&PlayerObserver::diagnostic, d);
         beginGestureAction(a);
         finishAction(a, false);
         return;
@@ -215,9 +216,7 @@ void Player::beginGestureAction(int a)
     act.beganAt = m_time;
     act.open.clear();
     ++act.generation; // its earlier timers are void
-    TraceEvent bgn = event("action.begin");
-    describe(bgn, a);
-    publish(bgn);
+    notify(&PlayerObserver::actionChanged, ActionEvent{m_time, ActionState::Began, ref(a)});
 }
 
 void Player::cancelGesture(int a)
@@ -353,20 +352,26 @@ void Player::bodyEvent(int b, const anim::ChannelEvent &e)
     };
     switch (e.type) {
     case anim::ChannelEvent::GestureBegan: {
-        TraceEvent t = event("gesture.begin");
-        t.text(QStringLiteral("entity"), body.entity).text(QStringLiteral("gesture"), g.name);
+        GestureEvent t;
+        t.entity = body.entity;
+        t.gesture = g.name;
+        t.action = g.activity >= 0 ? m_activities[size_t(g.activity)].element : -1;
+        t.id = e.id;
         if (const anim::GestureState *s = body.channel->gestureState(e.id)) {
             const auto &dims = s->verb().definition().adverbs;
             for (size_t d = 0; d < dims.size(); ++d) {
-                const QString adverb = QString::fromStdString(dims[d].name);
-                t.number(adverb, std::round(double(s->adverbs()[d]) * 1e6) / 1e6);
+                GestureEvent::Adverb adverb{QString::fromStdString(dims[d].name),
+                                            std::round(double(s->adverbs()[d]) * 1e6) / 1e6,
+                                            {}};
                 for (const Body::Binding &x : body.bindings)
                     if (x.id == e.id && x.dimension == int(d))
-                        t.text(adverb + QStringLiteral("BoundTo"), m_states->at(x.slot).state);
+                        adverb.boundTo << m_states->at(x.slot).state;
+                t.adverbs.push_back(std::move(adverb));
             }
         }
         if (a >= 0) beginGestureAction(a);
-        publish(t);
+        t.time = m_time;
+        notify(&PlayerObserver::gesture, t);
         setState(m_states->slot(body.entity, QStringLiteral("gesture")),
                  StateValue::fromText(g.name));
         if (a >= 0) fireEvent(m_activities[size_t(a)].element, 0, -1, false);
@@ -393,10 +398,15 @@ void Player::bodyEvent(int b, const anim::ChannelEvent &e)
         break;
     }
     case anim::ChannelEvent::GestureEnded: {
-        TraceEvent t = event("gesture.end");
-        t.text(QStringLiteral("entity"), body.entity).text(QStringLiteral("gesture"), g.name);
-        if (e.interrupted) t.field(QStringLiteral("interrupted"), QStringLiteral("true"));
-        publish(t);
+        GestureEvent t;
+        t.time = m_time;
+        t.begin = false;
+        t.entity = body.entity;
+        t.gesture = g.name;
+        t.action = g.activity >= 0 ? m_activities[size_t(g.activity)].element : -1;
+        t.id = e.id;
+        t.interrupted = e.interrupted;
+        notify(&PlayerObserver::gesture, t);
         const int slot = m_states->slot(body.entity, QStringLiteral("gesture"));
         if (slot >= 0 && m_states->value(slot).text == g.name)
             setState(slot, StateValue::fromText(QString()));
@@ -411,26 +421,28 @@ void Player::bodyEvent(int b, const anim::ChannelEvent &e)
         break;
     }
     case anim::ChannelEvent::TransitionBegan: {
-        TraceEvent t = event("gesture.transition");
+        TransitionEvent t;
+        t.time = m_time;
         const auto from = body.gestures.constFind(e.id), to = body.gestures.constFind(e.target);
-        t.text(QStringLiteral("entity"), body.entity)
-            .text(QStringLiteral("from"),
-                  from != body.gestures.constEnd() ? from->name : QStringLiteral("rest"))
-            .text(QStringLiteral("to"),
-                  to != body.gestures.constEnd() ? to->name : QStringLiteral("rest"))
-            .text(QStringLiteral("variant"),
-                  QString::fromUtf8(anim::variantName(e.variant).data(),
-                                    qsizetype(anim::variantName(e.variant).size())))
-            .number(QStringLiteral("duration"), std::round(double(e.duration) * 1e4) / 1e4);
-        publish(t);
+        t.entity = body.entity;
+        t.from = from != body.gestures.constEnd() ? from->name : QStringLiteral("rest");
+        t.to = to != body.gestures.constEnd() ? to->name : QStringLiteral("rest");
+        t.fromId = e.id;
+        t.toId = e.target;
+        t.variant = e.variant;
+        t.duration = double(e.duration);
+        // The channel's running transition, if it is still this one.
+        if (body.channel->transition() && body.channel->current() == e.target) {
+            t.transition = body.channel->transition();
+            t.elapsed = double(body.channel->transitionTime());
+        }
+        notify(&PlayerObserver::transition, t);
         break;
     }
     case anim::ChannelEvent::InterruptDeferred: {
-        TraceEvent t = event("gesture.deferred");
-        t.text(QStringLiteral("entity"), body.entity)
-            .text(QStringLiteral("gesture"), g.name)
-            .text(QStringLiteral("phase"), phaseName(e.phase));
-        publish(t);
+        notify(&PlayerObserver::deferred,
+               DeferredEvent{m_time, body.entity, g.name, phaseName(e.phase),
+                             g.activity >= 0 ? m_activities[size_t(g.activity)].element : -1});
         break;
     }
     case anim::ChannelEvent::TransitionEnded:
