@@ -1,6 +1,6 @@
 #include "eventlog.h"
 
-#include "player/playback.h"
+#include "player/trace.h"
 
 #include <QHeaderView>
 #include <QLineEdit>
@@ -9,22 +9,6 @@
 #include <QVBoxLayout>
 
 namespace mpml3d::editor {
-
-namespace {
-
-QString unquoted(const QString &json)
-{
-    return json.startsWith(u'"') && json.endsWith(u'"') ? json.mid(1, json.size() - 2) : json;
-}
-
-QString field(const player::TraceEvent &e, QStringView key)
-{
-    for (const auto &[k, v] : e.fields)
-        if (k == key) return unquoted(v);
-    return {};
-}
-
-} // namespace
 
 int EventModel::rowCount(const QModelIndex &parent) const
 {
@@ -54,16 +38,18 @@ QVariant EventModel::data(const QModelIndex &index, int role) const
         return e.kind;
     case 2: {
         // A gesture's events name it in their `gesture` field.
-        const QString name = field(e, u"name");
-        return name.isEmpty() ? field(e, u"gesture") : name;
+        const QString name = e.value(u"name");
+        return name.isEmpty() ? e.value(u"gesture") : name;
     }
     case 3:
-        return field(e, u"entity");
+        return e.value(u"entity");
     default: {
+        // The values as text (a word as said, not as a JSON string).
+        const bool unnamed = e.value(u"name").isEmpty();
         QStringList rest;
-        for (const auto &[k, v] : e.fields)
-            if (k != u"name" && k != u"entity" && !(k == u"gesture" && field(e, u"name").isEmpty()))
-                rest << k + u'=' + unquoted(v);
+        for (const player::TraceEvent::Field &f : e.fields)
+            if (f.key != u"name" && f.key != u"entity" && !(f.key == u"gesture" && unnamed))
+                rest << f.key + u'=' + f.text;
         return rest.join(QStringLiteral("  "));
     }
     }
@@ -85,7 +71,7 @@ void EventModel::clear()
 
 int EventModel::lineOf(const player::TraceEvent &e)
 {
-    return field(e, u"line").toInt();
+    return e.value(u"line").toInt();
 }
 
 EventLog::~EventLog() = default;

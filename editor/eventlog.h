@@ -15,7 +15,8 @@ class QTableView;
 namespace mpml3d::editor {
 
 /// The trace of the running presentation as a table: time, event, name, entity and the
-/// other fields.
+/// other fields, made from the player's typed events (each row keeps its activity id and
+/// its fields as text; nothing is parsed back from JSON).
 class EventModel : public QAbstractTableModel
 {
     Q_OBJECT
@@ -46,7 +47,7 @@ class EventLog : public QWidget
 public:
     explicit EventLog(QWidget *parent = nullptr);
     ~EventLog() override;
-    /// What the player reports to: each event becomes a row.
+    /// What the player reports to: each event with a trace line becomes a row.
     player::PlayerObserver *observer() const { return m_observer.get(); }
     void clear() { m_model->clear(); }
     void setFilter(const QString &text);

@@ -49,6 +49,20 @@ namespace {
 
 constexpr int kMaxRecent = 10;
 
+/// Hands the diagnostics the player reports (runaway loops, speech problems) on.
+class DiagnosticObserver : public player::PlayerObserver
+{
+public:
+    explicit DiagnosticObserver(std::function<void(const player::DiagnosticEvent &)> fn)
+        : m_fn(std::move(fn))
+    {
+    }
+    void diagnostic(const player::DiagnosticEvent &e) override { m_fn(e); }
+
+private:
+    std::function<void(const player::DiagnosticEvent &)> m_fn;
+};
+
 } // namespace
 
 MainWindow::MainWindow(const QString &recoveryFolder, QWidget *parent)
@@ -75,16 +89,14 @@ MainWindow::MainWindow(const QString &recoveryFolder, QWidget *parent)
     buildDocks();
     buildMenus();
     m_playback->addObserver(m_eventLog->observer());
+    m_playback->addObserver(m_inspector->observer());
     connect(m_trigger, &GestureTrigger::message, this,
             [this](const QString &text) { statusBar()->showMessage(text, 8000); });
     // Runtime diagnostics (runaway loops, speech problems) go to their script lines.
     m_diagnosticObserver =
-        std::make_unique<player::FunctionObserver>([this](const player::TraceEvent &ev) {
-            if (ev.kind != u"diag" || !m_playing) return;
-            QString message;
-            for (const auto &[k, v] : ev.fields)
-                if (k == u"message") message = v.mid(1).chopped(1);
-            m_runtimeDiagnostics << qMakePair(EventModel::lineOf(ev), message);
+        std::make_unique<DiagnosticObserver>([this](const player::DiagnosticEvent &ev) {
+            if (!m_playing) return;
+            m_runtimeDiagnostics << qMakePair(ev.line, ev.message);
             m_playing->setRuntimeDiagnostics(m_runtimeDiagnostics);
         });
     m_playback->addObserver(m_diagnosticObserver.get());
@@ -821,7 +833,6 @@ void MainWindow::showScene()
     if (!p) return;
     m_viewport->setScene(viewport::PlayerScene::of(*p));
     m_clock->setText(QStringLiteral(" %1 s").arg(p->time(), 0, 'f', 2));
-    m_inspector->refresh();
 }
 
 void MainWindow::updatePlaybackUi()

@@ -1,5 +1,6 @@
 #include "stateinspector.h"
 
+#include "player/events.h"
 #include "player/player.h"
 
 #include <QHeaderView>
@@ -7,6 +8,7 @@
 #include <QVBoxLayout>
 
 #include <cmath>
+#include <functional>
 
 namespace mpml3d::editor {
 
@@ -41,9 +43,28 @@ std::optional<player::InputValue> parseTyped(lang::StateType type, const QString
     return std::nullopt;
 }
 
+/// Hands the player's state changes to the inspector.
+class StateObserver : public player::PlayerObserver
+{
+public:
+    explicit StateObserver(std::function<void(const player::StateChangeEvent &)> fn)
+        : m_fn(std::move(fn))
+    {
+    }
+    void stateChanged(const player::StateChangeEvent &e) override { m_fn(e); }
+
+private:
+    std::function<void(const player::StateChangeEvent &)> m_fn;
+};
+
 } // namespace
 
-StateInspector::StateInspector(QWidget *parent) : QWidget(parent), m_tree(new QTreeWidget)
+StateInspector::~StateInspector() = default;
+
+StateInspector::StateInspector(QWidget *parent)
+    : QWidget(parent), m_tree(new QTreeWidget),
+      m_observer(std::make_unique<StateObserver>(
+          [this](const player::StateChangeEvent &e) { changed(e); }))
 {
     m_tree->setColumnCount(3);
     m_tree->setHeaderLabels({tr("State"), tr("Value"), tr("Type")});
@@ -96,6 +117,20 @@ void StateInspector::refresh()
         const QString v = states.value(s).toJson();
         if (m_items[size_t(s)]->text(1) != v) m_items[size_t(s)]->setText(1, v);
     }
+    m_updating = false;
+}
+
+void StateInspector::changed(const player::StateChangeEvent &e)
+{
+    // Only the player shown: its slots are the rows (a player being loaded reports its
+    // first changes before it is shown; setPlayer() then reads them).
+    if (!m_player || e.slot < 0 || e.slot >= int(m_items.size())) return;
+    QTreeWidgetItem *item = m_items[size_t(e.slot)];
+    if (item->text(0) != e.state || item->parent()->text(0) != e.entity) return;
+    const QString v = e.value.toJson();
+    if (item->text(1) == v) return;
+    m_updating = true;
+    item->setText(1, v);
     m_updating = false;
 }
 

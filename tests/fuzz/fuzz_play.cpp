@@ -31,7 +31,7 @@ constexpr double kSeconds = 3;
 const qsizetype kEventsPerStep = 4 * qsizetype(player::Player::Options().eventsPerStep) + 1000;
 
 /// Counts the events and formats each one, as a trace file would (the text is dropped).
-class CountingObserver : public player::PlayerObserver
+class CountingObserver : public player::TraceObserver
 {
 public:
     void event(const player::TraceEvent &e) override
