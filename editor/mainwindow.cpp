@@ -49,20 +49,6 @@ namespace {
 
 constexpr int kMaxRecent = 10;
 
-/// Hands the diagnostics the player reports (runaway loops, speech problems) on.
-class DiagnosticObserver : public player::PlayerObserver
-{
-public:
-    explicit DiagnosticObserver(std::function<void(const player::DiagnosticEvent &)> fn)
-        : m_fn(std::move(fn))
-    {
-    }
-    void diagnostic(const player::DiagnosticEvent &e) override { m_fn(e); }
-
-private:
-    std::function<void(const player::DiagnosticEvent &)> m_fn;
-};
-
 } // namespace
 
 MainWindow::MainWindow(const QString &recoveryFolder, QWidget *parent)
@@ -94,7 +80,7 @@ MainWindow::MainWindow(const QString &recoveryFolder, QWidget *parent)
             [this](const QString &text) { statusBar()->showMessage(text, 8000); });
     // Runtime diagnostics (runaway loops, speech problems) go to their script lines.
     m_diagnosticObserver =
-        std::make_unique<DiagnosticObserver>([this](const player::DiagnosticEvent &ev) {
+        std::make_unique<player::DiagnosticObserver>([this](const player::DiagnosticEvent &ev) {
             if (!m_playing) return;
             m_runtimeDiagnostics << qMakePair(ev.line, ev.message);
             m_playing->setRuntimeDiagnostics(m_runtimeDiagnostics);

@@ -34,9 +34,10 @@ public:
     virtual double now() const = 0;
     /// Whether the playback has to read now() from a timer (no advanced() signals).
     virtual bool needsPolling() const = 0;
-    /// The most clock time one reading may play: a longer gap (a stalled GUI, a
-    /// suspended laptop) is cut to it, so that the presentation does not race through
-    /// the missed time in one burst of steps. Unlimited unless a clock says otherwise.
+    /// The most presentation time one reading may play (seconds, whatever the speed): a
+    /// longer gap (a stalled GUI, a suspended laptop) is cut to it, so that the
+    /// presentation does not race through the missed time in one burst of steps.
+    /// Unlimited unless a clock says otherwise.
     virtual double maxCatchUp() const { return std::numeric_limits<double>::infinity(); }
     /// The playback starts (true) or pauses (false) running on this clock: an audio
     /// clock starts or suspends its device. The default does nothing.

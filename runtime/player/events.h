@@ -14,6 +14,7 @@
 #include <QStringList>
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace mpml3d::speech {
@@ -255,6 +256,20 @@ public:
 
 private:
     std::vector<PlayerObserver *> m_observers;
+};
+
+/// An observer that calls a function for each diagnostic (the IDE marks the script's lines).
+class DiagnosticObserver : public PlayerObserver
+{
+public:
+    explicit DiagnosticObserver(std::function<void(const DiagnosticEvent &)> fn)
+        : m_fn(std::move(fn))
+    {
+    }
+    void diagnostic(const DiagnosticEvent &e) override { m_fn(e); }
+
+private:
+    std::function<void(const DiagnosticEvent &)> m_fn;
 };
 
 } // namespace mpml3d::player

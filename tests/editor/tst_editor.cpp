@@ -117,6 +117,59 @@ class TestEditor : public QObject
 private slots:
     void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
 
+    void inspectorAndLogObserveThePlayer()
+    {
+        // Both listen to the player itself: a step taken without any playback (no stepped
+        // signal, nobody calls refresh) shows in the inspector and the log at once.
+        const CheckResult r = checkText(
+            QStringLiteral("<MPML3D><Head><Entities><Entity type=\"human\" name=\"yuki\">"
+                           "<StateParameter name=\"x\" type=\"int\" value=\"0\"/>"
+                           "<StateParameter name=\"mood\" type=\"string\" value=\"calm\"/>"
+                           "</Entity></Entities></Head><Body startImmediately=\"t\">"
+                           "<Task name=\"t\"><Action>yuki.wait(0.25)</Action>"
+                           "<Action name=\"set\">yuki.setStateParameter(\"x\", 3)</Action>"
+                           "<Action>yuki.setStateParameter(\"mood\", \"glad\")</Action>"
+                           "</Task></Body></MPML3D>"),
+            QStringLiteral("o.mpml3d"));
+        QVERIFY2(!hasErrors(r.diagnostics),
+                 qPrintable(formatDiagnosticsText(QStringLiteral("o"), r.diagnostics)));
+        player::Player p(r.document, player::Player::Options{});
+        StateInspector inspector;
+        EventLog log;
+        p.addObserver(inspector.observer());
+        p.addObserver(log.observer());
+        p.start();
+        inspector.setPlayer(&p);
+        QCOMPARE(inspector.shown(QStringLiteral("yuki"), QStringLiteral("x")), QStringLiteral("0"));
+        QCOMPARE(inspector.shown(QStringLiteral("yuki"), QStringLiteral("mood")),
+                 QStringLiteral("\"calm\""));
+        while (p.time() < 0.5)
+            p.step();
+        QCOMPARE(inspector.shown(QStringLiteral("yuki"), QStringLiteral("x")), QStringLiteral("3"));
+        QCOMPARE(inspector.shown(QStringLiteral("yuki"), QStringLiteral("mood")),
+                 QStringLiteral("\"glad\""));
+        // The log's rows: names and values as text, the activity each is about.
+        const EventModel *m = log.model();
+        int setRow = -1, moodRow = -1;
+        for (int i = 0; i < m->rowCount(); ++i) {
+            if (m->at(i).kind == u"action.begin" &&
+                m->data(m->index(i, 2), Qt::DisplayRole).toString() == u"set")
+                setRow = i;
+            if (m->at(i).kind == u"state.change" && m->at(i).value(u"state") == u"mood")
+                moodRow = i;
+        }
+        QVERIFY(setRow >= 0 && moodRow >= 0);
+        QCOMPARE(m->data(m->index(setRow, 3), Qt::DisplayRole).toString(), QStringLiteral("yuki"));
+        QCOMPARE(m->data(m->index(setRow, 4), Qt::DisplayRole).toString(),
+                 QStringLiteral("command=setStateParameter  line=1"));
+        const int setElement = m->at(setRow).activity;
+        QVERIFY(setElement >= 0);
+        QCOMPARE(r.document->element(setElement).attributeValue(u"name"), QStringLiteral("set"));
+        QCOMPARE(m->data(m->index(moodRow, 4), Qt::DisplayRole).toString(),
+                 QStringLiteral("state=mood  value=glad"));
+        QCOMPARE(EventModel::lineOf(m->at(setRow)), 1);
+    }
+
     void typingAnErrorShowsItsDiagnostic()
     {
         RecoveryStore recovery(m_dir.filePath(QStringLiteral("r1")));
