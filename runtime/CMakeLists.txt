@@ -57,6 +57,7 @@ add_library(mpml3d_player STATIC
   player/trace.cpp player/trace.h player/player.cpp player/player.h
   player/player_p.h player/playeractions.cpp player/playergestures.cpp player/playerview.cpp
   player/playback.cpp player/playback.h
+  player/events.h player/playersnapshot.cpp player/clock.cpp player/clock.h
 )
 set_target_properties(mpml3d_player PROPERTIES AUTOMOC ON)
 add_library(mpml3d::player ALIAS mpml3d_player)
