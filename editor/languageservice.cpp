@@ -1,9 +1,7 @@
 #include "languageservice.h"
 
 #include "anim/catalog.h"
-#include "anim/character.h"
-#include "anim/verb.h"
-#include "formats/characterloader.h"
+#include "formats/resourcecache.h"
 #include "mpml/document.h"
 #include "mpml/registry.h"
 #include "mpml/resources.h"
@@ -348,9 +346,11 @@ ArgState argState(QStringView args)
 
 } // namespace
 
-LanguageService::LanguageService(const ResourceLocator *resources)
+LanguageService::LanguageService(const ResourceLocator *resources, formats::ResourceCache *cache)
     : m_ownResources(resources ? nullptr : std::make_shared<const ResourceLocator>()),
-      m_resources(resources ? resources : m_ownResources.get())
+      m_resources(resources ? resources : m_ownResources.get()),
+      m_ownCache(cache ? nullptr : std::make_shared<formats::ResourceCache>()),
+      m_cache(cache ? cache : m_ownCache.get())
 {
 }
 
@@ -481,18 +481,30 @@ const Occurrence *occurrenceAt(const QList<Occurrence> &all, qsizetype index)
 
 namespace {
 
-/// The character of a human entity, as the validator and the player find it (`resources`
-/// is never null: the service's own locator when none was given).
-std::shared_ptr<const anim::Character> characterOf(const ResourceLocator *resources,
-                                                   const Names::Entity *e, const Document *doc)
+/// The gesture catalog of a human entity's character (its outline: names, adverbs, phases),
+/// as the validator and the player find it (`resources` is never null: the service's own
+/// locator when none was given).
+std::shared_ptr<const anim::GestureCatalog> characterOf(const ResourceLocator *resources,
+                                                        formats::ResourceCache *cache,
+                                                        const Names::Entity *e, const Document *doc)
 {
     if (!e || e->type != u"human") return nullptr;
     const QString folder =
         resources->findCharacterOrDefault(e->resourcePath, doc ? doc->fileName : QString());
     if (folder.isEmpty()) return nullptr;
     formats::FormatErrors errors;
-    auto loaded = formats::sharedCharacter(folder, errors);
-    return loaded ? loaded->character : nullptr;
+    return cache->catalog(folder, errors);
+}
+
+/// The phases of gesture `g` of `catalog` (its first sample's, which all samples share).
+const std::vector<anim::Phase> &phasesOf(const anim::GestureCatalog &catalog, int g)
+{
+    static const std::vector<anim::Phase> none;
+    const auto &samples = catalog.gestures[size_t(g)].samples;
+    if (samples.empty() || samples.front().clip < 0 ||
+        size_t(samples.front().clip) >= catalog.clips.size())
+        return none;
+    return catalog.clips[size_t(samples.front().clip)].phases;
 }
 
 QString adverbList(const anim::GestureDefinition &g)
@@ -504,7 +516,8 @@ QString adverbList(const anim::GestureDefinition &g)
 }
 
 void commandCompletion(Completion &c, const QString &text, qsizetype begin, qsizetype offset,
-                       const Names &names, const ResourceLocator *resources, const Document *doc)
+                       const Names &names, const ResourceLocator *resources,
+                       formats::ResourceCache *cache, const Document *doc)
 {
     const QString body = text.mid(begin, offset - begin);
     static const QRegularExpression entityOnly(QStringLiteral("^\\s*([A-Za-z_][\\w-]*)?$"));
@@ -533,7 +546,7 @@ void commandCompletion(Completion &c, const QString &text, qsizetype begin, qsiz
                 add(c, cmd.name, Kind::Command,
                     cmd.signature() + QStringLiteral(" - ") + firstSentence(cmd.doc),
                     cmd.name + (cmd.args.empty() && cmd.options.isEmpty() ? QStringLiteral("()")
-                                                                            : QStringLiteral("(")));
+                                                                          : QStringLiteral("(")));
         filter(c);
         return;
     }
@@ -547,7 +560,7 @@ void commandCompletion(Completion &c, const QString &text, qsizetype begin, qsiz
     const qsizetype argsBegin = begin + m.capturedEnd(0);
     const ArgState s = argState(args);
     const Names::Entity *ent = names.entity(entity);
-    auto gestures = [&] { return characterOf(resources, ent, doc); };
+    auto gestures = [&] { return characterOf(resources, cache, ent, doc); };
     if (s.inString) {
         c.begin = argsBegin + s.stringBegin;
         c.prefix = args.mid(s.stringBegin).toString();
@@ -557,7 +570,7 @@ void commandCompletion(Completion &c, const QString &text, qsizetype begin, qsiz
         if (!a) return;
         if (a->type == lang::ArgType::GestureRef) {
             if (const auto ch = gestures())
-                for (const anim::GestureDefinition &g : ch->catalog().gestures)
+                for (const anim::GestureDefinition &g : ch->gestures)
                     add(c, QString::fromStdString(g.name), Kind::Gesture,
                         QString::fromStdString(g.doc).section(u'.', 0, 0), {});
         } else if (a->type == lang::ArgType::StateRef) {
@@ -595,10 +608,9 @@ void commandCompletion(Completion &c, const QString &text, qsizetype begin, qsiz
                 add(c, o.name, Kind::Argument, firstSentence(o.doc), o.name + u'=');
         if (spec->adverbArgs && !s.firstString.isEmpty())
             if (const auto ch = gestures()) {
-                const int g = ch->catalog().find(s.firstString.toStdString());
+                const int g = ch->find(s.firstString.toStdString());
                 if (g >= 0)
-                    for (const anim::AdverbDimension &d :
-                         ch->catalog().gestures[size_t(g)].adverbs) {
+                    for (const anim::AdverbDimension &d : ch->gestures[size_t(g)].adverbs) {
                         const QString n = QString::fromStdString(d.name);
                         if (!s.given.contains(n))
                             add(c, n, Kind::Argument,
@@ -736,11 +748,11 @@ Completion LanguageService::complete(const QString &text, qsizetype offset,
                             index + QStringLiteral("]."));
                     }
                 } else if (cmd.name == u"gesture" || cmd.name == u"posture") {
-                    if (const auto ch =
-                            characterOf(m_resources, names.entity(cmd.entity), doc.get())) {
-                        const int g = ch->findGesture(first.toStdString());
+                    if (const auto ch = characterOf(m_resources, m_cache, names.entity(cmd.entity),
+                                                    doc.get())) {
+                        const int g = ch->find(first.toStdString());
                         if (g >= 0)
-                            for (const anim::Phase &ph : ch->verb(g)->phases())
+                            for (const anim::Phase &ph : phasesOf(*ch, g))
                                 add(c, QString::fromStdString(ph.name), Kind::Value,
                                     QStringLiteral("phase %1").arg(QString::fromStdString(ph.name)),
                                     QString::fromStdString(ph.name) + QStringLiteral("]."));
@@ -791,12 +803,12 @@ Completion LanguageService::complete(const QString &text, qsizetype offset,
             if (ctx.attribute == u"parameter" && ent)
                 for (const QString &s : ent->states)
                     add(c, s, Kind::State);
-            if (const auto ch = characterOf(m_resources, ent, doc.get())) {
+            if (const auto ch = characterOf(m_resources, m_cache, ent, doc.get())) {
                 if (ctx.attribute == u"gesture")
-                    for (const anim::GestureDefinition &g : ch->catalog().gestures)
+                    for (const anim::GestureDefinition &g : ch->gestures)
                         add(c, QString::fromStdString(g.name), Kind::Gesture, adverbList(g));
                 if (ctx.attribute == u"adverb") {
-                    for (const anim::GestureDefinition &g : ch->catalog().gestures)
+                    for (const anim::GestureDefinition &g : ch->gestures)
                         for (const anim::AdverbDimension &d : g.adverbs)
                             add(c, QString::fromStdString(d.name), Kind::Argument,
                                 QString::fromStdString(g.name));
@@ -807,7 +819,7 @@ Completion LanguageService::complete(const QString &text, qsizetype offset,
     }
     case Context::Text:
         if (ctx.element == u"Action")
-            commandCompletion(c, text, ctx.begin, offset, names, m_resources, doc.get());
+            commandCompletion(c, text, ctx.begin, offset, names, m_resources, m_cache, doc.get());
         else if (ctx.element == u"Perception")
             triggerCompletion(c, text, ctx.begin, offset, names);
         return c;
@@ -869,10 +881,10 @@ QString LanguageService::docsAt(const QString &text, qsizetype offset,
             QStringLiteral("([A-Za-z_][\\w-]*)\\s*\\.\\s*(?:gesture|posture)\\s*\\(\\s*\"$"));
         if (const auto m = gestureCall.match(before); m.hasMatch())
             if (const auto ch =
-                    characterOf(m_resources, names.entity(m.capturedView(1)), doc.get())) {
-                const int g = ch->catalog().find(word.toStdString());
+                    characterOf(m_resources, m_cache, names.entity(m.capturedView(1)), doc.get())) {
+                const int g = ch->find(word.toStdString());
                 if (g >= 0) {
-                    const anim::GestureDefinition &def = ch->catalog().gestures[size_t(g)];
+                    const anim::GestureDefinition &def = ch->gestures[size_t(g)];
                     return QStringLiteral("gesture %1 (%2)\n%3\n%4")
                         .arg(word, QString::fromUtf8(anim::motionTypeName(def.type)),
                              QString::fromStdString(def.doc), adverbList(def));

@@ -8,6 +8,9 @@
 namespace mpml3d {
 class Document;
 class ResourceLocator;
+namespace formats {
+class ResourceCache;
+}
 } // namespace mpml3d
 
 namespace mpml3d::editor {
@@ -55,8 +58,12 @@ const Occurrence *occurrenceAt(const QList<Occurrence> &all, qsizetype index);
 class LanguageService
 {
 public:
-    /// `resources` null: the default character folders (looked up once, here).
-    explicit LanguageService(const ResourceLocator *resources = nullptr);
+    /// `resources` null: the default character folders (looked up once, here). Gesture
+    /// names, adverbs and phases come from `cache` (catalog outlines, no meshes or
+    /// keyframes; null: a cache of the service's own), so a saved catalog is offered at
+    /// the next completion.
+    explicit LanguageService(const ResourceLocator *resources = nullptr,
+                             formats::ResourceCache *cache = nullptr);
 
     /// Completion at UTF-16 index `offset` of `text`: element names after '<' (those the
     /// enclosing element allows), attribute names in a tag, attribute values (enums,
@@ -74,6 +81,8 @@ public:
 private:
     std::shared_ptr<const ResourceLocator> m_ownResources;
     const ResourceLocator *m_resources;
+    std::shared_ptr<formats::ResourceCache> m_ownCache;
+    formats::ResourceCache *m_cache;
 };
 
 } // namespace mpml3d::editor

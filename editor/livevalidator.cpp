@@ -4,6 +4,7 @@
 #include "anim/clip.h"
 #include "anim/model.h"
 #include "formats/nativeformats.h"
+#include "formats/resourcecache.h"
 #include "mpml/resources.h"
 
 #include <QCoreApplication>
@@ -76,22 +77,24 @@ void LiveValidator::start()
     const quint64 generation = m_generation;
     const QString text = m_pending, fileName = m_fileName;
     auto resources = m_resources;
+    auto cache = m_cache;
     auto alive = m_alive;
     ++m_running;
-    QThreadPool::globalInstance()->start([this, generation, text, fileName, resources, alive] {
-        auto v =
-            std::make_shared<const Validation>(run(generation, text, fileName, resources.get()));
-        // Delivered through the application object, which outlives the validator: `alive`
-        // tells on the GUI thread whether the validator still exists.
-        QMetaObject::invokeMethod(
-            QCoreApplication::instance(),
-            [this, v, alive] {
-                if (!*alive) return;
-                --m_running;
-                if (v->generation == m_generation) Q_EMIT finished(v);
-            },
-            Qt::QueuedConnection);
-    });
+    QThreadPool::globalInstance()->start(
+        [this, generation, text, fileName, resources, cache, alive] {
+            auto v = std::make_shared<const Validation>(
+                run(generation, text, fileName, resources.get(), cache.get()));
+            // Delivered through the application object, which outlives the validator: `alive`
+            // tells on the GUI thread whether the validator still exists.
+            QMetaObject::invokeMethod(
+                QCoreApplication::instance(),
+                [this, v, alive] {
+                    if (!*alive) return;
+                    --m_running;
+                    if (v->generation == m_generation) Q_EMIT finished(v);
+                },
+                Qt::QueuedConnection);
+        });
 }
 
 QString rootElementName(const QString &text)
@@ -163,13 +166,13 @@ bool checkNativeFormat(const QString &root, const QString &text, const QString &
 } // namespace
 
 Validation LiveValidator::run(quint64 generation, const QString &text, const QString &fileName,
-                              const ResourceLocator *resources)
+                              const ResourceLocator *resources, formats::ResourceCache *cache)
 {
     Validation v;
     v.generation = generation;
     v.text = text;
     if (checkNativeFormat(rootElementName(text), text, fileName, v.result)) return v;
-    v.result = checkText(text, fileName, resources);
+    v.result = checkText(text, fileName, resources, cache);
     const Document &doc = *v.result.document;
     std::vector<std::pair<script::Span, TokenKind>> spans;
     for (const Element &e : doc.elements) {

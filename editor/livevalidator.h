@@ -11,7 +11,10 @@
 
 namespace mpml3d {
 class ResourceLocator;
+namespace formats {
+class ResourceCache;
 }
+} // namespace mpml3d
 
 namespace mpml3d::editor {
 
@@ -68,9 +71,17 @@ public:
     /// Whether a check is waiting or running.
     bool busy() const { return m_timer.isActive() || m_running > 0; }
 
+    /// Gesture catalogs come from `cache` (shared with the player and the views; null: each
+    /// check reads them).
+    void setResourceCache(std::shared_ptr<formats::ResourceCache> cache)
+    {
+        m_cache = std::move(cache);
+    }
+
     /// The check itself, as the worker runs it (tests and benchmarks call it directly).
     static Validation run(quint64 generation, const QString &text, const QString &fileName,
-                          const ResourceLocator *resources);
+                          const ResourceLocator *resources,
+                          formats::ResourceCache *cache = nullptr);
 
 Q_SIGNALS:
     void finished(const std::shared_ptr<const mpml3d::editor::Validation> &validation);
@@ -83,6 +94,7 @@ private:
     quint64 m_generation = 0;
     int m_running = 0;
     std::shared_ptr<const ResourceLocator> m_resources;
+    std::shared_ptr<formats::ResourceCache> m_cache;
     std::shared_ptr<bool> m_alive;
 };
 

@@ -7,6 +7,7 @@
 #include "editor/problemspane.h"
 #include "editor/scripteditor.h"
 #include "editor/stateinspector.h"
+#include "formats/resourcecache.h"
 #include "mpml/validator.h"
 #include "player/inputscript.h"
 #include "player/playback.h"
@@ -37,6 +38,7 @@
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <QThread>
 #include <QTimer>
 #include <QToolBar>
 #include <QTreeWidget>
@@ -52,7 +54,14 @@ constexpr int kMaxRecent = 10;
 } // namespace
 
 MainWindow::MainWindow(const QString &recoveryFolder, QWidget *parent)
-    : QMainWindow(parent), m_recovery(recoveryFolder), m_tabs(new QTabWidget)
+    : QMainWindow(parent), m_recovery(recoveryFolder), m_tabs(new QTabWidget),
+      // A checking thread may hold the cache last: it is deleted in its own thread.
+      m_cache(new formats::ResourceCache, [](formats::ResourceCache *c) {
+          if (QThread::currentThread() == c->thread())
+              delete c;
+          else
+              c->deleteLater();
+      })
 {
     setWindowTitle(tr("MPML3D Studio"));
     m_tabs->setDocumentMode(true);
@@ -72,6 +81,13 @@ MainWindow::MainWindow(const QString &recoveryFolder, QWidget *parent)
     // up under the pointer.
     statusBar();
     m_playback = new player::Playback(this);
+    m_playback->setResourceCache(m_cache.get());
+    // A character changed on disk or saved here: the scripts are checked again against it
+    // (a running player takes it up by itself).
+    connect(m_cache.get(), &formats::ResourceCache::changed, this, [this] {
+        for (int i = 0; i < m_tabs->count(); ++i)
+            if (ScriptEditor *e = editorAt(i)) e->validator().checkNow(e->text());
+    });
     buildDocks();
     buildMenus();
     m_playback->addObserver(m_eventLog->observer());
@@ -351,6 +367,7 @@ void MainWindow::buildMenus()
 ScriptEditor *MainWindow::newDocument()
 {
     auto *e = new ScriptEditor(&m_recovery);
+    e->setResourceCache(m_cache);
     addEditor(e);
     return e;
 }
@@ -471,6 +488,7 @@ bool MainWindow::open(const QString &path)
             return true;
         }
     auto *e = new ScriptEditor(&m_recovery);
+    e->setResourceCache(m_cache);
     QString error;
     if (!e->load(absolute, &error)) {
         delete e;
@@ -524,6 +542,7 @@ ScriptEditor *MainWindow::recover(const RecoveryStore::Entry &entry)
             e = editorAt(i);
     if (!e) {
         e = new ScriptEditor(&m_recovery);
+        e->setResourceCache(m_cache);
         addEditor(e);
     }
     e->restore(entry.path, entry.text);
@@ -602,6 +621,7 @@ bool MainWindow::save(ScriptEditor *e)
         return false;
     }
     statusBar()->showMessage(tr("Saved %1").arg(e->path()), 3000);
+    m_cache->invalidate(e->path()); // a catalog, model or animation of a character, maybe
     return true;
 }
 
@@ -613,6 +633,7 @@ bool MainWindow::saveAs(ScriptEditor *e, const QString &path)
         return false;
     }
     updateRecent(e->path());
+    m_cache->invalidate(e->path());
     return true;
 }
 
@@ -811,7 +832,9 @@ void MainWindow::showStill()
         if (v) m_viewport->setScene(viewport::PlayerScene{});
         return;
     }
-    const player::Player still(v->result.document, player::Player::Options{});
+    player::Player::Options options;
+    options.cache = m_cache.get();
+    const player::Player still(v->result.document, options);
     m_viewport->setScene(viewport::PlayerScene::of(still));
 }
 

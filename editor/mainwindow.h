@@ -16,6 +16,10 @@ class QTabWidget;
 class QTreeWidget;
 class QListWidget;
 
+namespace mpml3d::formats {
+class ResourceCache;
+}
+
 namespace mpml3d::player {
 class Playback;
 class PlayerObserver;
@@ -140,6 +144,8 @@ private:
     FindBar *m_find = nullptr;
     QTreeWidget *m_outline = nullptr;
     QListWidget *m_references = nullptr;
+    /// The characters and catalogs the validator, the player and the views share.
+    std::shared_ptr<formats::ResourceCache> m_cache;
     player::Playback *m_playback = nullptr;
     ScriptEditor *m_playing = nullptr;      ///< the document the run came from
     ScriptEditor *m_referencesOf = nullptr; ///< the document the References pane lists

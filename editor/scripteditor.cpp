@@ -47,12 +47,6 @@ QColor tokenColor(TokenKind k)
     return Qt::black;
 }
 
-const LanguageService &languageService()
-{
-    static const LanguageService service;
-    return service;
-}
-
 /// UTF-16 index of a UTF-8 byte offset of `text`.
 qsizetype utf16Index(const QString &text, qsizetype byteOffset)
 {
@@ -114,6 +108,7 @@ QString notTextReason(const QString &path, const QByteArray &bytes, const QStrin
 ScriptEditor::ScriptEditor(RecoveryStore *recovery, QWidget *parent)
     : QsciScintilla(parent), m_recovery(recovery), m_recoveryId(RecoveryStore::newId())
 {
+    m_language = std::make_unique<LanguageService>();
     setUtf8(true);
     m_lexer = new QsciLexerXML(this);
     const QFont mono = QFontDatabase::systemFont(QFontDatabase::FixedFont);
@@ -188,6 +183,12 @@ ScriptEditor::ScriptEditor(RecoveryStore *recovery, QWidget *parent)
 }
 
 ScriptEditor::~ScriptEditor() = default;
+
+void ScriptEditor::setResourceCache(std::shared_ptr<formats::ResourceCache> cache)
+{
+    m_language = std::make_unique<LanguageService>(nullptr, cache.get());
+    m_validator.setResourceCache(std::move(cache));
+}
 
 QByteArray ScriptEditor::currentBytes() const
 {
@@ -501,8 +502,8 @@ QString ScriptEditor::hoverText(qsizetype byteOffset) const
                              .arg(severityName(d.severity), d.message, d.code);
         }
     const QString t = text();
-    const QString docs = languageService().docsAt(
-        t, utf16Index(t, byteOffset), m_validation ? m_validation->result.document : nullptr);
+    const QString docs = m_language->docsAt(t, utf16Index(t, byteOffset),
+                                            m_validation ? m_validation->result.document : nullptr);
     if (!docs.isEmpty()) parts << docs;
     return parts.join(QStringLiteral("\n\n"));
 }
@@ -511,8 +512,8 @@ void ScriptEditor::complete()
 {
     const QString t = text();
     const qsizetype cursor = utf16Index(t, SendScintilla(SCI_GETCURRENTPOS));
-    const Completion c = languageService().complete(
-        t, cursor, m_validation ? m_validation->result.document : nullptr);
+    const Completion c =
+        m_language->complete(t, cursor, m_validation ? m_validation->result.document : nullptr);
     if (c.empty()) return;
     m_completionBegin = c.begin;
     m_completionInserts.clear();

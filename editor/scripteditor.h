@@ -15,6 +15,7 @@ class QsciLexerXML;
 namespace mpml3d::editor {
 
 class RecoveryStore;
+class LanguageService;
 
 /// One open document: an MPML3D script (or a gesture catalog, any XML) in a QScintilla
 /// editor with XML highlighting, colouring inside command text, folding, validation while
@@ -83,6 +84,9 @@ public:
     /// Whether the diagnostics shown belong to the current text.
     bool validationCurrent() const;
     LiveValidator &validator() { return m_validator; }
+    /// Checking and completion take gesture catalogs from `cache` (the IDE's, shared with
+    /// the player); until it is set, the editor reads them itself.
+    void setResourceCache(std::shared_ptr<formats::ResourceCache> cache);
 
     /// Moves the cursor to a UTF-8 byte offset and shows it.
     void goToOffset(qsizetype byteOffset);
@@ -143,6 +147,7 @@ private:
     QLabel *m_banner = nullptr;
     QsciLexerXML *m_lexer = nullptr;
     LiveValidator m_validator;
+    std::unique_ptr<LanguageService> m_language;
     std::shared_ptr<const Validation> m_validation;
     QTimer m_autosave; ///< runs from the first unsaved edit since the last recovery write
     int m_autosaveDelay = 2000;

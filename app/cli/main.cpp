@@ -1,6 +1,7 @@
 // mpml3d: check, inspect and (in later versions) run MPML3D presentations headless.
 #include "anim.h"
 #include "formats/importer.h"
+#include "formats/resourcecache.h"
 #include "mpml/diagnostic.h"
 #include "mpml/reference.h"
 #include "mpml/resources.h"
@@ -84,11 +85,15 @@ int check(const QStringList &args)
         return usageError(QStringLiteral("--format takes text or json"));
     if (files.isEmpty()) return usageError(QStringLiteral("check needs at least one file"));
     const ResourceLocator resources;
+    // One cache for the run: files named twice (two humans of one character, several
+    // scripts) are read once. Nothing changes under a one-shot command: no watching.
+    formats::ResourceCache cache;
+    cache.setWatching(false);
     bool errors = false;
     int errorCount = 0, warningCount = 0;
     QJsonArray all;
     for (const QString &file : files) {
-        const CheckResult r = checkFile(file, &resources);
+        const CheckResult r = checkFile(file, &resources, &cache);
         errors = errors || hasErrors(r.diagnostics);
         errorCount += int(r.count(Severity::Error));
         warningCount += int(r.count(Severity::Warning));
@@ -153,7 +158,10 @@ int run(const QStringList &args)
     }
     if (file.isEmpty()) return usageError(QStringLiteral("run needs a script"));
     const ResourceLocator resources;
+    formats::ResourceCache cache;
+    cache.setWatching(false);
     player::Player::Options options;
+    options.cache = &cache;
     options.step = step;
     options.seed = seed;
     const auto player = cli::loadPresentation(file, input, options, resources);

@@ -4,6 +4,7 @@
 #include "options.h"
 #include "presentation.h"
 
+#include "formats/resourcecache.h"
 #include "mpml/resources.h"
 #include "viewport/playerwindow.h"
 
@@ -60,8 +61,13 @@ std::optional<PlayOptions> parsePlayOptions(const QStringList &args, const char 
 int playWindow(QApplication &app, const PlayOptions &o)
 {
     const ResourceLocator resources;
+    // Watched: a character saved while the window plays is taken up by the running player,
+    // and a restart reads what changed.
+    formats::ResourceCache cache;
+    player::Player::Options options;
+    options.cache = &cache;
     viewport::PlayerWindow window(
-        [&] { return loadPresentation(o.file, o.input, player::Player::Options{}, resources); });
+        [&] { return loadPresentation(o.file, o.input, options, resources); });
     if (!window.restart()) return 1; // the diagnostics went to stderr
     window.setWindowTitle(QStringLiteral("MPML3D Player - %1").arg(o.file));
     window.setSpeed(o.speed);

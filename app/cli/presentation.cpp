@@ -20,7 +20,7 @@ std::unique_ptr<player::Player> loadPresentation(const QString &file, const QStr
                                                  player::Player::Options options,
                                                  const ResourceLocator &resources)
 {
-    const CheckResult r = checkFile(file, &resources);
+    const CheckResult r = checkFile(file, &resources, options.cache);
     if (hasErrors(r.diagnostics)) {
         writeText(stderr, formatDiagnosticsText(file, r.diagnostics));
         return nullptr;

@@ -4,6 +4,7 @@
 #include "options.h"
 #include "presentation.h"
 
+#include "formats/resourcecache.h"
 #include "mpml/resources.h"
 #include "player/player.h"
 #include "viewport/headless.h"
@@ -112,7 +113,11 @@ int render(int argc, char **argv)
     std::sort(times.begin(), times.end());
     times.erase(std::unique(times.begin(), times.end()), times.end());
     const ResourceLocator resources;
-    const auto player = loadPresentation(file, input, player::Player::Options{}, resources);
+    formats::ResourceCache cache;
+    cache.setWatching(false);
+    player::Player::Options options;
+    options.cache = &cache;
+    const auto player = loadPresentation(file, input, options, resources);
     if (!player) return 1;
     player::Player &p = *player;
     if (!QDir().mkpath(out)) return fail("cannot create " + out);

@@ -12,6 +12,27 @@ GestureChannel::GestureChannel(std::shared_ptr<const Character> character)
 {
     const Pose &rest = m_character->restPose();
     m_primary = m_pose = m_previous = m_scratch = m_target = m_sourcePose = m_secondaryPose = rest;
+    bindSecondary();
+}
+
+bool GestureChannel::setCharacter(std::shared_ptr<const Character> character)
+{
+    if (!character) return false;
+    const Skeleton &now = m_character->skeleton(), &next = character->skeleton();
+    if (now.size() != next.size()) return false;
+    for (int j = 0; j < now.size(); ++j)
+        if (now[j].name != next[j].name || now[j].parent != next[j].parent) return false;
+    m_character = std::move(character);
+    bindSecondary();
+    return true;
+}
+
+void GestureChannel::bindSecondary()
+{
+    m_secondaryJoints.clear();
+    m_secondaryRestInverse.clear();
+    m_secondaryCursor = {};
+    const Pose &rest = m_character->restPose();
     if (const Clip *s = m_character->secondary()) {
         for (const RotationTrack &r : s->rotations)
             if (r.jointIndex >= 0) m_secondaryJoints.push_back(r.jointIndex);

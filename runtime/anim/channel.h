@@ -74,6 +74,11 @@ public:
     explicit GestureChannel(std::shared_ptr<const Character> character);
 
     const Character &character() const { return *m_character; }
+    /// Gestures played from now on are the new character's (its catalog reloaded, say);
+    /// those playing or queued keep the verbs they were requested with, and the rest pose
+    /// and secondary motion are the new character's from the next update. Refused (false,
+    /// nothing changes) unless the skeleton is the same: the same joints, names and parents.
+    bool setCharacter(std::shared_ptr<const Character> character);
     void setSettings(const TransitionSettings &settings) { m_settings = settings; }
     const TransitionSettings &settings() const { return m_settings; }
     void setSecondaryEnabled(bool on) { m_secondaryOn = on; }
@@ -126,6 +131,7 @@ private:
         int deferredBegin = -1; ///< keytime whose phases begin once the gesture moves on
     };
 
+    void bindSecondary();
     void report(ChannelEvent::Type type, std::uint64_t id, int phase = -1);
     /// Ends the phases that end at `key` and, unless `begin` is false (the gesture hands
     /// over or holds there), begins those that begin there.

@@ -9,7 +9,9 @@ add_library(mpml3d_formats STATIC
   importer.cpp importer.h bvhcheck.cpp
   readfile.cpp readfile.h
   characterloader.cpp characterloader.h
+  resourcecache.cpp resourcecache.h
 )
+set_target_properties(mpml3d_formats PROPERTIES AUTOMOC ON)
 add_library(mpml3d::formats ALIAS mpml3d_formats)
 target_include_directories(mpml3d_formats PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
 target_link_libraries(mpml3d_formats PUBLIC Qt6::Core mpml3d::anim PRIVATE assimp::assimp mpml3d::warnings)

@@ -32,7 +32,7 @@ Place placeOf(const XmlInput &in, qint64 offset)
 // --- Animation file ----------------------------------------------------------------------
 
 bool parseAnimationImpl(const QByteArray &xml, const QString &fileName, anim::Clip &out,
-                        AnimationPlaces *places, FormatErrors &errors)
+                        AnimationPlaces *places, FormatErrors &errors, bool headOnly)
 {
     XmlInput in(xml, fileName, errors);
     out = {};
@@ -92,6 +92,7 @@ bool parseAnimationImpl(const QByteArray &xml, const QString &fileName, anim::Cl
             }
             if (in.failed()) return false;
         } else if (in.name() == u"Channel") {
+            if (headOnly) return true;
             if (out.rotations.size() + out.translations.size() >= 100000)
                 return in.errorAtElement(QStringLiteral("an animation has at most 100000 "
                                                         "channels"));
@@ -439,8 +440,10 @@ bool writeCatalog(const QString &path, const anim::GestureCatalog &catalog, Form
     return saveFileBytes(path, serializeCatalog(catalog), errors);
 }
 
-bool readCatalog(const QString &path, anim::GestureCatalog &out, FormatErrors &errors,
-                 const anim::Skeleton *skeleton)
+namespace {
+
+bool readCatalogImpl(const QString &path, anim::GestureCatalog &out, FormatErrors &errors,
+                     const anim::Skeleton *skeleton, bool headsOnly)
 {
     QByteArray xml;
     CatalogPlaces places;
@@ -469,8 +472,9 @@ bool readCatalog(const QString &path, anim::GestureCatalog &out, FormatErrors &e
                            QStringLiteral("animation file '%1' does not exist; animation files "
                                           "are named relative to the gestures file")
                                .arg(name)});
-        } else if (readFileBytes(file, bytes, errors) &&
-                   parseAnimationImpl(bytes, file, clip, &at, errors)) {
+        } else if ((headsOnly ? readAnimationHead(file, bytes, errors)
+                              : readFileBytes(file, bytes, errors)) &&
+                   parseAnimationImpl(bytes, file, clip, &at, errors, headsOnly)) {
             clip.name = animation;
             bool bound = true;
             if (skeleton) {
@@ -523,6 +527,19 @@ bool readCatalog(const QString &path, anim::GestureCatalog &out, FormatErrors &e
     }
     errors.append({path, where.line, where.column, str(e)});
     return false;
+}
+
+} // namespace
+
+bool readCatalog(const QString &path, anim::GestureCatalog &out, FormatErrors &errors,
+                 const anim::Skeleton *skeleton)
+{
+    return readCatalogImpl(path, out, errors, skeleton, false);
+}
+
+bool readCatalogOutline(const QString &path, anim::GestureCatalog &out, FormatErrors &errors)
+{
+    return readCatalogImpl(path, out, errors, nullptr, true);
 }
 
 } // namespace mpml3d::formats

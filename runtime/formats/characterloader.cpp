@@ -1,19 +1,18 @@
 #include "characterloader.h"
 #include "formats_p.h"
 
-#include "formats_p.h"
-
 #include <QDir>
 #include <QFileInfo>
-#include <QHash>
-#include <QMutex>
 
 namespace mpml3d::formats {
 
-bool loadCharacter(const QString &path, LoadedCharacter &out, FormatErrors &errors)
+namespace {
+
+/// The gestures file of a character folder or gestures file, and (for a folder) its model
+/// file, with the folder rule checked; nothing is read.
+bool locate(const QString &path, QString &catalogFile, QString &modelFile, FormatErrors &errors)
 {
     const QFileInfo info(path);
-    QString catalogFile, modelFile;
     auto fail = [&errors](const QString &file, const QString &message) {
         errors.append({file, 0, 0, message});
         return false;
@@ -42,6 +41,19 @@ bool loadCharacter(const QString &path, LoadedCharacter &out, FormatErrors &erro
     } else {
         return fail(path, QStringLiteral("no such file or folder"));
     }
+    return true;
+}
+
+} // namespace
+
+bool loadCharacter(const QString &path, LoadedCharacter &out, FormatErrors &errors)
+{
+    QString catalogFile, modelFile;
+    if (!locate(path, catalogFile, modelFile, errors)) return false;
+    auto fail = [&errors](const QString &file, const QString &message) {
+        errors.append({file, 0, 0, message});
+        return false;
+    };
     auto catalog = std::make_shared<anim::GestureCatalog>();
     // The catalog names its model; read it first without binding, then bind to the model.
     {
@@ -76,17 +88,11 @@ bool loadCharacter(const QString &path, LoadedCharacter &out, FormatErrors &erro
     return true;
 }
 
-std::shared_ptr<const LoadedCharacter> sharedCharacter(const QString &path, FormatErrors &errors)
+bool loadCatalogOutline(const QString &path, anim::GestureCatalog &out, FormatErrors &errors)
 {
-    static QMutex mutex;
-    static QHash<QString, std::shared_ptr<const LoadedCharacter>> cache;
-    const QString key = QFileInfo(path).absoluteFilePath();
-    QMutexLocker lock(&mutex);
-    if (auto it = cache.constFind(key); it != cache.constEnd()) return *it;
-    auto loaded = std::make_shared<LoadedCharacter>();
-    if (!loadCharacter(path, *loaded, errors)) return nullptr;
-    cache.insert(key, loaded);
-    return loaded;
+    QString catalogFile, modelFile;
+    return locate(path, catalogFile, modelFile, errors) &&
+           readCatalogOutline(catalogFile, out, errors);
 }
 
 } // namespace mpml3d::formats

@@ -24,8 +24,13 @@ struct LoadedCharacter
 /// never opened. Errors carry file, line and column; nothing is returned on error.
 bool loadCharacter(const QString &path, LoadedCharacter &out, FormatErrors &errors);
 
-/// The same, loaded once per process and shared (thread-safe): players that show the
-/// same character share its data. A failed load is not remembered.
-std::shared_ptr<const LoadedCharacter> sharedCharacter(const QString &path, FormatErrors &errors);
+/// What validation and completion need of the character at `path` (a folder or a gestures
+/// file, found as loadCharacter finds it): its gestures file read by readCatalogOutline
+/// (gesture names, adverbs and their ranges, phases). Reads no model, mesh or keyframe: a
+/// character whose meshes are missing or broken still has an outline.
+bool loadCatalogOutline(const QString &path, anim::GestureCatalog &out, FormatErrors &errors);
+
+/// Characters and outlines shared by the players, the validator and the views, with a
+/// check for changed files: formats::ResourceCache (resourcecache.h).
 
 } // namespace mpml3d::formats

@@ -47,8 +47,10 @@ bool parseModelImpl(const QByteArray &xml, const QString &fileName, anim::Model 
 /// `jointCount` < 0: skin joints are only checked against the 16-bit range.
 bool parseMeshImpl(const QByteArray &xml, const QString &fileName, anim::Mesh &out, int jointCount,
                    FormatErrors &errors);
+/// `headOnly`: stops at the first <Channel> (the name, duration and phases are read, the
+/// tracks stay empty); `xml` may then end anywhere after that element's start tag.
 bool parseAnimationImpl(const QByteArray &xml, const QString &fileName, anim::Clip &out,
-                        AnimationPlaces *places, FormatErrors &errors);
+                        AnimationPlaces *places, FormatErrors &errors, bool headOnly = false);
 bool parseCatalogImpl(const QByteArray &xml, const QString &fileName, anim::GestureCatalog &out,
                       CatalogPlaces *places, FormatErrors &errors);
 
@@ -69,6 +71,30 @@ bool staysInside(const QDir &dir, const QString &name, QString *pointsTo = nullp
 
 /// Reads a whole file (at most kMaxFileSize bytes).
 bool readFileBytes(const QString &path, QByteArray &out, FormatErrors &errors);
+/// Reads the beginning of an animation file: up to the end of its first <Channel> start tag
+/// (the whole file when it has none), at most kMaxFileSize bytes.
+bool readAnimationHead(const QString &path, QByteArray &out, FormatErrors &errors);
+
+/// While one lives on a thread, every file the readers open on that thread (readFileBytes,
+/// readAnimationHead) is added to it, once: the files a load depended on, which the
+/// resource cache checks for changes. Recorders nest; each sees the files read in its time.
+class ReadRecorder
+{
+public:
+    ReadRecorder();
+    ~ReadRecorder();
+    ReadRecorder(const ReadRecorder &) = delete;
+    ReadRecorder &operator=(const ReadRecorder &) = delete;
+
+    /// Absolute paths, in the order first read.
+    const QStringList &files() const { return m_files; }
+    /// Adds `path` to every recorder alive on this thread (nothing when there is none).
+    static void note(const QString &path);
+
+private:
+    QStringList m_files;
+    ReadRecorder *m_outer;
+};
 /// Writes a whole file atomically.
 bool saveFileBytes(const QString &path, const QByteArray &bytes, FormatErrors &errors);
 

@@ -6,6 +6,7 @@
 #include "xmlinput_p.h"
 
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
 #include <QSaveFile>
 #include <QSet>
@@ -75,8 +76,31 @@ bool staysInside(const QDir &dir, const QString &name, QString *pointsTo)
     return target.startsWith(root.endsWith(u'/') ? root : root + u'/');
 }
 
+namespace {
+thread_local ReadRecorder *t_recorder = nullptr;
+}
+
+ReadRecorder::ReadRecorder() : m_outer(t_recorder)
+{
+    t_recorder = this;
+}
+
+ReadRecorder::~ReadRecorder()
+{
+    t_recorder = m_outer;
+}
+
+void ReadRecorder::note(const QString &path)
+{
+    if (!t_recorder) return;
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    for (ReadRecorder *r = t_recorder; r; r = r->m_outer)
+        if (!r->m_files.contains(absolute)) r->m_files.append(absolute);
+}
+
 bool readFileBytes(const QString &path, QByteArray &out, FormatErrors &errors)
 {
+    ReadRecorder::note(path);
     FileRead r = readFileBounded(path, kMaxFileSize);
     if (r.status == FileRead::Status::TooLarge) {
         errors.append({path, 0, 0, tooLargeMessage(kMaxFileSize)});
@@ -88,6 +112,41 @@ bool readFileBytes(const QString &path, QByteArray &out, FormatErrors &errors)
     }
     out = std::move(r.bytes);
     return true;
+}
+
+bool readAnimationHead(const QString &path, QByteArray &out, FormatErrors &errors)
+{
+    ReadRecorder::note(path);
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) {
+        errors.append(
+            {path, 0, 0, QStringLiteral("cannot read the file: %1").arg(f.errorString())});
+        return false;
+    }
+    // In chunks, so that a pipe or an endless stream is read no further than the limit.
+    constexpr qint64 kChunk = 16384;
+    out.clear();
+    qsizetype searchFrom = 0;
+    for (;;) {
+        const QByteArray chunk = f.read(kChunk);
+        if (chunk.isEmpty()) {
+            if (f.error() != QFileDevice::NoError) {
+                errors.append(
+                    {path, 0, 0, QStringLiteral("cannot read the file: %1").arg(f.errorString())});
+                return false;
+            }
+            return true; // the whole file
+        }
+        out += chunk;
+        if (out.size() > kMaxFileSize) {
+            out.clear();
+            errors.append({path, 0, 0, tooLargeMessage(kMaxFileSize)});
+            return false;
+        }
+        const qsizetype channel = out.indexOf("<Channel", std::max<qsizetype>(0, searchFrom - 8));
+        if (channel >= 0 && out.indexOf('>', channel) >= 0) return true;
+        searchFrom = channel >= 0 ? channel + 8 : out.size();
+    }
 }
 
 bool saveFileBytes(const QString &path, const QByteArray &bytes, FormatErrors &errors)

@@ -98,6 +98,11 @@ bool writeAnimation(const QString &path, const anim::Clip &clip, FormatErrors &e
 /// reported at the gesture or sample it names, else at the root element).
 bool readCatalog(const QString &path, anim::GestureCatalog &out, FormatErrors &errors,
                  const anim::Skeleton *skeleton = nullptr);
+/// As readCatalog without a skeleton, but of every animation only the head is read: its name,
+/// duration and phases, what comes before its first <Channel> (the clips have no tracks and
+/// cannot be played). Gesture names, adverbs with their ranges and phases are all there, as
+/// validation and completion need them; validate() runs as in readCatalog.
+bool readCatalogOutline(const QString &path, anim::GestureCatalog &out, FormatErrors &errors);
 /// Writes the gestures file only (animations are written with writeAnimation).
 bool writeCatalog(const QString &path, const anim::GestureCatalog &catalog, FormatErrors &errors);
 

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "anim/character.h"
+#include "anim/catalog.h"
 
 // Internal to the validator: the Checker and its helpers. Its work is split over
 // validator.cpp (structure, values, entities, activities), checkreferences.cpp
@@ -170,10 +170,40 @@ struct EntityInfo
     const lang::EntityTypeSpec *type = nullptr;
     int element = -1; ///< -1 for the implicit scene
     SmallMap<StateInfo> states;
-    /// A human's character (its gesture catalog), when one could be loaded.
-    std::shared_ptr<const anim::Character> character;
+    /// A human's gesture catalog (names, adverbs, phases; no mesh or keyframe), when its
+    /// character's outline could be loaded.
+    std::shared_ptr<const anim::GestureCatalog> catalog;
     QString characterName;
+
+    /// The gesture named `gestureName` (ignoring ASCII case), or null.
+    const anim::GestureDefinition *gesture(QStringView gestureName) const
+    {
+        if (!catalog) return nullptr;
+        const int g = catalog->find(gestureName.toString().toStdString());
+        return g < 0 ? nullptr : &catalog->gestures[size_t(g)];
+    }
+    /// The names of the catalog's gestures, in its order.
+    QStringList gestureNames() const
+    {
+        QStringList names;
+        if (catalog)
+            for (const anim::GestureDefinition &g : catalog->gestures)
+                names << QString::fromStdString(g.name);
+        return names;
+    }
 };
+
+/// The phases of a gesture of `catalog` (those of its first sample, which every sample
+/// shares: GestureCatalog::validate), empty if it has none.
+inline const std::vector<anim::Phase> &gesturePhases(const anim::GestureCatalog &catalog,
+                                                     const anim::GestureDefinition &g)
+{
+    static const std::vector<anim::Phase> none;
+    if (g.samples.empty() || g.samples.front().clip < 0 ||
+        size_t(g.samples.front().clip) >= catalog.clips.size())
+        return none;
+    return catalog.clips[size_t(g.samples.front().clip)].phases;
+}
 
 inline bool parseNumber(QStringView s, double *out = nullptr)
 {
@@ -378,7 +408,7 @@ private:
     int checkEventRef(const EventRef &r);
     /// The gesture of a gesture or posture command in its entity's catalog, or null (no
     /// catalog, or no such gesture: reported by checkArgument).
-    const anim::Verb *gestureOf(const script::Command &c) const;
+    const anim::GestureDefinition *gestureOf(const script::Command &c) const;
     void checkGestureArguments(const EntityInfo &target, const script::Command &c);
 
     void quoteFix(Diagnostic &d, const Value &v);

@@ -170,12 +170,12 @@ int Checker::checkEventRef(const EventRef &r)
                   QStringLiteral("gesture phases are numbered from 1"));
             return targetIndex;
         }
-        const anim::Verb *verb = gestureOf(*target.command);
+        const anim::GestureDefinition *verb = gestureOf(*target.command);
         if (!verb) return targetIndex;
         QStringList phases;
-        for (const anim::Phase &p : verb->phases())
+        for (const anim::Phase &p : gesturePhases(*entity(target.command->entity)->catalog, *verb))
             phases << QString::fromStdString(p.name);
-        const QString gesture = QString::fromStdString(verb->name());
+        const QString gesture = QString::fromStdString(verb->name);
         if (r.isNumericIndex() ? r.numericIndex() > phases.size()
                                : !phases.contains(r.index.toString()))
             error(r.indexSpan, QStringLiteral("invalid-subaction"),
@@ -296,11 +296,8 @@ void Checker::checkArgument(const EntityInfo &target, const lang::CommandSpec &c
         if (v.kind != Value::Kind::String) {
             Diagnostic &d = wrong(QStringLiteral("a string in quotes"));
             if (identifier) quoteFix(d, v);
-        } else if (spec.type == ArgType::GestureRef && target.character &&
-                   target.character->findGesture(v.text.toString().toStdString()) < 0) {
-            QStringList gestures;
-            for (int k = 0; k < target.character->gestureCount(); ++k)
-                gestures << QString::fromStdString(target.character->verb(k)->name());
+        } else if (spec.type == ArgType::GestureRef && target.catalog && !target.gesture(v.text)) {
+            const QStringList gestures = target.gestureNames();
             Diagnostic &d =
                 error(v.span, QStringLiteral("unknown-gesture"),
                       QStringLiteral("%1's character '%2' has no gesture '%3'%4; it has %5")
@@ -508,21 +505,18 @@ Type Checker::checkExpr(const script::ExprTree &tree, int index)
     return Type::Unknown;
 }
 
-const anim::Verb *Checker::gestureOf(const script::Command &c) const
+const anim::GestureDefinition *Checker::gestureOf(const script::Command &c) const
 {
     const EntityInfo *target = entity(c.entity);
-    if (!target || !target->character || c.args.empty() || !c.args.front().name.isEmpty())
-        return nullptr;
-    const int g =
-        target->character->findGesture(c.args.front().value.text.toString().toStdString());
-    return g < 0 ? nullptr : target->character->verb(g).get();
+    if (!target || c.args.empty() || !c.args.front().name.isEmpty()) return nullptr;
+    return target->gesture(c.args.front().value.text);
 }
 
 void Checker::checkGestureArguments(const EntityInfo &target, const script::Command &c)
 {
-    const anim::Verb *verb = gestureOf(c);
+    const anim::GestureDefinition *verb = gestureOf(c);
     if (!verb) return;
-    const auto &dims = verb->definition().adverbs;
+    const auto &dims = verb->adverbs;
     QStringList adverbs;
     for (const anim::AdverbDimension &d : dims)
         adverbs << QString::fromStdString(d.name);
@@ -534,7 +528,7 @@ void Checker::checkGestureArguments(const EntityInfo &target, const script::Comm
         if (d < 0) {
             error(a.nameSpan, QStringLiteral("unknown-adverb"),
                   QStringLiteral("gesture '%1' of %2 has no adverb '%3'%4; %5")
-                      .arg(QString::fromStdString(verb->name()), target.name, a.name,
+                      .arg(QString::fromStdString(verb->name), target.name, a.name,
                            didYouMean(a.name, adverbs),
                            adverbs.isEmpty() ? QStringLiteral("it has none")
                                              : QStringLiteral("it has ") + adverbs.join(", ")));
@@ -543,7 +537,7 @@ void Checker::checkGestureArguments(const EntityInfo &target, const script::Comm
             add(Severity::Warning, a.value.span, QStringLiteral("adverb-range"),
                 QStringLiteral(
                     "adverb '%1' of '%2' ranges over [%3, %4]; %5 is clamped to the nearer end")
-                    .arg(a.name, QString::fromStdString(verb->name()))
+                    .arg(a.name, QString::fromStdString(verb->name))
                     .arg(double(dims[size_t(d)].min))
                     .arg(double(dims[size_t(d)].max))
                     .arg(a.value.number));

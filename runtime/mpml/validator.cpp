@@ -1,6 +1,7 @@
 #include "validator.h"
 
 #include "formats/characterloader.h"
+#include "formats/resourcecache.h"
 #include "speech/synthesizer.h"
 
 #include <QFileInfo>
@@ -441,9 +442,17 @@ void Checker::checkCharacter(const Element &e, EntityInfo &info)
         break;
     }
     if (found.folder.isEmpty()) return;
+    // Only the outline: gesture names, adverbs and phases are all a script can name.
     formats::FormatErrors errors;
-    if (auto loaded = formats::sharedCharacter(found.folder, errors)) {
-        info.character = loaded->character;
+    std::shared_ptr<const anim::GestureCatalog> catalog;
+    if (m_options.cache) {
+        catalog = m_options.cache->catalog(found.folder, errors);
+    } else if (auto read = std::make_shared<anim::GestureCatalog>();
+               formats::loadCatalogOutline(found.folder, *read, errors)) {
+        catalog = std::move(read);
+    }
+    if (catalog) {
+        info.catalog = std::move(catalog);
         info.characterName = QFileInfo(found.folder).fileName();
     } else {
         error(span, QStringLiteral("character-load"),
@@ -561,12 +570,10 @@ void Checker::checkEntityChildren(const Element &e, EntityInfo &info)
         // The gesture and adverb, against the character's catalog.
         const Attribute *g = child.attribute(QStringLiteral("gesture"));
         const Attribute *a = child.attribute(QStringLiteral("adverb"));
-        if (!info.character || !g) continue;
-        QStringList gestures;
-        for (int k = 0; k < info.character->gestureCount(); ++k)
-            gestures << QString::fromStdString(info.character->verb(k)->name());
-        const int gi = info.character->findGesture(g->value.toString().toStdString());
-        if (gi < 0) {
+        if (!info.catalog || !g) continue;
+        const QStringList gestures = info.gestureNames();
+        const anim::GestureDefinition *gesture = info.gesture(g->value);
+        if (!gesture) {
             error(g->valueSpan, QStringLiteral("unknown-gesture"),
                   QStringLiteral("the character '%1' has no gesture '%2'%3; it has %4")
                       .arg(info.characterName, g->value, didYouMean(g->value, gestures),
@@ -575,7 +582,7 @@ void Checker::checkEntityChildren(const Element &e, EntityInfo &info)
         }
         if (!a) continue;
         QStringList adverbs;
-        for (const anim::AdverbDimension &d : info.character->verb(gi)->definition().adverbs)
+        for (const anim::AdverbDimension &d : gesture->adverbs)
             adverbs << QString::fromStdString(d.name);
         if (!adverbs.contains(a->value.toString()))
             error(a->valueSpan, QStringLiteral("unknown-adverb"),
@@ -647,20 +654,27 @@ qsizetype CheckResult::count(Severity severity) const
     return n;
 }
 
-CheckResult checkFile(const QString &path, const ResourceLocator *resources)
+CheckResult checkFile(const QString &path, const ResourceLocator *resources,
+                      formats::ResourceCache *cache)
 {
     CheckResult r;
     r.document = Parser().parseFile(path);
-    r.diagnostics = Validator().validate(*r.document, {resources}, &r.omitted);
+    ValidatorOptions options;
+    options.resources = resources;
+    options.cache = cache;
+    r.diagnostics = Validator().validate(*r.document, options, &r.omitted);
     return r;
 }
 
 CheckResult checkText(const QString &text, const QString &fileName,
-                      const ResourceLocator *resources)
+                      const ResourceLocator *resources, formats::ResourceCache *cache)
 {
     CheckResult r;
     r.document = Parser().parseText(text, fileName);
-    r.diagnostics = Validator().validate(*r.document, {resources}, &r.omitted);
+    ValidatorOptions options;
+    options.resources = resources;
+    options.cache = cache;
+    r.diagnostics = Validator().validate(*r.document, options, &r.omitted);
     return r;
 }
 

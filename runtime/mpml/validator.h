@@ -5,10 +5,19 @@
 
 namespace mpml3d {
 
+namespace formats {
+class ResourceCache;
+}
+
 struct ValidatorOptions
 {
     /// Where character folders are looked up; null: no resource checks.
     const ResourceLocator *resources = nullptr;
+    /// Where the characters' gesture catalogs come from (shared with the player and the
+    /// views, reloaded when their files change); null: each check reads them itself.
+    /// Validation reads a catalog's outline only (ResourceCache::catalog), never meshes or
+    /// keyframes.
+    formats::ResourceCache *cache = nullptr;
     /// From this many elements on (a script of some 80 KB), half of them are checked on
     /// another core (on a machine with more than one). Below, handing the work over
     /// costs more than it saves.
@@ -52,8 +61,10 @@ struct CheckResult
     qsizetype count(Severity severity) const;
 };
 
-CheckResult checkFile(const QString &path, const ResourceLocator *resources = nullptr);
+CheckResult checkFile(const QString &path, const ResourceLocator *resources = nullptr,
+                      formats::ResourceCache *cache = nullptr);
 CheckResult checkText(const QString &text, const QString &fileName,
-                      const ResourceLocator *resources = nullptr);
+                      const ResourceLocator *resources = nullptr,
+                      formats::ResourceCache *cache = nullptr);
 
 } // namespace mpml3d

@@ -19,7 +19,9 @@ Playback::~Playback() = default;
 void Playback::load(std::shared_ptr<const Document> document, const InputScript *input,
                     bool running)
 {
-    auto player = std::make_unique<Player>(std::move(document), Player::Options{});
+    Player::Options options;
+    options.cache = m_cache;
+    auto player = std::make_unique<Player>(std::move(document), options);
     if (input) player->setInput(*input);
     load(std::move(player), running);
 }

@@ -45,6 +45,11 @@ public:
     Player *player() const { return m_player.get(); }
     double time() const { return m_player ? m_player->time() : 0; }
 
+    /// The characters of the players load() builds come from here (null: each loads its
+    /// own); a running player takes up a character the cache reloads (Player::Options).
+    void setResourceCache(formats::ResourceCache *cache) { m_cache = cache; }
+    formats::ResourceCache *resourceCache() const { return m_cache; }
+
     /// Receives every event of the player (added before load(): kept across runs).
     void addObserver(PlayerObserver *o) { m_observers.push_back(o); }
 
@@ -63,6 +68,7 @@ private:
     void tick();
 
     std::unique_ptr<Player> m_player;
+    formats::ResourceCache *m_cache = nullptr;
     std::vector<PlayerObserver *> m_observers;
     FunctionObserver m_forward; ///< what the player reports to: every observer in turn
     QTimer m_timer;

@@ -21,7 +21,8 @@ struct Utterance;
 }
 namespace formats {
 struct LoadedCharacter;
-}
+class ResourceCache;
+} // namespace formats
 } // namespace mpml3d
 
 namespace mpml3d::player {
@@ -51,7 +52,15 @@ public:
         /// passes between them.
         int eventsPerStep = 10000;
         const ResourceLocator *resources =
-            nullptr;                          ///< where characters are found; default dirs if null
+            nullptr; ///< where characters are found; default dirs if null
+        /// Where characters come from, shared with the validator and the views; null: the
+        /// player loads its own. With a cache, a character whose files change while the
+        /// player runs is taken up at the next step: gestures started from then on use the
+        /// new catalog, those playing or queued finish with the one they started with, and
+        /// links to gesture phases keep what they were resolved to when the player was
+        /// built. A character whose skeleton changed, or that no longer loads, stays as it
+        /// was until the player is built again (the latter with a diag event).
+        formats::ResourceCache *cache = nullptr;
         anim::TransitionSettings transitions; ///< the engine's transition settings
     };
 
@@ -182,6 +191,8 @@ private:
 
     // Gestures on the animation engine (playergestures.cpp).
     void loadBodies();
+    /// Takes up the characters the cache reloaded (Options::cache).
+    void refreshBodies();
     int phaseIndex(int sourceActivity, QStringView phase) const;
     int bodyOfActivity(int a) const;
     void startGesture(int a, int body);

@@ -92,6 +92,8 @@ struct Player::Body
 {
     QString entity;
     std::shared_ptr<const formats::LoadedCharacter> loaded;
+    QString folder;         ///< where the character was loaded from
+    quint64 generation = 0; ///< the cache's generation when `loaded` was last looked up
     std::unique_ptr<anim::GestureChannel> channel;
     anim::GazeController gaze;
     anim::Pose pose;                     ///< the channel's pose with the gaze on top: what is drawn

@@ -2,6 +2,7 @@
 // engine; gesture and posture actions queue on it and follow its events.
 #include "player_p.h"
 
+#include "formats/resourcecache.h"
 #include "mpml/resources.h"
 #include "speech/visemes.h"
 
@@ -14,10 +15,27 @@ namespace mpml3d::player {
 using namespace detail;
 using lang::ElementKind;
 
+namespace {
+
+/// Every morph target of the character's meshes, each name once, in mesh order.
+std::vector<std::string> morphTargetNames(const formats::LoadedCharacter &loaded)
+{
+    std::vector<std::string> names;
+    for (const anim::Mesh &mesh : loaded.model->meshes)
+        for (const anim::MorphTarget &m : mesh.morphs)
+            if (std::find(names.begin(), names.end(), m.name) == names.end())
+                names.push_back(m.name);
+    return names;
+}
+
+} // namespace
+
 void Player::loadBodies()
 {
     const ResourceLocator fallback;
     const ResourceLocator &resources = m_options.resources ? *m_options.resources : fallback;
+    // Without a cache, bodies of one character share its load within this player.
+    QHash<QString, std::shared_ptr<const formats::LoadedCharacter>> own;
     readScene();
     for (int i : m_doc->elementsNamed(QStringLiteral("Entity"))) {
         const Element &e = m_doc->element(i);
@@ -32,7 +50,17 @@ void Player::loadBodies()
         const QString folder = resources.findCharacterOrDefault(resourcePath, m_doc->fileName);
         if (folder.isEmpty()) continue;
         formats::FormatErrors errors;
-        auto loaded = formats::sharedCharacter(folder, errors);
+        std::shared_ptr<const formats::LoadedCharacter> loaded;
+        const quint64 generation = m_options.cache ? m_options.cache->generation() : 0;
+        if (m_options.cache) {
+            loaded = m_options.cache->character(folder, errors);
+        } else if (own.contains(folder)) {
+            loaded = own.value(folder);
+        } else if (auto read = std::make_shared<formats::LoadedCharacter>();
+                   formats::loadCharacter(folder, *read, errors)) {
+            loaded = std::move(read);
+            own.insert(folder, loaded);
+        }
         if (!loaded) {
             // Observers are added after construction: start() reports these.
             for (const formats::FormatError &fe : errors) {
@@ -45,14 +73,12 @@ void Player::loadBodies()
         Body b;
         b.entity = e.attributeValue(QStringLiteral("name"));
         b.loaded = loaded;
+        b.folder = folder;
+        b.generation = generation;
         b.channel = std::make_unique<anim::GestureChannel>(loaded->character);
         b.channel->setSettings(m_options.transitions);
         b.gaze = anim::GazeController(loaded->character->skeleton());
-        for (const anim::Mesh &mesh : loaded->model->meshes)
-            for (const anim::MorphTarget &m : mesh.morphs)
-                if (std::find(b.morphNames.begin(), b.morphNames.end(), m.name) ==
-                    b.morphNames.end())
-                    b.morphNames.push_back(m.name);
+        b.morphNames = morphTargetNames(*loaded);
         b.morphWeights.assign(b.morphNames.size(), 0.0f);
         b.index = int(m_bodies.size());
         b.pose = loaded->character->restPose();
@@ -60,6 +86,35 @@ void Player::loadBodies()
         b.expression.assign(b.morphNames.size(), 0.0f);
         m_bodyOf.insert(b.entity, int(m_bodies.size()));
         m_bodies.push_back(std::move(b));
+    }
+}
+
+void Player::refreshBodies()
+{
+    formats::ResourceCache *cache = m_options.cache;
+    if (!cache) return;
+    const quint64 generation = cache->generation();
+    for (Body &b : m_bodies) {
+        if (b.generation == generation) continue;
+        b.generation = generation;
+        formats::FormatErrors errors;
+        auto loaded = cache->character(b.folder, errors);
+        if (!loaded) {
+            for (const formats::FormatError &fe : errors) {
+                TraceEvent d = event("diag");
+                d.text(QStringLiteral("message"),
+                       QStringLiteral("%1 keeps its character: %2").arg(b.entity, fe.toString()));
+                publish(d);
+            }
+            continue;
+        }
+        if (loaded == b.loaded || !b.channel->setCharacter(loaded->character)) continue;
+        b.loaded = std::move(loaded);
+        if (std::vector<std::string> names = morphTargetNames(*b.loaded); names != b.morphNames) {
+            b.morphNames = std::move(names);
+            b.morphWeights.assign(b.morphNames.size(), 0.0f);
+            b.expression.assign(b.morphNames.size(), 0.0f);
+        }
     }
 }
 
@@ -245,6 +300,7 @@ void Player::settle(int b)
 
 void Player::updateBodies(double dt)
 {
+    refreshBodies();
     for (size_t b = 0; b < m_bodies.size(); ++b) {
         std::vector<anim::ChannelEvent> events;
         Body &body = m_bodies[b];
@@ -347,9 +403,12 @@ void Player::bodyEvent(int b, const anim::ChannelEvent &e)
         g.activity >= 0 && m_activities[size_t(g.activity)].gesture == e.id ? g.activity : -1;
     const anim::Character &ch = *body.loaded->character;
     auto phaseName = [&](int phase) {
+        // The gesture's own verb: one started before its catalog was reloaded keeps it.
+        const anim::GestureState *s = body.channel->gestureState(e.id);
         const int gi = ch.findGesture(g.name.toStdString());
-        if (gi < 0 || phase < 0 || phase >= int(ch.verb(gi)->phases().size())) return QString();
-        return QString::fromStdString(ch.verb(gi)->phases()[size_t(phase)].name);
+        const anim::Verb *verb = s ? &s->verb() : gi < 0 ? nullptr : ch.verb(gi).get();
+        if (!verb || phase < 0 || phase >= int(verb->phases().size())) return QString();
+        return QString::fromStdString(verb->phases()[size_t(phase)].name);
     };
     switch (e.type) {
     case anim::ChannelEvent::GestureBegan: {
@@ -380,8 +439,11 @@ void Player::bodyEvent(int b, const anim::ChannelEvent &e)
         fireEvent(m_activities[size_t(a)].element, end ? 1 : 0, e.phase, false);
         // A posture is taken once its performing phase begins; the body holds it on.
         if (!end && g.posture && a >= 0 && m_activities[size_t(a)].phase == Phase::Running) {
+            const anim::GestureState *s = body.channel->gestureState(e.id);
             const int gi = ch.findGesture(g.name.toStdString());
-            const auto &phases = ch.verb(gi)->phases();
+            const anim::Verb *verb = s ? &s->verb() : gi < 0 ? nullptr : ch.verb(gi).get();
+            static const std::vector<anim::Phase> none;
+            const auto &phases = verb ? verb->phases() : none;
             int firstPerforming = -1;
             for (size_t k = 0; k < phases.size() && firstPerforming < 0; ++k)
                 if (phases[k].performing) firstPerforming = int(k);

@@ -35,9 +35,11 @@ struct Crowd
     bool make(int n)
     {
         formats::FormatErrors errors;
-        loaded = formats::sharedCharacter(
-            QStringLiteral(MPML3D_SOURCE_DIR "/resources/characters/mannequin"), errors);
-        if (!loaded) return false;
+        auto read = std::make_shared<formats::LoadedCharacter>();
+        if (!formats::loadCharacter(
+                QStringLiteral(MPML3D_SOURCE_DIR "/resources/characters/mannequin"), *read, errors))
+            return false;
+        loaded = std::move(read);
         const int side = int(std::ceil(std::sqrt(double(n))));
         const char *gestures[] = {"wave", "beat", "point", "shrug"};
         for (int i = 0; i < n; ++i) {

@@ -5,7 +5,7 @@
 // behaviour; the events a step reports are bounded (a runaway loop is stopped and
 // reported, whatever the times inside it), and so is memory (-rss_limit_mb, which also
 // caps any one allocation; the observer keeps no event, so what grows is the player's).
-#include "formats/characterloader.h"
+#include "formats/resourcecache.h"
 #include "mpml/diagnostic.h"
 #include "mpml/parser.h"
 #include "mpml/resources.h"
@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 
 using namespace mpml3d;
 
@@ -42,6 +43,9 @@ public:
     qsizetype count = 0;
 };
 
+/// The characters every player shares (LLVMFuzzerInitialize).
+formats::ResourceCache *g_cache = nullptr;
+
 void tooMany(const char *where, qsizetype events)
 {
     std::fprintf(stderr, "fuzz_play: %lld events in %s (at most %lld allowed)\n",
@@ -57,7 +61,10 @@ extern "C" int LLVMFuzzerInitialize(int *, char ***)
     // load takes longer than libFuzzer allows one input) and kept: every player shares it.
     const QString folder = ResourceLocator().findCharacterOrDefault({}, {});
     formats::FormatErrors errors;
-    static const auto character = formats::sharedCharacter(folder, errors);
+    g_cache = new formats::ResourceCache; // lives as long as the fuzzer
+    g_cache->setWatching(false);
+    g_cache->setIdleTimeout(std::numeric_limits<int>::max());
+    static const auto character = g_cache->character(folder, errors);
     if (!character)
         std::fprintf(stderr, "fuzz_play: no default character in %s\n", qPrintable(folder));
     return 0;
@@ -86,7 +93,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     std::erase_if(input.events,
                   [&](const player::InputEvent &e) { return badLines.contains(e.line); });
 
-    player::Player p(doc, player::Player::Options());
+    player::Player::Options options;
+    options.cache = g_cache;
+    player::Player p(doc, options);
     CountingObserver events;
     p.addObserver(&events);
     p.setInput(input);
