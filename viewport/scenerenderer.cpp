@@ -138,8 +138,8 @@ bool SceneRenderer::initialize(QString *error)
 void SceneRenderer::release()
 {
     if (!m_ready) return;
-    for (auto &[character, meshes] : m_meshes)
-        for (GpuMesh &m : meshes)
+    for (auto &[character, uploaded] : m_meshes)
+        for (GpuMesh &m : uploaded.meshes)
             deleteMesh(m);
     m_meshes.clear();
     deleteMesh(m_cube);
@@ -189,10 +189,20 @@ void SceneRenderer::deleteMesh(GpuMesh &m)
 }
 
 std::vector<SceneRenderer::GpuMesh> &
-SceneRenderer::upload(const formats::LoadedCharacter &character)
+SceneRenderer::upload(const std::shared_ptr<const formats::LoadedCharacter> &shared)
 {
-    auto it = m_meshes.find(&character);
-    if (it != m_meshes.end()) return it->second;
+    auto it = m_meshes.find(shared.get());
+    if (it != m_meshes.end()) return it->second.meshes;
+    for (auto old = m_meshes.begin(); old != m_meshes.end();) {
+        if (old->second.character.use_count() > 1) {
+            ++old;
+            continue;
+        }
+        for (GpuMesh &m : old->second.meshes)
+            deleteMesh(m);
+        old = m_meshes.erase(old);
+    }
+    const formats::LoadedCharacter &character = *shared;
     std::vector<GpuMesh> out;
     // Per vertex: position, normal (6 floats), four joint indices, four weights.
     for (const anim::Mesh &mesh : character.model->meshes) {
@@ -215,7 +225,7 @@ SceneRenderer::upload(const formats::LoadedCharacter &character)
         if (!mesh.morphs.empty()) g.base = vertices;
         out.push_back(g);
     }
-    return m_meshes.emplace(&character, std::move(out)).first->second;
+    return m_meshes.emplace(&character, Uploaded{shared, std::move(out)}).first->second.meshes;
 }
 
 void SceneRenderer::render(const std::vector<CharacterDraw> &characters, const Camera &camera,
@@ -274,7 +284,7 @@ void SceneRenderer::render(const std::vector<CharacterDraw> &characters, const C
         } else {
             glUniformMatrix4fv(skinning, joints, GL_FALSE, glm::value_ptr(c.skinning.front()));
         }
-        for (GpuMesh &m : upload(*c.character)) {
+        for (GpuMesh &m : upload(c.character)) {
             if (!m.base.empty()) applyMorphs(m, c);
             glUniform4fv(color, 1, glm::value_ptr(m.color));
             glUniform1f(shininess, m.shininess);

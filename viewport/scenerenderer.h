@@ -110,7 +110,10 @@ private:
                      bool dynamic);
     void deleteMesh(GpuMesh &mesh);
     GpuMesh m_cube;
-    std::vector<GpuMesh> &upload(const formats::LoadedCharacter &character);
+    /// The character's meshes on the GPU, uploaded at its first draw. The renderer holds the
+    /// character while they live (a cache may give it back and load it again elsewhere);
+    /// those of characters nobody else holds any more are freed when another is uploaded.
+    std::vector<GpuMesh> &upload(const std::shared_ptr<const formats::LoadedCharacter> &character);
 
     bool m_ready = false;
     Stats m_stats;
@@ -118,7 +121,12 @@ private:
     std::vector<glm::vec4> m_dualQuaternions;
     QOpenGLShaderProgram m_characterProgram, m_floorProgram;
     GLuint m_floorVao = 0, m_floorVbo = 0;
-    std::map<const formats::LoadedCharacter *, std::vector<GpuMesh>> m_meshes;
+    struct Uploaded
+    {
+        std::shared_ptr<const formats::LoadedCharacter> character;
+        std::vector<GpuMesh> meshes;
+    };
+    std::map<const formats::LoadedCharacter *, Uploaded> m_meshes;
 };
 
 /// Renders frames without a window: its own context, an offscreen surface and a

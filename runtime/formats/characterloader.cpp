@@ -44,44 +44,53 @@ bool locate(const QString &path, QString &catalogFile, QString &modelFile, Forma
     return true;
 }
 
+/// Reads the gestures file (without its animations) and, unless the folder gave it, finds
+/// the model file it names, with the folder rule checked.
+bool readGesturesAndFindModel(const QString &catalogFile, QString &modelFile,
+                              anim::GestureCatalog &catalog, FormatErrors &errors)
+{
+    auto fail = [&errors](const QString &file, const QString &message) {
+        errors.append({file, 0, 0, message});
+        return false;
+    };
+    QByteArray xml;
+    if (!detail::readFileBytes(catalogFile, xml, errors)) return false;
+    if (!parseCatalog(xml, catalogFile, catalog, errors)) return false;
+    if (!modelFile.isEmpty()) return true;
+    if (catalog.model.empty())
+        return fail(catalogFile, QStringLiteral("the gestures file names no model (attribute "
+                                                "'model' of the root element)"));
+    const QDir dir = QFileInfo(catalogFile).dir();
+    const QString model = QString::fromStdString(catalog.model);
+    modelFile = QDir::cleanPath(dir.filePath(model)); // opened as checked
+    if (QString target; !detail::staysInside(dir, model, &target))
+        return fail(catalogFile,
+                    QStringLiteral("the model '%1' points to %2, outside the gestures file's "
+                                   "folder; the files a character names stay in its folder "
+                                   "(or below), and nothing outside is opened")
+                        .arg(model, target));
+    return true;
+}
+
 } // namespace
 
 bool loadCharacter(const QString &path, LoadedCharacter &out, FormatErrors &errors)
 {
     QString catalogFile, modelFile;
-    if (!locate(path, catalogFile, modelFile, errors)) return false;
-    auto fail = [&errors](const QString &file, const QString &message) {
-        errors.append({file, 0, 0, message});
-        return false;
-    };
     auto catalog = std::make_shared<anim::GestureCatalog>();
     // The catalog names its model; read it first without binding, then bind to the model.
-    {
-        QByteArray xml;
-        if (!detail::readFileBytes(catalogFile, xml, errors)) return false;
-        if (!parseCatalog(xml, catalogFile, *catalog, errors)) return false;
-    }
-    if (modelFile.isEmpty()) {
-        if (catalog->model.empty())
-            return fail(catalogFile,
-                        QStringLiteral("the gestures file names no model (attribute 'model' of "
-                                       "the root element)"));
-        const QDir dir = QFileInfo(catalogFile).dir();
-        const QString model = QString::fromStdString(catalog->model);
-        modelFile = QDir::cleanPath(dir.filePath(model)); // opened as checked
-        if (QString target; !detail::staysInside(dir, model, &target))
-            return fail(catalogFile,
-                        QStringLiteral("the model '%1' points to %2, outside the gestures file's "
-                                       "folder; the files a character names stay in its folder "
-                                       "(or below), and nothing outside is opened")
-                            .arg(model, target));
-    }
+    if (!locate(path, catalogFile, modelFile, errors) ||
+        !readGesturesAndFindModel(catalogFile, modelFile, *catalog, errors))
+        return false;
     auto model = std::make_shared<anim::Model>();
     if (!readModel(modelFile, *model, errors)) return false;
     if (!readCatalog(catalogFile, *catalog, errors, &model->skeleton)) return false;
     std::string error;
     auto character = anim::Character::build(model->skeleton, catalog, &error);
-    if (!character) return fail(catalogFile, QString::fromStdString(error));
+    if (!character) {
+        errors.append({catalogFile, 0, 0, QString::fromStdString(error)});
+        return false;
+    }
     out.character = std::move(character);
     out.model = std::move(model);
     out.folder = QFileInfo(catalogFile).absolutePath();
@@ -90,8 +99,13 @@ bool loadCharacter(const QString &path, LoadedCharacter &out, FormatErrors &erro
 
 bool loadCatalogOutline(const QString &path, anim::GestureCatalog &out, FormatErrors &errors)
 {
+    // In the order loadCharacter reads, so that the first problem is the same; the model
+    // without its meshes, the animations without their keyframes.
     QString catalogFile, modelFile;
+    anim::Model model;
     return locate(path, catalogFile, modelFile, errors) &&
+           readGesturesAndFindModel(catalogFile, modelFile, out, errors) &&
+           detail::readModelOutline(modelFile, model, errors) &&
            readCatalogOutline(catalogFile, out, errors);
 }
 

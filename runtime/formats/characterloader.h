@@ -26,8 +26,11 @@ bool loadCharacter(const QString &path, LoadedCharacter &out, FormatErrors &erro
 
 /// What validation and completion need of the character at `path` (a folder or a gestures
 /// file, found as loadCharacter finds it): its gestures file read by readCatalogOutline
-/// (gesture names, adverbs and their ranges, phases). Reads no model, mesh or keyframe: a
-/// character whose meshes are missing or broken still has an outline.
+/// (gesture names, adverbs and their ranges, phases). The model file is read and checked
+/// as loadCharacter does (its joints, and that its mesh files stay in the folder), but no
+/// mesh file is opened and no keyframe read: a character whose meshes are missing or broken
+/// still has an outline. The first error is the one loadCharacter would report, but for
+/// those in meshes and keyframes, which only loadCharacter finds.
 bool loadCatalogOutline(const QString &path, anim::GestureCatalog &out, FormatErrors &errors);
 
 /// Characters and outlines shared by the players, the validator and the views, with a

@@ -69,6 +69,11 @@ bool checkBvh(const QByteArray &data, const QString &path, FormatErrors &errors,
 /// opened.
 bool staysInside(const QDir &dir, const QString &name, QString *pointsTo = nullptr);
 
+/// Reads a model file as readModel does, without its meshes: the skeleton, and each mesh
+/// entry's name, material and color; the folder rule is checked for every mesh file, none
+/// is opened.
+bool readModelOutline(const QString &path, anim::Model &out, FormatErrors &errors);
+
 /// Reads a whole file (at most kMaxFileSize bytes).
 bool readFileBytes(const QString &path, QByteArray &out, FormatErrors &errors);
 /// Reads the beginning of an animation file: up to the end of its first <Channel> start tag

@@ -616,7 +616,9 @@ QByteArray serializeModel(const anim::Model &model, const QStringList &meshFiles
     return out;
 }
 
-bool readModel(const QString &path, anim::Model &out, FormatErrors &errors)
+namespace {
+
+bool readModelImpl(const QString &path, anim::Model &out, FormatErrors &errors, bool meshes)
 {
     QByteArray xml;
     if (!readFileBytes(path, xml, errors)) return false;
@@ -637,6 +639,7 @@ bool readModel(const QString &path, anim::Model &out, FormatErrors &errors)
             ok = false;
             continue;
         }
+        if (!meshes) continue;
         if (!QFileInfo(meshPath).isFile()) {
             errors.append({path, r.filePlace.line, r.filePlace.column,
                            QStringLiteral("mesh file '%1' does not exist; mesh files are named "
@@ -660,6 +663,22 @@ bool readModel(const QString &path, anim::Model &out, FormatErrors &errors)
     }
     return ok;
 }
+
+} // namespace
+
+bool readModel(const QString &path, anim::Model &out, FormatErrors &errors)
+{
+    return readModelImpl(path, out, errors, true);
+}
+
+namespace detail {
+
+bool readModelOutline(const QString &path, anim::Model &out, FormatErrors &errors)
+{
+    return readModelImpl(path, out, errors, false);
+}
+
+} // namespace detail
 
 QStringList meshFileNames(const QString &modelPath, const anim::Model &model)
 {

@@ -94,6 +94,9 @@ struct Player::Body
     std::shared_ptr<const formats::LoadedCharacter> loaded;
     QString folder;         ///< where the character was loaded from
     quint64 generation = 0; ///< the cache's generation when `loaded` was last looked up
+    /// Characters replaced while gestures of theirs still played or were queued: their
+    /// verbs point into them. Let go once the body rests.
+    std::vector<std::shared_ptr<const formats::LoadedCharacter>> retired;
     std::unique_ptr<anim::GestureChannel> channel;
     anim::GazeController gaze;
     anim::Pose pose;                     ///< the channel's pose with the gaze on top: what is drawn

@@ -109,6 +109,7 @@ void Player::refreshBodies()
             continue;
         }
         if (loaded == b.loaded || !b.channel->setCharacter(loaded->character)) continue;
+        b.retired.push_back(std::move(b.loaded));
         b.loaded = std::move(loaded);
         if (std::vector<std::string> names = morphTargetNames(*b.loaded); names != b.morphNames) {
             b.morphNames = std::move(names);
@@ -328,6 +329,10 @@ void Player::updateBodies(double dt)
         }
         for (const anim::ChannelEvent &e : events)
             bodyEvent(int(b), e);
+        Body &after = m_bodies[b];
+        if (!after.retired.empty() && after.channel->state() == anim::GestureChannel::State::Rest &&
+            after.channel->queued().empty())
+            after.retired.clear();
     }
 }
 

@@ -86,18 +86,33 @@ Utterance synthesize(const QString &text, const QString &voice)
     // espeak-ng 1.51 carries some state from one utterance to the next (a few samples'
     // difference), so the same text is synthesized once per process and reused: a run
     // that speaks the same texts in the same order gets the same timeline, and so does
-    // every later playback of a text within the process.
+    // every later playback of a text within the process. It stays beside the engine it
+    // stands for, which is one per process too (espeak-ng's state is global); nothing it
+    // holds goes stale, since no file of ours feeds it. Its memory is bounded: at 4096
+    // utterances or 64 MiB of audio it starts again empty.
+    constexpr qsizetype kMaxUtterances = 4096;
+    constexpr qint64 kMaxSampleBytes = 64ll << 20;
     static QMutex cacheMutex;
     static QHash<QPair<QString, QString>, Utterance> cache;
+    static qint64 cachedBytes = 0;
     const QPair<QString, QString> key{text, voice};
     {
         QMutexLocker lock(&cacheMutex);
         if (auto it = cache.constFind(key); it != cache.constEnd()) return *it;
     }
     Utterance u = synthesizeUncached(text, voice);
+    const qint64 bytes = qint64(u.samples.size() * sizeof(int16_t));
     QMutexLocker lock(&cacheMutex);
-    if (cache.size() >= 4096) cache.clear();
-    cache.insert(key, u);
+    // Another thread may have spoken it meanwhile: one timeline per text.
+    if (auto it = cache.constFind(key); it != cache.constEnd()) return *it;
+    if (cache.size() >= kMaxUtterances || cachedBytes + bytes > kMaxSampleBytes) {
+        cache.clear();
+        cachedBytes = 0;
+    }
+    if (bytes <= kMaxSampleBytes) {
+        cache.insert(key, u);
+        cachedBytes += bytes;
+    }
     return u;
 }
 

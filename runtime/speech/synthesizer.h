@@ -45,8 +45,9 @@ struct Utterance
 
 /// Synthesizes `text` with the espeak-ng `voice` (e.g. "en+f3"; empty: "en").
 /// Thread-safe (espeak-ng has global state; calls are serialized). Results are cached per
-/// process: espeak-ng 1.51 lets one utterance influence the next by a few samples, so a
-/// text is synthesized once and reused. A voice espeak-ng
+/// process, as the engine is: espeak-ng 1.51 lets one utterance influence the next by a few
+/// samples, so a text is synthesized once and reused (up to 4096 utterances or 64 MiB of
+/// audio, then the cache starts again empty). A voice espeak-ng
 /// does not know, or a missing espeak-ng installation, gives an Utterance whose error
 /// says so; its words then carry an estimate of 0.3 s per word so that a plot still runs.
 Utterance synthesize(const QString &text, const QString &voice = {});

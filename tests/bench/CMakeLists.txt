@@ -31,3 +31,12 @@ add_test(NAME bench_editor_smoke COMMAND ${XVFB_RUN} -a $<TARGET_FILE:bench_edit
 set_tests_properties(bench_editor_smoke PROPERTIES LABELS bench)
 mpml3d_reuse_pch(mpml3d_viewport bench_viewport)
 mpml3d_reuse_pch(mpml3d_editor bench_editor)
+
+# The whole `mpml3d check` command as a process, beside the process start alone.
+add_executable(bench_check bench_check.cpp)
+target_link_libraries(bench_check PRIVATE benchmark::benchmark mpml3d::warnings)
+target_compile_definitions(bench_check PRIVATE MPML3D_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           MPML3D_CLI="$<TARGET_FILE:mpml3d>")
+add_dependencies(bench_check mpml3d)
+add_test(NAME bench_check_smoke COMMAND bench_check --benchmark_repetitions=1)
+set_tests_properties(bench_check_smoke PROPERTIES LABELS bench)

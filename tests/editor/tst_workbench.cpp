@@ -19,6 +19,8 @@
 #include <QAbstractButton>
 #include <QApplication>
 #include <QDialog>
+#include <QDir>
+#include <QDirIterator>
 #include <QDockWidget>
 #include <QHeaderView>
 #include <QLabel>
@@ -601,6 +603,46 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(p->time() > end + 0.3, kWait);
         QVERIFY(ken->state() != anim::GestureChannel::State::Rest);
         p->stop();
+    }
+
+    void aCatalogSavedHereReachesTheCheckOfEveryScript()
+    {
+        // A script names a gesture its character lacks; the character's gestures file,
+        // opened in a second tab, gets it and is saved: the script's check takes it up.
+        QTemporaryDir dir;
+        const QDir shipped(QStringLiteral(MPML3D_SOURCE_DIR "/resources/characters/mannequin"));
+        QDirIterator files(shipped.path(), QDir::Files, QDirIterator::Subdirectories);
+        while (files.hasNext()) {
+            const QString from = files.next();
+            const QString to =
+                dir.filePath(QStringLiteral("char/") + shipped.relativeFilePath(from));
+            QVERIFY(QDir().mkpath(QFileInfo(to).absolutePath()) && QFile::copy(from, to));
+        }
+        const QString script = dir.filePath(QStringLiteral("s.mpml3d"));
+        QVERIFY(writeAll(script,
+                         "<MPML3D version=\"1.0\"><Head><Entities>"
+                         "<Entity type=\"human\" name=\"yuki\" resourcePath=\"char\"/>"
+                         "</Entities></Head><Body startImmediately=\"t\"><Task name=\"t\">"
+                         "<Action>yuki.gesture(\"greet\")</Action></Task></Body></MPML3D>\n"));
+        MainWindow w(m_dir.filePath(QStringLiteral("r10")));
+        w.show();
+        QVERIFY(w.open(script));
+        ScriptEditor *s = w.currentEditor();
+        auto unknownGesture = [s] {
+            if (!s->validationCurrent()) return -1;
+            int n = 0;
+            for (const Diagnostic &d : s->validation()->result.diagnostics)
+                n += d.code == u"unknown-gesture";
+            return n;
+        };
+        QTRY_COMPARE_WITH_TIMEOUT(unknownGesture(), 1, kWait);
+        const QString catalogPath = dir.filePath(QStringLiteral("char/gestures.xml"));
+        QVERIFY(w.open(catalogPath));
+        ScriptEditor *catalog = w.currentEditor();
+        QVERIFY(catalog != s);
+        replaceInEditor(catalog, QStringLiteral("name=\"wave\""), QStringLiteral("name=\"greet\""));
+        QVERIFY(w.save(catalog));
+        QTRY_COMPARE_WITH_TIMEOUT(unknownGesture(), 0, kWait);
     }
 
 private:

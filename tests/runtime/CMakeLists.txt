@@ -1,5 +1,6 @@
 mpml3d_add_qtest(tst_perceptions tst_perceptions.cpp)
 mpml3d_add_qtest(tst_player tst_player.cpp)
 mpml3d_add_qtest(tst_traces tst_traces.cpp)
+mpml3d_add_qtest(tst_resources tst_resources.cpp)
 mpml3d_precompile(tst_player <QtTest>)
-mpml3d_reuse_pch(tst_player tst_perceptions tst_traces)
+mpml3d_reuse_pch(tst_player tst_perceptions tst_traces tst_resources)
