@@ -47,7 +47,7 @@ public:
     /// The character at `path` (loadCharacter), nullptr with `errors` on failure.
     std::shared_ptr<const LoadedCharacter> character(const QString &path, FormatErrors &errors);
     /// The outline of the character at `path` (loadCatalogOutline: gesture names, adverbs,
-    /// phases; no model, mesh or keyframe read), nullptr with `errors` on failure.
+    /// phases; no mesh file opened, no keyframe read), nullptr with `errors` on failure.
     std::shared_ptr<const anim::GestureCatalog> catalog(const QString &path, FormatErrors &errors);
 
     /// Forgets every entry that is keyed by `path`, read `path`, or lies in the folder
