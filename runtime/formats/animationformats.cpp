@@ -442,6 +442,24 @@ bool writeCatalog(const QString &path, const anim::GestureCatalog &catalog, Form
 
 namespace {
 
+/// The name, duration and phases of an animation file, read no further than they go (unless
+/// the head text misleads: then the whole file).
+bool readHead(const QString &file, anim::Clip &clip, AnimationPlaces &at, FormatErrors &errors)
+{
+    QByteArray bytes;
+    bool whole = false;
+    FormatErrors headErrors;
+    if (!readAnimationHead(file, bytes, errors, whole)) return false;
+    if (parseAnimationImpl(bytes, file, clip, &at, headErrors, true)) return true;
+    if (whole) {
+        errors += headErrors;
+        return false;
+    }
+    // It ended before the phases did ("<Channel" in a comment, say): the whole file.
+    return readFileBytes(file, bytes, errors) &&
+           parseAnimationImpl(bytes, file, clip, &at, errors, true);
+}
+
 bool readCatalogImpl(const QString &path, anim::GestureCatalog &out, FormatErrors &errors,
                      const anim::Skeleton *skeleton, bool headsOnly)
 {
@@ -472,9 +490,9 @@ bool readCatalogImpl(const QString &path, anim::GestureCatalog &out, FormatError
                            QStringLiteral("animation file '%1' does not exist; animation files "
                                           "are named relative to the gestures file")
                                .arg(name)});
-        } else if ((headsOnly ? readAnimationHead(file, bytes, errors)
-                              : readFileBytes(file, bytes, errors)) &&
-                   parseAnimationImpl(bytes, file, clip, &at, errors, headsOnly)) {
+        } else if (headsOnly ? readHead(file, clip, at, errors)
+                             : readFileBytes(file, bytes, errors) &&
+                                   parseAnimationImpl(bytes, file, clip, &at, errors)) {
             clip.name = animation;
             bool bound = true;
             if (skeleton) {

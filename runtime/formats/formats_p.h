@@ -76,9 +76,11 @@ bool readModelOutline(const QString &path, anim::Model &out, FormatErrors &error
 
 /// Reads a whole file (at most kMaxFileSize bytes).
 bool readFileBytes(const QString &path, QByteArray &out, FormatErrors &errors);
-/// Reads the beginning of an animation file: up to the end of its first <Channel> start tag
-/// (the whole file when it has none), at most kMaxFileSize bytes.
-bool readAnimationHead(const QString &path, QByteArray &out, FormatErrors &errors);
+/// Reads the beginning of an animation file: up to the end of the first "<Channel" tag in
+/// its text (the whole file when there is none; `whole` tells which), at most kMaxFileSize
+/// bytes. The text found may be inside a comment: a parse of the head that runs out of
+/// text must read the whole file.
+bool readAnimationHead(const QString &path, QByteArray &out, FormatErrors &errors, bool &whole);
 
 /// While one lives on a thread, every file the readers open on that thread (readFileBytes,
 /// readAnimationHead) is added to it, once: the files a load depended on, which the

@@ -114,8 +114,9 @@ bool readFileBytes(const QString &path, QByteArray &out, FormatErrors &errors)
     return true;
 }
 
-bool readAnimationHead(const QString &path, QByteArray &out, FormatErrors &errors)
+bool readAnimationHead(const QString &path, QByteArray &out, FormatErrors &errors, bool &whole)
 {
+    whole = false;
     ReadRecorder::note(path);
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly)) {
@@ -135,7 +136,8 @@ bool readAnimationHead(const QString &path, QByteArray &out, FormatErrors &error
                     {path, 0, 0, QStringLiteral("cannot read the file: %1").arg(f.errorString())});
                 return false;
             }
-            return true; // the whole file
+            whole = true;
+            return true;
         }
         out += chunk;
         if (out.size() > kMaxFileSize) {

@@ -126,6 +126,8 @@ private slots:
     void idleEntriesAreGivenBack();
     void cachesAreIndependent();
     void outlineReadsNoMeshOrKeyframe();
+    void outlineReadsPastAMisleadingHead_data();
+    void outlineReadsPastAMisleadingHead();
     void savedCatalogReachesValidatorAndRunningPlayer();
 };
 
@@ -355,6 +357,44 @@ void TestResources::outlineReadsNoMeshOrKeyframe()
     QVERIFY(found.contains(QStringLiteral("adverb-range")));
     QVERIFY(found.contains(QStringLiteral("invalid-subaction")));
     QVERIFY(!found.contains(QStringLiteral("character-load")));
+}
+
+void TestResources::outlineReadsPastAMisleadingHead_data()
+{
+    QTest::addColumn<QByteArray>("before"); // what comes before <Phases>
+    QTest::newRow("a channel in a comment") << QByteArray("<!-- <Channel joint=\"x\"> -->");
+    QTest::newRow("a channel in a long comment")
+        << QByteArray("<!-- <Channel> ") + QByteArray(100000, 'x') + QByteArray(" -->");
+    QTest::newRow("a long comment") << QByteArray("<!-- ") + QByteArray(100000, 'x') + " -->";
+}
+
+void TestResources::outlineReadsPastAMisleadingHead()
+{
+    // The head is read up to the first "<Channel"; where that text is no element, or the
+    // phases come late, the phases are found all the same.
+    QFETCH(QByteArray, before);
+    QTemporaryDir tmp;
+    const QString folder = tmp.filePath(QStringLiteral("char"));
+    QVERIFY(copyCharacter(folder));
+    const QString file = folder + QStringLiteral("/animations/beat_slow_small.anim.xml");
+    QByteArray xml = readAll(file);
+    xml.insert(xml.indexOf("<Phases>"), before + '\n');
+    QVERIFY(save(file, xml));
+    formats::ResourceCache cache;
+    formats::FormatErrors errors;
+    const auto outline = cache.catalog(folder, errors);
+    QVERIFY2(outline, qPrintable(joined(errors)));
+    const int clip = outline->findClip("animations/beat_slow_small.anim.xml");
+    QVERIFY(clip >= 0);
+    QCOMPARE(outline->clips[size_t(clip)].phases.size(), size_t(3));
+    QCOMPARE(outline->clips[size_t(clip)].phases[1].name, std::string("stroke"));
+    // A broken head is still an error, with its place.
+    xml.replace("<Phases>", "<Phases oops=\"1\">");
+    QVERIFY(save(file, xml));
+    errors.clear();
+    QVERIFY(!cache.catalog(folder, errors));
+    QVERIFY2(joined(errors).contains(QStringLiteral("beat_slow_small.anim.xml:")),
+             qPrintable(joined(errors)));
 }
 
 void TestResources::savedCatalogReachesValidatorAndRunningPlayer()
