@@ -54,6 +54,11 @@ public:
     /// The player steps taken since load() (single steps included).
     quint64 steps() const { return m_steps; }
 
+    /// The characters of the players load() builds come from here (null: each loads its
+    /// own); a running player takes up a character the cache reloads (Player::Options).
+    void setResourceCache(formats::ResourceCache *cache) { m_cache = cache; }
+    formats::ResourceCache *resourceCache() const { return m_cache; }
+
     /// Receives every event of the player (added before load(): kept across runs).
     void addObserver(PlayerObserver *o) { m_observers.add(o); }
     void removeObserver(PlayerObserver *o) { m_observers.remove(o); }
@@ -76,6 +81,7 @@ private:
     void attachClock(bool running);
 
     std::unique_ptr<Player> m_player;
+    formats::ResourceCache *m_cache = nullptr;
     ObserverList m_observers; ///< what the player reports to: every observer in turn
     QTimer m_timer;           ///< polls a clock that needs it
     WallClock m_wall;
