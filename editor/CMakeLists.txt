@@ -1,6 +1,7 @@
 # The authoring views and the IDE's main window: Qt Widgets and QScintilla over the runtime
 # and the viewport. documents/: the GUI-free documents they are views of.
 add_subdirectory(documents)
+add_subdirectory(workspace)
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets)
 find_path(QSCINTILLA_INCLUDE_DIR Qsci/qsciscintilla.h
@@ -8,9 +9,6 @@ find_path(QSCINTILLA_INCLUDE_DIR Qsci/qsciscintilla.h
 find_library(QSCINTILLA_LIBRARY NAMES qscintilla2_qt6 REQUIRED)
 
 add_library(mpml3d_editor STATIC
-  recovery.cpp recovery.h
-  livevalidator.cpp livevalidator.h
-  languageservice.cpp languageservice.h
   scripteditor.cpp scripteditor.h
   problemspane.cpp problemspane.h
   eventlog.cpp eventlog.h
@@ -30,5 +28,5 @@ target_compile_definitions(mpml3d_editor PUBLIC QSCINTILLA_DLL)
 # made without it.
 set_source_files_properties(mainwindow.cpp PROPERTIES COMPILE_DEFINITIONS
                             MPML3D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(mpml3d_editor PUBLIC mpml3d::runtime mpml3d::viewport Qt6::Widgets
+target_link_libraries(mpml3d_editor PUBLIC mpml3d::workspace mpml3d::viewport Qt6::Widgets
                       ${QSCINTILLA_LIBRARY} PRIVATE mpml3d::warnings)

@@ -1,7 +1,7 @@
 #pragma once
 
-#include "editor/languageservice.h"
-#include "editor/recovery.h"
+#include "documents/languageservice.h"
+#include "documents/recovery.h"
 
 #include <QMainWindow>
 

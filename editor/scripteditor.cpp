@@ -1,7 +1,7 @@
 #include "scripteditor.h"
 
-#include "editor/languageservice.h"
-#include "editor/recovery.h"
+#include "documents/languageservice.h"
+#include "documents/recovery.h"
 #include "formats/readfile.h"
 #include "mpml/parser.h"
 

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "editor/livevalidator.h"
+#include "documents/livevalidator.h"
 
 #include <Qsci/qsciscintilla.h>
 

@@ -3,11 +3,16 @@
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui)
 add_library(mpml3d_documents STATIC
   textdocument.cpp textdocument.h
+  document.cpp document.h
+  scriptdocument.cpp scriptdocument.h
+  recovery.cpp recovery.h
+  livevalidator.cpp livevalidator.h
+  languageservice.cpp languageservice.h
 )
 set_target_properties(mpml3d_documents PROPERTIES AUTOMOC ON)
 add_library(mpml3d::documents ALIAS mpml3d_documents)
 target_include_directories(mpml3d_documents PUBLIC ${PROJECT_SOURCE_DIR}/editor)
-target_link_libraries(mpml3d_documents PUBLIC Qt6::Core Qt6::Gui mpml3d::formats
+target_link_libraries(mpml3d_documents PUBLIC Qt6::Core Qt6::Gui mpml3d::runtime
                       PRIVATE mpml3d::warnings)
 
 # Guard: the documents must never see Widgets or OpenGL.

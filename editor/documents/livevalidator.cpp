@@ -9,6 +9,9 @@
 #include <QCoreApplication>
 #include <QThreadPool>
 
+#include <condition_variable>
+#include <mutex>
+
 namespace mpml3d::editor {
 
 namespace {
@@ -71,27 +74,66 @@ void LiveValidator::checkNow(const QString &text)
     start();
 }
 
+/// One check on the worker: its result, handed over under the mutex.
+struct LiveValidator::Job
+{
+    std::mutex mutex;
+    std::condition_variable done;
+    std::shared_ptr<const Validation> result; ///< set once, by the worker
+    bool settled = false;                     ///< GUI thread only
+};
+
 void LiveValidator::start()
 {
     const quint64 generation = m_generation;
     const QString text = m_pending, fileName = m_fileName;
     auto resources = m_resources;
     auto alive = m_alive;
+    auto job = std::make_shared<Job>();
+    m_newest = job;
     ++m_running;
-    QThreadPool::globalInstance()->start([this, generation, text, fileName, resources, alive] {
+    QThreadPool::globalInstance()->start([this, generation, text, fileName, resources, alive,
+                                          job] {
         auto v =
             std::make_shared<const Validation>(run(generation, text, fileName, resources.get()));
+        {
+            const std::lock_guard lock(job->mutex);
+            job->result = v;
+        }
+        job->done.notify_all();
         // Delivered through the application object, which outlives the validator: `alive`
         // tells on the GUI thread whether the validator still exists.
         QMetaObject::invokeMethod(
             QCoreApplication::instance(),
-            [this, v, alive] {
-                if (!*alive) return;
-                --m_running;
-                if (v->generation == m_generation) Q_EMIT finished(v);
+            [this, job, alive] {
+                if (*alive) settle(job);
             },
             Qt::QueuedConnection);
     });
+}
+
+void LiveValidator::settle(const std::shared_ptr<Job> &job)
+{
+    if (job->settled) return;
+    job->settled = true;
+    --m_running;
+    if (job->result->generation == m_generation) Q_EMIT finished(job->result);
+}
+
+std::shared_ptr<const Validation> LiveValidator::waitForNewest()
+{
+    if (m_timer.isActive()) {
+        m_timer.stop();
+        start();
+    }
+    const std::shared_ptr<Job> job = m_newest;
+    if (!job) return nullptr;
+    {
+        std::unique_lock lock(job->mutex);
+        job->done.wait(lock, [&] { return job->result != nullptr; });
+    }
+    settle(job);
+    return job->result;
 }
 
 QString rootElementName(const QString &text)

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "editor/languageservice.h"
+#include "documents/languageservice.h"
 #include "mpml/validator.h"
 
 #include <QObject>
@@ -59,6 +59,11 @@ public:
 
     void setDelay(int milliseconds) { m_timer.setInterval(milliseconds); }
     void setFileName(const QString &name) { m_fileName = name; }
+    /// The characters and catalogs the checks read (by default the standard folders).
+    void setResources(std::shared_ptr<const ResourceLocator> resources)
+    {
+        m_resources = std::move(resources);
+    }
     /// The text changed: check it after the delay (the latest text wins).
     void schedule(const QString &text);
     /// Checks now, without the delay.
@@ -67,6 +72,10 @@ public:
     quint64 generation() const { return m_generation; }
     /// Whether a check is waiting or running.
     bool busy() const { return m_timer.isActive() || m_running > 0; }
+    /// The check of the newest scheduled text: starts it now if its delay still runs, waits
+    /// for the worker (blocking the caller) and delivers it through finished() at once.
+    /// Null if nothing was ever scheduled.
+    std::shared_ptr<const Validation> waitForNewest();
 
     /// The check itself, as the worker runs it (tests and benchmarks call it directly).
     static Validation run(quint64 generation, const QString &text, const QString &fileName,
@@ -76,9 +85,13 @@ Q_SIGNALS:
     void finished(const std::shared_ptr<const mpml3d::editor::Validation> &validation);
 
 private:
+    struct Job;
     void start();
+    /// The result of a job, on the GUI thread: counted off and delivered once.
+    void settle(const std::shared_ptr<Job> &job);
 
     QTimer m_timer;
+    std::shared_ptr<Job> m_newest; ///< the job of the newest text started
     QString m_pending, m_fileName;
     quint64 m_generation = 0;
     int m_running = 0;

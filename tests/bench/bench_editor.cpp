@@ -8,8 +8,8 @@
 //    markers, colouring of every command).
 // Run under Xvfb: xvfb-run -a bench_editor.
 
-#include "editor/livevalidator.h"
-#include "editor/recovery.h"
+#include "documents/livevalidator.h"
+#include "documents/recovery.h"
 #include "editor/scripteditor.h"
 #include "mpml/resources.h"
 #include "mpml/validator.h"

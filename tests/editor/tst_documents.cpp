@@ -4,7 +4,7 @@
 // process (a recovery file's owner) run this binary again as that process.
 #include "editor/mainwindow.h"
 #include "editor/problemspane.h"
-#include "editor/recovery.h"
+#include "documents/recovery.h"
 #include "editor/scripteditor.h"
 #include "waits.h"
 

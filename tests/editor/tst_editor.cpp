@@ -5,7 +5,7 @@
 #include "editor/findbar.h"
 #include "editor/gesturetrigger.h"
 #include "editor/inputpanel.h"
-#include "editor/languageservice.h"
+#include "documents/languageservice.h"
 #include "editor/mainwindow.h"
 #include "editor/problemspane.h"
 #include "editor/scripteditor.h"

@@ -1,0 +1,234 @@
+#include "workspace.h"
+
+#include "mpml/resources.h"
+#include "player/inputscript.h"
+#include "player/playback.h"
+
+#include <QFileInfo>
+
+namespace mpml3d::studio {
+
+namespace {
+
+/// A trace event's field as its JSON text ("" if absent).
+QString field(const player::TraceEvent &e, QStringView key)
+{
+    for (const auto &[k, v] : e.fields)
+        if (k == key) return v;
+    return {};
+}
+
+} // namespace
+
+Workspace::Workspace(const QString &recoveryFolder, QObject *parent)
+    : QObject(parent), m_recovery(recoveryFolder),
+      m_resources(std::make_shared<ResourceLocator>()), m_playback(new player::Playback(this))
+{
+    // Runtime diagnostics (runaway loops, speech problems) go to their script lines.
+    m_diagnostics =
+        std::make_unique<player::FunctionObserver>([this](const player::TraceEvent &ev) {
+            if (ev.kind != u"diag" || !m_playing) return;
+            const QString message = field(ev, u"message");
+            m_playing->addRuntimeDiagnostic(field(ev, u"line").toInt(),
+                                            message.size() >= 2 ? message.mid(1).chopped(1)
+                                                                : message);
+        });
+    m_playback->addObserver(m_diagnostics.get());
+}
+
+Workspace::~Workspace()
+{
+    // The playback (a child) goes after this object's members: what it would still report
+    // finds nobody.
+    m_playback->disconnect(this);
+    m_playback->stop();
+}
+
+void Workspace::add(Document *document)
+{
+    document->setParent(this);
+    if (auto *script = qobject_cast<ScriptDocument *>(document))
+        script->validator().setResources(m_resources);
+    m_documents << document;
+    m_undo.addStack(document->undoStack());
+    Q_EMIT documentAdded(document);
+}
+
+ScriptDocument *Workspace::newScript()
+{
+    auto *d = new ScriptDocument(&m_recovery);
+    add(d);
+    return d;
+}
+
+Document *Workspace::documentOf(const QString &path) const
+{
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    for (Document *d : m_documents)
+        if (!d->path().isEmpty() && d->path() == absolute) return d;
+    return nullptr;
+}
+
+ScriptDocument *Workspace::open(const QString &path, QString *error)
+{
+    if (auto *open = qobject_cast<ScriptDocument *>(documentOf(path))) return open;
+    auto *d = new ScriptDocument(&m_recovery);
+    d->validator().setResources(m_resources);
+    if (!d->load(path, error)) {
+        delete d;
+        return nullptr;
+    }
+    add(d);
+    return d;
+}
+
+ScriptDocument *Workspace::recover(const editor::RecoveryStore::Entry &entry)
+{
+    // The file's document unless it has unsaved text (another recovery, the user's edits):
+    // that is never written over.
+    ScriptDocument *d = nullptr;
+    const QString absolute = QFileInfo(entry.path).absoluteFilePath();
+    for (Document *x : m_documents)
+        if (!entry.path.isEmpty() && !x->hasUnsavedChanges() && x->path() == absolute && !d)
+            d = qobject_cast<ScriptDocument *>(x);
+    if (!d) d = newScript();
+    d->restore(entry.path, entry.text);
+    m_recovery.remove(entry.id); // the document keeps it under its own id from now on
+    setFront(d);
+    return d;
+}
+
+void Workspace::close(Document *document)
+{
+    if (!m_documents.contains(document)) return;
+    Q_EMIT documentClosing(document);
+    if (document == m_playing) {
+        m_playback->stop();
+        m_playing = nullptr;
+        m_playingCheck.reset();
+    }
+    document->discardRecovery();
+    m_documents.removeAll(document);
+    m_undo.removeStack(document->undoStack());
+    if (document == m_front) setFront(nullptr);
+    document->deleteLater();
+}
+
+void Workspace::setFront(Document *document)
+{
+    if (document == m_front) return;
+    m_front = document;
+    m_undo.setActiveStack(document ? document->undoStack() : nullptr);
+    Q_EMIT frontChanged(document);
+}
+
+void Workspace::select(const Selection &selection)
+{
+    if (selection == m_selection) return;
+    m_selection = selection;
+    Q_EMIT selectionChanged(m_selection);
+}
+
+void Workspace::selectJoint(const QString &entity, const QString &joint)
+{
+    Selection s = m_selection;
+    s.entity = entity;
+    s.joint = entity.isEmpty() ? QString() : joint;
+    select(s);
+}
+
+void Workspace::selectActivity(int activity)
+{
+    Selection s = m_selection;
+    s.activity = std::max(activity, -1);
+    select(s);
+}
+
+void Workspace::selectGestureSample(int sample)
+{
+    Selection s = m_selection;
+    s.gestureSample = std::max(sample, -1);
+    select(s);
+}
+
+void Workspace::reveal(Document *document, qsizetype byteOffset)
+{
+    if (!document || byteOffset < 0) return;
+    setFront(document);
+    Q_EMIT revealRequested(document, byteOffset);
+}
+
+void Workspace::revealLine(Document *document, int line)
+{
+    if (!document || line < 1) return;
+    setFront(document);
+    Q_EMIT revealLineRequested(document, line);
+}
+
+void Workspace::noteInput(const QString &entity, const QString &state, const QString &valueText)
+{
+    Q_EMIT inputNoted(entity, state, valueText);
+}
+
+Workspace::PlayResult Workspace::play(ScriptDocument *document, const QString &inputFile)
+{
+    PlayResult r;
+    if (!document) return r;
+    r.file = document->path();
+    const auto check = document->checkNow(); // waits for a pending check, parses nothing here
+    if (!check || !check->result.document) {
+        r.message = tr("%1 is not checked (it is not UTF-8 text): it cannot play.")
+                        .arg(document->displayName());
+        return r;
+    }
+    const QString root = editor::rootElementName(check->text);
+    if (root != u"MPML3D") {
+        Diagnostic d;
+        d.severity = Severity::Error;
+        d.code = QStringLiteral("not-a-presentation");
+        const qsizetype at = std::max<qsizetype>(check->text.indexOf(u'<' + root), 0);
+        d.range = check->result.document->sourceMap().range(at, at + 1 + root.size());
+        d.message = root.isEmpty()
+                        ? tr("the document has no root element: a presentation starts with "
+                             "<MPML3D>")
+                        : tr("a <%1> file is not a presentation: only an <MPML3D> script plays")
+                              .arg(root);
+        r.diagnostics << d;
+    } else {
+        r.diagnostics = check->result.diagnostics;
+    }
+    if (hasErrors(r.diagnostics)) {
+        r.message = tr("Fix the errors first: the presentation cannot play.");
+        return r;
+    }
+    player::InputScript input;
+    if (!inputFile.isEmpty()) {
+        Diagnostics d;
+        if (!player::InputScript::loadChecked(inputFile, *check->result.document, input, d)) {
+            r.file = inputFile;
+            r.diagnostics = d;
+            r.message = tr("The input file has errors.");
+            return r;
+        }
+    }
+    document->setRuntimeDiagnostics({});
+    m_playing = document;
+    m_playingCheck = check;
+    Selection s = m_selection; // the entities and activities of a new run
+    s.entity.clear();
+    s.joint.clear();
+    s.activity = -1;
+    select(s);
+    m_playback->load(check->result.document, inputFile.isEmpty() ? nullptr : &input, true);
+    r.started = true;
+    r.diagnostics.clear();
+    Q_EMIT runLoaded(document);
+    return r;
+}
+
+void Workspace::stop()
+{
+    m_playback->stop();
+}
+
+} // namespace mpml3d::studio

@@ -1,0 +1,140 @@
+#pragma once
+
+#include "documents/recovery.h"
+#include "documents/scriptdocument.h"
+#include "mpml/diagnostic.h"
+
+#include <QObject>
+#include <QUndoGroup>
+
+#include <memory>
+
+namespace mpml3d {
+class ResourceLocator;
+}
+namespace mpml3d::player {
+class Playback;
+class PlayerObserver;
+} // namespace mpml3d::player
+
+namespace mpml3d::studio {
+
+/// What the user selected, shared by every view (the viewport, the inspector, the graph,
+/// the curves, the adverb space).
+struct Selection
+{
+    QString entity;         ///< an entity's name; empty: none
+    QString joint;          ///< a joint of the entity's body; empty: the entity as a whole
+    int activity = -1;      ///< an activity's id: its element's index in the checked document
+    int gestureSample = -1; ///< a sample of the front catalog, by index; -1: none
+    friend bool operator==(const Selection &, const Selection &) = default;
+};
+
+/// The IDE's model, GUI-free: the open documents and the front one, the selection, the
+/// player and its playback, the resources. Views listen to it and to the documents, never to
+/// each other; the main window only assembles them.
+///
+/// Play runs the check the front document already has: when the text changed since, it
+/// waits for the pending check (started at once) rather than parsing again, so what plays
+/// is always the text as it is now, parsed once.
+class Workspace : public QObject
+{
+    Q_OBJECT
+
+public:
+    /// `recoveryFolder` empty: the per-user one.
+    explicit Workspace(const QString &recoveryFolder = {}, QObject *parent = nullptr);
+    ~Workspace() override;
+
+    editor::RecoveryStore &recovery() { return m_recovery; }
+
+    // --- Documents ---------------------------------------------------------------------
+    const QList<Document *> &documents() const { return m_documents; }
+    /// A new untitled script, owned by the workspace.
+    ScriptDocument *newScript();
+    /// The open document of `path`, or the file read into a new one; null with the reason in
+    /// `error`.
+    ScriptDocument *open(const QString &path, QString *error);
+    /// The open document of a file (by its absolute path), or null.
+    Document *documentOf(const QString &path) const;
+    /// Takes unsaved text back from the recovery store: into the file's document if it has
+    /// no unsaved edits, else into a new one; the entry is then this document's.
+    ScriptDocument *recover(const editor::RecoveryStore::Entry &entry);
+    /// Closes a document (a run of it stops; its recovery entry goes; it is deleted later).
+    void close(Document *document);
+    /// The document the user works on (the tab shown); its undo stack is undoGroup()'s
+    /// active one.
+    Document *front() const { return m_front; }
+    void setFront(Document *document);
+    /// The undo stacks of every document, the front one active: what Edit > Undo acts on.
+    QUndoGroup *undoGroup() { return &m_undo; }
+
+    // --- Selection ---------------------------------------------------------------------
+    const Selection &selection() const { return m_selection; }
+    void select(const Selection &selection);
+    /// An entity (and a joint of it; empty: the whole entity); an empty entity clears both.
+    void selectJoint(const QString &entity, const QString &joint = {});
+    void selectActivity(int activity);
+    void selectGestureSample(int sample);
+
+    // --- Navigation --------------------------------------------------------------------
+    /// Asks the views to show a place of a document (a UTF-8 byte offset, or a 1-based
+    /// line): it becomes the front document.
+    void reveal(Document *document, qsizetype byteOffset);
+    void revealLine(Document *document, int line);
+    /// A value given to the running presentation as user input (the inspector's edits): the
+    /// input recorder notes it.
+    void noteInput(const QString &entity, const QString &state, const QString &valueText);
+
+    // --- Playback ----------------------------------------------------------------------
+    player::Playback *playback() const { return m_playback; }
+    /// The document the last run came from (null if none or closed).
+    ScriptDocument *playing() const { return m_playing; }
+    /// The check that run plays: its document, plot and diagnostics.
+    std::shared_ptr<const editor::Validation> playingCheck() const { return m_playingCheck; }
+    struct PlayResult
+    {
+        bool started = false;
+        QString file;            ///< what the diagnostics are about
+        Diagnostics diagnostics; ///< why it did not start (errors of the script or input)
+        QString message;         ///< a sentence for the status bar
+    };
+    /// Plays a script from its start (with the user input of `inputFile` if not empty),
+    /// from its check of the text as it is now; refuses with the reason if it has errors.
+    PlayResult play(ScriptDocument *document, const QString &inputFile = {});
+    /// Ends the run.
+    void stop();
+
+    // --- Resources ---------------------------------------------------------------------
+    /// The characters and their catalogs that the validator, the player and the views read.
+    /// (The resource cache of the runtime's formats takes this place.)
+    const std::shared_ptr<const ResourceLocator> &resources() const { return m_resources; }
+
+Q_SIGNALS:
+    void documentAdded(mpml3d::studio::Document *document);
+    /// Before a document goes: views of it close.
+    void documentClosing(mpml3d::studio::Document *document);
+    void frontChanged(mpml3d::studio::Document *document);
+    void selectionChanged(const mpml3d::studio::Selection &selection);
+    void revealRequested(mpml3d::studio::Document *document, qsizetype byteOffset);
+    void revealLineRequested(mpml3d::studio::Document *document, int line);
+    void inputNoted(const QString &entity, const QString &state, const QString &valueText);
+    /// A run was loaded (playing() and playingCheck() are its).
+    void runLoaded(mpml3d::studio::ScriptDocument *document);
+
+private:
+    void add(Document *document);
+
+    editor::RecoveryStore m_recovery;
+    std::shared_ptr<const ResourceLocator> m_resources;
+    QList<Document *> m_documents;
+    Document *m_front = nullptr;
+    QUndoGroup m_undo;
+    Selection m_selection;
+    player::Playback *m_playback;
+    ScriptDocument *m_playing = nullptr;
+    std::shared_ptr<const editor::Validation> m_playingCheck;
+    std::unique_ptr<player::PlayerObserver> m_diagnostics; ///< runtime diagnostics to lines
+};
+
+} // namespace mpml3d::studio
