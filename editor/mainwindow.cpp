@@ -52,7 +52,8 @@ constexpr int kMaxRecent = 10;
 } // namespace
 
 MainWindow::MainWindow(const QString &recoveryFolder, QWidget *parent)
-    : QMainWindow(parent), m_recovery(recoveryFolder), m_tabs(new QTabWidget)
+    : QMainWindow(parent), m_workspace(new studio::Workspace(recoveryFolder, this)),
+      m_tabs(new QTabWidget)
 {
     setWindowTitle(tr("MPML3D Studio"));
     m_tabs->setDocumentMode(true);
@@ -67,27 +68,41 @@ MainWindow::MainWindow(const QString &recoveryFolder, QWidget *parent)
     column->addWidget(m_find);
     setCentralWidget(centre);
     connect(m_tabs, &QTabWidget::tabCloseRequested, this, &MainWindow::closeTab);
-    connect(m_tabs, &QTabWidget::currentChanged, this, &MainWindow::currentChanged);
+    connect(m_tabs, &QTabWidget::currentChanged, this, [this] {
+        m_workspace->setFront(currentEditor() ? currentEditor()->document() : nullptr);
+    });
     // The status bar from the start: made by its first message, it would push every dock
     // up under the pointer.
     statusBar();
-    m_playback = new player::Playback(this);
+    m_playback = m_workspace->playback();
     buildDocks();
     buildMenus();
     m_playback->addObserver(m_eventLog->observer());
     connect(m_trigger, &GestureTrigger::message, this,
             [this](const QString &text) { statusBar()->showMessage(text, 8000); });
-    // Runtime diagnostics (runaway loops, speech problems) go to their script lines.
-    m_diagnosticObserver =
-        std::make_unique<player::FunctionObserver>([this](const player::TraceEvent &ev) {
-            if (ev.kind != u"diag" || !m_playing) return;
-            QString message;
-            for (const auto &[k, v] : ev.fields)
-                if (k == u"message") message = v.mid(1).chopped(1);
-            m_runtimeDiagnostics << qMakePair(EventModel::lineOf(ev), message);
-            m_playing->setRuntimeDiagnostics(m_runtimeDiagnostics);
-        });
-    m_playback->addObserver(m_diagnosticObserver.get());
+    connect(m_workspace, &studio::Workspace::documentAdded, this, &MainWindow::addEditor);
+    connect(m_workspace, &studio::Workspace::documentClosing, this, [this](studio::Document *d) {
+        if (d == m_referencesOf) {
+            m_references->clear();
+            m_referencesOf = nullptr;
+        }
+        if (ScriptEditor *e = editorOf(d)) {
+            m_tabs->removeTab(m_tabs->indexOf(e));
+            e->deleteLater();
+        }
+    });
+    connect(m_workspace, &studio::Workspace::frontChanged, this, [this](studio::Document *d) {
+        if (ScriptEditor *e = editorOf(d)) m_tabs->setCurrentWidget(e);
+        currentChanged();
+    });
+    connect(m_workspace, &studio::Workspace::aboutToPlay, m_eventLog, &EventLog::clear);
+    connect(m_workspace, &studio::Workspace::runLoaded, this, [this] {
+        m_inspector->setPlayer(m_playback->player());
+        m_input->setPresentation(m_workspace->playingCheck()->result.document,
+                                 m_playback->player());
+        m_trigger->setPlayer(m_playback->player());
+        showPlaying();
+    });
     connect(m_playback, &player::Playback::stepped, this, &MainWindow::showScene);
     connect(m_playback, &player::Playback::runningChanged, this, &MainWindow::updatePlaybackUi);
     connect(m_playback, &player::Playback::stopped, this, &MainWindow::updatePlaybackUi);
@@ -124,10 +139,13 @@ MainWindow::MainWindow(const QString &recoveryFolder, QWidget *parent)
 
 MainWindow::~MainWindow()
 {
-    // The tabs and the playback outlive this object's members while the children go:
-    // what they would still report (a tab removed, a run stopped) finds nobody.
+    // The tabs and the workspace outlive this object's members while the children go:
+    // what they would still report (a tab removed, a run stopped) finds nobody. The views
+    // go before the documents they show.
     m_tabs->disconnect(this);
     m_playback->disconnect(this);
+    m_workspace->disconnect(this);
+    qDeleteAll(findChildren<ScriptEditor *>()); // closed ones waiting for deleteLater too
 }
 
 void MainWindow::buildDocks()
@@ -188,37 +206,53 @@ void MainWindow::buildDocks()
     tabifyDockWidget(events, refs);
     problems->raise();
     outline->hide(); // View > Outline shows it
-    auto jumpToItem = [this](qsizetype offset) {
-        if (ScriptEditor *e = currentEditor(); e && offset >= 0) e->goToOffset(offset);
-    };
-    connect(m_outline, &QTreeWidget::itemClicked, this, [jumpToItem](QTreeWidgetItem *i) {
-        jumpToItem(i->data(0, Qt::UserRole).toLongLong());
+    // The views reach each other through the workspace only.
+    connect(m_outline, &QTreeWidget::itemClicked, this, [this](QTreeWidgetItem *i) {
+        m_workspace->reveal(m_workspace->front(), i->data(0, Qt::UserRole).toLongLong());
     });
     connect(m_references, &QListWidget::itemClicked, this, [this](QListWidgetItem *i) {
         // The references belong to the document they were found in, whichever tab is shown.
-        if (!m_referencesOf) return;
-        m_tabs->setCurrentWidget(m_referencesOf);
-        m_referencesOf->goToOffset(i->data(Qt::UserRole).toLongLong());
+        m_workspace->reveal(m_referencesOf, i->data(Qt::UserRole).toLongLong());
     });
-    connect(m_inspector, &StateInspector::edited, m_input, &InputPanel::note);
+    connect(m_workspace, &studio::Workspace::revealRequested, this,
+            [this](studio::Document *d, qsizetype offset) {
+                if (ScriptEditor *e = editorOf(d)) e->goToOffset(offset);
+            });
+    connect(m_workspace, &studio::Workspace::revealLineRequested, this,
+            [this](studio::Document *d, int line) {
+                ScriptEditor *e = editorOf(d);
+                if (!e) return;
+                e->setCursorPosition(line - 1, 0);
+                e->ensureLineVisible(line - 1);
+                e->setFocus();
+            });
+    connect(m_inspector, &StateInspector::edited, m_workspace, &studio::Workspace::noteInput);
+    connect(m_workspace, &studio::Workspace::inputNoted, m_input, &InputPanel::note);
     connect(m_input, &InputPanel::replayRequested, this,
             [this](const QString &file) { play(file); });
-    connect(m_viewport->selection(), &viewport::Selection::changed, this,
+    connect(m_viewport->selection(), &viewport::Selection::changed, m_workspace,
             [this](const viewport::JointRef &r) {
-                if (!r.agent.isEmpty()) m_trigger->selectAgent(r.agent);
+                m_workspace->selectJoint(r.agent, QString::fromStdString(r.joint));
             });
-    connect(m_problems, &ProblemsPane::jumpTo, this, [this](qsizetype offset) {
-        if (ScriptEditor *e = currentEditor()) e->goToOffset(offset);
-    });
+    connect(m_workspace, &studio::Workspace::selectionChanged, this,
+            [this](const studio::Selection &s) {
+                m_viewport->selection()->select({s.entity, s.joint.toStdString()});
+                if (!s.entity.isEmpty()) m_trigger->selectAgent(s.entity);
+            });
+    connect(m_problems, &ProblemsPane::jumpTo, this,
+            [this](qsizetype offset) { m_workspace->reveal(m_workspace->front(), offset); });
     connect(m_problems, &ProblemsPane::fixRequested, this, [this](const Fix &fix) {
         ScriptEditor *e = currentEditor();
         if (!e) return;
-        if (!e->applyFix(fix))
+        if (!e->document()->applyFix(fix))
             statusBar()->showMessage(
                 tr("The text changed since it was checked; try again in a moment."), 4000);
         e->setFocus(); // typing (and Ctrl+Z) goes on in the text
     });
-    connect(m_eventLog, &EventLog::jumpToLine, this, &MainWindow::jumpToLine);
+    connect(m_eventLog, &EventLog::jumpToLine, this, [this](int line) {
+        m_workspace->revealLine(
+            m_workspace->playing() ? m_workspace->playing() : m_workspace->front(), line);
+    });
 }
 
 void MainWindow::buildMenus()
@@ -249,8 +283,13 @@ void MainWindow::buildMenus()
             if (ScriptEditor *e = currentEditor()) (e->*fn)();
         };
     };
-    edit->addAction(tr("&Undo"), QKeySequence::Undo, this, forward(&QsciScintilla::undo));
-    edit->addAction(tr("&Redo"), QKeySequence::Redo, this, forward(&QsciScintilla::redo));
+    // The front document's undo stack, whichever widget has the focus.
+    QAction *undo = m_workspace->undoGroup()->createUndoAction(this, tr("&Undo"));
+    undo->setShortcuts(QKeySequence::Undo);
+    edit->addAction(undo);
+    QAction *redo = m_workspace->undoGroup()->createRedoAction(this, tr("&Redo"));
+    redo->setShortcuts(QKeySequence::Redo);
+    edit->addAction(redo);
     edit->addSeparator();
     edit->addAction(tr("Cu&t"), QKeySequence::Cut, this, forward(&QsciScintilla::cut));
     edit->addAction(tr("&Copy"), QKeySequence::Copy, this, forward(&QsciScintilla::copy));
@@ -298,8 +337,8 @@ void MainWindow::buildMenus()
     QToolBar *bar = addToolBar(tr("Run"));
     bar->setObjectName(QStringLiteral("run"));
     m_playAction = run->addAction(tr("&Play"), QKeySequence(Qt::Key_F5), this, [this] {
-        if (m_playback->loaded() && m_playing && currentEditor() && currentEditor() != m_playing &&
-            !askSwitchRun())
+        if (m_playback->loaded() && m_workspace->playing() && m_workspace->front() &&
+            m_workspace->front() != m_workspace->playing() && !askSwitchRun())
             return;
         if (m_playback->loaded() && !m_playback->running())
             m_playback->play();
@@ -350,9 +389,7 @@ void MainWindow::buildMenus()
 
 ScriptEditor *MainWindow::newDocument()
 {
-    auto *e = new ScriptEditor(&m_recovery);
-    addEditor(e);
-    return e;
+    return editorOf(m_workspace->newScript());
 }
 
 void MainWindow::applyPreferences()
@@ -397,8 +434,18 @@ void MainWindow::editPreferences()
     applyPreferences();
 }
 
-void MainWindow::addEditor(ScriptEditor *e)
+ScriptEditor *MainWindow::editorOf(const studio::Document *document) const
 {
+    for (int i = 0; i < m_tabs->count(); ++i)
+        if (editorAt(i) && editorAt(i)->document() == document) return editorAt(i);
+    return nullptr;
+}
+
+void MainWindow::addEditor(studio::Document *document)
+{
+    auto *script = qobject_cast<studio::ScriptDocument *>(document);
+    if (!script) return;
+    auto *e = new ScriptEditor(script);
     const int i = m_tabs->addTab(e, e->title());
     const QSettings s;
     e->setPreferences(s.value(QStringLiteral("editor/fontSize"), 10).toInt(),
@@ -420,7 +467,7 @@ void MainWindow::addEditor(ScriptEditor *e)
         showPlaying();
     });
     connect(e, &ScriptEditor::referencesFound, this, &MainWindow::showReferences);
-    connect(e, &ScriptEditor::validated, this, [this, e] {
+    connect(script, &studio::Document::checked, this, [this, e] {
         if (e != currentEditor()) return;
         showValidation();
         updateOutline();
@@ -470,17 +517,16 @@ bool MainWindow::open(const QString &path)
             m_tabs->setCurrentIndex(i);
             return true;
         }
-    auto *e = new ScriptEditor(&m_recovery);
     QString error;
-    if (!e->load(absolute, &error)) {
-        delete e;
+    studio::ScriptDocument *d = m_workspace->open(absolute, &error);
+    if (!d) {
         statusBar()->showMessage(error, 8000);
         QMessageBox::warning(this, tr("Open"), error);
         return false;
     }
-    addEditor(e);
+    m_workspace->setFront(d);
     updateRecent(absolute);
-    if (!e->readOnlyReason().isEmpty()) statusBar()->showMessage(e->readOnlyReason(), 8000);
+    if (d->isReadOnly()) statusBar()->showMessage(d->readOnlyReason(), 8000);
     return true;
 }
 
@@ -506,35 +552,20 @@ ScriptEditor *MainWindow::openExampleCopy(const QString &example, QString folder
                              QStringLiteral("%1: %2").arg(example, f.errorString()));
         return nullptr;
     }
-    ScriptEditor *e = newDocument();
-    e->setText(QString::fromUtf8(f.readAll()));
-    e->setModified(false); // the example as it ships: Save asks where it goes
+    studio::ScriptDocument *d = m_workspace->newScript();
+    d->resetText(QString::fromUtf8(f.readAll())); // the example as it ships: Save asks where
     statusBar()->showMessage(tr("%1 opened as an untitled copy.").arg(example), 8000);
-    return e;
+    return editorOf(d);
 }
 
 ScriptEditor *MainWindow::recover(const RecoveryStore::Entry &entry)
 {
-    // The file's tab unless it has unsaved text (another recovery, the user's edits): that
-    // is never written over.
-    ScriptEditor *e = nullptr;
-    for (int i = 0; i < m_tabs->count() && !e; ++i)
-        if (!entry.path.isEmpty() && !editorAt(i)->hasUnsavedChanges() &&
-            editorAt(i)->path() == QFileInfo(entry.path).absoluteFilePath())
-            e = editorAt(i);
-    if (!e) {
-        e = new ScriptEditor(&m_recovery);
-        addEditor(e);
-    }
-    e->restore(entry.path, entry.text);
-    m_recovery.remove(entry.id); // the editor keeps it under its own id from now on
-    m_tabs->setCurrentWidget(e);
-    return e;
+    return editorOf(m_workspace->recover(entry));
 }
 
 void MainWindow::offerRecovery()
 {
-    const QList<RecoveryStore::Entry> entries = m_recovery.entries(); // newest first
+    const QList<RecoveryStore::Entry> entries = m_workspace->recovery().entries(); // newest first
     for (const RecoveryStore::Entry &entry : entries) {
         const QString name = entry.path.isEmpty() ? tr("an untitled document") : entry.path;
         int ofFile = 0, nth = 0;
@@ -565,9 +596,9 @@ void MainWindow::offerRecovery()
         if (box.clickedButton() == yes)
             recover(entry);
         else if (box.clickedButton() == discard)
-            m_recovery.remove(entry.id);
+            m_workspace->recovery().remove(entry.id);
         else
-            m_recovery.release(entry.id);
+            m_workspace->recovery().release(entry.id);
     }
 }
 
@@ -629,17 +660,7 @@ bool MainWindow::closeTab(int index)
         if (answer == QMessageBox::Cancel) return false;
         if (answer == QMessageBox::Save && !save(e)) return false;
     }
-    if (e == m_playing) {
-        m_playback->stop();
-        m_playing = nullptr;
-    }
-    if (e == m_referencesOf) {
-        m_references->clear();
-        m_referencesOf = nullptr;
-    }
-    e->discardRecovery();
-    m_tabs->removeTab(index);
-    e->deleteLater();
+    m_workspace->close(e->document()); // its tab goes with it
     return true;
 }
 
@@ -686,13 +707,14 @@ void MainWindow::showPlaying()
         view->toggleViewAction()->setText(tr("Viewport")); // the View menu keeps its name
     };
     ScriptEditor *current = currentEditor();
-    if (m_playback->loaded() && m_playing) {
-        m_playingLabel->setText(tr("Playing: %1").arg(m_playing->displayName()));
-        m_playingLabel->setToolTip(m_playing->path());
-        const bool elsewhere = current && current != m_playing;
+    studio::ScriptDocument *playing = m_workspace->playing();
+    if (m_playback->loaded() && playing) {
+        m_playingLabel->setText(tr("Playing: %1").arg(playing->displayName()));
+        m_playingLabel->setToolTip(playing->path());
+        const bool elsewhere = current && current->document() != playing;
         title(elsewhere
-                  ? tr("Viewport: %1 playing (not the file shown)").arg(m_playing->displayName())
-                  : tr("Viewport: %1 playing").arg(m_playing->displayName()));
+                  ? tr("Viewport: %1 playing (not the file shown)").arg(playing->displayName())
+                  : tr("Viewport: %1 playing").arg(playing->displayName()));
         return;
     }
     m_playingLabel->setText(tr("Not playing"));
@@ -709,7 +731,8 @@ void MainWindow::showPlaying()
 
 bool MainWindow::askSwitchRun()
 {
-    const QString playing = m_playing->displayName(), shown = currentEditor()->displayName();
+    const QString playing = m_workspace->playing()->displayName(),
+                  shown = currentEditor()->displayName();
     QMessageBox box(QMessageBox::Question, tr("Another document is playing"),
                     tr("%1 is playing, not %2 (the tab shown).").arg(playing, shown), {}, this);
     box.setInformativeText(tr("Play %1 stops %2 and plays the tab shown from its start; Go on "
@@ -768,34 +791,17 @@ bool MainWindow::play(const QString &inputFile)
 {
     ScriptEditor *e = currentEditor();
     if (!e) return false;
-    // The text as it is now: a check of its own, so that unsaved edits play too.
-    const CheckResult r = checkText(e->text(), e->path());
-    if (hasErrors(r.diagnostics)) {
-        m_problems->setDiagnostics(e->path(), r.diagnostics);
-        if (auto *d = findChild<QDockWidget *>(QStringLiteral("problems"))) d->raise();
-        statusBar()->showMessage(tr("Fix the errors first: the presentation cannot play."), 6000);
-        return false;
+    // The text as it is now, unsaved edits included: the workspace plays its check.
+    const studio::Workspace::PlayResult r = m_workspace->play(e->document(), inputFile);
+    if (r.started) return true;
+    if (!r.diagnostics.isEmpty()) {
+        m_problems->setDiagnostics(r.file, r.diagnostics);
+        if (auto *d = findChild<QDockWidget *>(QStringLiteral("problems"));
+            d && r.file == e->path())
+            d->raise();
     }
-    player::InputScript input;
-    if (!inputFile.isEmpty()) {
-        Diagnostics d;
-        if (!player::InputScript::loadChecked(inputFile, *r.document, input, d)) {
-            m_problems->setDiagnostics(inputFile, d);
-            statusBar()->showMessage(tr("The input file has errors."), 6000);
-            return false;
-        }
-    }
-    m_eventLog->clear();
-    m_runtimeDiagnostics.clear();
-    e->setRuntimeDiagnostics({});
-    m_playing = e;
-    m_viewport->selection()->clear();
-    m_playback->load(r.document, inputFile.isEmpty() ? nullptr : &input, true);
-    m_inspector->setPlayer(m_playback->player());
-    m_input->setPresentation(r.document, m_playback->player());
-    m_trigger->setPlayer(m_playback->player());
-    showPlaying();
-    return true;
+    statusBar()->showMessage(r.message, 6000);
+    return false;
 }
 
 void MainWindow::showStill()
@@ -869,7 +875,7 @@ void MainWindow::showReferences(const QList<Occurrence> &found)
     m_references->clear();
     ScriptEditor *e = qobject_cast<ScriptEditor *>(sender());
     if (!e) e = currentEditor();
-    m_referencesOf = e;
+    m_referencesOf = e ? e->document() : nullptr;
     const auto v = e ? e->validation() : nullptr;
     if (!v) return;
     for (const Occurrence &o : found) {
@@ -887,16 +893,6 @@ void MainWindow::showReferences(const QList<Occurrence> &found)
     statusBar()->showMessage(tr("%n occurrences of %1", nullptr, int(found.size()))
                                  .arg(found.isEmpty() ? QString() : found.front().label),
                              4000);
-}
-
-void MainWindow::jumpToLine(int line)
-{
-    ScriptEditor *e = m_playing ? m_playing : currentEditor();
-    if (!e) return;
-    m_tabs->setCurrentWidget(e);
-    e->setCursorPosition(line - 1, 0);
-    e->ensureLineVisible(line - 1);
-    e->setFocus();
 }
 
 } // namespace mpml3d::editor

@@ -2,6 +2,7 @@
 
 #include "documents/languageservice.h"
 #include "documents/recovery.h"
+#include "workspace/workspace.h"
 
 #include <QMainWindow>
 
@@ -63,7 +64,7 @@ public:
     /// Unsaved text that IDEs no longer running left behind (never another live
     /// instance's), newest first, and taking one back into a tab: the file's tab if it has
     /// no unsaved edits, else a tab of its own, so two recoveries of a file open side by side.
-    QList<RecoveryStore::Entry> pendingRecoveries() { return m_recovery.entries(); }
+    QList<RecoveryStore::Entry> pendingRecoveries() { return m_workspace->recovery().entries(); }
     ScriptEditor *recover(const RecoveryStore::Entry &entry);
     /// Asks about each entry (at start): Recover opens it, Discard deletes it, Decide Later
     /// (also Escape) leaves it for the next start.
@@ -79,6 +80,8 @@ public:
         m_externalChange = std::move(handler);
     }
 
+    /// The model the views listen to: documents, selection, playback, resources.
+    studio::Workspace *workspace() const { return m_workspace; }
     player::Playback *playback() const { return m_playback; }
     viewport::ViewportWidget *viewport() const { return m_viewport; }
     ProblemsPane *problems() const { return m_problems; }
@@ -108,7 +111,9 @@ protected:
 private:
     void buildMenus();
     void buildDocks();
-    void addEditor(ScriptEditor *e);
+    /// The view of a document the workspace took in: a tab of its own.
+    void addEditor(studio::Document *document);
+    ScriptEditor *editorOf(const studio::Document *document) const;
     bool closeTab(int index);
     void currentChanged();
     void showValidation();
@@ -117,7 +122,6 @@ private:
     void updatePlaybackUi();
     void showScene();
     void showStill();
-    void jumpToLine(int line);
     void updateOutline();
     void showReferences(const QList<Occurrence> &found);
     /// The prompt for a file changed on disk: Reload or Keep, each said what it does; the
@@ -129,7 +133,7 @@ private:
     /// (and does); true if F5 goes on acting on the playing document.
     bool askSwitchRun();
 
-    RecoveryStore m_recovery;
+    studio::Workspace *m_workspace;
     QTabWidget *m_tabs;
     viewport::ViewportWidget *m_viewport = nullptr;
     ProblemsPane *m_problems = nullptr;
@@ -141,8 +145,7 @@ private:
     QTreeWidget *m_outline = nullptr;
     QListWidget *m_references = nullptr;
     player::Playback *m_playback = nullptr;
-    ScriptEditor *m_playing = nullptr;      ///< the document the run came from
-    ScriptEditor *m_referencesOf = nullptr; ///< the document the References pane lists
+    studio::Document *m_referencesOf = nullptr; ///< the document the References pane lists
     QMenu *m_recentMenu = nullptr, *m_viewMenu = nullptr;
     QAction *m_playAction = nullptr, *m_stopAction = nullptr;
     QComboBox *m_speed = nullptr;
@@ -150,8 +153,6 @@ private:
     QLabel *m_playingLabel = nullptr;
     std::function<bool(ScriptEditor *)> m_externalChange;
     QList<ScriptEditor *> m_askingReload; ///< a prompt is open (a second change waits for it)
-    std::unique_ptr<player::PlayerObserver> m_diagnosticObserver;
-    QList<QPair<int, QString>> m_runtimeDiagnostics;
 };
 
 } // namespace mpml3d::editor

@@ -2,19 +2,14 @@
 
 #include "documents/languageservice.h"
 #include "documents/recovery.h"
-#include "formats/readfile.h"
-#include "mpml/parser.h"
 
 #include <Qsci/qscicommand.h>
 #include <Qsci/qscicommandset.h>
 #include <Qsci/qscilexerxml.h>
 
-#include <QFile>
-#include <QFileInfo>
 #include <QFontDatabase>
 #include <QKeyEvent>
 #include <QLabel>
-#include <QSaveFile>
 #include <QToolTip>
 
 namespace mpml3d::editor {
@@ -70,49 +65,25 @@ qsizetype utf16Index(const QString &text, qsizetype byteOffset)
     return text.size();
 }
 
-constexpr char kBom[] = "\xef\xbb\xbf";
-constexpr QChar kNulSymbol(0x2400); ///< SYMBOL FOR NULL
 constexpr char kNulSymbolUtf8[] = "\xe2\x90\x80";
-
-/// Why `bytes` (a file's content after `skipped` bytes of byte order mark) is not text
-/// that the editor holds unchanged, or empty: the first NUL byte, or the first character
-/// where decoding as UTF-8 and encoding again differ (a byte that starts no character, an
-/// overlong, truncated or surrogate sequence), with where it is.
-QString notTextReason(const QString &path, const QByteArray &bytes, const QString &decoded,
-                      qsizetype skipped)
-{
-    const QByteArray again = decoded.toUtf8();
-    qsizetype bad = 0;
-    while (bad < bytes.size() && bad < again.size() && bytes[bad] == again[bad])
-        ++bad;
-    if (bad == bytes.size() && bad == again.size()) bad = -1;
-    // The start of the character that differs (the bytes before it are the same).
-    while (bad > 0 && bad < again.size() && (uchar(again[bad]) & 0xc0) == 0x80)
-        --bad;
-    const qsizetype nul = bytes.indexOf('\0');
-    const bool isNul = nul >= 0 && (bad < 0 || nul <= bad);
-    const qsizetype at = isNul ? nul : bad;
-    if (at < 0) return {};
-    const qsizetype line = bytes.left(at).count('\n') + 1;
-    const qsizetype column = at - (at > 0 ? bytes.lastIndexOf('\n', at - 1) + 1 : 0) + 1;
-    const QString where =
-        QStringLiteral("byte %1 (line %2, column %3)").arg(at + skipped).arg(line).arg(column);
-    const QString what =
-        isNul ? QStringLiteral("%1 is not text: %2 is a NUL byte").arg(path, where)
-              : QStringLiteral("%1 is not UTF-8 text: %2 starts an invalid UTF-8 sequence (%3)")
-                    .arg(path, where, QString::fromLatin1(bytes.mid(at, 4).toHex(' ').toUpper()));
-    return what +
-           QStringLiteral(". It is open read-only: the text shown is not what the file "
-                          "holds, and saving it would destroy the file.") +
-           (isNul ? QString()
-                  : QStringLiteral(" To edit it here, convert it to UTF-8 first (for a Latin-1 "
-                                   "file: iconv -f LATIN1 -t UTF-8)."));
-}
 
 } // namespace
 
+ScriptEditor::ScriptEditor(studio::ScriptDocument *document, QWidget *parent)
+    : QsciScintilla(parent), m_document(document)
+{
+    setUp();
+}
+
 ScriptEditor::ScriptEditor(RecoveryStore *recovery, QWidget *parent)
-    : QsciScintilla(parent), m_recovery(recovery), m_recoveryId(RecoveryStore::newId())
+    : QsciScintilla(parent), m_document(new studio::ScriptDocument(recovery, this))
+{
+    setUp();
+}
+
+ScriptEditor::~ScriptEditor() = default;
+
+void ScriptEditor::setUp()
 {
     setUtf8(true);
     m_lexer = new QsciLexerXML(this);
@@ -167,11 +138,6 @@ ScriptEditor::ScriptEditor(RecoveryStore *recovery, QWidget *parent)
                                            "border-bottom: 1px solid #d9b64a; padding: 6px; }"));
     m_banner->hide();
 
-    m_autosave.setSingleShot(true); // 2 s unless the preferences say otherwise
-    connect(&m_autosave, &QTimer::timeout, this, &ScriptEditor::autosaveNow);
-    connect(this, &QsciScintilla::textChanged, this, &ScriptEditor::onTextChanged);
-    connect(this, &QsciScintilla::modificationChanged, this, &ScriptEditor::titleChanged);
-    connect(&m_validator, &LiveValidator::finished, this, &ScriptEditor::showValidation);
     connect(this, &QsciScintillaBase::SCN_DWELLSTART, this, [this](int position, int x, int y) {
         if (position < 0) return;
         const QString tip = hoverText(position);
@@ -180,27 +146,181 @@ ScriptEditor::ScriptEditor(RecoveryStore *recovery, QWidget *parent)
     connect(this, &QsciScintillaBase::SCN_DWELLEND, this, [] { QToolTip::hideText(); });
     connect(this, &QsciScintilla::userListActivated, this,
             [this](int, const QString &item) { insertCompletion(item); });
-    connect(&m_watcher, &QFileSystemWatcher::fileChanged, this, [this](const QString &) {
-        const QByteArray now = formats::readFileBounded(m_path, ParseLimits().maxBytes).bytes;
-        watch(); // an atomic replace drops the watch
-        if (QFileInfo::exists(m_path) && now != m_diskBytes) Q_EMIT changedOnDisk();
-    });
+
+    // The document keeps the one undo history: Scintilla collects none, and its undo keys
+    // are the document's (the window's Edit > Undo, or keyPressEvent() without a window).
+    SendScintilla(SCI_SETUNDOCOLLECTION, false);
+    SendScintilla(SCI_EMPTYUNDOBUFFER);
+    SendScintilla(SCI_ALLOCATELINECHARACTERINDEX, SC_LINECHARACTERINDEX_UTF16);
+    for (QsciCommand *c : standardCommands()->commands())
+        if (c->command() == QsciCommand::Undo || c->command() == QsciCommand::Redo) {
+            c->setKey(0);
+            c->setAlternateKey(0);
+        }
+    connect(this, &QsciScintillaBase::SCN_MODIFIED, this,
+            [this](int position, int type, const char *text, int length, int, int, int, int, int,
+                   int) { onScintillaModified(position, type, text, length); });
+    connect(m_document, &studio::TextDocument::contentsChanged, this, &ScriptEditor::mirror);
+    connect(m_document, &studio::TextDocument::reset, this, &ScriptEditor::mirrorReset);
+    connect(m_document, &studio::Document::readOnlyChanged, this, &ScriptEditor::showReadOnly);
+    connect(m_document, &studio::Document::titleChanged, this, &ScriptEditor::titleChanged);
+    connect(m_document, &studio::Document::changedOnDisk, this, &ScriptEditor::changedOnDisk);
+    connect(m_document, &studio::Document::checked, this, &ScriptEditor::showValidation);
+    connect(m_document, &studio::ScriptDocument::runtimeDiagnosticsChanged, this,
+            &ScriptEditor::showRuntimeDiagnostics);
+    if (!m_document->text().isEmpty() || m_document->isReadOnly()) mirrorReset();
+    if (m_document->validation()) showValidation(m_document->validation());
+    showRuntimeDiagnostics();
 }
 
-ScriptEditor::~ScriptEditor() = default;
-
-QByteArray ScriptEditor::currentBytes() const
+void ScriptEditor::showReadOnly()
 {
-    return m_bom ? QByteArray(kBom) + text().toUtf8() : text().toUtf8();
-}
-
-void ScriptEditor::setReadOnlyReason(const QString &reason)
-{
-    m_readOnlyReason = reason;
+    const QString &reason = m_document->readOnlyReason();
     setReadOnly(!reason.isEmpty());
+    // A NUL of the file is shown as the symbol for null, drawn as Scintilla draws control
+    // characters: a "NUL" blob.
+    if (reason.isEmpty())
+        SendScintilla(SCI_CLEARREPRESENTATION, kNulSymbolUtf8, static_cast<const char *>(nullptr));
+    else
+        SendScintilla(SCI_SETREPRESENTATION, kNulSymbolUtf8, "NUL");
     m_banner->setText(tr("Read-only. %1").arg(reason));
     m_banner->setVisible(!reason.isEmpty());
     placeBanner();
+}
+
+void ScriptEditor::onScintillaModified(int position, int type, const char *text, int length)
+{
+    if (m_mirroring) return;
+    Edit edit;
+    if (type & SC_MOD_INSERTTEXT) {
+        edit.position = SendScintilla(SCI_COUNTCODEUNITS, 0, position);
+        edit.inserted = QString::fromUtf8(text, length);
+    } else if (type & SC_MOD_BEFOREDELETE) {
+        edit.position = SendScintilla(SCI_COUNTCODEUNITS, 0, position);
+        edit.removed = SendScintilla(SCI_COUNTCODEUNITS, position, position + length);
+    } else {
+        return;
+    }
+    m_edits << edit;
+    if (m_editDepth == 0) pushEdits();
+}
+
+void ScriptEditor::pushEdits()
+{
+    if (m_edits.isEmpty()) return;
+    const QList<Edit> edits = std::exchange(m_edits, {});
+    m_applying = true;
+    // A removal and an insertion at the same place (typing over a selection, a replacement)
+    // are one replacement.
+    if (edits.size() == 1 || (edits.size() == 2 && edits[0].inserted.isEmpty() &&
+                              edits[1].removed == 0 && edits[0].position == edits[1].position)) {
+        m_document->replace(edits[0].position, edits[0].removed, edits.back().inserted);
+    } else {
+        m_document->undoStack()->beginMacro(tr("Edit"));
+        for (const Edit &e : edits)
+            m_document->replace(e.position, e.removed, e.inserted);
+        m_document->undoStack()->endMacro();
+    }
+    m_applying = false;
+}
+
+void ScriptEditor::beginUndoAction()
+{
+    ++m_editDepth;
+}
+
+void ScriptEditor::endUndoAction()
+{
+    if (m_editDepth > 0 && --m_editDepth == 0) pushEdits();
+}
+
+void ScriptEditor::undo()
+{
+    m_document->undoStack()->undo();
+}
+
+void ScriptEditor::redo()
+{
+    m_document->undoStack()->redo();
+}
+
+void ScriptEditor::setText(const QString &text)
+{
+    beginUndoAction();
+    QsciScintilla::setText(text);
+    endUndoAction();
+}
+
+void ScriptEditor::paste()
+{
+    beginUndoAction();
+    QsciScintilla::paste();
+    endUndoAction();
+}
+
+void ScriptEditor::cut()
+{
+    beginUndoAction();
+    QsciScintilla::cut();
+    endUndoAction();
+}
+
+void ScriptEditor::replace(const QString &replaceStr)
+{
+    beginUndoAction();
+    QsciScintilla::replace(replaceStr);
+    endUndoAction();
+}
+
+void ScriptEditor::replaceSelectedText(const QString &text)
+{
+    beginUndoAction();
+    QsciScintilla::replaceSelectedText(text);
+    endUndoAction();
+}
+
+void ScriptEditor::inputMethodEvent(QInputMethodEvent *e)
+{
+    beginUndoAction();
+    QsciScintilla::inputMethodEvent(e);
+    endUndoAction();
+}
+
+void ScriptEditor::dropEvent(QDropEvent *e)
+{
+    beginUndoAction();
+    QsciScintilla::dropEvent(e);
+    endUndoAction();
+}
+
+void ScriptEditor::mirror(qsizetype position, qsizetype removed, qsizetype added)
+{
+    if (m_applying) return;
+    const long begin = SendScintilla(SCI_POSITIONRELATIVECODEUNITS, 0L, long(position));
+    const long end = SendScintilla(SCI_POSITIONRELATIVECODEUNITS, begin, long(removed));
+    const QByteArray bytes = m_document->text().mid(position, added).toUtf8();
+    m_mirroring = true;
+    const bool readOnly = isReadOnly();
+    setReadOnly(false); // Scintilla ignores every change while read-only
+    SendScintilla(SCI_SETTARGETRANGE, begin, end);
+    SendScintilla(SCI_REPLACETARGET, bytes.size(), bytes.constData());
+    setReadOnly(readOnly);
+    m_mirroring = false;
+    // The caret after the change, as an undo in the widget would put it.
+    SendScintilla(SCI_GOTOPOS, static_cast<unsigned long>(begin + bytes.size()));
+}
+
+void ScriptEditor::mirrorReset()
+{
+    // The line the caret was on stays (a reload shows the same place).
+    const int line = int(SendScintilla(SCI_LINEFROMPOSITION, SendScintilla(SCI_GETCURRENTPOS)));
+    m_mirroring = true;
+    setReadOnly(false);
+    QsciScintilla::setText(m_document->text());
+    m_mirroring = false;
+    m_edits.clear();
+    showReadOnly();
+    setCursorPosition(std::min(line, std::max(lines() - 1, 0)), 0);
 }
 
 void ScriptEditor::placeBanner()
@@ -221,158 +341,12 @@ void ScriptEditor::resizeEvent(QResizeEvent *e)
     placeBanner();
 }
 
-bool ScriptEditor::load(const QString &path, QString *error)
-{
-    formats::FileRead r = formats::readFileBounded(path, ParseLimits().maxBytes);
-    if (!r.ok()) {
-        if (error)
-            *error = QStringLiteral("%1: %2").arg(
-                path, r.status == formats::FileRead::Status::TooLarge
-                          ? formats::tooLargeMessage(ParseLimits().maxBytes)
-                          : r.error);
-        return false;
-    }
-    m_diskBytes = std::move(r.bytes);
-    m_path = QFileInfo(path).absoluteFilePath();
-    m_bom = m_diskBytes.startsWith(kBom);
-    const QByteArray body = m_bom ? m_diskBytes.mid(3) : m_diskBytes;
-    const QString decoded = QString::fromUtf8(body);
-    QString reason = notTextReason(m_path, body, decoded, m_bom ? 3 : 0);
-    m_loading = true;
-    setReadOnly(false); // Scintilla ignores even setText() while read-only
-    // A NUL would end the text Scintilla is given: shown as the symbol for null instead.
-    setText(reason.isEmpty() ? decoded : QString(decoded).replace(QChar(0), kNulSymbol));
-    // ...drawn as Scintilla draws control characters, a "NUL" blob.
-    if (reason.isEmpty())
-        SendScintilla(SCI_CLEARREPRESENTATION, kNulSymbolUtf8, static_cast<const char *>(nullptr));
-    else
-        SendScintilla(SCI_SETREPRESENTATION, kNulSymbolUtf8, "NUL");
-    m_loading = false;
-    if (reason.isEmpty() && text().toUtf8() != body) // what the editor holds is the file
-        reason = QStringLiteral("%1 cannot be shown unchanged. It is open read-only.").arg(m_path);
-    setReadOnlyReason(reason);
-    setModified(false);
-    m_diverged = false;
-    SendScintilla(SCI_EMPTYUNDOBUFFER);
-    m_validator.setFileName(m_path);
-    if (reason.isEmpty()) m_validator.checkNow(text());
-    watch();
-    Q_EMIT titleChanged();
-    return true;
-}
-
-bool ScriptEditor::reload(QString *error)
-{
-    const int line = SendScintilla(SCI_LINEFROMPOSITION, SendScintilla(SCI_GETCURRENTPOS));
-    if (!load(m_path, error)) return false;
-    setCursorPosition(line, 0);
-    m_recovery->remove(m_recoveryId);
-    return true;
-}
-
-void ScriptEditor::restore(const QString &path, const QString &recovered)
-{
-    if (!path.isEmpty()) {
-        QString ignored;
-        if (!load(path, &ignored)) {
-            m_path = path; // the file is gone: saving writes it anew
-            m_diskBytes.clear();
-        } else if (!m_readOnlyReason.isEmpty()) {
-            m_path.clear(); // the file is no text now: Save asks where the text goes
-            m_diskBytes.clear();
-            m_bom = false;
-            watch();
-        }
-    }
-    setReadOnlyReason({});
-    setText(recovered);
-    m_diverged = true; // unsaved, even where the recovered text equals the file
-    m_validator.setFileName(m_path);
-    m_validator.checkNow(text());
-    autosaveNow();
-    Q_EMIT titleChanged();
-}
-
-bool ScriptEditor::writeFile(const QString &path, QString *error)
-{
-    const QByteArray bytes = currentBytes();
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size() || !f.commit()) {
-        if (error) *error = QStringLiteral("cannot save %1: %2").arg(path, f.errorString());
-        return false; // QSaveFile left the old file as it was
-    }
-    m_diskBytes = bytes;
-    return true;
-}
-
-bool ScriptEditor::save(QString *error)
-{
-    if (m_path.isEmpty()) {
-        if (error) *error = QStringLiteral("the document has no file yet: use Save As");
-        return false;
-    }
-    return saveAs(m_path, error);
-}
-
-bool ScriptEditor::saveAs(const QString &path, QString *error)
-{
-    if (!m_readOnlyReason.isEmpty()) {
-        if (error) *error = QStringLiteral("not saved: %1").arg(m_readOnlyReason);
-        return false;
-    }
-    const QString absolute = QFileInfo(path).absoluteFilePath();
-    if (!writeFile(absolute, error)) return false;
-    const bool renamed = absolute != m_path;
-    m_path = absolute;
-    setModified(false);
-    m_diverged = false;
-    m_recovery->remove(m_recoveryId);
-    watch();
-    if (renamed) {
-        m_validator.setFileName(m_path);
-        m_validator.checkNow(text());
-    }
-    Q_EMIT titleChanged();
-    return true;
-}
-
-void ScriptEditor::watch()
-{
-    if (!m_watcher.files().isEmpty()) m_watcher.removePaths(m_watcher.files());
-    if (!m_path.isEmpty() && QFileInfo::exists(m_path)) m_watcher.addPath(m_path);
-}
-
-QString ScriptEditor::displayName() const
-{
-    return m_path.isEmpty() ? QStringLiteral("untitled.mpml3d") : QFileInfo(m_path).fileName();
-}
-
 void ScriptEditor::fitLineNumbers()
 {
     const int digits = std::max(4, int(QString::number(std::max(1, lines())).size())) + 1;
     if (digits == m_marginDigits) return;
     m_marginDigits = digits;
     setMarginWidth(0, QString(digits, u'0'));
-}
-
-QString ScriptEditor::title() const
-{
-    const QString name =
-        m_path.isEmpty() ? QStringLiteral("untitled.mpml3d") : QFileInfo(m_path).fileName();
-    return hasUnsavedChanges() ? name + u'*' : name;
-}
-
-void ScriptEditor::markUnsaved()
-{
-    if (!m_readOnlyReason.isEmpty()) return; // nothing here is the user's
-    m_diverged = true;
-    autosaveNow();
-    Q_EMIT titleChanged();
-}
-
-bool ScriptEditor::isCatalog() const
-{
-    return rootElementName(text()) == u"Gestures";
 }
 
 void ScriptEditor::setPreferences(int pointSize, int validationDelayMs, int autosaveDelayMs)
@@ -384,43 +358,8 @@ void ScriptEditor::setPreferences(int pointSize, int validationDelayMs, int auto
     setMarginsFont(f);
     m_marginDigits = 0; // the digits' width changed with the font
     fitLineNumbers();
-    m_validator.setDelay(std::clamp(validationDelayMs, 0, 5000));
-    m_autosaveDelay = std::clamp(autosaveDelayMs, 500, 15000);
-    if (m_autosave.isActive() && m_autosave.remainingTime() > m_autosaveDelay)
-        m_autosave.start(m_autosaveDelay); // a shorter delay counts from now
-}
-
-void ScriptEditor::onTextChanged()
-{
-    if (m_loading) return;
-    m_validator.schedule(text());
-    // The deadline runs from the first unsaved edit: typing on does not put it off.
-    if (hasUnsavedChanges() && !m_autosave.isActive()) m_autosave.start(m_autosaveDelay);
-}
-
-void ScriptEditor::autosaveNow()
-{
-    m_autosave.stop();
-    if (!m_readOnlyReason.isEmpty()) return;
-    if (!hasUnsavedChanges()) {
-        m_recovery->remove(m_recoveryId); // undone back to the file: nothing to recover
-        return;
-    }
-    QString error;
-    if (!m_recovery->write(m_recoveryId, m_path, text(), &error))
-        qWarning("autosave failed: %s", qPrintable(error));
-}
-
-void ScriptEditor::discardRecovery()
-{
-    m_autosave.stop();
-    m_recovery->remove(m_recoveryId);
-}
-
-bool ScriptEditor::validationCurrent() const
-{
-    return m_validation && m_validation->generation == m_validator.generation() &&
-           !m_validator.busy();
+    m_document->setValidationDelay(validationDelayMs);
+    m_document->setAutosaveDelay(autosaveDelayMs);
 }
 
 void ScriptEditor::showValidation(const std::shared_ptr<const Validation> &v)
@@ -453,8 +392,9 @@ void ScriptEditor::showValidation(const std::shared_ptr<const Validation> &v)
     Q_EMIT validated(v);
 }
 
-void ScriptEditor::setRuntimeDiagnostics(const QList<QPair<int, QString>> &lineMessages)
+void ScriptEditor::showRuntimeDiagnostics()
 {
+    const QList<QPair<int, QString>> &lineMessages = m_document->runtimeDiagnostics();
     markerDeleteAll(kRuntimeMarker);
     clearAnnotations();
     QMap<int, QStringList> byLine;
@@ -471,23 +411,6 @@ void ScriptEditor::goToOffset(qsizetype byteOffset)
     SendScintilla(SCI_GOTOPOS, static_cast<unsigned long>(byteOffset));
     SendScintilla(SCI_SCROLLCARET);
     setFocus();
-}
-
-bool ScriptEditor::applyFix(const Fix &fix)
-{
-    if (!m_validation || !validationCurrent()) return false; // offsets of another text
-    QList<TextEdit> edits = fix.edits;
-    std::sort(edits.begin(), edits.end(), [](const TextEdit &a, const TextEdit &b) {
-        return a.range.start.offset > b.range.start.offset; // back to front
-    });
-    beginUndoAction();
-    for (const TextEdit &e : edits) {
-        SendScintilla(SCI_SETTARGETRANGE, e.range.start.offset, e.range.end.offset);
-        const QByteArray bytes = e.newText.toUtf8();
-        SendScintilla(SCI_REPLACETARGET, bytes.size(), bytes.constData());
-    }
-    endUndoAction();
-    return true;
 }
 
 QString ScriptEditor::hoverText(qsizetype byteOffset) const
@@ -538,9 +461,11 @@ void ScriptEditor::insertCompletion(const QString &item)
     // Replace from the prefix's start (a byte offset) to the cursor.
     const qsizetype begin = text().left(m_completionBegin).toUtf8().size();
     const qsizetype cursor = SendScintilla(SCI_GETCURRENTPOS);
+    beginUndoAction();
     SendScintilla(SCI_SETTARGETRANGE, begin, cursor);
     const QByteArray bytes = insert.toUtf8();
     SendScintilla(SCI_REPLACETARGET, bytes.size(), bytes.constData());
+    endUndoAction();
     SendScintilla(SCI_GOTOPOS, static_cast<unsigned long>(begin + bytes.size()));
     m_completionBegin = -1;
     // What was chosen, in a tip: a command's signature, an adverb's range, a word.
@@ -615,6 +540,14 @@ void ScriptEditor::keyPressEvent(QKeyEvent *e)
         complete();
         return;
     }
+    if (e->matches(QKeySequence::Undo)) { // no window shortcut took it
+        undo();
+        return;
+    }
+    if (e->matches(QKeySequence::Redo)) {
+        redo();
+        return;
+    }
     // Ctrl, Alt or Meta with a key the key map does not bind edits nothing: it goes on to
     // the window (Ctrl+Alt stays text: it is AltGr on some systems).
     const Qt::KeyboardModifiers mods = e->modifiers() & ~Qt::KeypadModifier;
@@ -625,7 +558,9 @@ void ScriptEditor::keyPressEvent(QKeyEvent *e)
         e->ignore();
         return;
     }
+    beginUndoAction(); // what one key does is one step (typing merges into words)
     QsciScintilla::keyPressEvent(e);
+    endUndoAction();
     const QString typed = e->text();
     if (typed == u"<" || typed == u"." || typed == u"(" || typed == u"\"" || typed == u",")
         complete();

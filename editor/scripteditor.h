@@ -1,11 +1,11 @@
 #pragma once
 
 #include "documents/livevalidator.h"
+#include "documents/scriptdocument.h"
 
 #include <Qsci/qsciscintilla.h>
 
-#include <QFileSystemWatcher>
-#include <QTimer>
+#include <QPointer>
 
 #include <memory>
 
@@ -16,78 +16,80 @@ namespace mpml3d::editor {
 
 class RecoveryStore;
 
-/// One open document: an MPML3D script (or a gesture catalog, any XML) in a QScintilla
-/// editor with XML highlighting, colouring inside command text, folding, validation while
-/// typing (squiggles, gutter markers, hover text), completion and hover docs. The file
-/// behind it is written atomically (QSaveFile: a failed save leaves the old file as it
-/// was); unsaved text goes to the recovery store at most the autosave delay after the first
-/// unsaved edit, however long the typing goes on; a change of the file by another program
-/// is reported by changedOnDisk(). A file that is not UTF-8 text opens read-only, with a
-/// banner that says why, and is never written back.
+/// The view of one ScriptDocument: an MPML3D script (or a gesture catalog, any XML) in a
+/// QScintilla editor with XML highlighting, colouring inside command text, folding, the
+/// document's validation (squiggles, gutter markers, hover text), completion and hover docs.
+///
+/// The document holds the text and its one undo history: what is typed here goes to the
+/// document's QUndoStack (QScintilla's own undo collection is off), and every change of the
+/// document (undo, redo, a structured edit, a reload) is mirrored into the widget, the
+/// caret after the change. The file, its recovery and its changes on disk are the
+/// document's; the functions of them here forward to it.
 class ScriptEditor : public QsciScintilla
 {
     Q_OBJECT
 
 public:
+    /// A view of `document` (not owned: it must outlive the view).
+    explicit ScriptEditor(studio::ScriptDocument *document, QWidget *parent = nullptr);
+    /// An editor with a document of its own (owned), whose unsaved text goes to `recovery`.
     explicit ScriptEditor(RecoveryStore *recovery, QWidget *parent = nullptr);
     ~ScriptEditor() override;
 
-    /// Reads a file; false with the reason in `error`. A file the editor cannot hold byte
-    /// for byte (a NUL byte, a sequence that is not UTF-8) loads read-only: its text is
-    /// shown with replacement characters, readOnlyReason() and the banner say why.
-    bool load(const QString &path, QString *error);
-    /// Writes the text to path() (or `path`, which becomes the document's); false with the
-    /// reason in `error`, and the file on disk is as it was. Refused for a document that
-    /// is read-only because it is not text: what it shows is not what the file holds.
-    bool save(QString *error);
-    bool saveAs(const QString &path, QString *error);
-    /// Re-reads the file from disk (after changedOnDisk, if the user chooses so).
-    bool reload(QString *error);
-    QString path() const { return m_path; }
-    /// Why the document is read-only (its file is not UTF-8 text: where and what the first
-    /// offending byte is); empty while it is editable text.
-    QString readOnlyReason() const { return m_readOnlyReason; }
+    studio::ScriptDocument *document() const { return m_document; }
+
+    /// The document's file (see studio::Document): load, save, reload, recovery.
+    bool load(const QString &path, QString *error) { return m_document->load(path, error); }
+    bool save(QString *error) { return m_document->save(error); }
+    bool saveAs(const QString &path, QString *error) { return m_document->saveAs(path, error); }
+    bool reload(QString *error) { return m_document->reload(error); }
+    QString path() const { return m_document->path(); }
+    QString readOnlyReason() const { return m_document->readOnlyReason(); }
     /// The banner above the text that shows readOnlyReason() (hidden when it is empty).
     QLabel *banner() const { return m_banner; }
-    /// Whether the text differs from the file: edited since the last save, or kept when
-    /// the file changed on disk (never for a read-only document).
-    bool hasUnsavedChanges() const { return isModified() || m_diverged; }
-    /// The text no longer matches the file (the user kept it over a change on disk).
-    void markUnsaved();
-    /// The name shown on the tab: the file name, `*` when modified.
-    QString title() const;
-    /// The document's name in messages: the file name (untitled.mpml3d if it has none),
-    /// without the modified marker.
-    QString displayName() const;
-    /// Whether this is a gesture catalog (gestures XML) rather than a presentation.
-    bool isCatalog() const;
+    bool hasUnsavedChanges() const { return m_document->hasUnsavedChanges(); }
+    void markUnsaved() { m_document->markUnsaved(); }
+    QString title() const { return m_document->title(); }
+    QString displayName() const { return m_document->displayName(); }
+    bool isCatalog() const { return m_document->isCatalog(); }
+    void restore(const QString &path, const QString &text) { m_document->restore(path, text); }
+    QString recoveryId() const { return m_document->recoveryId(); }
+    void autosaveNow() { m_document->autosaveNow(); }
+    void discardRecovery() { m_document->discardRecovery(); }
+    /// The document's modified state (its undo stack's clean index).
+    bool isModified() const { return m_document->isModified(); }
+    void setModified(bool modified) override { m_document->setModified(modified); }
 
-    /// Sets the text as unsaved edits over `path` (recovering after a crash).
-    void restore(const QString &path, const QString &text);
-    /// The recovery entry of this document; removed when it is saved or closed on purpose.
-    QString recoveryId() const { return m_recoveryId; }
-    /// Writes the recovery entry now if there are unsaved edits.
-    void autosaveNow();
-    /// Forgets the recovery entry (the user closed the document without saving).
-    void discardRecovery();
+    /// Undo and redo act on the document's undo stack.
+    void undo() override;
+    void redo() override;
+    /// Edits made between these are one undo step (nested pairs count as one).
+    void beginUndoAction();
+    void endUndoAction();
+    /// Replaces the whole text, as one undo step.
+    void setText(const QString &text) override;
+    void paste() override;
+    void cut() override;
+    void replace(const QString &replaceStr) override;
+    void replaceSelectedText(const QString &text) override;
 
     /// Shows a validation's squiggles, markers and colouring (what arrives from the
-    /// validator; public for the benchmark of the GUI thread's share).
+    /// document; public for the benchmark of the GUI thread's share).
     void showValidation(const std::shared_ptr<const Validation> &v);
     /// The preferences: the text's point size, how long typing pauses before a check, how
     /// soon after the first unsaved edit the recovery file is written (at most 15 s).
     void setPreferences(int pointSize, int validationDelayMs, int autosaveDelayMs);
-    int autosaveDelay() const { return m_autosaveDelay; }
+    int autosaveDelay() const { return m_document->autosaveDelay(); }
     /// The newest validation (of the current text or one being checked).
-    std::shared_ptr<const Validation> validation() const { return m_validation; }
+    std::shared_ptr<const Validation> validation() const { return m_document->validation(); }
     /// Whether the diagnostics shown belong to the current text.
-    bool validationCurrent() const;
-    LiveValidator &validator() { return m_validator; }
+    bool validationCurrent() const { return m_document->validationCurrent(); }
+    LiveValidator &validator() { return m_document->validator(); }
 
     /// Moves the cursor to a UTF-8 byte offset and shows it.
     void goToOffset(qsizetype byteOffset);
     /// Applies a fix (its edits, in UTF-8 byte offsets of the validated text).
-    bool applyFix(const Fix &fix);
+    bool applyFix(const Fix &fix) { return m_document->applyFix(fix); }
 
     /// Opens completion at the cursor (Ctrl+Space; also after '<', '.', '(' and quotes).
     void complete();
@@ -104,8 +106,12 @@ public:
     /// reported by referencesFound().
     QList<Occurrence> findReferences();
 
-    /// Diagnostics from running the presentation (e.g. a runaway loop), by 1-based line.
-    void setRuntimeDiagnostics(const QList<QPair<int, QString>> &lineMessages);
+    /// Diagnostics from running the presentation (e.g. a runaway loop), by 1-based line:
+    /// the document's, shown here.
+    void setRuntimeDiagnostics(const QList<QPair<int, QString>> &lineMessages)
+    {
+        m_document->setRuntimeDiagnostics(lineMessages);
+    }
 
     /// Lets the window's shortcuts have these keys: the editor's own bindings of them
     /// (QScintilla's key map) are removed, except where they do what the window's would.
@@ -119,36 +125,44 @@ Q_SIGNALS:
 
 protected:
     /// A key with Ctrl, Alt or Meta that neither the key map nor a shortcut takes is
-    /// ignored rather than typed (QScintilla would insert Ctrl+, as a `,`).
+    /// ignored rather than typed (QScintilla would insert Ctrl+, as a `,`). Undo and redo
+    /// keys act on the document where no window shortcut took them.
     void keyPressEvent(QKeyEvent *e) override;
+    void inputMethodEvent(QInputMethodEvent *e) override;
+    void dropEvent(QDropEvent *e) override;
     void resizeEvent(QResizeEvent *e) override;
 
 private:
-    /// Read-only with the banner for `reason`, or editable without it (reason empty).
-    void setReadOnlyReason(const QString &reason);
+    /// One change of the widget's text, in UTF-16 code units of the text it applied to.
+    struct Edit
+    {
+        qsizetype position = 0, removed = 0;
+        QString inserted;
+    };
+    void setUp();
+    /// Scintilla changed its text (typing, paste, a find bar replacement): to the document.
+    void onScintillaModified(int position, int type, const char *text, int length);
+    /// The edits since the outermost beginUndoAction() (or one outside it) as one step.
+    void pushEdits();
+    /// The document changed (not from here): the widget follows.
+    void mirror(qsizetype position, qsizetype removed, qsizetype added);
+    void mirrorReset();
+    /// Read-only with the banner, or editable without it, as the document is.
+    void showReadOnly();
+    void showRuntimeDiagnostics();
     void placeBanner();
     /// Makes the line-number margin as wide as the largest line number (and one more digit).
     void fitLineNumbers();
-    void onTextChanged();
-    void watch();
-    QByteArray currentBytes() const;
-    bool writeFile(const QString &path, QString *error);
     void insertCompletion(const QString &item);
 
-    RecoveryStore *m_recovery;
-    QString m_path, m_recoveryId;
-    QByteArray m_diskBytes; ///< what the file held when we last read or wrote it
-    bool m_bom = false;     ///< the file starts with a UTF-8 byte order mark (kept on save)
-    QString m_readOnlyReason;
+    studio::ScriptDocument *m_document;
     QLabel *m_banner = nullptr;
     QsciLexerXML *m_lexer = nullptr;
-    LiveValidator m_validator;
-    std::shared_ptr<const Validation> m_validation;
-    QTimer m_autosave; ///< runs from the first unsaved edit since the last recovery write
-    int m_autosaveDelay = 2000;
-    QFileSystemWatcher m_watcher;
-    bool m_loading = false;
-    bool m_diverged = false;
+    std::shared_ptr<const Validation> m_validation; ///< the one shown
+    QList<Edit> m_edits;      ///< the open step's edits, not yet on the document
+    int m_editDepth = 0;      ///< open beginUndoAction()s
+    bool m_applying = false;  ///< the document changes from this view's edits
+    bool m_mirroring = false; ///< the widget changes from the document's
     int m_marginDigits = 0;
     qsizetype m_completionBegin = -1; ///< UTF-16 index the chosen completion replaces from
     QStringList m_completionLabels, m_completionInserts, m_completionDetails;

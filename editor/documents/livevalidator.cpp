@@ -92,8 +92,7 @@ void LiveValidator::start()
     auto job = std::make_shared<Job>();
     m_newest = job;
     ++m_running;
-    QThreadPool::globalInstance()->start([this, generation, text, fileName, resources, alive,
-                                          job] {
+    QThreadPool::globalInstance()->start([this, generation, text, fileName, resources, alive, job] {
         auto v =
             std::make_shared<const Validation>(run(generation, text, fileName, resources.get()));
         {

@@ -21,18 +21,17 @@ QString field(const player::TraceEvent &e, QStringView key)
 } // namespace
 
 Workspace::Workspace(const QString &recoveryFolder, QObject *parent)
-    : QObject(parent), m_recovery(recoveryFolder),
-      m_resources(std::make_shared<ResourceLocator>()), m_playback(new player::Playback(this))
+    : QObject(parent), m_recovery(recoveryFolder), m_resources(std::make_shared<ResourceLocator>()),
+      m_playback(new player::Playback(this))
 {
     // Runtime diagnostics (runaway loops, speech problems) go to their script lines.
-    m_diagnostics =
-        std::make_unique<player::FunctionObserver>([this](const player::TraceEvent &ev) {
-            if (ev.kind != u"diag" || !m_playing) return;
-            const QString message = field(ev, u"message");
-            m_playing->addRuntimeDiagnostic(field(ev, u"line").toInt(),
-                                            message.size() >= 2 ? message.mid(1).chopped(1)
-                                                                : message);
-        });
+    m_diagnostics = std::make_unique<player::FunctionObserver>([this](
+                                                                   const player::TraceEvent &ev) {
+        if (ev.kind != u"diag" || !m_playing) return;
+        const QString message = field(ev, u"message");
+        m_playing->addRuntimeDiagnostic(field(ev, u"line").toInt(),
+                                        message.size() >= 2 ? message.mid(1).chopped(1) : message);
+    });
     m_playback->addObserver(m_diagnostics.get());
 }
 
@@ -188,11 +187,11 @@ Workspace::PlayResult Workspace::play(ScriptDocument *document, const QString &i
         d.code = QStringLiteral("not-a-presentation");
         const qsizetype at = std::max<qsizetype>(check->text.indexOf(u'<' + root), 0);
         d.range = check->result.document->sourceMap().range(at, at + 1 + root.size());
-        d.message = root.isEmpty()
-                        ? tr("the document has no root element: a presentation starts with "
-                             "<MPML3D>")
-                        : tr("a <%1> file is not a presentation: only an <MPML3D> script plays")
-                              .arg(root);
+        d.message =
+            root.isEmpty()
+                ? tr("the document has no root element: a presentation starts with "
+                     "<MPML3D>")
+                : tr("a <%1> file is not a presentation: only an <MPML3D> script plays").arg(root);
         r.diagnostics << d;
     } else {
         r.diagnostics = check->result.diagnostics;
@@ -211,6 +210,7 @@ Workspace::PlayResult Workspace::play(ScriptDocument *document, const QString &i
             return r;
         }
     }
+    Q_EMIT aboutToPlay(document);
     document->setRuntimeDiagnostics({});
     m_playing = document;
     m_playingCheck = check;

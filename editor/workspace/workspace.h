@@ -119,6 +119,8 @@ Q_SIGNALS:
     void revealRequested(mpml3d::studio::Document *document, qsizetype byteOffset);
     void revealLineRequested(mpml3d::studio::Document *document, int line);
     void inputNoted(const QString &entity, const QString &state, const QString &valueText);
+    /// A run of `document` is about to load: its first events come next.
+    void aboutToPlay(mpml3d::studio::ScriptDocument *document);
     /// A run was loaded (playing() and playingCheck() are its).
     void runLoaded(mpml3d::studio::ScriptDocument *document);
 
