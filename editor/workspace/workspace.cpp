@@ -50,6 +50,8 @@ void Workspace::add(Document *document)
         script->validator().setResources(m_resources);
     m_documents << document;
     m_undo.addStack(document->undoStack());
+    connect(document, &Document::changedOnDisk, this,
+            [this, document] { Q_EMIT documentChangedOnDisk(document); });
     Q_EMIT documentAdded(document);
 }
 

@@ -115,6 +115,8 @@ Q_SIGNALS:
     /// Before a document goes: views of it close.
     void documentClosing(mpml3d::studio::Document *document);
     void frontChanged(mpml3d::studio::Document *document);
+    /// A document's file was changed by another program (Document::changedOnDisk()).
+    void documentChangedOnDisk(mpml3d::studio::Document *document);
     void selectionChanged(const mpml3d::studio::Selection &selection);
     void revealRequested(mpml3d::studio::Document *document, qsizetype byteOffset);
     void revealLineRequested(mpml3d::studio::Document *document, int line);
@@ -140,3 +142,5 @@ private:
 };
 
 } // namespace mpml3d::studio
+
+Q_DECLARE_METATYPE(mpml3d::studio::Selection)

@@ -1,0 +1,8 @@
+# The documents that own their files and the workspace, tested without a display
+# (QTEST_GUILESS_MAIN: a QCoreApplication, no platform plugin).
+add_executable(tst_workspace tst_workspace.cpp)
+set_target_properties(tst_workspace PROPERTIES AUTOMOC ON)
+target_link_libraries(tst_workspace PRIVATE mpml3d::workspace Qt6::Test mpml3d::warnings)
+target_include_directories(tst_workspace PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(tst_workspace PRIVATE MPML3D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME tst_workspace COMMAND tst_workspace)

@@ -1,0 +1,441 @@
+// The documents that own their files and the workspace that holds them, without a display:
+// open, edit, undo and save; atomic saves; files that are not text; a change by another
+// program; the front document's undo; the selection; Play from the document's own check;
+// the run's start, stop and runtime diagnostics.
+#include "documents/recovery.h"
+#include "documents/scriptdocument.h"
+#include "player/playback.h"
+#include "waits.h"
+#include "workspace/workspace.h"
+
+#include <QDir>
+#include <QPointer>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <csignal>
+#include <sys/resource.h>
+
+using namespace mpml3d;
+using namespace mpml3d::studio;
+using mpml3d::test::kEventTimeoutMs;
+
+namespace {
+
+const QString kExample = QStringLiteral(MPML3D_SOURCE_DIR "/examples/yuki-and-ken.mpml3d");
+
+QByteArray bytesOf(const QString &path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray("(unreadable)");
+}
+
+bool writeAll(const QString &path, const QByteArray &bytes)
+{
+    QFile f(path);
+    return f.open(QIODevice::WriteOnly) && f.write(bytes) == bytes.size();
+}
+
+/// A copy of the example in `dir` (the tests edit and save it).
+QString copyOf(const QTemporaryDir &dir, const QString &example = kExample)
+{
+    const QString path = dir.filePath(QFileInfo(example).fileName());
+    QFile::copy(example, path);
+    QFile(path).setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner);
+    return path;
+}
+
+/// Replaces the first `needle` of the document's text.
+void replaceIn(studio::Document *d, const QString &needle, const QString &by)
+{
+    const qsizetype at = d->text().indexOf(needle);
+    QVERIFY2(at >= 0, qPrintable(needle));
+    d->replace(at, needle.size(), by);
+}
+
+} // namespace
+
+class TestWorkspace : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+    void openEditUndoAndSave()
+    {
+        QTemporaryDir dir;
+        const QString path = copyOf(dir);
+        Workspace ws(dir.filePath(QStringLiteral("recovery")));
+        QSignalSpy added(&ws, &Workspace::documentAdded);
+        QString error;
+        ScriptDocument *d = ws.open(path, &error);
+        QVERIFY2(d, qPrintable(error));
+        QCOMPARE(ws.open(path, &error), d); // a file opens once
+        QCOMPARE(added.size(), 1);
+        QCOMPARE(ws.documentOf(path), d);
+        const QString original = d->text();
+        QCOMPARE(original.toUtf8(), bytesOf(path));
+        QVERIFY(!d->isModified());
+        QVERIFY(!d->undoStack()->canUndo()); // opening is no undo step
+        QSignalSpy title(d, &studio::Document::titleChanged);
+        replaceIn(d, QStringLiteral("Yuki and Ken"), QStringLiteral("Aiko and Ken"));
+        QVERIFY(d->isModified());
+        QCOMPARE(d->title(), QStringLiteral("yuki-and-ken.mpml3d*"));
+        QVERIFY(!title.isEmpty());
+        // Undone back to the file: not modified (the undo stack's clean index).
+        d->undoStack()->undo();
+        QCOMPARE(d->text(), original);
+        QVERIFY(!d->isModified());
+        d->undoStack()->redo();
+        QVERIFY(d->text().contains(QStringLiteral("Aiko and Ken")));
+        QVERIFY2(d->save(&error), qPrintable(error));
+        QCOMPARE(bytesOf(path), d->text().toUtf8());
+        QVERIFY(!d->isModified());
+        QCOMPARE(d->title(), QStringLiteral("yuki-and-ken.mpml3d"));
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files),
+                 QStringList{QFileInfo(path).fileName()}); // no temporary file left
+        // Undo after the save leaves the saved state; redo comes back to it.
+        d->undoStack()->undo();
+        QVERIFY(d->isModified());
+        d->undoStack()->redo();
+        QVERIFY(!d->isModified());
+    }
+
+    void aFailingSaveLeavesTheFileAndTheTextAsTheyWere()
+    {
+        QTemporaryDir dir;
+        const QString path = copyOf(dir);
+        const QByteArray before = bytesOf(path);
+        Workspace ws(dir.filePath(QStringLiteral("recovery")));
+        QString error;
+        ScriptDocument *d = ws.open(path, &error);
+        QVERIFY(d);
+        // A long edit, and a file size limit the new text exceeds: the write fails midway
+        // (this works for root too, who may write into read-only folders).
+        d->replace(d->text().size(), 0, QString(64 * 1024, u' ') + QStringLiteral("<!-- e -->"));
+        const QString edited = d->text();
+        rlimit old{};
+        getrlimit(RLIMIT_FSIZE, &old);
+        std::signal(SIGXFSZ, SIG_IGN);
+        rlimit small = old;
+        small.rlim_cur = 16 * 1024;
+        QCOMPARE(setrlimit(RLIMIT_FSIZE, &small), 0);
+        const bool saved = d->save(&error);
+        setrlimit(RLIMIT_FSIZE, &old);
+        QVERIFY(!saved);
+        QVERIFY2(error.contains(QStringLiteral("cannot save")), qPrintable(error));
+        QCOMPARE(bytesOf(path), before);
+        QCOMPARE(d->text(), edited);
+        QVERIFY(d->isModified());
+        QVERIFY2(d->save(&error), qPrintable(error));
+        QCOMPARE(bytesOf(path), edited.toUtf8());
+    }
+
+    void aFileThatIsNotTextIsNeverWrittenBack_data()
+    {
+        QTest::addColumn<QByteArray>("bytes");
+        QTest::newRow("a NUL byte") << QByteArray("<MPML3D>\0</MPML3D>\n", 20);
+        QTest::newRow("a byte that starts no character") << QByteArray("<MPML3D>\xff</MPML3D>\n");
+        QTest::newRow("Latin-1 text") << QByteArray("<MPML3D>caf\xe9</MPML3D>\n");
+        QTest::newRow("an overlong sequence") << QByteArray("<MPML3D>\xc0\xaf</MPML3D>\n");
+        QTest::newRow("after a byte order mark") << QByteArray("\xef\xbb\xbf<MPML3D/>\xfe");
+    }
+
+    void aFileThatIsNotTextIsNeverWrittenBack()
+    {
+        QFETCH(QByteArray, bytes);
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("not-text.mpml3d"));
+        QVERIFY(writeAll(path, bytes));
+        const QString recovery = dir.filePath(QStringLiteral("recovery"));
+        Workspace ws(recovery);
+        QString error;
+        ScriptDocument *d = ws.open(path, &error);
+        QVERIFY2(d, qPrintable(error));
+        QVERIFY(d->isReadOnly());
+        QVERIFY2(d->readOnlyReason().contains(path), qPrintable(d->readOnlyReason()));
+        QVERIFY(!d->text().contains(QChar(0))); // shown as the symbol for NUL
+        QCOMPARE(d->checkNow(), nullptr);       // not checked
+        QVERIFY(!d->save(&error));
+        QVERIFY2(error.contains(QStringLiteral("read-only")), qPrintable(error));
+        QVERIFY(!d->saveAs(dir.filePath(QStringLiteral("copy.mpml3d")), &error));
+        d->markUnsaved(); // as "Keep" after a change on disk would
+        d->autosaveNow();
+        QVERIFY(!d->hasUnsavedChanges());
+        QCOMPARE(bytesOf(path), bytes);
+        QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("copy.mpml3d"))));
+        QCOMPARE(QDir(recovery).entryList({QStringLiteral("*.recovery.json")}, QDir::Files),
+                 QStringList());
+        // Once the file is text, a reload makes it editable (and checked).
+        QSignalSpy readOnly(d, &studio::Document::readOnlyChanged);
+        QVERIFY(writeAll(path, "<MPML3D/>\n"));
+        QVERIFY2(d->reload(&error), qPrintable(error));
+        QVERIFY(!d->isReadOnly());
+        QCOMPARE(readOnly.size(), 1);
+        QVERIFY(d->checkNow());
+    }
+
+    void anExternalChangeReachesTheWorkspace()
+    {
+        QTemporaryDir dir;
+        const QString path = copyOf(dir);
+        Workspace ws(dir.filePath(QStringLiteral("recovery")));
+        QString error;
+        ScriptDocument *d = ws.open(path, &error);
+        QVERIFY(d);
+        const QString before = d->text();
+        QSignalSpy onDisk(&ws, &Workspace::documentChangedOnDisk);
+        const QByteArray changed = bytesOf(kExample).replace("Yuki and Ken", "Changed");
+        QVERIFY(writeAll(path, changed));
+        QVERIFY(onDisk.wait(kEventTimeoutMs));
+        QCOMPARE(onDisk.front().front().value<studio::Document *>(), d);
+        QCOMPARE(d->text(), before); // reloading is the user's choice
+        QVERIFY2(d->reload(&error), qPrintable(error));
+        QCOMPARE(d->text().toUtf8(), changed);
+        QVERIFY(!d->isModified());
+        QVERIFY(!d->undoStack()->canUndo());
+        // This document's own save is no change by another program: the next notice is the
+        // next write from outside.
+        d->replace(0, 0, QStringLiteral("<!-- mine -->"));
+        QVERIFY(d->save(&error));
+        onDisk.clear();
+        QVERIFY(writeAll(path, changed));
+        QVERIFY(onDisk.wait(kEventTimeoutMs));
+        QCOMPARE(onDisk.size(), 1);
+    }
+
+    void undoActsOnTheFrontDocument()
+    {
+        QTemporaryDir dir;
+        Workspace ws(dir.filePath(QStringLiteral("recovery")));
+        ScriptDocument *a = ws.newScript();
+        ScriptDocument *b = ws.newScript();
+        a->replace(0, 0, QStringLiteral("a"));
+        b->replace(0, 0, QStringLiteral("b"));
+        QSignalSpy front(&ws, &Workspace::frontChanged);
+        ws.setFront(b);
+        ws.setFront(b);
+        QCOMPARE(front.size(), 1);
+        QCOMPARE(ws.front(), b);
+        QCOMPARE(ws.undoGroup()->activeStack(), b->undoStack());
+        ws.undoGroup()->undo();
+        QCOMPARE(b->text(), QString());
+        QCOMPARE(a->text(), QStringLiteral("a"));
+        ws.setFront(a);
+        ws.undoGroup()->undo();
+        QCOMPARE(a->text(), QString());
+        ws.undoGroup()->redo();
+        QCOMPARE(a->text(), QStringLiteral("a"));
+        QCOMPARE(b->text(), QString());
+    }
+
+    void selectionChangesAreSignalledOnce()
+    {
+        QTemporaryDir dir;
+        Workspace ws(dir.filePath(QStringLiteral("recovery")));
+        QSignalSpy changed(&ws, &Workspace::selectionChanged);
+        ws.selectJoint(QStringLiteral("ken"), QStringLiteral("r_wrist"));
+        ws.selectJoint(QStringLiteral("ken"), QStringLiteral("r_wrist")); // the same: no signal
+        QCOMPARE(changed.size(), 1);
+        Selection s = changed.last().front().value<Selection>();
+        QCOMPARE(s.entity, QStringLiteral("ken"));
+        QCOMPARE(s.joint, QStringLiteral("r_wrist"));
+        ws.selectActivity(7);
+        ws.selectGestureSample(2);
+        QCOMPARE(changed.size(), 3);
+        s = ws.selection();
+        QCOMPARE(s.entity, QStringLiteral("ken"));
+        QCOMPARE(s.activity, 7);
+        QCOMPARE(s.gestureSample, 2);
+        // No entity: no joint either; the rest stays.
+        ws.selectJoint({}, QStringLiteral("r_wrist"));
+        QCOMPARE(ws.selection().entity, QString());
+        QCOMPARE(ws.selection().joint, QString());
+        QCOMPARE(ws.selection().activity, 7);
+        ws.selectActivity(-5);
+        QCOMPARE(ws.selection().activity, -1);
+        QCOMPARE(changed.size(), 5);
+        QCOMPARE(changed.last().front().value<Selection>(), ws.selection());
+    }
+
+    void playRunsTheDocumentsCheck()
+    {
+        QTemporaryDir dir;
+        Workspace ws(dir.filePath(QStringLiteral("recovery")));
+        QString error;
+        ScriptDocument *d = ws.open(copyOf(dir), &error);
+        QVERIFY(d);
+        QTRY_VERIFY_WITH_TIMEOUT(d->validationCurrent(), kEventTimeoutMs);
+        const auto check = d->lastCheck();
+        ws.selectJoint(QStringLiteral("ken"));
+        ws.selectActivity(3);
+        QSignalSpy about(&ws, &Workspace::aboutToPlay), loaded(&ws, &Workspace::runLoaded);
+        const Workspace::PlayResult r = ws.play(d);
+        QVERIFY2(r.started, qPrintable(r.message));
+        QCOMPARE(about.size(), 1);
+        QCOMPARE(loaded.size(), 1);
+        QCOMPARE(ws.playingCheck(), check); // the result the document had: parsed once
+        QCOMPARE(ws.playing(), d);
+        QVERIFY(ws.playback()->loaded());
+        QVERIFY(ws.playback()->running());
+        // A new run's entities and activities: nothing selected.
+        QCOMPARE(ws.selection().entity, QString());
+        QCOMPARE(ws.selection().activity, -1);
+        ws.playback()->pause();
+        ws.playback()->advance(1.0);
+        QVERIFY(ws.playback()->time() > 0.9);
+        QSignalSpy stopped(ws.playback(), &player::Playback::stopped);
+        ws.stop();
+        QCOMPARE(stopped.size(), 1);
+        QVERIFY(!ws.playback()->loaded());
+    }
+
+    void playWaitsForTheCheckOfAnUncheckedEdit()
+    {
+        // An edit whose check has not started (the delay is long): Play takes the check of
+        // the text as it is now, not the older one, and that check becomes the document's.
+        QTemporaryDir dir;
+        Workspace ws(dir.filePath(QStringLiteral("recovery")));
+        QString error;
+        ScriptDocument *d = ws.open(copyOf(dir), &error);
+        QVERIFY(d);
+        QTRY_VERIFY_WITH_TIMEOUT(d->validationCurrent(), kEventTimeoutMs);
+        const auto clean = d->lastCheck();
+        d->setValidationDelay(5000);
+        replaceIn(d, QStringLiteral("yuki.speak(\"Now"), QStringLiteral("yuki.speek(\"Now"));
+        QVERIFY(!d->validationCurrent());
+        Workspace::PlayResult r = ws.play(d);
+        QVERIFY(!r.started);
+        QVERIFY(!ws.playback()->loaded());
+        QVERIFY(std::any_of(r.diagnostics.begin(), r.diagnostics.end(),
+                            [](const Diagnostic &x) { return x.code == u"unknown-command"; }));
+        QVERIFY(d->validationCurrent());
+        QVERIFY(d->lastCheck() != clean);
+        // Fixed again, unchecked again: it plays, from the check of this text.
+        d->undoStack()->undo();
+        QVERIFY(!d->validationCurrent());
+        r = ws.play(d);
+        QVERIFY2(r.started, qPrintable(r.message));
+        QCOMPARE(ws.playingCheck()->text, d->text());
+        QCOMPARE(ws.playingCheck(), d->lastCheck());
+        QVERIFY(d->validationCurrent());
+        ws.stop();
+    }
+
+    void aCatalogIsNoPresentationToPlay()
+    {
+        QTemporaryDir dir;
+        Workspace ws(dir.filePath(QStringLiteral("recovery")));
+        QString error;
+        ScriptDocument *d = ws.open(
+            QStringLiteral(MPML3D_SOURCE_DIR "/resources/characters/mannequin/gestures.xml"),
+            &error);
+        QVERIFY(d);
+        QVERIFY(d->isCatalog());
+        const Workspace::PlayResult r = ws.play(d);
+        QVERIFY(!r.started);
+        QCOMPARE(r.diagnostics.size(), qsizetype(1));
+        QCOMPARE(r.diagnostics.front().code, QStringLiteral("not-a-presentation"));
+        QCOMPARE(r.diagnostics.front().range.start.line, 2);
+        QVERIFY(!ws.playback()->loaded());
+    }
+
+    void closingThePlayingDocumentStopsItsRun()
+    {
+        QTemporaryDir dir;
+        Workspace ws(dir.filePath(QStringLiteral("recovery")));
+        QString error;
+        ScriptDocument *d = ws.open(copyOf(dir), &error);
+        QVERIFY(d);
+        ws.setFront(d);
+        QVERIFY(ws.play(d).started);
+        QSignalSpy closing(&ws, &Workspace::documentClosing);
+        QPointer<ScriptDocument> alive(d);
+        ws.close(d);
+        QCOMPARE(closing.size(), 1);
+        QVERIFY(!ws.playback()->loaded());
+        QCOMPARE(ws.playing(), nullptr);
+        QCOMPARE(ws.playingCheck(), nullptr);
+        QCOMPARE(ws.front(), nullptr);
+        QVERIFY(ws.documents().isEmpty());
+        QTRY_VERIFY_WITH_TIMEOUT(alive.isNull(), kEventTimeoutMs); // deleted later
+    }
+
+    void aRunawayLoopIsNotedOnItsLine()
+    {
+        QTemporaryDir dir;
+        Workspace ws(dir.filePath(QStringLiteral("recovery")));
+        ScriptDocument *d = ws.newScript();
+        d->replace(
+            0, 0,
+            QStringLiteral(
+                "<MPML3D><Head><Entities><Entity type=\"human\" name=\"yuki\">\n"
+                "<StateParameter name=\"x\" type=\"int\" value=\"0\"/>\n"
+                "<StateParameter name=\"y\" type=\"int\" value=\"0\"/></Entity></Entities></Head>\n"
+                "<Body startImmediately=\"tb\">\n"
+                "<Perception name=\"px\"> onChange(yuki, \"x\") </Perception>\n"
+                "<Perception name=\"py\"> onChange(yuki, \"y\") </Perception>\n"
+                "<Task name=\"ta\" startOn=\"px\"><Action>yuki.setStateParameter(\"y\", "
+                "1)</Action>\n"
+                "<Action>yuki.setStateParameter(\"y\", 0)</Action></Task>\n"
+                "<Task name=\"tb\" startOn=\"py\"><Action>yuki.setStateParameter(\"x\", "
+                "1)</Action>\n"
+                "<Action>yuki.setStateParameter(\"x\", 0)</Action></Task>\n"
+                "</Body></MPML3D>\n"));
+        QSignalSpy noted(d, &ScriptDocument::runtimeDiagnosticsChanged);
+        QVERIFY(ws.play(d).started);
+        ws.playback()->pause();
+        ws.playback()->advance(0.1);
+        QVERIFY(!d->runtimeDiagnostics().isEmpty());
+        const auto [line, message] = d->runtimeDiagnostics().front();
+        QVERIFY2(QList<int>({5, 6, 7, 9}).contains(line), qPrintable(QString::number(line)));
+        QVERIFY2(message.startsWith(QStringLiteral("runaway loop")), qPrintable(message));
+        QVERIFY(noted.size() >= 2); // cleared at the start, then the loop
+        // The next run starts without the old run's diagnostics: the same run, the same ones.
+        const auto first = d->runtimeDiagnostics();
+        QVERIFY(ws.play(d).started);
+        ws.playback()->pause();
+        ws.playback()->advance(0.1);
+        QCOMPARE(d->runtimeDiagnostics(), first);
+        ws.stop();
+    }
+
+    void recoveredTextGoesIntoTheFilesDocumentOnce()
+    {
+        QTemporaryDir dir;
+        const QString path = copyOf(dir);
+        const QString folder = dir.filePath(QStringLiteral("recovery"));
+        Workspace ws(folder);
+        QString error;
+        ScriptDocument *d = ws.open(path, &error);
+        QVERIFY(d);
+        editor::RecoveryStore::Entry entry;
+        entry.id = editor::RecoveryStore::newId();
+        entry.path = path;
+        entry.text = QStringLiteral("<!-- recovered -->");
+        QCOMPARE(ws.recover(entry), d); // the file's document, which had no edits
+        QCOMPARE(d->text(), entry.text);
+        QVERIFY(d->hasUnsavedChanges());
+        QCOMPARE(ws.front(), d);
+        QVERIFY(QFile::exists(QDir(folder).filePath(d->recoveryId() + ".recovery.json")));
+        QCOMPARE(bytesOf(path), bytesOf(kExample)); // the file itself unchanged
+        // A second recovery of the file never goes over the first one's unsaved text.
+        entry.id = editor::RecoveryStore::newId();
+        entry.text = QStringLiteral("<!-- another -->");
+        ScriptDocument *other = ws.recover(entry);
+        QVERIFY(other != d);
+        QCOMPARE(d->text(), QStringLiteral("<!-- recovered -->"));
+        QCOMPARE(other->path(), d->path());
+        QCOMPARE(ws.documents().size(), qsizetype(2));
+        ws.close(d);
+        ws.close(other);
+        QCOMPARE(QDir(folder).entryList({QStringLiteral("*.recovery.json")}, QDir::Files),
+                 QStringList());
+    }
+};
+
+QTEST_GUILESS_MAIN(TestWorkspace)
+#include "tst_workspace.moc"
