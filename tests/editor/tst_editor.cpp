@@ -1,11 +1,12 @@
 // The IDE: live validation, completion, documents that never lose work, playback. Under
 // Xvfb. The crash test runs this binary a second time as the IDE that gets killed.
 #include "anim/channel.h"
+#include "documents/languageservice.h"
+#include "documents/scriptdocument.h"
 #include "editor/eventlog.h"
 #include "editor/findbar.h"
 #include "editor/gesturetrigger.h"
 #include "editor/inputpanel.h"
-#include "documents/languageservice.h"
 #include "editor/mainwindow.h"
 #include "editor/problemspane.h"
 #include "editor/scripteditor.h"
@@ -153,6 +154,70 @@ private slots:
                                      !hasErrors(e.validation()->result.diagnostics),
                                  kEventTimeoutMs);
         QCOMPARE(e.SendScintilla(QsciScintilla::SCI_INDICATORVALUEAT, kErrorIndicator, at + 2), 0L);
+    }
+
+    void typingAndDocumentEditsShareOneUndoHistory()
+    {
+        // The editor is a view of its document: typed text goes to the document's undo stack
+        // (QScintilla keeps none), the document's own edits show in the widget, and undo
+        // takes both back in the order they were made.
+        RecoveryStore recovery(m_dir.filePath(QStringLiteral("r15")));
+        ScriptEditor e(&recovery);
+        QTemporaryDir dir;
+        QString error;
+        QVERIFY(e.load(copyOf(dir), &error));
+        studio::ScriptDocument *d = e.document();
+        const QString original = e.text();
+        QCOMPARE(d->text(), original);
+        const qsizetype at = byteOffsetOf(original, QStringLiteral("Yuki and Ken"));
+        e.SendScintilla(QsciScintilla::SCI_GOTOPOS, static_cast<unsigned long>(at));
+        QTest::keyClicks(&e, QStringLiteral("Dear "));
+        QCOMPARE(d->text(), e.text());
+        QVERIFY(d->text().contains(QStringLiteral("Dear Yuki and Ken")));
+        QCOMPARE(e.SendScintilla(QsciScintilla::SCI_CANUNDO), 0L);
+        QVERIFY(e.isModified());
+        const QString typed = e.text();
+        // A structured edit (as a catalog view or a fix makes): the widget follows.
+        d->replace(0, 0, QStringLiteral("<!-- note -->\n"));
+        QCOMPARE(e.text(), d->text());
+        QVERIFY(e.text().startsWith(QStringLiteral("<!-- note -->")));
+        e.undo();
+        QCOMPARE(e.text(), typed);
+        // Ctrl+Z in the widget (no window shortcut here) acts on the document too.
+        const int steps = d->undoStack()->index();
+        QTest::keyClick(&e, Qt::Key_Z, Qt::ControlModifier);
+        QCOMPARE(d->undoStack()->index(), steps - 1);
+        while (d->undoStack()->canUndo())
+            e.undo();
+        QCOMPARE(e.text(), original);
+        QCOMPARE(d->text(), original);
+        QVERIFY(!e.isModified()); // back at the file's text: the clean index
+        while (d->undoStack()->canRedo())
+            e.redo();
+        QVERIFY(e.text().startsWith(QStringLiteral("<!-- note -->")));
+        QVERIFY(e.text().contains(QStringLiteral("Dear Yuki and Ken")));
+        QCOMPARE(e.text(), d->text());
+        // Typing over a selection is one step; characters of every width count right.
+        e.setText(QStringLiteral("caf\u00e9 \U0001F600 x\n"));
+        QCOMPARE(d->text(), e.text());
+        const int before = d->undoStack()->index();
+        e.SendScintilla(QsciScintilla::SCI_SETSEL, 0L, long(QByteArray("caf\xc3\xa9").size()));
+        QTest::keyClicks(&e, QStringLiteral("t"));
+        e.SendScintilla(QsciScintilla::SCI_DOCUMENTEND);
+        QTest::sendKeyEvent(QTest::Click, &e, Qt::Key_Udiaeresis, QStringLiteral("\u00fc"),
+                            Qt::NoModifier);
+        QCOMPARE(e.text(), QStringLiteral("t \U0001F600 x\n\u00fc"));
+        QCOMPARE(d->text(), e.text());
+        e.undo();
+        QCOMPARE(d->text(), QStringLiteral("t \U0001F600 x\n"));
+        e.undo();
+        QCOMPARE(e.text(), QStringLiteral("caf\u00e9 \U0001F600 x\n"));
+        QCOMPARE(d->undoStack()->index(), before);
+        // A reload is no undo step, and the widget shows the file again.
+        QVERIFY(e.reload(&error));
+        QCOMPARE(e.text(), original);
+        QVERIFY(!d->undoStack()->canUndo());
+        e.discardRecovery();
     }
 
     void problemsPaneJumpsAndFixes()

@@ -287,6 +287,49 @@ private slots:
         e->setModified(false);
     }
 
+    void editUndoActsOnTheDocumentShown()
+    {
+        // Each document has its own history; Ctrl+Z and Edit > Undo act on the tab shown.
+        QTemporaryDir dir;
+        MainWindow w(m_dir.filePath(QStringLiteral("r10")));
+        w.show();
+        w.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&w, kWait));
+        const QString first = copyOf(dir, QStringLiteral("first.mpml3d"));
+        QVERIFY(w.open(first));
+        ScriptEditor *a = w.currentEditor();
+        QVERIFY(w.open(copyOf(dir, QStringLiteral("second.mpml3d"))));
+        ScriptEditor *b = w.currentEditor();
+        const QString original = a->text();
+        const auto typeWord = [](ScriptEditor *e, const QString &word) {
+            const qsizetype at = e->text().indexOf(QStringLiteral("Yuki and Ken"));
+            e->SendScintilla(QsciScintilla::SCI_GOTOPOS,
+                             static_cast<unsigned long>(e->text().left(at).toUtf8().size()));
+            QTest::keyClicks(e, word);
+        };
+        typeWord(a, QStringLiteral("Dear"));
+        typeWord(b, QStringLiteral("Hello"));
+        QVERIFY(a->text() != original && b->text() != original);
+        b->setFocus();
+        QTRY_COMPARE_WITH_TIMEOUT(QApplication::focusWidget(), static_cast<QWidget *>(b), kWait);
+        QTest::keyClick(w.windowHandle(), Qt::Key_Z, Qt::ControlModifier);
+        QTRY_COMPARE_WITH_TIMEOUT(b->text(), original, kWait);
+        QVERIFY(a->text().contains(QStringLiteral("DearYuki")));
+        QVERIFY(!b->isModified());
+        QAction *undo = nullptr;
+        for (QAction *x : w.findChildren<QAction *>())
+            if (x->shortcuts().contains(QKeySequence(QKeySequence::Undo))) undo = x;
+        QVERIFY(undo);
+        QVERIFY(!undo->isEnabled()); // nothing left to undo in the tab shown
+        QVERIFY(w.open(first));      // its tab again
+        QCOMPARE(w.currentEditor(), a);
+        QVERIFY(undo->isEnabled());
+        QVERIFY2(undo->text().contains(QStringLiteral("Typing")), qPrintable(undo->text()));
+        undo->trigger();
+        QCOMPARE(a->text(), original);
+        QVERIFY(!a->isModified());
+    }
+
     void typographicQuotesAreFixedInPairsAndAllAtOnce()
     {
         QTemporaryDir dir;
