@@ -66,7 +66,12 @@ Document::Document(editor::RecoveryStore *recovery, QObject *parent)
     });
 }
 
-Document::~Document() = default;
+Document::~Document()
+{
+    // The undo stack (a member of the base) is cleared as it goes: nothing of this object
+    // is left to hear it then.
+    undoStack()->disconnect(this);
+}
 
 QByteArray Document::currentBytes() const
 {
@@ -92,7 +97,9 @@ bool Document::load(const QString &path, QString *error)
         return false;
     }
     m_diskBytes = std::move(r.bytes);
-    setPath(QFileInfo(path).absoluteFilePath());
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    const bool moved = absolute != m_path;
+    m_path = absolute; // pathChanged() once the text is the new file's
     m_bom = m_diskBytes.startsWith(kBom);
     const QByteArray body = m_bom ? m_diskBytes.mid(3) : m_diskBytes;
     const QString decoded = QString::fromUtf8(body);
@@ -103,6 +110,7 @@ bool Document::load(const QString &path, QString *error)
     // text is the file's.
     setReadOnlyReason(reason);
     resetText(reason.isEmpty() ? decoded : QString(decoded).replace(QChar(0), kNulSymbol));
+    if (moved) Q_EMIT pathChanged();
     watch();
     Q_EMIT titleChanged();
     return true;

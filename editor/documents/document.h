@@ -87,7 +87,7 @@ Q_SIGNALS:
     void changedOnDisk();
     /// path(), the modified state or the unsaved state changed: the title to show.
     void titleChanged();
-    /// path() is another file now (before the text, if that changes too, is reset).
+    /// path() is another file now (after reset(), when the text is the new file's too).
     void pathChanged();
     /// The document became read-only or editable (readOnlyReason()).
     void readOnlyChanged();

@@ -34,11 +34,15 @@ ScriptDocument::ScriptDocument(editor::RecoveryStore *recovery, QObject *parent)
         if (!isReadOnly()) m_validator.schedule(text());
     });
     connect(this, &TextDocument::reset, this, [this] {
+        m_checkedPath = path();
         m_validator.setFileName(path());
         if (!isReadOnly()) m_validator.checkNow(text());
     });
     connect(this, &Document::pathChanged, this, [this] {
-        // Resource paths resolve from the file's folder: another file, another check.
+        // Resource paths resolve from the file's folder: another file, another check (a load
+        // checked the new file's text under its name already).
+        if (path() == m_checkedPath) return;
+        m_checkedPath = path();
         m_validator.setFileName(path());
         if (!isReadOnly()) m_validator.checkNow(text());
     });

@@ -49,6 +49,7 @@ Q_SIGNALS:
 
 private:
     editor::LiveValidator m_validator;
+    QString m_checkedPath; ///< the file name the validator checks under
     QList<QPair<int, QString>> m_runtimeDiagnostics;
 };
 
