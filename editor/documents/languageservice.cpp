@@ -533,7 +533,7 @@ void commandCompletion(Completion &c, const QString &text, qsizetype begin, qsiz
                 add(c, cmd.name, Kind::Command,
                     cmd.signature() + QStringLiteral(" - ") + firstSentence(cmd.doc),
                     cmd.name + (cmd.args.empty() && cmd.options.isEmpty() ? QStringLiteral("()")
-                                                                          : QStringLiteral("(")));
+                                                                            : QStringLiteral("(")));
         filter(c);
         return;
     }
