@@ -3,6 +3,9 @@
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui)
 add_library(mpml3d_documents STATIC
   textdocument.cpp textdocument.h
+  xmlspans.cpp xmlspans.h
+  catalogdocument.cpp catalogdocument.h
+  catalogcommands.cpp catalogcommands.h
   document.cpp document.h
   scriptdocument.cpp scriptdocument.h
   recovery.cpp recovery.h
@@ -11,8 +14,9 @@ add_library(mpml3d_documents STATIC
 )
 set_target_properties(mpml3d_documents PROPERTIES AUTOMOC ON)
 add_library(mpml3d::documents ALIAS mpml3d_documents)
-target_include_directories(mpml3d_documents PUBLIC ${PROJECT_SOURCE_DIR}/editor)
-target_link_libraries(mpml3d_documents PUBLIC Qt6::Core Qt6::Gui mpml3d::runtime
+mpml3d_publish_headers(mpml3d_documents BASE ${PROJECT_SOURCE_DIR}/editor)
+# The script document checks with the language module (the validator, the registry).
+target_link_libraries(mpml3d_documents PUBLIC Qt6::Core Qt6::Gui mpml3d::formats mpml3d::language
                       PRIVATE mpml3d::warnings)
 
 # Guard: the documents must never see Widgets or OpenGL.

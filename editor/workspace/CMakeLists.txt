@@ -5,8 +5,8 @@ add_library(mpml3d_workspace STATIC
 )
 set_target_properties(mpml3d_workspace PROPERTIES AUTOMOC ON)
 add_library(mpml3d::workspace ALIAS mpml3d_workspace)
-target_include_directories(mpml3d_workspace PUBLIC ${PROJECT_SOURCE_DIR}/editor)
-target_link_libraries(mpml3d_workspace PUBLIC mpml3d::documents mpml3d::runtime
+mpml3d_publish_headers(mpml3d_workspace BASE ${PROJECT_SOURCE_DIR}/editor)
+target_link_libraries(mpml3d_workspace PUBLIC mpml3d::documents mpml3d::player
                       PRIVATE mpml3d::warnings)
 
 # Guard: the workspace must never see Widgets or OpenGL.
