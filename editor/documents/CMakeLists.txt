@@ -6,11 +6,17 @@ add_library(mpml3d_documents STATIC
   xmlspans.cpp xmlspans.h
   catalogdocument.cpp catalogdocument.h
   catalogcommands.cpp catalogcommands.h
+  document.cpp document.h
+  scriptdocument.cpp scriptdocument.h
+  recovery.cpp recovery.h
+  livevalidator.cpp livevalidator.h
+  languageservice.cpp languageservice.h
 )
 set_target_properties(mpml3d_documents PROPERTIES AUTOMOC ON)
 add_library(mpml3d::documents ALIAS mpml3d_documents)
 mpml3d_publish_headers(mpml3d_documents BASE ${PROJECT_SOURCE_DIR}/editor)
-target_link_libraries(mpml3d_documents PUBLIC Qt6::Core Qt6::Gui mpml3d::formats
+# The script document checks with the language module (the validator, the registry).
+target_link_libraries(mpml3d_documents PUBLIC Qt6::Core Qt6::Gui mpml3d::formats mpml3d::language
                       PRIVATE mpml3d::warnings)
 
 # Guard: the documents must never see Widgets or OpenGL.
