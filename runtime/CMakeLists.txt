@@ -6,7 +6,7 @@ add_subdirectory(formats)
 add_library(mpml3d_runtime STATIC
   mpml/diagnostic.cpp mpml/diagnostic.h
   mpml/document.cpp mpml/document.h mpml/largeblocks.cpp mpml/largeblocks.h
-  mpml/parser.cpp mpml/parser.h mpml/xmltext.cpp mpml/xmltext_p.h mpml/xmltokens.cpp mpml/xmltokens_p.h mpml/worker_p.h
+  mpml/parser.cpp mpml/parser.h mpml/xmltext.cpp mpml/xmltext_p.h mpml/xmltokens.cpp mpml/xmltokens_p.h
   mpml/registry.cpp mpml/registry.h mpml/registrydata.cpp
   mpml/reference.cpp mpml/reference.h
   mpml/resources.cpp mpml/resources.h

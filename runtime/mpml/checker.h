@@ -367,8 +367,6 @@ private:
     /// Each of the elements [from, to) on its own: its place, attributes and values
     /// (checkElement), then its references, commands, perceptions and conditions.
     void checkElements(size_t from, size_t to);
-    /// Of all elements: in a large document, half of them on another core.
-    void checkAllElements();
 
     /// Names that must be tasks, for starting them (startImmediately, startTask) or
     /// stopping them (stopTask).
@@ -411,8 +409,7 @@ private:
     const ValidatorOptions &m_options;
     DiagnosticCollector m_diags;
     SmallMap<EntityInfo> m_entities;
-    /// Built by checkStructure() and only read after: the copy of this checker that
-    /// checks half of the elements shares it.
+    /// Built by checkStructure() and only read after.
     std::shared_ptr<const NameIndex> m_activities = std::make_shared<NameIndex>();
 
     // Per element, compact (the elements themselves are large): what the later passes,

@@ -1,33 +1,7 @@
 // The validator's checks of references, commands, perceptions and conditions.
 #include "checker.h"
-#include "worker_p.h"
-
-#include <thread>
 
 namespace mpml3d::detail {
-
-void Checker::checkAllElements()
-{
-    const size_t n = m_doc.elements.size();
-    if (n < m_options.parallelThreshold || !detail::secondCore(m_options.cores)) {
-        checkElements(0, n);
-        return;
-    }
-    // The second half on a copy of this checker (what the walk collected is only read
-    // from here on); its findings follow the first half's, as they would one after the
-    // other.
-    const size_t mid = n / 2;
-    Checker second(*this);
-    second.m_diags = DiagnosticCollector(m_options.maxDiagnostics);
-    second.m_startLinks.clear();
-    inParallel([&second, mid, n] { second.checkElements(mid, n); },
-               [this, mid] { checkElements(0, mid); });
-    m_diags.add(std::move(second.m_diags));
-    m_startLinks.insert(m_startLinks.end(), second.m_startLinks.begin(), second.m_startLinks.end());
-    // The flags it set (InstantLeaf) are of its own elements.
-    std::copy(second.m_flags.begin() + qsizetype(mid), second.m_flags.end(),
-              m_flags.begin() + qsizetype(mid));
-}
 
 void Checker::checkElements(size_t from, size_t to)
 {

@@ -1,6 +1,5 @@
 #include "document.h"
 #include "parser.h"
-#include "worker_p.h"
 
 #include <algorithm>
 
@@ -17,23 +16,6 @@ QString Element::attributeValue(QStringView n, const QString &fallback) const
 {
     const Attribute *a = attribute(n);
     return a ? a->value.toString() : fallback;
-}
-
-Document::~Document()
-{
-    // The parts hold half of the parsed scripts, whose destructors visit each one: a few
-    // milliseconds for a script of 10 MB, which the other core can spend while this one
-    // takes this document's own half apart. Small documents are not worth a hand-over.
-    if (parts.empty() || elements.size() < 4000) return;
-    detail::inParallel([this] { parts.clear(); },
-                       [this] {
-                           commandStore.clear();
-                           triggerStore.clear();
-                           eventRefStore.clear();
-                           conditionStore.clear();
-                           nameListStore.clear();
-                           diagnostics.clear();
-                       });
 }
 
 bool Element::hasNonBlankText() const

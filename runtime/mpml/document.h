@@ -90,8 +90,6 @@ public:
     Document() = default;
     /// With room for `arenaBytes` of parsed scripts in the arena's first block.
     explicit Document(size_t arenaBytes) : arena(std::max<size_t>(arenaBytes, 64), largeBlocks()) {}
-    /// A large document built on two cores is also taken apart on two.
-    ~Document();
     Document(const Document &) = delete; // sourceMap views `text`
     Document &operator=(const Document &) = delete;
 
@@ -126,9 +124,6 @@ public:
     std::pmr::deque<script::EventRefs> eventRefStore{&arena};
     std::deque<QList<std::pair<QStringView, Span>>> nameListStore;
     std::pmr::deque<script::ExprTree> conditionStore{&arena};
-    /// Documents built from parts of the text (one per core), whose stores hold the
-    /// attributes, texts and scripts of elements that now belong to this one.
-    std::vector<std::unique_ptr<Document>> parts;
 
     /// Room in the arena for `size` characters (decoded texts; views stay valid).
     QChar *allocateText(qsizetype size)

@@ -4,7 +4,6 @@
 #include "largeblocks.h"
 #include "xmltext_p.h"
 
-#include "worker_p.h"
 #include "xmltokens_p.h"
 
 #include <QFileInfo>
@@ -12,10 +11,6 @@
 #include <QXmlStreamReader>
 
 #include <algorithm>
-#include <atomic>
-#include <chrono>
-#include <functional>
-#include <limits>
 
 namespace mpml3d {
 
@@ -51,165 +46,23 @@ bool isXmlSpace(QChar c)
     return c == u' ' || c == u'\t' || c == u'\n' || c == u'\r';
 }
 
-/// The second part of a text cut in two (detail::XmlSplit), read and built on another
-/// core into a document of its own, for the first part's builder to take over.
-struct TailPart
-{
-    detail::XmlSplit split;
-    std::unique_ptr<Document> doc;
-    /// An element open where the text was cut, as the second part ends it.
-    struct Closed
-    {
-        Span endTag;
-        std::vector<int> children; ///< indices into the part's elements
-        std::vector<TextSegment> segments;
-        QString pending;
-        bool usePending = false;
-    };
-    std::vector<Closed> closed;      ///< innermost first
-    DiagnosticCollector diagnostics; ///< the part's, for the first part's builder to take
-    bool ok = false;                 ///< read to the end without an error or an abort
-    std::atomic<bool> cancel{false};
-    qsizetype ownSize = 0; ///< about the first part's size
-    /// The cut is at no text index below this (the scan starts looking at byte `target`,
-    /// and a character takes at most three bytes per UTF-16 unit).
-    qsizetype cutFrom = 0;
-    /// For learning where the cores come out even (ParseLimits::splitAt < 0): when each
-    /// part started and ended being read.
-    bool learn = false;
-    std::chrono::steady_clock::time_point headFrom, tailFrom, tailDone;
-    static constexpr qsizetype kUnknown = -1, kNone = std::numeric_limits<qsizetype>::max();
-    /// split.charAt once the scan has found the cut (split is set then), kNone when it
-    /// found none, kUnknown before.
-    std::atomic<qsizetype> cutAt{kUnknown};
-
-    void scanned(qsizetype at)
-    {
-        cutAt.store(at, std::memory_order_release);
-        m_scanned.raise();
-    }
-    /// Where the cut is, once the scan is done.
-    qsizetype waitForScan()
-    {
-        m_scanned.wait();
-        return cutAt.load(std::memory_order_acquire);
-    }
-    void finished() { m_done.raise(); }
-    void wait() { m_done.wait(); }
-
-    /// The scan starts on the UTF-8 bytes while this core decodes them; the second part
-    /// is built once the text is here. Given exactly once, before anyone waits for the part.
-    void giveText(const QString &text, const QString &fileName)
-    {
-        doc->text = text;
-        doc->fileName = fileName;
-        m_text.raise();
-    }
-    void waitForText() { m_text.wait(); }
-    /// Not needed after all (the bytes do not decode): the other core stops.
-    void abandon()
-    {
-        cancel = true;
-        giveText({}, {});
-        wait();
-    }
-
-private:
-    detail::Signal m_scanned, m_done, m_text;
-};
-
-/// Where the two parts of a cut script come out even, as a fraction of its bytes
-/// (ParseLimits::splitAt < 0): learned from each cut that held.
-std::atomic<double> &evenSplit()
-{
-    static std::atomic<double> split{0.5};
-    return split;
-}
-
-/// From how fast each core read its part, the fraction at which both would have ended
-/// together; half of the way there (one parse is a noisy measure).
-void learnEvenSplit(const TailPart &tail, std::chrono::steady_clock::time_point headDone)
-{
-    using Ms = std::chrono::duration<double, std::milli>;
-    const double headBytes = double(tail.split.byteAt);
-    const double tailBytes = double(tail.split.rest.size());
-    const double headTime = Ms(headDone - tail.headFrom).count();
-    const double tailTime = Ms(tail.tailDone - tail.tailFrom).count();
-    const double tailStart = std::max(0.0, Ms(tail.tailFrom - tail.headFrom).count());
-    if (headBytes <= 0 || tailBytes <= 0 || headTime <= 0 || tailTime <= 0) return;
-    // Milliseconds per byte on each core; f * B * h = tailStart + (1 - f) * B * t.
-    const double total = headBytes + tailBytes;
-    const double h = headTime / headBytes, t = tailTime / tailBytes;
-    const double even = (tailStart + total * t) / (total * (h + t));
-    std::atomic<double> &split = evenSplit();
-    const double learned = 0.5 * split.load(std::memory_order_relaxed) + 0.5 * even;
-    split.store(std::clamp(learned, 0.25, 0.75), std::memory_order_relaxed);
-}
-
 class Builder
 {
 public:
     /// `utf8`, when given, is the text's source: the reader reads it rather than
     /// converting the text back to UTF-8 (the caller has made sure that it declares no
-    /// other encoding, so that the reader's offsets are the text's). With `tail`, this
-    /// builder builds the second part of a split text into tail->doc.
-    /// `started`, when given, is the second part of this text, started by startTail()
-    /// before the text was decoded.
+    /// other encoding, so that the reader's offsets are the text's).
     Builder(Document &doc, const lang::Registry &registry, const ParseLimits &limits,
-            QByteArrayView utf8 = {}, TailPart *tail = nullptr,
-            std::unique_ptr<TailPart> started = {})
-        : m_doc(doc), m_registry(registry), m_limits(limits), m_utf8(utf8), m_tail(tail),
-          m_started(std::move(started)), m_diags(limits.maxDiagnostics)
+            QByteArrayView utf8 = {})
+        : m_doc(doc), m_registry(registry), m_limits(limits), m_utf8(utf8),
+          m_diags(limits.maxDiagnostics)
     {
-    }
-
-    /// The second part of the text whose UTF-8 source `utf8` is, read and built on another
-    /// core while this one reads the first; null when the text is not worth cutting or
-    /// cannot be cut. The other core first scans for the cut, then waits for
-    /// TailPart::giveText().
-    static std::unique_ptr<TailPart> startTail(QByteArrayView utf8, const lang::Registry &registry,
-                                               const ParseLimits &limits)
-    {
-        if (utf8.isEmpty() || utf8.size() < limits.splitThreshold ||
-            !detail::secondCore(limits.cores))
-            return {};
-        const bool learn = limits.splitAt < 0;
-        const double at = learn ? evenSplit().load(std::memory_order_relaxed)
-                                : std::clamp(limits.splitAt, 0.0, 1.0);
-        const qsizetype target = qsizetype(double(utf8.size()) * at);
-        auto tail = std::make_unique<TailPart>();
-        tail->learn = learn;
-        tail->diagnostics = DiagnosticCollector(limits.maxDiagnostics);
-        // Sizes from the bytes: a text has at most as many UTF-16 units as bytes.
-        tail->ownSize = target;
-        tail->cutFrom = target / 3;
-        tail->doc = std::make_unique<Document>(size_t(utf8.size() - target) * 3 + 4096);
-        TailPart *t = tail.get();
-        if (!detail::runElsewhere([t, &registry, &limits, utf8, target] {
-                // The scan, too, is the other core's work; the first part's reader
-                // learns where the cut is once it is found.
-                if (auto split = detail::findSplit(utf8, target)) {
-                    t->split = std::move(*split);
-                    t->scanned(t->split.charAt);
-                    t->waitForText();
-                    t->tailFrom = std::chrono::steady_clock::now();
-                    if (!t->cancel.load(std::memory_order_relaxed))
-                        Builder(*t->doc, registry, limits, t->split.rest, t).run();
-                    t->tailDone = std::chrono::steady_clock::now();
-                } else {
-                    t->scanned(TailPart::kNone);
-                }
-                t->finished(); // the last touch: the first part's builder may now take it
-            }))
-            return {};
-        return tail;
     }
 
     void run()
     {
         readXml();
-        // The stores no longer grow: point the elements' spans into them (those of a
-        // second part's elements point into its document's stores already).
+        // The stores no longer grow: point the elements' spans into them.
         for (size_t i = 0; i < m_offsets.size(); ++i) {
             Element &e = m_doc.elements[i];
             const Offsets &o = m_offsets[i];
@@ -222,12 +75,8 @@ public:
         }
         m_offsets.clear();
         m_offsets.shrink_to_fit();
-        // Scripts were parsed element by element as they closed; report in source order
-        // (a second part's diagnostics join the first part's).
-        if (m_tail)
-            m_tail->diagnostics = std::move(m_diags);
-        else
-            m_doc.diagnostics = m_diags.take(&m_doc.omittedDiagnostics);
+        // Scripts were parsed element by element as they closed; report in source order.
+        m_doc.diagnostics = m_diags.take(&m_doc.omittedDiagnostics);
     }
 
 private:
@@ -281,8 +130,8 @@ private:
             e.text = QStringView(m_doc.text).sliced(seg.raw.begin, seg.raw.end - seg.raw.begin);
         }
         m_segmentScratch.resize(o.segmentBase);
-        // Its scripts now, while the element is fresh in the cache (and the reader runs
-        // ahead on its own thread); the spans hold until the stores grow again.
+        // Its scripts now, while the element is fresh in the cache; the spans hold until
+        // the stores grow again.
         e.attributes = std::span<const Attribute>(m_doc.attributeStore)
                            .subspan(offsets.attributes, e.attributes.size());
         e.textSegments =
@@ -290,107 +139,19 @@ private:
         parseScripts(e);
     }
 
-    /// Whether the first part's reader, having just read a tag that ends at the cut, has
-    /// the same elements open as the scan that made the cut.
-    bool atCut(const detail::XmlToken &token, const TailPart &tail, const std::vector<Open> &stack,
-               bool sawDtd) const
-    {
-        const detail::XmlSplit &split = tail.split;
-        if (token.end != split.charAt || sawDtd || stack.size() != split.openTags.size())
-            return false;
-        if (token.type != QXmlStreamReader::StartElement &&
-            token.type != QXmlStreamReader::EndElement)
-            return false;
-        for (size_t i = 0; i < stack.size(); ++i)
-            if (m_doc.elements[size_t(stack[i].index)].startTag != split.openTags[i]) return false;
-        return true;
-    }
-
-    /// Takes over the second part: its elements follow this part's, and the elements
-    /// open at the cut get its children and text, and end where it ends them.
-    void takeTail(TailPart &tail, std::vector<Open> &stack)
-    {
-        Document &part = *tail.doc;
-        const int base = int(m_doc.elements.size());
-        for (int &child : part.childStore)
-            child += base;
-        m_doc.elements.reserve(m_doc.elements.size() + part.elements.size());
-        for (Element &e : part.elements) {
-            e.parent = e.parent >= 0 ? e.parent + base : stack[size_t(-2 - e.parent)].index;
-            m_doc.elements.push_back(e);
-        }
-        const QString &text = m_doc.text;
-        auto raw = [&](const TextSegment &t) {
-            return QStringView(text).sliced(t.raw.begin, t.raw.end - t.raw.begin);
-        };
-        for (TailPart::Closed &c : tail.closed) {
-            Open &o = stack.back();
-            for (int child : c.children)
-                m_childScratch.push_back(child + base);
-            const size_t ownRuns = m_segmentScratch.size() - o.segmentBase;
-            if (!c.segments.empty()) {
-                const bool pending = o.usePending || c.usePending || ownRuns > 0;
-                if (pending && !o.usePending) {
-                    o.usePending = true; // this part's one verbatim run, if any
-                    for (size_t k = o.segmentBase; k < m_segmentScratch.size(); ++k)
-                        o.pending += raw(m_segmentScratch[k]);
-                }
-                const qsizetype shift = pending ? o.pending.size() : 0;
-                if (pending) {
-                    if (c.usePending)
-                        o.pending += c.pending;
-                    else
-                        o.pending += raw(c.segments.front()); // one verbatim run
-                }
-                for (TextSegment seg : c.segments) {
-                    seg.decodedBegin += shift;
-                    m_segmentScratch.push_back(seg);
-                }
-            }
-            Element &e = m_doc.elements[size_t(o.index)];
-            e.endTag = c.endTag;
-            e.span.end = c.endTag.end;
-            close(o);
-            stack.pop_back();
-        }
-        m_diags.add(std::move(tail.diagnostics));
-        m_doc.parts.push_back(std::move(tail.doc));
-    }
-
     void readXml()
     {
         const QString &text = m_doc.text;
-        std::unique_ptr<TailPart> tail;
-        if (!m_tail) {
-            tail = m_started ? std::move(m_started) : startTail(m_utf8, m_registry, m_limits);
-            if (tail) {
-                tail->headFrom = std::chrono::steady_clock::now();
-                tail->giveText(text, m_doc.fileName);
-            }
-        }
-        const bool threaded = !m_tail && !tail && text.size() >= m_limits.pipelineThreshold &&
-                              detail::secondCore(m_limits.cores);
-        const qsizetype begin = m_tail ? m_tail->split.charAt : 0;
-        detail::XmlTokenStream tokens(
-            text, m_utf8, m_limits.maxEntityExpansion, m_limits.maxAttributes, threaded,
-            m_tail ? m_tail->split.shift : 0,
-            m_tail ? QByteArrayView(m_tail->split.prefix) : QByteArrayView());
-        const qsizetype own = tail ? tail->ownSize : text.size() - begin;
-        const size_t expected = size_t(own / 48 + 16);
-        // Room for the second part's elements too, which follow this part's: taking them
-        // over then copies them once, not this part's along with them. (Pages of the room
-        // that stay unused are never touched.)
-        m_doc.elements.reserve(size_t((text.size() - begin) / 48 + 16));
+        detail::XmlTokenStream tokens(text, m_utf8, m_limits.maxEntityExpansion,
+                                      m_limits.maxAttributes);
+        const size_t expected = size_t(text.size() / 48 + 16);
+        m_doc.elements.reserve(expected);
         m_offsets.reserve(expected);
         m_doc.attributeStore.reserve(expected);
         m_doc.childStore.reserve(expected);
         std::vector<Open> stack;
-        qsizetype prevEnd = begin;
-        bool aborted = false, merged = false, sawDtd = false;
-        size_t skipped = 0; ///< second part: start tags of the elements open at the cut
-        if (m_tail)
-            for (size_t i = 0; i < m_tail->split.openTags.size(); ++i)
-                stack.push_back({-2 - int(i), 0, 0, {}, false});
+        qsizetype prevEnd = 0;
+        bool aborted = false;
         struct ExternalEntity
         {
             QString name, systemId;
@@ -401,17 +162,6 @@ private:
         Span encodingSpan;
         while (const detail::XmlToken *token = tokens.next()) {
             const qsizetype end = token->end;
-            if (m_tail) {
-                if (end <= begin) { // the open start tags in front of the second part
-                    skipped += token->type == QXmlStreamReader::StartElement;
-                    continue;
-                }
-                if (m_tail->cancel.load(std::memory_order_relaxed)) {
-                    aborted = true;
-                    tokens.stop();
-                    break;
-                }
-            }
             if (end < prevEnd || end > text.size()) {
                 // Cannot happen while reader and text agree on the encoding; never index
                 // the text with offsets they disagree on.
@@ -460,22 +210,6 @@ private:
             }
             case QXmlStreamReader::EndElement: {
                 if (stack.empty()) break;
-                if (Open &o = stack.back(); o.index < 0) { // open at the cut: for the first part
-                    const qsizetype lt = std::max<qsizetype>(0, text.lastIndexOf(u'<', end - 1));
-                    TailPart::Closed c;
-                    c.endTag = {lt, end};
-                    c.children.assign(m_childScratch.begin() + qsizetype(o.childBase),
-                                      m_childScratch.end());
-                    m_childScratch.resize(o.childBase);
-                    c.segments.assign(m_segmentScratch.begin() + qsizetype(o.segmentBase),
-                                      m_segmentScratch.end());
-                    m_segmentScratch.resize(o.segmentBase);
-                    c.pending = std::move(o.pending);
-                    c.usePending = o.usePending;
-                    m_tail->closed.push_back(std::move(c));
-                    stack.pop_back();
-                    break;
-                }
                 Element &e = m_doc.elements[size_t(stack.back().index)];
                 if (end == e.startTag.end && text.at(end - 2) == u'/') {
                     e.endTag = e.startTag; // <empty/>
@@ -533,7 +267,6 @@ private:
                 break;
             }
             case QXmlStreamReader::DTD: {
-                sawDtd = true;
                 qsizetype from = prevEnd;
                 while (from < end && isXmlSpace(text[from]))
                     ++from;
@@ -562,41 +295,9 @@ private:
                 tokens.stop();
                 break;
             }
-            if (tail) {
-                qsizetype cutAt = tail->cutAt.load(std::memory_order_acquire);
-                if (cutAt == TailPart::kUnknown && end >= tail->cutFrom)
-                    cutAt = tail->waitForScan();
-                if (cutAt != TailPart::kUnknown && end >= cutAt) {
-                    // The cut: take over the second part, or read on where the cut did not hold.
-                    const bool cut = atCut(*token, *tail, stack, sawDtd);
-                    if (!cut) tail->cancel = true;
-                    const auto headDone = std::chrono::steady_clock::now();
-                    tail->wait();
-                    if (cut && tail->ok) {
-                        if (tail->learn) learnEvenSplit(*tail, headDone);
-                        takeTail(*tail, stack);
-                        merged = true;
-                        tokens.stop();
-                        break;
-                    }
-                    tail.reset();
-                }
-            }
         }
-        if (tail) { // this part ended before the cut
-            tail->cancel = true;
-            tail->wait();
-        }
-        if (m_tail) {
-            m_tail->ok = !aborted && tokens.end().hasError == false &&
-                         tokens.end().attributeFlood < 0 && stack.empty() &&
-                         skipped == m_tail->split.openTags.size() &&
-                         m_tail->closed.size() == skipped;
-            return; // the rest is the first part's business
-        }
-        // Where the reader stopped; what it found after an abort does not count, nor,
-        // once the second part is taken over, that this reader stopped at the cut.
-        detail::XmlEnd xmlEnd = aborted || merged ? detail::XmlEnd{} : tokens.end();
+        // Where the reader stopped; what it found after an abort does not count.
+        detail::XmlEnd xmlEnd = aborted ? detail::XmlEnd{} : tokens.end();
         if (xmlEnd.attributeFlood >= 0) {
             // The reader stopped before that tag; where it ended then does not count.
             reportAttributeFlood(xmlEnd.attributeFlood);
@@ -995,8 +696,6 @@ private:
     const lang::Registry &m_registry;
     const ParseLimits &m_limits;
     QByteArrayView m_utf8;
-    TailPart *m_tail; ///< set when this builder builds the second part of a split text
-    std::unique_ptr<TailPart> m_started;
     std::vector<int> m_childScratch;
     std::vector<TextSegment> m_segmentScratch;
     /// Per element, where its attributes, children and text runs start in the Document's
@@ -1049,19 +748,16 @@ static bool readsAsUtf8(QByteArrayView bytes)
 
 namespace {
 
-/// The document of `text`, read from `utf8` when given (see Builder), with the second part
-/// `started` when the other core has already started it.
+/// The document of `text`, read from `utf8` when given (see Builder).
 std::shared_ptr<const Document> buildDocument(const lang::Registry &registry,
                                               const ParseLimits &limits, const QString &text,
-                                              const QString &fileName, QByteArrayView utf8,
-                                              std::unique_ptr<TailPart> started = {})
+                                              const QString &fileName, QByteArrayView utf8)
 {
     // The arena's first block holds what a script of this size usually needs.
     auto doc = std::make_shared<Document>(size_t(text.size()) * 3 + 4096);
     doc->fileName = fileName;
     doc->text = text;
     if (text.size() > limits.maxBytes) {
-        if (started) started->abandon();
         doc->diagnostics.append(makeError(*doc, {0, 0}, QStringLiteral("too-large"),
                                           QStringLiteral("the script has %1 characters, more "
                                                          "than the %2 MiB this player reads")
@@ -1069,7 +765,7 @@ std::shared_ptr<const Document> buildDocument(const lang::Registry &registry,
                                               .arg(limits.maxBytes / (1024 * 1024))));
         return doc;
     }
-    Builder(*doc, registry, limits, utf8, nullptr, std::move(started)).run();
+    Builder(*doc, registry, limits, utf8).run();
     return doc;
 }
 
@@ -1078,10 +774,12 @@ std::shared_ptr<const Document> buildDocument(const lang::Registry &registry,
 std::shared_ptr<const Document> Parser::parseText(const QString &text,
                                                   const QString &fileName) const
 {
-    // A large text is read from UTF-8 in two parts, as a file would be. The reader makes
-    // the same UTF-8 of the text anyway, and reads it as UTF-8 whatever its declaration
-    // says; only a text that says UTF-8 (or nothing) is given the reader as UTF-8 bytes.
-    if (text.size() >= m_limits.splitThreshold && text.size() <= m_limits.maxBytes) {
+    // A large text is read from UTF-8, as a file would be: the reader makes the same
+    // UTF-8 of a text anyway, and then decodes it all before its first token, where from
+    // bytes it decodes a buffer at a time. It reads a text as UTF-8 whatever its
+    // declaration says; only a text that says UTF-8 (or nothing) is given it as bytes.
+    constexpr qsizetype readAsBytesFrom = 64 * 1024;
+    if (text.size() >= readAsBytesFrom && text.size() <= m_limits.maxBytes) {
         const QByteArray utf8 = text.toUtf8();
         if (readsAsUtf8(utf8)) return buildDocument(m_registry, m_limits, text, fileName, utf8);
     }
@@ -1104,15 +802,10 @@ std::shared_ptr<const Document> Parser::parse(const QByteArray &utf8, const QStr
         return fail(QStringLiteral("encoding"),
                     QStringLiteral("the file is UTF-16; MPML3D scripts are UTF-8: save it as "
                                    "UTF-8"));
-    // A large file is cut in two; the other core scans the bytes for the cut while this
-    // one decodes them.
     const bool utf8Source = readsAsUtf8(bytes);
-    std::unique_ptr<TailPart> started =
-        utf8Source ? Builder::startTail(bytes, m_registry, m_limits) : nullptr;
     QStringDecoder decoder(QStringDecoder::Utf8, QStringDecoder::Flag::Stateless);
     QString text = decoder(bytes);
     if (decoder.hasError()) {
-        if (started) started->abandon();
         // Find the first invalid sequence to point at it.
         const qsizetype at = text.indexOf(QChar::ReplacementCharacter);
         auto doc = std::make_shared<Document>();
@@ -1126,7 +819,7 @@ std::shared_ptr<const Document> Parser::parse(const QByteArray &utf8, const QStr
         return doc;
     }
     return buildDocument(m_registry, m_limits, text, fileName,
-                         utf8Source ? bytes : QByteArrayView(), std::move(started));
+                         utf8Source ? bytes : QByteArrayView());
 }
 
 std::shared_ptr<const Document> Parser::parseFile(const QString &path) const

@@ -18,29 +18,14 @@ struct ParseLimits
     /// Diagnostics of one file: the first by position, then one that says how many more
     /// there are (DiagnosticCollector).
     qsizetype maxDiagnostics = kDiagnosticLimit;
-    /// From this many characters on, a text that is not cut in two (below) is read with the
-    /// XML reader on a thread of its own, ahead of the document builder (on a machine with
-    /// more than one core).
-    qsizetype pipelineThreshold = 64 * 1024;
-    /// From this many bytes on, a UTF-8 script is cut in two at a tag (near `splitAt`, a
-    /// fraction of its size), and each part is read and built on a core of its own; where
-    /// the cut does not hold (broken XML, a DOCTYPE), the first part's reader reads on.
-    qsizetype splitThreshold = 64 * 1024;
-    /// Where to cut, as a fraction of the bytes. Negative (the default): where the two
-    /// cores came out even on the large scripts parsed so far, starting at a half. The
-    /// cores of a virtual machine are often not equally fast, for seconds at a time; the
-    /// document is the same wherever the cut is.
-    double splitAt = -1;
-    /// How many cores a parse may use (1 or 2); 0: two on a machine with more than one.
-    /// Tests set 2 to read the two-core ways on any machine.
-    int cores = 0;
 };
 
 /// Parses MPML3D source text into a Document: XML well-formedness (QXmlStreamReader),
 /// exact ranges of elements, attributes and text, and the command language inside
 /// actions, perceptions and reference attributes. Never throws; problems become
 /// Document::diagnostics. The registry decides which attributes and contents are parsed
-/// as commands, triggers, conditions and sync references.
+/// as commands, triggers, conditions and sync references. A parse runs on the calling
+/// thread only, and parsers on different threads do not wait for each other.
 class Parser
 {
 public:

@@ -6,9 +6,6 @@
 #include <QFileInfo>
 
 #include "checker.h"
-#include "worker_p.h"
-
-#include <thread>
 
 namespace mpml3d {
 
@@ -19,7 +16,7 @@ Diagnostics Checker::run(OmittedDiagnostics *omitted)
     m_diags.addAll(m_doc.diagnostics, m_doc.omittedDiagnostics);
     if (!m_doc.elements.empty()) {
         checkStructure();
-        checkAllElements();
+        checkElements(0, m_doc.elements.size());
         checkCycles();
     }
     return m_diags.take(omitted);
@@ -115,17 +112,18 @@ void Checker::checkStructure()
     scene.type = m_registry.entityType(QStringLiteral("scene"));
     m_entities.insert(scene.name, scene);
     // First what each element is on its own, read from the elements (on a large document
-    // they are far apart in memory: half of them on each core), with the entities and
-    // the named activities in document order.
+    // they are far apart in memory), with the entities and the named activities in
+    // document order.
     struct Found
     {
         PooledVector<int> entities;
         PooledVector<Named> named;
     };
-    Found first, second;
-    auto scan = [this](size_t from, size_t to, Found &found) {
+    Found found;
+    {
         const Element *elements = m_doc.elements.data();
-        for (size_t i = from; i < to; ++i) {
+        const size_t to = n;
+        for (size_t i = 0; i < to; ++i) {
             if (i + 2 * kAhead < to) __builtin_prefetch(elements + i + 2 * kAhead);
             if (i + kAhead < to) __builtin_prefetch(elements[i + kAhead].attributes.data());
             const Element &e = elements[i];
@@ -147,11 +145,7 @@ void Checker::checkStructure()
             m_flags[i] = flags;
             if (kind == lang::ElementKind::Entity) found.entities.push_back(int(i));
         }
-    };
-    if (n >= m_options.parallelThreshold && detail::secondCore(m_options.cores))
-        inParallel([&] { scan(n / 2, n, second); }, [&] { scan(0, n / 2, first); });
-    else
-        scan(0, n, first);
+    }
     // Then where each one is, from the compact arrays: parents come before their children.
     // Elements inside an unknown element are not checked: their content means nothing to
     // this player.
@@ -163,15 +157,13 @@ void Checker::checkStructure()
             m_flags[i] |= InBody;
         if (parent & (Unchecked | Unknown)) m_flags[i] |= Unchecked;
     }
-    for (const Found *found : {&first, &second})
-        for (int i : found->entities)
-            collectEntity(i);
+    for (int i : found.entities)
+        collectEntity(i);
     // The index of activities (those in the body), sized once and to fit.
     PooledVector<const Named *> named;
-    named.reserve(first.named.size() + second.named.size());
-    for (const Found *found : {&first, &second})
-        for (const Named &candidate : found->named)
-            if (m_flags[size_t(candidate.element)] & InBody) named.push_back(&candidate);
+    named.reserve(found.named.size());
+    for (const Named &candidate : found.named)
+        if (m_flags[size_t(candidate.element)] & InBody) named.push_back(&candidate);
     auto index = std::make_shared<NameIndex>();
     index->reserve(named.size());
     m_activities = index;

@@ -9,16 +9,9 @@ struct ValidatorOptions
 {
     /// Where character folders are looked up; null: no resource checks.
     const ResourceLocator *resources = nullptr;
-    /// From this many elements on (a script of some 80 KB), half of them are checked on
-    /// another core (on a machine with more than one). Below, handing the work over
-    /// costs more than it saves.
-    size_t parallelThreshold = 1000;
     /// At most this many diagnostics, the first by position, then one that says how many
     /// more there are (DiagnosticCollector).
     qsizetype maxDiagnostics = kDiagnosticLimit;
-    /// How many cores validating may use (1 or 2); 0: two on a machine with more than one.
-    /// Tests set 2 to check the two-core way on any machine.
-    int cores = 0;
 };
 
 /// Checks a parsed document against the registry and the rules of the dialect: names,
@@ -27,7 +20,7 @@ struct ValidatorOptions
 /// document's own parse diagnostics are included. Nothing after validation fails on a
 /// document without errors. At most ValidatorOptions::maxDiagnostics are returned, then
 /// one (kMoreDiagnosticsCode) that says how many more there are, as severe as the worst
-/// of them; `omitted`, when given, receives their counts.
+/// of them; `omitted`, when given, receives their counts. Runs on the calling thread.
 class Validator
 {
 public:

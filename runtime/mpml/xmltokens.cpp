@@ -1,4 +1,3 @@
-#include "worker_p.h"
 #include "xmltokens_p.h"
 
 #include <QIODevice>
@@ -6,29 +5,17 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
-#include <functional>
-#include <limits>
-#include <system_error>
 
 namespace mpml3d::detail {
 
 namespace {
 
-// Tokens are handed over in chunks: small ones first, so that the builder starts soon,
-// then larger ones, so that handing over costs little.
-constexpr size_t kFirstChunkTokens = 64;
-constexpr size_t kChunkTokens = 512;
-constexpr size_t kMaxQueued = 128; ///< chunks the reader may run ahead
-
-/// Two byte ranges read one after the other, neither copied: the open start tags in
-/// front of the second part of a text, and that part.
-class JoinedBytes final : public QIODevice
+/// A view of bytes as a device, not copied: the reader reads it a buffer at a time.
+class ByteView final : public QIODevice
 {
 public:
-    JoinedBytes(QByteArrayView first, QByteArrayView second) : m_first(first), m_second(second) {}
-    qint64 size() const override { return std::min(m_first.size() + m_second.size(), m_end); }
-    /// Reads no further than `end` bytes.
-    void setEnd(qint64 end) { m_end = end; }
+    explicit ByteView(QByteArrayView bytes) : m_bytes(bytes) {}
+    qint64 size() const override { return m_bytes.size(); }
     bool seek(qint64 pos) override
     {
         if (!QIODevice::seek(pos)) return false;
@@ -39,24 +26,16 @@ public:
 protected:
     qint64 readData(char *data, qint64 maxSize) override
     {
-        qint64 n = 0;
-        while (n < maxSize && m_pos < size()) {
-            const QByteArrayView from = m_pos < m_first.size()
-                                            ? m_first.sliced(m_pos)
-                                            : m_second.sliced(m_pos - m_first.size());
-            const qint64 k = std::min({maxSize - n, qint64(from.size()), size() - m_pos});
-            std::memcpy(data + n, from.data(), size_t(k));
-            n += k;
-            m_pos += k;
-        }
+        const qint64 n = std::clamp<qint64>(m_bytes.size() - m_pos, 0, maxSize);
+        std::memcpy(data, m_bytes.data() + m_pos, size_t(n));
+        m_pos += n;
         return n;
     }
     qint64 writeData(const char *, qint64) override { return -1; }
 
 private:
-    QByteArrayView m_first, m_second;
+    QByteArrayView m_bytes;
     qint64 m_pos = 0;
-    qint64 m_end = std::numeric_limits<qint64>::max();
 };
 
 /// UTF-16 units of the UTF-8 bytes `b[0, n)`: one per byte that starts a character, two
@@ -155,35 +134,25 @@ template<typename Char> qsizetype findFlood(const Char *s, qsizetype n, int max)
 
 /// The XML reader and what it reads. UTF-8 bytes are read through a device: the reader
 /// then decodes them 8 KB at a time as it goes, rather than all of them before the first
-/// token (which costs time and memory, most of it for nothing when only the first part of
-/// a cut text is read).
+/// token (which costs time and memory).
 struct XmlReader
 {
-    XmlReader(const QString &text, QByteArrayView utf8, QByteArrayView prefix,
-              int entityExpansionLimit, int maxAttributes, qsizetype shift)
-        : bytes(prefix, utf8) // no copy: both outlive the reader
+    XmlReader(const QString &text, QByteArrayView utf8, int entityExpansionLimit, int maxAttributes)
+        : attributeFlood(utf8.isEmpty() ? findAttributeFlood(text, maxAttributes)
+                                        : findAttributeFlood(utf8, maxAttributes)),
+          // A start tag with too many attributes is never given to the reader: its checks
+          // of a tag take time in the square of the attributes. No copy: the bytes outlive
+          // the reader.
+          bytes(attributeFlood < 0 ? utf8 : utf8.first(std::min(attributeFlood, utf8.size())))
     {
-        // A start tag with too many attributes is never given to the reader: its checks of
-        // a tag take time in the square of the attributes.
         if (utf8.isEmpty()) {
-            attributeFlood = findAttributeFlood(text, maxAttributes);
             if (attributeFlood < 0)
                 xml.addData(text);
             else
                 xml.addData(text.left(attributeFlood));
         } else {
-            // The prefix holds whole start tags, the rest starts after one: no tag spans both.
-            qsizetype at = findAttributeFlood(prefix, maxAttributes);
-            if (at < 0) {
-                at = findAttributeFlood(utf8, maxAttributes);
-                if (at >= 0) at += prefix.size();
-            }
-            if (at >= 0) {
-                bytes.setEnd(at);
-                attributeFlood =
-                    shift + utf16Units(prefix.data(), std::min(at, prefix.size())) +
-                    (at > prefix.size() ? utf16Units(utf8.data(), at - prefix.size()) : 0);
-            }
+            // From a byte position to the text's.
+            if (attributeFlood >= 0) attributeFlood = utf16Units(utf8.data(), attributeFlood);
             bytes.open(QIODevice::ReadOnly | QIODevice::Unbuffered);
             xml.setDevice(&bytes);
         }
@@ -191,19 +160,19 @@ struct XmlReader
         xml.setEntityExpansionLimit(entityExpansionLimit);
     }
 
-    JoinedBytes bytes;
-    QXmlStreamReader xml;
     qsizetype attributeFlood = -1; ///< XmlEnd::attributeFlood
+    ByteView bytes;
+    QXmlStreamReader xml;
 };
 
 namespace {
 
 /// Copies what the builder needs of the reader's current token; strings go to `strings`.
-void takeToken(const QXmlStreamReader &r, qsizetype shift, qsizetype prevEnd, XmlToken &t,
+void takeToken(const QXmlStreamReader &r, qsizetype prevEnd, XmlToken &t,
                std::vector<QString> &strings)
 {
     t.type = r.tokenType();
-    t.end = int32_t(r.characterOffset() + shift);
+    t.end = int32_t(r.characterOffset());
     t.string = -1;
     auto keep = [&](QString s) {
         if (t.string < 0) t.string = int32_t(strings.size());
@@ -244,77 +213,7 @@ void takeToken(const QXmlStreamReader &r, qsizetype shift, qsizetype prevEnd, Xm
     }
 }
 
-/// One reader thread kept for the whole process: starting a thread for every script
-/// costs more than reading a script of 100 KB takes on the second core. A parse that
-/// finds it busy (another parse on another thread) starts a thread of its own.
-class ReaderThread
-{
-public:
-    /// Runs `job` on the thread, unless it is busy or could not be started.
-    static bool tryRun(std::function<void()> job)
-    {
-        ReaderThread *t = instance();
-        if (!t) return false;
-        std::lock_guard lock(t->m_mutex);
-        if (t->m_busy) return false;
-        t->m_busy = true;
-        t->m_job = std::move(job);
-        t->m_pending.store(true, std::memory_order_release);
-        t->m_wake.notify_one();
-        return true;
-    }
-
-private:
-    ReaderThread()
-    {
-        std::thread([this] { loop(); }).detach();
-    }
-
-    static ReaderThread *instance()
-    {
-        // Never destroyed: the thread waits on it until the process ends.
-        static ReaderThread *const thread = []() -> ReaderThread * {
-            try {
-                return new ReaderThread;
-            } catch (const std::system_error &) {
-                return nullptr;
-            }
-        }();
-        return thread;
-    }
-
-    void loop()
-    {
-        std::unique_lock lock(m_mutex);
-        for (;;) {
-            if (!m_job) {
-                // One job often follows another within a millisecond (a parse's second
-                // part, then halves of its validation, then of its freeing): spinning that
-                // long saves being put to sleep and woken, which takes 30 to 100
-                // microseconds in a virtual machine.
-                lock.unlock();
-                spinUntil(m_pending, std::chrono::microseconds(1000));
-                lock.lock();
-            }
-            m_wake.wait(lock, [this] { return bool(m_job); });
-            std::function<void()> job = std::move(m_job);
-            m_job = nullptr;
-            m_pending.store(false, std::memory_order_relaxed);
-            lock.unlock();
-            job();
-            lock.lock();
-            m_busy = false;
-        }
-    }
-
-    std::mutex m_mutex;
-    std::condition_variable m_wake;
-    std::function<void()> m_job;
-    std::atomic<bool> m_pending{false}; ///< a job is waiting: for spinning without the mutex
-    bool m_busy = false;
-};
-
-XmlEnd endOf(const XmlReader &reader, qsizetype shift)
+XmlEnd endOf(const XmlReader &reader)
 {
     const QXmlStreamReader &r = reader.xml;
     XmlEnd e;
@@ -322,133 +221,34 @@ XmlEnd endOf(const XmlReader &reader, qsizetype shift)
     e.hasError = r.hasError();
     e.error = r.error();
     e.errorString = r.errorString();
-    e.offset = qsizetype(r.characterOffset()) + shift;
+    e.offset = qsizetype(r.characterOffset());
     return e;
 }
 
 } // namespace
 
 XmlTokenStream::XmlTokenStream(const QString &text, QByteArrayView utf8, int entityExpansionLimit,
-                               int maxAttributes, bool threaded, qsizetype shift,
-                               QByteArrayView prefix)
-    : m_text(text), m_utf8(utf8), m_prefix(prefix), m_entityExpansionLimit(entityExpansionLimit),
-      m_maxAttributes(maxAttributes), m_shift(shift), m_threaded(threaded), m_prevEnd(shift)
+                               int maxAttributes)
+    : m_reader(std::make_unique<XmlReader>(text, utf8, entityExpansionLimit, maxAttributes))
 {
-    if (m_threaded && !ReaderThread::tryRun([this] { produce(); })) {
-        try {
-            m_thread = std::thread([this] { produce(); });
-        } catch (const std::system_error &) {
-            m_threaded = false; // no thread to be had: read on this one
-        }
-    }
-    if (!m_threaded)
-        m_reader = std::make_unique<XmlReader>(m_text, m_utf8, m_prefix, m_entityExpansionLimit,
-                                               m_maxAttributes, m_shift);
 }
 
-XmlTokenStream::~XmlTokenStream()
-{
-    stop();
-    if (m_threaded) {
-        // The reader is done with this stream once it says so.
-        std::unique_lock lock(m_mutex);
-        m_ready.wait(lock, [this] { return m_done; });
-    }
-    if (m_thread.joinable()) m_thread.join();
-}
-
-void XmlTokenStream::stop()
-{
-    m_stop = true;
-    m_finished = true;
-    if (m_threaded) {
-        std::lock_guard lock(m_mutex);
-        m_room.notify_all();
-    }
-}
+XmlTokenStream::~XmlTokenStream() = default;
 
 const XmlToken *XmlTokenStream::next()
 {
     if (m_finished) return nullptr;
-    if (!m_threaded) {
-        QXmlStreamReader &r = m_reader->xml;
-        if (r.atEnd()) {
-            m_end = endOf(*m_reader, m_shift);
-            m_finished = true;
-            return nullptr;
-        }
-        r.readNext();
-        m_strings.clear();
-        takeToken(r, m_shift, m_prevEnd, m_token, m_strings);
-        m_prevEnd = m_token.end;
-        return &m_token;
-    }
-    if (m_next < m_chunk.tokens.size()) return &m_chunk.tokens[m_next++];
-    std::unique_lock lock(m_mutex);
-    if (!m_chunk.tokens.empty()) {
-        m_spare.push_back(std::move(m_chunk));
-        m_chunk = {};
-    }
-    m_ready.wait(lock, [this] { return !m_queue.empty() || m_done; });
-    if (m_queue.empty()) {
+    QXmlStreamReader &r = m_reader->xml;
+    if (r.atEnd()) {
+        m_end = endOf(*m_reader);
         m_finished = true;
-        return nullptr; // m_end was set by the reader before m_done
+        return nullptr;
     }
-    m_chunk = std::move(m_queue.front());
-    m_queue.pop_front();
-    m_room.notify_one();
-    m_next = 0;
-    return &m_chunk.tokens[m_next++];
-}
-
-void XmlTokenStream::produce()
-{
-    auto reader = std::make_unique<XmlReader>(m_text, m_utf8, m_prefix, m_entityExpansionLimit,
-                                              m_maxAttributes, m_shift);
-    QXmlStreamReader *r = &reader->xml;
-    qsizetype prevEnd = m_shift;
-    Chunk chunk;
-    size_t chunkTokens = kFirstChunkTokens;
-    chunk.tokens.resize(chunkTokens);
-    size_t filled = 0;
-    auto publish = [&] {
-        chunk.tokens.resize(filled);
-        std::unique_lock lock(m_mutex);
-        m_room.wait(lock, [this] { return m_queue.size() < kMaxQueued || m_stop; });
-        m_queue.push_back(std::move(chunk));
-        if (!m_spare.empty()) {
-            chunk = std::move(m_spare.back());
-            m_spare.pop_back();
-        } else {
-            chunk = {};
-        }
-        lock.unlock();
-        m_ready.notify_one();
-        // Larger chunks while much is left, smaller ones towards the end, so that the
-        // builder has little left to do once the reader is done (a token is some 30
-        // characters).
-        const size_t remaining = size_t(std::max<qsizetype>(0, m_text.size() - prevEnd));
-        chunkTokens =
-            std::clamp(remaining / 128, kFirstChunkTokens, std::min(2 * chunkTokens, kChunkTokens));
-        chunk.tokens.resize(chunkTokens);
-        chunk.strings.clear();
-        filled = 0;
-    };
-    while (!r->atEnd() && !m_stop) {
-        r->readNext();
-        takeToken(*r, m_shift, prevEnd, chunk.tokens[filled], chunk.strings);
-        prevEnd = chunk.tokens[filled].end;
-        if (++filled == chunkTokens) publish();
-    }
-    if (filled > 0 && !m_stop) publish();
-    const XmlEnd end = endOf(*reader, m_shift);
-    reader.reset();
-    chunk = {};
-    // The last touch of the stream: its owner may destroy it once m_done is seen.
-    std::lock_guard lock(m_mutex);
-    m_end = end;
-    m_done = true;
-    m_ready.notify_all();
+    r.readNext();
+    m_strings.clear();
+    takeToken(r, m_prevEnd, m_token, m_strings);
+    m_prevEnd = m_token.end;
+    return &m_token;
 }
 
 qsizetype findAttributeFlood(QByteArrayView text, int max)
@@ -459,102 +259,6 @@ qsizetype findAttributeFlood(QByteArrayView text, int max)
 qsizetype findAttributeFlood(QStringView text, int max)
 {
     return findFlood(text.utf16(), text.size(), max);
-}
-
-bool runElsewhere(std::function<void()> job)
-{
-    if (ReaderThread::tryRun(job)) return true;
-    try {
-        std::thread(std::move(job)).detach();
-        return true;
-    } catch (const std::system_error &) {
-        return false;
-    }
-}
-
-std::optional<XmlSplit> findSplit(QByteArrayView utf8, qsizetype target)
-{
-    const char *const b = utf8.data();
-    const qsizetype n = utf8.size();
-    auto find = [&](QByteArrayView what, qsizetype from) { return utf8.indexOf(what, from); };
-    auto findChar = [&](char c, qsizetype from) -> qsizetype {
-        if (from >= n) return -1;
-        const void *p = std::memchr(b + from, c, size_t(n - from));
-        return p ? static_cast<const char *>(p) - b : -1;
-    };
-    struct Tag
-    {
-        qsizetype begin, end;
-    };
-    std::vector<Tag> open;
-    qsizetype i = 0;
-    for (;;) {
-        const qsizetype lt = findChar('<', i);
-        if (lt < 0 || lt + 1 >= n) return std::nullopt;
-        const char c = b[lt + 1];
-        if (c == '!') {
-            const QByteArrayView rest = utf8.sliced(lt);
-            qsizetype close = -1;
-            if (rest.startsWith("<!--"))
-                close = find("-->", lt + 4) + 3;
-            else if (rest.startsWith("<![CDATA["))
-                close = find("]]>", lt + 9) + 3;
-            else
-                return std::nullopt; // a DOCTYPE, or markup the reader will reject
-            if (close < 3) return std::nullopt;
-            i = close;
-            continue;
-        }
-        if (c == '?') {
-            const qsizetype close = find("?>", lt + 2);
-            if (close < 0) return std::nullopt;
-            i = close + 2;
-            continue;
-        }
-        if (c == '/') {
-            const qsizetype gt = findChar('>', lt);
-            if (gt < 0 || open.empty()) return std::nullopt;
-            open.pop_back();
-            i = gt + 1;
-        } else {
-            qsizetype j = lt + 1;
-            while (j < n && b[j] != '>') {
-                if (b[j] == '"' || b[j] == '\'') {
-                    j = findChar(b[j], j + 1);
-                    if (j < 0) return std::nullopt;
-                }
-                ++j;
-            }
-            if (j >= n) return std::nullopt;
-            i = j + 1;
-            if (b[j - 1] == '/') continue; // <empty/>: nothing stays open
-            open.push_back({lt, i});
-        }
-        if (i >= target && !open.empty()) break;
-    }
-    // Byte positions to text indices, counted on from the last one.
-    qsizetype units = 0, at = 0;
-    auto unitsTo = [&](qsizetype to) {
-        units += utf16Units(b + at, to - at);
-        at = to;
-        return units;
-    };
-    XmlSplit split;
-    split.byteAt = i;
-    qsizetype prefixBytes = 0, prefixChars = 0;
-    for (const Tag &t : open) {
-        const qsizetype begin = unitsTo(t.begin), end = unitsTo(t.end);
-        split.openTags.push_back({begin, end});
-        prefixBytes += t.end - t.begin;
-        prefixChars += end - begin;
-    }
-    split.charAt = unitsTo(i);
-    split.shift = split.charAt - prefixChars;
-    split.prefix.reserve(prefixBytes);
-    for (const Tag &t : open)
-        split.prefix.append(b + t.begin, t.end - t.begin);
-    split.rest = utf8.sliced(i);
-    return split;
 }
 
 } // namespace mpml3d::detail

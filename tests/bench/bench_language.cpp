@@ -1,25 +1,24 @@
 // Parse + validate throughput on generated scripts of 100 KB, 1 MB and 10 MB, next to
-// QXmlStreamReader alone on the same text (the floor any QXmlStreamReader-based parser
-// stands on). Target: >= 40 MB/s and linear in size.
+// QXmlStreamReader alone reading the same text to the end (the floor any
+// QXmlStreamReader-based parser stands on). Targets: parse + validate at least 0.6x the
+// reader's throughput at every size, and linear in size. Parsing and validating run on
+// the calling thread only. Phases takes parse + validate apart.
 //
-// From 64 KB on the parser cuts a script in two at a tag and reads and builds each part on
-// a core of its own, and from 1000 elements the validator checks half of them on the second
-// core, so these figures are wall-clock time (UseRealTime); the CPU column shows the
-// calling thread only, the `cores` counter both. The *OneThread variants keep parsing on
-// one thread. Phases takes parse + validate apart; InParallel is the cost of one hand-over
-// to the second core.
+// `bench_language --write-script=BYTES:PATH` writes the generated script of about BYTES
+// bytes to PATH and exits, for benchmarks of the whole `mpml3d check` command
+// (tests/bench/bench_check.sh).
 #include "mpml/parser.h"
 #include "mpml/script.h"
 #include "mpml/validator.h"
-#include "mpml/worker_p.h"
-#include "mpml/xmltokens_p.h"
 
+#include <QFile>
 #include <QXmlStreamReader>
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cstdio>
+#include <cstring>
 #include <ctime>
-#include <limits>
 #include <sys/resource.h>
 
 using namespace mpml3d;
@@ -94,28 +93,10 @@ double processPageFaults()
     return double(u.ru_minflt + u.ru_majflt);
 }
 
-/// CPU time of all the process's threads.
-double processCpuSeconds()
-{
-    timespec t{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return double(t.tv_sec) + double(t.tv_nsec) * 1e-9;
-}
-
-ParseLimits limitsFor(bool oneThread)
-{
-    ParseLimits limits;
-    if (oneThread) {
-        limits.pipelineThreshold = std::numeric_limits<qsizetype>::max();
-        limits.splitThreshold = std::numeric_limits<qsizetype>::max();
-    }
-    return limits;
-}
-
-void parseValidate(benchmark::State &state, bool oneThread)
+void parseValidate(benchmark::State &state)
 {
     const QByteArray &bytes = script(state.range(0));
-    const Parser parser(lang::Registry::builtin(), limitsFor(oneThread));
+    const Parser parser;
     {
         const auto doc = parser.parse(bytes, QStringLiteral("bench.mpml3d"));
         const Diagnostics d = Validator().validate(*doc);
@@ -125,42 +106,34 @@ void parseValidate(benchmark::State &state, bool oneThread)
             return;
         }
     }
-    const double cpu0 = processCpuSeconds();
-    const auto wall0 = std::chrono::steady_clock::now();
     for (auto _ : state) {
         const auto doc = parser.parse(bytes, QStringLiteral("bench.mpml3d"));
         Diagnostics d = Validator().validate(*doc);
         benchmark::DoNotOptimize(d);
     }
-    const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - wall0;
-    // Both cores' time over the wall-clock time: 2 means neither core waited.
-    state.counters["cores"] = (processCpuSeconds() - cpu0) / wall.count();
     state.SetBytesProcessed(int64_t(state.iterations()) * bytes.size());
 }
 
 void BM_ParseValidate(benchmark::State &state)
 {
-    parseValidate(state, false);
+    parseValidate(state);
 }
 
-/// ParseValidate taken apart: the wall-clock milliseconds of parsing, validating and
-/// freeing the document, the cores each used on average (2: neither waited), and the
-/// page faults each took.
+/// ParseValidate taken apart: the milliseconds of parsing, validating and freeing the
+/// document, and the page faults each took.
 void BM_Phases(benchmark::State &state)
 {
     const QByteArray &bytes = script(state.range(0));
     const Parser parser;
-    double wall[3] = {}, cpu[3] = {}, faults[3] = {};
+    double wall[3] = {}, faults[3] = {};
     for (auto _ : state) {
-        double c0 = processCpuSeconds(), f0 = processPageFaults();
+        double f0 = processPageFaults();
         auto w0 = std::chrono::steady_clock::now();
         auto lap = [&](int phase) {
-            const double c = processCpuSeconds(), f = processPageFaults();
+            const double f = processPageFaults();
             const auto w = std::chrono::steady_clock::now();
             wall[phase] += std::chrono::duration<double>(w - w0).count();
-            cpu[phase] += c - c0;
             faults[phase] += f - f0;
-            c0 = c;
             f0 = f;
             w0 = w;
         };
@@ -175,15 +148,9 @@ void BM_Phases(benchmark::State &state)
     const char *names[3] = {"parse", "validate", "free"};
     for (int i = 0; i < 3; ++i) {
         state.counters[std::string(names[i]) + "_ms"] = 1e3 * wall[i] / double(state.iterations());
-        state.counters[std::string(names[i]) + "_cores"] = cpu[i] / wall[i];
         state.counters[std::string(names[i]) + "_faults"] = faults[i] / double(state.iterations());
     }
     state.SetBytesProcessed(int64_t(state.iterations()) * bytes.size());
-}
-
-void BM_ParseValidateOneThread(benchmark::State &state)
-{
-    parseValidate(state, true);
 }
 
 void BM_ValidateOnly(benchmark::State &state)
@@ -197,25 +164,15 @@ void BM_ValidateOnly(benchmark::State &state)
     state.SetBytesProcessed(int64_t(state.iterations()) * bytes.size());
 }
 
-void parseOnly(benchmark::State &state, bool oneThread)
+void BM_ParseOnly(benchmark::State &state)
 {
     const QByteArray &bytes = script(state.range(0));
-    const Parser parser(lang::Registry::builtin(), limitsFor(oneThread));
+    const Parser parser;
     for (auto _ : state) {
         const auto doc = parser.parse(bytes, QStringLiteral("bench.mpml3d"));
         benchmark::DoNotOptimize(doc);
     }
     state.SetBytesProcessed(int64_t(state.iterations()) * bytes.size());
-}
-
-void BM_ParseOnly(benchmark::State &state)
-{
-    parseOnly(state, false);
-}
-
-void BM_ParseOnlyOneThread(benchmark::State &state)
-{
-    parseOnly(state, true);
 }
 
 void BM_QXmlStreamReaderAlone(benchmark::State &state)
@@ -232,19 +189,6 @@ void BM_QXmlStreamReaderAlone(benchmark::State &state)
     state.SetBytesProcessed(int64_t(state.iterations()) * bytes.size());
 }
 
-/// The scan for the place to cut a script in two (about half of it), which the second
-/// core does before it starts reading.
-void BM_FindSplit(benchmark::State &state)
-{
-    const QByteArray &bytes = script(state.range(0));
-    for (auto _ : state) {
-        auto split = detail::findSplit(bytes, bytes.size() / 2);
-        if (!split) state.SkipWithError("no cut found");
-        benchmark::DoNotOptimize(split);
-    }
-    state.SetBytesProcessed(int64_t(state.iterations()) * bytes.size() / 2);
-}
-
 void BM_QXmlStreamReaderOnString(benchmark::State &state)
 {
     const QString text = QString::fromUtf8(script(state.range(0)));
@@ -259,23 +203,6 @@ void BM_QXmlStreamReaderOnString(benchmark::State &state)
     }
     state.SetBytesProcessed(int64_t(state.iterations()) * text.size());
 }
-
-/// Handing work to the second core and waiting for it, with nothing to do on either:
-/// back to back, and after 100 microseconds on this core alone (the other may have gone
-/// to sleep by then).
-void BM_InParallel(benchmark::State &state)
-{
-    std::atomic<int> jobs{0};
-    const auto gap = std::chrono::microseconds(state.range(0));
-    for (auto _ : state) {
-        detail::inParallel([&] { ++jobs; }, [&] { ++jobs; });
-        const auto until = std::chrono::steady_clock::now() + gap;
-        while (std::chrono::steady_clock::now() < until) {
-        }
-    }
-    benchmark::DoNotOptimize(jobs.load());
-}
-BENCHMARK(BM_InParallel)->ArgName("gap_us")->Arg(0)->Arg(100)->UseRealTime();
 
 void BM_ParseCommand(benchmark::State &state)
 {
@@ -297,6 +224,22 @@ void BM_ParseCondition(benchmark::State &state)
 }
 BENCHMARK(BM_ParseCondition);
 
+/// --write-script=BYTES:PATH: writes the script of that size; the exit status.
+int writeScript(const char *arg)
+{
+    const QString spec = QString::fromLocal8Bit(arg);
+    const qsizetype colon = spec.indexOf(u':');
+    bool ok = false;
+    const qsizetype bytes = colon > 0 ? spec.left(colon).toLongLong(&ok) : 0;
+    QFile out(spec.mid(colon + 1));
+    if (!ok || bytes <= 0 || !out.open(QIODevice::WriteOnly | QIODevice::Truncate) ||
+        out.write(script(bytes)) != script(bytes).size()) {
+        std::fprintf(stderr, "bench_language: --write-script=BYTES:PATH, a writable PATH\n");
+        return 2;
+    }
+    return 0;
+}
+
 void sizes(benchmark::internal::Benchmark *b)
 {
     b->ArgName("bytes")
@@ -308,14 +251,11 @@ void sizes(benchmark::internal::Benchmark *b)
 
 } // namespace
 
-BENCHMARK(BM_ParseValidate)->Apply(sizes)->UseRealTime()->Name("ParseValidate");
-BENCHMARK(BM_Phases)->Apply(sizes)->UseRealTime()->Name("Phases");
-BENCHMARK(BM_ParseValidateOneThread)->Apply(sizes)->UseRealTime()->Name("ParseValidateOneThread");
-BENCHMARK(BM_ParseOnly)->Apply(sizes)->UseRealTime()->Name("ParseOnly");
-BENCHMARK(BM_ParseOnlyOneThread)->Apply(sizes)->UseRealTime()->Name("ParseOnlyOneThread");
-BENCHMARK(BM_ValidateOnly)->Apply(sizes)->UseRealTime()->Name("ValidateOnly");
+BENCHMARK(BM_ParseValidate)->Apply(sizes)->Name("ParseValidate");
+BENCHMARK(BM_Phases)->Apply(sizes)->Name("Phases");
+BENCHMARK(BM_ParseOnly)->Apply(sizes)->Name("ParseOnly");
+BENCHMARK(BM_ValidateOnly)->Apply(sizes)->Name("ValidateOnly");
 BENCHMARK(BM_QXmlStreamReaderAlone)->Apply(sizes)->Name("QXmlStreamReaderAlone");
-BENCHMARK(BM_FindSplit)->Apply(sizes)->Name("FindSplit");
 
 BENCHMARK(BM_QXmlStreamReaderOnString)
     ->ArgNames({"bytes", "namespaces"})
@@ -323,4 +263,14 @@ BENCHMARK(BM_QXmlStreamReaderOnString)
     ->Unit(benchmark::kMillisecond)
     ->Name("QXmlStreamReaderOnString");
 
-BENCHMARK_MAIN();
+int main(int argc, char **argv)
+{
+    constexpr const char *kWrite = "--write-script=";
+    if (argc == 2 && std::strncmp(argv[1], kWrite, std::strlen(kWrite)) == 0)
+        return writeScript(argv[1] + std::strlen(kWrite));
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

@@ -1,11 +1,17 @@
 // libFuzzer target: any bytes through the parser and the validator must give diagnostics
 // (never a crash, a leak, a hang or undefined behaviour), and every range must lie inside
-// the text. Read in two parts (cut at a tag, one part per core), the bytes must give the
-// same elements and the same diagnostics as read in one piece.
+// the text. Two differentials: the decoded text given to the parser as text (the editor's
+// way) must give the same elements and diagnostics as the bytes (a file's way); and where
+// the parser calls a file well-formed, QXmlStreamReader must agree, and the other way round
+// unless the parser stopped reading on a limit of its own.
 #include "mpml/diagnostic.h"
 #include "mpml/parser.h"
 #include "mpml/validator.h"
 
+#include <QStringDecoder>
+#include <QXmlStreamReader>
+
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 
@@ -36,21 +42,43 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     }
     const QString text = formatDiagnosticsText(QStringLiteral("fuzz.mpml3d"), diagnostics);
 
-    ParseLimits limits;
-    limits.splitThreshold = 0;
-    limits.splitAt = double(size % 7 + 1) / 8; // cuts from an eighth to seven eighths in
-    const auto cut =
-        Parser(lang::Registry::builtin(), limits).parse(bytes, QStringLiteral("fuzz.mpml3d"));
-    if (cut->elements.size() != doc->elements.size() || cut->wellFormed != doc->wellFormed)
+    // The same text, as the editor hands it over.
+    QByteArrayView body(bytes);
+    if (body.startsWith("\xEF\xBB\xBF")) body = body.sliced(3);
+    QStringDecoder decoder(QStringDecoder::Utf8, QStringDecoder::Flag::Stateless);
+    const QString decoded = decoder(body);
+    const bool utf16 = body.startsWith("\xFF\xFE") || body.startsWith("\xFE\xFF");
+    if (decoder.hasError() || utf16) return 0; // refused before any reading
+    const auto fromText = Parser().parseText(decoded, QStringLiteral("fuzz.mpml3d"));
+    if (fromText->elements.size() != doc->elements.size() ||
+        fromText->wellFormed != doc->wellFormed)
         std::abort();
     for (size_t i = 0; i < doc->elements.size(); ++i) {
-        const Element &a = doc->elements[i], &b = cut->elements[i];
+        const Element &a = doc->elements[i], &b = fromText->elements[i];
         if (a.parent != b.parent || a.span != b.span || a.startTag != b.startTag ||
             a.endTag != b.endTag || a.text != b.text || a.children.size() != b.children.size() ||
             a.attributes.size() != b.attributes.size() || !a.command != !b.command)
             std::abort();
     }
-    if (formatDiagnosticsText(QStringLiteral("fuzz.mpml3d"), Validator().validate(*cut)) != text)
+    if (formatDiagnosticsText(QStringLiteral("fuzz.mpml3d"), Validator().validate(*fromText)) !=
+        text)
         std::abort();
+
+    // The well-formedness verdict, against QXmlStreamReader reading the text alone.
+    QXmlStreamReader reference(decoded);
+    reference.setNamespaceProcessing(true);
+    reference.setEntityExpansionLimit(ParseLimits().maxEntityExpansion);
+    while (!reference.atEnd())
+        reference.readNext();
+    const bool referenceWellFormed = !reference.hasError();
+    // The parser stops on limits of its own (nesting, attributes of one tag); the reader
+    // never saw the rest then.
+    const bool stopped =
+        std::any_of(doc->diagnostics.begin(), doc->diagnostics.end(), [](const Diagnostic &d) {
+            return d.code == u"too-deep" || d.code == u"too-many-attributes" ||
+                   d.code == u"too-large";
+        });
+    if (doc->wellFormed && !referenceWellFormed) std::abort();
+    if (!doc->wellFormed && referenceWellFormed && !stopped && !doc->elements.empty()) std::abort();
     return 0;
 }

@@ -957,11 +957,10 @@ void TestLanguage::diagnosticLimit()
     QCOMPARE(countOf(full, Severity::Warning), warnings);
     QCOMPARE(countOf(full, Severity::Note), notes);
 
-    for (const bool twoCores : {false, true}) {
+    {
         ParseLimits limits;
         ValidatorOptions options;
         if (limit > 0) limits.maxDiagnostics = options.maxDiagnostics = limit;
-        options.parallelThreshold = twoCores ? 0 : std::numeric_limits<size_t>::max();
         CheckResult r;
         r.document =
             Parser(lang::Registry::builtin(), limits).parseText(text, QStringLiteral("d.mpml3d"));

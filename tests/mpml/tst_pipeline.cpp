@@ -1,9 +1,8 @@
-// Large scripts are read on two cores: cut in two at a tag, each part read and built on a
-// core of its own (or, where they cannot be cut, with the XML reader on a thread of its
-// own, ahead of the document builder). An author must get the very same document and
-// diagnostics every way: every range, every decoded text, every parsed command, every
-// message. These tests parse each input every way and compare everything the document
-// holds.
+// Scripts are read from their UTF-8 bytes (a file) or from decoded text (the editor), on
+// the caller's thread alone. An author must get the very same document and diagnostics
+// either way: every range, every decoded text, every parsed command, every message.
+// These tests parse each input both ways and compare everything the document holds, and
+// check that parsing and validating leave the other cores alone.
 #include "mpml/largeblocks.h"
 #include "mpml/parser.h"
 #include "mpml/validator.h"
@@ -11,6 +10,8 @@
 #include <QDir>
 #include <QFile>
 #include <QtTest>
+
+#include <ctime>
 
 using namespace mpml3d;
 
@@ -85,21 +86,17 @@ QString dump(const Document &doc)
     return out;
 }
 
-enum class Mode {
-    Inline,    ///< one thread
-    Pipelined, ///< the reader on a thread of its own
-    Split,     ///< cut in two, each part on a thread
-};
-
-std::shared_ptr<const Document> parse(const QByteArray &bytes, Mode mode, double splitAt = 0.5)
+std::shared_ptr<const Document> parse(const QByteArray &bytes)
 {
-    ParseLimits limits;
-    constexpr qsizetype never = std::numeric_limits<qsizetype>::max();
-    limits.pipelineThreshold = mode == Mode::Pipelined ? 0 : never;
-    limits.splitThreshold = mode == Mode::Split ? 0 : never;
-    limits.splitAt = splitAt;
-    limits.cores = 2; // on a machine with one core too: its two threads then take turns
-    return Parser(lang::Registry::builtin(), limits).parse(bytes, QStringLiteral("p.mpml3d"));
+    return Parser().parse(bytes, QStringLiteral("p.mpml3d"));
+}
+
+/// The same bytes as the editor hands them over: decoded (without a byte order mark).
+std::shared_ptr<const Document> parseAsText(const QByteArray &bytes)
+{
+    QByteArrayView body(bytes);
+    if (body.startsWith("\xEF\xBB\xBF")) body = body.sliced(3);
+    return Parser().parseText(QString::fromUtf8(body), QStringLiteral("p.mpml3d"));
 }
 
 /// Fails with the first difference of two dumps rather than megabytes of them.
@@ -109,7 +106,7 @@ void compareDumps(const QString &a, const QString &b, const char *what)
     qsizetype i = 0;
     while (i < a.size() && i < b.size() && a[i] == b[i])
         ++i;
-    QFAIL(qPrintable(QStringLiteral("documents differ at %1:\ninline: %2\n%3: %4")
+    QFAIL(qPrintable(QStringLiteral("documents differ at %1:\nfirst: %2\n%3: %4")
                          .arg(i)
                          .arg(a.mid(std::max<qsizetype>(0, i - 80), 200), QLatin1String(what),
                               b.mid(std::max<qsizetype>(0, i - 80), 200))));
@@ -161,16 +158,10 @@ class TestPipeline : public QObject
 private Q_SLOTS:
     void sameDocument_data();
     void sameDocument();
-    void bytesAndTextAgree_data() { sameDocument_data(); }
-    void bytesAndTextAgree();
-    void validationOnTwoCores_data() { sameDocument_data(); }
-    void validationOnTwoCores();
     void sameDiagnosticsAfterValidation();
-    void cutAnywhere_data();
-    void cutAnywhere();
     void largeBlocksComeBack();
-    void invalidUtf8CallsOffTheCut();
-    void learnedCutGivesTheSameDocument();
+    void invalidUtf8();
+    void parsesOnTheCallersThread();
 };
 
 void TestPipeline::sameDocument_data()
@@ -217,8 +208,8 @@ void TestPipeline::sameDocument_data()
     dtd.replace(dtd.indexOf("&lt;now", dtd.size() / 2), 4, "&x;");
     QTest::newRow("DTD") << dtd << QStringLiteral("xml-entity");
     QTest::newRow("empty") << QByteArray() << QStringLiteral("xml-empty");
-    // A start tag with too many attributes is refused in either part, and on an element
-    // open at the cut (whose start tag the second part's reader reads first).
+    // A start tag with too many attributes is refused wherever it stands (the reader is
+    // given the text only up to it, as bytes or as text).
     QByteArray flood;
     for (int i = 0; i < 3000; ++i)
         flood += " a" + QByteArray::number(i) + "=\"x\"";
@@ -229,11 +220,11 @@ void TestPipeline::sameDocument_data()
         QTest::addRow("too many attributes at %d%%", int(at * 100))
             << flooded << QStringLiteral("too-many-attributes");
     }
-    // On a task whose start tag spans the middle, where the cut then comes.
-    QByteArray openAtCut = big;
-    openAtCut.insert(openAtCut.indexOf("<Task ", big.size() / 2 - 2000) + 5, flood);
-    QTest::newRow("too many attributes open at the cut")
-        << openAtCut << QStringLiteral("too-many-attributes");
+    // On a known element, after text with characters of two and three bytes.
+    QByteArray onTask = big;
+    onTask.insert(onTask.indexOf("<Task ", big.size() / 2 - 2000) + 5, flood);
+    QTest::newRow("too many attributes on a task")
+        << onTask << QStringLiteral("too-many-attributes");
 
     // The reader is given the file's bytes only when it reads them as UTF-8 too.
     QTest::newRow("BOM") << QByteArray("\xEF\xBB\xBF") + big << QStringLiteral("syntax");
@@ -251,114 +242,10 @@ void TestPipeline::sameDocument_data()
         << QStringLiteral("xml");
     QTest::newRow("no element") << QByteArray("<?xml version=\"1.0\"?>\n<!-- nothing -->\n")
                                 << QStringLiteral("xml-empty");
-}
-
-void TestPipeline::sameDocument()
-{
-    QFETCH(QByteArray, bytes);
-    QFETCH(QString, code);
-    const auto inlineDoc = parse(bytes, Mode::Inline);
-    const QString a = dump(*inlineDoc);
-    compareDumps(a, dump(*parse(bytes, Mode::Pipelined)), "pipelined");
-    const auto split = parse(bytes, Mode::Split);
-    compareDumps(a, dump(*split), "split");
-    // Large well-formed inputs are cut (broken ones may be, where the cut comes first),
-    // unless a DOCTYPE or the declaration of another encoding keeps them in one piece.
-    const bool keptWhole = code == u"xml-entity" || code == u"encoding";
-    if (inlineDoc->wellFormed && bytes.size() > 100000)
-        QCOMPARE(split->parts.size(), size_t(keptWhole ? 0 : 1));
-    // The inputs do what they are meant to: hold elements, and break where they should.
-    if (bytes.size() > 1000) QVERIFY(inlineDoc->elements.size() > 10);
-    // (All of its diagnostics: the documents above report the first thousand.)
-    ParseLimits unlimited;
-    unlimited.maxDiagnostics = std::numeric_limits<qsizetype>::max() / 4;
-    const auto all =
-        Parser(lang::Registry::builtin(), unlimited).parse(bytes, QStringLiteral("p.mpml3d"));
-    if (!code.isEmpty())
-        QVERIFY2(
-            std::any_of(all->diagnostics.begin(), all->diagnostics.end(),
-                        [&](const Diagnostic &d) { return d.code == code; }),
-            qPrintable(formatDiagnosticsText(QStringLiteral("p"), all->diagnostics).left(2000)));
-    // However many there are, the first thousand are reported, the same every way.
-    QVERIFY(inlineDoc->diagnostics.size() <= kDiagnosticLimit + 1);
-    if (all->diagnostics.size() > kDiagnosticLimit)
-        QCOMPARE(inlineDoc->diagnostics.last().code, QString(kMoreDiagnosticsCode));
-}
-
-void TestPipeline::validationOnTwoCores()
-{
-    // Every case and example (small: forced), checked on one core and on two.
-    QFETCH(QByteArray, bytes);
-    const auto doc = parse(bytes, Mode::Inline);
-    ValidatorOptions oneCore, twoCores;
-    oneCore.parallelThreshold = std::numeric_limits<size_t>::max();
-    oneCore.cores = 1;
-    twoCores.parallelThreshold = 0;
-    twoCores.cores = 2;
-    QCOMPARE(formatDiagnosticsText(QStringLiteral("p"), Validator().validate(*doc, twoCores)),
-             formatDiagnosticsText(QStringLiteral("p"), Validator().validate(*doc, oneCore)));
-}
-
-void TestPipeline::bytesAndTextAgree()
-{
-    // parse() hands the reader the file's UTF-8 bytes, parseText() the decoded text.
-    QFETCH(QByteArray, bytes);
-    const auto fromBytes = parse(bytes, Mode::Split);
-    QByteArrayView body(bytes);
-    if (body.startsWith("\xEF\xBB\xBF")) body = body.sliced(3);
-    const auto fromText = Parser().parseText(QString::fromUtf8(body), QStringLiteral("p.mpml3d"));
-    QCOMPARE(dump(*fromBytes), dump(*fromText));
-}
-
-void TestPipeline::sameDiagnosticsAfterValidation()
-{
-    // The generated script holds errors of several kinds; validation sees the same
-    // document either way, so it says the same.
-    const QByteArray bytes = generate(400 * 1000, false);
-    const auto a = parse(bytes, Mode::Inline);
-    const auto b = parse(bytes, Mode::Split);
-    const Diagnostics da = Validator().validate(*a), db = Validator().validate(*b);
-    QVERIFY(da.size() > 100);
-    QCOMPARE(formatDiagnosticsText(QStringLiteral("p"), db),
-             formatDiagnosticsText(QStringLiteral("p"), da));
-    // Checked on one core or on two (half of the elements each), the same again.
-    ValidatorOptions oneCore, twoCores;
-    oneCore.parallelThreshold = std::numeric_limits<size_t>::max();
-    oneCore.cores = 1;
-    twoCores.parallelThreshold = 0;
-    twoCores.cores = 2;
-    const QString serial =
-        formatDiagnosticsText(QStringLiteral("p"), Validator().validate(*a, oneCore));
-    QCOMPARE(formatDiagnosticsText(QStringLiteral("p"), da), serial);
-    QCOMPARE(formatDiagnosticsText(QStringLiteral("p"), Validator().validate(*a, twoCores)),
-             serial);
-    QStringList codes;
-    for (const Diagnostic &d : da)
-        if (!codes.contains(d.code)) codes << d.code;
-    for (const char *expected :
-         {"unknown-element", "unknown-attribute", "typographic-quote", "syntax", "wrong-arguments"})
-        QVERIFY2(codes.contains(QLatin1String(expected)), qPrintable(codes.join(u' ')));
-}
-
-void TestPipeline::cutAnywhere_data()
-{
-    QTest::addColumn<QByteArray>("bytes");
-    QTest::addColumn<bool>("cuts"); ///< whether some cut must hold
-    const QDir cases(sourcePath(QStringLiteral("tests/mpml/cases")));
-    for (const QString &dir : cases.entryList(QDir::Dirs | QDir::NoDotAndDotDot, QDir::Name)) {
-        QFile f(cases.filePath(dir + QStringLiteral("/script.mpml3d")));
-        QVERIFY(f.open(QIODevice::ReadOnly));
-        QTest::newRow(qPrintable(dir)) << f.readAll() << false;
-    }
-    const QDir examples(sourcePath(QStringLiteral("examples")));
-    for (const QString &name : examples.entryList({QStringLiteral("*.mpml3d")}, QDir::Files)) {
-        QFile f(examples.filePath(name));
-        QVERIFY(f.open(QIODevice::ReadOnly));
-        QTest::newRow(qPrintable(name)) << f.readAll() << true;
-    }
-    // What the scan for a cut must see through: tags inside comments, CDATA sections,
-    // processing instructions and attribute values; empty elements; text with entities
-    // and line ends on both sides of a cut; namespaces declared outside it.
+    // What the builder must find in the text where the reader only gives offsets: tags
+    // inside comments, CDATA sections, processing instructions and attribute values;
+    // empty elements; text with entities and line ends; characters of every UTF-8 length;
+    // namespaces.
     const QByteArray tricky =
         "<?xml version=\"1.0\"?>\r\n<!-- <Body> --><MPML3D version=\"1.0\" xmlns:x=\"urn:x\">\r\n"
         "<Head><Title>A &amp; <![CDATA[<b>]]> B\r\nC</Title><Entities>"
@@ -368,44 +255,63 @@ void TestPipeline::cutAnywhere_data()
         "<Action name=\"q\"> yuki.speak(\"caf\xc3\xa9 \xf0\x9f\x98\x80 &lt;x&gt;\") </Action>"
         "text &#233; <!-- > --> more<Action startOn=\"q[1].end\"> yuki.gaze(user) </Action>"
         "<x:Unknown a=\"&quot;>\"/></Sequential></Task></Body>\n</MPML3D>\n<!-- after -->\n";
-    QTest::newRow("tricky") << tricky << true;
+    QTest::newRow("tricky") << tricky << QStringLiteral("unexpected-text");
     QByteArray broken = tricky;
     broken.replace("</Sequential>", "</Sequentiel>");
-    QTest::newRow("mismatched") << broken << false;
-    QTest::newRow("truncated") << tricky.left(tricky.size() - 40) << false;
-    QTest::newRow("undeclared prefix") << QByteArray(tricky).replace("xmlns:x", "xmlns:y") << false;
+    QTest::newRow("mismatched, tricky") << broken << QStringLiteral("xml");
+    QTest::newRow("truncated, tricky") << tricky.left(tricky.size() - 40) << QStringLiteral("xml");
+    QTest::newRow("undeclared prefix")
+        << QByteArray(tricky).replace("xmlns:x", "xmlns:y") << QStringLiteral("xml");
 }
 
-void TestPipeline::cutAnywhere()
+void TestPipeline::sameDocument()
 {
-    // Cut at every tag (the first place from each byte on where a cut may be): the
-    // document is the same as read in one piece, whether the cut holds or not.
+    // From the file's bytes and from the decoded text (small texts: the reader reads the
+    // text itself, large ones: the UTF-8 made of it), the same document; and parsed
+    // again, the same again.
     QFETCH(QByteArray, bytes);
-    QFETCH(bool, cuts);
-    const QString whole = dump(*parse(bytes, Mode::Inline));
-    int held = 0;
-    qsizetype previous = -1;
-    for (qsizetype at = 0; at < bytes.size(); ++at) {
-        if (bytes[at] != '>') continue;
-        // Cut right after this '>': ask for the byte just before it, so that rounding
-        // the fraction cannot land on the next one.
-        const double fraction = (double(at) + 0.5) / double(bytes.size());
-        const auto doc = parse(bytes, Mode::Split, fraction);
-        held += int(doc->parts.size());
-        const QString d = dump(*doc);
-        if (d != whole) {
-            qWarning("cut near byte %lld", qlonglong(at));
-            compareDumps(whole, d, "cut");
-            return;
-        }
-        previous = at;
-    }
-    QVERIFY(previous > 0);
-    // The cuts must hold where they can: in every well-formed file the reader is given
-    // as bytes (64 and more), and at many of the tags of the larger ones.
-    const auto doc = parse(bytes, Mode::Inline);
-    if (doc->wellFormed && bytes.size() >= 64 && !bytes.contains("<!DOCTYPE")) QVERIFY(held > 0);
-    if (cuts) QVERIFY2(held > 10, qPrintable(QString::number(held)));
+    QFETCH(QString, code);
+    const auto doc = parse(bytes);
+    const QString a = dump(*doc);
+    compareDumps(a, dump(*parseAsText(bytes)), "from text");
+    compareDumps(a, dump(*parse(bytes)), "again");
+    // The inputs do what they are meant to: hold elements, and break where they should.
+    if (bytes.size() > 1000) QVERIFY(doc->elements.size() > 10);
+    // (All of its diagnostics: the documents above report the first thousand.)
+    ParseLimits unlimited;
+    unlimited.maxDiagnostics = std::numeric_limits<qsizetype>::max() / 4;
+    const auto all =
+        Parser(lang::Registry::builtin(), unlimited).parse(bytes, QStringLiteral("p.mpml3d"));
+    ValidatorOptions allChecked;
+    allChecked.maxDiagnostics = unlimited.maxDiagnostics;
+    const Diagnostics checked = Validator().validate(*all, allChecked);
+    if (!code.isEmpty())
+        QVERIFY2(std::any_of(checked.begin(), checked.end(),
+                             [&](const Diagnostic &d) { return d.code == code; }),
+                 qPrintable(formatDiagnosticsText(QStringLiteral("p"), checked).left(2000)));
+    // However many there are, the first thousand are reported.
+    QVERIFY(doc->diagnostics.size() <= kDiagnosticLimit + 1);
+    if (all->diagnostics.size() > kDiagnosticLimit)
+        QCOMPARE(doc->diagnostics.last().code, QString(kMoreDiagnosticsCode));
+}
+
+void TestPipeline::sameDiagnosticsAfterValidation()
+{
+    // The generated script holds errors of several kinds; validation sees the same
+    // document either way, so it says the same.
+    const QByteArray bytes = generate(400 * 1000, false);
+    const auto a = parse(bytes);
+    const auto b = parseAsText(bytes);
+    const Diagnostics da = Validator().validate(*a), db = Validator().validate(*b);
+    QVERIFY(da.size() > 100);
+    QCOMPARE(formatDiagnosticsText(QStringLiteral("p"), db),
+             formatDiagnosticsText(QStringLiteral("p"), da));
+    QStringList codes;
+    for (const Diagnostic &d : da)
+        if (!codes.contains(d.code)) codes << d.code;
+    for (const char *expected :
+         {"unknown-element", "unknown-attribute", "typographic-quote", "syntax", "wrong-arguments"})
+        QVERIFY2(codes.contains(QLatin1String(expected)), qPrintable(codes.join(u' ')));
 }
 
 void TestPipeline::largeBlocksComeBack()
@@ -415,7 +321,7 @@ void TestPipeline::largeBlocksComeBack()
     const QByteArray bytes = generate(3000 * 1000, false);
     releaseLargeBlocks();
     QCOMPARE(largeBlockStats().kept, size_t(0));
-    const QString first = dump(*parse(bytes, Mode::Split));
+    const QString first = dump(*parse(bytes));
     const LargeBlockStats afterFirst = largeBlockStats();
     if (!largeBlocksKept) {
         QCOMPARE(afterFirst.kept, size_t(0)); // AddressSanitizer must see every block freed
@@ -424,11 +330,11 @@ void TestPipeline::largeBlocksComeBack()
     QVERIFY(afterFirst.kept > 0);
     QVERIFY(afterFirst.kept <= LargeBlockStats::keepLimit);
     {
-        // Two alive at once, and another kind of parse: each gets blocks of its own.
-        const auto a = parse(bytes, Mode::Split);
-        const auto b = parse(bytes, Mode::Inline);
-        compareDumps(first, dump(*a), "split, blocks kept");
-        compareDumps(first, dump(*b), "inline, blocks kept");
+        // Two alive at once, and the other way in: each gets blocks of its own.
+        const auto a = parse(bytes);
+        const auto b = parseAsText(bytes);
+        compareDumps(first, dump(*a), "bytes, blocks kept");
+        compareDumps(first, dump(*b), "text, blocks kept");
     }
     const LargeBlockStats afterMore = largeBlockStats();
     QVERIFY(afterMore.reused > afterFirst.reused);
@@ -437,42 +343,69 @@ void TestPipeline::largeBlocksComeBack()
     QCOMPARE(largeBlockStats().kept, size_t(0));
 }
 
-void TestPipeline::invalidUtf8CallsOffTheCut()
+void TestPipeline::invalidUtf8()
 {
-    // The other core scans a large file for the cut while this one decodes it. Bytes
-    // that do not decode call the second part off: the author gets the encoding error,
-    // and the next parse is cut as usual (nothing is left waiting).
+    // Bytes that do not decode: the author gets the encoding error where it is, and the
+    // next parse is as usual.
     const QByteArray good = generate(400 * 1000, false);
     QByteArray bad = good;
     const qsizetype at = bad.indexOf("<Task ", bad.size() * 2 / 3);
     bad.insert(at, "\xC3\x28");
     const int line = int(good.left(at).count('\n')) + 1;
     for (int round = 0; round < 3; ++round) {
-        const auto doc = parse(bad, Mode::Split);
+        const auto doc = parse(bad);
         QCOMPARE(doc->diagnostics.size(), qsizetype(1));
         QCOMPARE(doc->diagnostics.front().code, QStringLiteral("encoding"));
         QCOMPARE(doc->diagnostics.front().range.start.line, line);
-        const auto next = parse(good, Mode::Split);
-        QCOMPARE(next->parts.size(), size_t(1));
+        const auto next = parse(good);
         QVERIFY(next->wellFormed);
     }
 }
 
-void TestPipeline::learnedCutGivesTheSameDocument()
+namespace {
+
+/// The threads of this process now.
+int threadCount()
 {
-    // By default the cut moves to where the two cores came out even on the scripts parsed
-    // before: parse after parse it may be elsewhere, and the document is the same.
+    return int(QDir(QStringLiteral("/proc/self/task"))
+                   .entryList(QDir::Dirs | QDir::NoDotAndDotDot)
+                   .size());
+}
+
+double cpuSeconds(clockid_t clock)
+{
+    timespec t{};
+    clock_gettime(clock, &t);
+    return double(t.tv_sec) + double(t.tv_nsec) * 1e-9;
+}
+
+} // namespace
+
+void TestPipeline::parsesOnTheCallersThread()
+{
+    // Parsing and validating run on the caller's thread (the editor's worker, `check`'s
+    // main thread): they start no thread, keep none, and leave the other cores to the
+    // rest of the machine, large scripts included.
+    if (!QDir(QStringLiteral("/proc/self/task")).exists()) QSKIP("needs /proc");
     const QByteArray bytes = generate(3000 * 1000, false);
-    const QString whole = dump(*parse(bytes, Mode::Inline));
-    ParseLimits limits; // default limits (the learned cut), on two cores on any machine
-    limits.cores = 2;
-    QVERIFY(limits.splitAt < 0);
-    const Parser parser(lang::Registry::builtin(), limits);
-    for (int round = 0; round < 6; ++round) {
-        const auto doc = parser.parse(bytes, QStringLiteral("p.mpml3d"));
-        QCOMPARE(doc->parts.size(), size_t(1));
-        compareDumps(whole, dump(*doc), "learned cut");
+    const int before = threadCount();
+    const double process0 = cpuSeconds(CLOCK_PROCESS_CPUTIME_ID);
+    const double thread0 = cpuSeconds(CLOCK_THREAD_CPUTIME_ID);
+    for (int round = 0; round < 3; ++round) {
+        const auto doc = parse(bytes);
+        QVERIFY(doc->elements.size() > 1000);
+        const Diagnostics d = Validator().validate(*doc);
+        QVERIFY(d.size() > 100);
+        const auto fromText = parseAsText(bytes);
+        QCOMPARE(fromText->elements.size(), doc->elements.size());
     }
+    const double others = (cpuSeconds(CLOCK_PROCESS_CPUTIME_ID) - process0) -
+                          (cpuSeconds(CLOCK_THREAD_CPUTIME_ID) - thread0);
+    const double mine = cpuSeconds(CLOCK_THREAD_CPUTIME_ID) - thread0;
+    QCOMPARE(threadCount(), before);
+    // The process's other threads (none of ours) took next to nothing meanwhile.
+    QVERIFY2(others < 0.05 * mine,
+             qPrintable(QStringLiteral("other threads %1 s, this one %2 s").arg(others).arg(mine)));
 }
 
 QTEST_GUILESS_MAIN(TestPipeline)
