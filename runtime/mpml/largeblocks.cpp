@@ -2,13 +2,70 @@
 
 #include <array>
 #include <bit>
+#include <cstdint>
 #include <mutex>
 #include <new>
 #include <vector>
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
 namespace mpml3d {
 
 namespace {
+
+/// Blocks of this size and more are mapped on their own, aligned to it, and backed by
+/// transparent huge pages where the system allows them (madvise mode included): the
+/// kernel then faults in and zeroes 2 MiB at a time rather than 4 KiB. The arrays of a
+/// 10 MB script took some 20,000 page faults, most of the kernel's share of a parse.
+constexpr size_t kHugePage = size_t(2) * 1024 * 1024;
+
+bool mapsOwnBlocks(size_t bytes)
+{
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    return largeBlocksKept && bytes >= kHugePage; // not under AddressSanitizer
+#else
+    (void)bytes;
+    return false;
+#endif
+}
+
+/// A block of `bytes` (a power of two, LargeBlockStats::minBlock or more).
+void *newBlock(size_t bytes)
+{
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    if (mapsOwnBlocks(bytes)) {
+        // Map one huge page more than asked, and give back what lies outside the aligned
+        // block.
+        const size_t mapped = bytes + kHugePage;
+        void *p = mmap(nullptr, mapped, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+        if (p == MAP_FAILED) throw std::bad_alloc();
+        const auto at = reinterpret_cast<uintptr_t>(p);
+        const uintptr_t aligned = (at + kHugePage - 1) & ~uintptr_t(kHugePage - 1);
+        if (aligned > at) munmap(p, aligned - at);
+        if (const uintptr_t end = at + mapped; end > aligned + bytes)
+            munmap(reinterpret_cast<void *>(aligned + bytes), end - aligned - bytes);
+        void *block = reinterpret_cast<void *>(aligned);
+        madvise(block, bytes, MADV_HUGEPAGE); // a hint: without it the block still works
+        return block;
+    }
+#endif
+    return ::operator new(bytes);
+}
+
+void deleteBlock(void *p, size_t bytes)
+{
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    if (mapsOwnBlocks(bytes)) {
+        munmap(p, bytes);
+        return;
+    }
+#endif
+    (void)bytes;
+    // Unsized: clang has no sized delete unless asked for it (-fsized-deallocation).
+    ::operator delete(p);
+}
 
 /// Blocks by size class: a power of two from LargeBlockStats::minBlock up. A request is
 /// rounded up to its class, so that the block freed by one parse fits the same request
@@ -24,18 +81,18 @@ public:
 
     void release()
     {
-        std::vector<void *> blocks;
+        std::vector<std::pair<void *, size_t>> blocks;
         {
             std::lock_guard lock(m_mutex);
             for (size_t c = 0; c < m_free.size(); ++c) {
-                blocks.insert(blocks.end(), m_free[c].begin(), m_free[c].end());
+                for (void *p : m_free[c])
+                    blocks.emplace_back(p, classBytes(c));
                 m_free[c].clear();
             }
             m_stats.kept = 0;
         }
-        // Unsized: clang has no sized delete unless asked for it (-fsized-deallocation).
-        for (void *p : blocks)
-            ::operator delete(p);
+        for (const auto &[p, bytes] : blocks)
+            deleteBlock(p, bytes);
     }
 
 private:
@@ -64,7 +121,7 @@ private:
             }
             ++m_stats.allocated;
         }
-        return ::operator new(classBytes(c));
+        return newBlock(classBytes(c));
     }
 
     void do_deallocate(void *p, size_t bytes, size_t alignment) override
@@ -82,7 +139,7 @@ private:
                 return;
             }
         }
-        ::operator delete(p);
+        deleteBlock(p, classBytes(c));
     }
 
     bool do_is_equal(const std::pmr::memory_resource &other) const noexcept override
