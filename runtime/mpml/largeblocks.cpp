@@ -176,4 +176,18 @@ void releaseLargeBlocks()
     pool().release();
 }
 
+void adviseHugePages(void *p, size_t bytes)
+{
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    const auto at = reinterpret_cast<uintptr_t>(p);
+    const uintptr_t begin = (at + kHugePage - 1) & ~uintptr_t(kHugePage - 1);
+    const uintptr_t end = (at + bytes) & ~uintptr_t(kHugePage - 1);
+    if (largeBlocksKept && end > begin)
+        madvise(reinterpret_cast<void *>(begin), end - begin, MADV_HUGEPAGE);
+#else
+    (void)p;
+    (void)bytes;
+#endif
+}
+
 } // namespace mpml3d

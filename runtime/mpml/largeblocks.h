@@ -44,6 +44,12 @@ struct LargeBlockStats
 
 LargeBlockStats largeBlockStats();
 
+/// Asks the system to back the whole 2 MiB pages inside [p, p + bytes) with transparent
+/// huge pages, for a large buffer that does not come from largeBlocks() (the decoded text
+/// of a script), before it is first written. A hint: nothing changes where the system
+/// has no such pages, and nothing is done under AddressSanitizer.
+void adviseHugePages(void *p, size_t bytes);
+
 /// Gives the kept blocks back to the C library (for a long-running process that is done
 /// with large scripts for a while).
 void releaseLargeBlocks();

@@ -803,8 +803,12 @@ std::shared_ptr<const Document> Parser::parse(const QByteArray &utf8, const QStr
                     QStringLiteral("the file is UTF-16; MPML3D scripts are UTF-8: save it as "
                                    "UTF-8"));
     const bool utf8Source = readsAsUtf8(bytes);
+    // Decoded into room for as many UTF-16 units as there are bytes (at most that many);
+    // the room of a large script is backed by huge pages, as the document's arrays are.
     QStringDecoder decoder(QStringDecoder::Utf8, QStringDecoder::Flag::Stateless);
-    QString text = decoder(bytes);
+    QString text(bytes.size(), Qt::Uninitialized);
+    adviseHugePages(text.data(), size_t(text.size()) * sizeof(QChar));
+    text.resize(decoder.appendToBuffer(text.data(), bytes) - text.constData());
     if (decoder.hasError()) {
         // Find the first invalid sequence to point at it.
         const qsizetype at = text.indexOf(QChar::ReplacementCharacter);
