@@ -16,6 +16,8 @@ namespace mpml3d {
 /// all those pages in again (the kernel zeroes each one), which cost a fifth of the parse.
 /// The editor parses the script it shows on every pause in typing; kept blocks come back
 /// already mapped. Smaller blocks are the C library's business and go straight to it.
+/// Blocks of 2 MiB and more are mapped on their own and backed by transparent huge pages
+/// where the system allows them, so that the first parse faults them in 2 MiB at a time.
 /// Thread-safe. Built with AddressSanitizer, nothing is kept (so that it still sees a use
 /// after free).
 std::pmr::memory_resource *largeBlocks();

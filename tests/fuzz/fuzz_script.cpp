@@ -79,6 +79,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                    d.code == u"too-large";
         });
     if (doc->wellFormed && !referenceWellFormed) std::abort();
-    if (!doc->wellFormed && referenceWellFormed && !stopped && !doc->elements.empty()) std::abort();
+    if (!doc->wellFormed && referenceWellFormed && !stopped) std::abort();
     return 0;
 }
