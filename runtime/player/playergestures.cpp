@@ -101,10 +101,12 @@ void Player::refreshBodies()
         auto loaded = cache->character(b.folder, errors);
         if (!loaded) {
             for (const formats::FormatError &fe : errors) {
-                TraceEvent d = event("diag");
-                d.text(QStringLiteral("message"),
-                       QStringLiteral("%1 keeps its character: %2").arg(b.entity, fe.toString()));
-                publish(d);
+                DiagnosticEvent d;
+                d.time = m_time;
+                d.kind = DiagnosticEvent::Kind::Build;
+                d.message =
+                    QStringLiteral("%1 keeps its character: %2").arg(b.entity, fe.toString());
+                notify(&PlayerObserver::diagnostic, d);
             }
             continue;
         }
