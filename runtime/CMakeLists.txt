@@ -15,11 +15,11 @@ add_library(mpml3d_runtime STATIC
   mpml/sourcemap.cpp mpml/sourcemap.h
   mpml/suggest.cpp mpml/suggest.h
   mpml/validator.cpp mpml/validator.h
-  mpml/checker.h mpml/checkreferences.cpp mpml/startcycles.cpp
+  mpml/checker.h mpml/checkreferences.cpp mpml/startcycles.cpp mpml/checkplot.cpp
   speech/synthesizer.cpp speech/synthesizer.h speech/visemes.cpp speech/visemes.h
   player/inputscript.cpp player/inputscript.h
   entities/statevalue.cpp entities/statevalue.h entities/statestore.cpp entities/statestore.h
-  plot/perceptions.cpp plot/perceptions.h
+  plot/perceptions.cpp plot/perceptions.h plot/plot.cpp plot/plot.h
   player/trace.cpp player/trace.h player/player.cpp player/player.h
   player/player_p.h player/playeractions.cpp player/playergestures.cpp player/playerview.cpp
   player/playback.cpp player/playback.h

@@ -7,6 +7,7 @@
 // (references, commands, perceptions, conditions) and startcycles.cpp (start-link cycles).
 
 #include "parser.h"
+#include "plot/plot.h"
 #include "suggest.h"
 #include "validator.h"
 
@@ -162,6 +163,7 @@ struct StateInfo
     StateType type = StateType::String;
     int element = -1;      ///< the StateParameter, or -1 for a built-in state
     bool writable = false; ///< a built-in state that scripts may set
+    int index = -1;        ///< its place among its entity's states (the plot's state index)
 };
 
 struct EntityInfo
@@ -169,6 +171,7 @@ struct EntityInfo
     QStringView name;
     const lang::EntityTypeSpec *type = nullptr;
     int element = -1; ///< -1 for the implicit scene
+    int index = -1;   ///< its place among the entities (the plot's entity index)
     SmallMap<StateInfo> states;
     /// A human's character (its gesture catalog), when one could be loaded.
     std::shared_ptr<const anim::Character> character;
@@ -300,6 +303,10 @@ public:
     /// The diagnostics, sorted and held to ValidatorOptions::maxDiagnostics; `omitted`,
     /// when given, receives the counts of those left out.
     Diagnostics run(OmittedDiagnostics *omitted = nullptr);
+    /// After run() with recording on: the plot, from what checking resolved.
+    std::shared_ptr<const plot::Plot> plot(std::shared_ptr<const Document> document) const;
+    /// Records what each name resolves to while checking, for plot().
+    void recordPlot() { m_record.on = true; }
 
 private:
     // ---- reporting ------------------------------------------------------------------
@@ -374,8 +381,10 @@ private:
     /// stopping them (stopTask).
     void checkTaskNames(const QList<std::pair<QStringView, Span>> &names, bool stopping = false);
 
-    /// Returns the activity or perception the reference names, or -1.
-    int checkEventRef(const EventRef &r);
+    /// Returns the activity or perception the reference names, or -1. `linkable`, when
+    /// given, tells whether it is a link the player can follow (a perception, or an
+    /// activity's begin or end, with a subaction that exists).
+    int checkEventRef(const EventRef &r, bool *linkable = nullptr);
     /// The gesture of a gesture or posture command in its entity's catalog, or null (no
     /// catalog, or no such gesture: reported by checkArgument).
     const anim::Verb *gestureOf(const script::Command &c) const;
@@ -399,6 +408,18 @@ private:
     void checkTrigger(const script::Trigger &t);
 
     Type checkExpr(const script::ExprTree &tree, int index);
+
+    // ---- the plot (checkplot.cpp) ----------------------------------------------------------
+
+    /// The span without the quotes around it, if the text there has them.
+    Span unquoted(Span span) const;
+    /// Records that the name at `span` resolves to `target` (a use of the kind m_use, in
+    /// element m_element), when recording.
+    void refer(Span span, plot::Target target, int index, int state = -1);
+    void referAs(plot::Use use, int element, Span span, plot::Target target, int index,
+                 int state = -1);
+    /// The link a startOn (or stopOn) reference of activity `target` makes to `source`.
+    plot::Link plotLink(int target, bool startOn, const EventRef &r, int source) const;
 
     // ---- start-link cycles --------------------------------------------------------------
 
@@ -448,6 +469,30 @@ private:
     PooledVector<StartLink> m_startLinks;
     /// Words per speech action, counted once however many references index them.
     PooledVector<int> m_wordCounts;
+    /// What the checks resolved, for the plot: the element being checked and how the
+    /// names it resolves now are used.
+    struct PlotRecord
+    {
+        bool on = false;
+        std::vector<plot::Reference> references;
+        std::vector<plot::Link> links;
+        std::vector<std::pair<int, const lang::CommandSpec *>> commands; ///< action -> spec
+        void clear()
+        {
+            references.clear();
+            links.clear();
+            commands.clear();
+        }
+        void append(const PlotRecord &other)
+        {
+            references.insert(references.end(), other.references.begin(), other.references.end());
+            links.insert(links.end(), other.links.begin(), other.links.end());
+            commands.insert(commands.end(), other.commands.begin(), other.commands.end());
+        }
+    };
+    PlotRecord m_record;
+    int m_element = -1;
+    plot::Use m_use = plot::Use::Definition;
 };
 
 } // namespace mpml3d::detail

@@ -20,9 +20,11 @@ void Checker::checkAllElements()
     Checker second(*this);
     second.m_diags = DiagnosticCollector(m_options.maxDiagnostics);
     second.m_startLinks.clear();
+    second.m_record.clear();
     inParallel([&second, mid, n] { second.checkElements(mid, n); },
                [this, mid] { checkElements(0, mid); });
     m_diags.add(std::move(second.m_diags));
+    m_record.append(second.m_record);
     m_startLinks.insert(m_startLinks.end(), second.m_startLinks.begin(), second.m_startLinks.end());
     // The flags it set (InstantLeaf) are of its own elements.
     std::copy(second.m_flags.begin() + qsizetype(mid), second.m_flags.end(),
@@ -38,26 +40,39 @@ void Checker::checkElements(size_t from, size_t to)
         // them in the order one walk after the other would.
         if (!(m_flags[i] & Unchecked)) checkElement(e);
         if (!e.spec) continue;
+        m_element = int(i);
         for (const Attribute &a : e.attributes) {
             if (!a.spec) continue;
             if (a.eventRefs) {
                 // Start links of activities in the body, for the cycle check.
-                const bool startLinks = (m_flags[i] & (Activity | InBody)) == (Activity | InBody) &&
-                                        a.isNamed(u"startOn");
+                const bool inBody = (m_flags[i] & (Activity | InBody)) == (Activity | InBody);
+                const bool startOn = a.isNamed(u"startOn");
+                m_use = startOn ? plot::Use::StartOn : plot::Use::StopOn;
                 for (const EventRef &r : *a.eventRefs) {
-                    const int source = checkEventRef(r);
-                    if (startLinks && source >= 0 && !r.hasIndex())
+                    bool linkable = false;
+                    const int source = checkEventRef(r, &linkable);
+                    if (inBody && startOn && source >= 0 && !r.hasIndex())
                         m_startLinks.push_back({int(i), &r, source});
+                    if (m_record.on && inBody && linkable)
+                        m_record.links.push_back(plotLink(int(i), startOn, r, source));
                 }
             }
-            if (a.names) checkTaskNames(*a.names);
-            if (a.spec->type == ValueType::ManagerRef && script::isName(a.value) &&
-                !entity(a.value))
-                error(a.valueSpan, QStringLiteral("unresolved-reference"),
-                      QStringLiteral("there is no entity '%1' to manage the task%2; use an "
-                                     "entity name or 'scene'")
-                          .arg(a.value, didYouMean(a.value, entityNames())));
+            if (a.names) {
+                m_use = plot::Use::StartImmediately;
+                checkTaskNames(*a.names);
+            }
+            if (a.spec->type == ValueType::ManagerRef && script::isName(a.value)) {
+                if (const EntityInfo *manager = entity(a.value))
+                    referAs(plot::Use::Manager, int(i), a.valueSpan, plot::Target::Manager,
+                            manager->index);
+                else
+                    error(a.valueSpan, QStringLiteral("unresolved-reference"),
+                          QStringLiteral("there is no entity '%1' to manage the task%2; use an "
+                                         "entity name or 'scene'")
+                              .arg(a.value, didYouMean(a.value, entityNames())));
+            }
             if (a.condition) {
+                m_use = plot::Use::Condition;
                 const Type t = checkExpr(*a.condition, a.condition->root);
                 if (t != Type::Bool && t != Type::Unknown)
                     error(a.condition->rootNode().span, QStringLiteral("type-mismatch"),
@@ -77,8 +92,10 @@ void Checker::checkElements(size_t from, size_t to)
         if (e.command && isInBody(int(i))) {
             const lang::CommandSpec *spec = checkCommand(e, *e.command);
             if (spec && isInstantLeaf(*spec, *e.command)) m_flags[i] |= InstantLeaf;
+            if (spec && m_record.on) m_record.commands.emplace_back(int(i), spec);
         }
         if (e.is(lang::ElementKind::Perception)) {
+            m_use = plot::Use::Trigger;
             if (e.trigger)
                 checkTrigger(*e.trigger);
             else if (!e.hasNonBlankText() && !e.attribute(QStringLiteral("condition")))
@@ -99,7 +116,19 @@ void Checker::checkTaskNames(const QList<std::pair<QStringView, Span>> &names, b
                       .arg(name, didYouMean(name, activityNames([](const Element &x) {
                                                 return x.is(lang::ElementKind::Task);
                                             }))));
-        } else if (m_kinds[size_t(it->second)] != lang::ElementKind::Task) {
+            continue;
+        }
+        refer(unquoted(span), plot::Target::Activity, it->second);
+        if (m_kinds[size_t(it->second)] == lang::ElementKind::Task) {
+            if (m_record.on && m_use == plot::Use::StartImmediately)
+                m_record.links.push_back({plot::Link::Kind::StartImmediately,
+                                          it->second,
+                                          m_element,
+                                          plot::Link::Point::Begin,
+                                          -1,
+                                          {},
+                                          span});
+        } else {
             error(span, QStringLiteral("wrong-reference"),
                   QStringLiteral("'%1' is a <%2>; only tasks can be %3 here")
                       .arg(name, el(it->second).name,
@@ -108,8 +137,11 @@ void Checker::checkTaskNames(const QList<std::pair<QStringView, Span>> &names, b
     }
 }
 
-int Checker::checkEventRef(const EventRef &r)
+int Checker::checkEventRef(const EventRef &r, bool *linkable)
 {
+    bool ignored = false;
+    bool &ok = linkable ? *linkable : ignored;
+    ok = false;
     auto it = m_activities->find(r.name);
     if (it == m_activities->end()) {
         error(r.nameSpan, QStringLiteral("unresolved-reference"),
@@ -121,12 +153,17 @@ int Checker::checkEventRef(const EventRef &r)
     // The kinds are at hand; the element itself (far away in a large document) is read
     // only for a message or a subaction.
     const lang::ElementKind kind = m_kinds[size_t(targetIndex)];
+    refer(r.nameSpan,
+          kind == lang::ElementKind::Perception ? plot::Target::Perception : plot::Target::Activity,
+          targetIndex);
     if (kind == lang::ElementKind::Perception) {
         if (r.hasIndex() || r.point != EventRef::Point::None)
             error(r.span, QStringLiteral("wrong-reference"),
                   QStringLiteral("'%1' is a perception: it fires, it has no begin, end or "
                                  "subactions; write just '%1'")
                       .arg(r.name));
+        else
+            ok = true;
         return targetIndex;
     }
     if (r.point == EventRef::Point::None) {
@@ -135,6 +172,7 @@ int Checker::checkEventRef(const EventRef &r)
                   .arg(r.name, el(targetIndex).name));
         return targetIndex;
     }
+    ok = !r.hasIndex();
     if (!r.hasIndex()) return targetIndex;
     const Element &target = el(targetIndex);
     const QStringView command = target.command ? target.command->name : QStringView();
@@ -152,7 +190,8 @@ int Checker::checkEventRef(const EventRef &r)
         int &counted = m_wordCounts[size_t(targetIndex)];
         if (counted < 0) counted = int(lang::utteranceWordCount(text));
         const int words = counted;
-        if (index < 1 || index > words) {
+        ok = index >= 1 && index <= words;
+        if (!ok) {
             Diagnostic &d = error(r.indexSpan, QStringLiteral("invalid-subaction"),
                                   index < 1 ? QStringLiteral("words are numbered from 1")
                                             : QStringLiteral("'%1' says %2 word%3, so there is "
@@ -171,13 +210,15 @@ int Checker::checkEventRef(const EventRef &r)
             return targetIndex;
         }
         const anim::Verb *verb = gestureOf(*target.command);
+        ok = true; // without a catalog the phases are not known here; the player's body knows them
         if (!verb) return targetIndex;
         QStringList phases;
         for (const anim::Phase &p : verb->phases())
             phases << QString::fromStdString(p.name);
         const QString gesture = QString::fromStdString(verb->name());
-        if (r.isNumericIndex() ? r.numericIndex() > phases.size()
-                               : !phases.contains(r.index.toString()))
+        ok = r.isNumericIndex() ? r.numericIndex() <= phases.size()
+                                : phases.contains(r.index.toString());
+        if (!ok)
             error(r.indexSpan, QStringLiteral("invalid-subaction"),
                   QStringLiteral("'%1' performs %2, whose phases are %3; there is no phase '%4'%5")
                       .arg(r.name, gesture, phases.join(", "), r.index,
@@ -201,6 +242,9 @@ const lang::CommandSpec *Checker::checkCommand(const Element &e, const script::C
 {
     Q_UNUSED(e);
     const EntityInfo *target = entity(c.entity);
+    m_use = plot::Use::CommandEntity;
+    if (target) refer(c.entitySpan, plot::Target::Entity, target->index);
+    m_use = plot::Use::Argument;
     if (!target) {
         error(c.entitySpan, QStringLiteral("unknown-entity"),
               QStringLiteral("there is no entity '%1'%2; declare it in <Entities>")
@@ -333,7 +377,9 @@ void Checker::checkArgument(const EntityInfo &target, const lang::CommandSpec &c
     case ArgType::EntityRef:
         if (v.kind != Value::Kind::String && !identifier) {
             wrong(QStringLiteral("an entity name"));
-        } else if (!entity(v.text) && v.text != u"camera") {
+        } else if (const EntityInfo *named = entity(v.text)) {
+            refer(unquoted(v.span), plot::Target::Entity, named->index);
+        } else if (v.text != u"camera") {
             error(v.span, QStringLiteral("unknown-entity"),
                   QStringLiteral("there is no entity '%1'%2; name an entity or 'camera'")
                       .arg(v.text, didYouMean(v.text, entityNames() << QStringLiteral("camera"))));
@@ -349,7 +395,9 @@ void Checker::checkArgument(const EntityInfo &target, const lang::CommandSpec &c
         if (v.kind != Value::Kind::String) {
             Diagnostic &d = wrong(QStringLiteral("a state name in quotes"));
             if (identifier) quoteFix(d, v);
-        } else if (!target.states.contains(v.text)) {
+        } else if (const StateInfo *state = target.states.find(v.text)) {
+            refer(unquoted(v.span), plot::Target::State, target.index, state->index);
+        } else {
             error(v.span, QStringLiteral("unknown-state"),
                   QStringLiteral("%1 has no state '%2'%3")
                       .arg(target.name, v.text, didYouMean(v.text, target.states.keys())));
@@ -400,8 +448,10 @@ const StateInfo *Checker::resolveState(QStringView entityName, Span entitySpan, 
                   .arg(entityName, didYouMean(entityName, entityNames())));
         return nullptr;
     }
+    refer(unquoted(entitySpan), plot::Target::Entity, ent->index);
     if (!ent->type) return nullptr;
     const StateInfo *it = ent->states.find(state);
+    if (it) refer(unquoted(stateSpan), plot::Target::State, ent->index, it->index);
     if (!it) {
         QStringList names = ent->states.keys();
         names.sort();

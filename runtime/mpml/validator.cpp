@@ -113,6 +113,7 @@ void Checker::checkStructure()
     EntityInfo scene;
     scene.name = u"scene";
     scene.type = m_registry.entityType(QStringLiteral("scene"));
+    scene.index = 0;
     m_entities.insert(scene.name, scene);
     // First what each element is on its own, read from the elements (on a large document
     // they are far apart in memory: half of them on each core), with the entities and
@@ -382,11 +383,13 @@ void Checker::collectEntity(int i)
     EntityInfo info;
     info.name = name;
     info.element = i;
+    info.index = int(m_entities.items().size());
     info.type = typeAttr ? m_registry.entityType(typeAttr->value) : nullptr;
     if (info.type && !info.type->declarable) info.type = nullptr;
     if (info.type)
         for (const lang::StateSpec &s : info.type->states)
-            info.states.insert(s.name, {s.type, -1, s.writable});
+            info.states.insert(s.name, {s.type, -1, s.writable, int(info.states.items().size())});
+    referAs(plot::Use::Definition, i, nameAttr->valueSpan, plot::Target::Entity, info.index);
     checkEntityChildren(e, info);
     m_entities.insert(name, info);
 }
@@ -535,7 +538,10 @@ void Checker::checkEntityChildren(const Element &e, EntityInfo &info)
                 type = StateType::Int;
             else if (t == u"bool")
                 type = StateType::Bool;
-            info.states.insert(name, {type, c});
+            const int index = int(info.states.items().size());
+            info.states.insert(name, {type, c, false, index});
+            referAs(plot::Use::Definition, c, nameAttr->valueSpan, plot::Target::State, info.index,
+                    index);
         }
     }
     // Adverb bindings read parameters declared anywhere in the entity.
@@ -545,6 +551,9 @@ void Checker::checkEntityChildren(const Element &e, EntityInfo &info)
         const Attribute *p = child.attribute(QStringLiteral("parameter"));
         if (!p) continue;
         const StateInfo *it = info.states.find(p->value);
+        if (it && it->element >= 0)
+            referAs(plot::Use::AdverbBinding, c, p->valueSpan, plot::Target::State, info.index,
+                    it->index);
         if (!it || it->element < 0) {
             QStringList params;
             for (const auto &[key, state] : info.states.items())
@@ -602,6 +611,11 @@ void Checker::collectActivity(const Named &named, NameIndex &index)
         return;
     }
     index.emplace(name, named.element, named.hash);
+    referAs(plot::Use::Definition, named.element, named.name->valueSpan,
+            m_kinds[size_t(named.element)] == lang::ElementKind::Perception
+                ? plot::Target::Perception
+                : plot::Target::Activity,
+            named.element);
 }
 
 QStringList Checker::activityNames(const std::function<bool(const Element &)> &filter) const
@@ -638,6 +652,18 @@ Diagnostics Validator::validate(const Document &document, const ValidatorOptions
     return Checker(document, m_registry, options).run(omitted);
 }
 
+CheckResult Validator::check(std::shared_ptr<const Document> document,
+                             const ValidatorOptions &options) const
+{
+    CheckResult r;
+    Checker checker(*document, m_registry, options);
+    checker.recordPlot();
+    r.diagnostics = checker.run(&r.omitted);
+    r.plot = checker.plot(document);
+    r.document = std::move(document);
+    return r;
+}
+
 qsizetype CheckResult::count(Severity severity) const
 {
     qsizetype n = omitted.count(severity);
@@ -649,19 +675,13 @@ qsizetype CheckResult::count(Severity severity) const
 
 CheckResult checkFile(const QString &path, const ResourceLocator *resources)
 {
-    CheckResult r;
-    r.document = Parser().parseFile(path);
-    r.diagnostics = Validator().validate(*r.document, {resources}, &r.omitted);
-    return r;
+    return Validator().check(Parser().parseFile(path), {resources});
 }
 
 CheckResult checkText(const QString &text, const QString &fileName,
                       const ResourceLocator *resources)
 {
-    CheckResult r;
-    r.document = Parser().parseText(text, fileName);
-    r.diagnostics = Validator().validate(*r.document, {resources}, &r.omitted);
-    return r;
+    return Validator().check(Parser().parseText(text, fileName), {resources});
 }
 
 } // namespace mpml3d

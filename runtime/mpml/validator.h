@@ -3,6 +3,10 @@
 #include "document.h"
 #include "resources.h"
 
+namespace mpml3d::plot {
+class Plot;
+}
+
 namespace mpml3d {
 
 struct ValidatorOptions
@@ -21,6 +25,23 @@ struct ValidatorOptions
     int cores = 0;
 };
 
+/// Parse and validate in one call: what `mpml3d check` and the editor run.
+struct CheckResult
+{
+    std::shared_ptr<const Document> document;
+    Diagnostics diagnostics;
+    /// Those left out of `diagnostics` (the last of which then says how many there are).
+    OmittedDiagnostics omitted;
+
+    /// What the document's names resolve to, built by the validator as it resolves them:
+    /// set whenever `document` is, also for a document with errors (what does not
+    /// resolve is absent from it; only a plot without errors is fit to play).
+    std::shared_ptr<const plot::Plot> plot;
+
+    /// How many diagnostics of this severity the file has, those left out included.
+    qsizetype count(Severity severity) const;
+};
+
 /// Checks a parsed document against the registry and the rules of the dialect: names,
 /// references, commands and their arguments, perceptions, conditions, sync references
 /// and start-link cycles. Returns diagnostics as values, sorted by position; the
@@ -35,21 +56,12 @@ public:
 
     Diagnostics validate(const Document &document, const ValidatorOptions &options = {},
                          OmittedDiagnostics *omitted = nullptr) const;
+    /// Validates and resolves: the diagnostics and the plot (CheckResult::plot).
+    CheckResult check(std::shared_ptr<const Document> document,
+                      const ValidatorOptions &options = {}) const;
 
 private:
     const lang::Registry &m_registry;
-};
-
-/// Parse and validate in one call: what `mpml3d check` and the editor run.
-struct CheckResult
-{
-    std::shared_ptr<const Document> document;
-    Diagnostics diagnostics;
-    /// Those left out of `diagnostics` (the last of which then says how many there are).
-    OmittedDiagnostics omitted;
-
-    /// How many diagnostics of this severity the file has, those left out included.
-    qsizetype count(Severity severity) const;
 };
 
 CheckResult checkFile(const QString &path, const ResourceLocator *resources = nullptr);

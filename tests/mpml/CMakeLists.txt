@@ -5,9 +5,10 @@ mpml3d_add_qtest(tst_cli tst_cli.cpp)
 mpml3d_add_qtest(tst_speech tst_speech.cpp)
 mpml3d_add_qtest(tst_input tst_input.cpp)
 mpml3d_add_qtest(tst_pipeline tst_pipeline.cpp)
-# <QtTest> is parsed once for the seven (the same flags, the same folder).
+mpml3d_add_qtest(tst_plot tst_plot.cpp)
+# <QtTest> is parsed once for the eight (the same flags, the same folder).
 mpml3d_precompile(tst_language <QtTest>)
-mpml3d_reuse_pch(tst_language tst_script tst_conformance tst_cli tst_speech tst_input tst_pipeline)
+mpml3d_reuse_pch(tst_language tst_script tst_conformance tst_cli tst_speech tst_input tst_pipeline tst_plot)
 target_compile_definitions(tst_cli PRIVATE MPML3D_CLI="$<TARGET_FILE:mpml3d>")
 add_dependencies(tst_cli mpml3d)
 
