@@ -26,7 +26,7 @@ std::unique_ptr<player::Player> loadPresentation(const QString &file, const QStr
         return nullptr;
     }
     options.resources = &resources;
-    auto p = std::make_unique<player::Player>(r.document, options);
+    auto p = std::make_unique<player::Player>(r.plot, options);
     if (!input.isEmpty()) {
         player::InputScript in;
         Diagnostics d;

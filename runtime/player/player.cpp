@@ -1,5 +1,7 @@
 #include "player_p.h"
 
+#include "mpml/validator.h"
+
 #include <cmath>
 
 namespace mpml3d::player {
@@ -7,14 +9,19 @@ namespace mpml3d::player {
 using namespace detail;
 using lang::ElementKind;
 
-Player::Player(std::shared_ptr<const Document> document, Options options)
-    : m_doc(std::move(document)), m_options(options), m_random(options.seed)
+Player::Player(std::shared_ptr<const plot::Plot> plot, Options options)
+    : m_plot(std::move(plot)), m_doc(m_plot->document()), m_options(options), m_random(options.seed)
 {
     m_states = std::make_unique<StateStore>(*m_doc);
     m_perceptions = std::make_unique<plot::Perceptions>(*m_doc, *m_states);
     m_states->setChangeCallback(
         [this](int slot, const StateValue &old) { stateChanged(slot, old); });
     build();
+}
+
+Player::Player(std::shared_ptr<const Document> document, Options options)
+    : Player(Validator().check(std::move(document)).plot, options)
+{
 }
 
 Player::~Player() = default;
@@ -45,104 +52,72 @@ bool Player::fire(const QString &perception)
 
 void Player::build()
 {
+    const plot::Plot &plot = *m_plot;
     // Managers: the scene's first, then one per entity in declaration order.
-    m_managers.push_back({QStringLiteral("scene"), -1, {}});
-    m_managerOf.insert(QStringLiteral("scene"), 0);
-    for (int i : m_doc->elementsNamed(QStringLiteral("Entity"))) {
-        const QString name = m_doc->element(i).attributeValue(QStringLiteral("name"));
-        m_managerOf.insert(name, int(m_managers.size()));
-        m_managers.push_back({name, -1, {}});
+    for (const plot::Manager &m : plot.managers()) {
+        m_managerOf.insert(m.name.toString(), int(m_managers.size()));
+        m_managers.push_back({m.name.toString(), -1, {}});
     }
-    // Activities: every activity element inside Body, in document order.
-    std::function<int(int, int)> add = [&](int element, int parent) -> int {
-        const Element &e = m_doc->element(element);
+    // Activities: every task of the body with what it holds, in document order.
+    std::function<int(const plot::Activity &, int)> add = [&](const plot::Activity &p,
+                                                              int parent) -> int {
         Activity a;
-        a.element = element;
-        a.kind = e.spec ? e.spec->kind : ElementKind::Unknown;
-        a.name = e.attributeValue(QStringLiteral("name"));
+        a.element = p.id;
+        a.kind = p.kind;
+        a.name = p.name.toString();
         a.parent = parent;
-        a.hasStartOn = e.attribute(QStringLiteral("startOn")) != nullptr;
+        a.hasStartOn = p.waitsForStart;
         if (a.kind == ElementKind::Task) {
-            a.priority =
-                e.attributeValue(QStringLiteral("priority"), QStringLiteral("0")).trimmed().toInt();
-            a.manager = m_managerOf.value(
-                e.attributeValue(QStringLiteral("manager"), QStringLiteral("scene")), 0);
-            a.restart = e.attributeValue(QStringLiteral("resume")) == u"restart";
+            a.priority = p.priority;
+            a.manager = p.manager;
+            a.restart = p.resume == plot::Resume::Restart;
         }
-        if (const Attribute *c = e.attribute(QStringLiteral("condition"));
-            c && c->condition && a.kind != ElementKind::Perception)
-            a.condition = plot::Condition::compile(*c->condition, *m_states);
-        if (const Attribute *w = e.attribute(QStringLiteral("weight")))
-            a.weight = w->value.trimmed().toDouble();
-        a.command = e.command;
+        if (p.condition) a.condition = plot::Condition::compile(*p.condition, *m_states);
+        a.weight = p.weight;
+        a.command = p.command;
         const int index = int(m_activities.size());
         m_activities.push_back(std::move(a));
-        m_ofElement.insert(element, index);
-        if (!m_activities[size_t(index)].name.isEmpty())
-            m_byName.insert(m_activities[size_t(index)].name, index);
-        for (int c : e.children) {
-            const Element &child = m_doc->element(c);
-            if (child.spec && child.spec->activity && !child.is(ElementKind::Perception)) {
-                const int ci = add(c, index);
-                m_activities[size_t(index)].children.push_back(ci);
-            }
+        m_ofElement.insert(p.id, index);
+        for (int c : p.children) {
+            const int ci = add(*plot.activity(c), index);
+            m_activities[size_t(index)].children.push_back(ci);
         }
         return index;
     };
-    for (int t : m_doc->elementsNamed(QStringLiteral("Task")))
-        add(t, -1);
-    // Channels: four per human entity.
+    for (int t : plot.tasks())
+        add(*plot.activity(t), -1);
+    // Channels: four per declared entity.
     QHash<QString, int> &channelBase = m_channelBase;
-    for (int i : m_doc->elementsNamed(QStringLiteral("Entity"))) {
-        channelBase.insert(m_doc->element(i).attributeValue(QStringLiteral("name")),
-                           int(m_channels.size()));
+    for (size_t e = 1; e < plot.entities().size(); ++e) {
+        channelBase.insert(plot.entities()[e].name.toString(), int(m_channels.size()));
         m_channels.resize(m_channels.size() + 4);
     }
     for (Activity &a : m_activities) {
+        const plot::Activity &p = *plot.activity(a.element);
+        if (p.task >= 0) a.task = m_ofElement.value(p.task, -1);
         if (!a.command) continue;
         const ChannelKind k = channelOf(a.command->name);
-        if (k != ChannelKind::None && channelBase.contains(a.command->entity.toString()))
-            a.channel = channelBase.value(a.command->entity.toString()) + int(k) - 1;
+        if (k != ChannelKind::None && p.entity > 0)
+            a.channel =
+                channelBase.value(plot.entities()[size_t(p.entity)].name.toString()) + int(k) - 1;
     }
-    // Perceptions by name, and each entity's voice, looked up once.
-    QHash<QString, int> perceptionByName;
-    for (int p : m_doc->elementsNamed(QStringLiteral("Perception")))
-        perceptionByName.insert(m_doc->element(p).attributeValue(QStringLiteral("name")), p);
-    for (int i : m_doc->elementsNamed(QStringLiteral("Entity"))) {
-        const Element &e = m_doc->element(i);
-        for (int p : e.children)
-            if (m_doc->element(p).is(ElementKind::Property) &&
-                m_doc->element(p).attributeValue(QStringLiteral("name")) == u"voice")
-                m_voices.insert(e.attributeValue(QStringLiteral("name")),
-                                m_doc->element(p).text.trimmed().toString());
-    }
+    // Each entity's voice, looked up once.
+    for (size_t e = 1; e < plot.entities().size(); ++e)
+        if (const QStringView voice = plot.entities()[e].property(u"voice"); !voice.isNull())
+            m_voices.insert(plot.entities()[e].name.toString(), voice.toString());
     loadBodies();
-    // Links, keyed by the source element.
-    for (size_t i = 0; i < m_activities.size(); ++i) {
-        const Element &e = m_doc->element(m_activities[i].element);
-        for (const char16_t *attr : {u"startOn", u"stopOn"}) {
-            const Attribute *a = e.attribute(QStringView(attr));
-            if (!a || !a->eventRefs) continue;
-            for (const script::EventRef &r : *a->eventRefs) {
-                int source = perceptionByName.value(r.name.toString(), -1);
-                const bool perception = source >= 0;
-                if (!perception) {
-                    const int act = m_byName.value(r.name.toString(), -1);
-                    if (act < 0) continue;
-                    source = m_activities[size_t(act)].element;
-                }
-                Link link{int(i), attr[2] == u'o' && attr[3] == u'p',
-                          perception ? 2 : (r.point == script::EventRef::Point::End ? 1 : 0), -1};
-                if (r.hasIndex()) {
-                    if (r.isNumericIndex()) {
-                        link.index = r.numericIndex() - 1;
-                    } else if (!perception) {
-                        link.index = phaseIndex(m_byName.value(r.name.toString(), -1), r.index);
-                    }
-                }
-                m_links.insert({source, link});
-            }
-        }
+    // Links, keyed by the source element (phases by name: the body's catalog numbers them).
+    for (const plot::Link &l : plot.links()) {
+        if (l.kind == plot::Link::Kind::StartImmediately) continue;
+        const int target = m_ofElement.value(l.target, -1);
+        const bool perception = l.point == plot::Link::Point::Fires;
+        const int source = perception ? -1 : m_ofElement.value(l.source, -1);
+        if (target < 0 || (!perception && source < 0)) continue;
+        Link link{target, l.kind == plot::Link::Kind::StopOn,
+                  perception ? 2 : (l.point == plot::Link::Point::End ? 1 : 0), l.subaction};
+        if (!perception && l.subaction < 0 && !l.label.isEmpty())
+            link.index = phaseIndex(source, l.label);
+        m_links.insert({l.source, link});
     }
 }
 
@@ -202,16 +177,12 @@ void Player::start()
     for (TraceEvent &d : m_buildDiagnostics)
         publish(std::move(d));
     m_buildDiagnostics.clear();
-    const std::vector<int> bodies = m_doc->elementsNamed(QStringLiteral("Body"));
-    if (bodies.empty()) return;
-    if (const Attribute *s =
-            m_doc->element(bodies.front()).attribute(QStringLiteral("startImmediately"));
-        s && s->names)
-        for (const auto &[name, span] : *s->names) {
-            Q_UNUSED(span);
-            const int task = m_byName.value(name.toString(), -1);
-            if (task >= 0) enqueueTask(task);
-        }
+    if (m_plot->body() < 0) return;
+    for (const plot::Link &l : m_plot->links()) {
+        if (l.kind != plot::Link::Kind::StartImmediately) break; // they come first
+        const int task = m_ofElement.value(l.target, -1);
+        if (l.source == m_plot->body() && task >= 0) enqueueTask(task);
+    }
     drain();
     // Input at time 0 happens before the first step.
     while (m_nextInput < m_input.size() && m_input[m_nextInput].time <= 0) {

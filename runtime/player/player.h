@@ -6,6 +6,7 @@
 #include "player/inputscript.h"
 #include "player/trace.h"
 #include "plot/perceptions.h"
+#include "plot/plot.h"
 
 #include <deque>
 #include <map>
@@ -55,7 +56,9 @@ public:
         anim::TransitionSettings transitions; ///< the engine's transition settings
     };
 
-    /// `document` must have passed validation without errors.
+    /// Plays a plot of a document that passed validation without errors (CheckResult::plot).
+    Player(std::shared_ptr<const plot::Plot> plot, Options options);
+    /// Checks `document` for its plot first; it must pass validation without errors.
     Player(std::shared_ptr<const Document> document, Options options);
     ~Player();
 
@@ -200,7 +203,8 @@ private:
     /// The body's mouth follows the utterance's phonemes from now on (null: stops).
     void speakWith(const QString &entity, const speech::Utterance *utterance);
 
-    std::shared_ptr<const Document> m_doc;
+    std::shared_ptr<const plot::Plot> m_plot;
+    std::shared_ptr<const Document> m_doc; ///< the plot's
     Options m_options;
     std::unique_ptr<StateStore> m_states;
     std::unique_ptr<plot::Perceptions> m_perceptions;
@@ -218,8 +222,7 @@ private:
     QHash<QString, Placement> m_placements;
     SceneCamera m_camera;
     QHash<QString, int> m_channelBase; ///< entity -> its first channel (four per entity)
-    QHash<QString, int> m_byName;      ///< activity names -> activity
-    QHash<int, int> m_ofElement;       ///< element -> activity
+    QHash<int, int> m_ofElement;       ///< element (activity id) -> activity
     QHash<QString, int> m_managerOf;   ///< entity name -> manager
     QHash<QString, QString> m_voices;  ///< entity name -> espeak-ng voice
     /// Listeners of events: (source activity or perception element) -> links.

@@ -73,6 +73,7 @@ struct Player::Activity
 
     // Action
     const script::Command *command = nullptr;
+    int task = -1; ///< startTask, stopTask: the task it names
     int channel = -1;
     double beganAt = 0;
     quint64 generation = 0; ///< invalidates timers of an earlier run

@@ -224,7 +224,7 @@ void Player::beginAction(int a)
         // the call chain that began the action has returned: tasks that start each other,
         // or themselves, in no time take turns there instead of nesting (the runaway guard
         // ends such a loop), and consecutive actions take effect in their order.
-        const int task = positional(0) ? m_byName.value(positional(0)->text.toString(), -1) : -1;
+        const int task = act.task;
         const bool start = command == u"startTask";
         later([this, a, generation, task, start] {
             const Activity &x = m_activities[size_t(a)];

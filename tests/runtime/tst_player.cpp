@@ -40,7 +40,7 @@ QStringList run(const QString &text, const QString &input = {}, quint32 seed = 0
                  qPrintable(formatDiagnosticsText(QStringLiteral("t.mpml3d"), r.diagnostics)));
     player::Player::Options options;
     options.seed = seed;
-    player::Player p(r.document, options);
+    player::Player p(r.plot, options);
     if (!input.isEmpty()) p.setInput(player::InputScript::parse(input, QStringLiteral("in.txt")));
     player::TraceRecorder rec;
     p.addObserver(&rec);
@@ -69,7 +69,7 @@ QStringList trace(const QString &text, const QString &input = {}, double until =
     if (hasErrors(r.diagnostics))
         qWarning("%s",
                  qPrintable(formatDiagnosticsText(QStringLiteral("t.mpml3d"), r.diagnostics)));
-    player::Player p(r.document, player::Player::Options{});
+    player::Player p(r.plot, player::Player::Options{});
     if (!input.isEmpty()) p.setInput(player::InputScript::parse(input, QStringLiteral("in.txt")));
     player::TraceRecorder rec;
     p.addObserver(&rec);
@@ -533,7 +533,7 @@ void TestPlayer::cutOffPhasesEndWithoutACharacter()
                                 "stopOn=\"halt\">yuki.gesture(\"wave\")</Action></Task>"),
                  QStringLiteral("t")),
         QStringLiteral("t.mpml3d"));
-    player::Player p(r.document, options);
+    player::Player p(r.plot, options);
     QVERIFY(p.bodies().isEmpty());
     p.setInput(player::InputScript::parse(QStringLiteral("0.45 user.saysWord stop\n"),
                                           QStringLiteral("in.txt")));
@@ -643,7 +643,7 @@ void TestPlayer::charactersOutsideAreNotLoaded()
                      QStringLiteral("<Task name=\"t\"><Action>yuki.wait(0.1)</Action></Task>"),
                      QStringLiteral("t"));
         const CheckResult r = checkText(text, QStringLiteral("t.mpml3d"), nullptr);
-        const player::Player p(r.document, player::Player::Options{});
+        const player::Player p(r.plot, player::Player::Options{});
         QCOMPARE(p.bodies(), (QStringList{QStringLiteral("yuki"), QStringLiteral("ken")}));
     }
 }
@@ -668,7 +668,7 @@ void TestPlayer::aCharacterThatFailsToLoadIsReported()
     const ResourceLocator resources;
     const CheckResult r = checkText(text, dir.filePath(QStringLiteral("t.mpml3d")), &resources);
     QVERIFY(hasErrors(r.diagnostics));
-    player::Player p(r.document, player::Player::Options{});
+    player::Player p(r.plot, player::Player::Options{});
     QVERIFY(!p.bodies().contains(QStringLiteral("amy")));
     player::TraceRecorder rec;
     p.addObserver(&rec);
@@ -697,7 +697,7 @@ void TestPlayer::gestureNamesIgnoreCase()
     const CheckResult r = checkText(text, QStringLiteral("t.mpml3d"));
     QVERIFY2(!hasErrors(r.diagnostics),
              qPrintable(formatDiagnosticsText(QStringLiteral("t.mpml3d"), r.diagnostics)));
-    player::Player p(r.document, player::Player::Options{});
+    player::Player p(r.plot, player::Player::Options{});
     player::TraceRecorder rec;
     p.addObserver(&rec);
     p.start();
@@ -722,7 +722,7 @@ std::unique_ptr<player::Player> started(const QString &text)
                  qPrintable(formatDiagnosticsText(QStringLiteral("t.mpml3d"), r.diagnostics)));
         return nullptr;
     }
-    auto p = std::make_unique<player::Player>(r.document, player::Player::Options{});
+    auto p = std::make_unique<player::Player>(r.plot, player::Player::Options{});
     p->start();
     return p;
 }

@@ -43,7 +43,7 @@ void TestTraces::golden()
         QString::fromUtf8(readAll(dir + QStringLiteral("/seed"))).trimmed().toUInt();
     player::Player::Options options;
     options.seed = seed;
-    player::Player p(r.document, options);
+    player::Player p(r.plot, options);
     if (QFile::exists(dir + QStringLiteral("/input.txt"))) {
         const player::InputScript in =
             player::InputScript::parseFile(dir + QStringLiteral("/input.txt"));
