@@ -7,6 +7,7 @@
 #include "mpml/document.h"
 #include "mpml/registry.h"
 #include "mpml/resources.h"
+#include "plot/plot.h"
 
 #include <QFileInfo>
 #include <QRegularExpression>
@@ -354,121 +355,35 @@ LanguageService::LanguageService(const ResourceLocator *resources)
 {
 }
 
-QList<Occurrence> occurrences(const Document &doc)
+QList<Occurrence> occurrences(const plot::Plot &plot)
 {
     QList<Occurrence> out;
-    // Names of activities and perceptions, by kind, for the labels.
-    QHash<QString, QString> kindOf;
-    QHash<QString, const lang::EntityTypeSpec *> typeOf;
-    for (const Element &e : doc.elements) {
-        const QString name = e.attributeValue(QStringLiteral("name"));
-        if (name.isEmpty() || !e.spec) continue;
-        if (e.is(lang::ElementKind::Entity)) {
-            typeOf.insert(name,
-                          Registry::builtin().entityType(e.attributeValue(QStringLiteral("type"))));
-            continue;
+    const Document &doc = *plot.document();
+    out.reserve(qsizetype(plot.references().size()));
+    for (const plot::Reference &r : plot.references()) {
+        const QString name = plot.targetName(r);
+        Occurrence o;
+        switch (r.target) {
+        case plot::Target::Entity:
+        case plot::Target::Manager: // a task's manager: the entity's
+            o.key = QStringLiteral("entity:") + name;
+            o.label = QStringLiteral("entity ") + name;
+            break;
+        case plot::Target::State:
+            o.key = QStringLiteral("state:") + name;
+            o.label = QStringLiteral("state ") + name;
+            break;
+        case plot::Target::Activity:
+        case plot::Target::Perception:
+            o.key = QStringLiteral("name:") + name;
+            o.label = doc.element(r.index).name.toString().toLower() + u' ' + name;
+            break;
         }
-        if (e.is(lang::ElementKind::Task) || e.is(lang::ElementKind::Perception) ||
-            e.spec->activity)
-            kindOf.insert(name, e.name.toString().toLower());
+        o.begin = r.span.begin;
+        o.end = r.span.end;
+        o.definition = r.isDefinition();
+        out << o;
     }
-    auto add = [&](const QString &key, const QString &label, script::Span span, bool definition) {
-        if (span.end > span.begin) out << Occurrence{key, label, span.begin, span.end, definition};
-    };
-    auto entity = [&](QStringView name, script::Span span, bool def = false) {
-        add(QStringLiteral("entity:") + name.toString(),
-            QStringLiteral("entity ") + name.toString(), span, def);
-    };
-    auto state = [&](QStringView ent, QStringView st, script::Span span, bool def = false) {
-        const QString full = ent.toString() + u'.' + st.toString();
-        add(QStringLiteral("state:") + full, QStringLiteral("state ") + full, span, def);
-    };
-    auto activity = [&](QStringView name, script::Span span, bool def = false) {
-        const QString n = name.toString();
-        add(QStringLiteral("name:") + n, kindOf.value(n, QStringLiteral("name")) + u' ' + n, span,
-            def);
-    };
-    /// The span of a string value without its quotes.
-    auto inner = [](const script::Value &v) {
-        script::Span s = v.span;
-        if (v.kind == script::Value::Kind::String && s.end - s.begin >= 2) {
-            ++s.begin;
-            --s.end;
-        }
-        return s;
-    };
-    const Registry &reg = Registry::builtin();
-    for (const Element &e : doc.elements) {
-        // Definitions.
-        if (const Attribute *n = e.attribute(u"name"); n && e.spec) {
-            if (e.is(lang::ElementKind::Entity)) {
-                entity(n->value, n->valueSpan, true);
-            } else if (e.is(lang::ElementKind::StateParameter) && e.parent >= 0) {
-                state(doc.element(e.parent).attributeValue(QStringLiteral("name")), n->value,
-                      n->valueSpan, true);
-            } else if (kindOf.contains(n->value.toString())) {
-                activity(n->value, n->valueSpan, true);
-            }
-        }
-        // Uses in attributes.
-        for (const Attribute &a : e.attributes) {
-            if (a.eventRefs)
-                for (const script::EventRef &r : *a.eventRefs)
-                    activity(r.name, r.nameSpan);
-            if (a.names)
-                for (const auto &[name, span] : *a.names)
-                    activity(name, span);
-            if (a.condition)
-                for (const script::Expr &x : a.condition->nodes)
-                    if (x.op == script::Expr::Op::State) {
-                        entity(x.entity, x.entitySpan);
-                        state(x.entity, x.state, x.stateSpan);
-                    }
-            if (a.spec &&
-                (a.spec->type == lang::ValueType::EntityRef ||
-                 a.spec->type == lang::ValueType::ManagerRef) &&
-                a.value != u"scene")
-                entity(a.value, a.valueSpan);
-        }
-        if (e.is(lang::ElementKind::AdverbBinding) && e.parent >= 0)
-            if (const Attribute *p = e.attribute(u"parameter"))
-                state(doc.element(e.parent).attributeValue(QStringLiteral("name")), p->value,
-                      p->valueSpan);
-        // Uses in a trigger and in a command.
-        if (e.trigger) {
-            entity(e.trigger->entity.text, inner(e.trigger->entity));
-            state(e.trigger->entity.text, e.trigger->state.text, inner(e.trigger->state));
-        }
-        if (const script::Command *c = e.command) {
-            entity(c->entity, c->entitySpan);
-            const lang::EntityTypeSpec *type = c->entity == u"scene"
-                                                   ? reg.entityType(u"scene")
-                                                   : typeOf.value(c->entity.toString());
-            const lang::CommandSpec *spec = type ? type->command(c->name) : nullptr;
-            int k = 0;
-            for (const script::Argument &arg : c->args) {
-                if (!arg.name.isEmpty() || !spec || k >= spec->args.size()) {
-                    k += arg.name.isEmpty();
-                    continue;
-                }
-                switch (spec->args[k++].type) {
-                case lang::ArgType::EntityRef:
-                    if (arg.value.text != u"camera") entity(arg.value.text, inner(arg.value));
-                    break;
-                case lang::ArgType::StateRef:
-                    state(c->entity, arg.value.text, inner(arg.value));
-                    break;
-                case lang::ArgType::TaskRef:
-                    activity(arg.value.text, inner(arg.value));
-                    break;
-                default:
-                    break;
-                }
-            }
-        }
-    }
-    std::sort(out.begin(), out.end(),
-              [](const Occurrence &a, const Occurrence &b) { return a.begin < b.begin; });
     return out;
 }
 
@@ -533,7 +448,7 @@ void commandCompletion(Completion &c, const QString &text, qsizetype begin, qsiz
                 add(c, cmd.name, Kind::Command,
                     cmd.signature() + QStringLiteral(" - ") + firstSentence(cmd.doc),
                     cmd.name + (cmd.args.empty() && cmd.options.isEmpty() ? QStringLiteral("()")
-                                                                            : QStringLiteral("(")));
+                                                                          : QStringLiteral("(")));
         filter(c);
         return;
     }

@@ -8,6 +8,9 @@
 namespace mpml3d {
 class Document;
 class ResourceLocator;
+namespace plot {
+class Plot;
+}
 } // namespace mpml3d
 
 namespace mpml3d::editor {
@@ -34,16 +37,18 @@ struct Completion
 /// One place where a name of the document stands: its definition (the name attribute of
 /// an Entity, StateParameter, Task, Perception or named action) or a use of it (a command's
 /// entity, an argument, a sync reference, a trigger, a condition, a manager, a binding).
+/// Occurrences with the same key name the same thing: the plot resolved them to it.
 struct Occurrence
 {
-    QString key;   ///< what it names: "entity:yuki", "state:yuki.arousal", "name:intro"
+    QString key;   ///< what it resolves to: "entity:yuki", "state:yuki.arousal", "name:intro"
     QString label; ///< for lists: "entity yuki", "state yuki.arousal", "task intro"
     qsizetype begin = 0, end = 0; ///< UTF-16 indices into the document's text
     bool definition = false;
 };
 
-/// Every name's occurrences in a document, in document order.
-QList<Occurrence> occurrences(const Document &doc);
+/// The plot's references as occurrences, in document order: every use of a name that
+/// resolves, and every definition. A use that does not resolve (a typo) has none.
+QList<Occurrence> occurrences(const plot::Plot &plot);
 /// The occurrence at a UTF-16 index, if any.
 const Occurrence *occurrenceAt(const QList<Occurrence> &all, qsizetype index);
 

@@ -179,7 +179,7 @@ Validation LiveValidator::run(quint64 generation, const QString &text, const QSt
                 for (const script::EventRef &r : *a.eventRefs)
                     spans.emplace_back(r.span, TokenKind::Reference);
     }
-    v.names = occurrences(doc);
+    v.names = occurrences(*v.result.plot);
     v.tokens.reserve(spans.size());
     for (const auto &[span, kind] : spans)
         if (span.end > span.begin)

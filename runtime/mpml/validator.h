@@ -34,8 +34,9 @@ struct CheckResult
     OmittedDiagnostics omitted;
 
     /// What the document's names resolve to, built by the validator as it resolves them:
-    /// set whenever `document` is, also for a document with errors (what does not
-    /// resolve is absent from it; only a plot without errors is fit to play).
+    /// Validator::check (and so checkFile, checkText) sets it whenever it sets `document`,
+    /// also for a document with errors (what does not resolve is absent from it; only the
+    /// plot of a document without errors is fit to play).
     std::shared_ptr<const plot::Plot> plot;
 
     /// How many diagnostics of this severity the file has, those left out included.
