@@ -484,8 +484,7 @@ void commandCompletion(Completion &c, const QString &text, qsizetype begin, qsiz
         } else if (a->type == lang::ArgType::EntityRef) {
             for (const Names::Entity &e : names.entities)
                 if (e.name != entity) add(c, e.name, Kind::Entity, e.type);
-            if (spec->name == u"gaze")
-                add(c, QStringLiteral("camera"), Kind::Entity, QStringLiteral("the viewer"));
+            add(c, QStringLiteral("camera"), Kind::Entity, QStringLiteral("the viewer"));
         }
         for (const QString &v : a->enumValues)
             add(c, v, Kind::Value);
@@ -502,8 +501,7 @@ void commandCompletion(Completion &c, const QString &text, qsizetype begin, qsiz
         if (s.index < spec->args.size() && spec->args[s.index].type == lang::ArgType::EntityRef) {
             for (const Names::Entity &e : names.entities)
                 if (e.name != entity) add(c, e.name, Kind::Entity, e.type);
-            if (spec->name == u"gaze")
-                add(c, QStringLiteral("camera"), Kind::Entity, QStringLiteral("the viewer"));
+            add(c, QStringLiteral("camera"), Kind::Entity, QStringLiteral("the viewer"));
         }
         for (const lang::ArgSpec &o : spec->options)
             if (!s.given.contains(o.name))
@@ -642,7 +640,11 @@ Completion LanguageService::complete(const QString &text, qsizetype offset,
                 const script::Command &cmd = *x.command;
                 const QString first =
                     cmd.args.empty() ? QString() : cmd.args.front().value.text.toString();
-                if (cmd.name == u"speak") {
+                const lang::EntityTypeSpec *type = names.typeOf(cmd.entity);
+                const lang::CommandSpec *spec = type ? type->command(cmd.name) : nullptr;
+                const lang::Subactions subactions =
+                    spec ? spec->behaviour.subactions : lang::Subactions::None;
+                if (subactions == lang::Subactions::Words) {
                     int k = 0;
                     for (const auto &[wb, we] : lang::utteranceWords(first)) {
                         const QString index = QString::number(++k);
@@ -650,7 +652,7 @@ Completion LanguageService::complete(const QString &text, qsizetype offset,
                             QStringLiteral("word: ") + first.mid(wb, we - wb),
                             index + QStringLiteral("]."));
                     }
-                } else if (cmd.name == u"gesture" || cmd.name == u"posture") {
+                } else if (subactions == lang::Subactions::Phases) {
                     if (const auto ch =
                             characterOf(m_resources, names.entity(cmd.entity), doc.get())) {
                         const int g = ch->findGesture(first.toStdString());

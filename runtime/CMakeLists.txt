@@ -7,7 +7,7 @@ add_library(mpml3d_runtime STATIC
   mpml/diagnostic.cpp mpml/diagnostic.h
   mpml/document.cpp mpml/document.h mpml/largeblocks.cpp mpml/largeblocks.h
   mpml/parser.cpp mpml/parser.h mpml/xmltext.cpp mpml/xmltext_p.h mpml/xmltokens.cpp mpml/xmltokens_p.h mpml/worker_p.h
-  mpml/registry.cpp mpml/registry.h mpml/registrydata.cpp
+  mpml/registry.cpp mpml/registry.h mpml/registrydata.cpp mpml/behaviour.h
   mpml/reference.cpp mpml/reference.h
   mpml/resources.cpp mpml/resources.h
   mpml/schema.cpp mpml/schema.h

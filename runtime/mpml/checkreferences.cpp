@@ -1,4 +1,5 @@
 // The validator's checks of references, commands, perceptions and conditions.
+#include "behaviour.h"
 #include "checker.h"
 #include "worker_p.h"
 
@@ -118,8 +119,12 @@ void Checker::checkTaskNames(const QList<std::pair<QStringView, Span>> &names, b
                                             }))));
             continue;
         }
-        refer(unquoted(span), plot::Target::Activity, it->second);
-        if (m_kinds[size_t(it->second)] == lang::ElementKind::Task) {
+        const lang::ElementKind kind = m_kinds[size_t(it->second)];
+        refer(unquoted(span),
+              kind == lang::ElementKind::Perception ? plot::Target::Perception
+                                                    : plot::Target::Activity,
+              it->second);
+        if (kind == lang::ElementKind::Task) {
             if (m_record.on && m_use == plot::Use::StartImmediately)
                 m_record.links.push_back({plot::Link::Kind::StartImmediately,
                                           it->second,
@@ -176,7 +181,14 @@ int Checker::checkEventRef(const EventRef &r, bool *linkable)
     if (!r.hasIndex()) return targetIndex;
     const Element &target = el(targetIndex);
     const QStringView command = target.command ? target.command->name : QStringView();
-    if (command == u"speak") {
+    // What the command's actions have as subactions: its spec says (when the entity and
+    // the command are known; otherwise their own diagnostics say what is wrong).
+    const EntityInfo *owner = target.command ? entity(target.command->entity) : nullptr;
+    const lang::CommandSpec *spec =
+        owner && owner->type ? owner->type->command(target.command->name) : nullptr;
+    if (target.command && !spec) return targetIndex;
+    const lang::Subactions subactions = spec ? spec->behaviour.subactions : lang::Subactions::None;
+    if (subactions == lang::Subactions::Words) {
         if (!r.isNumericIndex()) {
             error(r.indexSpan, QStringLiteral("invalid-subaction"),
                   QStringLiteral("the subactions of a speech action are its words, numbered "
@@ -203,7 +215,7 @@ int Checker::checkEventRef(const EventRef &r, bool *linkable)
             if (!c.args.empty())
                 related(d, c.args.front().value.span, QStringLiteral("the utterance"));
         }
-    } else if (command == u"gesture" || command == u"posture") {
+    } else if (subactions == lang::Subactions::Phases) {
         if (r.isNumericIndex() && r.numericIndex() < 1) {
             error(r.indexSpan, QStringLiteral("invalid-subaction"),
                   QStringLiteral("gesture phases are numbered from 1"));
@@ -318,10 +330,32 @@ const lang::CommandSpec *Checker::checkCommand(const Element &e, const script::C
     for (qsizetype i = 0; i < std::min(positional.size(), spec->args.size()); ++i)
         checkArgument(*target, *spec, spec->args[i], positional[i]->value);
 
-    if (c.name == u"gesture" || c.name == u"posture") checkGestureArguments(*target, c);
-    if (c.name == u"setStateParameter" && positional.size() >= 2)
-        checkSetState(*target, c, *positional[0], *positional[1],
-                      positional.size() >= 3 ? positional[2] : nullptr);
+    if (spec->behaviour.check) {
+        // The checks the command's spec asks for, of this command.
+        class Checks final : public lang::CommandChecks
+        {
+        public:
+            Checks(Checker &checker, const EntityInfo &target, const script::Command &command,
+                   const QVarLengthArray<const script::Argument *, 8> &positional)
+                : m_checker(checker), m_target(target), m_command(command), m_positional(positional)
+            {
+            }
+            void gestureAdverbs() override { m_checker.checkGestureArguments(m_target, m_command); }
+            void stateAssignment() override
+            {
+                if (m_positional.size() >= 2)
+                    m_checker.checkSetState(m_target, m_command, *m_positional[0], *m_positional[1],
+                                            m_positional.size() >= 3 ? m_positional[2] : nullptr);
+            }
+
+        private:
+            Checker &m_checker;
+            const EntityInfo &m_target;
+            const script::Command &m_command;
+            const QVarLengthArray<const script::Argument *, 8> &m_positional;
+        } checks(*this, *target, c, positional);
+        spec->behaviour.check(checks, c);
+    }
     return spec;
 }
 

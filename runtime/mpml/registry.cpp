@@ -2,6 +2,27 @@
 
 namespace mpml3d::lang {
 
+QString channelName(Channel c)
+{
+    switch (c) {
+    case Channel::Speech:
+        return QStringLiteral("speech");
+    case Channel::Gesture:
+        return QStringLiteral("gesture");
+    case Channel::Gaze:
+        return QStringLiteral("gaze");
+    case Channel::Text:
+        return QStringLiteral("text");
+    case Channel::State:
+        return QStringLiteral("state");
+    case Channel::Scene:
+        return QStringLiteral("scene");
+    case Channel::Wait:
+        return QStringLiteral("wait");
+    }
+    return {};
+}
+
 QString valueTypeName(ValueType t)
 {
     switch (t) {

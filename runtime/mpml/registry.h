@@ -7,6 +7,10 @@
 #include <cstdint>
 #include <cstring>
 
+namespace mpml3d::script {
+struct Command;
+}
+
 /// The one registry of the MPML3D dialect: element types with their attributes, entity
 /// types with their commands, properties and built-in states. The parser, the
 /// validator, the XSD generator and the language reference are driven by it; the
@@ -131,6 +135,39 @@ struct ArgSpec
     QStringList enumValues; ///< for a String argument: the values it may take, if limited
 };
 
+class CommandChecks;
+class ActionHost;
+
+/// What a command's actions act on. Speech, gesture, gaze and text are channels of their
+/// entity: actions that occupy one run one at a time, the next waiting for it (different
+/// channels run in parallel). State and scene commands change something at once; wait
+/// lets time pass.
+enum class Channel { Speech, Gesture, Gaze, Text, State, Scene, Wait };
+
+QString channelName(Channel c); ///< "speech", "gesture", ...
+
+/// The subactions of a command's actions, which sync references index (`q[4].begin`).
+enum class Subactions {
+    None,
+    Words, ///< the words of its first argument, numbered from 1
+    Phases ///< the phases of the gesture its first argument names, by number or name
+};
+
+/// What a command does: the one place that says it, read by the validator, the player and
+/// the language service. The hooks are plain functions over interfaces declared beside
+/// the registry (behaviour.h), which the validator and the player implement.
+struct CommandBehaviour
+{
+    Channel channel = Channel::Wait;
+    /// An action holds its channel while it runs; others on the channel wait for it.
+    bool occupies = false;
+    Subactions subactions = Subactions::None;
+    /// Checks beyond each argument against its ArgSpec; null: none.
+    void (*check)(CommandChecks &checks, const script::Command &command) = nullptr;
+    /// What an action does when it begins; null: it ends at once.
+    void (*start)(ActionHost &host, const script::Command &command) = nullptr;
+};
+
 struct CommandSpec
 {
     QString name;
@@ -143,6 +180,7 @@ struct CommandSpec
     bool instant = false;
     QString doc;
     QString example;
+    CommandBehaviour behaviour;
 
     const ArgSpec *option(QStringView name) const;
     QString signature() const; ///< e.g. "speak(text)" or "gesture(name, adverb=value...)"

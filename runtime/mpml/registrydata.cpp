@@ -2,6 +2,11 @@
 // property and built-in state, with the documentation the language reference prints.
 #include "registry.h"
 
+#include "behaviour.h"
+#include "script.h"
+
+#include <algorithm>
+
 namespace mpml3d::lang {
 
 namespace {
@@ -40,6 +45,44 @@ ArgSpec arg(QString name, ArgType type, QString doc, bool optional = false, QStr
     return {std::move(name), type, optional, std::move(def), std::move(doc), {}};
 }
 
+// ---- behaviour ---------------------------------------------------------------------------
+
+/// The command's positional argument i, null when it is not given.
+const script::Value *positional(const script::Command &c, int i)
+{
+    int k = 0;
+    for (const script::Argument &a : c.args)
+        if (a.name.isEmpty() && k++ == i) return &a.value;
+    return nullptr;
+}
+
+QStringView textArgument(const script::Command &c, int i)
+{
+    const script::Value *v = positional(c, i);
+    return v ? v->text : QStringView();
+}
+
+/// How long a gaze turn takes.
+constexpr double kGazeTurnSeconds = 0.4;
+
+CommandBehaviour onChannel(Channel channel, Subactions subactions,
+                           void (*start)(ActionHost &, const script::Command &),
+                           void (*check)(CommandChecks &, const script::Command &) = nullptr)
+{
+    return {channel, true, subactions, check, start};
+}
+
+CommandBehaviour atOnce(Channel channel, void (*start)(ActionHost &, const script::Command &),
+                        void (*check)(CommandChecks &, const script::Command &) = nullptr)
+{
+    return {channel, false, Subactions::None, check, start};
+}
+
+void checkGesture(CommandChecks &checks, const script::Command &)
+{
+    checks.gestureAdverbs();
+}
+
 CommandSpec setStateParameterCommand()
 {
     return {"setStateParameter",
@@ -54,7 +97,15 @@ CommandSpec setStateParameterCommand()
             true,
             "Changes one of the entity's state parameters, at once or as a linear ramp. "
             "Perceptions that read the parameter react to every change.",
-            "yuki.setStateParameter(\"arousal\", 0.9, 2.0)"};
+            "yuki.setStateParameter(\"arousal\", 0.9, 2.0)",
+            atOnce(
+                Channel::State,
+                [](ActionHost &host, const script::Command &c) {
+                    const script::Value *seconds = positional(c, 2);
+                    host.setState(positional(c, 0), positional(c, 1),
+                                  seconds ? seconds->number : 0);
+                },
+                [](CommandChecks &checks, const script::Command &) { checks.stateAssignment(); })};
 }
 
 CommandSpec waitCommand()
@@ -65,7 +116,11 @@ CommandSpec waitCommand()
             false,
             false,
             "Does nothing for a while: a pause in a sequence.",
-            "yuki.wait(1.5)"};
+            "yuki.wait(1.5)",
+            atOnce(Channel::Wait, [](ActionHost &host, const script::Command &c) {
+                const script::Value *seconds = positional(c, 0);
+                host.endAfter(seconds ? std::max(0.0, seconds->number) : 0.0);
+            })};
 }
 
 QList<PropertySpec> placementProperties()
@@ -263,31 +318,36 @@ static Registry makeBuiltin()
          "  <Action weight=\"1\"> yuki.speak(\"Well.\") </Action>\n</Selected>"});
 
     // ---- entity types -----------------------------------------------------------------
-    EntityTypeSpec scene{"scene",
-                         "The scene itself: always present under the name `scene`, never "
-                         "declared. It owns the scene task manager.",
-                         {{"startTask",
-                           {arg("task", ArgType::TaskRef, "The task to start.")},
-                           {},
-                           false,
-                           true,
-                           "Starts a task (it enters its manager's queue) once the action "
-                           "has ended, in the same instant; a task that runs or waits "
-                           "already is left as it is. Tasks that start each other, or "
-                           "themselves, without time passing are a runaway loop.",
-                           "scene.startTask(\"reply\")"},
-                          {"stopTask",
-                           {arg("task", ArgType::TaskRef, "The task to stop.")},
-                           {},
-                           false,
-                           true,
-                           "Stops a task, running or waiting.",
-                           "scene.stopTask(\"intro\")"},
-                          waitCommand()},
-                         {},
-                         {},
-                         false,
-                         false};
+    EntityTypeSpec scene{
+        "scene",
+        "The scene itself: always present under the name `scene`, never "
+        "declared. It owns the scene task manager.",
+        {{"startTask",
+          {arg("task", ArgType::TaskRef, "The task to start.")},
+          {},
+          false,
+          true,
+          "Starts a task (it enters its manager's queue) once the action "
+          "has ended, in the same instant; a task that runs or waits "
+          "already is left as it is. Tasks that start each other, or "
+          "themselves, without time passing are a runaway loop.",
+          "scene.startTask(\"reply\")",
+          atOnce(Channel::Scene,
+                 [](ActionHost &host, const script::Command &) { host.startTask(true); })},
+         {"stopTask",
+          {arg("task", ArgType::TaskRef, "The task to stop.")},
+          {},
+          false,
+          true,
+          "Stops a task, running or waiting.",
+          "scene.stopTask(\"intro\")",
+          atOnce(Channel::Scene,
+                 [](ActionHost &host, const script::Command &) { host.startTask(false); })},
+         waitCommand()},
+        {},
+        {},
+        false,
+        false};
     r.addEntityType(scene);
 
     EntityTypeSpec human{
@@ -302,7 +362,10 @@ static Registry makeBuiltin()
           "Says the text with the entity's voice. Each word is a subaction: `q[4].begin` is "
           "the moment the fourth word starts. While speaking, `saysWord` holds the current "
           "word, and the character's mouth follows the phonemes.",
-          "yuki.speak(\"Now what do you think, ken?\")"},
+          "yuki.speak(\"Now what do you think, ken?\")",
+          onChannel(
+              Channel::Speech, Subactions::Words,
+              [](ActionHost &host, const script::Command &c) { host.speak(textArgument(c, 0)); })},
          {"write",
           {arg("text", ArgType::String, "The text."),
            arg("seconds", ArgType::Number, "How long the bubble stays. Default: by length.", true)},
@@ -310,7 +373,13 @@ static Registry makeBuiltin()
           false,
           false,
           "Shows the text in a bubble beside the agent.",
-          "yuki.write(\"Welcome!\")"},
+          "yuki.write(\"Welcome!\")",
+          onChannel(Channel::Text, Subactions::None,
+                    [](ActionHost &host, const script::Command &c) {
+                        const script::Value *seconds = positional(c, 1);
+                        host.endAfter(seconds ? seconds->number
+                                              : 1.5 + 0.05 * double(textArgument(c, 0).size()));
+                    })},
          {"gesture",
           {arg("name", ArgType::GestureRef,
                "A gesture of the entity's catalog; the case of letters does not matter "
@@ -330,7 +399,11 @@ static Registry makeBuiltin()
           false,
           "Performs a gesture. Other named arguments set its adverbs, e.g. "
           "`speed=0.8, amplitude=0.3`. Its phases are subactions: `g[stroke].begin`.",
-          "yuki.gesture(\"beat\", speed=0.8, amplitude=0.5)"},
+          "yuki.gesture(\"beat\", speed=0.8, amplitude=0.5)",
+          onChannel(
+              Channel::Gesture, Subactions::Phases,
+              [](ActionHost &host, const script::Command &) { host.gesture(false); },
+              checkGesture)},
          {"posture",
           {arg("name", ArgType::GestureRef,
                "A posture of the entity's catalog; the case of letters does not matter.")},
@@ -338,7 +411,10 @@ static Registry makeBuiltin()
           true,
           false,
           "Takes a posture and holds it until the next gesture.",
-          "yuki.posture(\"armsFolded\")"},
+          "yuki.posture(\"armsFolded\")",
+          onChannel(
+              Channel::Gesture, Subactions::Phases,
+              [](ActionHost &host, const script::Command &) { host.gesture(true); }, checkGesture)},
          {"stopGesture",
           {},
           {},
@@ -346,7 +422,12 @@ static Registry makeBuiltin()
           true,
           "Interrupts the running gesture: the agent moves gracefully to the next queued "
           "gesture or to rest.",
-          "yuki.stopGesture()"},
+          "yuki.stopGesture()",
+          atOnce(Channel::Gesture,
+                 [](ActionHost &host, const script::Command &) {
+                     host.stopGestures();
+                     host.end();
+                 })},
          {"gaze",
           {arg("target", ArgType::EntityRef, "An entity name, or `camera` to look at the viewer.")},
           {},
@@ -355,14 +436,24 @@ static Registry makeBuiltin()
           "Turns eyes, head and neck toward the target (a person's eyes, an object's "
           "centre, the viewer) and keeps looking at it, on top of any gesture: the head "
           "turns up to 70 degrees to the side and 35 up or down, the eyes 25 more.",
-          "yuki.gaze(ken)"},
+          "yuki.gaze(ken)",
+          onChannel(Channel::Gaze, Subactions::None,
+                    [](ActionHost &host, const script::Command &c) {
+                        host.look(textArgument(c, 0));
+                        host.endAfter(kGazeTurnSeconds);
+                    })},
          {"stopGaze",
           {},
           {},
           false,
           true,
           "Stops looking at the gaze target: eyes and head turn back to look ahead.",
-          "yuki.stopGaze()"},
+          "yuki.stopGaze()",
+          atOnce(Channel::Gaze,
+                 [](ActionHost &host, const script::Command &) {
+                     host.look({});
+                     host.end();
+                 })},
          setStateParameterCommand(),
          waitCommand()},
         {{"saysWord", StateType::String, "The word being uttered, empty between words."},

@@ -75,6 +75,7 @@ void Player::build()
         if (p.condition) a.condition = plot::Condition::compile(*p.condition, *m_states);
         a.weight = p.weight;
         a.command = p.command;
+        a.spec = p.spec;
         const int index = int(m_activities.size());
         m_activities.push_back(std::move(a));
         m_ofElement.insert(p.id, index);
@@ -96,7 +97,7 @@ void Player::build()
         const plot::Activity &p = *plot.activity(a.element);
         if (p.task >= 0) a.task = m_ofElement.value(p.task, -1);
         if (!a.command) continue;
-        const ChannelKind k = channelOf(a.command->name);
+        const ChannelKind k = channelOf(a.spec);
         if (k != ChannelKind::None && p.entity > 0)
             a.channel =
                 channelBase.value(plot.entities()[size_t(p.entity)].name.toString()) + int(k) - 1;

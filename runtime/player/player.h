@@ -138,6 +138,7 @@ public:
 
 private:
     struct Activity;
+    class Host; ///< what a command's start hook asks of the player (lang::ActionHost)
     struct Channel;
     struct Manager;
     struct Body;

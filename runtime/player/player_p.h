@@ -5,6 +5,8 @@
 
 #include "player.h"
 
+#include "mpml/behaviour.h"
+
 #include "anim/face.h"
 #include "anim/gaze.h"
 #include "formats/characterloader.h"
@@ -24,17 +26,27 @@ inline constexpr PhaseSpan kGesturePhases[] = {
     {u"preparation", 0.0, 0.3}, {u"stroke", 0.3, 0.6}, {u"retraction", 0.6, 1.2}};
 inline constexpr double kGestureDuration = 1.2;
 inline constexpr double kPostureDuration = 0.8;
-inline constexpr double kGazeDuration = 0.4;
 
+/// The channels of an entity on which actions queue (four per entity).
 enum class ChannelKind { None, Speech, Gesture, Gaze, Text };
 
-inline ChannelKind channelOf(QStringView command)
+/// The channel an action of the command occupies, as its spec says; None for one that
+/// occupies none (state, scene, wait, and the stop commands that act on a channel).
+inline ChannelKind channelOf(const lang::CommandSpec *spec)
 {
-    if (command == u"speak") return ChannelKind::Speech;
-    if (command == u"gesture" || command == u"posture") return ChannelKind::Gesture;
-    if (command == u"gaze") return ChannelKind::Gaze;
-    if (command == u"write") return ChannelKind::Text;
-    return ChannelKind::None;
+    if (!spec || !spec->behaviour.occupies) return ChannelKind::None;
+    switch (spec->behaviour.channel) {
+    case lang::Channel::Speech:
+        return ChannelKind::Speech;
+    case lang::Channel::Gesture:
+        return ChannelKind::Gesture;
+    case lang::Channel::Gaze:
+        return ChannelKind::Gaze;
+    case lang::Channel::Text:
+        return ChannelKind::Text;
+    default:
+        return ChannelKind::None;
+    }
 }
 
 inline StateValue valueOf(const script::Value &v)
@@ -73,7 +85,8 @@ struct Player::Activity
 
     // Action
     const script::Command *command = nullptr;
-    int task = -1; ///< startTask, stopTask: the task it names
+    const lang::CommandSpec *spec = nullptr; ///< what the command does
+    int task = -1;                           ///< startTask, stopTask: the task it names
     int channel = -1;
     double beganAt = 0;
     quint64 generation = 0; ///< invalidates timers of an earlier run

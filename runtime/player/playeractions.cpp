@@ -1,4 +1,5 @@
-// The concrete actions of the player: what each command does on its entity's channel.
+// The player's side of what commands do: the ActionHost their start hooks (in the registry)
+// call, the channels actions queue on, and how an action ends.
 #include "player_p.h"
 
 #include <cmath>
@@ -7,6 +8,239 @@ namespace mpml3d::player {
 
 using namespace detail;
 using lang::ElementKind;
+
+/// What a command's start hook asks of the player (lang::ActionHost), for one action.
+class Player::Host final : public lang::ActionHost
+{
+public:
+    Host(Player &player, int action, quint64 run)
+        : p(player), a(action), generation(run),
+          entity(player.m_activities[size_t(action)].command->entity.toString())
+    {
+    }
+
+    void endAfter(double seconds) override { endAt(p.m_time + seconds); }
+    void end() override { p.finishAction(a, false); }
+
+    void speak(QStringView said) override
+    {
+        Activity &act = p.m_activities[size_t(a)];
+        const QString text = said.toString();
+        act.utterance = speech::synthesize(text, p.m_voices.value(entity));
+        if (!act.utterance.ok()) {
+            TraceEvent d = p.event("diag");
+            d.text(QStringLiteral("message"), act.utterance.error);
+            d.number(QStringLiteral("line"),
+                     p.m_doc->range(p.m_doc->element(act.element).startTag).start.line);
+            p.publish(d);
+        }
+        p.setState(slot(QStringLiteral("speaking")), StateValue::fromBool(true));
+        p.speakWith(entity, &act.utterance);
+        const double t0 = p.m_time;
+        for (qsizetype i = 0; i < act.utterance.words.size(); ++i) {
+            const speech::WordTiming w = act.utterance.words[i];
+            // saysWord holds the word without the punctuation around it ("ken?" -> "ken").
+            qsizetype wb = w.textBegin, we = w.textEnd;
+            while (wb < we && !text[wb].isLetterOrNumber())
+                ++wb;
+            while (we > wb && !text[we - 1].isLetterOrNumber())
+                --we;
+            const QString word = text.mid(wb, we - wb);
+            Player *player = &p;
+            const int action = a;
+            const quint64 gen = generation;
+            const QString who = entity;
+            p.schedule(t0 + w.begin, [player, action, gen, i, word, who] {
+                Activity &x = player->m_activities[size_t(action)];
+                if (x.generation != gen || x.phase != Phase::Running) return;
+                TraceEvent s = player->event("speech.word");
+                s.text(QStringLiteral("entity"), who)
+                    .number(QStringLiteral("index"), double(i + 1))
+                    .text(QStringLiteral("word"), word);
+                player->publish(s);
+                player->subaction(action, false, int(i), true, word);
+                player->setState(player->m_states->slot(who, QStringLiteral("saysWord")),
+                                 StateValue::fromText(word), true);
+                player->fireEvent(x.element, 0, int(i), false);
+            });
+            p.schedule(t0 + w.end, [player, action, gen, i, word, who] {
+                Activity &x = player->m_activities[size_t(action)];
+                if (x.generation != gen || x.phase != Phase::Running) return;
+                player->subaction(action, true, int(i), true, word);
+                player->setState(player->m_states->slot(who, QStringLiteral("saysWord")),
+                                 StateValue::fromText(QString()));
+                player->fireEvent(x.element, 1, int(i), false);
+            });
+        }
+        endAt(t0 + act.utterance.duration);
+    }
+
+    void gesture(bool posture) override
+    {
+        const script::Command &c = *p.m_activities[size_t(a)].command;
+        auto named = [&](QStringView n) -> const script::Value * {
+            for (const script::Argument &arg : c.args)
+                if (arg.name == n) return &arg.value;
+            return nullptr;
+        };
+        const script::Value *first = positional(0);
+        const QString name = first ? first->text.toString() : QString();
+        const bool repeat = named(u"repeat") && named(u"repeat")->boolean;
+        TraceEvent g = p.event("gesture.begin");
+        g.text(QStringLiteral("entity"), entity).text(QStringLiteral("gesture"), name);
+        for (const script::Argument &arg : c.args)
+            if (!arg.name.isEmpty() && arg.value.kind == script::Value::Kind::Number)
+                g.number(arg.name.toString(), arg.value.number);
+        // Adverbs bound to state parameters take the parameter's value now, unless the
+        // command gives them.
+        for (int i : p.m_doc->elementsNamed(QStringLiteral("AdverbBinding"))) {
+            const Element &binding = p.m_doc->element(i);
+            const Element &owner = p.m_doc->element(binding.parent);
+            if (owner.attributeValue(QStringLiteral("name")) != entity ||
+                binding.attributeValue(QStringLiteral("gesture")) != name)
+                continue;
+            const QString adverb = binding.attributeValue(QStringLiteral("adverb"));
+            if (named(adverb)) continue;
+            const QString parameter = binding.attributeValue(QStringLiteral("parameter"));
+            const int s = slot(parameter);
+            if (s >= 0)
+                g.number(adverb, p.m_states->value(s).number)
+                    .text(adverb + QStringLiteral("BoundTo"), parameter);
+        }
+        p.publish(g);
+        p.setState(slot(QStringLiteral("gesture")), StateValue::fromText(name));
+        if (posture) {
+            endAt(p.m_time + kPostureDuration);
+            return;
+        }
+        const double t0 = p.m_time;
+        Player *player = &p;
+        const int action = a;
+        const quint64 gen = generation;
+        for (int k = 0; k < 3; ++k) {
+            const PhaseSpan ph = kGesturePhases[k];
+            for (int edge = 0; edge < 2; ++edge)
+                p.schedule(t0 + (edge ? ph.end : ph.begin), [player, action, gen, k, edge] {
+                    Activity &x = player->m_activities[size_t(action)];
+                    if (x.generation != gen || x.phase != Phase::Running) return;
+                    player->subaction(action, edge != 0, k, false,
+                                      QString::fromUtf16(kGesturePhases[k].name));
+                    player->fireEvent(x.element, edge, k, false);
+                });
+        }
+        if (!repeat) endAt(t0 + kGestureDuration);
+    }
+
+    void look(QStringView target) override
+    {
+        const QString t = target.toString();
+        p.setState(slot(QStringLiteral("gazeTarget")), StateValue::fromText(t));
+        p.gazeAt(entity, t);
+    }
+
+    void stopGestures() override
+    {
+        if (p.m_bodyOf.contains(entity)) {
+            // The body moves gracefully to its next queued gesture or to rest; the
+            // gesture's action ends when the engine says the gesture has ended.
+            p.stopGestures(p.m_bodyOf.value(entity));
+            return;
+        }
+        // Interrupts the gesture that runs; queued gestures follow as usual.
+        const script::Command &c = *p.m_activities[size_t(a)].command;
+        for (size_t i = 0; i < p.m_activities.size(); ++i) {
+            const Activity &g = p.m_activities[i];
+            if (g.command && g.command->entity == c.entity && g.channel >= 0 &&
+                p.m_channels[size_t(g.channel)].current == int(i) && g.phase == Phase::Running &&
+                channelOf(g.spec) == ChannelKind::Gesture)
+                p.finishAction(int(i), true);
+        }
+    }
+
+    void setState(const script::Value *name, const script::Value *value, double seconds) override
+    {
+        const int s = name ? slot(name->text.toString()) : -1;
+        if (s < 0 || !value) {
+            p.finishAction(a, false);
+            return;
+        }
+        // A later change of the state overrides a ramp still running on it.
+        std::vector<int> overridden;
+        for (const Ramp &r : p.m_ramps)
+            if (r.slot == s && r.action != a) overridden.push_back(r.action);
+        for (int o : overridden)
+            p.finishAction(o, true);
+        if (seconds > 0 && p.m_states->value(s).isNumber()) {
+            const double from = p.m_states->value(s).number, to = value->number;
+            p.m_ramps.push_back({s, from, to, p.m_time, p.m_time + seconds, a});
+            Player *player = &p;
+            const int action = a;
+            const quint64 gen = generation;
+            p.schedule(p.m_time + seconds, [player, action, gen, s, to] {
+                if (player->m_activities[size_t(action)].generation != gen)
+                    return; // overridden or stopped
+                player->m_ramps.erase(
+                    std::remove_if(player->m_ramps.begin(), player->m_ramps.end(),
+                                   [&](const Ramp &r) { return r.action == action; }),
+                    player->m_ramps.end());
+                player->setState(s, StateValue::fromNumber(to));
+                if (player->m_activities[size_t(action)].phase == Phase::Running)
+                    player->finishAction(action, false);
+            });
+        } else {
+            p.setState(s, valueOf(*value));
+            p.finishAction(a, false);
+        }
+    }
+
+    void startTask(bool start) override
+    {
+        // The action ends, then the task starts (or stops), from the reaction queue once
+        // the call chain that began the action has returned: tasks that start each other,
+        // or themselves, in no time take turns there instead of nesting (the runaway guard
+        // ends such a loop), and consecutive actions take effect in their order.
+        Player *player = &p;
+        const int action = a;
+        const quint64 gen = generation;
+        const int task = p.m_activities[size_t(a)].task;
+        p.later([player, action, gen, task, start] {
+            const Activity &x = player->m_activities[size_t(action)];
+            if (x.generation != gen || x.phase != Phase::Running) return; // stopped
+            player->finishAction(action, false);
+            if (task < 0) return;
+            if (start)
+                player->enqueueTask(task);
+            else
+                player->stopActivity(task);
+        });
+    }
+
+private:
+    const script::Value *positional(int i) const
+    {
+        int k = 0;
+        for (const script::Argument &arg : p.m_activities[size_t(a)].command->args)
+            if (arg.name.isEmpty() && k++ == i) return &arg.value;
+        return nullptr;
+    }
+    int slot(const QString &state) const { return p.m_states->slot(entity, state); }
+    void endAt(double t)
+    {
+        Player *player = &p;
+        const int action = a;
+        const quint64 gen = generation;
+        p.schedule(t, [player, action, gen] {
+            if (player->m_activities[size_t(action)].generation == gen &&
+                player->m_activities[size_t(action)].phase == Phase::Running)
+                player->finishAction(action, false);
+        });
+    }
+
+    Player &p;
+    const int a;
+    const quint64 generation;
+    const QString entity;
+};
 
 void Player::startAction(int a)
 {
@@ -48,194 +282,9 @@ void Player::beginAction(int a)
     publish(b);
     fireEvent(act.element, 0, -1, false);
     if (act.phase != Phase::Running) return; // stopped by a link on its own begin
-    const script::Command &c = *act.command;
-    const QString entity = c.entity.toString();
-    const QString command = c.name.toString();
-    auto positional = [&](int i) -> const script::Value * {
-        int k = 0;
-        for (const script::Argument &arg : c.args)
-            if (arg.name.isEmpty() && k++ == i) return &arg.value;
-        return nullptr;
-    };
-    auto named = [&](QStringView n) -> const script::Value * {
-        for (const script::Argument &arg : c.args)
-            if (arg.name == n) return &arg.value;
-        return nullptr;
-    };
-    auto endAt = [&](double t) {
-        schedule(t, [this, a, generation] {
-            if (m_activities[size_t(a)].generation == generation &&
-                m_activities[size_t(a)].phase == Phase::Running)
-                finishAction(a, false);
-        });
-    };
-    auto slot = [&](const QString &state) { return m_states->slot(entity, state); };
-
-    if (command == u"speak") {
-        const QString text = positional(0) ? positional(0)->text.toString() : QString();
-        act.utterance = speech::synthesize(text, m_voices.value(entity));
-        if (!act.utterance.ok()) {
-            TraceEvent d = event("diag");
-            d.text(QStringLiteral("message"), act.utterance.error);
-            d.number(QStringLiteral("line"),
-                     m_doc->range(m_doc->element(act.element).startTag).start.line);
-            publish(d);
-        }
-        setState(slot(QStringLiteral("speaking")), StateValue::fromBool(true));
-        speakWith(entity, &act.utterance);
-        const double t0 = m_time;
-        for (qsizetype i = 0; i < act.utterance.words.size(); ++i) {
-            const speech::WordTiming w = act.utterance.words[i];
-            // saysWord holds the word without the punctuation around it ("ken?" -> "ken").
-            qsizetype wb = w.textBegin, we = w.textEnd;
-            while (wb < we && !text[wb].isLetterOrNumber())
-                ++wb;
-            while (we > wb && !text[we - 1].isLetterOrNumber())
-                --we;
-            const QString word = text.mid(wb, we - wb);
-            schedule(t0 + w.begin, [this, a, generation, i, word, entity] {
-                Activity &x = m_activities[size_t(a)];
-                if (x.generation != generation || x.phase != Phase::Running) return;
-                TraceEvent s = event("speech.word");
-                s.text(QStringLiteral("entity"), entity)
-                    .number(QStringLiteral("index"), double(i + 1))
-                    .text(QStringLiteral("word"), word);
-                publish(s);
-                subaction(a, false, int(i), true, word);
-                setState(m_states->slot(entity, QStringLiteral("saysWord")),
-                         StateValue::fromText(word), true);
-                fireEvent(x.element, 0, int(i), false);
-            });
-            schedule(t0 + w.end, [this, a, generation, i, word, entity] {
-                Activity &x = m_activities[size_t(a)];
-                if (x.generation != generation || x.phase != Phase::Running) return;
-                subaction(a, true, int(i), true, word);
-                setState(m_states->slot(entity, QStringLiteral("saysWord")),
-                         StateValue::fromText(QString()));
-                fireEvent(x.element, 1, int(i), false);
-            });
-        }
-        endAt(t0 + act.utterance.duration);
-    } else if (command == u"gesture" || command == u"posture") {
-        const QString name = positional(0) ? positional(0)->text.toString() : QString();
-        const bool repeat = named(u"repeat") && named(u"repeat")->boolean;
-        TraceEvent g = event("gesture.begin");
-        g.text(QStringLiteral("entity"), entity).text(QStringLiteral("gesture"), name);
-        for (const script::Argument &arg : c.args)
-            if (!arg.name.isEmpty() && arg.value.kind == script::Value::Kind::Number)
-                g.number(arg.name.toString(), arg.value.number);
-        // Adverbs bound to state parameters take the parameter's value now, unless the
-        // command gives them.
-        for (int i : m_doc->elementsNamed(QStringLiteral("AdverbBinding"))) {
-            const Element &binding = m_doc->element(i);
-            const Element &owner = m_doc->element(binding.parent);
-            if (owner.attributeValue(QStringLiteral("name")) != entity ||
-                binding.attributeValue(QStringLiteral("gesture")) != name)
-                continue;
-            const QString adverb = binding.attributeValue(QStringLiteral("adverb"));
-            if (named(adverb)) continue;
-            const QString parameter = binding.attributeValue(QStringLiteral("parameter"));
-            const int p = slot(parameter);
-            if (p >= 0)
-                g.number(adverb, m_states->value(p).number)
-                    .text(adverb + QStringLiteral("BoundTo"), parameter);
-        }
-        publish(g);
-        setState(slot(QStringLiteral("gesture")), StateValue::fromText(name));
-        if (command == u"posture") {
-            endAt(m_time + kPostureDuration);
-        } else {
-            const double t0 = m_time;
-            for (int k = 0; k < 3; ++k) {
-                const PhaseSpan p = kGesturePhases[k];
-                for (int edge = 0; edge < 2; ++edge)
-                    schedule(t0 + (edge ? p.end : p.begin), [this, a, generation, k, edge] {
-                        Activity &x = m_activities[size_t(a)];
-                        if (x.generation != generation || x.phase != Phase::Running) return;
-                        subaction(a, edge != 0, k, false,
-                                  QString::fromUtf16(kGesturePhases[k].name));
-                        fireEvent(x.element, edge, k, false);
-                    });
-            }
-            if (!repeat) endAt(t0 + kGestureDuration);
-        }
-    } else if (command == u"gaze") {
-        const QString target = positional(0) ? positional(0)->text.toString() : QString();
-        setState(slot(QStringLiteral("gazeTarget")), StateValue::fromText(target));
-        gazeAt(entity, target);
-        endAt(m_time + kGazeDuration);
-    } else if (command == u"stopGaze") {
-        setState(slot(QStringLiteral("gazeTarget")), StateValue::fromText(QString()));
-        gazeAt(entity, QString());
-        finishAction(a, false);
-    } else if (command == u"stopGesture" && m_bodyOf.contains(entity)) {
-        // The body moves gracefully to its next queued gesture or to rest; the gesture's
-        // action ends when the engine says the gesture has ended.
-        stopGestures(m_bodyOf.value(entity));
-        finishAction(a, false);
-    } else if (command == u"stopGesture") {
-        // Interrupts the gesture that runs; queued gestures follow as usual.
-        for (size_t i = 0; i < m_activities.size(); ++i) {
-            const Activity &g = m_activities[i];
-            if (g.command && g.command->entity == c.entity && g.channel >= 0 &&
-                m_channels[size_t(g.channel)].current == int(i) && g.phase == Phase::Running &&
-                (g.command->name == u"gesture" || g.command->name == u"posture"))
-                finishAction(int(i), true);
-        }
-        finishAction(a, false);
-    } else if (command == u"write") {
-        const QString text = positional(0) ? positional(0)->text.toString() : QString();
-        const double seconds =
-            positional(1) ? positional(1)->number : 1.5 + 0.05 * double(text.size());
-        endAt(m_time + seconds);
-    } else if (command == u"wait") {
-        endAt(m_time + (positional(0) ? std::max(0.0, positional(0)->number) : 0.0));
-    } else if (command == u"setStateParameter") {
-        const int s = positional(0) ? slot(positional(0)->text.toString()) : -1;
-        const double seconds = positional(2) ? positional(2)->number : 0;
-        if (s < 0 || !positional(1)) {
-            finishAction(a, false);
-        } else {
-            // A later change of the state overrides a ramp still running on it.
-            std::vector<int> overridden;
-            for (const Ramp &r : m_ramps)
-                if (r.slot == s && r.action != a) overridden.push_back(r.action);
-            for (int o : overridden)
-                finishAction(o, true);
-            if (seconds > 0 && m_states->value(s).isNumber()) {
-                const double from = m_states->value(s).number, to = positional(1)->number;
-                m_ramps.push_back({s, from, to, m_time, m_time + seconds, a});
-                schedule(m_time + seconds, [this, a, generation, s, to] {
-                    if (m_activities[size_t(a)].generation != generation)
-                        return; // overridden or stopped
-                    m_ramps.erase(std::remove_if(m_ramps.begin(), m_ramps.end(),
-                                                 [&](const Ramp &r) { return r.action == a; }),
-                                  m_ramps.end());
-                    setState(s, StateValue::fromNumber(to));
-                    if (m_activities[size_t(a)].phase == Phase::Running) finishAction(a, false);
-                });
-            } else {
-                setState(s, valueOf(*positional(1)));
-                finishAction(a, false);
-            }
-        }
-    } else if (command == u"startTask" || command == u"stopTask") {
-        // The action ends, then the task starts (or stops), from the reaction queue once
-        // the call chain that began the action has returned: tasks that start each other,
-        // or themselves, in no time take turns there instead of nesting (the runaway guard
-        // ends such a loop), and consecutive actions take effect in their order.
-        const int task = act.task;
-        const bool start = command == u"startTask";
-        later([this, a, generation, task, start] {
-            const Activity &x = m_activities[size_t(a)];
-            if (x.generation != generation || x.phase != Phase::Running) return; // stopped
-            finishAction(a, false);
-            if (task < 0) return;
-            if (start)
-                enqueueTask(task);
-            else
-                stopActivity(task);
-        });
+    if (act.spec && act.spec->behaviour.start) {
+        Host host(*this, a, generation);
+        act.spec->behaviour.start(host, *act.command);
     } else {
         finishAction(a, false);
     }
@@ -289,7 +338,8 @@ void Player::finishAction(int a, bool stopped)
             publish(se);
         }
     act.open.clear();
-    if (c.name == u"speak") {
+    const ChannelKind channel = channelOf(act.spec);
+    if (channel == ChannelKind::Speech) {
         speakWith(entity, nullptr);
         setState(m_states->slot(entity, QStringLiteral("saysWord")),
                  StateValue::fromText(QString()));
@@ -298,7 +348,7 @@ void Player::finishAction(int a, bool stopped)
         // Stopped by the plot while the body performs it: the body moves on; its
         // gesture.end follows from the engine.
         if (act.gesture != 0) cancelGesture(a);
-    } else if (c.name == u"gesture" || c.name == u"posture") {
+    } else if (channel == ChannelKind::Gesture) {
         TraceEvent g = event("gesture.end");
         g.text(QStringLiteral("entity"), entity)
             .text(QStringLiteral("gesture"),
@@ -308,7 +358,7 @@ void Player::finishAction(int a, bool stopped)
         if (c.name == u"gesture")
             setState(m_states->slot(entity, QStringLiteral("gesture")),
                      StateValue::fromText(QString()));
-    } else if (c.name == u"setStateParameter") {
+    } else if (act.spec && act.spec->behaviour.channel == lang::Channel::State) {
         m_ramps.erase(std::remove_if(m_ramps.begin(), m_ramps.end(),
                                      [&](const Ramp &r) { return r.action == a; }),
                       m_ramps.end());

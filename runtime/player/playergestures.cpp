@@ -106,8 +106,7 @@ std::shared_ptr<const formats::LoadedCharacter> Player::character(const QString 
 int Player::bodyOfActivity(int a) const
 {
     const Activity &act = m_activities[size_t(a)];
-    if (!act.command || (act.command->name != u"gesture" && act.command->name != u"posture"))
-        return -1;
+    if (!act.command || channelOf(act.spec) != ChannelKind::Gesture) return -1;
     return m_bodyOf.value(act.command->entity.toString(), -1);
 }
 

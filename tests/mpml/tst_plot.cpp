@@ -1,10 +1,16 @@
 // The resolved plot the validator builds: its activities, links, managers, perceptions and
 // references, against what the scripts say (read here independently of the validator),
-// also for documents with errors.
+// also for documents with errors; and the commands' behaviour in the registry, which
+// reaches the player through the plot.
+#include "mpml/behaviour.h"
+#include "mpml/parser.h"
 #include "mpml/validator.h"
+#include "player/player.h"
 #include "plot/plot.h"
 
 #include <QDir>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QtTest>
 
 #include <set>
@@ -331,7 +337,8 @@ private slots:
     {
         const CheckResult r = checkOrFail(QStringLiteral(R"(<MPML3D>
   <Head><Entities><Entity type="human" name="yuki"/></Entities></Head>
-  <Body startImmediately="intro, nosuch">
+  <Body startImmediately="intro, nosuch, seen">
+    <Perception name="seen"> onChange(yuki, "gesture") </Perception>
     <Task name="intro" manager="nobody">
       <Action name="hi"> yuki.speak("Hello there") </Action>
       <Action startOn="hi[2].begin"> yuki.gaze(camera) </Action>
@@ -372,10 +379,19 @@ private slots:
         QCOMPARE(dance->entity, 1);
         QCOMPARE(dance->spec, nullptr);
         QVERIFY(hi->spec);
-        // No reference to a name that does not resolve.
-        for (const plot::Reference &ref : plot.references())
-            QVERIFY(r.document->text.mid(ref.span.begin, ref.span.end - ref.span.begin) !=
-                    QStringLiteral("kenn"));
+        // No reference to a name that does not resolve; those that do name their target,
+        // also where it is the wrong kind of thing (a perception to start as a task).
+        for (const plot::Reference &ref : plot.references()) {
+            const QString written =
+                r.document->text.mid(ref.span.begin, ref.span.end - ref.span.begin);
+            QVERIFY(written != QStringLiteral("kenn") && written != QStringLiteral("nosuch"));
+            QCOMPARE(plot.targetName(ref).section(u'.', -1), written);
+        }
+        const plot::Reference *seen =
+            plot.referenceAt(r.document->text.indexOf(QStringLiteral("seen\"")));
+        QVERIFY(seen);
+        QCOMPARE(int(seen->target), int(Target::Perception));
+        QCOMPARE(int(seen->use), int(Use::StartImmediately));
     }
 
     /// A document that is not even well-formed still has a plot (of what was read).
@@ -389,6 +405,101 @@ private slots:
         QVERIFY(empty.plot);
         QVERIFY(empty.plot->activities().empty());
         QCOMPARE(empty.plot->body(), -1);
+    }
+
+    /// A dialect with one more command, defined in one place (its spec with its channel, its
+    /// subactions and its start hook): the validator checks it, sync references index its
+    /// subactions, and the player performs it on its channel, with no other change.
+    void aCommandIsDefinedInOnePlace()
+    {
+        lang::Registry dialect;
+        for (const lang::ElementSpec &e : lang::Registry::builtin().elements())
+            dialect.addElement(e);
+        for (lang::EntityTypeSpec t : lang::Registry::builtin().entityTypes()) {
+            if (t.name == u"human") {
+                lang::CommandSpec hum{QStringLiteral("hum"),
+                                      {{QStringLiteral("tune"),
+                                        lang::ArgType::String,
+                                        false,
+                                        {},
+                                        QStringLiteral("What to hum."),
+                                        {}}},
+                                      {},
+                                      false,
+                                      false,
+                                      QStringLiteral("Hums a tune, word by word."),
+                                      QStringLiteral("yuki.hum(\"la la\")"),
+                                      {lang::Channel::Speech, true, lang::Subactions::Words,
+                                       nullptr,
+                                       [](lang::ActionHost &host, const script::Command &c) {
+                                           host.speak(c.args.front().value.text);
+                                       }}};
+                t.commands.append(hum);
+            }
+            dialect.addEntityType(t);
+        }
+        const QString text = QStringLiteral(R"(<MPML3D>
+  <Head><Entities>
+    <Entity type="human" name="yuki"/><Entity type="human" name="ken"/>
+  </Entities></Head>
+  <Body startImmediately="t">
+    <Task name="t"><Parallel>
+      <Action name="h">yuki.hum("la di da")</Action>
+      <Action name="said">yuki.speak("Hello")</Action>
+      <Action name="look" startOn="h[2].begin">ken.gaze(yuki)</Action>
+    </Parallel></Task>
+  </Body>
+</MPML3D>)");
+        QVERIFY(hasErrors(checkText(text, QStringLiteral("t.mpml3d")).diagnostics)); // not builtin
+        const CheckResult r =
+            Validator(dialect).check(Parser().parseText(text, QStringLiteral("t")));
+        QVERIFY2(!hasErrors(r.diagnostics),
+                 qPrintable(formatDiagnosticsText(QStringLiteral("t"), r.diagnostics)));
+        player::Player p(r.plot, player::Player::Options{});
+        player::TraceRecorder rec;
+        p.addObserver(&rec);
+        p.start();
+        while (!p.finished() && p.time() < 60)
+            p.step();
+        QVERIFY(p.finished());
+        double secondWord = -1, lookBegins = -1, humEnds = -1, saidBegins = -1;
+        for (const QString &l : rec.lines().split(u'\n', Qt::SkipEmptyParts)) {
+            const QJsonObject o = QJsonDocument::fromJson(l.toUtf8()).object();
+            const QString ev = o.value(u"ev").toString(), name = o.value(u"name").toString();
+            const double t = o.value(u"t").toDouble();
+            if (ev == u"speech.word" && o.value(u"word").toString() == u"di") secondWord = t;
+            if (ev == u"action.begin" && name == u"look") lookBegins = t;
+            if (ev == u"action.end" && name == u"h") humEnds = t;
+            if (ev == u"action.begin" && name == u"said") saidBegins = t;
+        }
+        QVERIFY(secondWord > 0);
+        QCOMPARE(lookBegins, secondWord); // its second word is a subaction links start on
+        QVERIFY(humEnds > secondWord);
+        QCOMPARE(saidBegins, humEnds); // it holds the speech channel: the speech waits for it
+    }
+
+    /// Every command of the dialect says what it does: a start hook, and a channel that the
+    /// commands which occupy one share with those that stop it.
+    void everyCommandSaysWhatItDoes()
+    {
+        for (const lang::EntityTypeSpec &t : lang::Registry::builtin().entityTypes())
+            for (const lang::CommandSpec &c : t.commands) {
+                QVERIFY2(c.behaviour.start, qPrintable(c.name));
+                const bool channel = c.behaviour.channel == lang::Channel::Speech ||
+                                     c.behaviour.channel == lang::Channel::Gesture ||
+                                     c.behaviour.channel == lang::Channel::Gaze ||
+                                     c.behaviour.channel == lang::Channel::Text;
+                if (c.behaviour.occupies) QVERIFY2(channel, qPrintable(c.name));
+                // Subactions come from what an action occupies while it runs.
+                if (c.behaviour.subactions != lang::Subactions::None)
+                    QVERIFY2(c.behaviour.occupies, qPrintable(c.name));
+                QVERIFY(!lang::channelName(c.behaviour.channel).isEmpty());
+            }
+        const lang::EntityTypeSpec &human = *lang::Registry::builtin().entityType(u"human");
+        QCOMPARE(human.command(u"speak")->behaviour.subactions, lang::Subactions::Words);
+        QCOMPARE(human.command(u"gesture")->behaviour.subactions, lang::Subactions::Phases);
+        QCOMPARE(human.command(u"stopGaze")->behaviour.channel, lang::Channel::Gaze);
+        QVERIFY(!human.command(u"stopGaze")->behaviour.occupies);
     }
 };
 
