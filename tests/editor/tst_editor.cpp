@@ -605,6 +605,47 @@ private slots:
         e.discardRecovery();
     }
 
+    /// The occurrences are the plot's references: every use of a name groups with what it
+    /// resolves to (a task's manager with its entity), and a use that resolves to nothing
+    /// (a typo) groups with nothing, so renaming ken leaves kenn alone.
+    void occurrencesAreWhatNamesResolveTo()
+    {
+        const CheckResult r = checkText(QStringLiteral(R"(<MPML3D>
+  <Head><Entities>
+    <Entity type="human" name="ken"><StateParameter name="mood" type="float" value="0"/></Entity>
+  </Entities></Head>
+  <Body startImmediately="intro">
+    <Perception name="calm" condition="ken.mood &lt; 0.5"/>
+    <Task name="intro" manager="ken" startOn="calm">
+      <Action> ken.speak("Hi") </Action>
+      <Action> kenn.speak("Typo") </Action>
+    </Task>
+  </Body>
+</MPML3D>)"),
+                                        QStringLiteral("o.mpml3d"));
+        const QString &text = r.document->text;
+        const QList<Occurrence> all = occurrences(*r.plot);
+        auto keyAt = [&](const QString &needle, int offset) {
+            const Occurrence *o = occurrenceAt(all, text.indexOf(needle) + offset);
+            return o ? o->key : QString();
+        };
+        QCOMPARE(keyAt(QStringLiteral("kenn."), 1), QString());
+        QStringList ken;
+        for (const Occurrence &o : all)
+            if (o.key == u"entity:ken") ken << text.mid(o.begin - 9, 9);
+        // Its definition, the condition, the manager and the command; not the typo.
+        QCOMPARE(ken, (QStringList{QStringLiteral("n\" name=\""), QStringLiteral("ndition=\""),
+                                   QStringLiteral("manager=\""), QStringLiteral("<Action> ")}));
+        QCOMPARE(keyAt(QStringLiteral("ken.mood"), 5), QStringLiteral("state:ken.mood"));
+        QStringList definitions;
+        for (const Occurrence &o : all)
+            if (o.definition) definitions << o.label;
+        QCOMPARE(definitions,
+                 (QStringList{QStringLiteral("entity ken"), QStringLiteral("state ken.mood"),
+                              QStringLiteral("perception calm"), QStringLiteral("task intro")}));
+        QCOMPARE(keyAt(QStringLiteral("startOn=\"calm"), 10), QStringLiteral("name:calm"));
+    }
+
     void goToDefinitionFindReferencesOutline()
     {
         MainWindow w(m_dir.filePath(QStringLiteral("r11")));
