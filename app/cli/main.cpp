@@ -2,6 +2,7 @@
 #include "anim.h"
 #include "formats/importer.h"
 #include "mpml/diagnostic.h"
+#include "mpml/parser.h"
 #include "mpml/reference.h"
 #include "mpml/resources.h"
 #include "mpml/schema.h"
@@ -88,7 +89,10 @@ int check(const QStringList &args)
     int errorCount = 0, warningCount = 0;
     QJsonArray all;
     for (const QString &file : files) {
-        const CheckResult r = checkFile(file, &resources);
+        ValidatorOptions checking;
+        checking.resources = &resources;
+        checking.plot = false; // only the diagnostics are reported
+        const CheckResult r = Validator().check(Parser().parseFile(file), checking);
         errors = errors || hasErrors(r.diagnostics);
         errorCount += int(r.count(Severity::Error));
         warningCount += int(r.count(Severity::Warning));

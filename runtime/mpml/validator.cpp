@@ -657,9 +657,9 @@ CheckResult Validator::check(std::shared_ptr<const Document> document,
 {
     CheckResult r;
     Checker checker(*document, m_registry, options);
-    checker.recordPlot();
+    if (options.plot) checker.recordPlot();
     r.diagnostics = checker.run(&r.omitted);
-    r.plot = checker.plot(document);
+    if (options.plot) r.plot = checker.plot(document);
     r.document = std::move(document);
     return r;
 }

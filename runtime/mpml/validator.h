@@ -23,6 +23,10 @@ struct ValidatorOptions
     /// How many cores validating may use (1 or 2); 0: two on a machine with more than one.
     /// Tests set 2 to check the two-core way on any machine.
     int cores = 0;
+
+    /// Whether Validator::check builds CheckResult::plot; `mpml3d check` needs only the
+    /// diagnostics, and the plot of a large script costs a quarter of its check's time.
+    bool plot = true;
 };
 
 /// Parse and validate in one call: what `mpml3d check` and the editor run.
@@ -34,7 +38,8 @@ struct CheckResult
     OmittedDiagnostics omitted;
 
     /// What the document's names resolve to, built by the validator as it resolves them:
-    /// Validator::check (and so checkFile, checkText) sets it whenever it sets `document`,
+    /// Validator::check (and so checkFile, checkText) sets it whenever it sets `document`
+    /// (unless ValidatorOptions::plot is false),
     /// also for a document with errors (what does not resolve is absent from it; only the
     /// plot of a document without errors is fit to play).
     std::shared_ptr<const plot::Plot> plot;

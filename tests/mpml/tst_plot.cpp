@@ -394,6 +394,27 @@ private slots:
         QCOMPARE(int(seen->use), int(Use::StartImmediately));
     }
 
+    /// Without the plot (what `mpml3d check` asks for) the diagnostics are the same.
+    void diagnosticsWithoutThePlot()
+    {
+        const QString file = QStringLiteral(MPML3D_SOURCE_DIR "/tests/mpml/cases");
+        QDir cases(file);
+        const QStringList dirs = cases.entryList(QDir::Dirs | QDir::NoDotAndDotDot);
+        QVERIFY(!dirs.isEmpty());
+        for (const QString &d : dirs) {
+            const QString script = cases.filePath(d + QStringLiteral("/script.mpml3d"));
+            if (!QFile::exists(script)) continue;
+            ValidatorOptions without;
+            without.plot = false;
+            const CheckResult a = checkFile(script);
+            const CheckResult b = Validator().check(Parser().parseFile(script), without);
+            QVERIFY(a.plot);
+            QVERIFY(!b.plot);
+            QCOMPARE(formatDiagnosticsText(script, b.diagnostics),
+                     formatDiagnosticsText(script, a.diagnostics));
+        }
+    }
+
     /// A document that is not even well-formed still has a plot (of what was read).
     void malformedDocumentHasAPlot()
     {
