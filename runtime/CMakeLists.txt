@@ -3,8 +3,9 @@
 #   anim      the animation engine (GLM only)
 #   formats   the file formats, characters (anim)
 #   speech    espeak-ng: utterances, words, phonemes, visemes
-#   language  the MPML3D dialect: registry, parser, validator (formats, speech)
-#   plot      the plot model, entity states, perceptions (language)
+#   language  the MPML3D dialect: registry, parser, documents (formats)
+#   plot      the validator and the plot model it resolves, entity states, perceptions
+#             (language, speech)
 #   player    the reactive player, its trace and playback (plot, speech, formats)
 # Each publishes its headers under <build>/include/TARGET (mpml3d_publish_headers).
 add_subdirectory(anim)
@@ -27,30 +28,33 @@ add_library(mpml3d_language STATIC
   mpml/diagnostic.cpp mpml/diagnostic.h
   mpml/document.cpp mpml/document.h mpml/largeblocks.cpp mpml/largeblocks.h
   mpml/parser.cpp mpml/parser.h mpml/xmltext.cpp mpml/xmltext_p.h mpml/xmltokens.cpp mpml/xmltokens_p.h
-  mpml/registry.cpp mpml/registry.h mpml/registrydata.cpp
+  mpml/registry.cpp mpml/registry.h mpml/registrydata.cpp mpml/behaviour.h
   mpml/reference.cpp mpml/reference.h
   mpml/resources.cpp mpml/resources.h
   mpml/schema.cpp mpml/schema.h
   mpml/script.cpp mpml/script.h mpml/scriptparser_p.h
   mpml/sourcemap.cpp mpml/sourcemap.h
   mpml/suggest.cpp mpml/suggest.h
-  mpml/validator.cpp mpml/validator.h
-  mpml/checker.h mpml/checkreferences.cpp mpml/startcycles.cpp
 )
 add_library(mpml3d::language ALIAS mpml3d_language)
-mpml3d_publish_headers(mpml3d_language BASE ${_runtime} PRIVATE mpml/checker.h)
-target_link_libraries(mpml3d_language PUBLIC Qt6::Core mpml3d::anim mpml3d::formats mpml3d::speech
-                      PRIVATE mpml3d::warnings)
+mpml3d_publish_headers(mpml3d_language BASE ${_runtime})
+target_link_libraries(mpml3d_language PUBLIC Qt6::Core mpml3d::formats PRIVATE mpml3d::warnings)
 set_source_files_properties(mpml/resources.cpp PROPERTIES COMPILE_DEFINITIONS
   "MPML3D_SOURCE_RESOURCES=\"${PROJECT_SOURCE_DIR}/resources\"")
 
+# The validator is the plot's builder: it resolves every name once and records what it
+# resolved (checkplot.cpp), so it lives beside the plot model it fills.
 add_library(mpml3d_plot STATIC
+  plot/plot.cpp plot/plot.h
+  mpml/validator.cpp mpml/validator.h
+  mpml/checker.h mpml/checkreferences.cpp mpml/startcycles.cpp mpml/checkplot.cpp
   entities/statevalue.cpp entities/statevalue.h entities/statestore.cpp entities/statestore.h
   plot/perceptions.cpp plot/perceptions.h
 )
 add_library(mpml3d::plot ALIAS mpml3d_plot)
-mpml3d_publish_headers(mpml3d_plot BASE ${_runtime})
-target_link_libraries(mpml3d_plot PUBLIC mpml3d::language PRIVATE mpml3d::warnings)
+mpml3d_publish_headers(mpml3d_plot BASE ${_runtime} PRIVATE mpml/checker.h)
+target_link_libraries(mpml3d_plot PUBLIC mpml3d::language mpml3d::anim mpml3d::formats
+                      PRIVATE mpml3d::warnings mpml3d::speech)
 
 add_library(mpml3d_player STATIC
   player/inputscript.cpp player/inputscript.h

@@ -16,7 +16,7 @@ set_target_properties(mpml3d_documents PROPERTIES AUTOMOC ON)
 add_library(mpml3d::documents ALIAS mpml3d_documents)
 mpml3d_publish_headers(mpml3d_documents BASE ${PROJECT_SOURCE_DIR}/editor)
 # The script document checks with the language module (the validator, the registry).
-target_link_libraries(mpml3d_documents PUBLIC Qt6::Core Qt6::Gui mpml3d::formats mpml3d::language
+target_link_libraries(mpml3d_documents PUBLIC Qt6::Core Qt6::Gui mpml3d::formats mpml3d::plot
                       PRIVATE mpml3d::warnings)
 
 # Guard: the documents must never see Widgets or OpenGL.

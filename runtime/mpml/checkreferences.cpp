@@ -1,4 +1,5 @@
 // The validator's checks of references, commands, perceptions and conditions.
+#include "behaviour.h"
 #include "checker.h"
 #include "speech/words.h"
 
@@ -13,26 +14,39 @@ void Checker::checkElements(size_t from, size_t to)
         // them in the order one walk after the other would.
         if (!(m_flags[i] & Unchecked)) checkElement(e);
         if (!e.spec) continue;
+        m_element = int(i);
         for (const Attribute &a : e.attributes) {
             if (!a.spec) continue;
             if (a.eventRefs) {
                 // Start links of activities in the body, for the cycle check.
-                const bool startLinks = (m_flags[i] & (Activity | InBody)) == (Activity | InBody) &&
-                                        a.isNamed(u"startOn");
+                const bool inBody = (m_flags[i] & (Activity | InBody)) == (Activity | InBody);
+                const bool startOn = a.isNamed(u"startOn");
+                m_use = startOn ? plot::Use::StartOn : plot::Use::StopOn;
                 for (const EventRef &r : *a.eventRefs) {
-                    const int source = checkEventRef(r);
-                    if (startLinks && source >= 0 && !r.hasIndex())
+                    bool linkable = false;
+                    const int source = checkEventRef(r, &linkable);
+                    if (inBody && startOn && source >= 0 && !r.hasIndex())
                         m_startLinks.push_back({int(i), &r, source});
+                    if (m_record.on && inBody && linkable)
+                        m_record.links.push_back(plotLink(int(i), startOn, r, source));
                 }
             }
-            if (a.names) checkTaskNames(*a.names);
-            if (a.spec->type == ValueType::ManagerRef && script::isName(a.value) &&
-                !entity(a.value))
-                error(a.valueSpan, QStringLiteral("unresolved-reference"),
-                      QStringLiteral("there is no entity '%1' to manage the task%2; use an "
-                                     "entity name or 'scene'")
-                          .arg(a.value, didYouMean(a.value, entityNames())));
+            if (a.names) {
+                m_use = plot::Use::StartImmediately;
+                checkTaskNames(*a.names);
+            }
+            if (a.spec->type == ValueType::ManagerRef && script::isName(a.value)) {
+                if (const EntityInfo *manager = entity(a.value))
+                    referAs(plot::Use::Manager, int(i), a.valueSpan, plot::Target::Manager,
+                            manager->index);
+                else
+                    error(a.valueSpan, QStringLiteral("unresolved-reference"),
+                          QStringLiteral("there is no entity '%1' to manage the task%2; use an "
+                                         "entity name or 'scene'")
+                              .arg(a.value, didYouMean(a.value, entityNames())));
+            }
             if (a.condition) {
+                m_use = plot::Use::Condition;
                 const Type t = checkExpr(*a.condition, a.condition->root);
                 if (t != Type::Bool && t != Type::Unknown)
                     error(a.condition->rootNode().span, QStringLiteral("type-mismatch"),
@@ -52,8 +66,10 @@ void Checker::checkElements(size_t from, size_t to)
         if (e.command && isInBody(int(i))) {
             const lang::CommandSpec *spec = checkCommand(e, *e.command);
             if (spec && isInstantLeaf(*spec, *e.command)) m_flags[i] |= InstantLeaf;
+            if (spec && m_record.on) m_record.commands.emplace_back(int(i), spec);
         }
         if (e.is(lang::ElementKind::Perception)) {
+            m_use = plot::Use::Trigger;
             if (e.trigger)
                 checkTrigger(*e.trigger);
             else if (!e.hasNonBlankText() && !e.attribute(QStringLiteral("condition")))
@@ -74,7 +90,23 @@ void Checker::checkTaskNames(const QList<std::pair<QStringView, Span>> &names, b
                       .arg(name, didYouMean(name, activityNames([](const Element &x) {
                                                 return x.is(lang::ElementKind::Task);
                                             }))));
-        } else if (m_kinds[size_t(it->second)] != lang::ElementKind::Task) {
+            continue;
+        }
+        const lang::ElementKind kind = m_kinds[size_t(it->second)];
+        refer(unquoted(span),
+              kind == lang::ElementKind::Perception ? plot::Target::Perception
+                                                    : plot::Target::Activity,
+              it->second);
+        if (kind == lang::ElementKind::Task) {
+            if (m_record.on && m_use == plot::Use::StartImmediately)
+                m_record.links.push_back({plot::Link::Kind::StartImmediately,
+                                          it->second,
+                                          m_element,
+                                          plot::Link::Point::Begin,
+                                          -1,
+                                          {},
+                                          span});
+        } else {
             error(span, QStringLiteral("wrong-reference"),
                   QStringLiteral("'%1' is a <%2>; only tasks can be %3 here")
                       .arg(name, el(it->second).name,
@@ -83,8 +115,11 @@ void Checker::checkTaskNames(const QList<std::pair<QStringView, Span>> &names, b
     }
 }
 
-int Checker::checkEventRef(const EventRef &r)
+int Checker::checkEventRef(const EventRef &r, bool *linkable)
 {
+    bool ignored = false;
+    bool &ok = linkable ? *linkable : ignored;
+    ok = false;
     auto it = m_activities->find(r.name);
     if (it == m_activities->end()) {
         error(r.nameSpan, QStringLiteral("unresolved-reference"),
@@ -96,12 +131,17 @@ int Checker::checkEventRef(const EventRef &r)
     // The kinds are at hand; the element itself (far away in a large document) is read
     // only for a message or a subaction.
     const lang::ElementKind kind = m_kinds[size_t(targetIndex)];
+    refer(r.nameSpan,
+          kind == lang::ElementKind::Perception ? plot::Target::Perception : plot::Target::Activity,
+          targetIndex);
     if (kind == lang::ElementKind::Perception) {
         if (r.hasIndex() || r.point != EventRef::Point::None)
             error(r.span, QStringLiteral("wrong-reference"),
                   QStringLiteral("'%1' is a perception: it fires, it has no begin, end or "
                                  "subactions; write just '%1'")
                       .arg(r.name));
+        else
+            ok = true;
         return targetIndex;
     }
     if (r.point == EventRef::Point::None) {
@@ -110,10 +150,18 @@ int Checker::checkEventRef(const EventRef &r)
                   .arg(r.name, el(targetIndex).name));
         return targetIndex;
     }
+    ok = !r.hasIndex();
     if (!r.hasIndex()) return targetIndex;
     const Element &target = el(targetIndex);
     const QStringView command = target.command ? target.command->name : QStringView();
-    if (command == u"speak") {
+    // What the command's actions have as subactions: its spec says (when the entity and
+    // the command are known; otherwise their own diagnostics say what is wrong).
+    const EntityInfo *owner = target.command ? entity(target.command->entity) : nullptr;
+    const lang::CommandSpec *spec =
+        owner && owner->type ? owner->type->command(target.command->name) : nullptr;
+    if (target.command && !spec) return targetIndex;
+    const lang::Subactions subactions = spec ? spec->behaviour.subactions : lang::Subactions::None;
+    if (subactions == lang::Subactions::Words) {
         if (!r.isNumericIndex()) {
             error(r.indexSpan, QStringLiteral("invalid-subaction"),
                   QStringLiteral("the subactions of a speech action are its words, numbered "
@@ -127,7 +175,8 @@ int Checker::checkEventRef(const EventRef &r)
         int &counted = m_wordCounts[size_t(targetIndex)];
         if (counted < 0) counted = int(speech::utteranceWordCount(text));
         const int words = counted;
-        if (index < 1 || index > words) {
+        ok = index >= 1 && index <= words;
+        if (!ok) {
             Diagnostic &d = error(r.indexSpan, QStringLiteral("invalid-subaction"),
                                   index < 1 ? QStringLiteral("words are numbered from 1")
                                             : QStringLiteral("'%1' says %2 word%3, so there is "
@@ -139,20 +188,22 @@ int Checker::checkEventRef(const EventRef &r)
             if (!c.args.empty())
                 related(d, c.args.front().value.span, QStringLiteral("the utterance"));
         }
-    } else if (command == u"gesture" || command == u"posture") {
+    } else if (subactions == lang::Subactions::Phases) {
         if (r.isNumericIndex() && r.numericIndex() < 1) {
             error(r.indexSpan, QStringLiteral("invalid-subaction"),
                   QStringLiteral("gesture phases are numbered from 1"));
             return targetIndex;
         }
         const anim::GestureDefinition *verb = gestureOf(*target.command);
+        ok = true; // without a catalog the phases are not known here; the player's body knows them
         if (!verb) return targetIndex;
         QStringList phases;
         for (const anim::Phase &p : gesturePhases(*entity(target.command->entity)->catalog, *verb))
             phases << QString::fromStdString(p.name);
         const QString gesture = QString::fromStdString(verb->name);
-        if (r.isNumericIndex() ? r.numericIndex() > phases.size()
-                               : !phases.contains(r.index.toString()))
+        ok = r.isNumericIndex() ? r.numericIndex() <= phases.size()
+                                : phases.contains(r.index.toString());
+        if (!ok)
             error(r.indexSpan, QStringLiteral("invalid-subaction"),
                   QStringLiteral("'%1' performs %2, whose phases are %3; there is no phase '%4'%5")
                       .arg(r.name, gesture, phases.join(", "), r.index,
@@ -176,6 +227,9 @@ const lang::CommandSpec *Checker::checkCommand(const Element &e, const script::C
 {
     Q_UNUSED(e);
     const EntityInfo *target = entity(c.entity);
+    m_use = plot::Use::CommandEntity;
+    if (target) refer(c.entitySpan, plot::Target::Entity, target->index);
+    m_use = plot::Use::Argument;
     if (!target) {
         error(c.entitySpan, QStringLiteral("unknown-entity"),
               QStringLiteral("there is no entity '%1'%2; declare it in <Entities>")
@@ -249,10 +303,32 @@ const lang::CommandSpec *Checker::checkCommand(const Element &e, const script::C
     for (qsizetype i = 0; i < std::min(positional.size(), spec->args.size()); ++i)
         checkArgument(*target, *spec, spec->args[i], positional[i]->value);
 
-    if (c.name == u"gesture" || c.name == u"posture") checkGestureArguments(*target, c);
-    if (c.name == u"setStateParameter" && positional.size() >= 2)
-        checkSetState(*target, c, *positional[0], *positional[1],
-                      positional.size() >= 3 ? positional[2] : nullptr);
+    if (spec->behaviour.check) {
+        // The checks the command's spec asks for, of this command.
+        class Checks final : public lang::CommandChecks
+        {
+        public:
+            Checks(Checker &checker, const EntityInfo &target, const script::Command &command,
+                   const QVarLengthArray<const script::Argument *, 8> &positional)
+                : m_checker(checker), m_target(target), m_command(command), m_positional(positional)
+            {
+            }
+            void gestureAdverbs() override { m_checker.checkGestureArguments(m_target, m_command); }
+            void stateAssignment() override
+            {
+                if (m_positional.size() >= 2)
+                    m_checker.checkSetState(m_target, m_command, *m_positional[0], *m_positional[1],
+                                            m_positional.size() >= 3 ? m_positional[2] : nullptr);
+            }
+
+        private:
+            Checker &m_checker;
+            const EntityInfo &m_target;
+            const script::Command &m_command;
+            const QVarLengthArray<const script::Argument *, 8> &m_positional;
+        } checks(*this, *target, c, positional);
+        spec->behaviour.check(checks, c);
+    }
     return spec;
 }
 
@@ -305,7 +381,9 @@ void Checker::checkArgument(const EntityInfo &target, const lang::CommandSpec &c
     case ArgType::EntityRef:
         if (v.kind != Value::Kind::String && !identifier) {
             wrong(QStringLiteral("an entity name"));
-        } else if (!entity(v.text) && v.text != u"camera") {
+        } else if (const EntityInfo *named = entity(v.text)) {
+            refer(unquoted(v.span), plot::Target::Entity, named->index);
+        } else if (v.text != u"camera") {
             error(v.span, QStringLiteral("unknown-entity"),
                   QStringLiteral("there is no entity '%1'%2; name an entity or 'camera'")
                       .arg(v.text, didYouMean(v.text, entityNames() << QStringLiteral("camera"))));
@@ -321,7 +399,9 @@ void Checker::checkArgument(const EntityInfo &target, const lang::CommandSpec &c
         if (v.kind != Value::Kind::String) {
             Diagnostic &d = wrong(QStringLiteral("a state name in quotes"));
             if (identifier) quoteFix(d, v);
-        } else if (!target.states.contains(v.text)) {
+        } else if (const StateInfo *state = target.states.find(v.text)) {
+            refer(unquoted(v.span), plot::Target::State, target.index, state->index);
+        } else {
             error(v.span, QStringLiteral("unknown-state"),
                   QStringLiteral("%1 has no state '%2'%3")
                       .arg(target.name, v.text, didYouMean(v.text, target.states.keys())));
@@ -372,8 +452,10 @@ const StateInfo *Checker::resolveState(QStringView entityName, Span entitySpan, 
                   .arg(entityName, didYouMean(entityName, entityNames())));
         return nullptr;
     }
+    refer(unquoted(entitySpan), plot::Target::Entity, ent->index);
     if (!ent->type) return nullptr;
     const StateInfo *it = ent->states.find(state);
+    if (it) refer(unquoted(stateSpan), plot::Target::State, ent->index, it->index);
     if (!it) {
         QStringList names = ent->states.keys();
         names.sort();

@@ -5,7 +5,7 @@ if(NOT MPML3D_FUZZ)
   return()
 endif()
 add_executable(fuzz_script fuzz_script.cpp)
-target_link_libraries(fuzz_script PRIVATE mpml3d::language mpml3d::warnings)
+target_link_libraries(fuzz_script PRIVATE mpml3d::plot mpml3d::warnings)
 target_link_options(fuzz_script PRIVATE -fsanitize=fuzzer)
 
 set(MPML3D_FUZZ_SECONDS 55 CACHE STRING "At most this long CTest runs the script fuzzer")
