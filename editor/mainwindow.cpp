@@ -813,14 +813,14 @@ void MainWindow::showStill()
     ScriptEditor *e = currentEditor();
     const auto v = e ? e->validation() : nullptr;
     showPlaying();
-    if (!v || hasErrors(v->result.diagnostics) || !v->result.document) {
+    if (!v || hasErrors(v->result.diagnostics) || !v->result.plot) {
         // Not the previous document's scene: an empty one, and the title says why.
         if (v) m_viewport->setScene(viewport::PlayerScene{});
         return;
     }
     player::Player::Options options;
     options.cache = m_workspace->resourceCache();
-    const player::Player still(v->result.document, options);
+    const player::Player still(v->result.plot, options);
     m_viewport->setScene(viewport::PlayerScene::of(still));
 }
 

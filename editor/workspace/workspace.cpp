@@ -230,7 +230,7 @@ Workspace::PlayResult Workspace::play(ScriptDocument *document, const QString &i
     s.joint.clear();
     s.activity = -1;
     select(s);
-    m_playback->load(check->result.document, inputFile.isEmpty() ? nullptr : &input, true);
+    m_playback->load(check->result.plot, inputFile.isEmpty() ? nullptr : &input, true);
     r.started = true;
     r.diagnostics.clear();
     Q_EMIT runLoaded(document);

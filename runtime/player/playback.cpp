@@ -14,12 +14,12 @@ Playback::Playback(QObject *parent) : QObject(parent)
 
 Playback::~Playback() = default;
 
-void Playback::load(std::shared_ptr<const Document> document, const InputScript *input,
+void Playback::load(std::shared_ptr<const plot::Plot> plot, const InputScript *input,
                     bool running)
 {
     Player::Options options;
     options.cache = m_cache;
-    auto player = std::make_unique<Player>(std::move(document), options);
+    auto player = std::make_unique<Player>(std::move(plot), options);
     if (input) player->setInput(*input);
     load(std::move(player), running);
 }

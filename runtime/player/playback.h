@@ -26,8 +26,9 @@ public:
     explicit Playback(QObject *parent = nullptr);
     ~Playback() override;
 
-    /// Builds the player of a checked document (no errors) and starts it paused or running.
-    void load(std::shared_ptr<const Document> document, const InputScript *input, bool running);
+    /// Builds the player of a checked plot (CheckResult::plot of a document without errors)
+    /// and starts it paused or running. Nothing is parsed or validated again.
+    void load(std::shared_ptr<const plot::Plot> plot, const InputScript *input, bool running);
     /// Takes a player that was built but not started, and starts it paused or running.
     void load(std::unique_ptr<Player> player, bool running);
     void play();

@@ -191,7 +191,7 @@ void TestPlayback::finishes()
     Playback playback;
     playback.setClock(&clock);
     QSignalSpy finished(&playback, &Playback::finished);
-    playback.load(r.document, nullptr, true);
+    playback.load(r.plot, nullptr, true);
     clock.advance(0.25);
     QVERIFY(finished.isEmpty());
     clock.advance(1.0);
