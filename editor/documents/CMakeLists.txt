@@ -15,9 +15,10 @@ add_library(mpml3d_documents STATIC
 set_target_properties(mpml3d_documents PROPERTIES AUTOMOC ON)
 add_library(mpml3d::documents ALIAS mpml3d_documents)
 mpml3d_publish_headers(mpml3d_documents BASE ${PROJECT_SOURCE_DIR}/editor)
-# The script document checks with the language module (the validator, the registry).
+# The script document checks with the language module (the validator, the registry);
+# the language service reads an utterance's words (speech).
 target_link_libraries(mpml3d_documents PUBLIC Qt6::Core Qt6::Gui mpml3d::formats mpml3d::plot
-                      PRIVATE mpml3d::warnings)
+                      PRIVATE mpml3d::speech mpml3d::warnings)
 
 # Guard: the documents must never see Widgets or OpenGL.
 get_target_property(_documents_libs mpml3d_documents LINK_LIBRARIES)

@@ -33,6 +33,9 @@ public:
     void redo() override;
     void undo() override;
 
+    /// The catalog document whose edit this is.
+    const CatalogDocument *document() const { return m_document; }
+
 protected:
     CatalogDocument *m_document;
     std::vector<TextEdit> m_edits; ///< by text, then by descending position

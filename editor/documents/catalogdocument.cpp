@@ -1,6 +1,7 @@
 #include "catalogdocument.h"
 
 #include "catalogcommands.h"
+#include "document.h"
 #include "xmlspans.h"
 
 #include <algorithm>
@@ -65,6 +66,17 @@ bool changes(const TextEdit &e)
     return e.removed != e.inserted;
 }
 
+/// Whether `command` or one of its children (a macro's) is a command of `document`.
+bool isCommandOf(const QUndoCommand *command, const CatalogDocument *document)
+{
+    if (const auto *c = dynamic_cast<const CatalogCommand *>(command);
+        c && c->document() == document)
+        return true;
+    for (int i = 0; i < command->childCount(); ++i)
+        if (isCommandOf(command->child(i), document)) return true;
+    return false;
+}
+
 } // namespace
 
 struct CatalogDocument::Spans
@@ -90,30 +102,61 @@ struct CatalogDocument::Animation
     std::vector<int> phaseElements;
 };
 
-CatalogDocument::CatalogDocument(QObject *parent) : QObject(parent)
+CatalogDocument::CatalogDocument(QObject *parent)
+    : QObject(parent), m_ownText(std::make_unique<TextDocument>()), m_text(m_ownText.get())
 {
-    connect(&m_text, &TextDocument::contentsChanged, this, &CatalogDocument::textChanged);
-    connect(&m_text, &TextDocument::reset, this, &CatalogDocument::textChanged);
+    attach();
+}
+
+CatalogDocument::CatalogDocument(TextDocument *text, QObject *parent)
+    : QObject(parent), m_text(text)
+{
+    attach();
+}
+
+void CatalogDocument::attach()
+{
+    if (Document *d = document()) {
+        m_fileName = d->path();
+        connect(d, &Document::pathChanged, this, [this] { setFileName(document()->path()); });
+    }
+    connect(m_text, &TextDocument::contentsChanged, this, &CatalogDocument::textChanged);
+    connect(m_text, &TextDocument::reset, this, &CatalogDocument::textChanged);
     reread();
 }
 
-CatalogDocument::~CatalogDocument() = default;
+CatalogDocument::~CatalogDocument()
+{
+    if (m_ownText) return;
+    m_text->disconnect(this);
+    // The text lives on: no command of this document may be left on its stack to be undone.
+    QUndoStack *stack = m_text->undoStack();
+    for (int i = 0; i < stack->count(); ++i)
+        if (isCommandOf(stack->command(i), this)) {
+            stack->clear();
+            break;
+        }
+}
 
 TextDocument *CatalogDocument::textDocument()
 {
-    return &m_text;
+    return m_text;
 }
 const TextDocument *CatalogDocument::textDocument() const
 {
-    return &m_text;
+    return m_text;
+}
+Document *CatalogDocument::document() const
+{
+    return qobject_cast<Document *>(m_text);
 }
 QUndoStack *CatalogDocument::undoStack()
 {
-    return m_text.undoStack();
+    return m_text->undoStack();
 }
 const QString &CatalogDocument::text() const
 {
-    return m_text.text();
+    return m_text->text();
 }
 QString CatalogDocument::fileName() const
 {
@@ -139,7 +182,14 @@ const QString &CatalogDocument::refusal() const
 void CatalogDocument::load(const QString &text, const QString &fileName)
 {
     m_fileName = fileName;
-    m_text.resetText(text);
+    m_text->resetText(text);
+}
+
+void CatalogDocument::setFileName(const QString &fileName)
+{
+    if (fileName == m_fileName) return;
+    m_fileName = fileName;
+    reread();
 }
 
 void CatalogDocument::textChanged()
@@ -154,8 +204,8 @@ void CatalogDocument::reread()
     anim::GestureCatalog parsed;
     formats::FormatErrors errors;
     auto spans = std::make_unique<Spans>();
-    bool ok = formats::parseCatalog(m_text.text().toUtf8(), m_fileName, parsed, errors);
-    if (ok && !scanXml(m_text.text(), spans->xml)) {
+    bool ok = formats::parseCatalog(m_text->text().toUtf8(), m_fileName, parsed, errors);
+    if (ok && !scanXml(m_text->text(), spans->xml)) {
         ok = false; // cannot happen for a text the reader accepted; never edit blindly
         errors.append({m_fileName, 0, 0, tr("the text could not be scanned for editing")});
     }
@@ -253,7 +303,7 @@ void CatalogDocument::applyEdits(const std::vector<TextEdit> &edits, bool undo)
         std::for_each(edits.begin(), edits.end(), apply);
     --m_applying;
     for (TextDocument *t : touched) {
-        if (t == &m_text) {
+        if (t == m_text) {
             reread();
             continue;
         }
@@ -273,6 +323,8 @@ bool CatalogDocument::refuse(const QString &why)
 
 bool CatalogDocument::editable()
 {
+    if (const Document *d = document(); d && d->isReadOnly())
+        return refuse(tr("the gestures file is open read-only: %1").arg(d->readOnlyReason()));
     if (isValid()) return true;
     return refuse(tr("the text does not read as a gestures file (line %1, column %2: %3); "
                      "fix the text first")
@@ -325,7 +377,7 @@ bool CatalogDocument::resultReads(const std::vector<TextEdit> &edits)
             result.replace(e.position, e.removed.size(), e.inserted);
         formats::FormatErrors errors;
         bool ok;
-        if (t == &m_text) {
+        if (t == m_text) {
             anim::GestureCatalog c;
             ok = formats::parseCatalog(result.toUtf8(), m_fileName, c, errors);
         } else {
@@ -350,7 +402,7 @@ bool CatalogDocument::push(std::unique_ptr<CatalogCommand> command,
 
 TextEdit CatalogDocument::setAttribute(int element, const QString &attribute, const QString &value)
 {
-    return attributeEdit(&m_text, m_spans->xml.elements[size_t(element)], attribute, value);
+    return attributeEdit(m_text, m_spans->xml.elements[size_t(element)], attribute, value);
 }
 
 MoveSampleCommand *CatalogDocument::openDrag(int gesture, int sample)
@@ -375,7 +427,7 @@ bool CatalogDocument::moveSample(int gesture, int sample, const std::vector<floa
     const int element = g.samples[size_t(sample)];
     TextEdit edit;
     if (position.empty())
-        edit = removeAttributeEdit(&m_text, m_spans->xml.elements[size_t(element)],
+        edit = removeAttributeEdit(m_text, m_spans->xml.elements[size_t(element)],
                                    QStringLiteral("position"));
     else
         edit = setAttribute(element, QStringLiteral("position"), joinNumbers(position));
@@ -409,7 +461,7 @@ bool CatalogDocument::addSample(int gesture, const QString &animation,
         return refuse(tr("a position is made of finite numbers"));
     const Spans::Gesture &g = m_spans->gestures[size_t(gesture)];
     const XmlElementSpan &last = m_spans->xml.elements[size_t(g.samples.back())];
-    const QString &text = m_text.text();
+    const QString &text = m_text->text();
     bool ownLine = false;
     const qsizetype start = lineStart(text, last.begin, &ownLine);
     const QString indent = ownLine ? text.mid(start, last.begin - start) : QString();
@@ -418,7 +470,7 @@ bool CatalogDocument::addSample(int gesture, const QString &animation,
     QString element = QStringLiteral("<Sample animation=\"%1\"").arg(escapeAttribute(animation));
     if (!position.empty()) element += QStringLiteral(" position=\"%1\"").arg(joinNumbers(position));
     element += QStringLiteral("/>");
-    const TextEdit edit{&m_text, last.end, QString(),
+    const TextEdit edit{m_text, last.end, QString(),
                         ownLine ? newline + indent + element : QStringLiteral(" ") + element};
     std::vector<TextEdit> edits{edit};
     return push(std::make_unique<CatalogCommand>(this, tr("Add Sample"), edits), edits);
@@ -433,7 +485,7 @@ bool CatalogDocument::removeSample(int gesture, int sample)
                           .arg(str(m_catalog.gestures[size_t(gesture)].name)));
     const XmlElementSpan &e =
         m_spans->xml.elements[size_t(m_spans->gestures[size_t(gesture)].samples[size_t(sample)])];
-    const QString &text = m_text.text();
+    const QString &text = m_text->text();
     qsizetype begin = e.begin, end = e.end;
     bool ownLine = false;
     const qsizetype start = lineStart(text, e.begin, &ownLine);
@@ -447,7 +499,7 @@ bool CatalogDocument::removeSample(int gesture, int sample)
         if (end < text.size() && text[end] == u'\r') ++end;
         if (end < text.size() && text[end] == u'\n') ++end;
     }
-    const TextEdit edit{&m_text, begin, text.mid(begin, end - begin), QString()};
+    const TextEdit edit{m_text, begin, text.mid(begin, end - begin), QString()};
     std::vector<TextEdit> edits{edit};
     return push(std::make_unique<CatalogCommand>(this, tr("Remove Sample"), edits), edits);
 }

@@ -21,10 +21,17 @@ namespace mpml3d::studio {
 
 struct TextEdit;
 class CatalogCommand;
+class Document;
 class MoveSampleCommand;
 
 /// A gesture catalog being edited: the gestures file's text (textDocument(), what a text view
 /// shows and edits) and the catalog it reads as (catalog(), what the adverb-space view shows).
+///
+/// The catalog document is a view-model over a text document: one it makes for itself, or
+/// one it is given, such as the Document of the gestures file open in the IDE (document()),
+/// which owns the file: saving, reloading, recovery and the check are that document's, and
+/// the script editor shows the same text. Every change of the text (typing, undo and redo,
+/// a reload from disk, a structured edit) reads the catalog again.
 ///
 /// Every change is an undo command on undoStack(), the text document's: typing in the text
 /// view and structured edits are undone in the order they were made. A structured edit
@@ -40,23 +47,38 @@ class MoveSampleCommand;
 /// Structured edits refuse (return false, push nothing, refusal() says why) an edit whose
 /// result would not read back: a position with the wrong number of coordinates, outside the
 /// adverb's range or on another sample, the last sample of a gesture, an empty name, and any
-/// edit while the text does not read as a catalog. Indices are those of catalog().
+/// edit while the text does not read as a catalog or its Document is read-only. Indices are those
+/// of catalog().
 class CatalogDocument : public QObject
 {
     Q_OBJECT
 public:
+    /// A catalog document over a text document of its own (empty until load()).
     explicit CatalogDocument(QObject *parent = nullptr);
+    /// The structured view of `text`, which it does not own and which must outlive it; the
+    /// catalog is read from the text as it is now. When `text` is a Document, fileName()
+    /// follows its path. Commands of this catalog document left on the text's undo stack
+    /// refer to it: destroying it clears that stack when it holds one.
+    explicit CatalogDocument(TextDocument *text, QObject *parent = nullptr);
     ~CatalogDocument() override;
 
     TextDocument *textDocument();
     const TextDocument *textDocument() const;
+    /// The text document as the Document that owns the gestures file, or null when the text
+    /// is not one (a text of its own, a plain TextDocument given).
+    Document *document() const;
     QUndoStack *undoStack();
     const QString &text() const;
 
     /// Loads a gestures file's text (opening, reloading): no undo step, the history is
-    /// cleared. `fileName` only names the file in error().
+    /// cleared. `fileName` only names the file in error(). Over a Document, its load() and
+    /// reload() read the file instead (the catalog follows them).
     void load(const QString &text, const QString &fileName = QString());
+    /// The file error() names: the one given to load() or setFileName(), or the Document's
+    /// path.
     QString fileName() const;
+    /// Names the file in error() (and reads the text again under that name).
+    void setFileName(const QString &fileName);
 
     /// The structured view: the catalog the text last read as (clips empty, sample clip -1).
     const anim::GestureCatalog &catalog() const;
@@ -138,6 +160,8 @@ private:
     struct Animation;
     struct Spans;
 
+    /// Follows the text (and the Document's path) from now on.
+    void attach();
     /// Applies (or, with `undo`, reverts) a command's edits, then reads the texts once.
     void applyEdits(const std::vector<TextEdit> &edits, bool undo);
     void textChanged();
@@ -154,7 +178,8 @@ private:
     TextEdit setAttribute(int element, const QString &attribute, const QString &value);
     MoveSampleCommand *openDrag(int gesture, int sample);
 
-    TextDocument m_text;
+    std::unique_ptr<TextDocument> m_ownText; ///< the text when none was given
+    TextDocument *m_text;                    ///< m_ownText's, or the one given
     QString m_fileName;
     anim::GestureCatalog m_catalog;
     formats::FormatError m_error;

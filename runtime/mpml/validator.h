@@ -1,7 +1,7 @@
 #pragma once
 
-#include "document.h"
-#include "resources.h"
+#include "mpml/document.h"
+#include "mpml/resources.h"
 
 namespace mpml3d::plot {
 class Plot;

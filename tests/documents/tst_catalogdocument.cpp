@@ -19,6 +19,7 @@
 
 using namespace mpml3d;
 using mpml3d::studio::CatalogDocument;
+using mpml3d::studio::TextDocument;
 
 namespace {
 
@@ -110,6 +111,7 @@ private Q_SLOTS:
     void dragIsOneUndoStep();
     void textAndStructuredEditsShareOneHistory();
     void textEditsReachTheStructure();
+    void aViewOfATextItDoesNotOwn();
     void malformedTextKeepsTheLastStructure_data();
     void malformedTextKeepsTheLastStructure();
     void editsThatWouldNotReadAreRefused();
@@ -469,6 +471,69 @@ void TestCatalogDocument::textEditsReachTheStructure()
     for (int i = 0; i < 4; ++i)
         doc.undoStack()->undo();
     QCOMPARE(doc.text(), original);
+}
+
+void TestCatalogDocument::aViewOfATextItDoesNotOwn()
+{
+    const QString original = decoratedCatalog();
+    TextDocument text; // what the script editor shows: the catalog is a view of it
+    text.resetText(original);
+    QSignalSpy contents(&text, &TextDocument::contentsChanged);
+    {
+        CatalogDocument doc(&text);
+        QCOMPARE(doc.textDocument(), &text);
+        QCOMPARE(doc.undoStack(), text.undoStack());
+        QVERIFY(doc.document() == nullptr); // a plain text: no file behind it
+        QVERIFY(doc.isValid());             // read from the text as it was given
+        QCOMPARE(canonical(doc.catalog()), canonical(parsed(original)));
+        QSignalSpy moved(&doc, &CatalogDocument::sampleMoved);
+        QSignalSpy structure(&doc, &CatalogDocument::structureChanged);
+
+        // A structured edit is a command on the text's stack and a change of its text, told to
+        // the text's other views once.
+        const int point = gestureIndex(doc, "point");
+        QVERIFY(doc.moveSample(point, 3, {0.25f, 1}));
+        QCOMPARE(text.undoStack()->count(), 1);
+        QCOMPARE(contents.size(), 1);
+        QCOMPARE(text.text(), withValue(original, "point_ahead_high", "position", "0.25 1"));
+        QCOMPARE(moved.size(), 1);
+
+        // Typing in the text, undo and a new text all read the catalog again.
+        const auto [begin, end] = valueSpan(text.text(), "point_ahead_high", "position");
+        text.replace(begin, end - begin, QStringLiteral("0.75 1"));
+        QCOMPARE(moved.size(), 2);
+        QCOMPARE(doc.catalog().gestures[size_t(point)].samples[3].position,
+                 (std::vector<float>{0.75f, 1}));
+        text.undoStack()->undo();
+        text.undoStack()->undo();
+        QCOMPARE(text.text(), original);
+        QCOMPARE(moved.size(), 4);
+        QCOMPARE(canonical(doc.catalog()), canonical(parsed(original)));
+        QString fewer = original;
+        const qsizetype nod =
+            fewer.indexOf(QStringLiteral("<Sample animation=\"animations/nod_large"));
+        QVERIFY(nod >= 0);
+        fewer.remove(nod, fewer.indexOf(u'>', nod) + 1 - nod);
+        text.resetText(fewer);
+        QCOMPARE(structure.size(), 1);
+        QCOMPARE(canonical(doc.catalog()), canonical(parsed(fewer)));
+        QVERIFY(doc.moveSample(point, 0, {0.5f, 0.5f}));
+        text.replace(0, 0, QStringLiteral("<!-- typed -->\n"));
+        QCOMPARE(text.undoStack()->count(), 2);
+    }
+    // Gone, the view takes its commands with it (they would edit through it); the text stays
+    // as it is and takes typing.
+    QVERIFY(text.text().contains(QStringLiteral("<!-- typed -->")));
+    QCOMPARE(text.undoStack()->count(), 0);
+    text.replace(0, 0, QStringLiteral("x"));
+    QCOMPARE(text.undoStack()->count(), 1);
+    // A view that pushed nothing leaves the text's history alone.
+    {
+        CatalogDocument idle(&text);
+    }
+    QCOMPARE(text.undoStack()->count(), 1);
+    text.undoStack()->undo();
+    QVERIFY(text.text().startsWith(QStringLiteral("<!-- typed -->")));
 }
 
 void TestCatalogDocument::malformedTextKeepsTheLastStructure_data()
