@@ -175,6 +175,7 @@ bool Document::saveAs(const QString &path, QString *error)
     m_recovery->remove(m_recoveryId);
     watch();
     Q_EMIT titleChanged();
+    Q_EMIT saved(absolute); // the resource cache reads the file again
     return true;
 }
 

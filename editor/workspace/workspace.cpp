@@ -8,6 +8,8 @@
 #include <QFileInfo>
 #include <QThread>
 
+#include <utility>
+
 namespace mpml3d::studio {
 
 Workspace::Workspace(const QString &recoveryFolder, QObject *parent)
@@ -40,6 +42,9 @@ Workspace::Workspace(const QString &recoveryFolder, QObject *parent)
 
 Workspace::~Workspace()
 {
+    // A catalog goes before the document it sits on (both are children: the documents
+    // would go first).
+    qDeleteAll(std::exchange(m_catalogs, {}));
     // The playback (a child) goes after this object's members: what it would still report
     // finds nobody.
     m_playback->disconnect(this);
@@ -117,11 +122,29 @@ void Workspace::close(Document *document)
         m_playing = nullptr;
         m_playingCheck.reset();
     }
+    delete m_catalogs.take(document); // before the document, whose text it reads
     document->discardRecovery();
     m_documents.removeAll(document);
     m_undo.removeStack(document->undoStack());
     if (document == m_front) setFront(nullptr);
     document->deleteLater();
+}
+
+CatalogDocument *Workspace::catalogOf(Document *document)
+{
+    if (CatalogDocument *c = existingCatalogOf(document)) return c;
+    if (!document || !m_documents.contains(document) || document->isReadOnly() ||
+        editor::rootElementName(document->text()) != u"Gestures")
+        return nullptr;
+    auto *catalog = new CatalogDocument(document, this);
+    m_catalogs.insert(document, catalog);
+    Q_EMIT catalogAdded(document, catalog);
+    return catalog;
+}
+
+CatalogDocument *Workspace::existingCatalogOf(const Document *document) const
+{
+    return m_catalogs.value(document, nullptr);
 }
 
 void Workspace::setFront(Document *document)

@@ -1,9 +1,11 @@
 #pragma once
 
+#include "documents/catalogdocument.h"
 #include "documents/recovery.h"
 #include "documents/scriptdocument.h"
 #include "mpml/diagnostic.h"
 
+#include <QHash>
 #include <QObject>
 #include <QUndoGroup>
 
@@ -72,6 +74,22 @@ public:
     /// The undo stacks of every document, the front one active: what Edit > Undo acts on.
     QUndoGroup *undoGroup() { return &m_undo; }
 
+    // --- Catalogs ----------------------------------------------------------------------
+    /// The structured view of a gesture catalog's document (what the adverb-space view
+    /// edits): made on first use, for an editable document of this workspace whose text is
+    /// a gestures file (a <Gestures> root), with catalogAdded(); the same one after that,
+    /// whatever the text becomes. Null for any other document. The workspace owns it; it is
+    /// deleted when its document closes (after documentClosing()).
+    ///
+    /// It sits on the document: its edits are commands on the document's undo stack, beside
+    /// typing in the script editor; the document's text changes with each, and each change
+    /// of the text (typing, undo, reload) reads the catalog again. Saving is the document's
+    /// (Document::save, atomic), and a save reaches the resource cache and so the validator
+    /// and a running player.
+    CatalogDocument *catalogOf(Document *document);
+    /// The structured view catalogOf() made for `document`, or null; makes none.
+    CatalogDocument *existingCatalogOf(const Document *document) const;
+
     // --- Selection ---------------------------------------------------------------------
     const Selection &selection() const { return m_selection; }
     void select(const Selection &selection);
@@ -122,6 +140,8 @@ Q_SIGNALS:
     /// Before a document goes: views of it close.
     void documentClosing(mpml3d::studio::Document *document);
     void frontChanged(mpml3d::studio::Document *document);
+    /// catalogOf() made the structured view of a catalog's document.
+    void catalogAdded(mpml3d::studio::Document *document, mpml3d::studio::CatalogDocument *catalog);
     /// A document's file was changed by another program (Document::changedOnDisk()).
     void documentChangedOnDisk(mpml3d::studio::Document *document);
     void selectionChanged(const mpml3d::studio::Selection &selection);
@@ -141,6 +161,7 @@ private:
     std::shared_ptr<const ResourceLocator> m_resources;
     std::shared_ptr<formats::ResourceCache> m_cache;
     QList<Document *> m_documents;
+    QHash<const Document *, CatalogDocument *> m_catalogs; ///< owned; by the document they view
     Document *m_front = nullptr;
     QUndoGroup m_undo;
     Selection m_selection;

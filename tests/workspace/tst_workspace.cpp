@@ -1,9 +1,11 @@
 // The documents that own their files and the workspace that holds them, without a display:
 // open, edit, undo and save; atomic saves; files that are not text; a change by another
 // program; the front document's undo; the selection; Play from the document's own check;
-// the run's start, stop and runtime diagnostics.
+// the run's start, stop and runtime diagnostics; a catalog's structured view over its document.
+#include "documents/catalogdocument.h"
 #include "documents/recovery.h"
 #include "documents/scriptdocument.h"
+#include "formats/resourcecache.h"
 #include "player/playback.h"
 #include "waits.h"
 #include "workspace/workspace.h"
@@ -25,6 +27,35 @@ using mpml3d::test::kEventTimeoutMs;
 namespace {
 
 const QString kExample = QStringLiteral(MPML3D_SOURCE_DIR "/examples/yuki-and-ken.mpml3d");
+const QString kMannequin = QStringLiteral(MPML3D_SOURCE_DIR "/resources/characters/mannequin");
+
+/// Copies a folder and what it holds into `to` (writable).
+bool copyFolder(const QString &from, const QString &to)
+{
+    QDir source(from);
+    if (!QDir().mkpath(to)) return false;
+    for (const QFileInfo &f :
+         source.entryInfoList(QDir::Files | QDir::Dirs | QDir::NoDotAndDotDot)) {
+        const QString target = QDir(to).filePath(f.fileName());
+        if (f.isDir() ? !copyFolder(f.filePath(), target) : !QFile::copy(f.filePath(), target))
+            return false;
+        if (!f.isDir())
+            QFile(target).setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner);
+    }
+    return true;
+}
+
+/// `bytes` with the value of attribute `attribute` of the element that names `anchor`
+/// replaced: the file a structured edit of that one value should give.
+QByteArray withValue(const QByteArray &bytes, const QByteArray &anchor, const QByteArray &attribute,
+                     const QByteArray &value)
+{
+    const qsizetype at = bytes.indexOf(anchor);
+    const qsizetype begin = bytes.indexOf(attribute + "=\"", at) + attribute.size() + 2;
+    const qsizetype end = bytes.indexOf('"', begin);
+    if (at < 0 || begin < at || end < 0) qFatal("no %s near %s", attribute.data(), anchor.data());
+    return bytes.left(begin) + value + bytes.mid(end);
+}
 
 QByteArray bytesOf(const QString &path)
 {
@@ -341,6 +372,120 @@ private slots:
         QCOMPARE(r.diagnostics.front().code, QStringLiteral("not-a-presentation"));
         QCOMPARE(r.diagnostics.front().range.start.line, 2);
         QVERIFY(!ws.playback()->loaded());
+    }
+
+    void aCatalogsStructuredViewSitsOnItsDocument()
+    {
+        QTemporaryDir dir;
+        const QString folder = dir.filePath(QStringLiteral("mannequin"));
+        QVERIFY(copyFolder(kMannequin, folder));
+        const QString path = folder + QStringLiteral("/gestures.xml");
+        const QByteArray original = bytesOf(path);
+        const QStringList files = QDir(folder).entryList(QDir::Files);
+        Workspace ws(dir.filePath(QStringLiteral("recovery")));
+        QString error;
+        ScriptDocument *d = ws.open(path, &error);
+        QVERIFY2(d, qPrintable(error));
+        ScriptDocument *script = ws.open(copyOf(dir), &error);
+        QVERIFY2(script, qPrintable(error));
+        // Only a catalog's document has a structured view.
+        QSignalSpy added(&ws, &Workspace::catalogAdded);
+        QVERIFY(!ws.catalogOf(script));
+        QVERIFY(!ws.catalogOf(nullptr));
+        QVERIFY(!ws.existingCatalogOf(d));
+        CatalogDocument *c = ws.catalogOf(d);
+        QVERIFY(c);
+        QCOMPARE(ws.catalogOf(d), c); // made once
+        QCOMPARE(ws.existingCatalogOf(d), c);
+        QCOMPARE(added.size(), 1);
+        QCOMPARE(added.front().at(0).value<studio::Document *>(), d);
+        QCOMPARE(added.front().at(1).value<CatalogDocument *>(), c);
+        QCOMPARE(c->document(), d);
+        QCOMPARE(c->undoStack(), d->undoStack());
+        QCOMPARE(c->fileName(), d->path());
+        QVERIFY(c->isValid());
+        const int beat = c->catalog().find("beat");
+        QVERIFY(beat >= 0);
+        // What the validator and a player hold of the character (as a check of a script
+        // with it looks it up).
+        formats::FormatErrors errors;
+        const auto held = ws.resourceCache()->catalog(folder, errors);
+        QVERIFY(held);
+        QCOMPARE(held->gestures[size_t(beat)].samples[1].position, (std::vector<float>{0, 1}));
+
+        // A structured edit changes the document's text in that value only, as one step of
+        // the document's history.
+        QSignalSpy edited(d, &TextDocument::contentsChanged);
+        QVERIFY2(c->moveSample(beat, 1, {0.25f, 0.75f}), qPrintable(c->refusal()));
+        const QByteArray moved =
+            withValue(original, "animations/beat_slow_large.anim.xml", "position", "0.25 0.75");
+        QCOMPARE(d->text().toUtf8(), moved);
+        QCOMPARE(edited.size(), 1); // the script editor mirrors it
+        QCOMPARE(d->undoStack()->count(), 1);
+        QVERIFY(d->isModified());
+        d->undoStack()->undo();
+        QCOMPARE(d->text().toUtf8(), original);
+        QCOMPARE(c->catalog().gestures[size_t(beat)].samples[1].position,
+                 (std::vector<float>{0, 1}));
+        QVERIFY(!d->isModified());
+        d->undoStack()->redo();
+        QCOMPARE(d->text().toUtf8(), moved);
+
+        // Typing in the document reads the catalog again; undone, the move alone is left.
+        QSignalSpy sampleMoved(c, &CatalogDocument::sampleMoved);
+        const QByteArray typed =
+            withValue(moved, "animations/beat_fast_small.anim.xml", "position", "1 0.5");
+        const qsizetype at = QString::fromUtf8(moved).indexOf(QStringLiteral("1 0\"/>"));
+        QVERIFY(at >= 0);
+        d->replace(at, 3, QStringLiteral("1 0.5"));
+        QCOMPARE(d->text().toUtf8(), typed);
+        QCOMPARE(sampleMoved.size(), 1);
+        QCOMPARE(sampleMoved.front().at(0).toInt(), beat);
+        QCOMPARE(sampleMoved.front().at(1).toInt(), 2);
+        QCOMPARE(c->catalog().gestures[size_t(beat)].samples[2].position,
+                 (std::vector<float>{1, 0.5f}));
+        QCOMPARE(d->undoStack()->count(), 2); // text and structured edits, one history
+        d->undoStack()->undo();
+        QCOMPARE(d->text().toUtf8(), moved);
+        QCOMPARE(sampleMoved.size(), 2);
+
+        // Saved through the document: atomic, the edit only, and the resource cache (so the
+        // validator of every script and a running player) hears it.
+        QSignalSpy cacheChanged(ws.resourceCache(), &formats::ResourceCache::changed);
+        QSignalSpy rechecked(script, &studio::Document::checked);
+        const quint64 generation = ws.resourceCache()->generation();
+        QVERIFY2(d->save(&error), qPrintable(error));
+        QCOMPARE(bytesOf(path), moved);
+        QCOMPARE(QDir(folder).entryList(QDir::Files), files); // no temporary file left
+        QVERIFY(!d->isModified());
+        QTRY_VERIFY_WITH_TIMEOUT(!cacheChanged.isEmpty(), kEventTimeoutMs);
+        QCOMPARE(cacheChanged.front().front().toString(), QFileInfo(folder).absoluteFilePath());
+        QVERIFY(ws.resourceCache()->generation() > generation);
+        QTRY_VERIFY_WITH_TIMEOUT(!rechecked.isEmpty(), kEventTimeoutMs);
+        const auto reloaded = ws.resourceCache()->catalog(folder, errors);
+        QVERIFY(reloaded);
+        QCOMPARE(reloaded->gestures[size_t(beat)].samples[1].position,
+                 (std::vector<float>{0.25f, 0.75f}));
+
+        // A change by another program, reloaded, reaches the structured view.
+        const QByteArray external =
+            withValue(moved, "animations/beat_fast_large.anim.xml", "position", "0.5 1");
+        QVERIFY(writeAll(path, external));
+        QVERIFY2(d->reload(&error), qPrintable(error));
+        QCOMPARE(c->catalog().gestures[size_t(beat)].samples[3].position,
+                 (std::vector<float>{0.5f, 1}));
+        QVERIFY(c->moveSample(beat, 3, {1, 1})); // back where the save left it
+        QCOMPARE(d->text().toUtf8(), moved);
+
+        // The view goes with its document, after the views heard documentClosing().
+        QPointer<CatalogDocument> view(c);
+        bool viewAtClosing = false;
+        connect(&ws, &Workspace::documentClosing, this,
+                [&](studio::Document *closing) { viewAtClosing = ws.existingCatalogOf(closing); });
+        ws.close(d);
+        QVERIFY(viewAtClosing);
+        QVERIFY(view.isNull());
+        QVERIFY(!ws.existingCatalogOf(d));
     }
 
     void closingThePlayingDocumentStopsItsRun()
