@@ -47,8 +47,8 @@ class MoveSampleCommand;
 /// Structured edits refuse (return false, push nothing, refusal() says why) an edit whose
 /// result would not read back: a position with the wrong number of coordinates, outside the
 /// adverb's range or on another sample, the last sample of a gesture, an empty name, and any
-/// edit while the text does not read as a catalog or its Document is read-only. Indices are those
-/// of catalog().
+/// edit while the text does not read as a catalog or its Document is read-only (a file that
+/// is not UTF-8 text). Indices are those of catalog().
 class CatalogDocument : public QObject
 {
     Q_OBJECT

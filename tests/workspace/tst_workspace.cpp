@@ -448,6 +448,15 @@ private slots:
         d->undoStack()->undo();
         QCOMPARE(d->text().toUtf8(), moved);
         QCOMPARE(sampleMoved.size(), 2);
+        // A text that does not read is told with the document's file, and edits wait for it.
+        d->replace(0, 0, QStringLiteral("<"));
+        QVERIFY(!c->isValid());
+        QCOMPARE(c->error().file, d->path());
+        QCOMPARE(c->error().line, 1);
+        QVERIFY(!c->moveSample(beat, 1, {0, 0}));
+        d->undoStack()->undo();
+        QVERIFY(c->isValid());
+        QCOMPARE(d->undoStack()->count(), 2);
 
         // Saved through the document: atomic, the edit only, and the resource cache (so the
         // validator of every script and a running player) hears it.
@@ -476,6 +485,13 @@ private slots:
                  (std::vector<float>{0.5f, 1}));
         QVERIFY(c->moveSample(beat, 3, {1, 1})); // back where the save left it
         QCOMPARE(d->text().toUtf8(), moved);
+        // Reloaded as a file that is no UTF-8 text, the document is read-only: so is its view.
+        QVERIFY(writeAll(path, QByteArray(moved).replace("Stands relaxed", "Stands \xe9")));
+        QVERIFY2(d->reload(&error), qPrintable(error));
+        QVERIFY(d->isReadOnly());
+        QVERIFY(!c->moveSample(beat, 1, {1, 1}));
+        QVERIFY2(c->refusal().contains(QStringLiteral("read-only")), qPrintable(c->refusal()));
+        QCOMPARE(d->undoStack()->count(), 0);
 
         // The view goes with its document, after the views heard documentClosing().
         QPointer<CatalogDocument> view(c);
