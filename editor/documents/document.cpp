@@ -113,7 +113,6 @@ bool Document::load(const QString &path, QString *error)
     if (moved) Q_EMIT pathChanged();
     watch();
     Q_EMIT titleChanged();
-    Q_EMIT saved(absolute);
     return true;
 }
 
