@@ -42,23 +42,6 @@ QColor tokenColor(TokenKind k)
     return Qt::black;
 }
 
-/// UTF-16 index of a UTF-8 byte offset of `text`.
-qsizetype utf16Index(const QString &text, qsizetype byteOffset)
-{
-    qsizetype bytes = 0;
-    for (qsizetype i = 0; i < text.size(); ++i) {
-        if (bytes >= byteOffset) return i;
-        const char16_t c = text[i].unicode();
-        if (QChar::isHighSurrogate(c) && i + 1 < text.size()) {
-            bytes += 4;
-            ++i;
-        } else {
-            bytes += c < 0x80 ? 1 : c < 0x800 ? 2 : 3;
-        }
-    }
-    return text.size();
-}
-
 constexpr char kNulSymbolUtf8[] = "\xe2\x90\x80";
 
 } // namespace

@@ -138,6 +138,22 @@ std::shared_ptr<const Validation> LiveValidator::waitForNewest()
     return job->result;
 }
 
+qsizetype utf16Index(const QString &text, qsizetype byteOffset)
+{
+    qsizetype bytes = 0;
+    for (qsizetype i = 0; i < text.size(); ++i) {
+        if (bytes >= byteOffset) return i;
+        const char16_t c = text[i].unicode();
+        if (QChar::isHighSurrogate(c) && i + 1 < text.size()) {
+            bytes += 4;
+            ++i;
+        } else {
+            bytes += c < 0x80 ? 1 : c < 0x800 ? 2 : 3;
+        }
+    }
+    return text.size();
+}
+
 QString rootElementName(const QString &text)
 {
     qsizetype i = 0;

@@ -32,6 +32,10 @@ struct Token
 /// presentation from a gesture catalog, model, mesh or animation file.
 QString rootElementName(const QString &text);
 
+/// The UTF-16 index in `text` of a UTF-8 byte offset into it (what diagnostics and the
+/// editor widget count in); the text's length for an offset at or past its end.
+qsizetype utf16Index(const QString &text, qsizetype byteOffset);
+
 /// The outcome of checking one version of the text.
 struct Validation
 {

@@ -4,27 +4,6 @@
 
 namespace mpml3d::studio {
 
-namespace {
-
-/// UTF-16 index of a UTF-8 byte offset of `text`.
-qsizetype utf16Index(const QString &text, qsizetype byteOffset)
-{
-    qsizetype bytes = 0;
-    for (qsizetype i = 0; i < text.size(); ++i) {
-        if (bytes >= byteOffset) return i;
-        const char16_t c = text[i].unicode();
-        if (QChar::isHighSurrogate(c) && i + 1 < text.size()) {
-            bytes += 4;
-            ++i;
-        } else {
-            bytes += c < 0x80 ? 1 : c < 0x800 ? 2 : 3;
-        }
-    }
-    return text.size();
-}
-
-} // namespace
-
 ScriptDocument::ScriptDocument(editor::RecoveryStore *recovery, QObject *parent)
     : Document(recovery, parent)
 {
@@ -85,8 +64,8 @@ bool ScriptDocument::applyFix(const Fix &fix)
     });
     undoStack()->beginMacro(tr("Fix"));
     for (const TextEdit &e : edits) {
-        const qsizetype begin = utf16Index(text(), e.range.start.offset);
-        const qsizetype end = utf16Index(text(), e.range.end.offset);
+        const qsizetype begin = editor::utf16Index(text(), e.range.start.offset);
+        const qsizetype end = editor::utf16Index(text(), e.range.end.offset);
         replace(begin, end - begin, e.newText);
     }
     undoStack()->endMacro();

@@ -14,8 +14,7 @@ Playback::Playback(QObject *parent) : QObject(parent)
 
 Playback::~Playback() = default;
 
-void Playback::load(std::shared_ptr<const plot::Plot> plot, const InputScript *input,
-                    bool running)
+void Playback::load(std::shared_ptr<const plot::Plot> plot, const InputScript *input, bool running)
 {
     Player::Options options;
     options.cache = m_cache;

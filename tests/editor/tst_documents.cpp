@@ -2,9 +2,9 @@
 // while typing, recovery files of several IDEs sharing a folder, the first start's example,
 // the prompt for a file changed by another program. Under Xvfb. Tests that need a second
 // process (a recovery file's owner) run this binary again as that process.
+#include "documents/recovery.h"
 #include "editor/mainwindow.h"
 #include "editor/problemspane.h"
-#include "documents/recovery.h"
 #include "editor/scripteditor.h"
 #include "waits.h"
 
