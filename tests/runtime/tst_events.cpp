@@ -2,11 +2,9 @@
 // typed callbacks come in the order of the trace's lines, name the activities the lines
 // name, and carry the values the lines write; the snapshot agrees with the events at every
 // step.
-#include "mpml/validator.h"
-#include "player/player.h"
+#include "goldentraces.h"
 #include "speech/synthesizer.h"
 
-#include <QDir>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QtTest>
@@ -18,13 +16,9 @@ using namespace mpml3d;
 using namespace Qt::Literals::StringLiterals;
 using player::Player;
 
-namespace {
+using test::readAll;
 
-QByteArray readAll(const QString &path)
-{
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
+namespace {
 
 /// One typed callback as it came, with what its trace line must say. `kind` is the
 /// trace's event kind, empty for the events that have no line.
@@ -256,24 +250,17 @@ private slots:
 
 void TestEvents::againstTrace_data()
 {
-    QTest::addColumn<QString>("dir");
-    const QDir cases(QStringLiteral(MPML3D_SOURCE_DIR "/tests/runtime/traces"));
-    const QStringList names = cases.entryList(QDir::Dirs | QDir::NoDotAndDotDot, QDir::Name);
-    QVERIFY(names.size() >= 9);
-    for (const QString &n : names)
-        QTest::newRow(qPrintable(n)) << cases.absoluteFilePath(n);
+    test::addGoldenTraceRows();
 }
 
 void TestEvents::againstTrace()
 {
     QFETCH(QString, dir);
-    const CheckResult r = checkFile(dir + QStringLiteral("/script.mpml3d"));
+    const test::GoldenCase c = test::loadGoldenCase(dir);
+    const CheckResult &r = c.check;
     QVERIFY(!hasErrors(r.diagnostics));
-    Player::Options options;
-    options.seed = QString::fromUtf8(readAll(dir + QStringLiteral("/seed"))).trimmed().toUInt();
-    Player p(r.document, options);
-    if (QFile::exists(dir + QStringLiteral("/input.txt")))
-        p.setInput(player::InputScript::parseFile(dir + QStringLiteral("/input.txt")));
+    Player p(r.plot, c.options); // the plot of the check: not validated a second time
+    if (c.input) p.setInput(*c.input);
     TypedRecorder typed(*r.document);
     player::TraceRecorder trace;
     p.addObserver(&typed);

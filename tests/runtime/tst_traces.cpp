@@ -1,18 +1,9 @@
 // Golden traces: one folder per case with the script, optional input and seed, and the
 // expected JSON Lines. MPML3D_UPDATE_GOLDEN=1 rewrites them; review the diff.
-#include "mpml/validator.h"
-#include "player/player.h"
-
-#include <QDir>
-#include <QtTest>
+#include "goldentraces.h"
 
 using namespace mpml3d;
-
-static QByteArray readAll(const QString &path)
-{
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
+using test::readAll;
 
 class TestTraces : public QObject
 {
@@ -25,31 +16,21 @@ private slots:
 
 void TestTraces::golden_data()
 {
-    QTest::addColumn<QString>("dir");
-    const QDir cases(QStringLiteral(MPML3D_SOURCE_DIR "/tests/runtime/traces"));
-    const QStringList names = cases.entryList(QDir::Dirs | QDir::NoDotAndDotDot, QDir::Name);
-    QVERIFY(names.size() >= 9);
-    for (const QString &n : names)
-        QTest::newRow(qPrintable(n)) << cases.absoluteFilePath(n);
+    test::addGoldenTraceRows();
 }
 
 void TestTraces::golden()
 {
     QFETCH(QString, dir);
-    const CheckResult r = checkFile(dir + QStringLiteral("/script.mpml3d"));
+    const test::GoldenCase c = test::loadGoldenCase(dir);
+    const CheckResult &r = c.check;
     QVERIFY2(!hasErrors(r.diagnostics),
              qPrintable(formatDiagnosticsText(QStringLiteral("script"), r.diagnostics)));
-    const quint32 seed =
-        QString::fromUtf8(readAll(dir + QStringLiteral("/seed"))).trimmed().toUInt();
-    player::Player::Options options;
-    options.seed = seed;
-    player::Player p(r.plot, options);
-    if (QFile::exists(dir + QStringLiteral("/input.txt"))) {
-        const player::InputScript in =
-            player::InputScript::parseFile(dir + QStringLiteral("/input.txt"));
-        QVERIFY(in.diagnostics.isEmpty());
-        QVERIFY(in.check(*r.document).isEmpty());
-        p.setInput(in);
+    player::Player p(r.plot, c.options);
+    if (c.input) {
+        QVERIFY(c.input->diagnostics.isEmpty());
+        QVERIFY(c.input->check(*r.document).isEmpty());
+        p.setInput(*c.input);
     }
     player::TraceRecorder rec;
     p.addObserver(&rec);
