@@ -8,11 +8,10 @@
 #include "mpml/resources.h"
 #include "mpml/schema.h"
 #include "mpml/validator.h"
+#include "modules.h"
 #include "options.h"
-#include "play.h"
 #include "player/player.h"
 #include "presentation.h"
-#include "render.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -232,35 +231,17 @@ int import(const QStringList &args)
     }
     if (in.isEmpty() || outDir.isEmpty())
         return usageError(QStringLiteral("import needs a file and --out DIR"));
-    formats::ImportResult result;
-    formats::FormatErrors errors;
-    QStringList written;
-    if (!formats::importScene(in, result, errors, options) ||
-        !formats::writeImport(result, outDir, errors, &written)) {
-        for (const formats::FormatError &e : errors)
-            write(stderr, (e.toString() + u'\n').toUtf8());
-        return 1;
-    }
-    for (const QString &w : result.warnings)
-        write(stderr, QStringLiteral("%1: warning: %2\n").arg(in, w).toUtf8());
-    write(stdout, QStringLiteral("%1: %2 joints, %3 meshes, %4 clips\n")
-                      .arg(in)
-                      .arg(result.model.skeleton.size())
-                      .arg(result.model.meshes.size())
-                      .arg(result.clips.size())
-                      .toUtf8());
-    for (const QString &f : written)
-        write(stdout, QStringLiteral("wrote %1\n").arg(f).toUtf8());
-    return 0;
+    return cli::importInModule(in, outDir, options);
 }
 
 } // namespace
 
 int main(int argc, char **argv)
 {
-    // Rendering needs a QGuiApplication (OpenGL); everything else stays GUI-free.
-    if (argc > 1 && QByteArrayView(argv[1]) == "render") return cli::render(argc, argv);
-    if (argc > 1 && QByteArrayView(argv[1]) == "play") return cli::play(argc, argv);
+    // Rendering needs a QGuiApplication (OpenGL), and the player window a QApplication:
+    // those two commands make their own, in the GUI module. Everything else is GUI-free.
+    if (argc > 1 && QByteArrayView(argv[1]) == "render") return cli::renderInModule(argc, argv);
+    if (argc > 1 && QByteArrayView(argv[1]) == "play") return cli::playInModule(argc, argv);
     QCoreApplication app(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("mpml3d"));
     QStringList args = app.arguments().mid(1);

@@ -18,3 +18,6 @@ add_library(mpml3d_anim STATIC
 add_library(mpml3d::anim ALIAS mpml3d_anim)
 mpml3d_publish_headers(mpml3d_anim BASE ${PROJECT_SOURCE_DIR}/runtime)
 target_link_libraries(mpml3d_anim PUBLIC glm::glm PRIVATE mpml3d::warnings)
+# Position independent like the Qt-based modules above it (Qt makes theirs so), since the
+# tool's command modules (app/) link it into shared objects.
+set_target_properties(mpml3d_anim PROPERTIES POSITION_INDEPENDENT_CODE ON)
