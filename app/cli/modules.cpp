@@ -18,14 +18,16 @@ namespace {
 QFunctionPointer moduleEntry(const char *command, const char *fileName, const char *symbol)
 {
     const auto fail = [command](const QString &message) -> QFunctionPointer {
-        writeText(stderr, QStringLiteral("mpml3d %1: %2\n").arg(QLatin1StringView(command), message));
+        writeText(stderr,
+                  QStringLiteral("mpml3d %1: %2\n").arg(QLatin1StringView(command), message));
         return nullptr;
     };
     // The executable's own folder, links resolved: no QCoreApplication exists yet (render
     // and play create their own application object).
     const QString binDir = QFileInfo(QStringLiteral("/proc/self/exe")).canonicalPath();
     QStringList tried;
-    for (const QString &dir : {binDir, QDir::cleanPath(binDir + u'/' + MPML3D_MODULE_DIR_FROM_BIN)}) {
+    for (const QString &dir :
+         {binDir, QDir::cleanPath(binDir + u'/' + MPML3D_MODULE_DIR_FROM_BIN)}) {
         const QString path = QDir(dir).filePath(QString::fromUtf8(fileName));
         if (!QFileInfo(path).isFile()) {
             tried << path;

@@ -22,8 +22,8 @@ inline constexpr char kRenderEntry[] = "mpml3dRender";
 inline constexpr char kPlayEntry[] = "mpml3dPlay";
 inline constexpr char kImportEntry[] = "mpml3dImport";
 
-/// `mpml3d render ...` (argv as main() got it): runs render() (cli/render.h) in the GUI module. When the
-/// module cannot be loaded, says so on stderr (where it looked, why) and returns 1.
+/// `mpml3d render ...` (argv as main() got it): runs render() (cli/render.h) in the GUI module.
+/// When the module cannot be loaded, says so on stderr (where it looked, why) and returns 1.
 int renderInModule(int argc, char **argv);
 
 /// `mpml3d play ...`, as renderInModule().

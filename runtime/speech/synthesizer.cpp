@@ -2,14 +2,21 @@
 
 #include "speech/words.h"
 
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
 #include <QHash>
 #include <QMutex>
 #include <QPair>
 #include <QStringList>
 
+#include <espeak-ng/espeak_ng.h>
 #include <espeak-ng/speak_lib.h>
 
 #include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <optional>
 
 namespace mpml3d::speech {
 
@@ -52,10 +59,13 @@ QMutex &engineMutex()
     return m;
 }
 
+std::atomic<bool> engineStarted{false};
+
 /// Initializes espeak-ng once; returns the sample rate, or a negative value.
 int sampleRate()
 {
     static const int rate = [] {
+        engineStarted = true;
         const int r =
             espeak_Initialize(AUDIO_OUTPUT_SYNCHRONOUS, 0, nullptr,
                               espeakINITIALIZE_PHONEME_EVENTS | espeakINITIALIZE_PHONEME_IPA |
@@ -116,6 +126,117 @@ Utterance synthesize(const QString &text, const QString &voice)
     return u;
 }
 
+namespace {
+
+/// espeak-ng's voice files, as espeak_ng_SetVoiceByName() looks a voice up in them. Only
+/// espeak_ng_InitializePath() is needed to list them; espeak_Initialize() also reads the
+/// phoneme data and sets up the synthesizer, and selecting a voice reads its dictionary,
+/// which is most of what checking a script's voices would cost.
+struct VoiceFiles
+{
+    QString home;                                ///< espeak-ng-data; empty if incomplete
+    QList<QPair<QByteArray, QByteArray>> voices; ///< name, identifier: every voice file
+};
+
+/// The voice files, listed once. Called with engineMutex() held (espeak-ng's voice list is
+/// global state).
+const VoiceFiles &voiceFiles()
+{
+    static const VoiceFiles files = [] {
+        VoiceFiles f;
+        espeak_ng_InitializePath(nullptr);
+        const char *home = nullptr;
+        espeak_Info(&home);
+        if (!home) return f;
+        const QDir dir(QFile::decodeName(home));
+        // What espeak_Initialize() fails without: then only it can say (it says -1).
+        for (const char *data : {"phontab", "phonindex", "phondata", "intonations"})
+            if (!QFileInfo(dir.filePath(QLatin1StringView(data))).isFile()) return f;
+        f.home = dir.path();
+        // An empty selector lists every voice file: variants and MBROLA voices too, which
+        // espeak_ListVoices(nullptr) leaves out and a voice name may select.
+        espeak_VOICE all{};
+        for (const espeak_VOICE **v = espeak_ListVoices(&all); v && *v; ++v)
+            f.voices.append({QByteArray((*v)->name), QByteArray((*v)->identifier)});
+        return f;
+    }();
+    return files;
+}
+
+/// Whether espeak-ng can load the voice file at `path` as it would select it: the file
+/// opens and its dictionary (the `dictionary` line, else the first language up to `-`, else
+/// en) is there. nullopt where that does not settle it: an MBROLA voice, a missing
+/// dictionary (the engine says what it makes of those).
+std::optional<bool> voiceFileLoads(const QString &home, const QString &path)
+{
+    // A folder opens, and reads as an empty voice file, as espeak-ng's fopen() sees it.
+    QByteArray text;
+    if (!QFileInfo(path).isDir()) {
+        QFile file(path);
+        if (!file.open(QIODevice::ReadOnly)) return std::nullopt;
+        text = file.readAll();
+    }
+    QByteArray dictionary, language;
+    for (QByteArray line : text.split('\n')) {
+        // Its reading of a line: `#` and `//` start comments, the keyword starts the line.
+        if (line.isEmpty() || line.startsWith('#') || std::isspace(uchar(line[0]))) continue;
+        if (const qsizetype comment = line.indexOf("//"); comment >= 0) line.truncate(comment);
+        const QList<QByteArray> words = line.simplified().split(' ');
+        if (words.size() < 2) continue;
+        if (words[0] == "mbrola") return std::nullopt;
+        if (words[0] == "dictionary") dictionary = words[1];
+        if (words[0] == "language" && language.isEmpty() && words[1] != "variant")
+            language = words[1].split('-').first();
+    }
+    if (dictionary.isEmpty()) dictionary = language.isEmpty() ? QByteArray("en") : language;
+    if (QFileInfo(QDir(home).filePath(QString::fromUtf8(dictionary + "_dict"))).size() > 0)
+        return true;
+    return std::nullopt;
+}
+
+/// What espeak_ng_SetVoiceByName(`voice`) returns, worked out from the voice files without
+/// starting the engine: true (EE_OK), false (not found), nullopt where only the engine can
+/// tell. As espeak-ng 1.51 does (voices.c): the part before `+` (the variant: whether its
+/// file exists does not matter), in ASCII lower case, names a voice file under voices/ or
+/// lang/; failing that, the voices of that name, else of that identifier, else those whose
+/// identifier ends in "/" and the name are candidates (espeak-ng takes one of them: when
+/// they all load, it does not matter which).
+std::optional<bool> selectsWithoutEngine(const QString &voice)
+{
+    const VoiceFiles &files = voiceFiles();
+    const QByteArray utf8 = voice.toUtf8();
+    const QByteArray base = utf8.left(utf8.indexOf('+') < 0 ? utf8.size() : utf8.indexOf('+'));
+    // espeak-ng cuts names at 39 bytes, and lowers the case of ASCII letters only.
+    const bool ascii = std::all_of(utf8.begin(), utf8.end(), [](char c) { return c > 0; });
+    if (files.home.isEmpty() || base.isEmpty() || utf8.size() >= 39 || !ascii) return std::nullopt;
+    const QByteArray name = base.toLower();
+    const QDir home(files.home);
+    QString path = home.filePath(QStringLiteral("voices/") + QString::fromUtf8(name));
+    if (!(QFileInfo(path).isFile() && QFileInfo(path).size() > 0))
+        path = home.filePath(QStringLiteral("lang/") + QString::fromUtf8(name));
+    if (QFileInfo::exists(path)) return voiceFileLoads(files.home, path);
+    QList<QByteArray> candidates;
+    for (int pass = 0; pass < 3 && candidates.isEmpty(); ++pass) {
+        for (const auto &[voiceName, identifier] : files.voices) {
+            const bool match = pass == 0   ? voiceName.compare(name, Qt::CaseInsensitive) == 0
+                               : pass == 1 ? identifier.compare(name, Qt::CaseInsensitive) == 0
+                                           : identifier.toLower().endsWith('/' + name);
+            if (match) candidates << identifier;
+        }
+    }
+    if (candidates.isEmpty()) return false; // espeak-ng loads nothing and says not found
+    for (const QByteArray &identifier : candidates) {
+        // An identifier is the file's path under voices/, else under lang/.
+        QString file = home.filePath(QStringLiteral("voices/") + QString::fromUtf8(identifier));
+        if (QFileInfo(file).size() <= 0)
+            file = home.filePath(QStringLiteral("lang/") + QString::fromUtf8(identifier));
+        if (voiceFileLoads(files.home, file) != true) return std::nullopt;
+    }
+    return true;
+}
+
+} // namespace
+
 int voiceKnown(const QString &voice)
 {
     static QMutex knownMutex;
@@ -127,10 +248,12 @@ int voiceKnown(const QString &voice)
     }
     int answer = -1;
     {
+        QMutexLocker lock(&engineMutex());
+        if (const std::optional<bool> selects = selectsWithoutEngine(name))
+            answer = *selects ? 1 : 0;
         // Selecting a voice only sets what the next synthesis uses, and every synthesis
         // selects its own first.
-        QMutexLocker lock(&engineMutex());
-        if (sampleRate() > 0)
+        else if (sampleRate() > 0)
             answer = espeak_SetVoiceByName(name.toUtf8().constData()) == EE_OK ? 1 : 0;
     }
     QMutexLocker lock(&knownMutex);
@@ -143,7 +266,8 @@ QStringList voiceLanguages()
 {
     QStringList languages;
     QMutexLocker lock(&engineMutex());
-    if (sampleRate() <= 0) return languages;
+    // The list needs only the data folder (voiceFiles()); without it espeak-ng cannot speak.
+    if (voiceFiles().home.isEmpty() && sampleRate() <= 0) return languages;
     const espeak_VOICE **voices = espeak_ListVoices(nullptr);
     for (int i = 0; voices && voices[i]; ++i) {
         // Pairs of a priority byte and a language name, ended by a zero byte.
@@ -156,6 +280,11 @@ QStringList voiceLanguages()
     }
     languages.sort();
     return languages;
+}
+
+bool synthesizerStarted()
+{
+    return engineStarted;
 }
 
 static Utterance synthesizeUncached(const QString &text, const QString &voice)

@@ -54,11 +54,17 @@ Utterance synthesize(const QString &text, const QString &voice = {});
 
 /// Whether espeak-ng selects `voice` ("en+f3": a voice or language, then optionally `+`
 /// and a variant) the way synthesize() does: 1 yes, 0 no, -1 when espeak-ng cannot be
-/// initialized. Thread-safe; the answer is remembered per voice.
+/// initialized. Thread-safe; the answer is remembered per voice. Answered from espeak-ng's
+/// voice files where they settle it, without starting the synthesizer (which reads the
+/// phoneme data and the voice's dictionary: most of the time a script's check would take).
 int voiceKnown(const QString &voice);
 
 /// The languages espeak-ng has voices for ("en", "en-us", "de", ...), sorted; empty
 /// without espeak-ng.
 QStringList voiceLanguages();
+
+/// Whether this process has started espeak-ng's synthesizer (synthesize() does; voiceKnown()
+/// and voiceLanguages() only where the voice files cannot tell).
+bool synthesizerStarted();
 
 } // namespace mpml3d::speech

@@ -11,6 +11,10 @@ mpml3d_precompile(tst_language <QtTest>)
 mpml3d_reuse_pch(tst_language tst_script tst_conformance tst_cli tst_speech tst_input tst_pipeline tst_plot)
 target_compile_definitions(tst_cli PRIVATE MPML3D_CLI="$<TARGET_FILE:mpml3d>")
 add_dependencies(tst_cli mpml3d)
+# tst_speech compares the voice check with espeak-ng's own selection of a voice.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ESPEAK_NG REQUIRED IMPORTED_TARGET espeak-ng)
+target_link_libraries(tst_speech PRIVATE PkgConfig::ESPEAK_NG)
 
 # An independent check of the examples against the generated schema.
 file(GLOB _examples CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.mpml3d)

@@ -7,6 +7,8 @@
 #include <QProcess>
 #include <QtTest>
 
+#include <espeak-ng/speak_lib.h>
+
 #include <cstdio>
 
 using namespace mpml3d;
@@ -20,6 +22,8 @@ private slots:
     void sameTextSameTimeline();
     void voicesDiffer();
     void unknownVoiceIsReported();
+    void voiceCheckLeavesTheSynthesizerAlone();
+    void voiceCheckAgreesWithTheSynthesizer();
     void punctuationAndNumbers();
     void emptyText();
 };
@@ -119,6 +123,81 @@ void TestSpeech::unknownVoiceIsReported()
     QVERIFY(u.words[2].begin > u.words[1].begin);
 }
 
+/// Prints, for each voice of MPML3D_VOICE_CHECK (separated by '|'), voiceKnown()'s answer,
+/// then whether the languages are listed and whether the synthesizer has started (run in a
+/// child process, so that nothing before has started it).
+static void checkVoices()
+{
+    for (const QString &v : qEnvironmentVariable("MPML3D_VOICE_CHECK").split(u'|'))
+        std::printf("%d ", speech::voiceKnown(v));
+    const QStringList languages = speech::voiceLanguages();
+    std::printf("languages:%d started:%d\n", int(languages.contains(QStringLiteral("en"))),
+                int(speech::synthesizerStarted()));
+}
+
+void TestSpeech::voiceCheckLeavesTheSynthesizerAlone()
+{
+    if (speech::voiceKnown(QStringLiteral("en")) != 1) QSKIP("espeak-ng is not installed");
+    // Checking a script's voices (and suggesting languages for an unknown one) reads
+    // espeak-ng's voice files; it does not start the synthesizer, which a check never uses.
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("MPML3D_VOICE_CHECK"),
+               QStringLiteral("en+f3|en+m3|en|de|en-us+m1|EN-US|gmw/en|f3|enn+f3|nosuchvoice"));
+    p.setProcessEnvironment(env);
+    p.start(QCoreApplication::applicationFilePath(), {});
+    QVERIFY(p.waitForFinished(mpml3d::test::kProcessTimeoutMs));
+    QCOMPARE(p.exitCode(), 0);
+    QCOMPARE(p.readAllStandardOutput(), QByteArray("1 1 1 1 1 1 1 1 0 0 languages:1 started:0\n"));
+}
+
+void TestSpeech::voiceCheckAgreesWithTheSynthesizer()
+{
+    if (speech::voiceKnown(QStringLiteral("en")) != 1) QSKIP("espeak-ng is not installed");
+    // Every way of naming an installed voice (its name, its file's path, the file's name; in
+    // another case; with a variant, a missing variant or none), and names that select
+    // nothing or a folder: voiceKnown() answers as selecting the voice for synthesis does.
+    // (MBROLA voices are left out: the answer for them is the synthesizer's own, and each
+    // look-up starts mbrola.)
+    QStringList names = {QString(),
+                         QStringLiteral("+f3"),
+                         QStringLiteral("gmw"),
+                         QStringLiteral("mb"),
+                         QStringLiteral("!v"),
+                         QStringLiteral("en+"),
+                         QStringLiteral("zz"),
+                         QStringLiteral("enn+f3"),
+                         QStringLiteral("../lang/gmw/en")};
+    espeak_VOICE everyVoice{};
+    std::vector<std::pair<QString, QString>> voices; // copied: the next listing frees them
+    for (const espeak_VOICE **v = espeak_ListVoices(&everyVoice); v && *v; ++v)
+        voices.emplace_back(QString::fromUtf8((*v)->name), QString::fromUtf8((*v)->identifier));
+    QVERIFY(voices.size() > 100);
+    for (const auto &[name, identifier] : voices) {
+        if (identifier.startsWith(QStringLiteral("mb/"))) continue;
+        const QString file = identifier.section(u'/', -1);
+        names << name << name.toUpper() << identifier << identifier.toUpper() << file
+              << file.toUpper() << file + QStringLiteral("+f3") << file + QStringLiteral("+nosuch");
+    }
+    QHash<QString, int> answers;
+    for (const QString &n : names)
+        answers.insert(n, speech::voiceKnown(n));
+    // The synthesizer's answer, from the engine synthesize() uses (started by it).
+    QVERIFY(speech::synthesize(QStringLiteral("a")).ok());
+    int known = 0;
+    for (const QString &n : names) {
+        const QString voice = n.isEmpty() ? QStringLiteral("en") : n;
+        const int engine = espeak_SetVoiceByName(voice.toUtf8().constData()) == EE_OK ? 1 : 0;
+        QVERIFY2(answers.value(n) == engine,
+                 qPrintable(QStringLiteral("'%1': %2, the synthesizer %3")
+                                .arg(n)
+                                .arg(answers.value(n))
+                                .arg(engine)));
+        known += engine;
+    }
+    QVERIFY(known > 500 && known < names.size()); // both answers are among them
+}
+
 void TestSpeech::punctuationAndNumbers()
 {
     const QString text = QStringLiteral("It is about 1600 years old - really!");
@@ -142,6 +221,10 @@ int main(int argc, char **argv)
     QCoreApplication app(argc, argv);
     if (qEnvironmentVariableIsSet("MPML3D_SPEECH_DUMP")) {
         dumpTimeline();
+        return 0;
+    }
+    if (qEnvironmentVariableIsSet("MPML3D_VOICE_CHECK")) {
+        checkVoices();
         return 0;
     }
     TestSpeech test;
