@@ -21,10 +21,10 @@ private:
         int exitCode = -1;
         QByteArray out, err;
     };
-    Run run(const QStringList &args)
+    Run run(const QStringList &args, const QString &program = QStringLiteral(MPML3D_CLI))
     {
         QProcess p;
-        p.start(QStringLiteral(MPML3D_CLI), args);
+        p.start(program, args);
         const bool finished = p.waitForFinished(mpml3d::test::kProcessTimeoutMs);
         return {finished && p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
                 p.readAllStandardOutput(), p.readAllStandardError()};
@@ -44,6 +44,8 @@ private slots:
     void diagnosticsSurviveNulBytes();
     void endlessFilesAreRefused();
     void numbersOutOfRangeArePlaced();
+    void startsWithoutGuiOrImportLibraries();
+    void missingModuleIsReported();
 };
 
 void TestCli::checkCleanExitsZero()
@@ -52,6 +54,59 @@ void TestCli::checkCleanExitsZero()
                        QStringLiteral(MPML3D_SOURCE_DIR "/examples/yuki-and-ken.mpml3d")});
     QCOMPARE(r.exitCode, 0);
     QVERIFY(r.err.contains("0 errors"));
+}
+
+void TestCli::startsWithoutGuiOrImportLibraries()
+{
+    // What the dynamic loader maps as the tool starts (LD_TRACE_LOADED_OBJECTS: the list
+    // ldd prints): no Qt Gui, Widgets or OpenGL, no assimp, and nothing they need. render,
+    // play and import load those with their modules.
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("LD_TRACE_LOADED_OBJECTS"), QStringLiteral("1"));
+    p.setProcessEnvironment(env);
+    p.start(QStringLiteral(MPML3D_CLI),
+            {QStringLiteral("check"),
+             QStringLiteral(MPML3D_SOURCE_DIR "/examples/yuki-and-ken.mpml3d")});
+    QVERIFY(p.waitForFinished(mpml3d::test::kProcessTimeoutMs));
+    const QByteArray loaded = p.readAllStandardOutput();
+    QVERIFY2(loaded.contains("libQt6Core.so"), loaded.constData());
+    for (const char *library :
+         {"libQt6Gui.so", "libQt6Widgets.so", "libQt6OpenGL", "libGL", "libOpenGL.so", "libEGL.so",
+          "libharfbuzz.so", "libfreetype.so", "libassimp.so", "libdraco.so"})
+        QVERIFY2(!loaded.contains(library), library);
+}
+
+void TestCli::missingModuleIsReported()
+{
+    // A tool without its modules beside it (nor installed) says which one a command needs
+    // and where it looked; the commands that need none work as before.
+    QTemporaryDir dir;
+    const QString tool = dir.filePath(QStringLiteral("mpml3d"));
+    QVERIFY(QFile::copy(QStringLiteral(MPML3D_CLI), tool));
+    const QString example = QStringLiteral(MPML3D_SOURCE_DIR "/examples/yuki-and-ken.mpml3d");
+    for (const auto &[command, module] :
+         {std::pair{"render", "mpml3d-gui.so"}, std::pair{"play", "mpml3d-gui.so"},
+          std::pair{"import", "mpml3d-import.so"}}) {
+        const QStringList args = command == QByteArrayView("render")
+                                     ? QStringList{QStringLiteral("render"), example,
+                                                   QStringLiteral("--at"),   QStringLiteral("1"),
+                                                   QStringLiteral("--out"),  dir.filePath("f")}
+                                 : command == QByteArrayView("play")
+                                     ? QStringList{QStringLiteral("play"), example}
+                                     : QStringList{QStringLiteral("import"), example,
+                                                   QStringLiteral("--out"), dir.filePath("i")};
+        const Run r = run(args, tool);
+        QCOMPARE(r.exitCode, 1);
+        const QString expected =
+            QStringLiteral("mpml3d %1: cannot find its module %2 (looked for %3")
+                .arg(QLatin1StringView(command), QLatin1StringView(module),
+                     dir.filePath(QLatin1StringView(module)));
+        QVERIFY2(QString::fromUtf8(r.err).startsWith(expected), r.err.constData());
+        QVERIFY2(r.err.contains("reinstall mpml3d"), r.err.constData());
+    }
+    const Run checked = run({QStringLiteral("check"), example}, tool);
+    QCOMPARE(checked.exitCode, 0);
 }
 
 void TestCli::checkErrorsExitOneInCompilerFormat()
