@@ -51,6 +51,7 @@ install(TARGETS mpml3d mpml3d-studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
 # The shipped characters, where ResourceLocator looks for them beside an installed tool.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/characters
         DESTINATION ${CMAKE_INSTALL_DATADIR}/mpml3d/resources)
-# The tools compile with the Qt headers of the libraries they link, precompiled there.
-mpml3d_reuse_pch(mpml3d_viewport mpml3d_app mpml3d_gui)
+# The tools compile with the Qt headers of the libraries they link, precompiled there (not
+# the modules: they compile with hidden visibility, which a precompiled header must share).
+mpml3d_reuse_pch(mpml3d_viewport mpml3d_app)
 mpml3d_reuse_pch(mpml3d_editor mpml3d-studio)
