@@ -17,6 +17,10 @@ add_library(mpml3d_editor STATIC
   inputpanel.cpp inputpanel.h
   gesturetrigger.cpp gesturetrigger.h
   findbar.cpp findbar.h
+  adverbs/adverbspace.cpp adverbs/adverbspace.h
+  adverbs/adverbplot.cpp adverbs/adverbplot.h
+  adverbs/weightbars.cpp adverbs/weightbars.h
+  adverbs/catalogpane.cpp adverbs/catalogpane.h
 )
 set_target_properties(mpml3d_editor PROPERTIES AUTOMOC ON)
 mpml3d_precompile(mpml3d_editor <QtWidgets> <Qsci/qsciscintilla.h>)

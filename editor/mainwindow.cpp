@@ -1,5 +1,6 @@
 #include "mainwindow.h"
 
+#include "editor/adverbs/catalogpane.h"
 #include "editor/eventlog.h"
 #include "editor/findbar.h"
 #include "editor/gesturetrigger.h"
@@ -207,6 +208,14 @@ void MainWindow::buildDocks()
     tabifyDockWidget(events, refs);
     problems->raise();
     outline->hide(); // View > Outline shows it
+    // Beside the text of a gestures file: its gestures and adverb spaces (issue 19).
+    auto *catalogPane = new CatalogPane(m_workspace);
+    QDockWidget *adverbs =
+        dock(tr("Adverb space"), QStringLiteral("adverbs"), catalogPane, Qt::LeftDockWidgetArea);
+    adverbs->hide();
+    connect(catalogPane, &CatalogPane::catalogShown, adverbs, &QDockWidget::setVisible);
+    connect(catalogPane, &CatalogPane::message, this,
+            [this](const QString &text) { statusBar()->showMessage(text, 6000); });
     // The views reach each other through the workspace only.
     connect(m_outline, &QTreeWidget::itemClicked, this, [this](QTreeWidgetItem *i) {
         m_workspace->reveal(m_workspace->front(), i->data(0, Qt::UserRole).toLongLong());

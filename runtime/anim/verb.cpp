@@ -60,6 +60,21 @@ void shepardWeights(std::span<const float> positions, int dims, std::span<const 
         weights[size_t(i)] = float(weights[size_t(i)] / sum);
 }
 
+float normalizedAdverb(const AdverbDimension &adverb, float value)
+{
+    return (value - adverb.min) / (adverb.max - adverb.min);
+}
+
+void normalizeAdverbs(std::span<const AdverbDimension> adverbs, std::span<const float> values,
+                      std::span<float> out)
+{
+    for (size_t d = 0; d < adverbs.size() && d < out.size(); ++d) {
+        const AdverbDimension &a = adverbs[d];
+        const float v = d < values.size() && std::isfinite(values[d]) ? values[d] : a.defaultValue;
+        out[d] = normalizedAdverb(a, std::clamp(v, a.min, a.max));
+    }
+}
+
 std::shared_ptr<const Verb> Verb::build(const GestureCatalog &catalog, int gesture,
                                         std::string *error)
 {
@@ -83,8 +98,8 @@ std::shared_ptr<const Verb> Verb::build(const GestureCatalog &catalog, int gestu
         const Clip &clip = catalog.clips[size_t(s.clip)];
         verb->m_clips.push_back(&clip);
         for (int d = 0; d < dims; ++d) {
-            const AdverbDimension &a = def.adverbs[size_t(d)];
-            verb->m_positions.push_back((s.position[size_t(d)] - a.min) / (a.max - a.min));
+            verb->m_positions.push_back(
+                normalizedAdverb(def.adverbs[size_t(d)], s.position[size_t(d)]));
         }
         const std::vector<float> keys = clip.keytimes();
         if (verb->m_keyCount == 0) verb->m_keyCount = int(keys.size());
@@ -117,13 +132,8 @@ void Verb::weights(std::span<const float> adverbs, std::vector<float> &out) cons
 {
     const int dims = dimensions();
     float p[16];
-    for (int d = 0; d < dims && d < 16; ++d) {
-        const AdverbDimension &a = m_definition->adverbs[size_t(d)];
-        const float v = d < int(adverbs.size()) && std::isfinite(adverbs[size_t(d)])
-                            ? adverbs[size_t(d)]
-                            : a.defaultValue;
-        p[d] = (std::clamp(v, a.min, a.max) - a.min) / (a.max - a.min);
-    }
+    normalizeAdverbs(m_definition->adverbs, adverbs,
+                     std::span<float>(p, size_t(std::min(dims, 16))));
     shepardWeights(m_positions, dims, std::span<const float>(p, size_t(std::min(dims, 16))), out);
 }
 

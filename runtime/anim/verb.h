@@ -19,6 +19,17 @@ namespace mpml3d::anim {
 void shepardWeights(std::span<const float> positions, int dims, std::span<const float> p,
                     std::vector<float> &weights);
 
+/// `value` (in the adverb's units) as the engine places it: the fraction of the adverb's
+/// range, 0 at min and 1 at max (not clamped). Distances in the adverb space are taken
+/// between such values, so that every axis counts alike whatever its units.
+float normalizedAdverb(const AdverbDimension &adverb, float value);
+
+/// The point the engine weights for adverb values `values` (the adverbs' own units):
+/// each value clamped to its adverb's range, a missing or non-finite one replaced by the
+/// adverb's default, then normalized (normalizedAdverb). `out` has one entry per adverb.
+void normalizeAdverbs(std::span<const AdverbDimension> adverbs, std::span<const float> values,
+                      std::span<float> out);
+
 /// A gesture ready to play (a "verb"): its samples' clips, positions normalized to [0, 1]
 /// per adverb range, and the phase table shared by all samples. Immutable once built;
 /// the clips belong to the catalog, which must outlive the verb.

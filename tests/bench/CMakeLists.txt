@@ -29,6 +29,11 @@ target_link_libraries(bench_editor PRIVATE mpml3d::editor Qt6::Test benchmark::b
 add_test(NAME bench_editor_smoke COMMAND ${XVFB_RUN} -a $<TARGET_FILE:bench_editor> --benchmark_min_time=0.01
          --benchmark_filter=-TypingLatency)
 set_tests_properties(bench_editor_smoke PROPERTIES LABELS bench)
+# The adverb-space view's field of sample regions (issue 19: at most 16 ms while dragging).
+add_executable(bench_adverbs bench_adverbs.cpp)
+target_link_libraries(bench_adverbs PRIVATE mpml3d::editor benchmark::benchmark mpml3d::warnings)
+add_test(NAME bench_adverbs_smoke COMMAND bench_adverbs --benchmark_min_time=0.01)
+set_tests_properties(bench_adverbs_smoke PROPERTIES LABELS bench)
 mpml3d_reuse_pch(mpml3d_viewport bench_viewport)
 mpml3d_reuse_pch(mpml3d_editor bench_editor)
 

@@ -1,0 +1,124 @@
+#pragma once
+
+// The catalog pane: a gestures file (thesis 6.2.4) beside its text, as its gestures, the
+// selected gesture's adverb space, its samples and their phases.
+
+#include <QPointer>
+#include <QWidget>
+
+#include <vector>
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QFormLayout;
+class QLabel;
+class QListWidget;
+class QPushButton;
+class QTableWidget;
+class QTableWidgetItem;
+
+namespace mpml3d::studio {
+class CatalogDocument;
+class Document;
+class Workspace;
+} // namespace mpml3d::studio
+
+namespace mpml3d::editor {
+
+class AdverbPlot;
+class WeightBars;
+
+/// The structured view of the front document when it is a gestures file: the list of its
+/// gestures; the selected one's adverb space (AdverbPlot) with the axes to show and the
+/// other adverbs pinned at the probe's values; the weights at the probe; its samples with
+/// their coordinates to type, add (from an animation file), duplicate and remove; their
+/// phases; and how well the other samples predict each one (leave one out).
+///
+/// Every edit goes through the catalog document over the file's Document
+/// (Workspace::catalogOf), so it is a step of the one undo history that typing in the text
+/// is on, and what the text says is what the pane shows. It reads the samples' animation
+/// files for their phases (CatalogDocument::setAnimationText) when a gesture is chosen.
+class CatalogPane : public QWidget
+{
+    Q_OBJECT
+
+public:
+    /// Follows the workspace's front document (null: only what setCatalog() gives).
+    explicit CatalogPane(studio::Workspace *workspace = nullptr, QWidget *parent = nullptr);
+
+    void setCatalog(studio::CatalogDocument *catalog);
+    studio::CatalogDocument *catalog() const { return m_catalog; }
+    /// The gesture shown, by index in the catalog (-1: none).
+    void selectGesture(int gesture);
+    int gesture() const;
+    /// The sample selected (-1: none); shared with the workspace's selection.
+    void selectSample(int sample);
+    int selectedSample() const { return m_sample; }
+
+    /// Types one coordinate of a sample (in the adverb's units): false with the reason in
+    /// lastMessage() when the catalog refuses it (out of range, on another sample).
+    bool setCoordinate(int sample, int adverb, double value);
+    /// Adds a sample at the probe playing the animation file at `path`: a native
+    /// .anim.xml file as it is, any other file through the importer (its first clip written
+    /// as a .anim.xml beside the gestures file, in animations/ when there is one). The
+    /// catalog names it relative to the gestures file.
+    bool addSampleFrom(const QString &path);
+    /// Adds a copy of a sample a grid step beside it (where there is room).
+    bool duplicateSample(int sample);
+    bool removeSample(int sample);
+    /// Why the last edit was refused, or what the last one did.
+    const QString &lastMessage() const { return m_message; }
+
+    AdverbPlot *plot() const { return m_plot; }
+    WeightBars *weightBars() const { return m_bars; }
+    QListWidget *gestureList() const { return m_gestures; }
+    QTableWidget *sampleTable() const { return m_samples; }
+    QTableWidget *phaseTable() const { return m_phases; }
+    QCheckBox *snapBox() const { return m_snap; }
+    /// The leave-one-out view: for each sample, the weights the others get at its place.
+    QTableWidget *leaveOneOutTable() const { return m_loo; }
+
+Q_SIGNALS:
+    /// A catalog is shown, or none is any more (for the dock to show or hide).
+    void catalogShown(bool shown);
+    /// Something to tell the user (a refused edit, an import's warnings).
+    void message(const QString &text);
+
+private:
+    void showDocument(studio::Document *document);
+    void refresh();
+    void fillGestures();
+    void fillAxes();
+    void fillSamples();
+    void fillPhases();
+    void fillLeaveOneOut();
+    void showWeights();
+    void readAnimations();
+    void sampleEdited(QTableWidgetItem *item);
+    void chooseAnimation();
+    bool say(const QString &text, bool ok);
+    /// A free position for a new sample near `from`: itself if free, else a grid step away.
+    bool freePosition(std::vector<float> &at) const;
+    QString animationName(const QString &path, QString *error);
+
+    QPointer<studio::Workspace> m_workspace;
+    QPointer<studio::CatalogDocument> m_catalog;
+    int m_sample = -1;
+    bool m_filling = false;
+    QString m_message;
+    QLabel *m_banner;
+    QListWidget *m_gestures;
+    QComboBox *m_xAxis, *m_yAxis;
+    QCheckBox *m_snap;
+    QWidget *m_pinBox;
+    QFormLayout *m_pins;
+    std::vector<std::pair<int, QDoubleSpinBox *>> m_pinSpins;
+    QLabel *m_probeLabel;
+    AdverbPlot *m_plot;
+    WeightBars *m_bars;
+    QTableWidget *m_samples, *m_phases, *m_loo;
+    QPushButton *m_add, *m_duplicate, *m_remove;
+};
+
+} // namespace mpml3d::editor

@@ -1,0 +1,456 @@
+// The adverb-space view of a gestures file (issue 19): the weights it shows are the engine's,
+// a drag is one undo step that undo takes back byte for byte, typed coordinates and text
+// edits move the points, drags stay inside the ranges. Under Xvfb.
+#include "anim/verb.h"
+#include "documents/catalogdocument.h"
+#include "editor/adverbs/adverbplot.h"
+#include "editor/adverbs/catalogpane.h"
+#include "editor/adverbs/weightbars.h"
+#include "editor/mainwindow.h"
+#include "editor/scripteditor.h"
+#include "formats/nativeformats.h"
+#include "waits.h"
+#include "workspace/workspace.h"
+
+#include <QApplication>
+#include <QCheckBox>
+#include <QDir>
+#include <QDirIterator>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QListWidget>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QUndoStack>
+#include <QtTest>
+
+using namespace mpml3d;
+using namespace mpml3d::editor;
+using studio::CatalogDocument;
+using studio::Workspace;
+
+namespace {
+
+constexpr int kWait = mpml3d::test::kEventTimeoutMs;
+const QString kMannequin = QStringLiteral(MPML3D_SOURCE_DIR "/resources/characters/mannequin");
+
+/// A gesture with three adverbs, made of the beat's samples, so that a slice is shown.
+const QString kReach = QStringLiteral(
+    "    <Gesture name=\"reach\" type=\"culmination\">\n"
+    "        <Adverb name=\"speed\" min=\"0\" max=\"1\" default=\"0.5\"/>\n"
+    "        <Adverb name=\"amplitude\" min=\"0\" max=\"2\" default=\"1\"/>\n"
+    "        <Adverb name=\"height\" min=\"-1\" max=\"1\" default=\"0\"/>\n"
+    "        <Sample animation=\"animations/beat_slow_small.anim.xml\" position=\"0 0 -1\"/>\n"
+    "        <Sample animation=\"animations/beat_slow_large.anim.xml\" position=\"0 2 1\"/>\n"
+    "        <Sample animation=\"animations/beat_fast_small.anim.xml\" position=\"1 0 1\"/>\n"
+    "        <Sample animation=\"animations/beat_fast_large.anim.xml\" position=\"1 2 -1\"/>\n"
+    "    </Gesture>\n");
+
+QByteArray bytesOf(const QString &path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+/// The mannequin's folder copied into `dir`, its gestures file with the reach gesture added.
+QString copyMannequin(const QTemporaryDir &dir)
+{
+    const QDir shipped(kMannequin);
+    QDirIterator files(shipped.path(), QDir::Files, QDirIterator::Subdirectories);
+    while (files.hasNext()) {
+        const QString from = files.next();
+        const QString to =
+            dir.filePath(QStringLiteral("mannequin/") + shipped.relativeFilePath(from));
+        QDir().mkpath(QFileInfo(to).absolutePath());
+        QFile::copy(from, to);
+        QFile(to).setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner);
+    }
+    const QString path = dir.filePath(QStringLiteral("mannequin/gestures.xml"));
+    QString text = QString::fromUtf8(bytesOf(path));
+    text.insert(text.lastIndexOf(QStringLiteral("</Gestures>")), kReach);
+    QFile f(path);
+    if (f.open(QIODevice::WriteOnly | QIODevice::Truncate)) f.write(text.toUtf8());
+    return path;
+}
+
+/// The engine's weights for a gesture of the gestures file at `path` (the clips loaded, the
+/// verb built as a player builds it).
+std::vector<float> engineWeights(const anim::GestureCatalog &loaded, int gesture,
+                                 const std::vector<float> &adverbs)
+{
+    std::string error;
+    const auto verb = anim::Verb::build(loaded, gesture, &error);
+    if (!verb) qWarning("%s", error.c_str());
+    std::vector<float> w;
+    if (verb) verb->weights(adverbs, w);
+    return w;
+}
+
+QPoint pixel(QPointF p)
+{
+    return p.toPoint();
+}
+
+} // namespace
+
+class TestAdverbs : public QObject
+{
+    Q_OBJECT
+
+    /// A workspace with the copied gestures file open as the front document, and the pane
+    /// following it, shown.
+    struct Fixture
+    {
+        QTemporaryDir dir;
+        QString path;
+        QByteArray original;
+        std::unique_ptr<Workspace> ws;
+        std::unique_ptr<CatalogPane> pane;
+        studio::Document *document = nullptr;
+        CatalogDocument *catalog = nullptr;
+        bool ok = false;
+
+        Fixture()
+        {
+            path = copyMannequin(dir);
+            original = bytesOf(path);
+            ws = std::make_unique<Workspace>(dir.filePath(QStringLiteral("recovery")));
+            pane = std::make_unique<CatalogPane>(ws.get());
+            pane->resize(900, 760);
+            QString error;
+            document = ws->open(path, &error);
+            if (!document) return;
+            ws->setFront(document);
+            catalog = ws->existingCatalogOf(document);
+            pane->show();
+            ok = catalog && pane->catalog() == catalog && QTest::qWaitForWindowExposed(pane.get());
+        }
+        int find(const char *name) const { return catalog->catalog().find(name); }
+        const anim::GestureSample &sample(int g, int s) const
+        {
+            return catalog->catalog().gestures[size_t(g)].samples[size_t(s)];
+        }
+    };
+
+private Q_SLOTS:
+    void initTestCase()
+    {
+        QStandardPaths::setTestModeEnabled(true);
+        QSettings().clear();
+    }
+
+    void theFrontGesturesFileIsShownWithItsGestures()
+    {
+        Fixture f;
+        QVERIFY(f.ok);
+        QCOMPARE(f.pane->gestureList()->count(), int(f.catalog->catalog().gestures.size()));
+        QCOMPARE(f.pane->gestureList()->item(1)->text(), QStringLiteral("beat"));
+        // A script in front: no catalog, and the pane says so.
+        QSignalSpy shown(f.pane.get(), &CatalogPane::catalogShown);
+        f.ws->setFront(f.ws->newScript());
+        QCOMPARE(f.pane->catalog(), nullptr);
+        QCOMPARE(shown.size(), 1);
+        QCOMPARE(shown.front().at(0).toBool(), false);
+        f.ws->setFront(f.document);
+        QCOMPARE(f.pane->catalog(), f.catalog);
+    }
+
+    void theWeightsShownAreTheEnginesAtEveryProbe_data()
+    {
+        QTest::addColumn<QString>("gesture");
+        QTest::addColumn<std::vector<float>>("probe");
+        QTest::newRow("beat, the default") << "beat" << std::vector<float>{0.5f, 0.5f};
+        QTest::newRow("beat, near a corner") << "beat" << std::vector<float>{0.1f, 0.85f};
+        QTest::newRow("beat, on a sample") << "beat" << std::vector<float>{1, 0};
+        QTest::newRow("beat, off the range (clamped)") << "beat" << std::vector<float>{-3, 7};
+        QTest::newRow("point, six samples") << "point" << std::vector<float>{0.3f, 0.62f};
+        QTest::newRow("point, on an edge") << "point" << std::vector<float>{0.75f, 1};
+        QTest::newRow("invite, a line") << "invite" << std::vector<float>{0.3f};
+        QTest::newRow("reach, three adverbs") << "reach" << std::vector<float>{0.2f, 1.3f, 0.4f};
+        QTest::newRow("reach, other units") << "reach" << std::vector<float>{0.9f, 0.1f, -0.7f};
+    }
+    void theWeightsShownAreTheEnginesAtEveryProbe()
+    {
+        QFETCH(QString, gesture);
+        QFETCH(std::vector<float>, probe);
+        Fixture f;
+        QVERIFY(f.ok);
+        anim::GestureCatalog loaded;
+        formats::FormatErrors errors;
+        QVERIFY(formats::readCatalog(f.path, loaded, errors));
+        const int g = f.find(gesture.toUtf8().constData());
+        QVERIFY(g >= 0);
+        f.pane->selectGesture(g);
+        AdverbPlot *plot = f.pane->plot();
+        plot->setProbe(probe);
+        const std::vector<float> engine = engineWeights(loaded, g, probe);
+        QCOMPARE(int(engine.size()), int(loaded.gestures[size_t(g)].samples.size()));
+        QCOMPARE(f.pane->weightBars()->weights(), engine);
+        QCOMPARE(f.pane->weightBars()->labels().size(), qsizetype(engine.size()));
+        // Hovering shows the engine's weights under the pointer.
+        const QPointF at = plot->plotRect().topLeft() + QPointF(plot->plotRect().width() * 0.37,
+                                                                plot->plotRect().height() * 0.71);
+        // (From elsewhere first: a pointer that does not move sends no event.)
+        QTest::mouseMove(plot, pixel(at) + QPoint(7, 5));
+        QTest::mouseMove(plot, pixel(at));
+        QTRY_VERIFY_WITH_TIMEOUT(plot->valuesAt(pixel(at)) ==
+                                         plot->valuesAt(plot->mapFromGlobal(QCursor::pos())) &&
+                                     !plot->hoverWeights().empty(),
+                                 kWait);
+        QCOMPARE(plot->hoverWeights(), engineWeights(loaded, g, plot->valuesAt(pixel(at))));
+    }
+
+    void aDragIsOneUndoStepAndUndoRestoresTheTextByteForByte()
+    {
+        Fixture f;
+        QVERIFY(f.ok);
+        const int beat = f.find("beat");
+        f.pane->selectGesture(beat);
+        AdverbPlot *plot = f.pane->plot();
+        QUndoStack *undo = f.document->undoStack();
+        const int steps = undo->index();
+        const QRect r = plot->plotRect();
+        const QPoint from = pixel(plot->samplePoint(1)); // at (0, 1)
+        QTest::mousePress(plot, Qt::LeftButton, {}, from);
+        for (int i = 1; i <= 10; ++i)
+            QTest::mouseMove(plot,
+                             from + QPoint(r.width() * 3 * i / 100, r.height() * 2 * i / 100));
+        QTest::mouseRelease(plot, Qt::LeftButton, {},
+                            from + QPoint(r.width() * 3 / 10, r.height() / 5));
+        QCOMPARE(undo->index(), steps + 1);
+        const std::vector<float> &moved = f.sample(beat, 1).position;
+        QVERIFY2(std::abs(moved[0] - 0.3f) < 0.02f && std::abs(moved[1] - 0.8f) < 0.02f,
+                 qPrintable(QStringLiteral("%1 %2").arg(moved[0]).arg(moved[1])));
+        QVERIFY(f.document->text().toUtf8() != f.original);
+        QVERIFY(f.document->text().contains(
+            QStringLiteral("beat_slow_large.anim.xml\" position=\"0.")));
+        // The point follows the document.
+        QVERIFY((plot->samplePoint(1) - plot->samplePoint(1)).isNull());
+        QVERIFY(std::abs(plot->samplePoint(1).x() - (r.left() + 0.3 * r.width())) < 3);
+        undo->undo();
+        QCOMPARE(f.document->text().toUtf8(), f.original);
+        QCOMPARE(f.sample(beat, 1).position, (std::vector<float>{0, 1}));
+        QCOMPARE(undo->index(), steps);
+        // A second drag is a step of its own; a click without a move is none.
+        undo->redo();
+        QTest::mouseClick(plot, Qt::LeftButton, {}, pixel(plot->samplePoint(2)));
+        QCOMPARE(undo->index(), steps + 1);
+        QCOMPARE(f.pane->selectedSample(), 2);
+        QCOMPARE(f.ws->selection().gestureSample, 2);
+        const QPoint s2 = pixel(plot->samplePoint(2));
+        QTest::mousePress(plot, Qt::LeftButton, {}, s2);
+        QTest::mouseMove(plot, s2 + QPoint(-20, -20));
+        QTest::mouseMove(plot, s2 + QPoint(-40, -40));
+        QTest::mouseRelease(plot, Qt::LeftButton, {}, s2 + QPoint(-40, -40));
+        QCOMPARE(undo->index(), steps + 2);
+        undo->undo();
+        undo->undo();
+        QCOMPARE(f.document->text().toUtf8(), f.original);
+    }
+
+    void aDragOutOfTheRangeIsClampedToIt_data()
+    {
+        QTest::addColumn<QPoint>("direction");
+        QTest::addColumn<std::vector<float>>("expected");
+        QTest::newRow("up and left") << QPoint(-1, -1) << std::vector<float>{0, 2};
+        QTest::newRow("down and right") << QPoint(1, 1) << std::vector<float>{1, 0};
+        QTest::newRow("far right") << QPoint(1, 0) << std::vector<float>{1, 1};
+    }
+    void aDragOutOfTheRangeIsClampedToIt()
+    {
+        QFETCH(QPoint, direction);
+        QFETCH(std::vector<float>, expected);
+        Fixture f;
+        QVERIFY(f.ok);
+        const int reach = f.find("reach"); // amplitude in [0, 2]: the clamp is in its units
+        f.pane->selectGesture(reach);
+        AdverbPlot *plot = f.pane->plot();
+        QCOMPARE(plot->yAxis(), 1);
+        // From the middle of the plot (a sample moved there first by typing).
+        QVERIFY2(f.pane->setCoordinate(0, 0, 0.5), qPrintable(f.pane->lastMessage()));
+        QVERIFY2(f.pane->setCoordinate(0, 1, 0.5), qPrintable(f.pane->lastMessage()));
+        QVERIFY2(f.pane->setCoordinate(0, 1, 1.0), qPrintable(f.pane->lastMessage()));
+        const int steps = f.document->undoStack()->index();
+        const QPoint from = pixel(plot->samplePoint(0));
+        QTest::mousePress(plot, Qt::LeftButton, {}, from);
+        const QPoint far = from + direction * 2000;
+        QTest::mouseMove(plot, from + direction * 30);
+        QTest::mouseMove(plot, far);
+        QTest::mouseRelease(plot, Qt::LeftButton, {}, far);
+        std::vector<float> at = f.sample(reach, 0).position;
+        at.resize(2); // the third adverb stays
+        QCOMPARE(at, expected);
+        QCOMPARE(f.sample(reach, 0).position[2], -1.0f);
+        QCOMPARE(f.document->undoStack()->index(), steps + 1);
+    }
+
+    void typingCoordinatesMovesTheSample()
+    {
+        Fixture f;
+        QVERIFY(f.ok);
+        const int beat = f.find("beat");
+        f.pane->selectGesture(beat);
+        QTableWidget *table = f.pane->sampleTable();
+        QCOMPARE(table->rowCount(), 4);
+        QCOMPARE(table->horizontalHeaderItem(1)->text(), QStringLiteral("speed"));
+        const QPointF before = f.pane->plot()->samplePoint(2);
+        table->item(2, 2)->setText(QStringLiteral("0.4")); // amplitude of the fast small one
+        QCOMPARE(f.sample(beat, 2).position, (std::vector<float>{1, 0.4f}));
+        QVERIFY(f.document->text().contains(
+            QStringLiteral("beat_fast_small.anim.xml\" position=\"1 0.4\"")));
+        const QPointF after = f.pane->plot()->samplePoint(2);
+        QCOMPARE(after.x(), before.x());
+        QVERIFY(after.y() < before.y() - 0.3 * f.pane->plot()->plotRect().height());
+        // Out of the range or not a number: refused, said, and the table shows the value.
+        QSignalSpy said(f.pane.get(), &CatalogPane::message);
+        table->item(2, 1)->setText(QStringLiteral("1.5"));
+        QCOMPARE(f.sample(beat, 2).position, (std::vector<float>{1, 0.4f}));
+        QCOMPARE(table->item(2, 1)->text(), QStringLiteral("1"));
+        QCOMPARE(said.size(), 1);
+        table->item(2, 1)->setText(QStringLiteral("fast"));
+        QCOMPARE(said.size(), 2);
+        QVERIFY(said.back().at(0).toString().contains(QStringLiteral("not a number")));
+        QCOMPARE(table->item(2, 1)->text(), QStringLiteral("1"));
+    }
+
+    void aTextEditMovesThePoint()
+    {
+        Fixture f;
+        QVERIFY(f.ok);
+        const int beat = f.find("beat");
+        f.pane->selectGesture(beat);
+        AdverbPlot *plot = f.pane->plot();
+        const QString needle = QStringLiteral("beat_fast_large.anim.xml\" position=\"1 1\"");
+        const qsizetype at = f.document->text().indexOf(needle);
+        QVERIFY(at > 0);
+        f.document->replace(at + needle.size() - 4, 3, QStringLiteral("0.5 0.25"));
+        QCOMPARE(f.sample(beat, 3).position, (std::vector<float>{0.5f, 0.25f}));
+        const QRectF r = plot->plotRect();
+        QCOMPARE(plot->samplePoint(3),
+                 QPointF(r.left() + 0.5 * r.width(), r.bottom() - 0.25 * r.height()));
+        QCOMPARE(f.pane->sampleTable()->item(3, 1)->text(), QStringLiteral("0.5"));
+        // A text that does not read: the pane says why and keeps what it last read.
+        f.document->replace(at, 0, QStringLiteral("<"));
+        QVERIFY(!f.catalog->isValid());
+        QCOMPARE(f.sample(beat, 3).position, (std::vector<float>{0.5f, 0.25f}));
+        f.document->undoStack()->undo();
+        QVERIFY(f.catalog->isValid());
+    }
+
+    void snapPutsADragOnTheGrid()
+    {
+        Fixture f;
+        QVERIFY(f.ok);
+        const int point = f.find("point");
+        f.pane->selectGesture(point);
+        AdverbPlot *plot = f.pane->plot();
+        f.pane->snapBox()->setChecked(true);
+        QVERIFY(plot->snap());
+        const QRect r = plot->plotRect();
+        const QPoint from = pixel(plot->samplePoint(2)); // (0.5, 0)
+        const QPoint to = from + QPoint(int(r.width() * 0.137), -int(r.height() * 0.333));
+        QTest::mousePress(plot, Qt::LeftButton, {}, from);
+        QTest::mouseMove(plot, to);
+        QTest::mouseRelease(plot, Qt::LeftButton, {}, to);
+        const std::vector<float> &p = f.sample(point, 2).position;
+        QVERIFY2(std::abs(p[0] - 0.6f) < 1e-6f && std::abs(p[1] - 0.3f) < 1e-6f,
+                 qPrintable(QStringLiteral("%1 %2").arg(p[0]).arg(p[1])));
+    }
+
+    void samplesAreAddedDuplicatedAndRemovedAsStepsOfTheHistory()
+    {
+        Fixture f;
+        QVERIFY(f.ok);
+        const int invite = f.find("invite");
+        f.pane->selectGesture(invite);
+        QCOMPARE(f.pane->plot()->yAxis(), -1); // one adverb: a line
+        QUndoStack *undo = f.document->undoStack();
+        const int steps = undo->index();
+        f.pane->plot()->setProbe({0.5f});
+        const QString anim =
+            QFileInfo(f.path).absolutePath() + QStringLiteral("/animations/shrug_small.anim.xml");
+        QVERIFY2(f.pane->addSampleFrom(anim), qPrintable(f.pane->lastMessage()));
+        QCOMPARE(undo->index(), steps + 1);
+        QCOMPARE(f.catalog->catalog().gestures[size_t(invite)].samples.size(), size_t(3));
+        QCOMPARE(f.sample(invite, 2).animation, std::string("animations/shrug_small.anim.xml"));
+        QCOMPARE(f.sample(invite, 2).position, std::vector<float>{0.5f});
+        QCOMPARE(f.pane->selectedSample(), 2);
+        // Its phases are read from the file.
+        QTRY_VERIFY_WITH_TIMEOUT(f.catalog->samplePhases(invite, 2), kWait);
+        QVERIFY(f.pane->phaseTable()->columnCount() > 1);
+        // A copy a grid step beside it (the probe's place is taken).
+        QVERIFY2(f.pane->duplicateSample(2), qPrintable(f.pane->lastMessage()));
+        QCOMPARE(undo->index(), steps + 2);
+        QCOMPARE(f.sample(invite, 3).animation, f.sample(invite, 2).animation);
+        QCOMPARE(f.sample(invite, 3).position, std::vector<float>{0.6f});
+        QVERIFY(f.pane->removeSample(0));
+        QCOMPARE(undo->index(), steps + 3);
+        QCOMPARE(f.catalog->catalog().gestures[size_t(invite)].samples.size(), size_t(3));
+        // Leave one out: a row per sample.
+        QCOMPARE(f.pane->leaveOneOutTable()->rowCount(), 3);
+        while (undo->index() > steps)
+            undo->undo();
+        QCOMPARE(f.document->text().toUtf8(), f.original);
+    }
+
+    void moreThanTwoAdverbsShowASliceThroughTheProbe()
+    {
+        Fixture f;
+        QVERIFY(f.ok);
+        const int reach = f.find("reach");
+        f.pane->selectGesture(reach);
+        auto *pin = f.pane->findChild<QDoubleSpinBox *>();
+        QVERIFY(pin);
+        QVERIFY(pin->isVisible());
+        QCOMPARE(pin->minimum(), -1.0);
+        f.pane->plot()->grab(); // draws the field
+        const QImage before = f.pane->plot()->field();
+        QVERIFY(!before.isNull());
+        pin->setValue(0.9);
+        QCOMPARE(f.pane->plot()->probe()[2], 0.9f);
+        f.pane->plot()->grab();
+        QVERIFY(f.pane->plot()->field() != before);
+        // The other axes: height against speed, amplitude pinned.
+        f.pane->plot()->setAxes(0, 2);
+        QCOMPARE(f.pane->plot()->yAxis(), 2);
+    }
+
+    void screenshots()
+    {
+        Fixture f;
+        QVERIFY(f.ok);
+        f.pane->selectGesture(f.find("point"));
+        f.pane->plot()->setProbe({0.3f, 0.7f});
+        f.pane->selectSample(3);
+        QCoreApplication::sendPostedEvents(); // the layout for the six bars
+        f.pane->grab().save(QStringLiteral(MPML3D_BUILD_DIR "/adverbs-pane.png"));
+        f.pane->selectGesture(f.find("invite"));
+        QCoreApplication::sendPostedEvents();
+        f.pane->grab().save(QStringLiteral(MPML3D_BUILD_DIR "/adverbs-line.png"));
+
+        MainWindow w(f.dir.filePath(QStringLiteral("r")));
+        w.resize(1024, 768);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(w.open(f.path));
+        auto *dock = w.findChild<QDockWidget *>(QStringLiteral("adverbs"));
+        QVERIFY(dock);
+        QTRY_VERIFY_WITH_TIMEOUT(dock->isVisible(), kWait);
+        auto *pane = w.findChild<CatalogPane *>();
+        QVERIFY(pane->catalog());
+        pane->selectGesture(pane->catalog()->catalog().find("beat"));
+        QCoreApplication::sendPostedEvents();
+        w.grab().save(QStringLiteral(MPML3D_BUILD_DIR "/adverbs-window-1024x768.png"));
+        QVERIFY(pane->plot()->plotRect().width() > 150);
+    }
+};
+
+int main(int argc, char **argv)
+{
+    QApplication app(argc, argv);
+    TestAdverbs t;
+    return QTest::qExec(&t, argc, argv);
+}
+#include "tst_adverbs.moc"
