@@ -801,6 +801,16 @@ bool MainWindow::play(const QString &inputFile)
 {
     ScriptEditor *e = currentEditor();
     if (!e) return false;
+    if (e->isCatalog()) {
+        // A gestures file is no presentation: say where its gestures are, flag no error.
+        if (auto *d = findChild<QDockWidget *>(QStringLiteral("adverbs"))) d->raise();
+        statusBar()->showMessage(
+            tr("%1 is a gestures file: F5 plays <MPML3D> presentations. Its gestures are in "
+               "the Adverb space pane; they play in a script whose agent uses this character.")
+                .arg(e->displayName()),
+            10000);
+        return false;
+    }
     // The text as it is now, unsaved edits included: the workspace plays its check.
     const studio::Workspace::PlayResult r = m_workspace->play(e->document(), inputFile);
     if (r.started) return true;

@@ -37,10 +37,11 @@ void field(benchmark::State &state)
     }
     state.counters["pixels"] = double(side) * side;
 }
-// 8 samples at 400 x 400 (the plot in a docked pane), 600 x 600 (a large one), and the
-// coarse field a drag draws (step 2); 16 samples for scale.
+// 8 samples at 400 x 400 (the plot in a docked pane) and 600 x 600 (a large one), each in
+// full and as the coarse field a drag draws (step 2); 16 samples for scale.
 BENCHMARK(field)
     ->Args({8, 400, 1})
+    ->Args({8, 400, 2})
     ->Args({8, 600, 1})
     ->Args({8, 600, 2})
     ->Args({16, 400, 1})

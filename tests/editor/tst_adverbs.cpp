@@ -7,8 +7,10 @@
 #include "editor/adverbs/catalogpane.h"
 #include "editor/adverbs/weightbars.h"
 #include "editor/mainwindow.h"
+#include "editor/problemspane.h"
 #include "editor/scripteditor.h"
 #include "formats/nativeformats.h"
+#include "player/playback.h"
 #include "waits.h"
 #include "workspace/workspace.h"
 
@@ -21,6 +23,7 @@
 #include <QListWidget>
 #include <QSettings>
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QUndoStack>
@@ -444,6 +447,15 @@ private Q_SLOTS:
         QCoreApplication::sendPostedEvents();
         w.grab().save(QStringLiteral(MPML3D_BUILD_DIR "/adverbs-window-1024x768.png"));
         QVERIFY(pane->plot()->plotRect().width() > 150);
+        // F5 on the gestures file says what it does; the file gets no error for it.
+        w.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        QTest::keyClick(w.windowHandle(), Qt::Key_F5);
+        QTRY_VERIFY_WITH_TIMEOUT(
+            w.statusBar()->currentMessage().contains(QStringLiteral("is a gestures file")), kWait);
+        QVERIFY(w.statusBar()->currentMessage().contains(QStringLiteral("Adverb space")));
+        QCOMPARE(w.problems()->count(), 0);
+        QVERIFY(!w.playback()->loaded());
     }
 };
 
