@@ -420,6 +420,41 @@ private Q_SLOTS:
         QCOMPARE(f.pane->plot()->yAxis(), 2);
     }
 
+    void theFieldShowsEachSamplesRegionInItsColour()
+    {
+        Fixture f;
+        QVERIFY(f.ok);
+        const int point = f.find("point");
+        const AdverbSpace space(f.catalog->catalog().gestures[size_t(point)]);
+        const QSize size(120, 90);
+        const QImage field = regionField(space, FieldSlice{0, 1, {0, 0}}, size, sampleColours());
+        QCOMPARE(field.size(), size);
+        // Every pixel has the hue of the sample the engine weights most there, and the
+        // larger that weight, the stronger the colour.
+        std::vector<float> w;
+        for (int y = 0; y < size.height(); y += 7)
+            for (int x = 0; x < size.width(); x += 7) {
+                const float at[2] = {(float(x) + 0.5f) / float(size.width()),
+                                     1.0f - (float(y) + 0.5f) / float(size.height())};
+                space.weightsAt(at, w);
+                const int best = int(std::max_element(w.begin(), w.end()) - w.begin());
+                if (w[size_t(best)] < 0.3f) continue; // near a tie the hue is too pale to tell
+                const QColor shown = field.pixelColor(x, y);
+                const QColor expected = QColor::fromRgb(sampleColours()[size_t(best)]);
+                const int hueOff = std::abs(shown.hsvHue() - expected.hsvHue()) % 360;
+                QVERIFY2(std::min(hueOff, 360 - hueOff) <= 6,
+                         qPrintable(QStringLiteral("at %1,%2: sample %3").arg(x).arg(y).arg(best)));
+            }
+        const QColor nearSample = field.pixelColor(1, size.height() - 2); // by point_left_low
+        const QColor between = field.pixelColor(size.width() / 4, size.height() / 2);
+        QVERIFY(nearSample.hsvSaturation() > between.hsvSaturation());
+        // A coarse field (a drag's) is the same picture in blocks.
+        const QImage coarse =
+            regionField(space, FieldSlice{0, 1, {0, 0}}, size, sampleColours(), 3);
+        QCOMPARE(coarse.size(), size);
+        QCOMPARE(coarse.pixel(0, 0), coarse.pixel(2, 2));
+    }
+
     void screenshots()
     {
         Fixture f;
