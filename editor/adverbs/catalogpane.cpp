@@ -217,7 +217,8 @@ void CatalogPane::setCatalog(studio::CatalogDocument *catalog)
 
 int CatalogPane::gesture() const
 {
-    return m_plot->gesture();
+    const int g = m_plot->gesture();
+    return m_catalog && g < int(m_catalog->catalog().gestures.size()) ? g : -1;
 }
 
 void CatalogPane::selectGesture(int gesture)
@@ -255,6 +256,11 @@ void CatalogPane::selectSample(int sample)
 
 void CatalogPane::refresh()
 {
+    // A text edit that took the gesture shown away: the last one left is shown.
+    if (m_catalog && m_plot->gesture() >= int(m_catalog->catalog().gestures.size())) {
+        m_plot->setGesture(int(m_catalog->catalog().gestures.size()) - 1);
+        m_sample = -1;
+    }
     const bool valid = m_catalog && m_catalog->isValid();
     if (m_catalog && !valid) {
         const formats::FormatError &e = m_catalog->error();
@@ -275,6 +281,10 @@ void CatalogPane::refresh()
                 QString::fromStdString(m_catalog->catalog().gestures[size_t(g)].name));
     if (m_plot->gesture() < 0 && m_catalog && !m_catalog->catalog().gestures.empty())
         m_plot->setGesture(0);
+    {
+        const QSignalBlocker block(m_gestures);
+        m_gestures->setCurrentRow(gesture());
+    }
     fillAxes();
     fillSamples();
     fillPhases();

@@ -342,6 +342,28 @@ private Q_SLOTS:
         QVERIFY(f.catalog->isValid());
     }
 
+    void aTextEditThatRemovesTheGestureShownLeavesAGestureShown()
+    {
+        Fixture f;
+        QVERIFY(f.ok);
+        const int last = int(f.catalog->catalog().gestures.size()) - 1;
+        f.pane->selectGesture(last); // reach
+        f.pane->selectSample(1);
+        const QString text = f.document->text();
+        const qsizetype from = text.indexOf(QStringLiteral("    <Gesture name=\"reach\""));
+        const qsizetype to = text.indexOf(QStringLiteral("</Gesture>"), from) + 11;
+        QVERIFY(from > 0);
+        f.document->replace(from, to - from, QString());
+        QVERIFY(f.catalog->isValid());
+        QCOMPARE(f.pane->gesture(), last - 1);
+        QCOMPARE(f.pane->gestureList()->count(), last);
+        QCOMPARE(f.pane->gestureList()->currentRow(), last - 1);
+        QCOMPARE(f.pane->weightBars()->weights().size(),
+                 f.catalog->catalog().gestures[size_t(last - 1)].samples.size());
+        f.document->undoStack()->undo();
+        QCOMPARE(f.pane->gestureList()->count(), last + 1);
+    }
+
     void snapPutsADragOnTheGrid()
     {
         Fixture f;
