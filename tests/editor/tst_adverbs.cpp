@@ -420,6 +420,45 @@ private Q_SLOTS:
         QCOMPARE(f.document->text().toUtf8(), f.original);
     }
 
+    void aSampleFromAnotherFormatIsImportedOnTheWay()
+    {
+        Fixture f;
+        QVERIFY(f.ok);
+        const int nod = f.find("nod");
+        f.pane->selectGesture(nod);
+        f.pane->plot()->setProbe({0.5f});
+        const QString bvh = f.dir.filePath(QStringLiteral("Nod Deep.bvh"));
+        QFile file(bvh);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write("HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition Yposition "
+                   "Zposition Zrotation Yrotation Xrotation\n  JOINT Spine\n  {\n    OFFSET 0 10 "
+                   "0\n    CHANNELS 3 Zrotation Yrotation Xrotation\n    End Site\n    {\n      "
+                   "OFFSET 0 5 0\n    }\n  }\n}\nMOTION\nFrames: 2\nFrame Time: 0.04\n0 0 0 0 0 0 "
+                   "0 0 0\n1 2 3 4 5 6 7 8 9\n");
+        file.close();
+        QVERIFY2(f.pane->addSampleFrom(bvh), qPrintable(f.pane->lastMessage()));
+        const std::string name = f.sample(nod, 2).animation;
+        QVERIFY2(QString::fromStdString(name).startsWith(QStringLiteral("animations/")) &&
+                     QString::fromStdString(name).endsWith(QStringLiteral(".anim.xml")),
+                 name.c_str());
+        anim::Clip clip;
+        formats::FormatErrors errors;
+        QVERIFY(formats::readAnimation(
+            QFileInfo(f.path).dir().filePath(QString::fromStdString(name)), clip, errors));
+        QCOMPARE(clip.duration, 0.04f);
+        // A file the importer refuses: said with the file's name, nothing added.
+        const QString broken = f.dir.filePath(QStringLiteral("broken.bvh"));
+        QFile b(broken);
+        QVERIFY(b.open(QIODevice::WriteOnly));
+        b.write("HIERARCHY\nROOT Hips\n{\n");
+        b.close();
+        const int steps = f.document->undoStack()->index();
+        QVERIFY(!f.pane->addSampleFrom(broken));
+        QVERIFY2(f.pane->lastMessage().contains(QStringLiteral("broken.bvh")),
+                 qPrintable(f.pane->lastMessage()));
+        QCOMPARE(f.document->undoStack()->index(), steps);
+    }
+
     void moreThanTwoAdverbsShowASliceThroughTheProbe()
     {
         Fixture f;
