@@ -1,5 +1,6 @@
 #include "mainwindow.h"
 
+#include "editor/adverbs/catalogpane.h"
 #include "editor/eventlog.h"
 #include "editor/findbar.h"
 #include "editor/gesturetrigger.h"
@@ -207,6 +208,14 @@ void MainWindow::buildDocks()
     tabifyDockWidget(events, refs);
     problems->raise();
     outline->hide(); // View > Outline shows it
+    // Beside the text of a gestures file: its gestures and adverb spaces (issue 19).
+    auto *catalogPane = new CatalogPane(m_workspace);
+    QDockWidget *adverbs =
+        dock(tr("Adverb space"), QStringLiteral("adverbs"), catalogPane, Qt::LeftDockWidgetArea);
+    adverbs->hide();
+    connect(catalogPane, &CatalogPane::catalogShown, adverbs, &QDockWidget::setVisible);
+    connect(catalogPane, &CatalogPane::message, this,
+            [this](const QString &text) { statusBar()->showMessage(text, 6000); });
     // The views reach each other through the workspace only.
     connect(m_outline, &QTreeWidget::itemClicked, this, [this](QTreeWidgetItem *i) {
         m_workspace->reveal(m_workspace->front(), i->data(0, Qt::UserRole).toLongLong());
@@ -792,6 +801,16 @@ bool MainWindow::play(const QString &inputFile)
 {
     ScriptEditor *e = currentEditor();
     if (!e) return false;
+    if (e->isCatalog()) {
+        // A gestures file is no presentation: say where its gestures are, flag no error.
+        if (auto *d = findChild<QDockWidget *>(QStringLiteral("adverbs"))) d->raise();
+        statusBar()->showMessage(
+            tr("%1 is a gestures file: F5 plays <MPML3D> presentations. Its gestures are in "
+               "the Adverb space pane; they play in a script whose agent uses this character.")
+                .arg(e->displayName()),
+            10000);
+        return false;
+    }
     // The text as it is now, unsaved edits included: the workspace plays its check.
     const studio::Workspace::PlayResult r = m_workspace->play(e->document(), inputFile);
     if (r.started) return true;
