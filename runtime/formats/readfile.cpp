@@ -56,6 +56,44 @@ FileRead readFileBounded(const QString &path, qint64 maxBytes)
     return r;
 }
 
+FileRead readFileChunked(const QString &path, qint64 maxBytes, qint64 chunkBytes,
+                         const std::function<void(qint64 sizeHint)> &sizeHint,
+                         const std::function<void(QByteArrayView chunk)> &consume)
+{
+    FileRead r;
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly | QIODevice::Unbuffered)) {
+        r.error = f.errorString();
+        return r;
+    }
+    const qint64 hint = f.size();
+    if (hint > maxBytes) {
+        r.status = FileRead::Status::TooLarge;
+        return r;
+    }
+    sizeHint(hint);
+    QByteArray buffer(qsizetype(std::clamp<qint64>(chunkBytes, 1, maxBytes + 1)),
+                      Qt::Uninitialized);
+    qint64 total = 0;
+    for (;;) {
+        const qint64 n = f.read(buffer.data(), buffer.size());
+        if (n < 0) {
+            r.status = FileRead::Status::ReadError;
+            r.error = f.errorString();
+            return r;
+        }
+        if (n == 0) break;
+        if (n > maxBytes - total) {
+            r.status = FileRead::Status::TooLarge;
+            return r;
+        }
+        total += n;
+        consume(QByteArrayView(buffer.constData(), qsizetype(n)));
+    }
+    r.status = FileRead::Status::Ok;
+    return r;
+}
+
 QString tooLargeMessage(qint64 maxBytes)
 {
     return QStringLiteral("the file is larger than %1 MiB, or does not end (a device or an endless "

@@ -11,6 +11,7 @@
 #include <QXmlStreamReader>
 
 #include <algorithm>
+#include <cstring>
 
 namespace mpml3d {
 
@@ -50,12 +51,14 @@ class Builder
 {
 public:
     /// `utf8`, when given, is the text's source: the reader reads it rather than
-    /// converting the text back to UTF-8 (the caller has made sure that it declares no
-    /// other encoding, so that the reader's offsets are the text's).
+    /// converting the text back to UTF-8. Without it, `encodeText` has the reader read
+    /// the text encoded to UTF-8 as it goes (XmlTokenStream). Either way the caller has
+    /// made sure that the text declares no other encoding, so that the reader's offsets
+    /// are the text's.
     Builder(Document &doc, const lang::Registry &registry, const ParseLimits &limits,
-            QByteArrayView utf8 = {})
+            QByteArrayView utf8 = {}, bool encodeText = false)
         : m_doc(doc), m_registry(registry), m_limits(limits), m_utf8(utf8),
-          m_diags(limits.maxDiagnostics)
+          m_encodeText(encodeText), m_diags(limits.maxDiagnostics)
     {
     }
 
@@ -142,7 +145,7 @@ private:
     void readXml()
     {
         const QString &text = m_doc.text;
-        detail::XmlTokenStream tokens(text, m_utf8, m_limits.maxEntityExpansion,
+        detail::XmlTokenStream tokens(text, m_utf8, m_encodeText, m_limits.maxEntityExpansion,
                                       m_limits.maxAttributes);
         const size_t expected = size_t(text.size() / 48 + 16);
         m_doc.elements.reserve(expected);
@@ -696,6 +699,7 @@ private:
     const lang::Registry &m_registry;
     const ParseLimits &m_limits;
     QByteArrayView m_utf8;
+    bool m_encodeText;
     std::vector<int> m_childScratch;
     std::vector<TextSegment> m_segmentScratch;
     /// Per element, where its attributes, children and text runs start in the Document's
@@ -722,11 +726,15 @@ Parser::Parser(const lang::Registry &registry, ParseLimits limits)
 /// another encoding, and none of the NUL bytes by which it would guess UTF-16 or UTF-32.
 /// Short files are left to the text: the reader waits for a few bytes before it guesses,
 /// and would report a file of one byte as cut short rather than say what is wrong.
+/// readsAsUtf8() reads no further than this many bytes into a file.
+constexpr qsizetype kEncodingHead = 512;
+
 static bool readsAsUtf8(QByteArrayView bytes)
 {
     if (bytes.size() < 64 || bytes.first(4).contains('\0')) return false;
     if (!bytes.startsWith("<?xml")) return true; // no declaration: UTF-8
-    const qsizetype close = bytes.first(std::min<qsizetype>(512, bytes.size())).indexOf("?>");
+    const qsizetype close =
+        bytes.first(std::min<qsizetype>(kEncodingHead, bytes.size())).indexOf("?>");
     if (close < 0) return false;
     const QByteArrayView declaration = bytes.first(close);
     qsizetype at = declaration.indexOf("encoding");
@@ -748,10 +756,12 @@ static bool readsAsUtf8(QByteArrayView bytes)
 
 namespace {
 
-/// The document of `text`, read from `utf8` when given (see Builder).
+/// The document of `text`, read from `utf8` when given, or from the text encoded as the
+/// reader goes with `encodeText` (see Builder).
 std::shared_ptr<const Document> buildDocument(const lang::Registry &registry,
                                               const ParseLimits &limits, const QString &text,
-                                              const QString &fileName, QByteArrayView utf8)
+                                              const QString &fileName, QByteArrayView utf8,
+                                              bool encodeText = false)
 {
     // The arena's first block holds what a script of this size usually needs.
     auto doc = std::make_shared<Document>(size_t(text.size()) * 3 + 4096);
@@ -765,7 +775,7 @@ std::shared_ptr<const Document> buildDocument(const lang::Registry &registry,
                                               .arg(limits.maxBytes / (1024 * 1024))));
         return doc;
     }
-    Builder(*doc, registry, limits, utf8).run();
+    Builder(*doc, registry, limits, utf8, encodeText).run();
     return doc;
 }
 
@@ -774,15 +784,14 @@ std::shared_ptr<const Document> buildDocument(const lang::Registry &registry,
 std::shared_ptr<const Document> Parser::parseText(const QString &text,
                                                   const QString &fileName) const
 {
-    // A large text is read from UTF-8, as a file would be: the reader makes the same
-    // UTF-8 of a text anyway, and then decodes it all before its first token, where from
-    // bytes it decodes a buffer at a time. It reads a text as UTF-8 whatever its
-    // declaration says; only a text that says UTF-8 (or nothing) is given it as bytes.
+    // A large text is read as UTF-8 encoded a buffer at a time, as a file would be read:
+    // given the text, the reader makes UTF-8 of all of it, and then decodes it all before
+    // its first token. It reads a text as UTF-8 whatever its declaration says; only a
+    // text that says UTF-8 (or nothing) is given it as bytes.
     constexpr qsizetype readAsBytesFrom = 64 * 1024;
-    if (text.size() >= readAsBytesFrom && text.size() <= m_limits.maxBytes) {
-        const QByteArray utf8 = text.toUtf8();
-        if (readsAsUtf8(utf8)) return buildDocument(m_registry, m_limits, text, fileName, utf8);
-    }
+    if (text.size() >= readAsBytesFrom && text.size() <= m_limits.maxBytes &&
+        readsAsUtf8(QStringView(text).first(kEncodingHead).toUtf8()))
+        return buildDocument(m_registry, m_limits, text, fileName, {}, true);
     return buildDocument(m_registry, m_limits, text, fileName, {});
 }
 
@@ -826,7 +835,104 @@ std::shared_ptr<const Document> Parser::parse(const QByteArray &utf8, const QStr
                          utf8Source ? bytes : QByteArrayView());
 }
 
+namespace {
+
+/// Whether UTF-8 bytes that end in `tail` (their last bytes, at most 3) end inside a
+/// character: a lead byte that the bytes after it do not complete. A stateful decoder
+/// holds such bytes back, where a decoder given the whole text reports them.
+bool endsInsideCharacter(QByteArrayView tail)
+{
+    for (qsizetype k = 1; k <= tail.size(); ++k) {
+        const auto c = uchar(tail[tail.size() - k]);
+        if ((c & 0xC0) == 0x80) continue; // a continuation byte
+        const qsizetype length = c >= 0xF0 ? 4 : c >= 0xE0 ? 3 : c >= 0xC0 ? 2 : 1;
+        return length > k;
+    }
+    return false;
+}
+
+} // namespace
+
 std::shared_ptr<const Document> Parser::parseFile(const QString &path) const
+{
+    // The file is decoded as it is read, a chunk at a time, straight into the document's
+    // text, and the XML reader reads that text encoded back to UTF-8 as it goes (the
+    // file's own bytes, as they were valid UTF-8): no copy of the whole file is made
+    // beside the text. Its first bytes decide, as in parse(), whether the reader may read
+    // it as UTF-8. What parse() refuses (UTF-16, invalid UTF-8) is read again and handed
+    // to it, for its diagnostics.
+    constexpr qint64 chunkBytes = 64 * 1024;
+    QString text;
+    qsizetype used = 0;
+    QStringDecoder decoder(QStringDecoder::Utf8);
+    QByteArray head; // the first bytes, until there are enough of them to judge
+    bool headDone = false, refused = false, utf8Source = false;
+    char tail[3];
+    qsizetype tailSize = 0;
+    auto decode = [&](QByteArrayView bytes) {
+        if (bytes.isEmpty()) return;
+        const qsizetype room = decoder.requiredSpace(bytes.size());
+        if (used + room > text.size()) {
+            text.resize(std::max(used + room, text.size() * 2));
+            if (used == 0) adviseHugePages(text.data(), size_t(text.size()) * sizeof(QChar));
+        }
+        used = decoder.appendToBuffer(text.data() + used, bytes) - text.constData();
+        const qsizetype keep = std::min<qsizetype>(3, bytes.size());
+        if (keep < 3) { // shift the older tail bytes along
+            const qsizetype old = std::min<qsizetype>(tailSize, 3 - keep);
+            std::memmove(tail, tail + tailSize - old, size_t(old));
+            tailSize = old;
+        } else {
+            tailSize = 0;
+        }
+        std::memcpy(tail + tailSize, bytes.data() + bytes.size() - keep, size_t(keep));
+        tailSize += keep;
+    };
+    auto finishHead = [&] {
+        headDone = true;
+        QByteArrayView bytes(head);
+        if (bytes.startsWith("\xEF\xBB\xBF")) bytes = bytes.sliced(3);
+        if (bytes.startsWith("\xFF\xFE") || bytes.startsWith("\xFE\xFF")) {
+            refused = true;
+            return;
+        }
+        utf8Source = readsAsUtf8(bytes);
+        decode(bytes);
+        head = {};
+    };
+    const formats::FileRead r = formats::readFileChunked(
+        path, m_limits.maxBytes, chunkBytes,
+        [&](qint64 size) {
+            // Room for as many UTF-16 units as there are bytes (at most that many),
+            // backed by huge pages for a large script as the document's arrays are.
+            if (size <= 0) return;
+            text = QString(qsizetype(size) + 16, Qt::Uninitialized);
+            adviseHugePages(text.data(), size_t(text.size()) * sizeof(QChar));
+        },
+        [&](QByteArrayView chunk) {
+            if (refused) return;
+            if (headDone) {
+                decode(chunk);
+                return;
+            }
+            head.append(chunk);
+            // Past the byte order mark, as much as readsAsUtf8() reads.
+            if (head.size() >= 3 + kEncodingHead) finishHead();
+        });
+    if (r.status == formats::FileRead::Status::TooLarge)
+        return failedDocument(path, QStringLiteral("too-large"),
+                              formats::tooLargeMessage(m_limits.maxBytes));
+    if (!r.ok())
+        return failedDocument(path, QStringLiteral("io"),
+                              QStringLiteral("cannot read the file: %1").arg(r.error));
+    if (!headDone) finishHead();
+    if (refused || decoder.hasError() || endsInsideCharacter(QByteArrayView(tail, tailSize)))
+        return parseWholeFile(path);
+    text.resize(used);
+    return buildDocument(m_registry, m_limits, text, path, {}, utf8Source);
+}
+
+std::shared_ptr<const Document> Parser::parseWholeFile(const QString &path) const
 {
     formats::FileRead r = formats::readFileBounded(path, m_limits.maxBytes);
     if (r.status == formats::FileRead::Status::TooLarge)

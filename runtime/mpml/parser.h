@@ -40,6 +40,9 @@ public:
     std::shared_ptr<const Document> parseFile(const QString &path) const;
 
 private:
+    /// parseFile() by way of parse(): the whole file read into memory first.
+    std::shared_ptr<const Document> parseWholeFile(const QString &path) const;
+
     const lang::Registry &m_registry;
     ParseLimits m_limits;
 };

@@ -1,6 +1,7 @@
 #include "xmltokens_p.h"
 
 #include <QIODevice>
+#include <QStringEncoder>
 
 #include <algorithm>
 #include <cstdint>
@@ -36,6 +37,56 @@ protected:
 private:
     QByteArrayView m_bytes;
     qint64 m_pos = 0;
+};
+
+/// A text as UTF-8, encoded a buffer at a time as the reader reads it: the bytes of
+/// QString::toUtf8() without ever holding them all.
+class EncodedText final : public QIODevice
+{
+public:
+    explicit EncodedText(QStringView text) : m_text(text) {}
+    bool isSequential() const override { return true; }
+
+protected:
+    qint64 readData(char *data, qint64 maxSize) override
+    {
+        qint64 n = 0;
+        while (n < maxSize) {
+            if (m_pendingAt < m_pendingSize) {
+                const qint64 k = std::min<qint64>(m_pendingSize - m_pendingAt, maxSize - n);
+                std::memcpy(data + n, m_pending + m_pendingAt, size_t(k));
+                m_pendingAt += int(k);
+                n += k;
+                continue;
+            }
+            const qsizetype left = m_text.size() - m_at;
+            if (left == 0) break;
+            // At most 3 bytes per UTF-16 unit (a surrogate pair: 4 for 2), and a pair is
+            // never cut in two, so that each piece encodes on its own as the whole would.
+            qsizetype count = std::min<qsizetype>((maxSize - n) / 3, left);
+            if (count > 0 && count < left && m_text[m_at + count - 1].isHighSurrogate()) --count;
+            if (count == 0) {
+                // Too little room left for the next character: encode it aside.
+                count = left > 1 && m_text[m_at].isHighSurrogate() ? 2 : 1;
+                m_pendingSize = int(
+                    m_encoder.appendToBuffer(m_pending, m_text.sliced(m_at, count)) - m_pending);
+                m_pendingAt = 0;
+                m_at += count;
+                continue;
+            }
+            n = m_encoder.appendToBuffer(data + n, m_text.sliced(m_at, count)) - data;
+            m_at += count;
+        }
+        return n;
+    }
+    qint64 writeData(const char *, qint64) override { return -1; }
+
+private:
+    QStringView m_text;
+    qsizetype m_at = 0; ///< the units encoded so far
+    QStringEncoder m_encoder{QStringEncoder::Utf8, QStringEncoder::Flag::Stateless};
+    char m_pending[8];
+    int m_pendingAt = 0, m_pendingSize = 0;
 };
 
 /// UTF-16 units of the UTF-8 bytes `b[0, n)`: one per byte that starts a character, two
@@ -137,15 +188,20 @@ template<typename Char> qsizetype findFlood(const Char *s, qsizetype n, int max)
 /// token (which costs time and memory).
 struct XmlReader
 {
-    XmlReader(const QString &text, QByteArrayView utf8, int entityExpansionLimit, int maxAttributes)
+    XmlReader(const QString &text, QByteArrayView utf8, bool encodeText, int entityExpansionLimit,
+              int maxAttributes)
         : attributeFlood(utf8.isEmpty() ? findAttributeFlood(text, maxAttributes)
                                         : findAttributeFlood(utf8, maxAttributes)),
           // A start tag with too many attributes is never given to the reader: its checks
           // of a tag take time in the square of the attributes. No copy: the bytes outlive
           // the reader.
-          bytes(attributeFlood < 0 ? utf8 : utf8.first(std::min(attributeFlood, utf8.size())))
+          bytes(attributeFlood < 0 ? utf8 : utf8.first(std::min(attributeFlood, utf8.size()))),
+          encoded(attributeFlood < 0 ? QStringView(text) : QStringView(text).first(attributeFlood))
     {
-        if (utf8.isEmpty()) {
+        if (utf8.isEmpty() && encodeText) {
+            encoded.open(QIODevice::ReadOnly | QIODevice::Unbuffered);
+            xml.setDevice(&encoded);
+        } else if (utf8.isEmpty()) {
             if (attributeFlood < 0)
                 xml.addData(text);
             else
@@ -162,6 +218,7 @@ struct XmlReader
 
     qsizetype attributeFlood = -1; ///< XmlEnd::attributeFlood
     ByteView bytes;
+    EncodedText encoded;
     QXmlStreamReader xml;
 };
 
@@ -227,9 +284,10 @@ XmlEnd endOf(const XmlReader &reader)
 
 } // namespace
 
-XmlTokenStream::XmlTokenStream(const QString &text, QByteArrayView utf8, int entityExpansionLimit,
-                               int maxAttributes)
-    : m_reader(std::make_unique<XmlReader>(text, utf8, entityExpansionLimit, maxAttributes))
+XmlTokenStream::XmlTokenStream(const QString &text, QByteArrayView utf8, bool encodeText,
+                               int entityExpansionLimit, int maxAttributes)
+    : m_reader(
+          std::make_unique<XmlReader>(text, utf8, encodeText, entityExpansionLimit, maxAttributes))
 {
 }
 

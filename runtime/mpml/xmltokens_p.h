@@ -53,11 +53,14 @@ class XmlTokenStream
 {
 public:
     /// `text` (and `utf8`) must outlive the stream. `utf8`, when not empty, is what the
-    /// reader reads: the text's UTF-8 source, which it then need not make again. The
-    /// reader reads no start tag with more than `maxAttributes` attributes
+    /// reader reads: the text's UTF-8 source, which it then need not make again. Without
+    /// it, `encodeText` has the reader read the text as UTF-8 encoded a buffer at a time
+    /// as it goes (for a text known to be read as UTF-8, see Parser), and otherwise the
+    /// reader is given the text itself (which it encodes whole before its first token).
+    /// The reader reads no start tag with more than `maxAttributes` attributes
     /// (XmlEnd::attributeFlood).
-    XmlTokenStream(const QString &text, QByteArrayView utf8, int entityExpansionLimit,
-                   int maxAttributes);
+    XmlTokenStream(const QString &text, QByteArrayView utf8, bool encodeText,
+                   int entityExpansionLimit, int maxAttributes);
     ~XmlTokenStream();
     XmlTokenStream(const XmlTokenStream &) = delete;
     XmlTokenStream &operator=(const XmlTokenStream &) = delete;

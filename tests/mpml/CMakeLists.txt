@@ -6,9 +6,10 @@ mpml3d_add_qtest(tst_speech tst_speech.cpp)
 mpml3d_add_qtest(tst_input tst_input.cpp)
 mpml3d_add_qtest(tst_pipeline tst_pipeline.cpp)
 mpml3d_add_qtest(tst_plot tst_plot.cpp)
-# <QtTest> is parsed once for the eight (the same flags, the same folder).
+mpml3d_add_qtest(tst_reading tst_reading.cpp)
+# <QtTest> is parsed once for the nine (the same flags, the same folder).
 mpml3d_precompile(tst_language <QtTest>)
-mpml3d_reuse_pch(tst_language tst_script tst_conformance tst_cli tst_speech tst_input tst_pipeline tst_plot)
+mpml3d_reuse_pch(tst_language tst_script tst_conformance tst_cli tst_speech tst_input tst_pipeline tst_plot tst_reading)
 target_compile_definitions(tst_cli PRIVATE MPML3D_CLI="$<TARGET_FILE:mpml3d>")
 add_dependencies(tst_cli mpml3d)
 
