@@ -67,6 +67,17 @@ int usageError(const QString &message)
     return 2;
 }
 
+/// Holds `document` until the process ends, in place of the one held before (freed now,
+/// so that the next file's parse reuses its memory). Freeing the document of a large
+/// script costs a few percent of its check, where the system takes all the memory back
+/// at once when the process ends. Held from a global that is never destroyed, so that a
+/// leak checker sees it held, not lost.
+void keepUntilExit(std::shared_ptr<const Document> document)
+{
+    static auto *held = new std::shared_ptr<const Document>;
+    *held = std::move(document);
+}
+
 int check(const QStringList &args)
 {
     QString format = QStringLiteral("text");
@@ -98,7 +109,7 @@ int check(const QStringList &args)
         checking.resources = &resources;
         checking.cache = &cache;
         checking.plot = false; // only the diagnostics are reported
-        const CheckResult r = Validator().check(Parser().parseFile(file), checking);
+        CheckResult r = Validator().check(Parser().parseFile(file), checking);
         errors = errors || hasErrors(r.diagnostics);
         errorCount += int(r.count(Severity::Error));
         warningCount += int(r.count(Severity::Warning));
@@ -110,6 +121,7 @@ int check(const QStringList &args)
         } else {
             write(stdout, formatDiagnosticsText(file, r.diagnostics).toUtf8());
         }
+        keepUntilExit(std::move(r.document));
     }
     if (format == u"json")
         write(stdout, QJsonDocument(all).toJson(QJsonDocument::Indented));
