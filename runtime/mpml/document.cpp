@@ -5,6 +5,14 @@
 
 namespace mpml3d {
 
+Document::~Document()
+{
+    // The parsed scripts in the arena are not destroyed (store()); these strings are all
+    // they hold outside it.
+    for (QString *s : m_ownedStrings)
+        *s = QString();
+}
+
 const Attribute *Element::attribute(QStringView n) const
 {
     for (const Attribute &a : attributes)

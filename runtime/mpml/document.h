@@ -14,6 +14,7 @@
 #include <mutex>
 #include <optional>
 #include <span>
+#include <type_traits>
 #include <vector>
 
 namespace mpml3d {
@@ -92,6 +93,7 @@ public:
     explicit Document(size_t arenaBytes) : arena(std::max<size_t>(arenaBytes, 64), largeBlocks()) {}
     Document(const Document &) = delete; // sourceMap views `text`
     Document &operator=(const Document &) = delete;
+    ~Document();
 
     QString fileName;
     QString text; ///< the decoded source; all spans index into it
@@ -119,11 +121,25 @@ public:
     PooledVector<Attribute> attributeStore;
     PooledVector<int> childStore;
     PooledVector<TextSegment> segmentStore;
-    std::pmr::deque<script::Command> commandStore{&arena};
-    std::pmr::deque<script::Trigger> triggerStore{&arena};
-    std::pmr::deque<script::EventRefs> eventRefStore{&arena};
     std::deque<QList<std::pair<QStringView, Span>>> nameListStore;
-    std::pmr::deque<script::ExprTree> conditionStore{&arena};
+
+    /// Moves a parsed script (a Command, Trigger, ExprTree or EventRefs whose lists are in
+    /// the arena) into the arena. It is never destroyed one by one: all it holds is arena
+    /// memory, released with the arena at once, and now and then a string with escapes
+    /// resolved, which `value` must have been given to keepString() for. On a large
+    /// script, walking tens of thousands of them to destroy them cost a twentieth of
+    /// parsing and validating it, most of it waiting for memory.
+    template<typename T> const T *store(T &&value)
+    {
+        static_assert(std::is_same_v<T, script::Command> || std::is_same_v<T, script::Trigger> ||
+                      std::is_same_v<T, script::ExprTree> || std::is_same_v<T, script::EventRefs>);
+        return new (arena.allocate(sizeof(T), alignof(T))) T(std::move(value));
+    }
+    /// Has the destructor release the string `v` owns, if it owns one (see store()).
+    void keepString(const script::Value &v)
+    {
+        if (!v.owned.isNull()) m_ownedStrings.push_back(&const_cast<script::Value &>(v).owned);
+    }
 
     /// Room in the arena for `size` characters (decoded texts; views stay valid).
     QChar *allocateText(qsizetype size)
@@ -147,6 +163,7 @@ public:
     std::vector<int> elementsNamed(QStringView name) const;
 
 private:
+    std::vector<QString *> m_ownedStrings; ///< strings held by values in the arena
     mutable std::once_flag m_sourceMapOnce;
     mutable SourceMap m_sourceMap;
 };

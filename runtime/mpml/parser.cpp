@@ -591,8 +591,7 @@ private:
                         ref.indexSpan = map(ref.indexSpan);
                         ref.pointSpan = map(ref.pointSpan);
                     }
-                    m_doc.eventRefStore.push_back(std::move(*parsed.value));
-                    a.eventRefs = &m_doc.eventRefStore.back();
+                    a.eventRefs = m_doc.store(std::move(*parsed.value));
                 }
                 break;
             }
@@ -612,8 +611,9 @@ private:
                 report(parsed.problems, map);
                 if (parsed.value) {
                     mapExpr(*parsed.value, map);
-                    m_doc.conditionStore.push_back(std::move(*parsed.value));
-                    a.condition = &m_doc.conditionStore.back();
+                    a.condition = m_doc.store(std::move(*parsed.value));
+                    for (const script::Expr &node : a.condition->nodes)
+                        m_doc.keepString(node.literal);
                 }
                 break;
             }
@@ -676,8 +676,9 @@ private:
                     arg.span = map(arg.span);
                     arg.value = mapValue(arg.value, map);
                 }
-                m_doc.commandStore.push_back(std::move(c));
-                e.command = &m_doc.commandStore.back();
+                e.command = m_doc.store(std::move(c));
+                for (const script::Argument &arg : e.command->args)
+                    m_doc.keepString(arg.value);
             }
         } else if (e.spec->content == lang::Content::Trigger) {
             auto parsed = script::parseTrigger(e.text);
@@ -689,8 +690,10 @@ private:
                 t.entity = mapValue(t.entity, map);
                 t.state = mapValue(t.state, map);
                 t.value = mapValue(t.value, map);
-                m_doc.triggerStore.push_back(std::move(t));
-                e.trigger = &m_doc.triggerStore.back();
+                e.trigger = m_doc.store(std::move(t));
+                for (const script::Value *v :
+                     {&e.trigger->entity, &e.trigger->state, &e.trigger->value})
+                    m_doc.keepString(*v);
             }
         }
     }

@@ -4,7 +4,8 @@
 // of files where the ways could part: characters of two, three and four bytes at every
 // place around the reading's chunk boundaries and the encoder's buffers, byte order
 // marks, UTF-16, invalid and cut-off UTF-8, other declared encodings, tiny and empty
-// files, a start tag with too many attributes, and files above the size limit.
+// files, a start tag with too many attributes, and files above the size limit. And the
+// strings a document's parsed scripts own live as long as the document.
 #include "mpml/parser.h"
 #include "mpml/validator.h"
 
@@ -73,6 +74,7 @@ private slots:
     void threeWaysAgree_data();
     void threeWaysAgree();
     void fileAboveTheLimit();
+    void escapedStringsLiveWithTheDocument();
 };
 
 void TestReading::threeWaysAgree_data()
@@ -157,6 +159,41 @@ void TestReading::fileAboveTheLimit()
                              doc->diagnostics.first().code == QStringLiteral("too-large");
         QCOMPARE(refused, bytes.size() > limits.maxBytes);
         if (!refused) QCOMPARE(doc->text.toUtf8(), bytes);
+    }
+}
+
+void TestReading::escapedStringsLiveWithTheDocument()
+{
+    // Strings with escapes are the only parsed values that own their text; they stay
+    // readable as long as the document, in commands, triggers and conditions alike, for
+    // every document of many (each freed before the next is parsed).
+    const QString text = QStringLiteral(
+        "<MPML3D version=\"1.0\">\n<Head><Entities><Entity type=\"human\" name=\"yuki\"/>"
+        "<Entity type=\"user\" name=\"user\"/></Entities></Head>\n<Body startImmediately=\"t\">\n"
+        "<Perception name=\"p\" condition=\"user.saysWord == &quot;a\\&quot;%1&quot;\">"
+        " onEvent(user, \"saysWord\", \"w\\\\%1\") </Perception>\n"
+        "<Task name=\"t\"><Action> yuki.speak(\"a \\\"%1\\\" word\") </Action></Task>\n"
+        "</Body>\n</MPML3D>\n");
+    for (int i = 0; i < 50; ++i) {
+        const QString n = QString::number(i);
+        const auto doc = Parser().parseText(text.arg(n), QStringLiteral("e.mpml3d"));
+        QVERIFY2(
+            !hasErrors(Validator().validate(*doc)),
+            qPrintable(formatDiagnosticsText(QStringLiteral("e"), Validator().validate(*doc))));
+        const Element *action = nullptr, *perception = nullptr;
+        for (const Element &e : doc->elements) {
+            if (e.command) action = &e;
+            if (e.trigger) perception = &e;
+        }
+        QVERIFY(action && perception);
+        QCOMPARE(action->command->args.at(0).value.text,
+                 QStringLiteral("a \"") + n + QStringLiteral("\" word"));
+        QCOMPARE(perception->trigger->value.text, QStringLiteral("w\\") + n);
+        const Attribute *condition = perception->attribute(u"condition");
+        QVERIFY(condition && condition->condition);
+        const script::Expr &literal =
+            condition->condition->node(condition->condition->rootNode().rhs);
+        QCOMPARE(literal.literal.text, QStringLiteral("a\"") + n);
     }
 }
 
