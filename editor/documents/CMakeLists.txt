@@ -6,6 +6,7 @@ add_library(mpml3d_documents STATIC
   xmlspans.cpp xmlspans.h
   catalogdocument.cpp catalogdocument.h
   catalogcommands.cpp catalogcommands.h
+  catalogfiles.cpp catalogdocument_p.h
   document.cpp document.h
   scriptdocument.cpp scriptdocument.h
   recovery.cpp recovery.h

@@ -35,6 +35,13 @@ public:
 
     /// The catalog document whose edit this is.
     const CatalogDocument *document() const { return m_document; }
+    /// Whether one of its edits is of `text`.
+    bool touches(const TextDocument *text) const
+    {
+        for (const TextEdit &e : m_edits)
+            if (e.text == text) return true;
+        return false;
+    }
 
 protected:
     CatalogDocument *m_document;

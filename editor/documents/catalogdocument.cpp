@@ -1,4 +1,4 @@
-#include "catalogdocument.h"
+#include "catalogdocument_p.h"
 
 #include "catalogcommands.h"
 #include "document.h"
@@ -77,6 +77,16 @@ bool isCommandOf(const QUndoCommand *command, const CatalogDocument *document)
     return false;
 }
 
+/// Whether `command` or one of its children edits `text`.
+bool editsText(const QUndoCommand *command, const TextDocument *text)
+{
+    if (const auto *c = dynamic_cast<const CatalogCommand *>(command); c && c->touches(text))
+        return true;
+    for (int i = 0; i < command->childCount(); ++i)
+        if (editsText(command->child(i), text)) return true;
+    return false;
+}
+
 } // namespace
 
 struct CatalogDocument::Spans
@@ -89,17 +99,6 @@ struct CatalogDocument::Spans
         std::vector<int> adverbs, samples;
     };
     std::vector<Gesture> gestures;
-};
-
-struct CatalogDocument::Animation
-{
-    TextDocument text;
-    QString saved; ///< the text on disk, as far as the document knows
-    std::vector<anim::Phase> phases;
-    formats::FormatError error;
-    bool read = false; ///< the text has read once: phases are the last good ones
-    XmlSpans xml;      ///< of the current text; empty when it does not read
-    std::vector<int> phaseElements;
 };
 
 CatalogDocument::CatalogDocument(QObject *parent)
@@ -118,16 +117,26 @@ void CatalogDocument::attach()
 {
     if (Document *d = document()) {
         m_fileName = d->path();
-        connect(d, &Document::pathChanged, this, [this] { setFileName(document()->path()); });
+        connect(d, &Document::pathChanged, this, [this] {
+            setFileName(document()->path());
+            loadAnimationFiles();
+        });
+        d->setCompanion(this);
+        connect(this, &CatalogDocument::animationTextChanged, d, &Document::companionEdited);
+        connect(this, &CatalogDocument::catalogChanged, this, &CatalogDocument::loadAnimationFiles);
+        connect(&m_animationWatcher, &QFileSystemWatcher::fileChanged, this,
+                &CatalogDocument::animationFileChanged);
     }
     connect(m_text, &TextDocument::contentsChanged, this, &CatalogDocument::textChanged);
     connect(m_text, &TextDocument::reset, this, &CatalogDocument::textChanged);
     reread();
+    loadAnimationFiles();
 }
 
 CatalogDocument::~CatalogDocument()
 {
     if (m_ownText) return;
+    if (Document *d = document(); d && d->companion() == this) d->setCompanion(nullptr);
     m_text->disconnect(this);
     // The text lives on: no command of this document may be left on its stack to be undone.
     QUndoStack *stack = m_text->undoStack();
@@ -549,14 +558,31 @@ bool CatalogDocument::setAdverbDefault(int gesture, int adverb, float value)
 void CatalogDocument::setAnimationText(const QString &name, const QString &text)
 {
     auto &slot = m_animations[name];
-    if (slot && slot->text.text() == text) return;
-    if (slot)
-        undoStack()->clear();
-    else
-        slot = std::make_unique<Animation>();
-    slot->text.resetText(text);
-    slot->saved = text;
-    rereadAnimation(name, *slot);
+    if (slot && slot->text.text() == text) {
+        slot->saved = text;
+        return;
+    }
+    if (!slot) slot = std::make_unique<Animation>();
+    resetAnimation(name, *slot, text, text);
+}
+
+void CatalogDocument::resetAnimation(const QString &name, Animation &animation, const QString &text,
+                                     const QString &saved)
+{
+    animation.saved = saved;
+    if (animation.text.text() == text && animation.read) {
+        Q_EMIT animationTextChanged(name); // the modified state may have changed
+        return;
+    }
+    // Commands that edit this file refer to its old text.
+    QUndoStack *stack = undoStack();
+    for (int i = 0; i < stack->count(); ++i)
+        if (editsText(stack->command(i), &animation.text)) {
+            stack->clear();
+            break;
+        }
+    animation.text.resetText(text);
+    rereadAnimation(name, animation);
     Q_EMIT animationTextChanged(name);
 }
 

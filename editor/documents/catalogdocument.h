@@ -3,12 +3,14 @@
 // A gestures file (thesis 6.2.4; runtime/formats/nativeformats.h) as a document: its text
 // and a structured view of it kept in step both ways, with one undo history for both.
 
+#include "documents/document.h"
 #include "documents/textdocument.h"
 
 #include "anim/catalog.h"
 #include "anim/clip.h"
 #include "formats/nativeformats.h"
 
+#include <QFileSystemWatcher>
 #include <QObject>
 #include <QString>
 #include <QStringList>
@@ -21,7 +23,6 @@ namespace mpml3d::studio {
 
 struct TextEdit;
 class CatalogCommand;
-class Document;
 class MoveSampleCommand;
 
 /// A gesture catalog being edited: the gestures file's text (textDocument(), what a text view
@@ -44,12 +45,22 @@ class MoveSampleCommand;
 /// holds the text of those given to setAnimationText() and edits their <Phase> elements the
 /// same way, on the same undo stack.
 ///
+/// Over a Document (the gestures file open in the IDE) the animation files come from disk:
+/// each sample's file, named relative to the gestures file, is read when the catalog first
+/// names it, and watched. The catalog document is then the Document's companion
+/// (DocumentCompanion): the Document's save writes every modified animation file first
+/// (atomically, only the edited attributes changed), its recovery entry keeps their unsaved
+/// text, its reload reads them again. A file changed by another program is read again at
+/// once when its text here is unmodified; when it is modified, the Document says
+/// changedOnDisk() and the user's answer (reload, or keep: markUnsaved()) holds for it too.
+/// Every file written is told by animationSaved() (the workspace's resource cache forgets it).
+///
 /// Structured edits refuse (return false, push nothing, refusal() says why) an edit whose
 /// result would not read back: a position with the wrong number of coordinates, outside the
 /// adverb's range or on another sample, the last sample of a gesture, an empty name, and any
 /// edit while the text does not read as a catalog or its Document is read-only (a file that
 /// is not UTF-8 text). Indices are those of catalog().
-class CatalogDocument : public QObject
+class CatalogDocument : public QObject, public DocumentCompanion
 {
     Q_OBJECT
 public:
@@ -108,10 +119,25 @@ public:
     bool setAdverbDefault(int gesture, int adverb, float value);
 
     // --- The samples' animation files, for their phases.
-    /// Gives the text of the animation file that samples name as `animation` (no undo step).
-    /// Replacing a text that differs from the one held clears the undo history, as load()
-    /// does, since commands in it may refer to the old text.
+    /// Gives the text of the animation file that samples name as `animation` (no undo step),
+    /// as the text on disk. Replacing a text that differs from the one held clears the undo
+    /// history when a command in it edits that file (it refers to the old text), as load()
+    /// does.
     void setAnimationText(const QString &animation, const QString &text);
+    /// The animation file's absolute path: `animation` relative to the gestures file's folder
+    /// (fileName()); empty without a file name.
+    QString animationPath(const QString &animation) const;
+    /// Takes unsaved animation texts back from a recovery entry (Entry::files: absolute path
+    /// to text) into the animation files read from disk, as unsaved edits (no undo step).
+    /// Returns the paths it has no animation file for (their text is the caller's).
+    QStringList restoreAnimationFiles(const QMap<QString, QString> &files);
+
+    // --- DocumentCompanion: what the Document asks when it saves, recovers and reloads.
+    bool hasUnsavedFiles() const override;
+    bool saveFiles(QString *error) override;
+    QMap<QString, QString> unsavedFiles() const override;
+    void reloadFiles() override;
+    void keepFiles() override;
     /// The animation files given, in name order.
     QStringList animations() const;
     /// The current text of an animation file given ("" for one not given).
@@ -154,6 +180,8 @@ Q_SIGNALS:
     void animationTextChanged(const QString &animation);
     /// isValid() or error() changed.
     void validityChanged(bool valid);
+    /// An animation file was written (absolute path): whoever reads it reads it again.
+    void animationSaved(const QString &path);
 
 private:
     friend class CatalogCommand;
@@ -177,6 +205,16 @@ private:
     bool resultReads(const std::vector<TextEdit> &edits);
     TextEdit setAttribute(int element, const QString &attribute, const QString &value);
     MoveSampleCommand *openDrag(int gesture, int sample);
+    /// Over a Document with a file: reads the animation files the catalog names that are not
+    /// held yet (catalogfiles.cpp).
+    void loadAnimationFiles();
+    /// Replaces an animation file's text without an undo step; `saved` is the text on disk.
+    void resetAnimation(const QString &name, Animation &animation, const QString &text,
+                        const QString &saved);
+    /// Reads an animation file from disk into `animation` (its bytes, whether it has a BOM).
+    bool readAnimationFile(const QString &name, Animation &animation, QString *text);
+    void animationFileChanged(const QString &path);
+    void watchAnimations();
 
     std::unique_ptr<TextDocument> m_ownText; ///< the text when none was given
     TextDocument *m_text;                    ///< m_ownText's, or the one given
@@ -186,6 +224,7 @@ private:
     QString m_refusal;
     std::unique_ptr<Spans> m_spans;
     std::map<QString, std::unique_ptr<Animation>> m_animations;
+    QFileSystemWatcher m_animationWatcher; ///< the animation files read from disk
     int m_applying = 0;
 };
 

@@ -119,6 +119,7 @@ bool Document::load(const QString &path, QString *error)
 bool Document::reload(QString *error)
 {
     if (!load(m_path, error)) return false;
+    if (m_companion) m_companion->reloadFiles();
     m_recovery->remove(m_recoveryId);
     return true;
 }
@@ -160,10 +161,18 @@ bool Document::saveAs(const QString &path, QString *error)
         return false;
     }
     const QString absolute = QFileInfo(path).absoluteFilePath();
+    // The companion's files first: each is written or keeps its text, whatever becomes of
+    // this one.
+    QString companionError;
+    const bool companionSaved = !m_companion || m_companion->saveFiles(&companionError);
     const QByteArray bytes = currentBytes();
     QSaveFile f(absolute);
     if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size() || !f.commit()) {
-        if (error) *error = QStringLiteral("cannot save %1: %2").arg(absolute, f.errorString());
+        if (error) {
+            *error = QStringLiteral("cannot save %1: %2").arg(absolute, f.errorString());
+            if (!companionSaved) *error += u'\n' + companionError;
+        }
+        if (!companionSaved) autosaveNow();
         return false; // QSaveFile left the old file as it was
     }
     m_diskBytes = bytes;
@@ -175,6 +184,12 @@ bool Document::saveAs(const QString &path, QString *error)
     watch();
     Q_EMIT titleChanged();
     Q_EMIT saved(absolute); // the resource cache reads the file again
+    if (!companionSaved) {
+        if (error) *error = companionError;
+        autosaveNow(); // what could not be written stays recoverable
+        Q_EMIT titleChanged();
+        return false;
+    }
     return true;
 }
 
@@ -218,9 +233,21 @@ void Document::setModified(bool modified)
 void Document::markUnsaved()
 {
     if (isReadOnly()) return; // nothing here is the user's
+    if (m_companion) m_companion->keepFiles();
     m_diverged = true;
     autosaveNow();
     Q_EMIT titleChanged();
+}
+
+void Document::companionEdited()
+{
+    onEdited();
+    Q_EMIT titleChanged();
+}
+
+void Document::companionChangedOnDisk()
+{
+    Q_EMIT changedOnDisk();
 }
 
 void Document::setAutosaveDelay(int milliseconds)
@@ -245,7 +272,9 @@ void Document::autosaveNow()
         return;
     }
     QString error;
-    if (!m_recovery->write(m_recoveryId, m_path, text(), &error))
+    if (!m_recovery->write(m_recoveryId, m_path, text(),
+                           m_companion ? m_companion->unsavedFiles() : QMap<QString, QString>(),
+                           &error))
         qWarning("autosave failed: %s", qPrintable(error));
 }
 

@@ -4,6 +4,7 @@
 
 #include <QByteArray>
 #include <QFileSystemWatcher>
+#include <QMap>
 #include <QTimer>
 
 #include <memory>
@@ -14,6 +15,27 @@ struct Validation;
 } // namespace mpml3d::editor
 
 namespace mpml3d::studio {
+
+/// Files that are saved, recovered and reloaded with a document's own: a gesture catalog's
+/// animation files, whose phases its CatalogDocument edits on the document's undo stack.
+/// The document asks its companion (Document::setCompanion) at each of those moments.
+class DocumentCompanion
+{
+public:
+    virtual ~DocumentCompanion() = default;
+    /// Whether any of the files has text that is not on disk.
+    virtual bool hasUnsavedFiles() const = 0;
+    /// Writes every file with unsaved text, each atomically (QSaveFile). False when one or
+    /// more could not be written, with one line per such file (its path and why) in `error`:
+    /// those keep their text and stay unsaved; the others are saved.
+    virtual bool saveFiles(QString *error) = 0;
+    /// The unsaved text of each file, by absolute path: what the recovery entry keeps.
+    virtual QMap<QString, QString> unsavedFiles() const = 0;
+    /// Reads every file from disk again (the user chose to reload after a change on disk).
+    virtual void reloadFiles() = 0;
+    /// The user keeps the text over a change on disk: files changed there stay unsaved.
+    virtual void keepFiles() = 0;
+};
 
 /// A text document that owns its file: the path, the bytes last read or written, atomic
 /// saves, the recovery entry of its unsaved text, the watch for changes by other programs
@@ -61,10 +83,25 @@ public:
     bool isModified() const;
     /// Saved (false: the undo stack's current index becomes the clean one) or not.
     void setModified(bool modified);
-    /// The text differs from the file: modified, or kept over a change on disk.
-    bool hasUnsavedChanges() const { return isModified() || m_diverged; }
+    /// The text differs from the file: modified, or kept over a change on disk, or a
+    /// companion's file has unsaved text.
+    bool hasUnsavedChanges() const
+    {
+        return isModified() || m_diverged || (m_companion && m_companion->hasUnsavedFiles());
+    }
     /// The text no longer matches the file (the user kept it over a change on disk).
     void markUnsaved();
+
+    /// The files saved, recovered and reloaded with this one (not owned; null: none). Its
+    /// save() writes them first, then its own file; the recovery entry holds their unsaved
+    /// text; reload() reads them again, markUnsaved() keeps them.
+    void setCompanion(DocumentCompanion *companion) { m_companion = companion; }
+    DocumentCompanion *companion() const { return m_companion; }
+    /// A companion's text changed: the title and the autosave follow.
+    void companionEdited();
+    /// A companion's file changed on disk while its text here is unsaved: changedOnDisk(),
+    /// so that the views ask, as for the document's own file, whether to reload.
+    void companionChangedOnDisk();
 
     /// The recovery entry; removed when the document is saved or closed on purpose.
     const QString &recoveryId() const { return m_recoveryId; }
@@ -116,6 +153,7 @@ private:
     int m_autosaveDelay = 2000;
     QFileSystemWatcher m_watcher;
     std::shared_ptr<const editor::Validation> m_check;
+    DocumentCompanion *m_companion = nullptr;
 };
 
 } // namespace mpml3d::studio

@@ -60,6 +60,12 @@ bool RecoveryStore::lock(const QString &id)
 bool RecoveryStore::write(const QString &id, const QString &path, const QString &text,
                           QString *error)
 {
+    return write(id, path, text, {}, error);
+}
+
+bool RecoveryStore::write(const QString &id, const QString &path, const QString &text,
+                          const QMap<QString, QString> &files, QString *error)
+{
     if (!QDir().mkpath(m_folder)) {
         if (error) *error = QStringLiteral("cannot create %1").arg(m_folder);
         return false;
@@ -73,6 +79,12 @@ bool RecoveryStore::write(const QString &id, const QString &path, const QString 
     QJsonObject o;
     o.insert(QStringLiteral("path"), path);
     o.insert(QStringLiteral("text"), text);
+    if (!files.isEmpty()) {
+        QJsonObject companions;
+        for (auto it = files.constBegin(); it != files.constEnd(); ++it)
+            companions.insert(it.key(), it.value());
+        o.insert(QStringLiteral("files"), companions);
+    }
     o.insert(QStringLiteral("written"),
              QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs));
     QSaveFile f(fileOf(id));
@@ -119,6 +131,9 @@ QList<RecoveryStore::Entry> RecoveryStore::entries()
         e.id = id;
         e.path = o.value(QStringLiteral("path")).toString();
         e.text = o.value(QStringLiteral("text")).toString();
+        const QJsonObject files = o.value(QStringLiteral("files")).toObject();
+        for (auto it = files.constBegin(); it != files.constEnd(); ++it)
+            if (it.value().isString()) e.files.insert(it.key(), it.value().toString());
         e.written =
             QDateTime::fromString(o.value(QStringLiteral("written")).toString(), Qt::ISODateWithMs);
         out << e;

@@ -2,6 +2,7 @@
 
 #include <QDateTime>
 #include <QList>
+#include <QMap>
 #include <QString>
 
 #include <map>
@@ -36,6 +37,9 @@ public:
         QString id;   ///< names the recovery file
         QString path; ///< the document's file; empty for an untitled one
         QString text; ///< the unsaved text
+        /// Files saved with the document (a catalog's animation files): the unsaved text of
+        /// each, by absolute path.
+        QMap<QString, QString> files;
         QDateTime written;
     };
 
@@ -43,6 +47,9 @@ public:
     /// with the reason in `error` (also when another live process owns `id`).
     bool write(const QString &id, const QString &path, const QString &text,
                QString *error = nullptr);
+    /// The same, with the unsaved text of the files saved with the document (Entry::files).
+    bool write(const QString &id, const QString &path, const QString &text,
+               const QMap<QString, QString> &files, QString *error = nullptr);
     /// Deletes the entry (one of ours, or one entries() offered) and its lock.
     void remove(const QString &id);
     /// Gives an entry that entries() offered back, unchanged: the next start offers it again.

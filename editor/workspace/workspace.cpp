@@ -108,6 +108,18 @@ ScriptDocument *Workspace::recover(const editor::RecoveryStore::Entry &entry)
             d = qobject_cast<ScriptDocument *>(x);
     if (!d) d = newScript();
     d->restore(entry.path, entry.text);
+    // The files saved with it (a catalog's animation files) take their unsaved text back;
+    // one it no longer names comes back as a document of its own.
+    if (!entry.files.isEmpty()) {
+        CatalogDocument *catalog = catalogOf(d);
+        const QStringList orphans =
+            catalog ? catalog->restoreAnimationFiles(entry.files) : entry.files.keys();
+        for (const QString &path : orphans) {
+            ScriptDocument *own = newScript();
+            own->restore(path, entry.files.value(path));
+        }
+    }
+    d->autosaveNow();            // under the document's own id, with its files
     m_recovery.remove(entry.id); // the document keeps it under its own id from now on
     setFront(d);
     return d;
@@ -138,6 +150,10 @@ CatalogDocument *Workspace::catalogOf(Document *document)
         return nullptr;
     auto *catalog = new CatalogDocument(document, this);
     m_catalogs.insert(document, catalog);
+    // An animation file written with the gestures file: the validator and a running player
+    // read its new phases.
+    connect(catalog, &CatalogDocument::animationSaved, m_cache.get(),
+            &formats::ResourceCache::invalidate);
     Q_EMIT catalogAdded(document, catalog);
     return catalog;
 }

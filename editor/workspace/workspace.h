@@ -63,7 +63,9 @@ public:
     /// The open document of a file (by its absolute path), or null.
     Document *documentOf(const QString &path) const;
     /// Takes unsaved text back from the recovery store: into the file's document if it has
-    /// no unsaved edits, else into a new one; the entry is then this document's.
+    /// no unsaved edits, else into a new one; the entry is then this document's. The unsaved
+    /// animation files of a catalog (Entry::files) go back into its structured view
+    /// (catalogOf()); one it does not name opens as a document of its own.
     ScriptDocument *recover(const editor::RecoveryStore::Entry &entry);
     /// Closes a document (a run of it stops; its recovery entry goes; it is deleted later).
     void close(Document *document);
@@ -84,8 +86,9 @@ public:
     /// It sits on the document: its edits are commands on the document's undo stack, beside
     /// typing in the script editor; the document's text changes with each, and each change
     /// of the text (typing, undo, reload) reads the catalog again. Saving is the document's
-    /// (Document::save, atomic), and a save reaches the resource cache and so the validator
-    /// and a running player.
+    /// (Document::save, atomic): it writes the samples' animation files whose phases were
+    /// edited too (the catalog document is its companion), and every file written reaches
+    /// the resource cache and so the validator and a running player.
     CatalogDocument *catalogOf(Document *document);
     /// The structured view catalogOf() made for `document`, or null; makes none.
     CatalogDocument *existingCatalogOf(const Document *document) const;
