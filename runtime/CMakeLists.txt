@@ -35,6 +35,7 @@ add_library(mpml3d_language STATIC
   mpml/script.cpp mpml/script.h mpml/scriptparser_p.h
   mpml/sourcemap.cpp mpml/sourcemap.h
   mpml/suggest.cpp mpml/suggest.h
+  mpml/catalogdiagnostics.cpp mpml/catalogdiagnostics.h
 )
 add_library(mpml3d::language ALIAS mpml3d_language)
 mpml3d_publish_headers(mpml3d_language BASE ${_runtime})

@@ -1,7 +1,10 @@
 // mpml3d: check, inspect and (in later versions) run MPML3D presentations headless.
 #include "anim.h"
+#include "formats/catalogcheck.h"
 #include "formats/importer.h"
+#include "formats/readfile.h"
 #include "formats/resourcecache.h"
+#include "mpml/catalogdiagnostics.h"
 #include "mpml/diagnostic.h"
 #include "mpml/parser.h"
 #include "mpml/reference.h"
@@ -33,7 +36,8 @@ const char *const kUsage =
     "usage: mpml3d <command> [options]\n"
     "\n"
     "commands:\n"
-    "  check FILE... [--format text|json]   check scripts; exit status 1 on any error\n"
+    "  check FILE... [--format text|json]   check scripts and gesture catalogs; exit\n"
+    "                                       status 1 on any error\n"
     "  run FILE [--input IN] [--until S] [--seed N] [--step S] [--trace OUT]\n"
     "                                       play a presentation headless; the trace\n"
     "                                       (JSON Lines) goes to OUT or stdout\n"
@@ -67,6 +71,29 @@ int usageError(const QString &message)
     return 2;
 }
 
+/// Whether the file at `path` is a gestures file (a <Gestures> root, found in its first
+/// 64 KiB) rather than a script.
+bool isCatalogFile(const QString &path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) && formats::isCatalogXml(f.read(64 * 1024));
+}
+
+/// A gestures file's catalog checks, as `check` reports them.
+CheckResult checkCatalog(const QString &path)
+{
+    CheckResult r;
+    const formats::FileRead read = formats::readFileBounded(path, ParseLimits().maxBytes);
+    if (!read.ok()) { // the script path says what is wrong with the file
+        return Validator().check(Parser().parseFile(path), ValidatorOptions{});
+    }
+    const CatalogCheck c =
+        checkCatalogText(QString::fromUtf8(read.bytes), path, formats::catalogFilesBeside(path));
+    r.document = c.document;
+    r.diagnostics = c.diagnostics;
+    return r;
+}
+
 int check(const QStringList &args)
 {
     QString format = QStringLiteral("text");
@@ -98,7 +125,9 @@ int check(const QStringList &args)
         checking.resources = &resources;
         checking.cache = &cache;
         checking.plot = false; // only the diagnostics are reported
-        const CheckResult r = Validator().check(Parser().parseFile(file), checking);
+        const CheckResult r = isCatalogFile(file)
+                                  ? checkCatalog(file)
+                                  : Validator().check(Parser().parseFile(file), checking);
         errors = errors || hasErrors(r.diagnostics);
         errorCount += int(r.count(Severity::Error));
         warningCount += int(r.count(Severity::Warning));

@@ -3,11 +3,14 @@
 #include "anim/catalog.h"
 #include "anim/clip.h"
 #include "anim/model.h"
+#include "formats/catalogcheck.h"
 #include "formats/nativeformats.h"
 #include "formats/resourcecache.h"
+#include "mpml/catalogdiagnostics.h"
 #include "mpml/resources.h"
 
 #include <QCoreApplication>
+#include <QFileInfo>
 #include <QThreadPool>
 
 #include <condition_variable>
@@ -188,10 +191,16 @@ bool checkNativeFormat(const QString &root, const QString &text, const QString &
     const QByteArray xml = text.toUtf8();
     formats::FormatErrors errors;
     if (root == u"Gestures") {
-        // The file itself: its samples' animations are checked when the catalog loads.
-        anim::GestureCatalog catalog;
-        formats::parseCatalog(xml, fileName, catalog, errors);
-    } else if (root == u"Animation") {
+        // The catalog's checks, with the files it names read beside it once it has a file.
+        const bool onDisk = QFileInfo(fileName).isAbsolute();
+        CatalogCheck c = checkCatalogText(text, fileName,
+                                          onDisk ? formats::catalogFilesBeside(fileName)
+                                                 : formats::CatalogFileReader());
+        out.document = std::move(c.document);
+        out.diagnostics = std::move(c.diagnostics);
+        return true;
+    }
+    if (root == u"Animation") {
         anim::Clip clip;
         formats::parseAnimation(xml, fileName, clip, errors);
     } else if (root == u"Mesh") {

@@ -10,6 +10,7 @@ add_library(mpml3d_formats STATIC
   readfile.cpp readfile.h
   characterloader.cpp characterloader.h
   resourcecache.cpp resourcecache.h
+  catalogcheck.cpp catalogcheck.h
 )
 set_target_properties(mpml3d_formats PROPERTIES AUTOMOC ON)
 add_library(mpml3d::formats ALIAS mpml3d_formats)

@@ -87,6 +87,7 @@ bool parseAnimationImpl(const QByteArray &xml, const QString &fileName, anim::Cl
                                     .arg(str(p.name))
                                     .arg(double(p.end))
                                     .arg(double(out.duration)));
+                if (places) places->phases.push_back(placeOf(in, in.elementOffset()));
                 out.phases.push_back(std::move(p));
                 if (!in.endEmpty()) return false;
             }
@@ -194,7 +195,9 @@ bool parseCatalogImpl(const QByteArray &xml, const QString &fileName, anim::Gest
     out = {};
     CatalogPlaces local;
     CatalogPlaces &at = places ? *places : local;
+    const bool lenient = at.lenient;
     at = {};
+    at.lenient = lenient;
     if (!in.readRoot(L1("Gestures")) ||
         !in.allowAttributes({L1("version"), L1("model"), L1("secondary")}) ||
         !in.string(L1("model"), out.model, false) ||
@@ -202,6 +205,7 @@ bool parseCatalogImpl(const QByteArray &xml, const QString &fileName, anim::Gest
         return false;
     at.root = placeOf(in, in.elementOffset());
     at.secondary = placeOf(in, in.attributeOffset(u"secondary"));
+    at.model = placeOf(in, in.attributeOffset(u"model"));
     std::unordered_set<std::string> gestureNames;
     while (in.nextChild()) {
         if (in.name() != u"Gesture") return in.unknownElement(L1("Gestures"), "<Gesture>");
@@ -213,7 +217,8 @@ bool parseCatalogImpl(const QByteArray &xml, const QString &fileName, anim::Gest
             return false;
         if (g.name.empty())
             return in.errorAtAttribute(u"name", QStringLiteral("the gesture name is empty"));
-        if (!gestureNames.insert(g.name).second)
+        const Place namePlace = placeOf(in, in.attributeOffset(u"name"));
+        if (!gestureNames.insert(g.name).second && !lenient)
             return in.errorAtAttribute(u"name", QStringLiteral("gesture '%1' is defined twice; "
                                                                "gesture names must be unique")
                                                     .arg(str(g.name)));
@@ -232,7 +237,7 @@ bool parseCatalogImpl(const QByteArray &xml, const QString &fileName, anim::Gest
                                                         .arg(str(type)));
         }
         std::vector<qint64> sampleAt, positionAt;
-        std::vector<Place> samplePlaces;
+        std::vector<Place> samplePlaces, adverbPlaces, maxPlaces, defaultPlaces;
         bool seenDoc = false;
         while (in.nextChild()) {
             if (in.name() == u"Doc") {
@@ -256,12 +261,15 @@ bool parseCatalogImpl(const QByteArray &xml, const QString &fileName, anim::Gest
                         return in.errorAtAttribute(u"name", QStringLiteral("adverb '%1' is "
                                                                            "defined twice")
                                                                 .arg(str(a.name)));
-                if (!(a.max > a.min))
+                if (!(a.max > a.min) && !lenient)
                     return in.errorAtAttribute(u"max", QStringLiteral("max must be greater than "
                                                                       "min"));
-                if (a.defaultValue < a.min || a.defaultValue > a.max)
+                if ((a.defaultValue < a.min || a.defaultValue > a.max) && !lenient)
                     return in.errorAtAttribute(u"default", QStringLiteral("the default must lie "
                                                                           "between min and max"));
+                adverbPlaces.push_back(placeOf(in, in.elementOffset()));
+                maxPlaces.push_back(placeOf(in, in.attributeOffset(u"max")));
+                defaultPlaces.push_back(placeOf(in, in.attributeOffset(u"default")));
                 g.adverbs.push_back(std::move(a));
                 if (!in.endEmpty()) return false;
             } else if (in.name() == u"Sample") {
@@ -298,6 +306,7 @@ bool parseCatalogImpl(const QByteArray &xml, const QString &fileName, anim::Gest
                                                               "give one per adverb, in order")
                                                    .arg(p.size())
                                                    .arg(g.adverbs.size()));
+            if (lenient) continue;
             for (size_t d = 0; d < p.size(); ++d)
                 if (p[d] < g.adverbs[d].min || p[d] > g.adverbs[d].max)
                     return in.error(positionAt[s], QStringLiteral("coordinate %1 ('%2') lies "
@@ -316,6 +325,17 @@ bool parseCatalogImpl(const QByteArray &xml, const QString &fileName, anim::Gest
         }
         at.gestures.push_back(placeOf(in, gestureAt));
         at.samples.push_back(std::move(samplePlaces));
+        at.gestureNames.push_back(namePlace);
+        at.adverbs.push_back(std::move(adverbPlaces));
+        at.adverbMax.push_back(std::move(maxPlaces));
+        at.adverbDefault.push_back(std::move(defaultPlaces));
+        std::vector<Place> elements, positions;
+        for (size_t s = 0; s < sampleAt.size(); ++s) {
+            elements.push_back(placeOf(in, sampleAt[s]));
+            positions.push_back(placeOf(in, positionAt[s]));
+        }
+        at.sampleElements.push_back(std::move(elements));
+        at.positions.push_back(std::move(positions));
         out.gestures.push_back(std::move(g));
         if (out.gestures.size() > 100000)
             return in.error(gestureAt, QStringLiteral("a gestures file has at most 100000 "

@@ -33,13 +33,24 @@ struct AnimationPlaces
 {
     Place root;
     std::vector<Place> rotations, translations; ///< the <Channel> elements, by track
+    std::vector<Place> phases;                  ///< the <Phase> elements
 };
 
 struct CatalogPlaces
 {
-    Place root, secondary;
+    Place root, secondary, model;
     std::vector<Place> gestures;
     std::vector<std::vector<Place>> samples; ///< the animation attribute of each sample
+    std::vector<Place> gestureNames;         ///< the name attribute of each gesture
+    /// Of each gesture's adverbs: the element, its max and its default attribute.
+    std::vector<std::vector<Place>> adverbs, adverbMax, adverbDefault;
+    /// Of each gesture's samples: the element, and the position attribute (the element's
+    /// place when it has none).
+    std::vector<std::vector<Place>> sampleElements, positions;
+    /// Set by the caller: what the catalog checker reports with codes of its own (a gesture
+    /// name used twice, an adverb range or default that does not hold, a sample outside the
+    /// range or at another's position) is read without a complaint.
+    bool lenient = false;
 };
 
 bool parseModelImpl(const QByteArray &xml, const QString &fileName, anim::Model &out,

@@ -4,9 +4,11 @@
 // undo and redo. After every step the structured view is the catalog the text reads as (or
 // the text does not read and the error has a place), a refused edit changes nothing, an
 // accepted one leaves text that reads; undoing everything gives the original texts byte for
-// byte and redoing up to where it was the final ones. Never a crash, a leak or undefined behaviour.
+// byte and redoing up to where it was the final ones. The catalog checks run on every text
+// (each issue placed, coded). Never a crash, a leak or undefined behaviour.
 #include "documents/catalogdocument.h"
 
+#include "formats/catalogcheck.h"
 #include "formats/nativeformats.h"
 
 #include <QFile>
@@ -63,12 +65,39 @@ struct Input
         }                                                                                          \
     } while (false)
 
+/// The catalog checks of the document's texts (the animation held, every other file
+/// missing): each issue has a place, a message and a catalog code, and a text that reads as a
+/// catalog is checked in full (never refused as unreadable).
+void checkChecks(const CatalogDocument &doc, bool reads)
+{
+    const formats::CatalogFileReader files = [&doc](const QString &name, QByteArray &bytes,
+                                                    QString *why, bool *missing) {
+        *missing = name != kAnimation;
+        if (*missing) {
+            *why = QStringLiteral("does not exist");
+            return false;
+        }
+        bytes = doc.animationText(kAnimation).toUtf8();
+        return true;
+    };
+    const formats::CatalogIssues issues =
+        formats::checkCatalog(doc.text().toUtf8(), doc.fileName(), files);
+    for (const formats::CatalogIssue &issue : issues) {
+        REQUIRE(issue.at.line > 0 && issue.at.column >= 0 && !issue.at.message.isEmpty());
+        REQUIRE(issue.code.startsWith(QLatin1StringView("catalog-")));
+        // A text that does not read is that one error, alone.
+        if (issue.code == QLatin1StringView("catalog-format"))
+            REQUIRE(!reads && issues.size() == 1);
+    }
+}
+
 void checkInSync(const CatalogDocument &doc)
 {
     anim::GestureCatalog read;
     formats::FormatErrors errors;
     const bool reads = formats::parseCatalog(doc.text().toUtf8(), doc.fileName(), read, errors);
     REQUIRE(reads == doc.isValid());
+    checkChecks(doc, reads);
     if (reads)
         REQUIRE(formats::serializeCatalog(read) == formats::serializeCatalog(doc.catalog()));
     else
