@@ -1,5 +1,6 @@
 #include "documents/catalogcommands.h"
 #include "documents/catalogdocument.h"
+#include "documents/livevalidator.h"
 #include "documents/xmlspans.h"
 
 #include "formats/nativeformats.h"
@@ -117,6 +118,7 @@ private Q_SLOTS:
     void editsThatWouldNotReadAreRefused();
     void readsBackWithReadCatalog();
     void phasesAndFlags();
+    void theLiveCheckOfAGesturesFileChecksTheCatalog();
 };
 
 void TestCatalogDocument::scansElementAndAttributeSpans()
@@ -760,6 +762,42 @@ void TestCatalogDocument::phasesAndFlags()
     QVERIFY(!doc.setPhase(name, 0, bad));
     QVERIFY(!doc.setPhase(name, 5, bad));
     QCOMPARE(doc.animationText(name), original);
+}
+
+void TestCatalogDocument::theLiveCheckOfAGesturesFileChecksTheCatalog()
+{
+    // What the editor shows for an open gestures file: the catalog checks, with the files it
+    // names read beside it (a file of its own), or the gestures file alone (untitled).
+    QTemporaryDir dir;
+    const QString folder = dir.filePath(QStringLiteral("mannequin"));
+    QVERIFY(QDir().mkpath(folder + QStringLiteral("/animations")));
+    QDirIterator it(kCharacter, QDir::Files, QDirIterator::Subdirectories);
+    while (it.hasNext()) {
+        const QString from = it.next();
+        QVERIFY(QFile::copy(from, folder + u'/' + QDir(kCharacter).relativeFilePath(from)));
+    }
+    const QString path = folder + QStringLiteral("/gestures.xml");
+    const QString clean = readText(path);
+    auto codes = [](const editor::Validation &v) {
+        QStringList out;
+        for (const Diagnostic &d : v.result.diagnostics)
+            out << QStringLiteral("%1:%2").arg(d.code).arg(d.range.start.line);
+        return out;
+    };
+    QCOMPARE(codes(editor::LiveValidator::run(1, clean, path, nullptr)), QStringList());
+    QString broken = clean;
+    broken.replace(QStringLiteral("animations/beat_fast_small.anim.xml\" position=\"1 0\""),
+                   QStringLiteral("animations/beat_fast_small.anim.xml\" position=\"2 0\""));
+    broken.replace(QStringLiteral("animations/invite_small.anim.xml"),
+                   QStringLiteral("animations/gone.anim.xml"));
+    const int outside =
+        int(broken.left(broken.indexOf(QStringLiteral("\"2 0\""))).count(u'\n')) + 1;
+    const int gone = int(broken.left(broken.indexOf(QStringLiteral("gone.anim"))).count(u'\n')) + 1;
+    QCOMPARE(codes(editor::LiveValidator::run(1, broken, path, nullptr)),
+             (QStringList{QStringLiteral("catalog-sample-outside:%1").arg(outside),
+                          QStringLiteral("catalog-missing-animation:%1").arg(gone)}));
+    QCOMPARE(codes(editor::LiveValidator::run(1, broken, QStringLiteral("untitled.xml"), nullptr)),
+             QStringList{QStringLiteral("catalog-sample-outside:%1").arg(outside)});
 }
 
 QTEST_GUILESS_MAIN(TestCatalogDocument)

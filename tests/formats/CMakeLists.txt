@@ -6,3 +6,7 @@ find_package(assimp REQUIRED)
 target_link_libraries(tst_import PRIVATE assimp::assimp)
 target_compile_definitions(tst_import PRIVATE MPML3D_CLI="$<TARGET_FILE:mpml3d>")
 add_dependencies(tst_import mpml3d)
+
+mpml3d_add_qtest(tst_catalogcheck tst_catalogcheck.cpp)
+target_compile_definitions(tst_catalogcheck PRIVATE MPML3D_CLI="$<TARGET_FILE:mpml3d>")
+add_dependencies(tst_catalogcheck mpml3d)
