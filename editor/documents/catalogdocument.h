@@ -52,7 +52,8 @@ class MoveSampleCommand;
 /// (atomically, only the edited attributes changed), its recovery entry keeps their unsaved
 /// text, its reload reads them again. A file changed by another program is read again at
 /// once when its text here is unmodified; when it is modified, the Document says
-/// changedOnDisk() and the user's answer (reload, or keep: markUnsaved()) holds for it too.
+/// changedOnDisk() and the user's answer (reload, or keep: markUnsaved()) holds for it too;
+/// unsaved edits of an animation file that did not change on disk survive a reload.
 /// Every file written is told by animationSaved() (the workspace's resource cache forgets it).
 ///
 /// Structured edits refuse (return false, push nothing, refusal() says why) an edit whose

@@ -139,6 +139,9 @@ void CatalogDocument::reloadFiles()
 {
     for (auto &[name, animation] : m_animations) {
         if (!animation->fromDisk) continue;
+        // Unsaved edits of a file that did not change on disk stay (the gestures file's
+        // reload is no reason to lose them); the next save writes them.
+        if (isAnimationModified(name) && !animation->changedOnDisk) continue;
         QString text;
         animation->changedOnDisk = false;
         if (readAnimationFile(name, *animation, &text))

@@ -31,7 +31,9 @@ public:
     virtual bool saveFiles(QString *error) = 0;
     /// The unsaved text of each file, by absolute path: what the recovery entry keeps.
     virtual QMap<QString, QString> unsavedFiles() const = 0;
-    /// Reads every file from disk again (the user chose to reload after a change on disk).
+    /// Reads the files from disk again (the user chose to reload after a change on disk):
+    /// those that changed there, and those without unsaved text; unsaved text of a file
+    /// that did not change on disk stays.
     virtual void reloadFiles() = 0;
     /// The user keeps the text over a change on disk: files changed there stay unsaved.
     virtual void keepFiles() = 0;

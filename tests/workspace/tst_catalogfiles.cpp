@@ -228,6 +228,12 @@ private slots:
         anim::Phase retraction = (*c->phases(kSlowSmall))[2];
         retraction.vital = true;
         QVERIFY(c->setPhase(kSlowSmall, 2, retraction));
+        // An edit of a file that does not change on disk is no part of the reload.
+        const QString fastSmall = QStringLiteral("animations/beat_fast_small.anim.xml");
+        anim::Phase fastRetraction = (*c->phases(fastSmall))[2];
+        fastRetraction.vital = true;
+        QVERIFY(c->setPhase(fastSmall, 2, fastRetraction));
+        const QString kept = c->animationText(fastSmall);
         onDisk.clear();
         QVERIFY(writeAll(ch.slowSmall, second));
         QVERIFY(onDisk.wait(kEventTimeoutMs));
@@ -235,6 +241,18 @@ private slots:
         QCOMPARE(c->animationText(kSlowSmall).toUtf8(), second);
         QCOMPARE((*c->phases(kSlowSmall))[0].end, 0.54f);
         QVERIFY(!c->isAnimationModified(kSlowSmall));
+        QCOMPARE(c->animationText(fastSmall), kept);
+        QVERIFY(c->isAnimationModified(fastSmall));
+        QVERIFY(d->hasUnsavedChanges());
+        const QByteArray fastOriginal = bytesOf(ch.folder + u'/' + fastSmall);
+        QVERIFY2(d->save(&error), qPrintable(error));
+        QCOMPARE(
+            bytesOf(ch.folder + u'/' + fastSmall),
+            QByteArray(fastOriginal)
+                .replace("<Phase name=\"retraction\" begin=\"0.620000005\" end=\"1.03999996\"/>",
+                         "<Phase name=\"retraction\" begin=\"0.620000005\" end=\"1.03999996\" "
+                         "vital=\"true\"/>"));
+        QCOMPARE(bytesOf(ch.slowSmall), second);
         QVERIFY(!d->hasUnsavedChanges());
     }
 
