@@ -448,6 +448,7 @@ CatalogFileReader catalogFilesBeside(const QString &catalogPath)
         *missing = false;
         QString target;
         if (!staysInside(dir, name, &target)) {
+            *missing = true; // not there for the catalog: nothing outside is opened
             *why = QStringLiteral("points to %1, outside the gestures file's folder; the files "
                                   "a character names stay in its folder (or below)")
                        .arg(target);

@@ -353,6 +353,28 @@ private slots:
         QVERIFY2(issues.isEmpty(), qPrintable(describe(issues)));
     }
 
+    void theFilesComeFromBesideTheGesturesFile()
+    {
+        // On disk: the files the catalog names, relative to it, and nothing outside its folder.
+        QTemporaryDir dir;
+        QVERIFY(QDir().mkpath(dir.filePath(QStringLiteral("char"))));
+        std::map<QString, QByteArray> files = cleanFiles();
+        files[QStringLiteral("gestures.xml")].replace("\"c.anim.xml\"", "\"../c.anim.xml\"");
+        for (const auto &[name, bytes] : files) {
+            QFile f(
+                dir.filePath((name == u"c.anim.xml" ? QString() : QStringLiteral("char/")) + name));
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(bytes);
+        }
+        const formats::CatalogIssues issues =
+            formats::checkCatalogFile(dir.filePath(QStringLiteral("char/gestures.xml")));
+        QVERIFY2(issues.size() == 1, qPrintable(describe(issues)));
+        QCOMPARE(issues.front().code, QStringLiteral("catalog-missing-animation"));
+        QVERIFY2(issues.front().at.message.contains(QStringLiteral("outside")),
+                 qPrintable(issues.front().at.message));
+        QCOMPARE(issues.front().at.line, 8);
+    }
+
     void theDiagnosticsPointAtTheWord()
     {
         std::map<QString, QByteArray> files = cleanFiles();
