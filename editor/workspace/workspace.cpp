@@ -154,6 +154,16 @@ CatalogDocument *Workspace::catalogOf(Document *document)
     // read its new phases.
     connect(catalog, &CatalogDocument::animationSaved, m_cache.get(),
             &formats::ResourceCache::invalidate);
+    // The gestures file's own check reads the animation files from disk: it runs again
+    // when one is written or read anew.
+    if (auto *script = qobject_cast<ScriptDocument *>(document)) {
+        auto recheck = [script] { script->validator().schedule(script->text()); };
+        connect(catalog, &CatalogDocument::animationSaved, script, recheck);
+        connect(catalog, &CatalogDocument::phasesChanged, script,
+                [catalog, recheck](const QString &name) {
+                    if (!catalog->isAnimationModified(name)) recheck();
+                });
+    }
     Q_EMIT catalogAdded(document, catalog);
     return catalog;
 }

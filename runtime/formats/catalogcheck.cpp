@@ -328,26 +328,48 @@ private:
         return r;
     }
 
+    /// Whether two clips align as the engine needs: the same phases (names, flags) and
+    /// boundaries.
+    static bool align(const anim::Clip &a, const anim::Clip &b)
+    {
+        if (a.phases.size() != b.phases.size()) return false;
+        for (size_t i = 0; i < a.phases.size(); ++i) {
+            const anim::Phase &p = a.phases[i], &q = b.phases[i];
+            if (p.name != q.name || p.performing != q.performing || p.vital != q.vital ||
+                p.vitalHold != q.vitalHold)
+                return false;
+        }
+        return a.keytimes().size() == b.keytimes().size();
+    }
+
     void checkAnimations(size_t g)
     {
         const anim::GestureDefinition &def = m_catalog.gestures[g];
-        const ReadAnimation *first = nullptr;
-        size_t firstSample = 0;
+        std::vector<std::pair<size_t, const anim::Clip *>> read;
         for (size_t s = 0; s < def.samples.size(); ++s) {
-            const Place at = m_places.samples[g][s];
-            const ReadAnimation &r =
-                animation(def.samples[s].animation, at, QStringLiteral("sample's"));
-            if (!r.ok) continue;
-            if (!first) {
-                first = &r;
-                firstSample = s;
-                continue;
-            }
-            comparePhases(def, firstSample, first->clip, s, r.clip, at);
+            const ReadAnimation &r = animation(def.samples[s].animation, m_places.samples[g][s],
+                                               QStringLiteral("sample's"));
+            if (r.ok) read.emplace_back(s, &r.clip);
         }
+        // The samples are compared with the one most others align with (the first of those
+        // on a tie): one sample that differs is the one reported.
+        size_t reference = 0, best = 0;
+        for (size_t i = 0; i < read.size(); ++i) {
+            size_t n = 0;
+            for (size_t j = 0; j < read.size(); ++j)
+                n += align(*read[i].second, *read[j].second);
+            if (n > best) {
+                best = n;
+                reference = i;
+            }
+        }
+        for (size_t i = 0; i < read.size(); ++i)
+            if (i != reference)
+                comparePhases(def, read[reference].first, *read[reference].second, read[i].first,
+                              *read[i].second, m_places.samples[g][read[i].first]);
     }
 
-    void comparePhases(const anim::GestureDefinition &def, size_t firstSample, const anim::Clip &a,
+    void comparePhases(const anim::GestureDefinition &def, size_t reference, const anim::Clip &a,
                        size_t sample, const anim::Clip &b, const Place &at)
     {
         std::vector<std::string> names, theirs;
@@ -356,7 +378,7 @@ private:
         for (const anim::Phase &p : b.phases)
             names.push_back(p.name);
         const QString file = str(def.samples[sample].animation);
-        const QString other = str(def.samples[firstSample].animation);
+        const QString other = str(def.samples[reference].animation);
         const QString aligned = QStringLiteral("the samples of a gesture are aligned phase by "
                                                "phase (thesis 5.2)");
         if (names.size() != theirs.size()) {
@@ -367,7 +389,7 @@ private:
                 if (!mine.count(n)) lacking.push_back(n);
             for (const std::string &n : names)
                 if (!first.count(n)) extra.push_back(n);
-            QString what = QStringLiteral("sample '%1' has %2 phases, the first sample '%3' %4")
+            QString what = QStringLiteral("sample '%1' has %2 phases, sample '%3' %4")
                                .arg(file)
                                .arg(names.size())
                                .arg(other)
@@ -384,7 +406,7 @@ private:
             std::sort(y.begin(), y.end());
             if (x == y) {
                 error(QStringLiteral("catalog-phase-order"), at,
-                      QStringLiteral("sample '%1' has the phases %2, the first sample '%3' the "
+                      QStringLiteral("sample '%1' has the phases %2, sample '%3' the "
                                      "same in the order %4; %5: list them in the same order")
                           .arg(file, list(names), other, list(theirs), aligned));
                 return;
@@ -393,7 +415,7 @@ private:
             while (names[i] == theirs[i])
                 ++i;
             error(QStringLiteral("catalog-phase-names"), at,
-                  QStringLiteral("phase %1 of sample '%2' is named '%3', that of the first sample "
+                  QStringLiteral("phase %1 of sample '%2' is named '%3', that of sample "
                                  "'%4' '%5'; %6: name them alike")
                       .arg(i + 1)
                       .arg(file, str(names[i]), other, str(theirs[i]), aligned))
@@ -404,7 +426,7 @@ private:
             const anim::Phase &p = b.phases[i], &q = a.phases[i];
             if (p.performing != q.performing || p.vital != q.vital || p.vitalHold != q.vitalHold) {
                 error(QStringLiteral("catalog-phase-flags"), at,
-                      QStringLiteral("phase '%1' of sample '%2' has %3, that of the first sample "
+                      QStringLiteral("phase '%1' of sample '%2' has %3, that of sample "
                                      "'%4' %5; the blend of the samples needs the same flags")
                           .arg(str(p.name), file, flagsOf(p), other, flagsOf(q)))
                     .related.append(placeOfPhase(file, b, i));
@@ -413,8 +435,8 @@ private:
         }
         if (a.keytimes().size() != b.keytimes().size())
             error(QStringLiteral("catalog-phase-boundaries"), at,
-                  QStringLiteral("the phase boundaries of sample '%1' do not pair up with the "
-                                 "first sample's ('%2'): one of them has a gap between two "
+                  QStringLiteral("the phase boundaries of sample '%1' do not pair up with "
+                                 "those of sample '%2': one of them has a gap between two "
                                  "phases (or at the start or end) that the other has not; make "
                                  "each phase begin where the one before it ends in both")
                       .arg(file, other));

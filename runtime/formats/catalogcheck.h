@@ -32,14 +32,16 @@ namespace mpml3d::formats {
 /// | catalog-animation-format | error | an animation file that does not read |
 /// | catalog-model | error | the model file is missing or does not read |
 /// | catalog-animation-joints | error | an animation channel of a joint the model lacks |
-/// | catalog-phase-missing | error | a sample with fewer or more phases than the first |
-/// | catalog-phase-order | error | the same phases as the first sample, in another order |
-/// | catalog-phase-names | error | phases named differently from the first sample's |
+/// | catalog-phase-missing | error | a sample with fewer or more phases than the others |
+/// | catalog-phase-order | error | the same phases as the others, in another order |
+/// | catalog-phase-names | error | phases named differently from the others' |
 /// | catalog-phase-flags | error | phase flags (performing, vital...) that differ |
 /// | catalog-phase-boundaries | error | phase boundaries that do not pair up (a gap) |
 ///
 /// A problem in an animation or model file is reported at the gestures file's attribute
-/// that names the file; `related` then holds the place in that file.
+/// that names the file; `related` then holds the place in that file. The phases of a
+/// gesture's samples are compared with those of the sample most of the others align with
+/// (the first of those on a tie): the sample that differs is the one reported.
 struct CatalogIssue
 {
     enum class Severity { Error, Warning };

@@ -674,7 +674,9 @@ static Registry makeBuiltin()
          "normalised to their ranges, `(value - min) / (max - min)`, as the engine weighs "
          "the samples: an axis from 0 to 100 weighs as much as one from 0 to 1. A problem "
          "in an animation or model file is reported at the attribute that names the file, "
-         "with the line in that file in the message.\n\n"
+         "with the line in that file in the message. The phases of a gesture's samples are "
+         "compared with those of the sample most of the others agree with: the sample that "
+         "differs is the one reported.\n\n"
          "| code | severity | what it means |\n|---|---|---|\n"
          "| `catalog-format` | error | the gestures file does not read (not well-formed, an "
          "unknown element or attribute, a position with the wrong number of coordinates, a "
@@ -700,14 +702,14 @@ static Registry makeBuiltin()
          "| `catalog-animation-joints` | error | an animation channel of a joint the model "
          "does not have |\n"
          "| `catalog-phase-missing` | error | a sample with more or fewer phases than the "
-         "gesture's first sample (the names it lacks or adds are given) |\n"
-         "| `catalog-phase-order` | error | the first sample's phases in another order |\n"
-         "| `catalog-phase-names` | error | a phase named differently from the first "
-         "sample's at the same place |\n"
+         "gesture's other samples (the names it lacks or adds are given) |\n"
+         "| `catalog-phase-order` | error | the other samples' phases in another order |\n"
+         "| `catalog-phase-names` | error | a phase named differently from the other "
+         "samples' at the same place |\n"
          "| `catalog-phase-flags` | error | a phase whose flags (performing, vital, "
-         "vitalHold) differ from the first sample's |\n"
+         "vitalHold) differ from the other samples' |\n"
          "| `catalog-phase-boundaries` | error | phase boundaries that do not pair up with "
-         "the first sample's (a gap between phases in one of them) |"});
+         "the other samples' (a gap between phases in one of them) |"});
     return r;
 }
 

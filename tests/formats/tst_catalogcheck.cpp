@@ -202,6 +202,9 @@ private slots:
             "catalog-phase-order", "animation=\"b.anim.xml\"");
         row("a phase named differently", {b, "name=\"preparation\"", "name=\"ready\""},
             "catalog-phase-names", "animation=\"b.anim.xml\"");
+        row("the first sample's phase named differently",
+            {QStringLiteral("a.anim.xml"), "name=\"preparation\"", "name=\"ready\""},
+            "catalog-phase-names", "animation=\"a.anim.xml\"");
         row("a phase flag differing", {b, " performing=\"true\"", " vital=\"true\""},
             "catalog-phase-flags", "animation=\"b.anim.xml\"");
         row("a gap between phases", {b, "end=\"0.3\"/>", "end=\"0.2\"/>"},

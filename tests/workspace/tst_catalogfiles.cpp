@@ -188,6 +188,39 @@ private slots:
         ws.stop();
     }
 
+    void theGesturesFilesCheckFollowsItsAnimationFiles()
+    {
+        QTemporaryDir dir;
+        Character ch(dir);
+        QVERIFY(ch.ok);
+        Workspace ws(dir.filePath(QStringLiteral("recovery")));
+        QString error;
+        ScriptDocument *d = ws.open(ch.gestures, &error);
+        QVERIFY2(d, qPrintable(error));
+        CatalogDocument *c = ws.catalogOf(d);
+        QVERIFY(c);
+        auto codes = [d] {
+            QStringList out;
+            if (d->validationCurrent())
+                for (const Diagnostic &x : d->validation()->result.diagnostics)
+                    out << x.code;
+            return out;
+        };
+        QTRY_COMPARE_WITH_TIMEOUT(codes(), QStringList(), kEventTimeoutMs);
+        // A phase renamed in one sample and saved: the samples no longer align.
+        anim::Phase stroke = (*c->phases(kSlowSmall))[1];
+        stroke.name = "strike";
+        QVERIFY2(c->setPhase(kSlowSmall, 1, stroke), qPrintable(c->refusal()));
+        QVERIFY2(d->save(&error), qPrintable(error));
+        QTRY_COMPARE_WITH_TIMEOUT(codes(), QStringList{QStringLiteral("catalog-phase-names")},
+                                  kEventTimeoutMs);
+        // Fixed by another program: the check follows the file.
+        QByteArray fixed = bytesOf(ch.slowSmall);
+        fixed.replace("name=\"strike\"", "name=\"stroke\"");
+        QVERIFY(writeAll(ch.slowSmall, fixed));
+        QTRY_COMPARE_WITH_TIMEOUT(codes(), QStringList(), kEventTimeoutMs);
+    }
+
     void anExternalChangeReachesTheCatalog()
     {
         QTemporaryDir dir;
