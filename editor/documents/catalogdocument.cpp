@@ -119,7 +119,7 @@ void CatalogDocument::attach()
         m_fileName = d->path();
         connect(d, &Document::pathChanged, this, [this] {
             setFileName(document()->path());
-            loadAnimationFiles();
+            rebaseAnimationFiles();
         });
         d->setCompanion(this);
         connect(this, &CatalogDocument::animationTextChanged, d, &Document::companionEdited);

@@ -55,6 +55,8 @@ class MoveSampleCommand;
 /// changedOnDisk() and the user's answer (reload, or keep: markUnsaved()) holds for it too;
 /// unsaved edits of an animation file that did not change on disk survive a reload.
 /// Every file written is told by animationSaved() (the workspace's resource cache forgets it).
+/// After a save as, the animation files are those beside the new gestures file: read from
+/// there where they are, else an edit of one is written there (or its save says why not).
 ///
 /// Structured edits refuse (return false, push nothing, refusal() says why) an edit whose
 /// result would not read back: a position with the wrong number of coordinates, outside the
@@ -209,6 +211,8 @@ private:
     /// Over a Document with a file: reads the animation files the catalog names that are not
     /// held yet (catalogfiles.cpp).
     void loadAnimationFiles();
+    /// The gestures file moved (save as): the animation files are those beside it now.
+    void rebaseAnimationFiles();
     /// Replaces an animation file's text without an undo step; `saved` is the text on disk.
     void resetAnimation(const QString &name, Animation &animation, const QString &text,
                         const QString &saved);

@@ -62,6 +62,20 @@ void CatalogDocument::loadAnimationFiles()
     if (added) watchAnimations();
 }
 
+void CatalogDocument::rebaseAnimationFiles()
+{
+    for (auto &[name, animation] : m_animations) {
+        if (!animation->fromDisk || isAnimationModified(name)) continue; // unsaved: written anew
+        QString text;
+        if (readAnimationFile(name, *animation, &text))
+            resetAnimation(name, *animation, text, text);
+        else // not beside the new file: an edit of it is written there (or says why not)
+            animation->diskBytes.clear();
+    }
+    loadAnimationFiles();
+    watchAnimations();
+}
+
 void CatalogDocument::watchAnimations()
 {
     if (!m_animationWatcher.files().isEmpty())

@@ -221,6 +221,46 @@ private slots:
         QTRY_COMPARE_WITH_TIMEOUT(codes(), QStringList(), kEventTimeoutMs);
     }
 
+    void afterSaveAsTheAnimationFilesAreThoseBesideTheNewFile()
+    {
+        QTemporaryDir dir;
+        Character ch(dir);
+        QVERIFY(ch.ok);
+        const QByteArray original = bytesOf(ch.slowSmall);
+        Workspace ws(dir.filePath(QStringLiteral("recovery")));
+        QString error;
+        ScriptDocument *d = ws.open(ch.gestures, &error);
+        QVERIFY2(d, qPrintable(error));
+        CatalogDocument *c = ws.catalogOf(d);
+        QVERIFY(c);
+        // Renamed in its folder: the same animation files, saved and watched as before.
+        QVERIFY2(d->saveAs(ch.folder + QStringLiteral("/renamed.xml"), &error), qPrintable(error));
+        QVERIFY(shortenPreparation(c));
+        QVERIFY2(d->save(&error), qPrintable(error));
+        QCOMPARE(bytesOf(ch.slowSmall), inPhases(original, "0.560000002", "0.5"));
+        // Into a folder without them: the old files stay; a phase edit goes where the new
+        // gestures file names it, here a folder that is not there: the save says so and the
+        // edit stays.
+        const QString elsewhere = dir.filePath(QStringLiteral("elsewhere"));
+        QVERIFY(QDir().mkpath(elsewhere));
+        QVERIFY2(d->saveAs(elsewhere + QStringLiteral("/gestures.xml"), &error), qPrintable(error));
+        anim::Phase retraction = (*c->phases(kSlowSmall))[2];
+        retraction.vital = true;
+        QVERIFY(c->setPhase(kSlowSmall, 2, retraction));
+        QVERIFY(!d->save(&error));
+        QVERIFY2(error.contains(elsewhere + u'/' + kSlowSmall), qPrintable(error));
+        QVERIFY(c->isAnimationModified(kSlowSmall));
+        QVERIFY(d->hasUnsavedChanges());
+        QCOMPARE(QDir(elsewhere).entryList(QDir::Files | QDir::Dirs | QDir::NoDotAndDotDot),
+                 QStringList{QStringLiteral("gestures.xml")});
+        QCOMPARE(bytesOf(ch.slowSmall), inPhases(original, "0.560000002", "0.5"));
+        // Given the folder, the next save writes the file there.
+        QVERIFY(QDir().mkpath(elsewhere + QStringLiteral("/animations")));
+        QVERIFY2(d->save(&error), qPrintable(error));
+        QCOMPARE(bytesOf(elsewhere + u'/' + kSlowSmall), c->animationText(kSlowSmall).toUtf8());
+        QVERIFY(!d->hasUnsavedChanges());
+    }
+
     void anExternalChangeReachesTheCatalog()
     {
         QTemporaryDir dir;
