@@ -91,6 +91,7 @@ CheckResult checkCatalog(const QString &path)
         checkCatalogText(QString::fromUtf8(read.bytes), path, formats::catalogFilesBeside(path));
     r.document = c.document;
     r.diagnostics = c.diagnostics;
+    r.omitted = c.omitted;
     return r;
 }
 

@@ -198,6 +198,7 @@ bool checkNativeFormat(const QString &root, const QString &text, const QString &
                                                  : formats::CatalogFileReader());
         out.document = std::move(c.document);
         out.diagnostics = std::move(c.diagnostics);
+        out.omitted = c.omitted;
         return true;
     }
     if (root == u"Animation") {

@@ -32,6 +32,7 @@ CatalogCheck checkCatalogText(const QString &text, const QString &fileName,
     doc->text = text;
     CatalogCheck out;
     const formats::CatalogIssues issues = formats::checkCatalog(text.toUtf8(), fileName, read);
+    DiagnosticCollector kept; // at most kDiagnosticLimit, as for a script
     for (const formats::CatalogIssue &issue : issues) {
         Diagnostic d;
         d.severity = issue.severity == formats::CatalogIssue::Severity::Warning ? Severity::Warning
@@ -42,9 +43,9 @@ CatalogCheck checkCatalogText(const QString &text, const QString &fileName,
         for (const formats::FormatError &r : issue.related)
             if (r.file == fileName && r.line > 0)
                 d.related.append({wordAt(*doc, r.line, r.column), r.message});
-        out.diagnostics << d;
+        kept.add(std::move(d));
     }
-    sortDiagnostics(out.diagnostics);
+    out.diagnostics = kept.take(&out.omitted);
     out.document = std::move(doc);
     return out;
 }

@@ -16,13 +16,15 @@ struct CatalogCheck
 {
     std::shared_ptr<const Document> document;
     Diagnostics diagnostics;
+    OmittedDiagnostics omitted; ///< those left out of `diagnostics`
 };
 
 /// Checks the text of a gestures file named `fileName`; the files it names come from `read`
 /// (formats::catalogFilesBeside(fileName) for the disk, null: not checked). Each issue
 /// becomes a diagnostic with its code and severity, over the word at its line and column;
 /// a second place in the same file becomes related information, one in another file (an
-/// animation's channel) is named in the message.
+/// animation's channel) is named in the message. At most kDiagnosticLimit of them, the first
+/// by position, then one that says how many more there are.
 CatalogCheck checkCatalogText(const QString &text, const QString &fileName,
                               const formats::CatalogFileReader &read);
 

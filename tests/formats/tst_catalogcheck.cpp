@@ -396,6 +396,20 @@ private slots:
         QCOMPARE(d.related.front().range.start.line, 3);
     }
 
+    void aCatalogReportsAtMostTheLimit()
+    {
+        // 1500 gestures of one name: 1499 problems, the first 1000 shown and the rest counted.
+        QByteArray g = "<Gestures version=\"1\">\n";
+        for (int i = 0; i < 1500; ++i)
+            g += "  <Gesture name=\"g\"><Sample animation=\"a.anim.xml\"/></Gesture>\n";
+        g += "</Gestures>\n";
+        const CatalogCheck c = checkCatalogText(QString::fromUtf8(g), QStringLiteral("g.xml"), {});
+        QCOMPARE(c.diagnostics.size(), kDiagnosticLimit + 1);
+        QCOMPARE(c.diagnostics.back().code, QString(kMoreDiagnosticsCode));
+        QCOMPARE(c.omitted.errors, qsizetype(1499) - kDiagnosticLimit);
+        QCOMPARE(c.diagnostics.front().range.start.line, 3); // the first by position
+    }
+
     void theCommandLineChecksAGesturesFile()
     {
         QTemporaryDir dir;
