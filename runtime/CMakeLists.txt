@@ -45,7 +45,7 @@ set_source_files_properties(mpml/resources.cpp PROPERTIES COMPILE_DEFINITIONS
 # The validator is the plot's builder: it resolves every name once and records what it
 # resolved (checkplot.cpp), so it lives beside the plot model it fills.
 add_library(mpml3d_plot STATIC
-  plot/plot.cpp plot/plot.h
+  plot/plot.cpp plot/plot.h plot/graph.cpp plot/graph.h plot/graphformat.cpp
   mpml/validator.cpp mpml/validator.h
   mpml/checker.h mpml/checkreferences.cpp mpml/startcycles.cpp mpml/checkplot.cpp
   entities/statevalue.cpp entities/statevalue.h entities/statestore.cpp entities/statestore.h

@@ -446,6 +446,9 @@ private:
     void refer(Span span, plot::Target target, int index, int state = -1);
     void referAs(plot::Use use, int element, Span span, plot::Target target, int index,
                  int state = -1);
+    /// Records a reference of element m_element (a use of the kind m_use) that makes no
+    /// link, when recording; `resolved`: what its name names, if anything.
+    void unlinked(Span span, QStringView name, int resolved);
     /// The link a startOn (or stopOn) reference of activity `target` makes to `source`.
     plot::Link plotLink(int target, bool startOn, const EventRef &r, int source) const;
 
@@ -503,17 +506,20 @@ private:
         bool on = false;
         std::vector<plot::Reference> references;
         std::vector<plot::Link> links;
+        std::vector<plot::Unresolved> unresolved;
         std::vector<std::pair<int, const lang::CommandSpec *>> commands; ///< action -> spec
         void clear()
         {
             references.clear();
             links.clear();
+            unresolved.clear();
             commands.clear();
         }
         void append(const PlotRecord &other)
         {
             references.insert(references.end(), other.references.begin(), other.references.end());
             links.insert(links.end(), other.links.begin(), other.links.end());
+            unresolved.insert(unresolved.end(), other.unresolved.begin(), other.unresolved.end());
             commands.insert(commands.end(), other.commands.begin(), other.commands.end());
         }
     };

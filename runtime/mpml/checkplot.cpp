@@ -26,6 +26,11 @@ void Checker::referAs(plot::Use use, int element, Span span, plot::Target target
     m_record.references.push_back({span, target, index, state, element, use});
 }
 
+void Checker::unlinked(Span span, QStringView name, int resolved)
+{
+    if (m_record.on) m_record.unresolved.push_back({span, name, m_element, m_use, resolved});
+}
+
 plot::Link Checker::plotLink(int target, bool startOn, const EventRef &r, int source) const
 {
     using plot::Link;
@@ -123,6 +128,11 @@ std::shared_ptr<const plot::Plot> Checker::plot(std::shared_ptr<const Document> 
         if (r.use == plot::Use::Argument && r.target == plot::Target::Activity && a.spec)
             a.task = r.index;
     }
+    parts.unresolved.assign(m_record.unresolved.begin(), m_record.unresolved.end());
+    std::stable_sort(parts.unresolved.begin(), parts.unresolved.end(),
+                     [](const plot::Unresolved &x, const plot::Unresolved &y) {
+                         return x.span.begin < y.span.begin;
+                     });
     // What each perception reads: its trigger's state, then its condition's.
     for (plot::Perception &p : parts.perceptions) {
         auto read = [&p](const plot::Reference &r) {

@@ -29,6 +29,8 @@ void Checker::checkElements(size_t from, size_t to)
                         m_startLinks.push_back({int(i), &r, source});
                     if (m_record.on && inBody && linkable)
                         m_record.links.push_back(plotLink(int(i), startOn, r, source));
+                    else if (inBody && !linkable)
+                        unlinked(r.span, r.name, source);
                 }
             }
             if (a.names) {
@@ -90,6 +92,7 @@ void Checker::checkTaskNames(const QList<std::pair<QStringView, Span>> &names, b
                       .arg(name, didYouMean(name, activityNames([](const Element &x) {
                                                 return x.is(lang::ElementKind::Task);
                                             }))));
+            unlinked(unquoted(span), name, -1);
             continue;
         }
         const lang::ElementKind kind = m_kinds[size_t(it->second)];
@@ -107,6 +110,7 @@ void Checker::checkTaskNames(const QList<std::pair<QStringView, Span>> &names, b
                                           {},
                                           span});
         } else {
+            unlinked(unquoted(span), name, it->second);
             error(span, QStringLiteral("wrong-reference"),
                   QStringLiteral("'%1' is a <%2>; only tasks can be %3 here")
                       .arg(name, el(it->second).name,

@@ -32,12 +32,12 @@ struct GraphNode
     /// The lane: index into Plot::managers() for tasks and everything inside them; -1 for
     /// perceptions and Start.
     int manager = -1;
-    int priority = 0;    ///< tasks: their priority
-    QString label;       ///< what the node shows: the name, or for an unnamed action its command
-    QString key;         ///< stable identity across edits: kind + name path, or kind + position
+    int priority = 0; ///< tasks: their priority
+    QString label;    ///< what the node shows: the name, or for an unnamed action its command
+    QString key;      ///< stable identity across edits: kind + name path, or kind + position
     lang::ElementKind element = lang::ElementKind::Unknown; ///< Sequential, Parallel, ...
-    Span span;           ///< the element in the document (UTF-16 indices)
-    int line = 0;        ///< 1-based line of the element's start tag
+    Span span;    ///< the element in the document (UTF-16 indices)
+    int line = 0; ///< 1-based line of the element's start tag
 };
 
 /// One edge of the plot graph.
@@ -67,8 +67,11 @@ struct GraphEdge
     int subaction = -1;
     QString label; ///< what the edge shows: "end", "word 3", "stroke", ...
     Span span;     ///< the reference in the document that makes the link
-    /// The reference does not resolve (an unknown name): the edge leads to the problem at
-    /// `span`, one of from/to is -1 and `unresolved` is the name as written.
+    /// The reference makes no link (an unknown name, the wrong kind of thing, a subaction
+    /// that does not exist; Plot::unresolved()): the edge leads to the problem at `span`,
+    /// one of from/to is -1 (the source for startOn/stopOn, the task for startImmediately
+    /// and startTask/stopTask), point is None and `unresolved` (and `label`) is the
+    /// reference as written.
     bool broken = false;
     QString unresolved;
 };
@@ -81,11 +84,38 @@ struct GraphLegendEntry
     GraphEdge::Point point = GraphEdge::Point::None;
     QString name;        ///< "startOn … end", "scene.startTask"
     QString description; ///< from the registry
+    bool broken = false; ///< the entry for broken edges (drawn with edgeStyle(..., true))
 };
+
+/// How an edge is drawn, the same in the view and in toDot().
+struct GraphEdgeStyle
+{
+    enum class Line { Solid, Dashed, Dotted };
+    enum class Head { Normal, Tee, None }; ///< Tee: the link stops its target
+    QString color;                         ///< "#rrggbb"
+    Line line = Line::Solid;
+    double width = 1; ///< in points
+    Head head = Head::Normal;
+};
+/// The style of an edge kind at a point; broken edges have one style for every kind
+/// (the head still says start or stop).
+GraphEdgeStyle edgeStyle(GraphEdge::Kind kind, GraphEdge::Point point, bool broken = false);
+inline GraphEdgeStyle edgeStyle(const GraphEdge &e)
+{
+    return edgeStyle(e.kind, e.point, e.broken);
+}
+
+/// The names `mpml3d graph --format json` writes: "task", "startOn", "end", ...; the
+/// point None is "".
+QString kindName(GraphNode::Kind kind);
+QString kindName(GraphEdge::Kind kind);
+QString pointName(GraphEdge::Point point);
 
 struct Graph
 {
     std::vector<GraphNode> nodes; ///< Start (if any), then in document order
+    /// Contains in document order, then the plot's links (Plot::links() order), then the
+    /// startTask/stopTask arguments, then the broken edges in document order.
     std::vector<GraphEdge> edges;
     /// The node index of an element (activity, perception, Body), -1 if it has none.
     int nodeOf(int element) const;
@@ -104,7 +134,10 @@ std::vector<GraphLegendEntry> graphLegend();
 QString toDot(const Graph &graph, const Plot &plot);
 
 /// The JSON of `mpml3d graph --format json`: {"nodes": [{"id", "kind", "name", "line",
-/// "manager", ...}], "edges": [{"from", "to", "kind", "point", ...}]}.
+/// "manager", ...}], "edges": [{"from", "to", "kind", "point", ...}]}. A node's "id" is
+/// its index in "nodes" (what an edge's "from" and "to" name; null for the missing end of
+/// a broken edge), its "element" the GraphNode::id; "manager" is the manager's name (null
+/// for perceptions and Start); "parent" a node index or null.
 QByteArray toJson(const Graph &graph, const Plot &plot);
 
 } // namespace mpml3d::plot

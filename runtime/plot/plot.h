@@ -131,6 +131,23 @@ struct Link
     Span span;         ///< the reference
 };
 
+/// A reference to a task, activity or perception that makes no link: its name resolves to
+/// nothing, or to the wrong kind of thing, or names a subaction that does not exist. The
+/// validator reports each with an error where it records it; the graph draws it as a
+/// broken edge that leads to the problem.
+struct Unresolved
+{
+    Span span;        ///< the reference as written (for startOn: name, index and point)
+    QStringView name; ///< the name as written
+    int element = -1; ///< the element it is written in: the activity, the Body, the action
+    /// StartOn, StopOn, StartImmediately, or Argument (a scene.startTask or stopTask
+    /// argument: the action's command says which)
+    Use use = Use::StartOn;
+    /// The activity or perception the name does name (of the wrong kind, or without that
+    /// subaction or event); -1 when it names nothing.
+    int resolved = -1;
+};
+
 struct Perception
 {
     int id = -1; ///< its element
@@ -158,6 +175,7 @@ public:
         std::vector<Perception> perceptions;
         std::vector<Link> links;
         std::vector<Reference> references;
+        std::vector<Unresolved> unresolved;
         int body = -1;
     };
     Plot(std::shared_ptr<const Document> document, Parts parts);
@@ -179,6 +197,9 @@ public:
     const std::vector<Link> &links() const { return m_parts.links; }
     /// Every resolved use and definition of a name, in document order.
     const std::vector<Reference> &references() const { return m_parts.references; }
+    /// The references to tasks, activities and perceptions that make no link, in
+    /// document order (each has an error among the check's diagnostics).
+    const std::vector<Unresolved> &unresolved() const { return m_parts.unresolved; }
     /// The first Body element, -1 if there is none: its startImmediately starts the plot.
     int body() const { return m_parts.body; }
 
