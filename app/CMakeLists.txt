@@ -4,7 +4,8 @@ add_library(mpml3d_app STATIC cli/presentation.cpp cli/presentation.h cli/play.c
 mpml3d_publish_headers(mpml3d_app BASE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mpml3d_app PUBLIC mpml3d::player mpml3d::viewport PRIVATE mpml3d::warnings)
 
-add_executable(mpml3d cli/main.cpp cli/anim.cpp cli/anim.h cli/render.cpp cli/render.h)
+add_executable(mpml3d cli/main.cpp cli/anim.cpp cli/anim.h cli/render.cpp cli/render.h
+  cli/graph.cpp cli/graph.h)
 target_link_libraries(mpml3d PRIVATE mpml3d_app mpml3d::warnings)
 
 add_executable(mpml3d-studio studio/main.cpp)

@@ -2,6 +2,7 @@
 #include "anim.h"
 #include "formats/importer.h"
 #include "formats/resourcecache.h"
+#include "graph.h"
 #include "mpml/diagnostic.h"
 #include "mpml/parser.h"
 #include "mpml/reference.h"
@@ -37,6 +38,10 @@ const char *const kUsage =
     "  run FILE [--input IN] [--until S] [--seed N] [--step S] [--trace OUT]\n"
     "                                       play a presentation headless; the trace\n"
     "                                       (JSON Lines) goes to OUT or stdout\n"
+    "  graph FILE [--format dot|svg|json]   the plot graph: tasks in lanes by manager,\n"
+    "                                       perceptions and every link (dot by default;\n"
+    "                                       svg runs Graphviz's dot); exit status 1 when\n"
+    "                                       the script has errors, the graph still printed\n"
     "  import IN --out DIR [--scale S]      import a character or animation (BVH, glTF,\n"
     "                                       FBX, Collada...) into native model, mesh and\n"
     "                                       animation files in DIR\n"
@@ -269,6 +274,7 @@ int main(int argc, char **argv)
     if (command == u"check") return check(args);
     if (command == u"run") return run(args);
     if (command == u"import") return import(args);
+    if (command == u"graph") return cli::graph(args);
     if (command == u"anim") return cli::anim(args);
     if (command == u"schema") {
         write(stdout, generateXsd());

@@ -20,3 +20,9 @@ add_test(NAME xmllint_examples
 # Without its data (setup.sh fetches it; `./setup.sh test` requires it) the test skips, and
 # CTest says so rather than count it as passed.
 set_tests_properties(tst_conformance PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP   : TestConformance")
+
+# `mpml3d graph` (issue 18) as a process.
+mpml3d_add_qtest(tst_cligraph tst_cligraph.cpp)
+mpml3d_reuse_pch(tst_language tst_cligraph)
+target_compile_definitions(tst_cligraph PRIVATE MPML3D_CLI="$<TARGET_FILE:mpml3d>")
+add_dependencies(tst_cligraph mpml3d)
