@@ -48,6 +48,7 @@ add_library(mpml3d_plot STATIC
   plot/plot.cpp plot/plot.h plot/graph.cpp plot/graph.h plot/graphformat.cpp
   mpml/validator.cpp mpml/validator.h
   mpml/checker.h mpml/checkreferences.cpp mpml/startcycles.cpp mpml/checkplot.cpp
+  mpml/checkreach.cpp
   entities/statevalue.cpp entities/statevalue.h entities/statestore.cpp entities/statestore.h
   plot/perceptions.cpp plot/perceptions.h
 )

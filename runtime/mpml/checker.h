@@ -4,7 +4,8 @@
 
 // Internal to the validator: the Checker and its helpers. Its work is split over
 // validator.cpp (structure, values, entities, activities), checkreferences.cpp
-// (references, commands, perceptions, conditions) and startcycles.cpp (start-link cycles).
+// (references, commands, perceptions, conditions), startcycles.cpp (start-link cycles) and
+// checkreach.cpp (what can never start or fire).
 
 #include "parser.h"
 #include "plot/plot.h"
@@ -458,6 +459,12 @@ private:
 
     void checkCycles();
 
+    // ---- what can never start or fire (checkreach.cpp) ------------------------------------
+
+    /// Warns of tasks nothing starts, perceptions no link listens to, and startOn/stopOn
+    /// references to activities that never run.
+    void checkReach();
+
     const Document &m_doc;
     const lang::Registry &m_registry;
     const ValidatorOptions &m_options;
@@ -475,6 +482,12 @@ private:
         InstantLeaf = 8, ///< an action whose command can end in the instant it begins
         Unchecked = 16,  ///< inside an unknown element: its content means nothing here
         Unknown = 32,    ///< an element this player does not know
+        /// Has a startOn reference that makes no link (an error): it may start on what
+        /// the author meant, so the reach check does not call it unreachable.
+        UnlinkedStart = 64,
+        /// Named by a startOn, stopOn, startImmediately or task argument, whether or not
+        /// the reference makes a link (one that does not is an error).
+        Referenced = 128,
     };
     PooledVector<uint8_t> m_flags;
     PooledVector<lang::ElementKind> m_kinds;
@@ -497,6 +510,25 @@ private:
         int source;
     };
     PooledVector<StartLink> m_startLinks;
+    /// Every startOn/stopOn reference of an activity in the body that makes a link, for
+    /// the reach check: the element it is written in, and the activity or perception it
+    /// listens to.
+    struct SyncLink
+    {
+        int element;
+        int source;
+        const EventRef *ref;
+        bool startOn;
+    };
+    PooledVector<SyncLink> m_syncLinks;
+    /// Tasks started by name: by the Body's startImmediately or a scene.startTask action
+    /// (`element`), for the reach check.
+    struct TaskStart
+    {
+        int element;
+        int task;
+    };
+    PooledVector<TaskStart> m_taskStarts;
     /// Words per speech action, counted once however many references index them.
     PooledVector<int> m_wordCounts;
     /// What the checks resolved, for the plot: the element being checked and how the

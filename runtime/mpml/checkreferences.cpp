@@ -27,10 +27,13 @@ void Checker::checkElements(size_t from, size_t to)
                     const int source = checkEventRef(r, &linkable);
                     if (inBody && startOn && source >= 0 && !r.hasIndex())
                         m_startLinks.push_back({int(i), &r, source});
+                    if (inBody && linkable) m_syncLinks.push_back({int(i), source, &r, startOn});
                     if (m_record.on && inBody && linkable)
                         m_record.links.push_back(plotLink(int(i), startOn, r, source));
                     else if (inBody && !linkable)
                         unlinked(r.span, r.name, source);
+                    if (inBody && startOn && !linkable) m_flags[i] |= UnlinkedStart;
+                    if (source >= 0) m_flags[size_t(source)] |= Referenced;
                 }
             }
             if (a.names) {
@@ -96,11 +99,13 @@ void Checker::checkTaskNames(const QList<std::pair<QStringView, Span>> &names, b
             continue;
         }
         const lang::ElementKind kind = m_kinds[size_t(it->second)];
+        m_flags[size_t(it->second)] |= Referenced;
         refer(unquoted(span),
               kind == lang::ElementKind::Perception ? plot::Target::Perception
                                                     : plot::Target::Activity,
               it->second);
         if (kind == lang::ElementKind::Task) {
+            if (!stopping) m_taskStarts.push_back({m_element, it->second});
             if (m_record.on && m_use == plot::Use::StartImmediately)
                 m_record.links.push_back({plot::Link::Kind::StartImmediately,
                                           it->second,

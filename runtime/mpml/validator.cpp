@@ -19,6 +19,7 @@ Diagnostics Checker::run(OmittedDiagnostics *omitted)
         checkStructure();
         checkElements(0, m_doc.elements.size());
         checkCycles();
+        checkReach();
     }
     return m_diags.take(omitted);
 }

@@ -26,3 +26,7 @@ mpml3d_add_qtest(tst_cligraph tst_cligraph.cpp)
 mpml3d_reuse_pch(tst_language tst_cligraph)
 target_compile_definitions(tst_cligraph PRIVATE MPML3D_CLI="$<TARGET_FILE:mpml3d>")
 add_dependencies(tst_cligraph mpml3d)
+
+# The reach checks (issue 18 item 3) on constructed scripts.
+mpml3d_add_qtest(tst_reach tst_reach.cpp)
+mpml3d_reuse_pch(tst_language tst_reach)

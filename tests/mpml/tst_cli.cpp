@@ -60,7 +60,8 @@ void TestCli::checkErrorsExitOneInCompilerFormat()
     const QString path = dir.filePath(QStringLiteral("bad.mpml3d"));
     QFile f(path);
     QVERIFY(f.open(QIODevice::WriteOnly));
-    f.write("<MPML3D>\n<Body>\n  <Task name=\"t\">\n    <Action>nobody.speak(\"x\")</Action>\n  "
+    f.write("<MPML3D>\n<Body startImmediately=\"t\">\n  <Task name=\"t\">\n    "
+            "<Action>nobody.speak(\"x\")</Action>\n  "
             "</Task>\n</Body>\n</MPML3D>\n");
     f.close();
     const Run r = run({QStringLiteral("check"), path});
@@ -77,7 +78,8 @@ void TestCli::checkJson()
     QFile f(path);
     QVERIFY(f.open(QIODevice::WriteOnly));
     f.write("<MPML3D><Head><Entities><Entity type=\"human\" name=\"a\"/></Entities></Head>"
-            "<Body><Task name=\"t\"><Action>a.speek(\"x\")</Action></Task></Body></MPML3D>");
+            "<Body startImmediately=\"t\"><Task name=\"t\"><Action>a.speek(\"x\")</Action></Task>"
+            "</Body></MPML3D>");
     f.close();
     const Run r =
         run({QStringLiteral("check"), QStringLiteral("--format"), QStringLiteral("json"), path});
@@ -87,8 +89,8 @@ void TestCli::checkJson()
     const QJsonObject d = a.first().toObject();
     QCOMPARE(d["code"].toString(), QStringLiteral("unknown-command"));
     QCOMPARE(d["severity"].toString(), QStringLiteral("error"));
-    QCOMPARE(d["range"]["start"]["offset"].toInt(), 104);
-    QCOMPARE(d["range"]["end"]["offset"].toInt(), 109);
+    QCOMPARE(d["range"]["start"]["offset"].toInt(), 125);
+    QCOMPARE(d["range"]["end"]["offset"].toInt(), 130);
     QCOMPARE(d["fix"]["edits"][0]["newText"].toString(), QStringLiteral("speak"));
 }
 

@@ -898,21 +898,27 @@ void TestLanguage::diagnosticLimit_data()
     // Problems the validator finds (misspelled elements, with a fix each), problems the
     // parser finds (commands that do not parse), warnings, notes, and mixtures.
     const QString misspelled = QStringLiteral("<Tsak name=\"m%1\"/>");
-    const QString syntax = QStringLiteral("<Task name=\"s%1\"><Action>yuki.speak(</Action></Task>");
-    const QString warning = QStringLiteral("<Task name=\"w%1\"><Action weight=\"1\">yuki.wait(1)"
-                                           "</Action></Task>");
+    // The tasks start on a perception, so that only the problems they are written with
+    // are reported (not that nothing starts them).
+    const QString go = QStringLiteral("<Perception name=\"go\">onChange(user, \"attention\")"
+                                      "</Perception>\n");
+    const QString syntax =
+        QStringLiteral("<Task name=\"s%1\" startOn=\"go\"><Action>yuki.speak(</Action></Task>");
+    const QString warning = QStringLiteral("<Task name=\"w%1\" startOn=\"go\"><Action "
+                                           "weight=\"1\">yuki.wait(1)</Action></Task>");
     QTest::newRow("5000 unknown elements")
         << inDocument({}, tasks(5000, misspelled)) << 5000 << 0 << 0 << 0;
     QTest::newRow("3000 syntax errors")
-        << inDocument({}, tasks(3000, syntax)) << 3000 << 0 << 0 << 0;
+        << inDocument({}, go + tasks(3000, syntax)) << 3000 << 0 << 0 << 0;
     QTest::newRow("parser and validator")
-        << inDocument({}, tasks(700, syntax) + tasks(700, misspelled) +
+        << inDocument({}, go + tasks(700, syntax) + tasks(700, misspelled) +
                               tasks(700, QString(syntax).replace(QStringLiteral("\"s"),
                                                                  QStringLiteral("\"z"))))
         << 2100 << 0 << 0 << 0;
     QTest::newRow("warnings first, then errors")
-        << inDocument({}, tasks(1200, warning) + tasks(50, misspelled)) << 50 << 1200 << 0 << 0;
-    QTest::newRow("notes") << inDocument({}, tasks(3, warning),
+        << inDocument({}, go + tasks(1200, warning) + tasks(50, misspelled)) << 50 << 1200 << 0
+        << 0;
+    QTest::newRow("notes") << inDocument({}, go + tasks(3, warning),
                                          tasks(1500, QStringLiteral(
                                                          "<Property name=\"zz%1\">1</Property>")))
                            << 0 << 3 << 1500 << 0;
@@ -920,10 +926,10 @@ void TestLanguage::diagnosticLimit_data()
         << inDocument({}, tasks(1000, misspelled)) << 1000 << 0 << 0 << 0;
     QTest::newRow("one more than the limit")
         << inDocument({}, tasks(1001, misspelled)) << 1001 << 0 << 0 << 0;
-    QTest::newRow("limit 1") << inDocument({}, tasks(20, syntax)) << 20 << 0 << 0 << 1;
+    QTest::newRow("limit 1") << inDocument({}, go + tasks(20, syntax)) << 20 << 0 << 0 << 1;
     QTest::newRow("limit 7, mixed")
-        << inDocument({}, tasks(5, warning) + tasks(30, syntax) + tasks(30, misspelled)) << 60 << 5
-        << 0 << 7;
+        << inDocument({}, go + tasks(5, warning) + tasks(30, syntax) + tasks(30, misspelled)) << 60
+        << 5 << 0 << 7;
 }
 
 void TestLanguage::diagnosticLimit()
