@@ -4,8 +4,7 @@ add_library(mpml3d_app STATIC cli/presentation.cpp cli/presentation.h cli/play.c
 mpml3d_publish_headers(mpml3d_app BASE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mpml3d_app PUBLIC mpml3d::player mpml3d::viewport PRIVATE mpml3d::warnings)
 
-add_executable(mpml3d cli/main.cpp cli/anim.cpp cli/anim.h cli/render.cpp cli/render.h
-  cli/graph.cpp cli/graph.h)
+add_executable(mpml3d cli/main.cpp cli/anim.cpp cli/anim.h cli/render.cpp cli/render.h)
 target_link_libraries(mpml3d PRIVATE mpml3d_app mpml3d::warnings)
 
 add_executable(mpml3d-studio studio/main.cpp)
@@ -15,3 +14,6 @@ target_link_libraries(mpml3d-studio PRIVATE mpml3d_app mpml3d::editor mpml3d::wa
 # The tools compile with the Qt headers of the libraries they link, precompiled there.
 mpml3d_reuse_pch(mpml3d_viewport mpml3d_app mpml3d)
 mpml3d_reuse_pch(mpml3d_editor mpml3d-studio)
+
+# `mpml3d graph` (issue 18): GUI-free, in the tool itself.
+target_sources(mpml3d PRIVATE cli/graph.cpp cli/graph.h)
