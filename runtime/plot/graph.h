@@ -34,7 +34,12 @@ struct GraphNode
     int manager = -1;
     int priority = 0; ///< tasks: their priority
     QString label;    ///< what the node shows: the name, or for an unnamed action its command
-    QString key;      ///< stable identity across edits: kind + name path, or kind + position
+    /// Stable identity across edits of attribute values and elements added elsewhere:
+    /// "start"; "task:NAME", "perception:NAME"; a named container or action
+    /// "ELEMENT:NAME" ("action:q1", "parallel:p"); an unnamed one its parent's key, '/',
+    /// its element and its place among the parent's children ("task:intro/Parallel0").
+    /// Unique in a graph: a repeated key (duplicate names, an error) gets "#2", "#3", ...
+    QString key;
     lang::ElementKind element = lang::ElementKind::Unknown; ///< Sequential, Parallel, ...
     Span span;    ///< the element in the document (UTF-16 indices)
     int line = 0; ///< 1-based line of the element's start tag
