@@ -100,22 +100,24 @@ QString toDot(const Graph &graph, const Plot &plot)
             nest(c, depth + 1);
         out += indent + QStringLiteral("}\n");
     };
-    // Lanes: one cluster per manager that has tasks, labelled with its name.
+    // Lanes: one cluster per manager that has tasks, labelled with its name; its tasks in
+    // document order.
     const auto &managers = plot.managers();
+    std::vector<std::vector<int>> lanes(managers.size());
+    for (int i = 0; i < n; ++i) {
+        const GraphNode &node = graph.nodes[size_t(i)];
+        if (node.kind == GraphNode::Kind::Task && node.manager >= 0 &&
+            size_t(node.manager) < managers.size())
+            lanes[size_t(node.manager)].push_back(i);
+    }
     for (size_t m = 0; m < managers.size(); ++m) {
-        bool any = false;
-        for (int i = 0; i < n && !any; ++i)
-            any = graph.nodes[size_t(i)].kind == GraphNode::Kind::Task &&
-                  graph.nodes[size_t(i)].manager == int(m);
-        if (!any) continue;
+        if (lanes[m].empty()) continue;
         out += QStringLiteral("  subgraph cluster_manager%1 {\n    label=%2;\n"
                               "    style=filled;\n    fillcolor=\"#fafafa\";\n")
                    .arg(m)
                    .arg(quoted(managers[m].name.toString()));
-        for (int i = 0; i < n; ++i)
-            if (graph.nodes[size_t(i)].kind == GraphNode::Kind::Task &&
-                graph.nodes[size_t(i)].manager == int(m))
-                nest(i, 2);
+        for (int task : lanes[m])
+            nest(task, 2);
         out += QStringLiteral("  }\n");
     }
     // Start, perceptions, and anything not in a lane (a task whose manager is unknown).
