@@ -135,7 +135,9 @@ std::vector<GraphLegendEntry> graphLegend();
 
 /// Graphviz DOT text for `graph`: lanes as clusters by manager (priority in the label),
 /// tasks with their containers and actions as nested clusters, each edge kind with its
-/// own style (the same the view uses). Node names are "n<index>".
+/// own style (the same the view uses). Node names are "n<index>"; a broken edge's missing
+/// end is a node "u<edge index>" labelled with what does not resolve. Contains edges are
+/// not written: the nested clusters show them (and dot lays out ten times faster).
 QString toDot(const Graph &graph, const Plot &plot);
 
 /// The JSON of `mpml3d graph --format json`: {"nodes": [{"id", "kind", "name", "line",

@@ -82,7 +82,7 @@ QString toDot(const Graph &graph, const Plot &plot)
 
     QString out;
     out += QStringLiteral("digraph plot {\n"
-                          "  rankdir=LR;\n  compound=true;\n  newrank=true;\n"
+                          "  rankdir=LR;\n"
                           "  node [fontname=\"sans-serif\", fontsize=10];\n"
                           "  edge [fontname=\"sans-serif\", fontsize=9];\n");
     // A task or container and everything in it: a cluster holding its own node.
@@ -131,6 +131,9 @@ QString toDot(const Graph &graph, const Plot &plot)
     }
     for (size_t k = 0; k < graph.edges.size(); ++k) {
         const GraphEdge &e = graph.edges[k];
+        // The nested clusters show what contains what; as edges too they cost dot ten
+        // times the layout time and add nothing to the picture.
+        if (e.kind == GraphEdge::Kind::Contains) continue;
         const QString attributes = dotAttributes(edgeStyle(e), e.label);
         if (e.broken) {
             // The missing end: a node of its own that says what does not resolve.

@@ -542,7 +542,12 @@ private slots:
         const QString dot = plot::toDot(g, *check.plot);
         for (size_t i = 0; i < g.nodes.size(); ++i)
             QCOMPARE(dot.count(QRegularExpression(QStringLiteral("\\bn%1 \\[label=").arg(i))), 1);
-        QCOMPARE(dot.count(QStringLiteral(" -> ")), qsizetype(g.edges.size()));
+        // Every edge but the structure, which the nested clusters show.
+        const auto links = std::count_if(g.edges.begin(), g.edges.end(), [](const GraphEdge &e) {
+            return e.kind != GraphEdge::Kind::Contains;
+        });
+        QCOMPARE(dot.count(QStringLiteral(" -> ")), qsizetype(links));
+        QVERIFY(dot.contains(QStringLiteral("subgraph cluster_n")));
         QVERIFY(dot.contains(QStringLiteral("priority 3")));
         QVERIFY(dot.contains(QStringLiteral("subgraph cluster_manager0")));
         const QString dotProgram = QStandardPaths::findExecutable(QStringLiteral("dot"));
