@@ -30,12 +30,21 @@ void Checker::checkReach()
         PooledVector<int> fill(first.begin(), first.end() - 1);
         each([&](int from, int to) { items[size_t(fill[size_t(from)]++)] = to; });
     };
+    // The activity an activity is in, past any unknown element between them (an error of
+    // its own, whose content still runs with its container as far as this check goes).
+    // Parents come before their children: `nearest` is the element itself when it is an
+    // activity, else its parent's nearest.
+    PooledVector<int> up(size_t(n), -1), nearest(size_t(n), -1);
+    for (int i = 0; i < n; ++i) {
+        const int p = m_parents[size_t(i)];
+        up[size_t(i)] = p >= 0 ? nearest[size_t(p)] : -1;
+        nearest[size_t(i)] = inPlot(i) ? i : up[size_t(i)];
+    }
     PooledVector<int> childFirst, children, linkFirst, links, startFirst, starts;
     csr(
         [&](auto &&add) {
             for (int i = 0; i < n; ++i)
-                if (inPlot(i) && m_parents[size_t(i)] >= 0 && inPlot(m_parents[size_t(i)]))
-                    add(m_parents[size_t(i)], i);
+                if (inPlot(i) && up[size_t(i)] >= 0) add(up[size_t(i)], i);
         },
         childFirst, children);
     csr(
@@ -62,7 +71,7 @@ void Checker::checkReach()
     // runs (now, or later: then its parent's turn starts it).
     auto fire = [&](int i) {
         fired[size_t(i)] = 1;
-        const int p = m_parents[size_t(i)];
+        const int p = up[size_t(i)];
         if (isTask(i) || (p >= 0 && runs[size_t(p)])) mayStart(i);
     };
     for (int i = 0; i < n; ++i) {
@@ -88,7 +97,7 @@ void Checker::checkReach()
 
     auto taskOf = [&](int i) {
         while (i >= 0 && !isTask(i))
-            i = m_parents[size_t(i)];
+            i = up[size_t(i)];
         return i;
     };
     auto nameSpan = [&](int i) {
@@ -117,7 +126,11 @@ void Checker::checkReach()
     };
 
     for (int i = 0; i < n; ++i) {
-        if (!inPlot(i) || !isTask(i) || !startsNowhere(i) || !uniquelyNamed(i)) continue;
+        // A task outside the Body's own children is misplaced, an error of its own.
+        const int p = m_parents[size_t(i)];
+        if (!inPlot(i) || !isTask(i) || !startsNowhere(i) || !uniquelyNamed(i) || p < 0 ||
+            m_kinds[size_t(p)] != ElementKind::Body)
+            continue;
         const QString name = nameOf(i);
         add(Severity::Warning, nameSpan(i), QStringLiteral("unstarted-task"),
             QStringLiteral("nothing starts task '%1': name it in <Body startImmediately>, give "

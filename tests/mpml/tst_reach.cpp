@@ -89,6 +89,16 @@ private slots:
             << "startImmediately=\"u\""
             << "<Task name=\"u\"><Action>scene.startTask(\"t\")</Action></Task>\n" +
                    t.arg(QString());
+        // Errors of their own, with no warning on top: an unknown element between an action
+        // and its task (the action still counts as run with the task), a task misplaced
+        // inside a container.
+        QTest::newRow("action inside an unknown element")
+            << "startImmediately=\"main\""
+            << "<Task name=\"main\"><Foo><Action name=\"x\">yuki.wait(1)</Action></Foo></Task>\n"
+               "<Task name=\"t\" startOn=\"x.end\"><Action>yuki.wait(1)</Action></Task>\n";
+        QTest::newRow("task inside a container")
+            << "startImmediately=\"main\""
+            << "<Task name=\"main\"><Sequential>" + t.arg(QString()) + "</Sequential></Task>\n";
         QTest::newRow("unresolved startOn (an error, no warning on top)")
             << "" << t.arg(QStringLiteral(" startOn=\"nothing.end\""));
     }
