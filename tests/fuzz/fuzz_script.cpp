@@ -1,12 +1,13 @@
 // libFuzzer target: any bytes through the parser and the validator must give diagnostics
 // (never a crash, a leak, a hang or undefined behaviour), and every range must lie inside
-// the text. Two differentials: the decoded text given to the parser as text (the editor's
-// way) must give the same elements and diagnostics as the bytes (a file's way); and where
-// the parser calls a file well-formed, QXmlStreamReader must agree, and the other way round
-// unless the parser stopped reading on a limit of its own.
+// the text; the plot graph of what was checked is well formed. Two differentials: the decoded text
+// given to the parser as text (the editor's way) must give the same elements and diagnostics as the
+// bytes (a file's way); and where the parser calls a file well-formed, QXmlStreamReader must agree,
+// and the other way round unless the parser stopped reading on a limit of its own.
 #include "mpml/diagnostic.h"
 #include "mpml/parser.h"
 #include "mpml/validator.h"
+#include "plot/graph.h"
 
 #include <QStringDecoder>
 #include <QXmlStreamReader>
@@ -29,7 +30,22 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     const QByteArray bytes(reinterpret_cast<const char *>(data), qsizetype(size));
     const auto doc = Parser().parse(bytes, QStringLiteral("fuzz.mpml3d"));
-    const Diagnostics diagnostics = Validator().validate(*doc);
+    const CheckResult checked = Validator().check(doc);
+    const Diagnostics &diagnostics = checked.diagnostics;
+    // The plot graph of whatever was checked: edges between nodes that exist, a broken
+    // one with exactly one end, every parent before its child.
+    if (checked.plot) {
+        const plot::Graph g = plot::buildGraph(*checked.plot);
+        const int nodes = int(g.nodes.size());
+        for (int i = 0; i < nodes; ++i)
+            if (g.nodes[size_t(i)].parent >= i) std::abort();
+        for (const plot::GraphEdge &e : g.edges) {
+            if (e.from >= nodes || e.to >= nodes || e.from < -1 || e.to < -1) std::abort();
+            if (e.broken ? (e.from < 0) == (e.to < 0) : (e.from < 0 || e.to < 0)) std::abort();
+        }
+        if (plot::toDot(g, *checked.plot).isEmpty() || plot::toJson(g, *checked.plot).isEmpty())
+            std::abort();
+    }
     const qsizetype textBytes = doc->text.toUtf8().size();
     for (const Diagnostic &d : diagnostics) {
         if (d.message.isEmpty() || d.code.isEmpty()) std::abort();
