@@ -157,9 +157,21 @@ void Checker::checkReach()
         QString why;
         if (task < 0)
             why = QStringLiteral("'%1' never runs").arg(l.ref->name);
-        else if (runs[size_t(task)])
-            why = QStringLiteral("'%1' waits for a startOn that never happens").arg(l.ref->name);
-        else if (task == l.source)
+        else if (runs[size_t(task)]) {
+            // The outermost that does not run in a task that does: it waits for a startOn.
+            int waiting = l.source;
+            while (up[size_t(waiting)] >= 0 && !runs[size_t(up[size_t(waiting)])])
+                waiting = up[size_t(waiting)];
+            const QString name = nameOf(waiting);
+            why =
+                waiting == l.source
+                    ? QStringLiteral("'%1' waits for a startOn that never happens").arg(l.ref->name)
+                    : QStringLiteral("'%1' is in %2, which waits for a startOn that never "
+                                     "happens")
+                          .arg(l.ref->name, name.isEmpty()
+                                                ? QStringLiteral("a <%1>").arg(el(waiting).name)
+                                                : QStringLiteral("'%1'").arg(name));
+        } else if (task == l.source)
             why = startsNowhere(task)
                       ? QStringLiteral("nothing starts task '%1'").arg(l.ref->name)
                       : QStringLiteral("task '%1' never starts (what would start it never "

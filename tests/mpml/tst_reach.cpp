@@ -179,6 +179,25 @@ private slots:
                "startOn that never happens";
     }
 
+    void unreachableEventInAWaitingContainer()
+    {
+        // The message names what waits: the container around the action.
+        const CheckResult r = checkText(
+            scriptWith(QStringLiteral("startImmediately=\"main\""),
+                       QStringLiteral("<Task name=\"main\"><Sequential startOn=\"off.end\">"
+                                      "<Action name=\"deep\">yuki.wait(1)</Action></Sequential>"
+                                      "</Task>\n"
+                                      "<Task name=\"off\" startOn=\"deep.end\"><Action>yuki.wait(1)"
+                                      "</Action></Task>\n")),
+            QStringLiteral("t.mpml3d"));
+        QCOMPARE(reachDiagnostics(r), (QStringList{QStringLiteral("9:40 unreachable-event"),
+                                                   QStringLiteral("10:27 unreachable-event")}));
+        QCOMPARE(r.diagnostics.back().message,
+                 QStringLiteral("'deep.end' never happens, so this startOn never fires: 'deep' "
+                                "is in a <Sequential>, which waits for a startOn that never "
+                                "happens"));
+    }
+
     void unreachableEvent()
     {
         QFETCH(QString, attributes);
