@@ -55,3 +55,6 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/characters
 # the modules: they compile with hidden visibility, which a precompiled header must share).
 mpml3d_reuse_pch(mpml3d_viewport mpml3d_app)
 mpml3d_reuse_pch(mpml3d_editor mpml3d-studio)
+
+# `mpml3d graph` (issue 18): GUI-free, in the tool itself.
+target_sources(mpml3d PRIVATE cli/graph.cpp cli/graph.h)

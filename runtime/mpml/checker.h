@@ -4,7 +4,8 @@
 
 // Internal to the validator: the Checker and its helpers. Its work is split over
 // validator.cpp (structure, values, entities, activities), checkreferences.cpp
-// (references, commands, perceptions, conditions) and startcycles.cpp (start-link cycles).
+// (references, commands, perceptions, conditions), startcycles.cpp (start-link cycles) and
+// checkreach.cpp (what can never start or fire).
 
 #include "parser.h"
 #include "plot/plot.h"
@@ -446,6 +447,9 @@ private:
     void refer(Span span, plot::Target target, int index, int state = -1);
     void referAs(plot::Use use, int element, Span span, plot::Target target, int index,
                  int state = -1);
+    /// Records a reference of element m_element (a use of the kind m_use) that makes no
+    /// link, when recording; `resolved`: what its name names, if anything.
+    void unlinked(Span span, QStringView name, int resolved);
     /// The link a startOn (or stopOn) reference of activity `target` makes to `source`.
     plot::Link plotLink(int target, bool startOn, const EventRef &r, int source) const;
 
@@ -454,6 +458,12 @@ private:
     bool isInstantLeaf(const lang::CommandSpec &spec, const script::Command &c) const;
 
     void checkCycles();
+
+    // ---- what can never start or fire (checkreach.cpp) ------------------------------------
+
+    /// Warns of tasks nothing starts, perceptions no link listens to, and startOn/stopOn
+    /// references to activities that never run.
+    void checkReach();
 
     const Document &m_doc;
     const lang::Registry &m_registry;
@@ -472,6 +482,12 @@ private:
         InstantLeaf = 8, ///< an action whose command can end in the instant it begins
         Unchecked = 16,  ///< inside an unknown element: its content means nothing here
         Unknown = 32,    ///< an element this player does not know
+        /// Has a startOn reference that makes no link (an error): it may start on what
+        /// the author meant, so the reach check does not call it unreachable.
+        UnlinkedStart = 64,
+        /// Named by a startOn, stopOn, startImmediately or task argument, whether or not
+        /// the reference makes a link (one that does not is an error).
+        Referenced = 128,
     };
     PooledVector<uint8_t> m_flags;
     PooledVector<lang::ElementKind> m_kinds;
@@ -494,6 +510,25 @@ private:
         int source;
     };
     PooledVector<StartLink> m_startLinks;
+    /// Every startOn/stopOn reference of an activity in the body that makes a link, for
+    /// the reach check: the element it is written in, and the activity or perception it
+    /// listens to.
+    struct SyncLink
+    {
+        int element;
+        int source;
+        const EventRef *ref;
+        bool startOn;
+    };
+    PooledVector<SyncLink> m_syncLinks;
+    /// Tasks started by name: by the Body's startImmediately or a scene.startTask action
+    /// (`element`), for the reach check.
+    struct TaskStart
+    {
+        int element;
+        int task;
+    };
+    PooledVector<TaskStart> m_taskStarts;
     /// Words per speech action, counted once however many references index them.
     PooledVector<int> m_wordCounts;
     /// What the checks resolved, for the plot: the element being checked and how the
@@ -503,17 +538,20 @@ private:
         bool on = false;
         std::vector<plot::Reference> references;
         std::vector<plot::Link> links;
+        std::vector<plot::Unresolved> unresolved;
         std::vector<std::pair<int, const lang::CommandSpec *>> commands; ///< action -> spec
         void clear()
         {
             references.clear();
             links.clear();
+            unresolved.clear();
             commands.clear();
         }
         void append(const PlotRecord &other)
         {
             references.insert(references.end(), other.references.begin(), other.references.end());
             links.insert(links.end(), other.links.begin(), other.links.end());
+            unresolved.insert(unresolved.end(), other.unresolved.begin(), other.unresolved.end());
             commands.insert(commands.end(), other.commands.begin(), other.commands.end());
         }
     };
