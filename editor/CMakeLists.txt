@@ -3,7 +3,7 @@
 add_subdirectory(documents)
 add_subdirectory(workspace)
 
-find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Svg)
 find_path(QSCINTILLA_INCLUDE_DIR Qsci/qsciscintilla.h
           PATHS /usr/include/x86_64-linux-gnu/qt6 /usr/include/qt6 REQUIRED)
 find_library(QSCINTILLA_LIBRARY NAMES qscintilla2_qt6 REQUIRED)
@@ -17,6 +17,13 @@ add_library(mpml3d_editor STATIC
   inputpanel.cpp inputpanel.h
   gesturetrigger.cpp gesturetrigger.h
   findbar.cpp findbar.h
+  # The plot graph view (issue 18): layout by Graphviz dot, the scene, the live states.
+  graph/graphstyle.cpp graph/graphstyle.h
+  graph/graphlayout.cpp graph/graphlayout.h
+  graph/graphscene.cpp graph/graphscene.h
+  graph/livestate.cpp graph/livestate.h
+  graph/graphview.cpp graph/graphview.h
+  graph/sourcelink.cpp graph/sourcelink.h
 )
 set_target_properties(mpml3d_editor PROPERTIES AUTOMOC ON)
 mpml3d_precompile(mpml3d_editor <QtWidgets> <Qsci/qsciscintilla.h>)
@@ -29,4 +36,5 @@ target_compile_definitions(mpml3d_editor PUBLIC QSCINTILLA_DLL)
 set_source_files_properties(mainwindow.cpp PROPERTIES COMPILE_DEFINITIONS
                             MPML3D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(mpml3d_editor PUBLIC mpml3d::workspace mpml3d::player mpml3d::viewport Qt6::Widgets
+                      Qt6::Svg
                       ${QSCINTILLA_LIBRARY} PRIVATE mpml3d::warnings)

@@ -3,6 +3,8 @@
 #include "editor/eventlog.h"
 #include "editor/findbar.h"
 #include "editor/gesturetrigger.h"
+#include "editor/graph/graphview.h"
+#include "editor/graph/sourcelink.h"
 #include "editor/inputpanel.h"
 #include "editor/problemspane.h"
 #include "editor/scripteditor.h"
@@ -205,6 +207,8 @@ void MainWindow::buildDocks()
     QDockWidget *refs = dock(tr("References"), QStringLiteral("references"), m_references,
                              Qt::BottomDockWidgetArea);
     tabifyDockWidget(events, refs);
+    tabifyDockWidget(refs, dock(tr("Plot graph"), QStringLiteral("graph"),
+                                new graph::GraphView(m_workspace), Qt::BottomDockWidgetArea));
     problems->raise();
     outline->hide(); // View > Outline shows it
     // The views reach each other through the workspace only.
@@ -447,6 +451,7 @@ void MainWindow::addEditor(studio::Document *document)
     auto *script = qobject_cast<studio::ScriptDocument *>(document);
     if (!script) return;
     auto *e = new ScriptEditor(script);
+    new SourceLink(e, m_workspace); // the caret and the selected activity follow each other
     const int i = m_tabs->addTab(e, e->title());
     const QSettings s;
     e->setPreferences(s.value(QStringLiteral("editor/fontSize"), 10).toInt(),

@@ -1,0 +1,144 @@
+#pragma once
+
+#include "graphlayout.h"
+#include "graphscene.h"
+#include "livestate.h"
+
+#include <QElapsedTimer>
+#include <QGraphicsView>
+#include <QPointer>
+#include <QTimer>
+#include <QWidget>
+
+#include <memory>
+
+class QLabel;
+class QLineEdit;
+class QListWidget;
+
+namespace mpml3d::studio {
+class Workspace;
+class ScriptDocument;
+struct Selection;
+} // namespace mpml3d::studio
+namespace mpml3d::editor {
+struct Validation;
+}
+
+namespace mpml3d::editor::graph {
+
+/// The graphics view: wheel and Ctrl+± zoom about the pointer, drag to pan, F fits. Its
+/// tooltips come from the graph view (the why of a node).
+class ZoomView : public QGraphicsView
+{
+    Q_OBJECT
+
+public:
+    using QGraphicsView::QGraphicsView;
+    void zoomBy(qreal factor);
+    void fit();
+    qreal zoom() const { return transform().m11(); }
+    std::function<QString(QPointF)> toolTipAt;
+
+protected:
+    void wheelEvent(QWheelEvent *e) override;
+    bool viewportEvent(QEvent *e) override;
+};
+
+/// The plot graph of the front script (issue 18): tasks in lanes by task manager with
+/// their priorities, their containers and actions (double click collapses), perceptions,
+/// every link kind drawn in its own style with a legend, diagnostics as badges, broken
+/// references as broken edges that lead to the problem; laid out by Graphviz dot in a
+/// process of its own, again only when the nodes change. Linked with the editor through the
+/// workspace's selection; while a run plays, each node shows its state, perceptions flash,
+/// links light, and a list shows what runs now.
+class GraphView : public QWidget
+{
+    Q_OBJECT
+
+public:
+    explicit GraphView(studio::Workspace *workspace, QWidget *parent = nullptr);
+    ~GraphView() override;
+
+    GraphScene *scene() const { return m_scene; }
+    ZoomView *view() const { return m_view; }
+    Layouter *layouter() const { return m_layouter; }
+    LiveModel *live() { return &m_live; }
+    /// What the view says about itself: empty while the graph is shown and current, else
+    /// "laying out", or why there is no graph (dot missing or failing).
+    QString status() const;
+    /// How many layouts dot made (a test sees that a small edit makes none).
+    int layoutCount() const { return m_layoutCount; }
+    /// The check the scene shows.
+    const std::shared_ptr<const Validation> &shownCheck() const { return m_shown; }
+    /// Whether the scene shows the document's newest check.
+    bool current() const;
+
+    /// Collapses (hides the insides of) or expands a task or container, by key.
+    void setCollapsed(const QString &key, bool collapsed);
+    void collapseAll(bool collapsed);
+    /// Marks the nodes whose label contains `text` and shows the first; how many match.
+    int search(const QString &text);
+    /// Centres a node and selects its element in the workspace.
+    void jumpTo(const QString &key);
+    /// The tooltip of a node: its name, state, why it does not run, its diagnostics.
+    QString toolTipOf(const QString &key) const;
+    /// The list of what runs now (node keys, in document order).
+    QStringList runningNow() const;
+    /// Applies the live events since the last call (what each player step does).
+    void applyLive();
+
+    bool exportSvg(const QString &path, QString *error = nullptr);
+    bool exportPng(const QString &path, QString *error = nullptr);
+
+Q_SIGNALS:
+    /// The scene was rebuilt from a check (a new layout, or the same one with new spans).
+    void shown();
+    /// dot failed or is missing (status()).
+    void layoutFailed(const QString &message);
+
+protected:
+    /// The view's keys (F, Ctrl+F, Ctrl++, Ctrl+-) before the window's shortcuts.
+    bool eventFilter(QObject *watched, QEvent *e) override;
+
+private:
+    void setDocument(studio::ScriptDocument *document);
+    void showCheck(const std::shared_ptr<const Validation> &check);
+    void rebuild();
+    void laidOut(const Layout &layout);
+    void runLoaded();
+    void selectionChanged(const studio::Selection &selection);
+    void updateRunningList();
+    void animate();
+    void setStatus(const QString &text);
+
+    studio::Workspace *m_workspace;
+    QPointer<studio::ScriptDocument> m_document;
+    GraphScene *m_scene;
+    ZoomView *m_view;
+    QLineEdit *m_search;
+    QLabel *m_status;
+    QListWidget *m_running;
+    QListWidget *m_legend;
+    Layouter *m_layouter;
+    LiveModel m_live;
+    std::shared_ptr<const Validation> m_check; ///< the newest check of the document
+    std::shared_ptr<const Validation> m_shown; ///< the check the scene shows
+    plot::Graph m_full, m_graph;               ///< of m_check: whole, and as shown
+    QHash<QString, int> m_hidden;
+    QSet<QString> m_collapsed;
+    bool m_collapseDecided = false;
+    Layout m_layout;
+    QSet<QString> m_layoutKeys; ///< the node keys m_layout was made for
+    QSet<QString> m_pendingKeys;
+    int m_layoutCount = 0;
+    QString m_statusText;
+    int m_searchIndex = 0;
+    bool m_fitted = false;
+    QTimer m_animation;
+    QElapsedTimer m_clock;
+    QHash<QString, qint64> m_flashUntil; ///< node key -> ms on m_clock
+    QHash<QString, qint64> m_litUntil;   ///< edge key -> ms
+};
+
+} // namespace mpml3d::editor::graph
