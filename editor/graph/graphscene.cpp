@@ -77,6 +77,9 @@ NodeItem::NodeItem(const GraphNode &node, int index, const QRectF &rect)
 {
     setAcceptHoverEvents(true);
     setCursor(Qt::PointingHandCursor);
+    // A repaint of the region around a node that changes (a lit edge, a neighbour) blits
+    // the unchanged ones rather than drawing their text again.
+    setCacheMode(QGraphicsItem::DeviceCoordinateCache);
 }
 
 QRectF NodeItem::boundingRect() const

@@ -39,6 +39,7 @@ public:
     int hiddenCount() const { return m_hidden; }
     /// Lights a perception that fired (fades by `level` 0..1).
     void setFlash(qreal level);
+    qreal flash() const { return m_flash; }
 
 private:
     plot::GraphNode m_node;

@@ -403,13 +403,10 @@ int GraphView::search(const QString &text)
 void GraphView::jumpTo(const QString &key)
 {
     NodeItem *n = m_scene->nodeByKey(key);
-    if (!n) { // hidden in a collapsed task: the live graph knows its element
-        const int i = m_live.graph().nodes.empty() ? -1 : [&] {
-            for (const GraphNode &g : m_live.graph().nodes)
-                if (g.key == key) return g.id;
-            return -1;
-        }();
-        n = i >= 0 ? m_scene->nodeOfElement(i) : nullptr;
+    if (!n) { // hidden in a collapsed task: the node that holds it
+        const plot::Graph &g = m_live.graph();
+        for (int i = m_live.nodeOfKey(key); i >= 0 && !n; i = g.nodes[size_t(i)].parent)
+            n = m_scene->nodeByKey(g.nodes[size_t(i)].key);
     }
     if (!n) return;
     m_view->centerOn(n);
@@ -433,13 +430,9 @@ QString GraphView::toolTipOf(const QString &key) const
     if (player && m_live.plot()) snapshot = player->snapshot();
     QString why;
     if (m_live.plot()) {
-        const plot::Graph &g = m_live.graph();
-        for (size_t i = 0; i < g.nodes.size(); ++i)
-            if (g.nodes[i].key == key) {
-                why = whyText(*m_live.plot(), g, int(i), state, snapshot ? &*snapshot : nullptr,
-                              m_live.preemptedBy(key));
-                break;
-            }
+        if (const int i = m_live.nodeOfKey(key); i >= 0)
+            why = whyText(*m_live.plot(), m_live.graph(), i, state, snapshot ? &*snapshot : nullptr,
+                          m_live.preemptedBy(key));
     } else if (m_shown) {
         why = whyText(*m_shown->result.plot, m_graph, item->index(), state, nullptr);
     }
@@ -523,17 +516,26 @@ void GraphView::animate()
 
 void GraphView::updateRunningList()
 {
-    m_running->clear();
+    // Only the entries that come or go change: the list is rebuilt by no step.
+    const QStringList now = m_live.running();
+    const QSet<QString> keep(now.cbegin(), now.cend());
+    for (int row = m_running->count(); row-- > 0;)
+        if (!keep.contains(m_running->item(row)->data(Qt::UserRole).toString()))
+            delete m_running->takeItem(row);
     const plot::Graph &g = m_live.graph();
-    for (const QString &key : m_live.running()) {
-        QString text;
-        for (const GraphNode &n : g.nodes)
-            if (n.key == key) {
-                text = n.kind == GraphNode::Kind::Task ? n.label : QStringLiteral("    ") + n.label;
-                break;
-            }
-        auto *item = new QListWidgetItem(text, m_running);
+    int row = 0;
+    for (const QString &key : now) {
+        if (row < m_running->count() &&
+            m_running->item(row)->data(Qt::UserRole).toString() == key) {
+            ++row;
+            continue;
+        }
+        const int i = m_live.nodeOfKey(key);
+        const GraphNode &n = g.nodes[size_t(i)];
+        auto *item = new QListWidgetItem(
+            n.kind == GraphNode::Kind::Task ? n.label : QStringLiteral("    ") + n.label);
         item->setData(Qt::UserRole, key);
+        m_running->insertItem(row++, item);
     }
 }
 

@@ -4,6 +4,7 @@
 
 #include <QMutexLocker>
 
+#include <algorithm>
 #include <functional>
 
 namespace mpml3d::editor::graph {
@@ -49,6 +50,9 @@ void LiveModel::setPlot(std::shared_ptr<const plot::Plot> plot)
     m_plot = std::move(plot);
     m_graph = m_plot ? plot::buildGraph(*m_plot) : plot::Graph();
     m_edgeKeys = edgeKeys(m_graph);
+    m_nodeOfKey.clear();
+    for (size_t i = 0; i < m_graph.nodes.size(); ++i)
+        m_nodeOfKey.insert(m_graph.nodes[i].key, int(i));
     m_linkEdge.clear();
     for (size_t k = 0; k < m_graph.edges.size(); ++k) {
         const GraphEdge &e = m_graph.edges[k];
@@ -237,11 +241,18 @@ LiveModel::Changes LiveModel::take()
 
 QStringList LiveModel::running() const
 {
+    std::vector<int> nodes;
+    for (auto it = m_states.cbegin(); it != m_states.cend(); ++it) {
+        if (*it != LiveState::Running) continue;
+        const int i = nodeOfKey(it.key());
+        if (i < 0) continue;
+        const GraphNode::Kind k = m_graph.nodes[size_t(i)].kind;
+        if (k == GraphNode::Kind::Task || k == GraphNode::Kind::Action) nodes.push_back(i);
+    }
+    std::sort(nodes.begin(), nodes.end());
     QStringList keys;
-    for (const GraphNode &n : m_graph.nodes)
-        if ((n.kind == GraphNode::Kind::Task || n.kind == GraphNode::Kind::Action) &&
-            state(n.key) == LiveState::Running)
-            keys << n.key;
+    for (int i : nodes)
+        keys << m_graph.nodes[size_t(i)].key;
     return keys;
 }
 

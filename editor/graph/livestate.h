@@ -51,6 +51,8 @@ public:
     LiveState state(const QString &key) const { return m_states.value(key, LiveState::Idle); }
     /// The tasks and actions running now, by node key, in document order.
     QStringList running() const;
+    /// The node of a key in graph(), -1 if none.
+    int nodeOfKey(const QString &key) const { return m_nodeOfKey.value(key, -1); }
     /// The task that preempted a preempted task (its name), empty if none.
     QString preemptedBy(const QString &key) const { return m_preemptedBy.value(key); }
 
@@ -70,6 +72,7 @@ private:
     plot::Graph m_graph;
     QStringList m_edgeKeys;
     QHash<QString, QString> m_linkEdge; ///< "from to stop point" -> edge key
+    QHash<QString, int> m_nodeOfKey;
     QHash<QString, LiveState> m_states;
     QHash<QString, QString> m_preemptedBy;
     QMutex m_mutex;

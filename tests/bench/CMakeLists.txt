@@ -40,3 +40,11 @@ target_compile_definitions(bench_check PRIVATE MPML3D_SOURCE_DIR="${PROJECT_SOUR
 add_dependencies(bench_check mpml3d)
 add_test(NAME bench_check_smoke COMMAND bench_check --benchmark_repetitions=1)
 set_tests_properties(bench_check_smoke PROPERTIES LABELS bench)
+
+# The plot graph's live colouring per player step on a 200-task script (issue 18: <= 1 ms).
+add_executable(bench_graphview bench_graphview.cpp)
+target_link_libraries(bench_graphview PRIVATE mpml3d::editor Qt6::Test benchmark::benchmark mpml3d::warnings)
+target_include_directories(bench_graphview PRIVATE ${PROJECT_SOURCE_DIR}/tests/editor)
+mpml3d_reuse_pch(mpml3d_editor bench_graphview)
+add_test(NAME bench_graphview_smoke COMMAND ${XVFB_RUN} -a $<TARGET_FILE:bench_graphview> --benchmark_min_time=0.01)
+set_tests_properties(bench_graphview_smoke PROPERTIES LABELS bench)

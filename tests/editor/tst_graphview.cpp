@@ -15,6 +15,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLineEdit>
+#include <QListWidget>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -492,6 +493,20 @@ private slots:
                      .contains(QStringLiteral("Preempted by regain (priority 5)")),
                  qPrintable(studio.view->toolTipOf(
                      nodeLabelled(scene, QStringLiteral("talk"))->node().key)));
+        // drift fired at 1.5 s and its link carried it: both still lit.
+        NodeItem *drift = nodeLabelled(scene, QStringLiteral("drift"));
+        QVERIFY(drift->flash() > 0);
+        bool lit = false;
+        for (const EdgeItem *e : scene->edges())
+            lit = lit || (e->lit() > 0 && e->edge().from == drift->index());
+        QVERIFY(lit);
+        // The running list jumps to its node.
+        auto *running = studio.view->findChild<QListWidget *>(QStringLiteral("runningNow"));
+        QVERIFY(running && running->count() >= 1);
+        QTest::mouseClick(running->viewport(), Qt::LeftButton, {},
+                          running->visualItemRect(running->item(0)).center());
+        QCOMPARE(studio.workspace.selection().activity,
+                 nodeLabelled(scene, QStringLiteral("regain"))->node().id);
         QImage shot = studio.view->grab().toImage();
         QVERIFY(shot.save(kOutput + QStringLiteral("/live-preempt-1024x768.png")));
         playback->advance(5);
