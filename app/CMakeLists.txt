@@ -14,3 +14,6 @@ target_link_libraries(mpml3d-studio PRIVATE mpml3d_app mpml3d::editor mpml3d::wa
 # The tools compile with the Qt headers of the libraries they link, precompiled there.
 mpml3d_reuse_pch(mpml3d_viewport mpml3d_app mpml3d)
 mpml3d_reuse_pch(mpml3d_editor mpml3d-studio)
+
+# `mpml3d graph` (issue 18): GUI-free, in the tool itself.
+target_sources(mpml3d PRIVATE cli/graph.cpp cli/graph.h)
