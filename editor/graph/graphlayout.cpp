@@ -119,7 +119,25 @@ Graph collapseGraph(const Graph &graph, const QSet<QString> &collapsed, QHash<QS
 
 QString layoutDot(const Graph &graph, const plot::Plot &plot)
 {
-    return plot::toDot(graph, plot);
+    QString dot = plot::toDot(graph, plot);
+    // Rank across the lanes' clusters: without it dot ranks each lane on its own, and the
+    // tasks of a collapsed plot stand in one column per lane whatever their links.
+    if (const qsizetype open = dot.indexOf(u'{'); open >= 0 && !dot.contains(u"newrank"))
+        dot.insert(open + 1, QStringLiteral("\n  newrank=true;"));
+    // toDot leaves the structure to the clusters, which stacks a task's insides in one
+    // column; a graph small enough to lay out fast gets its Contains edges back, so that a
+    // task reads left to right: itself, its containers, their actions.
+    if (graph.nodes.size() > kContainsEdgesUpTo) return dot;
+    const qsizetype end = dot.lastIndexOf(u'}');
+    if (end < 0) return dot;
+    QString extra;
+    for (const GraphEdge &e : graph.edges)
+        if (e.kind == GraphEdge::Kind::Contains && e.from >= 0 && e.to >= 0)
+            extra += QStringLiteral("  n%1 -> n%2 [color=\"#b0b0b0\", arrowhead=none];\n")
+                         .arg(e.from)
+                         .arg(e.to);
+    dot.insert(end, extra);
+    return dot;
 }
 
 std::optional<Layout> parseJson0(const QByteArray &json, const Graph &graph, QString *error)

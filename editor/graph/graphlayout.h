@@ -52,8 +52,13 @@ QSet<QString> nodeKeySet(const plot::Graph &graph);
 plot::Graph collapseGraph(const plot::Graph &graph, const QSet<QString> &collapsed,
                           QHash<QString, int> *hidden = nullptr);
 
+/// Up to this many nodes the layout also ranks by the Contains edges (dot takes about ten
+/// times as long with them).
+inline constexpr size_t kContainsEdgesUpTo = 300;
+
 /// The DOT text the view lays out: plot::toDot (node names "n<index>", the missing end of
-/// broken edge k "u<k>").
+/// broken edge k "u<k>"), with the Contains edges for a graph of up to kContainsEdgesUpTo
+/// nodes.
 QString layoutDot(const plot::Graph &graph, const plot::Plot &plot);
 
 /// Reads dot's `-Tjson0` output for `graph` (laid out from DOT whose node names are

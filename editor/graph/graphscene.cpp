@@ -362,6 +362,8 @@ void GraphScene::setGraph(const plot::Graph &full, const plot::Graph &shown, con
                 head = s.last();
                 headFrom = s[s.size() - 2];
             }
+        } else if (e.kind == GraphEdge::Kind::Contains) {
+            continue; // not laid out (toDot leaves structure to the nested frames)
         } else if (e.from >= 0 && e.to >= 0) {
             const QRectF a = m_nodes[e.from]->rect(), b = m_nodes[e.to]->rect();
             const QPointF p0(a.right(), a.center().y()), p3(b.left(), b.center().y());

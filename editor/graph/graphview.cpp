@@ -77,7 +77,9 @@ void ZoomView::fit()
     if (zoom() < kReadable) {
         setTransform(QTransform::fromScale(kReadable, kReadable));
         const QRectF r = scene()->sceneRect();
-        centerOn(QPointF(r.left() + viewport()->width() / 2.0 / kReadable, r.center().y()));
+        // The top left, where the lanes and the plot begin.
+        centerOn(r.topLeft() +
+                 QPointF(viewport()->width(), viewport()->height()) / 2.0 / kReadable);
     }
 }
 

@@ -268,9 +268,11 @@ private slots:
         QVERIFY(!l->frames.value(QStringLiteral("lane:0"))
                      .intersects(l->frames.value(QStringLiteral("lane:1"))));
         QVERIFY(l->frames.value(g.nodes[2].key).contains(rects[4]));
-        // Every edge has a route, the broken one to the node that names what is missing.
-        for (const QString &k : edgeKeys(g))
-            QVERIFY2(l->edges.contains(k), qPrintable(k));
+        // Every link has a route, the broken one to the node that names what is missing.
+        const QStringList keys = edgeKeys(g);
+        for (size_t k = 0; k < g.edges.size(); ++k)
+            if (g.edges[k].kind != GraphEdge::Kind::Contains)
+                QVERIFY2(l->edges.contains(keys[qsizetype(k)]), qPrintable(keys[qsizetype(k)]));
     }
 
     void sceneDrawsEveryKindAndTheBrokenEdge()
@@ -281,7 +283,14 @@ private slots:
         GraphScene scene;
         scene.setGraph(g, g, *l, {QStringLiteral("scene"), QStringLiteral("yuki")});
         QCOMPARE(scene.nodes().size(), qsizetype(g.nodes.size()));
-        QCOMPARE(scene.edges().size(), qsizetype(g.edges.size()));
+        // Every link is drawn; the structure is the frames (toDot lays out no Contains edge).
+        qsizetype links = 0;
+        for (const GraphEdge &e : g.edges)
+            links += e.kind != GraphEdge::Kind::Contains;
+        qsizetype drawn = 0;
+        for (const EdgeItem *e : scene.edges())
+            drawn += e->edge().kind != GraphEdge::Kind::Contains;
+        QCOMPARE(drawn, links);
         QVERIFY(scene.edges().last()->edge().broken);
         QSignalSpy broken(&scene, &GraphScene::brokenEdgeClicked);
         QCOMPARE(scene.nodeOfElement(14)->node().label, QStringLiteral("yuki.speak"));
