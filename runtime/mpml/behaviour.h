@@ -42,9 +42,9 @@ public:
     /// Says the text with the entity's voice; the words are subactions, `saysWord` and
     /// `speaking` follow them, and the action ends when the text is said.
     virtual void speak(QStringView text) = 0;
-    /// Performs the command's gesture (or takes its posture, which holds) on an entity
-    /// without a body, at fixed timings; its phases are subactions.
-    virtual void gesture(bool posture) = 0;
+    /// Performs the command's gesture on an entity without a body, at fixed timings; its
+    /// phases are subactions. A command whose behaviour holds takes it as a posture.
+    virtual void gesture() = 0;
     /// Turns the entity's eyes and head toward the target (an entity, `camera`; empty:
     /// ahead again) and sets its `gazeTarget`.
     virtual void look(QStringView target) = 0;
@@ -54,8 +54,9 @@ public:
     /// ends the action when it is set.
     virtual void setState(const script::Value *name, const script::Value *value,
                           double seconds) = 0;
-    /// Starts (or stops) the task the command names once the action has ended.
-    virtual void startTask(bool start) = 0;
+    /// Starts or stops (CommandBehaviour::task) the task the command names once the action
+    /// has ended.
+    virtual void changeTask() = 0;
 
 protected:
     ~ActionHost() = default;

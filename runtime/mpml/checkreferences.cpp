@@ -393,7 +393,7 @@ void Checker::checkArgument(const EntityInfo &target, const lang::CommandSpec &c
         if (v.kind != Value::Kind::String && !identifier)
             wrong(QStringLiteral("a task name"));
         else
-            checkTaskNames({{v.text, v.span}}, cmd.name == u"stopTask");
+            checkTaskNames({{v.text, v.span}}, cmd.behaviour.task == lang::TaskChange::Stop);
         break;
     case ArgType::StateRef:
         if (v.kind != Value::Kind::String) {

@@ -153,9 +153,17 @@ enum class Subactions {
     Phases ///< the phases of the gesture its first argument names, by number or name
 };
 
+/// What a command does to the task its TaskRef argument names.
+enum class TaskChange {
+    None,
+    Start, ///< the task enters its manager's queue once the action has ended
+    Stop   ///< the task stops, running or waiting, once the action has ended
+};
+
 /// What a command does: the one place that says it, read by the validator, the player and
 /// the language service. The hooks are plain functions over interfaces declared beside
-/// the registry (behaviour.h), which the validator and the player implement.
+/// the registry (behaviour.h), which the validator and the player implement. Nothing else
+/// in the code base tells commands apart by name.
 struct CommandBehaviour
 {
     Channel channel = Channel::Wait;
@@ -166,6 +174,13 @@ struct CommandBehaviour
     void (*check)(CommandChecks &checks, const script::Command &command) = nullptr;
     /// What an action does when it begins; null: it ends at once.
     void (*start)(ActionHost &host, const script::Command &command) = nullptr;
+    /// A gesture command whose gesture holds (a posture): the body keeps its last pose until
+    /// the next gesture, and the entity's `gesture` state keeps its name after the action
+    /// ends. Otherwise the gesture is performed once and the state is emptied at its end.
+    bool holds = false;
+    /// What it does to the task it names: ActionHost::changeTask() does it, and the
+    /// validator's messages say "started" or "stopped" after it.
+    TaskChange task = TaskChange::None;
 };
 
 struct CommandSpec

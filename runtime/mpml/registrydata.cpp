@@ -83,6 +83,25 @@ void checkGesture(CommandChecks &checks, const script::Command &)
     checks.gestureAdverbs();
 }
 
+/// A gesture (or, holding, a posture) of the entity's catalog on its gesture channel.
+CommandBehaviour gestureBehaviour(bool holds)
+{
+    CommandBehaviour b = onChannel(
+        Channel::Gesture, Subactions::Phases,
+        [](ActionHost &host, const script::Command &) { host.gesture(); }, checkGesture);
+    b.holds = holds;
+    return b;
+}
+
+/// Starts or stops the task the command names, on the scene.
+CommandBehaviour taskBehaviour(TaskChange change)
+{
+    CommandBehaviour b = atOnce(
+        Channel::Scene, [](ActionHost &host, const script::Command &) { host.changeTask(); });
+    b.task = change;
+    return b;
+}
+
 CommandSpec setStateParameterCommand()
 {
     return {"setStateParameter",
@@ -318,36 +337,33 @@ static Registry makeBuiltin()
          "  <Action weight=\"1\"> yuki.speak(\"Well.\") </Action>\n</Selected>"});
 
     // ---- entity types -----------------------------------------------------------------
-    EntityTypeSpec scene{
-        "scene",
-        "The scene itself: always present under the name `scene`, never "
-        "declared. It owns the scene task manager.",
-        {{"startTask",
-          {arg("task", ArgType::TaskRef, "The task to start.")},
-          {},
-          false,
-          true,
-          "Starts a task (it enters its manager's queue) once the action "
-          "has ended, in the same instant; a task that runs or waits "
-          "already is left as it is. Tasks that start each other, or "
-          "themselves, without time passing are a runaway loop.",
-          "scene.startTask(\"reply\")",
-          atOnce(Channel::Scene,
-                 [](ActionHost &host, const script::Command &) { host.startTask(true); })},
-         {"stopTask",
-          {arg("task", ArgType::TaskRef, "The task to stop.")},
-          {},
-          false,
-          true,
-          "Stops a task, running or waiting.",
-          "scene.stopTask(\"intro\")",
-          atOnce(Channel::Scene,
-                 [](ActionHost &host, const script::Command &) { host.startTask(false); })},
-         waitCommand()},
-        {},
-        {},
-        false,
-        false};
+    EntityTypeSpec scene{"scene",
+                         "The scene itself: always present under the name `scene`, never "
+                         "declared. It owns the scene task manager.",
+                         {{"startTask",
+                           {arg("task", ArgType::TaskRef, "The task to start.")},
+                           {},
+                           false,
+                           true,
+                           "Starts a task (it enters its manager's queue) once the action "
+                           "has ended, in the same instant; a task that runs or waits "
+                           "already is left as it is. Tasks that start each other, or "
+                           "themselves, without time passing are a runaway loop.",
+                           "scene.startTask(\"reply\")",
+                           taskBehaviour(TaskChange::Start)},
+                          {"stopTask",
+                           {arg("task", ArgType::TaskRef, "The task to stop.")},
+                           {},
+                           false,
+                           true,
+                           "Stops a task, running or waiting.",
+                           "scene.stopTask(\"intro\")",
+                           taskBehaviour(TaskChange::Stop)},
+                          waitCommand()},
+                         {},
+                         {},
+                         false,
+                         false};
     r.addEntityType(scene);
 
     EntityTypeSpec human{
@@ -400,10 +416,7 @@ static Registry makeBuiltin()
           "Performs a gesture. Other named arguments set its adverbs, e.g. "
           "`speed=0.8, amplitude=0.3`. Its phases are subactions: `g[stroke].begin`.",
           "yuki.gesture(\"beat\", speed=0.8, amplitude=0.5)",
-          onChannel(
-              Channel::Gesture, Subactions::Phases,
-              [](ActionHost &host, const script::Command &) { host.gesture(false); },
-              checkGesture)},
+          gestureBehaviour(false)},
          {"posture",
           {arg("name", ArgType::GestureRef,
                "A posture of the entity's catalog; the case of letters does not matter.")},
@@ -412,9 +425,7 @@ static Registry makeBuiltin()
           false,
           "Takes a posture and holds it until the next gesture.",
           "yuki.posture(\"armsFolded\")",
-          onChannel(
-              Channel::Gesture, Subactions::Phases,
-              [](ActionHost &host, const script::Command &) { host.gesture(true); }, checkGesture)},
+          gestureBehaviour(true)},
          {"stopGesture",
           {},
           {},

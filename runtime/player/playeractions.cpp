@@ -75,9 +75,10 @@ public:
         endAt(t0 + act.utterance.duration);
     }
 
-    void gesture(bool posture) override
+    void gesture() override
     {
         const script::Command &c = *p.m_activities[size_t(a)].command;
+        const bool posture = p.m_activities[size_t(a)].spec->behaviour.holds;
         auto named = [&](QStringView n) -> const script::Value * {
             for (const script::Argument &arg : c.args)
                 if (arg.name == n) return &arg.value;
@@ -194,8 +195,10 @@ public:
         }
     }
 
-    void startTask(bool start) override
+    void changeTask() override
     {
+        const bool start =
+            p.m_activities[size_t(a)].spec->behaviour.task == lang::TaskChange::Start;
         // The action ends, then the task starts (or stops), from the reaction queue once
         // the call chain that began the action has returned: tasks that start each other,
         // or themselves, in no time take turns there instead of nesting (the runaway guard
@@ -348,7 +351,7 @@ void Player::finishAction(int a, bool stopped)
         g.action = act.element;
         g.interrupted = stopped;
         notify(&PlayerObserver::gesture, g);
-        if (c.name == u"gesture")
+        if (!act.spec->behaviour.holds) // a posture's name stays: the body holds it
             setState(m_states->slot(entity, QStringLiteral("gesture")),
                      StateValue::fromText(QString()));
     } else if (act.spec && act.spec->behaviour.channel == lang::Channel::State) {

@@ -254,7 +254,7 @@ void Player::startGesture(int a, int b)
                            bindings.end());
         }
     }
-    r.hold = c.name == u"posture";
+    r.hold = act.spec->behaviour.holds;
     const std::uint64_t id = body.channel->play(r);
     act.gesture = id;
     act.phase = Phase::Queued;

@@ -4,6 +4,7 @@
 // reaches the player through the plot.
 #include "mpml/behaviour.h"
 #include "mpml/parser.h"
+#include "mpml/resources.h"
 #include "mpml/validator.h"
 #include "player/player.h"
 #include "plot/plot.h"
@@ -499,6 +500,98 @@ private slots:
         QCOMPARE(saidBegins, humEnds); // it holds the speech channel: the speech waits for it
     }
 
+    /// Commands are told apart by what their behaviour says, never by their name: a dialect
+    /// that renames every command (gesture, posture, stopTask and the rest) checks and plays
+    /// a script written with the new names exactly as the built-in dialect does the original
+    /// one (a posture holds and keeps the entity's `gesture` state, a gesture's state clears at
+    /// its end, stopping something that is no task says "stopped"), with a body and without.
+    void commandsAreToldApartByTheirBehaviourNotTheirName_data()
+    {
+        QTest::addColumn<bool>("bodies");
+        QTest::newRow("with bodies") << true;
+        QTest::newRow("without bodies (fixed timings)") << false;
+    }
+    void commandsAreToldApartByTheirBehaviourNotTheirName()
+    {
+        QFETCH(bool, bodies);
+        auto renamed = [](QString name) { return QStringLiteral("x") + name; };
+        lang::Registry dialect;
+        for (const lang::ElementSpec &e : lang::Registry::builtin().elements())
+            dialect.addElement(e);
+        for (lang::EntityTypeSpec t : lang::Registry::builtin().entityTypes()) {
+            for (lang::CommandSpec &c : t.commands)
+                c.name = renamed(c.name);
+            dialect.addEntityType(t);
+        }
+        const QString builtin = QStringLiteral(R"(<MPML3D>
+  <Head><Entities><Entity type="human" name="yuki"/></Entities></Head>
+  <Body startImmediately="t">
+    <Task name="t"><Sequential>
+      <Action name="fold">yuki.posture("armsFolded")</Action>
+      <Action>yuki.wait(1.5)</Action>
+      <Action>yuki.gesture("beat")</Action>
+      <Action>yuki.wait(0.5)</Action>
+      <Action>scene.startTask("u")</Action>
+      <Action>scene.stopTask("u")</Action>
+      <Action>yuki.wait(3)</Action>
+    </Sequential></Task>
+    <Task name="u"><Action>yuki.speak("Never said.")</Action></Task>
+  </Body>
+</MPML3D>)");
+        QString other = builtin;
+        for (const lang::CommandSpec &c :
+             lang::Registry::builtin().entityType(u"human")->commands +
+                 lang::Registry::builtin().entityType(u"scene")->commands)
+            other.replace(u'.' + c.name + u'(', u'.' + renamed(c.name) + u'(');
+        QVERIFY(other.contains(QStringLiteral("yuki.xposture(")));
+        const ResourceLocator none{QStringList{}};
+        auto trace = [&](const lang::Registry &registry, const QString &text) {
+            const CheckResult r =
+                Validator(registry).check(Parser().parseText(text, QStringLiteral("t")));
+            if (hasErrors(r.diagnostics))
+                return formatDiagnosticsText(QStringLiteral("t"), r.diagnostics);
+            player::Player::Options options;
+            if (!bodies) options.resources = &none;
+            player::Player p(r.plot, options);
+            if (p.bodies().isEmpty() == bodies) return QStringLiteral("bodies: wrong setup");
+            player::TraceRecorder rec;
+            p.addObserver(&rec);
+            p.start();
+            while (!p.finished() && p.time() < 60)
+                p.step();
+            return rec.lines();
+        };
+        const QString expected = trace(lang::Registry::builtin(), builtin);
+        QVERIFY2(expected.contains(QStringLiteral("\"value\":\"armsFolded\"")),
+                 qPrintable(expected));
+        QString played = trace(dialect, other);
+        for (const lang::EntityTypeSpec &t : lang::Registry::builtin().entityTypes())
+            for (const lang::CommandSpec &c : t.commands) // the trace names the command
+                played.replace(QStringLiteral("\"command\":\"%1\"").arg(renamed(c.name)),
+                               QStringLiteral("\"command\":\"%1\"").arg(c.name));
+        QCOMPARE(played, expected);
+
+        // The wording of a message that depends on what the command does to a task.
+        const QString wrong = QStringLiteral(
+            "<MPML3D><Head><Entities><Entity type=\"human\" name=\"yuki\"/></Entities></Head>"
+            "<Body><Task name=\"t\"><Action name=\"a\">scene.%1(\"a\")</Action></Task>"
+            "</Body></MPML3D>");
+        auto message = [&](const lang::Registry &registry, const QString &command) {
+            const CheckResult r = Validator(registry).check(
+                Parser().parseText(wrong.arg(command), QStringLiteral("t")));
+            for (const Diagnostic &d : r.diagnostics)
+                if (d.code == u"wrong-reference") return d.message;
+            return QString();
+        };
+        for (const QString &c : {QStringLiteral("startTask"), QStringLiteral("stopTask")}) {
+            const QString m = message(lang::Registry::builtin(), c);
+            QVERIFY2(m.endsWith(c == u"stopTask" ? QStringLiteral("stopped here")
+                                                 : QStringLiteral("started here")),
+                     qPrintable(m));
+            QCOMPARE(message(dialect, renamed(c)), m);
+        }
+    }
+
     /// Every command of the dialect says what it does: a start hook, and a channel that the
     /// commands which occupy one share with those that stop it.
     void everyCommandSaysWhatItDoes()
@@ -515,6 +608,13 @@ private slots:
                 if (c.behaviour.subactions != lang::Subactions::None)
                     QVERIFY2(c.behaviour.occupies, qPrintable(c.name));
                 QVERIFY(!lang::channelName(c.behaviour.channel).isEmpty());
+                // A command that names a task says what it does to it.
+                const bool namesTask =
+                    std::any_of(c.args.begin(), c.args.end(), [](const lang::ArgSpec &a) {
+                        return a.type == lang::ArgType::TaskRef;
+                    });
+                QCOMPARE(namesTask, c.behaviour.task != lang::TaskChange::None);
+                if (c.behaviour.holds) QCOMPARE(c.behaviour.channel, lang::Channel::Gesture);
             }
         const lang::EntityTypeSpec &human = *lang::Registry::builtin().entityType(u"human");
         QCOMPARE(human.command(u"speak")->behaviour.subactions, lang::Subactions::Words);
