@@ -103,7 +103,12 @@ MainWindow::MainWindow(const QString &recoveryFolder, QWidget *parent)
                                  m_playback->player());
         m_trigger->setPlayer(m_playback->player());
         showPlaying();
+        if (std::exchange(m_stepOnLoad, false)) m_playback->stepOnce();
     });
+    connect(m_workspace, &studio::Workspace::playPendingChanged, this,
+            &MainWindow::updatePlaybackUi);
+    connect(m_workspace, &studio::Workspace::playAnswered, this,
+            [this](const studio::Workspace::PlayResult &r) { showPlayResult(r); });
     connect(m_playback, &player::Playback::stepped, this, &MainWindow::showScene);
     connect(m_playback, &player::Playback::runningChanged, this, &MainWindow::updatePlaybackUi);
     connect(m_playback, &player::Playback::stopped, this, &MainWindow::updatePlaybackUi);
@@ -338,6 +343,7 @@ void MainWindow::buildMenus()
     QToolBar *bar = addToolBar(tr("Run"));
     bar->setObjectName(QStringLiteral("run"));
     m_playAction = run->addAction(tr("&Play"), QKeySequence(Qt::Key_F5), this, [this] {
+        if (m_workspace->pendingPlay()) return; // a second Play goes on waiting for the check
         if (m_playback->loaded() && m_workspace->playing() && m_workspace->front() &&
             m_workspace->front() != m_workspace->playing() && !askSwitchRun())
             return;
@@ -348,11 +354,14 @@ void MainWindow::buildMenus()
         else
             play();
     });
-    m_stopAction = run->addAction(tr("&Stop"), QKeySequence(Qt::SHIFT | Qt::Key_F5), this,
-                                  [this] { m_playback->stop(); });
+    m_stopAction = run->addAction(tr("&Stop"), QKeySequence(Qt::SHIFT | Qt::Key_F5), this, [this] {
+        m_stepOnLoad = false;
+        m_workspace->stop(); // a play that waits too
+    });
     QAction *step = run->addAction(tr("S&tep"), QKeySequence(Qt::Key_F10), this, [this] {
-        if (!m_playback->loaded() && !play()) return;
-        m_playback->stepOnce();
+        if (m_playback->loaded()) return m_playback->stepOnce();
+        m_stepOnLoad = true; // once the run is loaded (now or when its check arrives)
+        if (!play()) m_stepOnLoad = false;
     });
     QAction *restart = run->addAction(tr("&Restart"), QKeySequence(Qt::CTRL | Qt::Key_F5), this,
                                       [this] { play(); });
@@ -793,12 +802,19 @@ bool MainWindow::play(const QString &inputFile)
     ScriptEditor *e = currentEditor();
     if (!e) return false;
     // The text as it is now, unsaved edits included: the workspace plays its check.
-    const studio::Workspace::PlayResult r = m_workspace->play(e->document(), inputFile);
-    if (r.started) return true;
+    return showPlayResult(m_workspace->play(e->document(), inputFile));
+}
+
+bool MainWindow::showPlayResult(const studio::Workspace::PlayResult &r)
+{
+    if (r.pending) statusBar()->showMessage(r.message);
+    if (r.started || r.pending) return true;
+    m_stepOnLoad = false;
+    ScriptEditor *e = currentEditor();
     if (!r.diagnostics.isEmpty()) {
         m_problems->setDiagnostics(r.file, r.diagnostics);
         if (auto *d = findChild<QDockWidget *>(QStringLiteral("problems"));
-            d && r.file == e->path())
+            d && e && r.file == e->path())
             d->raise();
     }
     statusBar()->showMessage(r.message, 6000);
@@ -834,8 +850,13 @@ void MainWindow::showScene()
 
 void MainWindow::updatePlaybackUi()
 {
-    m_playAction->setText(m_playback->running() ? tr("&Pause") : tr("&Play"));
-    m_stopAction->setEnabled(m_playback->loaded());
+    const bool waiting = m_workspace->pendingPlay();
+    m_playAction->setText(waiting                 ? tr("Waiting for the check\u2026")
+                          : m_playback->running() ? tr("&Pause")
+                                                  : tr("&Play"));
+    m_stopAction->setEnabled(m_playback->loaded() || waiting); // Stop cancels the waiting play
+    if (!waiting && statusBar()->currentMessage().startsWith(tr("Waiting for the check")))
+        statusBar()->clearMessage();
     if (!m_playback->loaded()) m_clock->setText(tr(" stopped"));
 }
 

@@ -95,8 +95,13 @@ public:
     QStringList recentFiles() const;
 
     /// Plays the current document's text as it is now, unsaved edits included; false
-    /// (and the problems shown) if it has errors.
+    /// (and the problems shown) if it has errors. True when the run started, or when it
+    /// waits for the check of the text (Workspace::pendingPlay(); the GUI goes on meanwhile
+    /// and the run starts, or its errors show, when the check arrives).
     bool play(const QString &inputFile = {});
+    /// Shows what became of a play (waiting, or the errors that keep it from starting);
+    /// true when it started or waits.
+    bool showPlayResult(const studio::Workspace::PlayResult &result);
 
     /// Applies the preferences kept in QSettings (editor/fontSize, editor/validationDelay
     /// in ms, editor/autosaveDelay in ms) to every open document.
@@ -148,6 +153,7 @@ private:
     studio::Document *m_referencesOf = nullptr; ///< the document the References pane lists
     QMenu *m_recentMenu = nullptr, *m_viewMenu = nullptr;
     QAction *m_playAction = nullptr, *m_stopAction = nullptr;
+    bool m_stepOnLoad = false; ///< Step waits for its run: one step once it is loaded
     QComboBox *m_speed = nullptr;
     QLabel *m_clock = nullptr;
     QLabel *m_playingLabel = nullptr;

@@ -122,12 +122,16 @@ void LiveValidator::settle(const std::shared_ptr<Job> &job)
     if (job->result->generation == m_generation) Q_EMIT finished(job->result);
 }
 
+void LiveValidator::flush()
+{
+    if (!m_timer.isActive()) return;
+    m_timer.stop();
+    start();
+}
+
 std::shared_ptr<const Validation> LiveValidator::waitForNewest()
 {
-    if (m_timer.isActive()) {
-        m_timer.stop();
-        start();
-    }
+    flush();
     const std::shared_ptr<Job> job = m_newest;
     if (!job) return nullptr;
     {

@@ -79,6 +79,9 @@ public:
     quint64 generation() const { return m_generation; }
     /// Whether a check is waiting or running.
     bool busy() const { return m_timer.isActive() || m_running > 0; }
+    /// Starts the check of the newest scheduled text now if its delay still runs; returns at
+    /// once (finished() brings the result).
+    void flush();
     /// The check of the newest scheduled text: starts it now if its delay still runs, waits
     /// for the worker (blocking the caller) and delivers it through finished() at once.
     /// Null if nothing was ever scheduled.

@@ -49,6 +49,21 @@ std::shared_ptr<const editor::Validation> ScriptDocument::checkNow()
     return v && v->text == text() ? v : nullptr;
 }
 
+bool ScriptDocument::checkOfCurrentText() const
+{
+    const auto v = validation();
+    return v && v->generation == m_validator.generation() && v->text == text();
+}
+
+void ScriptDocument::requestCheck()
+{
+    if (isReadOnly()) return;
+    if (m_validator.generation() == 0)
+        m_validator.checkNow(text()); // never checked yet
+    else
+        m_validator.flush();
+}
+
 bool ScriptDocument::isCatalog() const
 {
     return editor::rootElementName(text()) == u"Gestures";

@@ -32,6 +32,12 @@ public:
     /// started now if its delay still runs and waited for (the worker parses; the caller
     /// blocks until it is done). Null for a read-only document.
     std::shared_ptr<const editor::Validation> checkNow();
+    /// Whether lastCheck() is of the text as it is now (a check of an older text may still
+    /// run beside it).
+    bool checkOfCurrentText() const;
+    /// The check of the text as it is now, without waiting: starts the pending check at once
+    /// if its delay still runs (or the first check, if none ran yet); checked() brings it.
+    void requestCheck();
 
     /// Whether this is a gesture catalog (gestures XML) rather than a presentation.
     bool isCatalog() const;

@@ -60,7 +60,10 @@ void Workspace::useResources(ScriptDocument *script)
 void Workspace::add(Document *document)
 {
     document->setParent(this);
-    if (auto *script = qobject_cast<ScriptDocument *>(document)) useResources(script);
+    if (auto *script = qobject_cast<ScriptDocument *>(document)) {
+        useResources(script);
+        connect(script, &Document::checked, this, [this, script] { answerPendingPlay(script); });
+    }
     m_documents << document;
     connect(document, &Document::saved, m_cache.get(), &formats::ResourceCache::invalidate);
     m_undo.addStack(document->undoStack());
@@ -117,6 +120,7 @@ void Workspace::close(Document *document)
 {
     if (!m_documents.contains(document)) return;
     Q_EMIT documentClosing(document);
+    if (document == m_pendingPlay) cancelPendingPlay();
     if (document == m_playing) {
         m_playback->stop();
         m_playing = nullptr;
@@ -205,10 +209,54 @@ void Workspace::noteInput(const QString &entity, const QString &state, const QSt
 
 Workspace::PlayResult Workspace::play(ScriptDocument *document, const QString &inputFile)
 {
+    if (!document) return {};
+    if (!document->isReadOnly() && !document->checkOfCurrentText()) {
+        setPendingPlay(document, inputFile);
+        document->requestCheck(); // the worker parses; its result comes back as checked()
+        PlayResult r;
+        r.pending = true;
+        r.file = document->path();
+        r.message = tr("Waiting for the check of %1 to play it\u2026").arg(document->displayName());
+        return r;
+    }
+    cancelPendingPlay();
+    return startRun(document, document->isReadOnly() ? nullptr : document->validation(), inputFile);
+}
+
+void Workspace::setPendingPlay(ScriptDocument *document, const QString &inputFile)
+{
+    const bool changed = document != m_pendingPlay;
+    m_pendingPlay = document;
+    m_pendingInput = inputFile;
+    if (changed) Q_EMIT playPendingChanged(document);
+}
+
+void Workspace::cancelPendingPlay()
+{
+    if (!m_pendingPlay) return;
+    m_pendingPlay = nullptr;
+    m_pendingInput.clear();
+    Q_EMIT playPendingChanged(nullptr);
+}
+
+void Workspace::answerPendingPlay(ScriptDocument *script)
+{
+    // Only the check of the text as it is now: one of an older text (typed over since)
+    // leaves the play waiting for the next.
+    if (script != m_pendingPlay || !script->checkOfCurrentText()) return;
+    const QString input = std::exchange(m_pendingInput, QString());
+    m_pendingPlay = nullptr;
+    Q_EMIT playPendingChanged(nullptr);
+    const PlayResult r = startRun(script, script->validation(), input);
+    Q_EMIT playAnswered(r);
+}
+
+Workspace::PlayResult Workspace::startRun(ScriptDocument *document,
+                                          const std::shared_ptr<const editor::Validation> &check,
+                                          const QString &inputFile)
+{
     PlayResult r;
-    if (!document) return r;
     r.file = document->path();
-    const auto check = document->checkNow(); // waits for a pending check, parses nothing here
     if (!check || !check->result.document) {
         r.message = tr("%1 is not checked (it is not UTF-8 text): it cannot play.")
                         .arg(document->displayName());
@@ -262,6 +310,7 @@ Workspace::PlayResult Workspace::play(ScriptDocument *document, const QString &i
 
 void Workspace::stop()
 {
+    cancelPendingPlay();
     m_playback->stop();
 }
 

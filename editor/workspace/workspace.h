@@ -39,9 +39,10 @@ struct Selection
 /// player and its playback, the resources. Views listen to it and to the documents, never to
 /// each other; the main window only assembles them.
 ///
-/// Play runs the check the front document already has: when the text changed since, it
-/// waits for the pending check (started at once) rather than parsing again, so what plays
-/// is always the text as it is now, parsed once.
+/// Play runs the check the front document already has: when the text changed since, the
+/// play waits for the pending check (started at once) rather than parsing again, so what
+/// plays is always the text as it is now, parsed once. It waits without blocking: the play
+/// is remembered (pendingPlay()) and the run starts when the check arrives.
 class Workspace : public QObject
 {
     Q_OBJECT
@@ -116,14 +117,25 @@ public:
     struct PlayResult
     {
         bool started = false;
+        bool pending = false;    ///< it waits for the check of the text (playAnswered() follows)
         QString file;            ///< what the diagnostics are about
         Diagnostics diagnostics; ///< why it did not start (errors of the script or input)
         QString message;         ///< a sentence for the status bar
     };
     /// Plays a script from its start (with the user input of `inputFile` if not empty),
     /// from its check of the text as it is now; refuses with the reason if it has errors.
+    /// When that check has not arrived yet, the call returns at once with `pending` (and
+    /// playPendingChanged()): the check is started now if its delay still runs, and when it
+    /// arrives the run starts or is refused exactly as a play then would, announced by
+    /// playAnswered(). Should the text change meanwhile, the play waits for the check of
+    /// the newer text. One play waits at most: a later play() replaces it (a second Play
+    /// of the same document just goes on waiting), a play that need not wait drops it.
     PlayResult play(ScriptDocument *document, const QString &inputFile = {});
-    /// Ends the run.
+    /// The document whose play waits for its check; null: none.
+    ScriptDocument *pendingPlay() const { return m_pendingPlay; }
+    /// Forgets the play that waits (playPendingChanged(nullptr)); no run starts for it.
+    void cancelPendingPlay();
+    /// Ends the run, and cancels a play that waits.
     void stop();
 
     // --- Resources ---------------------------------------------------------------------
@@ -152,10 +164,22 @@ Q_SIGNALS:
     void aboutToPlay(mpml3d::studio::ScriptDocument *document);
     /// A run was loaded (playing() and playingCheck() are its).
     void runLoaded(mpml3d::studio::ScriptDocument *document);
+    /// A play now waits for the check of `document`'s text; null: none waits any more (it
+    /// was answered or cancelled).
+    void playPendingChanged(mpml3d::studio::ScriptDocument *document);
+    /// What became of a play that waited, once its check arrived (started, or why not).
+    void playAnswered(const mpml3d::studio::Workspace::PlayResult &result);
 
 private:
     void add(Document *document);
     void useResources(ScriptDocument *script);
+    /// Plays `check` (of `document`'s text as it is now), or says why it cannot.
+    PlayResult startRun(ScriptDocument *document,
+                        const std::shared_ptr<const editor::Validation> &check,
+                        const QString &inputFile);
+    void setPendingPlay(ScriptDocument *document, const QString &inputFile);
+    /// A check of `script` arrived: the play that waits for it starts now.
+    void answerPendingPlay(ScriptDocument *script);
 
     editor::RecoveryStore m_recovery;
     std::shared_ptr<const ResourceLocator> m_resources;
@@ -168,9 +192,12 @@ private:
     player::Playback *m_playback;
     ScriptDocument *m_playing = nullptr;
     std::shared_ptr<const editor::Validation> m_playingCheck;
+    ScriptDocument *m_pendingPlay = nullptr;               ///< waits for its check
+    QString m_pendingInput;                                ///< the input file of that play
     std::unique_ptr<player::PlayerObserver> m_diagnostics; ///< runtime diagnostics to lines
 };
 
 } // namespace mpml3d::studio
 
 Q_DECLARE_METATYPE(mpml3d::studio::Selection)
+Q_DECLARE_METATYPE(mpml3d::studio::Workspace::PlayResult)

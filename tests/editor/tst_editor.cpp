@@ -27,6 +27,7 @@
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QTreeWidget>
@@ -557,7 +558,9 @@ private slots:
                                      QStringLiteral("Perhaps tomorrow then.")));
         QSignalSpy finished(w.playback(), &player::Playback::finished);
         QVERIFY(w.play());
-        w.playback()->pause(); // the test drives the clock
+        QTRY_VERIFY_WITH_TIMEOUT(w.playback()->loaded(),
+                                 kEventTimeoutMs); // its check may still run
+        w.playback()->pause();                     // the test drives the clock
         for (int i = 0; i < 400 && finished.isEmpty(); ++i)
             w.playback()->advance(0.25);
         QCOMPARE(finished.size(), 1);
@@ -598,6 +601,8 @@ private slots:
         MainWindow w(m_dir.filePath(QStringLiteral("r8")));
         QVERIFY(w.open(QStringLiteral(MPML3D_SOURCE_DIR "/examples/museum-guide.mpml3d")));
         QVERIFY(w.play());
+        QTRY_VERIFY_WITH_TIMEOUT(w.playback()->loaded(),
+                                 kEventTimeoutMs); // its check may still run
         player::Playback *p = w.playback();
         p->pause();
         p->advance(1.0);
@@ -646,6 +651,8 @@ private slots:
         const QString file = dir.filePath(QStringLiteral("session.input"));
         QVERIFY(writeAll(file, recorded.toUtf8()));
         QVERIFY(w.play(file));
+        QTRY_VERIFY_WITH_TIMEOUT(w.playback()->loaded(),
+                                 kEventTimeoutMs); // its check may still run
         p->pause();
         p->advance(3.0);
         // (the file keeps milliseconds)
@@ -658,6 +665,8 @@ private slots:
         MainWindow w(m_dir.filePath(QStringLiteral("r9")));
         QVERIFY(w.open(kExample));
         QVERIFY(w.play());
+        QTRY_VERIFY_WITH_TIMEOUT(w.playback()->loaded(),
+                                 kEventTimeoutMs); // its check may still run
         player::Playback *p = w.playback();
         p->pause();
         GestureTrigger *t = w.gestureTrigger();
@@ -850,6 +859,8 @@ private slots:
             "<Action>yuki.setStateParameter(\"x\", 0)</Action></Task>\n"
             "</Body></MPML3D>\n"));
         QVERIFY(w.play());
+        QTRY_VERIFY_WITH_TIMEOUT(w.playback()->loaded(),
+                                 kEventTimeoutMs); // its check may still run
         w.playback()->pause();
         w.playback()->advance(0.1);
         // The player names the start tag of the element whose event was one too many: one of
@@ -898,9 +909,35 @@ private slots:
         e->setText(QStringLiteral(
             "<MPML3D><Head><Entities><Entity type=\"human\" name=\"a\"/></Entities></Head>"
             "<Body><Task name=\"t\"><Action>a.speek(\"x\")</Action></Task></Body></MPML3D>"));
-        QVERIFY(!w.play());
+        // Play waits for the check of the text just set, without blocking: Play says so,
+        // Stop may cancel it; when the check arrives its errors keep the run from starting.
+        auto action = [&w](const QString &prefix) -> QAction * {
+            for (QAction *a : w.findChildren<QAction *>())
+                if (a->text().startsWith(prefix)) return a;
+            return nullptr;
+        };
+        if (w.play() && w.workspace()->pendingPlay()) {
+            QVERIFY(action(QStringLiteral("Waiting for the check")));
+            QVERIFY(action(QStringLiteral("&Stop"))->isEnabled());
+        }
+        QTRY_VERIFY_WITH_TIMEOUT(!w.workspace()->pendingPlay(), kEventTimeoutMs);
         QVERIFY(!w.playback()->loaded());
         QVERIFY(w.problems()->count() >= 1);
+        QCOMPARE(w.statusBar()->currentMessage(),
+                 QStringLiteral("Fix the errors first: the presentation cannot play."));
+        QVERIFY(action(QStringLiteral("&Play")));
+        QVERIFY(!action(QStringLiteral("&Stop"))->isEnabled());
+        // Stop while it waits: no run, no message about the errors.
+        e->setText(e->text().replace(QStringLiteral("speek"), QStringLiteral("speak")));
+        w.statusBar()->clearMessage();
+        QVERIFY(w.play());
+        QVERIFY(w.workspace()->pendingPlay());
+        action(QStringLiteral("&Stop"))->trigger();
+        QVERIFY(!w.workspace()->pendingPlay());
+        QVERIFY(action(QStringLiteral("&Play")));
+        QTRY_VERIFY_WITH_TIMEOUT(e->validationCurrent(), kEventTimeoutMs);
+        QTest::qWait(0);
+        QVERIFY(!w.playback()->loaded());
         e->discardRecovery();
         e->setModified(false);
     }

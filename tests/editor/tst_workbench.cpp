@@ -386,6 +386,7 @@ private slots:
         QVERIFY(playing && view);
         QVERIFY(!playing->text().contains(QStringLiteral("first.mpml3d")));
         QVERIFY(w.play());
+        QTRY_VERIFY_WITH_TIMEOUT(w.playback()->loaded(), kWait); // its check may still run
         w.playback()->pause();
         QVERIFY(playing->text().contains(QStringLiteral("first.mpml3d")));
         QVERIFY(view->windowTitle().contains(QStringLiteral("first.mpml3d")));
@@ -467,6 +468,7 @@ private slots:
         settle();
         const QList<QRect> before = docks();
         QVERIFY(w.play());
+        QTRY_VERIFY_WITH_TIMEOUT(w.playback()->loaded(), kWait); // its check may still run
         w.playback()->pause();
         GestureTrigger *t = w.gestureTrigger();
         t->selectAgent(QStringLiteral("ken"));
@@ -581,6 +583,7 @@ private slots:
         QVERIFY(QTest::qWaitForWindowActive(&w, kWait));
         QVERIFY(w.open(kExample));
         QVERIFY(w.play());
+        QTRY_VERIFY_WITH_TIMEOUT(w.playback()->loaded(), kWait); // its check may still run
         player::Playback *p = w.playback();
         p->pause();
         GestureTrigger *t = w.gestureTrigger();

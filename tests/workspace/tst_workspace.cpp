@@ -1,6 +1,7 @@
 // The documents that own their files and the workspace that holds them, without a display:
 // open, edit, undo and save; atomic saves; files that are not text; a change by another
-// program; the front document's undo; the selection; Play from the document's own check;
+// program; the front document's undo; the selection; Play from the document's own check,
+// waiting for it without blocking;
 // the run's start, stop and runtime diagnostics; a catalog's structured view over its document.
 #include "documents/catalogdocument.h"
 #include "documents/recovery.h"
@@ -12,6 +13,7 @@
 
 #include <QDir>
 #include <QPointer>
+#include <QSemaphore>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -85,6 +87,48 @@ void replaceIn(studio::Document *d, const QString &needle, const QString &by)
     QVERIFY2(at >= 0, qPrintable(needle));
     d->replace(at, needle.size(), by);
 }
+
+/// Plays and, when the play waits for its check, waits for its answer (the event loop
+/// runs meanwhile).
+Workspace::PlayResult playAndWait(Workspace &ws, ScriptDocument *d)
+{
+    QSignalSpy answered(&ws, &Workspace::playAnswered);
+    const Workspace::PlayResult r = ws.play(d);
+    if (!r.pending) return r;
+    if (!answered.wait(kEventTimeoutMs)) return {};
+    return answered.takeFirst().at(0).value<Workspace::PlayResult>();
+}
+
+/// Holds the checks back: the global thread pool (where the checks run) gets one thread,
+/// which waits until release() (or 30 s) before it takes the next job.
+class HeldChecks
+{
+public:
+    HeldChecks()
+        : m_threads(QThreadPool::globalInstance()->maxThreadCount()),
+          m_gate(std::make_shared<QSemaphore>())
+    {
+        QThreadPool::globalInstance()->waitForDone();
+        QThreadPool::globalInstance()->setMaxThreadCount(1);
+        QThreadPool::globalInstance()->start(
+            [gate = m_gate] { gate->tryAcquire(1, kEventTimeoutMs); });
+    }
+    ~HeldChecks()
+    {
+        release();
+        QThreadPool::globalInstance()->waitForDone();
+        QThreadPool::globalInstance()->setMaxThreadCount(m_threads);
+    }
+    void release()
+    {
+        if (!std::exchange(m_released, true)) m_gate->release();
+    }
+
+private:
+    int m_threads;
+    std::shared_ptr<QSemaphore> m_gate;
+    bool m_released = false;
+};
 
 } // namespace
 
@@ -338,22 +382,131 @@ private slots:
         d->setValidationDelay(5000);
         replaceIn(d, QStringLiteral("yuki.speak(\"Now"), QStringLiteral("yuki.speek(\"Now"));
         QVERIFY(!d->validationCurrent());
-        Workspace::PlayResult r = ws.play(d);
+        Workspace::PlayResult r = playAndWait(ws, d);
         QVERIFY(!r.started);
         QVERIFY(!ws.playback()->loaded());
         QVERIFY(std::any_of(r.diagnostics.begin(), r.diagnostics.end(),
                             [](const Diagnostic &x) { return x.code == u"unknown-command"; }));
+        QCOMPARE(r.message, QStringLiteral("Fix the errors first: the presentation cannot play."));
         QVERIFY(d->validationCurrent());
         QVERIFY(d->lastCheck() != clean);
         // Fixed again, unchecked again: it plays, from the check of this text.
         d->undoStack()->undo();
         QVERIFY(!d->validationCurrent());
-        r = ws.play(d);
+        r = playAndWait(ws, d);
         QVERIFY2(r.started, qPrintable(r.message));
         QCOMPARE(ws.playingCheck()->text, d->text());
         QCOMPARE(ws.playingCheck(), d->lastCheck());
         QVERIFY(d->validationCurrent());
         ws.stop();
+    }
+
+    /// Play while the check runs returns at once: the GUI thread goes on processing events
+    /// (a zero timer fires before the run starts), the play is pending, and the run starts
+    /// from the check it waited for when that arrives; a second Play meanwhile starts no
+    /// second run; the same holds for a script that had never been checked.
+    void playDoesNotBlockWhileItsCheckRuns_data()
+    {
+        QTest::addColumn<bool>("checkedBefore");
+        QTest::newRow("an edit since the last check") << true;
+        QTest::newRow("the first check still in its delay") << false;
+    }
+    void playDoesNotBlockWhileItsCheckRuns()
+    {
+        QFETCH(bool, checkedBefore);
+        QTemporaryDir dir;
+        Workspace ws(dir.filePath(QStringLiteral("recovery")));
+        ScriptDocument *d = ws.newScript();
+        std::vector<std::shared_ptr<const editor::Validation>> checks;
+        connect(d, &studio::Document::checked, this,
+                [&](const std::shared_ptr<const editor::Validation> &v) { checks.push_back(v); });
+        const QString script = QString::fromUtf8(bytesOf(kExample));
+        if (checkedBefore) {
+            d->replace(0, 0, script);
+            QTRY_VERIFY_WITH_TIMEOUT(d->validationCurrent(), kEventTimeoutMs);
+            replaceIn(d, QStringLiteral("Hmm. I am not sure yet."), QStringLiteral("Perhaps."));
+        } else {
+            d->setValidationDelay(5000);
+            d->replace(0, 0, script);
+        }
+        checks.clear();
+        HeldChecks held;
+        QSignalSpy pending(&ws, &Workspace::playPendingChanged),
+            answered(&ws, &Workspace::playAnswered), loaded(&ws, &Workspace::runLoaded);
+        const Workspace::PlayResult r = ws.play(d);
+        QVERIFY(r.pending);
+        QVERIFY(!r.started);
+        QVERIFY(r.message.contains(QStringLiteral("Waiting for the check")));
+        QCOMPARE(ws.pendingPlay(), d);
+        QCOMPARE(pending.size(), 1);
+        QCOMPARE(pending.front().front().value<ScriptDocument *>(), d);
+        QVERIFY(!ws.playback()->loaded());
+        bool fired = false, loadedWhenFired = true;
+        QTimer::singleShot(0, &ws, [&] {
+            fired = true;
+            loadedWhenFired = ws.playback()->loaded();
+            held.release(); // now the check may run
+        });
+        QVERIFY(ws.play(d).pending); // a second Play goes on waiting
+        QCOMPARE(pending.size(), 1);
+        QTRY_COMPARE_WITH_TIMEOUT(answered.size(), 1, kEventTimeoutMs);
+        QVERIFY(fired);
+        QVERIFY(!loadedWhenFired);
+        const auto result = answered.front().front().value<Workspace::PlayResult>();
+        QVERIFY2(result.started, qPrintable(result.message));
+        QCOMPARE(loaded.size(), 1);
+        QCOMPARE(ws.pendingPlay(), nullptr);
+        QCOMPARE(pending.size(), 2);
+        QCOMPARE(pending.back().front().value<ScriptDocument *>(), nullptr);
+        // The run plays the check it waited for: the one the document received.
+        QCOMPARE(checks.size(), size_t(1));
+        const auto check = checks.front();
+        QCOMPARE(ws.playingCheck(), check);
+        QCOMPARE(check->text, d->text());
+        QVERIFY(ws.playback()->running());
+        QTest::qWait(0);
+        QCOMPARE(answered.size(), 1);
+        QCOMPARE(loaded.size(), 1);
+        ws.stop();
+        d->discardRecovery();
+    }
+
+    /// Stop while a play waits cancels it: the check still arrives, no run starts; closing
+    /// the document cancels it too.
+    void stopCancelsAPendingPlay_data()
+    {
+        QTest::addColumn<bool>("closing");
+        QTest::newRow("stop") << false;
+        QTest::newRow("close the document") << true;
+    }
+    void stopCancelsAPendingPlay()
+    {
+        QFETCH(bool, closing);
+        QTemporaryDir dir;
+        Workspace ws(dir.filePath(QStringLiteral("recovery")));
+        QString error;
+        ScriptDocument *d = ws.open(copyOf(dir), &error);
+        QVERIFY(d);
+        QTRY_VERIFY_WITH_TIMEOUT(d->validationCurrent(), kEventTimeoutMs);
+        replaceIn(d, QStringLiteral("Hmm. I am not sure yet."), QStringLiteral("Perhaps."));
+        QSignalSpy answered(&ws, &Workspace::playAnswered), loaded(&ws, &Workspace::runLoaded),
+            pending(&ws, &Workspace::playPendingChanged);
+        {
+            HeldChecks held;
+            QVERIFY(ws.play(d).pending);
+            if (closing)
+                ws.close(d);
+            else
+                ws.stop();
+            QCOMPARE(ws.pendingPlay(), nullptr);
+            QCOMPARE(pending.size(), 2);
+            QCOMPARE(pending.back().front().value<ScriptDocument *>(), nullptr);
+        } // the check runs now
+        if (!closing) QTRY_VERIFY_WITH_TIMEOUT(d->validationCurrent(), kEventTimeoutMs);
+        QTest::qWait(0); // what the worker posted
+        QCOMPARE(answered.size(), 0);
+        QCOMPARE(loaded.size(), 0);
+        QVERIFY(!ws.playback()->loaded());
     }
 
     void aCatalogIsNoPresentationToPlay()
@@ -366,7 +519,7 @@ private slots:
             &error);
         QVERIFY(d);
         QVERIFY(d->isCatalog());
-        const Workspace::PlayResult r = ws.play(d);
+        const Workspace::PlayResult r = playAndWait(ws, d);
         QVERIFY(!r.started);
         QCOMPARE(r.diagnostics.size(), qsizetype(1));
         QCOMPARE(r.diagnostics.front().code, QStringLiteral("not-a-presentation"));
@@ -512,7 +665,7 @@ private slots:
         ScriptDocument *d = ws.open(copyOf(dir), &error);
         QVERIFY(d);
         ws.setFront(d);
-        QVERIFY(ws.play(d).started);
+        QVERIFY(playAndWait(ws, d).started);
         QSignalSpy closing(&ws, &Workspace::documentClosing);
         QPointer<ScriptDocument> alive(d);
         ws.close(d);
@@ -547,7 +700,7 @@ private slots:
                 "<Action>yuki.setStateParameter(\"x\", 0)</Action></Task>\n"
                 "</Body></MPML3D>\n"));
         QSignalSpy noted(d, &ScriptDocument::runtimeDiagnosticsChanged);
-        QVERIFY(ws.play(d).started);
+        QVERIFY(playAndWait(ws, d).started);
         ws.playback()->pause();
         ws.playback()->advance(0.1);
         QVERIFY(!d->runtimeDiagnostics().isEmpty());
