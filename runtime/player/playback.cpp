@@ -18,6 +18,7 @@ void Playback::load(std::shared_ptr<const plot::Plot> plot, const InputScript *i
 {
     Player::Options options;
     options.cache = m_cache;
+    options.reloadInBackground = true; // a saved character never stalls the GUI thread
     auto player = std::make_unique<Player>(std::move(plot), options);
     if (input) player->setInput(*input);
     load(std::move(player), running);

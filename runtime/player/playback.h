@@ -56,7 +56,9 @@ public:
     quint64 steps() const { return m_steps; }
 
     /// The characters of the players load() builds come from here (null: each loads its
-    /// own); a running player takes up a character the cache reloads (Player::Options).
+    /// own); a running player takes up a character the cache reloads, loaded on a worker
+    /// thread and swapped in at a step boundary once complete (Player::Options::
+    /// reloadInBackground): a save while playing does not stall the thread that steps.
     void setResourceCache(formats::ResourceCache *cache) { m_cache = cache; }
     formats::ResourceCache *resourceCache() const { return m_cache; }
 

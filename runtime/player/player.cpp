@@ -24,7 +24,10 @@ Player::Player(std::shared_ptr<const Document> document, Options options)
 {
 }
 
-Player::~Player() = default;
+Player::~Player()
+{
+    waitForReloads(); // a worker may still use the cache for this player
+}
 
 void Player::setInput(const InputScript &input)
 {

@@ -23,6 +23,7 @@ struct Utterance;
 }
 namespace formats {
 struct LoadedCharacter;
+struct FormatError;
 class ResourceCache;
 } // namespace formats
 } // namespace mpml3d
@@ -63,6 +64,14 @@ public:
         /// built. A character whose skeleton changed, or that no longer loads, stays as it
         /// was until the player is built again (the latter with a diag event).
         formats::ResourceCache *cache = nullptr;
+        /// With a cache: a changed character loads on a worker thread (QThreadPool) instead
+        /// of inside step(), and the body takes it up at the first step boundary after the
+        /// load is complete, never a half-loaded one; until then it plays on with the one
+        /// it has. The step at which that happens depends on how long the load takes; given
+        /// that step the run is deterministic (the same script, input, seed and swap step
+        /// give the same trace). Off: the step that sees the change loads it (headless runs,
+        /// where a step may take as long as it needs).
+        bool reloadInBackground = false;
         anim::TransitionSettings transitions; ///< the engine's transition settings
     };
 
@@ -71,6 +80,13 @@ public:
     /// Checks `document` for its plot first; it must pass validation without errors.
     Player(std::shared_ptr<const Document> document, Options options);
     ~Player();
+
+    /// Whether a character is being loaded in the background for a body, or is loaded and
+    /// waits for the next step (Options::reloadInBackground).
+    bool reloading() const;
+    /// Blocks until the characters loading in the background are loaded; the next step
+    /// takes them up. The destructor waits for them too.
+    void waitForReloads();
 
     /// Every event from now on goes to `observer` too (it outlives the player, or is
     /// removed first), after those added before it.
@@ -208,6 +224,7 @@ private:
     struct Channel;
     struct Manager;
     struct Body;
+    struct Reload;
     enum class Phase { Idle, Waiting, Queued, Running, Done };
 
     void build();
@@ -260,8 +277,12 @@ private:
 
     // Gestures on the animation engine (playergestures.cpp).
     void loadBodies();
-    /// Takes up the characters the cache reloaded (Options::cache).
+    /// Takes up the characters the cache reloaded (Options::cache), at once or from the
+    /// background (Options::reloadInBackground).
     void refreshBodies();
+    /// The body plays `loaded` from now on, if it can (else a diag event says why not).
+    void takeUp(Body &body, std::shared_ptr<const formats::LoadedCharacter> loaded,
+                const QList<formats::FormatError> &errors);
     int phaseIndex(int sourceActivity, QStringView phase) const;
     int bodyOfActivity(int a) const;
     void startGesture(int a, int body);

@@ -12,6 +12,8 @@
 #include "formats/characterloader.h"
 #include "speech/synthesizer.h"
 
+#include <condition_variable>
+#include <mutex>
 #include <optional>
 
 namespace mpml3d::player::detail {
@@ -124,13 +126,36 @@ struct Player::Activity
     std::vector<OpenSubaction> open; ///< subactions begun and not yet ended
 };
 
+/// A character loading on a worker thread for a body: what the cache gave, handed over
+/// once, complete, under the mutex.
+struct Player::Reload
+{
+    std::mutex mutex;
+    std::condition_variable done;
+    bool ready = false; ///< `loaded` and `errors` are set
+    std::shared_ptr<const formats::LoadedCharacter> loaded;
+    formats::FormatErrors errors;
+
+    bool isReady()
+    {
+        const std::lock_guard lock(mutex);
+        return ready;
+    }
+    void wait()
+    {
+        std::unique_lock lock(mutex);
+        done.wait(lock, [this] { return ready; });
+    }
+};
+
 /// A human entity's body: its character and gesture channel.
 struct Player::Body
 {
     QString entity;
     std::shared_ptr<const formats::LoadedCharacter> loaded;
-    QString folder;         ///< where the character was loaded from
-    quint64 generation = 0; ///< the cache's generation when `loaded` was last looked up
+    QString folder;                 ///< where the character was loaded from
+    quint64 generation = 0;         ///< the cache's generation when `loaded` was last looked up
+    std::shared_ptr<Reload> reload; ///< a newer character loading in the background
     /// Characters replaced while gestures of theirs still played or were queued: their
     /// verbs point into them. Let go once the body rests.
     std::vector<std::shared_ptr<const formats::LoadedCharacter>> retired;

@@ -6,6 +6,8 @@
 #include "mpml/resources.h"
 #include "speech/visemes.h"
 
+#include <QThreadPool>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
@@ -95,30 +97,69 @@ void Player::refreshBodies()
     if (!cache) return;
     const quint64 generation = cache->generation();
     for (Body &b : m_bodies) {
+        if (b.reload) {
+            if (!b.reload->isReady()) continue; // the body plays on with what it has
+            const std::shared_ptr<Reload> done = std::move(b.reload);
+            takeUp(b, std::move(done->loaded), done->errors);
+        }
         if (b.generation == generation) continue;
         b.generation = generation;
-        formats::FormatErrors errors;
-        auto loaded = cache->character(b.folder, errors);
-        if (!loaded) {
-            for (const formats::FormatError &fe : errors) {
-                DiagnosticEvent d;
-                d.time = m_time;
-                d.kind = DiagnosticEvent::Kind::Build;
-                d.message =
-                    QStringLiteral("%1 keeps its character: %2").arg(b.entity, fe.toString());
-                notify(&PlayerObserver::diagnostic, d);
-            }
+        if (m_options.reloadInBackground) {
+            // The cache is thread-safe; the load hands over its result only when complete.
+            auto reload = std::make_shared<Reload>();
+            QThreadPool::globalInstance()->start([reload, cache, folder = b.folder] {
+                formats::FormatErrors errors;
+                auto loaded = cache->character(folder, errors);
+                {
+                    const std::lock_guard lock(reload->mutex);
+                    reload->loaded = std::move(loaded);
+                    reload->errors = std::move(errors);
+                    reload->ready = true;
+                }
+                reload->done.notify_all();
+            });
+            b.reload = std::move(reload);
             continue;
         }
-        if (loaded == b.loaded || !b.channel->setCharacter(loaded->character)) continue;
-        b.retired.push_back(std::move(b.loaded));
-        b.loaded = std::move(loaded);
-        if (std::vector<std::string> names = morphTargetNames(*b.loaded); names != b.morphNames) {
-            b.morphNames = std::move(names);
-            b.morphWeights.assign(b.morphNames.size(), 0.0f);
-            b.expression.assign(b.morphNames.size(), 0.0f);
-        }
+        formats::FormatErrors errors;
+        auto loaded = cache->character(b.folder, errors);
+        takeUp(b, std::move(loaded), errors);
     }
+}
+
+void Player::takeUp(Body &b, std::shared_ptr<const formats::LoadedCharacter> loaded,
+                    const QList<formats::FormatError> &errors)
+{
+    if (!loaded) {
+        for (const formats::FormatError &fe : errors) {
+            DiagnosticEvent d;
+            d.time = m_time;
+            d.kind = DiagnosticEvent::Kind::Build;
+            d.message = QStringLiteral("%1 keeps its character: %2").arg(b.entity, fe.toString());
+            notify(&PlayerObserver::diagnostic, d);
+        }
+        return;
+    }
+    if (loaded == b.loaded || !b.channel->setCharacter(loaded->character)) return;
+    b.retired.push_back(std::move(b.loaded));
+    b.loaded = std::move(loaded);
+    if (std::vector<std::string> names = morphTargetNames(*b.loaded); names != b.morphNames) {
+        b.morphNames = std::move(names);
+        b.morphWeights.assign(b.morphNames.size(), 0.0f);
+        b.expression.assign(b.morphNames.size(), 0.0f);
+    }
+}
+
+bool Player::reloading() const
+{
+    return std::any_of(m_bodies.begin(), m_bodies.end(),
+                       [](const Body &b) { return b.reload != nullptr; });
+}
+
+void Player::waitForReloads()
+{
+    for (Body &b : m_bodies)
+        if (b.reload) b.reload->wait();
 }
 
 QStringList Player::bodies() const

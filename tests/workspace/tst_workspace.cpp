@@ -6,8 +6,10 @@
 #include "documents/catalogdocument.h"
 #include "documents/recovery.h"
 #include "documents/scriptdocument.h"
+#include "formats/characterloader.h"
 #include "formats/resourcecache.h"
 #include "player/playback.h"
+#include "player/trace.h"
 #include "waits.h"
 #include "workspace/workspace.h"
 
@@ -507,6 +509,74 @@ private slots:
         QCOMPARE(answered.size(), 0);
         QCOMPARE(loaded.size(), 0);
         QVERIFY(!ws.playback()->loaded());
+    }
+
+    /// A catalog saved while a presentation plays reaches the player without stalling the
+    /// GUI thread: the character loads on a worker while the GUI goes on (a zero timer fires
+    /// between the save and the swap), the body plays on with its old character meanwhile,
+    /// and at a step after the load it plays the saved catalog's gestures.
+    void aCatalogSavedWhilePlayingLoadsOffTheGuiThread()
+    {
+        QTemporaryDir dir;
+        QVERIFY(copyFolder(kMannequin, dir.filePath(QStringLiteral("char"))));
+        const QString scriptPath = dir.filePath(QStringLiteral("s.mpml3d"));
+        QVERIFY(writeAll(scriptPath,
+                         "<MPML3D><Head><Entities><Entity type=\"human\" name=\"yuki\" "
+                         "resourcePath=\"char\"/></Entities></Head><Body startImmediately=\"t\">"
+                         "<Task name=\"t\"><Action>yuki.wait(600)</Action></Task></Body>"
+                         "</MPML3D>\n"));
+        Workspace ws(dir.filePath(QStringLiteral("recovery")));
+        QString error;
+        ScriptDocument *script = ws.open(scriptPath, &error);
+        QVERIFY2(script, qPrintable(error));
+        const Workspace::PlayResult r = playAndWait(ws, script);
+        QVERIFY2(r.started, qPrintable(r.message));
+        player::Playback *playback = ws.playback();
+        playback->pause(); // the test steps it
+        player::Player *p = playback->player();
+        const double step = p->options().step;
+        playback->advance(step);
+        const auto before = p->character(QStringLiteral("yuki"));
+        QVERIFY(before);
+        QVERIFY(before->character->findGesture("wave") >= 0);
+        QCOMPARE(before->character->findGesture("greet"), -1);
+
+        ScriptDocument *catalog =
+            ws.open(dir.filePath(QStringLiteral("char/gestures.xml")), &error);
+        QVERIFY2(catalog, qPrintable(error));
+        replaceIn(catalog, QStringLiteral("name=\"wave\""), QStringLiteral("name=\"greet\""));
+        QVERIFY2(catalog->save(&error), qPrintable(error));
+        playback->advance(step); // this step sees the change: the load starts, off this thread
+        QVERIFY(p->reloading());
+        QCOMPARE(p->character(QStringLiteral("yuki")), before);
+        bool fired = false;
+        std::shared_ptr<const formats::LoadedCharacter> whenFired;
+        QTimer::singleShot(0, &ws, [&] {
+            fired = true;
+            whenFired = p->character(QStringLiteral("yuki"));
+        });
+        QTRY_VERIFY_WITH_TIMEOUT(fired, kEventTimeoutMs);
+        QCOMPARE(whenFired, before); // processed between the save and the swap
+        // Steps go on (the body plays its old character) until the load is complete.
+        QTRY_VERIFY_WITH_TIMEOUT((playback->advance(step), !p->reloading()), kEventTimeoutMs);
+        const auto after = p->character(QStringLiteral("yuki"));
+        QVERIFY(after != before);
+        anim::GestureRequest greet;
+        greet.gesture = after->character->findGesture("greet");
+        QVERIFY(greet.gesture >= 0);
+        QCOMPARE(after->character->findGesture("wave"), -1);
+        QVERIFY(p->playGesture(QStringLiteral("yuki"), greet) != 0);
+        QString begun;
+        player::FunctionObserver observer([&](const player::TraceEvent &e) {
+            const QString line = e.toJsonLine();
+            if (line.contains(QStringLiteral("\"gesture.begin\""))) begun = line;
+        });
+        p->addObserver(&observer);
+        for (int k = 0; k < 1000 && begun.isEmpty(); ++k)
+            playback->advance(step);
+        p->removeObserver(&observer);
+        QVERIFY2(begun.contains(QStringLiteral("\"gesture\":\"greet\"")), qPrintable(begun));
+        ws.stop();
     }
 
     void aCatalogIsNoPresentationToPlay()
