@@ -11,6 +11,12 @@ target_link_libraries(bench_player PRIVATE mpml3d::runtime benchmark::benchmark 
 add_test(NAME bench_player_smoke COMMAND bench_player --benchmark_min_time=0.01)
 set_tests_properties(bench_player_smoke PROPERTIES LABELS bench)
 
+add_executable(bench_reload bench_reload.cpp)
+target_link_libraries(bench_reload PRIVATE mpml3d::runtime benchmark::benchmark mpml3d::warnings)
+target_compile_definitions(bench_reload PRIVATE MPML3D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME bench_reload_smoke COMMAND bench_reload)
+set_tests_properties(bench_reload_smoke PROPERTIES LABELS bench)
+
 add_executable(bench_anim bench_anim.cpp)
 target_link_libraries(bench_anim PRIVATE mpml3d::anim mpml3d::formats benchmark::benchmark mpml3d::warnings)
 target_compile_definitions(bench_anim PRIVATE MPML3D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

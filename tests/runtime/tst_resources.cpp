@@ -129,6 +129,7 @@ private slots:
     void outlineReadsPastAMisleadingHead_data();
     void outlineReadsPastAMisleadingHead();
     void savedCatalogReachesValidatorAndRunningPlayer();
+    void aBackgroundReloadIsDeterministicGivenItsStep();
 };
 
 void TestResources::lookupsShareWhatTheyLoad()
@@ -466,6 +467,74 @@ void TestResources::savedCatalogReachesValidatorAndRunningPlayer()
         p.step();
     QCOMPARE(begun.size(), 3);
     QVERIFY2(begun[2].contains(QStringLiteral("\"gesture\":\"greet\"")), qPrintable(begun[2]));
+}
+
+/// A character loaded in the background is taken up at a step boundary: a run whose body
+/// takes it up at step N (the load waited for) has the trace of a run that loads it inside
+/// step N, and the body never plays a half-loaded one.
+void TestResources::aBackgroundReloadIsDeterministicGivenItsStep()
+{
+    QTemporaryDir tmp;
+    const QString folder = tmp.filePath(QStringLiteral("char"));
+    QVERIFY(copyCharacter(folder));
+    const QString fileName = tmp.filePath(QStringLiteral("script.mpml3d"));
+    const ResourceLocator resources;
+    const QString script =
+        scriptWith(QStringLiteral("<Sequential><Action>yuki.gesture(\"nod\")</Action>"
+                                  "<Action>yuki.wait(0.5)</Action>"
+                                  "<Action>yuki.gesture(\"nod\")</Action>"
+                                  "<Action>yuki.gesture(\"nod\", amplitude=0.75)</Action>"
+                                  "</Sequential>"));
+    formats::ResourceCache cacheA, cacheB; // one per run: each loads the saved files itself
+    cacheA.setWatching(false);
+    cacheB.setWatching(false);
+    auto player = [&](formats::ResourceCache &cache, bool background) {
+        const CheckResult r = checkText(script, fileName, &resources, &cache);
+        player::Player::Options options;
+        options.resources = &resources;
+        options.cache = &cache;
+        options.reloadInBackground = background;
+        return std::make_unique<player::Player>(r.plot, options);
+    };
+    auto inStep = player(cacheA, false), fromBackground = player(cacheB, true);
+    player::TraceRecorder traceA, traceB;
+    inStep->addObserver(&traceA);
+    fromBackground->addObserver(&traceB);
+    inStep->start();
+    fromBackground->start();
+    for (int k = 0; k < 40; ++k) { // into the first nod
+        inStep->step();
+        fromBackground->step();
+    }
+    const QString gestures = QDir::cleanPath(folder + QStringLiteral("/gestures.xml"));
+    QVERIFY(save(gestures, changedCatalog(readAll(gestures))));
+    const auto old = fromBackground->character(QStringLiteral("yuki"));
+    // Step N-1: the background run sees the change and starts the load; the other does not
+    // know of it yet.
+    cacheB.invalidate(folder);
+    fromBackground->step();
+    inStep->step();
+    QVERIFY(fromBackground->reloading());
+    QCOMPARE(fromBackground->character(QStringLiteral("yuki")), old); // plays on with it
+    fromBackground->waitForReloads();
+    QVERIFY(fromBackground->reloading()); // loaded, not yet taken up
+    QCOMPARE(fromBackground->character(QStringLiteral("yuki")), old);
+    // Step N: both take up the saved catalog.
+    cacheA.invalidate(folder);
+    inStep->step();
+    fromBackground->step();
+    QVERIFY(!fromBackground->reloading());
+    QVERIFY(fromBackground->character(QStringLiteral("yuki")) != old);
+    QVERIFY(fromBackground->character(QStringLiteral("yuki"))->character->findGesture("greet") >=
+            0);
+    for (int k = 0; k < 100000 && !(inStep->finished() && fromBackground->finished()); ++k) {
+        inStep->step();
+        fromBackground->step();
+    }
+    QVERIFY(inStep->finished() && fromBackground->finished());
+    QVERIFY2(traceA.lines().contains(QStringLiteral("\"amplitude\":0.25")),
+             qPrintable(traceA.lines())); // the second nod has the saved default
+    QCOMPARE(traceB.lines(), traceA.lines());
 }
 
 QTEST_GUILESS_MAIN(TestResources)
