@@ -12,7 +12,7 @@ add_library(mpml3d_editor STATIC
   scripteditor.cpp scripteditor.h
   problemspane.cpp problemspane.h
   eventlog.cpp eventlog.h
-  mainwindow.cpp mainwindow.h
+  mainwindow.cpp mainwindow.h mainwindowplay.cpp
   stateinspector.cpp stateinspector.h
   inputpanel.cpp inputpanel.h
   gesturetrigger.cpp gesturetrigger.h

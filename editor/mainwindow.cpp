@@ -797,30 +797,6 @@ void MainWindow::refreshRecentMenu()
     m_recentMenu->setEnabled(!m_recentMenu->isEmpty());
 }
 
-bool MainWindow::play(const QString &inputFile)
-{
-    ScriptEditor *e = currentEditor();
-    if (!e) return false;
-    // The text as it is now, unsaved edits included: the workspace plays its check.
-    return showPlayResult(m_workspace->play(e->document(), inputFile));
-}
-
-bool MainWindow::showPlayResult(const studio::Workspace::PlayResult &r)
-{
-    if (r.pending) statusBar()->showMessage(r.message);
-    if (r.started || r.pending) return true;
-    m_stepOnLoad = false;
-    ScriptEditor *e = currentEditor();
-    if (!r.diagnostics.isEmpty()) {
-        m_problems->setDiagnostics(r.file, r.diagnostics);
-        if (auto *d = findChild<QDockWidget *>(QStringLiteral("problems"));
-            d && e && r.file == e->path())
-            d->raise();
-    }
-    statusBar()->showMessage(r.message, 6000);
-    return false;
-}
-
 void MainWindow::showStill()
 {
     // While nothing plays, the viewport shows the scene as the current text sets it up
@@ -846,18 +822,6 @@ void MainWindow::showScene()
     if (!p) return;
     m_viewport->setScene(viewport::PlayerScene::of(*p));
     m_clock->setText(QStringLiteral(" %1 s").arg(p->time(), 0, 'f', 2));
-}
-
-void MainWindow::updatePlaybackUi()
-{
-    const bool waiting = m_workspace->pendingPlay();
-    m_playAction->setText(waiting                 ? tr("Waiting for the check\u2026")
-                          : m_playback->running() ? tr("&Pause")
-                                                  : tr("&Play"));
-    m_stopAction->setEnabled(m_playback->loaded() || waiting); // Stop cancels the waiting play
-    if (!waiting && statusBar()->currentMessage().startsWith(tr("Waiting for the check")))
-        statusBar()->clearMessage();
-    if (!m_playback->loaded()) m_clock->setText(tr(" stopped"));
 }
 
 void MainWindow::updateOutline()
