@@ -106,7 +106,12 @@ MainWindow::MainWindow(const QString &recoveryFolder, QWidget *parent)
                                  m_playback->player());
         m_trigger->setPlayer(m_playback->player());
         showPlaying();
+        if (std::exchange(m_stepOnLoad, false)) m_playback->stepOnce();
     });
+    connect(m_workspace, &studio::Workspace::playPendingChanged, this,
+            &MainWindow::updatePlaybackUi);
+    connect(m_workspace, &studio::Workspace::playAnswered, this,
+            [this](const studio::Workspace::PlayResult &r) { showPlayResult(r); });
     connect(m_playback, &player::Playback::stepped, this, &MainWindow::showScene);
     connect(m_playback, &player::Playback::runningChanged, this, &MainWindow::updatePlaybackUi);
     connect(m_playback, &player::Playback::stopped, this, &MainWindow::updatePlaybackUi);
@@ -351,6 +356,7 @@ void MainWindow::buildMenus()
     QToolBar *bar = addToolBar(tr("Run"));
     bar->setObjectName(QStringLiteral("run"));
     m_playAction = run->addAction(tr("&Play"), QKeySequence(Qt::Key_F5), this, [this] {
+        if (m_workspace->pendingPlay()) return; // a second Play goes on waiting for the check
         if (m_playback->loaded() && m_workspace->playing() && m_workspace->front() &&
             m_workspace->front() != m_workspace->playing() && !askSwitchRun())
             return;
@@ -361,11 +367,14 @@ void MainWindow::buildMenus()
         else
             play();
     });
-    m_stopAction = run->addAction(tr("&Stop"), QKeySequence(Qt::SHIFT | Qt::Key_F5), this,
-                                  [this] { m_playback->stop(); });
+    m_stopAction = run->addAction(tr("&Stop"), QKeySequence(Qt::SHIFT | Qt::Key_F5), this, [this] {
+        m_stepOnLoad = false;
+        m_workspace->stop(); // a play that waits too
+    });
     QAction *step = run->addAction(tr("S&tep"), QKeySequence(Qt::Key_F10), this, [this] {
-        if (!m_playback->loaded() && !play()) return;
-        m_playback->stepOnce();
+        if (m_playback->loaded()) return m_playback->stepOnce();
+        m_stepOnLoad = true; // once the run is loaded (now or when its check arrives)
+        if (!play()) m_stepOnLoad = false;
     });
     QAction *restart = run->addAction(tr("&Restart"), QKeySequence(Qt::CTRL | Qt::Key_F5), this,
                                       [this] { play(); });
@@ -802,33 +811,6 @@ void MainWindow::refreshRecentMenu()
     m_recentMenu->setEnabled(!m_recentMenu->isEmpty());
 }
 
-bool MainWindow::play(const QString &inputFile)
-{
-    ScriptEditor *e = currentEditor();
-    if (!e) return false;
-    if (e->isCatalog()) {
-        // A gestures file is no presentation: say where its gestures are, flag no error.
-        if (auto *d = findChild<QDockWidget *>(QStringLiteral("adverbs"))) d->raise();
-        statusBar()->showMessage(
-            tr("%1 is a gestures file: F5 plays <MPML3D> presentations. Its gestures are in "
-               "the Adverb space pane; they play in a script whose agent uses this character.")
-                .arg(e->displayName()),
-            10000);
-        return false;
-    }
-    // The text as it is now, unsaved edits included: the workspace plays its check.
-    const studio::Workspace::PlayResult r = m_workspace->play(e->document(), inputFile);
-    if (r.started) return true;
-    if (!r.diagnostics.isEmpty()) {
-        m_problems->setDiagnostics(r.file, r.diagnostics);
-        if (auto *d = findChild<QDockWidget *>(QStringLiteral("problems"));
-            d && r.file == e->path())
-            d->raise();
-    }
-    statusBar()->showMessage(r.message, 6000);
-    return false;
-}
-
 void MainWindow::showStill()
 {
     // While nothing plays, the viewport shows the scene as the current text sets it up
@@ -854,13 +836,6 @@ void MainWindow::showScene()
     if (!p) return;
     m_viewport->setScene(viewport::PlayerScene::of(*p));
     m_clock->setText(QStringLiteral(" %1 s").arg(p->time(), 0, 'f', 2));
-}
-
-void MainWindow::updatePlaybackUi()
-{
-    m_playAction->setText(m_playback->running() ? tr("&Pause") : tr("&Play"));
-    m_stopAction->setEnabled(m_playback->loaded());
-    if (!m_playback->loaded()) m_clock->setText(tr(" stopped"));
 }
 
 void MainWindow::updateOutline()
