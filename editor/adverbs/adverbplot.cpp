@@ -443,6 +443,7 @@ void AdverbPlot::mouseMoveEvent(QMouseEvent *event)
     }
     const std::vector<float> at = valuesAt(pos);
     m_space.weights(at, m_hover);
+    m_hoverAt = at;
     QStringList lines;
     QStringList coordinates;
     for (int d = 0; d < m_space.dimensions(); ++d)

@@ -80,6 +80,8 @@ public:
     std::vector<float> valuesAt(QPointF pos) const;
     /// The weights at the point last hovered (empty when the pointer is not over the plot).
     const std::vector<float> &hoverWeights() const { return m_hover; }
+    /// The adverb values of the point hoverWeights() are for.
+    const std::vector<float> &hoverValues() const { return m_hoverAt; }
     /// The field as last drawn and whether it was the coarse one of a drag.
     const QImage &field() const { return m_field; }
     bool fieldIsCoarse() const { return m_fieldStep > 1; }
@@ -128,6 +130,7 @@ private:
     bool m_dragMoved = false;
     QPointF m_dragOffset;
     std::vector<float> m_hover;
+    std::vector<float> m_hoverAt;
     QImage m_field;
     bool m_fieldDirty = true;
     int m_fieldStep = 1;

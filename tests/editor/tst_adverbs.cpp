@@ -198,9 +198,9 @@ private Q_SLOTS:
         // (From elsewhere first: a pointer that does not move sends no event.)
         QTest::mouseMove(plot, pixel(at) + QPoint(7, 5));
         QTest::mouseMove(plot, pixel(at));
-        QTRY_VERIFY_WITH_TIMEOUT(plot->valuesAt(pixel(at)) ==
-                                         plot->valuesAt(plot->mapFromGlobal(QCursor::pos())) &&
-                                     !plot->hoverWeights().empty(),
+        // The first move's event may still be on its way: wait for the second one's.
+        QTRY_VERIFY_WITH_TIMEOUT(!plot->hoverWeights().empty() &&
+                                     plot->hoverValues() == plot->valuesAt(pixel(at)),
                                  kWait);
         QCOMPARE(plot->hoverWeights(), engineWeights(loaded, g, plot->valuesAt(pixel(at))));
     }

@@ -137,7 +137,12 @@ private slots:
         // A player runs the script with the character, from the workspace's cache.
         ScriptDocument *script = ws.open(ch.script, &error);
         QVERIFY2(script, qPrintable(error));
-        const Workspace::PlayResult played = ws.play(script);
+        QSignalSpy answered(&ws, &Workspace::playAnswered);
+        Workspace::PlayResult played = ws.play(script);
+        if (played.pending) { // the script's check is still running: the play waits for it
+            QVERIFY(answered.wait(kEventTimeoutMs));
+            played = answered.takeFirst().at(0).value<Workspace::PlayResult>();
+        }
         QVERIFY2(played.started, qPrintable(played.message));
         const player::Player *p = ws.playback()->player();
         QVERIFY(p && p->body(QStringLiteral("yuki")));
