@@ -232,6 +232,7 @@ GraphView::GraphView(studio::Workspace *workspace, QWidget *parent)
     connect(m_workspace, &studio::Workspace::selectionChanged, this, &GraphView::selectionChanged);
 
     player::Playback *playback = m_workspace->playback();
+    m_playback = playback;
     playback->addObserver(&m_live);
     connect(m_workspace, &studio::Workspace::aboutToPlay, this,
             [this] { m_live.setPlot(nullptr); });
@@ -247,7 +248,7 @@ GraphView::GraphView(studio::Workspace *workspace, QWidget *parent)
 
 GraphView::~GraphView()
 {
-    m_workspace->playback()->removeObserver(&m_live);
+    if (m_playback) m_playback->removeObserver(&m_live);
 }
 
 bool GraphView::eventFilter(QObject *watched, QEvent *e)

@@ -16,6 +16,9 @@ class QLabel;
 class QLineEdit;
 class QListWidget;
 
+namespace mpml3d::player {
+class Playback;
+}
 namespace mpml3d::studio {
 class Workspace;
 class ScriptDocument;
@@ -113,6 +116,9 @@ private:
     void setStatus(const QString &text);
 
     studio::Workspace *m_workspace;
+    /// The playback m_live observes; the main window may destroy it (with the workspace)
+    /// before its docks and this view.
+    QPointer<player::Playback> m_playback;
     QPointer<studio::ScriptDocument> m_document;
     GraphScene *m_scene;
     ZoomView *m_view;
