@@ -1,6 +1,7 @@
 #include "graphscene.h"
 
 #include <QGraphicsSceneMouseEvent>
+#include <QPaintEngine>
 #include <QPainter>
 #include <QStyleOptionGraphicsItem>
 
@@ -207,6 +208,7 @@ EdgeItem::EdgeItem(const GraphEdge &edge, int index, QPainterPath path, std::opt
         m_bounds |= QRectF(m_path.pointAtPercent(edge.from < 0 ? 0 : 1) - QPointF(120, 12),
                            QSizeF(240, 24));
     setZValue(edge.kind == GraphEdge::Kind::Contains ? -5 : 1);
+    setFlag(ItemUsesExtendedStyleOption); // paint() needs the exposed rect
     if (edge.broken) {
         setCursor(Qt::PointingHandCursor);
         setToolTip(
@@ -232,7 +234,150 @@ QPainterPath EdgeItem::shape() const
     }());
 }
 
-void EdgeItem::paint(QPainter *p, const QStyleOptionGraphicsItem *, QWidget *)
+namespace {
+
+/// The longest side of a piece of an edge's stroke, in scene units.
+constexpr qreal kPiece = 120;
+
+/// Appends `path`'s elements [from, to) to `out` (which starts with a move).
+void appendElements(QPainterPath &out, const QPainterPath &path, int from, int to)
+{
+    for (int i = from; i < to; ++i) {
+        const QPainterPath::Element e = path.elementAt(i);
+        if (e.isMoveTo()) {
+            out.moveTo(e);
+        } else if (e.isLineTo()) {
+            out.lineTo(e);
+        } else if (e.isCurveTo() && i + 2 < to) {
+            out.cubicTo(e, path.elementAt(i + 1), path.elementAt(i + 2));
+            i += 2;
+        }
+    }
+}
+
+/// Appends the cubic (p0 is the current point) to `out`, halved until no part's control
+/// points span more than kPiece (the same curve: de Casteljau's split is exact).
+void appendCubic(QPainterPath &out, QPointF p0, QPointF c1, QPointF c2, QPointF p3, int depth = 0)
+{
+    const QRectF b = QPolygonF({p0, c1, c2, p3}).boundingRect();
+    if (depth >= 10 || (b.width() <= kPiece && b.height() <= kPiece)) {
+        out.cubicTo(c1, c2, p3);
+        return;
+    }
+    const QPointF a = (p0 + c1) / 2, m = (c1 + c2) / 2, c = (c2 + p3) / 2;
+    const QPointF l2 = (a + m) / 2, r1 = (m + c) / 2, mid = (l2 + r1) / 2;
+    appendCubic(out, p0, a, l2, mid, depth + 1);
+    appendCubic(out, mid, r1, c, p3, depth + 1);
+}
+
+/// `path` with its segments cut until none spans more than kPiece.
+QPainterPath subdivided(const QPainterPath &path)
+{
+    QPainterPath out;
+    for (int i = 0; i < path.elementCount(); ++i) {
+        const QPainterPath::Element e = path.elementAt(i);
+        if (e.isMoveTo()) {
+            out.moveTo(e);
+        } else if (e.isLineTo()) {
+            const QPointF from = out.currentPosition();
+            const QLineF line(from, e);
+            const int parts = std::max(1, int(std::ceil(line.length() / kPiece)));
+            for (int k = 1; k <= parts; ++k)
+                out.lineTo(line.pointAt(qreal(k) / parts));
+        } else if (e.isCurveTo() && i + 2 < path.elementCount()) {
+            appendCubic(out, out.currentPosition(), e, path.elementAt(i + 1),
+                        path.elementAt(i + 2));
+            i += 2;
+        }
+    }
+    return out;
+}
+
+/// Where each subpath of `path` begins, and its element count at the end.
+QList<int> subpathStarts(const QPainterPath &path)
+{
+    QList<int> starts;
+    for (int i = 0; i < path.elementCount(); ++i)
+        if (path.elementAt(i).isMoveTo()) starts << i;
+    starts << path.elementCount();
+    return starts;
+}
+
+} // namespace
+
+void EdgeItem::stroke(qreal width)
+{
+    m_pieces.clear();
+    m_strokedWidth = width;
+    QPainterPathStroker stroker;
+    stroker.setWidth(width);
+    stroker.setCapStyle(Qt::RoundCap);
+    stroker.setJoinStyle(Qt::BevelJoin); // QPen's default, as the line was drawn with
+    auto add = [this](QPainterPath outline) {
+        outline.setFillRule(Qt::WindingFill);
+        const QRectF bounds = outline.controlPointRect();
+        m_pieces.push_back({std::move(outline), bounds});
+    };
+    if (m_style.dash != Qt::SolidLine) {
+        // Dashed: the whole line stroked at once (the dashes keep their phase), its dashes
+        // (one closed subpath each) grouped by neighbourhood.
+        stroker.setDashPattern(m_style.dash);
+        const QPainterPath outline = stroker.createStroke(m_path);
+        const QList<int> starts = subpathStarts(outline);
+        QPainterPath piece;
+        QRectF bounds;
+        for (qsizetype k = 0; k + 1 < starts.size(); ++k) {
+            QPainterPath dash;
+            appendElements(dash, outline, starts[k], starts[k + 1]);
+            const QRectF b = dash.controlPointRect();
+            const QRectF grown = bounds.isNull() ? b : bounds | b;
+            if (!piece.isEmpty() && (grown.width() > kPiece || grown.height() > kPiece)) {
+                add(std::exchange(piece, {}));
+                bounds = b;
+            } else {
+                bounds = grown;
+            }
+            piece.addPath(dash);
+        }
+        if (!piece.isEmpty()) add(piece);
+        return;
+    }
+    // Solid: runs of the line's segments (cut short) stroked one by one (where two meet,
+    // their round caps lie inside the line).
+    const QPainterPath path = subdivided(m_path);
+    QPainterPath run;
+    QRectF bounds;
+    for (int i = 0; i < path.elementCount(); ++i) {
+        const QPainterPath::Element e = path.elementAt(i);
+        if (e.isMoveTo()) {
+            if (run.elementCount() > 1) add(stroker.createStroke(run));
+            run = QPainterPath(e);
+            bounds = QRectF(e, QSizeF(0, 0));
+            continue;
+        }
+        QPolygonF points({run.currentPosition(), e});
+        const int last = e.isCurveTo() ? i + 2 : i;
+        for (int j = i + 1; j <= last && j < path.elementCount(); ++j)
+            points << path.elementAt(j);
+        const QRectF b = points.boundingRect();
+        if (run.elementCount() > 1 &&
+            ((bounds | b).width() > kPiece || (bounds | b).height() > kPiece)) {
+            add(stroker.createStroke(run));
+            run = QPainterPath(run.currentPosition());
+            bounds = b;
+        } else {
+            bounds |= b;
+        }
+        if (e.isCurveTo() && last < path.elementCount())
+            run.cubicTo(e, path.elementAt(i + 1), path.elementAt(i + 2));
+        else
+            run.lineTo(e);
+        i = last;
+    }
+    if (run.elementCount() > 1) add(stroker.createStroke(run));
+}
+
+void EdgeItem::paint(QPainter *p, const QStyleOptionGraphicsItem *option, QWidget *)
 {
     QColor colour = m_style.colour;
     qreal width = m_style.width;
@@ -242,11 +387,25 @@ void EdgeItem::paint(QPainter *p, const QStyleOptionGraphicsItem *, QWidget *)
                                   colour.blueF() * (1 - m_lit));
         width += 3 * m_lit;
     }
-    QPen pen(colour, width, m_style.dash, Qt::RoundCap);
-    p->setPen(pen);
-    p->setBrush(Qt::NoBrush);
-    p->drawPath(m_path);
-    if (!m_head.isEmpty()) {
+    if (width != m_strokedWidth) stroke(width);
+    const QRectF exposed =
+        option->exposedRect.isValid() ? option->exposedRect.adjusted(-1, -1, 1, 1) : boundingRect();
+    // On a widget, the area being repainted (the view's dirty rects, in device pixels):
+    // pieces in none of them are left out.
+    const QPaintEngine *engine = p->paintEngine();
+    const QRegion dirty = engine ? engine->systemClip() : QRegion();
+    const QTransform toDevice = p->deviceTransform();
+    p->setPen(Qt::NoPen);
+    p->setBrush(colour);
+    for (const Piece &piece : m_pieces) {
+        if (!piece.bounds.intersects(exposed)) continue;
+        if (!dirty.isEmpty() &&
+            !dirty.intersects(
+                toDevice.mapRect(piece.bounds).toAlignedRect().adjusted(-1, -1, 1, 1)))
+            continue;
+        p->drawPath(piece.outline);
+    }
+    if (!m_head.isEmpty() && m_head.boundingRect().adjusted(-2, -2, 2, 2).intersects(exposed)) {
         p->setPen(QPen(colour, 1));
         p->setBrush(colour);
         p->drawPolygon(m_head);
@@ -279,7 +438,23 @@ void EdgeItem::setLit(qreal level)
 {
     if (qFuzzyCompare(level + 1, m_lit + 1)) return;
     m_lit = level;
-    update();
+    QGraphicsScene *s = scene();
+    if (!s || m_pieces.empty()) {
+        update();
+        return;
+    }
+    // The scene's views take each piece's rect apart; the item's update() would mark the
+    // rect around them all (most of the picture for a long edge) and repaint what it holds.
+    // The margin takes in the widest lit stroke.
+    constexpr qreal kMargin = 3;
+    for (const Piece &piece : m_pieces)
+        s->update(mapRectToScene(piece.bounds.adjusted(-kMargin, -kMargin, kMargin, kMargin)));
+    if (!m_head.isEmpty())
+        s->update(mapRectToScene(
+            m_head.boundingRect().adjusted(-kMargin - 1, -kMargin - 1, kMargin + 1, kMargin + 1)));
+    if (m_labelAt && !m_edge.broken && !m_edge.label.isEmpty())
+        s->update(mapRectToScene(QRectF(*m_labelAt - QPointF(40, 8), QSizeF(80, 16))));
+    if (m_edge.broken) update();
 }
 
 // --- GraphScene -------------------------------------------------------------------------

@@ -68,6 +68,17 @@ public:
     qreal lit() const { return m_lit; }
 
 private:
+    /// A piece of the stroked line: painting fills only the pieces in the exposed area, and
+    /// the rasterizer's cost grows with the size of what it fills (a long edge filled whole
+    /// costs milliseconds, whatever little of it is exposed).
+    struct Piece
+    {
+        QPainterPath outline;
+        QRectF bounds;
+    };
+    /// The pieces of m_path stroked `width` wide in the style's dash pattern and caps.
+    void stroke(qreal width);
+
     plot::GraphEdge m_edge;
     int m_index;
     QPainterPath m_path;
@@ -76,6 +87,8 @@ private:
     QRectF m_bounds;
     std::optional<QPointF> m_labelAt;
     qreal m_lit = 0;
+    std::vector<Piece> m_pieces;
+    qreal m_strokedWidth = -1; ///< the width m_pieces were stroked at
 };
 
 /// The plot graph as items: lanes by task manager, task and container frames, nodes, edges.

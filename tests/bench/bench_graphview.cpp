@@ -4,7 +4,8 @@
 // model as the player would (10 task changes, 30 action changes, 10 links, 2 perceptions):
 //  - BM_RecolourStep: what the GUI thread does for the step (GraphView::applyLive: states
 //    to nodes, flashes, lit links, the running list).
-//  - BM_RecolourAndPaint: the same and the repaint of what changed in a 1600x1000 view.
+//  - BM_RecolourAndPaint: the same and a repaint of the whole 1600x1000 view (what a pan or a
+//    scroll costs too: QWidget::repaint() paints all of the viewport, not just what changed).
 // Arguments: 0 the tasks collapsed (the view's default at this size), 1 expanded (every
 // container and action a node: about 1,000).
 // Run under Xvfb: xvfb-run -a bench_graphview.
@@ -132,7 +133,7 @@ void BM_RecolourAndPaint(benchmark::State &state)
         f.feed(n++);
         state.ResumeTiming();
         f.view->applyLive();
-        f.view->view()->viewport()->repaint(); // paints the dirty region now
+        f.view->view()->viewport()->repaint(); // paints the whole viewport now
     }
     state.counters["nodes"] = double(f.view->scene()->nodes().size());
 }

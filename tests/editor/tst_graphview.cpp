@@ -16,7 +16,10 @@
 #include <QJsonObject>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QPainter>
+#include <QPicture>
 #include <QSignalSpy>
+#include <QStyleOptionGraphicsItem>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -559,6 +562,122 @@ private slots:
         QVERIFY2(silent.contains(QStringLiteral("user.attention < 0.3")) &&
                      silent.contains(QStringLiteral("user.attention = ")),
                  qPrintable(silent));
+    }
+
+    // Every kind of edge, lit or not, long and straight, long and winding, or a line.
+    static QList<std::tuple<QString, plot::GraphEdge, QPainterPath, qreal>> longEdges(qreal length)
+    {
+        using K = plot::GraphEdge::Kind;
+        using P = plot::GraphEdge::Point;
+        const QList<std::pair<K, P>> kinds = {
+            {K::Contains, P::None}, {K::StartImmediately, P::None},
+            {K::StartOn, P::Begin}, {K::StartOn, P::End},
+            {K::StartOn, P::Word},  {K::StartOn, P::Phase},
+            {K::StartOn, P::Fires}, {K::StopOn, P::End},
+            {K::StopOn, P::Word},   {K::StartTask, P::None},
+            {K::StopTask, P::None}};
+        QPainterPath straight(QPointF(50, 10));
+        straight.cubicTo(QPointF(52, length / 3), QPointF(48, 2 * length / 3), QPointF(50, length));
+        QPainterPath winding(QPointF(50, 10));
+        for (int i = 0; i < 8; ++i) {
+            const qreal y = 10 + (length - 10) * i / 8, dy = (length - 10) / 8;
+            winding.cubicTo(QPointF(i % 2 ? 10 : 90, y + dy / 3),
+                            QPointF(i % 2 ? 90 : 10, y + 2 * dy / 3), QPointF(50, y + dy));
+        }
+        QPainterPath line(QPointF(20, 10));
+        line.lineTo(QPointF(80, length));
+        QList<std::tuple<QString, plot::GraphEdge, QPainterPath, qreal>> edges;
+        for (const auto &[kind, point] : kinds)
+            for (const auto &[name, path] :
+                 {std::pair{"straight", straight}, std::pair{"winding", winding},
+                  std::pair{"line", line}})
+                for (const qreal lit : {0.0, 1.0}) {
+                    plot::GraphEdge e;
+                    e.kind = kind;
+                    e.point = point;
+                    e.from = 0;
+                    e.to = 1;
+                    edges.append({QStringLiteral("%1 %2 %3 lit %4")
+                                      .arg(int(kind))
+                                      .arg(int(point))
+                                      .arg(QLatin1String(name))
+                                      .arg(lit),
+                                  e, path, lit});
+                }
+        return edges;
+    }
+
+    void aLongEdgeRepaintsOnlyNearTheExposedArea()
+    {
+        // A repaint of a little of a long edge (a node's state changed beside it) draws
+        // what lies near that area, not the whole line (filling it whole took milliseconds
+        // per edge on a large plot).
+        constexpr qreal kLength = 10000;
+        for (const auto &[name, e, path, lit] : longEdges(kLength)) {
+            EdgeItem item(e, 0, path, path.pointAtPercent(1), path.pointAtPercent(0.99));
+            item.setLit(lit);
+            const QPointF mid = path.pointAtPercent(0.5);
+            QStyleOptionGraphicsItem option;
+            option.exposedRect = QRectF(mid - QPointF(50, 50), QSizeF(100, 100));
+            QPicture picture;
+            QPainter p(&picture);
+            item.paint(&p, &option, nullptr);
+            p.end();
+            const QRect drawn = picture.boundingRect();
+            QVERIFY2(!drawn.isEmpty(), qPrintable(name));
+            QVERIFY2(drawn.intersects(option.exposedRect.toAlignedRect()), qPrintable(name));
+            QVERIFY2(drawn.height() < 600 && drawn.width() < 600,
+                     qPrintable(QStringLiteral("%1: drew %2x%3 at %4,%5")
+                                    .arg(name)
+                                    .arg(drawn.width())
+                                    .arg(drawn.height())
+                                    .arg(drawn.x())
+                                    .arg(drawn.y())));
+        }
+    }
+
+    void anEdgeLooksAsItsPenDrawsIt()
+    {
+        // Drawn in pieces, an edge has the pixels its pen draws along the whole path.
+        for (const auto &[name, e, path, lit] : longEdges(1500)) {
+            EdgeItem item(e, 0, path, std::nullopt, {});
+            item.setLit(lit);
+            QImage ours(100, 1520, QImage::Format_ARGB32_Premultiplied);
+            QImage pen = ours;
+            ours.fill(Qt::white);
+            pen.fill(Qt::white);
+            QStyleOptionGraphicsItem option;
+            option.exposedRect = item.boundingRect();
+            {
+                QPainter p(&ours);
+                p.setRenderHint(QPainter::Antialiasing);
+                item.paint(&p, &option, nullptr);
+            }
+            const EdgeStyle style = qtEdgeStyle(e.kind, e.point, false);
+            QColor colour = style.colour;
+            if (lit > 0)
+                colour = QColor::fromRgbF(colour.redF() + (1 - colour.redF()) * 0.3, 0.8, 0);
+            {
+                QPainter p(&pen);
+                p.setRenderHint(QPainter::Antialiasing);
+                p.setPen(QPen(colour, style.width + 3 * lit, style.dash, Qt::RoundCap));
+                p.drawPath(path);
+            }
+            int inked = 0, differ = 0;
+            for (int y = 0; y < ours.height(); ++y)
+                for (int x = 0; x < ours.width(); ++x) {
+                    const QRgb a = ours.pixel(x, y), b = pen.pixel(x, y);
+                    if (b != qRgb(255, 255, 255)) ++inked;
+                    if (std::abs(qRed(a) - qRed(b)) > 64 || std::abs(qGreen(a) - qGreen(b)) > 64 ||
+                        std::abs(qBlue(a) - qBlue(b)) > 64)
+                        ++differ;
+                }
+            QVERIFY2(inked > 1000, qPrintable(name));
+            QVERIFY2(
+                differ * 100 < inked,
+                qPrintable(
+                    QStringLiteral("%1: %2 of %3 pixels differ").arg(name).arg(differ).arg(inked)));
+        }
     }
 
     void searchZoomFitAndExport()
