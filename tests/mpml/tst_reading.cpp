@@ -93,7 +93,9 @@ void TestReading::threeWaysAgree_data()
     QTest::addRow("two byte order marks") << "\xEF\xBB\xBF\xEF\xBB\xBF" + large;
     QTest::addRow("UTF-16") << "\xFF\xFE" + large;
     QByteArray invalid = large;
-    invalid[150 * 1000] = char(0xFF);
+    const qsizetype past = large.size() * 3 / 4; // past the first 64 KiB chunk
+    Q_ASSERT(past > 64 * 1024);
+    invalid[past] = char(0xFF);
     QTest::addRow("invalid UTF-8 past the first chunk") << invalid;
     for (const char *cut : {"\xE6", "\xE6\x97", "\xF0\x9F\x98", "\xC3"})
         QTest::addRow("ends inside a character: %s", QByteArray(cut).toHex(' ').constData())

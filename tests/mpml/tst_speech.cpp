@@ -11,6 +11,15 @@
 
 #include <cstdio>
 
+// voiceCheckAgreesWithTheSynthesizer asks espeak-ng about some 1,850 voice names, unknown
+// ones and variants among them; espeak-ng 1.51 keeps (and never frees) memory on some of
+// those look-ups. That is the library's, not ours: the leak checker of the asan preset
+// leaves out what libespeak-ng allocated itself, in this suite only.
+extern "C" const char *__lsan_default_suppressions()
+{
+    return "leak:libespeak-ng.so\n";
+}
+
 using namespace mpml3d;
 
 class TestSpeech : public QObject
