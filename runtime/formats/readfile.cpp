@@ -6,20 +6,33 @@
 
 namespace mpml3d::formats {
 
+namespace {
+
+/// Opens `f` for reading and refuses a file whose size already says it is above
+/// `maxBytes`; false with `r` saying why. size() is a hint only: exact for regular files,
+/// 0 for streams and devices.
+bool openBounded(QFile &f, qint64 maxBytes, FileRead &r, qint64 &hint)
+{
+    if (!f.open(QIODevice::ReadOnly | QIODevice::Unbuffered)) {
+        r.error = f.errorString();
+        return false;
+    }
+    hint = f.size();
+    if (hint > maxBytes) {
+        r.status = FileRead::Status::TooLarge;
+        return false;
+    }
+    return true;
+}
+
+} // namespace
+
 FileRead readFileBounded(const QString &path, qint64 maxBytes)
 {
     FileRead r;
     QFile f(path);
-    if (!f.open(QIODevice::ReadOnly | QIODevice::Unbuffered)) {
-        r.error = f.errorString();
-        return r;
-    }
-    // size() is a hint only: exact for regular files, 0 for streams and devices.
-    const qint64 hint = f.size();
-    if (hint > maxBytes) {
-        r.status = FileRead::Status::TooLarge;
-        return r;
-    }
+    qint64 hint = 0;
+    if (!openBounded(f, maxBytes, r, hint)) return r;
     // Chunks grow with what was read; the first is the whole regular file and one byte more,
     // so that its end shows without a second allocation.
     QByteArray &out = r.bytes;
@@ -62,15 +75,8 @@ FileRead readFileChunked(const QString &path, qint64 maxBytes, qint64 chunkBytes
 {
     FileRead r;
     QFile f(path);
-    if (!f.open(QIODevice::ReadOnly | QIODevice::Unbuffered)) {
-        r.error = f.errorString();
-        return r;
-    }
-    const qint64 hint = f.size();
-    if (hint > maxBytes) {
-        r.status = FileRead::Status::TooLarge;
-        return r;
-    }
+    qint64 hint = 0;
+    if (!openBounded(f, maxBytes, r, hint)) return r;
     sizeHint(hint);
     QByteArray buffer(qsizetype(std::clamp<qint64>(chunkBytes, 1, maxBytes + 1)),
                       Qt::Uninitialized);
