@@ -95,17 +95,13 @@ void alignChain(glm::quat b[4])
         b[k] = alignTo(b[k - 1], b[k]);
 }
 
-/// A control point's turn away from its junction, `v` (axis times angle), at most 0.9 pi:
-/// beyond half a turn the slerps between control points would take the short way round
-/// and reverse the junction's velocity. Only very fast joints in long transitions reach
-/// the bound; the curve then leaves in the junction's direction but slower than C1 asks.
-glm::quat turn(const glm::quat &q, glm::vec3 v)
-{
-    constexpr float kMax = 0.9f * float(M_PI);
-    const float n = glm::length(v);
-    if (n > kMax) v *= kMax / n;
-    return q * rotationVector(v);
-}
+/// Up to this turn of a control point away from its junction (axis times angle) the
+/// quaternion de Casteljau curve of 5.8 leaves with the junction's velocity. Beyond about
+/// half a turn the slerps between control points take the short way round and reverse
+/// it; a fast joint in a long transition gets there (a 20 rad/s forearm in a 0.5 s
+/// transition turns its control point by 3.3 rad). Such a channel is built in the tangent
+/// space of L(t) instead (see RotationCurve::tangent), which has no bound.
+constexpr float kMaxControlTurn = 0.9f * float(M_PI);
 
 /// Bollo's quintic offset decay, x(0) = x0, x'(0) = v0, x(t1) = x'(t1) = x''(t1) = 0.
 float inertialOffset(float x0, float v0, float t1, float t)
@@ -208,8 +204,20 @@ void Transition::fit()
             c.b[1] = qs;
             c.b[2] = qe;
         } else {
-            c.b[1] = turn(qs, ws * (D / 3));
-            c.b[2] = turn(qe, -we * (D / 3));
+            c.b[1] = qs * rotationVector(ws * (D / 3));
+            c.b[2] = qe * rotationVector(-we * (D / 3));
+        }
+        const float turn = std::max(glm::length(ws), glm::length(we)) * (D / 3);
+        c.tangent = m_variant != TransitionVariant::C0 && m_variant != TransitionVariant::C1ALS &&
+                    turn > kMaxControlTurn;
+        if (c.tangent) {
+            // The cubic Bezier of 5.6, 5.7 written as an offset from L in its tangent space:
+            // for values in a vector space b(u) = L(u) + Bezier(0, (C_S^1 d - dL) / 3,
+            // -(C_E^1 d - dL) / 3, 0)(u) exactly; for rotations T(u) = L(u) exp(delta(u)),
+            // which has T'(0) = ws D, T'(1) = we D for any turn.
+            c.omega = rotationVectorOf(glm::conjugate(qs) * qe);
+            c.lead = (ws * D - c.omega) / 3.0f;
+            c.trail = -(we * D - c.omega) / 3.0f;
         }
         if (m_variant == TransitionVariant::C1ALS) {
             // L(u) = slerp(qs, qe, u) = qs exp(u omega / 2): constant body-frame velocity
@@ -281,6 +289,15 @@ void Transition::fit()
 
 namespace {
 
+/// C1, C1A, C1AL beyond kMaxControlTurn: T(u) = L(u) exp(delta(u)), delta the Bezier
+/// (0, lead, trail, 0).
+glm::quat tangentCurve(const RotationCurve &c, float u)
+{
+    const float v = 1 - u;
+    const glm::vec3 offset = (3 * v * u) * (v * c.lead + u * c.trail);
+    return c.b[0] * rotationVector(c.omega * u) * rotationVector(offset);
+}
+
 /// C1ALS: T(u) = L(u) exp((1 - u) delta_0(u) + u delta_1(u)) for one rotation channel.
 glm::quat compound(const RotationCurve &c, float u)
 {
@@ -322,6 +339,10 @@ void Transition::evaluate(float t, Pose &out) const
         return;
     }
     for (const RotationCurve &c : m_rotations) {
+        if (c.tangent) [[unlikely]] {
+            out.rotations[size_t(c.joint)] = tangentCurve(c, u);
+            continue;
+        }
         // De Casteljau (5.8) with the first level's coefficients computed at fit time.
         const glm::quat p01 = slerpFast(c.b[0], c.b[1], c.legs[0], u),
                         p12 = slerpFast(c.b[1], c.b[2], c.legs[1], u),

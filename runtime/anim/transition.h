@@ -65,6 +65,11 @@ struct RotationCurve : ChannelCurve<glm::quat>
     // L's body-frame velocity per unit of normalized time, and the inner control points of
     // the two offset curves.
     glm::vec3 omega{0.0f}, lead{0.0f}, trail{0.0f};
+    /// C1, C1A, C1AL: the curve is the Bezier of 5.6, 5.7 made in the tangent space of L,
+    /// T(u) = L(u) exp(delta(u)) with delta the Bezier (0, lead, trail, 0) (omega, lead and
+    /// trail as above, for f = 1), because a control point turns by more than the
+    /// quaternion de Casteljau curve (5.8) can follow (see Transition).
+    bool tangent = false;
 };
 
 struct TranslationCurve : ChannelCurve<glm::vec3>
@@ -84,6 +89,15 @@ struct TranslationCurve : ChannelCurve<glm::vec3>
 /// junction with its velocity and join L with value and slope over the fraction f_i), and
 /// T(t) = L(t) exp((1 - t) delta_0(t) + t delta_1(t)). This is C1 at both junctions and,
 /// unlike a blend of two quaternion curves, never flips however far they stray from L.
+///
+/// C1, C1A, C1AL rotations follow 5.6-5.8 as the thesis states them while every control
+/// point turns less than 0.9 pi away from its junction. Beyond that the slerps of 5.8 take
+/// the short way between control points and the curve leaves its junction slower than
+/// it arrived, or backwards (the thesis does not meet it: its velocities times d_max stay
+/// small). Such a channel is made as the same cubic in the tangent space of L(t), where
+/// turns have no bound: T(u) = L(u) exp(delta(u)), delta(u) = Bezier(0, (ws d - w) / 3,
+/// -(we d - w) / 3, 0), with w the rotation vector from C_S to C_E. For a rotation about
+/// one axis, and for translations, that is exactly the curve of 5.6-5.8.
 class Transition
 {
 public:

@@ -120,9 +120,9 @@ public:
     void evaluate(Pose &out);
     /// The blended pose at blended time `t` (for derivatives; does not move the gesture).
     void evaluateAt(float t, Pose &out);
-    /// Pose and velocity at the current time: the velocity is the one-sided difference
-    /// quotient over 1/1000 s, backwards (`arriving`, as a motion arrives at an
-    /// interruption) or forwards (as it leaves a junction).
+    /// Pose and velocity at the current time: the velocity (body frame of the current
+    /// pose) is a second-order one-sided difference over 1e-4 s, backwards (`arriving`, as
+    /// a motion arrives at an interruption) or forwards (as it leaves a junction).
     Configuration configuration(bool arriving);
 
 private:

@@ -1,0 +1,213 @@
+// Motion that stays human (issue 21), measured on the default character's catalog:
+// continuity at the junctions by finite differences of the sampled motion.
+
+#include "motionmeasures.h"
+
+#include "synthetic.h"
+
+#include "formats/characterloader.h"
+
+#include <QTest>
+
+#include <random>
+
+using namespace mpml3d::anim;
+using namespace motionmeasures;
+Q_DECLARE_METATYPE(mpml3d::anim::TransitionVariant)
+
+namespace {
+
+std::shared_ptr<const Character> mannequin()
+{
+    static std::shared_ptr<const Character> ch = [] {
+        mpml3d::formats::LoadedCharacter loaded;
+        mpml3d::formats::FormatErrors errors;
+        mpml3d::formats::loadCharacter(
+            QStringLiteral(MPML3D_SOURCE_DIR "/resources/characters/mannequin"), loaded, errors);
+        return loaded.character;
+    }();
+    return ch;
+}
+
+/// One cut of the catalog: gesture `from` at blended time `at` (adverbs a1) into gesture
+/// `to` (adverbs a2), or into rest when `to` is -1.
+struct Cut
+{
+    int from = 0, to = -1;
+    float at = 0;
+    std::vector<float> a1, a2;
+};
+
+/// Every ordered pair of the catalog's gestures, and each gesture into rest, cut at
+/// `perPair` random times with random adverbs.
+std::vector<Cut> catalogCuts(const Character &ch, int perPair, unsigned seed)
+{
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> unit(0, 1);
+    std::vector<Cut> cuts;
+    for (int a = 0; a < ch.gestureCount(); ++a)
+        for (int b = -1; b < ch.gestureCount(); ++b)
+            for (int k = 0; k < perPair; ++k) {
+                Cut c;
+                c.from = a;
+                c.to = b;
+                for (int d = 0; d < ch.verb(a)->dimensions(); ++d)
+                    c.a1.push_back(unit(rng));
+                if (b >= 0)
+                    for (int d = 0; d < ch.verb(b)->dimensions(); ++d)
+                        c.a2.push_back(unit(rng));
+                c.at = unit(rng);
+                cuts.push_back(std::move(c));
+            }
+    return cuts;
+}
+
+Junctions junctionsOf(const Character &ch, const Cut &c)
+{
+    GestureState from(ch.verb(c.from), ch.restPose());
+    from.setAdverbs(c.a1);
+    std::optional<GestureState> to;
+    if (c.to >= 0) {
+        to.emplace(ch.verb(c.to), ch.restPose());
+        to->setAdverbs(c.a2);
+    }
+    return junctions(ch, from, to ? &*to : nullptr, c.at * from.duration());
+}
+
+QString describe(const Character &ch, const Cut &c)
+{
+    return QString("%1@%2 -> %3")
+        .arg(QString::fromStdString(ch.verb(c.from)->name()))
+        .arg(c.at)
+        .arg(c.to >= 0 ? QString::fromStdString(ch.verb(c.to)->name()) : QString("rest"));
+}
+
+} // namespace
+
+class TestMotion : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void initTestCase() { QVERIFY(mannequin()); }
+
+    void velocityIsContinuousAtEveryJunction_data()
+    {
+        QTest::addColumn<TransitionVariant>("variant");
+        QTest::addColumn<float>("scale");
+        for (TransitionVariant v : {TransitionVariant::C1, TransitionVariant::C1A,
+                                    TransitionVariant::C1AL, TransitionVariant::C1ALS})
+            for (float scale : {0.25f, 0.5f, 1.0f, 2.0f, 3.0f, 4.0f})
+                QTest::addRow("%s x%g", std::string(variantName(v)).c_str(), double(scale))
+                    << v << scale;
+    }
+
+    void velocityIsContinuousAtEveryJunction()
+    {
+        // Every catalog pair (and every gesture into rest), cut at random times with
+        // random adverbs: at both junctions the transition's velocity (second-order
+        // differences of the sampled curve) matches the motion's on the other side
+        // (differences of the source and target motions themselves) within 2 % of the
+        // junction speed + 0.05 rad/s, whatever the duration scale.
+        QFETCH(TransitionVariant, variant);
+        QFETCH(float, scale);
+        const Character &ch = *mannequin();
+        TransitionSettings st;
+        st.variant = variant;
+        st.durationScale = scale;
+        int broken = 0;
+        CutMeasure worst;
+        QString worstCut, firstBroken;
+        const std::vector<Cut> cuts = catalogCuts(ch, 3, 21);
+        for (const Cut &c : cuts) {
+            const Junctions j = junctionsOf(ch, c);
+            const Transition tr = Transition::generate(ch.skeleton(), j.start, j.end, st);
+            const CutMeasure m = measure(ch.skeleton(), tr, j);
+            if (m.broken && broken++ == 0) firstBroken = describe(ch, c);
+            if (m.broken && qEnvironmentVariableIsSet("MOTION_DEBUG")) {
+                const int k = m.worstJumpJoint;
+                auto v = [](glm::vec3 x) { return QString("(%1 %2 %3)").arg(x.x).arg(x.y).arg(x.z); };
+                qInfo() << describe(ch, c) << ch.skeleton()[k].name.c_str() << "D" << tr.duration()
+                        << "src" << v(j.sourceVelocity[size_t(k)]) << v(j.start.velocity.angular[size_t(k)])
+                        << "dst" << v(j.targetVelocity[size_t(k)]) << v(j.end.velocity.angular[size_t(k)]);
+            }
+            if (m.worstJump > worst.worstJump) {
+                worst = m;
+                worstCut = describe(ch, c);
+            }
+        }
+        qInfo("%s x%g: %d of %zu cuts break C1; worst jump %.3f rad/s at %.3f rad/s (%s, %s)",
+              std::string(variantName(variant)).c_str(), double(scale), broken, cuts.size(),
+              double(worst.worstJump), double(worst.worstJumpSpeed),
+              worst.worstJumpJoint >= 0 ? ch.skeleton()[worst.worstJumpJoint].name.c_str() : "-",
+              qPrintable(worstCut));
+        QVERIFY2(broken == 0, qPrintable(QString("%1 cuts break C1, the first %2")
+                                             .arg(broken)
+                                             .arg(firstBroken)));
+    }
+
+    void anyTurnOfAControlPointKeepsC1_data()
+    {
+        QTest::addColumn<TransitionVariant>("variant");
+        for (TransitionVariant v : {TransitionVariant::C1, TransitionVariant::C1A,
+                                    TransitionVariant::C1AL, TransitionVariant::C1ALS})
+            QTest::newRow(std::string(variantName(v)).c_str()) << v;
+    }
+
+    void anyTurnOfAControlPointKeepsC1()
+    {
+        // The class behind the catalog's failures: junction speeds up to 25 rad/s about any
+        // axis, durations scaled 0.25 to 4, so that control points turn from a fraction of
+        // a radian to many turns. The curve leaves and arrives with the junction
+        // velocities within 2 % + 0.05 rad/s, and every pose is a unit quaternion.
+        QFETCH(TransitionVariant, variant);
+        const Skeleton s = synthetic::skeleton();
+        std::mt19937 rng(77);
+        std::uniform_real_distribution<float> u(-1, 1), speed(0, 25), scale(0.25f, 4);
+        auto randomVelocity = [&] {
+            glm::vec3 axis(u(rng), u(rng), u(rng));
+            if (glm::length(axis) < 1e-3f) axis = {0, 1, 0};
+            return glm::normalize(axis) * speed(rng);
+        };
+        int turned = 0;
+        for (int trial = 0; trial < 300; ++trial) {
+            Junctions j;
+            j.start = {Pose::rest(s), PoseVelocity::zero(s.size())};
+            j.end = j.start;
+            for (int k = 0; k < s.size(); ++k) {
+                const size_t i = size_t(k);
+                j.start.pose.rotations[i] = glm::angleAxis(2 * u(rng), glm::normalize(glm::vec3(
+                                                                        u(rng), 1, u(rng))));
+                j.end.pose.rotations[i] = glm::angleAxis(2 * u(rng), glm::normalize(glm::vec3(
+                                                                      1, u(rng), u(rng))));
+                j.start.velocity.angular[i] = randomVelocity();
+                j.end.velocity.angular[i] = randomVelocity();
+            }
+            j.sourceVelocity = j.start.velocity.angular;
+            j.targetVelocity = j.end.velocity.angular;
+            TransitionSettings st;
+            st.variant = variant;
+            st.durationScale = scale(rng);
+            const Transition tr = Transition::generate(s, j.start, j.end, st);
+            for (int k = 0; k < s.size(); ++k)
+                turned += glm::length(j.start.velocity.angular[size_t(k)]) * tr.duration() / 3 >
+                          float(M_PI);
+            const CutMeasure m = measure(s, tr, j);
+            QVERIFY2(!m.broken, qPrintable(QString("trial %1, joint %2: %3 rad/s off at %4 rad/s")
+                                               .arg(trial)
+                                               .arg(m.worstJumpJoint)
+                                               .arg(m.worstJump)
+                                               .arg(m.worstJumpSpeed)));
+            Pose p = j.start.pose;
+            for (int f = 0; f <= 20; ++f) {
+                tr.evaluate(tr.duration() * float(f) / 20, p);
+                for (const glm::quat &q : p.rotations)
+                    QVERIFY(std::abs(dot4(q, q) - 1) < 1e-4f);
+            }
+        }
+        QVERIFY(turned > 100); // the class is covered: many control points turn past pi
+    }
+};
+
+QTEST_GUILESS_MAIN(TestMotion)
+#include "tst_motion.moc"
