@@ -49,12 +49,12 @@ inline float distanceToArc(const glm::quat &a, glm::quat b, const glm::quat &p)
 /// What one cut measures.
 struct CutMeasure
 {
-    float worstJump = 0;       ///< largest velocity jump at a junction, rad/s
-    float worstJumpSpeed = 0;  ///< the junction speed there
+    float worstJump = 0;      ///< largest velocity jump at a junction, rad/s
+    float worstJumpSpeed = 0; ///< the junction speed there
     int worstJumpJoint = -1;
-    bool broken = false;       ///< a jump beyond 2 % of the junction speed + 0.05 rad/s
-    float overshoot = 0;       ///< largest overshoot beyond the junction arc, radians
-    float overshootGap = 0;    ///< that joint's gap
+    bool broken = false;    ///< a jump beyond 2 % of the junction speed + 0.05 rad/s
+    float overshoot = 0;    ///< largest overshoot beyond the junction arc, radians
+    float overshootGap = 0; ///< that joint's gap
     int overshootJoint = -1;
     bool overshootWithin = true; ///< every joint within max(5 % of its gap, 3 degrees)
 };
@@ -129,8 +129,8 @@ inline CutMeasure measure(const Skeleton &s, const Transition &tr, const Junctio
     };
     for (int i = 0; i < n; ++i) {
         const size_t k = size_t(i);
-        check(velocityAt(a0.rotations[k], a1.rotations[k], a2.rotations[k], h),
-              j.sourceVelocity[k], i);
+        check(velocityAt(a0.rotations[k], a1.rotations[k], a2.rotations[k], h), j.sourceVelocity[k],
+              i);
         check(velocityAt(b0.rotations[k], b1.rotations[k], b2.rotations[k], -h),
               j.targetVelocity[k], i);
     }

@@ -5,10 +5,12 @@
 
 #include "synthetic.h"
 
+#include "anim/gaze.h"
 #include "formats/characterloader.h"
 
 #include <QTest>
 
+#include <functional>
 #include <random>
 
 using namespace mpml3d::anim;
@@ -126,10 +128,13 @@ private slots:
             if (m.broken && broken++ == 0) firstBroken = describe(ch, c);
             if (m.broken && qEnvironmentVariableIsSet("MOTION_DEBUG")) {
                 const int k = m.worstJumpJoint;
-                auto v = [](glm::vec3 x) { return QString("(%1 %2 %3)").arg(x.x).arg(x.y).arg(x.z); };
+                auto v = [](glm::vec3 x) {
+                    return QString("(%1 %2 %3)").arg(x.x).arg(x.y).arg(x.z);
+                };
                 qInfo() << describe(ch, c) << ch.skeleton()[k].name.c_str() << "D" << tr.duration()
-                        << "src" << v(j.sourceVelocity[size_t(k)]) << v(j.start.velocity.angular[size_t(k)])
-                        << "dst" << v(j.targetVelocity[size_t(k)]) << v(j.end.velocity.angular[size_t(k)]);
+                        << "src" << v(j.sourceVelocity[size_t(k)])
+                        << v(j.start.velocity.angular[size_t(k)]) << "dst"
+                        << v(j.targetVelocity[size_t(k)]) << v(j.end.velocity.angular[size_t(k)]);
             }
             if (m.worstJump > worst.worstJump) {
                 worst = m;
@@ -141,9 +146,9 @@ private slots:
               double(worst.worstJump), double(worst.worstJumpSpeed),
               worst.worstJumpJoint >= 0 ? ch.skeleton()[worst.worstJumpJoint].name.c_str() : "-",
               qPrintable(worstCut));
-        QVERIFY2(broken == 0, qPrintable(QString("%1 cuts break C1, the first %2")
-                                             .arg(broken)
-                                             .arg(firstBroken)));
+        QVERIFY2(
+            broken == 0,
+            qPrintable(QString("%1 cuts break C1, the first %2").arg(broken).arg(firstBroken)));
     }
 
     void anyTurnOfAControlPointKeepsC1_data()
@@ -176,10 +181,10 @@ private slots:
             j.end = j.start;
             for (int k = 0; k < s.size(); ++k) {
                 const size_t i = size_t(k);
-                j.start.pose.rotations[i] = glm::angleAxis(2 * u(rng), glm::normalize(glm::vec3(
-                                                                        u(rng), 1, u(rng))));
-                j.end.pose.rotations[i] = glm::angleAxis(2 * u(rng), glm::normalize(glm::vec3(
-                                                                      1, u(rng), u(rng))));
+                j.start.pose.rotations[i] =
+                    glm::angleAxis(2 * u(rng), glm::normalize(glm::vec3(u(rng), 1, u(rng))));
+                j.end.pose.rotations[i] =
+                    glm::angleAxis(2 * u(rng), glm::normalize(glm::vec3(1, u(rng), u(rng))));
                 j.start.velocity.angular[i] = randomVelocity();
                 j.end.velocity.angular[i] = randomVelocity();
             }
@@ -206,6 +211,105 @@ private slots:
             }
         }
         QVERIFY(turned > 100); // the class is covered: many control points turn past pi
+    }
+
+    void gazeTurnsTheBodyBeyondAComfortableHeadTurn()
+    {
+        // Gaze as a look-at with body weights: a small look is the head's alone; a look far
+        // to the side or down is shared by spine, chest, neck and head, and the eyes reach
+        // the target; the eyes lead, the body follows last, and clearing the target relaxes
+        // the same way. Every turn stays within the documented limits, and no joint jumps.
+        const Character &ch = *mannequin();
+        const Skeleton &s = ch.skeleton();
+        const int spine = s.find("spine"), chest = s.find("chest"), head = s.find("head"),
+                  eye = s.find("eye_L");
+        GazeController gaze(s);
+        Pose p = ch.restPose(), last = p;
+        std::vector<glm::mat4> m;
+        auto forward = [&](int joint) {
+            return glm::normalize(glm::vec3(m[size_t(joint)] * glm::vec4(0, 0, 1, 0)));
+        };
+        auto yaw = [&](int joint) {
+            const glm::vec3 f = forward(joint);
+            return glm::degrees(std::atan2(f.x, f.z));
+        };
+        auto eyeError = [&](const glm::vec3 &target) {
+            const glm::vec3 at = glm::vec3(m[size_t(eye)][3]);
+            return glm::degrees(std::acos(
+                std::clamp(glm::dot(forward(eye), glm::normalize(target - at)), -1.0f, 1.0f)));
+        };
+        float jump = 0, saccade = 0;
+        auto step = [&](int frames, const std::function<void(int)> &each = {}) {
+            for (int f = 0; f < frames; ++f) {
+                p = ch.restPose();
+                gaze.update(1.0f / 60, s, glm::mat4(1.0f), p);
+                localToModel(s, p, m);
+                for (int j = 0; j < p.size(); ++j) {
+                    const float a = angleBetween(last.rotations[size_t(j)], p.rotations[size_t(j)]);
+                    // The eyes move in saccades, up to 400 degrees a second.
+                    if (s[j].name.starts_with("eye_"))
+                        saccade = std::max(saccade, a);
+                    else
+                        jump = std::max(jump, a);
+                }
+                last = p;
+                const glm::vec2 b = glm::abs(gaze.bodyTurn()), h = glm::abs(gaze.headTurn());
+                QVERIFY(b.x <= GazeController::kBodyLimit.x && b.y <= GazeController::kBodyLimit.y);
+                QVERIFY(h.x <= GazeController::kHeadLimit.x + 1e-5f &&
+                        h.y <= GazeController::kHeadLimit.y + 1e-5f);
+                QVERIFY(glm::all(glm::lessThanEqual(glm::abs(gaze.eyeTurn()),
+                                                    glm::vec2(GazeController::kEyeLimit + 1e-5f))));
+                if (each) each(f);
+            }
+        };
+        const glm::vec3 eyes(0, 1.6f, 0);
+        // 15 degrees to the left: the head alone.
+        const glm::vec3 near = eyes + 2.0f * glm::vec3(std::sin(0.26f), 0, std::cos(0.26f));
+        gaze.setTarget(near);
+        step(120);
+        QVERIFY2(eyeError(near) < 3, qPrintable(QString::number(eyeError(near))));
+        QVERIFY(glm::degrees(std::abs(gaze.bodyTurn().x)) < 0.5f);
+        QVERIFY(angleBetween(p.rotations[size_t(spine)], ch.restPose().rotations[size_t(spine)]) <
+                0.01f);
+        // 100 degrees to the left: body, head and eyes together; the eyes lead, then the
+        // head, then the body.
+        const glm::vec3 far = eyes + 2.0f * glm::vec3(std::sin(1.745f), 0, std::cos(1.745f));
+        gaze.setTarget(far);
+        bool leads = true;
+        step(12, [&](int) {
+            leads = leads && yaw(eye) >= yaw(head) - 0.5f && yaw(head) >= yaw(chest) - 0.5f;
+        });
+        QVERIFY(leads);
+        step(180);
+        QVERIFY2(eyeError(far) < 4, qPrintable(QString::number(eyeError(far))));
+        QVERIFY2(glm::degrees(gaze.bodyTurn().x) > 25,
+                 qPrintable(QString::number(glm::degrees(gaze.bodyTurn().x))));
+        for (int j : {spine, chest})
+            QVERIFY(angleBetween(p.rotations[size_t(j)], ch.restPose().rotations[size_t(j)]) >
+                    glm::radians(8.0f));
+        QVERIFY(yaw(chest) > 25 && yaw(head) > yaw(chest) + 30);
+        // Cleared: the head looks ahead again before the body has come round.
+        const float bodyBefore = yaw(chest);
+        gaze.setTarget(std::nullopt);
+        bool headFirst = false;
+        step(90, [&](int) {
+            headFirst = headFirst || (std::abs(yaw(head)) < 0.5f * std::abs(yaw(chest)) &&
+                                      std::abs(yaw(chest)) > 0.3f * bodyBefore);
+        });
+        QVERIFY(headFirst);
+        step(240);
+        for (int j : {spine, chest, head, eye})
+            QVERIFY(angleBetween(p.rotations[size_t(j)], ch.restPose().rotations[size_t(j)]) <
+                    glm::radians(1.0f));
+        // Far down (the floor half a metre ahead): the chest bends forward too, the head
+        // stays within 35 degrees.
+        gaze.setTarget(glm::vec3(0, 0, 0.5f));
+        step(240);
+        QVERIFY2(glm::degrees(gaze.bodyTurn().y) < -5,
+                 qPrintable(QString::number(glm::degrees(gaze.bodyTurn().y))));
+        QVERIFY(gaze.headTurn().y < -0.4f);
+        QVERIFY2(jump < 0.05f, qPrintable(QString::number(jump)));
+        QVERIFY2(saccade < 0.12f, qPrintable(QString::number(saccade)));
     }
 };
 
