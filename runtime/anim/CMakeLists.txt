@@ -14,6 +14,7 @@ add_library(mpml3d_anim STATIC
   inspect.cpp inspect.h
   gaze.cpp gaze.h
   face.cpp face.h
+  limits.cpp limits.h
 )
 add_library(mpml3d::anim ALIAS mpml3d_anim)
 mpml3d_publish_headers(mpml3d_anim BASE ${PROJECT_SOURCE_DIR}/runtime)

@@ -32,6 +32,7 @@ std::shared_ptr<const Character> Character::build(Skeleton skeleton,
     }
     if (bound->secondaryClip >= 0) c->m_secondary = &bound->clips[size_t(bound->secondaryClip)];
     c->m_rest = Pose::rest(c->m_skeleton);
+    c->m_limits = JointLimits::natural(c->m_skeleton);
     c->m_inverseBind = inverseBindMatrices(c->m_skeleton);
     return c;
 }

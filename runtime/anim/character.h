@@ -1,5 +1,6 @@
 #pragma once
 
+#include "limits.h"
 #include "verb.h"
 
 #include <memory>
@@ -23,6 +24,11 @@ public:
     const Skeleton &skeleton() const { return m_skeleton; }
     const GestureCatalog &catalog() const { return *m_catalog; }
     const Pose &restPose() const { return m_rest; }
+    /// The natural limits of the skeleton's joints (JointLimits::natural). The gaze keeps
+    /// the joints it turns inside them; the gesture channel does not apply them yet (a
+    /// pose map cannot be continuous across half a turn, where raw transitions of fast
+    /// joints reach: the curves themselves must learn the limits).
+    const JointLimits &limits() const { return m_limits; }
     const std::vector<glm::mat4> &inverseBind() const { return m_inverseBind; }
     int gestureCount() const { return int(m_verbs.size()); }
     /// Index of the gesture (verb) named `name` ignoring the case of ASCII letters (as
@@ -38,6 +44,7 @@ private:
     std::vector<std::shared_ptr<const Verb>> m_verbs;
     const Clip *m_secondary = nullptr;
     Pose m_rest;
+    JointLimits m_limits;
     std::vector<glm::mat4> m_inverseBind;
 };
 

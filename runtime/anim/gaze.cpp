@@ -80,7 +80,8 @@ void smoothToward(glm::vec2 &x, glm::vec2 &v, glm::vec2 to, float smoothTime, fl
 
 } // namespace
 
-void GazeController::update(float dt, const Skeleton &skeleton, const glm::mat4 &model, Pose &pose)
+void GazeController::update(float dt, const Skeleton &skeleton, const glm::mat4 &model, Pose &pose,
+                            const JointLimits *limits)
 {
     if (m_headJoint < 0 || m_chest < 0) return;
     localToModel(skeleton, pose, m_world);
@@ -143,6 +144,10 @@ void GazeController::update(float dt, const Skeleton &skeleton, const glm::mat4 
     localToModel(skeleton, pose, m_world);
     turnJoint(skeleton, pose, m_world, model, m_eyeL, turn(chestRot, m_eyes));
     turnJoint(skeleton, pose, m_world, model, m_eyeR, turn(chestRot, m_eyes));
+    if (limits && int(limits->joints().size()) == skeleton.size())
+        for (int j : {m_spine, m_chest, m_neck, m_headJoint, m_eyeL, m_eyeR})
+            if (j >= 0)
+                pose.rotations[size_t(j)] = limits->limit(skeleton, j, pose.rotations[size_t(j)]);
 }
 
 } // namespace mpml3d::anim

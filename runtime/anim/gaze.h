@@ -1,5 +1,6 @@
 #pragma once
 
+#include "limits.h"
 #include "skeleton.h"
 
 #include <optional>
@@ -41,8 +42,11 @@ public:
     const std::optional<glm::vec3> &target() const { return m_target; }
 
     /// Advances the smoothing by dt and turns the joints of `pose` (local transforms of the
-    /// skeleton, the entity placed by `model`) toward the target.
-    void update(float dt, const Skeleton &skeleton, const glm::mat4 &model, Pose &pose);
+    /// skeleton, the entity placed by `model`) toward the target. With `limits`, the
+    /// joints it turns are kept inside their natural limits (softly, see JointLimits), on
+    /// top of what the pose already did with them.
+    void update(float dt, const Skeleton &skeleton, const glm::mat4 &model, Pose &pose,
+                const JointLimits *limits = nullptr);
 
     /// The current turns: yaw (left positive) and pitch (up positive), radians. The body
     /// (spine and chest together) relative to the pelvis, the head (neck and head) relative

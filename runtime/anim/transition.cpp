@@ -102,6 +102,8 @@ void alignChain(glm::quat b[4])
 /// transition turns its control point by 3.3 rad). Such a channel is built in the tangent
 /// space of L(t) instead (see RotationCurve::tangent), which has no bound.
 constexpr float kMaxControlTurn = 0.9f * float(M_PI);
+/// The bound of such a channel's offset from L(t), radians.
+constexpr float kMaxOffset = 1.5f;
 
 /// Bollo's quintic offset decay, x(0) = x0, x'(0) = v0, x(t1) = x'(t1) = x''(t1) = 0.
 float inertialOffset(float x0, float v0, float t1, float t)
@@ -294,7 +296,13 @@ namespace {
 glm::quat tangentCurve(const RotationCurve &c, float u)
 {
     const float v = 1 - u;
-    const glm::vec3 offset = (3 * v * u) * (v * c.lead + u * c.trail);
+    glm::vec3 offset = (3 * v * u) * (v * c.lead + u * c.trail);
+    // The offset is bounded smoothly by kMaxOffset (radially, R tanh(|x| / R)): it is
+    // the identity to second order at zero, where the junctions are, so the curve still
+    // leaves and arrives with the junction velocities, but a fast joint in a long
+    // transition no longer spins round and round between them.
+    const float n = glm::length(offset);
+    if (n > 1e-6f) offset *= kMaxOffset * std::tanh(n / kMaxOffset) / n;
     return c.b[0] * rotationVector(c.omega * u) * rotationVector(offset);
 }
 

@@ -97,7 +97,9 @@ struct TranslationCurve : ChannelCurve<glm::vec3>
 /// small). Such a channel is made as the same cubic in the tangent space of L(t), where
 /// turns have no bound: T(u) = L(u) exp(delta(u)), delta(u) = Bezier(0, (ws d - w) / 3,
 /// -(we d - w) / 3, 0), with w the rotation vector from C_S to C_E. For a rotation about
-/// one axis, and for translations, that is exactly the curve of 5.6-5.8.
+/// one axis, and for translations, that is exactly the curve of 5.6-5.8. Unlike there,
+/// the offset is bounded softly (1.5 tanh(|delta| / 1.5) along delta), which keeps C1 at
+/// the junctions (where delta is 0) and keeps a fast joint from spinning round.
 class Transition
 {
 public:

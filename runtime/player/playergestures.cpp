@@ -349,7 +349,8 @@ void Player::updateBodies(double dt)
         body.channel->update(float(dt), &events);
         body.pose = body.channel->pose();
         body.gaze.update(float(dt), body.loaded->character->skeleton(),
-                         entityTransform(body.entity), body.pose);
+                         entityTransform(body.entity), body.pose,
+                         &body.loaded->character->limits());
         anim::visemeWeights(body.speech, float(m_time - body.speechStart), body.morphWeights);
         // Blinks in a rhythm of their own per body, so that two agents do not blink as one.
         const float blink =

@@ -5,6 +5,7 @@
 // junction interval (the arc between the junction orientations).
 
 #include "anim/channel.h"
+#include "anim/limits.h"
 #include "anim/quat.h"
 #include "anim/transition.h"
 
@@ -57,6 +58,7 @@ struct CutMeasure
     float overshootGap = 0; ///< that joint's gap
     int overshootJoint = -1;
     bool overshootWithin = true; ///< every joint within max(5 % of its gap, 3 degrees)
+    bool outside = false;        ///< a joint outside its natural limits
 };
 
 /// The source velocity at its junction measured on the source motion itself (not the
@@ -105,8 +107,11 @@ inline Junctions junctions(const Character &ch, GestureState from, GestureState 
     return j;
 }
 
-/// Measures a Bezier-variant transition between the junctions `j`.
-inline CutMeasure measure(const Skeleton &s, const Transition &tr, const Junctions &j)
+/// Measures a Bezier-variant transition between the junctions `j`; with `limits`, also
+/// whether a joint leaves its natural limits, and with `applyLimits` the curve as the
+/// limits make it (every sampled pose limited).
+inline CutMeasure measure(const Skeleton &s, const Transition &tr, const Junctions &j,
+                          const JointLimits *limits = nullptr, bool applyLimits = false)
 {
     CutMeasure m;
     const float D = tr.duration(), h = std::min(5e-4f, D / 8);
@@ -118,6 +123,9 @@ inline CutMeasure measure(const Skeleton &s, const Transition &tr, const Junctio
     tr.evaluate(D, b0);
     tr.evaluate(D - h, b1);
     tr.evaluate(D - 2 * h, b2);
+    if (limits && applyLimits)
+        for (Pose *p : {&a0, &a1, &a2, &b0, &b1, &b2})
+            limits->apply(s, *p);
     auto check = [&](const glm::vec3 &curve, const glm::vec3 &motion, int joint) {
         const float jump = glm::length(curve - motion), speed = glm::length(motion);
         if (jump > 0.05f + 0.02f * speed) m.broken = true;
@@ -138,6 +146,11 @@ inline CutMeasure measure(const Skeleton &s, const Transition &tr, const Junctio
     Pose p = a0;
     for (int f = 1; f < kSamples; ++f) {
         tr.evaluate(D * float(f) / kSamples, p);
+        if (limits) {
+            if (applyLimits) limits->apply(s, p);
+            for (int i = 0; i < n; ++i)
+                if (limits->usage(s, i, p.rotations[size_t(i)]) > 1.0f + 1e-5f) m.outside = true;
+        }
         for (int i = 0; i < n; ++i) {
             const size_t k = size_t(i);
             const glm::quat &qs = j.start.pose.rotations[k], &qe = j.end.pose.rotations[k];

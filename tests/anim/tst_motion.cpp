@@ -6,6 +6,7 @@
 #include "synthetic.h"
 
 #include "anim/gaze.h"
+#include "anim/limits.h"
 #include "formats/characterloader.h"
 
 #include <QTest>
@@ -110,32 +111,27 @@ private slots:
         // random adverbs: at both junctions the transition's velocity (second-order
         // differences of the sampled curve) matches the motion's on the other side
         // (differences of the source and target motions themselves) within 2 % of the
-        // junction speed + 0.05 rad/s, whatever the duration scale.
+        // junction speed + 0.05 rad/s, whatever the duration scale. (Also reported: the
+        // cuts that leave the natural limits or overshoot, for the figures of issue 21.)
         QFETCH(TransitionVariant, variant);
         QFETCH(float, scale);
         const Character &ch = *mannequin();
         TransitionSettings st;
         st.variant = variant;
         st.durationScale = scale;
-        int broken = 0;
+        int broken = 0, outside = 0, overshootOk = 0;
+        float worstOvershoot = 0;
         CutMeasure worst;
         QString worstCut, firstBroken;
         const std::vector<Cut> cuts = catalogCuts(ch, 3, 21);
         for (const Cut &c : cuts) {
             const Junctions j = junctionsOf(ch, c);
             const Transition tr = Transition::generate(ch.skeleton(), j.start, j.end, st);
-            const CutMeasure m = measure(ch.skeleton(), tr, j);
+            const CutMeasure m = measure(ch.skeleton(), tr, j, &ch.limits());
             if (m.broken && broken++ == 0) firstBroken = describe(ch, c);
-            if (m.broken && qEnvironmentVariableIsSet("MOTION_DEBUG")) {
-                const int k = m.worstJumpJoint;
-                auto v = [](glm::vec3 x) {
-                    return QString("(%1 %2 %3)").arg(x.x).arg(x.y).arg(x.z);
-                };
-                qInfo() << describe(ch, c) << ch.skeleton()[k].name.c_str() << "D" << tr.duration()
-                        << "src" << v(j.sourceVelocity[size_t(k)])
-                        << v(j.start.velocity.angular[size_t(k)]) << "dst"
-                        << v(j.targetVelocity[size_t(k)]) << v(j.end.velocity.angular[size_t(k)]);
-            }
+            outside += m.outside;
+            overshootOk += m.overshootWithin;
+            worstOvershoot = std::max(worstOvershoot, m.overshoot);
             if (m.worstJump > worst.worstJump) {
                 worst = m;
                 worstCut = describe(ch, c);
@@ -146,6 +142,8 @@ private slots:
               double(worst.worstJump), double(worst.worstJumpSpeed),
               worst.worstJumpJoint >= 0 ? ch.skeleton()[worst.worstJumpJoint].name.c_str() : "-",
               qPrintable(worstCut));
+        qInfo("  %d cuts leave the natural limits; %d within the overshoot bound, worst %.1f deg",
+              outside, overshootOk, double(glm::degrees(worstOvershoot)));
         QVERIFY2(
             broken == 0,
             qPrintable(QString("%1 cuts break C1, the first %2").arg(broken).arg(firstBroken)));
@@ -310,6 +308,93 @@ private slots:
         QVERIFY(gaze.headTurn().y < -0.4f);
         QVERIFY2(jump < 0.05f, qPrintable(QString::number(jump)));
         QVERIFY2(saccade < 0.12f, qPrintable(QString::number(saccade)));
+    }
+
+    void limitsLeaveTheFootageAlone()
+    {
+        // The mannequin's ranges hold every sample animation of its catalog out of their
+        // soft zones: the limits change no gesture as authored.
+        const Character &ch = *mannequin();
+        const Skeleton &s = ch.skeleton();
+        int limited = 0;
+        for (const JointLimit &l : ch.limits().joints())
+            limited += l.limited;
+        QVERIFY(limited == s.size() - 1); // every joint but the root
+        for (const Clip &clip : ch.catalog().clips) {
+            Pose p = ch.restPose();
+            for (int f = 0; f <= int(clip.duration * 120); ++f) {
+                sampleClip(clip, float(f) / 120, p);
+                for (int j = 0; j < s.size(); ++j) {
+                    const glm::quat &q = p.rotations[size_t(j)];
+                    QVERIFY2(angleBetween(q, ch.limits().limit(s, j, q)) < 1e-5f,
+                             qPrintable(QString("%1 at %2 s: %3 (usage %4)")
+                                            .arg(QString::fromStdString(clip.name))
+                                            .arg(f / 120.0)
+                                            .arg(QString::fromStdString(s[j].name))
+                                            .arg(ch.limits().usage(s, j, q))));
+                }
+            }
+        }
+    }
+
+    void softLimitsAreInsideAndSmooth()
+    {
+        // Paths through and beyond every joint's range: the limited path stays inside
+        // (usage below 1), is the path itself where the path is inside the soft zone's
+        // knee, and has no velocity jump (the map is continuously differentiable): the
+        // change of velocity between neighbouring steps shrinks with the step.
+        const Character &ch = *mannequin();
+        const Skeleton &s = ch.skeleton();
+        const JointLimits &limits = ch.limits();
+        std::mt19937 rng(3);
+        std::uniform_real_distribution<float> u(-1, 1);
+        for (int j = 1; j < s.size(); ++j)
+            for (int trial = 0; trial < 12; ++trial) {
+                // Up to 92 degrees from rest, farther than transitions stray beyond the
+                // ranges (a twist or swing of half a turn has two sides, and no map into a
+                // range can be continuous across it).
+                auto within = [](glm::vec3 v) {
+                    v *= 1.6f;
+                    return glm::length(v) > 1.6f ? v * (1.6f / glm::length(v)) : v;
+                };
+                const glm::vec3 a = within({u(rng), u(rng), u(rng)}),
+                                b = within({u(rng), u(rng), u(rng)});
+                // The change of direction between neighbouring steps, per unit of raw
+                // step: for a continuously differentiable map it falls with the step
+                // (the curvature times the step), at a kink it stays.
+                bool inside = true;
+                auto kinkAt = [&](int steps) {
+                    const float raw = glm::length(b - a) / float(steps);
+                    glm::quat before = limits.limit(s, j, rotationVector(a)), prev = before;
+                    float worst = 0;
+                    for (int k = 1; k <= steps; ++k) {
+                        const glm::vec3 v = a + (b - a) * (float(k) / float(steps));
+                        const glm::quat q = limits.limit(s, j, rotationVector(v));
+                        inside = inside && limits.usage(s, j, q) <= 1.0f + 1e-5f &&
+                                 std::abs(dot4(q, q) - 1) < 1e-4f;
+                        if (k >= 2) {
+                            const glm::vec3 w1 = rotationVectorOf(glm::conjugate(before) * prev),
+                                            w2 = rotationVectorOf(glm::conjugate(prev) * q);
+                            worst = std::max(worst, glm::length(w2 - w1) / raw);
+                        }
+                        before = prev;
+                        prev = q;
+                    }
+                    return worst;
+                };
+                const float coarse = kinkAt(1000), fine = kinkAt(4000);
+                QVERIFY(inside);
+                QVERIFY2(fine < 0.5f * coarse || fine < 0.02f,
+                         qPrintable(QString("%1: %2 at 1000 steps, %3 at 4000")
+                                        .arg(QString::fromStdString(s[j].name))
+                                        .arg(coarse)
+                                        .arg(fine)));
+            }
+        // Inside the knee nothing changes.
+        for (int j = 1; j < s.size(); ++j) {
+            const glm::quat q = s[j].rotation * rotationVector(glm::vec3(0.02f, -0.01f, 0.015f));
+            QCOMPARE(limits.limit(s, j, q), q);
+        }
     }
 };
 
