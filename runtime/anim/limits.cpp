@@ -216,7 +216,7 @@ glm::quat JointLimits::limit(const Skeleton &skeleton, int joint, const glm::qua
         swing *= swingFold * (float(M_PI) - angle) / (float(M_PI) - swingFold) / angle;
         changed = true;
     }
-    // The swing is scaled along its own direction, where the ellipse's extent is
+    // The swing is scaled along its own direction, where the range's extent is
     // |swing| / m.
     const float m = swingMeasure(l, swing), length = glm::length(swing);
     if (m > 1e-6f) {

@@ -59,7 +59,7 @@ public:
     static void decompose(const JointLimit &limit, const glm::quat &relative, float &twist,
                           glm::vec2 &swing);
     /// How far into its range joint j is: 1 at the limit (the larger of the swing's
-    /// ellipse measure and the twist's fraction of its side).
+    /// rounded rectangle's measure and the twist's fraction of its side).
     float usage(const Skeleton &skeleton, int joint, const glm::quat &rotation) const;
 
     /// Applies the soft limits to every rotation of `pose` (local rotations of `skeleton`).
