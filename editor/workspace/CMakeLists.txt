@@ -2,6 +2,8 @@
 # resources. GUI-free (Qt Core and Gui, never Widgets): the views listen to it.
 add_library(mpml3d_workspace STATIC
   workspace.cpp workspace.h
+  breakpoints.cpp breakpoints.h
+  debugger.cpp debugger.h
 )
 set_target_properties(mpml3d_workspace PROPERTIES AUTOMOC ON)
 add_library(mpml3d::workspace ALIAS mpml3d_workspace)

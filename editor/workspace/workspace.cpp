@@ -1,5 +1,7 @@
 #include "workspace.h"
 
+#include "debugger.h"
+
 #include "formats/resourcecache.h"
 #include "mpml/resources.h"
 #include "player/inputscript.h"
@@ -7,6 +9,8 @@
 
 #include <QFileInfo>
 #include <QThread>
+
+#include <cmath>
 
 #include <utility>
 
@@ -38,10 +42,12 @@ Workspace::Workspace(const QString &recoveryFolder, QObject *parent)
             if (m_playing) m_playing->addRuntimeDiagnostic(ev.line, ev.message);
         });
     m_playback->addObserver(m_diagnostics.get());
+    m_debugger = new Debugger(this);
 }
 
 Workspace::~Workspace()
 {
+    delete std::exchange(m_debugger, nullptr); // it observes the playback
     // A catalog goes before the document it sits on (both are children: the documents
     // would go first).
     qDeleteAll(std::exchange(m_catalogs, {}));
@@ -327,11 +333,27 @@ Workspace::PlayResult Workspace::startRun(ScriptDocument *document,
     s.joint.clear();
     s.activity = -1;
     select(s);
+    m_debugger->prepare(document, check->result.plot);
     m_playback->load(check->result.plot, inputFile.isEmpty() ? nullptr : &input, true);
     r.started = true;
     r.diagnostics.clear();
     Q_EMIT runLoaded(document);
     return r;
+}
+
+bool Workspace::seek(double seconds)
+{
+    player::Player *p = m_playback->player();
+    if (!p || !m_playing) return false;
+    const double step = p->options().step > 0 ? p->options().step : 1.0 / 60;
+    const auto steps = quint64(std::llround(std::max(0.0, seconds) / step));
+    if (steps >= p->steps()) return m_playback->seek(steps); // forward: it steps on
+    m_seeking = true;
+    Q_EMIT aboutToPlay(m_playing);
+    m_playback->seek(steps);
+    Q_EMIT runLoaded(m_playing);
+    m_seeking = false;
+    return true;
 }
 
 void Workspace::stop()

@@ -24,6 +24,8 @@ class PlayerObserver;
 
 namespace mpml3d::studio {
 
+class Debugger;
+
 /// What the user selected, shared by every view (the viewport, the inspector, the graph,
 /// the curves, the adverb space).
 struct Selection
@@ -140,6 +142,16 @@ public:
     void cancelPendingPlay();
     /// Ends the run, and cancels a play that waits.
     void stop();
+    /// The breakpoints and what they hit (issue 18).
+    Debugger *debugger() const { return m_debugger; }
+    /// Shows the run as it was (or will be) at `seconds`: the step at that time, reached by
+    /// playing the run again from its start without pacing (Playback::seek) when it lies
+    /// before the present, paused there. A rewind is announced like a new run
+    /// (aboutToPlay(), runLoaded()) with seeking() true, so that the views take up the
+    /// player played again; the selection stays. False when nothing plays.
+    bool seek(double seconds);
+    /// Within seek().
+    bool seeking() const { return m_seeking; }
 
     // --- Resources ---------------------------------------------------------------------
     /// Where characters are looked up for the workspace's documents.
@@ -198,6 +210,8 @@ private:
     ScriptDocument *m_pendingPlay = nullptr;               ///< waits for its check
     QString m_pendingInput;                                ///< the input file of that play
     std::unique_ptr<player::PlayerObserver> m_diagnostics; ///< runtime diagnostics to lines
+    Debugger *m_debugger = nullptr;
+    bool m_seeking = false;
 };
 
 } // namespace mpml3d::studio

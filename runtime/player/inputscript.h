@@ -39,6 +39,10 @@ struct InputEvent
     SourceRange range;                               ///< the line's content in the input file
     SourceRange entityRange, stateRange, valueRange; ///< where each part is written
     int line = 0;
+    /// Not empty: the event fires this perception (by name) as if its condition became
+    /// true, and sets no state (entity, state and value are empty). Given by
+    /// Player::fireAtNextStep(), not by an input file.
+    QString perception;
 };
 
 class InputScript

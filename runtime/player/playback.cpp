@@ -32,10 +32,60 @@ void Playback::load(std::unique_ptr<Player> player, bool running)
     m_finishedReported = false;
     m_owed = 0;
     m_steps = 0;
+    m_pauseRequested = false;
+    m_inStep = true;
     m_player->start();
+    m_inStep = false;
     Q_EMIT started();
     Q_EMIT stepped();
+    if (takePause()) { // an observer asked to pause at what the start did
+        Q_EMIT pausedOnRequest();
+        return;
+    }
     if (running) play();
+}
+
+void Playback::requestPause()
+{
+    m_pauseRequested = true;
+    if (m_inStep) return; // taken when the step returns
+    // Between steps (a perception fired from outside): once the call that led here returns.
+    QMetaObject::invokeMethod(
+        this,
+        [this] {
+            if (takePause()) Q_EMIT pausedOnRequest();
+        },
+        Qt::QueuedConnection);
+}
+
+bool Playback::takePause()
+{
+    if (!m_pauseRequested) return false;
+    m_pauseRequested = false;
+    m_owed = 0;
+    pause();
+    return true;
+}
+
+bool Playback::seek(quint64 steps)
+{
+    if (!m_player) return false;
+    m_replaying = true;
+    if (steps < m_player->steps())
+        load(m_player->rerun(), false); // from the start again
+    else
+        pause();
+    m_inStep = true;
+    while (m_player->steps() < steps) {
+        m_player->step();
+        ++m_steps;
+    }
+    m_inStep = false;
+    m_replaying = false;
+    m_pauseRequested = false; // what the run played again hit was hit before
+    m_owed = 0;
+    Q_EMIT stepped();
+    return true;
 }
 
 void Playback::attachClock(bool running)
@@ -90,9 +140,12 @@ void Playback::stepOnce()
 {
     pause();
     if (!m_player) return;
+    m_inStep = true;
     m_player->step();
+    m_inStep = false;
     ++m_steps;
     Q_EMIT stepped();
+    if (takePause()) Q_EMIT pausedOnRequest();
 }
 
 void Playback::setSpeed(double speed)
@@ -121,13 +174,20 @@ void Playback::advance(double seconds)
     // readings of 1/n s play n steps of 1/n s however the sums round.
     const double whole = std::floor(m_owed / step + 1e-6);
     bool any = false;
-    for (double i = 0; i < whole; ++i) {
+    for (double i = 0; i < whole && !m_pauseRequested; ++i) {
+        m_inStep = true;
         m_player->step();
+        m_inStep = false;
         ++m_steps;
         any = true;
     }
     m_owed = std::max(0.0, m_owed - whole * step);
+    const bool paused = takePause();
     if (any) Q_EMIT stepped();
+    if (paused) {
+        Q_EMIT pausedOnRequest();
+        return;
+    }
     if (m_player->finished() && !m_finishedReported) {
         m_finishedReported = true;
         pause();

@@ -70,7 +70,28 @@ public:
     /// what the clock's readings come to).
     void advance(double seconds);
 
+    /// Pauses at the end of the step that runs now (an observer's breakpoint): no further
+    /// step runs, the time owed is dropped, pausedOnRequest() tells why. Outside a step
+    /// (before the first, between two), the next advance() pauses before stepping. The
+    /// player is only paused, never changed: played on, it gives the events it would have
+    /// given without the pause.
+    void requestPause();
+    /// Whether a pause was asked for and has not yet been taken.
+    bool pauseRequested() const { return m_pauseRequested; }
+
+    /// Plays the run again from its start to `steps` steps (Player::rerun(): the same plot,
+    /// input and inputs from outside), paused there, without pacing or redrawing in
+    /// between: a rewind. Forward of the present, the player steps on instead. Observers
+    /// see the events from the start again (after stopped() and started()), with
+    /// replaying() true; stepped() comes once at the end. False without a player.
+    bool seek(quint64 steps);
+    /// Within seek(): the events are those of a run played again.
+    bool replaying() const { return m_replaying; }
+
 Q_SIGNALS:
+    /// A pause asked for with requestPause() was taken (after stepped()).
+    void pausedOnRequest();
+
     void stepped();
     void started();
     void stopped();
@@ -79,6 +100,9 @@ Q_SIGNALS:
     void finished();
 
 private:
+    /// Takes a requested pause (true), if there is one.
+    bool takePause();
+
     /// Reads the clock and plays the time it moved since the last reading.
     void tick();
     void attachClock(bool running);
@@ -95,6 +119,8 @@ private:
     double m_speed = 1;
     quint64 m_steps = 0;
     bool m_running = false, m_finishedReported = false;
+    bool m_pauseRequested = false, m_replaying = false;
+    bool m_inStep = false; ///< the player steps (or starts): a pause waits for its end
 };
 
 } // namespace mpml3d::player

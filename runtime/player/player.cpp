@@ -32,11 +32,68 @@ Player::~Player()
 void Player::setInput(const InputScript &input)
 {
     m_input = input.events;
+    m_initialInput = input.events;
     m_nextInput = 0;
+}
+
+void Player::noteOutside(OutsideInput input)
+{
+    if (!m_replaying) m_replay.clear(); // the run goes another way from here
+    input.step = m_steps;
+    m_outside.push_back(std::move(input));
+}
+
+void Player::replayDue()
+{
+    m_replaying = true;
+    while (!m_replay.empty() && m_replay.front().step <= m_steps) {
+        OutsideInput in = std::move(m_replay.front());
+        m_replay.pop_front();
+        switch (in.kind) {
+        case OutsideInput::Kind::Inject:
+            inject(std::move(in.input));
+            break;
+        case OutsideInput::Kind::Fire:
+            fire(in.name);
+            break;
+        case OutsideInput::Kind::Gesture:
+            playGesture(in.name, in.gesture);
+            break;
+        }
+    }
+    m_replaying = false;
+}
+
+std::unique_ptr<Player> Player::rerun() const
+{
+    auto p = std::make_unique<Player>(m_plot, m_options);
+    p->m_input = m_initialInput;
+    p->m_initialInput = m_initialInput;
+    p->m_replay.assign(m_outside.begin(), m_outside.end());
+    p->m_replay.insert(p->m_replay.end(), m_replay.begin(), m_replay.end());
+    return p;
+}
+
+bool Player::fireAtNextStep(const QString &perception)
+{
+    for (int p = 0; p < m_perceptions->count(); ++p)
+        if (m_perceptions->name(p) == perception) {
+            InputEvent e;
+            // The next step's time exactly: the step applies it among its own events at
+            // that time, as it would the line of an input file.
+            e.time = double(m_steps + 1) * m_options.step;
+            e.perception = perception;
+            inject(std::move(e));
+            return true;
+        }
+    return false;
 }
 
 void Player::inject(InputEvent e)
 {
+    OutsideInput note;
+    note.input = e;
+    noteOutside(std::move(note));
     e.time = std::max(e.time, m_time);
     auto at = std::upper_bound(m_input.begin() + qsizetype(m_nextInput), m_input.end(), e.time,
                                [](double t, const InputEvent &x) { return t < x.time; });
@@ -47,6 +104,10 @@ bool Player::fire(const QString &perception)
 {
     for (int p = 0; p < m_perceptions->count(); ++p)
         if (m_perceptions->name(p) == perception) {
+            OutsideInput note;
+            note.kind = OutsideInput::Kind::Fire;
+            note.name = perception;
+            noteOutside(std::move(note));
             react([this, p] { firePerception(p); });
             return true;
         }
@@ -220,6 +281,11 @@ void Player::start()
 
 void Player::applyInput(const InputEvent &e)
 {
+    if (!e.perception.isEmpty()) {
+        for (int p = 0; p < m_perceptions->count(); ++p)
+            if (m_perceptions->name(p) == e.perception) firePerception(p);
+        return;
+    }
     const int slot = m_states->slot(e.entity, e.state);
     if (slot < 0) return;
     const StateValue v =
@@ -236,6 +302,7 @@ void Player::schedule(double time, std::function<void()> fn)
 
 void Player::step()
 {
+    replayDue();
     // Step times are multiples of the step, not sums that drift.
     const double until = double(++m_steps) * m_options.step;
     // Timers and input in time order; input first at equal times.

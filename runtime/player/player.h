@@ -101,6 +101,39 @@ public:
     /// Fires a perception by name now, as if its trigger had happened (the IDE's fire
     /// buttons); false if there is no such perception.
     bool fire(const QString &perception);
+    /// Fires a perception by name at the next step, as if its condition became true then
+    /// (the graph's "Fire now"): an input event (InputEvent::perception) at the next step's
+    /// time, so that an input file with that line would give the same run. False if there
+    /// is no such perception.
+    bool fireAtNextStep(const QString &perception);
+
+    /// A call from outside the script that changes what the player does: inject(),
+    /// fire(), fireAtNextStep() (as the inject it makes) or playGesture(), with the number
+    /// of steps taken when it came. With the input and the options, what a fresh player
+    /// needs to reach the same state (rerun()).
+    struct OutsideInput
+    {
+        enum class Kind { Inject, Fire, Gesture };
+        quint64 step = 0; ///< steps() when it came: it acts before step `step + 1`
+        Kind kind = Kind::Inject;
+        InputEvent input;             ///< Inject
+        QString name;                 ///< Fire: the perception; Gesture: the entity
+        anim::GestureRequest gesture; ///< Gesture
+    };
+    /// What came from outside since start(), in the order it came (replayed calls too).
+    const std::vector<OutsideInput> &outsideInputs() const { return m_outside; }
+    /// A fresh player, not started, of the same plot, options and input, which gives
+    /// itself the inputs from outside that this one was given, and those this one still
+    /// had to replay, each before the step it came before: started and stepped n times it
+    /// is in the state this one was in after n steps (the runtime is deterministic), and
+    /// it goes on as this one did. A new call from outside drops what it still has to
+    /// replay (the run takes another course from there). Gesture channels changed
+    /// directly (body()) are not replayed.
+    std::unique_ptr<Player> rerun() const;
+    /// The inputs from outside still to be replayed (rerun()), in order.
+    const std::deque<OutsideInput> &pendingReplay() const { return m_replay; }
+    /// The steps taken since start().
+    quint64 steps() const { return m_steps; }
 
     /// Starts the presentation (Body startImmediately) at time 0.
     void start();
@@ -352,6 +385,14 @@ private:
     std::vector<TraceEvent> m_buildDiagnostics; ///< found while building, reported by start()
     std::vector<InputEvent> m_input;
     size_t m_nextInput = 0;
+    std::vector<InputEvent> m_initialInput; ///< setInput()'s, for rerun()
+    std::vector<OutsideInput> m_outside;
+    std::deque<OutsideInput> m_replay;
+    bool m_replaying = false; ///< a call comes from m_replay, not from outside
+    /// A call from outside: noted; it drops the replay unless it is one.
+    void noteOutside(OutsideInput input);
+    /// The replayed calls due before the next step.
+    void replayDue();
 };
 
 } // namespace mpml3d::player

@@ -189,6 +189,11 @@ std::uint64_t Player::playGesture(const QString &entity, const anim::GestureRequ
     Body &body = m_bodies[size_t(b)];
     const auto &gestures = body.loaded->character->catalog().gestures;
     if (request.gesture < 0 || size_t(request.gesture) >= gestures.size()) return 0;
+    OutsideInput note;
+    note.kind = OutsideInput::Kind::Gesture;
+    note.name = entity;
+    note.gesture = request;
+    noteOutside(std::move(note));
     const std::uint64_t id = body.channel->play(request);
     if (id)
         body.gestures.insert(

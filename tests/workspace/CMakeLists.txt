@@ -14,3 +14,11 @@ target_link_libraries(tst_catalogfiles PRIVATE mpml3d::workspace Qt6::Test mpml3
 target_include_directories(tst_catalogfiles PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(tst_catalogfiles PRIVATE MPML3D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME tst_catalogfiles COMMAND tst_catalogfiles)
+
+# Breakpoints and their sidecar file, pausing at the event, Fire now, seeking (issue 18).
+add_executable(tst_debugger tst_debugger.cpp)
+set_target_properties(tst_debugger PROPERTIES AUTOMOC ON)
+target_link_libraries(tst_debugger PRIVATE mpml3d::workspace Qt6::Test mpml3d::warnings)
+target_include_directories(tst_debugger PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(tst_debugger PRIVATE MPML3D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME tst_debugger COMMAND tst_debugger)
