@@ -28,6 +28,8 @@ add_library(mpml3d_editor STATIC
   graph/graphscene.cpp graph/graphscene.h
   graph/livestate.cpp graph/livestate.h
   graph/graphview.cpp graph/graphview.h
+  graph/graphdebug.cpp
+  graph/timeline.cpp graph/timeline.h
   graph/sourcelink.cpp graph/sourcelink.h
 )
 set_target_properties(mpml3d_editor PROPERTIES AUTOMOC ON)

@@ -382,6 +382,7 @@ void MainWindow::buildMenus()
     bar->addAction(m_stopAction);
     bar->addAction(step);
     bar->addAction(restart);
+    addDebugging(run); // breakpoints, Fire Now
     m_speed = new QComboBox;
     for (double s : player::kPlaybackSpeeds)
         m_speed->addItem(QStringLiteral("%1\u00d7").arg(s), s);

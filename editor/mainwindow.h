@@ -2,6 +2,7 @@
 
 #include "documents/languageservice.h"
 #include "documents/recovery.h"
+#include "workspace/debugger.h"
 #include "workspace/workspace.h"
 
 #include <QMainWindow>
@@ -102,6 +103,11 @@ public:
     /// Shows what became of a play (waiting, or the errors that keep it from starting);
     /// true when it started or waits.
     bool showPlayResult(const studio::Workspace::PlayResult &result);
+    /// A breakpoint paused the run: the plot graph shows its node, the status bar says why.
+    void showBreakpointHit(const studio::Debugger::Hit &hit);
+    /// The graph view's debugger actions in the Run menu; the debugger's and the graph
+    /// view's messages go to the status bar.
+    void addDebugging(QMenu *run);
 
     /// Applies the preferences kept in QSettings (editor/fontSize, editor/validationDelay
     /// in ms, editor/autosaveDelay in ms) to every open document.

@@ -1,13 +1,16 @@
 // The main window's side of Play: what a play became (it waits for its check, it started, or
 // its errors keep it from starting), and the Run controls that say so.
+#include "editor/graph/graphview.h"
 #include "editor/problemspane.h"
 #include "editor/scripteditor.h"
 #include "mainwindow.h"
 #include "player/playback.h"
+#include "workspace/debugger.h"
 
 #include <QAction>
 #include <QDockWidget>
 #include <QLabel>
+#include <QMenu>
 #include <QStatusBar>
 
 namespace mpml3d::editor {
@@ -44,6 +47,24 @@ bool MainWindow::showPlayResult(const studio::Workspace::PlayResult &r)
     }
     statusBar()->showMessage(r.message, 6000);
     return false;
+}
+
+void MainWindow::showBreakpointHit(const studio::Debugger::Hit &hit)
+{
+    if (auto *d = findChild<QDockWidget *>(QStringLiteral("graph"))) d->raise();
+    statusBar()->showMessage(hit.message());
+}
+
+void MainWindow::addDebugging(QMenu *run)
+{
+    auto show = [this](const QString &text) { statusBar()->showMessage(text, 10000); };
+    connect(m_workspace->debugger(), &studio::Debugger::hit, this, &MainWindow::showBreakpointHit);
+    connect(m_workspace->debugger(), &studio::Debugger::message, this, show);
+    auto *graphView = findChild<graph::GraphView *>();
+    if (!graphView) return;
+    run->addSeparator();
+    run->addActions(graphView->debugActions());
+    connect(graphView, &graph::GraphView::message, this, show);
 }
 
 void MainWindow::updatePlaybackUi()

@@ -1,5 +1,6 @@
 #include "graphscene.h"
 
+#include <QGraphicsSceneContextMenuEvent>
 #include <QGraphicsSceneMouseEvent>
 #include <QPaintEngine>
 #include <QPainter>
@@ -85,7 +86,7 @@ NodeItem::NodeItem(const GraphNode &node, int index, const QRectF &rect)
 
 QRectF NodeItem::boundingRect() const
 {
-    return m_rect.adjusted(-4, -kBadge / 2 - 2, kBadge / 2 + 2, 4);
+    return m_rect.adjusted(-kBadge / 2 - 2, -kBadge / 2 - 2, kBadge / 2 + 2, 4);
 }
 
 void NodeItem::paint(QPainter *p, const QStyleOptionGraphicsItem *option, QWidget *)
@@ -143,6 +144,21 @@ void NodeItem::paint(QPainter *p, const QStyleOptionGraphicsItem *option, QWidge
         p->drawText(textRect, Qt::AlignCenter,
                     fm.elidedText(text, Qt::ElideRight, textRect.width()));
     }
+    if (m_mark != Mark::None) {
+        const QRectF dot(m_rect.left() - kBadge / 2, m_rect.top() - kBadge / 2, kBadge, kBadge);
+        const QColor red(0xc6, 0x28, 0x28);
+        p->setPen(QPen(m_mark == Mark::Active ? Qt::white : red, m_mark == Mark::Active ? 1 : 2));
+        p->setBrush(m_mark == Mark::Active ? QBrush(red) : QBrush(Qt::white));
+        p->drawEllipse(dot.adjusted(1, 1, -1, -1));
+    }
+    if (m_hit) {
+        p->setPen(QPen(QColor(0xc6, 0x28, 0x28), 3));
+        p->setBrush(Qt::NoBrush);
+        if (m_node.kind == GraphNode::Kind::Perception)
+            p->drawEllipse(m_rect.adjusted(-2, -2, 2, 2));
+        else
+            p->drawRoundedRect(m_rect.adjusted(-2, -2, 2, 2), 5, 5);
+    }
     if (m_errors + m_warnings > 0) {
         const QRectF badge(m_rect.right() - kBadge / 2, m_rect.top() - kBadge / 2, kBadge, kBadge);
         p->setPen(Qt::white);
@@ -154,6 +170,22 @@ void NodeItem::paint(QPainter *p, const QStyleOptionGraphicsItem *option, QWidge
         p->setFont(b);
         p->drawText(badge, Qt::AlignCenter, QString::number(m_errors ? m_errors : m_warnings));
     }
+}
+
+void NodeItem::setBreakpointMark(Mark mark, const QString &text)
+{
+    m_markText = text;
+    if (mark == m_mark) return;
+    m_mark = mark;
+    update();
+}
+
+void NodeItem::setHit(bool on)
+{
+    if (on == m_hit) return;
+    m_hit = on;
+    setZValue(on ? 3 : m_selected ? 2 : 0);
+    update();
 }
 
 void NodeItem::setState(LiveState s)
@@ -628,6 +660,17 @@ QList<NodeItem *> GraphScene::find(const QString &text)
             m_found << n;
         }
     return m_found;
+}
+
+void GraphScene::contextMenuEvent(QGraphicsSceneContextMenuEvent *e)
+{
+    for (QGraphicsItem *i : items(e->scenePos()))
+        if (auto *n = dynamic_cast<NodeItem *>(i)) {
+            e->accept();
+            Q_EMIT nodeMenuRequested(n->node().key, e->screenPos());
+            return;
+        }
+    QGraphicsScene::contextMenuEvent(e);
 }
 
 void GraphScene::mousePressEvent(QGraphicsSceneMouseEvent *e)

@@ -40,6 +40,15 @@ public:
     /// Lights a perception that fired (fades by `level` 0..1).
     void setFlash(qreal level);
     qreal flash() const { return m_flash; }
+    /// A breakpoint mark at its top left: none, one that stops (a red dot) or one that
+    /// is off (a red ring); `text` says what it stops at (the tooltip).
+    enum class Mark { None, Active, Off };
+    void setBreakpointMark(Mark mark, const QString &text = {});
+    Mark breakpointMark() const { return m_mark; }
+    const QString &breakpointText() const { return m_markText; }
+    /// The run is paused at this node's breakpoint (a red frame).
+    void setHit(bool on);
+    bool hit() const { return m_hit; }
 
 private:
     plot::GraphNode m_node;
@@ -49,6 +58,9 @@ private:
     bool m_selected = false, m_found = false;
     int m_errors = 0, m_warnings = 0, m_hidden = 0;
     qreal m_flash = 0;
+    Mark m_mark = Mark::None;
+    QString m_markText;
+    bool m_hit = false;
 };
 
 /// An edge: its route from the layout, the style of its kind, lit while it carries an event.
@@ -133,8 +145,11 @@ Q_SIGNALS:
     void brokenEdgeClicked(const mpml3d::script::Span &span);
     /// A double click on a task or container: collapse or expand it.
     void toggleRequested(const QString &key);
+    /// The context menu on a node (its key), at a global position.
+    void nodeMenuRequested(const QString &key, const QPoint &screenPos);
 
 protected:
+    void contextMenuEvent(QGraphicsSceneContextMenuEvent *e) override;
     void mousePressEvent(QGraphicsSceneMouseEvent *e) override;
     void mouseDoubleClickEvent(QGraphicsSceneMouseEvent *e) override;
 

@@ -113,7 +113,8 @@ bool ZoomView::viewportEvent(QEvent *e)
 GraphView::GraphView(studio::Workspace *workspace, QWidget *parent)
     : QWidget(parent), m_workspace(workspace), m_scene(new GraphScene(this)),
       m_view(new ZoomView(m_scene)), m_search(new QLineEdit), m_status(new QLabel),
-      m_running(new QListWidget), m_legend(new QListWidget), m_layouter(new Layouter(this))
+      m_running(new QListWidget), m_legend(new QListWidget),
+      m_timeline(new TimelineWidget(workspace)), m_layouter(new Layouter(this))
 {
     m_view->setRenderHints(QPainter::Antialiasing | QPainter::TextAntialiasing);
     m_view->setDragMode(QGraphicsView::ScrollHandDrag);
@@ -161,6 +162,7 @@ GraphView::GraphView(studio::Workspace *workspace, QWidget *parent)
                        if (!p.isEmpty() && !exportPng(p, &error)) setStatus(error);
                    })
         ->setToolTip(tr("Export the graph as PNG"));
+    buildDebugUi(bar);
     connect(m_search, &QLineEdit::textChanged, this, [this](const QString &t) { search(t); });
     connect(m_search, &QLineEdit::returnPressed, this, [this] {
         // Enter goes on to the next match.
@@ -194,6 +196,7 @@ GraphView::GraphView(studio::Workspace *workspace, QWidget *parent)
     column->addWidget(bar);
     column->addWidget(m_status);
     column->addWidget(m_view, 1);
+    column->addWidget(m_timeline);
     column->addWidget(m_legend);
     auto *right = new QWidget;
     auto *rightColumn = new QVBoxLayout(right);
@@ -298,6 +301,11 @@ void GraphView::setDocument(studio::ScriptDocument *document)
     if (document == m_document) return;
     if (m_document) m_document->disconnect(this);
     m_document = document;
+    disconnect(m_breakpointsChanged);
+    if (studio::BreakpointSet *set = breakpoints())
+        m_breakpointsChanged =
+            connect(set, &studio::BreakpointSet::changed, this, &GraphView::showBreakpoints);
+    showBreakpoints();
     m_check.reset();
     m_fitted = false;
     m_collapseDecided = false;
@@ -368,6 +376,7 @@ void GraphView::rebuild()
         n->setState(m_live.state(n->node().key));
     if (!m_search->text().isEmpty()) m_scene->find(m_search->text());
     m_shown = m_check;
+    showBreakpoints();
     if (!m_fitted) {
         m_fitted = true;
         m_view->fit();
@@ -440,6 +449,7 @@ QString GraphView::toolTipOf(const QString &key) const
         why = whyText(*m_shown->result.plot, m_graph, item->index(), state, nullptr);
     }
     if (!why.isEmpty()) lines << why;
+    if (!item->breakpointText().isEmpty()) lines << item->breakpointText();
     if (!item->toolTip().isEmpty()) lines << item->toolTip();
     if (item->hiddenCount() > 0)
         lines << tr("Collapsed (%1 inside): double click to expand.").arg(item->hiddenCount());

@@ -3,6 +3,8 @@
 #include "graphlayout.h"
 #include "graphscene.h"
 #include "livestate.h"
+#include "timeline.h"
+#include "workspace/debugger.h"
 
 #include <QElapsedTimer>
 #include <QGraphicsView>
@@ -12,9 +14,12 @@
 
 #include <memory>
 
+class QAction;
 class QLabel;
 class QLineEdit;
 class QListWidget;
+class QMenu;
+class QToolBar;
 
 namespace mpml3d::player {
 class Playback;
@@ -67,6 +72,8 @@ public:
     ZoomView *view() const { return m_view; }
     Layouter *layouter() const { return m_layouter; }
     LiveModel *live() { return &m_live; }
+    /// The run's events in time under the graph; dragging its cursor seeks the run.
+    TimelineWidget *timeline() const { return m_timeline; }
     /// What the view says about itself: empty while the graph is shown and current, else
     /// "laying out", or why there is no graph (dot missing or failing).
     QString status() const;
@@ -94,11 +101,27 @@ public:
     bool exportSvg(const QString &path, QString *error = nullptr);
     bool exportPng(const QString &path, QString *error = nullptr);
 
+    // --- Debugging (graphdebug.cpp) ----------------------------------------------------
+    /// The debugger's actions, in the view's toolbar and (the main window adds them) the
+    /// Run menu: Toggle Breakpoint (F9: the selected task's start, the selected perception's
+    /// fire), Disable All Breakpoints (Ctrl+F9), Fire Now (Shift+F9: the selected
+    /// perception fires at the next step), Continue and Step.
+    QList<QAction *> debugActions() const;
+    /// The breakpoints of the script the view shows (null: none shown).
+    studio::BreakpointSet *breakpoints() const;
+    /// The context menu of a node: its breakpoints (checkable), Fire Now for a perception;
+    /// the caller owns it (the view shows it on a right click).
+    QMenu *nodeMenu(const QString &key);
+    /// The node the run is paused at (a breakpoint hit), empty if none.
+    const QString &hitNode() const { return m_hitKey; }
+
 Q_SIGNALS:
     /// The scene was rebuilt from a check (a new layout, or the same one with new spans).
     void shown();
     /// dot failed or is missing (status()).
     void layoutFailed(const QString &message);
+    /// Something to tell the user (for the status bar): why Fire Now did nothing.
+    void message(const QString &text);
 
 protected:
     /// The view's keys (F, Ctrl+F, Ctrl++, Ctrl+-) before the window's shortcuts.
@@ -114,6 +137,13 @@ private:
     void updateRunningList();
     void animate();
     void setStatus(const QString &text);
+    void buildDebugUi(QToolBar *bar);
+    /// The marks of the breakpoints on the nodes, and the actions' states.
+    void showBreakpoints();
+    void breakpointHit(const studio::Debugger::Hit &hit);
+    void clearHit();
+    /// The key of the selected element's node in the whole graph, empty if none.
+    QString selectedKey() const;
 
     studio::Workspace *m_workspace;
     /// The playback m_live observes; the main window may destroy it (with the workspace)
@@ -126,6 +156,7 @@ private:
     QLabel *m_status;
     QListWidget *m_running;
     QListWidget *m_legend;
+    TimelineWidget *m_timeline;
     Layouter *m_layouter;
     LiveModel m_live;
     std::shared_ptr<const Validation> m_check; ///< the newest check of the document
@@ -145,6 +176,10 @@ private:
     QElapsedTimer m_clock;
     QHash<QString, qint64> m_flashUntil; ///< node key -> ms on m_clock
     QHash<QString, qint64> m_litUntil;   ///< edge key -> ms
+    QAction *m_toggleBreakpoint = nullptr, *m_disableAll = nullptr, *m_fireNow = nullptr;
+    QAction *m_continue = nullptr, *m_step = nullptr;
+    QString m_hitKey;
+    QMetaObject::Connection m_breakpointsChanged;
 };
 
 } // namespace mpml3d::editor::graph
