@@ -30,6 +30,16 @@ QString breakpointLabel(Breakpoint::On on)
     return {};
 }
 
+/// Whether the node of `key` in `graph` is a task or a perception: what has breakpoints (an
+/// unnamed action's key starts with its task's).
+bool breakable(const plot::Graph &graph, const QString &key)
+{
+    for (const GraphNode &n : graph.nodes)
+        if (n.key == key)
+            return n.kind == GraphNode::Kind::Task || n.kind == GraphNode::Kind::Perception;
+    return false;
+}
+
 constexpr Breakpoint::On kAll[] = {Breakpoint::On::Start, Breakpoint::On::Preempt,
                                    Breakpoint::On::Fire};
 
@@ -61,7 +71,7 @@ void GraphView::buildDebugUi(QToolBar *bar)
     connect(m_toggleBreakpoint, &QAction::triggered, this, [this] {
         const QString key = selectedKey();
         studio::BreakpointSet *set = breakpoints();
-        if (!set || key.isEmpty()) return;
+        if (!set || !breakable(m_full, key)) return;
         set->toggle(key,
                     key.startsWith(u"perception:") ? Breakpoint::On::Fire : Breakpoint::On::Start);
     });
@@ -120,7 +130,7 @@ QString GraphView::selectedKey() const
 QMenu *GraphView::nodeMenu(const QString &key)
 {
     studio::BreakpointSet *set = breakpoints();
-    if (!set) return nullptr;
+    if (!set || !breakable(m_full, key)) return nullptr;
     auto *menu = new QMenu(this);
     for (Breakpoint::On on : kAll) {
         if (!studio::breakpointFits(key, on)) continue;
@@ -176,15 +186,14 @@ void GraphView::showBreakpoints()
         n->setHit(!m_hitKey.isEmpty() && key == m_hitKey);
     }
     const QString selected = selectedKey();
-    const bool fits = set && (studio::breakpointFits(selected, Breakpoint::On::Start) ||
-                              studio::breakpointFits(selected, Breakpoint::On::Fire));
+    const bool fits = set && breakable(m_full, selected);
     m_toggleBreakpoint->setEnabled(fits);
     {
         const QSignalBlocker quiet(m_disableAll);
         m_disableAll->setChecked(set && set->allDisabled());
     }
     m_disableAll->setEnabled(set);
-    m_fireNow->setEnabled(m_workspace->playback()->loaded() &&
+    m_fireNow->setEnabled(m_workspace->playback()->loaded() && breakable(m_full, selected) &&
                           studio::breakpointFits(selected, Breakpoint::On::Fire));
     const bool paused = m_workspace->playback()->loaded() && !m_workspace->playback()->running();
     m_continue->setEnabled(paused);

@@ -237,11 +237,16 @@ GraphView::GraphView(studio::Workspace *workspace, QWidget *parent)
     player::Playback *playback = m_workspace->playback();
     m_playback = playback;
     playback->addObserver(&m_live);
-    connect(m_workspace, &studio::Workspace::aboutToPlay, this,
-            [this] { m_live.setPlot(nullptr); });
+    connect(m_workspace, &studio::Workspace::aboutToPlay, this, [this] {
+        // A rewind plays the same run again: its events (stopped, not only done) give the
+        // states, as they did the first time.
+        m_live.setPlot(m_workspace->seeking() ? m_live.plot() : nullptr);
+    });
     connect(m_workspace, &studio::Workspace::runLoaded, this, &GraphView::runLoaded);
-    connect(playback, &player::Playback::stepped, this, &GraphView::applyLive);
-    connect(playback, &player::Playback::stopped, this, &GraphView::applyLive);
+    // A seek's steps show their states, not a flash of everything they did.
+    connect(playback, &player::Playback::stepped, this,
+            [this] { applyLive(!m_workspace->seeking()); });
+    connect(playback, &player::Playback::stopped, this, [this] { applyLive(); });
     m_animation.setInterval(40);
     connect(&m_animation, &QTimer::timeout, this, &GraphView::animate);
     m_clock.start();
@@ -471,6 +476,19 @@ void GraphView::selectionChanged(const studio::Selection &selection)
 
 void GraphView::runLoaded()
 {
+    if (m_workspace->seeking() && m_live.plot()) {
+        applyLive(false); // what the run played again did, without flashing all of it
+        for (NodeItem *n : m_scene->nodes()) { // nodes idle again too
+            n->setState(m_live.state(n->node().key));
+            n->setFlash(0);
+        }
+        for (EdgeItem *e : m_scene->edges())
+            e->setLit(0);
+        m_flashUntil.clear();
+        m_litUntil.clear();
+        updateRunningList();
+        return;
+    }
     const auto check = m_workspace->playingCheck();
     m_live.setPlot(check ? check->result.plot : nullptr);
     if (player::Player *p = m_workspace->playback()->player()) m_live.setSnapshot(p->snapshot());
@@ -479,7 +497,7 @@ void GraphView::runLoaded()
     applyLive();
 }
 
-void GraphView::applyLive()
+void GraphView::applyLive(bool animated)
 {
     const LiveModel::Changes c = m_live.take();
     if (c.empty()) return;
@@ -494,6 +512,10 @@ void GraphView::applyLive()
         }
     }
     const qint64 now = m_clock.elapsed();
+    if (!animated) {
+        if (runningChanged) updateRunningList();
+        return;
+    }
     for (const QString &k : c.fired)
         if (NodeItem *n = m_scene->nodeByKey(k)) {
             m_flashUntil.insert(k, now + kFlashMs);

@@ -95,8 +95,9 @@ public:
     QString toolTipOf(const QString &key) const;
     /// The list of what runs now (node keys, in document order).
     QStringList runningNow() const;
-    /// Applies the live events since the last call (what each player step does).
-    void applyLive();
+    /// Applies the live events since the last call (what each player step does); not
+    /// `animated`: the states only, no perception flashes or lit links.
+    void applyLive(bool animated = true);
 
     bool exportSvg(const QString &path, QString *error = nullptr);
     bool exportPng(const QString &path, QString *error = nullptr);

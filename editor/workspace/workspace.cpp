@@ -347,11 +347,14 @@ bool Workspace::seek(double seconds)
     if (!p || !m_playing) return false;
     const double step = p->options().step > 0 ? p->options().step : 1.0 / 60;
     const auto steps = quint64(std::llround(std::max(0.0, seconds) / step));
-    if (steps >= p->steps()) return m_playback->seek(steps); // forward: it steps on
     m_seeking = true;
-    Q_EMIT aboutToPlay(m_playing);
-    m_playback->seek(steps);
-    Q_EMIT runLoaded(m_playing);
+    if (steps >= p->steps()) { // forward: it steps on
+        m_playback->seek(steps);
+    } else {
+        Q_EMIT aboutToPlay(m_playing);
+        m_playback->seek(steps);
+        Q_EMIT runLoaded(m_playing);
+    }
     m_seeking = false;
     return true;
 }

@@ -150,7 +150,7 @@ public:
     /// (aboutToPlay(), runLoaded()) with seeking() true, so that the views take up the
     /// player played again; the selection stays. False when nothing plays.
     bool seek(double seconds);
-    /// Within seek().
+    /// Within seek() (its steps, forward or played again).
     bool seeking() const { return m_seeking; }
 
     // --- Resources ---------------------------------------------------------------------
