@@ -58,12 +58,13 @@ InputPanel::InputPanel(QWidget *parent) : QWidget(parent)
     rebuild();
 }
 
-void InputPanel::setPresentation(std::shared_ptr<const Document> document, player::Player *player)
+void InputPanel::setPresentation(std::shared_ptr<const Document> document, player::Player *player,
+                                 bool newRun)
 {
     const bool same = document == m_document;
     m_document = std::move(document);
     m_player = player;
-    m_recorded.clear();
+    if (newRun) m_recorded.clear();
     if (!same) rebuild();
     m_controls->setEnabled(player != nullptr);
 }

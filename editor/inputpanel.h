@@ -28,8 +28,10 @@ class InputPanel : public QWidget
 public:
     explicit InputPanel(QWidget *parent = nullptr);
     /// The presentation whose user entities and perceptions the controls are for, and the
-    /// player they act on (null: nothing runs, the controls are disabled).
-    void setPresentation(std::shared_ptr<const Document> document, player::Player *player);
+    /// player they act on (null: nothing runs, the controls are disabled). Not `newRun`: the
+    /// same run played again (a rewind), whose recording stays.
+    void setPresentation(std::shared_ptr<const Document> document, player::Player *player,
+                         bool newRun = true);
 
     /// A sentence said by a user entity: its words arrive as saysWord, one every 0.35 s.
     void say(const QString &entity, const QString &sentence);

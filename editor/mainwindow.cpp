@@ -102,8 +102,8 @@ MainWindow::MainWindow(const QString &recoveryFolder, QWidget *parent)
     connect(m_workspace, &studio::Workspace::aboutToPlay, m_eventLog, &EventLog::clear);
     connect(m_workspace, &studio::Workspace::runLoaded, this, [this] {
         m_inspector->setPlayer(m_playback->player());
-        m_input->setPresentation(m_workspace->playingCheck()->result.document,
-                                 m_playback->player());
+        m_input->setPresentation(m_workspace->playingCheck()->result.document, m_playback->player(),
+                                 !m_workspace->seeking());
         m_trigger->setPlayer(m_playback->player());
         showPlaying();
         if (std::exchange(m_stepOnLoad, false)) m_playback->stepOnce();
@@ -118,7 +118,8 @@ MainWindow::MainWindow(const QString &recoveryFolder, QWidget *parent)
     connect(m_playback, &player::Playback::stopped, this, [this] {
         showPlaying();
         m_inspector->setPlayer(nullptr);
-        m_input->setPresentation(nullptr, nullptr);
+        if (!m_workspace->seeking())
+            m_input->setPresentation(nullptr, nullptr); // kept over a rewind
         m_trigger->setPlayer(nullptr);
     });
     connect(m_playback, &player::Playback::finished, this,

@@ -118,7 +118,10 @@ QList<QAction *> GraphView::debugActions() const
 
 studio::BreakpointSet *GraphView::breakpoints() const
 {
-    return m_document ? m_workspace->debugger()->breakpointsOf(m_document) : nullptr;
+    // The debugger goes first when the workspace does (its playback's stop still reaches
+    // this view).
+    const studio::Debugger *debugger = m_workspace->debugger();
+    return debugger && m_document ? debugger->breakpointsOf(m_document) : nullptr;
 }
 
 QString GraphView::selectedKey() const

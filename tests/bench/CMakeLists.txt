@@ -59,3 +59,10 @@ target_include_directories(bench_graphview PRIVATE ${PROJECT_SOURCE_DIR}/tests/e
 mpml3d_reuse_pch(mpml3d_editor bench_graphview)
 add_test(NAME bench_graphview_smoke COMMAND ${XVFB_RUN} -a $<TARGET_FILE:bench_graphview> --benchmark_min_time=0.01)
 set_tests_properties(bench_graphview_smoke PROPERTIES LABELS bench)
+
+# The timeline's rewind: a run played again from its start to a time (issue 18).
+add_executable(bench_rewind bench_rewind.cpp)
+target_link_libraries(bench_rewind PRIVATE mpml3d::runtime benchmark::benchmark mpml3d::warnings)
+target_compile_definitions(bench_rewind PRIVATE MPML3D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME bench_rewind_smoke COMMAND bench_rewind --benchmark_min_time=0.01)
+set_tests_properties(bench_rewind_smoke PROPERTIES LABELS bench)

@@ -3,17 +3,26 @@
 // node framed and selected and its source selected in the editor; Disable All; Fire Now from
 // the menu; the timeline's cursor dragged back shows the graph as a fresh run has it at that
 // time. Screenshots go to graphview-output/. Under Xvfb.
+#include "editor/eventlog.h"
 #include "editor/graph/graphview.h"
 #include "editor/graph/sourcelink.h"
+#include "editor/inputpanel.h"
+#include "editor/mainwindow.h"
 #include "editor/scripteditor.h"
+#include "editor/stateinspector.h"
 #include "player/playback.h"
 #include "waits.h"
 #include "workspace/workspace.h"
 
 #include <QAction>
+#include <QDockWidget>
 #include <QMenu>
+#include <QMenuBar>
+#include <QSettings>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QTemporaryDir>
+#include <QTreeWidget>
 #include <QtTest>
 
 using namespace mpml3d;
@@ -110,7 +119,12 @@ class TestDebugView : public QObject
     Q_OBJECT
 
 private slots:
-    void initTestCase() { QDir().mkpath(kOutput); }
+    void initTestCase()
+    {
+        QStandardPaths::setTestModeEnabled(true);
+        QSettings().clear();
+        QDir().mkpath(kOutput);
+    }
 
     void breakpointsFromTheMenu()
     {
@@ -268,6 +282,87 @@ private slots:
         s.workspace.playback()->play();
         s.playUntilPaused(12 - at);
         QCOMPARE(timeline->model()->marks().size(), marks);
+    }
+
+    void theWindowRewindsItsViews()
+    {
+        // The event log and the state inspector after a rewind: those of a fresh run at
+        // that time. A breakpoint hit names itself in the status bar.
+        QTemporaryDir dir;
+        const QString script = dir.filePath(QStringLiteral("regain.mpml3d"));
+        const QString input = dir.filePath(QStringLiteral("input.txt"));
+        QVERIFY(QFile::copy(kExample, script));
+        QFile in(input);
+        QVERIFY(in.open(QIODevice::WriteOnly) && in.write(kInput) == kInput.size());
+        in.close();
+        player::VirtualClock clock;
+        MainWindow w(dir.filePath(QStringLiteral("recovery")));
+        w.playback()->setClock(&clock);
+        w.show();
+        QVERIFY(w.open(script));
+        QTRY_VERIFY_WITH_TIMEOUT(w.currentEditor()->validationCurrent(), kEventTimeoutMs);
+        // The debugger's actions are in the Run menu.
+        QStringList runMenu;
+        for (QAction *m : w.menuBar()->actions())
+            if (m->menu() && m->text().remove(u'&') == u"Run")
+                for (QAction *a : m->menu()->actions())
+                    runMenu << a->text();
+        QVERIFY2(runMenu.contains(QStringLiteral("Toggle Breakpoint")) &&
+                     runMenu.contains(QStringLiteral("Disable All Breakpoints")) &&
+                     runMenu.contains(QStringLiteral("Fire Now")),
+                 qPrintable(runMenu.join(u", ")));
+        auto logLines = [&w] {
+            QStringList out;
+            const EventModel *log = w.eventLog()->model();
+            for (int i = 0; i < log->rowCount(); ++i)
+                out << log->at(i).toJsonLine();
+            return out;
+        };
+        auto states = [&w] {
+            QStringList out;
+            auto *tree = w.inspector()->findChild<QTreeWidget *>();
+            for (int e = 0; tree && e < tree->topLevelItemCount(); ++e)
+                for (int c = 0; c < tree->topLevelItem(e)->childCount(); ++c) {
+                    const QTreeWidgetItem *i = tree->topLevelItem(e)->child(c);
+                    out << tree->topLevelItem(e)->text(0) + u'.' + i->text(0) + u'=' + i->text(1);
+                }
+            return out;
+        };
+        const auto at = quint64(std::llround(3.0 * 60));
+        QVERIFY(w.play(input));
+        QTRY_VERIFY_WITH_TIMEOUT(w.playback()->loaded(), kEventTimeoutMs);
+        w.playback()->seek(at);
+        const QStringList freshLog = logLines(), freshStates = states();
+        QVERIFY(freshLog.size() > 10);
+        QVERIFY(freshStates.contains(QStringLiteral("yuki.patience=1")));
+        QVERIFY(w.play(input));
+        QTRY_VERIFY_WITH_TIMEOUT(w.playback()->loaded(), kEventTimeoutMs);
+        w.playback()->seek(12 * 60);
+        QVERIFY(logLines().size() > freshLog.size());
+        player::InputValue interest;
+        interest.type = player::InputValue::Type::Number;
+        interest.number = 0.9;
+        w.inputPanel()->set(QStringLiteral("user"), QStringLiteral("interest"), interest);
+        const QString recorded = w.inputPanel()->recorded();
+        QVERIFY2(recorded.contains(u"user.interest"), qPrintable(recorded));
+        QVERIFY(w.workspace()->seek(3.0));
+        QCOMPARE(w.inputPanel()->recorded(), recorded); // the rewind keeps the recording
+        QCOMPARE(w.playback()->player()->steps(), at);
+        QCOMPARE(logLines(), freshLog);
+        QCOMPARE(states(), freshStates);
+
+        // A breakpoint: the status bar says what was hit, the graph is raised.
+        auto *graph = w.findChild<GraphView *>();
+        QVERIFY(graph);
+        graph->breakpoints()->set(QStringLiteral("task:goodbye"), Breakpoint::On::Start, true);
+        w.playback()->play();
+        for (int i = 0; i < 40 && w.playback()->running(); ++i)
+            clock.advance(0.5);
+        QVERIFY(!w.playback()->running());
+        QVERIFY2(w.statusBar()->currentMessage().contains(QStringLiteral("goodbye")),
+                 qPrintable(w.statusBar()->currentMessage()));
+        QVERIFY(w.findChild<QDockWidget *>(QStringLiteral("graph"))->isVisible());
+        QVERIFY(w.grab().toImage().save(kOutput + QStringLiteral("/window-hit.png")));
     }
 };
 
