@@ -3,6 +3,7 @@
 // wall clock by default.
 #include "mpml/validator.h"
 #include "player/playback.h"
+#include "player/trace.h"
 #include "waits.h"
 
 #include <QSignalSpy>
@@ -37,6 +38,38 @@ void load(Playback &playback, VirtualClock &clock, double step, bool running = t
     playback.load(std::make_unique<Player>(longScript(), options), running);
 }
 
+/// a (0.5 s), then b starts on a's end and waits 100 s.
+std::shared_ptr<const plot::Plot> twoTasks()
+{
+    static const CheckResult r =
+        checkText(QStringLiteral("<MPML3D><Head><Entities><Entity type=\"human\" name=\"yuki\"/>"
+                                 "</Entities></Head><Body startImmediately=\"a\"><Task name=\"a\">"
+                                 "<Action>yuki.wait(0.5)</Action></Task><Task name=\"b\" "
+                                 "startOn=\"a.end\"><Action>yuki.wait(100)</Action></Task>"
+                                 "</Body></MPML3D>"),
+                  QStringLiteral("two.mpml3d"));
+    return r.plot;
+}
+
+/// Asks the playback to pause when a task of that name starts.
+class PauseOnStart : public player::PlayerObserver
+{
+public:
+    PauseOnStart(Playback &p, QString task) : m_playback(p), m_task(std::move(task)) {}
+    void taskChanged(const player::TaskEvent &e) override
+    {
+        if (e.state == player::TaskState::Running && e.name == m_task) {
+            stepAt = m_playback.player()->steps();
+            m_playback.requestPause();
+        }
+    }
+    quint64 stepAt = ~quint64(0);
+
+private:
+    Playback &m_playback;
+    QString m_task;
+};
+
 } // namespace
 
 class TestPlayback : public QObject
@@ -51,6 +84,8 @@ private slots:
     void clockChange();
     void finishes();
     void wallClockByDefault();
+    void pauseOnRequest();
+    void seekPlaysAgain();
 };
 
 void TestPlayback::stepsOfClockTime_data()
@@ -217,6 +252,73 @@ void TestPlayback::wallClockByDefault()
     QVERIFY(std::abs(playback.time() - double(playback.steps()) / 30) < 1e-9);
     const double before = playback.clock()->now();
     QTRY_VERIFY_WITH_TIMEOUT(playback.clock()->now() > before, test::kEventTimeoutMs);
+}
+
+void TestPlayback::pauseOnRequest()
+{
+    // Asked within a step: that step is the last; the time owed beyond it is dropped.
+    for (const double reading : {0.1, 2.0, 30.0}) {
+        VirtualClock clock;
+        Playback playback;
+        PauseOnStart observer(playback, QStringLiteral("b"));
+        playback.addObserver(&observer);
+        playback.setClock(&clock);
+        QSignalSpy paused(&playback, &Playback::pausedOnRequest);
+        playback.load(std::make_unique<Player>(twoTasks(), Player::Options{}), true);
+        while (playback.running())
+            clock.advance(reading);
+        QCOMPARE(paused.size(), 1);
+        QCOMPARE(observer.stepAt, quint64(30)); // a ends at 0.5 s: b starts in step 30
+        QCOMPARE(playback.player()->steps(), observer.stepAt);
+        QVERIFY(!playback.pauseRequested());
+        clock.advance(1.0); // paused: nothing plays
+        QCOMPARE(playback.player()->steps(), quint64(30));
+        playback.play(); // continues from there
+        clock.advance(1.0);
+        QCOMPARE(playback.player()->steps(), quint64(90));
+    }
+    // Asked at the start (a task that starts at once): it does not run.
+    VirtualClock clock;
+    Playback playback;
+    PauseOnStart observer(playback, QStringLiteral("a"));
+    playback.addObserver(&observer);
+    playback.setClock(&clock);
+    QSignalSpy paused(&playback, &Playback::pausedOnRequest);
+    playback.load(std::make_unique<Player>(twoTasks(), Player::Options{}), true);
+    QVERIFY(!playback.running());
+    QCOMPARE(paused.size(), 1);
+    QCOMPARE(playback.player()->steps(), quint64(0));
+    // Asked between steps: taken once the call returns; play() then plays.
+    playback.requestPause();
+    QVERIFY(playback.pauseRequested());
+    QTRY_VERIFY_WITH_TIMEOUT(!playback.pauseRequested(), test::kEventTimeoutMs);
+    QCOMPARE(paused.size(), 2);
+    playback.play();
+    clock.advance(0.25);
+    QCOMPARE(playback.player()->steps(), quint64(15));
+}
+
+void TestPlayback::seekPlaysAgain()
+{
+    VirtualClock clock;
+    Playback playback;
+    playback.setClock(&clock);
+    player::TraceRecorder first, again;
+    playback.addObserver(&first);
+    playback.load(std::make_unique<Player>(twoTasks(), Player::Options{}), false);
+    QSignalSpy started(&playback, &Playback::started);
+    QVERIFY(playback.seek(120));
+    QCOMPARE(started.size(), 0); // forward: the same player steps on
+    QCOMPARE(playback.player()->steps(), quint64(120));
+    playback.removeObserver(&first);
+    playback.addObserver(&again);
+    QVERIFY(playback.seek(45)); // back: the run played again from its start
+    QCOMPARE(started.size(), 1);
+    QCOMPARE(playback.player()->steps(), quint64(45));
+    QVERIFY(!playback.running());
+    QVERIFY(playback.seek(120));
+    QCOMPARE(again.lines(), first.lines());
+    QVERIFY(first.lines().contains(u"\"name\":\"b\""));
 }
 
 QTEST_GUILESS_MAIN(TestPlayback)
