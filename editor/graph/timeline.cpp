@@ -1,5 +1,6 @@
 #include "timeline.h"
 
+#include "documents/livevalidator.h"
 #include "player/playback.h"
 #include "workspace/workspace.h"
 
@@ -122,11 +123,23 @@ void TimelineModel::actionChanged(const player::ActionEvent &e)
     add({e.time, Mark::Kind::Action, e.action.id, int(e.state), text.arg(what)});
 }
 
+QString TimelineModel::nameOf(int element) const
+{
+    if (!m_plot) return QString::number(element);
+    if (const plot::Activity *a = m_plot->activity(element); a && !a->name.isEmpty())
+        return a->name.toString();
+    for (const plot::Perception &p : m_plot->perceptions())
+        if (p.id == element) return p.name.toString();
+    const plot::Activity *a = m_plot->activity(element);
+    return a && a->command ? a->command->entity.toString() + u'.' + a->command->name.toString()
+                           : QString::number(element);
+}
+
 void TimelineModel::linkFired(const player::LinkEvent &e)
 {
     add({e.time, Mark::Kind::Link, e.to, e.stop ? 1 : 0,
-         e.stop ? TimelineWidget::tr("a stopOn link stops element %1").arg(e.to)
-                : TimelineWidget::tr("a startOn link starts element %1").arg(e.to)});
+         e.stop ? TimelineWidget::tr("%1 stops %2 (stopOn)").arg(nameOf(e.from), nameOf(e.to))
+                : TimelineWidget::tr("%1 starts %2 (startOn)").arg(nameOf(e.from), nameOf(e.to))});
 }
 
 void TimelineModel::perceptionFired(const player::PerceptionEvent &e)
@@ -152,6 +165,10 @@ TimelineWidget::TimelineWidget(studio::Workspace *workspace, QWidget *parent)
             m_model.replayFromStart();
         else
             m_model.clear();
+    });
+    connect(workspace, &studio::Workspace::runLoaded, this, [this] {
+        const auto check = m_workspace->playingCheck();
+        m_model.setPlot(check ? check->result.plot : nullptr);
         update();
     });
     connect(playback, &player::Playback::stepped, this, [this, playback] {

@@ -1,12 +1,14 @@
 #pragma once
 
 #include "player/events.h"
+#include "plot/plot.h"
 
 #include <QPointer>
 #include <QString>
 #include <QTimer>
 #include <QWidget>
 
+#include <memory>
 #include <vector>
 
 namespace mpml3d::studio {
@@ -40,6 +42,8 @@ public:
     void setEnd(double time);
     /// A new run: nothing recorded.
     void clear();
+    /// The plot that plays: it names the links' ends.
+    void setPlot(std::shared_ptr<const plot::Plot> plot) { m_plot = std::move(plot); }
     /// The run is played again from its start: what comes now is compared with what is held.
     void replayFromStart();
 
@@ -50,7 +54,10 @@ public:
 
 private:
     void add(Mark m);
+    /// An activity's or perception's name for the marks' texts.
+    QString nameOf(int element) const;
 
+    std::shared_ptr<const plot::Plot> m_plot;
     std::vector<Mark> m_marks;
     double m_end = 0;
     size_t m_replayed = 0; ///< marks confirmed by the run played again

@@ -30,6 +30,7 @@ using namespace mpml3d::editor;
 using namespace mpml3d::editor::graph;
 using mpml3d::test::kEventTimeoutMs;
 using studio::Breakpoint;
+using namespace Qt::StringLiterals;
 
 namespace {
 
@@ -254,6 +255,13 @@ private slots:
         QVERIFY(timeline->model()->end() > 11.5);
         const size_t marks = timeline->model()->marks().size();
         QVERIFY(marks > 20);
+        QStringList texts;
+        for (const TimelineModel::Mark &m : timeline->model()->marks())
+            texts << m.text;
+        for (const QString &expected :
+             {u"userDrifts fires"_s, u"userDrifts starts regain (startOn)"_s,
+              u"talk preempted by regain"_s, u"userSaysStop stops talk (stopOn)"_s})
+            QVERIFY2(texts.contains(expected), qPrintable(texts.join(u'\n')));
         QCOMPARE(nodeStates(s.view->scene()).value(QStringLiteral("task:regain")),
                  LiveState::Finished);
         // The cursor dragged back to 3 s: the run as it was.
