@@ -312,10 +312,38 @@ void TestDebugger::keptWithTheDocument()
                                                      Breakpoint::On::Start));
     QVERIFY(ws.play(d, fx.input).started);
     QSignalSpy hit(ws.debugger(), &Debugger::hit);
-    playThrough(
-        ws, clock, 0.5, [] {}, 200);
+    playThrough(ws, clock, 0.5, {}, 200);
     QVERIFY(!hit.isEmpty());
     QCOMPARE(hit.first().first().value<Debugger::Hit>().node, QStringLiteral("task:regain"));
+    const int regainBefore = hit.first().first().value<Debugger::Hit>().element;
+    ws.stop();
+
+    // The script changed by another program (a task and a perception before regain: every
+    // element after them has another index) and reloaded: the breakpoint is on regain still.
+    QFile f(fx.script);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QByteArray text = f.readAll();
+    f.close();
+    const qsizetype at = text.indexOf("    <Task name=\"regain\"");
+    QVERIFY(at > 0);
+    text.insert(at, "    <Perception name=\"never\" condition=\"user.attention &lt; 0\"/>\n"
+                    "    <Task name=\"extra\" startOn=\"never\"><Action> yuki.wait(1) "
+                    "</Action></Task>\n");
+    QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate) && f.write(text) == text.size());
+    f.close();
+    QString error;
+    QVERIFY2(d->reload(&error), qPrintable(error));
+    QVERIFY(QTest::qWaitFor([d] { return d->validationCurrent(); }, kEventTimeoutMs));
+    QVERIFY(ws.debugger()->breakpointsOf(d)->stopsAt(QStringLiteral("task:regain"),
+                                                     Breakpoint::On::Start));
+    hit.clear();
+    QVERIFY(ws.play(d, fx.input).started);
+    playThrough(ws, clock, 0.5, {}, 200);
+    QVERIFY(!hit.isEmpty());
+    const Debugger::Hit h = hit.first().first().value<Debugger::Hit>();
+    QCOMPARE(h.node, QStringLiteral("task:regain"));
+    QCOMPARE(h.name, QStringLiteral("regain"));
+    QVERIFY(h.element != regainBefore);
 }
 
 void TestDebugger::pausesAtTheEvent_data()
