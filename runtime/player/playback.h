@@ -83,7 +83,10 @@ public:
     /// input and inputs from outside), paused there, without pacing or redrawing in
     /// between: a rewind. Forward of the present, the player steps on instead. Observers
     /// see the events from the start again (after stopped() and started()), with
-    /// replaying() true; stepped() comes once at the end. False without a player.
+    /// replaying() true; stepped() comes once at the end. A rewind replaces the player, as
+    /// load() does: whoever holds player() takes the new one (the IDE rewinds through
+    /// Workspace::seek(), which says so). Breakpoints do not stop a seek. False without a
+    /// player.
     bool seek(quint64 steps);
     /// Within seek(): the events are those of a run played again.
     bool replaying() const { return m_replaying; }
