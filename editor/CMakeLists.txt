@@ -29,6 +29,7 @@ add_library(mpml3d_editor STATIC
   graph/livestate.cpp graph/livestate.h
   graph/graphview.cpp graph/graphview.h
   graph/graphdebug.cpp
+  graph/breakpointgutter.cpp graph/breakpointgutter.h
   graph/timeline.cpp graph/timeline.h
   graph/sourcelink.cpp graph/sourcelink.h
 )

@@ -4,6 +4,7 @@
 #include "editor/eventlog.h"
 #include "editor/findbar.h"
 #include "editor/gesturetrigger.h"
+#include "editor/graph/breakpointgutter.h"
 #include "editor/graph/graphview.h"
 #include "editor/graph/sourcelink.h"
 #include "editor/inputpanel.h"
@@ -472,6 +473,7 @@ void MainWindow::addEditor(studio::Document *document)
     if (!script) return;
     auto *e = new ScriptEditor(script);
     new SourceLink(e, m_workspace); // the caret and the selected activity follow each other
+    new graph::BreakpointGutter(e, m_workspace);
     const int i = m_tabs->addTab(e, e->title());
     const QSettings s;
     e->setPreferences(s.value(QStringLiteral("editor/fontSize"), 10).toInt(),

@@ -4,6 +4,7 @@
 // the menu; the timeline's cursor dragged back shows the graph as a fresh run has it at that
 // time. Screenshots go to graphview-output/. Under Xvfb.
 #include "editor/eventlog.h"
+#include "editor/graph/breakpointgutter.h"
 #include "editor/graph/graphview.h"
 #include "editor/graph/sourcelink.h"
 #include "editor/inputpanel.h"
@@ -189,6 +190,39 @@ private slots:
                 break;
             }
         QVERIFY(!toggle->isEnabled());
+    }
+
+    void theEditorGutterSetsThem()
+    {
+        Studio s;
+        QVERIFY2(s.waitShown(), qPrintable(s.view->status()));
+        auto *gutter = new BreakpointGutter(s.editor, &s.workspace);
+        const QStringList lines = s.document->text().split(u'\n');
+        auto lineOf = [&](const QString &start) {
+            for (int i = 0; i < lines.size(); ++i)
+                if (lines[i].trimmed().startsWith(start)) return i + 1;
+            return 0;
+        };
+        const int regain = lineOf(QStringLiteral("<Task name=\"regain\""));
+        const int drifts = lineOf(QStringLiteral("<Perception name=\"userDrifts\""));
+        QVERIFY(regain > 0 && drifts > 0);
+        QCOMPARE(gutter->keyAtLine(regain), QStringLiteral("task:regain"));
+        QCOMPARE(gutter->keyAtLine(regain + 1), QString()); // an action's line: none
+        QVERIFY(!gutter->toggleAtLine(regain + 1));
+        QVERIFY(gutter->toggleAtLine(regain));
+        QVERIFY(gutter->toggleAtLine(drifts));
+        QVERIFY(
+            s.view->breakpoints()->stopsAt(QStringLiteral("task:regain"), Breakpoint::On::Start));
+        QVERIFY(s.view->breakpoints()->stopsAt(QStringLiteral("perception:userDrifts"),
+                                               Breakpoint::On::Fire));
+        QCOMPARE(gutter->markedLines(), (QList<int>{drifts, regain}));
+        QCOMPARE(s.node(QStringLiteral("task:regain"))->breakpointMark(), NodeItem::Mark::Active);
+        // Set in the graph: marked in the gutter; removed: gone.
+        s.view->breakpoints()->set(QStringLiteral("task:talk"), Breakpoint::On::Preempt, true);
+        QVERIFY(gutter->markedLines().contains(lineOf(QStringLiteral("<Task name=\"talk\""))));
+        QVERIFY(s.editor->grab().save(kOutput + QStringLiteral("/gutter.png")));
+        QVERIFY(gutter->toggleAtLine(regain));
+        QVERIFY(!gutter->markedLines().contains(regain));
     }
 
     void aHitShowsTheNodeAndItsSource()
