@@ -119,8 +119,7 @@ MainWindow::MainWindow(const QString &recoveryFolder, QWidget *parent)
     connect(m_playback, &player::Playback::stopped, this, [this] {
         showPlaying();
         m_inspector->setPlayer(nullptr);
-        if (!m_workspace->seeking())
-            m_input->setPresentation(nullptr, nullptr); // kept over a rewind
+        if (!m_workspace->seeking()) m_input->setPresentation(nullptr, nullptr);
         m_trigger->setPlayer(nullptr);
     });
     connect(m_playback, &player::Playback::finished, this,
