@@ -4,6 +4,7 @@
 #include "editor/eventlog.h"
 #include "editor/findbar.h"
 #include "editor/gesturetrigger.h"
+#include "editor/graph/breakpointgutter.h"
 #include "editor/graph/graphview.h"
 #include "editor/graph/sourcelink.h"
 #include "editor/inputpanel.h"
@@ -102,8 +103,8 @@ MainWindow::MainWindow(const QString &recoveryFolder, QWidget *parent)
     connect(m_workspace, &studio::Workspace::aboutToPlay, m_eventLog, &EventLog::clear);
     connect(m_workspace, &studio::Workspace::runLoaded, this, [this] {
         m_inspector->setPlayer(m_playback->player());
-        m_input->setPresentation(m_workspace->playingCheck()->result.document,
-                                 m_playback->player());
+        m_input->setPresentation(m_workspace->playingCheck()->result.document, m_playback->player(),
+                                 !m_workspace->seeking());
         m_trigger->setPlayer(m_playback->player());
         showPlaying();
         if (std::exchange(m_stepOnLoad, false)) m_playback->stepOnce();
@@ -118,7 +119,7 @@ MainWindow::MainWindow(const QString &recoveryFolder, QWidget *parent)
     connect(m_playback, &player::Playback::stopped, this, [this] {
         showPlaying();
         m_inspector->setPlayer(nullptr);
-        m_input->setPresentation(nullptr, nullptr);
+        if (!m_workspace->seeking()) m_input->setPresentation(nullptr, nullptr);
         m_trigger->setPlayer(nullptr);
     });
     connect(m_playback, &player::Playback::finished, this,
@@ -382,6 +383,7 @@ void MainWindow::buildMenus()
     bar->addAction(m_stopAction);
     bar->addAction(step);
     bar->addAction(restart);
+    addDebugging(run); // breakpoints, Fire Now
     m_speed = new QComboBox;
     for (double s : player::kPlaybackSpeeds)
         m_speed->addItem(QStringLiteral("%1\u00d7").arg(s), s);
@@ -470,6 +472,7 @@ void MainWindow::addEditor(studio::Document *document)
     if (!script) return;
     auto *e = new ScriptEditor(script);
     new SourceLink(e, m_workspace); // the caret and the selected activity follow each other
+    new graph::BreakpointGutter(e, m_workspace);
     const int i = m_tabs->addTab(e, e->title());
     const QSettings s;
     e->setPreferences(s.value(QStringLiteral("editor/fontSize"), 10).toInt(),

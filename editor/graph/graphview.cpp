@@ -113,7 +113,8 @@ bool ZoomView::viewportEvent(QEvent *e)
 GraphView::GraphView(studio::Workspace *workspace, QWidget *parent)
     : QWidget(parent), m_workspace(workspace), m_scene(new GraphScene(this)),
       m_view(new ZoomView(m_scene)), m_search(new QLineEdit), m_status(new QLabel),
-      m_running(new QListWidget), m_legend(new QListWidget), m_layouter(new Layouter(this))
+      m_running(new QListWidget), m_legend(new QListWidget),
+      m_timeline(new TimelineWidget(workspace)), m_layouter(new Layouter(this))
 {
     m_view->setRenderHints(QPainter::Antialiasing | QPainter::TextAntialiasing);
     m_view->setDragMode(QGraphicsView::ScrollHandDrag);
@@ -161,6 +162,7 @@ GraphView::GraphView(studio::Workspace *workspace, QWidget *parent)
                        if (!p.isEmpty() && !exportPng(p, &error)) setStatus(error);
                    })
         ->setToolTip(tr("Export the graph as PNG"));
+    buildDebugUi(bar);
     connect(m_search, &QLineEdit::textChanged, this, [this](const QString &t) { search(t); });
     connect(m_search, &QLineEdit::returnPressed, this, [this] {
         // Enter goes on to the next match.
@@ -194,6 +196,7 @@ GraphView::GraphView(studio::Workspace *workspace, QWidget *parent)
     column->addWidget(bar);
     column->addWidget(m_status);
     column->addWidget(m_view, 1);
+    column->addWidget(m_timeline);
     column->addWidget(m_legend);
     auto *right = new QWidget;
     auto *rightColumn = new QVBoxLayout(right);
@@ -234,11 +237,16 @@ GraphView::GraphView(studio::Workspace *workspace, QWidget *parent)
     player::Playback *playback = m_workspace->playback();
     m_playback = playback;
     playback->addObserver(&m_live);
-    connect(m_workspace, &studio::Workspace::aboutToPlay, this,
-            [this] { m_live.setPlot(nullptr); });
+    connect(m_workspace, &studio::Workspace::aboutToPlay, this, [this] {
+        // A rewind plays the same run again: its events (stopped, not only done) give the
+        // states, as they did the first time.
+        m_live.setPlot(m_workspace->seeking() ? m_live.plot() : nullptr);
+    });
     connect(m_workspace, &studio::Workspace::runLoaded, this, &GraphView::runLoaded);
-    connect(playback, &player::Playback::stepped, this, &GraphView::applyLive);
-    connect(playback, &player::Playback::stopped, this, &GraphView::applyLive);
+    // A seek's steps show their states, not a flash of everything they did.
+    connect(playback, &player::Playback::stepped, this,
+            [this] { applyLive(!m_workspace->seeking()); });
+    connect(playback, &player::Playback::stopped, this, [this] { applyLive(); });
     m_animation.setInterval(40);
     connect(&m_animation, &QTimer::timeout, this, &GraphView::animate);
     m_clock.start();
@@ -298,6 +306,11 @@ void GraphView::setDocument(studio::ScriptDocument *document)
     if (document == m_document) return;
     if (m_document) m_document->disconnect(this);
     m_document = document;
+    disconnect(m_breakpointsChanged);
+    if (studio::BreakpointSet *set = breakpoints())
+        m_breakpointsChanged =
+            connect(set, &studio::BreakpointSet::changed, this, &GraphView::showBreakpoints);
+    showBreakpoints();
     m_check.reset();
     m_fitted = false;
     m_collapseDecided = false;
@@ -368,6 +381,7 @@ void GraphView::rebuild()
         n->setState(m_live.state(n->node().key));
     if (!m_search->text().isEmpty()) m_scene->find(m_search->text());
     m_shown = m_check;
+    showBreakpoints();
     if (!m_fitted) {
         m_fitted = true;
         m_view->fit();
@@ -440,6 +454,7 @@ QString GraphView::toolTipOf(const QString &key) const
         why = whyText(*m_shown->result.plot, m_graph, item->index(), state, nullptr);
     }
     if (!why.isEmpty()) lines << why;
+    if (!item->breakpointText().isEmpty()) lines << item->breakpointText();
     if (!item->toolTip().isEmpty()) lines << item->toolTip();
     if (item->hiddenCount() > 0)
         lines << tr("Collapsed (%1 inside): double click to expand.").arg(item->hiddenCount());
@@ -461,6 +476,19 @@ void GraphView::selectionChanged(const studio::Selection &selection)
 
 void GraphView::runLoaded()
 {
+    if (m_workspace->seeking() && m_live.plot()) {
+        applyLive(false); // what the run played again did, without flashing all of it
+        for (NodeItem *n : m_scene->nodes()) { // nodes idle again too
+            n->setState(m_live.state(n->node().key));
+            n->setFlash(0);
+        }
+        for (EdgeItem *e : m_scene->edges())
+            e->setLit(0);
+        m_flashUntil.clear();
+        m_litUntil.clear();
+        updateRunningList();
+        return;
+    }
     const auto check = m_workspace->playingCheck();
     m_live.setPlot(check ? check->result.plot : nullptr);
     if (player::Player *p = m_workspace->playback()->player()) m_live.setSnapshot(p->snapshot());
@@ -469,7 +497,7 @@ void GraphView::runLoaded()
     applyLive();
 }
 
-void GraphView::applyLive()
+void GraphView::applyLive(bool animated)
 {
     const LiveModel::Changes c = m_live.take();
     if (c.empty()) return;
@@ -484,6 +512,10 @@ void GraphView::applyLive()
         }
     }
     const qint64 now = m_clock.elapsed();
+    if (!animated) {
+        if (runningChanged) updateRunningList();
+        return;
+    }
     for (const QString &k : c.fired)
         if (NodeItem *n = m_scene->nodeByKey(k)) {
             m_flashUntil.insert(k, now + kFlashMs);
