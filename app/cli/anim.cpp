@@ -3,6 +3,7 @@
 
 #include "anim/inspect.h"
 #include "anim/quat.h"
+#include "anim/transitionmetrics.h"
 #include "formats/characterloader.h"
 #include "options.h"
 
@@ -24,8 +25,12 @@ const char *const kAnimUsage =
     "      the pose (local rotation and translation per joint) at time T of the gesture\n"
     "  mpml3d anim transition CATALOG --from G1@T --to G2 [--variant V] [--scale S]\n"
     "      [--from-adverbs A=V,...] [--to-adverbs A=V,...] [--rate HZ] [--csv OUT]\n"
-    "      the transition from G1 at time T into G2's performing phase: junction and\n"
-    "      control points, d_i and d_max; OUT gets values and derivatives per channel\n"
+    "      [--metrics]\n"
+    "      the transition from G1 at time T into G2's performing phase (G2 \"rest\": the\n"
+    "      rest pose): junction and control points, d_i and d_max; OUT gets values and\n"
+    "      derivatives per channel. --metrics prints instead, per joint and variant (all\n"
+    "      seven unless --variant names one), d_i, d_max, the gap, the overshoot beyond\n"
+    "      [C_S, C_E] and the velocity jumps at J_S and J_E, the baselines as they play\n"
     "  mpml3d anim trigger CATALOG \"beat@0; invite@0.5!; stop@1.2\" [--variant V]\n"
     "      [--scale S] [--rate HZ] [--duration S] [--no-secondary] [--csv OUT]\n"
     "      a headless Gesture Trigger session: NAME[(A=V,...)][*]@TIME[!] queues a\n"
@@ -270,10 +275,14 @@ int transition(const QStringList &args)
     QString from, to, fromAdverbs, toAdverbs, csv, error;
     anim::TransitionSettings settings;
     double rate = 60;
+    bool metrics = false, oneVariant = false;
     for (qsizetype i = 0; i < args.size(); ++i) {
         const QString &a = args[i];
         const bool more = i + 1 < args.size();
-        if (a == u"--from" && more)
+        oneVariant = oneVariant || a == u"--variant";
+        if (a == u"--metrics")
+            metrics = true;
+        else if (a == u"--from" && more)
             from = args[++i];
         else if (a == u"--to" && more)
             to = args[++i];
@@ -304,24 +313,43 @@ int transition(const QStringList &args)
     if (!load(pos[0], c)) return 1;
     const int g1 = gestureIndex(*c.character, from.left(at), error);
     if (g1 < 0) return fail(error);
-    const int g2 = gestureIndex(*c.character, to, error);
-    if (g2 < 0) return fail(error);
+    const bool toRest = to == u"rest" && c.character->findGesture("rest") < 0;
+    const int g2 = toRest ? -1 : gestureIndex(*c.character, to, error);
+    if (g2 < 0 && !toRest) return fail(error);
     std::vector<float> a1, a2;
     if (!parseAdverbs(*c.character->verb(g1), fromAdverbs, a1, error) ||
-        !parseAdverbs(*c.character->verb(g2), toAdverbs, a2, error))
+        (!toRest && !parseAdverbs(*c.character->verb(g2), toAdverbs, a2, error)))
         return fail(error);
-    anim::GestureState s1(c.character->verb(g1), c.character->restPose()),
-        s2(c.character->verb(g2), c.character->restPose());
-    s1.setAdverbs(a1);
-    s2.setAdverbs(a2);
-    s1.seek(t);
-    s2.seekKey(s2.verb().performBeginKey());
-    const anim::Transition tr = anim::Transition::generate(
-        c.character->skeleton(), s1.configuration(true), s2.configuration(false), settings);
-    out(stdout, "from " + s1.verb().name() + " at " + fmt(s1.time()) + " s into " +
-                    s2.verb().name() + " at " + fmt(s2.time()) + " s (its performing phase)\n" +
-                    anim::describeTransition(c.character->skeleton(), tr));
-    if (!csv.isEmpty() && !writeFile(csv, anim::transitionCsv(c.character->skeleton(), tr, rate)))
+    anim::TransitionCase tc;
+    tc.from = c.character->verb(g1);
+    tc.fromAdverbs = a1;
+    tc.cut = t;
+    if (!toRest) tc.to = c.character->verb(g2);
+    tc.toAdverbs = a2;
+    tc.settings = settings;
+    const anim::TransitionStudy study(c.character->skeleton(), c.character->restPose(), tc);
+    if (metrics) {
+        std::vector<anim::TransitionVariant> variants(std::begin(anim::kAllVariants),
+                                                      std::end(anim::kAllVariants));
+        if (oneVariant) variants = {settings.variant};
+        out(stdout,
+            anim::metricsTable(c.character->skeleton(), anim::transitionMetrics(study, variants)));
+    } else {
+        std::string into = "rest";
+        if (!toRest) {
+            anim::GestureState s2(c.character->verb(g2), c.character->restPose());
+            s2.setAdverbs(a2);
+            s2.seekKey(s2.verb().performBeginKey());
+            into = s2.verb().name() + " at " + fmt(s2.time()) + " s (its performing phase)";
+        }
+        out(stdout, "from " + tc.from->name() + " at " + fmt(study.transitionCase().cut) +
+                        " s into " + into + "\n" +
+                        anim::describeTransition(c.character->skeleton(),
+                                                 study.transition(settings.variant)));
+    }
+    if (!csv.isEmpty() &&
+        !writeFile(csv, anim::transitionCsv(c.character->skeleton(),
+                                            study.transition(settings.variant), rate)))
         return 1;
     return 0;
 }

@@ -9,6 +9,8 @@ add_library(mpml3d_anim STATIC
   catalog.cpp catalog.h
   verb.cpp verb.h
   transition.cpp transition.h
+  transitionsamples.cpp transitionsamples.h
+  transitionmetrics.cpp transitionmetrics.h
   character.cpp character.h
   channel.cpp channel.h
   inspect.cpp inspect.h

@@ -1,1 +1,2 @@
 mpml3d_add_qtest(tst_anim tst_anim.cpp)
+mpml3d_add_qtest(tst_transitioncurves tst_transitioncurves.cpp)
