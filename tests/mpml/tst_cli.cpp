@@ -249,6 +249,32 @@ void TestCli::animInspects()
     QFile f(csv);
     QVERIFY(f.open(QIODevice::ReadOnly));
     QVERIFY(f.readLine().startsWith("t,joint,channel,c0,c1,c2,c3,d0,d1,d2"));
+    // --metrics: a row per moving channel and variant, all seven unless --variant names one;
+    // into rest as well as into a gesture.
+    const QStringList metrics{
+        QStringLiteral("anim"),   QStringLiteral("transition"), catalog,
+        QStringLiteral("--from"), QStringLiteral("wave@0.8"),   QStringLiteral("--to"),
+        QStringLiteral("rest"),   QStringLiteral("--metrics")};
+    const Run m = run(metrics);
+    QCOMPARE(m.exitCode, 0);
+    const QList<QByteArray> rows = m.out.trimmed().split('\n');
+    QVERIFY(rows.first().startsWith("joint\tchannel\tvariant\td_i(s)\td_max(s)\tgap(deg|mm)"));
+    QSet<QByteArray> variants;
+    for (qsizetype i = 1; i < rows.size(); ++i) {
+        const QList<QByteArray> cells = rows[i].split('\t');
+        QCOMPARE(cells.size(), 10);
+        variants.insert(cells[2]);
+    }
+    QCOMPARE(variants,
+             (QSet<QByteArray>{"C0", "C1", "C1A", "C1AL", "C1ALS", "fade", "inertialization"}));
+    QCOMPARE(run(metrics).out, m.out); // deterministic
+    const Run one = run(metrics + QStringList{QStringLiteral("--variant"), QStringLiteral("C1A"),
+                                              QStringLiteral("--to"), QStringLiteral("point")});
+    QCOMPARE(one.exitCode, 0);
+    const QList<QByteArray> oneRows = one.out.trimmed().split('\n');
+    QVERIFY(oneRows.size() > 1);
+    for (qsizetype i = 1; i < oneRows.size(); ++i)
+        QCOMPARE(oneRows[i].split('\t').at(2), QByteArray("C1A"));
     // A trigger session: queue, interrupt, stop; the same run twice gives the same output.
     const QStringList session{QStringLiteral("anim"), QStringLiteral("trigger"), catalog,
                               QStringLiteral("beat@0; invite@0.5!; stop@1.2")};
