@@ -29,6 +29,11 @@ add_library(mpml3d_editor STATIC
   graph/livestate.cpp graph/livestate.h
   graph/graphview.cpp graph/graphview.h
   graph/sourcelink.cpp graph/sourcelink.h
+  # The transition curve plots (issue 20).
+  curves/curveplot.cpp curves/curveplot.h
+  curves/curvesview.cpp curves/curvesview.h
+  curves/transitioncapture.cpp curves/transitioncapture.h
+  curves/posedscene.cpp curves/posedscene.h
 )
 set_target_properties(mpml3d_editor PROPERTIES AUTOMOC ON)
 mpml3d_precompile(mpml3d_editor <QtWidgets> <Qsci/qsciscintilla.h>)

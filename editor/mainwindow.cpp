@@ -1,6 +1,8 @@
 #include "mainwindow.h"
 
 #include "editor/adverbs/catalogpane.h"
+#include "editor/curves/curvesview.h"
+#include "editor/curves/posedscene.h"
 #include "editor/eventlog.h"
 #include "editor/findbar.h"
 #include "editor/gesturetrigger.h"
@@ -215,6 +217,15 @@ void MainWindow::buildDocks()
     tabifyDockWidget(events, refs);
     tabifyDockWidget(refs, dock(tr("Plot graph"), QStringLiteral("graph"),
                                 new graph::GraphView(m_workspace), Qt::BottomDockWidgetArea));
+    // Transition curves (issue 20): the cursor poses the agent while nothing runs.
+    auto *curves = new curves::CurvesView(m_workspace);
+    tabifyDockWidget(refs, dock(tr("Transition curves"), QStringLiteral("curves"), curves,
+                                Qt::BottomDockWidgetArea));
+    connect(curves, &curves::CurvesView::poseAt, this,
+            [this](const QString &entity, const anim::Pose &pose) {
+                if (!m_playback->running())
+                    m_viewport->setScene(curves::posedScene(m_viewport->scene(), entity, pose));
+            });
     problems->raise();
     outline->hide(); // View > Outline shows it
     // Beside the text of a gestures file: its gestures and adverb spaces (issue 19).
