@@ -12,7 +12,7 @@ namespace mpml3d::curves {
 
 namespace {
 
-constexpr int kLeft = 58, kTop = 18, kBottom = 20, kRight = 10, kLaneGap = 4;
+constexpr int kLeft = 58, kTop = 18, kBottom = 20, kRight = 10, kLaneGap = 4, kMinLane = 56;
 
 /// 1, 2 or 5 times a power of ten, about `span / count`.
 double niceStep(double span, int count)
@@ -37,6 +37,7 @@ void CurvePlot::setContent(PlotContent content)
 {
     m_content = std::move(content);
     if (m_content.lanes.isEmpty()) m_content.lanes << QString();
+    m_laneScroll = 0;
     m_laneBase.assign(size_t(m_content.lanes.size()), {0.0f, 1.0f});
     update();
 }
@@ -142,9 +143,18 @@ QRect CurvePlot::plotArea(const QRect &target) const
 QRect CurvePlot::laneRect(int lane, const QRect &area) const
 {
     const int n = std::max(1, int(m_content.lanes.size()));
-    const double h = double(area.height() + kLaneGap) / n;
-    const int top = area.top() + int(lane * h);
+    const double h = std::max(double(kMinLane), double(area.height() + kLaneGap) / n);
+    const int top = area.top() + int(lane * h) - m_laneScroll;
     return QRect(area.left(), top, area.width(), std::max(1, int(h) - kLaneGap));
+}
+
+void CurvePlot::scrollLanes(int pixels)
+{
+    const int n = std::max(1, int(m_content.lanes.size()));
+    const int area = plotArea(rect()).height();
+    const int total = std::max(area, n * kMinLane);
+    m_laneScroll = std::clamp(m_laneScroll + pixels, 0, std::max(0, total - area));
+    update();
 }
 
 float CurvePlot::timeAt(double x, const QRect &area) const
@@ -209,6 +219,74 @@ void CurvePlot::decimate(const PlotSeries &s, const QRect &r, float low, float h
     flush();
 }
 
+void CurvePlot::rasterize(const PlotSeries &s, const QRect &r, float low, float high,
+                          const QImage &image, std::vector<QRgb> &columns, QPoint origin) const
+{
+    const std::vector<float> &t = *s.times;
+    const size_t n = std::min(t.size(), s.values.size());
+    if (n == 0) return;
+    size_t lo = size_t(std::lower_bound(t.begin(), t.begin() + long(n), m_t0) - t.begin());
+    size_t hi = size_t(std::upper_bound(t.begin(), t.begin() + long(n), m_t1) - t.begin());
+    lo = lo > 0 ? lo - 1 : 0;
+    hi = std::min(n, hi + 1);
+    // Image coordinates.
+    const QRect lane = r.translated(-origin);
+    const float sx = float(lane.width()) / (m_t1 - m_t0), x0 = float(lane.left()) - m_t0 * sx;
+    const float sy = -float(lane.height()) / (high - low),
+                y0 = float(lane.bottom()) + 0.5f - low * sy;
+    const int left = lane.left(), right = lane.right(), top = lane.top(), bottom = lane.bottom();
+    const QRgb colour = s.color.rgba() | 0xff000000u;
+    // Column-major, so that a span is contiguous memory.
+    QRgb *bits = columns.data();
+    const int height = image.height();
+    auto span = [&](int x, int a, int b) {
+        if (x < left || x > right) return;
+        if (a > b) std::swap(a, b);
+        a = std::max(a, top);
+        b = std::min(b, bottom);
+        if (a <= b)
+            std::fill(bits + qsizetype(x) * height + a, bits + qsizetype(x) * height + b + 1,
+                      colour);
+    };
+    const float *tt = t.data(), *v = s.values.data();
+    // Coordinates far outside are clamped so that the integer arithmetic stays in range.
+    auto px = [&](size_t k) { return int(std::clamp(x0 + tt[k] * sx, -1e6f, 1e6f)); };
+    auto py = [&](size_t k) { return int(std::clamp(y0 + v[k] * sy, -1e6f, 1e6f)); };
+    int cx = px(lo), last = py(lo), cmin = last, cmax = last;
+    for (size_t k = lo + 1; k < hi; ++k) {
+        const int x = px(k), y = py(k);
+        if (x == cx) {
+            cmin = std::min(cmin, y);
+            cmax = std::max(cmax, y);
+            last = y;
+            continue;
+        }
+        // Leaving column cx: the line to (x, y) crosses the columns between.
+        const int dx = x - cx;
+        if (dx == 1) {
+            const int mid = (last + y) / 2;
+            span(cx, std::min(cmin, mid), std::max(cmax, mid));
+            cmin = std::min(mid, y);
+            cmax = std::max(mid, y);
+        } else {
+            const float slope = float(y - last) / float(dx);
+            const int first = last + int(slope * 0.5f);
+            span(cx, std::min(cmin, first), std::max(cmax, first));
+            const int from = std::max(cx + 1, left - 1), to = std::min(x - 1, right + 1);
+            for (int c = from; c <= to; ++c) {
+                const float a = float(last) + slope * (float(c - cx) - 0.5f);
+                span(c, int(a), int(a + slope));
+            }
+            const int entry = y - int(slope * 0.5f);
+            cmin = std::min(entry, y);
+            cmax = std::max(entry, y);
+        }
+        cx = x;
+        last = y;
+    }
+    span(cx, cmin, cmax);
+}
+
 void CurvePlot::render(QPainter &p, const QRect &target)
 {
     p.save();
@@ -237,6 +315,7 @@ void CurvePlot::render(QPainter &p, const QRect &target)
     const int lanes = int(m_content.lanes.size());
     for (int l = 0; l < lanes; ++l) {
         const QRect r = laneRect(l, area);
+        if (!r.intersects(area)) continue;
         const auto [lo, hi] = laneRange(l);
         p.setPen(QPen(grid, 0));
         p.drawRect(r.adjusted(0, 0, -1, -1));
@@ -264,46 +343,79 @@ void CurvePlot::render(QPainter &p, const QRect &target)
                       c = toScreen(b.lane, b.t1, std::min(b.y0, b.y1), target);
         p.fillRect(QRectF(a, c).normalized().intersected(r), b.color);
     }
+    // Labels move down until they overlap no label drawn before them.
+    std::vector<QRectF> labels;
+    auto place = [&](QPointF at, const QString &label) {
+        QRectF r(at.x(), at.y() - fm.ascent(), fm.horizontalAdvance(label) + 2, fm.height());
+        for (int guard = 0; guard < 12; ++guard) {
+            const bool clash = std::any_of(labels.begin(), labels.end(),
+                                           [&](const QRectF &o) { return o.intersects(r); });
+            if (!clash) break;
+            r.translate(0, fm.height());
+        }
+        labels.push_back(r);
+        return QPointF(r.left(), r.top() + fm.ascent());
+    };
     for (const PlotLine &line : m_content.lines) {
         const double x = area.left() + double(line.t - m_t0) / double(m_t1 - m_t0) * area.width();
         p.setPen(QPen(line.color, 1, Qt::DashLine));
         p.drawLine(QPointF(x, area.top()), QPointF(x, area.bottom()));
         if (!line.label.isEmpty()) {
             p.setPen(line.color);
-            p.drawText(QPointF(x + 2, area.top() + fm.ascent()), line.label);
+            p.drawText(place(QPointF(x + 2, area.top() + fm.ascent()), line.label), line.label);
         }
     }
     // A heavy plot draws without antialiasing: a few hundred thousand short segments.
     size_t points = 0;
     for (const PlotSeries &s : m_content.series)
-        points += std::min<size_t>(s.values.size(), size_t(area.width()) * 2);
-    p.setRenderHint(QPainter::Antialiasing, points < 60000);
+        if (s.lane >= 0 && s.lane < lanes && laneRect(s.lane, area).intersects(area))
+            points += std::min<size_t>(s.values.size(), size_t(area.width()) * 2);
+    const bool light = points < 60000;
+    p.setRenderHint(QPainter::Antialiasing, light);
+    if (!light) {
+        // Heavy: every curve by pixel columns into a layer, the layer drawn once.
+        if (m_layer.size() != area.size())
+            m_layer = QImage(area.size(), QImage::Format_ARGB32_Premultiplied);
+        m_columns.assign(size_t(area.width()) * size_t(area.height()), 0);
+        for (const PlotSeries &s : m_content.series) {
+            if (!s.times || s.lane < 0 || s.lane >= lanes) continue;
+            const QRect r = laneRect(s.lane, area).intersected(area);
+            if (r.isEmpty()) continue;
+            const auto [lo, hi] = laneRange(s.lane);
+            rasterize(s, laneRect(s.lane, area), lo, hi, m_layer, m_columns, area.topLeft());
+        }
+        const int w = area.width(), h = area.height();
+        for (int y = 0; y < h; ++y) {
+            QRgb *row = reinterpret_cast<QRgb *>(m_layer.scanLine(y));
+            const QRgb *c = m_columns.data() + y;
+            for (int x = 0; x < w; ++x)
+                row[x] = c[qsizetype(x) * h];
+        }
+    }
     for (const PlotSeries &s : m_content.series) {
         if (!s.times || s.lane < 0 || s.lane >= lanes) continue;
-        const QRect r = laneRect(s.lane, area);
-        const auto [lo, hi] = laneRange(s.lane);
-        m_buffer.clear();
-        decimate(s, r, lo, hi, m_buffer);
-        if (m_buffer.size() < 2) continue;
-        // Values outside the band while it holds: under the curve, thick and red.
-        if (s.banded) {
-            QPen flag(QColor(220, 30, 30, 150), 4);
+        if (!laneRect(s.lane, area).intersects(area)) continue;
+        // Flagged values: under the curve, thick and red.
+        if (!s.flagged.empty()) {
+            QPen flag(QColor(220, 30, 30, 110), 3);
             flag.setCapStyle(Qt::RoundCap);
             p.setPen(flag);
             const std::vector<float> &t = *s.times;
-            for (size_t k = 1; k < t.size() && k < s.values.size(); ++k) {
-                auto out = [&](size_t i) {
-                    return t[i] >= s.bandBegin && t[i] <= s.bandEnd &&
-                           (s.values[i] > s.bandHigh + 1e-6f || s.values[i] < s.bandLow - 1e-6f);
-                };
-                if (out(k) && out(k - 1))
+            const size_t n = std::min({t.size(), s.values.size(), s.flagged.size()});
+            for (size_t k = 1; k < n; ++k)
+                if (s.flagged[k] && s.flagged[k - 1] && t[k] >= m_t0 && t[k - 1] <= m_t1)
                     p.drawLine(toScreen(s.lane, t[k - 1], s.values[k - 1], target),
                                toScreen(s.lane, t[k], s.values[k], target));
-            }
         }
+        if (!light) continue;
+        const auto [lo, hi] = laneRange(s.lane);
+        m_buffer.clear();
+        decimate(s, laneRect(s.lane, area), lo, hi, m_buffer);
+        if (m_buffer.size() < 2) continue;
         p.setPen(QPen(s.color, 1.3));
         p.drawPolyline(m_buffer);
     }
+    if (!light) p.drawImage(area.topLeft(), m_layer);
     p.setRenderHint(QPainter::Antialiasing, true);
     for (const PlotMarker &m : m_content.markers) {
         if (m.lane < 0 || m.lane >= lanes) continue;
@@ -316,7 +428,7 @@ void CurvePlot::render(QPainter &p, const QRect &target)
             p.drawPolygon(QPolygonF({c + QPointF(0, -7), c + QPointF(-5, 2), c + QPointF(5, 2)}));
         if (!m.label.isEmpty()) {
             p.setPen(m.color.darker(150));
-            p.drawText(c + QPointF(6, -6), m.label);
+            p.drawText(place(c + QPointF(6, -6), m.label), m.label);
         }
     }
     p.setBrush(Qt::NoBrush);
@@ -371,7 +483,9 @@ void CurvePlot::mouseReleaseEvent(QMouseEvent *)
 void CurvePlot::wheelEvent(QWheelEvent *e)
 {
     const double f = std::pow(0.85, e->angleDelta().y() / 120.0);
-    if (e->modifiers() & Qt::ControlModifier)
+    if (e->modifiers() & Qt::AltModifier)
+        scrollLanes(-e->angleDelta().y() / 2 - e->angleDelta().x() / 2);
+    else if (e->modifiers() & Qt::ControlModifier)
         zoom(m_t0, 1, f);
     else
         zoom(timeAt(e->position().x(), plotArea(rect())), f);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QColor>
+#include <QImage>
 #include <QPolygonF>
 #include <QWidget>
 
@@ -18,9 +19,9 @@ struct PlotSeries
     int joint = -1, variant = -1, quantity = -1; ///< what it shows, for its owner's lookups
     std::shared_ptr<const std::vector<float>> times;
     std::vector<float> values; ///< one per time
-    /// Values outside [bandLow, bandHigh] between bandBegin and bandEnd (times) are flagged.
-    bool banded = false;
-    float bandBegin = 0, bandEnd = 0, bandLow = 0, bandHigh = 0;
+    /// Samples flagged as outside the natural range (drawn thick and red under the curve);
+    /// empty: none.
+    std::vector<char> flagged;
 };
 
 /// A point mark: a junction (circle), a control point (square), a flag (triangle).
@@ -66,7 +67,8 @@ struct PlotContent
 /// number of samples. Lanes stack vertically, each with its own value range.
 ///
 /// Mouse: the left button sets and drags the time cursor; the middle button (or Shift with
-/// the left) pans both axes; the wheel zooms time about the mouse, Ctrl+wheel the values.
+/// the left) pans both axes; the wheel zooms time about the mouse, Ctrl+wheel the values,
+/// Alt+wheel scrolls the lanes.
 /// Keys: A or Home frames all, F frames the focus range (the transitions).
 class CurvePlot : public QWidget
 {
@@ -93,6 +95,9 @@ public:
     void pan(double dxFraction, double dyFraction);
     /// Zooms about time t (factor < 1 zooms in) and the values by `valueFactor`.
     void zoom(float t, double timeFactor, double valueFactor = 1);
+    /// Scrolls the lanes (stacked, when they do not fit: each lane is at least 56 pixels
+    /// high) by `pixels`, within their extent.
+    void scrollLanes(int pixels);
     /// The value range a lane shows now.
     std::pair<float, float> laneRange(int lane) const;
 
@@ -124,16 +129,25 @@ private:
     /// Appends the decimated polyline of `s` between time indices [lo, hi) to `out`.
     void decimate(const PlotSeries &s, const QRect &lane, float low, float high,
                   QPolygonF &out) const;
+    /// Draws `s` into `columns`, the pixels of `image` column by column (the image's
+    /// origin is the widget's `origin`), by pixel columns:
+    /// per column the span from the lowest to the highest value in it, joined to the
+    /// neighbouring columns. One pixel wide, no antialiasing: for heavy plots.
+    void rasterize(const PlotSeries &s, const QRect &lane, float low, float high,
+                   const QImage &image, std::vector<QRgb> &columns, QPoint origin) const;
 
     PlotContent m_content;
     std::vector<std::pair<float, float>> m_laneBase; ///< framed value range per lane
     double m_valueScale = 1, m_valueOffset = 0;      ///< zoom and pan of every lane's range
     float m_t0 = 0, m_t1 = 1;
     float m_focus0 = 0, m_focus1 = 0;
+    int m_laneScroll = 0;
     float m_cursor = 0;
     bool m_scrubbing = false, m_panning = false;
     QPointF m_last;
     mutable QPolygonF m_buffer;
+    QImage m_layer;              ///< the heavy plots' curves, drawn by rasterize()
+    std::vector<QRgb> m_columns; ///< the same, column-major while they are drawn
 };
 
 } // namespace mpml3d::curves

@@ -160,7 +160,9 @@ CurvesView::CurvesView(studio::Workspace *workspace, QWidget *parent)
         return b;
     };
     button(tr("Frame all"), [this] { m_plot->frameAll(); });
-    button(tr("Frame transition"), [this] { m_plot->frameSelection(); });
+    button(tr("Frame transition"), [this] {
+        m_plot->frameSelection();
+    })->setToolTip(tr("Frame the transitions (F); A frames all"));
     button(tr("CSV..."), [this] {
         const QString path =
             QFileDialog::getSaveFileName(this, tr("Export CSV"), QString(), tr("CSV (*.csv)"));
@@ -182,6 +184,7 @@ CurvesView::CurvesView(studio::Workspace *workspace, QWidget *parent)
     m_search->setClearButtonEnabled(true);
     m_tree = new QTreeWidget;
     m_tree->setHeaderHidden(true);
+    m_tree->setIndentation(10);
     m_tree->setSelectionMode(QAbstractItemView::ExtendedSelection);
     leftLayout->addWidget(m_search);
     leftLayout->addWidget(m_tree);
@@ -212,6 +215,7 @@ CurvesView::CurvesView(studio::Workspace *workspace, QWidget *parent)
     right->addWidget(tableBox);
     right->setStretchFactor(0, 3);
     right->setStretchFactor(1, 1);
+    right->setSizes({640, 260});
     split->addWidget(left);
     split->addWidget(right);
     split->setStretchFactor(1, 4);
@@ -503,11 +507,6 @@ void CurvesView::replot()
                 const float bs = cs * scale + offset, be = ce * scale + offset;
                 series.values = values;
                 if (!isSpeed(q)) {
-                    series.banded = true;
-                    series.bandBegin = 0;
-                    series.bandEnd = s.duration;
-                    series.bandLow = std::min(bs, be);
-                    series.bandHigh = std::max(bs, be);
                     if (!banded) { // the band of the first variant shown
                         banded = true;
                         content.bands.push_back(
@@ -516,6 +515,20 @@ void CurvesView::replot()
                     content.markers.push_back({lane, 0, bs, series.color, PlotMarker::Circle, {}});
                     content.markers.push_back(
                         {lane, s.duration, be, series.color, PlotMarker::Circle, {}});
+                }
+                // Flagged: where the channel is farther than 1 degree (1 cm) from the junction
+                // interval, as the metrics measure it.
+                {
+                    const bool rotation = anim::isRotationQuantity(q);
+                    series.flagged.assign(values.size(), 0);
+                    const int a = s.transitionBegin, e = s.successorBegin - 1;
+                    for (int k = a; k <= e; ++k)
+                        series.flagged[size_t(k)] =
+                            rotation ? anim::distanceFromArc(s.rotation(j, k), s.rotation(j, a),
+                                                             s.rotation(j, e)) > glm::radians(1.0f)
+                                     : anim::distanceFromSegment(s.translation(j, k),
+                                                                 s.translation(j, a),
+                                                                 s.translation(j, e)) > 0.01f;
                 }
                 // Control points b0..b3 of the Bezier variants, where the quantity has them.
                 const bool quat = q <= CurveQuantity::QuatZ;
@@ -533,10 +546,12 @@ void CurvesView::replot()
                                                                 : b.z)
                                                  : glm::degrees(anim::angleBetween(
                                                        b, rest.rotations[size_t(j)]));
-                            content.markers.push_back(
-                                {lane, s.duration * float(k) / 3, y * scale + offset, series.color,
-                                 PlotMarker::Square,
-                                 k == 1 || k == 2 ? QStringLiteral("b%1").arg(k) : QString()});
+                            content.markers.push_back({lane, s.duration * float(k) / 3,
+                                                       y * scale + offset, series.color,
+                                                       PlotMarker::Square,
+                                                       (k == 1 || k == 2) && v == variants.front()
+                                                           ? QStringLiteral("b%1").arg(k)
+                                                           : QString()});
                         }
                     }
                 }

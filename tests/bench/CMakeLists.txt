@@ -59,3 +59,9 @@ target_include_directories(bench_graphview PRIVATE ${PROJECT_SOURCE_DIR}/tests/e
 mpml3d_reuse_pch(mpml3d_editor bench_graphview)
 add_test(NAME bench_graphview_smoke COMMAND ${XVFB_RUN} -a $<TARGET_FILE:bench_graphview> --benchmark_min_time=0.01)
 set_tests_properties(bench_graphview_smoke PROPERTIES LABELS bench)
+# The transition curve plot's redraw while panning (issue 20: <= 16 ms).
+add_executable(bench_curves bench_curves.cpp)
+target_link_libraries(bench_curves PRIVATE mpml3d::editor benchmark::benchmark mpml3d::warnings)
+mpml3d_reuse_pch(mpml3d_editor bench_curves)
+add_test(NAME bench_curves_smoke COMMAND bench_curves --benchmark_min_time=0.01)
+set_tests_properties(bench_curves_smoke PROPERTIES LABELS bench)
