@@ -3,6 +3,7 @@
 #include "anim/quat.h"
 #include "editor/curves/transitioncapture.h"
 #include "formats/characterloader.h"
+#include "formats/resourcecache.h"
 #include "player/playback.h"
 #include "player/player.h"
 #include "workspace/workspace.h"
@@ -265,6 +266,13 @@ CurvesView::CurvesView(studio::Workspace *workspace, QWidget *parent)
         connect(m_workspace, &studio::Workspace::aboutToPlay, this, [this] {
             m_capture->clear();
             fillCaptured();
+        });
+        // A gestures file shown while nothing plays: its character, on no agent.
+        connect(m_workspace, &studio::Workspace::frontChanged, this, [this](studio::Document *d) {
+            if (!d || m_workspace->playback()->loaded() || !m_workspace->catalogOf(d)) return;
+            formats::FormatErrors errors;
+            if (auto c = m_workspace->resourceCache()->character(d->path(), errors))
+                setCharacter(QString(), std::move(c));
         });
         connect(m_workspace, &studio::Workspace::runLoaded, this, [this] {
             player::Player *p = m_workspace->playback()->player();
@@ -720,7 +728,15 @@ void CurvesView::setJointFilter(const QString &text)
 
 void CurvesView::selectionFromWorkspace(const studio::Selection &s)
 {
-    if (m_syncing || s.entity != m_entity || s.joint.isEmpty()) return;
+    if (m_syncing) return;
+    // Another agent of the run: its character, its transitions.
+    if (player::Player *p = m_workspace->playback()->player();
+        p && !s.entity.isEmpty() && s.entity != m_entity && p->bodies().contains(s.entity)) {
+        m_syncing = true;
+        setCharacter(s.entity, p->character(s.entity));
+        m_syncing = false;
+    }
+    if (s.entity != m_entity || s.joint.isEmpty()) return;
     if (selectedJoints() == QStringList{s.joint}) return;
     m_syncing = true;
     selectJoints({s.joint});

@@ -6,6 +6,9 @@
 #include "editor/curves/curvesview.h"
 #include "editor/curves/transitioncapture.h"
 #include "formats/characterloader.h"
+#include "player/playback.h"
+#include "player/player.h"
+#include "waits.h"
 #include "workspace/workspace.h"
 
 #include <QApplication>
@@ -42,6 +45,7 @@ private Q_SLOTS:
     void plottedValuesAreTheEnginesCurves();
     void tableIsTheMetricsAndSortsWorstFirst();
     void capturedTransitionIsTheOneThatPlayed();
+    void capturesWhatAPlayingAgentPlays();
     void jointSelectionFollowsTheWorkspace();
     void cursorPosesTheCharacter();
     void exportsWhatIsShown();
@@ -215,6 +219,49 @@ void TestCurves::capturedTransitionIsTheOneThatPlayed()
             t += dt;
         }
     }
+}
+
+void TestCurves::capturesWhatAPlayingAgentPlays()
+{
+    // A run of the museum guide: the view takes the agent's character when the run loads,
+    // and the transitions it plays arrive through the workspace's playback; the one kept is
+    // the one running on the body, and the view's study of it poses the body as it is.
+    QTemporaryDir dir;
+    studio::Workspace ws(dir.filePath(QStringLiteral("recovery")));
+    CurvesView view(&ws);
+    QString error;
+    studio::ScriptDocument *doc =
+        ws.open(QStringLiteral(MPML3D_SOURCE_DIR "/examples/museum-guide.mpml3d"), &error);
+    QVERIFY2(doc, qPrintable(error));
+    ws.setFront(doc);
+    QTRY_VERIFY_WITH_TIMEOUT(doc->validationCurrent(), test::kEventTimeoutMs);
+    const auto played = ws.play(doc);
+    QVERIFY2(played.started || played.pending, qPrintable(played.message));
+    QTRY_VERIFY_WITH_TIMEOUT(ws.playback()->loaded(), test::kEventTimeoutMs);
+    ws.playback()->pause();
+    QCOMPARE(view.entity(), QStringLiteral("guide"));
+    player::Player *p = ws.playback()->player();
+    for (int i = 0; i < 60 * 20 && view.capture()->of(QStringLiteral("guide")).empty(); ++i)
+        ws.playback()->advance(1.0 / 60);
+    const auto &kept = view.capture()->of(QStringLiteral("guide"));
+    QVERIFY(!kept.empty());
+    const anim::GestureChannel *body = p->body(QStringLiteral("guide"));
+    QVERIFY(body && body->transition());
+    const anim::Transition &running = *body->transition();
+    const curves::CapturedTransition &c = kept.back();
+    QCOMPARE(c.transition.variant(), running.variant());
+    QCOMPARE(c.transition.duration(), running.duration());
+    QCOMPARE(c.transition.rotationCurves().size(), running.rotationCurves().size());
+    for (size_t i = 0; i < running.rotationCurves().size(); ++i)
+        for (int k = 0; k < 4; ++k)
+            QCOMPARE(c.transition.rotationCurves()[i].b[k], running.rotationCurves()[i].b[k]);
+    QVERIFY(view.showCaptured(int(kept.size()) - 1));
+    anim::Pose pose = view.study()->rest();
+    view.study()->evaluate(running.variant(), body->transitionTime(), pose);
+    for (int j = 0; j < pose.size(); ++j)
+        QVERIFY(anim::angleBetween(pose.rotations[size_t(j)],
+                                   body->primaryPose().rotations[size_t(j)]) < 1e-4f);
+    ws.stop();
 }
 
 void TestCurves::jointSelectionFollowsTheWorkspace()
