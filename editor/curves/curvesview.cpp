@@ -476,6 +476,7 @@ void CurvesView::replot()
     }
     std::vector<float> values;
     for (int j : joints) {
+        const int firstLane = int(content.lanes.size());
         for (CurveQuantity q : quantities) {
             if (layout == Layout::Stacked) {
                 lane = int(content.lanes.size());
@@ -605,10 +606,10 @@ void CurvesView::replot()
             const anim::Transition &tr = m_study->transition(variants.front());
             for (const anim::RotationCurve &c : tr.rotationCurves())
                 if (c.joint == j)
-                    content.lanes.last() += QStringLiteral("   d_i %1 s / d_max %2 s (%3)")
-                                                .arg(double(c.d), 0, 'f', 3)
-                                                .arg(double(tr.duration()), 0, 'f', 3)
-                                                .arg(qs(anim::variantName(tr.variant())));
+                    content.lanes[firstLane] += QStringLiteral("   d_i %1 s / d_max %2 s (%3)")
+                                                    .arg(double(c.d), 0, 'f', 3)
+                                                    .arg(double(tr.duration()), 0, 'f', 3)
+                                                    .arg(qs(anim::variantName(tr.variant())));
         }
     }
     if (layout != Layout::Stacked && joints.size() == 1 && !variants.empty()) {
