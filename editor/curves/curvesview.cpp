@@ -20,6 +20,8 @@
 #include <QPainter>
 #include <QPushButton>
 #include <QSaveFile>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSplitter>
 #include <QTableWidget>
 #include <QTreeWidget>
@@ -105,6 +107,10 @@ CurvesView::CurvesView(studio::Workspace *workspace, QWidget *parent)
 {
     auto *top = new QVBoxLayout(this);
     top->setContentsMargins(2, 2, 2, 2);
+    // The controls scroll sideways in a narrow dock rather than widen the window.
+    auto *controls = new QWidget;
+    auto *rows = new QVBoxLayout(controls);
+    rows->setContentsMargins(0, 0, 0, 0);
     auto *caseRow = new QHBoxLayout;
     m_from = new QComboBox;
     m_from->setObjectName(QStringLiteral("from"));
@@ -130,7 +136,7 @@ CurvesView::CurvesView(studio::Workspace *workspace, QWidget *parent)
     caseRow->addWidget(m_to, 1);
     caseRow->addWidget(new QLabel(tr("or played")));
     caseRow->addWidget(m_captured, 2);
-    top->addLayout(caseRow);
+    rows->addLayout(caseRow);
     auto *showRow = new QHBoxLayout;
     m_show = new QComboBox;
     m_show->addItems({tr("Quaternion w x y z"), tr("Euler angles (filtered)"),
@@ -174,7 +180,20 @@ CurvesView::CurvesView(studio::Workspace *workspace, QWidget *parent)
             QFileDialog::getSaveFileName(this, tr("Export PNG"), QString(), tr("PNG (*.png)"));
         if (!path.isEmpty()) exportPng(path);
     });
-    top->addLayout(showRow);
+    rows->addLayout(showRow);
+    for (QComboBox *c : controls->findChildren<QComboBox *>()) {
+        c->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+        c->setMinimumContentsLength(c == m_captured ? 18 : 8);
+    }
+    auto *scroll = new QScrollArea;
+    scroll->setWidget(controls);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
+    scroll->setFixedHeight(controls->sizeHint().height() +
+                           scroll->horizontalScrollBar()->sizeHint().height());
+    top->addWidget(scroll);
 
     auto *split = new QSplitter(Qt::Horizontal);
     auto *left = new QWidget;
@@ -204,16 +223,18 @@ CurvesView::CurvesView(studio::Workspace *workspace, QWidget *parent)
     m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
     m_table->verticalHeader()->hide();
     m_table->setSortingEnabled(true);
-    auto *tableBox = new QWidget;
-    auto *tableLayout = new QVBoxLayout(tableBox);
-    tableLayout->setContentsMargins(0, 0, 0, 0);
     auto *worst = new QPushButton(tr("Worst first"));
-    worst->setToolTip(tr("Sort by the overshoot beyond the junction interval"));
+    worst->setAutoDefault(false);
+    worst->setToolTip(tr("Sort the table by the overshoot beyond the junction interval"));
     connect(worst, &QPushButton::clicked, this, &CurvesView::sortByWorst);
-    tableLayout->addWidget(worst, 0, Qt::AlignLeft);
-    tableLayout->addWidget(m_table);
+    showRow->addWidget(worst);
+    // The panes may shrink to nearly nothing in a small window (the dock shares its
+    // height with the text).
+    m_plot->setMinimumSize(200, 60);
+    m_table->setMinimumSize(1, 1);
+    m_tree->setMinimumSize(1, 1);
     right->addWidget(m_plot);
-    right->addWidget(tableBox);
+    right->addWidget(m_table);
     right->setStretchFactor(0, 3);
     right->setStretchFactor(1, 1);
     right->setSizes({640, 260});
