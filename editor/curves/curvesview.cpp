@@ -183,7 +183,7 @@ CurvesView::CurvesView(studio::Workspace *workspace, QWidget *parent)
     rows->addLayout(showRow);
     for (QComboBox *c : controls->findChildren<QComboBox *>()) {
         c->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-        c->setMinimumContentsLength(c == m_captured ? 18 : 8);
+        c->setMinimumContentsLength(c == m_captured ? 18 : c == m_show ? 18 : 8);
     }
     auto *scroll = new QScrollArea;
     scroll->setWidget(controls);
@@ -233,6 +233,11 @@ CurvesView::CurvesView(studio::Workspace *workspace, QWidget *parent)
     m_plot->setMinimumSize(200, 60);
     m_table->setMinimumSize(1, 1);
     m_tree->setMinimumSize(1, 1);
+    // Buttons and check boxes keep their text; the scroll bar comes instead.
+    for (QAbstractButton *b : controls->findChildren<QAbstractButton *>()) {
+        b->ensurePolished();
+        b->setMinimumWidth(b->sizeHint().width());
+    }
     right->addWidget(m_plot);
     right->addWidget(m_table);
     right->setStretchFactor(0, 3);
