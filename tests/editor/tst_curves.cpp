@@ -13,6 +13,7 @@
 
 #include <QApplication>
 #include <QFile>
+#include <QPainter>
 #include <QSignalSpy>
 #include <QTableWidget>
 #include <QTemporaryDir>
@@ -49,6 +50,8 @@ private Q_SLOTS:
     void jointSelectionFollowsTheWorkspace();
     void cursorPosesTheCharacter();
     void exportsWhatIsShown();
+    void bothDrawingPathsPutCurvesWhereTheirValuesAre_data();
+    void bothDrawingPathsPutCurvesWhereTheirValuesAre();
     void screenshots();
 };
 
@@ -339,6 +342,69 @@ void TestCurves::exportsWhatIsShown()
     QVERIFY(view.exportPng(png));
     QImage image(png);
     QVERIFY(!image.isNull() && image.width() >= view.plot()->width());
+}
+
+void TestCurves::bothDrawingPathsPutCurvesWhereTheirValuesAre_data()
+{
+    // A light plot draws antialiased polylines, a heavy one (many samples) by pixel columns.
+    QTest::addColumn<int>("series");
+    QTest::addColumn<int>("samples");
+    QTest::newRow("light") << 3 << 200;
+    QTest::newRow("heavy") << 60 << 3000;
+}
+
+void TestCurves::bothDrawingPathsPutCurvesWhereTheirValuesAre()
+{
+    QFETCH(int, series);
+    QFETCH(int, samples);
+    curves::PlotContent content;
+    auto times = std::make_shared<std::vector<float>>();
+    for (int k = 0; k < samples; ++k)
+        times->push_back(float(k) / float(samples - 1));
+    for (int i = 0; i < series; ++i) {
+        curves::PlotSeries s;
+        s.color = QColor::fromHsv(i * 360 / series, 255, 220);
+        s.times = times;
+        // A ramp up to t = 0.5, then flat at i: both a slope and a level to find.
+        for (float t : *times)
+            s.values.push_back(float(i) * std::min(1.0f, 2 * t));
+        content.series.push_back(std::move(s));
+    }
+    curves::CurvePlot plot;
+    plot.resize(800, 600);
+    plot.setContent(content);
+    plot.frameAll();
+    QImage image(plot.size(), QImage::Format_ARGB32_Premultiplied);
+    {
+        QPainter p(&image);
+        plot.render(p, plot.rect());
+    }
+    for (int i = 0; i < series; ++i) {
+        const QColor want = plot.content().series[size_t(i)].color;
+        for (float t : {0.25f, 0.75f}) {
+            const QPointF at = plot.toScreen(0, t, float(i) * std::min(1.0f, 2 * t), plot.rect());
+            // The curve's colour within a pixel of where its value maps.
+            bool found = false;
+            for (int dy = -1; dy <= 1 && !found; ++dy)
+                for (int dx = -1; dx <= 1 && !found; ++dx) {
+                    const QColor c = image.pixelColor(at.toPoint() + QPoint(dx, dy));
+                    auto distance = [](const QColor &a, const QColor &b) {
+                        return std::abs(a.red() - b.red()) + std::abs(a.green() - b.green()) +
+                               std::abs(a.blue() - b.blue());
+                    };
+                    // Antialiasing blends the line with the background.
+                    found = distance(c, want) < distance(c, plot.palette().base().color()) &&
+                            distance(c, want) < 260;
+                }
+            QVERIFY2(found || (t < 0.5f && i > 0 && series > 10), // ramps cross near the start
+                     qPrintable(QStringLiteral("series %1 at t %2 (%3, %4): %5 wanted %6")
+                                    .arg(i)
+                                    .arg(t)
+                                    .arg(at.x())
+                                    .arg(at.y())
+                                    .arg(image.pixelColor(at.toPoint()).name(), want.name())));
+        }
+    }
 }
 
 void TestCurves::screenshots()
