@@ -365,12 +365,13 @@ void CurvePlot::render(QPainter &p, const QRect &target)
             p.drawText(place(QPointF(x + 2, area.top() + fm.ascent()), line.label), line.label);
         }
     }
-    // A heavy plot draws without antialiasing: a few hundred thousand short segments.
+    // A heavy plot is drawn by pixel columns: QPainter's polylines are far too slow for a
+    // million segments.
     size_t points = 0;
     for (const PlotSeries &s : m_content.series)
         if (s.lane >= 0 && s.lane < lanes && laneRect(s.lane, area).intersects(area))
             points += std::min<size_t>(s.values.size(), size_t(area.width()) * 2);
-    const bool light = points < 60000;
+    const bool light = points < m_heavyPoints;
     p.setRenderHint(QPainter::Antialiasing, light);
     if (!light) {
         // Heavy: every curve by pixel columns into a layer, the layer drawn once.
@@ -384,13 +385,19 @@ void CurvePlot::render(QPainter &p, const QRect &target)
             const auto [lo, hi] = laneRange(s.lane);
             rasterize(s, laneRect(s.lane, area), lo, hi, m_layer, m_columns, area.topLeft());
         }
+        // Into rows, in tiles that stay in the cache.
         const int w = area.width(), h = area.height();
-        for (int y = 0; y < h; ++y) {
-            QRgb *row = reinterpret_cast<QRgb *>(m_layer.scanLine(y));
-            const QRgb *c = m_columns.data() + y;
-            for (int x = 0; x < w; ++x)
-                row[x] = c[qsizetype(x) * h];
-        }
+        constexpr int kTile = 32;
+        for (int ty = 0; ty < h; ty += kTile)
+            for (int tx = 0; tx < w; tx += kTile) {
+                const int ey = std::min(h, ty + kTile), ex = std::min(w, tx + kTile);
+                for (int y = ty; y < ey; ++y) {
+                    QRgb *row = reinterpret_cast<QRgb *>(m_layer.scanLine(y));
+                    const QRgb *c = m_columns.data() + y;
+                    for (int x = tx; x < ex; ++x)
+                        row[x] = c[qsizetype(x) * h];
+                }
+            }
     }
     for (const PlotSeries &s : m_content.series) {
         if (!s.times || s.lane < 0 || s.lane >= lanes) continue;

@@ -104,6 +104,9 @@ public:
     float cursorTime() const { return m_cursor; }
     void setCursorTime(float t);
 
+    /// From how many points in view (about two per pixel column and curve at most) the
+    /// curves are drawn by pixel columns instead of antialiased polylines.
+    void setHeavyPoints(size_t points) { m_heavyPoints = points; }
     /// Draws into `target` of any paint device (the widget, an image for export).
     void render(QPainter &painter, const QRect &target);
 
@@ -142,6 +145,7 @@ private:
     float m_t0 = 0, m_t1 = 1;
     float m_focus0 = 0, m_focus1 = 0;
     int m_laneScroll = 0;
+    size_t m_heavyPoints = 60000;
     float m_cursor = 0;
     bool m_scrubbing = false, m_panning = false;
     QPointF m_last;

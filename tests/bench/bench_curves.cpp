@@ -1,6 +1,7 @@
 // The transition curve plot's redraw while panning (issue 20: at most 16 ms with 53 joints x
 // 4 channels x 7 variants at 1000 samples each), overlaid in one lane and stacked in a lane
-// per joint and channel, drawn into an image the size of a large pane.
+// per joint and channel, drawn into an image the size of a large pane; beside it, for
+// comparison, the overlay drawn with QPainter's antialiased polylines alone.
 #include "editor/curves/curveplot.h"
 
 #include <QApplication>
@@ -53,6 +54,7 @@ void redrawWhilePanning(benchmark::State &state)
     CurvePlot plot;
     plot.resize(1280, 720);
     plot.setContent(content(stacked, 53, 4, 7, int(state.range(1))));
+    if (state.range(2) == 0) plot.setHeavyPoints(SIZE_MAX); // QPainter polylines throughout
     plot.frameAll();
     QImage image(plot.size(), QImage::Format_ARGB32_Premultiplied);
     int step = 0;
@@ -66,9 +68,10 @@ void redrawWhilePanning(benchmark::State &state)
     state.counters["series"] = double(plot.content().series.size());
 }
 BENCHMARK(redrawWhilePanning)
-    ->ArgNames({"stacked", "samples"})
-    ->Args({0, 1000})
-    ->Args({1, 1000})
+    ->ArgNames({"stacked", "samples", "columns"})
+    ->Args({0, 1000, 1})
+    ->Args({1, 1000, 1})
+    ->Args({0, 1000, 0})
     ->Unit(benchmark::kMillisecond);
 
 } // namespace
