@@ -66,3 +66,9 @@ target_link_libraries(bench_rewind PRIVATE mpml3d::runtime benchmark::benchmark 
 target_compile_definitions(bench_rewind PRIVATE MPML3D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME bench_rewind_smoke COMMAND bench_rewind --benchmark_min_time=0.01)
 set_tests_properties(bench_rewind_smoke PROPERTIES LABELS bench)
+# The transition curve plot's redraw while panning (issue 20: <= 16 ms).
+add_executable(bench_curves bench_curves.cpp)
+target_link_libraries(bench_curves PRIVATE mpml3d::editor benchmark::benchmark mpml3d::warnings)
+mpml3d_reuse_pch(mpml3d_editor bench_curves)
+add_test(NAME bench_curves_smoke COMMAND bench_curves --benchmark_min_time=0.01)
+set_tests_properties(bench_curves_smoke PROPERTIES LABELS bench)
