@@ -2,7 +2,8 @@
 include(GNUInstallDirs)
 
 # What every command of the tool shares: GUI-free.
-add_library(mpml3d_cli STATIC cli/presentation.cpp cli/presentation.h cli/options.cpp cli/options.h)
+add_library(mpml3d_cli STATIC cli/presentation.cpp cli/presentation.h cli/options.cpp cli/options.h
+            cli/soundtrack.cpp cli/soundtrack.h)
 mpml3d_publish_headers(mpml3d_cli BASE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mpml3d_cli PUBLIC mpml3d::player PRIVATE mpml3d::warnings)
 

@@ -18,7 +18,7 @@ set(_runtime ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_library(mpml3d_speech STATIC
   speech/synthesizer.cpp speech/synthesizer.h speech/visemes.cpp speech/visemes.h
-  speech/words.cpp speech/words.h
+  speech/words.cpp speech/words.h speech/wav.cpp speech/wav.h
 )
 add_library(mpml3d::speech ALIAS mpml3d_speech)
 mpml3d_publish_headers(mpml3d_speech BASE ${_runtime})
@@ -64,6 +64,7 @@ add_library(mpml3d_player STATIC
   player/player_p.h player/playeractions.cpp player/playergestures.cpp player/playerview.cpp
   player/playback.cpp player/playback.h
   player/events.h player/playersnapshot.cpp player/clock.cpp player/clock.h
+  player/speechtrack.cpp player/speechtrack.h
 )
 set_target_properties(mpml3d_player PROPERTIES AUTOMOC ON)
 add_library(mpml3d::player ALIAS mpml3d_player)

@@ -16,6 +16,7 @@
 #include "options.h"
 #include "player/player.h"
 #include "presentation.h"
+#include "soundtrack.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -141,9 +142,8 @@ int check(const QStringList &args)
         checking.resources = &resources;
         checking.cache = &cache;
         checking.plot = false; // only the diagnostics are reported
-        CheckResult r = isCatalogFile(file)
-                            ? checkCatalog(file)
-                            : Validator().check(Parser().parseFile(file), checking);
+        CheckResult r = isCatalogFile(file) ? checkCatalog(file)
+                                            : Validator().check(Parser().parseFile(file), checking);
         errors = errors || hasErrors(r.diagnostics);
         errorCount += int(r.count(Severity::Error));
         warningCount += int(r.count(Severity::Warning));
@@ -179,13 +179,13 @@ const NumberRange kSeed{0, 4294967295.0, false, true, "the random seed"};
 
 int run(const QStringList &args)
 {
-    QString file, input, traceFile;
+    QString file, input, traceFile, wavFile;
     double until = 600, step = 1.0 / 60.0;
     quint32 seed = 0;
     for (qsizetype i = 0; i < args.size(); ++i) {
         const QString &a = args[i];
-        const bool takesValue = a == u"--input" || a == u"--trace" || a == u"--until" ||
-                                a == u"--step" || a == u"--seed";
+        const bool takesValue = a == u"--input" || a == u"--trace" || a == u"--wav" ||
+                                a == u"--until" || a == u"--step" || a == u"--seed";
         if (takesValue && i + 1 >= args.size())
             return usageError(QStringLiteral("%1 needs a value").arg(a));
         QString error;
@@ -194,6 +194,8 @@ int run(const QStringList &args)
             input = args[++i];
         else if (a == u"--trace")
             traceFile = args[++i];
+        else if (a == u"--wav")
+            wavFile = args[++i];
         else if (a == u"--until" && (number = parseNumberOption(a, args[++i], kUntil, error)))
             until = *number;
         else if (a == u"--step" && (number = parseNumberOption(a, args[++i], kStep, error)))
@@ -234,6 +236,8 @@ int run(const QStringList &args)
     player::Player &p = *player;
     player::TraceWriter writer(&out);
     p.addObserver(&writer);
+    player::SpeechTrack speech;
+    if (!wavFile.isEmpty()) p.addObserver(&speech);
     p.start();
     QElapsedTimer sinceFlush;
     sinceFlush.start();
@@ -251,6 +255,8 @@ int run(const QStringList &args)
                   .toUtf8());
         return 1;
     }
+    // The track lasts as long as the run: to the plot's end, or --until.
+    if (!wavFile.isEmpty() && !cli::writeSpeechTrack(speech, p.time(), wavFile, "run")) return 1;
     return 0;
 }
 

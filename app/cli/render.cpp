@@ -3,6 +3,7 @@
 
 #include "options.h"
 #include "presentation.h"
+#include "soundtrack.h"
 
 #include "formats/resourcecache.h"
 #include "mpml/resources.h"
@@ -29,7 +30,7 @@ int fail(const QString &message, int code = 1)
 }
 
 const char *kUsage = "usage: mpml3d render FILE [--input IN] (--at T1,T2,... | --fps N --until S) "
-                     "--out DIR [--size WxH] [--overlays LIST] [--skinning lbs|dq]";
+                     "--out DIR [--size WxH] [--overlays LIST] [--skinning lbs|dq] [--wav OUT]";
 
 const NumberRange kTime{0, 3600, false, false, "times in seconds"};
 const NumberRange kFps{0, 240, true, false, "frames per second"};
@@ -44,7 +45,7 @@ int render(int argc, char **argv)
     QStringList args;
     for (int i = 2; i < argc; ++i) // past "mpml3d render"
         args << QString::fromLocal8Bit(argv[i]);
-    QString file, input, out, error;
+    QString file, input, out, wav, error;
     QList<double> times;
     double fps = 0, until = -1;
     QSize size(640, 480);
@@ -54,12 +55,14 @@ int render(int argc, char **argv)
         const QString &a = args[i];
         const bool takesValue = a == u"--input" || a == u"--out" || a == u"--at" || a == u"--fps" ||
                                 a == u"--until" || a == u"--size" || a == u"--skinning" ||
-                                a == u"--overlays";
+                                a == u"--wav" || a == u"--overlays";
         if (takesValue && i + 1 >= args.size()) return fail(a + " needs a value", 2);
         if (a == u"--input") {
             input = args[++i];
         } else if (a == u"--out") {
             out = args[++i];
+        } else if (a == u"--wav") {
+            wav = args[++i];
         } else if (a == u"--at") {
             const auto at = parseNumberListOption(a, args[++i], kTime, error);
             if (!at) return fail(error, 2);
@@ -124,6 +127,8 @@ int render(int argc, char **argv)
     viewport::OffscreenRenderer renderer;
     if (!renderer.create(size, &error)) return fail(error);
     renderer.setSkinning(skinning);
+    player::SpeechTrack speech;
+    if (!wav.isEmpty()) p.addObserver(&speech);
     p.start();
     // The camera is the script's, or frames everybody at the start; it stays, so that
     // frames compare.
@@ -141,6 +146,12 @@ int render(int argc, char **argv)
         const QString path = QDir(out).filePath(QStringLiteral("frame-%1.png").arg(t, 0, 'f', 3));
         if (image.isNull() || !image.save(path)) return fail("cannot write " + path);
         writeText(stdout, path + u'\n');
+    }
+    // The speech to the last frame, sample-aligned with the frames' times: frame k of
+    // --fps N is at sample k * 22050 / N.
+    if (!wav.isEmpty()) {
+        if (!writeSpeechTrack(speech, times.back(), wav, "render")) return 1;
+        writeText(stdout, wav + u'\n');
     }
     return 0;
 }

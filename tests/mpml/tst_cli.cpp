@@ -1,5 +1,6 @@
 // `mpml3d check`, `schema`, `reference`, `run` and `anim` as a shell script or an editor
 // calls them.
+#include "speech/wav.h"
 #include "waits.h"
 
 #include <QDir>
@@ -37,6 +38,7 @@ private slots:
     void usageErrors();
     void schemaAndReference();
     void runWritesTheTrace();
+    void runWritesTheSpeechTrack();
     void animInspects();
     void numericOptionsRefuseBadNumbers_data();
     void numericOptionsRefuseBadNumbers();
@@ -167,6 +169,56 @@ void TestCli::schemaAndReference()
     const Run r = run({QStringLiteral("reference")});
     QCOMPARE(r.exitCode, 0);
     QVERIFY(r.out.startsWith("# MPML3D language reference"));
+}
+
+void TestCli::runWritesTheSpeechTrack()
+{
+    QTemporaryDir dir;
+    const QString script = QStringLiteral(MPML3D_SOURCE_DIR "/examples/yuki-and-ken.mpml3d");
+    const QString trace = dir.filePath(QStringLiteral("trace.jsonl"));
+    const QString wav = dir.filePath(QStringLiteral("speech.wav"));
+    const Run r = run({QStringLiteral("run"), script, QStringLiteral("--trace"), trace,
+                       QStringLiteral("--wav"), wav});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    const mpml3d::speech::WavFile w = mpml3d::speech::readWav(wav);
+    QVERIFY2(w.ok, qPrintable(w.error));
+    QCOMPARE(w.sampleRate, 22050);
+    QFile f(trace);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    double last = 0;
+    QList<double> words;
+    for (const QByteArray &l : f.readAll().split('\n')) {
+        const QJsonObject o = QJsonDocument::fromJson(l).object();
+        if (o.isEmpty()) continue;
+        last = o.value(u"t").toDouble();
+        if (o.value(u"ev").toString() == u"speech.word") words << last;
+    }
+    QVERIFY(words.size() > 10);
+    // As long as the plot: to its last event, within the step that ends it.
+    const double seconds = double(w.samples.size()) / 22050;
+    QVERIFY2(
+        seconds >= last - 0.001 && seconds <= last + 1.0 / 60 + 0.001,
+        qPrintable(QStringLiteral("%1 s of audio, the plot ends at %2 s").arg(seconds).arg(last)));
+    // Speech where the words are.
+    for (double t : words) {
+        const size_t from = size_t(t * 22050), to = std::min(w.samples.size(), from + 1500);
+        double e = 0;
+        for (size_t i = from; i < to; ++i)
+            e += double(w.samples[i]) * w.samples[i];
+        QVERIFY2(to > from && std::sqrt(e / double(to - from)) > 200,
+                 qPrintable(QStringLiteral("silent at the word at %1 s").arg(t)));
+    }
+    // --until cuts the track where the run stops; a file that cannot be written fails.
+    const Run two = run({QStringLiteral("run"), script, QStringLiteral("--until"),
+                         QStringLiteral("2"), QStringLiteral("--wav"), wav});
+    QCOMPARE(two.exitCode, 0);
+    QCOMPARE(qsizetype(mpml3d::speech::readWav(wav).samples.size()), qsizetype(2 * 22050));
+    const Run bad =
+        run({QStringLiteral("run"), script, QStringLiteral("--until"), QStringLiteral("1"),
+             QStringLiteral("--wav"), dir.filePath(QStringLiteral("missing/speech.wav"))});
+    QCOMPARE(bad.exitCode, 1);
+    QVERIFY2(bad.err.contains("cannot write") && bad.err.contains("missing/speech.wav"),
+             bad.err.constData());
 }
 
 void TestCli::runWritesTheTrace()
