@@ -85,6 +85,7 @@ endfunction()
 enable_testing()
 
 add_subdirectory(runtime)
+add_subdirectory(audio)
 add_subdirectory(viewport)
 add_subdirectory(editor)
 add_subdirectory(app)

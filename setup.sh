@@ -15,7 +15,7 @@ PACKAGES=(
   qt6-qpa-plugins qt6-image-formats-plugins libqscintilla2-qt6-dev
   libglm-dev libespeak-ng-dev espeak-ng espeak-ng-data libassimp-dev assimp-testmodels
   libgraphviz-dev graphviz libbenchmark-dev libxml2-utils
-  xvfb xauth mesa-utils libgl1-mesa-dri libegl-mesa0 libgl-dev libegl-dev fonts-dejavu-core
+  pulseaudio xvfb xauth mesa-utils libgl1-mesa-dri libegl-mesa0 libgl-dev libegl-dev fonts-dejavu-core
 )
 
 as_root() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }

@@ -1,5 +1,6 @@
 #include "mainwindow.h"
 
+#include "audio/speechaudio.h"
 #include "editor/adverbs/catalogpane.h"
 #include "editor/eventlog.h"
 #include "editor/findbar.h"
@@ -82,6 +83,16 @@ MainWindow::MainWindow(const QString &recoveryFolder, QWidget *parent)
     buildMenus();
     m_playback->addObserver(m_eventLog->observer());
     m_playback->addObserver(m_inspector->observer());
+    // Speech is heard and paces the playback; what happens to the sound (no device, muted
+    // at another speed) stays in a label at the right of the status bar.
+    auto *sound = new audio::SpeechAudio(m_playback, this);
+    auto *soundState = new QLabel;
+    soundState->setObjectName(QStringLiteral("soundState"));
+    statusBar()->addPermanentWidget(soundState);
+    connect(sound, &audio::SpeechAudio::message, soundState, [soundState](const QString &text) {
+        soundState->setText(text.section(u':', 0, 0));
+        soundState->setToolTip(text);
+    });
     connect(m_trigger, &GestureTrigger::message, this,
             [this](const QString &text) { statusBar()->showMessage(text, 8000); });
     connect(m_workspace, &studio::Workspace::documentAdded, this, &MainWindow::addEditor);

@@ -12,6 +12,7 @@ endfunction()
 
 add_subdirectory(mpml)
 add_subdirectory(runtime)
+add_subdirectory(audio)
 add_subdirectory(plot)
 add_subdirectory(anim)
 add_subdirectory(viewport)

@@ -23,5 +23,5 @@ qt_add_resources(mpml3d_viewport shaders
     ${PROJECT_SOURCE_DIR}/resources/shaders/floor.frag)
 add_library(mpml3d::viewport ALIAS mpml3d_viewport)
 mpml3d_publish_headers(mpml3d_viewport BASE ${PROJECT_SOURCE_DIR})
-target_link_libraries(mpml3d_viewport PUBLIC mpml3d::player Qt6::Gui Qt6::OpenGL Qt6::Widgets Qt6::OpenGLWidgets
+target_link_libraries(mpml3d_viewport PUBLIC mpml3d::player mpml3d::audio Qt6::Gui Qt6::OpenGL Qt6::Widgets Qt6::OpenGLWidgets
                       PRIVATE mpml3d::warnings)

@@ -1,10 +1,12 @@
 #include "playerwindow.h"
 
+#include "audio/speechaudio.h"
 #include "viewport/playerscene.h"
 #include "viewport/viewportwidget.h"
 
 #include <QComboBox>
 #include <QLabel>
+#include <QStatusBar>
 #include <QToolBar>
 
 namespace mpml3d::viewport {
@@ -60,6 +62,11 @@ PlayerWindow::PlayerWindow(Loader load, QWidget *parent)
     connect(&m_playback, &player::Playback::runningChanged, this,
             [this](bool running) { m_playPause->setText(running ? tr("Pause") : tr("Play")); });
     connect(&m_playback, &player::Playback::finished, this, &PlayerWindow::present);
+    // The speech is heard, and the playback follows the sound; without a device the status
+    // bar says so once.
+    m_sound = new audio::SpeechAudio(&m_playback, this);
+    connect(m_sound, &audio::SpeechAudio::message, this,
+            [this](const QString &text) { statusBar()->showMessage(text, 10000); });
     resize(960, 720);
 }
 

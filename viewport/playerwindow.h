@@ -12,14 +12,19 @@ class QAction;
 class QLabel;
 class QComboBox;
 
+namespace mpml3d::audio {
+class SpeechAudio;
+}
+
 namespace mpml3d::viewport {
 
 class ViewportWidget;
 
 /// The MPML3D Player of thesis 6.3: a window with only the viewport and transport controls
 /// (play/pause, restart, step, speed) and the overlay switches. The presentation runs in
-/// the player's fixed steps, paced by the wall clock (player::Playback, as in the IDE), so
-/// that it moves as it would headless.
+/// the player's fixed steps (player::Playback, as in the IDE), so that it moves as it would
+/// headless, paced by the audio device that speaks it (audio::SpeechAudio), or by the wall
+/// clock where there is none or the speed is not 1x.
 class PlayerWindow : public QMainWindow
 {
     Q_OBJECT
@@ -42,6 +47,8 @@ public:
 
     ViewportWidget *viewport() const { return m_view; }
     player::Player *player() const { return m_playback.player(); }
+    /// The speech output (audio/speechaudio.h): what is heard and the clock it gives.
+    audio::SpeechAudio *sound() const { return m_sound; }
 
 private:
     void present();
@@ -50,6 +57,7 @@ private:
     Loader m_load;
     player::Playback m_playback;
     ViewportWidget *m_view = nullptr;
+    audio::SpeechAudio *m_sound = nullptr;
     QAction *m_playPause = nullptr;
     QLabel *m_clock = nullptr;
     QComboBox *m_speedBox = nullptr;

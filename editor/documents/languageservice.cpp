@@ -6,6 +6,7 @@
 #include "mpml/registry.h"
 #include "mpml/resources.h"
 #include "plot/plot.h"
+#include "speech/synthesizer.h"
 #include "speech/words.h"
 
 #include <QFileInfo>
@@ -736,6 +737,25 @@ Completion LanguageService::complete(const QString &text, qsizetype offset,
         break;
     }
     case Context::Text:
+        if (ctx.element == u"Property" && attributeIn(ctx.parentTag, u"name") == u"voice") {
+            // espeak-ng's voices: its languages, and with a `+` typed, that language's
+            // variants.
+            while (c.begin < offset && text[c.begin].isSpace())
+                ++c.begin;
+            c.prefix = text.mid(c.begin, offset - c.begin);
+            const qsizetype plus = c.prefix.indexOf(u'+');
+            if (plus < 0) {
+                for (const QString &l : speech::voiceLanguages())
+                    add(c, l, Kind::Name, QStringLiteral("espeak-ng voice"));
+            } else {
+                const QString language = c.prefix.left(plus);
+                for (const char *v : {"m1", "m2", "m3", "m4", "m5", "m6", "m7", "f1", "f2", "f3",
+                                      "f4", "f5", "croak", "klatt", "whisper"})
+                    add(c, language + u'+' + QLatin1StringView(v), Kind::Name,
+                        QStringLiteral("espeak-ng voice variant"));
+            }
+            break;
+        }
         if (ctx.element == u"Action")
             commandCompletion(c, text, ctx.begin, offset, names, m_resources, m_cache, doc.get());
         else if (ctx.element == u"Perception")

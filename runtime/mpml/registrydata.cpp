@@ -372,7 +372,13 @@ static Registry makeBuiltin()
         "Actions on one channel queue; different channels run in parallel.",
         {{"speak",
           {arg("text", ArgType::String, "The utterance.")},
-          {},
+          {arg("rate", ArgType::Number,
+               "Words per minute for this utterance (80-450), over the entity's `rate`.", true),
+           arg("pitch", ArgType::Number,
+               "The pitch for this utterance (0-99), over the entity's `pitch`.", true),
+           arg("volume", ArgType::Number,
+               "The volume for this utterance in percent (0-200), over the entity's `volume`.",
+               true)},
           false,
           false,
           "Says the text with the entity's voice. Each word is a subaction: `q[4].begin` is "
@@ -482,6 +488,16 @@ static Registry makeBuiltin()
                  "The espeak-ng voice, e.g. `en+f3` or `en-us+m1`; one espeak-ng does not "
                  "know is a warning.",
                  "en+f3"},
+                {"rate", ValueType::Number,
+                 "How fast the entity speaks, in words per minute (80-450; espeak-ng's default "
+                 "is 175). Word times follow it.",
+                 "150"},
+                {"pitch", ValueType::Number, "The pitch of the entity's voice, 0-99 (default 50).",
+                 "40"},
+                {"volume", ValueType::Number,
+                 "The loudness of the entity's speech in percent, 0-200 (default 100); what is "
+                 "heard and exported, not its timing.",
+                 "120"},
                 {"resourcePath", ValueType::String,
                  "The character folder, as the Entity's `resourcePath` attribute (which it "
                  "overrides), under the same rules.",

@@ -464,14 +464,29 @@ void Checker::checkVoice(const Element &property, QStringView voice)
     // A suggestion for the voice or language before the variant (`en` of `en+f3`).
     const qsizetype plus = voice.indexOf(u'+');
     const QStringView base = plus < 0 ? voice : voice.left(plus);
-    QString suggestion = closestMatch(base, speech::voiceLanguages());
+    const QStringList languages = speech::voiceLanguages();
+    QString suggestion = closestMatch(base, languages);
     if (!suggestion.isEmpty() && plus >= 0) suggestion += voice.mid(plus);
+    // The voices that exist: the languages (the first of them, and how many more), each
+    // with a variant if wanted.
+    constexpr qsizetype kListed = 24;
+    QString existing;
+    if (!languages.isEmpty()) {
+        existing = QStringLiteral("; the voices that exist are the languages ") +
+                   languages.mid(0, kListed).join(QStringLiteral(", "));
+        if (languages.size() > kListed)
+            existing += QStringLiteral(" and %1 more (espeak-ng --voices lists them)")
+                            .arg(languages.size() - kListed);
+        existing += QStringLiteral(", each optionally with a variant such as +f3 or +m1");
+    }
     add(Severity::Warning, trimmedText(property), QStringLiteral("unknown-voice"),
         QStringLiteral("espeak-ng has no voice '%1'%2; the entity's speech would be silent, "
-                       "its words timed at an estimate of 0.3 s each")
-            .arg(voice, suggestion.isEmpty() || suggestion == voice
-                            ? QStringLiteral(" (voices are e.g. en, en+f3, en-us+m1)")
-                            : QStringLiteral(" (did you mean '%1'?)").arg(suggestion)));
+                       "its words timed at an estimate of 0.3 s each%3")
+            .arg(voice,
+                 suggestion.isEmpty() || suggestion == voice
+                     ? QStringLiteral(" (voices are e.g. en, en+f3, en-us+m1)")
+                     : QStringLiteral(" (did you mean '%1'?)").arg(suggestion),
+                 existing));
 }
 
 void Checker::checkEntityChildren(const Element &e, EntityInfo &info)

@@ -19,6 +19,7 @@ void Playback::load(std::shared_ptr<const plot::Plot> plot, const InputScript *i
     Player::Options options;
     options.cache = m_cache;
     options.reloadInBackground = true; // a saved character never stalls the GUI thread
+    options.synthesizeAhead = true;    // nor does espeak-ng
     auto player = std::make_unique<Player>(std::move(plot), options);
     if (input) player->setInput(*input);
     load(std::move(player), running);
@@ -98,7 +99,10 @@ void Playback::stepOnce()
 void Playback::setSpeed(double speed)
 {
     if (m_running) tick(); // the time so far at the speed it had
-    m_speed = std::clamp(speed, 0.1, 2.0);
+    const double next = std::clamp(speed, 0.1, 2.0);
+    if (next == m_speed) return;
+    m_speed = next;
+    Q_EMIT speedChanged(m_speed);
 }
 
 void Playback::tick()
@@ -115,6 +119,10 @@ void Playback::tick()
 void Playback::advance(double seconds)
 {
     if (!m_player || !(seconds > 0)) return;
+    // Until the speech synthesized ahead is ready a presentation in real time waits (its
+    // time does not move), rather than the thread that steps it. On a clock that moves when
+    // told (tests, headless), the steps wait for the speech they need instead.
+    if (m_running && m_clock->needsPolling() && m_player->synthesizing()) return;
     const double step = m_player->options().step > 0 ? m_player->options().step : 1.0 / 60;
     m_owed += seconds * m_speed;
     // Whole steps of what is owed; a hair short of a step counts as one, so that n

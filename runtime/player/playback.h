@@ -67,7 +67,10 @@ public:
     void removeObserver(PlayerObserver *o) { m_observers.remove(o); }
 
     /// Plays `seconds` of clock time at the current speed, running or not (tests, and
-    /// what the clock's readings come to).
+    /// what the clock's readings come to). While running on a polled (real-time) clock, a
+    /// player still synthesizing its speech ahead (Player::synthesizing()) lets the time
+    /// pass without playing it: the presentation starts once its speech is ready, and no
+    /// step waits for espeak-ng.
     void advance(double seconds);
 
 Q_SIGNALS:
@@ -75,6 +78,8 @@ Q_SIGNALS:
     void started();
     void stopped();
     void runningChanged(bool running);
+    /// setSpeed() changed the speed (an audio output mutes or unmutes).
+    void speedChanged(double speed);
     /// The presentation reached its end (nothing left to run).
     void finished();
 

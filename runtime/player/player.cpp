@@ -109,6 +109,37 @@ void Player::build()
     for (size_t e = 1; e < plot.entities().size(); ++e)
         if (const QStringView voice = plot.entities()[e].property(u"voice"); !voice.isNull())
             m_voices.insert(plot.entities()[e].name.toString(), voice.toString());
+    // Their rate, pitch and volume.
+    for (size_t e = 1; e < plot.entities().size(); ++e) {
+        speech::Prosody p;
+        const auto number = [&](QStringView name, int fallback) {
+            const QStringView v = plot.entities()[e].property(name);
+            bool ok = false;
+            const double d = v.isNull() ? 0 : v.toDouble(&ok);
+            return ok && std::isfinite(d) ? int(std::lround(d)) : fallback;
+        };
+        p.rate = number(u"rate", 0);
+        p.pitch = number(u"pitch", -1);
+        p.volume = number(u"volume", -1);
+        if (!p.isDefault()) m_prosody.insert(plot.entities()[e].name.toString(), p);
+    }
+    // What the script says in so many words is synthesized ahead, in document order.
+    if (m_options.synthesizeAhead) {
+        for (const Activity &a : m_activities) {
+            if (!a.command || !a.spec || a.spec->name != u"speak") continue;
+            for (const script::Argument &arg : a.command->args) {
+                if (!arg.name.isEmpty()) continue;
+                if (arg.value.kind == script::Value::Kind::String) {
+                    const QString text = arg.value.text.toString();
+                    const QString voice = m_voices.value(a.command->entity.toString());
+                    const speech::Prosody prosody = prosodyOf(*a.command);
+                    speech::prefetch(text, voice, prosody);
+                    m_ahead.push_back({text, voice, prosody});
+                }
+                break;
+            }
+        }
+    }
     loadBodies();
     // Links, keyed by the source element (phases by name: the body's catalog numbers them).
     for (const plot::Link &l : plot.links()) {
@@ -271,6 +302,28 @@ void Player::step()
         ++i;
     }
     drain();
+}
+
+speech::Prosody Player::prosodyOf(const script::Command &c) const
+{
+    speech::Prosody own;
+    for (const script::Argument &arg : c.args) {
+        if (arg.value.kind != script::Value::Kind::Number || !std::isfinite(arg.value.number))
+            continue;
+        const int v = int(std::lround(std::clamp(arg.value.number, -1e6, 1e6)));
+        if (arg.name == u"rate") own.rate = std::max(1, v);
+        if (arg.name == u"pitch") own.pitch = std::max(0, v);
+        if (arg.name == u"volume") own.volume = std::max(0, v);
+    }
+    return own.over(m_prosody.value(c.entity.toString()));
+}
+
+bool Player::synthesizing() const
+{
+    while (!m_ahead.empty() &&
+           speech::synthesized(m_ahead.back().text, m_ahead.back().voice, m_ahead.back().prosody))
+        m_ahead.pop_back();
+    return !m_ahead.empty();
 }
 
 bool Player::finished() const

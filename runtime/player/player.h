@@ -3,11 +3,13 @@
 #include "anim/channel.h"
 #include "entities/statestore.h"
 #include "mpml/document.h"
+#include "mpml/script.h"
 #include "player/events.h"
 #include "player/inputscript.h"
 #include "player/trace.h"
 #include "plot/perceptions.h"
 #include "plot/plot.h"
+#include "speech/synthesizer.h"
 
 #include <deque>
 #include <map>
@@ -73,6 +75,12 @@ public:
         /// where a step may take as long as it needs).
         bool reloadInBackground = false;
         anim::TransitionSettings transitions; ///< the engine's transition settings
+        /// The texts the script speaks (a speak whose text is a string) are synthesized on a
+        /// worker thread from the player's construction on (speech::prefetch), so that the
+        /// step that starts speaking finds its utterance ready; synthesizing() says whether
+        /// that is still going on. Off: each speech act synthesizes when it starts (headless
+        /// runs, where the order of synthesis is that of the speech acts).
+        bool synthesizeAhead = false;
     };
 
     /// Plays a plot of a document that passed validation without errors (CheckResult::plot).
@@ -109,6 +117,9 @@ public:
     double time() const { return m_time; }
     /// Nothing runs, waits for time, or is left in the input.
     bool finished() const;
+    /// Whether texts synthesized ahead (Options::synthesizeAhead) are not all ready yet: a
+    /// step now might wait for espeak-ng.
+    bool synthesizing() const;
 
     const StateStore &states() const { return *m_states; }
 
@@ -298,6 +309,8 @@ private:
     void gazeAt(const QString &entity, const QString &target);
     /// Reads placements and the scene camera from the document.
     void readScene();
+    /// How a speak command speaks: its rate, pitch and volume arguments over its entity's.
+    speech::Prosody prosodyOf(const script::Command &c) const;
     /// The body's mouth follows the utterance's phonemes from now on (null: stops).
     void speakWith(const QString &entity, const speech::Utterance *utterance);
 
@@ -352,6 +365,15 @@ private:
     std::vector<TraceEvent> m_buildDiagnostics; ///< found while building, reported by start()
     std::vector<InputEvent> m_input;
     size_t m_nextInput = 0;
+    /// The texts synthesized ahead (text, voice) that synthesizing() has not seen ready,
+    /// the last checked first.
+    struct Ahead
+    {
+        QString text, voice;
+        speech::Prosody prosody;
+    };
+    mutable std::vector<Ahead> m_ahead;
+    QHash<QString, speech::Prosody> m_prosody; ///< entity name -> its rate, pitch, volume
 };
 
 } // namespace mpml3d::player

@@ -26,7 +26,8 @@ public:
     {
         Activity &act = p.m_activities[size_t(a)];
         const QString text = said.toString();
-        act.utterance = speech::synthesize(text, p.m_voices.value(entity));
+        act.utterance =
+            speech::synthesize(text, p.m_voices.value(entity), p.prosodyOf(*act.command));
         if (!act.utterance.ok()) {
             DiagnosticEvent d;
             d.time = p.m_time;

@@ -8,7 +8,10 @@
 #include <QHash>
 #include <QMutex>
 #include <QPair>
+#include <QSet>
 #include <QStringList>
+#include <QThreadPool>
+#include <QWaitCondition>
 
 #include <espeak-ng/espeak_ng.h>
 #include <espeak-ng/speak_lib.h>
@@ -89,41 +92,106 @@ void estimate(Utterance &u)
 
 } // namespace
 
-static Utterance synthesizeUncached(const QString &text, const QString &voice);
+static Utterance synthesizeUncached(const QString &text, const QString &voice,
+                                    const Prosody &prosody);
+
+namespace {
+
+// espeak-ng 1.51 carries some state from one utterance to the next (a few samples'
+// difference), so the same text is synthesized once per process and reused: a run
+// that speaks the same texts in the same order gets the same timeline, and so does
+// every later playback of a text within the process. It stays beside the engine it
+// stands for, which is one per process too (espeak-ng's state is global); nothing it
+// holds goes stale, since no file of ours feeds it. Its memory is bounded: at 4096
+// utterances or 64 MiB of audio it starts again empty.
+constexpr qsizetype kMaxUtterances = 4096;
+constexpr qint64 kMaxSampleBytes = 64ll << 20;
+
+struct Cache
+{
+    QMutex mutex;
+    QWaitCondition done; ///< a synthesis in flight finished
+    QHash<QPair<QString, QString>, Utterance> utterances;
+    QSet<QPair<QString, QString>> inFlight; ///< being synthesized (synthesize, prefetch)
+    qint64 bytes = 0;
+};
+
+Cache &cache()
+{
+    // Never destroyed: a prefetch may still be running on its worker when the process ends.
+    static Cache *c = new Cache;
+    return *c;
+}
+
+QThreadPool &prefetchPool()
+{
+    // One worker: espeak-ng synthesizes one utterance at a time anyway.
+    static QThreadPool *pool = [] {
+        auto *p = new QThreadPool;
+        p->setMaxThreadCount(1);
+        return p;
+    }();
+    return *pool;
+}
+
+/// The cache's key: the text, and the voice with the prosody when it is not the default.
+QPair<QString, QString> keyOf(const QString &text, const QString &voice, const Prosody &p)
+{
+    if (p.isDefault()) return {text, voice};
+    return {text, voice + QStringLiteral("\x1f%1,%2,%3").arg(p.rate).arg(p.pitch).arg(p.volume)};
+}
+
+} // namespace
 
 Utterance synthesize(const QString &text, const QString &voice)
 {
-    // espeak-ng 1.51 carries some state from one utterance to the next (a few samples'
-    // difference), so the same text is synthesized once per process and reused: a run
-    // that speaks the same texts in the same order gets the same timeline, and so does
-    // every later playback of a text within the process. It stays beside the engine it
-    // stands for, which is one per process too (espeak-ng's state is global); nothing it
-    // holds goes stale, since no file of ours feeds it. Its memory is bounded: at 4096
-    // utterances or 64 MiB of audio it starts again empty.
-    constexpr qsizetype kMaxUtterances = 4096;
-    constexpr qint64 kMaxSampleBytes = 64ll << 20;
-    static QMutex cacheMutex;
-    static QHash<QPair<QString, QString>, Utterance> cache;
-    static qint64 cachedBytes = 0;
-    const QPair<QString, QString> key{text, voice};
+    return synthesize(text, voice, Prosody{});
+}
+
+Utterance synthesize(const QString &text, const QString &voice, const Prosody &prosody)
+{
+    Cache &c = cache();
+    const QPair<QString, QString> key = keyOf(text, voice, prosody);
     {
-        QMutexLocker lock(&cacheMutex);
-        if (auto it = cache.constFind(key); it != cache.constEnd()) return *it;
+        QMutexLocker lock(&c.mutex);
+        // Spoken, or being spoken by another thread (a prefetch): one timeline per text.
+        while (c.inFlight.contains(key))
+            c.done.wait(&c.mutex);
+        if (auto it = c.utterances.constFind(key); it != c.utterances.constEnd()) return *it;
+        c.inFlight.insert(key);
     }
-    Utterance u = synthesizeUncached(text, voice);
+    Utterance u = synthesizeUncached(text, voice, prosody);
     const qint64 bytes = qint64(u.samples.size() * sizeof(int16_t));
-    QMutexLocker lock(&cacheMutex);
-    // Another thread may have spoken it meanwhile: one timeline per text.
-    if (auto it = cache.constFind(key); it != cache.constEnd()) return *it;
-    if (cache.size() >= kMaxUtterances || cachedBytes + bytes > kMaxSampleBytes) {
-        cache.clear();
-        cachedBytes = 0;
+    QMutexLocker lock(&c.mutex);
+    c.inFlight.remove(key);
+    c.done.wakeAll();
+    if (c.utterances.size() >= kMaxUtterances || c.bytes + bytes > kMaxSampleBytes) {
+        c.utterances.clear();
+        c.bytes = 0;
     }
     if (bytes <= kMaxSampleBytes) {
-        cache.insert(key, u);
-        cachedBytes += bytes;
+        c.utterances.insert(key, u);
+        c.bytes += bytes;
     }
     return u;
+}
+
+bool synthesized(const QString &text, const QString &voice, const Prosody &prosody)
+{
+    Cache &c = cache();
+    QMutexLocker lock(&c.mutex);
+    return c.utterances.contains(keyOf(text, voice, prosody));
+}
+
+void prefetch(const QString &text, const QString &voice, const Prosody &prosody)
+{
+    Cache &c = cache();
+    {
+        QMutexLocker lock(&c.mutex);
+        const QPair<QString, QString> key = keyOf(text, voice, prosody);
+        if (c.utterances.contains(key) || c.inFlight.contains(key)) return;
+    }
+    prefetchPool().start([text, voice, prosody] { synthesize(text, voice, prosody); });
 }
 
 namespace {
@@ -287,7 +355,8 @@ bool synthesizerStarted()
     return engineStarted;
 }
 
-static Utterance synthesizeUncached(const QString &text, const QString &voice)
+static Utterance synthesizeUncached(const QString &text, const QString &voice,
+                                    const Prosody &prosody)
 {
     Utterance u;
     u.text = text;
@@ -310,6 +379,19 @@ static Utterance synthesizeUncached(const QString &text, const QString &voice)
                           .arg(u.voice);
             estimate(u);
             return u;
+        }
+        // Rate, pitch and volume are the engine's settings, kept from one synthesis to the
+        // next: set (and set back) only around an utterance that changes them, so that
+        // speech at the defaults is synthesized exactly as it always was.
+        static bool changed = false;
+        if (!prosody.isDefault() || changed) {
+            espeak_SetParameter(espeakRATE, prosody.rate ? std::clamp(prosody.rate, 80, 450) : 175,
+                                0);
+            espeak_SetParameter(espeakPITCH,
+                                prosody.pitch >= 0 ? std::clamp(prosody.pitch, 0, 99) : 50, 0);
+            espeak_SetParameter(espeakVOLUME,
+                                prosody.volume >= 0 ? std::clamp(prosody.volume, 0, 200) : 100, 0);
+            changed = !prosody.isDefault();
         }
         const QByteArray utf8 = text.toUtf8();
         const espeak_ERROR err =

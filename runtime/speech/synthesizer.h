@@ -43,6 +43,23 @@ struct Utterance
     bool ok() const { return error.isEmpty(); }
 };
 
+/// How an utterance is spoken beyond its voice: espeak-ng's rate, pitch and volume. Values
+/// outside the ranges are clamped to them.
+struct Prosody
+{
+    int rate = 0;    ///< words per minute, 80-450; 0: espeak-ng's default (175)
+    int pitch = -1;  ///< 0-99; -1: the default (50)
+    int volume = -1; ///< percent, 0-200; -1: the default (100)
+
+    bool isDefault() const { return rate == 0 && pitch < 0 && volume < 0; }
+    /// Over `base`, what this one sets (a speak's arguments over the entity's properties).
+    Prosody over(const Prosody &base) const
+    {
+        return {rate ? rate : base.rate, pitch >= 0 ? pitch : base.pitch,
+                volume >= 0 ? volume : base.volume};
+    }
+};
+
 /// Synthesizes `text` with the espeak-ng `voice` (e.g. "en+f3"; empty: "en").
 /// Thread-safe (espeak-ng has global state; calls are serialized). Results are cached per
 /// process, as the engine is: espeak-ng 1.51 lets one utterance influence the next by a few
@@ -51,6 +68,17 @@ struct Utterance
 /// does not know, or a missing espeak-ng installation, gives an Utterance whose error
 /// says so; its words then carry an estimate of 0.3 s per word so that a plot still runs.
 Utterance synthesize(const QString &text, const QString &voice = {});
+/// The same, with `prosody` (the default prosody gives exactly what synthesize(text, voice)
+/// gives).
+Utterance synthesize(const QString &text, const QString &voice, const Prosody &prosody);
+
+/// Starts synthesizing `text` with `voice` on a worker thread (one, shared by the process),
+/// unless it is synthesized or being synthesized already; a synthesize() of it meanwhile
+/// waits for that one rather than starting again. What a player knows it will say, it
+/// synthesizes ahead so that the thread that steps it does not wait for espeak-ng.
+void prefetch(const QString &text, const QString &voice = {}, const Prosody &prosody = {});
+/// Whether synthesize(text, voice, prosody) would answer at once from the cache.
+bool synthesized(const QString &text, const QString &voice = {}, const Prosody &prosody = {});
 
 /// Whether espeak-ng selects `voice` ("en+f3": a voice or language, then optionally `+`
 /// and a variant) the way synthesize() does: 1 yes, 0 no, -1 when espeak-ng cannot be

@@ -59,3 +59,8 @@ target_include_directories(bench_graphview PRIVATE ${PROJECT_SOURCE_DIR}/tests/e
 mpml3d_reuse_pch(mpml3d_editor bench_graphview)
 add_test(NAME bench_graphview_smoke COMMAND ${XVFB_RUN} -a $<TARGET_FILE:bench_graphview> --benchmark_min_time=0.01)
 set_tests_properties(bench_graphview_smoke PROPERTIES LABELS bench)
+
+add_executable(bench_speech bench_speech.cpp)
+target_link_libraries(bench_speech PRIVATE mpml3d::runtime benchmark::benchmark mpml3d::warnings)
+add_test(NAME bench_speech_smoke COMMAND bench_speech)
+set_tests_properties(bench_speech_smoke PROPERTIES LABELS bench)

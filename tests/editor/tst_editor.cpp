@@ -322,6 +322,15 @@ private slots:
         QVERIFY(human.items.front().detail.contains(u'('));
         QVERIFY(labels(at(QStringLiteral("<Action>"), QStringLiteral(" scene.")))
                     .contains(QStringLiteral("startTask")));
+        // espeak-ng's voices in a voice property, then a language's variants.
+        const QStringList voices =
+            labels(at(QStringLiteral("<Property name=\"voice\">"), QStringLiteral("en-")));
+        QVERIFY2(voices.contains(QStringLiteral("en-us")), qPrintable(voices.join(u' ')));
+        QVERIFY(!voices.contains(QStringLiteral("de")));
+        const QStringList variants =
+            labels(at(QStringLiteral("<Property name=\"voice\">"), QStringLiteral(" de+f")));
+        QVERIFY2(variants.contains(QStringLiteral("de+f3")), qPrintable(variants.join(u' ')));
+        QVERIFY(!variants.contains(QStringLiteral("de+m1")));
         // A prefix filters: "ge" offers gesture only.
         QCOMPARE(labels(at(QStringLiteral("<Action>"), QStringLiteral(" yuki.ge"))),
                  QStringList{QStringLiteral("gesture")});

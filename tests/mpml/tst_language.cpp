@@ -662,6 +662,9 @@ void TestLanguage::unknownVoiceIsAWarning()
     QCOMPARE(d->range.start.column, 57); // the Property's text
     QVERIFY2(d->message.contains(QStringLiteral("'enn+f3' (did you mean 'en+f3'?)")),
              qPrintable(d->message));
+    // It lists the voices that exist.
+    for (const char *v : {"the voices that exist are the languages ", " de,", " en,", "+f3"})
+        QVERIFY2(d->message.contains(QLatin1StringView(v)), qPrintable(d->message));
     // Known voices and variants are not reported.
     for (const char *voice : {"en", "en+f3", "en-us+m1", "de"}) {
         const CheckResult ok =

@@ -3,6 +3,7 @@
 // wall clock by default.
 #include "mpml/validator.h"
 #include "player/playback.h"
+#include "speech/synthesizer.h"
 #include "waits.h"
 
 #include <QSignalSpy>
@@ -51,6 +52,7 @@ private slots:
     void clockChange();
     void finishes();
     void wallClockByDefault();
+    void speechIsSynthesizedAhead();
 };
 
 void TestPlayback::stepsOfClockTime_data()
@@ -217,6 +219,55 @@ void TestPlayback::wallClockByDefault()
     QVERIFY(std::abs(playback.time() - double(playback.steps()) / 30) < 1e-9);
     const double before = playback.clock()->now();
     QTRY_VERIFY_WITH_TIMEOUT(playback.clock()->now() > before, test::kEventTimeoutMs);
+}
+
+namespace {
+
+/// A polled clock that stands still: the test plays its time with advance().
+class StillClock : public player::Clock
+{
+public:
+    double now() const override { return 0; }
+    bool needsPolling() const override { return true; }
+};
+
+} // namespace
+
+void TestPlayback::speechIsSynthesizedAhead()
+{
+    // Texts no other test says: nothing of them is synthesized yet.
+    QStringList texts;
+    QString actions;
+    for (int k = 0; k < 6; ++k) {
+        texts << QStringLiteral("Ahead number %1, said in the playback test.").arg(k);
+        actions += QStringLiteral("<Action>yuki.speak(\"%1\")</Action>").arg(texts.last());
+    }
+    const CheckResult r =
+        checkText(QStringLiteral("<MPML3D><Head><Entities><Entity type=\"human\" name=\"yuki\"/>"
+                                 "</Entities></Head><Body startImmediately=\"t\"><Task name=\"t\">"
+                                 "<Sequential>%1</Sequential></Task></Body></MPML3D>")
+                      .arg(actions),
+                  QStringLiteral("ahead.mpml3d"));
+    QVERIFY(r.plot);
+    for (const QString &t : texts)
+        QVERIFY(!speech::synthesized(t));
+    Player::Options options;
+    options.synthesizeAhead = true;
+    StillClock clock;
+    Playback playback;
+    playback.setClock(&clock);
+    playback.load(std::make_unique<Player>(r.plot, options), true);
+    // While the worker synthesizes, real time does not play: no step waits for espeak-ng.
+    while (playback.player()->synthesizing()) {
+        playback.advance(1.0 / 60);
+        if (playback.player()->synthesizing()) QCOMPARE(playback.steps(), quint64(0));
+        QTest::qWait(1); // lets the worker on (the test waits for it, not for a time)
+    }
+    for (const QString &t : texts)
+        QVERIFY(speech::synthesized(t));
+    const quint64 before = playback.steps();
+    playback.advance(1.0 / 60);
+    QCOMPARE(playback.steps(), before + 1);
 }
 
 QTEST_GUILESS_MAIN(TestPlayback)

@@ -85,6 +85,7 @@ private slots:
     void failedSynthesisIsSilence();
     void lateStartIsPlayedLateNotCut();
     void wavRoundTrip();
+    void prosodyFromPropertiesAndArguments();
 };
 
 void TestSpeechTrack::wordsAtTheAudiosSamples_data()
@@ -230,6 +231,66 @@ void TestSpeechTrack::wavRoundTrip()
     QVERIFY(!speech::writeWav(dir.filePath(QStringLiteral("no/such/t.wav")), s, 22050, &error));
     QVERIFY2(error.contains(QStringLiteral("no/such")), qPrintable(error));
     QVERIFY(!speech::readWav(dir.filePath(QStringLiteral("missing.wav"))).ok);
+}
+
+void TestSpeechTrack::prosodyFromPropertiesAndArguments()
+{
+    // The same text at several rates and volumes, set by the entity's properties or by the
+    // speak's arguments (which win).
+    const auto say = [](const QString &properties, const QString &arguments) {
+        const QString doc =
+            QStringLiteral("<MPML3D><Head><Entities><Entity type=\"human\" name=\"ann\">%1"
+                           "</Entity></Entities></Head><Body startImmediately=\"t\">"
+                           "<Task name=\"t\"><Action>ann.speak(\"Prosody is how it is said.\"%2)"
+                           "</Action></Task></Body></MPML3D>")
+                .arg(properties, arguments);
+        const CheckResult r = checkText(doc, QStringLiteral("prosody.mpml3d"));
+        Recorder rec;
+        if (hasErrors(r.diagnostics)) {
+            qWarning() << r.diagnostics.first().message;
+            return rec;
+        }
+        player::Player p(r.plot, {});
+        p.addObserver(&rec);
+        p.start();
+        while (!p.finished() && p.time() < 30)
+            p.step();
+        return rec;
+    };
+    const auto property = [](const char *name, int v) {
+        return QStringLiteral("<Property name=\"%1\">%2</Property>")
+            .arg(QLatin1StringView(name))
+            .arg(v);
+    };
+    const Recorder normal = say({}, {});
+    QCOMPARE(int(normal.spoken.size()), 1);
+    const speech::Utterance &n = normal.spoken[0].utterance;
+    // Slower and faster: the audio and the word times stretch and shrink with the rate.
+    double previous = INFINITY;
+    for (const Recorder &r :
+         {say(property("rate", 100), {}), normal, say(property("rate", 300), {}),
+          say(property("rate", 100), QStringLiteral(", rate=400"))}) {
+        QCOMPARE(int(r.spoken.size()), 1);
+        const speech::Utterance &u = r.spoken[0].utterance;
+        QVERIFY2(u.duration < previous, qPrintable(QString::number(u.duration)));
+        QCOMPARE(u.words.size(), n.words.size());
+        QCOMPARE(r.words.back().time, r.spoken[0].time + u.words.back().begin);
+        previous = u.duration;
+    }
+    // Half the volume: about half the amplitude, the same timing.
+    for (const Recorder &r : {say(property("volume", 50), {}),
+                              say(property("volume", 150), QStringLiteral(", volume=50"))}) {
+        const speech::Utterance &u = r.spoken[0].utterance;
+        QCOMPARE(u.duration, n.duration);
+        const double ratio = rms(u.samples, 0, qint64(u.samples.size())) /
+                             rms(n.samples, 0, qint64(n.samples.size()));
+        QVERIFY2(ratio > 0.35 && ratio < 0.65, qPrintable(QString::number(ratio)));
+    }
+    // Another pitch: other samples.
+    const Recorder high = say(property("pitch", 90), {});
+    QVERIFY(high.spoken[0].utterance.samples != n.samples);
+    // Back at the defaults, the utterance is the default one again.
+    QCOMPARE(say({}, {}).spoken[0].utterance.samples, n.samples);
 }
 
 QTEST_GUILESS_MAIN(TestSpeechTrack)
