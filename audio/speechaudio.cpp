@@ -158,18 +158,6 @@ void SpeechAudio::resync()
     m_pumpedAt = t;
     m_track.setEarliestStart(m_cursor);
     m_lead = qint64(std::llround(kLeadSeconds * m_track.sampleRate()));
-    if (m_sink && m_output == Output::Audible) {
-        // Drop what the device holds: a new stream, at the present.
-        const bool suspended = m_sink->state() == QAudio::SuspendedState;
-        m_sink->reset();
-        m_io = m_sink->start();
-        if (!m_io) {
-            fail(tr("The audio device could not be restarted: speech is silent, and the "
-                    "presentation runs on the wall clock."));
-            return;
-        }
-        if (suspended || !m_clock.running()) m_sink->suspend();
-    }
     m_clock.reanchor();
 }
 
@@ -201,7 +189,6 @@ void SpeechAudio::pump()
         m_written += std::max<qint64>(0, wrote);
         room -= std::max<qint64>(0, wrote);
     }
-    if (m_lead > 0) return;
     // A device that took nothing for a while (PulseAudio's null sink does so for a second
     // when it wakes up) leaves the stream behind the picture: what it missed is dropped, so
     // that what is heard stays with what is seen, and the clock follows the device from
@@ -209,10 +196,12 @@ void SpeechAudio::pump()
     const qint64 maxBehind = qint64(kMaxBehindSeconds * m_track.sampleRate());
     if (target - m_cursor > std::max<qint64>(room, maxBehind)) {
         const qint64 next = target - std::max<qint64>(room, 0);
-        m_skipped += next - m_cursor;
+        m_skipped += next - m_cursor + m_lead;
         m_cursor = next;
+        m_lead = 0;
         m_clock.reanchor();
     }
+    if (m_lead > 0) return;
     const qint64 n = std::min(target - m_cursor, room);
     if (n <= 0) return;
     buffer.resize(size_t(n));

@@ -28,8 +28,9 @@ namespace mpml3d::audio {
 /// device that stops taking audio for a while loses what it missed (kMaxBehindSeconds),
 /// rather than being heard later and later.
 /// - Pause suspends the device, and the clock stands still; play resumes both.
-/// - A single step, a restart, a seek (the time moving while paused or jumping) drop what was
-///   buffered and start the stream again at the player's time: stepping is silent.
+/// - A single step, a restart, a seek (the time moving while paused or jumping) move the
+///   stream to the player's time: stepping is silent (what the device had buffered, at most
+///   the lead, still plays).
 /// - At a speed other than 1x the speech is muted (the sound would have to be resampled and
 ///   its pitch would change) and the playback runs on the wall clock; back at 1x it is heard
 ///   again from the next word on. status() and message() say so.
@@ -85,7 +86,7 @@ private:
     void open(const QAudioDevice &device);
     void fail(const QString &why);
     void setOutput(Output output, const QString &status);
-    /// Drops what the device buffered and starts the stream again at the player's time.
+    /// The stream goes on from the player's time, after a new lead of silence.
     void resync();
     /// Writes the track up to the player's time (as much as the device takes).
     void pump();

@@ -279,10 +279,14 @@ void TestAudio::nullSinkPlaysInTime()
     // The clock read from the playback's steps: never back.
     double last = -1;
     bool monotonic = true;
+    // Real time counts from the first step (the presentation waits for its speech to be
+    // synthesized first).
+    QElapsedTimer wall;
     connect(&playback, &player::Playback::stepped, this, [&] {
         const double t = playback.time();
         monotonic = monotonic && t >= last;
         last = t;
+        if (t > 0 && !wall.isValid()) wall.start();
     });
     // Every utterance goes on the track when it starts, on time (none is late or cut).
     struct Starts : player::PlayerObserver
@@ -297,20 +301,21 @@ void TestAudio::nullSinkPlaysInTime()
     starts.sound = &sound;
     playback.addObserver(&starts);
     QSignalSpy finished(&playback, &player::Playback::finished);
-    QElapsedTimer wall;
-    wall.start();
     playback.load(dialogue(), nullptr, true);
     QTRY_COMPARE_WITH_TIMEOUT(finished.size(), 1, 30000);
     const double seconds = double(wall.elapsed()) / 1000;
     QVERIFY(monotonic);
     // In about real time (the audio clock neither raced nor crawled).
-    QVERIFY2(playback.time() > 0.8 * seconds - 0.3 && playback.time() < 1.2 * seconds + 0.3,
+    QVERIFY2(playback.time() > 0.8 * seconds - 0.1 && playback.time() < 1.2 * seconds + 0.1,
              qPrintable(QStringLiteral("%1 s played in %2 s").arg(playback.time()).arg(seconds)));
     // The speech went to the device, up to the player's time.
     QCOMPARE(starts.late, (QList<qint64>{0, 0}));
     QVERIFY(sound.cursor() >=
             sound.track().sampleAt(playback.time() - SpeechAudio::kMaxBehindSeconds - 0.1));
-    QVERIFY(sound.samplesWritten() > sound.track().sampleRate());
+    // Every sample up to there was written, or dropped while the device took nothing.
+    QVERIFY(sound.samplesWritten() > 0);
+    QCOMPARE(sound.samplesWritten() + sound.samplesSkipped(),
+             sound.cursor() + qint64(std::llround(SpeechAudio::kLeadSeconds * 22050)));
     playback.removeObserver(&starts);
 
     // Paused, the clock and the presentation stand still.

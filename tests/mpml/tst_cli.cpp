@@ -39,6 +39,7 @@ private slots:
     void schemaAndReference();
     void runWritesTheTrace();
     void runWritesTheSpeechTrack();
+    void renderWritesTheSpeechTrackBesideTheFrames();
     void animInspects();
     void numericOptionsRefuseBadNumbers_data();
     void numericOptionsRefuseBadNumbers();
@@ -219,6 +220,30 @@ void TestCli::runWritesTheSpeechTrack()
     QCOMPARE(bad.exitCode, 1);
     QVERIFY2(bad.err.contains("cannot write") && bad.err.contains("missing/speech.wav"),
              bad.err.constData());
+}
+
+void TestCli::renderWritesTheSpeechTrackBesideTheFrames()
+{
+    QTemporaryDir dir;
+    const QString script = QStringLiteral(MPML3D_SOURCE_DIR "/examples/yuki-and-ken.mpml3d");
+    const QString wav = dir.filePath(QStringLiteral("frames/speech.wav"));
+    const Run r = run({QStringLiteral("render"), script, QStringLiteral("--fps"),
+                       QStringLiteral("4"), QStringLiteral("--until"), QStringLiteral("2"),
+                       QStringLiteral("--size"), QStringLiteral("64x48"), QStringLiteral("--out"),
+                       dir.filePath(QStringLiteral("frames")), QStringLiteral("--wav"), wav});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QCOMPARE(r.out.count(".png\n"), 9);
+    QVERIFY(r.out.endsWith("speech.wav\n"));
+    // The track to the last frame, the same as run writes.
+    const mpml3d::speech::WavFile frames = mpml3d::speech::readWav(wav);
+    QVERIFY2(frames.ok, qPrintable(frames.error));
+    QCOMPARE(qsizetype(frames.samples.size()), qsizetype(2 * 22050));
+    const QString ran = dir.filePath(QStringLiteral("run.wav"));
+    QCOMPARE(run({QStringLiteral("run"), script, QStringLiteral("--until"), QStringLiteral("2"),
+                  QStringLiteral("--wav"), ran})
+                 .exitCode,
+             0);
+    QCOMPARE(frames.samples, mpml3d::speech::readWav(ran).samples);
 }
 
 void TestCli::runWritesTheTrace()

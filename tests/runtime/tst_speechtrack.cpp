@@ -281,7 +281,9 @@ void TestSpeechTrack::prosodyFromPropertiesAndArguments()
     for (const Recorder &r : {say(property("volume", 50), {}),
                               say(property("volume", 150), QStringLiteral(", volume=50"))}) {
         const speech::Utterance &u = r.spoken[0].utterance;
-        QCOMPARE(u.duration, n.duration);
+        // (espeak-ng 1.51 lets one utterance move the next by a sample or so.)
+        QVERIFY2(std::abs(u.duration - n.duration) < 0.005,
+                 qPrintable(QString::number(u.duration)));
         const double ratio = rms(u.samples, 0, qint64(u.samples.size())) /
                              rms(n.samples, 0, qint64(n.samples.size()));
         QVERIFY2(ratio > 0.35 && ratio < 0.65, qPrintable(QString::number(ratio)));
