@@ -58,8 +58,9 @@ int onSynth(short *wav, int count, espeak_EVENT *events)
 
 QMutex &engineMutex()
 {
-    static QMutex m;
-    return m;
+    // Never destroyed: a prefetch may still hold it on its worker when the process ends.
+    static QMutex *m = new QMutex;
+    return *m;
 }
 
 std::atomic<bool> engineStarted{false};
