@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace mpml3d::player {
 
@@ -33,7 +34,11 @@ void Playback::load(std::unique_ptr<Player> player, bool running)
     m_finishedReported = false;
     m_owed = 0;
     m_steps = 0;
-    m_player->start();
+    // A player still synthesizing its speech ahead, paced in real time, starts once the
+    // speech is ready (at the first reading of the clock after that): its first speech act
+    // would otherwise wait for espeak-ng in this thread.
+    m_startPending = m_clock->needsPolling() && m_player->synthesizing();
+    if (!m_startPending) m_player->start();
     Q_EMIT started();
     Q_EMIT stepped();
     if (running) play();
@@ -91,6 +96,7 @@ void Playback::stepOnce()
 {
     pause();
     if (!m_player) return;
+    if (std::exchange(m_startPending, false)) m_player->start();
     m_player->step();
     ++m_steps;
     Q_EMIT stepped();
@@ -123,6 +129,7 @@ void Playback::advance(double seconds)
     // time does not move), rather than the thread that steps it. On a clock that moves when
     // told (tests, headless), the steps wait for the speech they need instead.
     if (m_running && m_clock->needsPolling() && m_player->synthesizing()) return;
+    if (std::exchange(m_startPending, false)) m_player->start();
     const double step = m_player->options().step > 0 ? m_player->options().step : 1.0 / 60;
     m_owed += seconds * m_speed;
     // Whole steps of what is owed; a hair short of a step counts as one, so that n

@@ -27,7 +27,9 @@ public:
     ~Playback() override;
 
     /// Builds the player of a checked plot (CheckResult::plot of a document without errors)
-    /// and starts it paused or running. Nothing is parsed or validated again.
+    /// and starts it paused or running. Nothing is parsed or validated again. Its speech is
+    /// synthesized ahead (Player::Options::synthesizeAhead): on a polled (real-time) clock
+    /// the player's start() waits, without blocking, until that is done.
     void load(std::shared_ptr<const plot::Plot> plot, const InputScript *input, bool running);
     /// Takes a player that was built but not started, and starts it paused or running.
     void load(std::unique_ptr<Player> player, bool running);
@@ -100,6 +102,7 @@ private:
     double m_speed = 1;
     quint64 m_steps = 0;
     bool m_running = false, m_finishedReported = false;
+    bool m_startPending = false; ///< loaded, its start waits for the speech synthesized ahead
 };
 
 } // namespace mpml3d::player

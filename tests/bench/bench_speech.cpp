@@ -32,9 +32,12 @@ QString script(int run)
 {
     QString body;
     for (int k = 1; k <= 20; ++k)
-        body += QStringLiteral("<Action>yuki.speak(\"Sentence %1 of run %2 is here.\")</Action>")
-                    .arg(k)
-                    .arg(run);
+        body +=
+            QStringLiteral(
+                "<Action>yuki.speak(\"Sentence %1 of run %2 is here, and it goes on for a while, "
+                "so that the synthesizer has a whole sentence to say about it.\")</Action>")
+                .arg(k)
+                .arg(run);
     return QStringLiteral("<MPML3D><Head><Entities><Entity type=\"human\" name=\"yuki\"/>"
                           "</Entities></Head><Body startImmediately=\"t\"><Task name=\"t\">"
                           "<Sequential>%1</Sequential></Task></Body></MPML3D>")
@@ -53,9 +56,11 @@ void BM_SpeechStall(benchmark::State &state)
         FrameClock clock;
         player::Playback playback;
         playback.setClock(&clock);
+        // Building the player (its character) is not the speech's: it comes first.
+        auto built = std::make_unique<player::Player>(r.plot, options);
         QElapsedTimer sinceLoad;
         sinceLoad.start();
-        playback.load(std::make_unique<player::Player>(r.plot, options), true);
+        playback.load(std::move(built), true);
         double longest = double(sinceLoad.nsecsElapsed()) / 1e9; // load() is a frame too
         bool started = false;
         while (playback.loaded() && !playback.player()->finished() && playback.time() < 200) {
