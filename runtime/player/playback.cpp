@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace mpml3d::player {
 
@@ -19,6 +20,7 @@ void Playback::load(std::shared_ptr<const plot::Plot> plot, const InputScript *i
     Player::Options options;
     options.cache = m_cache;
     options.reloadInBackground = true; // a saved character never stalls the GUI thread
+    options.synthesizeAhead = true;    // nor does espeak-ng
     auto player = std::make_unique<Player>(std::move(plot), options);
     if (input) player->setInput(*input);
     load(std::move(player), running);
@@ -33,9 +35,15 @@ void Playback::load(std::unique_ptr<Player> player, bool running)
     m_owed = 0;
     m_steps = 0;
     m_pauseRequested = false;
-    m_inStep = true;
-    m_player->start();
-    m_inStep = false;
+    // A player still synthesizing its speech ahead, paced in real time, starts once the
+    // speech is ready (at the first reading of the clock after that): its first speech act
+    // would otherwise wait for espeak-ng in this thread.
+    m_startPending = m_clock->needsPolling() && m_player->synthesizing();
+    if (!m_startPending) {
+        m_inStep = true;
+        m_player->start();
+        m_inStep = false;
+    }
     Q_EMIT started();
     Q_EMIT stepped();
     if (takePause()) { // an observer asked to pause at what the start did
@@ -76,6 +84,7 @@ bool Playback::seek(quint64 steps)
     else
         pause();
     m_inStep = true;
+    if (std::exchange(m_startPending, false)) m_player->start(); // a rewind waits for no speech
     while (m_player->steps() < steps) {
         m_player->step();
         ++m_steps;
@@ -141,6 +150,7 @@ void Playback::stepOnce()
     pause();
     if (!m_player) return;
     m_inStep = true;
+    if (std::exchange(m_startPending, false)) m_player->start();
     m_player->step();
     m_inStep = false;
     ++m_steps;
@@ -151,7 +161,10 @@ void Playback::stepOnce()
 void Playback::setSpeed(double speed)
 {
     if (m_running) tick(); // the time so far at the speed it had
-    m_speed = std::clamp(speed, 0.1, 2.0);
+    const double next = std::clamp(speed, 0.1, 2.0);
+    if (next == m_speed) return;
+    m_speed = next;
+    Q_EMIT speedChanged(m_speed);
 }
 
 void Playback::tick()
@@ -168,6 +181,20 @@ void Playback::tick()
 void Playback::advance(double seconds)
 {
     if (!m_player || !(seconds > 0)) return;
+    // Until the speech synthesized ahead is ready a presentation in real time waits (its
+    // time does not move), rather than the thread that steps it. On a clock that moves when
+    // told (tests, headless), the steps wait for the speech they need instead.
+    if (m_running && m_clock->needsPolling() && m_player->synthesizing()) return;
+    if (std::exchange(m_startPending, false)) {
+        m_inStep = true;
+        m_player->start();
+        m_inStep = false;
+        if (takePause()) { // an observer asked to pause at what the start did
+            Q_EMIT stepped();
+            Q_EMIT pausedOnRequest();
+            return;
+        }
+    }
     const double step = m_player->options().step > 0 ? m_player->options().step : 1.0 / 60;
     m_owed += seconds * m_speed;
     // Whole steps of what is owed; a hair short of a step counts as one, so that n

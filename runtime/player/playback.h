@@ -27,7 +27,9 @@ public:
     ~Playback() override;
 
     /// Builds the player of a checked plot (CheckResult::plot of a document without errors)
-    /// and starts it paused or running. Nothing is parsed or validated again.
+    /// and starts it paused or running. Nothing is parsed or validated again. Its speech is
+    /// synthesized ahead (Player::Options::synthesizeAhead): on a polled (real-time) clock
+    /// the player's start() waits, without blocking, until that is done.
     void load(std::shared_ptr<const plot::Plot> plot, const InputScript *input, bool running);
     /// Takes a player that was built but not started, and starts it paused or running.
     void load(std::unique_ptr<Player> player, bool running);
@@ -67,7 +69,10 @@ public:
     void removeObserver(PlayerObserver *o) { m_observers.remove(o); }
 
     /// Plays `seconds` of clock time at the current speed, running or not (tests, and
-    /// what the clock's readings come to).
+    /// what the clock's readings come to). While running on a polled (real-time) clock, a
+    /// player still synthesizing its speech ahead (Player::synthesizing()) lets the time
+    /// pass without playing it: the presentation starts once its speech is ready, and no
+    /// step waits for espeak-ng.
     void advance(double seconds);
 
     /// Pauses at the end of the step that runs now (an observer's breakpoint): no further
@@ -99,6 +104,8 @@ Q_SIGNALS:
     void started();
     void stopped();
     void runningChanged(bool running);
+    /// setSpeed() changed the speed (an audio output mutes or unmutes).
+    void speedChanged(double speed);
     /// The presentation reached its end (nothing left to run).
     void finished();
 
@@ -124,6 +131,7 @@ private:
     bool m_running = false, m_finishedReported = false;
     bool m_pauseRequested = false, m_replaying = false;
     bool m_inStep = false; ///< the player steps (or starts): a pause waits for its end
+    bool m_startPending = false; ///< loaded, its start waits for the speech synthesized ahead
 };
 
 } // namespace mpml3d::player

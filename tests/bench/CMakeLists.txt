@@ -72,3 +72,7 @@ target_link_libraries(bench_curves PRIVATE mpml3d::editor benchmark::benchmark m
 mpml3d_reuse_pch(mpml3d_editor bench_curves)
 add_test(NAME bench_curves_smoke COMMAND bench_curves --benchmark_min_time=0.01)
 set_tests_properties(bench_curves_smoke PROPERTIES LABELS bench)
+add_executable(bench_speech bench_speech.cpp)
+target_link_libraries(bench_speech PRIVATE mpml3d::runtime benchmark::benchmark mpml3d::warnings)
+add_test(NAME bench_speech_smoke COMMAND bench_speech)
+set_tests_properties(bench_speech_smoke PROPERTIES LABELS bench)
