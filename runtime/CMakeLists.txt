@@ -28,6 +28,7 @@ add_library(mpml3d_language STATIC
   mpml/diagnostic.cpp mpml/diagnostic.h
   mpml/document.cpp mpml/document.h mpml/largeblocks.cpp mpml/largeblocks.h
   mpml/parser.cpp mpml/parser.h mpml/xmltext.cpp mpml/xmltext_p.h mpml/xmltokens.cpp mpml/xmltokens_p.h
+  mpml/xmlplain.cpp mpml/xmlplain_p.h
   mpml/registry.cpp mpml/registry.h mpml/registrydata.cpp mpml/behaviour.h
   mpml/reference.cpp mpml/reference.h
   mpml/resources.cpp mpml/resources.h

@@ -146,7 +146,7 @@ private:
     {
         const QString &text = m_doc.text;
         detail::XmlTokenStream tokens(text, m_utf8, m_encodeText, m_limits.maxEntityExpansion,
-                                      m_limits.maxAttributes);
+                                      m_limits.maxAttributes, m_limits.plainXml);
         const size_t expected = size_t(text.size() / 48 + 16);
         m_doc.elements.reserve(expected);
         m_offsets.reserve(expected);

@@ -18,9 +18,16 @@ struct ParseLimits
     /// Diagnostics of one file: the first by position, then one that says how many more
     /// there are (DiagnosticCollector).
     qsizetype maxDiagnostics = kDiagnosticLimit;
+    /// Whether a text in the plain XML that scripts are written in (ASCII names, no
+    /// namespaces, DOCTYPE, CDATA or processing instructions, well-formed) is read without
+    /// QXmlStreamReader, which gives the same tokens for it at a fraction of the speed.
+    /// Every other text, and every text with `plainXml` off (for differential tests), is
+    /// read by QXmlStreamReader. The document is the same either way.
+    bool plainXml = true;
 };
 
-/// Parses MPML3D source text into a Document: XML well-formedness (QXmlStreamReader),
+/// Parses MPML3D source text into a Document: XML well-formedness (QXmlStreamReader, or
+/// for plain XML a reader of its own that gives the same tokens: ParseLimits::plainXml),
 /// exact ranges of elements, attributes and text, and the command language inside
 /// actions, perceptions and reference attributes. Never throws; problems become
 /// Document::diagnostics. The registry decides which attributes and contents are parsed

@@ -1,5 +1,7 @@
 #include "xmltokens_p.h"
 
+#include "xmlplain_p.h"
+
 #include <QIODevice>
 #include <QStringEncoder>
 
@@ -285,10 +287,15 @@ XmlEnd endOf(const XmlReader &reader)
 } // namespace
 
 XmlTokenStream::XmlTokenStream(const QString &text, QByteArrayView utf8, bool encodeText,
-                               int entityExpansionLimit, int maxAttributes)
-    : m_reader(
-          std::make_unique<XmlReader>(text, utf8, encodeText, entityExpansionLimit, maxAttributes))
+                               int entityExpansionLimit, int maxAttributes, bool plain)
 {
+    // Reading the text twice, first to see that it is plain, costs a fraction of what the
+    // reader would take; a text that is not plain is left at its first token outside.
+    if (plain && PlainXml::accepts(text, maxAttributes))
+        m_plain = std::make_unique<PlainXml>(text, maxAttributes);
+    else
+        m_reader = std::make_unique<XmlReader>(text, utf8, encodeText, entityExpansionLimit,
+                                               maxAttributes);
 }
 
 XmlTokenStream::~XmlTokenStream() = default;
@@ -296,6 +303,18 @@ XmlTokenStream::~XmlTokenStream() = default;
 const XmlToken *XmlTokenStream::next()
 {
     if (m_finished) return nullptr;
+    if (m_plain) {
+        m_strings.clear();
+        if (!m_plain->next(m_token, m_strings)) {
+            // accepts() has read the same text to its end: the tokens end there.
+            m_end = XmlEnd{};
+            m_end.offset = m_token.end;
+            m_finished = true;
+            return nullptr;
+        }
+        m_prevEnd = m_token.end;
+        return &m_token;
+    }
     QXmlStreamReader &r = m_reader->xml;
     if (r.atEnd()) {
         m_end = endOf(*m_reader);

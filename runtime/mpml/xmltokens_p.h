@@ -47,6 +47,7 @@ struct XmlEnd
 };
 
 struct XmlReader;
+class PlainXml;
 
 /// The tokens of a text, read in order on the calling thread.
 class XmlTokenStream
@@ -59,8 +60,10 @@ public:
     /// reader is given the text itself (which it encodes whole before its first token).
     /// The reader reads no start tag with more than `maxAttributes` attributes
     /// (XmlEnd::attributeFlood).
+    /// With `plain`, a text in the subset that PlainXml reads is read by it rather than
+    /// by the reader: the same tokens, sooner.
     XmlTokenStream(const QString &text, QByteArrayView utf8, bool encodeText,
-                   int entityExpansionLimit, int maxAttributes);
+                   int entityExpansionLimit, int maxAttributes, bool plain = true);
     ~XmlTokenStream();
     XmlTokenStream(const XmlTokenStream &) = delete;
     XmlTokenStream &operator=(const XmlTokenStream &) = delete;
@@ -74,8 +77,12 @@ public:
     /// The reader's state once next() has returned null.
     const XmlEnd &end() const { return m_end; }
 
+    /// Whether the text is read by PlainXml (see the constructor).
+    bool readsPlain() const { return m_plain != nullptr; }
+
 private:
     std::unique_ptr<XmlReader> m_reader;
+    std::unique_ptr<PlainXml> m_plain;
     qsizetype m_prevEnd = 0;
     XmlToken m_token;
     std::vector<QString> m_strings;
