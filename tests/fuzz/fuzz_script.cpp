@@ -1,9 +1,10 @@
 // libFuzzer target: any bytes through the parser and the validator must give diagnostics
 // (never a crash, a leak, a hang or undefined behaviour), and every range must lie inside
-// the text; the plot graph of what was checked is well formed. Two differentials: the decoded text
-// given to the parser as text (the editor's way) must give the same elements and diagnostics as the
-// bytes (a file's way); and where the parser calls a file well-formed, QXmlStreamReader must agree,
-// and the other way round unless the parser stopped reading on a limit of its own.
+// the text; the plot graph of what was checked is well formed. Three differentials: the decoded
+// text given to the parser as text (the editor's way) must give the same elements and diagnostics
+// as the bytes (a file's way); and where the parser calls a file well-formed, QXmlStreamReader must
+// agree, and the other way round unless the parser stopped reading on a limit of its own; and plain
+// XML, read by the parser's own reader, gives the document that QXmlStreamReader's tokens give.
 #include "mpml/diagnostic.h"
 #include "mpml/parser.h"
 #include "mpml/validator.h"
@@ -96,5 +97,25 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         });
     if (doc->wellFormed && !referenceWellFormed) std::abort();
     if (!doc->wellFormed && referenceWellFormed && !stopped) std::abort();
+
+    // Plain XML is read by the parser's own reader (ParseLimits::plainXml): read through
+    // QXmlStreamReader instead, the bytes give the same document.
+    ParseLimits readerOnly;
+    readerOnly.plainXml = false;
+    const auto viaReader =
+        Parser(lang::Registry::builtin(), readerOnly).parse(bytes, QStringLiteral("fuzz.mpml3d"));
+    if (viaReader->elements.size() != doc->elements.size() ||
+        viaReader->wellFormed != doc->wellFormed ||
+        formatDiagnosticsText(QStringLiteral("fuzz.mpml3d"), viaReader->diagnostics) !=
+            formatDiagnosticsText(QStringLiteral("fuzz.mpml3d"), doc->diagnostics))
+        std::abort();
+    for (size_t i = 0; i < doc->elements.size(); ++i) {
+        const Element &a = doc->elements[i], &b = viaReader->elements[i];
+        if (a.parent != b.parent || a.span != b.span || a.startTag != b.startTag ||
+            a.endTag != b.endTag || a.text != b.text || a.children.size() != b.children.size() ||
+            a.attributes.size() != b.attributes.size() ||
+            a.textSegments.size() != b.textSegments.size() || !a.command != !b.command)
+            std::abort();
+    }
     return 0;
 }
