@@ -19,10 +19,11 @@ struct ParseLimits
     /// there are (DiagnosticCollector).
     qsizetype maxDiagnostics = kDiagnosticLimit;
     /// Whether a text in the plain XML that scripts are written in (ASCII names, no
-    /// namespaces, DOCTYPE, CDATA or processing instructions, well-formed) is read without
-    /// QXmlStreamReader, which gives the same tokens for it at a fraction of the speed.
-    /// Every other text, and every text with `plainXml` off (for differential tests), is
-    /// read by QXmlStreamReader. The document is the same either way.
+    /// namespaces, DOCTYPE, CDATA or processing instructions, well-formed) is read by the
+    /// parser's own reader, which gives the tokens QXmlStreamReader gives for it in a
+    /// fraction of the time. Every other text, and every text with `plainXml` off (for
+    /// differential tests), is read by QXmlStreamReader. The document is the same either
+    /// way.
     bool plainXml = true;
 };
 

@@ -13,7 +13,9 @@
 namespace mpml3d::detail {
 
 /// Reads the plain subset of XML into the tokens QXmlStreamReader gives for it (types,
-/// offsets, lengths, decoded text; XmlToken), several times faster than the reader.
+/// offsets, lengths, decoded text; XmlToken), in a fraction of the reader's time: one
+/// loop over the characters, where the reader decodes, copies and checks each one in
+/// several steps.
 ///
 /// The subset: an optional XML declaration of version 1.0 in UTF-8 (optionally
 /// standalone), then one element with comments and white space around it; elements and

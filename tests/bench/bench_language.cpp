@@ -1,8 +1,9 @@
 // Parse + validate throughput on generated scripts of 100 KB, 1 MB and 10 MB, next to
 // QXmlStreamReader alone reading the same text to the end (the floor any
-// QXmlStreamReader-based parser stands on). Targets: parse + validate at least 0.6x the
-// reader's throughput at every size, and linear in size. Parsing and validating run on
-// the calling thread only. Phases takes parse + validate apart.
+// QXmlStreamReader-based parser stands on; the generated scripts are plain XML, which the
+// parser reads with its own reader: ParseLimits::plainXml). Targets: parse + validate at
+// least 0.6x the reader's throughput at every size, and linear in size. Parsing and
+// validating run on the calling thread only. Phases takes parse + validate apart.
 //
 // `bench_language --write-script=BYTES:PATH` writes the generated script of about BYTES
 // bytes to PATH and exits, for benchmarks of the whole `mpml3d check` command
