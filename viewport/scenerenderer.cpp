@@ -204,8 +204,13 @@ SceneRenderer::upload(const std::shared_ptr<const formats::LoadedCharacter> &sha
     }
     const formats::LoadedCharacter &character = *shared;
     std::vector<GpuMesh> out;
+    formats::FormatErrors errors;
+    const std::shared_ptr<const anim::Model> model = character.modelWithMeshes(&errors);
+    for (const formats::FormatError &e : errors)
+        qWarning("%s", qPrintable(e.toString()));
     // Per vertex: position, normal (6 floats), four joint indices, four weights.
-    for (const anim::Mesh &mesh : character.model->meshes) {
+    static const std::vector<anim::Mesh> none;
+    for (const anim::Mesh &mesh : model ? model->meshes : none) {
         std::vector<Vertex> vertices(mesh.positions.size());
         for (size_t v = 0; v < vertices.size(); ++v) {
             Vertex &x = vertices[v];
@@ -225,7 +230,8 @@ SceneRenderer::upload(const std::shared_ptr<const formats::LoadedCharacter> &sha
         if (!mesh.morphs.empty()) g.base = vertices;
         out.push_back(g);
     }
-    return m_meshes.emplace(&character, Uploaded{shared, std::move(out)}).first->second.meshes;
+    return m_meshes.emplace(&character, Uploaded{shared, model, std::move(out)})
+        .first->second.meshes;
 }
 
 void SceneRenderer::render(const std::vector<CharacterDraw> &characters, const Camera &camera,

@@ -124,6 +124,7 @@ private:
     struct Uploaded
     {
         std::shared_ptr<const formats::LoadedCharacter> character;
+        std::shared_ptr<const anim::Model> model; ///< with the meshes in full
         std::vector<GpuMesh> meshes;
     };
     std::map<const formats::LoadedCharacter *, Uploaded> m_meshes;

@@ -118,7 +118,7 @@ bool parseAnimationImpl(const QByteArray &xml, const QString &fileName, anim::Cl
             std::vector<qint64> rows;
             qsizetype count = 0;
             if (!in.readTokens(
-                    [&](qsizetype i, QStringView t, qint64 at) {
+                    [&](qsizetype i, std::string_view t, qint64 at) {
                         float v = 0;
                         if (!in.toFloat(t, at, v, i % arity ? "a key value" : "a keytime"))
                             return false;

@@ -83,7 +83,8 @@ bool loadCharacter(const QString &path, LoadedCharacter &out, FormatErrors &erro
         !readGesturesAndFindModel(catalogFile, modelFile, *catalog, errors))
         return false;
     auto model = std::make_shared<anim::Model>();
-    if (!readModel(modelFile, *model, errors)) return false;
+    std::vector<detail::MeshRef> refs;
+    if (!detail::readModelAndMeshOutlines(modelFile, *model, refs, errors)) return false;
     if (!readCatalog(catalogFile, *catalog, errors, &model->skeleton)) return false;
     std::string error;
     auto character = anim::Character::build(model->skeleton, catalog, &error);
@@ -92,9 +93,30 @@ bool loadCharacter(const QString &path, LoadedCharacter &out, FormatErrors &erro
         return false;
     }
     out.character = std::move(character);
+    out.meshes = std::make_shared<MeshSource>(modelFile, std::move(refs), model);
     out.model = std::move(model);
     out.folder = QFileInfo(catalogFile).absolutePath();
     return true;
+}
+
+MeshSource::MeshSource(QString modelFile, std::vector<detail::MeshRef> refs,
+                       std::shared_ptr<const anim::Model> outline)
+    : m_modelFile(std::move(modelFile)), m_refs(std::move(refs)), m_outline(std::move(outline))
+{
+}
+
+MeshSource::~MeshSource() = default;
+
+std::shared_ptr<const anim::Model> MeshSource::model(FormatErrors *errors) const
+{
+    std::call_once(m_once, [this] {
+        auto whole = std::make_shared<anim::Model>(*m_outline);
+        if (detail::readMeshFiles(m_modelFile, m_refs, whole->skeleton.size(), whole->meshes,
+                                  m_errors, false))
+            m_model = std::move(whole);
+    });
+    if (errors) errors->append(m_errors);
+    return m_model;
 }
 
 bool loadCatalogOutline(const QString &path, anim::GestureCatalog &out, FormatErrors &errors)

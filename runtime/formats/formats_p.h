@@ -55,9 +55,11 @@ struct CatalogPlaces
 
 bool parseModelImpl(const QByteArray &xml, const QString &fileName, anim::Model &out,
                     std::vector<MeshRef> &meshes, FormatErrors &errors);
-/// `jointCount` < 0: skin joints are only checked against the 16-bit range.
+/// `jointCount` < 0: skin joints are only checked against the 16-bit range. `outline`: the
+/// elements and attributes are read and checked, the numbers skipped unread: the mesh gets
+/// its name, material, color and the names of its morph targets (without deltas).
 bool parseMeshImpl(const QByteArray &xml, const QString &fileName, anim::Mesh &out, int jointCount,
-                   FormatErrors &errors);
+                   FormatErrors &errors, bool outline);
 /// `headOnly`: stops at the first <Channel> (the name, duration and phases are read, the
 /// tracks stay empty); `xml` may then end anywhere after that element's start tag.
 bool parseAnimationImpl(const QByteArray &xml, const QString &fileName, anim::Clip &out,
@@ -84,6 +86,16 @@ bool staysInside(const QDir &dir, const QString &name, QString *pointsTo = nullp
 /// entry's name, material and color; the folder rule is checked for every mesh file, none
 /// is opened.
 bool readModelOutline(const QString &path, anim::Model &out, FormatErrors &errors);
+/// Reads a model file and the outline of each mesh file it names (parseMeshImpl's
+/// `outline`); `refs` receives the model's mesh entries, for readMeshFiles.
+bool readModelAndMeshOutlines(const QString &path, anim::Model &out, std::vector<MeshRef> &refs,
+                              FormatErrors &errors);
+/// Reads the mesh files of the entries `refs` of the model file `modelPath` into `meshes`
+/// (one per entry, holding the model's name, material and color, which the entry's
+/// attributes keep), skin joints checked against `jointCount` (-1: the 16-bit range; -2:
+/// only the folder rule is checked and no file opened). Every broken mesh is reported.
+bool readMeshFiles(const QString &modelPath, const std::vector<MeshRef> &refs, int jointCount,
+                   std::vector<anim::Mesh> &meshes, FormatErrors &errors, bool outline);
 
 /// Reads a whole file (at most kMaxFileSize bytes).
 bool readFileBytes(const QString &path, QByteArray &out, FormatErrors &errors);

@@ -292,7 +292,7 @@ bool parseModelImpl(const QByteArray &xml, const QString &fileName, anim::Model 
 }
 
 bool parseMeshImpl(const QByteArray &xml, const QString &fileName, anim::Mesh &out, int jointCount,
-                   FormatErrors &errors)
+                   FormatErrors &errors, bool outline)
 {
     XmlInput in(xml, fileName, errors);
     out = {};
@@ -308,14 +308,14 @@ bool parseMeshImpl(const QByteArray &xml, const QString &fileName, anim::Mesh &o
     std::vector<qint64> skinRows, triangleRows;
     QSet<QString> seen;
     // Reads rows of `arity` numbers; `onToken(row, column, token, offset)`.
-    auto rows = [&](int arity, const char *layout,
-                    const std::function<bool(size_t, int, QStringView, qint64)> &onToken,
+    auto rows = [&](int arity, const char *layout, auto &&onToken,
                     std::vector<qint64> *rowOffsets) {
+        if (outline) return in.skipElement();
         const QString element = in.name().toString();
         qint64 lastRow = in.elementOffset();
         qsizetype count = 0;
         const bool ok = in.readTokens(
-            [&](qsizetype i, QStringView t, qint64 at) {
+            [&](qsizetype i, std::string_view t, qint64 at) {
                 if (i % arity == 0) {
                     lastRow = at;
                     if (rowOffsets) rowOffsets->push_back(at);
@@ -336,7 +336,7 @@ bool parseMeshImpl(const QByteArray &xml, const QString &fileName, anim::Mesh &o
     auto vec3Rows = [&](std::vector<glm::vec3> &v, const char *what) {
         return rows(
             3, "x y z",
-            [&](size_t r, int c, QStringView t, qint64 at) {
+            [&](size_t r, int c, std::string_view t, qint64 at) {
                 if (c == 0) v.emplace_back(0.0f);
                 return in.toFloat(t, at, v[r][c], what);
             },
@@ -359,7 +359,7 @@ bool parseMeshImpl(const QByteArray &xml, const QString &fileName, anim::Mesh &o
             uvsAt = in.elementOffset();
             if (!in.allowAttributes({}) || !rows(
                                                2, "u v",
-                                               [&](size_t r, int c, QStringView t, qint64 at) {
+                                               [&](size_t r, int c, std::string_view t, qint64 at) {
                                                    if (c == 0) out.uvs.emplace_back(0.0f);
                                                    return in.toFloat(t, at, out.uvs[r][c],
                                                                      "a texture coordinate");
@@ -371,7 +371,7 @@ bool parseMeshImpl(const QByteArray &xml, const QString &fileName, anim::Mesh &o
             if (!in.allowAttributes({}) ||
                 !rows(
                     8, "j0 j1 j2 j3 w0 w1 w2 w3",
-                    [&](size_t r, int c, QStringView t, qint64 at) {
+                    [&](size_t r, int c, std::string_view t, qint64 at) {
                         if (c == 0) {
                             out.joints.push_back({0, 0, 0, 0});
                             out.weights.emplace_back(0.0f);
@@ -398,7 +398,7 @@ bool parseMeshImpl(const QByteArray &xml, const QString &fileName, anim::Mesh &o
         } else if (element == u"Triangles") {
             if (!in.allowAttributes({}) || !rows(
                                                3, "a b c",
-                                               [&](size_t, int, QStringView t, qint64 at) {
+                                               [&](size_t, int, std::string_view t, qint64 at) {
                                                    std::uint32_t i = 0;
                                                    if (!in.toIndex(t, at, i, "a vertex index"))
                                                        return false;
@@ -424,7 +424,7 @@ bool parseMeshImpl(const QByteArray &xml, const QString &fileName, anim::Mesh &o
                 std::vector<qint64> vertexRows;
                 if (!rows(
                         arity, normals ? "vertex dx dy dz nx ny nz" : "vertex dx dy dz",
-                        [&](size_t r, int c, QStringView t, qint64 at) {
+                        [&](size_t r, int c, std::string_view t, qint64 at) {
                             if (c == 0) {
                                 std::uint32_t v = 0;
                                 if (!in.toIndex(t, at, v, "a vertex index")) return false;
@@ -457,6 +457,7 @@ bool parseMeshImpl(const QByteArray &xml, const QString &fileName, anim::Mesh &o
         }
     }
     if (!in.finish()) return false;
+    if (outline) return true;
     const size_t n = out.positions.size();
     if (out.normals.size() != n)
         return in.error(normalsAt >= 0 ? normalsAt : rootOffset,
@@ -509,7 +510,7 @@ bool parseMeshImpl(const QByteArray &xml, const QString &fileName, anim::Mesh &o
 bool parseMesh(const QByteArray &xml, const QString &fileName, anim::Mesh &out,
                FormatErrors &errors)
 {
-    return parseMeshImpl(xml, fileName, out, -1, errors);
+    return parseMeshImpl(xml, fileName, out, -1, errors, false);
 }
 
 bool parseModel(const QByteArray &xml, const QString &fileName, anim::Model &out,
@@ -618,22 +619,19 @@ QByteArray serializeModel(const anim::Model &model, const QStringList &meshFiles
     return out;
 }
 
-namespace {
+namespace detail {
 
-bool readModelImpl(const QString &path, anim::Model &out, FormatErrors &errors, bool meshes)
+bool readMeshFiles(const QString &modelPath, const std::vector<MeshRef> &refs, int jointCount,
+                   std::vector<anim::Mesh> &meshes, FormatErrors &errors, bool outline)
 {
-    QByteArray xml;
-    if (!readFileBytes(path, xml, errors)) return false;
-    std::vector<MeshRef> refs;
-    if (!parseModelImpl(xml, path, out, refs, errors)) return false;
-    const QDir dir = QFileInfo(path).dir();
+    const QDir dir = QFileInfo(modelPath).dir();
     bool ok = true;
-    for (size_t i = 0; i < refs.size(); ++i) {
+    for (size_t i = 0; i < refs.size() && i < meshes.size(); ++i) {
         const MeshRef &r = refs[i];
         // Opened as checked: with `..` resolved.
         const QString meshPath = QDir::cleanPath(dir.filePath(r.file));
         if (QString target; !staysInside(dir, r.file, &target)) {
-            errors.append({path, r.filePlace.line, r.filePlace.column,
+            errors.append({modelPath, r.filePlace.line, r.filePlace.column,
                            QStringLiteral("mesh file '%1' points to %2, outside the model's "
                                           "folder; the files a character names stay in its "
                                           "folder (or below), and nothing outside is opened")
@@ -641,9 +639,9 @@ bool readModelImpl(const QString &path, anim::Model &out, FormatErrors &errors, 
             ok = false;
             continue;
         }
-        if (!meshes) continue;
+        if (jointCount < -1) continue; // the folder rule only
         if (!QFileInfo(meshPath).isFile()) {
-            errors.append({path, r.filePlace.line, r.filePlace.column,
+            errors.append({modelPath, r.filePlace.line, r.filePlace.column,
                            QStringLiteral("mesh file '%1' does not exist; mesh files are named "
                                           "relative to the model file")
                                .arg(r.file)});
@@ -653,11 +651,11 @@ bool readModelImpl(const QString &path, anim::Model &out, FormatErrors &errors, 
         QByteArray meshXml;
         anim::Mesh mesh;
         if (!readFileBytes(meshPath, meshXml, errors) ||
-            !parseMeshImpl(meshXml, meshPath, mesh, out.skeleton.size(), errors)) {
+            !parseMeshImpl(meshXml, meshPath, mesh, jointCount, errors, outline)) {
             ok = false;
             continue;
         }
-        anim::Mesh &entry = out.meshes[i];
+        anim::Mesh &entry = meshes[i];
         if (r.hasName) mesh.name = entry.name;
         if (r.hasMaterial) mesh.material = entry.material;
         if (r.hasColor) mesh.color = entry.color;
@@ -666,18 +664,43 @@ bool readModelImpl(const QString &path, anim::Model &out, FormatErrors &errors, 
     return ok;
 }
 
+} // namespace detail
+
+namespace {
+
+/// `meshes`: none opened (the folder rule checked), their outlines or all of them.
+enum class Meshes { None, Outline, Whole };
+
+bool readModelImpl(const QString &path, anim::Model &out, std::vector<MeshRef> &refs,
+                   FormatErrors &errors, Meshes meshes)
+{
+    QByteArray xml;
+    if (!readFileBytes(path, xml, errors)) return false;
+    if (!parseModelImpl(xml, path, out, refs, errors)) return false;
+    return readMeshFiles(path, refs, meshes == Meshes::None ? -2 : out.skeleton.size(), out.meshes,
+                         errors, meshes == Meshes::Outline);
+}
+
 } // namespace
 
 bool readModel(const QString &path, anim::Model &out, FormatErrors &errors)
 {
-    return readModelImpl(path, out, errors, true);
+    std::vector<MeshRef> refs;
+    return readModelImpl(path, out, refs, errors, Meshes::Whole);
 }
 
 namespace detail {
 
 bool readModelOutline(const QString &path, anim::Model &out, FormatErrors &errors)
 {
-    return readModelImpl(path, out, errors, false);
+    std::vector<MeshRef> refs;
+    return readModelImpl(path, out, refs, errors, Meshes::None);
+}
+
+bool readModelAndMeshOutlines(const QString &path, anim::Model &out, std::vector<MeshRef> &refs,
+                              FormatErrors &errors)
+{
+    return readModelImpl(path, out, refs, errors, Meshes::Outline);
 }
 
 } // namespace detail

@@ -1,26 +1,194 @@
 #include "xmlinput_p.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
+#include <limits>
 
 namespace mpml3d::formats::detail {
 
 XmlInput::XmlInput(const QByteArray &xml, const QString &fileName, FormatErrors &errors)
-    : m_text(QString::fromUtf8(xml)), m_fileName(fileName), m_errors(errors)
+    : m_bytes(xml), m_fileName(fileName), m_errors(errors)
 {
-    if (m_text.startsWith(QChar(0xFEFF))) m_text[0] = u' '; // keep offsets, drop the BOM
-    m_reader.addData(m_text);
+    collapseNumberRuns();
+    m_reader.addData(m_runs.empty() ? text() : m_readerText);
     m_reader.setNamespaceProcessing(false);
+}
+
+const QString &XmlInput::text() const
+{
+    if (!m_haveText) {
+        m_text = QString::fromUtf8(m_bytes);
+        if (m_text.startsWith(QChar(0xFEFF))) m_text[0] = u' '; // keep offsets, drop the BOM
+        m_haveText = true;
+    }
+    return m_text;
+}
+
+namespace {
+
+/// Byte classes for the scan of collapseNumberRuns.
+enum : std::uint8_t { kNumber = 1, kSpace = 2, kHigh = 4, kOther = 8 };
+
+constexpr std::array<std::uint8_t, 256> byteClasses()
+{
+    std::array<std::uint8_t, 256> t{};
+    t.fill(kOther);
+    for (int c = '0'; c <= '9'; ++c)
+        t[size_t(c)] = kNumber;
+    for (char c : {'-', '+', '.', 'e', 'E'})
+        t[size_t(c)] = kNumber;
+    for (char c : {' ', '\n', '\t', '\r'})
+        t[size_t(c)] = kSpace;
+    for (int c = 0x80; c < 256; ++c)
+        t[size_t(c)] = kHigh;
+    return t;
+}
+constexpr std::array<std::uint8_t, 256> kByteClass = byteClasses();
+
+/// Runs shorter than this stay with the reader: not worth a placeholder.
+constexpr qsizetype kMinRun = 32;
+
+bool isAscii(const char *data, qsizetype n)
+{
+    std::uint64_t any = 0;
+    qsizetype i = 0;
+    for (; i + 8 <= n; i += 8) {
+        std::uint64_t w;
+        std::memcpy(&w, data + i, 8);
+        any |= w;
+    }
+    for (; i < n; ++i)
+        any |= std::uint8_t(data[i]);
+    return (any & 0x8080808080808080ull) == 0;
+}
+
+} // namespace
+
+void XmlInput::collapseNumberRuns()
+{
+    const char *const data = m_bytes.constData();
+    const qsizetype n = m_bytes.size();
+    qsizetype i = 0;
+    if (n >= 3 && std::memcmp(data, "\xEF\xBB\xBF", 3) == 0) {
+        m_byteShift = 3; // QString::fromUtf8 drops the BOM
+        i = 3;
+    }
+    // ASCII only: then document offsets are byte offsets (past a BOM).
+    m_ascii = isAscii(data + i, n - i);
+    if (!m_ascii) return;
+    // Tags and the text between them; a comment, CDATA section, DTD or a processing
+    // instruction other than the XML declaration at the start leaves the file as it is.
+    std::vector<Run> runs;
+    const qsizetype begin = i;
+    while (i < n) {
+        const char *lt = static_cast<const char *>(std::memchr(data + i, '<', size_t(n - i)));
+        if (!lt) break;
+        const qsizetype tag = lt - data;
+        if (tag - i >= kMinRun) {
+            std::uint8_t seen = 0;
+            for (qsizetype k = i; k < tag; ++k)
+                seen |= kByteClass[std::uint8_t(data[k])];
+            if (seen == (kNumber | kSpace) || seen == kNumber)
+                runs.push_back({0, i - m_byteShift, tag - i, 0});
+        }
+        if (tag + 1 < n && (data[tag + 1] == '!' || (data[tag + 1] == '?' && tag != begin))) return;
+        // To the '>' that ends the tag, outside attribute values.
+        qsizetype k = tag + 1;
+        char quote = 0;
+        for (; k < n; ++k) {
+            const char c = data[k];
+            if (quote) {
+                if (c == quote) quote = 0;
+            } else if (c == '"' || c == '\'') {
+                quote = c;
+            } else if (c == '>') {
+                break;
+            } else if (c == '<') {
+                return; // not well-formed: the reader reports it in the file as it is
+            }
+        }
+        if (k >= n) return;
+        i = k + 1;
+    }
+    if (runs.empty()) return;
+    // The document's text from `from` to `to`, from the bytes.
+    auto append = [&](qint64 from, qint64 to) {
+        m_readerText += QLatin1StringView(data + from + m_byteShift, qsizetype(to - from));
+    };
+    m_readerText.reserve(n);
+    qint64 from = 0, shift = 0;
+    for (Run &r : runs) {
+        append(from, r.documentAt);
+        r.readerAt = r.documentAt - shift;
+        m_readerText += u'0';
+        shift += r.length - 1;
+        r.shiftAfter = shift;
+        from = r.documentAt + r.length;
+    }
+    append(from, n - m_byteShift);
+    m_runs = std::move(runs);
+}
+
+qint64 XmlInput::toDocument(qint64 readerOffset) const
+{
+    if (m_runs.empty()) return readerOffset;
+    // The runs whose placeholder lies wholly before the offset.
+    const auto after =
+        std::upper_bound(m_runs.begin(), m_runs.end(), readerOffset,
+                         [](qint64 offset, const Run &r) { return offset < r.readerAt + 1; });
+    return after == m_runs.begin() ? readerOffset : readerOffset + (after - 1)->shiftAfter;
+}
+
+void XmlInput::currentText(std::string_view &chars, qint64 &start, bool &exact)
+{
+    start = m_prevEnd;
+    const QStringView text = m_reader.text();
+    if (!m_runs.empty()) {
+        // A placeholder: the run's bytes, as they are in the file.
+        const auto it =
+            std::lower_bound(m_runs.begin(), m_runs.end(), start,
+                             [](const Run &r, qint64 offset) { return r.documentAt < offset; });
+        if (it != m_runs.end() && it->documentAt == start && text == u"0" && !m_reader.isCDATA()) {
+            chars = std::string_view(m_bytes.constData() + start + m_byteShift, size_t(it->length));
+            exact = true;
+            return;
+        }
+    }
+    if (m_ascii) {
+        exact = start + m_byteShift + text.size() <= m_bytes.size() &&
+                QLatin1StringView(m_bytes.constData() + start + m_byteShift, text.size()) == text;
+    } else {
+        exact = start + text.size() <= this->text().size() &&
+                QStringView(this->text()).mid(qsizetype(start), text.size()) == text;
+    }
+    m_narrowSource = text.toString();
+    m_narrow.resize(size_t(text.size()));
+    for (qsizetype i = 0; i < text.size(); ++i) {
+        const char16_t c = text[i].unicode();
+        m_narrow[size_t(i)] = c < 0x80 ? char(c) : text[i].isSpace() ? ' ' : char(0x80);
+    }
+    chars = m_narrow;
+}
+
+QString XmlInput::tokenText(std::string_view token) const
+{
+    const char *narrow = m_narrow.data();
+    if (token.data() >= narrow && token.data() <= narrow + m_narrow.size())
+        return m_narrowSource.mid(token.data() - narrow, qsizetype(token.size()));
+    return QString::fromLatin1(token.data(), qsizetype(token.size()));
 }
 
 void XmlInput::place(qint64 offset, int &line, int &column) const
 {
+    const QString &doc = text();
     if (m_lineStarts.empty()) {
         m_lineStarts.push_back(0);
-        for (qsizetype i = 0; i < m_text.size(); ++i)
-            if (m_text[i] == u'\n') m_lineStarts.push_back(i + 1);
+        for (qsizetype i = 0; i < doc.size(); ++i)
+            if (doc[i] == u'\n') m_lineStarts.push_back(i + 1);
     }
-    offset = std::clamp<qint64>(offset, 0, m_text.size());
+    offset = std::clamp<qint64>(offset, 0, doc.size());
     const auto it = std::upper_bound(m_lineStarts.begin(), m_lineStarts.end(), offset) - 1;
     line = int(it - m_lineStarts.begin()) + 1;
     column = int(offset - *it) + 1;
@@ -40,6 +208,20 @@ bool XmlInput::readerError()
 {
     if (m_failed) return false;
     m_failed = true;
+    if (!m_runs.empty()) {
+        // The reader read the collapsed text: the same error, where the file has it, comes
+        // from a reader of the file as it is.
+        QXmlStreamReader whole(text());
+        whole.setNamespaceProcessing(false);
+        while (!whole.atEnd() && !whole.hasError())
+            whole.readNext();
+        if (whole.hasError()) {
+            m_errors.append(
+                {m_fileName, int(whole.lineNumber()), int(whole.columnNumber()) + 1,
+                 QStringLiteral("the file is not well-formed XML: %1").arg(whole.errorString())});
+            return false;
+        }
+    }
     m_errors.append(
         {m_fileName, int(m_reader.lineNumber()), int(m_reader.columnNumber()) + 1,
          QStringLiteral("the file is not well-formed XML: %1").arg(m_reader.errorString())});
@@ -49,13 +231,22 @@ bool XmlInput::readerError()
 bool XmlInput::readNext()
 {
     if (m_failed) return false;
-    m_prevEnd = m_reader.characterOffset();
+    m_prevEnd = toDocument(m_reader.characterOffset());
     const QXmlStreamReader::TokenType t = m_reader.readNext();
     if (t == QXmlStreamReader::Invalid || m_reader.hasError()) return readerError();
     if (t == QXmlStreamReader::StartElement) {
-        const qint64 end = m_reader.characterOffset();
+        const qint64 end = toDocument(m_reader.characterOffset());
         // '<' cannot occur raw inside a start tag, so the last one before its end opens it.
-        const qsizetype lt = m_text.lastIndexOf(u'<', qsizetype(std::max<qint64>(end - 1, 0)));
+        qsizetype lt = -1;
+        if (m_ascii) {
+            const qint64 last = std::max<qint64>(end - 1, 0) + m_byteShift;
+            const void *at = last < m_bytes.size()
+                                 ? memrchr(m_bytes.constData(), '<', size_t(last + 1))
+                                 : nullptr;
+            if (at) lt = static_cast<const char *>(at) - m_bytes.constData() - m_byteShift;
+        } else {
+            lt = text().lastIndexOf(u'<', qsizetype(std::max<qint64>(end - 1, 0)));
+        }
         m_elementOffset = lt >= 0 ? lt : m_prevEnd;
         if (++m_elements > kMaxElements)
             return error(m_elementOffset,
@@ -113,15 +304,16 @@ bool XmlInput::nextChild()
             return false;
         case QXmlStreamReader::Characters:
             if (!m_reader.isWhitespace()) {
+                const QString &doc = text();
                 qint64 at = m_prevEnd;
-                while (at < m_text.size() && m_text[at].isSpace())
+                while (at < doc.size() && doc[at].isSpace())
                     ++at;
                 return error(at, QStringLiteral("unexpected text here; only elements "
                                                 "belong in this place"));
             }
             break;
         case QXmlStreamReader::EndDocument:
-            return error(m_text.size(), QStringLiteral("the file ends inside an element"));
+            return error(text().size(), QStringLiteral("the file ends inside an element"));
         default: // comments, processing instructions, DTD
             break;
         }
@@ -145,9 +337,13 @@ bool XmlInput::readText(std::string &out)
     QString text;
     while (readNext()) {
         const auto t = m_reader.tokenType();
-        if (t == QXmlStreamReader::Characters)
-            text += m_reader.text();
-        else if (t == QXmlStreamReader::StartElement)
+        if (t == QXmlStreamReader::Characters) {
+            std::string_view chars;
+            qint64 start = 0;
+            bool exact = false;
+            currentText(chars, start, exact);
+            text += tokenText(chars);
+        } else if (t == QXmlStreamReader::StartElement)
             return errorAtElement(
                 QStringLiteral("<%1> holds text only; remove <%2>").arg(element, name()));
         else if (t == QXmlStreamReader::EndElement)
@@ -158,43 +354,11 @@ bool XmlInput::readText(std::string &out)
     return true;
 }
 
-bool XmlInput::readTokens(const std::function<bool(qsizetype, QStringView, qint64)> &onToken,
-                          qsizetype &count)
+bool XmlInput::skipElement()
 {
-    const QString element = name().toString();
-    count = 0;
-    while (readNext()) {
-        const auto t = m_reader.tokenType();
-        if (t == QXmlStreamReader::StartElement)
-            return errorAtElement(
-                QStringLiteral("<%1> holds numbers only; remove <%2>").arg(element, name()));
-        if (t == QXmlStreamReader::EndElement) break;
-        if (t != QXmlStreamReader::Characters) continue;
-        const QStringView text = m_reader.text();
-        // Where the text starts in the document; exact unless entities or CDATA changed it.
-        const qint64 start = m_prevEnd;
-        const bool exact = start + text.size() <= m_text.size() &&
-                           QStringView(m_text).mid(qsizetype(start), text.size()) == text;
-        qsizetype i = 0;
-        const qsizetype n = text.size();
-        while (i < n) {
-            while (i < n && text[i].isSpace())
-                ++i;
-            if (i >= n) break;
-            qsizetype j = i;
-            while (j < n && !text[j].isSpace())
-                ++j;
-            if (++m_numbers > kMaxNumbers)
-                return error(exact ? start + i : start,
-                             QStringLiteral("the file holds more than %1 numbers; split it")
-                                 .arg(kMaxNumbers));
-            if (!onToken(count, text.mid(i, j - i), exact ? start + i : start)) {
-                m_failed = true; // onToken reported it
-                return false;
-            }
-            ++count;
-            i = j;
-        }
+    for (int depth = 1; depth > 0 && readNext();) {
+        if (m_reader.tokenType() == QXmlStreamReader::StartElement) ++depth;
+        if (m_reader.tokenType() == QXmlStreamReader::EndElement) --depth;
     }
     return !m_failed;
 }
@@ -202,23 +366,24 @@ bool XmlInput::readTokens(const std::function<bool(qsizetype, QStringView, qint6
 qint64 XmlInput::attributeOffset(QStringView attr) const
 {
     // Walks the start tag: '<' name (ws attr ws? '=' ws? quote ... quote)*
-    const qsizetype end = m_text.size();
+    const QString &doc = text();
+    const qsizetype end = doc.size();
     qsizetype i = qsizetype(m_elementOffset) + 1;
-    while (i < end && !m_text[i].isSpace() && m_text[i] != u'>' && m_text[i] != u'/')
+    while (i < end && !doc[i].isSpace() && doc[i] != u'>' && doc[i] != u'/')
         ++i;
     while (i < end) {
-        while (i < end && m_text[i].isSpace())
+        while (i < end && doc[i].isSpace())
             ++i;
-        if (i >= end || m_text[i] == u'>' || m_text[i] == u'/') break;
+        if (i >= end || doc[i] == u'>' || doc[i] == u'/') break;
         const qsizetype nameStart = i;
-        while (i < end && !m_text[i].isSpace() && m_text[i] != u'=')
+        while (i < end && !doc[i].isSpace() && doc[i] != u'=')
             ++i;
-        const QStringView attrName = QStringView(m_text).mid(nameStart, i - nameStart);
-        while (i < end && m_text[i] != u'"' && m_text[i] != u'\'')
+        const QStringView attrName = QStringView(doc).mid(nameStart, i - nameStart);
+        while (i < end && doc[i] != u'"' && doc[i] != u'\'')
             ++i;
         if (i >= end) break;
-        const QChar quote = m_text[i++];
-        while (i < end && m_text[i] != quote)
+        const QChar quote = doc[i++];
+        while (i < end && doc[i] != quote)
             ++i;
         ++i;
         if (attrName == attr) return nameStart;
@@ -258,28 +423,48 @@ bool XmlInput::string(QLatin1StringView attr, std::string &out, bool required)
     return true;
 }
 
-bool XmlInput::toFloat(QStringView token, qint64 offset, float &out, const char *what)
+bool XmlInput::parseFloat(std::string_view token, float &out)
 {
-    bool ok = false;
-    const float v = token.toFloat(&ok);
-    if (!ok || !std::isfinite(v))
-        return error(offset, QStringLiteral("'%1' is not a finite number (%2); write a decimal "
-                                            "number such as 0.25 or -1.5e-3")
-                                 .arg(token.left(40), QLatin1StringView(what)));
-    out = v;
+    const char *p = token.data(), *const end = p + token.size();
+    if (p < end && *p == '+') {
+        ++p;
+        if (p < end && (*p == '+' || *p == '-')) return false;
+    }
+    // As QString::toFloat: read as a double, then narrowed; out of the float range (or a
+    // value that vanishes in it) is no number.
+    double d = 0;
+    const auto [last, ec] = std::from_chars(p, end, d);
+    if (ec != std::errc() || last != end || p == end || !std::isfinite(d)) return false;
+    if (std::abs(d) > double(std::numeric_limits<float>::max())) return false;
+    const float f = float(d);
+    if (f == 0 && d != 0) return false;
+    out = f;
     return true;
 }
 
-bool XmlInput::toIndex(QStringView token, qint64 offset, std::uint32_t &out, const char *what)
+bool XmlInput::parseIndex(std::string_view token, std::uint32_t &out)
 {
-    bool ok = false;
-    const qulonglong v = token.toULongLong(&ok);
-    if (!ok || v > 0xffffffffull)
-        return error(offset, QStringLiteral("'%1' is not an index (%2); write a whole number "
-                                            "from 0")
-                                 .arg(token.left(40), QLatin1StringView(what)));
+    const char *p = token.data(), *const end = p + token.size();
+    if (p < end && *p == '+') ++p;
+    std::uint64_t v = 0;
+    const auto [last, ec] = std::from_chars(p, end, v);
+    if (ec != std::errc() || last != end || p == end || v > 0xffffffffull) return false;
     out = std::uint32_t(v);
     return true;
+}
+
+bool XmlInput::badFloat(std::string_view token, qint64 offset, const char *what)
+{
+    return error(offset, QStringLiteral("'%1' is not a finite number (%2); write a decimal "
+                                        "number such as 0.25 or -1.5e-3")
+                             .arg(tokenText(token).left(40), QLatin1StringView(what)));
+}
+
+bool XmlInput::badIndex(std::string_view token, qint64 offset, const char *what)
+{
+    return error(offset, QStringLiteral("'%1' is not an index (%2); write a whole number "
+                                        "from 0")
+                             .arg(tokenText(token).left(40), QLatin1StringView(what)));
 }
 
 bool XmlInput::number(QLatin1StringView attr, float &out, bool required)

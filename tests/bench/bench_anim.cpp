@@ -6,6 +6,7 @@
 #include "anim/channel.h"
 #include "anim/inspect.h"
 #include "anim/quat.h"
+#include "formats/characterloader.h"
 #include "formats/importer.h"
 #include "formats/nativeformats.h"
 
@@ -294,6 +295,24 @@ void BM_Frame(benchmark::State &state)
     }
 }
 
+/// Loading the default character from its folder as the engine needs it (skeleton, catalog,
+/// every animation), and with its meshes too (range 1), as the viewport needs them.
+void BM_LoadCharacter(benchmark::State &state)
+{
+    const QString folder = QStringLiteral(MPML3D_SOURCE_DIR "/resources/characters/mannequin");
+    const bool meshes = state.range(0) != 0;
+    state.SetLabel(meshes ? "mannequin with meshes" : "mannequin for the engine");
+    for (auto _ : state) {
+        formats::LoadedCharacter loaded;
+        formats::FormatErrors errors;
+        if (!formats::loadCharacter(folder, loaded, errors)) {
+            state.SkipWithError("cannot load the mannequin");
+            return;
+        }
+        benchmark::DoNotOptimize(loaded.model->meshes.size() + size_t(meshes));
+    }
+}
+
 constexpr int kCmu = 0, kMannequin = 1;
 const int kC1AL = int(TransitionVariant::C1AL), kC1ALS = int(TransitionVariant::C1ALS);
 
@@ -315,5 +334,7 @@ BENCHMARK(BM_TransitionEvaluate)
     ->Args({kMannequin, kC1ALS});
 BENCHMARK(BM_ForwardKinematicsAndSkinning)->Arg(kCmu)->Arg(kMannequin);
 BENCHMARK(BM_Frame)->Args({kCmu, 1})->Args({kCmu, 0})->Args({kMannequin, 1})->Args({kMannequin, 0});
+
+BENCHMARK(BM_LoadCharacter)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
