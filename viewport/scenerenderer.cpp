@@ -130,7 +130,7 @@ bool SceneRenderer::initialize(QString *error)
             for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u})
                 cubeIndices.push_back(base + i);
         }
-    m_cube = makeMesh(cube, cubeIndices, false);
+    m_cube = makeMesh(cube, cubeIndices);
     m_ready = true;
     return true;
 }
@@ -149,8 +149,7 @@ void SceneRenderer::release()
 }
 
 SceneRenderer::GpuMesh SceneRenderer::makeMesh(const std::vector<Vertex> &vertices,
-                                               const std::vector<std::uint32_t> &indices,
-                                               bool dynamic)
+                                               const std::vector<std::uint32_t> &indices)
 {
     GpuMesh g;
     g.indices = GLsizei(indices.size());
@@ -159,7 +158,7 @@ SceneRenderer::GpuMesh SceneRenderer::makeMesh(const std::vector<Vertex> &vertic
     glGenBuffers(1, &g.vbo);
     glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(Vertex)), vertices.data(),
-                 dynamic ? GL_DYNAMIC_DRAW : GL_STATIC_DRAW);
+                 GL_STATIC_DRAW);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
                           reinterpret_cast<void *>(offsetof(Vertex, p)));
@@ -172,6 +171,9 @@ SceneRenderer::GpuMesh SceneRenderer::makeMesh(const std::vector<Vertex> &vertic
     glEnableVertexAttribArray(3);
     glVertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, sizeof(Vertex),
                           reinterpret_cast<void *>(offsetof(Vertex, w)));
+    glEnableVertexAttribArray(4);
+    glVertexAttribIPointer(4, 2, GL_UNSIGNED_INT, sizeof(Vertex),
+                           reinterpret_cast<void *>(offsetof(Vertex, morphs)));
     glGenBuffers(1, &g.ibo);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(std::uint32_t)),
@@ -185,6 +187,8 @@ void SceneRenderer::deleteMesh(GpuMesh &m)
     glDeleteVertexArrays(1, &m.vao);
     glDeleteBuffers(1, &m.vbo);
     glDeleteBuffers(1, &m.ibo);
+    if (m.morphTexture) glDeleteTextures(1, &m.morphTexture);
+    if (m.morphBuffer) glDeleteBuffers(1, &m.morphBuffer);
     m = GpuMesh{};
 }
 
@@ -208,7 +212,8 @@ SceneRenderer::upload(const std::shared_ptr<const formats::LoadedCharacter> &sha
     const std::shared_ptr<const anim::Model> model = character.modelWithMeshes(&errors);
     for (const formats::FormatError &e : errors)
         qWarning("%s", qPrintable(e.toString()));
-    // Per vertex: position, normal (6 floats), four joint indices, four weights.
+    // Per vertex: position, normal (6 floats), four joint indices, four weights, its morph
+    // entries.
     static const std::vector<anim::Mesh> none;
     for (const anim::Mesh &mesh : model ? model->meshes : none) {
         std::vector<Vertex> vertices(mesh.positions.size());
@@ -222,13 +227,50 @@ SceneRenderer::upload(const std::shared_ptr<const formats::LoadedCharacter> &sha
                 x.j[k] = std::min<std::uint32_t>(mesh.joints[v][size_t(k)], kMaxJoints - 1);
                 x.w[k] = mesh.weights[v][k];
             }
+            x.morphs[0] = x.morphs[1] = 0;
         }
-        GpuMesh g = makeMesh(vertices, mesh.indices, !mesh.morphs.empty());
+        const size_t targets = std::min<size_t>(mesh.morphs.size(), kMaxMorphTargets);
+        if (mesh.morphs.size() > targets)
+            qWarning("mesh '%s' has %zu morph targets; the viewport applies the first %d",
+                     mesh.name.c_str(), mesh.morphs.size(), kMaxMorphTargets);
+        // The entries by vertex, in target order (the order the deltas add up in).
+        std::vector<std::uint32_t> perVertex(vertices.size() + 1, 0);
+        for (size_t t = 0; t < targets; ++t)
+            for (std::uint32_t v : mesh.morphs[t].vertices)
+                if (v < vertices.size()) ++perVertex[v + 1];
+        for (size_t v = 0; v < vertices.size(); ++v) {
+            perVertex[v + 1] += perVertex[v];
+            vertices[v].morphs[0] = perVertex[v];
+            vertices[v].morphs[1] = perVertex[v + 1] - perVertex[v];
+        }
+        GpuMesh g = makeMesh(vertices, mesh.indices);
         g.color = mesh.color;
         g.shininess = shininessOf(mesh.material);
-        g.source = &mesh;
-        if (!mesh.morphs.empty()) g.base = vertices;
-        out.push_back(g);
+        if (targets > 0) {
+            std::vector<glm::vec4> texels(size_t(perVertex.back()) * 2, glm::vec4(0.0f));
+            std::vector<std::uint32_t> next(perVertex.begin(), perVertex.end() - 1);
+            for (size_t t = 0; t < targets; ++t) {
+                const anim::MorphTarget &m = mesh.morphs[t];
+                g.morphNames.push_back(m.name);
+                for (size_t k = 0; k < m.vertices.size(); ++k) {
+                    if (m.vertices[k] >= vertices.size()) continue;
+                    const size_t e = next[m.vertices[k]]++;
+                    texels[2 * e] = glm::vec4(m.positionDeltas[k], float(t));
+                    if (k < m.normalDeltas.size())
+                        texels[2 * e + 1] = glm::vec4(m.normalDeltas[k], 0.0f);
+                }
+            }
+            glGenBuffers(1, &g.morphBuffer);
+            glBindBuffer(GL_TEXTURE_BUFFER, g.morphBuffer);
+            glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(texels.size() * sizeof(glm::vec4)),
+                         texels.data(), GL_STATIC_DRAW);
+            glGenTextures(1, &g.morphTexture);
+            glBindTexture(GL_TEXTURE_BUFFER, g.morphTexture);
+            glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, g.morphBuffer);
+            glBindTexture(GL_TEXTURE_BUFFER, 0);
+            glBindBuffer(GL_TEXTURE_BUFFER, 0);
+        }
+        out.push_back(std::move(g));
     }
     return m_meshes.emplace(&character, Uploaded{shared, model, std::move(out)})
         .first->second.meshes;
@@ -264,6 +306,10 @@ void SceneRenderer::render(const std::vector<CharacterDraw> &characters, const C
     const int model = m_characterProgram.uniformLocation("model");
     const int color = m_characterProgram.uniformLocation("color");
     const int shininess = m_characterProgram.uniformLocation("shininess");
+    const int morphing = m_characterProgram.uniformLocation("morphing");
+    const int morphWeightsAt = m_characterProgram.uniformLocation("morphWeights");
+    glUniform1i(m_characterProgram.uniformLocation("morphDeltas"), 0);
+    glActiveTexture(GL_TEXTURE0);
     m_stats = {};
     for (const CharacterDraw &c : characters) {
         if (!c.character || c.skinning.empty()) continue;
@@ -291,7 +337,13 @@ void SceneRenderer::render(const std::vector<CharacterDraw> &characters, const C
             glUniformMatrix4fv(skinning, joints, GL_FALSE, glm::value_ptr(c.skinning.front()));
         }
         for (GpuMesh &m : upload(c.character)) {
-            if (!m.base.empty()) applyMorphs(m, c);
+            const bool morphed = m.morphTexture && morphWeights(m, c);
+            glUniform1i(morphing, morphed ? 1 : 0);
+            if (morphed) {
+                glBindTexture(GL_TEXTURE_BUFFER, m.morphTexture);
+                glUniform4fv(morphWeightsAt, GLsizei((m.morphNames.size() + 3) / 4),
+                             m_morphWeights.data());
+            }
             glUniform4fv(color, 1, glm::value_ptr(m.color));
             glUniform1f(shininess, m.shininess);
             glBindVertexArray(m.vao);
@@ -303,6 +355,8 @@ void SceneRenderer::render(const std::vector<CharacterDraw> &characters, const C
     glUniformMatrix4fv(skinning, 1, GL_FALSE, glm::value_ptr(identity));
     glUniform4fv(dualQuaternions, 2, glm::value_ptr(rest[0]));
     glUniform1f(shininess, 10);
+    glUniform1i(morphing, 0);
+    glBindTexture(GL_TEXTURE_BUFFER, 0);
     glBindVertexArray(m_cube.vao);
     for (const PropDraw &prop : props) {
         glUniformMatrix4fv(model, 1, GL_FALSE, glm::value_ptr(prop.model));
@@ -312,38 +366,20 @@ void SceneRenderer::render(const std::vector<CharacterDraw> &characters, const C
     glBindVertexArray(0);
 }
 
-void SceneRenderer::applyMorphs(GpuMesh &mesh, const CharacterDraw &draw)
+bool SceneRenderer::morphWeights(const GpuMesh &mesh, const CharacterDraw &draw)
 {
+    m_morphWeights.assign(kMaxMorphTargets, 0.0f);
     bool any = false;
-    for (const anim::MorphTarget &t : mesh.source->morphs)
-        for (const auto &[name, weight] : draw.morphs)
-            any = any || (weight > 0 && name == t.name);
-    if (!any && !mesh.morphed) return;
-    glBindBuffer(GL_ARRAY_BUFFER, mesh.vbo);
-    if (!any) { // back to the base shape
-        glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(mesh.base.size() * sizeof(Vertex)),
-                        mesh.base.data());
-        mesh.morphed = false;
-        return;
+    for (const auto &[name, weight] : draw.morphs) {
+        if (!(weight > 0)) continue;
+        // The last weight given for a name counts, as a lookup of each target's name would.
+        for (size_t t = 0; t < mesh.morphNames.size(); ++t)
+            if (mesh.morphNames[t] == name) {
+                m_morphWeights[t] = weight;
+                any = true;
+            }
     }
-    m_scratch = mesh.base;
-    for (const anim::MorphTarget &t : mesh.source->morphs) {
-        float w = 0;
-        for (const auto &[name, weight] : draw.morphs)
-            if (name == t.name) w = weight;
-        if (w <= 0) continue;
-        for (size_t k = 0; k < t.vertices.size(); ++k) {
-            Vertex &v = m_scratch[t.vertices[k]];
-            for (int c = 0; c < 3; ++c)
-                v.p[c] += w * t.positionDeltas[k][c];
-            if (!t.normalDeltas.empty())
-                for (int c = 0; c < 3; ++c)
-                    v.n[c] += w * t.normalDeltas[k][c];
-        }
-    }
-    glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(m_scratch.size() * sizeof(Vertex)),
-                    m_scratch.data());
-    mesh.morphed = true;
+    return any;
 }
 
 OffscreenRenderer::OffscreenRenderer() = default;

@@ -85,29 +85,36 @@ public:
     void setSkinning(Skinning s) { m_skinningMode = s; }
     Skinning skinning() const { return m_skinningMode; }
 
+    /// Morph targets of one mesh that the vertex shader applies (the rest are left out,
+    /// with a warning at upload).
+    static constexpr int kMaxMorphTargets = 256;
+
 private:
     struct Vertex
     {
         float p[3], n[3];
         std::uint32_t j[4];
         float w[4];
+        std::uint32_t morphs[2]; ///< first entry in the mesh's morph deltas, and how many
     };
+    /// A mesh on the GPU. Morph targets live in a buffer texture that the vertex shader
+    /// reads: per vertex its entries, two texels each (position delta and target index,
+    /// normal delta), in target order; a frame uploads only the weights.
     struct GpuMesh
     {
         GLuint vao = 0, vbo = 0, ibo = 0;
+        GLuint morphBuffer = 0, morphTexture = 0; ///< 0 without morph targets
         GLsizei indices = 0;
         glm::vec4 color{1.0f};
         float shininess = 0;
-        const anim::Mesh *source = nullptr;
-        std::vector<Vertex> base; ///< kept for meshes with morph targets
-        bool morphed = false;     ///< the buffer holds a morphed copy
+        std::vector<std::string> morphNames; ///< the targets on the GPU, by index
     };
-    /// Uploads the mesh's vertices with the draw's morph weights applied (or the base
-    /// vertices again when none applies).
-    void applyMorphs(GpuMesh &mesh, const CharacterDraw &draw);
-    std::vector<Vertex> m_scratch;
-    GpuMesh makeMesh(const std::vector<Vertex> &vertices, const std::vector<std::uint32_t> &indices,
-                     bool dynamic);
+    /// This draw's weight per morph target of `mesh` (kMaxMorphTargets entries); false
+    /// when none is above 0.
+    bool morphWeights(const GpuMesh &mesh, const CharacterDraw &draw);
+    std::vector<float> m_morphWeights;
+    GpuMesh makeMesh(const std::vector<Vertex> &vertices,
+                     const std::vector<std::uint32_t> &indices);
     void deleteMesh(GpuMesh &mesh);
     GpuMesh m_cube;
     /// The character's meshes on the GPU, uploaded at its first draw. The renderer holds the
