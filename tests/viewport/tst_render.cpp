@@ -1,5 +1,6 @@
 // The offscreen renderer draws the player's poses: under Xvfb with Mesa's software OpenGL.
 #include "anim/skeleton.h"
+#include "formats/characterloader.h"
 #include "mpml/resources.h"
 #include "mpml/validator.h"
 #include "player/player.h"
@@ -254,6 +255,78 @@ private slots:
         QTest::keyClick(&w, Qt::Key_R);
         QCOMPARE(w.orbitCamera().yaw(), yaw);
         w.grabFramebuffer().save(QStringLiteral(MPML3D_BUILD_DIR "/viewport-widget.png"));
+    }
+
+    void morphTargetsMoveTheShapeAsBakedDeltasDo()
+    {
+        // The shader's morphing against the same weights baked into the vertices on the CPU,
+        // for single targets, several at once (deltas that add up) and in both skinnings:
+        // the same face, and not the unmorphed one.
+        formats::FormatErrors errors;
+        auto loaded = std::make_shared<formats::LoadedCharacter>();
+        QVERIFY(formats::loadCharacter(
+            QStringLiteral(MPML3D_SOURCE_DIR "/resources/characters/mannequin"), *loaded, errors));
+        const std::shared_ptr<const anim::Model> whole = loaded->modelWithMeshes(&errors);
+        QVERIFY(whole);
+        const QSize size(160, 160);
+        viewport::OffscreenRenderer renderer;
+        QString error;
+        QVERIFY2(renderer.create(size, &error), qPrintable(error));
+        const viewport::Camera camera = viewport::Camera::framing(
+            glm::vec3(-0.13f, 1.45f, -0.1f), glm::vec3(0.13f, 1.75f, 0.15f), 1.0f);
+        viewport::CharacterDraw draw;
+        draw.character = loaded;
+        draw.skinning.assign(size_t(whole->skeleton.size()), glm::mat4(1.0f));
+        using Weights = std::vector<std::pair<std::string, float>>;
+        const Weights sets[] = {{{"smile", 1.0f}},
+                                {{"viseme_O", 0.6f}},
+                                {{"blink_L", 1.0f}, {"blink_R", 0.4f}},
+                                {{"smile", 0.7f}, {"viseme_A", 0.5f}, {"surprise", 0.3f}}};
+        auto differ = [](const QImage &a, const QImage &b, int tolerance) {
+            int n = 0;
+            for (int y = 0; y < a.height(); ++y)
+                for (int x = 0; x < a.width(); ++x) {
+                    const QRgb p = a.pixel(x, y), q = b.pixel(x, y);
+                    n += std::abs(qRed(p) - qRed(q)) > tolerance ||
+                         std::abs(qGreen(p) - qGreen(q)) > tolerance ||
+                         std::abs(qBlue(p) - qBlue(q)) > tolerance;
+                }
+            return n;
+        };
+        for (const auto skinning : {viewport::SceneRenderer::Skinning::LinearBlend,
+                                    viewport::SceneRenderer::Skinning::DualQuaternion}) {
+            renderer.setSkinning(skinning);
+            draw.morphs.clear();
+            const QImage rest = renderer.render({draw}, camera);
+            for (const Weights &weights : sets) {
+                auto baked = std::make_shared<anim::Model>(*whole);
+                int moved = 0;
+                for (anim::Mesh &mesh : baked->meshes) {
+                    for (const anim::MorphTarget &t : mesh.morphs)
+                        for (const auto &[name, w] : weights)
+                            if (t.name == name)
+                                for (size_t k = 0; k < t.vertices.size(); ++k, ++moved) {
+                                    mesh.positions[t.vertices[k]] += w * t.positionDeltas[k];
+                                    if (!t.normalDeltas.empty())
+                                        mesh.normals[t.vertices[k]] += w * t.normalDeltas[k];
+                                }
+                    mesh.morphs.clear();
+                }
+                QVERIFY(moved > 0);
+                auto bakedCharacter = std::make_shared<formats::LoadedCharacter>(*loaded);
+                bakedCharacter->model = baked;
+                bakedCharacter->meshes = nullptr;
+                viewport::CharacterDraw b = draw;
+                b.character = bakedCharacter;
+                draw.morphs = weights;
+                const QImage gpu = renderer.render({draw}, camera),
+                             cpu = renderer.render({b}, camera);
+                QVERIFY2(differ(gpu, rest, 8) > 20, weights.front().first.c_str());
+                QVERIFY2(differ(gpu, cpu, 3) <= 2,
+                         qPrintable(QString::fromStdString(weights.front().first) + u' ' +
+                                    QString::number(differ(gpu, cpu, 3))));
+            }
+        }
     }
 
     void theMouthFollowsTheSpeech()
