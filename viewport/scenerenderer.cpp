@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
 
 static void initShaderResources()
 {
@@ -77,6 +78,57 @@ bool outside(const glm::mat4 &m, const glm::vec3 &centre, float radius)
         if (glm::dot(glm::vec3(plane), centre) + plane.w < -radius * length) return true;
     }
     return false;
+}
+
+/// A coarser version of a mesh's triangles: its vertices clustered on a grid of `cell`
+/// metres (by position and by the main direction of their normal, so that the two sides of
+/// a thin shell stay apart), each cluster drawn by its vertex nearest to the cluster's
+/// centre, which keeps that vertex's skin and morph targets. Triangles that collapse are
+/// left out.
+std::vector<std::uint32_t> clustered(const anim::Mesh &mesh, float cell)
+{
+    const size_t n = mesh.positions.size();
+    std::unordered_map<std::uint64_t, std::uint32_t> clusterOf;
+    std::vector<std::uint32_t> cluster(n);
+    std::vector<glm::vec3> sum;
+    std::vector<int> count;
+    for (size_t v = 0; v < n; ++v) {
+        const glm::vec3 &p = mesh.positions[v], &nr = mesh.normals[v];
+        const glm::vec3 a = glm::abs(nr);
+        const int axis = a.x >= a.y && a.x >= a.z ? 0 : a.y >= a.z ? 1 : 2;
+        const std::uint64_t direction = std::uint64_t(axis * 2 + (nr[axis] < 0));
+        auto q = [cell](float x) {
+            return std::uint64_t(std::int64_t(std::floor(x / cell)) & 0xfffff);
+        };
+        const std::uint64_t key = (q(p.x) << 43) | (q(p.y) << 23) | (q(p.z) << 3) | direction;
+        const auto [it, added] = clusterOf.emplace(key, std::uint32_t(sum.size()));
+        if (added) {
+            sum.emplace_back(0.0f);
+            count.push_back(0);
+        }
+        cluster[v] = it->second;
+        sum[it->second] += p;
+        ++count[it->second];
+    }
+    std::vector<std::uint32_t> representative(sum.size(), std::uint32_t(-1));
+    std::vector<float> best(sum.size(), 0.0f);
+    for (size_t v = 0; v < n; ++v) {
+        const std::uint32_t c = cluster[v];
+        const glm::vec3 d = mesh.positions[v] - sum[c] / float(count[c]);
+        const float e = glm::dot(d, d);
+        if (representative[c] == std::uint32_t(-1) || e < best[c]) {
+            representative[c] = std::uint32_t(v);
+            best[c] = e;
+        }
+    }
+    std::vector<std::uint32_t> out;
+    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        const std::uint32_t a = cluster[mesh.indices[t]], b = cluster[mesh.indices[t + 1]],
+                            c = cluster[mesh.indices[t + 2]];
+        if (a == b || b == c || a == c) continue;
+        out.insert(out.end(), {representative[a], representative[b], representative[c]});
+    }
+    return out;
 }
 
 float shininessOf(const std::string &material)
@@ -243,7 +295,19 @@ SceneRenderer::upload(const std::shared_ptr<const formats::LoadedCharacter> &sha
             vertices[v].morphs[0] = perVertex[v];
             vertices[v].morphs[1] = perVertex[v + 1] - perVertex[v];
         }
-        GpuMesh g = makeMesh(vertices, mesh.indices);
+        // Every level's triangles in one index buffer, the full mesh first.
+        std::vector<std::uint32_t> indices = mesh.indices;
+        GLsizei lodFirst[kLods] = {0}, lodCount[kLods] = {GLsizei(mesh.indices.size())};
+        for (int level = 1; level < kLods; ++level) {
+            const std::vector<std::uint32_t> coarse = clustered(mesh, kLodCells[level]);
+            lodFirst[level] = GLsizei(indices.size());
+            lodCount[level] = GLsizei(coarse.size());
+            indices.insert(indices.end(), coarse.begin(), coarse.end());
+        }
+        GpuMesh g = makeMesh(vertices, indices);
+        g.indices = GLsizei(mesh.indices.size());
+        std::copy(std::begin(lodFirst), std::end(lodFirst), g.lodFirst);
+        std::copy(std::begin(lodCount), std::end(lodCount), g.lodCount);
         g.color = mesh.color;
         g.shininess = shininessOf(mesh.material);
         if (targets > 0) {
@@ -311,13 +375,28 @@ void SceneRenderer::render(const std::vector<CharacterDraw> &characters, const C
     glUniform1i(m_characterProgram.uniformLocation("morphDeltas"), 0);
     glActiveTexture(GL_TEXTURE0);
     m_stats = {};
-    for (const CharacterDraw &c : characters) {
+    m_levels.assign(characters.size(), -1);
+    // Pixels per metre at unit distance, for the level of detail.
+    const float pixelsAtUnit =
+        float(size.height()) / (2.0f * std::tan(glm::radians(camera.fovY) * 0.5f));
+    for (size_t ci = 0; ci < characters.size(); ++ci) {
+        const CharacterDraw &c = characters[ci];
         if (!c.character || c.skinning.empty()) continue;
         if (c.radius > 0 && outside(viewProjection, c.centre, c.radius)) {
             ++m_stats.culled;
             continue;
         }
         ++m_stats.drawn;
+        // The coarsest level whose cells span at most kLodPixels at the character's nearest
+        // point (a character without a sphere is drawn in full).
+        int level = 0;
+        if (c.radius > 0) {
+            const float distance = glm::length(c.centre - camera.eye) - c.radius;
+            const float pixelsPerMetre = distance > 1e-3f ? pixelsAtUnit / distance : 1e9f;
+            while (level + 1 < kLods && kLodCells[level + 1] * pixelsPerMetre <= kLodPixels)
+                ++level;
+        }
+        m_levels[ci] = level;
         glUniformMatrix4fv(model, 1, GL_FALSE, glm::value_ptr(c.model));
         const auto joints = GLsizei(std::min<size_t>(c.skinning.size(), kMaxJoints));
         if (dq) {
@@ -347,7 +426,9 @@ void SceneRenderer::render(const std::vector<CharacterDraw> &characters, const C
             glUniform4fv(color, 1, glm::value_ptr(m.color));
             glUniform1f(shininess, m.shininess);
             glBindVertexArray(m.vao);
-            glDrawElements(GL_TRIANGLES, m.indices, GL_UNSIGNED_INT, nullptr);
+            glDrawElements(
+                GL_TRIANGLES, m.lodCount[level], GL_UNSIGNED_INT,
+                reinterpret_cast<void *>(size_t(m.lodFirst[level]) * sizeof(std::uint32_t)));
         }
     }
     const glm::mat4 identity(1.0f);

@@ -76,6 +76,9 @@ public:
         int drawn = 0, culled = 0;
     };
     Stats stats() const { return m_stats; }
+    /// The level of detail the last render() drew each character at (0: the full mesh),
+    /// in the order given; -1 for one not drawn.
+    const std::vector<int> &levels() const { return m_levels; }
 
     static constexpr int kMaxJoints = 64;
 
@@ -100,11 +103,20 @@ private:
     /// A mesh on the GPU. Morph targets live in a buffer texture that the vertex shader
     /// reads: per vertex its entries, two texels each (position delta and target index,
     /// normal delta), in target order; a frame uploads only the weights.
+    /// Levels of detail: the full mesh, then coarser ones whose vertices are clustered on a
+    /// grid of this cell size (metres); a level is drawn when its cell spans at most
+    /// kLodPixels pixels on screen.
+    static constexpr float kLodCells[] = {0.0f, 0.012f, 0.025f, 0.05f};
+    static constexpr int kLods = 4;
+    static constexpr float kLodPixels = 2.0f;
+
     struct GpuMesh
     {
         GLuint vao = 0, vbo = 0, ibo = 0;
         GLuint morphBuffer = 0, morphTexture = 0; ///< 0 without morph targets
         GLsizei indices = 0;
+        /// Each level's triangles in the index buffer (level 0: all of `indices`).
+        GLsizei lodFirst[kLods] = {}, lodCount[kLods] = {};
         glm::vec4 color{1.0f};
         float shininess = 0;
         std::vector<std::string> morphNames; ///< the targets on the GPU, by index
@@ -124,6 +136,7 @@ private:
 
     bool m_ready = false;
     Stats m_stats;
+    std::vector<int> m_levels;
     Skinning m_skinningMode = Skinning::LinearBlend;
     std::vector<glm::vec4> m_dualQuaternions;
     QOpenGLShaderProgram m_characterProgram, m_floorProgram;
@@ -163,6 +176,11 @@ public:
     SceneRenderer::Stats stats() const
     {
         return m_renderer ? m_renderer->stats() : SceneRenderer::Stats{};
+    }
+    /// The level of detail of each character in the last frame (SceneRenderer::levels).
+    std::vector<int> levels() const
+    {
+        return m_renderer ? m_renderer->levels() : std::vector<int>();
     }
 
 private:

@@ -19,6 +19,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <chrono>
+#include <sys/resource.h>
 
 using namespace mpml3d;
 
@@ -83,6 +84,9 @@ bool setUp(benchmark::State &state, Crowd &crowd, viewport::OffscreenRenderer &r
         state.SkipWithError("no character or no OpenGL context");
         return false;
     }
+    // Not timed: the first frame reads the meshes and uploads them.
+    crowd.pose();
+    renderer.render(crowd.draws, crowd.camera);
     return true;
 }
 
@@ -102,17 +106,34 @@ void BM_SubmitFrame(benchmark::State &state)
     state.SetLabel(std::to_string(state.range(0)) + " characters: uniforms, culling, draws");
 }
 
+/// User and system time of the whole process (Mesa's rasterizer threads too), in seconds.
+double processCpuSeconds()
+{
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+           double(u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-6;
+}
+
 void BM_RenderFrame(benchmark::State &state)
 {
     Crowd crowd;
     viewport::OffscreenRenderer renderer;
     if (!setUp(state, crowd, renderer)) return;
+    const double cpuStart = processCpuSeconds();
     for (auto _ : state) {
         crowd.pose();
         benchmark::DoNotOptimize(renderer.render(crowd.draws, crowd.camera).constBits());
     }
+    // The CPU time of every thread per frame: what the frame costs a machine that is not
+    // busy with other work, where wall time waits for the rasterizer threads' turn.
+    state.counters["all_threads_cpu_ms"] =
+        benchmark::Counter((processCpuSeconds() - cpuStart) * 1e3 / double(state.iterations()));
+    std::string levels;
+    for (int l : renderer.levels())
+        levels += std::to_string(l);
     state.SetLabel(std::to_string(state.range(0)) +
-                   " characters, 320x240: poses, draws, rasterization, readback");
+                   " characters, 320x240: poses, draws, rasterization, readback; levels " + levels);
 }
 
 } // namespace

@@ -329,6 +329,54 @@ private slots:
         }
     }
 
+    void smallCharactersAreDrawnAtALevelOfDetail()
+    {
+        // The farther away (the smaller on screen), the coarser the level; a character
+        // without a bounding sphere is drawn in full. A coarse level looks like the full
+        // mesh at the size it is drawn at.
+        formats::FormatErrors errors;
+        auto loaded = std::make_shared<formats::LoadedCharacter>();
+        QVERIFY(formats::loadCharacter(
+            QStringLiteral(MPML3D_SOURCE_DIR "/resources/characters/mannequin"), *loaded, errors));
+        const QSize size(320, 240);
+        viewport::OffscreenRenderer renderer;
+        QString error;
+        QVERIFY2(renderer.create(size, &error), qPrintable(error));
+        viewport::CharacterDraw draw;
+        draw.character = loaded;
+        draw.skinning.assign(size_t(loaded->character->skeleton().size()), glm::mat4(1.0f));
+        draw.centre = glm::vec3(0, 0.9f, 0);
+        draw.radius = 1.1f;
+        viewport::Camera camera;
+        camera.target = draw.centre;
+        int previous = -1;
+        for (const float distance : {2.5f, 5.0f, 10.0f, 20.0f, 40.0f}) {
+            camera.eye = draw.centre + glm::vec3(0, 0, distance);
+            viewport::CharacterDraw full = draw;
+            full.radius = 0;
+            const QImage coarse = renderer.render({draw}, camera);
+            const int level = renderer.levels().at(0);
+            const QImage whole = renderer.render({full}, camera);
+            QCOMPARE(renderer.levels().at(0), 0);
+            QVERIFY2(level >= previous, qPrintable(QString::number(distance)));
+            previous = level;
+            double sum = 0;
+            for (int y = 0; y < size.height(); ++y)
+                for (int x = 0; x < size.width(); ++x) {
+                    const QRgb a = coarse.pixel(x, y), b = whole.pixel(x, y);
+                    sum += std::max({std::abs(qRed(a) - qRed(b)), std::abs(qGreen(a) - qGreen(b)),
+                                     std::abs(qBlue(a) - qBlue(b))});
+                }
+            const double mean = sum / (size.width() * size.height());
+            QVERIFY2(mean < 1.0, qPrintable(QStringLiteral("level %1 at %2 m: mean difference %3")
+                                                .arg(level)
+                                                .arg(distance)
+                                                .arg(mean)));
+            if (distance == 2.5f) QCOMPARE(level, 0);
+        }
+        QCOMPARE(previous, 3); // at 40 m the coarsest
+    }
+
     void theMouthFollowsTheSpeech()
     {
         // "Hello": the rounded vowel of "-llo" opens the mouth into an O about 0.3 s in;
