@@ -247,14 +247,18 @@ void BM_ForwardKinematicsAndSkinning(benchmark::State &state)
 }
 
 /// A whole character frame: the channel runs a transition (C1AL) into a 3-sample gesture,
-/// adds the secondary motion, then forward kinematics and skinning matrices.
+/// adds the secondary motion, then forward kinematics and skinning matrices. The frame step
+/// is 1 / state.range(2) s: at 60 Hz most frames decode new keys of 120 Hz motion capture,
+/// at 6000 Hz almost none do.
 void BM_Frame(benchmark::State &state)
 {
     NEED_RIG(state)
     const bool inTransition = state.range(1) != 0;
+    const float dt = 1.0f / float(state.range(2));
     state.SetLabel(
         std::to_string(ch.skeleton().size()) + " joints, " +
-        (inTransition ? "transition into a 3-sample gesture" : "3-sample gesture playing"));
+        (inTransition ? "transition into a 3-sample gesture" : "3-sample gesture playing") +
+        ", step 1/" + std::to_string(state.range(2)) + " s");
     std::shared_ptr<const Character> shared = r.character;
     auto fresh = [&]() {
         auto c = std::make_unique<GestureChannel>(shared);
@@ -277,9 +281,6 @@ void BM_Frame(benchmark::State &state)
     };
     auto channel = fresh();
     std::vector<glm::mat4> model, skin;
-    // Playing: steps of 1/6000 s, so that the gesture lasts 100 times as many frames
-    // between restarts (the work per frame does not depend on the step).
-    const float dt = inTransition ? 1.0f / 60 : 1.0f / 6000;
     for (auto _ : state) {
         channel->update(dt);
         localToModel(ch.skeleton(), channel->pose(), model);
@@ -333,7 +334,13 @@ BENCHMARK(BM_TransitionEvaluate)
     ->Args({kMannequin, kC1AL})
     ->Args({kMannequin, kC1ALS});
 BENCHMARK(BM_ForwardKinematicsAndSkinning)->Arg(kCmu)->Arg(kMannequin);
-BENCHMARK(BM_Frame)->Args({kCmu, 1})->Args({kCmu, 0})->Args({kMannequin, 1})->Args({kMannequin, 0});
+BENCHMARK(BM_Frame)
+    ->Args({kCmu, 1, 60})
+    ->Args({kCmu, 1, 6000})
+    ->Args({kCmu, 0, 60})
+    ->Args({kCmu, 0, 6000})
+    ->Args({kMannequin, 1, 60})
+    ->Args({kMannequin, 0, 60});
 
 BENCHMARK(BM_LoadCharacter)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
