@@ -21,3 +21,7 @@ target_link_libraries(mpml3d_anim PUBLIC glm::glm PRIVATE mpml3d::warnings)
 # Position independent like the Qt-based modules above it (Qt makes theirs so), since the
 # tool's command modules (app/) link it into shared objects.
 set_target_properties(mpml3d_anim PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The engine's per-frame work (sampling, blending, forward kinematics) is short loops over
+# quaternions and 4x4 products that -O2 leaves as calls; optimized builds inline them. No
+# floating-point option changes, so results are the same bit for bit.
+target_compile_options(mpml3d_anim PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O3>)
