@@ -310,7 +310,11 @@ void BM_LoadCharacter(benchmark::State &state)
             state.SkipWithError("cannot load the mannequin");
             return;
         }
-        benchmark::DoNotOptimize(loaded.model->meshes.size() + size_t(meshes));
+        if (meshes && !loaded.modelWithMeshes()) {
+            state.SkipWithError("cannot read the mannequin's meshes");
+            return;
+        }
+        benchmark::DoNotOptimize(loaded.model->meshes.size());
     }
 }
 
