@@ -321,6 +321,8 @@ void TestPlayback::seekPlaysAgain()
     QVERIFY(playback.seek(120));
     QCOMPARE(again.lines(), first.lines());
     QVERIFY(first.lines().contains(u"\"name\":\"b\""));
+}
+
 namespace {
 
 /// A polled clock that stands still: the test plays its time with advance().
