@@ -22,6 +22,7 @@ add_library(mpml3d_editor STATIC
   adverbs/adverbplot.cpp adverbs/adverbplot.h
   adverbs/weightbars.cpp adverbs/weightbars.h
   adverbs/catalogpane.cpp adverbs/catalogpane.h
+  adverbs/bindings.cpp adverbs/bindings.h
   # The plot graph view (issue 18): layout by Graphviz dot, the scene, the live states.
   graph/graphstyle.cpp graph/graphstyle.h
   graph/graphlayout.cpp graph/graphlayout.h

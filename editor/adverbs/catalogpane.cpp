@@ -5,6 +5,8 @@
 #include "editor/adverbs/adverbplot.h"
 #include "editor/adverbs/weightbars.h"
 #include "formats/importer.h"
+#include "mpml/resources.h"
+#include "player/playback.h"
 #include "workspace/workspace.h"
 
 #include <QCheckBox>
@@ -109,6 +111,10 @@ CatalogPane::CatalogPane(studio::Workspace *workspace, QWidget *parent)
     lc->setContentsMargins(0, 0, 0, 0);
     m_probeLabel = new QLabel;
     lc->addWidget(m_probeLabel);
+    m_liveLabel = new QLabel;
+    m_liveLabel->setWordWrap(true);
+    m_liveLabel->hide();
+    lc->addWidget(m_liveLabel);
     m_bars = new WeightBars;
     lc->addWidget(m_bars);
     auto *tabs = new QTabWidget;
@@ -137,6 +143,12 @@ CatalogPane::CatalogPane(studio::Workspace *workspace, QWidget *parent)
     m_loo->setToolTip(tr("How well the other samples predict each one: their weights at its "
                          "place and how far their blended phase boundaries land from its own"));
     tabs->addTab(m_loo, tr("Leave one out"));
+    m_bindings = table(tabs);
+    m_bindings->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    m_bindings->setToolTip(tr("The state parameters of the open scripts' agents that drive this "
+                              "gesture's adverbs (<AdverbBinding>): while it plays, the adverb "
+                              "follows the parameter"));
+    tabs->addTab(m_bindings, tr("Bindings"));
     lc->addWidget(tabs, 1);
     vsplit->addWidget(lower);
     vsplit->setStretchFactor(0, 3);
@@ -177,13 +189,29 @@ CatalogPane::CatalogPane(studio::Workspace *workspace, QWidget *parent)
     connect(m_remove, &QPushButton::clicked, this, [this] { removeSample(m_sample); });
 
     if (workspace) {
+        m_live = new LiveAdverbs(workspace->playback(), this);
+        connect(m_live, &LiveAdverbs::changed, this, &CatalogPane::showLive);
+        connect(workspace->playback(), &player::Playback::started, this, &CatalogPane::showLive);
+        connect(workspace->playback(), &player::Playback::stopped, this, &CatalogPane::showLive);
+        // The scripts' bindings: whenever one of them is checked again.
+        auto watchScript = [this](studio::Document *d) {
+            if (auto *script = qobject_cast<studio::ScriptDocument *>(d))
+                connect(script, &studio::Document::checked, this, &CatalogPane::fillBindings);
+        };
+        for (studio::Document *d : workspace->documents())
+            watchScript(d);
+        connect(workspace, &studio::Workspace::documentAdded, this, watchScript);
+        connect(workspace, &studio::Workspace::runLoaded, this, &CatalogPane::fillBindings);
         connect(workspace, &studio::Workspace::frontChanged, this, &CatalogPane::showDocument);
         connect(workspace, &studio::Workspace::documentClosing, this, [this](studio::Document *d) {
             if (m_catalog && m_catalog->document() == d) setCatalog(nullptr);
+            // After the document goes (it is deleted later): its bindings with it.
+            QMetaObject::invokeMethod(this, &CatalogPane::fillBindings, Qt::QueuedConnection);
         });
         connect(workspace, &studio::Workspace::selectionChanged, this,
                 [this](const studio::Selection &s) {
                     if (s.gestureSample != m_sample) selectSample(s.gestureSample);
+                    followLive();
                 });
     }
     refresh();
@@ -233,6 +261,7 @@ void CatalogPane::selectGesture(int gesture)
     readAnimations();
     refresh();
     if (m_workspace) m_workspace->selectGestureSample(-1);
+    followLive();
 }
 
 void CatalogPane::selectSample(int sample)
@@ -289,6 +318,7 @@ void CatalogPane::refresh()
     fillSamples();
     fillPhases();
     fillLeaveOneOut();
+    fillBindings();
     showWeights();
     m_add->setEnabled(valid && m_plot->gesture() >= 0);
     if (m_sample >= m_plot->space().sampleCount()) m_sample = -1;
@@ -668,6 +698,90 @@ void CatalogPane::showWeights()
     m_probeLabel->setText(
         space.dimensions() ? tr("Weights at the probe (%1):").arg(probe.join(QStringLiteral(", ")))
                            : QString());
+}
+
+void CatalogPane::fillBindings()
+{
+    std::vector<GestureBinding> found;
+    const int g = gesture();
+    if (m_workspace && m_catalog && g >= 0) {
+        const anim::GestureDefinition &def = m_catalog->catalog().gestures[size_t(g)];
+        std::vector<std::shared_ptr<const Validation>> checks;
+        for (studio::Document *d : m_workspace->documents())
+            if (auto *script = qobject_cast<studio::ScriptDocument *>(d);
+                script && !script->isCatalog() && script->lastCheck())
+                checks.push_back(script->lastCheck());
+        // The run's script as it was checked for the run (its text may have changed since).
+        if (const auto playing = m_workspace->playingCheck()) checks.push_back(playing);
+        for (const auto &check : checks) {
+            if (!check->result.document) continue;
+            for (GestureBinding &b : bindingsOf(*check->result.document, *m_workspace->resources(),
+                                                m_catalog->fileName(), def))
+                if (std::find(found.begin(), found.end(), b) == found.end())
+                    found.push_back(std::move(b));
+        }
+    }
+    if (found == m_bindingList && m_bindings->rowCount() == int(found.size())) return;
+    m_bindingList = std::move(found);
+    m_bindings->clear();
+    m_bindings->setColumnCount(4);
+    m_bindings->setHorizontalHeaderLabels(
+        {tr("Agent"), tr("State parameter"), tr("Adverb"), tr("Where")});
+    m_bindings->setRowCount(int(m_bindingList.size()));
+    for (int r = 0; r < int(m_bindingList.size()); ++r) {
+        const GestureBinding &b = m_bindingList[size_t(r)];
+        m_bindings->setItem(r, 0, new QTableWidgetItem(b.entity));
+        m_bindings->setItem(r, 1, new QTableWidgetItem(b.parameter));
+        m_bindings->setItem(r, 2, new QTableWidgetItem(b.adverb));
+        auto *where = new QTableWidgetItem(
+            QStringLiteral("%1:%2")
+                .arg(b.script.isEmpty() ? tr("untitled") : QFileInfo(b.script).fileName())
+                .arg(b.line));
+        where->setToolTip(b.script);
+        m_bindings->setItem(r, 3, where);
+    }
+    m_bindings->resizeColumnsToContents();
+}
+
+void CatalogPane::followLive()
+{
+    if (!m_live) return;
+    const int g = gesture();
+    const QString name =
+        g >= 0 ? QString::fromStdString(m_catalog->catalog().gestures[size_t(g)].name) : QString();
+    m_live->follow(m_workspace->selection().entity, name);
+    showLive();
+}
+
+void CatalogPane::showLive()
+{
+    if (!m_live) return;
+    const bool playing = m_workspace->playback()->loaded() && gesture() >= 0;
+    const AdverbSpace &space = m_plot->space();
+    if (m_live->live() && int(m_live->values().size()) == space.dimensions()) {
+        m_plot->setProbe(m_live->values());
+        QStringList values;
+        for (int d = 0; d < space.dimensions(); ++d) {
+            QString text =
+                QStringLiteral("%1 %2").arg(QString::fromStdString(space.adverbs()[size_t(d)].name),
+                                            number(double(m_live->values()[size_t(d)])));
+            for (const GestureBinding &b : m_bindingList)
+                if (b.adverbIndex == d && b.entity == m_live->entity())
+                    text += tr(" (from %1)").arg(b.parameter);
+            values << text;
+        }
+        m_liveLabel->setText(
+            tr("Live: %1 performs %2 with %3; the probe follows.")
+                .arg(m_live->entity(), m_live->gestureName(), values.join(QStringLiteral(", "))));
+    } else if (playing) {
+        m_liveLabel->setText(
+            m_live->entity().isEmpty()
+                ? tr("Playing: the probe follows the first agent that performs %1.")
+                      .arg(m_live->gestureName())
+                : tr("Playing: %1 does not perform %2 now.")
+                      .arg(m_live->entity(), m_live->gestureName()));
+    }
+    m_liveLabel->setVisible(playing);
 }
 
 } // namespace mpml3d::editor

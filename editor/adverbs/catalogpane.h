@@ -3,6 +3,8 @@
 // The catalog pane: a gestures file (thesis 6.2.4) beside its text, as its gestures, the
 // selected gesture's adverb space, its samples and their phases.
 
+#include "editor/adverbs/bindings.h"
+
 #include <QPointer>
 #include <QWidget>
 
@@ -79,6 +81,15 @@ public:
     /// The leave-one-out view: for each sample, the weights the others get at its place.
     QTableWidget *leaveOneOutTable() const { return m_loo; }
 
+    /// The AdverbBindings of the open scripts (and of the one playing) that drive the shown
+    /// gesture's adverbs (bindingsOf()), in the order of the documents, and their table.
+    const std::vector<GestureBinding> &bindings() const { return m_bindingList; }
+    QTableWidget *bindingTable() const { return m_bindings; }
+    /// While a presentation plays, the probe follows the adverbs the engine plays the shown
+    /// gesture with on the selected agent (the workspace's selected entity; with none, the
+    /// first agent that performs it): LiveAdverbs. Null without a workspace.
+    LiveAdverbs *liveAdverbs() const { return m_live; }
+
 Q_SIGNALS:
     /// A catalog is shown, or none is any more (for the dock to show or hide).
     void catalogShown(bool shown);
@@ -93,6 +104,9 @@ private:
     void fillSamples();
     void fillPhases();
     void fillLeaveOneOut();
+    void fillBindings();
+    void followLive();
+    void showLive();
     void showWeights();
     void readAnimations();
     void sampleEdited(QTableWidgetItem *item);
@@ -117,7 +131,10 @@ private:
     QLabel *m_probeLabel;
     AdverbPlot *m_plot;
     WeightBars *m_bars;
-    QTableWidget *m_samples, *m_phases, *m_loo;
+    QTableWidget *m_samples, *m_phases, *m_loo, *m_bindings;
+    std::vector<GestureBinding> m_bindingList;
+    LiveAdverbs *m_live = nullptr;
+    QLabel *m_liveLabel;
     QPushButton *m_add, *m_duplicate, *m_remove;
 };
 

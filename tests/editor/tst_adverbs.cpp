@@ -1,15 +1,18 @@
 // The adverb-space view of a gestures file (issue 19): the weights it shows are the engine's,
 // a drag is one undo step that undo takes back byte for byte, typed coordinates and text
 // edits move the points, drags stay inside the ranges. Under Xvfb.
+#include "anim/channel.h"
 #include "anim/verb.h"
 #include "documents/catalogdocument.h"
 #include "editor/adverbs/adverbplot.h"
+#include "editor/adverbs/bindings.h"
 #include "editor/adverbs/catalogpane.h"
 #include "editor/adverbs/weightbars.h"
 #include "editor/mainwindow.h"
 #include "editor/problemspane.h"
 #include "editor/scripteditor.h"
 #include "formats/nativeformats.h"
+#include "player/clock.h"
 #include "player/playback.h"
 #include "waits.h"
 #include "workspace/workspace.h"
@@ -514,6 +517,135 @@ private Q_SLOTS:
             regionField(space, FieldSlice{0, 1, {0, 0}}, size, sampleColours(), 3);
         QCOMPARE(coarse.size(), size);
         QCOMPARE(coarse.pixel(0, 0), coarse.pixel(2, 2));
+    }
+
+    void theProbeFollowsTheAdverbsTheEnginePlaysTheSelectedAgentWith()
+    {
+        Fixture f;
+        QVERIFY(f.ok);
+        // Two agents of the copied mannequin beat on and on, each with its speed bound to its
+        // own arousal; another gesture's binding and one of another character do not count.
+        const QString scriptPath = f.dir.filePath(QStringLiteral("bound.mpml3d"));
+        {
+            QFile script(scriptPath);
+            QVERIFY(script.open(QIODevice::WriteOnly));
+            script.write(R"(<MPML3D version="1.0">
+  <Head>
+    <Entities>
+      <Entity type="human" name="yuki" resourcePath="mannequin">
+        <StateParameter name="arousal" type="float" value="0.9"/>
+        <StateParameter name="reach" type="float" value="0.3"/>
+        <AdverbBinding parameter="arousal" gesture="BEAT" adverb="speed"/>
+        <AdverbBinding parameter="reach" gesture="point" adverb="height"/>
+      </Entity>
+      <Entity type="human" name="ken" resourcePath="mannequin">
+        <Property name="position">1 0 0</Property>
+        <StateParameter name="arousal" type="float" value="0.2"/>
+        <AdverbBinding parameter="arousal" gesture="beat" adverb="speed"/>
+      </Entity>
+    </Entities>
+  </Head>
+  <Body startImmediately="t">
+    <Task name="t">
+      <Parallel>
+        <Action>yuki.gesture("beat", repeat=true, amplitude=0.8)</Action>
+        <Action>ken.gesture("beat", repeat=true)</Action>
+      </Parallel>
+    </Task>
+  </Body>
+</MPML3D>
+)");
+        }
+        QString error;
+        studio::ScriptDocument *script = f.ws->open(scriptPath, &error);
+        QVERIFY2(script, qPrintable(error));
+        QTRY_VERIFY_WITH_TIMEOUT(script->lastCheck() && script->checkOfCurrentText(), kWait);
+        QCOMPARE(f.ws->front(), f.document);
+        const int beat = f.find("beat");
+        f.pane->selectGesture(beat);
+        // The bindings that drive the beat: both agents' arousal, where they are written.
+        QCOMPARE(int(f.pane->bindings().size()), 2);
+        const GestureBinding &yuki = f.pane->bindings()[0];
+        QCOMPARE(yuki.entity, QStringLiteral("yuki"));
+        QCOMPARE(yuki.parameter, QStringLiteral("arousal"));
+        QCOMPARE(yuki.adverb, QStringLiteral("speed"));
+        QCOMPARE(yuki.adverbIndex, 0);
+        QCOMPARE(yuki.line, 7);
+        QCOMPARE(f.pane->bindings()[1].entity, QStringLiteral("ken"));
+        QCOMPARE(f.pane->bindingTable()->rowCount(), 2);
+        QCOMPARE(f.pane->bindingTable()->item(0, 3)->text(), QStringLiteral("bound.mpml3d:7"));
+        // The point's binding shows with the point.
+        f.pane->selectGesture(f.find("point"));
+        QCOMPARE(int(f.pane->bindings().size()), 1);
+        QCOMPARE(f.pane->bindings()[0].adverb, QStringLiteral("height"));
+        f.pane->selectGesture(beat);
+
+        // Played on a clock that moves only when told.
+        player::VirtualClock clock;
+        player::Playback *playback = f.ws->playback();
+        playback->setClock(&clock);
+        const auto started = f.ws->play(script);
+        QVERIFY(started.started || started.pending);
+        QTRY_VERIFY_WITH_TIMEOUT(playback->loaded(), kWait);
+        // The engine's adverbs of the beat performing on an agent now.
+        auto engine = [&](const QString &agent) {
+            const anim::GestureChannel *body = playback->player()->body(agent);
+            const anim::GestureState *s = body ? body->gestureState(body->current()) : nullptr;
+            return s ? s->adverbs() : std::vector<float>{};
+        };
+        auto engineWeights = [&](const QString &agent) {
+            const anim::GestureChannel *body = playback->player()->body(agent);
+            const anim::GestureState *s = body ? body->gestureState(body->current()) : nullptr;
+            return s ? s->weights() : std::vector<float>{};
+        };
+        auto injectArousal = [&](const QString &agent, double value) {
+            player::InputEvent e;
+            e.entity = agent;
+            e.state = QStringLiteral("arousal");
+            e.value.type = player::InputValue::Type::Number;
+            e.value.number = value;
+            playback->player()->inject(e);
+            clock.advance(0.1);
+        };
+        // No agent selected: the first that performs the beat is followed.
+        for (int i = 0; i < 20 && !f.pane->liveAdverbs()->live(); ++i)
+            clock.advance(0.1);
+        QVERIFY(f.pane->liveAdverbs()->live());
+        const QString first = f.pane->liveAdverbs()->entity();
+        QVERIFY(first == u"yuki" || first == u"ken");
+        QCOMPARE(f.pane->plot()->probe(), engine(first));
+
+        // The selected agent is followed; a change of its bound parameter (simulated input)
+        // moves the probe to the values the engine took up, the weights shown with it.
+        f.ws->selectJoint(QStringLiteral("yuki"));
+        QCOMPARE(f.pane->liveAdverbs()->entity(), QStringLiteral("yuki"));
+        QCOMPARE(f.pane->plot()->probe(), engine(QStringLiteral("yuki")));
+        QCOMPARE(f.pane->plot()->probe(), (std::vector<float>{0.9f, 0.8f}));
+        injectArousal(QStringLiteral("yuki"), 0.35);
+        QCOMPARE(engine(QStringLiteral("yuki"))[0], 0.35f);
+        QCOMPARE(f.pane->plot()->probe(), engine(QStringLiteral("yuki")));
+        QCOMPARE(f.pane->weightBars()->weights(), engineWeights(QStringLiteral("yuki")));
+        // Out of the adverb's range: the engine clamps, and so does the probe.
+        injectArousal(QStringLiteral("yuki"), 4.0);
+        QCOMPARE(engine(QStringLiteral("yuki"))[0], 1.0f);
+        QCOMPARE(f.pane->plot()->probe(), engine(QStringLiteral("yuki")));
+        // Another agent's change leaves the probe where it is.
+        const std::vector<float> before = f.pane->plot()->probe();
+        injectArousal(QStringLiteral("ken"), 0.6);
+        QCOMPARE(f.pane->plot()->probe(), before);
+        // Selecting ken follows his beat.
+        f.ws->selectJoint(QStringLiteral("ken"));
+        QCOMPARE(f.pane->plot()->probe(), engine(QStringLiteral("ken")));
+        QCOMPARE(f.pane->plot()->probe()[0], 0.6f);
+        injectArousal(QStringLiteral("ken"), 0.15);
+        QCOMPARE(f.pane->plot()->probe(), engine(QStringLiteral("ken")));
+        QCOMPARE(f.pane->weightBars()->weights(), engineWeights(QStringLiteral("ken")));
+
+        // Stopped: the probe stays where it was and follows nothing any more.
+        f.ws->stop();
+        QVERIFY(!f.pane->liveAdverbs()->live());
+        QCOMPARE(f.pane->plot()->probe()[0], 0.15f);
+        playback->setClock(nullptr);
     }
 
     void screenshots()
