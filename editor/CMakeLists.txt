@@ -23,6 +23,8 @@ add_library(mpml3d_editor STATIC
   adverbs/weightbars.cpp adverbs/weightbars.h
   adverbs/catalogpane.cpp adverbs/catalogpane.h
   adverbs/bindings.cpp adverbs/bindings.h
+  adverbs/phasetimeline.cpp adverbs/phasetimeline.h
+  adverbs/gesturepreview.cpp adverbs/gesturepreview.h
   # The plot graph view (issue 18): layout by Graphviz dot, the scene, the live states.
   graph/graphstyle.cpp graph/graphstyle.h
   graph/graphlayout.cpp graph/graphlayout.h

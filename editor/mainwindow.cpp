@@ -1,6 +1,7 @@
 #include "mainwindow.h"
 
 #include "editor/adverbs/catalogpane.h"
+#include "editor/adverbs/gesturepreview.h"
 #include "editor/eventlog.h"
 #include "editor/findbar.h"
 #include "editor/gesturetrigger.h"
@@ -225,6 +226,17 @@ void MainWindow::buildDocks()
     connect(catalogPane, &CatalogPane::catalogShown, adverbs, &QDockWidget::setVisible);
     connect(catalogPane, &CatalogPane::message, this,
             [this](const QString &text) { statusBar()->showMessage(text, 6000); });
+    // Its preview plays in the viewport while no presentation does.
+    GesturePreview *preview = catalogPane->preview();
+    connect(preview, &GesturePreview::sceneChanged, this, [this, preview] {
+        if (!m_playback->loaded()) m_viewport->setScene(preview->scene());
+    });
+    connect(preview, &GesturePreview::activeChanged, this, [this](bool on) {
+        if (on || m_playback->loaded()) return;
+        m_viewport->setScene(viewport::PlayerScene{}); // until the front document's still
+        showStill();
+    });
+    connect(m_playback, &player::Playback::started, preview, &GesturePreview::stop);
     // The views reach each other through the workspace only.
     connect(m_outline, &QTreeWidget::itemClicked, this, [this](QTreeWidgetItem *i) {
         m_workspace->reveal(m_workspace->front(), i->data(0, Qt::UserRole).toLongLong());
@@ -512,8 +524,17 @@ void MainWindow::addEditor(studio::Document *document)
 bool MainWindow::askReload(ScriptEditor *e)
 {
     const bool edits = e->hasUnsavedChanges();
-    QMessageBox box(QMessageBox::Question, tr("File changed on disk"),
-                    tr("%1 was changed by another program.").arg(e->path()), QMessageBox::NoButton,
+    // The file that changed: the document's own, or a gestures file's animation files.
+    QStringList files = e->document()->changedOnDiskFiles();
+    if (files.isEmpty()) files << e->path();
+    QString what =
+        files.size() == 1
+            ? tr("%1 was changed by another program.").arg(files.front())
+            : tr("%1 were changed by another program.").arg(files.join(QStringLiteral(", ")));
+    if (!files.contains(e->path()))
+        what += u' ' + tr("It is an animation file of %1, whose phases you edit with it.")
+                           .arg(QFileInfo(e->path()).fileName());
+    QMessageBox box(QMessageBox::Question, tr("File changed on disk"), what, QMessageBox::NoButton,
                     this);
     box.setInformativeText(
         edits ? tr("You have unsaved edits here.\n\n"
@@ -816,6 +837,10 @@ void MainWindow::showStill()
     // While nothing plays, the viewport shows the scene as the current text sets it up
     // (a player built, not started: 3.5 ms for 5,000 lines, so only while it is seen).
     if (!m_viewport->isVisible()) return;
+    if (const auto *pane = findChild<CatalogPane *>(); pane && pane->preview()->active()) {
+        m_viewport->setScene(pane->preview()->scene()); // a gesture previewed
+        return;
+    }
     ScriptEditor *e = currentEditor();
     const auto v = e ? e->validation() : nullptr;
     showPlaying();

@@ -1,5 +1,6 @@
 // The main window's side of Play: what a play became (it waits for its check, it started, or
 // its errors keep it from starting), and the Run controls that say so.
+#include "editor/adverbs/catalogpane.h"
 #include "editor/problemspane.h"
 #include "editor/scripteditor.h"
 #include "mainwindow.h"
@@ -17,14 +18,14 @@ bool MainWindow::play(const QString &inputFile)
     ScriptEditor *e = currentEditor();
     if (!e) return false;
     if (e->isCatalog()) {
-        // A gestures file is no presentation: say where its gestures are, flag no error.
+        // A gestures file is no presentation: F5 previews the gesture shown in the Adverb
+        // space pane on its character, for the pane's probe.
         if (auto *d = findChild<QDockWidget *>(QStringLiteral("adverbs"))) d->raise();
-        statusBar()->showMessage(
-            tr("%1 is a gestures file: F5 plays <MPML3D> presentations. Its gestures are in "
-               "the Adverb space pane; they play in a script whose agent uses this character.")
-                .arg(e->displayName()),
-            10000);
-        return false;
+        auto *pane = findChild<CatalogPane *>();
+        if (!pane || !pane->catalog()) return false;
+        const bool started = pane->startPreview(); // its message says what plays, or why not
+        statusBar()->showMessage(pane->lastMessage(), 10000);
+        return started;
     }
     // The text as it is now, unsaved edits included: the workspace plays its check.
     return showPlayResult(m_workspace->play(e->document(), inputFile));

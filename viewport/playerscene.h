@@ -22,11 +22,23 @@ struct PlayerScene
     std::optional<Camera> scriptCamera; ///< the script's Camera, if it has one
 
     static PlayerScene of(const player::Player &player);
+    /// One character at the origin in `pose` (one entry per joint of its skeleton), named
+    /// `name` in the overlays: what the adverb-space pane's preview shows of a gesture.
+    static PlayerScene ofPose(std::shared_ptr<const formats::LoadedCharacter> character,
+                              const anim::Pose &pose, const QString &name);
 
     /// The view a player starts with: the script's camera, or one framing the scene.
     Camera initialCamera(float aspect) const;
     /// The bounds of one agent (the whole scene if it is not in it).
     std::pair<glm::vec3, glm::vec3> boundsOf(const QString &agent) const;
+
+private:
+    /// Adds a character drawn in `pose` and its overlay (the bounds widened by it); false
+    /// (nothing added) for a skeleton without joints.
+    static bool addCharacter(PlayerScene &scene,
+                             std::shared_ptr<const formats::LoadedCharacter> loaded,
+                             const anim::Pose &pose, const glm::mat4 &model, const QString &name,
+                             bool &first);
 };
 
 } // namespace mpml3d::viewport

@@ -66,7 +66,8 @@ QImage regionField(const AdverbSpace &space, const FieldSlice &slice, QSize size
         return {};
     step = std::max(step, 1);
     QImage image(size, QImage::Format_RGB32);
-    std::vector<float> point(size_t(dims), 0.0f), weights;
+    anim::ShepardWeigher weigher = space.weigher();
+    std::vector<float> point(size_t(dims), 0.0f), weights(static_cast<size_t>(n));
     std::copy_n(slice.point.begin(), std::min(slice.point.size(), point.size()), point.begin());
     const bool line = slice.yAxis < 0;
     const int w = size.width(), h = size.height();
@@ -85,7 +86,7 @@ QImage regionField(const AdverbSpace &space, const FieldSlice &slice, QSize size
                 point[size_t(slice.yAxis)] = 1.0f - (float(y) + 0.5f * float(step)) / float(h);
             for (int x = 0; x < w; x += step) {
                 point[size_t(slice.xAxis)] = (float(x) + 0.5f * float(step)) / float(w);
-                space.weightsAt(point, weights);
+                weigher.weights(point, weights);
                 const auto best = std::max_element(weights.begin(), weights.end());
                 const QRgb c =
                     shade(*best, colours[size_t(best - weights.begin()) % colours.size()]);

@@ -4,6 +4,7 @@
 // weights at any point, by the engine's own functions, and the field of the samples' regions.
 
 #include "anim/catalog.h"
+#include "anim/shepard.h"
 
 #include <QImage>
 #include <QRgb>
@@ -37,6 +38,9 @@ public:
     void weights(std::span<const float> probe, std::vector<float> &out) const;
     /// The weights at a normalized point (one value per adverb, not clamped).
     void weightsAt(std::span<const float> point, std::vector<float> &out) const;
+    /// What weighs many points without allocating (the field): the same weights as
+    /// weightsAt(), bit for bit, for a gesture with samples.
+    anim::ShepardWeigher weigher() const { return anim::ShepardWeigher(m_positions, dimensions()); }
     /// How the other samples predict sample `s` (the leave-one-out view): their weights at
     /// `s`'s position, one per sample, `s`'s own 0. Empty when the gesture has fewer than
     /// two samples.
@@ -64,6 +68,7 @@ struct FieldSlice
 /// row j at 1 - (j + 0.5) / height of the y axis (up), every row the same for a line.
 /// `step` > 1 weights one pixel in step x step and fills the block with it (a coarse field
 /// for a drag, step^2 times faster). Empty for a space without samples or dimensions.
+/// Nothing is allocated per pixel (AdverbSpace::weigher()).
 QImage regionField(const AdverbSpace &space, const FieldSlice &slice, QSize size,
                    std::span<const QRgb> colours, int step = 1);
 

@@ -7,6 +7,7 @@
 #include "player/playback.h"
 
 #include <QFileInfo>
+#include <QHash>
 
 namespace mpml3d::editor {
 

@@ -3,6 +3,8 @@
 #include "anim/verb.h"
 #include "documents/catalogdocument.h"
 #include "editor/adverbs/adverbplot.h"
+#include "editor/adverbs/gesturepreview.h"
+#include "editor/adverbs/phasetimeline.h"
 #include "editor/adverbs/weightbars.h"
 #include "formats/importer.h"
 #include "mpml/resources.h"
@@ -22,9 +24,11 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QPushButton>
+#include <QSlider>
 #include <QSplitter>
 #include <QTabWidget>
 #include <QTableWidget>
+#include <QToolButton>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -98,6 +102,27 @@ CatalogPane::CatalogPane(studio::Workspace *workspace, QWidget *parent)
     axes->addWidget(m_yAxis, 1);
     axes->addWidget(m_snap);
     rc->addLayout(axes);
+    // The preview in the viewport: play, loop or hold at a time.
+    m_preview = new GesturePreview(workspace ? workspace->resourceCache() : nullptr, this);
+    auto *previewRow = new QHBoxLayout;
+    m_previewButton = new QToolButton;
+    m_previewButton->setText(tr("Preview"));
+    m_previewButton->setCheckable(true);
+    m_previewButton->setToolTip(tr("Plays the gesture on its character in the viewport, "
+                                   "blended for the probe (F5)"));
+    m_loop = new QCheckBox(tr("Loop"));
+    m_loop->setChecked(true);
+    m_scrub = new QSlider(Qt::Horizontal);
+    m_scrub->setRange(0, 1000);
+    m_scrub->setToolTip(tr("Holds the preview at a time of the blended gesture"));
+    m_previewTime = new QLabel;
+    m_previewTime->setMinimumWidth(
+        fontMetrics().horizontalAdvance(QStringLiteral("0.000 / 0.000 s")));
+    previewRow->addWidget(m_previewButton);
+    previewRow->addWidget(m_loop);
+    previewRow->addWidget(m_scrub, 1);
+    previewRow->addWidget(m_previewTime);
+    rc->addLayout(previewRow);
     m_pinBox = new QWidget;
     m_pins = new QFormLayout(m_pinBox);
     m_pins->setContentsMargins(0, 0, 0, 0);
@@ -135,9 +160,42 @@ CatalogPane::CatalogPane(studio::Workspace *workspace, QWidget *parent)
     buttons->addStretch();
     sc->addLayout(buttons);
     tabs->addTab(samplesPage, tr("Samples"));
-    m_phases = table(tabs);
+    auto *phasesPage = new QWidget;
+    auto *pc = new QVBoxLayout(phasesPage);
+    pc->setContentsMargins(0, 0, 0, 0);
+    m_timeline = new PhaseTimeline;
+    m_timeline->setToolTip(tr("The samples' phases on one time axis; dotted lines join the "
+                              "keytimes the engine aligns (eq. 5.2). Drag a boundary to move "
+                              "it; click a phase to type its times and flags."));
+    pc->addWidget(m_timeline);
+    auto *phaseRow = new QHBoxLayout;
+    m_phaseLabel = new QLabel(tr("Click a phase"));
+    m_phaseBegin = new QDoubleSpinBox;
+    m_phaseEnd = new QDoubleSpinBox;
+    for (QDoubleSpinBox *box : {m_phaseBegin, m_phaseEnd}) {
+        box->setDecimals(3);
+        box->setRange(0, 3600);
+        box->setSingleStep(0.01);
+        box->setSuffix(tr(" s"));
+        box->setKeyboardTracking(false);
+    }
+    m_performing = new QCheckBox(tr("performing"));
+    m_vital = new QCheckBox(tr("vital"));
+    m_vitalHold = new QCheckBox(tr("vital hold"));
+    m_vital->setToolTip(tr("A transition waits until the next phase that is not vital"));
+    m_vitalHold->setToolTip(tr("A vital hold: vital, but skipped once the gesture is interrupted"));
+    phaseRow->addWidget(m_phaseLabel, 1);
+    phaseRow->addWidget(m_phaseBegin);
+    phaseRow->addWidget(new QLabel(QStringLiteral("\u2013")));
+    phaseRow->addWidget(m_phaseEnd);
+    phaseRow->addWidget(m_performing);
+    phaseRow->addWidget(m_vital);
+    phaseRow->addWidget(m_vitalHold);
+    pc->addLayout(phaseRow);
+    m_phases = table(phasesPage);
     m_phases->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    tabs->addTab(m_phases, tr("Phases"));
+    pc->addWidget(m_phases, 1);
+    tabs->addTab(phasesPage, tr("Phases"));
     m_loo = table(tabs);
     m_loo->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_loo->setToolTip(tr("How well the other samples predict each one: their weights at its "
@@ -179,11 +237,35 @@ CatalogPane::CatalogPane(studio::Workspace *workspace, QWidget *parent)
             spin->setValue(double(m_plot->probe()[size_t(adverb)]));
         }
     });
+    connect(m_plot, &AdverbPlot::probeChanged, m_preview,
+            [this] { m_preview->setProbe(m_plot->probe()); });
+    connect(m_previewButton, &QToolButton::clicked, this, [this](bool on) {
+        if (on)
+            startPreview();
+        else
+            m_preview->stop();
+    });
+    connect(m_preview, &GesturePreview::activeChanged, this, [this](bool on) {
+        m_previewButton->setChecked(on);
+        showPreviewTime();
+    });
+    connect(m_loop, &QCheckBox::toggled, m_preview, &GesturePreview::setLooping);
+    connect(m_scrub, &QSlider::valueChanged, this, [this](int v) {
+        m_loop->setChecked(false);
+        m_preview->setTime(m_preview->duration() * v / 1000.0);
+    });
+    connect(m_preview, &GesturePreview::timeChanged, this, &CatalogPane::showPreviewTime);
     connect(m_plot, &AdverbPlot::sampleClicked, this, &CatalogPane::selectSample);
     connect(m_samples, &QTableWidget::itemChanged, this, &CatalogPane::sampleEdited);
     connect(m_samples, &QTableWidget::currentCellChanged, this, [this](int row) {
         if (!m_filling && row >= 0) selectSample(row);
     });
+    connect(m_timeline, &PhaseTimeline::phaseSelected, this, &CatalogPane::fillPhaseEditor);
+    connect(m_timeline, &PhaseTimeline::message, this, [this](const QString &t) { say(t, false); });
+    connect(m_phaseBegin, &QDoubleSpinBox::valueChanged, this, [this] { phaseTimeTyped(false); });
+    connect(m_phaseEnd, &QDoubleSpinBox::valueChanged, this, [this] { phaseTimeTyped(true); });
+    for (QCheckBox *box : {m_performing, m_vital, m_vitalHold})
+        connect(box, &QCheckBox::clicked, this, &CatalogPane::phaseFlagsTyped);
     connect(m_add, &QPushButton::clicked, this, &CatalogPane::chooseAnimation);
     connect(m_duplicate, &QPushButton::clicked, this, [this] { duplicateSample(m_sample); });
     connect(m_remove, &QPushButton::clicked, this, [this] { removeSample(m_sample); });
@@ -230,12 +312,15 @@ void CatalogPane::setCatalog(studio::CatalogDocument *catalog)
     m_catalog = catalog;
     m_sample = -1;
     m_plot->setCatalog(catalog);
+    m_timeline->setCatalog(catalog);
+    m_preview->setCatalog(catalog);
     if (catalog) {
         connect(catalog, &studio::CatalogDocument::catalogChanged, this, &CatalogPane::refresh);
         connect(catalog, &studio::CatalogDocument::validityChanged, this, &CatalogPane::refresh);
         connect(catalog, &studio::CatalogDocument::phasesChanged, this, [this] {
             fillPhases();
             fillLeaveOneOut();
+            fillPhaseEditor();
         });
     }
     fillGestures();
@@ -253,6 +338,9 @@ void CatalogPane::selectGesture(int gesture)
 {
     if (!m_catalog || gesture >= int(m_catalog->catalog().gestures.size())) gesture = -1;
     m_plot->setGesture(gesture);
+    m_timeline->setGesture(gesture);
+    m_preview->setProbe(m_plot->probe());
+    m_preview->setGesture(gesture);
     {
         const QSignalBlocker block(m_gestures);
         m_gestures->setCurrentRow(gesture);
@@ -314,9 +402,13 @@ void CatalogPane::refresh()
         const QSignalBlocker block(m_gestures);
         m_gestures->setCurrentRow(gesture());
     }
+    if (m_timeline->gesture() != gesture()) m_timeline->setGesture(gesture());
+    if (m_preview->gesture() != gesture()) m_preview->setGesture(gesture());
+    m_previewButton->setEnabled(valid && gesture() >= 0);
     fillAxes();
     fillSamples();
     fillPhases();
+    fillPhaseEditor();
     fillLeaveOneOut();
     fillBindings();
     showWeights();
@@ -690,6 +782,7 @@ void CatalogPane::showWeights()
                           .remove(QStringLiteral(".anim.xml"));
     if (space.sampleCount() != labels.size()) labels.clear();
     m_bars->setWeights(labels, labels.isEmpty() ? std::vector<float>{} : m_plot->probeWeights());
+    m_timeline->setWeights(m_bars->weights());
     QStringList probe;
     for (int d = 0; d < space.dimensions(); ++d)
         probe << QStringLiteral("%1 %2").arg(
@@ -782,6 +875,84 @@ void CatalogPane::showLive()
                       .arg(m_live->entity(), m_live->gestureName()));
     }
     m_liveLabel->setVisible(playing);
+}
+
+void CatalogPane::fillPhaseEditor()
+{
+    const int s = m_timeline->selectedSample(), k = m_timeline->selectedPhase();
+    const bool on = m_catalog && s >= 0 && k >= 0 && m_catalog->isValid();
+    for (QWidget *w : std::initializer_list<QWidget *>{m_phaseBegin, m_phaseEnd, m_performing,
+                                                       m_vital, m_vitalHold})
+        w->setEnabled(on);
+    if (!on) {
+        m_phaseLabel->setText(tr("Click a phase to type its times and flags"));
+        return;
+    }
+    const anim::Phase &p = m_timeline->phases(s)[size_t(k)];
+    m_phaseLabel->setText(tr("%1 of %2:")
+                              .arg(QString::fromStdString(p.name),
+                                   QFileInfo(QString::fromStdString(m_catalog->catalog()
+                                                                        .gestures[size_t(gesture())]
+                                                                        .samples[size_t(s)]
+                                                                        .animation))
+                                       .fileName()));
+    const QSignalBlocker b1(m_phaseBegin), b2(m_phaseEnd);
+    m_phaseBegin->setValue(double(p.begin));
+    m_phaseEnd->setValue(double(p.end));
+    m_performing->setChecked(p.performing);
+    m_vital->setChecked(p.vital);
+    m_vitalHold->setChecked(p.vitalHold);
+}
+
+void CatalogPane::phaseTimeTyped(bool end)
+{
+    const int s = m_timeline->selectedSample(), k = m_timeline->selectedPhase();
+    if (!m_catalog || s < 0 || k < 0) return;
+    const float value = float((end ? m_phaseEnd : m_phaseBegin)->value());
+    if (!m_timeline->moveBoundary(s, k, end, value)) say(m_timeline->refusal(), false);
+    fillPhaseEditor(); // what the file says now, moved or not
+}
+
+void CatalogPane::phaseFlagsTyped()
+{
+    const int s = m_timeline->selectedSample(), k = m_timeline->selectedPhase();
+    if (!m_catalog || s < 0 || k < 0 || gesture() < 0) return;
+    const QString animation = QString::fromStdString(
+        m_catalog->catalog().gestures[size_t(gesture())].samples[size_t(s)].animation);
+    if (!m_catalog->setPhaseFlags(animation, k, m_performing->isChecked(), m_vital->isChecked(),
+                                  m_vitalHold->isChecked()))
+        say(m_catalog->refusal(), false);
+    fillPhaseEditor();
+}
+
+bool CatalogPane::startPreview()
+{
+    m_preview->setProbe(m_plot->probe());
+    m_preview->setGesture(gesture());
+    m_preview->setLooping(m_loop->isChecked());
+    if (!m_preview->start()) {
+        m_previewButton->setChecked(false);
+        return say(tr("No preview: %1").arg(m_preview->error()), false);
+    }
+    return say(
+        tr("Previewing %1 on the character of %2 in the viewport; the probe sets its "
+           "adverbs.")
+            .arg(QString::fromStdString(m_catalog->catalog().gestures[size_t(gesture())].name),
+                 QFileInfo(m_catalog->fileName()).fileName()),
+        true);
+}
+
+void CatalogPane::showPreviewTime()
+{
+    const bool on = m_preview->active();
+    m_scrub->setEnabled(on);
+    m_previewTime->setText(on ? QStringLiteral("%1 / %2 s")
+                                    .arg(m_preview->time(), 0, 'f', 2)
+                                    .arg(m_preview->duration(), 0, 'f', 2)
+                              : QString());
+    const double d = m_preview->duration();
+    const QSignalBlocker block(m_scrub); // a time shown, not one chosen
+    m_scrub->setValue(on && d > 0 ? int(std::lround(1000.0 * m_preview->time() / d)) : 0);
 }
 
 } // namespace mpml3d::editor

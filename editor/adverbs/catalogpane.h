@@ -17,6 +17,8 @@ class QFormLayout;
 class QLabel;
 class QListWidget;
 class QPushButton;
+class QSlider;
+class QToolButton;
 class QTableWidget;
 class QTableWidgetItem;
 
@@ -29,6 +31,8 @@ class Workspace;
 namespace mpml3d::editor {
 
 class AdverbPlot;
+class GesturePreview;
+class PhaseTimeline;
 class WeightBars;
 
 /// The structured view of the front document when it is a gestures file: the list of its
@@ -77,6 +81,14 @@ public:
     QListWidget *gestureList() const { return m_gestures; }
     QTableWidget *sampleTable() const { return m_samples; }
     QTableWidget *phaseTable() const { return m_phases; }
+    /// The phases on one time axis (drag a boundary), and the selected phase's times and
+    /// flags to type: each edit one step of the undo history.
+    PhaseTimeline *phaseTimeline() const { return m_timeline; }
+    QDoubleSpinBox *phaseBeginBox() const { return m_phaseBegin; }
+    QDoubleSpinBox *phaseEndBox() const { return m_phaseEnd; }
+    QCheckBox *performingBox() const { return m_performing; }
+    QCheckBox *vitalBox() const { return m_vital; }
+    QCheckBox *vitalHoldBox() const { return m_vitalHold; }
     QCheckBox *snapBox() const { return m_snap; }
     /// The leave-one-out view: for each sample, the weights the others get at its place.
     QTableWidget *leaveOneOutTable() const { return m_loo; }
@@ -89,6 +101,17 @@ public:
     /// gesture with on the selected agent (the workspace's selected entity; with none, the
     /// first agent that performs it): LiveAdverbs. Null without a workspace.
     LiveAdverbs *liveAdverbs() const { return m_live; }
+
+    /// The shown gesture played on its character for the probe (the main window puts its
+    /// scene in the viewport): looping, or held at the scrubber's time; it follows the probe
+    /// and every edit. F5 on a gestures file starts it.
+    GesturePreview *preview() const { return m_preview; }
+    /// Starts the preview; false with why (lastMessage(), message()) when it cannot.
+    bool startPreview();
+    QToolButton *previewButton() const { return m_previewButton; }
+    QCheckBox *loopBox() const { return m_loop; }
+    /// 0 to 1000 over the blended gesture's duration: moving it holds the pose there.
+    QSlider *scrubber() const { return m_scrub; }
 
 Q_SIGNALS:
     /// A catalog is shown, or none is any more (for the dock to show or hide).
@@ -105,6 +128,10 @@ private:
     void fillPhases();
     void fillLeaveOneOut();
     void fillBindings();
+    void fillPhaseEditor();
+    void showPreviewTime();
+    void phaseTimeTyped(bool end);
+    void phaseFlagsTyped();
     void followLive();
     void showLive();
     void showWeights();
@@ -135,6 +162,15 @@ private:
     std::vector<GestureBinding> m_bindingList;
     LiveAdverbs *m_live = nullptr;
     QLabel *m_liveLabel;
+    PhaseTimeline *m_timeline;
+    GesturePreview *m_preview;
+    QToolButton *m_previewButton;
+    QCheckBox *m_loop;
+    QSlider *m_scrub;
+    QLabel *m_previewTime;
+    QLabel *m_phaseLabel;
+    QDoubleSpinBox *m_phaseBegin, *m_phaseEnd;
+    QCheckBox *m_performing, *m_vital, *m_vitalHold;
     QPushButton *m_add, *m_duplicate, *m_remove;
 };
 

@@ -290,7 +290,8 @@ void CatalogDocument::rereadAnimation(const QString &name, Animation &animation)
             animation.phaseElements.push_back(p);
     const bool changed = !animation.read || !samePhases(animation.phases, clip.phases);
     animation.read = true;
-    animation.phases = std::move(clip.phases);
+    animation.phases = clip.phases;
+    animation.clip = std::make_shared<const anim::Clip>(std::move(clip));
     if (changed) Q_EMIT phasesChanged(name);
 }
 
@@ -604,6 +605,12 @@ const std::vector<anim::Phase> *CatalogDocument::phases(const QString &name) con
 {
     const auto it = m_animations.find(name);
     return it == m_animations.end() || !it->second->read ? nullptr : &it->second->phases;
+}
+
+std::shared_ptr<const anim::Clip> CatalogDocument::clip(const QString &name) const
+{
+    const auto it = m_animations.find(name);
+    return it == m_animations.end() || !it->second->read ? nullptr : it->second->clip;
 }
 
 const std::vector<anim::Phase> *CatalogDocument::samplePhases(int gesture, int sample) const

@@ -141,6 +141,7 @@ public:
     QMap<QString, QString> unsavedFiles() const override;
     void reloadFiles() override;
     void keepFiles() override;
+    QStringList changedOnDiskFiles() const override;
     /// The animation files given, in name order.
     QStringList animations() const;
     /// The current text of an animation file given ("" for one not given).
@@ -148,6 +149,9 @@ public:
     /// The phases that animation file last read with; nullptr when it was not given (or
     /// never read).
     const std::vector<anim::Phase> *phases(const QString &animation) const;
+    /// The animation as that file last read (duration, phases, keyframe tracks, not bound to
+    /// a skeleton): what a save would write, unsaved edits included; null as phases() says.
+    std::shared_ptr<const anim::Clip> clip(const QString &animation) const;
     /// The phases of a sample's animation file; nullptr as phases() says.
     const std::vector<anim::Phase> *samplePhases(int gesture, int sample) const;
     /// Whether the animation file's text differs from the one last given or marked saved:

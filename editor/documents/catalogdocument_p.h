@@ -17,6 +17,7 @@ struct CatalogDocument::Animation
     bool bom = false;           ///< the file starts with a UTF-8 byte order mark (kept on save)
     bool changedOnDisk = false; ///< changed there while its text here was modified
     std::vector<anim::Phase> phases;
+    std::shared_ptr<const anim::Clip> clip; ///< as the text last read (its tracks not bound)
     formats::FormatError error;
     bool read = false; ///< the text has read once: phases are the last good ones
     XmlSpans xml;      ///< of the current text; empty when it does not read

@@ -182,6 +182,14 @@ void CatalogDocument::keepFiles()
     }
 }
 
+QStringList CatalogDocument::changedOnDiskFiles() const
+{
+    QStringList files;
+    for (const auto &[name, animation] : m_animations)
+        if (animation->fromDisk && animation->changedOnDisk) files << animationPath(name);
+    return files;
+}
+
 QStringList CatalogDocument::restoreAnimationFiles(const QMap<QString, QString> &files)
 {
     QStringList unknown;

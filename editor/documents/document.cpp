@@ -245,6 +245,16 @@ void Document::companionEdited()
     Q_EMIT titleChanged();
 }
 
+QStringList Document::changedOnDiskFiles() const
+{
+    QStringList files;
+    if (!m_path.isEmpty() && QFileInfo::exists(m_path) &&
+        formats::readFileBounded(m_path, ParseLimits().maxBytes).bytes != m_diskBytes)
+        files << m_path;
+    if (m_companion) files << m_companion->changedOnDiskFiles();
+    return files;
+}
+
 void Document::companionChangedOnDisk()
 {
     Q_EMIT changedOnDisk();

@@ -37,6 +37,9 @@ public:
     virtual void reloadFiles() = 0;
     /// The user keeps the text over a change on disk: files changed there stay unsaved.
     virtual void keepFiles() = 0;
+    /// The files (absolute paths) changed on disk while their text here is unsaved, that
+    /// neither reloadFiles() nor keepFiles() answered yet: what the question names.
+    virtual QStringList changedOnDiskFiles() const { return {}; }
 };
 
 /// A text document that owns its file: the path, the bytes last read or written, atomic
@@ -99,6 +102,10 @@ public:
     /// text; reload() reads them again, markUnsaved() keeps them.
     void setCompanion(DocumentCompanion *companion) { m_companion = companion; }
     DocumentCompanion *companion() const { return m_companion; }
+    /// What a change on disk (changedOnDisk()) is about: the document's own file when it
+    /// holds other bytes than those last read or written, then the companion's files changed
+    /// there (DocumentCompanion::changedOnDiskFiles()); absolute paths.
+    QStringList changedOnDiskFiles() const;
     /// A companion's text changed: the title and the autosave follow.
     void companionEdited();
     /// A companion's file changed on disk while its text here is unsaved: changedOnDisk(),

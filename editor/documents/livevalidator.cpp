@@ -10,6 +10,7 @@
 #include "mpml/resources.h"
 
 #include <QCoreApplication>
+#include <QDir>
 #include <QFileInfo>
 #include <QThreadPool>
 
@@ -93,14 +94,15 @@ void LiveValidator::start()
     const QString text = m_pending, fileName = m_fileName;
     auto resources = m_resources;
     auto cache = m_cache;
+    const QMap<QString, QString> unsaved = m_unsaved;
     auto alive = m_alive;
     auto job = std::make_shared<Job>();
     m_newest = job;
     ++m_running;
     QThreadPool::globalInstance()->start(
-        [this, generation, text, fileName, resources, cache, alive, job] {
+        [this, generation, text, fileName, resources, cache, unsaved, alive, job] {
             auto v = std::make_shared<const Validation>(
-                run(generation, text, fileName, resources.get(), cache.get()));
+                run(generation, text, fileName, resources.get(), cache.get(), unsaved));
             {
                 const std::lock_guard lock(job->mutex);
                 job->result = v;
@@ -190,16 +192,27 @@ namespace {
 /// A gesture catalog, model, mesh or animation file: checked by the native formats'
 /// reader; its errors become diagnostics at their line and column.
 bool checkNativeFormat(const QString &root, const QString &text, const QString &fileName,
-                       CheckResult &out)
+                       const QMap<QString, QString> &unsaved, CheckResult &out)
 {
     const QByteArray xml = text.toUtf8();
     formats::FormatErrors errors;
     if (root == u"Gestures") {
         // The catalog's checks, with the files it names read beside it once it has a file.
         const bool onDisk = QFileInfo(fileName).isAbsolute();
-        CatalogCheck c = checkCatalogText(text, fileName,
-                                          onDisk ? formats::catalogFilesBeside(fileName)
-                                                 : formats::CatalogFileReader());
+        formats::CatalogFileReader read;
+        if (onDisk) read = formats::catalogFilesBeside(fileName);
+        if (onDisk && !unsaved.isEmpty()) {
+            // Unsaved texts stand in for their files; the rest is read as the disk has it.
+            const QDir folder = QFileInfo(fileName).absoluteDir();
+            read = [disk = std::move(read), unsaved, folder](const QString &name, QByteArray &bytes,
+                                                             QString *why, bool *missing) {
+                const auto it = unsaved.constFind(QDir::cleanPath(folder.absoluteFilePath(name)));
+                if (it == unsaved.constEnd()) return disk(name, bytes, why, missing);
+                bytes = it->toUtf8();
+                return true;
+            };
+        }
+        CatalogCheck c = checkCatalogText(text, fileName, read);
         out.document = std::move(c.document);
         out.diagnostics = std::move(c.diagnostics);
         out.omitted = c.omitted;
@@ -237,12 +250,13 @@ bool checkNativeFormat(const QString &root, const QString &text, const QString &
 } // namespace
 
 Validation LiveValidator::run(quint64 generation, const QString &text, const QString &fileName,
-                              const ResourceLocator *resources, formats::ResourceCache *cache)
+                              const ResourceLocator *resources, formats::ResourceCache *cache,
+                              const QMap<QString, QString> &unsavedFiles)
 {
     Validation v;
     v.generation = generation;
     v.text = text;
-    if (checkNativeFormat(rootElementName(text), text, fileName, v.result)) return v;
+    if (checkNativeFormat(rootElementName(text), text, fileName, unsavedFiles, v.result)) return v;
     v.result = checkText(text, fileName, resources, cache);
     const Document &doc = *v.result.document;
     std::vector<std::pair<script::Span, TokenKind>> spans;

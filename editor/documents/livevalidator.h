@@ -3,6 +3,7 @@
 #include "documents/languageservice.h"
 #include "mpml/validator.h"
 
+#include <QMap>
 #include <QObject>
 #include <QTimer>
 
@@ -94,11 +95,16 @@ public:
         m_cache = std::move(cache);
     }
     const std::shared_ptr<formats::ResourceCache> &resourceCache() const { return m_cache; }
+    /// Files the checks read as this text rather than from disk (absolute path to text): a
+    /// gestures file's unsaved animation files (CatalogDocument::unsavedFiles()), so that its
+    /// check is of what a save would write. Takes effect with the next check.
+    void setUnsavedFiles(QMap<QString, QString> files) { m_unsaved = std::move(files); }
+    const QMap<QString, QString> &unsavedFiles() const { return m_unsaved; }
 
     /// The check itself, as the worker runs it (tests and benchmarks call it directly).
     static Validation run(quint64 generation, const QString &text, const QString &fileName,
-                          const ResourceLocator *resources,
-                          formats::ResourceCache *cache = nullptr);
+                          const ResourceLocator *resources, formats::ResourceCache *cache = nullptr,
+                          const QMap<QString, QString> &unsavedFiles = {});
 
 Q_SIGNALS:
     void finished(const std::shared_ptr<const mpml3d::editor::Validation> &validation);
@@ -116,6 +122,7 @@ private:
     int m_running = 0;
     std::shared_ptr<const ResourceLocator> m_resources;
     std::shared_ptr<formats::ResourceCache> m_cache;
+    QMap<QString, QString> m_unsaved;
     std::shared_ptr<bool> m_alive;
 };
 

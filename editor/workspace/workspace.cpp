@@ -158,15 +158,18 @@ CatalogDocument *Workspace::catalogOf(Document *document)
     // read its new phases.
     connect(catalog, &CatalogDocument::animationSaved, m_cache.get(),
             &formats::ResourceCache::invalidate);
-    // The gestures file's own check reads the animation files from disk: it runs again
-    // when one is written or read anew.
+    // The gestures file's own check reads the animation files as a save would write them:
+    // the unsaved ones as their text here, the others from disk. It runs again when one is
+    // edited, written or read anew.
     if (auto *script = qobject_cast<ScriptDocument *>(document)) {
-        auto recheck = [script] { script->validator().schedule(script->text()); };
+        auto recheck = [script, catalog] {
+            script->validator().setUnsavedFiles(catalog->unsavedFiles());
+            if (!script->isReadOnly()) script->validator().schedule(script->text());
+        };
         connect(catalog, &CatalogDocument::animationSaved, script, recheck);
-        connect(catalog, &CatalogDocument::phasesChanged, script,
-                [catalog, recheck](const QString &name) {
-                    if (!catalog->isAnimationModified(name)) recheck();
-                });
+        connect(catalog, &CatalogDocument::animationTextChanged, script, recheck);
+        connect(catalog, &CatalogDocument::phasesChanged, script, recheck);
+        script->validator().setUnsavedFiles(catalog->unsavedFiles());
     }
     Q_EMIT catalogAdded(document, catalog);
     return catalog;

@@ -8,6 +8,7 @@ add_library(mpml3d_anim STATIC
   model.cpp model.h
   catalog.cpp catalog.h
   verb.cpp verb.h
+  shepard.cpp shepard.h
   transition.cpp transition.h
   character.cpp character.h
   channel.cpp channel.h

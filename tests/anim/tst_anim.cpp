@@ -7,11 +7,13 @@
 #include "anim/face.h"
 #include "anim/gaze.h"
 #include "anim/quat.h"
+#include "anim/shepard.h"
 #include "anim/transition.h"
 #include "formats/characterloader.h"
 
 #include <QTest>
 
+#include <cstring>
 #include <random>
 
 using namespace mpml3d::anim;
@@ -154,6 +156,59 @@ private slots:
             for (int k = 0; k < 5; ++k)
                 QCOMPARE(w[size_t(k)], k == i ? 1.0f : 0.0f);
         }
+    }
+
+    void theWeigherGivesTheEnginesWeightsBitForBit()
+    {
+        // Random sample sets of every size class (one sample, a pair, the pane's eight, more
+        // than the engine keeps on its stack) in one to four dimensions, with coincident and
+        // nearly coincident samples, weighed at random points inside and outside the unit
+        // box, on samples and within 1e-6 of them: every weight identical to the engine's.
+        std::mt19937 rng(19);
+        std::uniform_real_distribution<float> unit(0, 1), wide(-0.5f, 1.5f), tiny(-2e-6f, 2e-6f);
+        int points = 0;
+        for (int dims = 1; dims <= 4; ++dims)
+            for (int n : {1, 2, 3, 8, 16, 70}) {
+                std::vector<float> pos;
+                for (int i = 0; i < n * dims; ++i)
+                    pos.push_back(unit(rng));
+                if (n >= 3) { // a sample twice, and one a hair from another
+                    std::copy_n(pos.begin(), dims, pos.begin() + dims);
+                    for (int k = 0; k < dims; ++k)
+                        pos[size_t(2 * dims + k)] = pos[size_t(k)] + tiny(rng);
+                }
+                ShepardWeigher weigher(pos, dims);
+                QCOMPARE(weigher.sampleCount(), n);
+                std::vector<float> engine, fast(static_cast<size_t>(n));
+                std::vector<float> p(static_cast<size_t>(dims));
+                for (int trial = 0; trial < 400; ++trial) {
+                    const int kind = trial % 4;
+                    const int s = int(rng() % unsigned(n));
+                    for (int k = 0; k < dims; ++k)
+                        p[size_t(k)] = kind == 0   ? unit(rng)
+                                       : kind == 1 ? wide(rng)
+                                       : kind == 2 ? pos[size_t(s * dims + k)]
+                                                   : pos[size_t(s * dims + k)] + tiny(rng);
+                    shepardWeights(pos, dims, p, engine);
+                    std::fill(fast.begin(), fast.end(), -1.0f);
+                    weigher.weights(p, fast);
+                    QCOMPARE(engine.size(), fast.size());
+                    QVERIFY2(std::memcmp(engine.data(), fast.data(), fast.size() * sizeof(float)) ==
+                                 0,
+                             qPrintable(QStringLiteral("dims %1, %2 samples, trial %3")
+                                            .arg(dims)
+                                            .arg(n)
+                                            .arg(trial)));
+                    ++points;
+                }
+            }
+        QCOMPARE(points, 4 * 6 * 400);
+        // No dimensions: one weight, as the engine gives.
+        ShepardWeigher none(std::vector<float>{}, 0);
+        std::vector<float> engine, fast(1);
+        shepardWeights({}, 0, {}, engine);
+        none.weights({}, fast);
+        QCOMPARE(fast, engine);
     }
 
     void weightsSumToOneAndVaryContinuously()

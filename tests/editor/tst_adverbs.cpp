@@ -3,10 +3,12 @@
 // edits move the points, drags stay inside the ranges. Under Xvfb.
 #include "anim/channel.h"
 #include "anim/verb.h"
+#include "catalogfixture.h"
 #include "documents/catalogdocument.h"
 #include "editor/adverbs/adverbplot.h"
 #include "editor/adverbs/bindings.h"
 #include "editor/adverbs/catalogpane.h"
+#include "editor/adverbs/gesturepreview.h"
 #include "editor/adverbs/weightbars.h"
 #include "editor/mainwindow.h"
 #include "editor/problemspane.h"
@@ -14,6 +16,7 @@
 #include "formats/nativeformats.h"
 #include "player/clock.h"
 #include "player/playback.h"
+#include "viewport/viewportwidget.h"
 #include "waits.h"
 #include "workspace/workspace.h"
 
@@ -25,6 +28,7 @@
 #include <QDoubleSpinBox>
 #include <QListWidget>
 #include <QSettings>
+#include <QSlider>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTableWidget>
@@ -34,52 +38,13 @@
 
 using namespace mpml3d;
 using namespace mpml3d::editor;
+using mpml3d::test::bytesOf;
+using mpml3d::test::CatalogFixture;
+using mpml3d::test::kWait;
 using studio::CatalogDocument;
 using studio::Workspace;
 
 namespace {
-
-constexpr int kWait = mpml3d::test::kEventTimeoutMs;
-const QString kMannequin = QStringLiteral(MPML3D_SOURCE_DIR "/resources/characters/mannequin");
-
-/// A gesture with three adverbs, made of the beat's samples, so that a slice is shown.
-const QString kReach = QStringLiteral(
-    "    <Gesture name=\"reach\" type=\"culmination\">\n"
-    "        <Adverb name=\"speed\" min=\"0\" max=\"1\" default=\"0.5\"/>\n"
-    "        <Adverb name=\"amplitude\" min=\"0\" max=\"2\" default=\"1\"/>\n"
-    "        <Adverb name=\"height\" min=\"-1\" max=\"1\" default=\"0\"/>\n"
-    "        <Sample animation=\"animations/beat_slow_small.anim.xml\" position=\"0 0 -1\"/>\n"
-    "        <Sample animation=\"animations/beat_slow_large.anim.xml\" position=\"0 2 1\"/>\n"
-    "        <Sample animation=\"animations/beat_fast_small.anim.xml\" position=\"1 0 1\"/>\n"
-    "        <Sample animation=\"animations/beat_fast_large.anim.xml\" position=\"1 2 -1\"/>\n"
-    "    </Gesture>\n");
-
-QByteArray bytesOf(const QString &path)
-{
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
-
-/// The mannequin's folder copied into `dir`, its gestures file with the reach gesture added.
-QString copyMannequin(const QTemporaryDir &dir)
-{
-    const QDir shipped(kMannequin);
-    QDirIterator files(shipped.path(), QDir::Files, QDirIterator::Subdirectories);
-    while (files.hasNext()) {
-        const QString from = files.next();
-        const QString to =
-            dir.filePath(QStringLiteral("mannequin/") + shipped.relativeFilePath(from));
-        QDir().mkpath(QFileInfo(to).absolutePath());
-        QFile::copy(from, to);
-        QFile(to).setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner);
-    }
-    const QString path = dir.filePath(QStringLiteral("mannequin/gestures.xml"));
-    QString text = QString::fromUtf8(bytesOf(path));
-    text.insert(text.lastIndexOf(QStringLiteral("</Gestures>")), kReach);
-    QFile f(path);
-    if (f.open(QIODevice::WriteOnly | QIODevice::Truncate)) f.write(text.toUtf8());
-    return path;
-}
 
 /// The engine's weights for a gesture of the gestures file at `path` (the clips loaded, the
 /// verb built as a player builds it).
@@ -105,41 +70,6 @@ class TestAdverbs : public QObject
 {
     Q_OBJECT
 
-    /// A workspace with the copied gestures file open as the front document, and the pane
-    /// following it, shown.
-    struct Fixture
-    {
-        QTemporaryDir dir;
-        QString path;
-        QByteArray original;
-        std::unique_ptr<Workspace> ws;
-        std::unique_ptr<CatalogPane> pane;
-        studio::Document *document = nullptr;
-        CatalogDocument *catalog = nullptr;
-        bool ok = false;
-
-        Fixture()
-        {
-            path = copyMannequin(dir);
-            original = bytesOf(path);
-            ws = std::make_unique<Workspace>(dir.filePath(QStringLiteral("recovery")));
-            pane = std::make_unique<CatalogPane>(ws.get());
-            pane->resize(900, 760);
-            QString error;
-            document = ws->open(path, &error);
-            if (!document) return;
-            ws->setFront(document);
-            catalog = ws->existingCatalogOf(document);
-            pane->show();
-            ok = catalog && pane->catalog() == catalog && QTest::qWaitForWindowExposed(pane.get());
-        }
-        int find(const char *name) const { return catalog->catalog().find(name); }
-        const anim::GestureSample &sample(int g, int s) const
-        {
-            return catalog->catalog().gestures[size_t(g)].samples[size_t(s)];
-        }
-    };
-
 private Q_SLOTS:
     void initTestCase()
     {
@@ -149,7 +79,7 @@ private Q_SLOTS:
 
     void theFrontGesturesFileIsShownWithItsGestures()
     {
-        Fixture f;
+        CatalogFixture f;
         QVERIFY(f.ok);
         QCOMPARE(f.pane->gestureList()->count(), int(f.catalog->catalog().gestures.size()));
         QCOMPARE(f.pane->gestureList()->item(1)->text(), QStringLiteral("beat"));
@@ -181,7 +111,7 @@ private Q_SLOTS:
     {
         QFETCH(QString, gesture);
         QFETCH(std::vector<float>, probe);
-        Fixture f;
+        CatalogFixture f;
         QVERIFY(f.ok);
         anim::GestureCatalog loaded;
         formats::FormatErrors errors;
@@ -210,7 +140,7 @@ private Q_SLOTS:
 
     void aDragIsOneUndoStepAndUndoRestoresTheTextByteForByte()
     {
-        Fixture f;
+        CatalogFixture f;
         QVERIFY(f.ok);
         const int beat = f.find("beat");
         f.pane->selectGesture(beat);
@@ -268,7 +198,7 @@ private Q_SLOTS:
     {
         QFETCH(QPoint, direction);
         QFETCH(std::vector<float>, expected);
-        Fixture f;
+        CatalogFixture f;
         QVERIFY(f.ok);
         const int reach = f.find("reach"); // amplitude in [0, 2]: the clamp is in its units
         f.pane->selectGesture(reach);
@@ -294,7 +224,7 @@ private Q_SLOTS:
 
     void typingCoordinatesMovesTheSample()
     {
-        Fixture f;
+        CatalogFixture f;
         QVERIFY(f.ok);
         const int beat = f.find("beat");
         f.pane->selectGesture(beat);
@@ -323,7 +253,7 @@ private Q_SLOTS:
 
     void aTextEditMovesThePoint()
     {
-        Fixture f;
+        CatalogFixture f;
         QVERIFY(f.ok);
         const int beat = f.find("beat");
         f.pane->selectGesture(beat);
@@ -347,7 +277,7 @@ private Q_SLOTS:
 
     void aTextEditThatRemovesTheGestureShownLeavesAGestureShown()
     {
-        Fixture f;
+        CatalogFixture f;
         QVERIFY(f.ok);
         const int last = int(f.catalog->catalog().gestures.size()) - 1;
         f.pane->selectGesture(last); // reach
@@ -369,7 +299,7 @@ private Q_SLOTS:
 
     void snapPutsADragOnTheGrid()
     {
-        Fixture f;
+        CatalogFixture f;
         QVERIFY(f.ok);
         const int point = f.find("point");
         f.pane->selectGesture(point);
@@ -389,7 +319,7 @@ private Q_SLOTS:
 
     void samplesAreAddedDuplicatedAndRemovedAsStepsOfTheHistory()
     {
-        Fixture f;
+        CatalogFixture f;
         QVERIFY(f.ok);
         const int invite = f.find("invite");
         f.pane->selectGesture(invite);
@@ -425,7 +355,7 @@ private Q_SLOTS:
 
     void aSampleFromAnotherFormatIsImportedOnTheWay()
     {
-        Fixture f;
+        CatalogFixture f;
         QVERIFY(f.ok);
         const int nod = f.find("nod");
         f.pane->selectGesture(nod);
@@ -464,7 +394,7 @@ private Q_SLOTS:
 
     void moreThanTwoAdverbsShowASliceThroughTheProbe()
     {
-        Fixture f;
+        CatalogFixture f;
         QVERIFY(f.ok);
         const int reach = f.find("reach");
         f.pane->selectGesture(reach);
@@ -486,7 +416,7 @@ private Q_SLOTS:
 
     void theFieldShowsEachSamplesRegionInItsColour()
     {
-        Fixture f;
+        CatalogFixture f;
         QVERIFY(f.ok);
         const int point = f.find("point");
         const AdverbSpace space(f.catalog->catalog().gestures[size_t(point)]);
@@ -521,7 +451,7 @@ private Q_SLOTS:
 
     void theProbeFollowsTheAdverbsTheEnginePlaysTheSelectedAgentWith()
     {
-        Fixture f;
+        CatalogFixture f;
         QVERIFY(f.ok);
         // Two agents of the copied mannequin beat on and on, each with its speed bound to its
         // own arousal; another gesture's binding and one of another character do not count.
@@ -650,7 +580,7 @@ private Q_SLOTS:
 
     void screenshots()
     {
-        Fixture f;
+        CatalogFixture f;
         QVERIFY(f.ok);
         f.pane->selectGesture(f.find("point"));
         f.pane->plot()->setProbe({0.3f, 0.7f});
@@ -675,14 +605,17 @@ private Q_SLOTS:
         QCoreApplication::sendPostedEvents();
         w.grab().save(QStringLiteral(MPML3D_BUILD_DIR "/adverbs-window-1024x768.png"));
         QVERIFY(pane->plot()->plotRect().width() > 150);
-        // F5 on the gestures file says what it does; the file gets no error for it.
+        // F5 on the gestures file previews the gesture shown; the file gets no error for it.
         w.activateWindow();
         QVERIFY(QTest::qWaitForWindowActive(&w));
         QTest::keyClick(w.windowHandle(), Qt::Key_F5);
-        QTRY_VERIFY_WITH_TIMEOUT(
-            w.statusBar()->currentMessage().contains(QStringLiteral("is a gestures file")), kWait);
-        QVERIFY(w.statusBar()->currentMessage().contains(QStringLiteral("Adverb space")));
+        QTRY_VERIFY_WITH_TIMEOUT(pane->preview()->active(), kWait);
+        QVERIFY(w.statusBar()->currentMessage().contains(QStringLiteral("Previewing beat")));
         QCOMPARE(w.problems()->count(), 0);
+        pane->scrubber()->setValue(450);
+        QCoreApplication::sendPostedEvents();
+        QTRY_COMPARE_WITH_TIMEOUT(int(w.viewport()->scene().characters.size()), 1, kWait);
+        w.grab().save(QStringLiteral(MPML3D_BUILD_DIR "/adverbs-preview-1024x768.png"));
         QVERIFY(!w.playback()->loaded());
     }
 };
