@@ -80,17 +80,28 @@ QImage regionField(const AdverbSpace &space, const FieldSlice &slice, QSize size
         return qRgb(mix(qRed(c)), mix(qGreen(c)), mix(qBlue(c)));
     };
     std::vector<QRgb> row(static_cast<size_t>(w));
+    std::vector<float> next = point, nextWeights = weights; // the second pixel of a pair
+    auto colourOf = [&](const std::vector<float> &ws) {
+        const auto best = std::max_element(ws.begin(), ws.end());
+        return shade(*best, colours[size_t(best - ws.begin()) % colours.size()]);
+    };
     for (int y = 0; y < h; y += step) {
         if (!line || y == 0) {
             if (!line)
-                point[size_t(slice.yAxis)] = 1.0f - (float(y) + 0.5f * float(step)) / float(h);
-            for (int x = 0; x < w; x += step) {
+                point[size_t(slice.yAxis)] = next[size_t(slice.yAxis)] =
+                    1.0f - (float(y) + 0.5f * float(step)) / float(h);
+            // Two pixels at a time (the weigher's two lanes), the last alone if it is odd.
+            for (int x = 0; x < w; x += 2 * step) {
                 point[size_t(slice.xAxis)] = (float(x) + 0.5f * float(step)) / float(w);
-                weigher.weights(point, weights);
-                const auto best = std::max_element(weights.begin(), weights.end());
-                const QRgb c =
-                    shade(*best, colours[size_t(best - weights.begin()) % colours.size()]);
-                std::fill_n(row.begin() + x, std::min(step, w - x), c);
+                const int x2 = x + step;
+                if (x2 < w) {
+                    next[size_t(slice.xAxis)] = (float(x2) + 0.5f * float(step)) / float(w);
+                    weigher.weights(point, next, weights, nextWeights);
+                    std::fill_n(row.begin() + x2, std::min(step, w - x2), colourOf(nextWeights));
+                } else {
+                    weigher.weights(point, weights);
+                }
+                std::fill_n(row.begin() + x, std::min(step, w - x), colourOf(weights));
             }
         }
         for (int r = y; r < std::min(h, y + step); ++r)

@@ -25,6 +25,11 @@ public:
     int dimensions() const { return m_dims; }
     /// The weights at `p` (dimensions() values) into `out` (sampleCount() floats).
     void weights(std::span<const float> p, std::span<float> out);
+    /// The weights at two points at once (neighbouring pixels of a field), each exactly as
+    /// weights() gives them: the two points' operations side by side, in one vector register
+    /// where the processor has them (SSE2), which halves the time the divisions take.
+    void weights(std::span<const float> p0, std::span<const float> p1, std::span<float> out0,
+                 std::span<float> out1);
 
 private:
     int m_n = 0, m_dims = 0;
@@ -33,6 +38,8 @@ private:
     std::vector<float> m_dist;
     std::vector<double> m_inverse;   ///< 1 / dist
     std::vector<double> m_alignment; ///< 1 - cos angle(D_i, p, D_j), n x n
+    // The same for two points: two doubles each, lane by lane.
+    std::vector<double> m_toSample2, m_dist2, m_inverse2, m_alignment2;
 };
 
 } // namespace mpml3d::anim

@@ -199,6 +199,21 @@ private slots:
                                             .arg(dims)
                                             .arg(n)
                                             .arg(trial)));
+                    // Two points at once (the field's pixel pairs): each lane as it is alone,
+                    // also where one of the two sits on a sample and the other does not.
+                    std::vector<float> q(pos.begin() + (trial * 7 % n) * dims,
+                                         pos.begin() + (trial * 7 % n + 1) * dims);
+                    if (trial % 3) std::generate(q.begin(), q.end(), [&] { return wide(rng); });
+                    std::vector<float> engineQ, pairP(fast.size(), -1.0f),
+                        pairQ(fast.size(), -1.0f);
+                    shepardWeights(pos, dims, q, engineQ);
+                    const bool swap = trial % 2;
+                    if (swap)
+                        weigher.weights(q, p, pairQ, pairP);
+                    else
+                        weigher.weights(p, q, pairP, pairQ);
+                    QVERIFY(std::memcmp(engine.data(), pairP.data(), fast.size() * 4) == 0);
+                    QVERIFY(std::memcmp(engineQ.data(), pairQ.data(), fast.size() * 4) == 0);
                     ++points;
                 }
             }
