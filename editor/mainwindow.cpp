@@ -231,8 +231,13 @@ void MainWindow::buildDocks()
     connect(preview, &GesturePreview::sceneChanged, this, [this, preview] {
         if (!m_playback->loaded()) m_viewport->setScene(preview->scene());
     });
-    connect(preview, &GesturePreview::activeChanged, this, [this](bool on) {
-        if (on || m_playback->loaded()) return;
+    connect(preview, &GesturePreview::activeChanged, this, [this, preview](bool on) {
+        if (m_playback->loaded()) return;
+        if (on) { // framed: the view may have been made for an empty scene
+            m_viewport->setScene(preview->scene());
+            m_viewport->frameAll();
+            return;
+        }
         m_viewport->setScene(viewport::PlayerScene{}); // until the front document's still
         showStill();
     });

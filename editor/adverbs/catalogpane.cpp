@@ -24,6 +24,7 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSlider>
 #include <QSplitter>
 #include <QTabWidget>
@@ -195,7 +196,13 @@ CatalogPane::CatalogPane(studio::Workspace *workspace, QWidget *parent)
     m_phases = table(phasesPage);
     m_phases->setEditTriggers(QAbstractItemView::NoEditTriggers);
     pc->addWidget(m_phases, 1);
-    tabs->addTab(phasesPage, tr("Phases"));
+    // In a scroll area: the timeline, its editor row and the table never widen or lengthen
+    // the pane.
+    auto *phasesScroll = new QScrollArea;
+    phasesScroll->setWidget(phasesPage);
+    phasesScroll->setWidgetResizable(true);
+    phasesScroll->setFrameShape(QFrame::NoFrame);
+    tabs->addTab(phasesScroll, tr("Phases"));
     m_loo = table(tabs);
     m_loo->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_loo->setToolTip(tr("How well the other samples predict each one: their weights at its "
@@ -935,8 +942,7 @@ bool CatalogPane::startPreview()
         return say(tr("No preview: %1").arg(m_preview->error()), false);
     }
     return say(
-        tr("Previewing %1 on the character of %2 in the viewport; the probe sets its "
-           "adverbs.")
+        tr("Previewing %1 of %2 in the viewport; the probe sets its adverbs.")
             .arg(QString::fromStdString(m_catalog->catalog().gestures[size_t(gesture())].name),
                  QFileInfo(m_catalog->fileName()).fileName()),
         true);

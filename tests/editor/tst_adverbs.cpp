@@ -615,6 +615,8 @@ private Q_SLOTS:
         pane->scrubber()->setValue(450);
         QCoreApplication::sendPostedEvents();
         QTRY_COMPARE_WITH_TIMEOUT(int(w.viewport()->scene().characters.size()), 1, kWait);
+        w.viewport()->grabFramebuffer().save(
+            QStringLiteral(MPML3D_BUILD_DIR "/adverbs-preview-viewport.png"));
         w.grab().save(QStringLiteral(MPML3D_BUILD_DIR "/adverbs-preview-1024x768.png"));
         QVERIFY(!w.playback()->loaded());
     }
