@@ -37,7 +37,7 @@ QString seconds(double t)
 PhaseTimeline::PhaseTimeline(QWidget *parent) : QWidget(parent)
 {
     setMouseTracking(true);
-    setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
+    setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed); // as tall as its rows
 }
 
 void PhaseTimeline::setCatalog(studio::CatalogDocument *catalog)
@@ -66,6 +66,7 @@ void PhaseTimeline::setWeights(const std::vector<float> &weights)
 {
     m_weights = weights;
     blend();
+    updateGeometry();
     update();
 }
 
@@ -149,8 +150,9 @@ int PhaseTimeline::labelWidth() const
 
 QRectF PhaseTimeline::axisRect() const
 {
+    // Under the rows (the samples' and the blended one): the time axis.
     const double left = labelWidth() + 6, right = std::max(left + 10, double(width()) - 12);
-    return QRectF(QPointF(left, 4), QPointF(right, double(height()) - fontMetrics().height() - 8));
+    return QRectF(QPointF(left, 4), QPointF(right, rowRect(sampleCount()).bottom() + 2));
 }
 
 double PhaseTimeline::axisEnd() const
@@ -343,15 +345,12 @@ void PhaseTimeline::mouseReleaseEvent(QMouseEvent *event)
 
 QSize PhaseTimeline::sizeHint() const
 {
-    const int rows = std::max(1, sampleCount()) + 1;
-    return {360, int(rowRect(rows).top()) + fontMetrics().height() + 12};
+    return {360, int(rowRect(std::max(1, sampleCount())).bottom()) + fontMetrics().height() + 12};
 }
 
 QSize PhaseTimeline::minimumSizeHint() const
 {
-    // Whatever the number of samples: the pane's layout does not move when another
-    // gesture is shown (rows that do not fit are cut at the bottom).
-    return {200, int(rowRect(3).top()) + fontMetrics().height() + 12};
+    return {200, sizeHint().height()};
 }
 
 void PhaseTimeline::paintEvent(QPaintEvent *)

@@ -154,6 +154,8 @@ private Q_SLOTS:
         PhaseTimeline *timeline = f.pane->phaseTimeline();
         showPageOf(timeline);
         QTRY_VERIFY_WITH_TIMEOUT(timeline->isVisible() && timeline->width() > 200, kWait);
+        QCoreApplication::sendPostedEvents();
+        f.pane->grab().save(QStringLiteral(MPML3D_BUILD_DIR "/adverbs-phases.png"));
         const QString file = f.catalog->animationPath(kSlowSmall);
         const QByteArray onDisk = bytesOf(file);
         QCOMPARE(f.catalog->animationText(kSlowSmall).toUtf8(), onDisk);
