@@ -21,7 +21,7 @@ add_library(mpml3d_editor STATIC
   adverbs/adverbspace.cpp adverbs/adverbspace.h
   adverbs/adverbplot.cpp adverbs/adverbplot.h
   adverbs/weightbars.cpp adverbs/weightbars.h
-  adverbs/catalogpane.cpp adverbs/catalogpane.h
+  adverbs/catalogpane.cpp adverbs/catalogpane.h adverbs/catalogpanelive.cpp
   adverbs/bindings.cpp adverbs/bindings.h
   adverbs/phasetimeline.cpp adverbs/phasetimeline.h
   adverbs/gesturepreview.cpp adverbs/gesturepreview.h
