@@ -3,8 +3,12 @@
 #include "anim/verb.h"
 #include "documents/catalogdocument.h"
 #include "editor/adverbs/adverbplot.h"
+#include "editor/adverbs/gesturepreview.h"
+#include "editor/adverbs/phasetimeline.h"
 #include "editor/adverbs/weightbars.h"
 #include "formats/importer.h"
+#include "mpml/resources.h"
+#include "player/playback.h"
 #include "workspace/workspace.h"
 
 #include <QCheckBox>
@@ -20,9 +24,12 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QSlider>
 #include <QSplitter>
 #include <QTabWidget>
 #include <QTableWidget>
+#include <QToolButton>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -96,6 +103,27 @@ CatalogPane::CatalogPane(studio::Workspace *workspace, QWidget *parent)
     axes->addWidget(m_yAxis, 1);
     axes->addWidget(m_snap);
     rc->addLayout(axes);
+    // The preview in the viewport: play, loop or hold at a time.
+    m_preview = new GesturePreview(workspace ? workspace->resourceCache() : nullptr, this);
+    auto *previewRow = new QHBoxLayout;
+    m_previewButton = new QToolButton;
+    m_previewButton->setText(tr("Preview"));
+    m_previewButton->setCheckable(true);
+    m_previewButton->setToolTip(tr("Plays the gesture on its character in the viewport, "
+                                   "blended for the probe (F5)"));
+    m_loop = new QCheckBox(tr("Loop"));
+    m_loop->setChecked(true);
+    m_scrub = new QSlider(Qt::Horizontal);
+    m_scrub->setRange(0, 1000);
+    m_scrub->setToolTip(tr("Holds the preview at a time of the blended gesture"));
+    m_previewTime = new QLabel;
+    m_previewTime->setMinimumWidth(
+        fontMetrics().horizontalAdvance(QStringLiteral("0.000 / 0.000 s")));
+    previewRow->addWidget(m_previewButton);
+    previewRow->addWidget(m_loop);
+    previewRow->addWidget(m_scrub, 1);
+    previewRow->addWidget(m_previewTime);
+    rc->addLayout(previewRow);
     m_pinBox = new QWidget;
     m_pins = new QFormLayout(m_pinBox);
     m_pins->setContentsMargins(0, 0, 0, 0);
@@ -109,6 +137,10 @@ CatalogPane::CatalogPane(studio::Workspace *workspace, QWidget *parent)
     lc->setContentsMargins(0, 0, 0, 0);
     m_probeLabel = new QLabel;
     lc->addWidget(m_probeLabel);
+    m_liveLabel = new QLabel;
+    m_liveLabel->setWordWrap(true);
+    m_liveLabel->hide();
+    lc->addWidget(m_liveLabel);
     m_bars = new WeightBars;
     lc->addWidget(m_bars);
     auto *tabs = new QTabWidget;
@@ -129,14 +161,59 @@ CatalogPane::CatalogPane(studio::Workspace *workspace, QWidget *parent)
     buttons->addStretch();
     sc->addLayout(buttons);
     tabs->addTab(samplesPage, tr("Samples"));
-    m_phases = table(tabs);
+    auto *phasesPage = new QWidget;
+    auto *pc = new QVBoxLayout(phasesPage);
+    pc->setContentsMargins(0, 0, 0, 0);
+    m_timeline = new PhaseTimeline;
+    m_timeline->setToolTip(tr("The samples' phases on one time axis; dotted lines join the "
+                              "keytimes the engine aligns (eq. 5.2). Drag a boundary to move "
+                              "it; click a phase to type its times and flags."));
+    pc->addWidget(m_timeline);
+    auto *phaseRow = new QHBoxLayout;
+    m_phaseLabel = new QLabel(tr("Click a phase"));
+    m_phaseBegin = new QDoubleSpinBox;
+    m_phaseEnd = new QDoubleSpinBox;
+    for (QDoubleSpinBox *box : {m_phaseBegin, m_phaseEnd}) {
+        box->setDecimals(3);
+        box->setRange(0, 3600);
+        box->setSingleStep(0.01);
+        box->setSuffix(tr(" s"));
+        box->setKeyboardTracking(false);
+    }
+    m_performing = new QCheckBox(tr("performing"));
+    m_vital = new QCheckBox(tr("vital"));
+    m_vitalHold = new QCheckBox(tr("vital hold"));
+    m_vital->setToolTip(tr("A transition waits until the next phase that is not vital"));
+    m_vitalHold->setToolTip(tr("A vital hold: vital, but skipped once the gesture is interrupted"));
+    phaseRow->addWidget(m_phaseLabel, 1);
+    phaseRow->addWidget(m_phaseBegin);
+    phaseRow->addWidget(new QLabel(QStringLiteral("\u2013")));
+    phaseRow->addWidget(m_phaseEnd);
+    phaseRow->addWidget(m_performing);
+    phaseRow->addWidget(m_vital);
+    phaseRow->addWidget(m_vitalHold);
+    pc->addLayout(phaseRow);
+    m_phases = table(phasesPage);
     m_phases->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    tabs->addTab(m_phases, tr("Phases"));
+    pc->addWidget(m_phases, 1);
+    // In a scroll area: the timeline, its editor row and the table never widen or lengthen
+    // the pane.
+    auto *phasesScroll = new QScrollArea;
+    phasesScroll->setWidget(phasesPage);
+    phasesScroll->setWidgetResizable(true);
+    phasesScroll->setFrameShape(QFrame::NoFrame);
+    tabs->addTab(phasesScroll, tr("Phases"));
     m_loo = table(tabs);
     m_loo->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_loo->setToolTip(tr("How well the other samples predict each one: their weights at its "
                          "place and how far their blended phase boundaries land from its own"));
     tabs->addTab(m_loo, tr("Leave one out"));
+    m_bindings = table(tabs);
+    m_bindings->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    m_bindings->setToolTip(tr("The state parameters of the open scripts' agents that drive this "
+                              "gesture's adverbs (<AdverbBinding>): while it plays, the adverb "
+                              "follows the parameter"));
+    tabs->addTab(m_bindings, tr("Bindings"));
     lc->addWidget(tabs, 1);
     vsplit->addWidget(lower);
     vsplit->setStretchFactor(0, 3);
@@ -167,23 +244,63 @@ CatalogPane::CatalogPane(studio::Workspace *workspace, QWidget *parent)
             spin->setValue(double(m_plot->probe()[size_t(adverb)]));
         }
     });
+    connect(m_plot, &AdverbPlot::probeChanged, m_preview,
+            [this] { m_preview->setProbe(m_plot->probe()); });
+    connect(m_previewButton, &QToolButton::clicked, this, [this](bool on) {
+        if (on)
+            startPreview();
+        else
+            m_preview->stop();
+    });
+    connect(m_preview, &GesturePreview::activeChanged, this, [this](bool on) {
+        m_previewButton->setChecked(on);
+        showPreviewTime();
+    });
+    connect(m_loop, &QCheckBox::toggled, m_preview, &GesturePreview::setLooping);
+    connect(m_scrub, &QSlider::valueChanged, this, [this](int v) {
+        m_loop->setChecked(false);
+        m_preview->setTime(m_preview->duration() * v / 1000.0);
+    });
+    connect(m_preview, &GesturePreview::timeChanged, this, &CatalogPane::showPreviewTime);
     connect(m_plot, &AdverbPlot::sampleClicked, this, &CatalogPane::selectSample);
     connect(m_samples, &QTableWidget::itemChanged, this, &CatalogPane::sampleEdited);
     connect(m_samples, &QTableWidget::currentCellChanged, this, [this](int row) {
         if (!m_filling && row >= 0) selectSample(row);
     });
+    connect(m_timeline, &PhaseTimeline::phaseSelected, this, &CatalogPane::fillPhaseEditor);
+    connect(m_timeline, &PhaseTimeline::message, this, [this](const QString &t) { say(t, false); });
+    connect(m_phaseBegin, &QDoubleSpinBox::valueChanged, this, [this] { phaseTimeTyped(false); });
+    connect(m_phaseEnd, &QDoubleSpinBox::valueChanged, this, [this] { phaseTimeTyped(true); });
+    for (QCheckBox *box : {m_performing, m_vital, m_vitalHold})
+        connect(box, &QCheckBox::clicked, this, &CatalogPane::phaseFlagsTyped);
     connect(m_add, &QPushButton::clicked, this, &CatalogPane::chooseAnimation);
     connect(m_duplicate, &QPushButton::clicked, this, [this] { duplicateSample(m_sample); });
     connect(m_remove, &QPushButton::clicked, this, [this] { removeSample(m_sample); });
 
     if (workspace) {
+        m_live = new LiveAdverbs(workspace->playback(), this);
+        connect(m_live, &LiveAdverbs::changed, this, &CatalogPane::showLive);
+        connect(workspace->playback(), &player::Playback::started, this, &CatalogPane::showLive);
+        connect(workspace->playback(), &player::Playback::stopped, this, &CatalogPane::showLive);
+        // The scripts' bindings: whenever one of them is checked again.
+        auto watchScript = [this](studio::Document *d) {
+            if (auto *script = qobject_cast<studio::ScriptDocument *>(d))
+                connect(script, &studio::Document::checked, this, &CatalogPane::fillBindings);
+        };
+        for (studio::Document *d : workspace->documents())
+            watchScript(d);
+        connect(workspace, &studio::Workspace::documentAdded, this, watchScript);
+        connect(workspace, &studio::Workspace::runLoaded, this, &CatalogPane::fillBindings);
         connect(workspace, &studio::Workspace::frontChanged, this, &CatalogPane::showDocument);
         connect(workspace, &studio::Workspace::documentClosing, this, [this](studio::Document *d) {
             if (m_catalog && m_catalog->document() == d) setCatalog(nullptr);
+            // After the document goes (it is deleted later): its bindings with it.
+            QMetaObject::invokeMethod(this, &CatalogPane::fillBindings, Qt::QueuedConnection);
         });
         connect(workspace, &studio::Workspace::selectionChanged, this,
                 [this](const studio::Selection &s) {
                     if (s.gestureSample != m_sample) selectSample(s.gestureSample);
+                    followLive();
                 });
     }
     refresh();
@@ -202,12 +319,15 @@ void CatalogPane::setCatalog(studio::CatalogDocument *catalog)
     m_catalog = catalog;
     m_sample = -1;
     m_plot->setCatalog(catalog);
+    m_timeline->setCatalog(catalog);
+    m_preview->setCatalog(catalog);
     if (catalog) {
         connect(catalog, &studio::CatalogDocument::catalogChanged, this, &CatalogPane::refresh);
         connect(catalog, &studio::CatalogDocument::validityChanged, this, &CatalogPane::refresh);
         connect(catalog, &studio::CatalogDocument::phasesChanged, this, [this] {
             fillPhases();
             fillLeaveOneOut();
+            fillPhaseEditor();
         });
     }
     fillGestures();
@@ -225,6 +345,9 @@ void CatalogPane::selectGesture(int gesture)
 {
     if (!m_catalog || gesture >= int(m_catalog->catalog().gestures.size())) gesture = -1;
     m_plot->setGesture(gesture);
+    m_timeline->setGesture(gesture);
+    m_preview->setProbe(m_plot->probe());
+    m_preview->setGesture(gesture);
     {
         const QSignalBlocker block(m_gestures);
         m_gestures->setCurrentRow(gesture);
@@ -233,6 +356,7 @@ void CatalogPane::selectGesture(int gesture)
     readAnimations();
     refresh();
     if (m_workspace) m_workspace->selectGestureSample(-1);
+    followLive();
 }
 
 void CatalogPane::selectSample(int sample)
@@ -285,10 +409,15 @@ void CatalogPane::refresh()
         const QSignalBlocker block(m_gestures);
         m_gestures->setCurrentRow(gesture());
     }
+    if (m_timeline->gesture() != gesture()) m_timeline->setGesture(gesture());
+    if (m_preview->gesture() != gesture()) m_preview->setGesture(gesture());
+    m_previewButton->setEnabled(valid && gesture() >= 0);
     fillAxes();
     fillSamples();
     fillPhases();
+    fillPhaseEditor();
     fillLeaveOneOut();
+    fillBindings();
     showWeights();
     m_add->setEnabled(valid && m_plot->gesture() >= 0);
     if (m_sample >= m_plot->space().sampleCount()) m_sample = -1;
@@ -660,6 +789,7 @@ void CatalogPane::showWeights()
                           .remove(QStringLiteral(".anim.xml"));
     if (space.sampleCount() != labels.size()) labels.clear();
     m_bars->setWeights(labels, labels.isEmpty() ? std::vector<float>{} : m_plot->probeWeights());
+    m_timeline->setWeights(m_bars->weights());
     QStringList probe;
     for (int d = 0; d < space.dimensions(); ++d)
         probe << QStringLiteral("%1 %2").arg(
