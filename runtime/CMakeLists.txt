@@ -30,7 +30,7 @@ add_library(mpml3d_language STATIC
   mpml/parser.cpp mpml/parser.h mpml/xmltext.cpp mpml/xmltext_p.h mpml/xmltokens.cpp mpml/xmltokens_p.h
   mpml/registry.cpp mpml/registry.h mpml/registrydata.cpp mpml/behaviour.h
   mpml/reference.cpp mpml/reference.h
-  mpml/resources.cpp mpml/resources.h
+  mpml/resources.cpp mpml/resources.h mpml/datadirs.cpp mpml/datadirs.h
   mpml/schema.cpp mpml/schema.h
   mpml/script.cpp mpml/script.h mpml/scriptparser_p.h
   mpml/sourcemap.cpp mpml/sourcemap.h
@@ -40,8 +40,14 @@ add_library(mpml3d_language STATIC
 add_library(mpml3d::language ALIAS mpml3d_language)
 mpml3d_publish_headers(mpml3d_language BASE ${_runtime})
 target_link_libraries(mpml3d_language PUBLIC Qt6::Core mpml3d::formats PRIVATE mpml3d::warnings)
-set_source_files_properties(mpml/resources.cpp PROPERTIES COMPILE_DEFINITIONS
-  "MPML3D_SOURCE_RESOURCES=\"${PROJECT_SOURCE_DIR}/resources\"")
+# Where the shipped data lies (datadirs.h): installed, relative to the executables
+# (GNUInstallDirs); from a build tree, in the source tree.
+include(GNUInstallDirs)
+set(MPML3D_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/mpml3d-studio CACHE INTERNAL "")
+file(RELATIVE_PATH _data_from_bin ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}
+     ${CMAKE_INSTALL_PREFIX}/${MPML3D_INSTALL_DATADIR})
+set_source_files_properties(mpml/datadirs.cpp PROPERTIES COMPILE_DEFINITIONS
+  "MPML3D_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";MPML3D_BUILD_DIR=\"${PROJECT_BINARY_DIR}\";MPML3D_DATA_FROM_BIN=\"${_data_from_bin}\"")
 
 # The validator is the plot's builder: it resolves every name once and records what it
 # resolved (checkplot.cpp), so it lives beside the plot model it fills.

@@ -5,6 +5,7 @@
 #include "anim/quat.h"
 #include "formats/characterloader.h"
 #include "options.h"
+#include "presentation.h"
 
 #include <QFile>
 #include <QSaveFile>
@@ -15,24 +16,6 @@
 namespace mpml3d::cli {
 
 namespace {
-
-const char *const kAnimUsage =
-    "usage:\n"
-    "  mpml3d anim weights CATALOG GESTURE [V1 V2 ...]\n"
-    "      weight of each sample at the adverb values (defaults where left out)\n"
-    "  mpml3d anim sample CATALOG GESTURE [--adverbs A=V,...] --at T\n"
-    "      the pose (local rotation and translation per joint) at time T of the gesture\n"
-    "  mpml3d anim transition CATALOG --from G1@T --to G2 [--variant V] [--scale S]\n"
-    "      [--from-adverbs A=V,...] [--to-adverbs A=V,...] [--rate HZ] [--csv OUT]\n"
-    "      the transition from G1 at time T into G2's performing phase: junction and\n"
-    "      control points, d_i and d_max; OUT gets values and derivatives per channel\n"
-    "  mpml3d anim trigger CATALOG \"beat@0; invite@0.5!; stop@1.2\" [--variant V]\n"
-    "      [--scale S] [--rate HZ] [--duration S] [--no-secondary] [--csv OUT]\n"
-    "      a headless Gesture Trigger session: NAME[(A=V,...)][*]@TIME[!] queues a\n"
-    "      gesture (! interrupts, * repeats), stop@TIME stops; prints the events, OUT\n"
-    "      gets the pose of every frame\n"
-    "CATALOG is a character folder or its gestures.xml. Variants: C0 C1 C1A C1AL C1ALS\n"
-    "fade inertialization (default C1AL).\n";
 
 // The ranges of the numbers that anim's arguments take.
 const NumberRange kTime{0, 3600, false, false, "a time in seconds"};
@@ -49,12 +32,6 @@ int fail(const QString &message)
 {
     out(stderr, ("mpml3d anim: " + message + "\n").toStdString());
     return 1;
-}
-
-int usage(const QString &message)
-{
-    out(stderr, ("mpml3d anim: " + message + "\n\n").toStdString() + kAnimUsage);
-    return 2;
 }
 
 bool load(const QString &path, formats::LoadedCharacter &c)
@@ -141,35 +118,60 @@ std::optional<anim::TransitionVariant> variantArg(const QString &v)
     return anim::parseVariant(v.toStdString());
 }
 
-/// --rate, --scale and --variant, shared by transition and trigger. Returns 1 when it took
-/// the option (and its value), 0 when `args[i]` is another option, -1 on a bad value (with
-/// `error`).
-int transitionOption(const QStringList &args, qsizetype &i, anim::TransitionSettings &settings,
-                     double &rate, QString &error)
+QList<QCommandLineOption> transitionOptions()
 {
-    const QString &a = args[i];
-    if (a != u"--rate" && a != u"--scale" && a != u"--variant") return 0;
-    if (i + 1 >= args.size()) {
-        error = a + QStringLiteral(" needs a value");
-        return -1;
-    }
-    const QString &value = args[++i];
-    if (a == u"--variant") {
+    return {
+        QCommandLineOption(QStringLiteral("variant"),
+                           QStringLiteral("The transition variant: C0, C1, C1A, C1AL or C1ALS "
+                                          "(fade inertialization)."),
+                           QStringLiteral("v"), QStringLiteral("C1AL")),
+        QCommandLineOption(QStringLiteral("scale"),
+                           QStringLiteral("A factor on transition durations."), QStringLiteral("s"),
+                           QStringLiteral("1")),
+        QCommandLineOption(QStringLiteral("rate"),
+                           QStringLiteral("The frame rate of the CSV in Hz."), QStringLiteral("hz"),
+                           QStringLiteral("60")),
+        QCommandLineOption(QStringLiteral("csv"),
+                           QStringLiteral("Writes the values to this CSV file."),
+                           QStringLiteral("out")),
+    };
+}
+
+const QList<std::pair<QString, QStringList>> kVariantValues{
+    {QStringLiteral("variant"),
+     {QStringLiteral("C0"), QStringLiteral("C1"), QStringLiteral("C1A"), QStringLiteral("C1AL"),
+      QStringLiteral("C1ALS")}}};
+
+const QString kCatalogArgument = QStringLiteral("a character folder or its gestures.xml");
+
+/// --rate, --scale and --variant, shared by transition and trigger: false with `error` on a
+/// bad value.
+bool readTransitionOptions(const CommandLine &line, anim::TransitionSettings &settings,
+                           double &rate, QString &error)
+{
+    if (line.isSet(QStringLiteral("variant"))) {
+        const QString value = line.value(QStringLiteral("variant"));
         const auto v = variantArg(value);
         if (!v) {
-            error = QStringLiteral("unknown variant ") + value;
-            return -1;
+            error =
+                QStringLiteral("--variant takes C0, C1, C1A, C1AL or C1ALS, not '%1'").arg(value);
+            return false;
         }
         settings.variant = *v;
-    } else {
-        const auto v = parseNumberOption(a, value, a == u"--rate" ? kRate : kScale, error);
-        if (!v) return -1;
-        if (a == u"--rate")
-            rate = *v;
-        else
-            settings.durationScale = float(*v);
     }
-    return 1;
+    if (line.isSet(QStringLiteral("rate"))) {
+        const auto v =
+            parseNumberOption(u"--rate", line.value(QStringLiteral("rate")), kRate, error);
+        if (!v) return false;
+        rate = *v;
+    }
+    if (line.isSet(QStringLiteral("scale"))) {
+        const auto v =
+            parseNumberOption(u"--scale", line.value(QStringLiteral("scale")), kScale, error);
+        if (!v) return false;
+        settings.durationScale = float(*v);
+    }
+    return true;
 }
 
 std::string fmt(double v)
@@ -177,9 +179,33 @@ std::string fmt(double v)
     return anim::formatNumber(v);
 }
 
-int weights(const QStringList &args)
+const Command &weightsCommand()
 {
-    if (args.size() < 2) return usage(QStringLiteral("weights needs CATALOG and GESTURE"));
+    static const Command c{
+        .name = QStringLiteral("anim weights"),
+        .synopsis = QStringLiteral("CATALOG GESTURE [V1 V2 ...]"),
+        .summary = QStringLiteral("the weight of each sample of a gesture at adverb values"),
+        .description = QStringLiteral(
+            "Prints the weight of each sample of the gesture at the adverb values given (in "
+            "the order of the gesture's adverbs, or as NAME=VALUE; defaults where left out) "
+            "and the keytimes there."),
+        .arguments = {{QStringLiteral("CATALOG"), kCatalogArgument},
+                      {QStringLiteral("GESTURE"), QStringLiteral("the gesture's name"), {}},
+                      {QStringLiteral("[V1 V2 ...]"), QStringLiteral("the adverb values"), {}}},
+        .optionsEndAtFirstArgument = true,
+        .exitStatus = QStringLiteral("the catalog cannot be loaded or has no such "
+                                     "gesture or adverb."),
+    };
+    return c;
+}
+
+int weights(const QStringList &argv)
+{
+    CommandLine line(weightsCommand());
+    if (const auto status = line.parse(argv)) return *status;
+    const QStringList args = line.positionalArguments();
+    if (args.size() < 2)
+        return line.usageError(QStringLiteral("weights needs CATALOG and GESTURE"));
     formats::LoadedCharacter c;
     if (!load(args[0], c)) return 1;
     QString error;
@@ -209,29 +235,52 @@ int weights(const QStringList &args)
     return 0;
 }
 
+const Command &sampleCommand()
+{
+    static const Command c{
+        .name = QStringLiteral("anim sample"),
+        .synopsis = QStringLiteral("CATALOG GESTURE [--adverbs A=V,...] --at T [--csv OUT]"),
+        .summary = QStringLiteral("the pose of a gesture at a time"),
+        .description = QStringLiteral(
+            "Prints the pose of the gesture at time T: the local rotation and translation of "
+            "each joint, and its angle from the rest pose."),
+        .options =
+            {
+                QCommandLineOption(QStringLiteral("adverbs"),
+                                   QStringLiteral("The adverb values, A=V,... or V,... in the "
+                                                  "order of the gesture's adverbs."),
+                                   QStringLiteral("values")),
+                QCommandLineOption(QStringLiteral("at"),
+                                   QStringLiteral("The time in seconds into the gesture."),
+                                   QStringLiteral("t")),
+                QCommandLineOption(QStringLiteral("csv"),
+                                   QStringLiteral("Writes the pose to this CSV file."),
+                                   QStringLiteral("out")),
+            },
+        .arguments = {{QStringLiteral("CATALOG"), kCatalogArgument},
+                      {QStringLiteral("GESTURE"), QStringLiteral("the gesture's name"), {}}},
+        .exitStatus = QStringLiteral("the catalog cannot be loaded or has no such "
+                                     "gesture or adverb."),
+    };
+    return c;
+}
+
 int sample(const QStringList &args)
 {
-    QStringList pos;
-    QString adverbs, csv;
+    CommandLine line(sampleCommand());
+    if (const auto status = line.parse(args)) return *status;
+    const QStringList pos = line.positionalArguments();
+    const QString adverbs = line.value(QStringLiteral("adverbs")),
+                  csv = line.value(QStringLiteral("csv"));
     double at = -1;
-    for (qsizetype i = 0; i < args.size(); ++i) {
-        if (args[i] == u"--adverbs" && i + 1 < args.size())
-            adverbs = args[++i];
-        else if (args[i] == u"--at" && i + 1 < args.size()) {
-            QString error;
-            const auto v = parseNumberOption(args[i], args[i + 1], kTime, error);
-            if (!v) return usage(error);
-            at = *v;
-            ++i;
-        } else if (args[i] == u"--csv" && i + 1 < args.size())
-            csv = args[++i];
-        else if (args[i].startsWith(u"--"))
-            return usage("unknown option " + args[i]);
-        else
-            pos << args[i];
+    if (line.isSet(QStringLiteral("at"))) {
+        QString error;
+        const auto v = parseNumberOption(u"--at", line.value(QStringLiteral("at")), kTime, error);
+        if (!v) return line.usageError(error);
+        at = *v;
     }
     if (pos.size() != 2 || at < 0)
-        return usage(QStringLiteral("sample needs CATALOG GESTURE --at T"));
+        return line.usageError(QStringLiteral("sample needs CATALOG GESTURE --at T"));
     formats::LoadedCharacter c;
     if (!load(pos[0], c)) return 1;
     QString error;
@@ -264,41 +313,65 @@ int sample(const QStringList &args)
     return 0;
 }
 
+const Command &transitionCommand()
+{
+    static const Command c{
+        .name = QStringLiteral("anim transition"),
+        .synopsis = QStringLiteral("CATALOG --from G1@T --to G2 [--variant V] [--scale S] "
+                                   "[--from-adverbs A=V,...] [--to-adverbs A=V,...] [--rate HZ] "
+                                   "[--csv OUT]"),
+        .summary = QStringLiteral("the transition from one gesture into another"),
+        .description = QStringLiteral(
+            "Prints the transition from G1 at time T into G2's performing phase: the junction "
+            "and control points, d_i and d_max. The CSV gets the values and derivatives of "
+            "every channel."),
+        .options =
+            QList<QCommandLineOption>{
+                QCommandLineOption(QStringLiteral("from"),
+                                   QStringLiteral("The gesture and time it leaves, "
+                                                  "GESTURE@TIME such as beat@0.4."),
+                                   QStringLiteral("gesture@t")),
+                QCommandLineOption(QStringLiteral("to"),
+                                   QStringLiteral("The gesture it goes into."),
+                                   QStringLiteral("gesture")),
+                QCommandLineOption(QStringLiteral("from-adverbs"),
+                                   QStringLiteral("The adverb values of the first "
+                                                  "gesture, A=V,..."),
+                                   QStringLiteral("values")),
+                QCommandLineOption(QStringLiteral("to-adverbs"),
+                                   QStringLiteral("The adverb values of the second "
+                                                  "gesture, A=V,..."),
+                                   QStringLiteral("values")),
+            } +
+            transitionOptions(),
+        .arguments = {{QStringLiteral("CATALOG"), kCatalogArgument}},
+        .exitStatus = QStringLiteral("the catalog cannot be loaded or has no such "
+                                     "gesture or adverb."),
+        .optionValues = kVariantValues,
+    };
+    return c;
+}
+
 int transition(const QStringList &args)
 {
-    QStringList pos;
-    QString from, to, fromAdverbs, toAdverbs, csv, error;
+    CommandLine line(transitionCommand());
+    if (const auto status = line.parse(args)) return *status;
+    const QStringList pos = line.positionalArguments();
+    const QString from = line.value(QStringLiteral("from")), to = line.value(QStringLiteral("to")),
+                  fromAdverbs = line.value(QStringLiteral("from-adverbs")),
+                  toAdverbs = line.value(QStringLiteral("to-adverbs")),
+                  csv = line.value(QStringLiteral("csv"));
+    QString error;
     anim::TransitionSettings settings;
     double rate = 60;
-    for (qsizetype i = 0; i < args.size(); ++i) {
-        const QString &a = args[i];
-        const bool more = i + 1 < args.size();
-        if (a == u"--from" && more)
-            from = args[++i];
-        else if (a == u"--to" && more)
-            to = args[++i];
-        else if (a == u"--from-adverbs" && more)
-            fromAdverbs = args[++i];
-        else if (a == u"--to-adverbs" && more)
-            toAdverbs = args[++i];
-        else if (a == u"--csv" && more)
-            csv = args[++i];
-        else if (const int took = transitionOption(args, i, settings, rate, error); took < 0)
-            return usage(error);
-        else if (took > 0)
-            continue;
-        else if (a.startsWith(u"--"))
-            return usage("unknown option " + a);
-        else
-            pos << a;
-    }
+    if (!readTransitionOptions(line, settings, rate, error)) return line.usageError(error);
     if (pos.size() != 1 || from.isEmpty() || to.isEmpty())
-        return usage(QStringLiteral("transition needs CATALOG --from G1@T --to G2"));
+        return line.usageError(QStringLiteral("transition needs CATALOG --from G1@T --to G2"));
     const qsizetype at = from.lastIndexOf(u'@');
-    if (at <= 0) return usage(QStringLiteral("--from takes GESTURE@TIME, e.g. beat@0.4"));
+    if (at <= 0) return line.usageError(QStringLiteral("--from takes GESTURE@TIME, e.g. beat@0.4"));
     const auto time = parseNumberOption(QStringLiteral("the time of --from (GESTURE@TIME)"),
                                         from.mid(at + 1), kTime, error);
-    if (!time) return usage(error);
+    if (!time) return line.usageError(error);
     const float t = float(*time);
     formats::LoadedCharacter c;
     if (!load(pos[0], c)) return 1;
@@ -326,35 +399,59 @@ int transition(const QStringList &args)
     return 0;
 }
 
+const Command &triggerCommand()
+{
+    static const Command c{
+        .name = QStringLiteral("anim trigger"),
+        .synopsis = QStringLiteral("CATALOG \"beat@0; invite@0.5!; stop@1.2\" [--variant V] "
+                                   "[--scale S] [--rate HZ] [--duration S] [--no-secondary] "
+                                   "[--csv OUT]"),
+        .summary = QStringLiteral("a headless Gesture Trigger session"),
+        .description = QStringLiteral(
+            "Runs a headless Gesture Trigger session and prints its events. In the script, "
+            "NAME[(A=V,...)][*]@TIME[!] queues a gesture (! interrupts, * repeats) and "
+            "stop@TIME stops. The CSV gets the pose of every frame."),
+        .options =
+            QList<QCommandLineOption>{
+                QCommandLineOption(QStringLiteral("duration"),
+                                   QStringLiteral("How long the session lasts in "
+                                                  "seconds (by default until the last "
+                                                  "command and a minute more)."),
+                                   QStringLiteral("s")),
+                QCommandLineOption(QStringLiteral("no-secondary"),
+                                   QStringLiteral("Leaves out the secondary motion.")),
+            } +
+            transitionOptions(),
+        .arguments = {{QStringLiteral("CATALOG"), kCatalogArgument},
+                      {QStringLiteral("SCRIPT"),
+                       QStringLiteral("the commands, separated by ';'"),
+                       {}}},
+        .exitStatus = QStringLiteral("the catalog cannot be loaded or the script is "
+                                     "wrong."),
+        .optionValues = kVariantValues,
+    };
+    return c;
+}
+
 int trigger(const QStringList &args)
 {
-    QStringList pos;
-    QString csv, error;
+    CommandLine line(triggerCommand());
+    if (const auto status = line.parse(args)) return *status;
+    const QStringList pos = line.positionalArguments();
+    const QString csv = line.value(QStringLiteral("csv"));
+    QString error;
     anim::TransitionSettings settings;
     double rate = 60, duration = -1;
-    bool secondary = true;
-    for (qsizetype i = 0; i < args.size(); ++i) {
-        const QString &a = args[i];
-        const bool more = i + 1 < args.size();
-        if (a == u"--csv" && more)
-            csv = args[++i];
-        else if (a == u"--duration" && more) {
-            const auto v = parseNumberOption(a, args[i + 1], kTime, error);
-            if (!v) return usage(error);
-            duration = *v;
-            ++i;
-        } else if (a == u"--no-secondary")
-            secondary = false;
-        else if (const int took = transitionOption(args, i, settings, rate, error); took < 0)
-            return usage(error);
-        else if (took > 0)
-            continue;
-        else if (a.startsWith(u"--"))
-            return usage("unknown option " + a);
-        else
-            pos << a;
+    const bool secondary = !line.isSet(QStringLiteral("no-secondary"));
+    if (line.isSet(QStringLiteral("duration"))) {
+        const auto v =
+            parseNumberOption(u"--duration", line.value(QStringLiteral("duration")), kTime, error);
+        if (!v) return line.usageError(error);
+        duration = *v;
     }
-    if (pos.size() != 2) return usage(QStringLiteral("trigger needs CATALOG and a script"));
+    if (!readTransitionOptions(line, settings, rate, error)) return line.usageError(error);
+    if (pos.size() != 2)
+        return line.usageError(QStringLiteral("trigger needs CATALOG and a script"));
     formats::LoadedCharacter c;
     if (!load(pos[0], c)) return 1;
     std::vector<anim::TriggerCommand> commands;
@@ -408,19 +505,32 @@ int trigger(const QStringList &args)
 
 } // namespace
 
+QList<const Command *> animCommands()
+{
+    return {&weightsCommand(), &sampleCommand(), &transitionCommand(), &triggerCommand()};
+}
+
 int anim(const QStringList &args)
 {
-    if (args.isEmpty() || args[0] == u"help" || args[0] == u"--help") {
-        out(args.isEmpty() ? stderr : stdout, kAnimUsage);
-        return args.isEmpty() ? 2 : 0;
-    }
-    const QString sub = args[0];
+    const QString sub = args.value(0);
     const QStringList rest = args.mid(1);
     if (sub == u"weights") return weights(rest);
     if (sub == u"sample") return sample(rest);
     if (sub == u"transition") return transition(rest);
     if (sub == u"trigger") return trigger(rest);
-    return usage("unknown anim command " + sub);
+    QString list;
+    for (const Command *c : animCommands())
+        list += QStringLiteral("  mpml3d %1 %2\n      %3\n").arg(c->name, c->synopsis, c->summary);
+    list += QStringLiteral("Each takes --help.\n");
+    if (sub == u"help" || sub == u"--help" || sub == u"-h") {
+        writeText(stdout, QStringLiteral("Usage:\n") + list);
+        return ExitOk;
+    }
+    writeText(stderr,
+              (sub.isEmpty() ? QStringLiteral("mpml3d anim: which command?\n\n")
+                             : QStringLiteral("mpml3d anim: unknown command '%1'\n\n").arg(sub)) +
+                  QStringLiteral("Usage:\n") + list);
+    return ExitUsage;
 }
 
 } // namespace mpml3d::cli

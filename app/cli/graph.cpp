@@ -11,7 +11,6 @@
 #include "mpml/validator.h"
 #include "plot/graph.h"
 
-#include <QCommandLineParser>
 #include <QProcess>
 #include <QStandardPaths>
 
@@ -28,23 +27,6 @@ int fail(const QString &message)
 {
     writeText(stderr, QStringLiteral("mpml3d graph: ") + message + u'\n');
     return 1;
-}
-
-/// The parser's help, with the command as a user types it rather than the program's path.
-QString helpText(const QCommandLineParser &parser)
-{
-    QString help = parser.helpText();
-    const qsizetype options = help.indexOf(QStringLiteral(" [options]"));
-    if (help.startsWith(QStringLiteral("Usage: ")) && options > 0)
-        help.replace(7, options - 7, QStringLiteral("mpml3d graph"));
-    return help;
-}
-
-int usage(const QString &message, const QCommandLineParser &parser)
-{
-    writeText(stderr, QStringLiteral("mpml3d graph: ") + message + QStringLiteral("\n\n") +
-                          helpText(parser));
-    return 2;
 }
 
 /// SVG of `dot` by Graphviz's dot program, or an empty array after writing why not.
@@ -90,39 +72,47 @@ QByteArray runDot(const QString &dot, int *status)
 
 } // namespace
 
+const Command &graphCommand()
+{
+    static const Command c{
+        .name = QStringLiteral("graph"),
+        .synopsis = QStringLiteral("FILE [--format dot|svg|json]"),
+        .summary = QStringLiteral("the plot graph: tasks in lanes by manager, perceptions, "
+                                  "every link"),
+        .description = QStringLiteral(
+            "Prints the plot graph of an MPML3D script: its tasks in lanes by task manager "
+            "(with priorities), their containers and actions, its perceptions, and every "
+            "link (startImmediately, startOn and stopOn on begin, end, words, gesture phases "
+            "and perceptions, scene.startTask and stopTask). A reference that does not "
+            "resolve is a broken edge to or from nothing. A script with errors still gets "
+            "its graph; the diagnostics go to stderr and the exit status is 1."),
+        .options = {QCommandLineOption(
+            QStringLiteral("format"),
+            QStringLiteral("dot (Graphviz source, the default: it needs no other program), "
+                           "svg (laid out by Graphviz's dot program) or json (nodes with id, "
+                           "kind, name, key, line, manager, priority, parent; edges with kind, "
+                           "point, from, to, label, line, broken, unresolved)."),
+            QStringLiteral("format"), QStringLiteral("dot"))},
+        .arguments = {{QStringLiteral("FILE"), QStringLiteral("the script")}},
+        .exitStatus = QStringLiteral("the script has errors (the graph is still "
+                                     "printed) or svg cannot be made."),
+        .takesDataDir = true,
+        .optionValues = {{QStringLiteral("format"),
+                          {QStringLiteral("dot"), QStringLiteral("svg"), QStringLiteral("json")}}},
+    };
+    return c;
+}
+
 int graph(const QStringList &args)
 {
-    QCommandLineParser parser;
-    parser.setApplicationDescription(
-        QStringLiteral("Prints the plot graph of an MPML3D script: its tasks in lanes by task "
-                       "manager (with priorities), their containers and actions, its "
-                       "perceptions, and every link (startImmediately, startOn and stopOn on "
-                       "begin, end, words, gesture phases and perceptions, scene.startTask "
-                       "and stopTask). A reference that does not resolve is a broken edge "
-                       "to or from nothing. A script with errors still gets its graph; the "
-                       "diagnostics go to stderr and the exit status is 1."));
-    parser.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("the script"));
-    const QCommandLineOption format(
-        QStringLiteral("format"),
-        QStringLiteral("dot (Graphviz source, the default: it needs no other program), svg "
-                       "(laid out by Graphviz's dot program) or json (nodes with id, kind, "
-                       "name, key, line, manager, priority, parent; edges with kind, point, "
-                       "from, to, label, line, broken, unresolved)."),
-        QStringLiteral("format"), QStringLiteral("dot"));
-    parser.addOption(format);
-    parser.addHelpOption();
-    // QCommandLineParser takes the program name first.
-    if (!parser.parse(QStringList{QStringLiteral("mpml3d")} + args))
-        return usage(parser.errorText(), parser);
-    if (parser.isSet(QStringLiteral("help"))) {
-        writeText(stdout, helpText(parser));
-        return 0;
-    }
-    const QString kind = parser.value(format);
+    CommandLine line(graphCommand());
+    if (const auto status = line.parse(args)) return *status;
+    const QString kind = line.value(QStringLiteral("format"));
     if (kind != u"dot" && kind != u"svg" && kind != u"json")
-        return usage(QStringLiteral("--format takes dot, svg or json, not '%1'").arg(kind), parser);
-    const QStringList files = parser.positionalArguments();
-    if (files.size() != 1) return usage(QStringLiteral("graph needs one script"), parser);
+        return line.usageError(
+            QStringLiteral("--format takes dot, svg or json, not '%1'").arg(kind));
+    const QStringList files = line.positionalArguments();
+    if (files.size() != 1) return line.usageError(QStringLiteral("graph needs one script"));
 
     const ResourceLocator resources;
     formats::ResourceCache cache;

@@ -1,6 +1,6 @@
 #pragma once
 
-#include <QStringList>
+#include "cli/command.h"
 
 namespace mpml3d::cli {
 
@@ -10,5 +10,7 @@ namespace mpml3d::cli {
 /// printed, with broken edges for what does not resolve, and the diagnostics go to stderr)
 /// or when svg cannot be made; 2 for bad arguments.
 int graph(const QStringList &args);
+/// Its definition (options, help).
+const Command &graphCommand();
 
 } // namespace mpml3d::cli

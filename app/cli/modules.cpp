@@ -68,6 +68,16 @@ int playInModule(int argc, char **argv)
     return runArgvCommand("play", MPML3D_GUI_MODULE, kPlayEntry, argc, argv);
 }
 
+QList<const Command *> guiCommands()
+{
+    const auto entry =
+        reinterpret_cast<CommandsEntry>(moduleEntry("help", MPML3D_GUI_MODULE, kCommandsEntry));
+    QList<const Command *> commands;
+    for (const Command *const *c = entry ? entry() : nullptr; c && *c; ++c)
+        commands << *c;
+    return commands;
+}
+
 int importInModule(const QString &in, const QString &outDir, const formats::ImportOptions &options)
 {
     const auto entry = reinterpret_cast<ImportCommandEntry>(

@@ -11,6 +11,7 @@
 #include <QApplication>
 
 #include <cstdio>
+#include <variant>
 
 namespace mpml3d::cli {
 
@@ -23,38 +24,31 @@ struct PlayOptions
     viewport::OverlayOptions overlays;
 };
 
-/// The options of play, or nullopt after writing what is wrong (and `usage`) to stderr.
-std::optional<PlayOptions> parsePlayOptions(const QStringList &args, const char *usage)
+/// The options of play, or the status to exit with now (after --help, or a usage error
+/// written to stderr).
+std::variant<PlayOptions, int> parsePlayOptions(const QStringList &args)
 {
+    CommandLine line(playCommand());
+    if (const auto status = line.parse(args)) return *status;
     PlayOptions o;
-    const auto bad = [usage](const QString &message) -> std::optional<PlayOptions> {
-        writeText(stderr, QStringLiteral("mpml3d play: ") + message + u'\n' +
-                              QString::fromUtf8(usage) + u'\n');
-        return std::nullopt;
-    };
-    for (qsizetype i = 0; i < args.size(); ++i) {
-        const QString &a = args[i];
-        const bool takesValue = a == u"--input" || a == u"--speed" || a == u"--overlays";
-        if (takesValue && i + 1 >= args.size()) return bad(a + QStringLiteral(" needs a value"));
-        QString error;
-        if (a == u"--input") {
-            o.input = args[++i];
-        } else if (a == u"--speed") {
-            const auto s = parseNumberOption(
-                a, args[++i], {0.1, 2, false, false, "the speed (0.1 is slow motion)"}, error);
-            if (!s) return bad(error);
-            o.speed = *s;
-        } else if (a == u"--overlays") {
-            const auto overlays = viewport::parseOverlays(args[++i], &error);
-            if (!overlays) return bad(error);
-            o.overlays = *overlays;
-        } else if (a.startsWith(u'-')) {
-            return bad(QStringLiteral("unknown option ") + a);
-        } else {
-            o.file = a;
-        }
+    QString error;
+    o.input = line.value(QStringLiteral("input"));
+    if (line.isSet(QStringLiteral("speed"))) {
+        const auto s =
+            parseNumberOption(u"--speed", line.value(QStringLiteral("speed")),
+                              {0.1, 2, false, false, "the speed (0.1 is slow motion)"}, error);
+        if (!s) return line.usageError(error);
+        o.speed = *s;
     }
-    if (o.file.isEmpty()) return bad(QStringLiteral("play needs a script"));
+    if (line.isSet(QStringLiteral("overlays"))) {
+        const auto overlays =
+            viewport::parseOverlays(line.value(QStringLiteral("overlays")), &error);
+        if (!overlays) return line.usageError(error);
+        o.overlays = *overlays;
+    }
+    const QStringList files = line.positionalArguments();
+    if (files.size() != 1) return line.usageError(QStringLiteral("play needs one script"));
+    o.file = files.front();
     return o;
 }
 
@@ -78,10 +72,46 @@ int playWindow(QApplication &app, const PlayOptions &o)
 
 } // namespace
 
-int playWindow(QApplication &app, const QStringList &args, const char *usage)
+const Command &playCommand()
 {
-    const auto options = parsePlayOptions(args, usage);
-    return options ? playWindow(app, *options) : 2;
+    static const Command c{
+        .name = QStringLiteral("play"),
+        .synopsis = QStringLiteral("FILE [--input IN] [--speed S] [--overlays LIST]"),
+        .summary = QStringLiteral("the presentation in a window, in real time"),
+        .description = QStringLiteral(
+            "Plays a presentation in the player window, in real time, with the viewport and "
+            "the transport controls. A character saved while it plays is taken up."),
+        .options =
+            {
+                QCommandLineOption(QStringLiteral("input"),
+                                   QStringLiteral("The user's input: a file of timed events."),
+                                   QStringLiteral("in")),
+                QCommandLineOption(QStringLiteral("speed"),
+                                   QStringLiteral("The speed, 0.1 (slow motion) to 2."),
+                                   QStringLiteral("s"), QStringLiteral("1")),
+                QCommandLineOption(QStringLiteral("overlays"),
+                                   QStringLiteral("What is drawn over the scene: "
+                                                  "skeleton,gaze,subtitles,bubbles,tasks, all "
+                                                  "or none."),
+                                   QStringLiteral("list")),
+            },
+        .arguments = {{QStringLiteral("FILE"), QStringLiteral("the script")}},
+        .exitStatus = QStringLiteral("the script has errors."),
+        .takesDataDir = true,
+        .optionValues = {{QStringLiteral("overlays"),
+                          {QStringLiteral("all"), QStringLiteral("none"),
+                           QStringLiteral("skeleton"), QStringLiteral("gaze"),
+                           QStringLiteral("subtitles"), QStringLiteral("bubbles"),
+                           QStringLiteral("tasks")}}},
+    };
+    return c;
+}
+
+int playWindow(QApplication &app, const QStringList &args)
+{
+    const auto options = parsePlayOptions(args);
+    if (const int *status = std::get_if<int>(&options)) return *status;
+    return playWindow(app, std::get<PlayOptions>(options));
 }
 
 int play(int argc, char **argv)
@@ -91,11 +121,10 @@ int play(int argc, char **argv)
     QStringList args;
     for (int i = 2; i < argc; ++i)
         args << QString::fromLocal8Bit(argv[i]);
-    const auto options = parsePlayOptions(
-        args, "usage: mpml3d play FILE [--input IN] [--speed S] [--overlays LIST]");
-    if (!options) return 2;
+    const auto options = parsePlayOptions(args);
+    if (const int *status = std::get_if<int>(&options)) return *status;
     QApplication app(argc, argv);
-    return playWindow(app, *options);
+    return playWindow(app, std::get<PlayOptions>(options));
 }
 
 } // namespace mpml3d::cli

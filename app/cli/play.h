@@ -1,6 +1,6 @@
 #pragma once
 
-#include <QStringList>
+#include "cli/command.h"
 
 class QApplication;
 
@@ -10,7 +10,10 @@ namespace mpml3d::cli {
 /// 6.3, the MPML3D Player) with the viewport and transport controls, in real time.
 int play(int argc, char **argv);
 
-/// The player window for the arguments after the command name; `usage` on a bad argument.
-int playWindow(QApplication &app, const QStringList &args, const char *usage);
+/// The player window for the arguments after the command name (`mpml3d-studio --play`).
+int playWindow(QApplication &app, const QStringList &args);
+
+/// Its definition (options, help).
+const Command &playCommand();
 
 } // namespace mpml3d::cli

@@ -22,14 +22,11 @@ namespace mpml3d::cli {
 
 namespace {
 
-int fail(const QString &message, int code = 1)
+int fail(const QString &message)
 {
     writeText(stderr, QStringLiteral("mpml3d render: ") + message + u'\n');
-    return code;
+    return ExitProblems;
 }
-
-const char *kUsage = "usage: mpml3d render FILE [--input IN] (--at T1,T2,... | --fps N --until S) "
-                     "--out DIR [--size WxH] [--overlays LIST] [--skinning lbs|dq]";
 
 const NumberRange kTime{0, 3600, false, false, "times in seconds"};
 const NumberRange kFps{0, 240, true, false, "frames per second"};
@@ -38,75 +35,137 @@ const NumberRange kSide{16, 8192, false, true, "a side of the image in pixels"};
 
 } // namespace
 
+const Command &renderCommand()
+{
+    static const Command c{
+        .name = QStringLiteral("render"),
+        .synopsis =
+            QStringLiteral("FILE (--at T1,T2,... | --fps N --until S) --out DIR [--input IN] "
+                           "[--size WxH] [--overlays LIST] [--skinning lbs|dq]"),
+        .summary = QStringLiteral("frames of a presentation as PNG"),
+        .description = QStringLiteral(
+            "Plays a presentation headless and draws its frames at the times given (--at) or "
+            "at a frame rate up to a time (--fps and --until) as PNG files frame-T.png in "
+            "DIR, with OpenGL; on a machine without a display it starts a private Xvfb. The "
+            "camera is the script's, or frames everybody at the start."),
+        .options =
+            {
+                QCommandLineOption(QStringLiteral("at"),
+                                   QStringLiteral("The times of the frames in seconds, "
+                                                  "comma-separated."),
+                                   QStringLiteral("times")),
+                QCommandLineOption(QStringLiteral("fps"),
+                                   QStringLiteral("Frames per second, from 0 to --until."),
+                                   QStringLiteral("n")),
+                QCommandLineOption(QStringLiteral("until"),
+                                   QStringLiteral("The last time in seconds (with --fps)."),
+                                   QStringLiteral("s")),
+                QCommandLineOption(QStringLiteral("out"),
+                                   QStringLiteral("The folder the frames go to."),
+                                   QStringLiteral("dir")),
+                QCommandLineOption(QStringLiteral("input"),
+                                   QStringLiteral("The user's input: a file of timed events."),
+                                   QStringLiteral("in")),
+                QCommandLineOption(QStringLiteral("size"),
+                                   QStringLiteral("The size of the frames in pixels."),
+                                   QStringLiteral("wxh"), QStringLiteral("640x480")),
+                QCommandLineOption(QStringLiteral("overlays"),
+                                   QStringLiteral("What is drawn over the scene: "
+                                                  "skeleton,gaze,subtitles,bubbles,tasks, all "
+                                                  "or none."),
+                                   QStringLiteral("list")),
+                QCommandLineOption(QStringLiteral("skinning"),
+                                   QStringLiteral("lbs (linear blend) or dq (dual quaternion)."),
+                                   QStringLiteral("method"), QStringLiteral("lbs")),
+            },
+        .arguments = {{QStringLiteral("FILE"), QStringLiteral("the script")}},
+        .exitStatus = QStringLiteral("the script has errors or a frame cannot be drawn "
+                                     "or written."),
+        .takesDataDir = true,
+        .optionValues = {{QStringLiteral("skinning"),
+                          {QStringLiteral("lbs"), QStringLiteral("dq")}},
+                         {QStringLiteral("overlays"),
+                          {QStringLiteral("all"), QStringLiteral("none"),
+                           QStringLiteral("skeleton"), QStringLiteral("gaze"),
+                           QStringLiteral("subtitles"), QStringLiteral("bubbles"),
+                           QStringLiteral("tasks")}}},
+    };
+    return c;
+}
+
 int render(int argc, char **argv)
 {
     // The arguments are checked before a display is looked for (or started).
     QStringList args;
     for (int i = 2; i < argc; ++i) // past "mpml3d render"
         args << QString::fromLocal8Bit(argv[i]);
-    QString file, input, out, error;
+    CommandLine line(renderCommand());
+    if (const auto status = line.parse(args)) return *status;
+    const QString input = line.value(QStringLiteral("input")),
+                  out = line.value(QStringLiteral("out"));
+    QString error;
     QList<double> times;
     double fps = 0, until = -1;
     QSize size(640, 480);
     viewport::OverlayOptions overlays;
     auto skinning = viewport::SceneRenderer::Skinning::LinearBlend;
-    for (qsizetype i = 0; i < args.size(); ++i) {
-        const QString &a = args[i];
-        const bool takesValue = a == u"--input" || a == u"--out" || a == u"--at" || a == u"--fps" ||
-                                a == u"--until" || a == u"--size" || a == u"--skinning" ||
-                                a == u"--overlays";
-        if (takesValue && i + 1 >= args.size()) return fail(a + " needs a value", 2);
-        if (a == u"--input") {
-            input = args[++i];
-        } else if (a == u"--out") {
-            out = args[++i];
-        } else if (a == u"--at") {
-            const auto at = parseNumberListOption(a, args[++i], kTime, error);
-            if (!at) return fail(error, 2);
-            times << *at;
-        } else if (a == u"--fps") {
-            const auto v = parseNumberOption(a, args[++i], kFps, error);
-            if (!v) return fail(error, 2);
-            fps = *v;
-        } else if (a == u"--until") {
-            const auto v = parseNumberOption(a, args[++i], kUntil, error);
-            if (!v) return fail(error, 2);
-            until = *v;
-        } else if (a == u"--size") {
-            const QString value = args[++i];
-            const QStringList wh = value.split(u'x');
-            const auto w =
-                wh.size() == 2 ? parseNumberOption(a, wh[0], kSide, error) : std::nullopt;
-            const auto h = w ? parseNumberOption(a, wh[1], kSide, error) : std::nullopt;
-            if (!w || !h)
-                return fail(QStringLiteral("--size takes WIDTHxHEIGHT, whole numbers of %1 to %2 "
-                                           "pixels such as 640x480, not '%3'")
-                                .arg(kSide.min)
-                                .arg(kSide.max)
-                                .arg(value),
-                            2);
-            size = QSize(int(*w), int(*h));
-        } else if (a == u"--skinning") {
-            const QString v = args[++i];
-            if (v != u"lbs" && v != u"dq")
-                return fail("--skinning takes lbs (linear blend) or dq (dual quaternion)", 2);
-            skinning = v == u"dq" ? viewport::SceneRenderer::Skinning::DualQuaternion
-                                  : viewport::SceneRenderer::Skinning::LinearBlend;
-        } else if (a == u"--overlays") {
-            const auto o = viewport::parseOverlays(args[++i], &error);
-            if (!o) return fail(error, 2);
-            overlays = *o;
-        } else if (a.startsWith(u'-')) {
-            return fail("unknown option " + a + "\n" + kUsage, 2);
-        } else {
-            file = a;
-        }
+    for (const QString &at : line.values(QStringLiteral("at"))) {
+        const auto v = parseNumberListOption(u"--at", at, kTime, error);
+        if (!v) return line.usageError(error);
+        times << *v;
     }
+    if (line.isSet(QStringLiteral("fps"))) {
+        const auto v = parseNumberOption(u"--fps", line.value(QStringLiteral("fps")), kFps, error);
+        if (!v) return line.usageError(error);
+        fps = *v;
+    }
+    if (line.isSet(QStringLiteral("until"))) {
+        const auto v =
+            parseNumberOption(u"--until", line.value(QStringLiteral("until")), kUntil, error);
+        if (!v) return line.usageError(error);
+        until = *v;
+    }
+    if (line.isSet(QStringLiteral("size"))) {
+        const QString value = line.value(QStringLiteral("size"));
+        const QStringList wh = value.split(u'x');
+        const auto w =
+            wh.size() == 2 ? parseNumberOption(u"--size", wh[0], kSide, error) : std::nullopt;
+        const auto h = w ? parseNumberOption(u"--size", wh[1], kSide, error) : std::nullopt;
+        if (!w || !h)
+            return line.usageError(QStringLiteral("--size takes WIDTHxHEIGHT, whole numbers of "
+                                                  "%1 to %2 pixels such as 640x480, not '%3'")
+                                       .arg(kSide.min)
+                                       .arg(kSide.max)
+                                       .arg(value));
+        size = QSize(int(*w), int(*h));
+    }
+    if (line.isSet(QStringLiteral("skinning"))) {
+        const QString v = line.value(QStringLiteral("skinning"));
+        if (v != u"lbs" && v != u"dq")
+            return line.usageError(
+                QStringLiteral("--skinning takes lbs (linear blend) or dq (dual quaternion), "
+                               "not '%1'")
+                    .arg(v));
+        skinning = v == u"dq" ? viewport::SceneRenderer::Skinning::DualQuaternion
+                              : viewport::SceneRenderer::Skinning::LinearBlend;
+    }
+    if (line.isSet(QStringLiteral("overlays"))) {
+        const auto o = viewport::parseOverlays(line.value(QStringLiteral("overlays")), &error);
+        if (!o) return line.usageError(error);
+        overlays = *o;
+    }
+    const QStringList files = line.positionalArguments();
+    if (files.size() > 1) return line.usageError(QStringLiteral("render takes one script"));
+    const QString file = files.value(0);
     if ((fps > 0) != (until >= 0))
-        return fail("--fps and --until go together: --fps 25 --until 10", 2);
+        return line.usageError(
+            QStringLiteral("--fps and --until go together: --fps 25 --until 10"));
     for (qint64 k = 0; fps > 0 && double(k) / fps <= until + 1e-9; ++k)
         times << double(k) / fps;
-    if (file.isEmpty() || out.isEmpty() || times.isEmpty()) return fail(kUsage, 2);
+    if (file.isEmpty() || out.isEmpty() || times.isEmpty())
+        return line.usageError(
+            QStringLiteral("render needs a script, the times (--at, or --fps and --until) and "
+                           "--out DIR"));
     viewport::HeadlessDisplay display; // a machine without a display gets a private Xvfb
     if (!display.ensure(&error)) return fail(error);
     QGuiApplication app(argc, argv);

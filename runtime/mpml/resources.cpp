@@ -1,12 +1,9 @@
 #include "resources.h"
 
-#include <QCoreApplication>
+#include "datadirs.h"
+
 #include <QDir>
 #include <QFileInfo>
-
-#ifndef MPML3D_SOURCE_RESOURCES
-#define MPML3D_SOURCE_RESOURCES ""
-#endif
 
 namespace mpml3d {
 
@@ -24,21 +21,11 @@ ResourceLocator::ResourceLocator(QStringList characterDirs)
 
 QStringList ResourceLocator::defaultCharacterDirs()
 {
-    QStringList candidates;
-    const QByteArray env = qgetenv("MPML3D_RESOURCES");
-    if (!env.isEmpty()) candidates << QString::fromLocal8Bit(env) + QStringLiteral("/characters");
-    if (QCoreApplication::instance())
-        candidates << QCoreApplication::applicationDirPath() +
-                          QStringLiteral("/../share/mpml3d/resources/characters");
-    candidates << QStringLiteral(MPML3D_SOURCE_RESOURCES "/characters");
-    QStringList dirs;
-    for (const QString &c : candidates) {
-        const QFileInfo info(c);
-        if (!c.startsWith(u'/') && !QFileInfo(c).isAbsolute()) continue;
-        if (info.isDir() && !dirs.contains(info.canonicalFilePath()))
-            dirs << info.canonicalFilePath();
-    }
-    return dirs;
+    // The one data folder in use (DataDirs): an installed program never reads the source
+    // tree's characters, nor a build tree's program those of an installation.
+    const QFileInfo info(DataDirs::path(DataDirs::Kind::Characters));
+    if (info.filePath().isEmpty() || !info.isDir()) return {};
+    return {info.canonicalFilePath()};
 }
 
 static bool isCharacterFolder(const QString &path)

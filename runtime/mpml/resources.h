@@ -35,7 +35,7 @@ public:
     /// Looks in `characterDirs` (in this order) after the script's folder.
     explicit ResourceLocator(QStringList characterDirs);
 
-    /// The installed and source-tree resources/characters folders that exist.
+    /// The shipped characters' folder (DataDirs::Kind::Characters) when it exists.
     static QStringList defaultCharacterDirs();
 
     /// Where `resourcePath` of a script at `scriptFile` (empty for an unsaved one: then
