@@ -35,3 +35,9 @@ add_dependencies(tst_cligraph mpml3d)
 # The reach checks (issue 18 item 3) on constructed scripts.
 mpml3d_add_qtest(tst_reach tst_reach.cpp)
 mpml3d_reuse_pch(tst_language tst_reach)
+
+# The command line's conventions (issue 23): --help of every command, man page, completion.
+mpml3d_add_qtest(tst_clihelp tst_clihelp.cpp)
+mpml3d_reuse_pch(tst_language tst_clihelp)
+target_compile_definitions(tst_clihelp PRIVATE MPML3D_CLI="$<TARGET_FILE:mpml3d>")
+add_dependencies(tst_clihelp mpml3d)
