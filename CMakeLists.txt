@@ -90,6 +90,7 @@ add_subdirectory(editor)
 add_subdirectory(app)
 add_subdirectory(tests)
 add_subdirectory(resources/generator)
+include(cmake/Packaging.cmake)
 
 if(MPML3D_FUZZ)
   # Coverage feedback for libFuzzer in the fuzzers (tests/fuzz) and the libraries they
