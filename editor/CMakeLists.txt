@@ -29,6 +29,9 @@ add_library(mpml3d_editor STATIC
   graph/livestate.cpp graph/livestate.h
   graph/graphview.cpp graph/graphview.h
   graph/sourcelink.cpp graph/sourcelink.h
+  # Help inside the IDE (issue 23): the reference dock, templates, examples, About.
+  help/helpdock.cpp help/helpdock.h help/helptopic.cpp help/helptopic.h
+  help/helpcontroller.cpp help/helpcontroller.h help/templates.cpp help/templates.h
 )
 set_target_properties(mpml3d_editor PROPERTIES AUTOMOC ON)
 mpml3d_precompile(mpml3d_editor <QtWidgets> <Qsci/qsciscintilla.h>)
@@ -38,8 +41,7 @@ target_include_directories(mpml3d_editor SYSTEM PUBLIC ${QSCINTILLA_INCLUDE_DIR}
 target_compile_definitions(mpml3d_editor PUBLIC QSCINTILLA_DLL)
 # Only the main window's source: the precompiled headers that the tools and tests reuse are
 # made without it.
-set_source_files_properties(mainwindow.cpp PROPERTIES COMPILE_DEFINITIONS
-                            MPML3D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# (It no longer needs the source tree: the shipped data is found by DataDirs.)
 target_link_libraries(mpml3d_editor PUBLIC mpml3d::workspace mpml3d::player mpml3d::viewport Qt6::Widgets
                       Qt6::Svg
                       ${QSCINTILLA_LIBRARY} PRIVATE mpml3d::warnings)

@@ -1,5 +1,7 @@
 #include "mainwindow.h"
 
+#include "editor/help/helpcontroller.h"
+
 #include "editor/adverbs/catalogpane.h"
 #include "editor/eventlog.h"
 #include "editor/findbar.h"
@@ -20,7 +22,6 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QComboBox>
-#include <QDesktopServices>
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QDir>
@@ -398,16 +399,8 @@ void MainWindow::buildMenus()
     m_playingLabel->setContentsMargins(8, 0, 8, 0);
     bar->addWidget(m_playingLabel);
 
-    QMenu *help = menuBar()->addMenu(tr("&Help"));
-    help->addAction(tr("&Language Reference"), QKeySequence::HelpContents, this, [] {
-        QDesktopServices::openUrl(QUrl::fromLocalFile(
-            QStringLiteral(MPML3D_SOURCE_DIR "/resources/doc/language-reference.md")));
-    });
-    help->addAction(tr("&About MPML3D Studio"), this, [this] {
-        QMessageBox::about(this, tr("About MPML3D Studio"),
-                           tr("MPML3D Studio: write, play and debug MPML3D presentations and "
-                              "the gesture catalogs of their agents."));
-    });
+    // Help (editor/help): the reference dock under F1, examples, templates in File, About.
+    new HelpController(this, file);
 }
 
 ScriptEditor *MainWindow::newDocument()

@@ -1,6 +1,6 @@
 # The IDE's tests: under Xvfb with Mesa (the main window holds an OpenGL viewport).
 find_program(XVFB_RUN xvfb-run REQUIRED)
-foreach(suite tst_editor tst_documents tst_workbench tst_adverbs tst_graphview)
+foreach(suite tst_editor tst_documents tst_workbench tst_adverbs tst_graphview tst_help)
   add_executable(${suite} ${suite}.cpp)
   set_target_properties(${suite} PROPERTIES AUTOMOC ON)
   target_link_libraries(${suite} PRIVATE mpml3d::editor Qt6::Test mpml3d::warnings)
