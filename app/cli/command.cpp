@@ -273,6 +273,12 @@ QString manPage(const QList<const Command *> &commands, const QString &version)
     t += QStringLiteral(".SH OPTIONS\nEvery command takes\n.B \\-h\nor\n.B \\-\\-help\n(its "
                         "help: usage, options, arguments) and\n.B \\-\\-version\n(the version "
                         "of the tool).\n");
+    QStringList withData;
+    for (const Command *c : commands)
+        if (c->takesDataDir) withData << roff(c->name);
+    t += QStringLiteral(".TP\n\\fB\\-\\-data\\-dir\\fR \\fIdir\\fR\n") +
+         roff(dataDirOption().description()) +
+         QStringLiteral(" (%1)\n").arg(withData.join(QStringLiteral(", ")));
     t += QStringLiteral(
         ".SH ENVIRONMENT\n.TP\n.B MPML3D_DATA_DIR\nThe folder of the shipped data (characters, "
         "examples, documentation, schema) in place of the one found beside the program "

@@ -11,42 +11,71 @@
 
 #include <cstdio>
 
-int main(int argc, char **argv)
+namespace {
+
+void nameApplication()
 {
-    QApplication app(argc, argv);
-    QApplication::setApplicationName(QStringLiteral("MPML3D Studio"));
-    QApplication::setOrganizationName(QStringLiteral("MPML3D"));
-    QApplication::setApplicationVersion(QStringLiteral(MPML3D_VERSION));
-    const QStringList args = app.arguments().mid(1);
-    if (args.value(0) == u"--play") return mpml3d::cli::playWindow(app, args.mid(1));
-    QCommandLineParser parser;
+    QCoreApplication::setApplicationName(QStringLiteral("MPML3D Studio"));
+    QCoreApplication::setOrganizationName(QStringLiteral("MPML3D"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(MPML3D_VERSION));
+}
+
+const QCommandLineOption kRun(QStringLiteral("run"),
+                              QStringLiteral("Plays the (last) file at once."));
+const QCommandLineOption
+    kRecovery(QStringLiteral("recovery-dir"),
+              QStringLiteral("Keeps the recovery copies of unsaved work in DIR."),
+              QStringLiteral("dir"));
+const QCommandLineOption kData(QStringLiteral("data-dir"),
+                               QStringLiteral("Takes the shipped characters, examples and "
+                                              "documentation from DIR (as MPML3D_DATA_DIR does)."),
+                               QStringLiteral("dir"));
+
+/// The IDE's options. --play FILE ... (the player window alone) is read before them.
+void defineOptions(QCommandLineParser &parser)
+{
     parser.setApplicationDescription(
         QStringLiteral("MPML3D Studio: write, play and debug MPML3D presentations and the "
                        "gesture catalogs of their agents.\n"
                        "mpml3d-studio --play FILE [--input IN] [--speed S] [--overlays LIST] "
-                       "opens only the player window (mpml3d play --help)."));
+                       "opens only the player window (mpml3d play --help).\n"
+                       "Exit status: 0 ok, 1 problems found, 2 a wrong command line."));
     parser.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("Scripts to open."),
                                  QStringLiteral("[FILE...]"));
-    const QCommandLineOption runOption(QStringLiteral("run"),
-                                       QStringLiteral("Plays the (last) file at once."));
-    const QCommandLineOption recoveryOption(
-        QStringLiteral("recovery-dir"),
-        QStringLiteral("Keeps the recovery copies of unsaved work in DIR."), QStringLiteral("dir"));
-    const QCommandLineOption dataOption(
-        QStringLiteral("data-dir"),
-        QStringLiteral("Takes the shipped characters, examples and documentation from DIR "
-                       "(as MPML3D_DATA_DIR does)."),
-        QStringLiteral("dir"));
-    parser.addOptions({runOption, recoveryOption, dataOption});
+    parser.addOptions({kRun, kRecovery, kData});
     parser.addHelpOption();
     parser.addVersionOption();
-    if (!parser.parse(app.arguments())) {
-        std::fprintf(stderr, "mpml3d-studio: %s\n\n%s", qPrintable(parser.errorText()),
-                     qPrintable(parser.helpText()));
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    // The command line is read before the GUI application exists: help, the version and
+    // what is wrong with it need no display.
+    QStringList args;
+    for (int i = 0; i < argc; ++i)
+        args << QString::fromLocal8Bit(argv[i]);
+    QCommandLineParser parser;
+    defineOptions(parser);
+    if (args.value(1) == u"--play") { // the player window alone, as `mpml3d play`
+        nameApplication();
+        return mpml3d::cli::play(argc, argv);
+    }
+    if (!parser.parse(args)) {
+        std::fprintf(stderr, "mpml3d-studio: %s\nTry 'mpml3d-studio --help' for more.\n",
+                     qPrintable(parser.errorText()));
         return 2;
     }
-    if (parser.isSet(QStringLiteral("help"))) parser.showHelp(0);
-    if (parser.isSet(QStringLiteral("version"))) parser.showVersion();
+    if (parser.isSet(QStringLiteral("help")) || parser.isSet(QStringLiteral("version"))) {
+        QCoreApplication core(argc, argv);
+        nameApplication();
+        parser.process(core); // prints and exits
+        return 0;
+    }
+    QApplication app(argc, argv);
+    nameApplication();
+    const QCommandLineOption &dataOption = kData;
     if (parser.isSet(dataOption)) {
         if (!QFileInfo(parser.value(dataOption)).isDir()) {
             std::fprintf(stderr, "mpml3d-studio: --data-dir takes a folder, and %s is none\n",
@@ -55,9 +84,9 @@ int main(int argc, char **argv)
         }
         mpml3d::DataDirs::setOverride(parser.value(dataOption));
     }
-    const QString recoveryFolder = parser.value(recoveryOption);
+    const QString recoveryFolder = parser.value(kRecovery);
     const QStringList files = parser.positionalArguments();
-    const bool run = parser.isSet(runOption);
+    const bool run = parser.isSet(kRun);
     mpml3d::editor::MainWindow window(recoveryFolder);
     window.show();
     window.offerRecovery(); // what a crash left unsaved, before anything else

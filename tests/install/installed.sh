@@ -59,9 +59,9 @@ done <<<"$paths"
 
 version=$(installed "$prefix/bin/mpml3d" --version)
 [[ $version == "mpml3d "* ]] || fail "mpml3d --version said '$version'"
-installed env QT_QPA_PLATFORM=offscreen "$prefix/bin/mpml3d-studio" --version | grep -q "MPML3D Studio" ||
+installed "$prefix/bin/mpml3d-studio" --version | grep -q "MPML3D Studio" ||
   fail "mpml3d-studio --version"
-installed env QT_QPA_PLATFORM=offscreen "$prefix/bin/mpml3d-studio" --help | grep -q -- "--data-dir" || fail "mpml3d-studio --help"
+installed "$prefix/bin/mpml3d-studio" --help | grep -q -- "--data-dir" || fail "mpml3d-studio --help"
 
 # check: every installed example is clean (they use the installed mannequin).
 installed "$prefix/bin/mpml3d" check "$data"/examples/*.mpml3d || fail "mpml3d check"
