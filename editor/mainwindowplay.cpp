@@ -1,7 +1,7 @@
 // The main window's side of Play: what a play became (it waits for its check, it started, or
 // its errors keep it from starting), and the Run controls that say so.
-#include "editor/graph/graphview.h"
 #include "editor/adverbs/catalogpane.h"
+#include "editor/graph/graphview.h"
 #include "editor/problemspane.h"
 #include "editor/scripteditor.h"
 #include "mainwindow.h"

@@ -108,8 +108,7 @@ int render(int argc, char **argv)
     CommandLine line(renderCommand());
     if (const auto status = line.parse(args)) return *status;
     const QString input = line.value(QStringLiteral("input")),
-                  out = line.value(QStringLiteral("out")),
-                  wav = line.value(QStringLiteral("wav"));
+                  out = line.value(QStringLiteral("out")), wav = line.value(QStringLiteral("wav"));
     QString error;
     QList<double> times;
     double fps = 0, until = -1;

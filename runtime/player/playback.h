@@ -130,7 +130,7 @@ private:
     quint64 m_steps = 0;
     bool m_running = false, m_finishedReported = false;
     bool m_pauseRequested = false, m_replaying = false;
-    bool m_inStep = false; ///< the player steps (or starts): a pause waits for its end
+    bool m_inStep = false;       ///< the player steps (or starts): a pause waits for its end
     bool m_startPending = false; ///< loaded, its start waits for the speech synthesized ahead
 };
 
