@@ -85,13 +85,13 @@ endfunction()
 enable_testing()
 
 add_subdirectory(runtime)
-add_subdirectory(audio)
+add_subdirectory(viewport/audio)
 add_subdirectory(viewport)
 add_subdirectory(editor)
 add_subdirectory(app)
 add_subdirectory(tests)
 add_subdirectory(resources/generator)
-include(cmake/Packaging.cmake)
+include(app/Packaging.cmake)
 
 if(MPML3D_FUZZ)
   # Coverage feedback for libFuzzer in the fuzzers (tests/fuzz) and the libraries they

@@ -77,7 +77,7 @@ install(FILES ${PROJECT_SOURCE_DIR}/resources/desktop/mpml3d-studio.svg
 install(FILES ${PROJECT_SOURCE_DIR}/resources/desktop/mpml3d-studio.xml
         DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages)
 # The licence and the licences of the parts.
-install(FILES ${PROJECT_SOURCE_DIR}/LICENSE ${PROJECT_SOURCE_DIR}/THIRD-PARTY.md
+install(FILES ${PROJECT_SOURCE_DIR}/LICENSE ${PROJECT_SOURCE_DIR}/resources/doc/THIRD-PARTY.md
         DESTINATION ${CMAKE_INSTALL_DOCDIR})
 # The tools compile with the Qt headers of the libraries they link, precompiled there (not
 # the modules: they compile with hidden visibility, which a precompiled header must share).

@@ -8,5 +8,5 @@ add_library(mpml3d_audio STATIC
 )
 set_target_properties(mpml3d_audio PROPERTIES AUTOMOC ON)
 add_library(mpml3d::audio ALIAS mpml3d_audio)
-mpml3d_publish_headers(mpml3d_audio BASE ${PROJECT_SOURCE_DIR})
+mpml3d_publish_headers(mpml3d_audio BASE ${PROJECT_SOURCE_DIR}/viewport)
 target_link_libraries(mpml3d_audio PUBLIC mpml3d::player Qt6::Multimedia PRIVATE mpml3d::warnings)
