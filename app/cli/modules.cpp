@@ -34,6 +34,10 @@ QFunctionPointer moduleEntry(const char *command, const char *fileName, const ch
             continue;
         }
         QLibrary library(path);
+        // Kept mapped until the process ends (RTLD_NODELETE): Qt unloads libraries at exit,
+        // and what the module's globals hold (the speech worker, caches) must stay theirs
+        // rather than turn into leaks of an unmapped module.
+        library.setLoadHints(QLibrary::PreventUnloadHint);
         if (!library.load())
             return fail(QStringLiteral("cannot load %1: %2").arg(path, library.errorString()));
         const auto version =

@@ -286,7 +286,8 @@ CurvesView::CurvesView(studio::Workspace *workspace, QWidget *parent)
         if (entity == m_entity) fillCaptured();
     });
     if (m_workspace) {
-        m_workspace->playback()->addObserver(m_capture);
+        m_playback = m_workspace->playback();
+        m_playback->addObserver(m_capture);
         connect(m_workspace, &studio::Workspace::selectionChanged, this,
                 &CurvesView::selectionFromWorkspace);
         connect(m_workspace, &studio::Workspace::aboutToPlay, this, [this] {
@@ -313,7 +314,7 @@ CurvesView::CurvesView(studio::Workspace *workspace, QWidget *parent)
 
 CurvesView::~CurvesView()
 {
-    if (m_workspace) m_workspace->playback()->removeObserver(m_capture);
+    if (m_playback) m_playback->removeObserver(m_capture);
 }
 
 void CurvesView::setCharacter(const QString &entity,

@@ -3,6 +3,7 @@
 #include "anim/transitionmetrics.h"
 #include "editor/curves/curveplot.h"
 
+#include <QPointer>
 #include <QWidget>
 
 #include <memory>
@@ -17,6 +18,9 @@ class QTreeWidgetItem;
 
 namespace mpml3d::formats {
 struct LoadedCharacter;
+}
+namespace mpml3d::player {
+class Playback;
 }
 namespace mpml3d::studio {
 class Workspace;
@@ -96,6 +100,9 @@ private:
     std::vector<anim::TransitionVariant> shownVariants() const;
 
     studio::Workspace *m_workspace;
+    /// The playback m_capture observes: held apart from the workspace, which may be gone
+    /// (or going) when this view is destroyed.
+    QPointer<player::Playback> m_playback;
     TransitionCapture *m_capture;
     QString m_entity;
     std::shared_ptr<const formats::LoadedCharacter> m_character;

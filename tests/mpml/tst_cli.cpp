@@ -227,10 +227,20 @@ void TestCli::renderWritesTheSpeechTrackBesideTheFrames()
     QTemporaryDir dir;
     const QString script = QStringLiteral(MPML3D_SOURCE_DIR "/examples/yuki-and-ken.mpml3d");
     const QString wav = dir.filePath(QStringLiteral("frames/speech.wav"));
+    // Under the sanitizers, Mesa's driver leaks a few bytes it allocates when the context is
+    // made and frees no more once it is unloaded (the report names no module of ours), as
+    // tests/viewport says for its render suites: leak checking is off for this render only.
+    const QByteArray asanOptions = qgetenv("ASAN_OPTIONS");
+    qputenv("ASAN_OPTIONS",
+            asanOptions.isEmpty() ? QByteArray("detect_leaks=0") : asanOptions + ":detect_leaks=0");
     const Run r = run({QStringLiteral("render"), script, QStringLiteral("--fps"),
                        QStringLiteral("4"), QStringLiteral("--until"), QStringLiteral("2"),
                        QStringLiteral("--size"), QStringLiteral("64x48"), QStringLiteral("--out"),
                        dir.filePath(QStringLiteral("frames")), QStringLiteral("--wav"), wav});
+    if (asanOptions.isEmpty())
+        qunsetenv("ASAN_OPTIONS");
+    else
+        qputenv("ASAN_OPTIONS", asanOptions);
     QVERIFY2(r.exitCode == 0, r.err.constData());
     QCOMPARE(r.out.count(".png\n"), 9);
     QVERIFY(r.out.endsWith("speech.wav\n"));
