@@ -12,4 +12,10 @@ foreach(suite tst_editor tst_documents tst_workbench tst_adverbs tst_adverbphase
   if(MPML3D_SANITIZE)
     set_tests_properties(${suite} PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
   endif()
+  # No sound server and no session bus: the IDE's speech falls back to the wall clock, as
+  # on a machine without audio, whether or not tst_audio's PulseAudio runs beside it, and
+  # nothing waits on a D-Bus connection (a hang seen once under ASan).
+  set_property(TEST ${suite} APPEND PROPERTY ENVIRONMENT
+               "PULSE_SERVER=unix:/nonexistent/pulse"
+               "DBUS_SESSION_BUS_ADDRESS=unix:path=/nonexistent/bus")
 endforeach()
